@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(placegraph VERSION 0.1.0 DESCRIPTION "Shared topological-semantic maps for robot fleets"
+        LANGUAGES C CXX)
+
+option(PLACEGRAPH_BUILD_TESTS "Build the unit and integration tests" ON)
+option(PLACEGRAPH_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SQLite3 REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+if(PLACEGRAPH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+
+# placegraph_add_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
+# One gtest executable registered with ctest; tests run from the build folder.
+function(placegraph_add_test name)
+  if(NOT PLACEGRAPH_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_features(${name} PRIVATE cxx_std_20)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set(timeout 120)
+  if(ARG_TIMEOUT)
+    set(timeout ${ARG_TIMEOUT})
+  endif()
+  set_tests_properties(${name} PROPERTIES
+    TIMEOUT ${timeout}
+    LABELS "${ARG_LABELS}"
+    ENVIRONMENT "PLACEGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLACEGRAPH_BINARY_DIR=${PROJECT_BINARY_DIR};FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml;PLACEGRAPH_LOOPBACK_ONLY=1")
+endfunction()
+
+# Every library target: C++20 and repository-root include paths ("service/core/status.h").
+function(placegraph_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_compile_features(${name} PUBLIC cxx_std_20)
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+endfunction()
+
+add_subdirectory(service)
+add_subdirectory(storage)
+add_subdirectory(client)
+if(PLACEGRAPH_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(PLACEGRAPH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,94 @@
+// placegraph::Client: how robots, the CLI, the simulator and the tests talk to placegraphd.
+// Robot side: publish samples and track acks/rejects. Query side: blocking request/reply calls.
+#ifndef PLACEGRAPH_CLIENT_CLIENT_H_
+#define PLACEGRAPH_CLIENT_CLIENT_H_
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <condition_variable>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/queries.h"
+#include "service/core/service_messages.h"
+#include "service/core/status.h"
+#include "service/transport/transport_interface.h"
+
+namespace placegraph {
+
+struct ClientOptions {
+  transport::Vendor vendor = transport::Vendor::kFastDds;  // --dds
+  int domain_id = 0;                                       // --domain
+  std::chrono::milliseconds request_timeout{3000};         // per query call
+  bool require_loopback = false;  // refuse a DDS profile that is not loopback-only
+  std::string participant_name = "placegraph-client";
+  Status Validate() const;
+};
+
+class Client {
+ public:
+  static Result<std::unique_ptr<Client>> Create(const ClientOptions& options);
+  ~Client();
+  Client(const Client&) = delete;
+  Client& operator=(const Client&) = delete;
+
+  // ---- robot side. Samples stay in DDS history (RELIABLE, KEEP_ALL, TRANSIENT_LOCAL) until the
+  // service acknowledges them, so a restarted service catches up by itself. Thread-safe.
+  Status PublishKeyframe(const core::Keyframe& keyframe);
+  Status PublishDetections(const core::DetectionSet& detections);
+  Status PublishScan(const core::Scan& scan);
+  Status PublishLoopClosure(const core::LoopClosure& loop_closure);
+
+  // Highest keyframe id the service acknowledged for (map, robot); 0 when none.
+  uint64_t LastAcked(const std::string& map_id, const std::string& robot_id) const;
+  // Blocks until every keyframe published through this client is acknowledged or rejected.
+  // Errors: kTimeout, naming how many keyframes are still unacknowledged.
+  Status WaitForAcks(std::chrono::milliseconds timeout);
+  // Rejects received so far (all robots of this client), oldest first.
+  std::vector<core::Reject> Rejects() const;
+  // Called on a transport thread for every ack / reject addressed to any robot.
+  void OnAck(std::function<void(const core::Ack&)> callback);
+  void OnReject(std::function<void(const core::Reject&)> callback);
+  // Subscribes to map events (TRANSIENT_LOCAL: the current state arrives first).
+  Status OnMapEvent(std::function<void(const core::MapEvent&)> callback);
+
+  // ---- queries. kTimeout when no service answers within options.request_timeout; otherwise the
+  // reply's own status (kNotFound for an unknown map, ...).
+  Result<core::MapQueryReply> MapQuery(const core::MapQueryRequest& request);
+  Result<core::MapQueryReply> GetStatus();
+  Result<core::MapQueryReply> ListMaps();
+  Result<core::MapQueryReply> CreateMap(const std::string& map_id);
+  Result<core::MapQueryReply> TailKeyframes(const std::string& map_id, const std::string& robot_id,
+                                            uint32_t limit);
+  Result<core::LocalizeReply> Localize(const core::LocalizeRequest& request);
+  Result<core::RouteReply> Route(const core::RouteRequest& request);
+
+  transport::TransportInterface& transport() { return *transport_; }
+
+ private:
+  Client(ClientOptions options, std::unique_ptr<transport::TransportInterface> transport);
+  void HandleAck(const core::Ack& ack);
+  void HandleReject(const core::Reject& reject);
+
+  using RobotKey = std::pair<std::string, std::string>;  // (map id, robot id)
+  ClientOptions options_;
+  std::unique_ptr<transport::TransportInterface> transport_;
+  mutable std::mutex mutex_;
+  std::condition_variable acked_;
+  std::map<RobotKey, uint64_t> last_published_;  // keyframe ids this client published
+  std::map<RobotKey, uint64_t> last_acked_;
+  std::map<RobotKey, uint64_t> last_rejected_;   // rejected keyframes count as settled
+  std::vector<core::Reject> rejects_;
+  std::function<void(const core::Ack&)> ack_callback_;
+  std::function<void(const core::Reject&)> reject_callback_;
+};
+
+}  // namespace placegraph
+
+#endif  // PLACEGRAPH_CLIENT_CLIENT_H_

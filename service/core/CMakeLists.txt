@@ -1,0 +1,7 @@
+# The map model and shared value types: no DDS, no SQLite.
+placegraph_library(placegraph_core
+  SOURCES
+    pose.cc
+    service_messages.cc
+    status.cc
+  PUBLIC_LIBS Eigen3::Eigen)

@@ -1,0 +1,70 @@
+// What robots send: keyframes, detections, laser scans and loop closures (wire topics,
+// vendor-neutral). The transport adapters convert to and from the generated DDS types.
+#ifndef PLACEGRAPH_SERVICE_CORE_INGEST_MESSAGES_H_
+#define PLACEGRAPH_SERVICE_CORE_INGEST_MESSAGES_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "service/core/pose.h"
+
+namespace placegraph::core {
+
+enum class TrackingState : uint8_t { kOk = 0, kLost = 1, kRelocalized = 2 };
+
+inline constexpr size_t kDescriptorBytes = 32;  // 256-bit binary descriptor per landmark
+
+struct Keyframe {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t keyframe_id = 0;  // strictly increasing per (map, robot)
+  int64_t stamp_ns = 0;
+  Pose pose;
+  TrackingState tracking = TrackingState::kOk;
+  std::vector<uint64_t> landmark_ids;
+  std::vector<uint8_t> descriptors;  // kDescriptorBytes per landmark id, or empty
+};
+
+struct Detection {
+  uint16_t class_id = 0;
+  float confidence = 0.f;
+  float bbox_cx = 0.f, bbox_cy = 0.f, bbox_w = 0.f, bbox_h = 0.f;  // normalised image coordinates
+  float bearing_rad = 0.f;  // left positive, from the camera axis
+};
+
+struct DetectionSet {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t keyframe_id = 0;
+  int64_t stamp_ns = 0;
+  std::vector<Detection> detections;
+};
+
+struct Scan {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t scan_id = 0;
+  uint64_t keyframe_id = 0;  // 0 when none
+  int64_t stamp_ns = 0;
+  Pose pose;
+  float angle_min_rad = 0.f;
+  float angle_increment_rad = 0.f;
+  float range_max_m = 0.f;
+  std::vector<float> ranges_m;
+  std::vector<float> qualities;  // same length as ranges_m
+};
+
+struct LoopClosure {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t keyframe_id = 0;
+  std::string matched_robot_id;
+  uint64_t matched_keyframe_id = 0;
+  Pose relative_pose;
+  float score = 0.f;
+};
+
+}  // namespace placegraph::core
+
+#endif  // PLACEGRAPH_SERVICE_CORE_INGEST_MESSAGES_H_

@@ -1,0 +1,161 @@
+// Request and reply types of the query services (map_query, localize, route), vendor-neutral.
+// Correlation (client id, sequence number) is the transport's business and is not here.
+#ifndef PLACEGRAPH_SERVICE_CORE_QUERIES_H_
+#define PLACEGRAPH_SERVICE_CORE_QUERIES_H_
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/pose.h"
+#include "service/core/service_messages.h"
+#include "service/core/status.h"
+
+namespace placegraph::core {
+
+// ---------------------------------------------------------------- map_query
+
+enum class MapQueryKind : uint8_t {
+  kStatus = 0, kListMaps, kCreateMap, kListKeyframes, kListPlaces, kGetPlace,
+};
+
+struct MapQueryRequest {
+  MapQueryKind kind = MapQueryKind::kStatus;
+  std::string map_id;
+  std::string robot_id;
+  uint64_t entity_id = 0;
+  uint32_t limit = 0;  // 0: the service's default
+};
+
+struct RobotStatus {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t keyframes_stored = 0;
+  uint64_t last_keyframe_id = 0;
+  uint64_t rejects = 0;
+  double ingest_rate_hz = 0.0;
+  int64_t last_seen_ns = 0;
+};
+
+struct RejectCount {
+  std::string robot_id;
+  RejectReason reason = RejectReason::kNone;
+  uint64_t count = 0;
+};
+
+struct MapInfo {
+  std::string map_id;
+  int64_t created_ns = 0;
+  uint64_t keyframes = 0;
+  uint64_t robots = 0;
+  uint64_t places = 0;
+  uint64_t junctions = 0;
+  uint64_t edges = 0;
+};
+
+struct KeyframeInfo {
+  std::string robot_id;
+  uint64_t keyframe_id = 0;
+  int64_t stamp_ns = 0;
+  Pose pose;
+  TrackingState tracking = TrackingState::kOk;
+  uint64_t place_id = 0;
+  uint32_t landmarks = 0;
+  uint32_t detections = 0;
+};
+
+struct PlaceInfo {
+  uint64_t place_id = 0;
+  std::string category;
+  uint32_t keyframes = 0;
+  double centroid_x = 0, centroid_y = 0;
+  double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+  uint64_t merged_into_id = 0;
+  std::vector<std::pair<uint16_t, uint32_t>> objects;  // (class id, count)
+  std::vector<uint64_t> neighbours;
+  std::vector<std::string> robots;
+};
+
+struct MapQueryReply {
+  Status status;
+  int64_t service_time_ns = 0;
+  double uptime_s = 0.0;
+  uint64_t keyframes_total = 0;
+  uint64_t rejects_total = 0;
+  std::vector<RobotStatus> robots;
+  std::vector<RejectCount> reject_counts;
+  std::vector<MapInfo> maps;
+  std::vector<KeyframeInfo> keyframes;
+  std::vector<PlaceInfo> places;
+};
+
+// ---------------------------------------------------------------- localize
+
+enum class JunctionType : uint8_t { kNone = 0, kEnd, kT, kL, kCross };
+
+struct ObservedObject {
+  uint16_t class_id = 0;
+  float d_e_m = 0.f;
+  float d_n_m = 0.f;
+  int8_t visibility = 0;  // 1 forward, -1 backward, 0 both
+};
+
+struct ObservedStep {
+  JunctionType junction = JunctionType::kNone;
+  float turn_rad = 0.f;
+  float travelled_m = 0.f;
+  std::vector<ObservedObject> objects;
+};
+
+struct LocalizeRequest {
+  std::string map_id;
+  std::string robot_id;
+  std::vector<ObservedStep> steps;
+  uint32_t max_hypotheses = 0;
+};
+
+struct PathHypothesis {
+  std::vector<uint64_t> junction_ids;
+  double weight = 0.0;
+};
+
+struct LocalizeReply {
+  Status status;
+  std::vector<PathHypothesis> hypotheses;
+};
+
+// ---------------------------------------------------------------- route
+
+enum class NodeKind : uint8_t { kPlace = 0, kJunction };
+inline constexpr uint16_t kNoObjectClass = 0xFFFF;
+
+struct RouteRequest {
+  std::string map_id;
+  std::string robot_id;
+  NodeKind from_kind = NodeKind::kPlace;
+  uint64_t from_id = 0;
+  NodeKind to_kind = NodeKind::kPlace;
+  uint64_t to_id = 0;
+  uint16_t to_class = kNoObjectClass;
+  bool avoid_blocked = true;
+};
+
+struct RouteStep {
+  NodeKind kind = NodeKind::kPlace;
+  uint64_t node_id = 0;
+  double x = 0, y = 0;
+  double length_m = 0;
+  std::string instruction;
+};
+
+struct RouteReply {
+  Status status;
+  double length_m = 0;
+  std::vector<RouteStep> steps;
+};
+
+}  // namespace placegraph::core
+
+#endif  // PLACEGRAPH_SERVICE_CORE_QUERIES_H_

@@ -1,0 +1,12 @@
+# The vendor-neutral transport seam; adapters live in fastdds/ (and cyclonedds/ later).
+placegraph_library(placegraph_transport_api
+  SOURCES transport_interface.cc
+  PUBLIC_LIBS placegraph_core)
+
+add_subdirectory(fastdds)
+
+# CreateTransport(): picks the adapter at run time.
+placegraph_library(placegraph_transport
+  SOURCES create_transport.cc
+  PUBLIC_LIBS placegraph_transport_api
+  PRIVATE_LIBS placegraph_transport_fastdds)

@@ -1,0 +1,42 @@
+#include "service/transport/transport_interface.h"
+
+#include <array>
+
+namespace placegraph::transport {
+namespace {
+
+constexpr std::array<const char*, kTopicCount> kTopicNames = {
+    "keyframes", "detections", "scans", "loop_closures", "acks", "rejects", "map_events"};
+constexpr std::array<const char*, 3> kServiceNames = {"map_query", "localize", "route"};
+constexpr const char* kPrefix = "placegraph/v1/";
+
+}  // namespace
+
+Topic TopicOf(const TopicMessage& message) { return static_cast<Topic>(message.index()); }
+Service ServiceOf(const Request& request) { return static_cast<Service>(request.index()); }
+
+std::string TopicName(Topic topic) {
+  return std::string(kPrefix) + kTopicNames[static_cast<size_t>(topic)];
+}
+std::string ServiceRequestTopicName(Service service) {
+  return std::string(kPrefix) + kServiceNames[static_cast<size_t>(service)] + "/request";
+}
+std::string ServiceReplyTopicName(Service service) {
+  return std::string(kPrefix) + kServiceNames[static_cast<size_t>(service)] + "/reply";
+}
+
+Status TransportOptions::Validate() const {
+  // Fast DDS and Cyclone both derive UDP ports from the domain id; 232 is the last valid one.
+  if (domain_id < 0 || domain_id > 232) return InvalidArgument("domain_id must be in [0, 232]");
+  if (ingest_history_limit <= 0) return InvalidArgument("ingest_history_limit must be positive");
+  if (participant_name.empty()) return InvalidArgument("participant_name must not be empty");
+  return Status::Ok();
+}
+
+Result<Vendor> ParseVendor(const std::string& name) {
+  if (name == "fastdds") return Vendor::kFastDds;
+  if (name == "cyclonedds") return Vendor::kCycloneDds;
+  return InvalidArgument("unknown DDS vendor '" + name + "' (expected fastdds or cyclonedds)");
+}
+
+}  // namespace placegraph::transport

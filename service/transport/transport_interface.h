@@ -1,0 +1,94 @@
+// The seam between placegraph and a DDS vendor: publish/subscribe on the placegraph topics and
+// request/reply with client-id + sequence correlation. Daemon, client library and tools use it.
+#ifndef PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_
+#define PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/queries.h"
+#include "service/core/service_messages.h"
+#include "service/core/status.h"
+
+namespace placegraph::transport {
+
+// A sample of one of the placegraph topics; the alternative names the topic.
+using TopicMessage = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure,
+                                  core::Ack, core::Reject, core::MapEvent>;
+enum class Topic { kKeyframes = 0, kDetections, kScans, kLoopClosures, kAcks, kRejects, kMapEvents };
+inline constexpr int kTopicCount = 7;
+
+// Request and reply of one of the query services; index i of Request pairs with index i of Reply.
+using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest>;
+using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply>;
+enum class Service { kMapQuery = 0, kLocalize, kRoute };
+
+// The topic a message travels on ("placegraph/v1/keyframes").
+Topic TopicOf(const TopicMessage& message);
+Service ServiceOf(const Request& request);
+std::string TopicName(Topic topic);
+std::string ServiceRequestTopicName(Service service);
+std::string ServiceReplyTopicName(Service service);
+
+struct TransportOptions {
+  int domain_id = 0;  // DDS domain; each test uses its own
+  // Refuse to start unless the loaded vendor profile is confined to loopback (tests, demo,
+  // benchmarks). Also switched on by the environment variable PLACEGRAPH_LOOPBACK_ONLY=1.
+  bool require_loopback = false;
+  // KEEP_ALL writer history bound of the ingest topics (samples held until acknowledged).
+  int ingest_history_limit = 200000;
+  // Name shown in DDS discovery.
+  std::string participant_name = "placegraph";
+  Status Validate() const;
+};
+
+class TransportInterface {
+ public:
+  virtual ~TransportInterface() = default;
+
+  // Publishes on the topic the message's type names, creating the writer on first use with that
+  // topic's QoS (DESIGN.md). Thread-safe. Errors: kInvalidArgument when the message exceeds the
+  // IDL's bounds (nothing is sent), kUnavailable when the vendor refuses the write.
+  virtual Status Publish(const TopicMessage& message) = 0;
+
+  // Creates the writer of `topic` now, so late joiners of TRANSIENT_LOCAL topics and matching
+  // start before the first Publish. Thread-safe; idempotent.
+  virtual Status Advertise(Topic topic) = 0;
+
+  // Calls `handler` with every sample received on `topic`, on a transport thread, one sample at a
+  // time per topic. A sample the adapter cannot convert is dropped and counted, never delivered.
+  // At most one handler per topic; a second call returns kFailedPrecondition.
+  virtual Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) = 0;
+
+  // Drops from the writer history of `topic` every sample already written: called by a robot once
+  // the service acknowledged all it published, so KEEP_ALL history stays bounded.
+  virtual Status ReleaseHistory(Topic topic) = 0;
+
+  // Serves `service`: `handler` runs on a transport thread for each request and its reply is sent
+  // back with the request's client id and sequence number. One handler per service.
+  virtual Status Serve(Service service, std::function<Reply(const Request&)> handler) = 0;
+
+  // Sends `request` and waits for the reply that echoes this client's id and the request's
+  // sequence number. Re-sends while no reply came (requests are idempotent). Thread-safe.
+  // Errors: kTimeout when no service answered within `timeout`.
+  virtual Result<Reply> Call(const Request& request, std::chrono::milliseconds timeout) = 0;
+
+  // Number of remote readers matched by this participant's writer of `topic` (0 without writer).
+  // Matching does not prove data flows; tests check received data instead.
+  virtual int MatchedReaders(Topic topic) = 0;
+};
+
+enum class Vendor { kFastDds = 0, kCycloneDds };
+Result<Vendor> ParseVendor(const std::string& name);  // "fastdds" | "cyclonedds"
+
+// Creates the transport of `vendor` (Cyclone DDS arrives with its own issue).
+Result<std::unique_ptr<TransportInterface>> CreateTransport(Vendor vendor,
+                                                            const TransportOptions& options);
+
+}  // namespace placegraph::transport
+
+#endif  // PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_

@@ -1,0 +1,83 @@
+// Durable storage of maps: one writer that commits queued samples in batches, and read queries
+// for the query workers. The daemon owns one; the SQLite implementation lives in storage/sqlite/.
+#ifndef PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_
+#define PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/queries.h"
+#include "service/core/status.h"
+
+namespace placegraph::storage {
+
+// Where a robot stands in one map: what is durably stored.
+struct RobotProgress {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t last_keyframe_id = 0;  // highest stored, 0 when none
+  uint64_t keyframes_stored = 0;
+};
+
+// Handed to the commit callback after each transaction: the robots whose samples it held.
+struct CommittedBatch {
+  std::vector<RobotProgress> robots;  // new totals for every robot touched by the batch
+  size_t keyframes = 0;               // keyframes inserted by this batch (repeats not counted)
+  size_t samples = 0;                 // every queued item the batch committed
+};
+
+struct MapStoreOptions {
+  std::string path;                     // SQLite file; created when missing
+  size_t max_batch_samples = 1000;      // a transaction commits after this many queued items
+  std::chrono::milliseconds max_batch_delay{20};  // ... or when the oldest waited this long
+  size_t max_queue_samples = 100000;    // Enqueue* refuses beyond this (back-pressure)
+  bool read_only = false;               // open for queries only (CLI tools, eval)
+  Status Validate() const;
+};
+
+class MapStoreInterface {
+ public:
+  virtual ~MapStoreInterface() = default;
+
+  // Queues a sample for the writer thread; it is committed in a later batch. Thread-safe.
+  // Keyframes are upserted on (map_id, robot_id, keyframe_id): a repeat changes nothing.
+  // Errors: kUnavailable when the queue is full or the store is closed.
+  virtual Status EnqueueKeyframe(core::Keyframe keyframe) = 0;
+  virtual Status EnqueueDetections(core::DetectionSet detections) = 0;
+  virtual Status EnqueueScan(core::Scan scan) = 0;
+  virtual Status EnqueueLoopClosure(core::LoopClosure loop_closure) = 0;
+
+  // Called on the writer thread after each committed transaction. Set before the first Enqueue.
+  virtual void SetCommitCallback(std::function<void(const CommittedBatch&)> callback) = 0;
+
+  // Blocks until everything queued before the call is committed (or failed). Thread-safe.
+  virtual Status Flush() = 0;
+
+  // Creates a map (synchronously, committed on return); kAlreadyExists when it exists.
+  virtual Status CreateMap(const std::string& map_id) = 0;
+
+  // Reads on a separate read-only connection (WAL): never waits for the writer. Thread-safe.
+  virtual Result<std::vector<core::MapInfo>> ListMaps() = 0;
+  virtual Result<std::vector<RobotProgress>> ListRobotProgress() = 0;
+  // The last `limit` keyframes of robot in map, oldest first.
+  virtual Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id,
+                                                                const std::string& robot_id,
+                                                                uint32_t limit) = 0;
+  // Whole stored keyframes of a map in (robot, keyframe id) order; for tests and export.
+  virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
+
+  // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
+  virtual Status Close() = 0;
+};
+
+// Opens (creating and migrating as needed) the SQLite store at options.path.
+Result<std::unique_ptr<MapStoreInterface>> CreateSqliteMapStore(const MapStoreOptions& options);
+
+}  // namespace placegraph::storage
+
+#endif  // PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_

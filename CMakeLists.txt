@@ -21,18 +21,27 @@ if(PLACEGRAPH_BUILD_TESTS)
   enable_testing()
 endif()
 
-# placegraph_add_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
-# One gtest executable registered with ctest; tests run from the build folder.
+# placegraph_add_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>]
+#                     [DEPENDS <programs...>] [DOMAIN <dds domain>] [TIMEOUT <s>])
+# One gtest executable registered with ctest. DOMAIN gives the test its own DDS domain
+# (PLACEGRAPH_TEST_DOMAIN) so tests run in parallel; DEPENDS names the programs it starts.
 function(placegraph_add_test name)
   if(NOT PLACEGRAPH_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;DOMAIN" "SOURCES;LIBS;LABELS;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_features(${name} PRIVATE cxx_std_20)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
+  if(ARG_DEPENDS)
+    add_dependencies(${name} ${ARG_DEPENDS})
+  endif()
+  set(domain 50)
+  if(ARG_DOMAIN)
+    set(domain ${ARG_DOMAIN})
+  endif()
   set(timeout 120)
   if(ARG_TIMEOUT)
     set(timeout ${ARG_TIMEOUT})
@@ -40,7 +49,7 @@ function(placegraph_add_test name)
   set_tests_properties(${name} PROPERTIES
     TIMEOUT ${timeout}
     LABELS "${ARG_LABELS}"
-    ENVIRONMENT "PLACEGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLACEGRAPH_BINARY_DIR=${PROJECT_BINARY_DIR};FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml;PLACEGRAPH_LOOPBACK_ONLY=1")
+    ENVIRONMENT "PLACEGRAPH_TEST_DOMAIN=${domain};PLACEGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLACEGRAPH_BINARY_DIR=${PROJECT_BINARY_DIR};FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml;PLACEGRAPH_LOOPBACK_ONLY=1")
 endfunction()
 
 # Every library target: C++20 and repository-root include paths ("service/core/status.h").

@@ -1,1 +1,7 @@
-# filled in by its module
+# The C++ client library (placegraph::Client): robots, the CLI, the simulator and tests use it.
+placegraph_library(placegraph_client
+  SOURCES client.cc
+  PUBLIC_LIBS placegraph_transport Threads::Threads)
+
+add_subdirectory(cli)
+add_subdirectory(sim)

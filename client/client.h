@@ -8,8 +8,8 @@
 #include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <condition_variable>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,7 +50,7 @@ class Client {
   // Blocks until every keyframe published through this client is acknowledged or rejected.
   // Errors: kTimeout, naming how many keyframes are still unacknowledged.
   Status WaitForAcks(std::chrono::milliseconds timeout);
-  // Rejects received so far (all robots of this client), oldest first.
+  // Rejects received so far (of every robot: the topic is shared), oldest first, last 10,000.
   std::vector<core::Reject> Rejects() const;
   // Called on a transport thread for every ack / reject addressed to any robot.
   void OnAck(std::function<void(const core::Ack&)> callback);
@@ -75,11 +75,19 @@ class Client {
   Client(ClientOptions options, std::unique_ptr<transport::TransportInterface> transport);
   void HandleAck(const core::Ack& ack);
   void HandleReject(const core::Reject& reject);
+  size_t UnsettledRobotsLocked() const;  // robots whose last published keyframe is not settled
+  void ReleaseAcknowledgedHistory();
+
+  // Keyframe history is released once everything is acked and at least this many are held.
+  static constexpr size_t kReleaseEvery = 256;
+  static constexpr size_t kMaxRejectsKept = 10000;
 
   using RobotKey = std::pair<std::string, std::string>;  // (map id, robot id)
   ClientOptions options_;
   std::unique_ptr<transport::TransportInterface> transport_;
-  mutable std::mutex mutex_;
+  std::mutex publish_mutex_;  // orders keyframe writes against history release
+  mutable std::mutex mutex_;    // guards everything below
+  size_t unreleased_ = 0;       // keyframes written since the last history release
   std::condition_variable acked_;
   std::map<RobotKey, uint64_t> last_published_;  // keyframe ids this client published
   std::map<RobotKey, uint64_t> last_acked_;

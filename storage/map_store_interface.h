@@ -68,6 +68,10 @@ class MapStoreInterface {
   virtual Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id,
                                                                 const std::string& robot_id,
                                                                 uint32_t limit) = 0;
+  // Whether (map, robot, keyframe id) is stored; ingest tells a replayed repeat (acked again)
+  // from a never-stored lower id (a regression, rejected). Added by the lead for ingest.
+  virtual Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
+                                   uint64_t keyframe_id) = 0;
   // Whole stored keyframes of a map in (robot, keyframe id) order; for tests and export.
   virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
 

@@ -1,1 +1,2 @@
-# filled in by its module
+add_subdirectory(testing)
+add_subdirectory(integration)

@@ -1,1 +1,11 @@
-# filled in by its module
+# placegraphd: options, wiring and the request handlers; main only wires.
+placegraph_library(placegraph_daemon
+  SOURCES
+    daemon.cc
+    daemon_options.cc
+    map_query_handler.cc
+  PUBLIC_LIBS placegraph_ingest placegraph_storage placegraph_transport
+  PRIVATE_LIBS placegraph_flags Threads::Threads)
+
+add_executable(placegraphd main.cc)
+target_link_libraries(placegraphd PRIVATE placegraph_daemon)

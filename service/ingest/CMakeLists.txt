@@ -1,1 +1,10 @@
-# filled in by its module
+# Intake: validation, statistics, the pipeline from robot samples to the store. No DDS, no SQLite.
+placegraph_library(placegraph_ingest
+  SOURCES
+    ingest_pipeline.cc
+    ingest_statistics.cc
+    validation.cc
+  PUBLIC_LIBS placegraph_core)
+# The store interface is a header of storage/; the implementation is linked by the daemon.
+
+placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)

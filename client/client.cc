@@ -1,0 +1,216 @@
+#include "client/client.h"
+
+#include <utility>
+
+namespace placegraph {
+namespace {
+
+template <typename ReplyT>
+Result<ReplyT> UnpackReply(Result<transport::Reply> reply) {
+  if (!reply.ok()) return reply.status();
+  auto* typed = std::get_if<ReplyT>(&reply.value());
+  if (typed == nullptr) return Internal("service answered with a reply of another type");
+  if (!typed->status.ok()) return typed->status;
+  return std::move(*typed);
+}
+
+}  // namespace
+
+Status ClientOptions::Validate() const {
+  if (domain_id < 0 || domain_id > 232) return InvalidArgument("domain_id must be in [0, 232]");
+  if (request_timeout.count() <= 0) return InvalidArgument("request_timeout must be positive");
+  return Status::Ok();
+}
+
+Result<std::unique_ptr<Client>> Client::Create(const ClientOptions& options) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  transport::TransportOptions topts;
+  topts.domain_id = options.domain_id;
+  topts.require_loopback = options.require_loopback;
+  topts.participant_name = options.participant_name;
+  auto created = transport::CreateTransport(options.vendor, topts);
+  if (!created.ok()) return created.status();
+  std::unique_ptr<Client> client(new Client(options, std::move(created).value()));
+  // Acks and rejects are VOLATILE: subscribe before anything is published so none is missed.
+  Status s = client->transport_->Subscribe(transport::Topic::kAcks, [c = client.get()](auto m) {
+    c->HandleAck(std::get<core::Ack>(m));
+  });
+  if (!s.ok()) return s;
+  s = client->transport_->Subscribe(transport::Topic::kRejects, [c = client.get()](auto m) {
+    c->HandleReject(std::get<core::Reject>(m));
+  });
+  if (!s.ok()) return s;
+  return client;
+}
+
+Client::Client(ClientOptions options, std::unique_ptr<transport::TransportInterface> transport)
+    : options_(std::move(options)), transport_(std::move(transport)) {}
+
+Client::~Client() {
+  // The transport joins its threads before the callbacks' target (this) goes away.
+  transport_.reset();
+}
+
+Status Client::PublishKeyframe(const core::Keyframe& keyframe) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  Status s = transport_->Publish(keyframe);
+  if (!s.ok()) return s;
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& last = last_published_[{keyframe.map_id, keyframe.robot_id}];
+  last = std::max(last, keyframe.keyframe_id);
+  unreleased_ += 1;
+  return Status::Ok();
+}
+
+Status Client::PublishDetections(const core::DetectionSet& detections) {
+  return transport_->Publish(detections);
+}
+Status Client::PublishScan(const core::Scan& scan) { return transport_->Publish(scan); }
+Status Client::PublishLoopClosure(const core::LoopClosure& loop_closure) {
+  return transport_->Publish(loop_closure);
+}
+
+uint64_t Client::LastAcked(const std::string& map_id, const std::string& robot_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = last_acked_.find({map_id, robot_id});
+  return it == last_acked_.end() ? 0 : it->second;
+}
+
+size_t Client::UnsettledRobotsLocked() const {
+  size_t unsettled = 0;
+  for (const auto& [key, published] : last_published_) {
+    auto acked = last_acked_.find(key);
+    auto rejected = last_rejected_.find(key);
+    const bool settled = (acked != last_acked_.end() && acked->second >= published) ||
+                         (rejected != last_rejected_.end() && rejected->second >= published);
+    if (!settled) ++unsettled;
+  }
+  return unsettled;
+}
+
+Status Client::WaitForAcks(std::chrono::milliseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (acked_.wait_for(lock, timeout, [this] { return UnsettledRobotsLocked() == 0; })) {
+    return Status::Ok();
+  }
+  std::string detail;
+  for (const auto& [key, published] : last_published_) {
+    auto acked = last_acked_.find(key);
+    detail += " " + key.second + "@" + key.first + ": published " + std::to_string(published) +
+              ", acked " + std::to_string(acked == last_acked_.end() ? 0 : acked->second) + ";";
+  }
+  return Timeout(std::to_string(UnsettledRobotsLocked()) +
+                 " robot(s) still have unacknowledged keyframes:" + detail);
+}
+
+std::vector<core::Reject> Client::Rejects() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return rejects_;
+}
+
+void Client::OnAck(std::function<void(const core::Ack&)> callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ack_callback_ = std::move(callback);
+}
+
+void Client::OnReject(std::function<void(const core::Reject&)> callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  reject_callback_ = std::move(callback);
+}
+
+Status Client::OnMapEvent(std::function<void(const core::MapEvent&)> callback) {
+  return transport_->Subscribe(transport::Topic::kMapEvents,
+                               [cb = std::move(callback)](transport::TopicMessage m) {
+                                 cb(std::get<core::MapEvent>(m));
+                               });
+}
+
+void Client::HandleAck(const core::Ack& ack) {
+  std::function<void(const core::Ack&)> callback;
+  bool release = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const RobotKey key{ack.map_id, ack.robot_id};
+    // Acks for robots of other clients are ignored: every robot sees every ack.
+    if (last_published_.count(key) == 0) return;
+    auto& acked = last_acked_[key];
+    acked = std::max(acked, ack.last_keyframe_id);
+    callback = ack_callback_;
+    release = unreleased_ >= kReleaseEvery && UnsettledRobotsLocked() == 0;
+  }
+  acked_.notify_all();
+  if (release) ReleaseAcknowledgedHistory();
+  if (callback) callback(ack);
+}
+
+void Client::ReleaseAcknowledgedHistory() {
+  // Holding the publish lock: no keyframe can be written between the check and the release.
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (UnsettledRobotsLocked() != 0) return;
+    unreleased_ = 0;
+  }
+  transport_->ReleaseHistory(transport::Topic::kKeyframes);
+}
+
+void Client::HandleReject(const core::Reject& reject) {
+  std::function<void(const core::Reject&)> callback;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const RobotKey key{reject.map_id, reject.robot_id};
+    if (reject.kind == core::SampleKind::kKeyframe && last_published_.count(key)) {
+      auto& rejected = last_rejected_[key];
+      rejected = std::max(rejected, reject.sample_id);
+    }
+    // Every reject on the topic is kept (bounded): tools and tests watch other robots too.
+    if (rejects_.size() >= kMaxRejectsKept) rejects_.erase(rejects_.begin());
+    rejects_.push_back(reject);
+    callback = reject_callback_;
+  }
+  acked_.notify_all();
+  if (callback) callback(reject);
+}
+
+Result<core::MapQueryReply> Client::MapQuery(const core::MapQueryRequest& request) {
+  return UnpackReply<core::MapQueryReply>(transport_->Call(request, options_.request_timeout));
+}
+
+Result<core::MapQueryReply> Client::GetStatus() {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kStatus;
+  return MapQuery(request);
+}
+
+Result<core::MapQueryReply> Client::ListMaps() {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kListMaps;
+  return MapQuery(request);
+}
+
+Result<core::MapQueryReply> Client::CreateMap(const std::string& map_id) {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kCreateMap;
+  request.map_id = map_id;
+  return MapQuery(request);
+}
+
+Result<core::MapQueryReply> Client::TailKeyframes(const std::string& map_id,
+                                                  const std::string& robot_id, uint32_t limit) {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kListKeyframes;
+  request.map_id = map_id;
+  request.robot_id = robot_id;
+  request.limit = limit;
+  return MapQuery(request);
+}
+
+Result<core::LocalizeReply> Client::Localize(const core::LocalizeRequest& request) {
+  return UnpackReply<core::LocalizeReply>(transport_->Call(request, options_.request_timeout));
+}
+
+Result<core::RouteReply> Client::Route(const core::RouteRequest& request) {
+  return UnpackReply<core::RouteReply>(transport_->Call(request, options_.request_timeout));
+}
+
+}  // namespace placegraph

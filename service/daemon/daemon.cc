@@ -1,0 +1,148 @@
+#include "service/daemon/daemon.h"
+
+#include <chrono>
+
+#include "service/core/log.h"
+
+namespace placegraph::daemon {
+namespace {
+
+int64_t SteadyNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+core::LocalizeReply LocalizationUnavailable() {
+  core::LocalizeReply reply;
+  reply.status = Unavailable("localization needs the junction layer, which this build does not make yet");
+  return reply;
+}
+
+core::RouteReply RoutingUnavailable() {
+  core::RouteReply reply;
+  reply.status = Unavailable("routing needs the place and junction graph, which this build does not make yet");
+  return reply;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonOptions& options) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  std::unique_ptr<Daemon> daemon(new Daemon(options));
+  if (Status s = daemon->Init(); !s.ok()) return s;
+  return daemon;
+}
+
+Daemon::Daemon(DaemonOptions options) : options_(std::move(options)) {}
+
+Daemon::~Daemon() { Shutdown(); }
+
+Status Daemon::Init() {
+  auto store = storage::CreateSqliteMapStore(options_.store);
+  if (!store.ok()) return store.status();
+  store_ = std::move(store).value();
+
+  auto transport = transport::CreateTransport(options_.vendor, options_.transport);
+  if (!transport.ok()) return transport.status();
+  transport_ = std::move(transport).value();
+
+  pipeline_ = std::make_unique<ingest::IngestPipeline>(
+      options_.ingest, store_.get(),
+      [this](const core::Reject& r) {
+        PG_LOG(kDebug) << "reject " << r.robot_id << ": " << r.message;
+        if (Status s = transport_->Publish(r); !s.ok()) PG_LOG(kWarning) << "reject: " << s.ToString();
+      },
+      [this](const core::Ack& a) {
+        if (Status s = transport_->Publish(a); !s.ok()) PG_LOG(kWarning) << "ack: " << s.ToString();
+      },
+      SteadyNowNs);
+  store_->SetCommitCallback(
+      [this](const storage::CommittedBatch& batch) { pipeline_->OnCommitted(batch); });
+  if (Status s = pipeline_->Start(); !s.ok()) return s;
+
+  map_queries_ = std::make_unique<MapQueryHandler>(
+      store_.get(), pipeline_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
+      options_.default_tail, options_.max_tail);
+
+  using transport::Topic;
+  for (Topic t : {Topic::kAcks, Topic::kRejects, Topic::kMapEvents}) {
+    if (Status s = transport_->Advertise(t); !s.ok()) return s;
+  }
+  Status s = transport_->Serve(transport::Service::kMapQuery, [this](const transport::Request& r) {
+    return transport::Reply(map_queries_->Handle(std::get<core::MapQueryRequest>(r)));
+  });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kLocalize, [](const transport::Request&) {
+    return transport::Reply(LocalizationUnavailable());
+  });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kRoute, [](const transport::Request&) {
+    return transport::Reply(RoutingUnavailable());
+  });
+  if (!s.ok()) return s;
+
+  // Ingest last: samples replayed from robots' TRANSIENT_LOCAL history start flowing now.
+  s = transport_->Subscribe(Topic::kKeyframes, [this](transport::TopicMessage m) {
+    pipeline_->OnKeyframe(std::get<core::Keyframe>(std::move(m)));
+  });
+  if (!s.ok()) return s;
+  s = transport_->Subscribe(Topic::kDetections, [this](transport::TopicMessage m) {
+    pipeline_->OnDetections(std::get<core::DetectionSet>(std::move(m)));
+  });
+  if (!s.ok()) return s;
+  s = transport_->Subscribe(Topic::kScans, [this](transport::TopicMessage m) {
+    pipeline_->OnScan(std::get<core::Scan>(std::move(m)));
+  });
+  if (!s.ok()) return s;
+  s = transport_->Subscribe(Topic::kLoopClosures, [this](transport::TopicMessage m) {
+    pipeline_->OnLoopClosure(std::get<core::LoopClosure>(std::move(m)));
+  });
+  if (!s.ok()) return s;
+
+  running_ = true;
+  ticker_ = std::thread([this] { TickLoop(); });
+  PG_LOG(kInfo) << "placegraphd serving database " << options_.store.path << " on DDS domain "
+                << options_.transport.domain_id;
+  return Status::Ok();
+}
+
+void Daemon::TickLoop() {
+  while (running_) {
+    pipeline_->Tick();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+void Daemon::PublishEvent(core::MapEvent event) {
+  {
+    std::lock_guard<std::mutex> lock(events_mutex_);
+    event.sequence_number = ++event_sequence_[event.map_id];
+  }
+  if (Status s = transport_->Publish(event); !s.ok()) PG_LOG(kWarning) << "map event: " << s.ToString();
+}
+
+Status Daemon::Shutdown() {
+  if (shut_down_) return Status::Ok();
+  shut_down_ = true;
+  Status result;
+  if (pipeline_) pipeline_->StopIntake();
+  running_ = false;
+  if (ticker_.joinable()) ticker_.join();
+  if (store_) {
+    // Commit callbacks still publish their acks: the transport is alive until after this.
+    result = store_->Flush();
+    if (Status s = store_->Close(); result.ok()) result = s;
+  }
+  if (pipeline_) pipeline_->Tick();
+  // Give the last acks a moment on the wire before the writers go away.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  transport_.reset();
+  map_queries_.reset();
+  pipeline_.reset();
+  store_.reset();
+  PG_LOG(kInfo) << "placegraphd stopped: " << result.ToString();
+  return result;
+}
+
+}  // namespace placegraph::daemon

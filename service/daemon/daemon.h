@@ -1,0 +1,50 @@
+// placegraphd's wiring: store, ingest pipeline, transport subscriptions and query services.
+// main() builds one from DaemonOptions, runs it until a signal, then shuts it down cleanly.
+#ifndef PLACEGRAPH_SERVICE_DAEMON_DAEMON_H_
+#define PLACEGRAPH_SERVICE_DAEMON_DAEMON_H_
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <map>
+#include <thread>
+
+#include "service/daemon/daemon_options.h"
+#include "service/daemon/map_query_handler.h"
+#include "service/ingest/ingest_pipeline.h"
+#include "service/transport/transport_interface.h"
+#include "storage/map_store_interface.h"
+
+namespace placegraph::daemon {
+
+class Daemon {
+ public:
+  // Opens the store, creates the transport and starts serving. Errors: the store's or the
+  // transport's (a database of a newer schema, a DDS profile that is not loopback-only, ...).
+  static Result<std::unique_ptr<Daemon>> Start(const DaemonOptions& options);
+  ~Daemon();
+
+  // Stops intake, commits everything accepted, acknowledges it, and closes. Idempotent.
+  Status Shutdown();
+
+ private:
+  explicit Daemon(DaemonOptions options);
+  Status Init();
+  void PublishEvent(core::MapEvent event);
+  void TickLoop();
+
+  DaemonOptions options_;
+  std::unique_ptr<storage::MapStoreInterface> store_;
+  std::unique_ptr<transport::TransportInterface> transport_;
+  std::unique_ptr<ingest::IngestPipeline> pipeline_;
+  std::unique_ptr<MapQueryHandler> map_queries_;
+  std::mutex events_mutex_;
+  std::map<std::string, uint64_t> event_sequence_;  // per map
+  std::atomic<bool> running_{false};
+  std::thread ticker_;
+  bool shut_down_ = false;
+};
+
+}  // namespace placegraph::daemon
+
+#endif  // PLACEGRAPH_SERVICE_DAEMON_DAEMON_H_

@@ -1,0 +1,43 @@
+// placegraphd: parses its options, starts the daemon, waits for SIGINT/SIGTERM, shuts down.
+#include <csignal>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "service/core/log.h"
+#include "service/daemon/daemon.h"
+#include "service/daemon/daemon_options.h"
+
+int main(int argc, char** argv) {
+  using namespace placegraph;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  auto options = daemon::ParseDaemonArguments(args);
+  if (!options.ok()) {
+    std::fprintf(stderr, "placegraphd: %s\n\n%s", options.status().message().c_str(),
+                 daemon::DaemonUsage().c_str());
+    return 2;
+  }
+  if (options->help) {
+    std::fputs(daemon::DaemonUsage().c_str(), stdout);
+    return 0;
+  }
+  SetLogLevel(options->log_level);
+
+  // Signals are taken synchronously by this thread; the DDS threads never see them.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  auto started = daemon::Daemon::Start(*options);
+  if (!started.ok()) {
+    PG_LOG(kError) << "cannot start: " << started.status().ToString();
+    return 1;
+  }
+  int signal_number = 0;
+  sigwait(&signals, &signal_number);
+  PG_LOG(kInfo) << "signal " << signal_number << ": stopping intake, draining";
+  const Status s = started.value()->Shutdown();
+  return s.ok() ? 0 : 1;
+}

@@ -1,0 +1,99 @@
+#include "service/daemon/map_query_handler.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace placegraph::daemon {
+namespace {
+
+core::MapQueryReply Failed(Status status) {
+  core::MapQueryReply reply;
+  reply.status = std::move(status);
+  return reply;
+}
+
+int64_t WallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+MapQueryHandler::MapQueryHandler(storage::MapStoreInterface* store,
+                                 ingest::IngestPipeline* pipeline, EventSink on_event,
+                                 uint32_t default_tail, uint32_t max_tail)
+    : store_(store),
+      pipeline_(pipeline),
+      on_event_(std::move(on_event)),
+      default_tail_(default_tail),
+      max_tail_(max_tail) {}
+
+core::MapQueryReply MapQueryHandler::Handle(const core::MapQueryRequest& request) {
+  core::MapQueryReply reply;
+  switch (request.kind) {
+    case core::MapQueryKind::kStatus: reply = StatusReport(); break;
+    case core::MapQueryKind::kListMaps: reply = ListMaps(); break;
+    case core::MapQueryKind::kCreateMap: reply = CreateMap(request); break;
+    case core::MapQueryKind::kListKeyframes: reply = ListKeyframes(request); break;
+    case core::MapQueryKind::kListPlaces: reply = ListPlaces(request); break;
+    case core::MapQueryKind::kGetPlace:
+      reply = Failed(NotFound("place " + std::to_string(request.entity_id) + " not found in map '" +
+                              request.map_id + "'"));
+      break;
+    default: reply = Failed(InvalidArgument("unknown map query kind")); break;
+  }
+  reply.service_time_ns = WallNowNs();
+  reply.uptime_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  return reply;
+}
+
+core::MapQueryReply MapQueryHandler::StatusReport() { return pipeline_->StatusReply(); }
+
+core::MapQueryReply MapQueryHandler::ListMaps() {
+  auto maps = store_->ListMaps();
+  if (!maps.ok()) return Failed(maps.status());
+  core::MapQueryReply reply;
+  reply.maps = std::move(maps).value();
+  return reply;
+}
+
+core::MapQueryReply MapQueryHandler::CreateMap(const core::MapQueryRequest& request) {
+  Status s = pipeline_->CreateMap(request.map_id);
+  if (!s.ok()) return Failed(std::move(s));
+  core::MapEvent event;
+  event.map_id = request.map_id;
+  event.entity = core::EntityKind::kMap;
+  event.kind = core::EventKind::kCreated;
+  event.detail = "map '" + request.map_id + "' created";
+  on_event_(std::move(event));
+  return ListMaps();
+}
+
+Status MapQueryHandler::CheckMapExists(const std::string& map_id) {
+  auto maps = store_->ListMaps();
+  if (!maps.ok()) return maps.status();
+  const bool found = std::any_of(maps->begin(), maps->end(),
+                                 [&](const core::MapInfo& m) { return m.map_id == map_id; });
+  return found ? Status::Ok() : NotFound("map '" + map_id + "' does not exist");
+}
+
+core::MapQueryReply MapQueryHandler::ListKeyframes(const core::MapQueryRequest& request) {
+  if (Status s = CheckMapExists(request.map_id); !s.ok()) return Failed(std::move(s));
+  if (request.robot_id.empty()) return Failed(InvalidArgument("robot id is required"));
+  const uint32_t limit = request.limit == 0 ? default_tail_ : std::min(request.limit, max_tail_);
+  auto keyframes = store_->TailKeyframes(request.map_id, request.robot_id, limit);
+  if (!keyframes.ok()) return Failed(keyframes.status());
+  core::MapQueryReply reply;
+  reply.keyframes = std::move(keyframes).value();
+  return reply;
+}
+
+core::MapQueryReply MapQueryHandler::ListPlaces(const core::MapQueryRequest& request) {
+  // Places are filled by the place segmenter; until it runs a known map has none.
+  if (Status s = CheckMapExists(request.map_id); !s.ok()) return Failed(std::move(s));
+  return core::MapQueryReply{};
+}
+
+}  // namespace placegraph::daemon

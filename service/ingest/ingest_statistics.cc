@@ -1,0 +1,62 @@
+#include "service/ingest/ingest_statistics.h"
+
+namespace placegraph::ingest {
+namespace {
+constexpr int64_t kNsPerSecond = 1'000'000'000;
+}  // namespace
+
+IngestStatistics::RobotCounters& IngestStatistics::CountersLocked(const std::string& map_id,
+                                                                  const std::string& robot_id) {
+  return robots_[{map_id, robot_id}];
+}
+
+void IngestStatistics::RecordAccepted(const std::string& map_id, const std::string& robot_id,
+                                      int64_t now_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  RobotCounters& c = CountersLocked(map_id, robot_id);
+  ++c.accepted;
+  ++keyframes_total_;
+  c.last_seen_ns = now_ns;
+  const int64_t second = now_ns / kNsPerSecond;
+  auto& slot = c.per_second[static_cast<size_t>(second % kRateWindowSeconds)];
+  if (slot.first != second) slot = {second, 0};
+  ++slot.second;
+}
+
+void IngestStatistics::RecordRejected(const std::string& map_id, const std::string& robot_id,
+                                      core::RejectReason reason, int64_t now_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  RobotCounters& c = CountersLocked(map_id, robot_id);
+  ++c.rejected;
+  ++rejects_total_;
+  c.last_seen_ns = now_ns;
+  ++c.by_reason[static_cast<size_t>(reason)];
+}
+
+IngestStatistics::Snapshot IngestStatistics::TakeSnapshot(int64_t now_ns) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Snapshot s;
+  s.keyframes_total = keyframes_total_;
+  s.rejects_total = rejects_total_;
+  const int64_t now_s = now_ns / kNsPerSecond;
+  for (const auto& [key, c] : robots_) {
+    core::RobotStatus r;
+    r.map_id = key.first;
+    r.robot_id = key.second;
+    r.rejects = c.rejected;
+    r.last_seen_ns = c.last_seen_ns;
+    uint64_t recent = 0;
+    for (const auto& [second, count] : c.per_second) {
+      if (second > now_s - kRateWindowSeconds && second <= now_s) recent += count;
+    }
+    r.ingest_rate_hz = static_cast<double>(recent) / kRateWindowSeconds;
+    s.robots.push_back(std::move(r));
+    for (size_t i = 0; i < c.by_reason.size(); ++i) {
+      if (c.by_reason[i] == 0) continue;
+      s.reject_counts.push_back({key.second, static_cast<core::RejectReason>(i), c.by_reason[i]});
+    }
+  }
+  return s;
+}
+
+}  // namespace placegraph::ingest

@@ -1,0 +1,148 @@
+#include "service/ingest/validation.h"
+
+#include <cmath>
+#include <string>
+
+namespace placegraph::ingest {
+namespace {
+
+Rejection Reject(core::RejectReason reason, std::string message) {
+  return Rejection{reason, std::move(message)};
+}
+
+std::optional<Rejection> ValidateId(const std::string& id, const char* what,
+                                    core::RejectReason reason, size_t max_length) {
+  if (id.empty()) return Reject(reason, std::string(what) + " is empty");
+  if (id.size() > max_length) {
+    return Reject(reason, std::string(what) + " has " + std::to_string(id.size()) +
+                              " characters, more than " + std::to_string(max_length));
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Status ValidationOptions::Validate() const {
+  if (max_id_length == 0 || max_id_length > 64) {
+    return InvalidArgument("max_id_length must be in [1, 64] (the IDL bounds ids to 64)");
+  }
+  if (!(quaternion_tolerance > 0.0)) return InvalidArgument("quaternion_tolerance must be > 0");
+  if (max_landmarks == 0 || max_landmarks > 100000) {
+    return InvalidArgument("max_landmarks must be in [1, 100000] (the IDL bound)");
+  }
+  if (max_detections == 0 || max_detections > 1000) {
+    return InvalidArgument("max_detections must be in [1, 1000] (the IDL bound)");
+  }
+  if (class_count == 0 || class_count > 0xFFFF) {
+    return InvalidArgument("class_count must be in [1, 65535]");
+  }
+  if (max_scan_beams == 0 || max_scan_beams > 4096) {
+    return InvalidArgument("max_scan_beams must be in [1, 4096] (the IDL bound)");
+  }
+  return Status::Ok();
+}
+
+std::optional<Rejection> ValidateIds(const std::string& map_id, const std::string& robot_id,
+                                     const ValidationOptions& options) {
+  if (auto r = ValidateId(robot_id, "robot id", core::RejectReason::kBadRobotId,
+                          options.max_id_length)) {
+    return r;
+  }
+  return ValidateId(map_id, "map id", core::RejectReason::kBadMapId, options.max_id_length);
+}
+
+std::optional<Rejection> ValidatePose(const core::Pose& pose, const ValidationOptions& options) {
+  const auto& t = pose.translation;
+  const auto& q = pose.rotation;
+  const double values[] = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
+  for (double v : values) {
+    if (!std::isfinite(v)) return Reject(core::RejectReason::kNonFinitePose, "pose holds NaN or infinity");
+  }
+  const double norm = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  if (std::abs(norm - 1.0) > options.quaternion_tolerance) {
+    return Reject(core::RejectReason::kBadQuaternion,
+                  "quaternion norm " + std::to_string(norm) + " is not 1 within " +
+                      std::to_string(options.quaternion_tolerance));
+  }
+  return std::nullopt;
+}
+
+std::optional<Rejection> ValidateKeyframe(const core::Keyframe& keyframe,
+                                          const ValidationOptions& options) {
+  if (auto r = ValidateIds(keyframe.map_id, keyframe.robot_id, options)) return r;
+  if (auto r = ValidatePose(keyframe.pose, options)) return r;
+  if (keyframe.landmark_ids.size() > options.max_landmarks) {
+    return Reject(core::RejectReason::kTooManyLandmarks,
+                  std::to_string(keyframe.landmark_ids.size()) + " landmark ids, more than " +
+                      std::to_string(options.max_landmarks));
+  }
+  if (!keyframe.descriptors.empty() &&
+      keyframe.descriptors.size() != keyframe.landmark_ids.size() * core::kDescriptorBytes) {
+    return Reject(core::RejectReason::kBadDescriptors,
+                  std::to_string(keyframe.descriptors.size()) + " descriptor bytes for " +
+                      std::to_string(keyframe.landmark_ids.size()) + " landmarks (expected " +
+                      std::to_string(core::kDescriptorBytes) + " per landmark)");
+  }
+  return std::nullopt;
+}
+
+std::optional<Rejection> ValidateDetections(const core::DetectionSet& detections,
+                                            const ValidationOptions& options) {
+  if (auto r = ValidateIds(detections.map_id, detections.robot_id, options)) return r;
+  if (detections.detections.size() > options.max_detections) {
+    return Reject(core::RejectReason::kTooManyDetections,
+                  std::to_string(detections.detections.size()) + " detections, more than " +
+                      std::to_string(options.max_detections));
+  }
+  for (size_t i = 0; i < detections.detections.size(); ++i) {
+    const core::Detection& d = detections.detections[i];
+    if (d.class_id >= options.class_count) {
+      return Reject(core::RejectReason::kBadClassId,
+                    "detection " + std::to_string(i) + " has class id " +
+                        std::to_string(d.class_id) + ", outside the " +
+                        std::to_string(options.class_count) + "-class list");
+    }
+    if (!(d.confidence >= 0.f && d.confidence <= 1.f)) {
+      return Reject(core::RejectReason::kBadConfidence,
+                    "detection " + std::to_string(i) + " has confidence " +
+                        std::to_string(d.confidence) + ", outside [0, 1]");
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Rejection> ValidateScan(const core::Scan& scan, const ValidationOptions& options) {
+  if (auto r = ValidateIds(scan.map_id, scan.robot_id, options)) return r;
+  if (auto r = ValidatePose(scan.pose, options)) return r;
+  if (scan.ranges_m.size() > options.max_scan_beams || scan.ranges_m.size() != scan.qualities.size()) {
+    return Reject(core::RejectReason::kBadScan,
+                  std::to_string(scan.ranges_m.size()) + " ranges and " +
+                      std::to_string(scan.qualities.size()) + " qualities (must be equal, at most " +
+                      std::to_string(options.max_scan_beams) + ")");
+  }
+  if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) ||
+      !(scan.range_max_m > 0.f) || !std::isfinite(scan.range_max_m)) {
+    return Reject(core::RejectReason::kBadScan, "scan geometry is not finite and positive");
+  }
+  for (float r : scan.ranges_m) {
+    // Infinity is how some drivers say "no return"; NaN is not a range.
+    if (std::isnan(r) || r < 0.f) return Reject(core::RejectReason::kBadScan, "scan range is NaN or negative");
+  }
+  return std::nullopt;
+}
+
+std::optional<Rejection> ValidateLoopClosure(const core::LoopClosure& loop_closure,
+                                             const ValidationOptions& options) {
+  if (auto r = ValidateIds(loop_closure.map_id, loop_closure.robot_id, options)) return r;
+  if (auto r = ValidateId(loop_closure.matched_robot_id, "matched robot id",
+                          core::RejectReason::kBadRobotId, options.max_id_length)) {
+    return r;
+  }
+  if (auto r = ValidatePose(loop_closure.relative_pose, options)) return r;
+  if (!(loop_closure.score >= 0.f && loop_closure.score <= 1.f)) {
+    return Reject(core::RejectReason::kBadConfidence, "loop closure score outside [0, 1]");
+  }
+  return std::nullopt;
+}
+
+}  // namespace placegraph::ingest

@@ -1,0 +1,182 @@
+#include "service/ingest/validation.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace placegraph::ingest {
+namespace {
+
+using core::RejectReason;
+
+core::Keyframe GoodKeyframe() {
+  core::Keyframe k;
+  k.map_id = "floor-1";
+  k.robot_id = "robot-1";
+  k.keyframe_id = 7;
+  k.pose = core::Pose::Planar(1.0, 2.0, 0.5);
+  k.landmark_ids = {1, 2, 3};
+  return k;
+}
+
+core::DetectionSet GoodDetections() {
+  core::DetectionSet d;
+  d.map_id = "floor-1";
+  d.robot_id = "robot-1";
+  d.keyframe_id = 7;
+  core::Detection det;
+  det.class_id = 79;
+  det.confidence = 1.0f;
+  d.detections = {det};
+  return d;
+}
+
+RejectReason ReasonOf(const std::optional<Rejection>& r) {
+  return r ? r->reason : RejectReason::kNone;
+}
+
+const ValidationOptions kOptions;
+
+TEST(ValidateKeyframe, GoodKeyframePasses) {
+  EXPECT_FALSE(ValidateKeyframe(GoodKeyframe(), kOptions).has_value());
+}
+
+TEST(ValidateKeyframe, NanAnywhereInPoseIsRefused) {
+  for (int field = 0; field < 7; ++field) {
+    core::Keyframe k = GoodKeyframe();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    switch (field) {
+      case 0: k.pose.translation.x() = nan; break;
+      case 1: k.pose.translation.y() = nan; break;
+      case 2: k.pose.translation.z() = nan; break;
+      case 3: k.pose.rotation.w() = nan; break;
+      case 4: k.pose.rotation.x() = nan; break;
+      case 5: k.pose.rotation.y() = nan; break;
+      case 6: k.pose.rotation.z() = nan; break;
+    }
+    EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kNonFinitePose) << field;
+  }
+}
+
+TEST(ValidateKeyframe, InfinityIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.pose.translation.y() = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kNonFinitePose);
+}
+
+TEST(ValidateKeyframe, QuaternionNormOffByMoreThanToleranceIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.pose.rotation = Eigen::Quaterniond(1.0011, 0, 0, 0);
+  auto r = ValidateKeyframe(k, kOptions);
+  EXPECT_EQ(ReasonOf(r), RejectReason::kBadQuaternion);
+  EXPECT_NE(r->message.find("norm"), std::string::npos);
+}
+
+TEST(ValidateKeyframe, QuaternionNormWithinTolerancePasses) {
+  core::Keyframe k = GoodKeyframe();
+  k.pose.rotation = Eigen::Quaterniond(1.0009, 0, 0, 0);
+  EXPECT_FALSE(ValidateKeyframe(k, kOptions).has_value());
+}
+
+TEST(ValidateKeyframe, EmptyOrLongRobotIdIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.robot_id = "";
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadRobotId);
+  k.robot_id = std::string(65, 'r');
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadRobotId);
+  k.robot_id = std::string(64, 'r');
+  EXPECT_FALSE(ValidateKeyframe(k, kOptions).has_value());
+}
+
+TEST(ValidateKeyframe, EmptyOrLongMapIdIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.map_id = "";
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadMapId);
+  k.map_id = std::string(65, 'm');
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadMapId);
+  k.map_id = std::string(64, 'm');
+  EXPECT_FALSE(ValidateKeyframe(k, kOptions).has_value());
+}
+
+TEST(ValidateKeyframe, MoreThanMaxLandmarksIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.landmark_ids.assign(100001, 5);
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kTooManyLandmarks);
+  k.landmark_ids.assign(100000, 5);
+  EXPECT_FALSE(ValidateKeyframe(k, kOptions).has_value());
+}
+
+TEST(ValidateKeyframe, DescriptorsMustBe32BytesPerLandmark) {
+  core::Keyframe k = GoodKeyframe();
+  k.descriptors.assign(3 * 32 - 1, 0);
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadDescriptors);
+  k.descriptors.assign(3 * 32, 0);
+  EXPECT_FALSE(ValidateKeyframe(k, kOptions).has_value());
+}
+
+TEST(ValidateDetections, GoodDetectionsPass) {
+  EXPECT_FALSE(ValidateDetections(GoodDetections(), kOptions).has_value());
+}
+
+TEST(ValidateDetections, MoreThanMaxDetectionsIsRefused) {
+  core::DetectionSet d = GoodDetections();
+  d.detections.assign(1001, d.detections[0]);
+  EXPECT_EQ(ReasonOf(ValidateDetections(d, kOptions)), RejectReason::kTooManyDetections);
+  d.detections.resize(1000);
+  EXPECT_FALSE(ValidateDetections(d, kOptions).has_value());
+}
+
+TEST(ValidateDetections, ClassIdOutsideTheClassListIsRefused) {
+  core::DetectionSet d = GoodDetections();
+  d.detections[0].class_id = 80;
+  auto r = ValidateDetections(d, kOptions);
+  EXPECT_EQ(ReasonOf(r), RejectReason::kBadClassId);
+  EXPECT_NE(r->message.find("80"), std::string::npos);
+}
+
+TEST(ValidateDetections, ConfidenceOutsideUnitIntervalIsRefused) {
+  for (float c : {-0.01f, 1.01f, std::numeric_limits<float>::quiet_NaN()}) {
+    core::DetectionSet d = GoodDetections();
+    d.detections[0].confidence = c;
+    EXPECT_EQ(ReasonOf(ValidateDetections(d, kOptions)), RejectReason::kBadConfidence) << c;
+  }
+  core::DetectionSet d = GoodDetections();
+  d.detections[0].confidence = 0.0f;
+  EXPECT_FALSE(ValidateDetections(d, kOptions).has_value());
+}
+
+TEST(ValidateScan, MismatchedQualitiesAreRefused) {
+  core::Scan s;
+  s.map_id = "floor-1";
+  s.robot_id = "robot-1";
+  s.range_max_m = 12.f;
+  s.angle_increment_rad = 0.01f;
+  s.ranges_m = {1.f, 2.f};
+  s.qualities = {10.f, 10.f};
+  EXPECT_FALSE(ValidateScan(s, kOptions).has_value());
+  s.qualities.pop_back();
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan);
+}
+
+TEST(ValidateLoopClosure, ScoreOutsideUnitIntervalIsRefused) {
+  core::LoopClosure l;
+  l.map_id = "floor-1";
+  l.robot_id = "robot-1";
+  l.matched_robot_id = "robot-2";
+  l.score = 0.5f;
+  EXPECT_FALSE(ValidateLoopClosure(l, kOptions).has_value());
+  l.score = 2.f;
+  EXPECT_EQ(ReasonOf(ValidateLoopClosure(l, kOptions)), RejectReason::kBadConfidence);
+}
+
+TEST(ValidationOptions, ValidateNamesTheBrokenRule) {
+  ValidationOptions o;
+  EXPECT_TRUE(o.Validate().ok());
+  o.max_landmarks = 200000;
+  EXPECT_NE(o.Validate().message().find("max_landmarks"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace placegraph::ingest

@@ -1,0 +1,7 @@
+# Integration tests: the real placegraphd process, real DDS participants, the real CLI.
+placegraph_add_test(daemon_ingest_test SOURCES daemon_ingest_test.cc
+  LIBS placegraph_client placegraph_testing SQLite::SQLite3
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 10 TIMEOUT 240)
+placegraph_add_test(daemon_crash_test SOURCES daemon_crash_test.cc
+  LIBS placegraph_client placegraph_testing SQLite::SQLite3
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 20 TIMEOUT 240)

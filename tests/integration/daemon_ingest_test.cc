@@ -1,0 +1,240 @@
+// placegraphd end to end: real daemon process, real DDS robots, the real CLI, a real SQLite file.
+#include <sqlite3.h>
+
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "client/client.h"
+#include "tests/integration/keyframe_factory.h"
+#include "tests/testing/child_process.h"
+#include "tests/testing/daemon_process.h"
+
+namespace placegraph::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::unique_ptr<Client> MakeRobotClient(int domain, const std::string& name) {
+  ClientOptions options;
+  options.domain_id = domain;
+  options.require_loopback = true;
+  options.participant_name = name;
+  auto client = Client::Create(options);
+  EXPECT_TRUE(client.ok()) << client.status().ToString();
+  return client.ok() ? std::move(client).value() : nullptr;
+}
+
+// Reads the file the way an operator would after a shutdown: integrity and row counts.
+struct DatabaseCheck {
+  std::string integrity;
+  int64_t keyframes = -1;
+};
+DatabaseCheck CheckDatabase(const std::string& path) {
+  DatabaseCheck check;
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) return check;
+  sqlite3_stmt* stmt = nullptr;
+  sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &stmt, nullptr);
+  if (sqlite3_step(stmt) == SQLITE_ROW) {
+    check.integrity = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_prepare_v2(db, "SELECT count(*) FROM keyframes", -1, &stmt, nullptr);
+  if (sqlite3_step(stmt) == SQLITE_ROW) check.keyframes = sqlite3_column_int64(stmt, 0);
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return check;
+}
+
+std::map<std::string, const JsonValue*> RobotsById(const JsonValue& status) {
+  std::map<std::string, const JsonValue*> robots;
+  for (const JsonValue& r : status["robots"].array()) robots[r["robot_id"].string()] = &r;
+  return robots;
+}
+
+class DaemonIngestTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = MakeTempDir("placegraph-ingest");
+    daemon_ = std::make_unique<DaemonProcess>(dir_, TestDomain());
+    ASSERT_TRUE(daemon_->Start());
+    RunResult created = daemon_->Cli({"map", "create", "floor-1"});
+    ASSERT_EQ(created.exit_code, 0) << created.err;
+  }
+  void TearDown() override {
+    daemon_.reset();
+    if (!HasFailure()) RemoveTree(dir_);
+  }
+  std::string dir_;
+  std::unique_ptr<DaemonProcess> daemon_;
+};
+
+TEST_F(DaemonIngestTest, ThreeRobotsHaveEveryKeyframeStoredExactlyOnce) {
+  constexpr int kRobots = 3, kKeyframes = 40;
+  std::vector<std::unique_ptr<Client>> robots;
+  for (int r = 1; r <= kRobots; ++r) {
+    robots.push_back(MakeRobotClient(daemon_->domain(), "robot-" + std::to_string(r)));
+    ASSERT_NE(robots.back(), nullptr);
+  }
+  std::vector<std::thread> threads;
+  for (int r = 0; r < kRobots; ++r) {
+    threads.emplace_back([&, r] {
+      const std::string id = "robot-" + std::to_string(r + 1);
+      for (uint64_t k = 1; k <= kKeyframes; ++k) {
+        EXPECT_TRUE(robots[r]->PublishKeyframe(MakeKeyframe("floor-1", id, k)).ok());
+        // A robot that re-sends (it restarted, or its SLAM re-emitted) must not be stored twice.
+        if (k % 4 == 0) EXPECT_TRUE(robots[r]->PublishKeyframe(MakeKeyframe("floor-1", id, k)).ok());
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (auto& robot : robots) ASSERT_TRUE(robot->WaitForAcks(30s).ok());
+
+  auto status = daemon_->CliJson({"status"});
+  ASSERT_TRUE(status);
+  auto by_id = RobotsById(*status);
+  for (int r = 1; r <= kRobots; ++r) {
+    const std::string id = "robot-" + std::to_string(r);
+    ASSERT_TRUE(by_id.count(id)) << id;
+    EXPECT_EQ((*by_id[id])["keyframes_stored"].number(), kKeyframes) << id;
+    EXPECT_EQ((*by_id[id])["last_keyframe_id"].number(), kKeyframes) << id;
+    EXPECT_EQ(robots[r - 1]->LastAcked("floor-1", id), static_cast<uint64_t>(kKeyframes));
+
+    auto listed = daemon_->CliJson({"keyframes", "--map", "floor-1", "--robot", id, "--tail", "1000"});
+    ASSERT_TRUE(listed);
+    std::multiset<uint64_t> ids;
+    for (const JsonValue& k : (*listed)["keyframes"].array()) {
+      ids.insert(static_cast<uint64_t>(k["keyframe_id"].number()));
+    }
+    ASSERT_EQ(ids.size(), static_cast<size_t>(kKeyframes)) << id;
+    for (uint64_t k = 1; k <= kKeyframes; ++k) EXPECT_EQ(ids.count(k), 1u) << id << " " << k;
+  }
+
+  EXPECT_EQ(daemon_->Stop(), 0) << daemon_->Log();
+  DatabaseCheck check = CheckDatabase(daemon_->db_path());
+  EXPECT_EQ(check.integrity, "ok");
+  EXPECT_EQ(check.keyframes, kRobots * kKeyframes);
+}
+
+TEST_F(DaemonIngestTest, EveryBadSampleGetsARejectWithItsReasonAndStoresNothing) {
+  auto robot = MakeRobotClient(daemon_->domain(), "bad-robot");
+  ASSERT_NE(robot, nullptr);
+  const std::string id = "robot-bad";
+  ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", id, 10)).ok());
+  ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", id, 20)).ok());
+  ASSERT_TRUE(robot->WaitForAcks(20s).ok());
+
+  struct Case {
+    std::string reason;
+    core::Keyframe keyframe;
+  };
+  std::vector<Case> cases;
+  {
+    core::Keyframe k = MakeKeyframe("floor-1", id, 21);
+    k.pose.translation.x() = std::numeric_limits<double>::quiet_NaN();
+    cases.push_back({"non_finite_pose", k});
+  }
+  {
+    core::Keyframe k = MakeKeyframe("floor-1", id, 22);
+    k.pose.rotation = Eigen::Quaterniond(1.01, 0, 0, 0);
+    cases.push_back({"bad_quaternion", k});
+  }
+  cases.push_back({"unknown_map", MakeKeyframe("no-such-floor", id, 23)});
+  cases.push_back({"bad_map_id", MakeKeyframe("", id, 24)});
+  cases.push_back({"keyframe_id_regression", MakeKeyframe("floor-1", id, 15)});
+  {
+    core::Keyframe k = MakeKeyframe("floor-1", id, 25);
+    k.descriptors.assign(7, 0);
+    cases.push_back({"bad_descriptors", k});
+  }
+  for (const Case& c : cases) ASSERT_TRUE(robot->PublishKeyframe(c.keyframe).ok()) << c.reason;
+
+  core::DetectionSet bad_class;
+  bad_class.map_id = "floor-1";
+  bad_class.robot_id = id;
+  bad_class.keyframe_id = 20;
+  bad_class.detections.resize(1);
+  bad_class.detections[0].class_id = 80;
+  bad_class.detections[0].confidence = 0.5f;
+  ASSERT_TRUE(robot->PublishDetections(bad_class).ok());
+  core::DetectionSet bad_confidence = bad_class;
+  bad_confidence.detections[0].class_id = 3;
+  bad_confidence.detections[0].confidence = 1.5f;
+  ASSERT_TRUE(robot->PublishDetections(bad_confidence).ok());
+
+  // An empty robot id comes from another robot process (its own settled-keyframe bookkeeping).
+  ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", "", 1)).ok());
+
+  // A repeat of a committed id is acknowledged again, never a reject nor a second row.
+  ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", id, 10)).ok());
+
+  const std::multiset<std::string> expected = {
+      "non_finite_pose", "bad_quaternion", "unknown_map",    "bad_map_id",   "keyframe_id_regression",
+      "bad_descriptors", "bad_class_id",   "bad_confidence", "bad_robot_id"};
+  std::multiset<std::string> got;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (got.size() < expected.size() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+    got.clear();
+    for (const core::Reject& r : robot->Rejects()) {
+      got.insert(std::string(core::RejectReasonName(r.reason)));
+      EXPECT_FALSE(r.message.empty());
+    }
+  }
+  EXPECT_EQ(got, expected);
+
+  auto status = daemon_->CliJson({"status"});
+  ASSERT_TRUE(status);
+  std::multiset<std::string> counted;
+  for (const JsonValue& c : (*status)["reject_counts"].array()) {
+    for (int i = 0; i < static_cast<int>(c["count"].number()); ++i) counted.insert(c["reason"].string());
+  }
+  EXPECT_EQ(counted, expected);
+  auto by_id = RobotsById(*status);
+  ASSERT_TRUE(by_id.count(id));
+  EXPECT_EQ((*by_id[id])["keyframes_stored"].number(), 2);
+  EXPECT_EQ((*by_id[id])["last_keyframe_id"].number(), 20);
+
+  EXPECT_EQ(daemon_->Stop(), 0) << daemon_->Log();
+  DatabaseCheck check = CheckDatabase(daemon_->db_path());
+  EXPECT_EQ(check.integrity, "ok");
+  EXPECT_EQ(check.keyframes, 2);
+}
+
+TEST(DaemonAutoCreate, UnknownMapIsCreatedWithAutoCreateMaps) {
+  const std::string dir = MakeTempDir("placegraph-autocreate");
+  {
+    DaemonProcess daemon(dir, TestDomain(1), {"--auto-create-maps"});
+    ASSERT_TRUE(daemon.Start());
+    auto robot = MakeRobotClient(daemon.domain(), "auto-robot");
+    ASSERT_NE(robot, nullptr);
+    ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("new-floor", "robot-a", 1)).ok());
+    ASSERT_TRUE(robot->WaitForAcks(20s).ok());
+    auto maps = daemon.CliJson({"maps"});
+    ASSERT_TRUE(maps);
+    ASSERT_EQ((*maps)["maps"].size(), 1u);
+    EXPECT_EQ((*maps)["maps"][0]["map_id"].string(), "new-floor");
+    EXPECT_EQ((*maps)["maps"][0]["keyframes"].number(), 1);
+    EXPECT_EQ(daemon.Stop(), 0);
+  }
+  RemoveTree(dir);
+}
+
+TEST(Cli, ExitsWithCode2WhenNoDaemonAnswers) {
+  const std::string dir = MakeTempDir("placegraph-nodaemon");
+  RunResult r = Run({BinaryPath("client/cli/placegraph"), "status", "--domain",
+                     std::to_string(TestDomain(2)), "--timeout", "700"},
+                    dir + "/cli");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no placegraphd answered"), std::string::npos) << r.err;
+  RemoveTree(dir);
+}
+
+}  // namespace
+}  // namespace placegraph::testing

@@ -1,0 +1,147 @@
+#include "tests/testing/json_value.h"
+
+#include <cctype>
+#include <cstdlib>
+
+namespace placegraph::testing {
+
+class JsonParser {
+ public:
+  explicit JsonParser(std::string_view text) : text_(text) {}
+
+  std::optional<JsonValue> ParseDocument() {
+    auto v = ParseValue();
+    SkipSpace();
+    if (!v || pos_ != text_.size()) return std::nullopt;
+    return v;
+  }
+
+ private:
+  void SkipSpace() {
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
+  }
+  bool Consume(char c) {
+    SkipSpace();
+    if (pos_ < text_.size() && text_[pos_] == c) {
+      ++pos_;
+      return true;
+    }
+    return false;
+  }
+  bool ConsumeWord(std::string_view w) {
+    if (text_.substr(pos_, w.size()) != w) return false;
+    pos_ += w.size();
+    return true;
+  }
+
+  std::optional<std::string> ParseString() {
+    if (!Consume('"')) return std::nullopt;
+    std::string out;
+    while (pos_ < text_.size()) {
+      char c = text_[pos_++];
+      if (c == '"') return out;
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      if (pos_ >= text_.size()) return std::nullopt;
+      char e = text_[pos_++];
+      switch (e) {
+        case '"': out += '"'; break;
+        case '\\': out += '\\'; break;
+        case '/': out += '/'; break;
+        case 'b': out += '\b'; break;
+        case 'f': out += '\f'; break;
+        case 'n': out += '\n'; break;
+        case 'r': out += '\r'; break;
+        case 't': out += '\t'; break;
+        case 'u': {
+          if (pos_ + 4 > text_.size()) return std::nullopt;
+          const unsigned code = std::strtoul(std::string(text_.substr(pos_, 4)).c_str(), nullptr, 16);
+          pos_ += 4;
+          if (code < 0x80) {
+            out += static_cast<char>(code);
+          } else if (code < 0x800) {
+            out += static_cast<char>(0xC0 | (code >> 6));
+            out += static_cast<char>(0x80 | (code & 0x3F));
+          } else {
+            out += static_cast<char>(0xE0 | (code >> 12));
+            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+            out += static_cast<char>(0x80 | (code & 0x3F));
+          }
+          break;
+        }
+        default: return std::nullopt;
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<JsonValue> ParseValue() {
+    SkipSpace();
+    if (pos_ >= text_.size()) return std::nullopt;
+    JsonValue v;
+    const char c = text_[pos_];
+    if (c == '{') {
+      ++pos_;
+      v.type_ = JsonValue::Type::kObject;
+      if (Consume('}')) return v;
+      do {
+        auto key = ParseString();
+        if (!key || !Consume(':')) return std::nullopt;
+        auto member = ParseValue();
+        if (!member) return std::nullopt;
+        v.object_[*key] = std::move(*member);
+      } while (Consume(','));
+      if (!Consume('}')) return std::nullopt;
+    } else if (c == '[') {
+      ++pos_;
+      v.type_ = JsonValue::Type::kArray;
+      if (Consume(']')) return v;
+      do {
+        auto element = ParseValue();
+        if (!element) return std::nullopt;
+        v.array_.push_back(std::move(*element));
+      } while (Consume(','));
+      if (!Consume(']')) return std::nullopt;
+    } else if (c == '"') {
+      auto s = ParseString();
+      if (!s) return std::nullopt;
+      v.type_ = JsonValue::Type::kString;
+      v.string_ = std::move(*s);
+    } else if (ConsumeWord("true") || ConsumeWord("false")) {
+      v.type_ = JsonValue::Type::kBool;
+      v.bool_ = text_[pos_ - 1] == 'e' && text_[pos_ - 2] == 'u';
+    } else if (ConsumeWord("null")) {
+      v.type_ = JsonValue::Type::kNull;
+    } else {
+      const std::string rest(text_.substr(pos_, 64));
+      char* end = nullptr;
+      v.number_ = std::strtod(rest.c_str(), &end);
+      if (end == rest.c_str()) return std::nullopt;
+      pos_ += static_cast<size_t>(end - rest.c_str());
+      v.type_ = JsonValue::Type::kNumber;
+    }
+    return v;
+  }
+
+  std::string_view text_;
+  size_t pos_ = 0;
+};
+
+std::optional<JsonValue> JsonValue::Parse(std::string_view text) {
+  return JsonParser(text).ParseDocument();
+}
+
+const JsonValue& JsonValue::operator[](const std::string& key) const {
+  static const JsonValue kNull;
+  auto it = object_.find(key);
+  return it == object_.end() ? kNull : it->second;
+}
+
+const JsonValue& JsonValue::operator[](size_t index) const {
+  static const JsonValue kNull;
+  return index < array_.size() ? array_[index] : kNull;
+}
+
+}  // namespace placegraph::testing

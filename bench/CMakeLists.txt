@@ -1,1 +1,3 @@
-# filled in by its module
+# Benchmarks: each prints its figures as ratios against floors measured in the same run and ends
+# with one JSON line.
+add_subdirectory(ingest)

@@ -1,2 +1,4 @@
 add_subdirectory(testing)
-add_subdirectory(integration)
+if(PLACEGRAPH_BUILD_TESTS)
+  add_subdirectory(integration)
+endif()

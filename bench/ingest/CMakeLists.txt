@@ -1,0 +1,11 @@
+# placegraph-bench-ingest: end-to-end committed keyframes/s against the SQLite and DDS floors.
+add_executable(placegraph-bench-ingest
+  dds_floor.cc
+  end_to_end.cc
+  main.cc
+  sample_set.cc
+  sqlite_floor.cc)
+target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)
+target_link_libraries(placegraph-bench-ingest PRIVATE
+  placegraph_client placegraph_storage placegraph_child_process placegraph_cli_lib SQLite::SQLite3)
+add_dependencies(placegraph-bench-ingest placegraphd)

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package placegraph's build, tests, demo and benchmarks need.
+# Non-interactive and idempotent: a no-op when all is installed (apt-get update runs only when
+# something is missing). Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  # toolchain and build
+  g++ cmake ninja-build ccache pkg-config
+  # DDS: Fast DDS (C++ types from fastddsgen) and Cyclone DDS (idlc)
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools cyclonedds-dev cyclonedds-tools
+  # algorithms and storage
+  libeigen3-dev libopencv-dev libprotobuf-dev protobuf-compiler libsqlite3-dev sqlite3
+  # tests: GoogleTest, network namespaces for the DDS tests
+  googletest libgtest-dev libgmock-dev iproute2
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if [ "$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null)" != "installed" ]; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: run as root (missing: ${missing[*]})" >&2; exit 1; }
+  sudo_cmd=(sudo)
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -8,3 +8,5 @@ placegraph_library(placegraph_ingest
 # The store interface is a header of storage/; the implementation is linked by the daemon.
 
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
+placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
+  LIBS placegraph_ingest placegraph_storage LABELS unit)

@@ -78,9 +78,7 @@ void Flags::DefineBool(std::string name, std::string help) {
 
 Status Flags::Assign(const std::string& name, Flag& flag, const std::string& value) {
   switch (flag.kind) {
-    case Kind::kString:
-      flag.string_value = value;
-      break;
+    case Kind::kString: flag.string_value = value; break;
     case Kind::kChoice:
       if (std::find(flag.choices.begin(), flag.choices.end(), value) == flag.choices.end()) {
         return InvalidArgument("flag --" + name + " must be one of " + JoinChoices(flag.choices) +
@@ -162,8 +160,7 @@ Status Flags::Parse(const std::vector<std::string>& args) {
 const Flags::Flag& Flags::Find(std::string_view name, Kind kind) const {
   const auto it = flags_.find(name);
   assert(it != flags_.end() && "flag not declared");
-  assert((it->second.kind == kind ||
-          (kind == Kind::kString && it->second.kind == Kind::kChoice)) &&
+  assert((it->second.kind == kind || (kind == Kind::kString && it->second.kind == Kind::kChoice)) &&
          "flag read as the wrong type");
   (void)kind;
   return it->second;

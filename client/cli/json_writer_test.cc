@@ -25,7 +25,9 @@ std::string DecodeAsciiJsonString(const std::string& text) {
     }
     const char e = text[++i];
     switch (e) {
-      case '"': case '\\': case '/': decoded += e; break;
+      case '"':
+      case '\\':
+      case '/': decoded += e; break;
       case 'b': decoded += '\b'; break;
       case 'f': decoded += '\f'; break;
       case 'n': decoded += '\n'; break;
@@ -55,7 +57,13 @@ TEST(JsonWriter, MembersAreSeparatedByCommas) {
 TEST(JsonWriter, NestedArraysAndObjects) {
   JsonWriter json;
   json.BeginObject().Key("robots").BeginArray();
-  json.BeginObject().Field("robot_id", "r1").Key("ids").BeginArray().Uint(1).Uint(2).EndArray()
+  json.BeginObject()
+      .Field("robot_id", "r1")
+      .Key("ids")
+      .BeginArray()
+      .Uint(1)
+      .Uint(2)
+      .EndArray()
       .EndObject();
   json.BeginObject().Field("robot_id", "r2").Key("ids").BeginArray().EndArray().EndObject();
   json.BeginArray().BeginArray().EndArray().EndArray();
@@ -92,8 +100,8 @@ TEST(JsonWriter, ValidUtf8PassesThrough) {
 }
 
 TEST(JsonWriter, InvalidUtf8BecomesReplacementCharacter) {
-  EXPECT_EQ(EscapedString("a\xff" "b"), R"("a\ufffdb")");
-  EXPECT_EQ(EscapedString("\xc3"), R"("\ufffd")");                     // truncated sequence
+  EXPECT_EQ(EscapedString(std::string("a\xff") + "b"), R"("a\ufffdb")");
+  EXPECT_EQ(EscapedString("\xc3"), R"("\ufffd")");                      // truncated sequence
   EXPECT_EQ(EscapedString("\xc0\xaf"), R"("\ufffd\ufffd")");            // overlong '/'
   EXPECT_EQ(EscapedString("\xed\xa0\x80"), R"("\ufffd\ufffd\ufffd")");  // UTF-16 surrogate
 }

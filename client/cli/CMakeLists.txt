@@ -1,0 +1,43 @@
+# The `placegraph` command-line tool.
+# placegraph_cli_lib: flags, JSON writer, table printer; no DDS, so it builds and tests alone.
+placegraph_library(placegraph_cli_lib
+  SOURCES
+    cell_format.cc
+    flags.cc
+    json_writer.cc
+    table_printer.cc
+  PUBLIC_LIBS placegraph_core)
+
+# The commands and the runner that drives them through placegraph::Client.
+placegraph_library(placegraph_cli_commands
+  SOURCES
+    command_runner.cc
+    keyframes_command.cc
+    map_create_command.cc
+    maps_command.cc
+    status_command.cc
+  PUBLIC_LIBS placegraph_cli_lib placegraph_client)
+
+add_executable(placegraph main.cc)
+set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)
+target_compile_features(placegraph PRIVATE cxx_std_20)
+target_link_libraries(placegraph PRIVATE placegraph_cli_commands)
+
+placegraph_add_test(placegraph_cli_lib_test
+  SOURCES
+    cell_format_test.cc
+    flags_test.cc
+    json_writer_test.cc
+    table_printer_test.cc
+  LIBS placegraph_cli_lib
+  LABELS cli)
+
+placegraph_add_test(placegraph_cli_commands_test
+  SOURCES
+    command_runner_test.cc
+    keyframes_command_test.cc
+    map_create_command_test.cc
+    maps_command_test.cc
+    status_command_test.cc
+  LIBS placegraph_cli_commands
+  LABELS cli)

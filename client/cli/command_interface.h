@@ -1,0 +1,57 @@
+// CommandInterface: one `placegraph` subcommand (status, maps, map create, keyframes).
+// The command runner picks one from the command line, then drives it through these steps.
+#ifndef PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_
+#define PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_
+
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "client/cli/flags.h"
+#include "client/client.h"
+#include "service/core/queries.h"
+#include "service/core/status.h"
+
+namespace placegraph::cli {
+
+class CommandInterface {
+ public:
+  virtual ~CommandInterface() = default;
+
+  // The words that select the command, space-separated ("map create").
+  virtual std::string name() const = 0;
+  // How the command is called, for usage text ("keyframes --map M --robot R [--tail N]").
+  virtual std::string synopsis() const = 0;
+  // One line saying what the command shows or does.
+  virtual std::string summary() const = 0;
+  // Names of the positional arguments the command requires, in order ({"NAME"}); the runner
+  // rejects a command line with fewer or more.
+  virtual std::vector<std::string> positional_names() const { return {}; }
+
+  // Declares the command's own flags; the runner has already declared the common ones.
+  virtual void DefineFlags(Flags* flags) const {}
+  // Checks flag values before any DDS participant starts. A non-OK status is a usage error (exit
+  // 2) and its message is shown to the user.
+  virtual Status CheckArguments(const Flags& flags) const { return Status::Ok(); }
+
+  // Asks placegraphd; blocks up to the client's request timeout. Returns what the client returned.
+  virtual Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const = 0;
+  // Error codes the command reports as success (map create: kAlreadyExists); the runner then
+  // passes Print() a reply whose status holds that error.
+  virtual bool TreatsAsSuccess(ErrorCode code) const { return false; }
+
+  // Writes the reply on `out`: aligned tables, or exactly one JSON object and a newline when
+  // `json` is set.
+  virtual void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+                     std::ostream& out) const = 0;
+};
+
+std::unique_ptr<CommandInterface> CreateStatusCommand();
+std::unique_ptr<CommandInterface> CreateMapsCommand();
+std::unique_ptr<CommandInterface> CreateMapCreateCommand();
+std::unique_ptr<CommandInterface> CreateKeyframesCommand();
+
+}  // namespace placegraph::cli
+
+#endif  // PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_

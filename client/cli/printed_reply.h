@@ -1,0 +1,32 @@
+// PrintedReply: what a command prints for a given reply and command line, without a daemon.
+// Used by the command tests to check tables and --json output exactly.
+#ifndef PLACEGRAPH_CLIENT_CLI_PRINTED_REPLY_H_
+#define PLACEGRAPH_CLIENT_CLI_PRINTED_REPLY_H_
+
+#include <cassert>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "client/cli/command_interface.h"
+#include "client/cli/command_runner.h"
+
+namespace placegraph::cli {
+
+// `args` are the flags and positional arguments after the command words, as a user types them.
+inline std::string PrintedReply(const CommandInterface& command, const core::MapQueryReply& reply,
+                                const std::vector<std::string>& args) {
+  Flags flags;
+  DefineCommonFlags(&flags);
+  command.DefineFlags(&flags);
+  const Status parsed = flags.Parse(args);
+  assert(parsed.ok() && "test command line does not parse");
+  (void)parsed;
+  std::ostringstream out;
+  command.Print(reply, flags, flags.GetBool("json"), out);
+  return out.str();
+}
+
+}  // namespace placegraph::cli
+
+#endif  // PLACEGRAPH_CLIENT_CLI_PRINTED_REPLY_H_

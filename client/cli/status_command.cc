@@ -1,0 +1,142 @@
+// `placegraph status [--map M]`: what placegraphd has ingested, per robot, and what it rejected.
+//
+// --json prints one object (numbers as JSON numbers, ids as strings):
+//   {"uptime_s": 312.5, "keyframes_total": 1200, "rejects_total": 3,
+//    "service_time_ns": 1714564800123456789,
+//    "map_id": "lab",                                   <- only with --map
+//    "robots": [{"map_id": "lab", "robot_id": "r1", "keyframes_stored": 600,
+//                "last_keyframe_id": 600, "ingest_rate_hz": 2.5, "rejects": 1,
+//                "last_seen_ns": 1714564800000000000}],
+//    "reject_counts": [{"robot_id": "r1", "reason": "non_finite_pose", "count": 1}]}
+// "reason" is core::RejectReasonName(). uptime_s, keyframes_total and rejects_total are the whole
+// service's even with --map; robots are those of the map, reject_counts those of its robots.
+
+#include <algorithm>
+#include <set>
+
+#include "client/cli/cell_format.h"
+#include "client/cli/command_interface.h"
+#include "client/cli/json_writer.h"
+#include "client/cli/table_printer.h"
+
+namespace placegraph::cli {
+namespace {
+
+using Align = TablePrinter::Align;
+
+// The status query covers every map; --map narrows what is shown to the map's robots.
+core::MapQueryReply OnlyMap(core::MapQueryReply reply, const std::string& map_id) {
+  auto& robots = reply.robots;
+  robots.erase(std::remove_if(robots.begin(), robots.end(),
+                              [&](const core::RobotStatus& r) { return r.map_id != map_id; }),
+               robots.end());
+  std::set<std::string> robot_ids;
+  for (const core::RobotStatus& robot : robots) robot_ids.insert(robot.robot_id);
+  auto& counts = reply.reject_counts;
+  counts.erase(
+      std::remove_if(counts.begin(), counts.end(),
+                     [&](const core::RejectCount& c) { return robot_ids.count(c.robot_id) == 0; }),
+      counts.end());
+  return reply;
+}
+
+void WriteJson(const core::MapQueryReply& reply, const std::string& map_id, std::ostream& out) {
+  JsonWriter json;
+  json.BeginObject()
+      .Field("uptime_s", reply.uptime_s)
+      .Field("keyframes_total", reply.keyframes_total)
+      .Field("rejects_total", reply.rejects_total)
+      .Field("service_time_ns", reply.service_time_ns);
+  if (!map_id.empty()) json.Field("map_id", map_id);
+  json.Key("robots").BeginArray();
+  for (const core::RobotStatus& robot : reply.robots) {
+    json.BeginObject()
+        .Field("map_id", robot.map_id)
+        .Field("robot_id", robot.robot_id)
+        .Field("keyframes_stored", robot.keyframes_stored)
+        .Field("last_keyframe_id", robot.last_keyframe_id)
+        .Field("ingest_rate_hz", robot.ingest_rate_hz)
+        .Field("rejects", robot.rejects)
+        .Field("last_seen_ns", robot.last_seen_ns)
+        .EndObject();
+  }
+  json.EndArray().Key("reject_counts").BeginArray();
+  for (const core::RejectCount& count : reply.reject_counts) {
+    json.BeginObject()
+        .Field("robot_id", count.robot_id)
+        .Field("reason", core::RejectReasonName(count.reason))
+        .Field("count", count.count)
+        .EndObject();
+  }
+  json.EndArray().EndObject();
+  out << json.str() << "\n";
+}
+
+void PrintTables(const core::MapQueryReply& reply, std::ostream& out) {
+  out << "uptime " << FormatDuration(reply.uptime_s) << ", keyframes accepted "
+      << reply.keyframes_total << ", rejects " << reply.rejects_total << "\n\n";
+  if (reply.robots.empty()) {
+    out << "robots: none yet\n";
+  } else {
+    TablePrinter robots({{"MAP"},
+                         {"ROBOT"},
+                         {"KEYFRAMES", Align::kRight},
+                         {"LAST ID", Align::kRight},
+                         {"RATE HZ", Align::kRight},
+                         {"REJECTS", Align::kRight},
+                         {"LAST SEEN (UTC)"}});
+    for (const core::RobotStatus& robot : reply.robots) {
+      robots.AddRow({robot.map_id, robot.robot_id, std::to_string(robot.keyframes_stored),
+                     std::to_string(robot.last_keyframe_id), FormatFixed(robot.ingest_rate_hz, 2),
+                     std::to_string(robot.rejects), FormatUtc(robot.last_seen_ns)});
+    }
+    robots.Print(out);
+  }
+  out << "\n";
+  if (reply.reject_counts.empty()) {
+    out << "rejects by reason: none\n";
+    return;
+  }
+  out << "rejects by reason:\n";
+  TablePrinter rejects({{"ROBOT"}, {"REASON"}, {"COUNT", Align::kRight}});
+  for (const core::RejectCount& count : reply.reject_counts) {
+    rejects.AddRow({count.robot_id, std::string(core::RejectReasonName(count.reason)),
+                    std::to_string(count.count)});
+  }
+  rejects.Print(out);
+}
+
+class StatusCommand : public CommandInterface {
+ public:
+  std::string name() const override { return "status"; }
+  std::string synopsis() const override { return "status [--map M]"; }
+  std::string summary() const override {
+    return "ingest per robot, service totals, rejects by reason";
+  }
+  void DefineFlags(Flags* flags) const override {
+    flags->DefineString("map", "", "M", "only the robots of this map");
+  }
+
+  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+    return client.GetStatus();
+  }
+
+  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+             std::ostream& out) const override {
+    const std::string& map_id = flags.GetString("map");
+    const core::MapQueryReply shown = map_id.empty() ? reply : OnlyMap(reply, map_id);
+    if (json) {
+      WriteJson(shown, map_id, out);
+    } else {
+      PrintTables(shown, out);
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<CommandInterface> CreateStatusCommand() {
+  return std::make_unique<StatusCommand>();
+}
+
+}  // namespace placegraph::cli

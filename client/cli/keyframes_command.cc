@@ -23,7 +23,7 @@ namespace {
 using Align = TablePrinter::Align;
 
 constexpr int64_t kDefaultTail = 20;
-constexpr int64_t kMaxTail = 100000;
+constexpr int64_t kMaxTail = 4096;  // the IDL bound of a keyframe list (MapQueryReply)
 
 std::string TrackingName(core::TrackingState tracking) {
   switch (tracking) {

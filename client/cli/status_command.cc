@@ -6,10 +6,11 @@
 //    "map_id": "lab",                                   <- only with --map
 //    "robots": [{"map_id": "lab", "robot_id": "r1", "keyframes_stored": 600,
 //                "last_keyframe_id": 600, "ingest_rate_hz": 2.5, "rejects": 1,
-//                "last_seen_ns": 1714564800000000000}],
+//                "last_seen_ns": 1475353881795}],
 //    "reject_counts": [{"robot_id": "r1", "reason": "non_finite_pose", "count": 1}]}
 // "reason" is core::RejectReasonName(). uptime_s, keyframes_total and rejects_total are the whole
 // service's even with --map; robots are those of the map, reject_counts those of its robots.
+// last_seen_ns is on the service's own steady clock (IDL), so the table does not show it as a date.
 
 #include <algorithm>
 #include <set>
@@ -83,12 +84,11 @@ void PrintTables(const core::MapQueryReply& reply, std::ostream& out) {
                          {"KEYFRAMES", Align::kRight},
                          {"LAST ID", Align::kRight},
                          {"RATE HZ", Align::kRight},
-                         {"REJECTS", Align::kRight},
-                         {"LAST SEEN (UTC)"}});
+                         {"REJECTS", Align::kRight}});
     for (const core::RobotStatus& robot : reply.robots) {
       robots.AddRow({robot.map_id, robot.robot_id, std::to_string(robot.keyframes_stored),
                      std::to_string(robot.last_keyframe_id), FormatFixed(robot.ingest_rate_hz, 2),
-                     std::to_string(robot.rejects), FormatUtc(robot.last_seen_ns)});
+                     std::to_string(robot.rejects)});
     }
     robots.Print(out);
   }

@@ -1,0 +1,175 @@
+#include "storage/sqlite/schema_migrations.h"
+
+#include <gtest/gtest.h>
+
+#include "storage/sqlite/blob_codec.h"
+#include "storage/sqlite/sqlite_map_store.h"
+#include "storage/sqlite/store_test_data.h"
+
+namespace placegraph::storage::sqlite {
+namespace {
+
+std::unique_ptr<Database> OpenFile(const std::string& path) {
+  Result<std::unique_ptr<Database>> db = Database::Open(path, OpenMode::kReadWrite);
+  EXPECT_TRUE(db.ok()) << db.status().ToString();
+  return std::move(*db);
+}
+
+int VersionOf(const std::string& path) {
+  std::unique_ptr<Database> db = OpenFile(path);
+  Result<int> version = ReadSchemaVersion(*db);
+  EXPECT_TRUE(version.ok()) << version.status().ToString();
+  return version.ok() ? *version : -1;
+}
+
+int64_t CountRows(Database& db, const std::string& sql) {
+  Result<Statement> count = db.Prepare(sql);
+  EXPECT_TRUE(count.ok()) << count.status().ToString();
+  Result<bool> row = count->Step();
+  EXPECT_TRUE(row.ok() && *row);
+  return count->ColumnInt64(0);
+}
+
+// Rows as a v1 build wrote them: one map, robot r1 with keyframes 1..3, robot r2 with 10.
+void WriteV1Rows(Database& db) {
+  ASSERT_TRUE(db.Execute("INSERT INTO maps VALUES ('lab', 5);"
+                         "INSERT INTO robots VALUES ('lab', 'r1', 6), ('lab', 'r2', 7);")
+                  .ok());
+  Result<Statement> insert = db.Prepare(
+      "INSERT INTO keyframes (map_id, robot_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, "
+      "tracking, landmark_ids, descriptors) VALUES ('lab', ?1, ?2, 0, ?3, 0, 0, 1, 0, 0, 0, 0, ?4, x'')");
+  ASSERT_TRUE(insert.ok()) << insert.status().ToString();
+  std::vector<uint8_t> scratch;
+  const std::pair<const char*, uint64_t> rows[] = {{"r1", 1}, {"r1", 2}, {"r1", 3}, {"r2", 10}};
+  for (const auto& [robot, id] : rows) {
+    const std::vector<uint64_t> landmarks = {id, id + 1};
+    ASSERT_TRUE(insert->BindText(1, robot)
+                    .BindUint64(2, id)
+                    .BindDouble(3, static_cast<double>(id))
+                    .BindBlob(4, LandmarkIdsBlob(landmarks, &scratch))
+                    .Run()
+                    .ok());
+  }
+}
+
+TEST(SchemaMigrations, VersionsAreConsecutiveFromOne) {
+  ASSERT_GE(Migrations().size(), 2u);
+  for (size_t i = 0; i < Migrations().size(); ++i) EXPECT_EQ(Migrations()[i].version, int(i + 1));
+  EXPECT_EQ(LatestSchemaVersion(), int(Migrations().size()));
+}
+
+TEST(SchemaMigrations, NewFileGetsEveryMigrationRecorded) {
+  TempDir dir;
+  std::unique_ptr<Database> db = OpenFile(dir.File("new.db"));
+  ASSERT_TRUE(MigrateTo(*db, LatestSchemaVersion()).ok());
+  EXPECT_EQ(*ReadSchemaVersion(*db), LatestSchemaVersion());
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM schema_version"), LatestSchemaVersion());
+  // Migrating again is a no-op, not a second set of rows or a "table exists" error.
+  ASSERT_TRUE(MigrateTo(*db, LatestSchemaVersion()).ok());
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM schema_version"), LatestSchemaVersion());
+}
+
+TEST(SchemaMigrations, VersionOneHasTheTablesButNoIngestLog) {
+  TempDir dir;
+  std::unique_ptr<Database> db = OpenFile(dir.File("v1.db"));
+  ASSERT_TRUE(MigrateTo(*db, 1).ok());
+  EXPECT_EQ(*ReadSchemaVersion(*db), 1);
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name IN "
+                           "('maps', 'robots', 'keyframes', 'places', 'place_semantics', "
+                           "'junctions', 'edges', 'edge_objects', 'scans', 'loop_closures')"),
+            10);
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE name = 'ingest_log'"), 0);
+}
+
+TEST(SchemaMigrations, StoreUpgradesAVersionOneFileAndKeepsItsRows) {
+  TempDir dir;
+  const std::string path = dir.File("v1.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(MigrateTo(*db, 1).ok());
+    WriteV1Rows(*db);
+  }
+  {
+    Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(OptionsFor(path));
+    ASSERT_TRUE(store.ok()) << store.status().ToString();
+    Result<std::vector<core::Keyframe>> keyframes = (*store)->LoadKeyframes("lab");
+    ASSERT_TRUE(keyframes.ok()) << keyframes.status().ToString();
+    ASSERT_EQ(keyframes->size(), 4u);
+    EXPECT_EQ((*keyframes)[2].robot_id, "r1");
+    EXPECT_EQ((*keyframes)[2].keyframe_id, 3u);
+    EXPECT_EQ((*keyframes)[2].landmark_ids, (std::vector<uint64_t>{3, 4}));
+    EXPECT_EQ((*keyframes)[2].pose.translation.x(), 3.0);
+
+    // v2's ingest_log was backfilled from the v1 keyframes.
+    Result<std::vector<RobotProgress>> progress = (*store)->ListRobotProgress();
+    ASSERT_TRUE(progress.ok());
+    ASSERT_EQ(progress->size(), 2u);
+    EXPECT_EQ((*progress)[0].robot_id, "r1");
+    EXPECT_EQ((*progress)[0].last_keyframe_id, 3u);
+    EXPECT_EQ((*progress)[0].keyframes_stored, 3u);
+    EXPECT_EQ((*progress)[1].last_keyframe_id, 10u);
+    EXPECT_EQ((*progress)[1].keyframes_stored, 1u);
+
+    // The writer continues from the backfilled totals.
+    ASSERT_TRUE((*store)->EnqueueKeyframe(MakeKeyframe("lab", "r1", 4)).ok());
+    ASSERT_TRUE((*store)->EnqueueKeyframe(MakeKeyframe("lab", "r1", 3)).ok());  // a v1 repeat
+    ASSERT_TRUE((*store)->Flush().ok());
+    progress = (*store)->ListRobotProgress();
+    EXPECT_EQ((*progress)[0].last_keyframe_id, 4u);
+    EXPECT_EQ((*progress)[0].keyframes_stored, 4u);
+  }
+  EXPECT_EQ(VersionOf(path), LatestSchemaVersion());
+}
+
+TEST(SchemaMigrations, NewerFileIsRefusedWithBothVersions) {
+  TempDir dir;
+  const std::string path = dir.File("future.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(MigrateTo(*db, LatestSchemaVersion()).ok());
+    ASSERT_TRUE(db->Execute("INSERT INTO schema_version VALUES (99, 'from the future', 0)").ok());
+  }
+  for (bool read_only : {false, true}) {
+    MapStoreOptions options = OptionsFor(path);
+    options.read_only = read_only;
+    Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(options);
+    ASSERT_FALSE(store.ok());
+    EXPECT_EQ(store.status().code(), ErrorCode::kFailedPrecondition);
+    const std::string expected = "has schema version 99, newer than version " +
+                                 std::to_string(LatestSchemaVersion()) + " that this build knows";
+    EXPECT_NE(store.status().message().find(expected), std::string::npos)
+        << store.status().message();
+  }
+  EXPECT_EQ(VersionOf(path), 99);  // refused, not rewritten
+}
+
+TEST(SchemaMigrations, ReadOnlyOpenOfAnOldFileAsksForAMigration) {
+  TempDir dir;
+  const std::string path = dir.File("v1.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(MigrateTo(*db, 1).ok());
+  }
+  MapStoreOptions options = OptionsFor(path);
+  options.read_only = true;
+  Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(options);
+  ASSERT_FALSE(store.ok());
+  EXPECT_NE(store.status().message().find("open it once read-write to migrate"), std::string::npos)
+      << store.status().message();
+}
+
+TEST(SchemaMigrations, ForeignDatabaseIsRefused) {
+  TempDir dir;
+  const std::string path = dir.File("other.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(db->Execute("CREATE TABLE orders (id INTEGER)").ok());
+  }
+  Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(OptionsFor(path));
+  ASSERT_FALSE(store.ok());
+  EXPECT_NE(store.status().message().find("not a placegraph store"), std::string::npos)
+      << store.status().message();
+}
+
+}  // namespace
+}  // namespace placegraph::storage::sqlite

@@ -1,0 +1,203 @@
+#include "storage/sqlite/sqlite_map_store.h"
+
+#include <cassert>
+#include <utility>
+
+#include "service/core/log.h"
+#include "storage/sqlite/schema_migrations.h"
+
+namespace placegraph::storage {
+
+Result<std::unique_ptr<MapStoreInterface>> CreateSqliteMapStore(const MapStoreOptions& options) {
+  Result<std::unique_ptr<sqlite::SqliteMapStore>> store = sqlite::SqliteMapStore::Open(options);
+  if (!store.ok()) return store.status();
+  return std::unique_ptr<MapStoreInterface>(std::move(*store));
+}
+
+namespace sqlite {
+namespace {
+
+int64_t NowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+Status ReadOnly(const std::string& path) {
+  return FailedPrecondition("store '" + path + "' is open read-only");
+}
+
+}  // namespace
+
+SqliteMapStore::SqliteMapStore(const MapStoreOptions& options, const SqliteTuning& tuning)
+    : options_(options),
+      tuning_(tuning),
+      queue_(options.max_queue_samples, options.max_batch_samples, options.max_batch_delay) {}
+
+Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptions& options,
+                                                             const SqliteTuning& tuning) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  assert(tuning.checkpoint_trigger_pages > 0 && tuning.wal_limit_pages >= tuning.checkpoint_trigger_pages);
+  std::unique_ptr<SqliteMapStore> store(new SqliteMapStore(options, tuning));
+  // The write connection comes first: it creates the file, switches it to WAL and migrates
+  // it, so the read connection opens a file at the latest schema.
+  if (!options.read_only) {
+    if (Status s = store->OpenWriter(); !s.ok()) return s;
+  }
+  Result<std::unique_ptr<Database>> read_db =
+      Database::Open(options.path, OpenMode::kReadOnly, tuning.busy_timeout);
+  if (!read_db.ok()) return read_db.status();
+  if (options.read_only) {
+    if (Status s = CheckSchemaIsLatest(**read_db); !s.ok()) return s;
+  }
+  Result<std::unique_ptr<MapReader>> reader = MapReader::Create(std::move(*read_db));
+  if (!reader.ok()) return reader.status();
+  store->reader_ = std::move(*reader);
+  if (!options.read_only) {
+    store->writer_thread_ = std::thread([s = store.get()] { s->RunWriter(); });
+    store->writer_id_ = store->writer_thread_.get_id();
+  }
+  return store;
+}
+
+Status SqliteMapStore::OpenWriter() {
+  Result<std::unique_ptr<Database>> db =
+      Database::Open(options_.path, OpenMode::kReadWrite, tuning_.busy_timeout);
+  if (!db.ok()) return db.status();
+  write_db_ = std::move(*db);
+  if (Status s = MigrateTo(*write_db_, LatestSchemaVersion()); !s.ok()) return s;
+  Result<std::unique_ptr<BatchWriter>> writer = BatchWriter::Create(write_db_.get(), &skipped_);
+  if (!writer.ok()) return writer.status();
+  writer_ = std::move(*writer);
+  Result<std::unique_ptr<WalCheckpointer>> checkpointer = WalCheckpointer::Start(
+      options_.path, tuning_.checkpoint_trigger_pages, tuning_.busy_timeout);
+  if (!checkpointer.ok()) return checkpointer.status();
+  checkpointer_ = std::move(*checkpointer);
+
+  db = Database::Open(options_.path, OpenMode::kReadWrite, tuning_.busy_timeout);
+  if (!db.ok()) return db.status();
+  create_db_ = std::move(*db);
+  Result<Statement> insert = create_db_->Prepare(
+      "INSERT INTO maps (map_id, created_ns) VALUES (?1, ?2) ON CONFLICT (map_id) DO NOTHING");
+  if (!insert.ok()) return insert.status();
+  insert_map_ = std::move(*insert);
+  return Status::Ok();
+}
+
+SqliteMapStore::~SqliteMapStore() {
+  assert(!OnWriterThread() && "the store destroyed from its own commit callback");
+  Close();
+}
+
+void SqliteMapStore::RunWriter() {
+  std::vector<QueuedSample> batch;
+  batch.reserve(options_.max_batch_samples);
+  CommittedBatch committed;
+  while (queue_.PopBatch(&batch)) {
+    Status status = writer_->Apply(batch, &committed);
+    if (!status.ok()) {
+      PG_LOG(kError) << "storage: rolled back a batch of " << batch.size()
+                     << " samples: " << status.ToString();
+    } else {
+      std::lock_guard<std::mutex> lock(callback_mutex_);
+      if (callback_) callback_(committed);
+    }
+    // After the callback, so a Flush() returns only once the acks of its samples went out.
+    queue_.MarkDone(batch.back().sequence, status);
+    batch.clear();
+    const int wal_pages = write_db_->WalPages();
+    if (wal_pages >= tuning_.wal_limit_pages) {
+      checkpointer_->CheckpointAndWait();
+    } else {
+      checkpointer_->Nudge(wal_pages);
+    }
+  }
+}
+
+Status SqliteMapStore::Push(Sample sample) {
+  if (options_.read_only) return ReadOnly(options_.path);
+  return queue_.Push(std::move(sample));
+}
+
+Status SqliteMapStore::EnqueueKeyframe(core::Keyframe keyframe) { return Push(std::move(keyframe)); }
+
+Status SqliteMapStore::EnqueueDetections(core::DetectionSet detections) {
+  return Push(std::move(detections));
+}
+
+Status SqliteMapStore::EnqueueScan(core::Scan scan) { return Push(std::move(scan)); }
+
+Status SqliteMapStore::EnqueueLoopClosure(core::LoopClosure loop_closure) {
+  return Push(std::move(loop_closure));
+}
+
+void SqliteMapStore::SetCommitCallback(std::function<void(const CommittedBatch&)> callback) {
+  std::lock_guard<std::mutex> lock(callback_mutex_);
+  callback_ = std::move(callback);
+}
+
+Status SqliteMapStore::Flush() {
+  if (OnWriterThread()) {
+    return FailedPrecondition("Flush() called from the commit callback would wait for itself");
+  }
+  return queue_.WaitForPushed();
+}
+
+Status SqliteMapStore::CreateMap(const std::string& map_id) {
+  if (options_.read_only) return ReadOnly(options_.path);
+  if (map_id.empty()) return InvalidArgument("map id is empty");
+  std::lock_guard<std::mutex> lock(create_mutex_);
+  if (!create_db_) return Unavailable("store is closed");
+  // One statement in autocommit mode: committed (or failed) on return.
+  if (Status s = insert_map_.BindText(1, map_id).BindInt64(2, NowNs()).Run(); !s.ok()) return s;
+  if (create_db_->Changes() == 0) {
+    return Status(ErrorCode::kAlreadyExists, "map '" + map_id + "' already exists");
+  }
+  return Status::Ok();
+}
+
+Result<std::vector<core::MapInfo>> SqliteMapStore::ListMaps() { return reader_->ListMaps(); }
+
+Result<std::vector<RobotProgress>> SqliteMapStore::ListRobotProgress() {
+  return reader_->ListRobotProgress();
+}
+
+Result<std::vector<core::KeyframeInfo>> SqliteMapStore::TailKeyframes(const std::string& map_id,
+                                                                      const std::string& robot_id,
+                                                                      uint32_t limit) {
+  return reader_->TailKeyframes(map_id, robot_id, limit);
+}
+
+Result<bool> SqliteMapStore::HasKeyframe(const std::string& map_id, const std::string& robot_id,
+                                         uint64_t keyframe_id) {
+  return reader_->HasKeyframe(map_id, robot_id, keyframe_id);
+}
+
+Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::string& map_id) {
+  return reader_->LoadKeyframes(map_id);
+}
+
+Status SqliteMapStore::Close() {
+  if (OnWriterThread()) {
+    return FailedPrecondition("Close() called from the commit callback would wait for itself");
+  }
+  std::lock_guard<std::mutex> lock(close_mutex_);
+  if (closed_) return close_status_;
+  closed_ = true;
+  queue_.Close();
+  if (writer_thread_.joinable()) writer_thread_.join();
+  checkpointer_.reset();
+  close_status_ = queue_.WaitForPushed();  // a failure no Flush() reported yet
+  if (reader_) reader_->Close();
+  {
+    std::lock_guard<std::mutex> create_lock(create_mutex_);
+    insert_map_ = Statement();
+    create_db_.reset();
+  }
+  writer_.reset();
+  write_db_.reset();  // closing last, it checkpoints the WAL into the file and removes it
+  return close_status_;
+}
+
+}  // namespace sqlite
+}  // namespace placegraph::storage

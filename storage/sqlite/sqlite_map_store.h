@@ -1,0 +1,98 @@
+// MapStoreInterface on one SQLite file: a writer thread commits queued samples in batches on
+// the write connection; reads go to a separate read-only connection. Created by the daemon.
+#ifndef PLACEGRAPH_STORAGE_SQLITE_SQLITE_MAP_STORE_H_
+#define PLACEGRAPH_STORAGE_SQLITE_SQLITE_MAP_STORE_H_
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "storage/map_store_interface.h"
+#include "storage/sqlite/batch_writer.h"
+#include "storage/sqlite/map_reader.h"
+#include "storage/sqlite/sample_queue.h"
+#include "storage/sqlite/sqlite_database.h"
+#include "storage/sqlite/wal_checkpointer.h"
+
+namespace placegraph::storage::sqlite {
+
+// Knobs of the SQLite store below MapStoreOptions; the defaults suit the daemon, tests shrink
+// them to reach the edge cases quickly.
+struct SqliteTuning {
+  // How long a transaction waits for another connection's write lock.
+  std::chrono::milliseconds busy_timeout = kDefaultBusyTimeout;
+  // WAL size at which the checkpointer thread copies it back into the file (32 MiB).
+  int checkpoint_trigger_pages = 2048;
+  // WAL size at which the writer waits for a checkpoint before its next batch (256 MiB): the
+  // bound on the WAL while ingest outruns the checkpointer.
+  int wal_limit_pages = 16384;
+};
+
+class SqliteMapStore final : public MapStoreInterface {
+ public:
+  // Validates the options, opens (and migrates, unless read-only) the file, starts the writer.
+  static Result<std::unique_ptr<SqliteMapStore>> Open(const MapStoreOptions& options,
+                                                      const SqliteTuning& tuning = {});
+  ~SqliteMapStore() override;
+
+  Status EnqueueKeyframe(core::Keyframe keyframe) override;
+  Status EnqueueDetections(core::DetectionSet detections) override;
+  Status EnqueueScan(core::Scan scan) override;
+  Status EnqueueLoopClosure(core::LoopClosure loop_closure) override;
+  void SetCommitCallback(std::function<void(const CommittedBatch&)> callback) override;
+  // kFailedPrecondition on the writer thread (from the commit callback): it would wait for itself.
+  Status Flush() override;
+  // Its own short transaction on its own connection: it never waits for the writer thread
+  // (which may be blocked in a commit callback), only, briefly, for the file's write lock.
+  Status CreateMap(const std::string& map_id) override;
+  Result<std::vector<core::MapInfo>> ListMaps() override;
+  Result<std::vector<RobotProgress>> ListRobotProgress() override;
+  Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id,
+                                                        const std::string& robot_id,
+                                                        uint32_t limit) override;
+  Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
+                           uint64_t keyframe_id) override;
+  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;
+  // kFailedPrecondition from the commit callback: the writer cannot join itself.
+  Status Close() override;
+
+  // What the writer stored nothing for so far (thread-safe; zeros when read-only).
+  SkippedSamples skipped() const { return skipped_.Read(); }
+
+ private:
+  SqliteMapStore(const MapStoreOptions& options, const SqliteTuning& tuning);
+  Status OpenWriter();
+  Status Push(Sample sample);
+  void RunWriter();
+  bool OnWriterThread() const { return std::this_thread::get_id() == writer_id_; }
+
+  const MapStoreOptions options_;
+  const SqliteTuning tuning_;
+  SampleQueue queue_;
+  SkipCounters skipped_;
+  std::unique_ptr<Database> write_db_;  // null when read-only; the writer thread's alone
+  std::unique_ptr<BatchWriter> writer_;
+  std::unique_ptr<WalCheckpointer> checkpointer_;  // null when read-only
+  std::unique_ptr<MapReader> reader_;
+  std::thread writer_thread_;
+  std::thread::id writer_id_;  // set once in Open; read by any thread
+
+  std::mutex create_mutex_;              // guards the two below
+  std::unique_ptr<Database> create_db_;  // null when read-only or closed
+  Statement insert_map_;
+
+  std::mutex callback_mutex_;
+  std::function<void(const CommittedBatch&)> callback_;
+
+  std::mutex close_mutex_;
+  bool closed_ = false;
+  Status close_status_;
+};
+
+}  // namespace placegraph::storage::sqlite
+
+#endif  // PLACEGRAPH_STORAGE_SQLITE_SQLITE_MAP_STORE_H_

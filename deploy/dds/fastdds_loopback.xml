@@ -1,0 +1,61 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS 2.9 profile that confines every placegraph participant to the loopback interface.
+  Loaded through FASTRTPS_DEFAULT_PROFILES_FILE by tests, the demo and benchmarks; the transport
+  refuses to start without it when PLACEGRAPH_LOOPBACK_ONLY=1 (service/transport/fastdds/loopback_guard.h).
+
+  Why each piece is here:
+   * the builtin transports (UDPv4 on every interface, shared memory) are switched off and one
+     UDPv4 transport whitelisted to 127.0.0.1 replaces them;
+   * maxInitialPeersRange 32: each initial peer is probed on the ports of participant ids 0..31,
+     the default of 4 is too few for three robots, the daemon, the CLI and a test on one domain;
+   * the metatraffic unicast locator on 127.0.0.1 (port 0: Fast DDS picks the well-known port of
+     the domain and participant id) stops the participant from joining the discovery multicast
+     group, so discovery is unicast to the initial peers on 127.0.0.1 only;
+   * intra-process delivery off: two participants of one process (tests) talk over the same UDP
+     path as separate processes do, and a publisher never runs a subscriber's handler on its own
+     thread (which could deadlock handlers that publish in turn).
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <library_settings>
+      <intraprocess_delivery>OFF</intraprocess_delivery>
+    </library_settings>
+
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>placegraph_loopback_udpv4</transport_id>
+        <type>UDPv4</type>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="placegraph_loopback" is_default_profile="true">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>placegraph_loopback_udpv4</transport_id>
+        </userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

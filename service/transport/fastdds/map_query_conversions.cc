@@ -1,0 +1,221 @@
+// map_query request and reply (see conversions.h); the reply is the largest type on the wire.
+#include "service/transport/fastdds/conversions.h"
+#include "service/transport/fastdds/wire_fields.h"
+
+namespace placegraph::transport::fastdds {
+namespace {
+
+// Bounds of idl/placegraph.idl.
+constexpr uint32_t kMapQueryKindCount = 6;
+constexpr uint32_t kTrackingStateCount = 3;
+constexpr size_t kMaxRobots = 1024;
+constexpr size_t kMaxRejectCounts = 4096;
+constexpr size_t kMaxMaps = 1024;
+constexpr size_t kMaxKeyframes = 4096;
+constexpr size_t kMaxPlaces = 4096;
+constexpr size_t kMaxPlaceObjects = 80;
+constexpr size_t kMaxPlaceNeighbours = 64;
+constexpr size_t kMaxPlaceRobots = 32;
+
+Status RobotStatusToWire(const core::RobotStatus& in, msg::RobotStatus& out) {
+  PLACEGRAPH_WIRE_TRY(CopyString("RobotStatus.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_TRY(CopyString("RobotStatus.robot_id", in.robot_id, out.robot_id()));
+  out.keyframes_stored(in.keyframes_stored);
+  out.last_keyframe_id(in.last_keyframe_id);
+  out.rejects(in.rejects);
+  out.ingest_rate_hz(in.ingest_rate_hz);
+  out.last_seen_ns(in.last_seen_ns);
+  return Status::Ok();
+}
+
+Status RobotStatusFromWire(const msg::RobotStatus& in, core::RobotStatus& out) {
+  out.map_id = FromFixed(in.map_id());
+  out.robot_id = FromFixed(in.robot_id());
+  out.keyframes_stored = in.keyframes_stored();
+  out.last_keyframe_id = in.last_keyframe_id();
+  out.rejects = in.rejects();
+  out.ingest_rate_hz = in.ingest_rate_hz();
+  out.last_seen_ns = in.last_seen_ns();
+  return Status::Ok();
+}
+
+Status RejectCountToWire(const core::RejectCount& in, msg::RejectCount& out) {
+  PLACEGRAPH_WIRE_TRY(CopyString("RejectCount.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_TRY(
+      EnumToWire("RejectCount.reason", in.reason, core::kRejectReasonCount, out.reason()));
+  out.count(in.count);
+  return Status::Ok();
+}
+
+Status RejectCountFromWire(const msg::RejectCount& in, core::RejectCount& out) {
+  out.robot_id = FromFixed(in.robot_id());
+  PLACEGRAPH_WIRE_TRY(
+      EnumFromWire("RejectCount.reason", in.reason(), core::kRejectReasonCount, out.reason));
+  out.count = in.count();
+  return Status::Ok();
+}
+
+Status MapInfoToWire(const core::MapInfo& in, msg::MapInfo& out) {
+  PLACEGRAPH_WIRE_TRY(CopyString("MapInfo.map_id", in.map_id, out.map_id()));
+  out.created_ns(in.created_ns);
+  out.keyframes(in.keyframes);
+  out.robots(in.robots);
+  out.places(in.places);
+  out.junctions(in.junctions);
+  out.edges(in.edges);
+  return Status::Ok();
+}
+
+Status MapInfoFromWire(const msg::MapInfo& in, core::MapInfo& out) {
+  out.map_id = FromFixed(in.map_id());
+  out.created_ns = in.created_ns();
+  out.keyframes = in.keyframes();
+  out.robots = in.robots();
+  out.places = in.places();
+  out.junctions = in.junctions();
+  out.edges = in.edges();
+  return Status::Ok();
+}
+
+Status KeyframeInfoToWire(const core::KeyframeInfo& in, msg::KeyframeInfo& out) {
+  PLACEGRAPH_WIRE_TRY(CopyString("KeyframeInfo.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_TRY(
+      EnumToWire("KeyframeInfo.tracking", in.tracking, kTrackingStateCount, out.tracking()));
+  out.keyframe_id(in.keyframe_id);
+  out.stamp_ns(in.stamp_ns);
+  PoseToWire(in.pose, out.pose());
+  out.place_id(in.place_id);
+  out.landmarks(in.landmarks);
+  out.detections(in.detections);
+  return Status::Ok();
+}
+
+Status KeyframeInfoFromWire(const msg::KeyframeInfo& in, core::KeyframeInfo& out) {
+  out.robot_id = FromFixed(in.robot_id());
+  PLACEGRAPH_WIRE_TRY(
+      EnumFromWire("KeyframeInfo.tracking", in.tracking(), kTrackingStateCount, out.tracking));
+  out.keyframe_id = in.keyframe_id();
+  out.stamp_ns = in.stamp_ns();
+  out.pose = PoseFromWire(in.pose());
+  out.place_id = in.place_id();
+  out.landmarks = in.landmarks();
+  out.detections = in.detections();
+  return Status::Ok();
+}
+
+Status PlaceInfoToWire(const core::PlaceInfo& in, msg::PlaceInfo& out) {
+  PLACEGRAPH_WIRE_TRY(CopyString("PlaceInfo.category", in.category, out.category()));
+  PLACEGRAPH_WIRE_TRY(CheckSequence("PlaceInfo.objects", in.objects.size(), kMaxPlaceObjects));
+  PLACEGRAPH_WIRE_TRY(
+      CheckSequence("PlaceInfo.neighbours", in.neighbours.size(), kMaxPlaceNeighbours));
+  PLACEGRAPH_WIRE_TRY(CheckSequence("PlaceInfo.robots", in.robots.size(), kMaxPlaceRobots));
+  out.place_id(in.place_id);
+  out.keyframes(in.keyframes);
+  out.centroid_x(in.centroid_x);
+  out.centroid_y(in.centroid_y);
+  out.min_x(in.min_x);
+  out.min_y(in.min_y);
+  out.max_x(in.max_x);
+  out.max_y(in.max_y);
+  out.merged_into_id(in.merged_into_id);
+  out.objects().clear();
+  for (const auto& [class_id, count] : in.objects) {
+    msg::ClassCount object;
+    object.class_id(class_id);
+    object.count(count);
+    out.objects().push_back(object);
+  }
+  out.neighbours(in.neighbours);
+  return ConvertSequence("PlaceInfo.robots", in.robots, out.robots(),
+                         [](const std::string& robot, msg::RobotId& wire) {
+                           return CopyString("robot id", robot, wire);
+                         });
+}
+
+Status PlaceInfoFromWire(const msg::PlaceInfo& in, core::PlaceInfo& out) {
+  out.place_id = in.place_id();
+  out.category = FromFixed(in.category());
+  out.keyframes = in.keyframes();
+  out.centroid_x = in.centroid_x();
+  out.centroid_y = in.centroid_y();
+  out.min_x = in.min_x();
+  out.min_y = in.min_y();
+  out.max_x = in.max_x();
+  out.max_y = in.max_y();
+  out.merged_into_id = in.merged_into_id();
+  out.objects.clear();
+  for (const msg::ClassCount& object : in.objects()) {
+    out.objects.emplace_back(object.class_id(), object.count());
+  }
+  out.neighbours = in.neighbours();
+  out.robots.clear();
+  for (const msg::RobotId& robot : in.robots()) out.robots.push_back(FromFixed(robot));
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status ToWire(const core::MapQueryRequest& in, const Correlation& correlation,
+              msg::MapQueryRequest& out) {
+  PLACEGRAPH_WIRE_TRY(ToWire(correlation, out.header()));
+  PLACEGRAPH_WIRE_TRY(
+      EnumToWire("MapQueryRequest.kind", in.kind, kMapQueryKindCount, out.kind()));
+  PLACEGRAPH_WIRE_TRY(CopyString("MapQueryRequest.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_TRY(CopyString("MapQueryRequest.robot_id", in.robot_id, out.robot_id()));
+  out.entity_id(in.entity_id);
+  out.limit(in.limit);
+  return Status::Ok();
+}
+
+Status FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out) {
+  PLACEGRAPH_WIRE_TRY(
+      EnumFromWire("MapQueryRequest.kind", in.kind(), kMapQueryKindCount, out.kind));
+  out.map_id = FromFixed(in.map_id());
+  out.robot_id = FromFixed(in.robot_id());
+  out.entity_id = in.entity_id();
+  out.limit = in.limit();
+  return Status::Ok();
+}
+
+Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
+              msg::MapQueryReply& out) {
+  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.robots", in.robots.size(), kMaxRobots));
+  PLACEGRAPH_WIRE_TRY(
+      CheckSequence("MapQueryReply.reject_counts", in.reject_counts.size(), kMaxRejectCounts));
+  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.maps", in.maps.size(), kMaxMaps));
+  PLACEGRAPH_WIRE_TRY(
+      CheckSequence("MapQueryReply.keyframes", in.keyframes.size(), kMaxKeyframes));
+  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.places", in.places.size(), kMaxPlaces));
+  ToWire(in.status, correlation, out.header());
+  out.service_time_ns(in.service_time_ns);
+  out.uptime_s(in.uptime_s);
+  out.keyframes_total(in.keyframes_total);
+  out.rejects_total(in.rejects_total);
+  PLACEGRAPH_WIRE_TRY(
+      ConvertSequence("MapQueryReply.robots", in.robots, out.robots(), RobotStatusToWire));
+  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts,
+                                      out.reject_counts(), RejectCountToWire));
+  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.maps", in.maps, out.maps(), MapInfoToWire));
+  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.keyframes", in.keyframes, out.keyframes(),
+                                      KeyframeInfoToWire));
+  return ConvertSequence("MapQueryReply.places", in.places, out.places(), PlaceInfoToWire);
+}
+
+Status FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
+  out.status = StatusFromWire(in.header());
+  out.service_time_ns = in.service_time_ns();
+  out.uptime_s = in.uptime_s();
+  out.keyframes_total = in.keyframes_total();
+  out.rejects_total = in.rejects_total();
+  PLACEGRAPH_WIRE_TRY(
+      ConvertSequence("MapQueryReply.robots", in.robots(), out.robots, RobotStatusFromWire));
+  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts(),
+                                      out.reject_counts, RejectCountFromWire));
+  PLACEGRAPH_WIRE_TRY(
+      ConvertSequence("MapQueryReply.maps", in.maps(), out.maps, MapInfoFromWire));
+  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.keyframes", in.keyframes(), out.keyframes,
+                                      KeyframeInfoFromWire));
+  return ConvertSequence("MapQueryReply.places", in.places(), out.places, PlaceInfoFromWire);
+}
+
+}  // namespace placegraph::transport::fastdds

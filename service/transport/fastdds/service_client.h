@@ -1,0 +1,58 @@
+// The client half of one request/reply service: sequence numbers, waiting for the reply that
+// echoes them, re-sending while none came. FastDdsTransport::Call uses one per service; it knows
+// nothing of DDS (sending and matching are passed in), so another vendor adapter can reuse it.
+#ifndef PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_SERVICE_CLIENT_H_
+#define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_SERVICE_CLIENT_H_
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "service/core/status.h"
+#include "service/transport/transport_interface.h"
+
+namespace placegraph::transport::fastdds {
+
+class ServiceClient {
+ public:
+  // `matched()` is true once the request writer has matched a reader and the reply reader a
+  // writer, i.e. a first request can no longer be lost to discovery still under way.
+  ServiceClient(std::string service_name, std::function<bool()> matched);
+
+  // A fresh sequence number for the next request. Thread-safe.
+  uint64_t NextSequence() { return next_sequence_++; }
+
+  // Waits until matched (up to `timeout`), calls `send()` to write the request carrying
+  // `sequence`, and waits for OnReply(sequence, ...), calling `send()` again every kResendPeriod
+  // while none came. Thread-safe; several calls may wait at once. Errors: kTimeout "no placegraph
+  // service answered <service> within N ms"; the first non-OK status `send()` returns.
+  Result<Reply> Call(uint64_t sequence, const std::function<Status()>& send,
+                     std::chrono::milliseconds timeout);
+
+  // Delivers the reply to `sequence` (from the reply reader's thread). A reply nobody waits for
+  // (a duplicate answer to a re-sent request, or one that came after its timeout) is dropped.
+  void OnReply(uint64_t sequence, Result<Reply> reply);
+
+  static constexpr std::chrono::milliseconds kResendPeriod{200};
+
+ private:
+  // Polls matched() until it holds or `deadline` passes.
+  bool WaitForMatch(std::chrono::steady_clock::time_point deadline) const;
+
+  const std::string service_name_;
+  const std::function<bool()> matched_;
+  std::atomic<uint64_t> next_sequence_{1};
+  std::mutex mutex_;
+  std::condition_variable replied_;
+  std::map<uint64_t, std::optional<Result<Reply>>> pending_;  // by sequence number
+};
+
+}  // namespace placegraph::transport::fastdds
+
+#endif  // PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_SERVICE_CLIENT_H_

@@ -1,0 +1,74 @@
+#include "service/transport/fastdds/wire_fields.h"
+
+namespace placegraph::transport::fastdds {
+namespace {
+
+constexpr size_t kStatusMessageBound = 256;  // ReplyHeader.message is string<256>
+constexpr uint32_t kErrorCodeCount = 8;      // ERROR_OK .. ERROR_FAILED_PRECONDITION
+
+}  // namespace
+
+Status CheckString(std::string_view field, const std::string& value, size_t bound) {
+  if (value.size() > bound) {
+    return InvalidArgument(std::string(field) + " has " + std::to_string(value.size()) +
+                           " characters, the IDL allows at most " + std::to_string(bound));
+  }
+  if (value.find('\0') != std::string::npos) {
+    return InvalidArgument(std::string(field) + " contains a NUL character");
+  }
+  return Status::Ok();
+}
+
+Status CheckSequence(std::string_view field, size_t size, size_t bound) {
+  if (size > bound) {
+    return InvalidArgument(std::string(field) + " has " + std::to_string(size) +
+                           " elements, the IDL allows at most " + std::to_string(bound));
+  }
+  return Status::Ok();
+}
+
+Status CheckEnum(std::string_view field, uint32_t value, uint32_t count) {
+  if (value >= count) {
+    return InvalidArgument(std::string(field) + " has value " + std::to_string(value) +
+                           ", outside the IDL enum (0.." + std::to_string(count - 1) + ")");
+  }
+  return Status::Ok();
+}
+
+void PoseToWire(const core::Pose& in, msg::Pose3D& out) {
+  out.x(in.translation.x());
+  out.y(in.translation.y());
+  out.z(in.translation.z());
+  out.qw(in.rotation.w());
+  out.qx(in.rotation.x());
+  out.qy(in.rotation.y());
+  out.qz(in.rotation.z());
+}
+
+core::Pose PoseFromWire(const msg::Pose3D& in) {
+  core::Pose pose;
+  pose.translation = Eigen::Vector3d(in.x(), in.y(), in.z());
+  pose.rotation = Eigen::Quaterniond(in.qw(), in.qx(), in.qy(), in.qz());
+  return pose;
+}
+
+void StatusToWire(const Status& status, msg::ReplyHeader& out) {
+  // The core and wire error codes are the same list (status.h says so).
+  out.error(static_cast<msg::ErrorCode>(status.code()));
+  std::string message = status.message().substr(0, kStatusMessageBound);
+  // A NUL would cut the CDR string anyway; make the cut explicit.
+  message = message.substr(0, message.find('\0'));
+  out.message() = message;
+}
+
+Status StatusFromWire(const msg::ReplyHeader& in) {
+  const auto code = static_cast<uint32_t>(in.error());
+  if (code >= kErrorCodeCount) {
+    return Internal("reply carried unknown error code " + std::to_string(code) + ": " +
+                    FromFixed(in.message()));
+  }
+  if (code == 0) return Status::Ok();
+  return Status(static_cast<ErrorCode>(code), FromFixed(in.message()));
+}
+
+}  // namespace placegraph::transport::fastdds

@@ -149,6 +149,13 @@ Result<BatchWriter::MapEntry*> BatchWriter::FindMap(const std::string& map_id) {
   return &*maps_.try_emplace(map_id).first;
 }
 
+Result<bool> BatchWriter::MapKnownOrSkipped(const std::string& map_id) {
+  Result<MapEntry*> map = FindMap(map_id);
+  if (!map.ok()) return map.status();
+  if (*map == nullptr) ++skipped_->unknown_map;
+  return *map != nullptr;
+}
+
 Result<BatchWriter::TouchedRobot> BatchWriter::RobotFor(const std::string& map_id,
                                                         const std::string& robot_id) {
   Result<MapEntry*> map = FindMap(map_id);
@@ -209,12 +216,8 @@ Status BatchWriter::Write(core::DetectionSet& detections) {
 }
 
 Status BatchWriter::Write(core::Scan& scan) {
-  Result<MapEntry*> map = FindMap(scan.map_id);
-  if (!map.ok()) return map.status();
-  if (*map == nullptr) {
-    ++skipped_->unknown_map;
-    return Status::Ok();
-  }
+  Result<bool> known = MapKnownOrSkipped(scan.map_id);
+  if (!known.ok() || !*known) return known.status();
   insert_scan_.BindText(1, scan.map_id).BindText(2, scan.robot_id).BindUint64(3, scan.scan_id);
   if (scan.keyframe_id == 0) {
     insert_scan_.BindNull(4);
@@ -232,12 +235,8 @@ Status BatchWriter::Write(core::Scan& scan) {
 }
 
 Status BatchWriter::Write(core::LoopClosure& loop_closure) {
-  Result<MapEntry*> map = FindMap(loop_closure.map_id);
-  if (!map.ok()) return map.status();
-  if (*map == nullptr) {
-    ++skipped_->unknown_map;
-    return Status::Ok();
-  }
+  Result<bool> known = MapKnownOrSkipped(loop_closure.map_id);
+  if (!known.ok() || !*known) return known.status();
   insert_loop_closure_.BindText(1, loop_closure.map_id)
       .BindText(2, loop_closure.robot_id)
       .BindUint64(3, loop_closure.keyframe_id)

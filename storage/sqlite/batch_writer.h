@@ -66,6 +66,8 @@ class BatchWriter {
   // The cache entry of `map_id`, or null when the map does not exist. Maps are created on
   // another connection (CreateMap must not wait for this thread), so a miss asks the file.
   Result<MapEntry*> FindMap(const std::string& map_id);
+  // Whether samples for `map_id` can be stored; counts the sample as skipped when not.
+  Result<bool> MapKnownOrSkipped(const std::string& map_id);
 
   Status Write(core::Keyframe& keyframe);
   Status Write(core::DetectionSet& detections);

@@ -99,8 +99,12 @@ void SqliteMapStore::RunWriter() {
       PG_LOG(kError) << "storage: rolled back a batch of " << batch.size()
                      << " samples: " << status.ToString();
     } else {
-      std::lock_guard<std::mutex> lock(callback_mutex_);
-      if (callback_) callback_(committed);
+      std::shared_ptr<const std::function<void(const CommittedBatch&)>> callback;
+      {
+        std::lock_guard<std::mutex> lock(callback_mutex_);
+        callback = callback_;
+      }
+      if (callback && *callback) (*callback)(committed);
     }
     // After the callback, so a Flush() returns only once the acks of its samples went out.
     queue_.MarkDone(batch.back().sequence, status);
@@ -132,8 +136,9 @@ Status SqliteMapStore::EnqueueLoopClosure(core::LoopClosure loop_closure) {
 }
 
 void SqliteMapStore::SetCommitCallback(std::function<void(const CommittedBatch&)> callback) {
+  auto shared = std::make_shared<const std::function<void(const CommittedBatch&)>>(std::move(callback));
   std::lock_guard<std::mutex> lock(callback_mutex_);
-  callback_ = std::move(callback);
+  callback_ = std::move(shared);
 }
 
 Status SqliteMapStore::Flush() {

@@ -85,8 +85,10 @@ class SqliteMapStore final : public MapStoreInterface {
   std::unique_ptr<Database> create_db_;  // null when read-only or closed
   Statement insert_map_;
 
+  // Called without the mutex held, so a callback may take its caller's locks while another
+  // thread holding those calls SetCommitCallback.
   std::mutex callback_mutex_;
-  std::function<void(const CommittedBatch&)> callback_;
+  std::shared_ptr<const std::function<void(const CommittedBatch&)>> callback_;
 
   std::mutex close_mutex_;
   bool closed_ = false;

@@ -10,6 +10,7 @@
 
 #include "service/core/ingest_messages.h"
 #include "storage/map_store_interface.h"
+#include "tests/integration/keyframe_factory.h"
 
 namespace placegraph::storage::sqlite {
 
@@ -34,18 +35,12 @@ inline MapStoreOptions OptionsFor(const std::string& path) {
   return options;
 }
 
-// Keyframe `id` of robot: a pose on a line, `landmarks` ids derived from the id (so
-// neighbouring keyframes share some), and one 32-byte descriptor per landmark.
+// The integration tests' keyframe (a robot on a straight line, `landmarks` ids) with what the
+// store must also keep intact: one 32-byte descriptor per landmark and a varied tracking state.
 inline core::Keyframe MakeKeyframe(const std::string& map_id, const std::string& robot_id,
                                    uint64_t id, size_t landmarks = 200) {
-  core::Keyframe keyframe;
-  keyframe.map_id = map_id;
-  keyframe.robot_id = robot_id;
-  keyframe.keyframe_id = id;
-  keyframe.stamp_ns = static_cast<int64_t>(id) * 100'000'000;
-  keyframe.pose = core::Pose::Planar(0.5 * static_cast<double>(id), -1.25, 0.1 * static_cast<double>(id));
+  core::Keyframe keyframe = testing::MakeKeyframe(map_id, robot_id, id, landmarks);
   keyframe.tracking = id % 7 == 0 ? core::TrackingState::kRelocalized : core::TrackingState::kOk;
-  for (size_t i = 0; i < landmarks; ++i) keyframe.landmark_ids.push_back(id * 50 + i);
   keyframe.descriptors.resize(landmarks * core::kDescriptorBytes);
   for (size_t i = 0; i < keyframe.descriptors.size(); ++i) {
     keyframe.descriptors[i] = static_cast<uint8_t>(id * 31 + i);

@@ -10,3 +10,8 @@ placegraph_library(placegraph_transport
   SOURCES create_transport.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_transport_fastdds)
+
+placegraph_add_test(create_transport_test
+  SOURCES create_transport_test.cc
+  LIBS placegraph_transport
+  LABELS dds)

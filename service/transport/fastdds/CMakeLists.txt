@@ -55,7 +55,7 @@ placegraph_add_test(fastdds_loopback_guard_test
 
 placegraph_add_test(fastdds_transport_test
   SOURCES fastdds_transport_test.cc
-  LIBS placegraph_transport_fastdds GTest::gmock
+  LIBS placegraph_transport_fastdds placegraph_idl_fastdds fastrtps GTest::gmock
   LABELS dds)
 
 placegraph_add_test(fastdds_request_reply_test

@@ -5,13 +5,6 @@
 #include "service/transport/fastdds/wire_fields.h"
 
 namespace placegraph::transport::fastdds {
-namespace {
-
-constexpr uint32_t kSampleKindCount = 4;
-constexpr uint32_t kEntityKindCount = 4;
-constexpr uint32_t kEventKindCount = 4;
-
-}  // namespace
 
 Status ToWire(const core::Ack& in, msg::Ack& out) {
   PLACEGRAPH_WIRE_TRY(CopyString("Ack.map_id", in.map_id, out.map_id()));

@@ -12,35 +12,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "service/transport/fastdds/test_inbox.h"
+#include "service/transport/fastdds/endpoint_qos.h"
+#include "service/transport/fastdds/participant.h"
 #include "service/transport/fastdds/test_messages.h"
+#include "service/transport/fastdds/test_transport.h"
+#include "service/transport/fastdds/wire_types.h"
 
 namespace placegraph::transport::fastdds {
 namespace {
 
 using ::testing::HasSubstr;
 using testing::Inbox;
+using testing::MakeTransport;
+using testing::WaitForReaders;
 using namespace std::chrono_literals;
-
-std::unique_ptr<FastDdsTransport> MakeTransport(int domain_id, const std::string& name) {
-  TransportOptions options;
-  options.domain_id = domain_id;
-  options.participant_name = name;
-  options.require_loopback = true;
-  auto transport = FastDdsTransport::Create(options);
-  EXPECT_TRUE(transport.ok()) << transport.status().ToString();
-  return transport.ok() ? std::move(*transport) : nullptr;
-}
-
-// Matching is asynchronous; VOLATILE topics only deliver to readers matched at write time.
-bool WaitForReaders(FastDdsTransport& transport, Topic topic, int count) {
-  const auto deadline = std::chrono::steady_clock::now() + 5s;
-  while (transport.MatchedReaders(topic) < count) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(5ms);
-  }
-  return true;
-}
 
 TEST(FastDdsTransport, KeyframeWithEveryFieldArrivesExactly) {
   Inbox<core::Keyframe> inbox;
@@ -136,6 +121,39 @@ TEST(FastDdsTransport, RejectReachesAMatchedSubscriberWithItsReason) {
   EXPECT_EQ(inbox.messages()[0].reason, core::RejectReason::kBadScan);
   EXPECT_EQ(inbox.messages()[0].kind, core::SampleKind::kScan);
   EXPECT_EQ(inbox.messages()[0].message, reject.message);
+}
+
+TEST(FastDdsTransport, SampleWithAnEnumOutsideTheIdlIsDroppedAndCounted) {
+  Inbox<core::Reject> inbox;
+  auto robot = MakeTransport(110, "robot");
+  ASSERT_TRUE(robot);
+  ASSERT_TRUE(robot->Subscribe(Topic::kRejects, inbox.Handler()).ok());
+  // A peer that writes the wire type directly, as a newer or broken one might.
+  TransportOptions options;
+  options.domain_id = 110;
+  options.require_loopback = true;
+  auto peer = Participant::Create(options);
+  ASSERT_TRUE(peer.ok()) << peer.status().ToString();
+  auto writer = (*peer)->CreateWriter(TopicName(Topic::kRejects), TypeSupportOf<core::Reject>(),
+                                      WriterQos(QosClass::kFeedback, 1));
+  ASSERT_TRUE(writer.ok());
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  eprosima::fastdds::dds::PublicationMatchedStatus matched;
+  while ((*writer)->get_publication_matched_status(matched), matched.current_count < 1) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline);
+    std::this_thread::sleep_for(5ms);
+  }
+  msg::Reject unknown_reason;
+  unknown_reason.reason(static_cast<msg::RejectReason>(99));
+  ASSERT_TRUE((*writer)->write(&unknown_reason));
+  msg::Reject known_reason;
+  known_reason.reason(msg::REJECT_BAD_SCAN);
+  ASSERT_TRUE((*writer)->write(&known_reason));
+  ASSERT_TRUE(inbox.WaitFor(1));
+  std::this_thread::sleep_for(50ms);
+  ASSERT_EQ(inbox.size(), 1u);
+  EXPECT_EQ(inbox.messages()[0].reason, core::RejectReason::kBadScan);
+  EXPECT_EQ(robot->DroppedSamples(Topic::kRejects), 1u);
 }
 
 TEST(FastDdsTransport, SecondSubscriptionToATopicIsRefused) {

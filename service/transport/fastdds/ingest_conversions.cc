@@ -10,7 +10,6 @@ constexpr size_t kMaxLandmarks = 100000;
 constexpr size_t kMaxDescriptorBytes = 3200000;
 constexpr size_t kMaxDetections = 1000;
 constexpr size_t kMaxBeams = 4096;
-constexpr uint32_t kTrackingStateCount = 3;
 
 msg::Detection DetectionToWire(const core::Detection& in) {
   msg::Detection out;

@@ -6,8 +6,6 @@ namespace placegraph::transport::fastdds {
 namespace {
 
 // Bounds of idl/placegraph.idl.
-constexpr uint32_t kMapQueryKindCount = 6;
-constexpr uint32_t kTrackingStateCount = 3;
 constexpr size_t kMaxRobots = 1024;
 constexpr size_t kMaxRejectCounts = 4096;
 constexpr size_t kMaxMaps = 1024;

@@ -7,8 +7,6 @@ namespace placegraph::transport::fastdds {
 namespace {
 
 // Bounds of idl/placegraph.idl.
-constexpr uint32_t kJunctionTypeCount = 5;
-constexpr uint32_t kNodeKindCount = 2;
 constexpr size_t kMaxStepObjects = 64;
 constexpr size_t kMaxSteps = 64;
 constexpr size_t kMaxPathJunctions = 64;

@@ -11,22 +11,14 @@
 
 #include "service/transport/fastdds/fastdds_transport.h"
 #include "service/transport/fastdds/test_messages.h"
+#include "service/transport/fastdds/test_transport.h"
 
 namespace placegraph::transport::fastdds {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::MakeTransport;
 using namespace std::chrono_literals;
-
-std::unique_ptr<FastDdsTransport> MakeTransport(int domain_id, const std::string& name) {
-  TransportOptions options;
-  options.domain_id = domain_id;
-  options.participant_name = name;
-  options.require_loopback = true;
-  auto transport = FastDdsTransport::Create(options);
-  EXPECT_TRUE(transport.ok()) << transport.status().ToString();
-  return transport.ok() ? std::move(*transport) : nullptr;
-}
 
 core::MapQueryRequest StatusQuery(uint64_t tag) {
   core::MapQueryRequest request;

@@ -4,7 +4,6 @@ namespace placegraph::transport::fastdds {
 namespace {
 
 constexpr size_t kStatusMessageBound = 256;  // ReplyHeader.message is string<256>
-constexpr uint32_t kErrorCodeCount = 8;      // ERROR_OK .. ERROR_FAILED_PRECONDITION
 
 }  // namespace
 

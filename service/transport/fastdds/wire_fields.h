@@ -41,6 +41,16 @@ std::string FromFixed(const eprosima::fastrtps::fixed_string<N>& value) {
 // covers a peer built from a newer IDL and garbage alike.
 Status CheckEnum(std::string_view field, uint32_t value, uint32_t count);
 
+// Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
+inline constexpr uint32_t kTrackingStateCount = 3;
+inline constexpr uint32_t kSampleKindCount = 4;
+inline constexpr uint32_t kEntityKindCount = 4;
+inline constexpr uint32_t kEventKindCount = 4;
+inline constexpr uint32_t kErrorCodeCount = 8;
+inline constexpr uint32_t kMapQueryKindCount = 6;
+inline constexpr uint32_t kJunctionTypeCount = 5;
+inline constexpr uint32_t kNodeKindCount = 2;
+
 template <typename WireEnum, typename CoreEnum>
 Status EnumToWire(std::string_view field, CoreEnum value, uint32_t count, WireEnum& out) {
   Status status = CheckEnum(field, static_cast<uint32_t>(value), count);

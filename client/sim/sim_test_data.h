@@ -1,0 +1,64 @@
+// What the sim tests share: where the real floor plans are (../shared/data), a small
+// generated building that plans fast, and a temporary folder that cleans itself up.
+#ifndef PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_
+#define PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "client/sim/building_generator.h"
+
+namespace placegraph::sim::testing {
+
+// $PLACEGRAPH_SHARED_DIR/data/floorplans, else ${PLACEGRAPH_SOURCE_DIR}/../shared/...;
+// nullopt when neither leads to the folder (tests then skip).
+inline std::optional<std::filesystem::path> FloorPlanDir() {
+  std::filesystem::path shared;
+  if (const char* dir = std::getenv("PLACEGRAPH_SHARED_DIR")) {
+    shared = dir;
+  } else if (const char* source = std::getenv("PLACEGRAPH_SOURCE_DIR")) {
+    shared = std::filesystem::path(source) / ".." / "shared";
+  } else {
+    return std::nullopt;
+  }
+  std::filesystem::path plans = shared / "data" / "floorplans";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(plans, ec)) return std::nullopt;
+  return plans;
+}
+
+// 48 m x 36 m at 0.1 m per cell: every junction type, about fifty rooms, quick to plan in.
+inline BuildingOptions SmallBuildingOptions(uint64_t seed = 1) {
+  BuildingOptions o;
+  o.width_m = 48.0;
+  o.height_m = 36.0;
+  o.resolution_m = 0.1;
+  o.seed = seed;
+  return o;
+}
+
+class TempDir {
+ public:
+  TempDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("placegraph_sim_" + std::to_string(std::random_device{}()) + std::to_string(std::random_device{}()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace placegraph::sim::testing
+
+#endif  // PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_

@@ -32,6 +32,10 @@ placegraph_add_test(storage_sqlite_map_store_test
   SOURCES sqlite/sqlite_map_store_test.cc
   LIBS placegraph_storage
   LABELS storage)
+placegraph_add_test(storage_store_writer_test
+  SOURCES sqlite/store_writer_test.cc
+  LIBS placegraph_storage
+  LABELS storage)
 placegraph_add_test(storage_crash_recovery_test
   SOURCES sqlite/crash_recovery_test.cc
   LIBS placegraph_storage

@@ -13,10 +13,9 @@ Status MapStoreOptions::Validate() const {
     return InvalidArgument("MapStoreOptions.max_batch_delay must not be negative");
   }
   if (max_queue_samples < max_batch_samples) {
-    return InvalidArgument("MapStoreOptions.max_queue_samples (" +
-                           std::to_string(max_queue_samples) +
-                           ") must be at least max_batch_samples (" +
-                           std::to_string(max_batch_samples) + ")");
+    return InvalidArgument(
+        "MapStoreOptions.max_queue_samples (" + std::to_string(max_queue_samples) +
+        ") must be at least max_batch_samples (" + std::to_string(max_batch_samples) + ")");
   }
   return Status::Ok();
 }

@@ -11,9 +11,7 @@ MapStoreOptions ValidOptions() {
   return options;
 }
 
-TEST(MapStoreOptions, DefaultsWithAPathAreValid) {
-  EXPECT_TRUE(ValidOptions().Validate().ok());
-}
+TEST(MapStoreOptions, DefaultsWithAPathAreValid) { EXPECT_TRUE(ValidOptions().Validate().ok()); }
 
 TEST(MapStoreOptions, EmptyPathNamesThePath) {
   Status status = MapStoreOptions{}.Validate();

@@ -74,7 +74,8 @@ Status BatchWriter::LoadCaches() {
   if (!status.ok()) return status;
   Result<Statement> robots = db_->Prepare(
       "SELECT r.map_id, r.robot_id, coalesce(l.last_keyframe_id, 0), "
-      "coalesce(l.keyframes_stored, 0) FROM robots r LEFT JOIN ingest_log l USING (map_id, robot_id)");
+      "coalesce(l.keyframes_stored, 0) FROM robots r LEFT JOIN ingest_log l USING (map_id, "
+      "robot_id)");
   if (!robots.ok()) return robots.status();
   return ForEachRow(*robots, [this](Statement& row) {
     RobotState& state = maps_[std::string(row.ColumnText(0))][std::string(row.ColumnText(1))];
@@ -119,13 +120,13 @@ Status BatchWriter::Apply(std::vector<QueuedSample>& batch, CommittedBatch* comm
   committed->samples = batch.size();
 
   const SkippedSamples skipped_after = skipped_->Read();
-  if (skipped_after.unknown_map != skipped_before.unknown_map ||
-      skipped_after.detections_orphaned != skipped_before.detections_orphaned) {
-    PG_LOG(kWarning) << "storage: batch skipped "
-                     << skipped_after.unknown_map - skipped_before.unknown_map
-                     << " samples for unknown maps and "
-                     << skipped_after.detections_orphaned - skipped_before.detections_orphaned
-                     << " detection sets whose keyframe is not stored";
+  const uint64_t unknown_map = skipped_after.unknown_map - skipped_before.unknown_map;
+  const uint64_t orphaned = skipped_after.detections_orphaned - skipped_before.detections_orphaned;
+  const uint64_t invalid = skipped_after.invalid - skipped_before.invalid;
+  if (unknown_map + orphaned + invalid > 0) {
+    PG_LOG(kWarning) << "storage: batch skipped " << unknown_map << " samples for unknown maps, "
+                     << orphaned << " detection sets whose keyframe is not stored and " << invalid
+                     << " invalid keyframes";
   }
   return Status::Ok();
 }
@@ -173,6 +174,11 @@ Result<BatchWriter::TouchedRobot> BatchWriter::RobotFor(const std::string& map_i
 }
 
 Status BatchWriter::Write(core::Keyframe& keyframe) {
+  if (static_cast<uint8_t>(keyframe.tracking) >
+      static_cast<uint8_t>(core::TrackingState::kRelocalized)) {
+    ++skipped_->invalid;  // the tracking CHECK would fail the whole batch
+    return Status::Ok();
+  }
   Result<TouchedRobot> robot = RobotFor(keyframe.map_id, keyframe.robot_id);
   if (!robot.ok()) return robot.status();
   if (robot->state == nullptr) {

@@ -21,16 +21,21 @@
 namespace placegraph::storage::sqlite {
 
 // Samples the writer stored nothing for; they do not fail their batch.
+// Skipping, not failing, matters: one bad row would roll back every good sample of its batch.
 struct SkippedSamples {
   uint64_t unknown_map = 0;          // keyframes, scans and loop closures for a map not created
   uint64_t detections_orphaned = 0;  // detection sets whose keyframe row does not exist
+  uint64_t invalid = 0;              // keyframes the schema would refuse (tracking state)
 };
 
 // The running totals of SkippedSamples, owned by the store so they outlive its writer.
 struct SkipCounters {
   std::atomic<uint64_t> unknown_map{0};
   std::atomic<uint64_t> detections_orphaned{0};
-  SkippedSamples Read() const { return {unknown_map.load(), detections_orphaned.load()}; }
+  std::atomic<uint64_t> invalid{0};
+  SkippedSamples Read() const {
+    return {unknown_map.load(), detections_orphaned.load(), invalid.load()};
+  }
 };
 
 class BatchWriter {

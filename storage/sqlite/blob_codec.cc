@@ -9,7 +9,8 @@ namespace placegraph::storage::sqlite {
 namespace {
 
 template <size_t N>
-using UnsignedOfSize = std::conditional_t<N == 2, uint16_t, std::conditional_t<N == 4, uint32_t, uint64_t>>;
+using UnsignedOfSize =
+    std::conditional_t<N == 2, uint16_t, std::conditional_t<N == 4, uint32_t, uint64_t>>;
 
 template <typename T>
 void StoreLittleEndian(T value, uint8_t* out) {
@@ -97,7 +98,8 @@ Status DecodeDetections(std::span<const uint8_t> blob, std::vector<core::Detecti
   for (core::Detection& d : *detections) {
     d.class_id = LoadLittleEndian<uint16_t>(in);
     float* fields[] = {&d.confidence, &d.bbox_cx, &d.bbox_cy, &d.bbox_w, &d.bbox_h, &d.bearing_rad};
-    for (size_t i = 0; i < std::size(fields); ++i) *fields[i] = LoadLittleEndian<float>(in + 2 + 4 * i);
+    for (size_t i = 0; i < std::size(fields); ++i)
+      *fields[i] = LoadLittleEndian<float>(in + 2 + 4 * i);
     in += kDetectionRecordBytes;
   }
   return Status::Ok();

@@ -1,10 +1,9 @@
 // A store process SIGKILLed in the middle of ingesting: on reopen the file is intact and every
 // keyframe the commit callback acknowledged is there (the promise robots rely on).
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>

@@ -73,9 +73,7 @@ void MapReader::Close() {
   db_.reset();
 }
 
-Status MapReader::CheckOpen() const {
-  return db_ ? Status::Ok() : Unavailable("store is closed");
-}
+Status MapReader::CheckOpen() const { return db_ ? Status::Ok() : Unavailable("store is closed"); }
 
 Status MapReader::CheckMapExists(const std::string& map_id) {
   ResetOnExit reset(map_exists_);

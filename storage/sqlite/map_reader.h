@@ -43,8 +43,7 @@ class MapReader {
 
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
-  Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_,
-      map_exists_;
+  Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
 };
 
 }  // namespace placegraph::storage::sqlite

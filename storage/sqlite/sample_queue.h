@@ -58,9 +58,9 @@ class SampleQueue {
   std::condition_variable writer_wakeup_;
   std::condition_variable done_;
   std::deque<QueuedSample> items_;
-  uint64_t pushed_ = 0;         // sequence of the latest push
-  uint64_t done_through_ = 0;   // sequence of the latest committed or failed item
-  uint64_t awaited_ = 0;        // highest sequence someone blocks on
+  uint64_t pushed_ = 0;        // sequence of the latest push
+  uint64_t done_through_ = 0;  // sequence of the latest committed or failed item
+  uint64_t awaited_ = 0;       // highest sequence someone blocks on
   Status unreported_failure_;
   bool closed_ = false;
 };

@@ -143,12 +143,15 @@ CREATE TABLE ingest_log (
 ) STRICT;
 
 INSERT INTO ingest_log (map_id, robot_id, last_keyframe_id, keyframes_stored, updated_ns)
-  SELECT map_id, robot_id, max(keyframe_id), count(*), CAST(strftime('%s', 'now') AS INTEGER) * 1000000000
+  SELECT map_id, robot_id, max(keyframe_id), count(*),
+         CAST(strftime('%s', 'now') AS INTEGER) * 1000000000
   FROM keyframes GROUP BY map_id, robot_id;
 
 CREATE INDEX keyframes_by_place ON keyframes (map_id, place_id) WHERE place_id IS NOT NULL;
-CREATE INDEX scans_by_keyframe ON scans (map_id, robot_id, keyframe_id) WHERE keyframe_id IS NOT NULL;
-CREATE INDEX loop_closures_by_match ON loop_closures (map_id, matched_robot_id, matched_keyframe_id);
+CREATE INDEX scans_by_keyframe ON scans (map_id, robot_id, keyframe_id)
+  WHERE keyframe_id IS NOT NULL;
+CREATE INDEX loop_closures_by_match
+  ON loop_closures (map_id, matched_robot_id, matched_keyframe_id);
 CREATE INDEX edges_by_from ON edges (map_id, from_kind, from_id);
 CREATE INDEX edges_by_to ON edges (map_id, to_kind, to_id);
 )sql";
@@ -186,8 +189,8 @@ Status Apply(Database& db, const Migration& m) {
     return Status(s.code(), "migration to schema version " + std::to_string(m.version) +
                                 " failed: " + s.message());
   }
-  Result<Statement> record = db.Prepare(
-      "INSERT INTO schema_version (version, description, applied_ns) VALUES (?, ?, ?)");
+  Result<Statement> record =
+      db.Prepare("INSERT INTO schema_version (version, description, applied_ns) VALUES (?, ?, ?)");
   if (!record.ok()) return record.status();
   return record->BindInt64(1, m.version).BindText(2, m.description).BindInt64(3, NowNs()).Run();
 }

@@ -37,7 +37,8 @@ void WriteV1Rows(Database& db) {
                   .ok());
   Result<Statement> insert = db.Prepare(
       "INSERT INTO keyframes (map_id, robot_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, "
-      "tracking, landmark_ids, descriptors) VALUES ('lab', ?1, ?2, 0, ?3, 0, 0, 1, 0, 0, 0, 0, ?4, x'')");
+      "tracking, landmark_ids, descriptors) VALUES ('lab', ?1, ?2, 0, ?3, 0, 0, 1, 0, 0, 0, 0, ?4, "
+      "x'')");
   ASSERT_TRUE(insert.ok()) << insert.status().ToString();
   std::vector<uint8_t> scratch;
   const std::pair<const char*, uint64_t> rows[] = {{"r1", 1}, {"r1", 2}, {"r1", 3}, {"r2", 10}};
@@ -74,9 +75,10 @@ TEST(SchemaMigrations, VersionOneHasTheTablesButNoIngestLog) {
   std::unique_ptr<Database> db = OpenFile(dir.File("v1.db"));
   ASSERT_TRUE(MigrateTo(*db, 1).ok());
   EXPECT_EQ(*ReadSchemaVersion(*db), 1);
-  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name IN "
-                           "('maps', 'robots', 'keyframes', 'places', 'place_semantics', "
-                           "'junctions', 'edges', 'edge_objects', 'scans', 'loop_closures')"),
+  EXPECT_EQ(CountRows(*db,
+                      "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name IN "
+                      "('maps', 'robots', 'keyframes', 'places', 'place_semantics', "
+                      "'junctions', 'edges', 'edge_objects', 'scans', 'loop_closures')"),
             10);
   EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE name = 'ingest_log'"), 0);
 }

@@ -62,7 +62,8 @@ int Database::OnWalCommit(void* self, sqlite3* /*db*/, const char* /*name*/, int
 }
 
 Status Database::CheckpointPassive() {
-  const int rc = sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+  const int rc =
+      sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
   if (rc == SQLITE_OK) return Status::Ok();
   return SqliteStatus(db_, rc, "checkpointing the WAL of '" + path_ + "'");
 }

@@ -37,7 +37,8 @@ SqliteMapStore::SqliteMapStore(const MapStoreOptions& options, const SqliteTunin
 Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptions& options,
                                                              const SqliteTuning& tuning) {
   if (Status s = options.Validate(); !s.ok()) return s;
-  assert(tuning.checkpoint_trigger_pages > 0 && tuning.wal_limit_pages >= tuning.checkpoint_trigger_pages);
+  assert(tuning.checkpoint_trigger_pages > 0 &&
+         tuning.wal_limit_pages >= tuning.checkpoint_trigger_pages);
   std::unique_ptr<SqliteMapStore> store(new SqliteMapStore(options, tuning));
   // The write connection comes first: it creates the file, switches it to WAL and migrates
   // it, so the read connection opens a file at the latest schema.
@@ -69,8 +70,8 @@ Status SqliteMapStore::OpenWriter() {
   Result<std::unique_ptr<BatchWriter>> writer = BatchWriter::Create(write_db_.get(), &skipped_);
   if (!writer.ok()) return writer.status();
   writer_ = std::move(*writer);
-  Result<std::unique_ptr<WalCheckpointer>> checkpointer = WalCheckpointer::Start(
-      options_.path, tuning_.checkpoint_trigger_pages, tuning_.busy_timeout);
+  Result<std::unique_ptr<WalCheckpointer>> checkpointer =
+      WalCheckpointer::Start(options_.path, tuning_.checkpoint_trigger_pages, tuning_.busy_timeout);
   if (!checkpointer.ok()) return checkpointer.status();
   checkpointer_ = std::move(*checkpointer);
 
@@ -123,7 +124,9 @@ Status SqliteMapStore::Push(Sample sample) {
   return queue_.Push(std::move(sample));
 }
 
-Status SqliteMapStore::EnqueueKeyframe(core::Keyframe keyframe) { return Push(std::move(keyframe)); }
+Status SqliteMapStore::EnqueueKeyframe(core::Keyframe keyframe) {
+  return Push(std::move(keyframe));
+}
 
 Status SqliteMapStore::EnqueueDetections(core::DetectionSet detections) {
   return Push(std::move(detections));
@@ -136,7 +139,8 @@ Status SqliteMapStore::EnqueueLoopClosure(core::LoopClosure loop_closure) {
 }
 
 void SqliteMapStore::SetCommitCallback(std::function<void(const CommittedBatch&)> callback) {
-  auto shared = std::make_shared<const std::function<void(const CommittedBatch&)>>(std::move(callback));
+  auto shared =
+      std::make_shared<const std::function<void(const CommittedBatch&)>>(std::move(callback));
   std::lock_guard<std::mutex> lock(callback_mutex_);
   callback_ = std::move(shared);
 }

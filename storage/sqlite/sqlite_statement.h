@@ -27,7 +27,9 @@ class Statement {
   // Parameters are 1-based. Text and blobs are bound without a copy: the bytes must stay
   // valid until the next Step(). A bind failure is kept and returned by that Step().
   Statement& BindInt64(int index, int64_t value);
-  Statement& BindUint64(int index, uint64_t value) { return BindInt64(index, static_cast<int64_t>(value)); }
+  Statement& BindUint64(int index, uint64_t value) {
+    return BindInt64(index, static_cast<int64_t>(value));
+  }
   Statement& BindDouble(int index, double value);
   Statement& BindText(int index, std::string_view text);
   Statement& BindBlob(int index, std::span<const uint8_t> bytes);  // empty binds a 0-byte blob

@@ -10,8 +10,7 @@ Result<std::unique_ptr<WalCheckpointer>> WalCheckpointer::Start(
     const std::string& path, int trigger_pages, std::chrono::milliseconds busy_timeout) {
   Result<std::unique_ptr<Database>> db = Database::Open(path, OpenMode::kReadWrite, busy_timeout);
   if (!db.ok()) return db.status();
-  std::unique_ptr<WalCheckpointer> checkpointer(
-      new WalCheckpointer(std::move(*db), trigger_pages));
+  std::unique_ptr<WalCheckpointer> checkpointer(new WalCheckpointer(std::move(*db), trigger_pages));
   checkpointer->thread_ = std::thread([c = checkpointer.get()] { c->Run(); });
   return checkpointer;
 }

@@ -15,3 +15,8 @@ placegraph_add_test(create_transport_test
   SOURCES create_transport_test.cc
   LIBS placegraph_transport
   LABELS dds)
+# See fastdds/CMakeLists.txt: Fast DDS's own new/delete size mismatch under the asan preset.
+if(PLACEGRAPH_BUILD_TESTS)
+  set_property(TEST create_transport_test APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()

@@ -62,3 +62,10 @@ placegraph_add_test(fastdds_request_reply_test
   SOURCES request_reply_test.cc
   LIBS placegraph_transport_fastdds GTest::gmock Threads::Threads
   LABELS dds)
+
+# Fast DDS 2.9.1 itself deletes its StatisticsReaderImpl through a base of another size; under the
+# asan preset that aborts every test that deletes a reader. Ignore that one report for these tests.
+if(PLACEGRAPH_BUILD_TESTS)
+  set_property(TEST fastdds_loopback_guard_test fastdds_transport_test fastdds_request_reply_test
+    APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()

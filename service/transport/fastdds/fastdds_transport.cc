@@ -10,6 +10,7 @@
 #include "service/transport/fastdds/conversions.h"
 #include "service/transport/fastdds/endpoint_qos.h"
 #include "service/transport/fastdds/participant.h"
+#include "service/transport/fastdds/reply_cache.h"
 #include "service/transport/fastdds/sample_listener.h"
 #include "service/transport/fastdds/service_client.h"
 #include "service/transport/fastdds/wire_types.h"
@@ -269,12 +270,22 @@ Status FastDdsTransport::Serve(Service service, std::function<Reply(const Reques
         ServiceReplyTopicName(service), TypeSupportOf<CoreReply>(),
         WriterQos(QosClass::kRequestReply, impl_->options.ingest_history_limit));
     if (!writer.ok()) return writer.status();
+    // Shared, not copied: std::function needs a copyable callable.
+    auto answered = std::make_shared<ReplyCache<WireOf<CoreReply>>>();
     auto listener = std::make_unique<SampleListener<WireOf<CoreRequest>>>(
-        impl_.get(), [handler = std::move(handler), writer = *writer,
-         topic = ServiceReplyTopicName(service)](const WireOf<CoreRequest>& wire) {
+        impl_.get(), [handler = std::move(handler), writer = *writer, answered,
+                      topic = ServiceReplyTopicName(service)](const WireOf<CoreRequest>& wire) {
+          // A re-sent request whose first reply went out already gets that reply again: the
+          // first one may have been lost to a match still under way, and the handler need not
+          // run twice.
+          const Correlation correlation = CorrelationOf(wire.header());
+          if (WireOf<CoreReply>* cached = answered->Find(correlation)) {
+            WriteSample(writer, cached, topic);
+            return;
+          }
           WireOf<CoreReply> reply = Answer<CoreRequest>(wire, handler);
           // A refused reply is not retried here: the caller re-sends its request.
-          WriteSample(writer, &reply, topic);
+          if (WriteSample(writer, &reply, topic).ok()) answered->Insert(correlation, std::move(reply));
         });
     Result<dds::DataReader*> reader = impl_->participant->CreateReader(
         ServiceRequestTopicName(service), TypeSupportOf<CoreRequest>(),

@@ -1,5 +1,6 @@
 // Request/reply through real Fast DDS transports in one process (loopback UDP). Each test has its
 // own domain id.
+#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -163,6 +164,27 @@ TEST(FastDdsRequestReply, RequestBeyondTheIdlBoundsIsRefusedWithoutSending) {
   EXPECT_EQ(reply.status().code(), ErrorCode::kInvalidArgument);
   EXPECT_THAT(reply.status().message(), HasSubstr("MapQueryRequest.map_id"));
   EXPECT_LT(std::chrono::steady_clock::now() - start, 500ms);
+}
+
+TEST(FastDdsRequestReply, SlowHandlerRunsOnceThoughTheCallerResends) {
+  std::atomic<int> handled{0};
+  auto server = MakeTransport(123, "server");
+  auto client = MakeTransport(123, "client");
+  ASSERT_TRUE(server && client);
+  ASSERT_TRUE(server
+                  ->Serve(Service::kMapQuery,
+                          [&](const Request& request) {
+                            ++handled;
+                            // Longer than two re-send periods: the caller sends three copies.
+                            std::this_thread::sleep_for(450ms);
+                            return EchoEntityId(request);
+                          })
+                  .ok());
+  Result<Reply> reply = client->Call(StatusQuery(5), 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  EXPECT_EQ(std::get<core::MapQueryReply>(*reply).keyframes_total, 5u);
+  std::this_thread::sleep_for(200ms);  // let the duplicates reach the server
+  EXPECT_EQ(handled.load(), 1);
 }
 
 TEST(FastDdsRequestReply, SecondServerForAServiceIsRefused) {

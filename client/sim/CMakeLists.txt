@@ -30,3 +30,8 @@ foreach(component building_generator fleet_simulator grid_io map_yaml path_plann
     LIBS placegraph_sim
     LABELS sim)
 endforeach()
+
+# placegraph-sim: the fleet over DDS, one Client per robot.
+add_executable(placegraph-sim sim_main.cc)
+target_compile_features(placegraph-sim PRIVATE cxx_std_20)
+target_link_libraries(placegraph-sim PRIVATE placegraph_sim placegraph_client placegraph_cli_lib)

@@ -52,9 +52,13 @@ DatabaseCheck CheckDatabase(const std::string& path) {
   return check;
 }
 
-std::map<std::string, const JsonValue*> RobotsById(const JsonValue& status) {
+// The status rows of one map, by robot id (a robot's rejects for other maps have rows too).
+std::map<std::string, const JsonValue*> RobotsById(const JsonValue& status,
+                                                   const std::string& map_id = "floor-1") {
   std::map<std::string, const JsonValue*> robots;
-  for (const JsonValue& r : status["robots"].array()) robots[r["robot_id"].string()] = &r;
+  for (const JsonValue& r : status["robots"].array()) {
+    if (r["map_id"].string() == map_id) robots[r["robot_id"].string()] = &r;
+  }
   return robots;
 }
 
@@ -228,7 +232,7 @@ TEST(DaemonAutoCreate, UnknownMapIsCreatedWithAutoCreateMaps) {
 
 TEST(Cli, ExitsWithCode2WhenNoDaemonAnswers) {
   const std::string dir = MakeTempDir("placegraph-nodaemon");
-  RunResult r = Run({BinaryPath("client/cli/placegraph"), "status", "--domain",
+  RunResult r = placegraph::testing::Run({BinaryPath("client/cli/placegraph"), "status", "--domain",
                      std::to_string(TestDomain(2)), "--timeout", "700"},
                     dir + "/cli");
   EXPECT_EQ(r.exit_code, 2);

@@ -27,7 +27,8 @@ Status ToWire(const core::Reject& in, msg::Reject& out) {
   PLACEGRAPH_WIRE_TRY(CopyString("Reject.robot_id", in.robot_id, out.robot_id()));
   PLACEGRAPH_WIRE_TRY(EnumToWire("Reject.kind", in.kind, kSampleKindCount, out.kind()));
   out.sample_id(in.sample_id);
-  PLACEGRAPH_WIRE_TRY(EnumToWire("Reject.reason", in.reason, core::kRejectReasonCount, out.reason()));
+  PLACEGRAPH_WIRE_TRY(
+      EnumToWire("Reject.reason", in.reason, core::kRejectReasonCount, out.reason()));
   PLACEGRAPH_WIRE_TRY(CopyString("Reject.message", in.message, out.message()));
   return Status::Ok();
 }

@@ -59,8 +59,7 @@ Status FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out);
 Status ToWire(const core::LocalizeRequest& in, const Correlation& correlation,
               msg::LocalizeRequest& out);
 Status FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out);
-Status ToWire(const core::RouteRequest& in, const Correlation& correlation,
-              msg::RouteRequest& out);
+Status ToWire(const core::RouteRequest& in, const Correlation& correlation, msg::RouteRequest& out);
 Status FromWire(const msg::RouteRequest& in, core::RouteRequest& out);
 
 // Replies: `in.status` goes to the header's error and message; the header echoes `correlation`.

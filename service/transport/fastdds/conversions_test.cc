@@ -85,8 +85,13 @@ TEST(RejectConversion, ReasonOutsideTheIdlIsRefusedFromTheWire) {
 }
 
 TEST(MapEventConversion, RoundTripKeepsEveryField) {
-  core::MapEvent event{"floor-3", 12, core::EntityKind::kJunction, 8, core::EventKind::kMerged,
-                       5, "junction 8 merged into 5"};
+  core::MapEvent event{"floor-3",
+                       12,
+                       core::EntityKind::kJunction,
+                       8,
+                       core::EventKind::kMerged,
+                       5,
+                       "junction 8 merged into 5"};
   msg::MapEvent wire;
   ASSERT_TRUE(ToWire(event, wire).ok());
   core::MapEvent back;
@@ -175,8 +180,8 @@ TEST(LocalizeConversion, TooManyStepsAreRefused) {
 }
 
 TEST(RouteConversion, RequestRoundTripKeepsEveryField) {
-  core::RouteRequest request{"floor-3", "robot-a", core::NodeKind::kJunction, 4,
-                             core::NodeKind::kPlace, 9, 72, false};
+  core::RouteRequest request{
+      "floor-3", "robot-a", core::NodeKind::kJunction, 4, core::NodeKind::kPlace, 9, 72, false};
   msg::RouteRequest wire;
   ASSERT_TRUE(ToWire(request, Correlation{"c", 3}, wire).ok());
   core::RouteRequest back;

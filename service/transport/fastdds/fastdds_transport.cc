@@ -24,7 +24,8 @@ using eprosima::fastrtps::types::ReturnCode_t;
 constexpr size_t kServiceCount = std::variant_size_v<Request>;
 
 Status WriteSample(dds::DataWriter* writer, void* sample, const std::string& topic_name) {
-  const ReturnCode_t code = writer->write(sample, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  const ReturnCode_t code =
+      writer->write(sample, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   if (code == ReturnCode_t::RETCODE_OK) return Status::Ok();
   std::string why = "return code " + std::to_string(code());
   if (code == ReturnCode_t::RETCODE_TIMEOUT || code == ReturnCode_t::RETCODE_OUT_OF_RESOURCES) {
@@ -60,8 +61,7 @@ WireOf<ReplyOf<CoreRequest>> Answer(const WireOf<CoreRequest>& wire,
                                     : Internal("the handler answered with another service's reply");
   if (!written.ok()) {
     out = WireOf<CoreReply>();
-    ToWire(Internal("reply does not fit the IDL: " + written.message()), correlation,
-           out.header());
+    ToWire(Internal("reply does not fit the IDL: " + written.message()), correlation, out.header());
   }
   return out;
 }
@@ -131,9 +131,9 @@ Result<FastDdsTransport::Impl::ClientEndpoints*> FastDdsTransport::Impl::EnsureC
   Status created = ForServiceType(service, [&](auto type) {
     using CoreRequest = typename decltype(type)::type;
     using CoreReply = ReplyOf<CoreRequest>;
-    Result<dds::DataWriter*> writer = participant->CreateWriter(
-        ServiceRequestTopicName(service), TypeSupportOf<CoreRequest>(),
-        WriterQos(QosClass::kRequestReply, options.ingest_history_limit));
+    Result<dds::DataWriter*> writer =
+        participant->CreateWriter(ServiceRequestTopicName(service), TypeSupportOf<CoreRequest>(),
+                                  WriterQos(QosClass::kRequestReply, options.ingest_history_limit));
     if (!writer.ok()) return writer.status();
     auto client = std::make_unique<ServiceClient>(ServiceShortName(service), [&endpoints] {
       dds::PublicationMatchedStatus publication;
@@ -226,7 +226,8 @@ Status FastDdsTransport::Subscribe(Topic topic, std::function<void(TopicMessage)
   return ForTopicType(topic, [&](auto type) {
     using Core = typename decltype(type)::type;
     auto listener = std::make_unique<SampleListener<WireOf<Core>>>(
-        impl_.get(), [handler = std::move(handler), dropped = &impl_->dropped[index]](const WireOf<Core>& wire) {
+        impl_.get(),
+        [handler = std::move(handler), dropped = &impl_->dropped[index]](const WireOf<Core>& wire) {
           Core core;
           if (!FromWire(wire, core).ok()) {
             dropped->fetch_add(1);
@@ -285,7 +286,9 @@ Status FastDdsTransport::Serve(Service service, std::function<Reply(const Reques
           }
           WireOf<CoreReply> reply = Answer<CoreRequest>(wire, handler);
           // A refused reply is not retried here: the caller re-sends its request.
-          if (WriteSample(writer, &reply, topic).ok()) answered->Insert(correlation, std::move(reply));
+          if (WriteSample(writer, &reply, topic).ok()) {
+            answered->Insert(correlation, std::move(reply));
+          }
         });
     Result<dds::DataReader*> reader = impl_->participant->CreateReader(
         ServiceRequestTopicName(service), TypeSupportOf<CoreRequest>(),

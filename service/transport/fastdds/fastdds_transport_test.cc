@@ -27,28 +27,26 @@ using testing::MakeTransport;
 using testing::WaitForReaders;
 using namespace std::chrono_literals;
 
-TEST(FastDdsTransport, KeyframeWithEveryFieldArrivesExactly) {
+// Publishes a keyframe of `landmarks` landmarks (40 bytes each with descriptors) from one
+// transport and expects another to receive it field for field.
+void ExpectKeyframeArrivesExactly(int domain_id, size_t landmarks) {
   Inbox<core::Keyframe> inbox;
-  auto robot = MakeTransport(100, "robot");
-  auto service = MakeTransport(100, "service");
+  auto robot = MakeTransport(domain_id, "robot");
+  auto service = MakeTransport(domain_id, "service");
   ASSERT_TRUE(robot && service);
   ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
-  const core::Keyframe sent = testing::MakeKeyframe(7, 200);
-  ASSERT_TRUE(robot->Publish(sent).ok());
-  ASSERT_TRUE(inbox.WaitFor(1));
-  testing::ExpectSameKeyframe(sent, inbox.messages().at(0));
-}
-
-TEST(FastDdsTransport, LargestKeyframeTheIdlAllowsArrives) {
-  Inbox<core::Keyframe> inbox;
-  auto robot = MakeTransport(101, "robot");
-  auto service = MakeTransport(101, "service");
-  ASSERT_TRUE(robot && service);
-  ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
-  const core::Keyframe sent = testing::MakeKeyframe(8, 100000);  // 4 MB with descriptors
+  const core::Keyframe sent = testing::MakeKeyframe(7, landmarks);
   ASSERT_TRUE(robot->Publish(sent).ok());
   ASSERT_TRUE(inbox.WaitFor(1, 8s));
   testing::ExpectSameKeyframe(sent, inbox.messages().at(0));
+}
+
+TEST(FastDdsTransport, KeyframeWithEveryFieldArrivesExactly) {
+  ExpectKeyframeArrivesExactly(100, 200);
+}
+
+TEST(FastDdsTransport, LargestKeyframeTheIdlAllowsArrivesInFragments) {
+  ExpectKeyframeArrivesExactly(101, 100000);  // 4 MB, some 60 UDP datagrams
 }
 
 TEST(FastDdsTransport, OverBoundIdIsRefusedAndNeverArrives) {
@@ -75,9 +73,11 @@ TEST(FastDdsTransport, LateSubscriberReceivesIngestAndMapEventsPublishedBefore) 
   Inbox<core::MapEvent> events;
   auto robot = MakeTransport(103, "robot");
   ASSERT_TRUE(robot);
-  for (uint64_t id = 1; id <= 5; ++id) ASSERT_TRUE(robot->Publish(testing::MakeKeyframe(id, 2)).ok());
-  ASSERT_TRUE(robot->Publish(core::MapEvent{"floor-3", 1, core::EntityKind::kPlace, 4,
-                                            core::EventKind::kCreated, 0, "place 4"})
+  for (uint64_t id = 1; id <= 5; ++id)
+    ASSERT_TRUE(robot->Publish(testing::MakeKeyframe(id, 2)).ok());
+  ASSERT_TRUE(robot
+                  ->Publish(core::MapEvent{"floor-3", 1, core::EntityKind::kPlace, 4,
+                                           core::EventKind::kCreated, 0, "place 4"})
                   .ok());
   auto late = MakeTransport(103, "late");
   ASSERT_TRUE(late);
@@ -114,8 +114,12 @@ TEST(FastDdsTransport, RejectReachesAMatchedSubscriberWithItsReason) {
   ASSERT_TRUE(robot->Subscribe(Topic::kRejects, inbox.Handler()).ok());
   ASSERT_TRUE(service->Advertise(Topic::kRejects).ok());
   ASSERT_TRUE(WaitForReaders(*service, Topic::kRejects, 1));
-  core::Reject reject{"floor-3", "robot-a", core::SampleKind::kScan, 12,
-                      core::RejectReason::kBadScan, "ranges and qualities differ in length"};
+  core::Reject reject{"floor-3",
+                      "robot-a",
+                      core::SampleKind::kScan,
+                      12,
+                      core::RejectReason::kBadScan,
+                      "ranges and qualities differ in length"};
   ASSERT_TRUE(service->Publish(reject).ok());
   ASSERT_TRUE(inbox.WaitFor(1));
   EXPECT_EQ(inbox.messages()[0].reason, core::RejectReason::kBadScan);
@@ -177,11 +181,11 @@ TEST(FastDdsTransport, HandlerMayPublishOnAnAdvertisedTopic) {
                   ->Subscribe(Topic::kKeyframes,
                               [&](TopicMessage message) {
                                 const auto& keyframe = std::get<core::Keyframe>(message);
-                                EXPECT_TRUE(service
-                                                ->Publish(core::Ack{keyframe.map_id,
-                                                                    keyframe.robot_id,
-                                                                    keyframe.keyframe_id, 1})
-                                                .ok());
+                                EXPECT_TRUE(
+                                    service
+                                        ->Publish(core::Ack{keyframe.map_id, keyframe.robot_id,
+                                                            keyframe.keyframe_id, 1})
+                                        .ok());
                               })
                   .ok());
   ASSERT_TRUE(robot->Publish(testing::MakeKeyframe(5, 1)).ok());

@@ -13,8 +13,11 @@ constexpr const char* kLoopbackAddress = "127.0.0.1";
 
 Status Refuse(const std::string& reason) {
   return FailedPrecondition(
-      "loopback-only DDS required (PLACEGRAPH_LOOPBACK_ONLY=1 or require_loopback) but the Fast DDS "
-      "participant profile " + reason + "; set FASTRTPS_DEFAULT_PROFILES_FILE to "
+      "loopback-only DDS required (PLACEGRAPH_LOOPBACK_ONLY=1 or require_loopback) but the Fast "
+      "DDS "
+      "participant profile " +
+      reason +
+      "; set FASTRTPS_DEFAULT_PROFILES_FILE to "
       "deploy/dds/fastdds_loopback.xml");
 }
 
@@ -43,7 +46,8 @@ Status CheckLoopbackOnly(const eprosima::fastdds::dds::DomainParticipantQos& qos
         transport.user_transports[i].get());
     if (udp == nullptr) return Refuse("has " + which + " that is not UDPv4");
     if (udp->interfaceWhiteList.empty()) {
-      return Refuse("has " + which + " without an interface whitelist (it would use every interface)");
+      return Refuse("has " + which +
+                    " without an interface whitelist (it would use every interface)");
     }
     for (const std::string& address : udp->interfaceWhiteList) {
       if (address != kLoopbackAddress) {

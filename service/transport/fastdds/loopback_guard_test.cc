@@ -59,13 +59,17 @@ std::string ParticipantProfile(const std::string& name, bool builtin_transports,
   return R"(<?xml version="1.0" encoding="UTF-8" ?>
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
   <transport_descriptors><transport_descriptor>
-    <transport_id>)" + name + R"(_udp</transport_id><type>UDPv4</type>
-    <interfaceWhiteList><address>)" + whitelisted + R"(</address></interfaceWhiteList>
+    <transport_id>)" +
+         name + R"(_udp</transport_id><type>UDPv4</type>
+    <interfaceWhiteList><address>)" +
+         whitelisted + R"(</address></interfaceWhiteList>
   </transport_descriptor></transport_descriptors>
-  <participant profile_name=")" + name + R"(" is_default_profile=")" +
-         (is_default ? "true" : "false") + R"("><rtps>
-    <useBuiltinTransports>)" + (builtin_transports ? "true" : "false") + R"(</useBuiltinTransports>
-    <userTransports><transport_id>)" + name + R"(_udp</transport_id></userTransports>
+  <participant profile_name=")" +
+         name + R"(" is_default_profile=")" + (is_default ? "true" : "false") + R"("><rtps>
+    <useBuiltinTransports>)" +
+         (builtin_transports ? "true" : "false") + R"(</useBuiltinTransports>
+    <userTransports><transport_id>)" +
+         name + R"(_udp</transport_id></userTransports>
   </rtps></participant>
 </profiles></dds>)";
 }
@@ -116,9 +120,9 @@ TEST(CheckLoopbackOnly, ShippedLoopbackProfilePasses) {
   const char* source_dir = std::getenv("PLACEGRAPH_SOURCE_DIR");
   ASSERT_NE(source_dir, nullptr) << "run through ctest, which sets PLACEGRAPH_SOURCE_DIR";
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  ASSERT_EQ(factory->load_XML_profiles_file(std::string(source_dir) +
-                                            "/deploy/dds/fastdds_loopback.xml"),
-            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(
+      factory->load_XML_profiles_file(std::string(source_dir) + "/deploy/dds/fastdds_loopback.xml"),
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
   dds::DomainParticipantQos qos;
   ASSERT_EQ(factory->get_participant_qos_from_profile("placegraph_loopback", qos),
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);

@@ -156,8 +156,7 @@ Status PlaceInfoFromWire(const msg::PlaceInfo& in, core::PlaceInfo& out) {
 Status ToWire(const core::MapQueryRequest& in, const Correlation& correlation,
               msg::MapQueryRequest& out) {
   PLACEGRAPH_WIRE_TRY(ToWire(correlation, out.header()));
-  PLACEGRAPH_WIRE_TRY(
-      EnumToWire("MapQueryRequest.kind", in.kind, kMapQueryKindCount, out.kind()));
+  PLACEGRAPH_WIRE_TRY(EnumToWire("MapQueryRequest.kind", in.kind, kMapQueryKindCount, out.kind()));
   PLACEGRAPH_WIRE_TRY(CopyString("MapQueryRequest.map_id", in.map_id, out.map_id()));
   PLACEGRAPH_WIRE_TRY(CopyString("MapQueryRequest.robot_id", in.robot_id, out.robot_id()));
   out.entity_id(in.entity_id);
@@ -181,8 +180,7 @@ Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
   PLACEGRAPH_WIRE_TRY(
       CheckSequence("MapQueryReply.reject_counts", in.reject_counts.size(), kMaxRejectCounts));
   PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.maps", in.maps.size(), kMaxMaps));
-  PLACEGRAPH_WIRE_TRY(
-      CheckSequence("MapQueryReply.keyframes", in.keyframes.size(), kMaxKeyframes));
+  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.keyframes", in.keyframes.size(), kMaxKeyframes));
   PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.places", in.places.size(), kMaxPlaces));
   ToWire(in.status, correlation, out.header());
   out.service_time_ns(in.service_time_ns);
@@ -209,8 +207,7 @@ Status FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
       ConvertSequence("MapQueryReply.robots", in.robots(), out.robots, RobotStatusFromWire));
   PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts(),
                                       out.reject_counts, RejectCountFromWire));
-  PLACEGRAPH_WIRE_TRY(
-      ConvertSequence("MapQueryReply.maps", in.maps(), out.maps, MapInfoFromWire));
+  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.maps", in.maps(), out.maps, MapInfoFromWire));
   PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.keyframes", in.keyframes(), out.keyframes,
                                       KeyframeInfoFromWire));
   return ConvertSequence("MapQueryReply.places", in.places(), out.places, PlaceInfoFromWire);

@@ -29,8 +29,9 @@ Result<std::unique_ptr<Participant>> Participant::Create(const TransportOptions&
   // The default participant QoS reflects the XML profile only once the profiles are loaded;
   // the guard must see that QoS, not the compiled-in one.
   if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) {
-    return FailedPrecondition("Fast DDS could not load its XML profiles "
-                              "(FASTRTPS_DEFAULT_PROFILES_FILE)");
+    return FailedPrecondition(
+        "Fast DDS could not load its XML profiles "
+        "(FASTRTPS_DEFAULT_PROFILES_FILE)");
   }
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   if (LoopbackRequired(options)) {

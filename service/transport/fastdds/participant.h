@@ -51,8 +51,8 @@ class Participant {
 
  private:
   explicit Participant(eprosima::fastdds::dds::DomainParticipant* participant);
-  Result<eprosima::fastdds::dds::Topic*> FindOrCreateTopic(const std::string& topic_name,
-                                                           eprosima::fastdds::dds::TypeSupport type);
+  Result<eprosima::fastdds::dds::Topic*> FindOrCreateTopic(
+      const std::string& topic_name, eprosima::fastdds::dds::TypeSupport type);
 
   eprosima::fastdds::dds::DomainParticipant* const participant_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

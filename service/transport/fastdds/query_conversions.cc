@@ -43,8 +43,7 @@ Status ObservedStepFromWire(const msg::ObservedStep& in, core::ObservedStep& out
       EnumFromWire("ObservedStep.junction", in.junction(), kJunctionTypeCount, out.junction));
   out.turn_rad = in.turn_rad();
   out.travelled_m = in.travelled_m();
-  return ConvertSequence("ObservedStep.objects", in.objects(), out.objects,
-                         ObservedObjectFromWire);
+  return ConvertSequence("ObservedStep.objects", in.objects(), out.objects, ObservedObjectFromWire);
 }
 
 Status HypothesisToWire(const core::PathHypothesis& in, msg::PathHypothesis& out) {
@@ -122,7 +121,8 @@ Status ToWire(const core::RouteRequest& in, const Correlation& correlation,
   PLACEGRAPH_WIRE_TRY(CopyString("RouteRequest.robot_id", in.robot_id, out.robot_id()));
   PLACEGRAPH_WIRE_TRY(
       EnumToWire("RouteRequest.from_kind", in.from_kind, kNodeKindCount, out.from_kind()));
-  PLACEGRAPH_WIRE_TRY(EnumToWire("RouteRequest.to_kind", in.to_kind, kNodeKindCount, out.to_kind()));
+  PLACEGRAPH_WIRE_TRY(
+      EnumToWire("RouteRequest.to_kind", in.to_kind, kNodeKindCount, out.to_kind()));
   out.from_id(in.from_id);
   out.to_id(in.to_id);
   out.to_class(in.to_class);

@@ -132,16 +132,17 @@ TEST(FastDdsRequestReply, LocalizeReplyCarriesHypotheses) {
   auto server = MakeTransport(120, "server");
   auto client = MakeTransport(120, "client");
   ASSERT_TRUE(server && client);
-  ASSERT_TRUE(server
-                  ->Serve(Service::kLocalize,
-                          [](const Request& request) -> Reply {
-                            const auto& localize = std::get<core::LocalizeRequest>(request);
-                            core::LocalizeReply reply;
-                            reply.hypotheses.push_back({{4, 5}, 0.72});
-                            reply.hypotheses.push_back({{}, static_cast<double>(localize.steps.size())});
-                            return reply;
-                          })
-                  .ok());
+  ASSERT_TRUE(
+      server
+          ->Serve(Service::kLocalize,
+                  [](const Request& request) -> Reply {
+                    const auto& localize = std::get<core::LocalizeRequest>(request);
+                    core::LocalizeReply reply;
+                    reply.hypotheses.push_back({{4, 5}, 0.72});
+                    reply.hypotheses.push_back({{}, static_cast<double>(localize.steps.size())});
+                    return reply;
+                  })
+          .ok());
   core::LocalizeRequest request;
   request.map_id = "floor-3";
   request.steps.resize(3);

@@ -84,14 +84,15 @@ Status ConvertSequence(std::string_view field, const std::vector<In>& in, std::v
   for (size_t i = 0; i < in.size(); ++i) {
     Status status = convert(in[i], out[i]);
     if (!status.ok()) {
-      return Status(status.code(), std::string(field) + "[" + std::to_string(i) + "]: " +
-                                       status.message());
+      return Status(status.code(),
+                    std::string(field) + "[" + std::to_string(i) + "]: " + status.message());
     }
   }
   return Status::Ok();
 }
 
-// Runs each conversion step in turn and stops at the first error: PLACEGRAPH_WIRE_TRY(CopyString(...)).
+// Runs each conversion step in turn and stops at the first error:
+// PLACEGRAPH_WIRE_TRY(CopyString(...)).
 #define PLACEGRAPH_WIRE_TRY(expr)          \
   do {                                     \
     ::placegraph::Status status_ = (expr); \

@@ -18,11 +18,11 @@ namespace placegraph::transport::fastdds {
 template <typename Core>
 struct WireType;
 
-#define PLACEGRAPH_WIRE_TYPE(CoreType, WireName)  \
-  template <>                                     \
-  struct WireType<core::CoreType> {               \
-    using Wire = msg::WireName;                   \
-    using PubSub = msg::WireName##PubSubType;     \
+#define PLACEGRAPH_WIRE_TYPE(CoreType, WireName) \
+  template <>                                    \
+  struct WireType<core::CoreType> {              \
+    using Wire = msg::WireName;                  \
+    using PubSub = msg::WireName##PubSubType;    \
   }
 
 PLACEGRAPH_WIRE_TYPE(Keyframe, Keyframe);

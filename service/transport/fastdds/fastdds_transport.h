@@ -32,8 +32,10 @@ class FastDdsTransport final : public TransportInterface {
 
   Status Publish(const TopicMessage& message) override;
   Status Advertise(Topic topic) override;
-  // Handlers run on Fast DDS receive threads; a handler may Publish, but must not block for long:
-  // it holds up every later sample of its topic.
+  // Handlers run on Fast DDS receive threads and must not block for long: a handler holds up
+  // every later sample of its topic. A handler may Publish on topics this transport already
+  // writes (Advertise them beforehand); creating a writer or reader, or a Call, from a handler of
+  // the same transport returns kFailedPrecondition, because Fast DDS 2.9 would deadlock.
   Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) override;
   Status ReleaseHistory(Topic topic) override;
   // A request the adapter cannot read is answered with kInvalidArgument; a reply that does not

@@ -40,6 +40,15 @@
           <transport_id>placegraph_loopback_udpv4</transport_id>
         </userTransports>
         <builtin>
+          <!-- A participant answers a newcomer's announcement only at its next periodic one
+               (measured: CLI calls took ~3 s, the 2.9 default period, one time in two);
+               a 250 ms period keeps every CLI call and test start well under a second. -->
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>250000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
           <metatrafficUnicastLocatorList>
             <locator>
               <udpv4>

@@ -16,6 +16,8 @@ while [ $# -gt 0 ]; do
 done
 
 deploy/install-deps.sh
+# ccache hits across clones (CI builds a fresh clone in another folder).
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 cmake --preset default >/dev/null
 cmake --build --preset default --target placegraphd placegraph placegraph-sim
 

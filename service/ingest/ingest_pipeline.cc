@@ -113,9 +113,7 @@ void IngestPipeline::OnKeyframe(core::Keyframe keyframe) {
   const int64_t now = clock_();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!accepting_) {
-      refusal = Rejection{core::RejectReason::kOverloaded, "service is shutting down; retry"};
-    } else if ((refusal = EnsureMapLocked(map_id))) {
+    if ((refusal = IntakeRefusalLocked(map_id))) {
     } else {
       const RobotKey key{map_id, robot_id};
       RobotState& state = robots_[key];
@@ -185,9 +183,7 @@ void IngestPipeline::OnDetections(core::DetectionSet detections) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const RobotKey key{map_id, robot_id};
-    if (!accepting_) {
-      refusal = Rejection{core::RejectReason::kOverloaded, "service is shutting down; retry"};
-    } else if ((refusal = EnsureMapLocked(map_id))) {
+    if ((refusal = IntakeRefusalLocked(map_id))) {
     } else if (KeyframeKnownLocked(key, id)) {
       if (Status s = store_->EnqueueDetections(std::move(detections)); !s.ok()) {
         refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
@@ -210,18 +206,9 @@ void IngestPipeline::OnScan(core::Scan scan) {
   if (auto r = ValidateScan(scan, options_.validation)) {
     return Refuse(scan.map_id, scan.robot_id, core::SampleKind::kScan, id, *r);
   }
-  std::optional<Rejection> refusal;
   const std::string map_id = scan.map_id, robot_id = scan.robot_id;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!accepting_) {
-      refusal = Rejection{core::RejectReason::kOverloaded, "service is shutting down; retry"};
-    } else if ((refusal = EnsureMapLocked(map_id))) {
-    } else if (Status s = store_->EnqueueScan(std::move(scan)); !s.ok()) {
-      refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
-    }
-  }
-  if (refusal) Refuse(map_id, robot_id, core::SampleKind::kScan, id, *refusal);
+  AcceptUnordered(map_id, robot_id, core::SampleKind::kScan, id,
+                  [&] { return store_->EnqueueScan(std::move(scan)); });
 }
 
 void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {
@@ -229,18 +216,27 @@ void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {
   if (auto r = ValidateLoopClosure(loop_closure, options_.validation)) {
     return Refuse(loop_closure.map_id, loop_closure.robot_id, core::SampleKind::kLoopClosure, id, *r);
   }
-  std::optional<Rejection> refusal;
   const std::string map_id = loop_closure.map_id, robot_id = loop_closure.robot_id;
+  AcceptUnordered(map_id, robot_id, core::SampleKind::kLoopClosure, id,
+                  [&] { return store_->EnqueueLoopClosure(std::move(loop_closure)); });
+}
+
+void IngestPipeline::AcceptUnordered(const std::string& map_id, const std::string& robot_id,
+                                     core::SampleKind kind, uint64_t id,
+                                     const std::function<Status()>& enqueue) {
+  std::optional<Rejection> refusal;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!accepting_) {
-      refusal = Rejection{core::RejectReason::kOverloaded, "service is shutting down; retry"};
-    } else if ((refusal = EnsureMapLocked(map_id))) {
-    } else if (Status s = store_->EnqueueLoopClosure(std::move(loop_closure)); !s.ok()) {
-      refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
+    if (!(refusal = IntakeRefusalLocked(map_id))) {
+      if (Status s = enqueue(); !s.ok()) refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
     }
   }
-  if (refusal) Refuse(map_id, robot_id, core::SampleKind::kLoopClosure, id, *refusal);
+  if (refusal) Refuse(map_id, robot_id, kind, id, *refusal);
+}
+
+std::optional<Rejection> IngestPipeline::IntakeRefusalLocked(const std::string& map_id) {
+  if (!accepting_) return Rejection{core::RejectReason::kOverloaded, "service is shutting down; retry"};
+  return EnsureMapLocked(map_id);
 }
 
 void IngestPipeline::OnCommitted(const storage::CommittedBatch& batch) {

@@ -82,6 +82,11 @@ class IngestPipeline {
               uint64_t sample_id, Rejection rejection);
   // Known map, or created when auto_create_maps; otherwise the rejection.
   std::optional<Rejection> EnsureMapLocked(const std::string& map_id);
+  // Refused while shutting down or for an unknown map; nullopt when intake may go on.
+  std::optional<Rejection> IntakeRefusalLocked(const std::string& map_id);
+  // Scans and loop closures: no order rule, just intake checks and the store queue.
+  void AcceptUnordered(const std::string& map_id, const std::string& robot_id, core::SampleKind kind,
+                       uint64_t id, const std::function<Status()>& enqueue);
   // Whether the robot's keyframe was accepted (queued or stored).
   bool KeyframeKnownLocked(const RobotKey& key, uint64_t keyframe_id);
   core::Ack AckLocked(const RobotKey& key, RobotState& state, int64_t now_ns);

@@ -5,3 +5,6 @@ placegraph_add_test(daemon_ingest_test SOURCES daemon_ingest_test.cc
 placegraph_add_test(daemon_crash_test SOURCES daemon_crash_test.cc
   LIBS placegraph_client placegraph_testing SQLite::SQLite3
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 20 TIMEOUT 240)
+placegraph_add_test(sim_fleet_test SOURCES sim_fleet_test.cc
+  LIBS placegraph_testing
+  DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds DOMAIN 30 TIMEOUT 240)

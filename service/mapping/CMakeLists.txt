@@ -1,0 +1,1 @@
+# mapping algorithms: filled in by their modules

@@ -1,0 +1,41 @@
+// The seam between the map service and a place segmentation algorithm (360ST-Mapping by
+// default, appearance-only as an option). The per-map mapping worker and placegraph-eval call it.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_PLACE_SEGMENTER_INTERFACE_H_
+#define PLACEGRAPH_SERVICE_MAPPING_PLACE_SEGMENTER_INTERFACE_H_
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/place_graph.h"
+
+namespace placegraph::mapping {
+
+class PlaceSegmenterInterface {
+ public:
+  virtual ~PlaceSegmenterInterface() = default;
+
+  // Adds a keyframe of one map; keyframes of one robot arrive in id order, robots interleave.
+  // Returns what changed (the keyframe's place created or updated, merges, edges). Single-threaded:
+  // one mapping worker per map calls every method.
+  virtual std::vector<core::PlaceChange> AddKeyframe(const core::Keyframe& keyframe) = 0;
+  // Detections of a keyframe already added (they may come late): updates that place's semantics
+  // and may re-evaluate the keyframe. Detections of an unknown keyframe are ignored.
+  virtual std::vector<core::PlaceChange> AddDetections(const core::DetectionSet& detections) = 0;
+  // A loop closure between two added keyframes: may merge their places.
+  virtual std::vector<core::PlaceChange> AddLoopClosure(const core::LoopClosure& loop_closure) = 0;
+  // Runs the deferred culling steps now (the worker calls it when idle, eval at the end).
+  virtual std::vector<core::PlaceChange> Flush() = 0;
+
+  // The current graph. Places merged away stay listed with merged_into set.
+  virtual const std::map<uint64_t, core::Place>& places() const = 0;
+  virtual const std::map<uint64_t, core::PlaceEdge>& edges() const = 0;
+  // The live place holding a keyframe (merges followed), nullopt when unknown.
+  virtual std::optional<uint64_t> PlaceOf(const core::KeyframeRef& keyframe) const = 0;
+};
+
+}  // namespace placegraph::mapping
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_PLACE_SEGMENTER_INTERFACE_H_

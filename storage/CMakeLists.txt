@@ -6,6 +6,7 @@ placegraph_library(placegraph_storage
     sqlite/batch_writer.cc
     sqlite/blob_codec.cc
     sqlite/map_reader.cc
+    sqlite/place_graph_writer.cc
     sqlite/sample_queue.cc
     sqlite/schema_migrations.cc
     sqlite/sqlite_database.cc
@@ -38,5 +39,9 @@ placegraph_add_test(storage_store_writer_test
   LABELS storage)
 placegraph_add_test(storage_crash_recovery_test
   SOURCES sqlite/crash_recovery_test.cc
+  LIBS placegraph_storage
+  LABELS storage)
+placegraph_add_test(storage_place_graph_test
+  SOURCES sqlite/place_graph_store_test.cc
   LIBS placegraph_storage
   LABELS storage)

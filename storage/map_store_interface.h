@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "service/core/ingest_messages.h"
+#include "service/core/place_graph.h"
 #include "service/core/queries.h"
 #include "service/core/status.h"
 
@@ -29,6 +30,15 @@ struct CommittedBatch {
   std::vector<RobotProgress> robots;  // new totals for every robot touched by the batch
   size_t keyframes = 0;               // keyframes inserted by this batch (repeats not counted)
   size_t samples = 0;                 // every queued item the batch committed
+};
+
+// What a mapping step changed in one map's place layer: the full state of every changed place
+// and edge (upserted) and the keyframes whose place changed.
+struct PlaceGraphUpdate {
+  std::string map_id;
+  std::vector<core::Place> places;
+  std::vector<core::PlaceEdge> edges;
+  std::vector<std::pair<core::KeyframeRef, uint64_t>> keyframe_places;  // keyframe -> place id
 };
 
 struct MapStoreOptions {
@@ -52,6 +62,9 @@ class MapStoreInterface {
   virtual Status EnqueueScan(core::Scan scan) = 0;
   virtual Status EnqueueLoopClosure(core::LoopClosure loop_closure) = 0;
 
+  // Queues a place-layer change of a map that exists; committed in a later batch like samples.
+  virtual Status EnqueuePlaceGraphUpdate(PlaceGraphUpdate update) = 0;
+
   // Called on the writer thread after each committed transaction. Set before the first Enqueue.
   virtual void SetCommitCallback(std::function<void(const CommittedBatch&)> callback) = 0;
 
@@ -72,7 +85,12 @@ class MapStoreInterface {
   // from a never-stored lower id (a regression, rejected). Added by the lead for ingest.
   virtual Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                                    uint64_t keyframe_id) = 0;
-  // Whole stored keyframes of a map in (robot, keyframe id) order; for tests and export.
+  // Every place of a map (merged ones too, with merged_into set), with its object histogram,
+  // neighbours over place edges and the robots whose keyframes it holds. kNotFound: no such map.
+  virtual Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id) = 0;
+  // Every stored detection set of a map, in (robot, keyframe id) order; for rebuilding the graph.
+  virtual Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) = 0;
+  // Whole stored keyframes of a map in arrival (commit) order; for rebuilding, tests, export.
   virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.

@@ -22,6 +22,9 @@ Result<std::unique_ptr<BatchWriter>> BatchWriter::Create(Database* db, SkipCount
   std::unique_ptr<BatchWriter> writer(new BatchWriter(db, skipped));
   if (Status s = writer->Prepare(); !s.ok()) return s;
   if (Status s = writer->LoadCaches(); !s.ok()) return s;
+  auto place_graph_writer = PlaceGraphWriter::Create(db);
+  if (!place_graph_writer.ok()) return place_graph_writer.status();
+  writer->place_graph_writer_ = std::move(place_graph_writer).value();
   return writer;
 }
 
@@ -250,6 +253,12 @@ Status BatchWriter::Write(core::LoopClosure& loop_closure) {
       .BindUint64(5, loop_closure.matched_keyframe_id);
   BindPose(insert_loop_closure_, 6, loop_closure.relative_pose);
   return insert_loop_closure_.BindDouble(13, loop_closure.score).Run();
+}
+
+Status BatchWriter::Write(PlaceGraphUpdate& update) {
+  Result<bool> known = MapKnownOrSkipped(update.map_id);
+  if (!known.ok() || !*known) return known.status();
+  return place_graph_writer_->Write(update, batch_time_ns_);
 }
 
 Status BatchWriter::WriteIngestLog() {

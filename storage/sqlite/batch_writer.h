@@ -15,6 +15,7 @@
 #include "service/core/ingest_messages.h"
 #include "service/core/status.h"
 #include "storage/map_store_interface.h"
+#include "storage/sqlite/place_graph_writer.h"
 #include "storage/sqlite/sample_queue.h"
 #include "storage/sqlite/sqlite_database.h"
 
@@ -78,6 +79,7 @@ class BatchWriter {
   Status Write(core::DetectionSet& detections);
   Status Write(core::Scan& scan);
   Status Write(core::LoopClosure& loop_closure);
+  Status Write(PlaceGraphUpdate& update);
   // Inserts the robots row on the robot's first keyframe.
   Result<TouchedRobot> RobotFor(const std::string& map_id, const std::string& robot_id);
   Status WriteIngestLog();
@@ -85,6 +87,7 @@ class BatchWriter {
 
   Database* db_;
   SkipCounters* skipped_;
+  std::unique_ptr<PlaceGraphWriter> place_graph_writer_;
   Statement map_exists_, insert_robot_, insert_keyframe_, update_detections_, insert_scan_,
       insert_loop_closure_, upsert_ingest_log_;
 

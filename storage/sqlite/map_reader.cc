@@ -1,5 +1,7 @@
 #include "storage/sqlite/map_reader.h"
 
+#include <map>
+
 #include <algorithm>
 #include <utility>
 
@@ -50,8 +52,23 @@ Status MapReader::Prepare() {
       {&load_keyframes_,
        "SELECT robot_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, tracking, "
        "landmark_ids, descriptors FROM keyframes WHERE map_id = ?1 "
-       "ORDER BY robot_id, keyframe_id"},
+       "ORDER BY rowid"},
       {&map_exists_, "SELECT 1 FROM maps WHERE map_id = ?1"},
+      {&list_places_,
+       "SELECT place_id, category, keyframe_count, centroid_x, centroid_y, min_x, min_y, max_x, "
+       "max_y, coalesce(merged_into, 0) FROM places WHERE map_id = ?1 ORDER BY place_id"},
+      {&list_place_semantics_,
+       "SELECT place_id, class_id, count FROM place_semantics WHERE map_id = ?1 "
+       "ORDER BY place_id, count DESC, class_id"},
+      {&list_place_edges_,
+       "SELECT from_id, to_id FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' "
+       "AND to_kind = 'PLACE' ORDER BY edge_id"},
+      {&list_place_robots_,
+       "SELECT DISTINCT place_id, robot_id FROM keyframes WHERE map_id = ?1 "
+       "AND place_id IS NOT NULL ORDER BY place_id, robot_id"},
+      {&load_detections_,
+       "SELECT robot_id, keyframe_id, stamp_ns, detections FROM keyframes WHERE map_id = ?1 "
+       "AND detections IS NOT NULL ORDER BY rowid"},
   };
   for (const auto& [statement, sql] : statements) {
     Result<Statement> prepared = db_->Prepare(sql);
@@ -70,6 +87,11 @@ void MapReader::Close() {
   has_keyframe_ = Statement();
   load_keyframes_ = Statement();
   map_exists_ = Statement();
+  list_places_ = Statement();
+  list_place_semantics_ = Statement();
+  list_place_edges_ = Statement();
+  list_place_robots_ = Statement();
+  load_detections_ = Statement();
   db_.reset();
 }
 
@@ -175,6 +197,87 @@ Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& 
     if (Status s = CheckMapExists(map_id); !s.ok()) return s;
   }
   return keyframes;
+}
+
+Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  if (Status s = CheckMapExists(map_id); !s.ok()) return s;
+  std::vector<core::PlaceInfo> places;
+  std::map<uint64_t, size_t> index;  // place id -> position in places
+  {
+    ResetOnExit reset(list_places_);
+    list_places_.BindText(1, map_id);
+    Status status = ForEachRow(list_places_, [&](Statement& row) {
+      core::PlaceInfo& p = places.emplace_back();
+      p.place_id = row.ColumnUint64(0);
+      p.category = row.ColumnText(1);
+      p.keyframes = static_cast<uint32_t>(row.ColumnInt64(2));
+      p.centroid_x = row.ColumnDouble(3);
+      p.centroid_y = row.ColumnDouble(4);
+      p.min_x = row.ColumnDouble(5);
+      p.min_y = row.ColumnDouble(6);
+      p.max_x = row.ColumnDouble(7);
+      p.max_y = row.ColumnDouble(8);
+      p.merged_into_id = row.ColumnUint64(9);
+      index[p.place_id] = places.size() - 1;
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+  }
+  auto place = [&](uint64_t id) -> core::PlaceInfo* {
+    auto it = index.find(id);
+    return it == index.end() ? nullptr : &places[it->second];
+  };
+  {
+    ResetOnExit reset(list_place_semantics_);
+    list_place_semantics_.BindText(1, map_id);
+    Status status = ForEachRow(list_place_semantics_, [&](Statement& row) {
+      if (core::PlaceInfo* p = place(row.ColumnUint64(0))) {
+        p->objects.emplace_back(static_cast<uint16_t>(row.ColumnInt64(1)),
+                                static_cast<uint32_t>(row.ColumnInt64(2)));
+      }
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+  }
+  {
+    ResetOnExit reset(list_place_edges_);
+    list_place_edges_.BindText(1, map_id);
+    Status status = ForEachRow(list_place_edges_, [&](Statement& row) {
+      const uint64_t a = row.ColumnUint64(0), b = row.ColumnUint64(1);
+      if (core::PlaceInfo* p = place(a)) p->neighbours.push_back(b);
+      if (core::PlaceInfo* p = place(b)) p->neighbours.push_back(a);
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+  }
+  ResetOnExit reset(list_place_robots_);
+  list_place_robots_.BindText(1, map_id);
+  Status status = ForEachRow(list_place_robots_, [&](Statement& row) {
+    if (core::PlaceInfo* p = place(row.ColumnUint64(0))) p->robots.emplace_back(row.ColumnText(1));
+    return Status::Ok();
+  });
+  if (!status.ok()) return status;
+  return places;
+}
+
+Result<std::vector<core::DetectionSet>> MapReader::LoadDetections(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  std::vector<core::DetectionSet> sets;
+  ResetOnExit reset(load_detections_);
+  load_detections_.BindText(1, map_id);
+  Status status = ForEachRow(load_detections_, [&](Statement& row) {
+    core::DetectionSet& d = sets.emplace_back();
+    d.map_id = map_id;
+    d.robot_id = row.ColumnText(0);
+    d.keyframe_id = row.ColumnUint64(1);
+    d.stamp_ns = row.ColumnInt64(2);
+    return DecodeDetections(row.ColumnBlob(3), &d.detections);
+  });
+  if (!status.ok()) return status;
+  return sets;
 }
 
 }  // namespace placegraph::storage::sqlite

@@ -30,6 +30,8 @@ class MapReader {
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id);
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);
+  Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id);
+  Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
   void Close();
@@ -44,6 +46,8 @@ class MapReader {
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
+  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_,
+      load_detections_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -13,10 +13,12 @@
 
 #include "service/core/ingest_messages.h"
 #include "service/core/status.h"
+#include "storage/map_store_interface.h"
 
 namespace placegraph::storage::sqlite {
 
-using Sample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure>;
+using Sample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure,
+                            PlaceGraphUpdate>;
 
 struct QueuedSample {
   Sample sample;

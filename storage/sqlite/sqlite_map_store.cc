@@ -138,6 +138,10 @@ Status SqliteMapStore::EnqueueLoopClosure(core::LoopClosure loop_closure) {
   return Push(std::move(loop_closure));
 }
 
+Status SqliteMapStore::EnqueuePlaceGraphUpdate(PlaceGraphUpdate update) {
+  return Push(std::move(update));
+}
+
 void SqliteMapStore::SetCommitCallback(std::function<void(const CommittedBatch&)> callback) {
   auto shared =
       std::make_shared<const std::function<void(const CommittedBatch&)>>(std::move(callback));
@@ -184,6 +188,14 @@ Result<bool> SqliteMapStore::HasKeyframe(const std::string& map_id, const std::s
 
 Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::string& map_id) {
   return reader_->LoadKeyframes(map_id);
+}
+
+Result<std::vector<core::PlaceInfo>> SqliteMapStore::ListPlaces(const std::string& map_id) {
+  return reader_->ListPlaces(map_id);
+}
+
+Result<std::vector<core::DetectionSet>> SqliteMapStore::LoadDetections(const std::string& map_id) {
+  return reader_->LoadDetections(map_id);
 }
 
 Status SqliteMapStore::Close() {

@@ -43,6 +43,7 @@ class SqliteMapStore final : public MapStoreInterface {
   Status EnqueueDetections(core::DetectionSet detections) override;
   Status EnqueueScan(core::Scan scan) override;
   Status EnqueueLoopClosure(core::LoopClosure loop_closure) override;
+  Status EnqueuePlaceGraphUpdate(PlaceGraphUpdate update) override;
   void SetCommitCallback(std::function<void(const CommittedBatch&)> callback) override;
   // kFailedPrecondition on the writer thread (from the commit callback): it would wait for itself.
   Status Flush() override;
@@ -57,6 +58,8 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id) override;
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;
+  Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id) override;
+  Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;
 

@@ -1,0 +1,94 @@
+// The place layer goes into the store and comes back as the place queries read it.
+#include <gtest/gtest.h>
+
+#include "storage/sqlite/sqlite_map_store.h"
+#include "storage/sqlite/sqlite_map_store_fixture.h"
+
+namespace placegraph::storage::sqlite {
+namespace {
+
+core::Place MakePlace(uint64_t id, double x) {
+  core::Place p;
+  p.id = id;
+  p.centroid = Eigen::Vector2d(x, 1.0);
+  p.extent.extend(Eigen::Vector2d(x - 1, 0));
+  p.extent.extend(Eigen::Vector2d(x + 1, 2));
+  p.keyframes = {{"r1", id}};
+  p.object_counts[56] = 3;  // chairs
+  p.object_counts[62] = 1;  // a tv
+  return p;
+}
+
+TEST_F(SqliteMapStoreTest, PlacesEdgesAndKeyframePlacesComeBack) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 2)).ok());
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.places = {MakePlace(1, 0.0), MakePlace(2, 5.0)};
+  update.edges = {core::PlaceEdge{7, 1, 2, core::EdgeKind::kTraversed, 5.0, 2, false}};
+  update.keyframe_places = {{{"r1", 1}, 1}, {{"r1", 2}, 2}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE(store->Flush().ok());
+
+  auto places = store->ListPlaces("lab");
+  ASSERT_TRUE(places.ok()) << places.status().ToString();
+  ASSERT_EQ(places->size(), 2u);
+  const core::PlaceInfo& first = (*places)[0];
+  EXPECT_EQ(first.place_id, 1u);
+  EXPECT_EQ(first.keyframes, 1u);
+  EXPECT_DOUBLE_EQ(first.max_x, 1.0);
+  ASSERT_EQ(first.objects.size(), 2u);
+  EXPECT_EQ(first.objects[0], (std::pair<uint16_t, uint32_t>{56, 3}));  // most frequent first
+  EXPECT_EQ(first.neighbours, std::vector<uint64_t>{2});
+  EXPECT_EQ(first.robots, std::vector<std::string>{"r1"});
+  auto tail = store->TailKeyframes("lab", "r1", 10);
+  ASSERT_TRUE(tail.ok());
+  EXPECT_EQ((*tail)[1].place_id, 2u);
+  EXPECT_EQ((*store->ListMaps())[0].places, 2u);
+}
+
+TEST_F(SqliteMapStoreTest, MergedPlaceKeepsItsIdAndNamesItsSurvivor) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.places = {MakePlace(1, 0.0), MakePlace(2, 5.0)};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  update.places = {MakePlace(2, 5.0)};
+  update.places[0].merged_into = 1;
+  update.places[0].object_counts = {};  // its objects moved to the survivor
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto places = store->ListPlaces("lab");
+  ASSERT_TRUE(places.ok());
+  ASSERT_EQ(places->size(), 2u);
+  EXPECT_EQ((*places)[1].merged_into_id, 1u);
+  EXPECT_TRUE((*places)[1].objects.empty());
+  EXPECT_EQ((*store->ListMaps())[0].places, 1u);  // live places only
+}
+
+TEST_F(SqliteMapStoreTest, PlacesOfAnUnknownMapAreNotFound) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  EXPECT_EQ(store->ListPlaces("nowhere").status().code(), ErrorCode::kNotFound);
+}
+
+TEST_F(SqliteMapStoreTest, DetectionsLoadForRebuilding) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());
+  core::DetectionSet d;
+  d.map_id = "lab";
+  d.robot_id = "r1";
+  d.keyframe_id = 1;
+  d.detections.resize(2);
+  d.detections[1].class_id = 72;
+  ASSERT_TRUE(store->EnqueueDetections(d).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto loaded = store->LoadDetections("lab");
+  ASSERT_TRUE(loaded.ok());
+  ASSERT_EQ(loaded->size(), 1u);
+  EXPECT_EQ((*loaded)[0].detections.size(), 2u);
+  EXPECT_EQ((*loaded)[0].detections[1].class_id, 72);
+}
+
+}  // namespace
+}  // namespace placegraph::storage::sqlite

@@ -49,10 +49,14 @@ struct PlaceEdge {
 
 // What one input changed, for persistence and map events.
 struct PlaceChange {
-  enum class Kind : uint8_t { kPlaceCreated, kPlaceUpdated, kPlaceMerged, kEdgeCreated, kEdgeUpdated };
+  enum class Kind : uint8_t {
+    kPlaceCreated, kPlaceUpdated, kPlaceMerged, kEdgeCreated, kEdgeUpdated,
+    kKeyframeAssigned,  // an earlier keyframe moved to place `id` (local consistency filtering)
+  };
   Kind kind = Kind::kPlaceUpdated;
   uint64_t id = 0;             // place or edge id
   uint64_t merged_into = 0;    // for kPlaceMerged
+  KeyframeRef keyframe;        // for kKeyframeAssigned
 };
 
 }  // namespace placegraph::core

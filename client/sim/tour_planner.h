@@ -17,8 +17,10 @@ struct TourOptions {
   uint64_t seed = 1;            // starts and the order rooms are visited in
   PathPlannerOptions planner;   // robot radius, smoothing
   int min_goals_per_robot = 2;  // a robot given fewer rooms also visits random reachable points
+  int revisits_per_robot = 3;   // after its own rooms, a robot goes back to this many rooms drawn from all
 
-  // Names the broken rule: num_robots >= 1, min_goals_per_robot >= 0, planner valid.
+  // Names the broken rule: num_robots >= 1, min_goals_per_robot >= 0, revisits_per_robot >= 0,
+  // planner valid.
   Status Validate() const;
 };
 

@@ -3,6 +3,7 @@ placegraph_library(placegraph_ingest
   SOURCES
     ingest_pipeline.cc
     ingest_statistics.cc
+    mapping_worker.cc
     validation.cc
   PUBLIC_LIBS placegraph_core)
 # The store interface is a header of storage/; the implementation is linked by the daemon.

@@ -30,12 +30,14 @@ Status IngestOptions::Validate() const {
 }
 
 IngestPipeline::IngestPipeline(IngestOptions options, storage::MapStoreInterface* store,
-                               RejectSink on_reject, AckSink on_ack, Clock clock)
+                               RejectSink on_reject, AckSink on_ack, Clock clock,
+                               AcceptedSink on_accepted)
     : options_(std::move(options)),
       store_(store),
       on_reject_(std::move(on_reject)),
       on_ack_(std::move(on_ack)),
-      clock_(std::move(clock)) {}
+      clock_(std::move(clock)),
+      on_accepted_(std::move(on_accepted)) {}
 
 Status IngestPipeline::Start() {
   auto maps = store_->ListMaps();
@@ -134,9 +136,16 @@ void IngestPipeline::OnKeyframe(core::Keyframe keyframe) {
                                   std::to_string(state.highest_accepted) +
                                   ", already accepted for this robot"};
         }
-      } else if (Status s = store_->EnqueueKeyframe(std::move(keyframe)); !s.ok()) {
-        refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
       } else {
+        std::optional<core::Keyframe> copy;
+        if (on_accepted_) copy = keyframe;
+        if (Status s = store_->EnqueueKeyframe(std::move(keyframe)); !s.ok()) {
+          refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
+        } else if (copy) {
+          on_accepted_(map_id, std::move(*copy));
+        }
+      }
+      if (!refusal && id > state.highest_accepted) {
         state.highest_accepted = id;
         state.pending.insert(id);
         statistics_.RecordAccepted(key.first, key.second, now);
@@ -159,9 +168,9 @@ void IngestPipeline::SettlePendingDetectionsLocked(const RobotKey& key, uint64_t
          std::get<1>(it->first) == key.second && std::get<2>(it->first) <= accepted_id) {
     const uint64_t kf = std::get<2>(it->first);
     if (kf == accepted_id || KeyframeKnownLocked(key, kf)) {
-      if (!store_->EnqueueDetections(std::move(it->second)).ok()) {
+      if (Status s = EnqueueDetectionsLocked(std::move(it->second)); !s.ok()) {
         rejects->push_back({key.first, key.second, core::SampleKind::kDetections, kf,
-                            core::RejectReason::kOverloaded, "store queue full"});
+                            core::RejectReason::kOverloaded, s.message()});
       }
     } else {
       // The robot moved past this keyframe without it arriving: it never will.
@@ -171,6 +180,15 @@ void IngestPipeline::SettlePendingDetectionsLocked(const RobotKey& key, uint64_t
     }
     it = pending_detections_.erase(it);
   }
+}
+
+Status IngestPipeline::EnqueueDetectionsLocked(core::DetectionSet detections) {
+  std::optional<core::DetectionSet> copy;
+  if (on_accepted_) copy = detections;
+  const std::string map_id = detections.map_id;
+  Status s = store_->EnqueueDetections(std::move(detections));
+  if (s.ok() && copy) on_accepted_(map_id, std::move(*copy));
+  return s;
 }
 
 void IngestPipeline::OnDetections(core::DetectionSet detections) {
@@ -185,7 +203,7 @@ void IngestPipeline::OnDetections(core::DetectionSet detections) {
     const RobotKey key{map_id, robot_id};
     if ((refusal = IntakeRefusalLocked(map_id))) {
     } else if (KeyframeKnownLocked(key, id)) {
-      if (Status s = store_->EnqueueDetections(std::move(detections)); !s.ok()) {
+      if (Status s = EnqueueDetectionsLocked(std::move(detections)); !s.ok()) {
         refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
       }
     } else if (auto it = robots_.find(key); it != robots_.end() && id <= it->second.highest_accepted) {
@@ -217,18 +235,29 @@ void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {
     return Refuse(loop_closure.map_id, loop_closure.robot_id, core::SampleKind::kLoopClosure, id, *r);
   }
   const std::string map_id = loop_closure.map_id, robot_id = loop_closure.robot_id;
-  AcceptUnordered(map_id, robot_id, core::SampleKind::kLoopClosure, id,
-                  [&] { return store_->EnqueueLoopClosure(std::move(loop_closure)); });
+  std::optional<core::LoopClosure> copy;
+  if (on_accepted_) copy = loop_closure;
+  AcceptUnordered(
+      map_id, robot_id, core::SampleKind::kLoopClosure, id,
+      [&] { return store_->EnqueueLoopClosure(std::move(loop_closure)); },
+      [&] {
+        if (copy) on_accepted_(map_id, std::move(*copy));
+      });
 }
 
 void IngestPipeline::AcceptUnordered(const std::string& map_id, const std::string& robot_id,
                                      core::SampleKind kind, uint64_t id,
-                                     const std::function<Status()>& enqueue) {
+                                     const std::function<Status()>& enqueue,
+                                     const std::function<void()>& on_queued) {
   std::optional<Rejection> refusal;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!(refusal = IntakeRefusalLocked(map_id))) {
-      if (Status s = enqueue(); !s.ok()) refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
+      if (Status s = enqueue(); !s.ok()) {
+        refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
+      } else if (on_queued) {
+        on_queued();
+      }
     }
   }
   if (refusal) Refuse(map_id, robot_id, kind, id, *refusal);

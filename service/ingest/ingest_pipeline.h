@@ -17,6 +17,7 @@
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
 #include "service/ingest/ingest_statistics.h"
+#include "service/ingest/mapping_worker.h"
 #include "service/ingest/validation.h"
 #include "storage/map_store_interface.h"
 
@@ -37,10 +38,14 @@ class IngestPipeline {
   using RejectSink = std::function<void(const core::Reject&)>;
   using AckSink = std::function<void(const core::Ack&)>;
   using Clock = std::function<int64_t()>;  // nanoseconds
+  // Gets a copy of every keyframe, detection set and loop closure once queued for the store, in
+  // store order per map (the mapping workers); called with the pipeline's lock held, so it must
+  // only queue.
+  using AcceptedSink = std::function<void(const std::string& map_id, MappingSample sample)>;
 
   // `store` outlives the pipeline. Sinks are called without the pipeline's lock held.
   IngestPipeline(IngestOptions options, storage::MapStoreInterface* store, RejectSink on_reject,
-                 AckSink on_ack, Clock clock);
+                 AckSink on_ack, Clock clock, AcceptedSink on_accepted = nullptr);
 
   // Loads known maps and committed robot progress from the store. Call once before any sample.
   Status Start();
@@ -86,10 +91,13 @@ class IngestPipeline {
   std::optional<Rejection> IntakeRefusalLocked(const std::string& map_id);
   // Scans and loop closures: no order rule, just intake checks and the store queue.
   void AcceptUnordered(const std::string& map_id, const std::string& robot_id, core::SampleKind kind,
-                       uint64_t id, const std::function<Status()>& enqueue);
+                       uint64_t id, const std::function<Status()>& enqueue,
+                       const std::function<void()>& on_queued = nullptr);
   // Whether the robot's keyframe was accepted (queued or stored).
   bool KeyframeKnownLocked(const RobotKey& key, uint64_t keyframe_id);
   core::Ack AckLocked(const RobotKey& key, RobotState& state, int64_t now_ns);
+  // Queues detections for the store, then hands a copy to the mapping sink.
+  Status EnqueueDetectionsLocked(core::DetectionSet detections);
   void SettlePendingDetectionsLocked(const RobotKey& key, uint64_t accepted_id,
                                      std::vector<core::Reject>* rejects);
 
@@ -98,6 +106,7 @@ class IngestPipeline {
   const RejectSink on_reject_;
   const AckSink on_ack_;
   const Clock clock_;
+  const AcceptedSink on_accepted_;
   IngestStatistics statistics_;
 
   mutable std::mutex mutex_;

@@ -1,0 +1,206 @@
+#include "service/ingest/mapping_worker.h"
+
+#include <map>
+#include <set>
+#include <utility>
+
+#include "service/core/log.h"
+
+namespace placegraph::ingest {
+namespace {
+
+constexpr size_t kMaxSamplesPerStep = 256;  // bounds the latency of one commit + events
+
+core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint64_t id,
+                        core::EventKind kind, uint64_t merged_into, std::string detail) {
+  core::MapEvent e;
+  e.map_id = map_id;
+  e.entity = entity;
+  e.entity_id = id;
+  e.kind = kind;
+  e.merged_into_id = merged_into;
+  e.detail = std::move(detail);
+  return e;
+}
+
+}  // namespace
+
+MappingWorker::MappingWorker(std::string map_id,
+                             std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
+                             storage::MapStoreInterface* store, EventSink on_event)
+    : map_id_(std::move(map_id)),
+      segmenter_(std::move(segmenter)),
+      store_(store),
+      on_event_(std::move(on_event)) {}
+
+MappingWorker::~MappingWorker() { Stop(); }
+
+Status MappingWorker::Rebuild() {
+  auto keyframes = store_->LoadKeyframes(map_id_);
+  if (!keyframes.ok()) return keyframes.status();
+  auto detections = store_->LoadDetections(map_id_);
+  if (!detections.ok()) return detections.status();
+  std::map<core::KeyframeRef, core::DetectionSet*> detections_of;
+  for (auto& d : *detections) detections_of[{d.robot_id, d.keyframe_id}] = &d;
+  for (const core::Keyframe& k : *keyframes) {
+    segmenter_->AddKeyframe(k);
+    if (auto it = detections_of.find({k.robot_id, k.keyframe_id}); it != detections_of.end()) {
+      segmenter_->AddDetections(*it->second);
+    }
+  }
+  segmenter_->Flush();
+  // The rebuilt layer replaces what the file held: every place, edge and keyframe place.
+  storage::PlaceGraphUpdate update;
+  update.map_id = map_id_;
+  for (const auto& [id, place] : segmenter_->places()) update.places.push_back(place);
+  for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(edge);
+  for (const core::Keyframe& k : *keyframes) {
+    if (auto place = segmenter_->PlaceOf({k.robot_id, k.keyframe_id})) {
+      update.keyframe_places.emplace_back(core::KeyframeRef{k.robot_id, k.keyframe_id}, *place);
+    }
+  }
+  if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) return s;
+  if (Status s = store_->Flush(); !s.ok()) return s;
+  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size()
+                << " places from " << keyframes->size() << " keyframes";
+  return Status::Ok();
+}
+
+void MappingWorker::Start() {
+  thread_ = std::thread([this] { Run(); });
+}
+
+void MappingWorker::Submit(MappingSample sample) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(std::move(sample));
+    ++submitted_;
+  }
+  wakeup_.notify_one();
+}
+
+void MappingWorker::Stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!thread_.joinable()) return;
+    stopping_ = true;
+  }
+  wakeup_.notify_one();
+  thread_.join();
+}
+
+void MappingWorker::WaitIdle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const uint64_t target = submitted_;
+  idle_.wait(lock, [&] { return processed_ >= target || !thread_.joinable(); });
+}
+
+void MappingWorker::Run() {
+  while (true) {
+    std::vector<MappingSample> batch;
+    bool stopping = false;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wakeup_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      while (!queue_.empty() && batch.size() < kMaxSamplesPerStep) {
+        batch.push_back(std::move(queue_.front()));
+        queue_.pop_front();
+      }
+      stopping = stopping_ && queue_.empty();
+    }
+    std::vector<core::KeyframeRef> added;
+    for (const auto& s : batch) {
+      if (auto* k = std::get_if<core::Keyframe>(&s)) added.push_back({k->robot_id, k->keyframe_id});
+    }
+    std::vector<core::PlaceChange> changes = Apply(batch);
+    if (stopping) {
+      auto flushed = segmenter_->Flush();
+      changes.insert(changes.end(), flushed.begin(), flushed.end());
+    }
+    if (!changes.empty() || !added.empty()) Persist(changes, added);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      processed_ += batch.size();
+    }
+    idle_.notify_all();
+    if (stopping) return;
+  }
+}
+
+std::vector<core::PlaceChange> MappingWorker::Apply(std::vector<MappingSample>& samples) {
+  std::vector<core::PlaceChange> changes;
+  for (MappingSample& sample : samples) {
+    std::vector<core::PlaceChange> c = std::visit(
+        [this](auto& s) {
+          using T = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<T, core::Keyframe>) return segmenter_->AddKeyframe(s);
+          else if constexpr (std::is_same_v<T, core::DetectionSet>) return segmenter_->AddDetections(s);
+          else return segmenter_->AddLoopClosure(s);
+        },
+        sample);
+    changes.insert(changes.end(), c.begin(), c.end());
+  }
+  return changes;
+}
+
+void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
+                            const std::vector<core::KeyframeRef>& added) {
+  using Kind = core::PlaceChange::Kind;
+  std::map<uint64_t, core::EventKind> places, edges;  // one event per entity and step
+  std::set<core::KeyframeRef> moved(added.begin(), added.end());
+  std::map<uint64_t, uint64_t> merged_into;
+  for (const core::PlaceChange& c : changes) {
+    switch (c.kind) {
+      case Kind::kPlaceCreated: places[c.id] = core::EventKind::kCreated; break;
+      case Kind::kPlaceUpdated: places.try_emplace(c.id, core::EventKind::kUpdated); break;
+      case Kind::kPlaceMerged:
+        places[c.id] = core::EventKind::kMerged;
+        places.try_emplace(c.merged_into, core::EventKind::kUpdated);
+        merged_into[c.id] = c.merged_into;
+        break;
+      case Kind::kEdgeCreated: edges[c.id] = core::EventKind::kCreated; break;
+      case Kind::kEdgeUpdated: edges.try_emplace(c.id, core::EventKind::kUpdated); break;
+      case Kind::kKeyframeAssigned: moved.insert(c.keyframe); break;
+    }
+  }
+  storage::PlaceGraphUpdate update;
+  update.map_id = map_id_;
+  for (const auto& [id, kind] : places) {
+    auto it = segmenter_->places().find(id);
+    if (it == segmenter_->places().end()) continue;
+    update.places.push_back(it->second);
+    // A merged place's keyframes now belong to the survivor.
+    if (kind == core::EventKind::kMerged) moved.insert(it->second.keyframes.begin(), it->second.keyframes.end());
+  }
+  for (const auto& [id, kind] : edges) {
+    if (auto it = segmenter_->edges().find(id); it != segmenter_->edges().end()) update.edges.push_back(it->second);
+  }
+  for (const core::KeyframeRef& k : moved) {
+    if (auto place = segmenter_->PlaceOf(k)) update.keyframe_places.emplace_back(k, *place);
+  }
+  if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) {
+    PG_LOG(kError) << "map " << map_id_ << ": place layer not stored: " << s.ToString();
+    return;
+  }
+  if (Status s = store_->Flush(); !s.ok()) {
+    PG_LOG(kError) << "map " << map_id_ << ": place layer commit failed: " << s.ToString();
+    return;
+  }
+  // Events only once committed, so a subscriber never hears of a place the file lacks.
+  for (const auto& [id, kind] : places) {
+    const uint64_t into = kind == core::EventKind::kMerged ? merged_into[id] : 0;
+    std::string detail = "place " + std::to_string(id);
+    if (auto it = segmenter_->places().find(id); it != segmenter_->places().end()) {
+      detail += ": " + std::to_string(it->second.keyframes.size()) + " keyframes";
+    }
+    if (into) detail += ", merged into place " + std::to_string(into);
+    core::MapEvent e = EventFor(map_id_, core::EntityKind::kPlace, id, kind, into, std::move(detail));
+    on_event_(std::move(e));
+  }
+  for (const auto& [id, kind] : edges) {
+    core::MapEvent e = EventFor(map_id_, core::EntityKind::kEdge, id, kind, 0, "edge " + std::to_string(id));
+    on_event_(std::move(e));
+  }
+}
+
+}  // namespace placegraph::ingest

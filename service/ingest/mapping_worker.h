@@ -1,0 +1,71 @@
+// One thread per map: feeds the map's accepted samples to its place segmenter in arrival order,
+// stores what changed, then publishes map events. The daemon owns one per map it serves.
+#ifndef PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_
+#define PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/place_graph.h"
+#include "service/core/service_messages.h"
+#include "service/mapping/place_segmenter_interface.h"
+#include "storage/map_store_interface.h"
+
+namespace placegraph::ingest {
+
+using MappingSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure>;
+
+class MappingWorker {
+ public:
+  using EventSink = std::function<void(core::MapEvent)>;
+
+  // `store` outlives the worker; `on_event` runs on the worker thread after each commit (the
+  // daemon numbers the events).
+  MappingWorker(std::string map_id, std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
+                storage::MapStoreInterface* store, EventSink on_event);
+  ~MappingWorker();  // Stop()s
+
+  // Replays the map's stored keyframes and detections (arrival order) into the segmenter and
+  // stores the resulting place layer; call once before Start. Errors: the store's.
+  Status Rebuild();
+  void Start();
+  // Queues a sample already accepted by ingest (a copy: the store owns the original).
+  void Submit(MappingSample sample);
+  // Processes what is queued, flushes deferred culling, stores it, and joins the thread.
+  void Stop();
+  // Blocks until everything submitted before the call is processed and committed (tests).
+  void WaitIdle();
+
+ private:
+  void Run();
+  // Applies samples to the segmenter; returns the changes they caused.
+  std::vector<core::PlaceChange> Apply(std::vector<MappingSample>& samples);
+  // Stores the state of everything `changes` touched and publishes one event per entity.
+  void Persist(const std::vector<core::PlaceChange>& changes, const std::vector<core::KeyframeRef>& added);
+
+  const std::string map_id_;
+  std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter_;
+  storage::MapStoreInterface* const store_;
+  const EventSink on_event_;
+
+  std::mutex mutex_;
+  std::condition_variable wakeup_;
+  std::condition_variable idle_;
+  std::deque<MappingSample> queue_;
+  uint64_t submitted_ = 0;
+  uint64_t processed_ = 0;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace placegraph::ingest
+
+#endif  // PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_

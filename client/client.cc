@@ -205,6 +205,21 @@ Result<core::MapQueryReply> Client::TailKeyframes(const std::string& map_id,
   return MapQuery(request);
 }
 
+Result<core::MapQueryReply> Client::ListPlaces(const std::string& map_id) {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kListPlaces;
+  request.map_id = map_id;
+  return MapQuery(request);
+}
+
+Result<core::MapQueryReply> Client::GetPlace(const std::string& map_id, uint64_t place_id) {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kGetPlace;
+  request.map_id = map_id;
+  request.entity_id = place_id;
+  return MapQuery(request);
+}
+
 Result<core::LocalizeReply> Client::Localize(const core::LocalizeRequest& request) {
   return UnpackReply<core::LocalizeReply>(transport_->Call(request, options_.request_timeout));
 }

@@ -66,6 +66,8 @@ class Client {
   Result<core::MapQueryReply> CreateMap(const std::string& map_id);
   Result<core::MapQueryReply> TailKeyframes(const std::string& map_id, const std::string& robot_id,
                                             uint32_t limit);
+  Result<core::MapQueryReply> ListPlaces(const std::string& map_id);
+  Result<core::MapQueryReply> GetPlace(const std::string& map_id, uint64_t place_id);
   Result<core::LocalizeReply> Localize(const core::LocalizeRequest& request);
   Result<core::RouteReply> Route(const core::RouteRequest& request);
 

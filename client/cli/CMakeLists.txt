@@ -15,6 +15,9 @@ placegraph_library(placegraph_cli_commands
     keyframes_command.cc
     map_create_command.cc
     maps_command.cc
+    place_command.cc
+    place_format.cc
+    places_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client)
 

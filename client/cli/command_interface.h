@@ -51,6 +51,8 @@ std::unique_ptr<CommandInterface> CreateStatusCommand();
 std::unique_ptr<CommandInterface> CreateMapsCommand();
 std::unique_ptr<CommandInterface> CreateMapCreateCommand();
 std::unique_ptr<CommandInterface> CreateKeyframesCommand();
+std::unique_ptr<CommandInterface> CreatePlacesCommand();
+std::unique_ptr<CommandInterface> CreatePlaceCommand();
 
 }  // namespace placegraph::cli
 

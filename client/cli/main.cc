@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   commands.push_back(placegraph::cli::CreateMapsCommand());
   commands.push_back(placegraph::cli::CreateMapCreateCommand());
   commands.push_back(placegraph::cli::CreateKeyframesCommand());
+  commands.push_back(placegraph::cli::CreatePlacesCommand());
+  commands.push_back(placegraph::cli::CreatePlaceCommand());
   const std::vector<std::string> args(argv + 1, argv + argc);
   return placegraph::cli::RunCommandLine(commands, args, std::cout, std::cerr);
 }

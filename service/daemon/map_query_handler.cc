@@ -37,10 +37,7 @@ core::MapQueryReply MapQueryHandler::Handle(const core::MapQueryRequest& request
     case core::MapQueryKind::kCreateMap: reply = CreateMap(request); break;
     case core::MapQueryKind::kListKeyframes: reply = ListKeyframes(request); break;
     case core::MapQueryKind::kListPlaces: reply = ListPlaces(request); break;
-    case core::MapQueryKind::kGetPlace:
-      reply = Failed(NotFound("place " + std::to_string(request.entity_id) + " not found in map '" +
-                              request.map_id + "'"));
-      break;
+    case core::MapQueryKind::kGetPlace: reply = GetPlace(request); break;
     default: reply = Failed(InvalidArgument("unknown map query kind")); break;
   }
   reply.service_time_ns = WallNowNs();
@@ -91,9 +88,24 @@ core::MapQueryReply MapQueryHandler::ListKeyframes(const core::MapQueryRequest& 
 }
 
 core::MapQueryReply MapQueryHandler::ListPlaces(const core::MapQueryRequest& request) {
-  // Places are filled by the place segmenter; until it runs a known map has none.
-  if (Status s = CheckMapExists(request.map_id); !s.ok()) return Failed(std::move(s));
-  return core::MapQueryReply{};
+  auto places = store_->ListPlaces(request.map_id);
+  if (!places.ok()) return Failed(places.status());
+  core::MapQueryReply reply;
+  reply.places = std::move(places).value();
+  return reply;
+}
+
+core::MapQueryReply MapQueryHandler::GetPlace(const core::MapQueryRequest& request) {
+  core::MapQueryReply all = ListPlaces(request);
+  if (!all.status.ok()) return all;
+  for (core::PlaceInfo& p : all.places) {
+    if (p.place_id != request.entity_id) continue;
+    core::MapQueryReply reply;
+    reply.places.push_back(std::move(p));
+    return reply;
+  }
+  return Failed(NotFound("place " + std::to_string(request.entity_id) + " not found in map '" +
+                         request.map_id + "'"));
 }
 
 }  // namespace placegraph::daemon

@@ -29,6 +29,7 @@ class MapQueryHandler {
   core::MapQueryReply CreateMap(const core::MapQueryRequest& request);
   core::MapQueryReply ListKeyframes(const core::MapQueryRequest& request);
   core::MapQueryReply ListPlaces(const core::MapQueryRequest& request);
+  core::MapQueryReply GetPlace(const core::MapQueryRequest& request);
   // kNotFound unless map_id names a stored map.
   Status CheckMapExists(const std::string& map_id);
 

@@ -1,0 +1,79 @@
+// `placegraph place ID --map M`: one place whole: object histogram, neighbours, robots.
+//
+// --json prints {"map_id": "lab", "place": <place>} as place_format.h writes it.
+
+#include <cstdlib>
+
+#include "client/cli/cell_format.h"
+#include "client/cli/command_interface.h"
+#include "client/cli/json_writer.h"
+#include "client/cli/place_format.h"
+#include "client/cli/table_printer.h"
+
+namespace placegraph::cli {
+namespace {
+
+using Align = TablePrinter::Align;
+
+uint64_t PlaceId(const Flags& flags) { return std::strtoull(flags.positional()[0].c_str(), nullptr, 10); }
+
+class PlaceCommand : public CommandInterface {
+ public:
+  std::string name() const override { return "place"; }
+  std::string synopsis() const override { return "place ID --map M"; }
+  std::string summary() const override { return "one place: object histogram, neighbours, robots"; }
+  std::vector<std::string> positional_names() const override { return {"ID"}; }
+  void DefineFlags(Flags* flags) const override {
+    flags->DefineString("map", "", "M", "map id (required)");
+  }
+  Status CheckArguments(const Flags& flags) const override {
+    if (flags.GetString("map").empty()) return InvalidArgument("place needs --map");
+    const std::string& id = flags.positional()[0];
+    if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
+      return InvalidArgument("place ID must be a number, not '" + id + "'");
+    }
+    return Status::Ok();
+  }
+  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+    return client.GetPlace(flags.GetString("map"), PlaceId(flags));
+  }
+  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+             std::ostream& out) const override {
+    if (reply.places.empty()) return;
+    const core::PlaceInfo& p = reply.places.front();
+    if (json) {
+      JsonWriter w;
+      w.BeginObject().Field("map_id", flags.GetString("map")).Key("place");
+      WritePlaceJson(p, w);
+      w.EndObject();
+      out << w.str() << "\n";
+      return;
+    }
+    out << "place " << p.place_id << " in map " << flags.GetString("map");
+    if (p.merged_into_id) out << " (merged into place " << p.merged_into_id << ")";
+    out << "\n  category   " << (p.category.empty() ? "-" : p.category) << "\n  keyframes  "
+        << p.keyframes << "\n  centroid   (" << FormatFixed(p.centroid_x, 2) << ", "
+        << FormatFixed(p.centroid_y, 2) << ")\n  extent     (" << FormatFixed(p.min_x, 2) << ", "
+        << FormatFixed(p.min_y, 2) << ") .. (" << FormatFixed(p.max_x, 2) << ", "
+        << FormatFixed(p.max_y, 2) << ")\n  neighbours ";
+    for (size_t i = 0; i < p.neighbours.size(); ++i) out << (i ? ", " : "") << p.neighbours[i];
+    out << (p.neighbours.empty() ? "-" : "") << "\n  robots     ";
+    for (size_t i = 0; i < p.robots.size(); ++i) out << (i ? ", " : "") << p.robots[i];
+    out << (p.robots.empty() ? "-" : "") << "\n\n";
+    if (p.objects.empty()) {
+      out << "no objects seen\n";
+      return;
+    }
+    TablePrinter table({{"OBJECT"}, {"CLASS", Align::kRight}, {"COUNT", Align::kRight}});
+    for (const auto& [class_id, n] : p.objects) {
+      table.AddRow({ObjectClassName(class_id), std::to_string(class_id), std::to_string(n)});
+    }
+    table.Print(out);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<CommandInterface> CreatePlaceCommand() { return std::make_unique<PlaceCommand>(); }
+
+}  // namespace placegraph::cli

@@ -1,0 +1,49 @@
+#include "client/cli/place_format.h"
+
+#include "client/sim/coco_classes.h"
+
+namespace placegraph::cli {
+
+std::string ObjectClassName(uint16_t class_id) {
+  if (class_id < sim::kCocoClassNames.size()) return std::string(sim::kCocoClassNames[class_id]);
+  return "class " + std::to_string(class_id);
+}
+
+std::string TopObjects(const core::PlaceInfo& place, size_t count) {
+  std::string text;
+  for (size_t i = 0; i < place.objects.size() && i < count; ++i) {
+    if (!text.empty()) text += ", ";
+    text += ObjectClassName(place.objects[i].first) + " x" + std::to_string(place.objects[i].second);
+  }
+  return text.empty() ? "-" : text;
+}
+
+void WritePlaceJson(const core::PlaceInfo& place, JsonWriter& json) {
+  json.BeginObject()
+      .Field("place_id", place.place_id)
+      .Field("category", place.category)
+      .Field("keyframes", static_cast<uint64_t>(place.keyframes))
+      .Field("centroid_x", place.centroid_x)
+      .Field("centroid_y", place.centroid_y)
+      .Field("min_x", place.min_x)
+      .Field("min_y", place.min_y)
+      .Field("max_x", place.max_x)
+      .Field("max_y", place.max_y)
+      .Field("merged_into", place.merged_into_id)
+      .Key("objects")
+      .BeginArray();
+  for (const auto& [class_id, n] : place.objects) {
+    json.BeginObject()
+        .Field("class_id", static_cast<uint64_t>(class_id))
+        .Field("name", ObjectClassName(class_id))
+        .Field("count", static_cast<uint64_t>(n))
+        .EndObject();
+  }
+  json.EndArray().Key("neighbours").BeginArray();
+  for (uint64_t n : place.neighbours) json.Uint(n);
+  json.EndArray().Key("robots").BeginArray();
+  for (const std::string& r : place.robots) json.String(r);
+  json.EndArray().EndObject();
+}
+
+}  // namespace placegraph::cli

@@ -27,14 +27,42 @@ core::RouteReply RoutingUnavailable() {
 
 }  // namespace
 
-Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonOptions& options) {
+Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonOptions& options,
+                                              SegmenterFactory make_segmenter) {
   if (Status s = options.Validate(); !s.ok()) return s;
-  std::unique_ptr<Daemon> daemon(new Daemon(options));
+  std::unique_ptr<Daemon> daemon(new Daemon(options, std::move(make_segmenter)));
   if (Status s = daemon->Init(); !s.ok()) return s;
   return daemon;
 }
 
-Daemon::Daemon(DaemonOptions options) : options_(std::move(options)) {}
+Daemon::Daemon(DaemonOptions options, SegmenterFactory make_segmenter)
+    : options_(std::move(options)), make_segmenter_(std::move(make_segmenter)) {}
+
+Status Daemon::StartMappingWorkers() {
+  if (!make_segmenter_) return Status::Ok();
+  auto maps = store_->ListMaps();
+  if (!maps.ok()) return maps.status();
+  for (const core::MapInfo& m : *maps) {
+    auto worker = std::make_unique<ingest::MappingWorker>(
+        m.map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); });
+    if (Status s = worker->Rebuild(); !s.ok()) return s;
+    worker->Start();
+    std::lock_guard<std::mutex> lock(workers_mutex_);
+    workers_[m.map_id] = std::move(worker);
+  }
+  return Status::Ok();
+}
+
+ingest::MappingWorker* Daemon::WorkerFor(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(workers_mutex_);
+  auto& worker = workers_[map_id];
+  if (!worker) {
+    worker = std::make_unique<ingest::MappingWorker>(
+        map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); });
+    worker->Start();
+  }
+  return worker.get();
+}
 
 Daemon::~Daemon() { Shutdown(); }
 
@@ -56,10 +84,16 @@ Status Daemon::Init() {
       [this](const core::Ack& a) {
         if (Status s = transport_->Publish(a); !s.ok()) PG_LOG(kWarning) << "ack: " << s.ToString();
       },
-      SteadyNowNs);
+      SteadyNowNs,
+      make_segmenter_ ? ingest::IngestPipeline::AcceptedSink(
+                            [this](const std::string& map_id, ingest::MappingSample sample) {
+                              WorkerFor(map_id)->Submit(std::move(sample));
+                            })
+                      : nullptr);
   store_->SetCommitCallback(
       [this](const storage::CommittedBatch& batch) { pipeline_->OnCommitted(batch); });
   if (Status s = pipeline_->Start(); !s.ok()) return s;
+  if (Status s = StartMappingWorkers(); !s.ok()) return s;
 
   map_queries_ = std::make_unique<MapQueryHandler>(
       store_.get(), pipeline_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
@@ -129,6 +163,11 @@ Status Daemon::Shutdown() {
   if (pipeline_) pipeline_->StopIntake();
   running_ = false;
   if (ticker_.joinable()) ticker_.join();
+  {
+    // Each worker maps what it holds and stores it before the store closes.
+    std::lock_guard<std::mutex> lock(workers_mutex_);
+    for (auto& [map_id, worker] : workers_) worker->Stop();
+  }
   if (store_) {
     // Commit callbacks still publish their acks: the transport is alive until after this.
     result = store_->Flush();
@@ -138,6 +177,7 @@ Status Daemon::Shutdown() {
   // Give the last acks a moment on the wire before the writers go away.
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   transport_.reset();
+  workers_.clear();
   map_queries_.reset();
   pipeline_.reset();
   store_.reset();

@@ -4,6 +4,7 @@
 #define PLACEGRAPH_SERVICE_DAEMON_DAEMON_H_
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <map>
@@ -12,6 +13,8 @@
 #include "service/daemon/daemon_options.h"
 #include "service/daemon/map_query_handler.h"
 #include "service/ingest/ingest_pipeline.h"
+#include "service/ingest/mapping_worker.h"
+#include "service/mapping/place_segmenter_interface.h"
 #include "service/transport/transport_interface.h"
 #include "storage/map_store_interface.h"
 
@@ -21,14 +24,21 @@ class Daemon {
  public:
   // Opens the store, creates the transport and starts serving. Errors: the store's or the
   // transport's (a database of a newer schema, a DDS profile that is not loopback-only, ...).
-  static Result<std::unique_ptr<Daemon>> Start(const DaemonOptions& options);
+  // `make_segmenter` makes the place segmenter of each map (null: keyframes are stored only).
+  using SegmenterFactory = std::function<std::unique_ptr<mapping::PlaceSegmenterInterface>()>;
+  static Result<std::unique_ptr<Daemon>> Start(const DaemonOptions& options,
+                                               SegmenterFactory make_segmenter = nullptr);
   ~Daemon();
 
   // Stops intake, commits everything accepted, acknowledges it, and closes. Idempotent.
   Status Shutdown();
 
  private:
-  explicit Daemon(DaemonOptions options);
+  Daemon(DaemonOptions options, SegmenterFactory make_segmenter);
+  // Starts a worker for every stored map, rebuilding its place layer.
+  Status StartMappingWorkers();
+  // The worker of a map, made on first use (maps created while running start empty).
+  ingest::MappingWorker* WorkerFor(const std::string& map_id);
   Status Init();
   void PublishEvent(core::MapEvent event);
   void TickLoop();
@@ -38,6 +48,9 @@ class Daemon {
   std::unique_ptr<transport::TransportInterface> transport_;
   std::unique_ptr<ingest::IngestPipeline> pipeline_;
   std::unique_ptr<MapQueryHandler> map_queries_;
+  SegmenterFactory make_segmenter_;
+  std::mutex workers_mutex_;
+  std::map<std::string, std::unique_ptr<ingest::MappingWorker>> workers_;
   std::mutex events_mutex_;
   std::map<std::string, uint64_t> event_sequence_;  // per map
   std::atomic<bool> running_{false};

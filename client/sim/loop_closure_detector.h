@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "client/sim/rng.h"
@@ -34,8 +35,9 @@ class LoopClosureDetector {
   explicit LoopClosureDetector(const LoopClosureOptions& options);
 
   // Considers keyframe `keyframe_id` of robot `robot` (index) at the true pose, then
-  // remembers it. Returns the matched (robot index, keyframe id, true pose) when a loop closure
-  // is reported. Keyframes must come in fleet order.
+  // remembers it. A re-entry is the nearest remembered keyframe in the same room within the
+  // radius and yaw limits (not the robot's own recent ones), outside the robot's cooldown;
+  // it is reported with probability `recall` and returns the match. Fleet order in, please.
   struct Match {
     size_t robot = 0;
     uint64_t keyframe_id = 0;
@@ -52,10 +54,13 @@ class LoopClosureDetector {
     uint32_t room_label;
     core::Pose pose;
   };
+  static int64_t BucketKey(int64_t bx, int64_t by) { return bx * 1'000'003 + by; }
+
   LoopClosureOptions options_;
   std::vector<Seen> seen_;
+  std::unordered_map<int64_t, std::vector<size_t>> buckets_;  // seen_ indices per match_radius square
   std::vector<uint64_t> counts_;          // keyframes observed per robot
-  std::vector<uint64_t> last_closure_;    // sequence of the robot's last loop closure (+1; 0: none)
+  std::vector<uint64_t> last_reentry_;    // the robot's sequence at its last re-entry, + 1 (0: none)
 };
 
 // The pose of `current` in the frame of `matched`: what a loop closure reports.

@@ -17,7 +17,7 @@ struct SlamErrorOptions {
   double drift_yaw_deg_per_sqrt_m = 0.0;  // random-walk heading drift per sqrt(metre) driven
   double noise_xy_m = 0.0;                // white position noise per keyframe (std dev)
   double noise_yaw_deg = 0.0;             // white heading noise per keyframe (std dev)
-  bool loop_closure_resets_drift = true;  // a loop closure (and a relocalization) zeroes the drift
+  bool loop_closure_resets_drift = true;  // a loop closure zeroes the drift (a relocalization always does)
   double landmark_dropout = 0.0;          // chance each visible landmark is missing from a keyframe
   double descriptor_bit_flip = 0.0;       // chance each descriptor bit is flipped on observation
   double lost_probability = 0.0;          // chance per keyframe that tracking is lost after it
@@ -37,7 +37,8 @@ class PoseErrorModel {
 
   // The estimate SLAM reports for `true_pose` after driving `driven_m` since the last call.
   core::Pose Estimate(const core::Pose& true_pose, double driven_m);
-  // Drift back to zero (a loop closure or relocalization), when the options say so.
+  // Drift back to zero: SimulateRun calls it on relocalization, and on a loop closure when
+  // loop_closure_resets_drift.
   void Reset();
 
  private:

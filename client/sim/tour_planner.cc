@@ -11,6 +11,7 @@ namespace {
 constexpr uint64_t kStartStream = 1;
 constexpr uint64_t kOrderStream = 2;
 constexpr uint64_t kPaddingStream = 3;
+constexpr uint64_t kRevisitStream = 4;
 
 // Cell indices of the largest 4-connected traversable region (8-connected moves without
 // corner cutting reach exactly these), lowest first index on ties, ascending.
@@ -79,6 +80,7 @@ std::vector<std::pair<uint32_t, size_t>> RoomGoals(const World& world, const std
 Status TourOptions::Validate() const {
   if (num_robots < 1) return InvalidArgument("num_robots must be >= 1");
   if (min_goals_per_robot < 0) return InvalidArgument("min_goals_per_robot must be >= 0");
+  if (revisits_per_robot < 0) return InvalidArgument("revisits_per_robot must be >= 0");
   return planner.Validate();
 }
 
@@ -107,6 +109,7 @@ Result<TourPlan> PlanTours(const World& world, const TourOptions& options) {
   Rng start_rng = root.Fork(kStartStream);
   Rng order_rng = root.Fork(kOrderStream);
   Rng padding_rng = root.Fork(kPaddingStream);
+  Rng revisit_rng = root.Fork(kRevisitStream);
   order_rng.Shuffle(goals);
   plan.tours.resize(static_cast<size_t>(options.num_robots));
   for (Tour& tour : plan.tours) tour.start = g.CellToWorld(g.CellAt(random_cell(start_rng)));
@@ -120,6 +123,14 @@ Result<TourPlan> PlanTours(const World& world, const TourOptions& options) {
       const size_t cell = random_cell(padding_rng);
       tour.goals.push_back(g.CellToWorld(g.CellAt(cell)));
       tour.goal_labels.push_back(world.labels.labels()[cell]);
+    }
+    // Revisits come from every robot's rooms, so robots also enter places others made.
+    for (int k = 0; k < options.revisits_per_robot && !goals.empty(); ++k) {
+      const auto& [label, cell] =
+          goals[static_cast<size_t>(revisit_rng.UniformInt(0, static_cast<int64_t>(goals.size()) - 1))];
+      if (!tour.goal_labels.empty() && tour.goal_labels.back() == label) continue;  // already there
+      tour.goals.push_back(g.CellToWorld(g.CellAt(cell)));
+      tour.goal_labels.push_back(label);
     }
     tour.path.assign(1, tour.start);
     for (const Eigen::Vector2d& goal : tour.goals) {

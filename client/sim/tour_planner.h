@@ -38,7 +38,8 @@ struct TourPlan {
 
 // Robots start in the largest connected traversable region (for the planner's radius);
 // each room's goal is its traversable cell there nearest to the room's centroid. Rooms
-// are shuffled and dealt round-robin. FAILED_PRECONDITION when there is no traversable
+// are shuffled and dealt round-robin; then each robot revisits revisits_per_robot rooms
+// drawn from all of them (a draw equal to its last goal is skipped). FAILED_PRECONDITION when there is no traversable
 // cell at all; INVALID_ARGUMENT for invalid options.
 Result<TourPlan> PlanTours(const World& world, const TourOptions& options);
 

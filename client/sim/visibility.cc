@@ -28,7 +28,7 @@ VisibilityIndex::VisibilityIndex(const OccupancyGrid& grid, const std::vector<La
   }
 }
 
-bool VisibilityIndex::LineIsFree(CellIndex from, CellIndex to) const {
+bool LineOfSight(const OccupancyGrid& grid, CellIndex from, CellIndex to) {
   int x = from.x;
   int y = from.y;
   const int dx = std::abs(to.x - x);
@@ -37,7 +37,7 @@ bool VisibilityIndex::LineIsFree(CellIndex from, CellIndex to) const {
   const int sy = y < to.y ? 1 : -1;
   int err = dx + dy;
   while (true) {
-    if (!grid_.IsFree({x, y})) return false;
+    if (!grid.IsFree({x, y})) return false;
     if (x == to.x && y == to.y) return true;
     const int e2 = 2 * err;
     if (e2 >= dy) {
@@ -67,7 +67,7 @@ std::vector<uint64_t> VisibilityIndex::Visible(const Eigen::Vector2d& position) 
       for (const uint32_t i : buckets_[static_cast<size_t>(by) * static_cast<size_t>(buckets_x_) + static_cast<size_t>(bx)]) {
         const Landmark& l = landmarks_[i];
         if ((l.position - position).squaredNorm() > range * range) continue;
-        if (LineIsFree(robot, l.anchor)) ids.push_back(l.id);
+        if (LineOfSight(grid_, robot, l.anchor)) ids.push_back(l.id);
       }
     }
   }

@@ -20,6 +20,10 @@ struct VisibilityOptions {
   Status Validate() const;
 };
 
+// True when every cell of the Bresenham line from `from` to `to` (both included) is free.
+// The landmark index and the object detector share this sight rule.
+bool LineOfSight(const OccupancyGrid& grid, CellIndex from, CellIndex to);
+
 class VisibilityIndex {
  public:
   // Keeps references to `grid` and `landmarks`: both must outlive the index. Options must be valid.
@@ -33,8 +37,6 @@ class VisibilityIndex {
   std::vector<uint64_t> Visible(const Eigen::Vector2d& position) const;
 
  private:
-  bool LineIsFree(CellIndex from, CellIndex to) const;
-
   const OccupancyGrid& grid_;
   const std::vector<Landmark>& landmarks_;
   VisibilityOptions options_;

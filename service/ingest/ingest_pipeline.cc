@@ -1,5 +1,6 @@
 #include "service/ingest/ingest_pipeline.h"
 
+#include <chrono>
 #include <tuple>
 #include <utility>
 
@@ -330,7 +331,14 @@ core::MapQueryReply IngestPipeline::StatusReply() const {
     r.keyframes_stored = state.stored;
     r.last_keyframe_id = state.last_committed;
   }
-  for (auto& [key, r] : merged) reply.robots.push_back(std::move(r));
+  // The pipeline's clock is monotonic; clients want wall time.
+  const int64_t wall_now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+  for (auto& [key, r] : merged) {
+    if (r.last_seen_ns != 0) r.last_seen_ns = wall_now - (now - r.last_seen_ns);
+    reply.robots.push_back(std::move(r));
+  }
   return reply;
 }
 

@@ -5,3 +5,4 @@ placegraph_library(placegraph_client
 
 add_subdirectory(cli)
 add_subdirectory(sim)
+add_subdirectory(eval)

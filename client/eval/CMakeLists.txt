@@ -1,0 +1,44 @@
+# placegraph-eval: scores place segmentation against ground-truth rooms (360ST-Mapping Table I) on
+# simulated runs, in-process or through a real placegraphd, and on maps a running daemon keeps.
+# It starts placegraphd as a child the way the benchmarks do (placegraph_child_process, tests/testing).
+if(NOT (PLACEGRAPH_BUILD_TESTS OR PLACEGRAPH_BUILD_BENCH))
+  return()  # tests/testing, which holds placegraph_child_process, is not configured
+endif()
+
+placegraph_library(placegraph_eval
+  SOURCES
+    all_command.cc
+    daemon_map_reader.cc
+    default_segmenter.cc
+    daemon_mapping.cc
+    eval_run.cc
+    mapped_run.cc
+    offline_mapping.cc
+    place_evaluation.cc
+    place_render.cc
+    place_scorer.cc
+    places_command.cc
+    plan_folder.cc
+    pose_truth.cc
+    run_flags.cc
+    score_command.cc
+    score_summary.cc
+    score_table.cc
+    segmenter_factory.cc
+  PUBLIC_LIBS placegraph_sim placegraph_client placegraph_cli_lib
+  PRIVATE_LIBS placegraph_child_process opencv_core opencv_imgproc opencv_imgcodecs)
+target_compile_definitions(placegraph_eval PRIVATE
+  PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
+  PLACEGRAPH_EVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(placegraph-eval main.cc)
+target_compile_features(placegraph-eval PRIVATE cxx_std_20)
+target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
+
+# Unit tests, one program per component, all labelled "eval".
+foreach(component place_scorer score_summary plan_folder pose_truth place_render)
+  placegraph_add_test(placegraph_eval_${component}_test
+    SOURCES ${component}_test.cc
+    LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+    LABELS eval)
+endforeach()

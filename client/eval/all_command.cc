@@ -1,0 +1,143 @@
+// `placegraph-eval all`: `places` on every floor plan of a folder, one table row per plan (means
+// over the seeds) and the mean over plans.
+//
+// The last line is one JSON object:
+//   {"floorplans": "../shared/data/floorplans", "robots": 3, "repeat": 5, "seed": 1, "ablate": "none",
+//    "plans": [{"plan": "Freiburg52_scan", "tp": ..., "tp_std": ..., ..., "rr_std": ...,
+//               "keyframes": ..., "ms_per_keyframe": ...}, ...],
+//    "failed": [{"plan": ..., "error": ...}],
+//    "mean": {"tp": ..., "tp_std": ..., ...},   // over plans; _std is the spread between plans
+//    "min_precision": 0.71, "min_precision_plan": "lab_intel"}
+// With the default folder absent (../shared is not everywhere) it prints why and
+// {"skipped": "..."}, exit 0; a folder given with --floorplans must exist.
+#include <limits>
+
+#include "client/cli/json_writer.h"
+#include "client/eval/eval_commands.h"
+#include "client/eval/place_evaluation.h"
+#include "client/eval/plan_folder.h"
+#include "client/eval/run_flags.h"
+#include "client/eval/score_table.h"
+
+namespace placegraph::eval {
+namespace {
+
+constexpr char kUsage[] = "usage: placegraph-eval all [--floorplans DIR] [flags]\n";
+
+struct PlanOutcome {
+  PlanFiles plan;
+  Result<PlaceEvaluation> evaluation = Internal("not run");
+};
+
+void WriteJson(const std::filesystem::path& dir, const PlaceEvaluationOptions& options,
+               const std::vector<PlanOutcome>& outcomes, std::ostream& out) {
+  cli::JsonWriter json;
+  json.BeginObject()
+      .Field("floorplans", dir.string())
+      .Field("robots", options.robots)
+      .Field("repeat", options.repeat)
+      .Field("seed", options.seed)
+      .Field("ablate", std::string(AblationName(options.ablation)));
+  std::vector<ScoreSummary> summaries;
+  double min_precision = std::numeric_limits<double>::infinity();
+  std::string min_precision_plan;
+  json.Key("plans").BeginArray();
+  for (const PlanOutcome& o : outcomes) {
+    if (!o.evaluation.ok()) continue;
+    PlaceEvaluationOptions plan_options = options;
+    plan_options.plan = o.plan;
+    json.BeginObject();
+    WritePlaceEvaluation(plan_options, *o.evaluation, json);
+    json.EndObject();
+    summaries.push_back(o.evaluation->summary);
+    if (o.evaluation->summary.precision.mean < min_precision) {
+      min_precision = o.evaluation->summary.precision.mean;
+      min_precision_plan = o.evaluation->plan;
+    }
+  }
+  json.EndArray().Key("failed").BeginArray();
+  for (const PlanOutcome& o : outcomes) {
+    if (o.evaluation.ok()) continue;
+    json.BeginObject()
+        .Field("plan", o.plan.floorplan.stem().string())
+        .Field("error", o.evaluation.status().ToString())
+        .EndObject();
+  }
+  json.EndArray().Key("mean").BeginObject();
+  WriteSummaryFields(SummarizeMeans(summaries), json);
+  json.EndObject();
+  if (summaries.empty()) {
+    json.Key("min_precision").Null().Field("min_precision_plan", "");
+  } else {
+    json.Field("min_precision", min_precision).Field("min_precision_plan", min_precision_plan);
+  }
+  out << json.EndObject().str() << "\n";
+}
+
+}  // namespace
+
+int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
+                  std::ostream& err) {
+  cli::Flags flags;
+  flags.DefineString("floorplans", "", "DIR", "folder of plans (default: the shared benchmark plans)");
+  flags.DefineString("png-dir", "", "DIR", "draw each plan's first run as DIR/<plan>.png");
+  DefineRunFlags(flags);
+  PlaceEvaluationOptions options;
+  Status parsed = flags.Parse(args);
+  if (parsed.ok() && flags.GetBool("help")) {
+    out << kUsage << flags.Describe();
+    return kExitOk;
+  }
+  if (parsed.ok()) parsed = ReadRunFlags(flags, options);
+  if (!parsed.ok()) {
+    err << "placegraph-eval all: " << parsed.message() << "\n\n" << kUsage << flags.Describe();
+    return kExitUsage;
+  }
+  const bool default_dir = flags.GetString("floorplans").empty();
+  const std::filesystem::path dir =
+      default_dir ? DefaultFloorplansDir() : std::filesystem::path(flags.GetString("floorplans"));
+  auto plans = ListPlans(dir, options.plan.resolution);
+  if (!plans.ok() && default_dir) {
+    const std::string why = "no benchmark floor plans: " + plans.status().message() + "; skipped";
+    if (!flags.GetBool("json")) out << "placegraph-eval all: " << why << "\n";
+    out << cli::JsonWriter().BeginObject().Field("skipped", why).EndObject().str() << "\n";
+    return kExitOk;
+  }
+  if (!plans.ok()) {
+    err << "placegraph-eval all: " << plans.status().ToString() << "\n";
+    return kExitFailed;
+  }
+
+  std::vector<PlanOutcome> outcomes;
+  for (const PlanFiles& plan : *plans) {
+    PlaceEvaluationOptions plan_options = options;
+    plan_options.plan = plan;
+    if (!flags.GetString("png-dir").empty()) {
+      plan_options.png = std::filesystem::path(flags.GetString("png-dir")) / plan.floorplan.filename();
+    }
+    outcomes.push_back({plan, EvaluatePlaces(plan_options, segmenters)});
+    if (!outcomes.back().evaluation.ok()) {
+      err << "placegraph-eval all: " << plan.floorplan.string() << ": " << outcomes.back().evaluation.status().ToString()
+          << "\n";
+    }
+  }
+  bool failed = false;
+  if (!flags.GetBool("json")) {
+    out << dir.string() << ": " << plans->size() << " plans, " << options.robots << " robots, " << options.repeat
+        << " run(s) each from seed " << options.seed << ", ablate " << AblationName(options.ablation) << "\n";
+    ScoreTable table("PLAN");
+    std::vector<ScoreSummary> summaries;
+    for (const PlanOutcome& o : outcomes) {
+      if (!o.evaluation.ok()) continue;
+      table.AddRow(o.evaluation->plan, o.evaluation->summary);
+      summaries.push_back(o.evaluation->summary);
+    }
+    table.AddRow("mean", SummarizeMeans(summaries));
+    table.Print(out);
+  }
+  for (const PlanOutcome& o : outcomes) failed = failed || !o.evaluation.ok();
+  WriteJson(dir, options, outcomes, out);
+  return failed ? kExitFailed : kExitOk;
+}
+
+}  // namespace placegraph::eval

@@ -1,0 +1,167 @@
+#include "client/eval/daemon_mapping.h"
+
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <variant>
+
+#include "tests/testing/child_process.h"
+
+namespace placegraph::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Makes sure every participant this process and its child start loads the loopback profile.
+void UseLoopbackProfile() {
+  if (std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE") == nullptr) {
+    setenv("FASTRTPS_DEFAULT_PROFILES_FILE", PLACEGRAPH_LOOPBACK_PROFILE, 1);
+  }
+  setenv("PLACEGRAPH_LOOPBACK_ONLY", "1", 1);
+}
+
+Result<std::filesystem::path> MakeWorkDir() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "placegraph-eval-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr) return Internal("cannot create a temporary folder under " + pattern);
+  return std::filesystem::path(pattern);
+}
+
+Status Publish(Client& client, const RunSample& sample) {
+  return std::visit(
+      [&](const auto& s) -> Status {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, core::Keyframe>) return client.PublishKeyframe(s);
+        if constexpr (std::is_same_v<T, core::DetectionSet>) return client.PublishDetections(s);
+        if constexpr (std::is_same_v<T, core::LoopClosure>) return client.PublishLoopClosure(s);
+      },
+      sample);
+}
+
+Status WaitUntilServing(Client& client, testing::ChildProcess& daemon, std::chrono::seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    if (!daemon.Running()) return Unavailable("placegraphd exited at start: " + daemon.Stderr());
+    if (client.GetStatus().ok()) return Status::Ok();
+  }
+  return Timeout("placegraphd did not answer a status query within " + std::to_string(timeout.count()) + " s");
+}
+
+// Reads the map until its keyframe places stop changing for options.settle: the daemon segments
+// after commit and culls when idle, so the acknowledgement alone does not mean the map is final.
+Result<DaemonMap> ReadSettledMap(Client& client, const std::string& map_id, const DaemonRunOptions& options) {
+  const auto deadline = Clock::now() + options.settle_timeout;
+  auto last = ReadDaemonMap(client, map_id);
+  if (!last.ok()) return last;
+  auto stable_since = Clock::now();
+  while (Clock::now() - stable_since < options.settle) {
+    if (Clock::now() > deadline) {
+      return Timeout("the places of map '" + map_id + "' still changed after " +
+                     std::to_string(options.settle_timeout.count()) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    auto next = ReadDaemonMap(client, map_id);
+    if (!next.ok()) return next;
+    if (next->map.place_of != last->map.place_of || next->map.edges != last->map.edges) {
+      stable_since = Clock::now();
+    }
+    last = std::move(next);
+  }
+  return last;
+}
+
+Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& options,
+                                 testing::ChildProcess& daemon) {
+  ClientOptions client_options;
+  client_options.domain_id = options.domain;
+  client_options.require_loopback = true;
+  client_options.request_timeout = std::chrono::milliseconds(1000);
+  client_options.participant_name = "placegraph-eval";
+  auto client = Client::Create(client_options);
+  if (!client.ok()) return client.status();
+  if (Status s = WaitUntilServing(**client, daemon, options.start_timeout); !s.ok()) return s;
+  if (auto created = (*client)->CreateMap(run.map_id); !created.ok()) return created.status();
+
+  for (const RunSample& sample : run.samples) {
+    if (Status s = Publish(**client, sample); !s.ok()) return s;
+  }
+  if (Status s = (*client)->WaitForAcks(options.ack_timeout); !s.ok()) return s;
+  for (const core::Reject& reject : (*client)->Rejects()) {
+    if (reject.map_id == run.map_id) {
+      return FailedPrecondition("placegraphd rejected a sample of " + reject.robot_id + ": " + reject.message);
+    }
+  }
+  auto map = ReadSettledMap(**client, run.map_id, options);
+  if (!map.ok()) return map;
+  if (map->keyframes.size() != run.keyframe_order.size()) {
+    return Internal("placegraphd lists " + std::to_string(map->keyframes.size()) + " keyframes of map '" +
+                    run.map_id + "', the run has " + std::to_string(run.keyframe_order.size()));
+  }
+  return map;
+}
+
+}  // namespace
+
+Status DaemonRunOptions::Validate() const {
+  if (placegraphd.empty() || !std::filesystem::exists(placegraphd)) {
+    return InvalidArgument("placegraphd binary not found: '" + placegraphd.string() + "'");
+  }
+  if (domain < 0 || domain > 232) return InvalidArgument("domain must be in [0, 232]");
+  if (start_timeout.count() <= 0 || ack_timeout.count() <= 0 || settle.count() <= 0 ||
+      settle_timeout.count() <= 0) {
+    return InvalidArgument("every daemon run timeout must be > 0");
+  }
+  return Status::Ok();
+}
+
+Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  UseLoopbackProfile();
+  auto dir = MakeWorkDir();
+  if (!dir.ok()) return dir.status();
+  Result<DaemonMap> map = Internal("not run");
+  std::optional<int> exit_code;
+  {
+    testing::ChildProcess daemon({options.placegraphd.string(), "--db", (*dir / "map.db").string(), "--domain",
+                                  std::to_string(options.domain), "--loopback-only"},
+                                 (*dir / "placegraphd").string());
+    map = PublishAndRead(run, options, daemon);
+    daemon.Signal(SIGTERM);
+    exit_code = daemon.Wait(std::chrono::seconds(20));
+  }  // the destructor kills a daemon that did not stop
+  if (map.ok() && exit_code != 0) {
+    map = Internal("placegraphd did not stop cleanly (exit " + (exit_code ? std::to_string(*exit_code) : "none") +
+                   "); its log is in " + dir->string());
+  }
+  if (!map.ok()) {
+    // Keep the daemon's log for whoever reads the error.
+    return Status(map.status().code(), map.status().message() + " (daemon log in " + dir->string() + ")");
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(*dir, ignored);
+  return map;
+}
+
+std::filesystem::path DefaultPlacegraphdPath() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto beside = self.parent_path() / ".." / ".." / "service" / "daemon" / "placegraphd";
+    if (std::filesystem::exists(beside)) return beside.lexically_normal();
+  }
+  if (const char* path = std::getenv("PATH")) {
+    std::stringstream dirs(path);
+    for (std::string d; std::getline(dirs, d, ':');) {
+      const auto candidate = std::filesystem::path(d) / "placegraphd";
+      if (!d.empty() && access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+  }
+  return {};
+}
+
+}  // namespace placegraph::eval

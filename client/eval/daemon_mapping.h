@@ -1,0 +1,41 @@
+// Runs a run through a real placegraphd over DDS: starts the daemon as a child process on a
+// temporary database and its own domain, publishes every sample, waits for acks, reads the map.
+#ifndef PLACEGRAPH_CLIENT_EVAL_DAEMON_MAPPING_H_
+#define PLACEGRAPH_CLIENT_EVAL_DAEMON_MAPPING_H_
+
+#include <chrono>
+#include <filesystem>
+
+#include "client/eval/daemon_map_reader.h"
+#include "client/eval/eval_run.h"
+#include "service/core/status.h"
+
+namespace placegraph::eval {
+
+struct DaemonRunOptions {
+  std::filesystem::path placegraphd;            // the daemon binary (DefaultPlacegraphdPath())
+  int domain = 77;                              // DDS domain of the private daemon, not a fleet's
+  std::chrono::seconds start_timeout{20};       // until the daemon answers a status query
+  std::chrono::seconds ack_timeout{120};        // until every keyframe is acknowledged
+  std::chrono::milliseconds settle{600};        // places unchanged this long are final
+  std::chrono::seconds settle_timeout{60};      // give up waiting for the places to settle
+  Status Validate() const;  // the binary exists, domain in [0, 232], every duration > 0
+};
+
+// Publishes `run` in its sample order through one placegraph::Client (so the daemon sees the
+// offline order), waits until the daemon's places have settled, and returns the map it kept.
+// DDS participants load the loopback profile (FASTRTPS_DEFAULT_PROFILES_FILE, set to the source
+// tree's deploy/dds/fastdds_loopback.xml when unset) and refuse anything else. The temporary
+// folder is removed unless the run fails (its path is in the error). Errors: the daemon did not
+// start or exited, kFailedPrecondition for a rejected sample, kTimeout waiting for acks, the
+// query errors. A daemon that runs no place segmenter gives a map with no keyframe placed
+// (DaemonMap::map.place_of empty): the caller decides what that means.
+Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options);
+
+// placegraphd beside this program in the build tree (../../service/daemon/placegraphd from
+// client/eval/), else the first `placegraphd` on PATH, else empty.
+std::filesystem::path DefaultPlacegraphdPath();
+
+}  // namespace placegraph::eval
+
+#endif  // PLACEGRAPH_CLIENT_EVAL_DAEMON_MAPPING_H_

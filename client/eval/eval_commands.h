@@ -1,0 +1,30 @@
+// The placegraph-eval commands. Each parses its flags, prints what a person reads and, as its
+// last line, one JSON object with the figures (only that with --json). main() dispatches.
+#ifndef PLACEGRAPH_CLIENT_EVAL_EVAL_COMMANDS_H_
+#define PLACEGRAPH_CLIENT_EVAL_EVAL_COMMANDS_H_
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "client/eval/segmenter_factory.h"
+
+namespace placegraph::eval {
+
+// Exit codes of every command.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;  // the evaluation could not run (its error on `err`)
+inline constexpr int kExitUsage = 2;   // bad flags (the usage on `err`)
+
+// `places --floorplan F.png [--gt F_gt.png] ...`: one plan over K seeds.
+int RunPlacesCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
+                     std::ostream& err);
+// `all [--floorplans DIR] ...`: every plan of a folder, a table and the means.
+int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
+                  std::ostream& err);
+// `score --map M --floorplan F.png ...`: scores a map a running placegraphd keeps.
+int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace placegraph::eval
+
+#endif  // PLACEGRAPH_CLIENT_EVAL_EVAL_COMMANDS_H_

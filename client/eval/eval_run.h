@@ -1,0 +1,58 @@
+// A simulated fleet run as placegraph-eval replays it: the samples robots would send, in order,
+// and the ground truth the mapping never sees. The offline and the daemon paths both consume it.
+#ifndef PLACEGRAPH_CLIENT_EVAL_EVAL_RUN_H_
+#define PLACEGRAPH_CLIENT_EVAL_EVAL_RUN_H_
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "client/sim/world.h"
+#include "service/core/ingest_messages.h"
+#include "service/core/place_graph.h"
+#include "service/core/status.h"
+
+namespace placegraph::eval {
+
+// One input sample, as a robot publishes it.
+using RunSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure>;
+
+struct EvalRun {
+  std::string world_name;
+  std::string map_id;
+  std::vector<RunSample> samples;  // the fleet's order (keyframes by stamp, ties to the lower robot)
+  std::map<core::KeyframeRef, uint32_t> true_rooms;  // ground-truth room per keyframe (0: none)
+  std::vector<core::KeyframeRef> keyframe_order;     // every keyframe, in sample order
+  size_t robots = 0;
+};
+
+struct RunOptions {
+  int robots = 3;                // robots in the fleet, "robot-1".."robot-N"
+  uint64_t seed = 1;             // tours, starts and the world's landmarks
+  std::string map_id = "eval";   // copied into every sample
+  Status Validate() const;       // robots >= 1, map id not empty
+};
+
+// A floor plan and its ground-truth image (grid_io.h and room_labels.h rules).
+struct PlanFiles {
+  std::filesystem::path floorplan;
+  std::filesystem::path ground_truth;
+  double resolution = 0.05;  // metres per pixel
+};
+
+// The plan's world with landmarks drawn from `seed`. Errors: the loader's (missing or unreadable
+// file, images of different sizes), INVALID_ARGUMENT for a resolution <= 0.
+Result<sim::World> LoadPlanWorld(const PlanFiles& plan, uint64_t seed);
+
+// Runs the fleet in `world`. Errors: invalid options, the simulator's (no free space, ...).
+Result<EvalRun> SimulateEvalRun(const sim::World& world, const RunOptions& options);
+
+// The keyframe held by a sample, or nullptr for other kinds.
+const core::Keyframe* KeyframeOf(const RunSample& sample);
+
+}  // namespace placegraph::eval
+
+#endif  // PLACEGRAPH_CLIENT_EVAL_EVAL_RUN_H_

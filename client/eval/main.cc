@@ -1,0 +1,36 @@
+// placegraph-eval: evaluates place segmentation. `places` scores one floor plan, `all` every plan
+// of a folder, `score` a map a running placegraphd keeps. main only binds the segmenter and dispatches.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "client/eval/default_segmenter.h"
+#include "client/eval/eval_commands.h"
+
+namespace placegraph::eval {
+namespace {
+
+constexpr char kUsage[] =
+    "usage: placegraph-eval COMMAND [flags]   (COMMAND --help for its flags)\n"
+    "  places  one floor plan: simulate, map, score (Table I of 360ST-Mapping)\n"
+    "  all     every floor plan of a folder, a table and the means\n"
+    "  score   a map a running placegraphd keeps, against a floor plan's rooms\n"
+    "The last line printed is one JSON object with the figures.\n";
+
+int Run(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    (args.empty() ? std::cerr : std::cout) << kUsage;
+    return args.empty() ? kExitUsage : kExitOk;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (args[0] == "places") return RunPlacesCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
+  if (args[0] == "all") return RunAllCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
+  if (args[0] == "score") return RunScoreCommand(rest, std::cout, std::cerr);
+  std::cerr << "placegraph-eval: unknown command '" << args[0] << "'\n\n" << kUsage;
+  return kExitUsage;
+}
+
+}  // namespace
+}  // namespace placegraph::eval
+
+int main(int argc, char** argv) { return placegraph::eval::Run(std::vector<std::string>(argv + 1, argv + argc)); }

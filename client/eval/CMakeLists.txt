@@ -42,3 +42,15 @@ foreach(component place_scorer score_summary plan_folder pose_truth place_render
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
     LABELS eval)
 endforeach()
+
+placegraph_add_test(placegraph_eval_places_command_test
+  SOURCES places_command_test.cc
+  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  LABELS eval)
+
+# Starts real placegraphd processes on domains 60..63.
+placegraph_add_test(placegraph_eval_daemon_mapping_test
+  SOURCES daemon_mapping_test.cc
+  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  DEPENDS placegraphd placegraph
+  LABELS eval dds DOMAIN 60 TIMEOUT 240)

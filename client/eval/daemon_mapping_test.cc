@@ -1,0 +1,145 @@
+// The daemon path against a real placegraphd over DDS (loopback profile, the test's own domain).
+#include "client/eval/daemon_mapping.h"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "client/eval/default_segmenter.h"
+#include "client/eval/eval_commands.h"
+#include "client/eval/eval_test_data.h"
+#include "client/eval/place_evaluation.h"
+#include "tests/testing/child_process.h"
+#include "tests/testing/daemon_process.h"
+
+namespace placegraph::eval {
+namespace {
+
+namespace pt = placegraph::testing;
+
+DaemonRunOptions DaemonOptions(int domain_offset) {
+  DaemonRunOptions options;
+  options.placegraphd = pt::BinaryPath("service/daemon/placegraphd");
+  options.domain = pt::TestDomain(domain_offset);
+  return options;
+}
+
+Result<EvalRun> TwoRoomRun(const std::filesystem::path& dir, sim::World& world) {
+  auto loaded = LoadPlanWorld(testing::WriteTwoRoomPlan(dir), 3);
+  if (!loaded.ok()) return loaded.status();
+  world = std::move(loaded).value();
+  RunOptions options;
+  options.robots = 2;
+  options.seed = 3;
+  options.map_id = "two-rooms";
+  return SimulateEvalRun(world, options);
+}
+
+TEST(MapThroughDaemon, EveryKeyframeComesBackWithItsPose) {
+  testing::TempDir dir;
+  sim::World world;
+  auto run = TwoRoomRun(dir.path(), world);
+  ASSERT_TRUE(run.ok()) << run.status().ToString();
+  auto map = MapThroughDaemon(*run, DaemonOptions(0));
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  ASSERT_EQ(map->keyframes.size(), run->keyframe_order.size());
+  std::map<core::KeyframeRef, Eigen::Vector3d> published;
+  for (const RunSample& s : run->samples) {
+    if (const core::Keyframe* k = KeyframeOf(s)) published[{k->robot_id, k->keyframe_id}] = k->pose.translation;
+  }
+  for (const core::KeyframeInfo& k : map->keyframes) {
+    auto it = published.find({k.robot_id, k.keyframe_id});
+    ASSERT_NE(it, published.end()) << k.robot_id << " " << k.keyframe_id;
+    EXPECT_NEAR((k.pose.translation - it->second).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(MapThroughDaemon, MissingBinaryIsRefusedBeforeAnythingStarts) {
+  DaemonRunOptions options = DaemonOptions(0);
+  options.placegraphd = "/nonexistent/placegraphd";
+  auto map = MapThroughDaemon(EvalRun{}, options);
+  ASSERT_FALSE(map.ok());
+  EXPECT_EQ(map.status().code(), ErrorCode::kInvalidArgument);
+}
+
+TEST(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
+  auto probe = CreateDefaultSegmenter(Ablation::kNone);
+  if (!probe.ok()) GTEST_SKIP() << "no place segmenter for the offline run: " << probe.status().message();
+  testing::TempDir dir;
+  PlaceEvaluationOptions options;
+  options.plan = testing::WriteTwoRoomPlan(dir.path());
+  if (auto plans = testing::FloorPlanDir()) {
+    options.plan = {*plans / "Freiburg52_scan.png", *plans / "Freiburg52_scan_gt_segmentation.png", 0.05};
+  }
+  options.robots = 3;
+  options.seed = 2;
+  auto offline = EvaluatePlaces(options, CreateDefaultSegmenter);
+  ASSERT_TRUE(offline.ok()) << offline.status().ToString();
+  options.via_daemon = true;
+  options.daemon = DaemonOptions(1);
+  auto via_daemon = EvaluatePlaces(options, CreateDefaultSegmenter);
+  if (!via_daemon.ok() && via_daemon.status().message().find("runs no place segmenter") != std::string::npos) {
+    GTEST_SKIP() << "placegraphd does not segment yet: " << via_daemon.status().message();
+  }
+  ASSERT_TRUE(via_daemon.ok()) << via_daemon.status().ToString();
+  const PlaceScore& a = offline->runs[0].score;
+  const PlaceScore& b = via_daemon->runs[0].score;
+  EXPECT_EQ(a.tp, b.tp);
+  EXPECT_EQ(a.fp, b.fp);
+  EXPECT_EQ(a.fn, b.fn);
+  EXPECT_EQ(a.ntn, b.ntn);
+  EXPECT_EQ(a.rtn, b.rtn);
+}
+
+TEST(ScoreCommand, ScoresTheMapARunningDaemonKeeps) {
+  testing::TempDir dir;
+  sim::World world;
+  auto run = TwoRoomRun(dir.path(), world);
+  ASSERT_TRUE(run.ok()) << run.status().ToString();
+  pt::DaemonProcess daemon(dir.path().string(), pt::TestDomain(2));
+  ASSERT_TRUE(daemon.Start());
+  {
+    ClientOptions client_options;
+    client_options.domain_id = daemon.domain();
+    client_options.require_loopback = true;
+    auto client = Client::Create(client_options);
+    ASSERT_TRUE(client.ok()) << client.status().ToString();
+    ASSERT_TRUE((*client)->CreateMap(run->map_id).ok());
+    for (const RunSample& s : run->samples) {
+      if (const core::Keyframe* k = KeyframeOf(s)) ASSERT_TRUE((*client)->PublishKeyframe(*k).ok());
+    }
+    ASSERT_TRUE((*client)->WaitForAcks(std::chrono::seconds(60)).ok());
+  }
+  std::ostringstream out, err;
+  const int exit_code = RunScoreCommand({"--map", run->map_id, "--floorplan", (dir.path() / "two_rooms.png").string(),
+                                         "--domain", std::to_string(daemon.domain()), "--png",
+                                         (dir.path() / "score.png").string()},
+                                        out, err);
+  ASSERT_EQ(exit_code, kExitOk) << err.str();
+  std::string text = out.str();
+  text.pop_back();
+  auto json = pt::JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
+  ASSERT_TRUE(json) << out.str();
+  EXPECT_EQ((*json)["keyframes"].number(), static_cast<double>(run->keyframe_order.size()));
+  EXPECT_EQ((*json)["rtn"].number(), 2);  // both rooms, from the keyframes' poses
+  EXPECT_EQ((*json)["tp"].number() + (*json)["fp"].number(), (*json)["ntn"].number());
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "score.png"));
+  EXPECT_EQ(daemon.Stop(), 0) << daemon.Log();
+}
+
+TEST(ScoreCommand, UnknownMapFails) {
+  testing::TempDir dir;
+  testing::WriteTwoRoomPlan(dir.path());
+  pt::DaemonProcess daemon(dir.path().string(), pt::TestDomain(3));
+  ASSERT_TRUE(daemon.Start());
+  std::ostringstream out, err;
+  const int exit_code = RunScoreCommand({"--map", "nowhere", "--floorplan", (dir.path() / "two_rooms.png").string(),
+                                         "--domain", std::to_string(daemon.domain())},
+                                        out, err);
+  EXPECT_EQ(exit_code, kExitFailed);
+  EXPECT_NE(err.str().find("nowhere"), std::string::npos) << err.str();
+  EXPECT_EQ(daemon.Stop(), 0) << daemon.Log();
+}
+
+}  // namespace
+}  // namespace placegraph::eval

@@ -1,0 +1,159 @@
+// placegraph-eval's commands as a user runs them: flags, exit codes, the closing JSON line.
+#include <cstdlib>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "client/eval/default_segmenter.h"
+#include "client/eval/eval_commands.h"
+#include "client/eval/eval_test_data.h"
+#include "tests/testing/json_value.h"
+
+namespace placegraph::eval {
+namespace {
+
+using placegraph::testing::JsonValue;
+
+struct Output {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+  // The last line, which every command prints as one JSON object.
+  std::optional<JsonValue> Json() const {
+    std::string text = out;
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    return JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
+  }
+};
+
+Output Places(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  Output o;
+  o.exit_code = RunPlacesCommand(args, CreateDefaultSegmenter, out, err);
+  o.out = out.str();
+  o.err = err.str();
+  return o;
+}
+
+Output All(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  Output o;
+  o.exit_code = RunAllCommand(args, CreateDefaultSegmenter, out, err);
+  o.out = out.str();
+  o.err = err.str();
+  return o;
+}
+
+// Skips the calling test when this build has no place segmenter to evaluate.
+#define SKIP_WITHOUT_SEGMENTER()                                                         \
+  do {                                                                                    \
+    auto probe = CreateDefaultSegmenter(Ablation::kNone);                                 \
+    if (!probe.ok()) GTEST_SKIP() << "no place segmenter: " << probe.status().message(); \
+  } while (false)
+
+TEST(PlacesCommand, MissingFloorPlanIsAUsageError) {
+  const Output o = Places({"--robots", "2"});
+  EXPECT_EQ(o.exit_code, kExitUsage);
+  EXPECT_NE(o.err.find("--floorplan"), std::string::npos) << o.err;
+}
+
+TEST(PlacesCommand, UnreadableFloorPlanFails) {
+  const Output o = Places({"--floorplan", "/nonexistent/plan.png"});
+  EXPECT_EQ(o.exit_code, kExitFailed);
+  EXPECT_NE(o.err.find("/nonexistent/plan"), std::string::npos) << o.err;
+}
+
+TEST(PlacesCommand, AblationThroughTheDaemonIsRefused) {
+  testing::TempDir dir;
+  const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
+  const Output o = Places({"--floorplan", plan.floorplan.string(), "--via-daemon", "--ablate", "objects"});
+  EXPECT_EQ(o.exit_code, kExitUsage);
+  EXPECT_NE(o.err.find("--ablate"), std::string::npos) << o.err;
+}
+
+TEST(PlacesCommand, BadResolutionIsAUsageError) {
+  const Output o = Places({"--floorplan", "x.png", "--resolution", "fine"});
+  EXPECT_EQ(o.exit_code, kExitUsage);
+  EXPECT_NE(o.err.find("--resolution"), std::string::npos) << o.err;
+}
+
+TEST(PlacesCommand, TwoRoomPlanPrintsTheScoresAsTheLastLineAndDraws) {
+  SKIP_WITHOUT_SEGMENTER();
+  testing::TempDir dir;
+  const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
+  const auto png = dir.path() / "two_rooms_places.png";
+  const Output o = Places({"--floorplan", plan.floorplan.string(), "--robots", "2", "--repeat", "2", "--png",
+                           png.string()});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  auto json = o.Json();
+  ASSERT_TRUE(json) << o.out;
+  for (const char* name : {"tp", "fp", "fn", "precision", "recall", "ntn", "rtn", "rr"}) {
+    EXPECT_TRUE(json->has(name)) << name;
+    EXPECT_TRUE(json->has(std::string(name) + "_std")) << name;
+  }
+  EXPECT_EQ((*json)["rtn"].number(), 2);  // both rooms visited
+  EXPECT_EQ((*json)["runs"].size(), 2u);
+  EXPECT_EQ((*json)["tp"].number() + (*json)["fn"].number(), 2);
+  EXPECT_TRUE(std::filesystem::exists(png));
+}
+
+TEST(PlacesCommand, JsonFlagPrintsOnlyTheObject) {
+  SKIP_WITHOUT_SEGMENTER();
+  testing::TempDir dir;
+  const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
+  const Output o = Places({"--floorplan", plan.floorplan.string(), "--robots", "1", "--json"});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  EXPECT_TRUE(JsonValue::Parse(o.out)) << o.out;
+}
+
+TEST(PlacesCommand, RealPlanEndToEnd) {
+  SKIP_WITHOUT_SEGMENTER();
+  auto plans = testing::FloorPlanDir();
+  if (!plans) GTEST_SKIP() << "../shared/data/floorplans not found (set PLACEGRAPH_SHARED_DIR)";
+  const Output o = Places({"--floorplan", (*plans / "Freiburg52_scan.png").string(), "--robots", "3", "--seed", "1"});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  auto json = o.Json();
+  ASSERT_TRUE(json) << o.out;
+  EXPECT_EQ((*json)["plan"].string(), "Freiburg52_scan");
+  EXPECT_EQ((*json)["rtn"].number(), 10);  // every room of ../shared/data/README.md's table visited
+  EXPECT_EQ((*json)["tp"].number() + (*json)["fp"].number(), (*json)["ntn"].number());
+  EXPECT_GT((*json)["recall"].number(), 0.5);  // a segmenter that finds anything at all
+}
+
+TEST(AllCommand, MissingGivenFolderFails) {
+  const Output o = All({"--floorplans", "/nonexistent/floorplans"});
+  EXPECT_EQ(o.exit_code, kExitFailed);
+  EXPECT_NE(o.err.find("/nonexistent/floorplans"), std::string::npos) << o.err;
+}
+
+TEST(AllCommand, AbsentDefaultFolderIsSkippedWithAReason) {
+  testing::TempDir dir;
+  const char* old = std::getenv("PLACEGRAPH_SHARED_DIR");
+  const std::string saved = old ? old : "";
+  setenv("PLACEGRAPH_SHARED_DIR", (dir.path() / "no-shared").c_str(), 1);
+  const Output o = All({});
+  old ? setenv("PLACEGRAPH_SHARED_DIR", saved.c_str(), 1) : unsetenv("PLACEGRAPH_SHARED_DIR");
+  EXPECT_EQ(o.exit_code, kExitOk) << o.err;
+  auto json = o.Json();
+  ASSERT_TRUE(json) << o.out;
+  EXPECT_NE((*json)["skipped"].string().find("no-shared"), std::string::npos) << o.out;
+}
+
+TEST(AllCommand, EveryPlanOfAFolderHasARowAndTheMeanCloses) {
+  SKIP_WITHOUT_SEGMENTER();
+  testing::TempDir dir;
+  testing::WriteTwoRoomPlan(dir.path());
+  const Output o = All({"--floorplans", dir.path().string(), "--robots", "2"});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  EXPECT_NE(o.out.find("two_rooms"), std::string::npos);
+  EXPECT_NE(o.out.find("mean"), std::string::npos);
+  auto json = o.Json();
+  ASSERT_TRUE(json) << o.out;
+  ASSERT_EQ((*json)["plans"].size(), 1u);
+  EXPECT_EQ((*json)["plans"][0]["plan"].string(), "two_rooms");
+  EXPECT_EQ((*json)["mean"]["rtn"].number(), 2);
+  EXPECT_EQ((*json)["min_precision_plan"].string(), "two_rooms");
+}
+
+}  // namespace
+}  // namespace placegraph::eval

@@ -45,3 +45,5 @@ placegraph_add_test(storage_place_graph_test
   SOURCES sqlite/place_graph_store_test.cc
   LIBS placegraph_storage
   LABELS storage)
+
+add_subdirectory(proto)

@@ -1,23 +1,36 @@
-# The robot simulator library: generated buildings, loaded maps, landmarks, tours and
-# simulated keyframes. No DDS, no SQLite: placegraph-sim's main wires it to the transport.
+# The robot simulator library: generated buildings, loaded maps, landmarks, room semantics,
+# tours, and the sensor and SLAM error models behind SimulateRun. No DDS, no SQLite:
+# placegraph-sim's main wires it to the transport or to a run file.
 placegraph_library(placegraph_sim
   SOURCES
     building_generator.cc
     building_layout.cc
+    category_objects.cc
+    coco_classes.cc
     corridor_lattice.cc
     fleet_simulator.cc
     grey_image.cc
     grid_geometry.cc
     grid_io.cc
+    junction_truth.cc
     landmarks.cc
+    laser_scanner.cc
+    loop_closure_detector.cc
     map_yaml.cc
+    object_detector.cc
     occupancy_grid.cc
     path_planner.cc
     rng.cc
     robot_simulator.cc
+    room_category.cc
     room_labels.cc
+    room_semantics.cc
+    simulation_options.cc
+    simulation_run.cc
+    slam_error_model.cc
     tour_planner.cc
     visibility.cc
+    wall_distance.cc
     world.cc
   PUBLIC_LIBS placegraph_core
   PRIVATE_LIBS opencv_core opencv_imgcodecs)
@@ -31,7 +44,12 @@ foreach(component building_generator fleet_simulator grid_io map_yaml path_plann
     LABELS sim)
 endforeach()
 
-# placegraph-sim: the fleet over DDS, one Client per robot.
+# placegraph-sim's flags (no DDS either, so they are tested alone).
+placegraph_library(placegraph_sim_flags
+  SOURCES sim_flags.cc
+  PUBLIC_LIBS placegraph_sim placegraph_cli_lib)
+
+# placegraph-sim: the fleet over DDS (one Client per robot), or into a run file.
 add_executable(placegraph-sim sim_main.cc)
 target_compile_features(placegraph-sim PRIVATE cxx_std_20)
-target_link_libraries(placegraph-sim PRIVATE placegraph_sim placegraph_client placegraph_cli_lib)
+target_link_libraries(placegraph-sim PRIVATE placegraph_sim_flags placegraph_run_file placegraph_client)

@@ -3,6 +3,9 @@
 #ifndef PLACEGRAPH_CLIENT_SIM_JUNCTION_TRUTH_H_
 #define PLACEGRAPH_CLIENT_SIM_JUNCTION_TRUTH_H_
 
+#include <cstdint>
+#include <vector>
+
 #include "client/sim/occupancy_grid.h"
 #include "client/sim/room_labels.h"
 #include "service/core/queries.h"
@@ -11,21 +14,51 @@
 namespace placegraph::sim {
 
 struct JunctionTruthOptions {
-  double probe_radius_m = 2.0;     // a direction is an outlet when free corridor reaches this far
+  double centre_search_m = 2.0;    // the probe starts from the corridor's middle this close to the pose
+  double probe_radius_m = 2.0;     // a direction is open when free corridor reaches R = the larger of
+  double probe_width_factor = 1.1;  // ... this and this times the corridor's width at the probe, ...
+  double outlet_depth_factor = 1.75;  // ... and an open sector is an outlet when a ray of it reaches this x R
   int num_rays = 72;               // directions probed all round
-  double min_outlet_deg = 15.0;    // narrower open sectors are noise, not outlets
-  double straight_tolerance_deg = 45.0;  // two outlets this close to opposite make a straight corridor
+  double min_outlet_deg = 15.0;    // narrower open sectors are not outlets
+  double straight_tolerance_deg = 20.0;  // two outlets with rays this close to opposite make a straight corridor
 
-  // Names the broken rule: radius > 0, rays >= 8, angles in (0, 180).
+  // Names the broken rule: radius and width factor > 0, depth factor >= 1, search >= 0,
+  // rays >= 8, angles in (0, 180).
   Status Validate() const;
 };
 
-// Rays from `position` travel only through free cells of the pose's own room label (door
-// lines and other rooms stop them), so a door is not an outlet. Open sectors of at least
-// min_outlet_deg: 1 -> END, 2 -> NONE if about opposite else L, 3 -> T, 4+ -> CROSS; none,
-// or one sector wider than 270° (open space) -> NONE.
-core::JunctionType TrueJunctionAt(const OccupancyGrid& grid, const RoomLabelImage& labels, uint32_t room_label,
-                                  const Eigen::Vector2d& position, const JunctionTruthOptions& options);
+class JunctionTruth {
+ public:
+  // Keeps references to `grid` and `labels` (which must outlive it) and computes the wall
+  // distance once. `corridor_labels` lists the rooms that are corridors. Options must be valid.
+  JunctionTruth(const OccupancyGrid& grid, const RoomLabelImage& labels, const std::vector<uint32_t>& corridor_labels,
+                const JunctionTruthOptions& options);
+
+  // The junction type at `position` in room `room_label`: NONE unless the room is a corridor.
+  // The probe starts from the free corridor cell within centre_search_m that maximises
+  // wall distance minus half the offset (the middle of the corridor, not the robot's lane, so
+  // a robot hugging the inner wall of a corner still stands in an L); the probe radius grows
+  // with the corridor's width there, so wide corridors read like narrow ones. Rays travel
+  // through free cells of corridors and unlabelled free cells (door lines) only: a door into
+  // a room is no outlet, a fire door between two corridors does not end the corridor.
+  // Outlets: 1 -> END, 2 -> NONE if a ray of one is within straight_tolerance_deg of opposite
+  // a ray of the other, else L; 3 -> T, 4+ -> CROSS; none, or one wider than 270° -> NONE.
+  core::JunctionType At(uint32_t room_label, const Eigen::Vector2d& position) const;
+
+  // Where the probe starts for a pose (see At).
+  Eigen::Vector2d ProbeOrigin(const Eigen::Vector2d& position) const;
+
+ private:
+  // Free and in a corridor (or on an unlabelled door line between rooms).
+  bool Passable(CellIndex c) const;
+  double Reach(const Eigen::Vector2d& p, double angle, double limit) const;
+
+  const OccupancyGrid& grid_;
+  const RoomLabelImage& labels_;
+  JunctionTruthOptions options_;
+  std::vector<float> wall_distance_;
+  std::vector<uint8_t> is_corridor_;  // by label
+};
 
 }  // namespace placegraph::sim
 

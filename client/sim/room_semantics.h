@@ -18,21 +18,22 @@ struct SemanticsOptions {
   double wall_distance_min_m = 0.2;   // objects stand at least this far from a wall ...
   double wall_distance_max_m = 0.8;   // ... and at most this far (furniture lines walls)
   double min_object_spacing_m = 0.4;  // two objects are at least this far apart
-  double corridor_max_width_m = 2.6;  // a room narrower than this on average can be a corridor
+  double corridor_max_width_m = 4.0;  // a room narrower than this (RoomShape::mean_width_m) can be a corridor
+  double corridor_min_aspect = 5.0;   // ... when its area is at least this many width squares
   double hall_min_area_m2 = 80.0;     // non-corridor rooms this large are halls
   double small_room_max_area_m2 = 6.0;  // rooms up to this size are storage or washrooms
 
   // Names the broken rule: densities and distances >= 0, wall_distance_min_m <=
-  // wall_distance_max_m, max_objects_per_room >= 0, areas and width > 0.
+  // wall_distance_max_m, max_objects_per_room >= 0, areas, width and aspect > 0.
   Status Validate() const;
 };
 
 struct RoomShape {
   double area_m2 = 0.0;
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  double mean_width_m = 0.0;  // 2 * area / perimeter: a corridor's width, a square room's half side
+  double mean_width_m = 0.0;  // 4 x mean distance of its cells to its border: a strip's width, 2/3 of a square's side
+  double aspect = 0.0;        // area / mean_width^2: long for corridors, rings and corridor networks
   double elongation = 1.0;    // sqrt of the ratio of the cells' principal second moments (>= 1)
-  double fill_ratio = 1.0;    // area / axis-aligned bounding box area (a ring corridor is low)
 };
 
 // Size and shape of every room, index label - 1.
@@ -50,8 +51,8 @@ struct WorldSemantics {
   std::vector<PlacedObject> objects;     // object id = index + 1, grouped by room label
 };
 
-// Rooms the generator marks as corridors are corridors; other rooms by shape (thin and long,
-// or a thin ring, is a corridor), then size (halls, small rooms), with a seeded draw among
+// Rooms the generator marks as corridors are corridors, its rooms are not; an unknown room is
+// one when thin and long (a ring or network too: aspect is about length / width); then size (halls, small rooms), with a seeded draw among
 // the categories a room of that size can be. Same world, options and seed: same result.
 WorldSemantics MakeWorldSemantics(const World& world, const SemanticsOptions& options, uint64_t seed);
 

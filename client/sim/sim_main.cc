@@ -1,5 +1,6 @@
-// placegraph-sim: drives N simulated robots through a building over DDS, one Client (one DDS
-// participant) per robot, and exits once every robot's keyframes are acknowledged.
+// placegraph-sim: simulates N robots in a building and either publishes what they send over
+// DDS (one Client, one participant, per robot; exits once every keyframe is acknowledged) or,
+// with --run-out, writes the whole run with its ground truth to a run file (no DDS).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,19 +11,19 @@
 
 #include "client/cli/flags.h"
 #include "client/client.h"
-#include "client/sim/fleet_simulator.h"
 #include "client/sim/grid_io.h"
-#include "client/sim/world.h"
+#include "client/sim/sim_flags.h"
+#include "client/sim/simulation_run.h"
+#include "storage/proto/run_file.h"
 
 namespace placegraph::sim {
 namespace {
 
 void DefineFlags(cli::Flags& flags) {
-  flags.DefineString("world", "", "FILE",
-                     "building: a ROS map YAML or a floor-plan PNG (0.05 m/px); default: generated from --seed");
-  flags.DefineInt("robots", 3, 1, 64, "N", "robots in the fleet");
-  flags.DefineInt("seed", 1, 0, INT64_MAX, "S", "seed of the building, starts and tours");
-  flags.DefineString("map", "sim", "M", "map id the keyframes go to (create it first)");
+  DefineSimulationFlags(flags);
+  flags.DefineString("run-out", "", "FILE", "write the run and its ground truth to FILE instead of publishing");
+  flags.DefineInt("start-ns", -1, -1, INT64_MAX, "NS",
+                  "simulated clock at the start (-1: now when publishing, 0 for a run file)");
   flags.DefineInt("domain", 0, 0, 232, "N", "DDS domain id");
   flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS vendor");
   flags.DefineInt("rate", 0, 0, 100000, "HZ", "keyframes per second per robot (0: as fast as DDS takes them)");
@@ -31,70 +32,37 @@ void DefineFlags(cli::Flags& flags) {
   flags.DefineBool("help", "print this help");
 }
 
-Result<World> LoadWorld(const cli::Flags& flags) {
-  LandmarkOptions landmarks;
-  landmarks.seed = static_cast<uint64_t>(flags.GetInt("seed"));
-  const std::filesystem::path path = flags.GetString("world");
-  if (path.empty()) {
-    BuildingOptions building;
-    building.seed = static_cast<uint64_t>(flags.GetInt("seed"));
-    return MakeGeneratedWorld(building, landmarks);
-  }
-  if (path.extension() == ".yaml" || path.extension() == ".yml") return LoadYamlWorld(path, landmarks);
-  const auto gt = GroundTruthPathFor(path);
-  return LoadFloorPlanWorld(path, landmarks,
-                            std::filesystem::exists(gt) ? std::optional(gt) : std::nullopt);
+Status Publish(Client& client, const SimulationEvent& event) {
+  if (const auto* k = event.keyframe()) return client.PublishKeyframe(*k);
+  if (const auto* d = event.detections()) return client.PublishDetections(*d);
+  if (const auto* s = event.scan()) return client.PublishScan(*s);
+  return client.PublishLoopClosure(*event.loop_closure());
 }
 
-int Run(const std::vector<std::string>& args) {
-  cli::Flags flags;
-  DefineFlags(flags);
-  if (Status s = flags.Parse(args); !s.ok()) {
-    std::fprintf(stderr, "placegraph-sim: %s\n\nusage: placegraph-sim [flags]\n%s", s.message().c_str(),
-                 flags.Describe().c_str());
-    return 2;
-  }
-  if (flags.GetBool("help")) {
-    std::printf("usage: placegraph-sim [flags]\n%s", flags.Describe().c_str());
-    return 0;
-  }
-  auto world = LoadWorld(flags);
-  if (!world.ok()) {
-    std::fprintf(stderr, "placegraph-sim: %s\n", world.status().ToString().c_str());
-    return 1;
-  }
-  if (!flags.GetString("world-out").empty()) {
-    const std::string yaml = flags.GetString("world-out") + ".yaml";
-    if (Status s = WriteMapYaml(world->grid, yaml); !s.ok()) {
-      std::fprintf(stderr, "placegraph-sim: %s\n", s.ToString().c_str());
-      return 1;
+void PrintSummary(const World& world, const SimulationRun& run) {
+  size_t keyframes = 0, detections = 0, scans = 0, closures = 0;
+  for (const RobotRun& robot : run.robots) {
+    for (const SimulationEvent& e : robot.events) {
+      keyframes += e.keyframe() ? 1 : 0;
+      detections += e.detections() ? 1 : 0;
+      scans += e.scan() ? 1 : 0;
+      closures += e.loop_closure() ? 1 : 0;
     }
   }
+  std::printf("placegraph-sim: %s, %zu rooms, %zu landmarks, %zu objects, %zu robots: %zu keyframes, "
+              "%zu detection sets, %zu scans, %zu loop closures\n",
+              world.name.c_str(), world.rooms.size(), world.landmarks.size(), run.truth.objects.size(),
+              run.robots.size(), keyframes, detections, scans, closures);
+}
 
-  FleetOptions fleet_options;
-  fleet_options.tour.num_robots = static_cast<int>(flags.GetInt("robots"));
-  fleet_options.tour.seed = static_cast<uint64_t>(flags.GetInt("seed"));
-  fleet_options.robot.map_id = flags.GetString("map");
-  fleet_options.robot.start_stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                           std::chrono::system_clock::now().time_since_epoch())
-                                           .count();
-  auto tours = SimulateFleet(*world, fleet_options);
-  if (!tours.ok()) {
-    std::fprintf(stderr, "placegraph-sim: %s\n", tours.status().ToString().c_str());
-    return 1;
-  }
-  size_t total = 0;
-  for (const auto& t : *tours) total += t.size();
-  std::printf("placegraph-sim: %s, %zu rooms, %zu landmarks, %d robots, %zu keyframes\n",
-              world->name.c_str(), world->rooms.size(), world->landmarks.size(),
-              fleet_options.tour.num_robots, total);
-
+// Publishes every robot's events from its own thread and waits for the acknowledgements.
+int PublishRun(const cli::Flags& flags, const SimulationRun& run) {
   ClientOptions client_options;
   client_options.vendor = *transport::ParseVendor(flags.GetString("dds"));
   client_options.domain_id = static_cast<int>(flags.GetInt("domain"));
   std::vector<std::unique_ptr<Client>> robots;
-  for (int r = 0; r < fleet_options.tour.num_robots; ++r) {
-    client_options.participant_name = "placegraph-sim-robot-" + std::to_string(r + 1);
+  for (const RobotRun& robot : run.robots) {
+    client_options.participant_name = "placegraph-sim-" + robot.robot_id;
     auto client = Client::Create(client_options);
     if (!client.ok()) {
       std::fprintf(stderr, "placegraph-sim: %s\n", client.status().ToString().c_str());
@@ -111,12 +79,12 @@ int Run(const std::vector<std::string>& args) {
     threads.emplace_back([&, r] {
       const auto period = rate > 0 ? std::chrono::nanoseconds(1'000'000'000 / rate) : std::chrono::nanoseconds(0);
       auto next = std::chrono::steady_clock::now();
-      for (const SimulatedKeyframe& k : (*tours)[r]) {
-        if (Status s = robots[r]->PublishKeyframe(k.keyframe); !s.ok()) {
+      for (const SimulationEvent& e : run.robots[r].events) {
+        if (Status s = Publish(*robots[r], e); !s.ok()) {
           failures[r] = s;
           return;
         }
-        if (rate > 0) std::this_thread::sleep_until(next += period);
+        if (rate > 0 && e.keyframe()) std::this_thread::sleep_until(next += period);
       }
     });
   }
@@ -129,7 +97,7 @@ int Run(const std::vector<std::string>& args) {
   }
   int exit_code = 0;
   for (size_t r = 0; r < robots.size(); ++r) {
-    const std::string id = "robot-" + std::to_string(r + 1);
+    const std::string& id = run.robots[r].robot_id;
     Status s = robots[r]->WaitForAcks(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
     if (!s.ok()) {
       std::fprintf(stderr, "placegraph-sim: %s: %s\n", id.c_str(), s.ToString().c_str());
@@ -139,8 +107,8 @@ int Run(const std::vector<std::string>& args) {
     const size_t mine = static_cast<size_t>(std::count_if(
         rejects.begin(), rejects.end(), [&](const core::Reject& j) { return j.robot_id == id; }));
     std::printf("  %s: %zu keyframes published, last acknowledged %llu, %zu rejected\n", id.c_str(),
-                (*tours)[r].size(),
-                static_cast<unsigned long long>(robots[r]->LastAcked(flags.GetString("map"), id)), mine);
+                run.robots[r].keyframes.size(),
+                static_cast<unsigned long long>(robots[r]->LastAcked(run.map_id, id)), mine);
     for (const core::Reject& j : rejects) {
       if (j.robot_id == id) std::fprintf(stderr, "    reject: %s\n", j.message.c_str());
     }
@@ -149,6 +117,61 @@ int Run(const std::vector<std::string>& args) {
   std::printf("placegraph-sim: all keyframes %s in %.2f s\n", exit_code == 0 ? "acknowledged" : "NOT acknowledged",
               seconds);
   return exit_code;
+}
+
+int Run(const std::vector<std::string>& args) {
+  cli::Flags flags;
+  DefineFlags(flags);
+  if (Status s = flags.Parse(args); !s.ok()) {
+    std::fprintf(stderr, "placegraph-sim: %s\n\nusage: placegraph-sim [flags]\n%s", s.message().c_str(),
+                 flags.Describe().c_str());
+    return 2;
+  }
+  if (flags.GetBool("help")) {
+    std::printf("usage: placegraph-sim [flags]\n%s", flags.Describe().c_str());
+    return 0;
+  }
+  Result<SimulationOptions> options = SimulationOptionsFromFlags(flags);
+  if (!options.ok()) {
+    std::fprintf(stderr, "placegraph-sim: %s\n", options.status().ToString().c_str());
+    return 2;
+  }
+  auto world = WorldFromFlags(flags);
+  if (!world.ok()) {
+    std::fprintf(stderr, "placegraph-sim: %s\n", world.status().ToString().c_str());
+    return 1;
+  }
+  if (!flags.GetString("world-out").empty()) {
+    const std::string yaml = flags.GetString("world-out") + ".yaml";
+    if (Status s = WriteMapYaml(world->grid, yaml); !s.ok()) {
+      std::fprintf(stderr, "placegraph-sim: %s\n", s.ToString().c_str());
+      return 1;
+    }
+  }
+  const std::string run_out = flags.GetString("run-out");
+  const int64_t start_ns = flags.GetInt("start-ns");
+  // A run file must not depend on the wall clock: same flags, same bytes.
+  options->fleet.robot.start_stamp_ns =
+      start_ns >= 0 ? start_ns
+      : run_out.empty() ? std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count()
+                        : 0;
+  auto run = SimulateRun(*world, *options);
+  if (!run.ok()) {
+    std::fprintf(stderr, "placegraph-sim: %s\n", run.status().ToString().c_str());
+    return 1;
+  }
+  PrintSummary(*world, *run);
+  if (!run_out.empty()) {
+    if (Status s = storage::WriteRunFile(*run, run_out); !s.ok()) {
+      std::fprintf(stderr, "placegraph-sim: %s\n", s.ToString().c_str());
+      return 1;
+    }
+    std::printf("placegraph-sim: run written to %s\n", run_out.c_str());
+    return 0;
+  }
+  return PublishRun(flags, *run);
 }
 
 }  // namespace

@@ -1,0 +1,148 @@
+#include "client/sim/junction_truth.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "client/sim/robot_simulator.h"
+#include "client/sim/wall_distance.h"
+
+namespace placegraph::sim {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kOpenSpaceDeg = 270.0;
+
+constexpr double kOffsetPenalty = 0.5;  // metres of wall distance a metre of offset costs
+
+}  // namespace
+
+Status JunctionTruthOptions::Validate() const {
+  if (!(probe_radius_m > 0.0)) return InvalidArgument("probe_radius_m must be > 0");
+  if (!(probe_width_factor > 0.0)) return InvalidArgument("probe_width_factor must be > 0");
+  if (!(outlet_depth_factor >= 1.0)) return InvalidArgument("outlet_depth_factor must be >= 1");
+  if (!(centre_search_m >= 0.0)) return InvalidArgument("centre_search_m must be >= 0");
+  if (num_rays < 8) return InvalidArgument("num_rays must be >= 8");
+  if (!(min_outlet_deg > 0.0 && min_outlet_deg < 180.0)) return InvalidArgument("min_outlet_deg must be in (0, 180)");
+  if (!(straight_tolerance_deg > 0.0 && straight_tolerance_deg < 180.0)) {
+    return InvalidArgument("straight_tolerance_deg must be in (0, 180)");
+  }
+  return Status::Ok();
+}
+
+JunctionTruth::JunctionTruth(const OccupancyGrid& grid, const RoomLabelImage& labels,
+                             const std::vector<uint32_t>& corridor_labels, const JunctionTruthOptions& options)
+    : grid_(grid), labels_(labels), options_(options), wall_distance_(WallDistance(grid)) {
+  assert(options.Validate().ok());
+  is_corridor_.assign(labels.max_label() + 1, 0);
+  for (const uint32_t l : corridor_labels) {
+    if (l < is_corridor_.size()) is_corridor_[l] = 1;
+  }
+}
+
+bool JunctionTruth::Passable(CellIndex c) const {
+  if (!grid_.IsFree(c)) return false;
+  const uint32_t l = labels_.LabelAt(c);
+  return l == 0 || is_corridor_[l] != 0;
+}
+
+double JunctionTruth::Reach(const Eigen::Vector2d& p, double angle, double limit) const {
+  const double step = 0.5 * grid_.resolution();
+  const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+  for (double t = step; t <= limit; t += step) {
+    const CellIndex c = grid_.WorldToCell(p + t * d);
+    if (!Passable(c)) return t - step;
+  }
+  return limit;
+}
+
+Eigen::Vector2d JunctionTruth::ProbeOrigin(const Eigen::Vector2d& position) const {
+  const CellIndex centre = grid_.WorldToCell(position);
+  const int radius = static_cast<int>(options_.centre_search_m / grid_.resolution());
+  const double res = grid_.resolution();
+  Eigen::Vector2d best = position;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const CellIndex c{centre.x + dx, centre.y + dy};
+      if (dx * dx + dy * dy > radius * radius || !Passable(c) || labels_.LabelAt(c) == 0) continue;
+      const double offset = std::sqrt(static_cast<double>(dx * dx + dy * dy)) * res;
+      const double score = wall_distance_[grid_.geometry().Index(c)] - kOffsetPenalty * offset;
+      if (score > best_score) {
+        best_score = score;
+        best = grid_.CellToWorld(c);
+      }
+    }
+  }
+  return best;
+}
+
+core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d& pose_position) const {
+  if (room_label == 0 || room_label >= is_corridor_.size() || !is_corridor_[room_label]) {
+    return core::JunctionType::kNone;
+  }
+  const JunctionTruthOptions& options = options_;
+  const Eigen::Vector2d position = ProbeOrigin(pose_position);
+  const CellIndex origin = grid_.WorldToCell(position);
+  const double width = grid_.IsFree(origin) ? 2.0 * wall_distance_[grid_.geometry().Index(origin)] : 0.0;
+  const double radius = std::max(options.probe_radius_m, options.probe_width_factor * width);
+  const double depth = options.outlet_depth_factor * radius;
+  const int n = options.num_rays;
+  const double ray_deg = 360.0 / n;
+  std::vector<bool> open(static_cast<size_t>(n));
+  std::vector<bool> deep(static_cast<size_t>(n));
+  int open_count = 0;
+  for (int i = 0; i < n; ++i) {
+    const double reach = Reach(position, i * ray_deg * kDegree, depth);
+    open[static_cast<size_t>(i)] = reach >= radius;
+    deep[static_cast<size_t>(i)] = reach >= depth;
+    open_count += open[static_cast<size_t>(i)] ? 1 : 0;
+  }
+  if (open_count == 0 || open_count == n) return core::JunctionType::kNone;
+
+  // Walk the circle from a closed ray so no open sector is split at the start.
+  int start = 0;
+  while (open[static_cast<size_t>(start)]) ++start;
+  struct Sector {
+    int first;  // ray index, possibly negative (wrapped)
+    int count;
+  };
+  std::vector<Sector> outlets;
+  int run = 0;
+  bool run_is_deep = false;
+  for (int k = 1; k <= n; ++k) {
+    const int i = (start + k) % n;
+    if (open[static_cast<size_t>(i)]) {
+      ++run;
+      run_is_deep = run_is_deep || deep[static_cast<size_t>(i)];
+      continue;
+    }
+    if (run > 0 && run_is_deep && run * ray_deg >= options.min_outlet_deg) outlets.push_back({i - run, run});
+    run = 0;
+    run_is_deep = false;
+  }
+  switch (outlets.size()) {
+    case 0: return core::JunctionType::kNone;
+    case 1: return outlets[0].count * ray_deg > kOpenSpaceDeg ? core::JunctionType::kNone : core::JunctionType::kEnd;
+    case 2: {
+      // Straight when some ray of one outlet is (nearly) opposite some ray of the other: off
+      // the centre line both sectors lean to the same side, so their centres would not do.
+      double best = 180.0;
+      for (int a = 0; a < outlets[0].count; ++a) {
+        for (int b = 0; b < outlets[1].count; ++b) {
+          const double between = std::abs(AngleDifference((outlets[0].first + a) * ray_deg * kDegree,
+                                                          (outlets[1].first + b) * ray_deg * kDegree));
+          best = std::min(best, 180.0 - between / kDegree);
+        }
+      }
+      return best <= options.straight_tolerance_deg ? core::JunctionType::kNone : core::JunctionType::kL;
+    }
+    case 3: return core::JunctionType::kT;
+    default: return core::JunctionType::kCross;
+  }
+}
+
+}  // namespace placegraph::sim

@@ -49,7 +49,7 @@ function(placegraph_add_test name)
   set_tests_properties(${name} PROPERTIES
     TIMEOUT ${timeout}
     LABELS "${ARG_LABELS}"
-    ENVIRONMENT "PLACEGRAPH_TEST_DOMAIN=${domain};PLACEGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLACEGRAPH_BINARY_DIR=${PROJECT_BINARY_DIR};FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml;PLACEGRAPH_LOOPBACK_ONLY=1")
+    ENVIRONMENT "PLACEGRAPH_TEST_DOMAIN=${domain};PLACEGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLACEGRAPH_BINARY_DIR=${PROJECT_BINARY_DIR};FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml;CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds_loopback.xml;PLACEGRAPH_LOOPBACK_ONLY=1")
 endfunction()
 
 # Every library target: C++20 and repository-root include paths ("service/core/status.h").

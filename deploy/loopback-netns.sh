@@ -1,9 +1,11 @@
 # Sourced by test.sh and demo.sh: run_confined CMD... runs CMD with every DDS participant confined
-# to loopback: the Fast DDS loopback profile always, and as root also a private network namespace
-# that holds only `lo`, so nothing can leave the machine even if a profile were wrong.
+# to loopback: the Fast DDS and Cyclone DDS loopback profiles always, and as root also a private
+# network namespace that holds only `lo`, so nothing can leave the machine even if a profile were
+# wrong.
 
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export FASTRTPS_DEFAULT_PROFILES_FILE="${repo_root}/deploy/dds/fastdds_loopback.xml"
+export CYCLONEDDS_URI="file://${repo_root}/deploy/dds/cyclonedds_loopback.xml"
 export PLACEGRAPH_LOOPBACK_ONLY=1
 unset ROS_DISCOVERY_SERVER
 

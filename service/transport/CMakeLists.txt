@@ -1,15 +1,16 @@
-# The vendor-neutral transport seam; adapters live in fastdds/ (and cyclonedds/ later).
+# The vendor-neutral transport seam; adapters live in fastdds/ and cyclonedds/.
 placegraph_library(placegraph_transport_api
-  SOURCES transport_interface.cc
+  SOURCES transport_interface.cc wire_bounds.cc
   PUBLIC_LIBS placegraph_core)
 
 add_subdirectory(fastdds)
+add_subdirectory(cyclonedds)
 
 # CreateTransport(): picks the adapter at run time.
 placegraph_library(placegraph_transport
   SOURCES create_transport.cc
   PUBLIC_LIBS placegraph_transport_api
-  PRIVATE_LIBS placegraph_transport_fastdds)
+  PRIVATE_LIBS placegraph_transport_fastdds placegraph_transport_cyclonedds)
 
 placegraph_add_test(create_transport_test
   SOURCES create_transport_test.cc

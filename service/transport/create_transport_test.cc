@@ -15,20 +15,25 @@ TEST(CreateTransport, FastDdsGivesAWorkingTransport) {
   EXPECT_EQ((*transport)->MatchedReaders(Topic::kMapEvents), 0);
 }
 
-TEST(CreateTransport, CycloneDdsIsNotBuiltYet) {
-  auto transport = CreateTransport(Vendor::kCycloneDds, TransportOptions{});
-  ASSERT_FALSE(transport.ok());
-  EXPECT_EQ(transport.status().code(), ErrorCode::kUnavailable);
-  EXPECT_EQ(transport.status().message(), "Cyclone DDS transport not built yet");
+TEST(CreateTransport, CycloneDdsGivesAWorkingTransport) {
+  TransportOptions options;
+  options.domain_id = 125;
+  options.require_loopback = true;
+  auto transport = CreateTransport(Vendor::kCycloneDds, options);
+  ASSERT_TRUE(transport.ok()) << transport.status().ToString();
+  EXPECT_TRUE((*transport)->Advertise(Topic::kMapEvents).ok());
+  EXPECT_EQ((*transport)->MatchedReaders(Topic::kMapEvents), 0);
 }
 
 TEST(CreateTransport, InvalidOptionsAreRefusedNamingTheRule) {
   TransportOptions options;
   options.domain_id = 300;
-  auto transport = CreateTransport(Vendor::kFastDds, options);
-  ASSERT_FALSE(transport.ok());
-  EXPECT_EQ(transport.status().code(), ErrorCode::kInvalidArgument);
-  EXPECT_EQ(transport.status().message(), "domain_id must be in [0, 232]");
+  for (Vendor vendor : {Vendor::kFastDds, Vendor::kCycloneDds}) {
+    auto transport = CreateTransport(vendor, options);
+    ASSERT_FALSE(transport.ok());
+    EXPECT_EQ(transport.status().code(), ErrorCode::kInvalidArgument);
+    EXPECT_EQ(transport.status().message(), "domain_id must be in [0, 232]");
+  }
 }
 
 }  // namespace

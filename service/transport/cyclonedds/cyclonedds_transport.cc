@@ -1,0 +1,359 @@
+#include "service/transport/cyclonedds/cyclonedds_transport.h"
+
+#include <array>
+#include <atomic>
+#include <cassert>
+#include <mutex>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "service/transport/cyclonedds/conversions.h"
+#include "service/transport/cyclonedds/endpoint_qos.h"
+#include "service/transport/cyclonedds/participant.h"
+#include "service/transport/cyclonedds/reader_thread.h"
+#include "service/transport/cyclonedds/wire_types.h"
+#include "service/transport/fastdds/service_client.h"
+#include "service/transport/message_dispatch.h"
+#include "service/transport/reply_cache.h"
+
+namespace placegraph::transport::cyclonedds {
+namespace {
+
+// Vendor-neutral despite its folder: sequence numbers, waiting and re-sending (service_client.h).
+using fastdds::ServiceClient;
+
+Status WriteSample(dds_entity_t writer, const void* sample, const std::string& topic_name) {
+  const dds_return_t code = dds_write(writer, sample);
+  if (code == DDS_RETCODE_OK) return Status::Ok();
+  std::string why = dds_strretcode(code);
+  if (code == DDS_RETCODE_TIMEOUT || code == DDS_RETCODE_OUT_OF_RESOURCES) {
+    why += ": writer history full of unacknowledged samples";
+  }
+  return Unavailable("Cyclone DDS refused the write on " + topic_name + " (" + why + ")");
+}
+
+// "map_query" from "placegraph/v1/map_query/request".
+std::string ServiceShortName(Service service) {
+  std::string name = ServiceRequestTopicName(service);
+  name.erase(name.rfind('/'));
+  return name.substr(name.rfind('/') + 1);
+}
+
+// The server side of one request: read it and run the handler. Every failure becomes an error
+// reply, so the caller always hears back.
+template <typename CoreRequest>
+ReplyOf<CoreRequest> Answer(const WireOf<CoreRequest>& wire,
+                            const std::function<Reply(const Request&)>& handler) {
+  using CoreReply = ReplyOf<CoreRequest>;
+  CoreReply failed;
+  CoreRequest request;
+  if (Status read = FromWire(wire, request); !read.ok()) {
+    failed.status = InvalidArgument("request could not be read: " + read.message());
+    return failed;
+  }
+  Reply reply = handler(Request(std::in_place_type<CoreRequest>, std::move(request)));
+  if (CoreReply* typed = std::get_if<CoreReply>(&reply)) return std::move(*typed);
+  failed.status = Internal("the handler answered with another service's reply");
+  return failed;
+}
+
+// Writes `reply` echoing `correlation`; a reply over the IDL's bounds goes out as a kInternal
+// error naming the bound instead.
+template <typename CoreReply>
+Status WriteReply(dds_entity_t writer, const CoreReply& reply, const Correlation& correlation,
+                  const std::string& topic_name) {
+  WireOf<CoreReply> wire{};
+  WireBuffers buffers;
+  if (Status converted = ToWire(reply, correlation, wire, buffers); !converted.ok()) {
+    wire = WireOf<CoreReply>{};
+    ToWire(Internal("reply does not fit the IDL: " + converted.message()), correlation,
+           wire.header);
+  }
+  return WriteSample(writer, &wire, topic_name);
+}
+
+}  // namespace
+
+struct CycloneDdsTransport::Impl {
+  struct ClientEndpoints {
+    dds_entity_t request_writer = 0;
+    dds_entity_t reply_reader = 0;
+    std::unique_ptr<ServiceClient> client;
+  };
+
+  Status EnsureWriter(Topic topic);
+  dds_entity_t Writer(Topic topic);
+  Result<ClientEndpoints*> EnsureClient(Service service);
+  // Starts the thread that feeds `reader`'s samples to `handler`.
+  Status StartReader(dds_entity_t reader, ReaderThread::Handler handler);
+
+  TransportOptions options;
+  std::unique_ptr<Participant> participant;
+  std::string client_id;
+  std::array<std::atomic<uint64_t>, kTopicCount> dropped{};
+
+  std::mutex writers_mutex;
+  std::array<dds_entity_t, kTopicCount> writers{};  // 0 until created
+  std::mutex readers_mutex;
+  std::array<bool, kTopicCount> subscribed{};
+  std::array<bool, kServiceCount> served{};
+  std::vector<std::unique_ptr<ReaderThread>> reader_threads;  // stopped first
+  std::mutex clients_mutex;
+  std::array<ClientEndpoints, kServiceCount> clients{};
+};
+
+Status CycloneDdsTransport::Impl::EnsureWriter(Topic topic) {
+  std::lock_guard<std::mutex> lock(writers_mutex);
+  dds_entity_t& writer = writers[static_cast<size_t>(topic)];
+  if (writer > 0) return Status::Ok();
+  return ForTopicType(topic, [&](auto type) {
+    using Core = typename decltype(type)::type;
+    Result<dds_entity_t> created = participant->CreateWriter(
+        TopicName(topic), DescriptorOf<Core>(),
+        WriterQos(QosClassOf(topic), options.ingest_history_limit).get());
+    if (!created.ok()) return created.status();
+    writer = *created;
+    return Status::Ok();
+  });
+}
+
+dds_entity_t CycloneDdsTransport::Impl::Writer(Topic topic) {
+  std::lock_guard<std::mutex> lock(writers_mutex);
+  return writers[static_cast<size_t>(topic)];
+}
+
+Status CycloneDdsTransport::Impl::StartReader(dds_entity_t reader,
+                                              ReaderThread::Handler handler) {
+  Result<std::unique_ptr<ReaderThread>> thread =
+      ReaderThread::Start(this, participant->handle(), reader, std::move(handler));
+  if (!thread.ok()) return thread.status();
+  std::lock_guard<std::mutex> lock(readers_mutex);
+  reader_threads.push_back(std::move(*thread));
+  return Status::Ok();
+}
+
+Result<CycloneDdsTransport::Impl::ClientEndpoints*> CycloneDdsTransport::Impl::EnsureClient(
+    Service service) {
+  std::lock_guard<std::mutex> lock(clients_mutex);
+  ClientEndpoints& endpoints = clients[static_cast<size_t>(service)];
+  if (endpoints.client != nullptr) return &endpoints;
+  Status created = ForServiceType(service, [&](auto type) {
+    using CoreRequest = typename decltype(type)::type;
+    using CoreReply = ReplyOf<CoreRequest>;
+    const QosClass qos = QosClass::kRequestReply;
+    Result<dds_entity_t> writer =
+        participant->CreateWriter(ServiceRequestTopicName(service), DescriptorOf<CoreRequest>(),
+                                  WriterQos(qos, options.ingest_history_limit).get());
+    if (!writer.ok()) return writer.status();
+    Result<dds_entity_t> reader =
+        participant->CreateReader(ServiceReplyTopicName(service), DescriptorOf<CoreReply>(),
+                                  ReaderQos(qos, options.ingest_history_limit).get());
+    if (!reader.ok()) return reader.status();
+    endpoints.request_writer = *writer;
+    endpoints.reply_reader = *reader;
+    endpoints.client = std::make_unique<ServiceClient>(ServiceShortName(service), [&endpoints] {
+      dds_publication_matched_status_t publication;
+      dds_subscription_matched_status_t subscription;
+      return dds_get_publication_matched_status(endpoints.request_writer, &publication) ==
+                 DDS_RETCODE_OK &&
+             publication.current_count > 0 &&
+             dds_get_subscription_matched_status(endpoints.reply_reader, &subscription) ==
+                 DDS_RETCODE_OK &&
+             subscription.current_count > 0;
+    });
+    // Every client's replies reach every reader of the topic; keep only this client's.
+    return StartReader(*reader, [receiver = endpoints.client.get(), id = client_id](
+                                    const void* sample) {
+      const auto& wire = *static_cast<const WireOf<CoreReply>*>(sample);
+      const Correlation correlation = CorrelationOf(wire.header);
+      if (correlation.client_id != id) return;
+      CoreReply reply;
+      if (Status read = FromWire(wire, reply); !read.ok()) {
+        receiver->OnReply(correlation.sequence_number,
+                          Internal("reply could not be read: " + read.message()));
+        return;
+      }
+      receiver->OnReply(correlation.sequence_number,
+                        Reply(std::in_place_type<CoreReply>, std::move(reply)));
+    });
+  });
+  if (!created.ok()) return created;
+  return &endpoints;
+}
+
+Result<std::unique_ptr<CycloneDdsTransport>> CycloneDdsTransport::Create(
+    const TransportOptions& options) {
+  if (Status valid = options.Validate(); !valid.ok()) return valid;
+  Result<std::unique_ptr<Participant>> participant = Participant::Create(options);
+  if (!participant.ok()) return participant.status();
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->client_id = "cyclonedds-" + (*participant)->guid();
+  impl->participant = std::move(*participant);
+  return std::unique_ptr<CycloneDdsTransport>(new CycloneDdsTransport(std::move(impl)));
+}
+
+CycloneDdsTransport::CycloneDdsTransport(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+CycloneDdsTransport::~CycloneDdsTransport() {
+  assert(ReaderThread::CurrentOwner() != impl_.get() && "a handler destroyed its own transport");
+  {
+    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
+    for (auto& thread : impl_->reader_threads) thread->Stop();
+  }
+  // Readers and writers go with the participant; the clients the reply threads fed go after it.
+  impl_->participant.reset();
+}
+
+Status CycloneDdsTransport::Publish(const TopicMessage& message) {
+  const Topic topic = TopicOf(message);
+  return std::visit(
+      [&](const auto& core) {
+        using Core = std::decay_t<decltype(core)>;
+        WireOf<Core> wire{};
+        WireBuffers buffers;
+        if (Status converted = ToWire(core, wire, buffers); !converted.ok()) return converted;
+        if (Status advertised = impl_->EnsureWriter(topic); !advertised.ok()) return advertised;
+        return WriteSample(impl_->Writer(topic), &wire, TopicName(topic));
+      },
+      message);
+}
+
+Status CycloneDdsTransport::Advertise(Topic topic) { return impl_->EnsureWriter(topic); }
+
+Status CycloneDdsTransport::Subscribe(Topic topic, std::function<void(TopicMessage)> handler) {
+  const size_t index = static_cast<size_t>(topic);
+  {
+    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
+    if (impl_->subscribed[index]) {
+      return FailedPrecondition("a handler is already subscribed to " + TopicName(topic));
+    }
+    impl_->subscribed[index] = true;
+  }
+  Status started = ForTopicType(topic, [&](auto type) {
+    using Core = typename decltype(type)::type;
+    Result<dds_entity_t> reader = impl_->participant->CreateReader(
+        TopicName(topic), DescriptorOf<Core>(),
+        ReaderQos(QosClassOf(topic), impl_->options.ingest_history_limit).get());
+    if (!reader.ok()) return reader.status();
+    return impl_->StartReader(*reader, [handler = std::move(handler),
+                                        dropped = &impl_->dropped[index]](const void* sample) {
+      Core core;
+      if (!FromWire(*static_cast<const WireOf<Core>*>(sample), core).ok()) {
+        dropped->fetch_add(1);
+        return;
+      }
+      handler(TopicMessage(std::in_place_type<Core>, std::move(core)));
+    });
+  });
+  if (!started.ok()) {
+    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
+    impl_->subscribed[index] = false;
+  }
+  return started;
+}
+
+Status CycloneDdsTransport::ReleaseHistory(Topic topic) {
+  const dds_entity_t writer = impl_->Writer(topic);
+  if (writer <= 0) return Status::Ok();  // nothing was ever written
+  return ForTopicType(topic, [&](auto type) {
+    using Core = typename decltype(type)::type;
+    // The types have no key: any sample names the topic's one instance.
+    const WireOf<Core> instance{};
+    const dds_return_t code = dds_unregister_instance(writer, &instance);
+    // Nothing written since the last release: there is no instance to unregister.
+    if (code == DDS_RETCODE_OK || code == DDS_RETCODE_PRECONDITION_NOT_MET) return Status::Ok();
+    return CycloneError("Cyclone DDS could not release the history of " + TopicName(topic), code);
+  });
+}
+
+Status CycloneDdsTransport::Serve(Service service, std::function<Reply(const Request&)> handler) {
+  const size_t index = static_cast<size_t>(service);
+  {
+    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
+    if (impl_->served[index]) {
+      return FailedPrecondition("a handler already serves " + ServiceShortName(service));
+    }
+    impl_->served[index] = true;
+  }
+  Status started = ForServiceType(service, [&](auto type) {
+    using CoreRequest = typename decltype(type)::type;
+    using CoreReply = ReplyOf<CoreRequest>;
+    const QosClass qos = QosClass::kRequestReply;
+    Result<dds_entity_t> writer = impl_->participant->CreateWriter(
+        ServiceReplyTopicName(service), DescriptorOf<CoreReply>(),
+        WriterQos(qos, impl_->options.ingest_history_limit).get());
+    if (!writer.ok()) return writer.status();
+    Result<dds_entity_t> reader = impl_->participant->CreateReader(
+        ServiceRequestTopicName(service), DescriptorOf<CoreRequest>(),
+        ReaderQos(qos, impl_->options.ingest_history_limit).get());
+    if (!reader.ok()) return reader.status();
+    // Shared, not copied: std::function needs a copyable callable. Used by one thread only.
+    auto answered = std::make_shared<ReplyCache<CoreReply>>();
+    return impl_->StartReader(
+        *reader, [handler = std::move(handler), writer = *writer, answered,
+                  topic = ServiceReplyTopicName(service)](const void* sample) {
+          const auto& wire = *static_cast<const WireOf<CoreRequest>*>(sample);
+          // A re-sent request whose first reply went out already gets that reply again: the
+          // first one may have been lost to a match still under way, and the handler need not
+          // run twice.
+          const Correlation correlation = CorrelationOf(wire.header);
+          if (const CoreReply* cached = answered->Find(correlation)) {
+            WriteReply(writer, *cached, correlation, topic);
+            return;
+          }
+          CoreReply reply = Answer<CoreRequest>(wire, handler);
+          // A refused reply is not retried here: the caller re-sends its request.
+          if (WriteReply(writer, reply, correlation, topic).ok()) {
+            answered->Insert(correlation, std::move(reply));
+          }
+        });
+  });
+  if (!started.ok()) {
+    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
+    impl_->served[index] = false;
+  }
+  return started;
+}
+
+Result<Reply> CycloneDdsTransport::Call(const Request& request,
+                                        std::chrono::milliseconds timeout) {
+  const Service service = ServiceOf(request);
+  Result<Impl::ClientEndpoints*> endpoints = impl_->EnsureClient(service);
+  if (!endpoints.ok()) return endpoints.status();
+  ServiceClient& client = *(*endpoints)->client;
+  const dds_entity_t writer = (*endpoints)->request_writer;
+  return std::visit(
+      [&](const auto& core) -> Result<Reply> {
+        using CoreRequest = std::decay_t<decltype(core)>;
+        const uint64_t sequence = client.NextSequence();
+        WireOf<CoreRequest> wire{};
+        WireBuffers buffers;
+        if (Status converted =
+                ToWire(core, Correlation{impl_->client_id, sequence}, wire, buffers);
+            !converted.ok()) {
+          return converted;
+        }
+        const std::string topic = ServiceRequestTopicName(service);
+        return client.Call(
+            sequence, [&] { return WriteSample(writer, &wire, topic); }, timeout);
+      },
+      request);
+}
+
+int CycloneDdsTransport::MatchedReaders(Topic topic) {
+  const dds_entity_t writer = impl_->Writer(topic);
+  if (writer <= 0) return 0;
+  dds_publication_matched_status_t status;
+  if (dds_get_publication_matched_status(writer, &status) != DDS_RETCODE_OK) return 0;
+  return static_cast<int>(status.current_count);
+}
+
+uint64_t CycloneDdsTransport::DroppedSamples(Topic topic) const {
+  return impl_->dropped[static_cast<size_t>(topic)].load();
+}
+
+const std::string& CycloneDdsTransport::client_id() const { return impl_->client_id; }
+
+}  // namespace placegraph::transport::cyclonedds

@@ -36,8 +36,9 @@ placegraph_library(placegraph_sim
   PRIVATE_LIBS opencv_core opencv_imgcodecs)
 
 # One test program per component, all labelled "sim".
-foreach(component building_generator fleet_simulator grid_io map_yaml path_planner room_labels
-                  visibility world)
+foreach(component building_generator fleet_simulator grid_io junction_truth laser_scanner
+                  loop_closure_detector map_yaml object_detector path_planner room_labels room_semantics
+                  simulation_run slam_error_model visibility world)
   placegraph_add_test(placegraph_sim_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_sim
@@ -48,6 +49,10 @@ endforeach()
 placegraph_library(placegraph_sim_flags
   SOURCES sim_flags.cc
   PUBLIC_LIBS placegraph_sim placegraph_cli_lib)
+placegraph_add_test(placegraph_sim_flags_test
+  SOURCES sim_flags_test.cc
+  LIBS placegraph_sim_flags
+  LABELS sim)
 
 # placegraph-sim: the fleet over DDS (one Client per robot), or into a run file.
 add_executable(placegraph-sim sim_main.cc)

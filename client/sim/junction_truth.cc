@@ -128,13 +128,15 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
     case 0: return core::JunctionType::kNone;
     case 1: return outlets[0].count * ray_deg > kOpenSpaceDeg ? core::JunctionType::kNone : core::JunctionType::kEnd;
     case 2: {
-      // Straight when some ray of one outlet is (nearly) opposite some ray of the other: off
-      // the centre line both sectors lean to the same side, so their centres would not do.
+      // Straight when some deep ray of one outlet is (nearly) opposite a deep ray of the other:
+      // sectors need not be symmetric, so their centres would not do.
       double best = 180.0;
       for (int a = 0; a < outlets[0].count; ++a) {
         for (int b = 0; b < outlets[1].count; ++b) {
-          const double between = std::abs(AngleDifference((outlets[0].first + a) * ray_deg * kDegree,
-                                                          (outlets[1].first + b) * ray_deg * kDegree));
+          const int ra = outlets[0].first + a, rb = outlets[1].first + b;
+          // Only rays that go deep say where an outlet leads; the rest may be a pocket beside it.
+          if (!deep[static_cast<size_t>((ra + n) % n)] || !deep[static_cast<size_t>((rb + n) % n)]) continue;
+          const double between = std::abs(AngleDifference(ra * ray_deg * kDegree, rb * ray_deg * kDegree));
           best = std::min(best, 180.0 - between / kDegree);
         }
       }

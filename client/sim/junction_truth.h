@@ -41,8 +41,8 @@ class JunctionTruth {
   // with the corridor's width there, so wide corridors read like narrow ones. Rays travel
   // through free cells of corridors and unlabelled free cells (door lines) only: a door into
   // a room is no outlet, a fire door between two corridors does not end the corridor.
-  // Outlets: 1 -> END, 2 -> NONE if a ray of one is within straight_tolerance_deg of opposite
-  // a ray of the other, else L; 3 -> T, 4+ -> CROSS; none, or one wider than 270° -> NONE.
+  // Outlets: 1 -> END, 2 -> NONE if a deep ray of one is within straight_tolerance_deg of
+  // opposite a deep ray of the other, else L; 3 -> T, 4+ -> CROSS; none, or one wider than 270° -> NONE.
   core::JunctionType At(uint32_t room_label, const Eigen::Vector2d& position) const;
 
   // Where the probe starts for a pose (see At).

@@ -1,5 +1,5 @@
 // What the sim tests share: where the real floor plans are (../shared/data), a small
-// generated building that plans fast, and a temporary folder that cleans itself up.
+// generated building that plans fast, hand-carved grids, and a self-cleaning temporary folder.
 #ifndef PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_
 #define PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_
 
@@ -10,6 +10,7 @@
 #include <string>
 
 #include "client/sim/building_generator.h"
+#include "client/sim/occupancy_grid.h"
 
 namespace placegraph::sim::testing {
 
@@ -38,6 +39,25 @@ inline BuildingOptions SmallBuildingOptions(uint64_t seed = 1) {
   o.resolution_m = 0.1;
   o.seed = seed;
   return o;
+}
+
+// A grid of `width_m` x `height_m` metres, all occupied; carve free space into it.
+inline OccupancyGrid SolidGrid(double width_m, double height_m, double resolution = 0.05) {
+  GridGeometry g;
+  g.width = static_cast<int>(width_m / resolution + 0.5);
+  g.height = static_cast<int>(height_m / resolution + 0.5);
+  g.resolution = resolution;
+  return OccupancyGrid(g, CellState::kOccupied);
+}
+
+// Frees every cell whose centre lies in the box [lo, hi] (world metres).
+inline void CarveFree(OccupancyGrid& grid, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const Eigen::Vector2d c = grid.CellToWorld({x, y});
+      if (c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y()) grid.set({x, y}, CellState::kFree);
+    }
+  }
 }
 
 class TempDir {

@@ -81,18 +81,18 @@ int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& 
   cli::Flags flags;
   flags.DefineString("floorplans", "", "DIR", "folder of plans (default: the shared benchmark plans)");
   flags.DefineString("png-dir", "", "DIR", "draw each plan's first run as DIR/<plan>.png");
+  DefinePlanFlags(flags, /*with_files=*/false);
   DefineRunFlags(flags);
+  DefineOutputFlags(flags);
   PlaceEvaluationOptions options;
-  Status parsed = flags.Parse(args);
-  if (parsed.ok() && flags.GetBool("help")) {
-    out << kUsage << flags.Describe();
-    return kExitOk;
-  }
-  if (parsed.ok()) parsed = ReadRunFlags(flags, options);
-  if (!parsed.ok()) {
-    err << "placegraph-eval all: " << parsed.message() << "\n\n" << kUsage << flags.Describe();
-    return kExitUsage;
-  }
+  const auto read = [&]() -> Status {
+    auto plan = ReadPlanFlags(flags, /*with_files=*/false);
+    if (!plan.ok()) return plan.status();
+    options.plan = *plan;
+    ReadRunFlags(flags, options);
+    return Status::Ok();
+  };
+  if (auto exit_code = ParseCommandLine(flags, args, "all", kUsage, read, out, err)) return *exit_code;
   const bool default_dir = flags.GetString("floorplans").empty();
   const std::filesystem::path dir =
       default_dir ? DefaultFloorplansDir() : std::filesystem::path(flags.GetString("floorplans"));

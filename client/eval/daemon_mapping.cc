@@ -17,6 +17,7 @@ namespace placegraph::eval {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr std::chrono::milliseconds kReaderMatchMargin{300};
 
 // Makes sure every participant this process and its child start loads the loopback profile.
 void UseLoopbackProfile() {
@@ -38,9 +39,53 @@ Status Publish(Client& client, const RunSample& sample) {
         using T = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<T, core::Keyframe>) return client.PublishKeyframe(s);
         if constexpr (std::is_same_v<T, core::DetectionSet>) return client.PublishDetections(s);
+        if constexpr (std::is_same_v<T, core::Scan>) return client.PublishScan(s);
         if constexpr (std::is_same_v<T, core::LoopClosure>) return client.PublishLoopClosure(s);
       },
       sample);
+}
+
+// Creates the ingest writers and waits until the daemon's readers match them. A writer made on
+// the first Publish would hold its first samples until matching, while a writer matched earlier
+// went ahead: the daemon would see the topics out of the run's order.
+Status MatchIngestTopics(Client& client, std::chrono::seconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  for (transport::Topic topic : {transport::Topic::kKeyframes, transport::Topic::kDetections,
+                                 transport::Topic::kScans, transport::Topic::kLoopClosures}) {
+    if (Status s = client.transport().Advertise(topic); !s.ok()) return s;
+    while (client.transport().MatchedReaders(topic) == 0) {
+      if (Clock::now() > deadline) return Timeout("placegraphd's reader of " + transport::TopicName(topic) + " did not match");
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  // The writer side matched; give the readers' side of discovery (sent at the same moment) time
+  // to arrive, then a round trip.
+  std::this_thread::sleep_for(kReaderMatchMargin);
+  return client.GetStatus().status();
+}
+
+// Which samples must reach the daemon in the run's order relative to each other: keyframes,
+// detections and loop closures travel on separate topics, so DDS keeps their order only within
+// one topic. Scans feed no place and need no order.
+int OrderClass(const RunSample& sample) {
+  return std::holds_alternative<core::Scan>(sample) ? -1 : static_cast<int>(sample.index());
+}
+
+// Publishes every sample in the run's order. Where the order passes from one topic to another, a
+// status request waits for the daemon first: the daemon's participant takes datagrams in order
+// on one receive thread, so its reply means the samples written before it have been handed to
+// ingest, and the next topic's samples cannot overtake them.
+Status PublishInOrder(Client& client, const EvalRun& run) {
+  int last_class = -1;
+  for (const RunSample& sample : run.samples) {
+    const int order_class = OrderClass(sample);
+    if (order_class >= 0 && last_class >= 0 && order_class != last_class) {
+      if (auto status = client.GetStatus(); !status.ok()) return status.status();
+    }
+    if (order_class >= 0) last_class = order_class;
+    if (Status s = Publish(client, sample); !s.ok()) return s;
+  }
+  return Status::Ok();
 }
 
 Status WaitUntilServing(Client& client, testing::ChildProcess& daemon, std::chrono::seconds timeout) {
@@ -86,10 +131,9 @@ Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& opt
   if (!client.ok()) return client.status();
   if (Status s = WaitUntilServing(**client, daemon, options.start_timeout); !s.ok()) return s;
   if (auto created = (*client)->CreateMap(run.map_id); !created.ok()) return created.status();
+  if (Status s = MatchIngestTopics(**client, options.start_timeout); !s.ok()) return s;
 
-  for (const RunSample& sample : run.samples) {
-    if (Status s = Publish(**client, sample); !s.ok()) return s;
-  }
+  if (Status s = PublishInOrder(**client, run); !s.ok()) return s;
   if (Status s = (*client)->WaitForAcks(options.ack_timeout); !s.ok()) return s;
   for (const core::Reject& reject : (*client)->Rejects()) {
     if (reject.map_id == run.map_id) {
@@ -128,7 +172,8 @@ Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& o
   std::optional<int> exit_code;
   {
     testing::ChildProcess daemon({options.placegraphd.string(), "--db", (*dir / "map.db").string(), "--domain",
-                                  std::to_string(options.domain), "--loopback-only"},
+                                  std::to_string(options.domain), "--loopback-only",
+                                  "--ablate", std::string(AblationName(options.ablation))},
                                  (*dir / "placegraphd").string());
     map = PublishAndRead(run, options, daemon);
     daemon.Signal(SIGTERM);

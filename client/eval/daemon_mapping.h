@@ -8,6 +8,7 @@
 
 #include "client/eval/daemon_map_reader.h"
 #include "client/eval/eval_run.h"
+#include "client/eval/segmenter_factory.h"
 #include "service/core/status.h"
 
 namespace placegraph::eval {
@@ -15,6 +16,7 @@ namespace placegraph::eval {
 struct DaemonRunOptions {
   std::filesystem::path placegraphd;            // the daemon binary (DefaultPlacegraphdPath())
   int domain = 77;                              // DDS domain of the private daemon, not a fleet's
+  Ablation ablation = Ablation::kNone;          // placegraphd --ablate
   std::chrono::seconds start_timeout{20};       // until the daemon answers a status query
   std::chrono::seconds ack_timeout{120};        // until every keyframe is acknowledged
   std::chrono::milliseconds settle{600};        // places unchanged this long are final
@@ -22,8 +24,10 @@ struct DaemonRunOptions {
   Status Validate() const;  // the binary exists, domain in [0, 232], every duration > 0
 };
 
-// Publishes `run` in its sample order through one placegraph::Client (so the daemon sees the
-// offline order), waits until the daemon's places have settled, and returns the map it kept.
+// Publishes `run` in its sample order through one placegraph::Client, waits until the daemon's
+// places have settled, and returns the map it kept. The daemon sees the offline order: the
+// ingest writers are matched before the first sample, and where the order passes from one topic
+// to another a status round trip lets the earlier topic's samples arrive first.
 // DDS participants load the loopback profile (FASTRTPS_DEFAULT_PROFILES_FILE, set to the source
 // tree's deploy/dds/fastdds_loopback.xml when unset) and refuse anything else. The temporary
 // folder is removed unless the run fails (its path is in the error). Errors: the daemon did not

@@ -62,8 +62,10 @@ TEST(MapThroughDaemon, MissingBinaryIsRefusedBeforeAnythingStarts) {
   EXPECT_EQ(map.status().code(), ErrorCode::kInvalidArgument);
 }
 
-TEST(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
-  auto probe = CreateDefaultSegmenter(Ablation::kNone);
+class ViaDaemon : public ::testing::TestWithParam<Ablation> {};
+
+TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
+  auto probe = CreateDefaultSegmenter(GetParam());
   if (!probe.ok()) GTEST_SKIP() << "no place segmenter for the offline run: " << probe.status().message();
   testing::TempDir dir;
   PlaceEvaluationOptions options;
@@ -73,6 +75,7 @@ TEST(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
   }
   options.robots = 3;
   options.seed = 2;
+  options.ablation = GetParam();
   auto offline = EvaluatePlaces(options, CreateDefaultSegmenter);
   ASSERT_TRUE(offline.ok()) << offline.status().ToString();
   options.via_daemon = true;
@@ -90,6 +93,9 @@ TEST(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
   EXPECT_EQ(a.ntn, b.ntn);
   EXPECT_EQ(a.rtn, b.rtn);
 }
+
+INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(Ablation::kNone, Ablation::kMerge),
+                         [](const auto& info) { return std::string(AblationName(info.param)); });
 
 TEST(ScoreCommand, ScoresTheMapARunningDaemonKeeps) {
   testing::TempDir dir;

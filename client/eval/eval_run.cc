@@ -1,6 +1,6 @@
 #include "client/eval/eval_run.h"
 
-#include "client/sim/fleet_simulator.h"
+#include "client/sim/simulation_run.h"
 
 namespace placegraph::eval {
 
@@ -21,22 +21,26 @@ Result<sim::World> LoadPlanWorld(const PlanFiles& plan, uint64_t seed) {
 
 Result<EvalRun> SimulateEvalRun(const sim::World& world, const RunOptions& options) {
   if (Status s = options.Validate(); !s.ok()) return s;
-  sim::FleetOptions fleet_options;
-  fleet_options.tour.num_robots = options.robots;
-  fleet_options.tour.seed = options.seed;
-  fleet_options.robot.map_id = options.map_id;
-  auto fleet = sim::FleetSimulator::Create(world, fleet_options);
-  if (!fleet.ok()) return fleet.status();
+  sim::SimulationOptions simulation = options.simulation;
+  simulation.seed = options.seed;
+  simulation.fleet.tour.num_robots = options.robots;
+  simulation.fleet.robot.map_id = options.map_id;
+  auto simulated = sim::SimulateRun(world, simulation);
+  if (!simulated.ok()) return simulated.status();
 
   EvalRun run;
   run.world_name = world.name;
   run.map_id = options.map_id;
-  run.robots = static_cast<size_t>(options.robots);
-  while (auto next = fleet->Next()) {
-    const core::KeyframeRef ref{next->keyframe.robot_id, next->keyframe.keyframe_id};
-    run.true_rooms[ref] = next->true_room_label;
-    run.keyframe_order.push_back(ref);
-    run.samples.emplace_back(std::move(next->keyframe));
+  run.robots = simulated->robots.size();
+  for (const sim::RobotRun& robot : simulated->robots) {
+    for (const sim::KeyframeTruth& truth : robot.keyframes) {
+      run.true_rooms[{robot.robot_id, truth.keyframe_id}] = truth.room_label;
+    }
+  }
+  for (const sim::EventRef& ref : sim::FleetOrder(*simulated)) {
+    sim::SimulationEvent& event = simulated->robots[ref.robot].events[ref.event];
+    if (const core::Keyframe* k = event.keyframe()) run.keyframe_order.push_back({k->robot_id, k->keyframe_id});
+    run.samples.push_back(std::move(event.message));
   }
   return run;
 }

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "client/sim/simulation_options.h"
 #include "client/sim/world.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/place_graph.h"
@@ -17,13 +18,13 @@
 
 namespace placegraph::eval {
 
-// One input sample, as a robot publishes it.
-using RunSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure>;
+// One input sample, as a robot publishes it (the simulator's SimulationEvent::Message).
+using RunSample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure>;
 
 struct EvalRun {
   std::string world_name;
   std::string map_id;
-  std::vector<RunSample> samples;  // the fleet's order (keyframes by stamp, ties to the lower robot)
+  std::vector<RunSample> samples;  // sim::FleetOrder: by publish time, ties to the lower robot
   std::map<core::KeyframeRef, uint32_t> true_rooms;  // ground-truth room per keyframe (0: none)
   std::vector<core::KeyframeRef> keyframe_order;     // every keyframe, in sample order
   size_t robots = 0;
@@ -31,8 +32,10 @@ struct EvalRun {
 
 struct RunOptions {
   int robots = 3;                // robots in the fleet, "robot-1".."robot-N"
-  uint64_t seed = 1;             // tours, starts and the world's landmarks
+  uint64_t seed = 1;             // every random choice of the run (sim::SimulationOptions::seed)
   std::string map_id = "eval";   // copied into every sample
+  // The simulator's sensor and SLAM models at their defaults; robots, seed and map id above win.
+  sim::SimulationOptions simulation;
   Status Validate() const;       // robots >= 1, map id not empty
 };
 
@@ -47,7 +50,8 @@ struct PlanFiles {
 // file, images of different sizes), INVALID_ARGUMENT for a resolution <= 0.
 Result<sim::World> LoadPlanWorld(const PlanFiles& plan, uint64_t seed);
 
-// Runs the fleet in `world`. Errors: invalid options, the simulator's (no free space, ...).
+// Runs the fleet in `world` (sim::SimulateRun) and lays its events out in the fleet's order.
+// Errors: invalid options, the simulator's (no free space, ...).
 Result<EvalRun> SimulateEvalRun(const sim::World& world, const RunOptions& options);
 
 // The keyframe held by a sample, or nullptr for other kinds.

@@ -21,7 +21,9 @@ Result<MappedSeed> Map(const EvalRun& run, const PlaceEvaluationOptions& options
   const auto start = std::chrono::steady_clock::now();
   MappedSeed mapped;
   if (options.via_daemon) {
-    auto daemon_map = MapThroughDaemon(run, options.daemon);
+    DaemonRunOptions daemon = options.daemon;
+    daemon.ablation = options.ablation;
+    auto daemon_map = MapThroughDaemon(run, daemon);
     if (!daemon_map.ok()) return daemon_map.status();
     if (daemon_map->map.place_of.empty()) {
       return FailedPrecondition("placegraphd placed none of the " + std::to_string(daemon_map->keyframes.size()) +
@@ -67,13 +69,7 @@ Status PlaceEvaluationOptions::Validate() const {
   if (repeat < 1 || repeat > 1000) return InvalidArgument("repeat must be in [1, 1000], got " + std::to_string(repeat));
   if (plan.floorplan.empty()) return InvalidArgument("a floor plan is required (--floorplan)");
   if (plan.ground_truth.empty()) return InvalidArgument("a ground-truth image is required (--gt)");
-  if (via_daemon) {
-    if (ablation != Ablation::kNone) {
-      return InvalidArgument("--ablate cannot go through the daemon: placegraphd takes no ablation switch yet");
-    }
-    return daemon.Validate();
-  }
-  return Status::Ok();
+  return via_daemon ? daemon.Validate() : Status::Ok();
 }
 
 Result<PlaceEvaluation> EvaluatePlaces(const PlaceEvaluationOptions& options, const SegmenterFactory& segmenters) {

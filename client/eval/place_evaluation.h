@@ -25,9 +25,9 @@ struct PlaceEvaluationOptions {
   Ablation ablation = Ablation::kNone;  // the segmenter part switched off
   std::filesystem::path png;        // draw the first run's map here; empty: no drawing
   bool via_daemon = false;          // map through a real placegraphd instead of in-process
-  DaemonRunOptions daemon;          // used when via_daemon
-  // Names the broken rule: robots in [1, 64], repeat in [1, 1000], both plan files given,
-  // no ablation through the daemon (placegraphd takes no ablation switch yet), daemon options.
+  DaemonRunOptions daemon;          // used when via_daemon; its ablation is set from `ablation`
+  // Names the broken rule: robots in [1, 64], repeat in [1, 1000], both plan files given, and
+  // the daemon options when via_daemon.
   Status Validate() const;
 };
 

@@ -10,9 +10,10 @@
 namespace placegraph::eval {
 namespace {
 
-// Golden-ratio hues: consecutive place ids get well separated colours.
-cv::Scalar PlaceColour(uint64_t place_id) {
-  const double hue = std::fmod(static_cast<double>(place_id) * 0.618033988749895, 1.0) * 6.0;
+// Golden-ratio hues over the places' ranks (order of first keyframe): neighbours in time, which
+// are usually neighbours in space, get well separated colours whatever their ids.
+cv::Scalar RankColour(size_t rank) {
+  const double hue = std::fmod(static_cast<double>(rank) * 0.618033988749895, 1.0) * 6.0;
   const double s = 0.85, v = 0.85;
   const int sector = static_cast<int>(hue);
   const double f = hue - sector, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
@@ -105,13 +106,17 @@ Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>
     }
     std::map<uint64_t, Eigen::Vector2d> sums;
     std::map<uint64_t, int> counts;
+    std::map<uint64_t, cv::Scalar> colours;
+    for (const RenderedKeyframe& k : keyframes) {
+      if (k.place_id != 0 && !colours.count(k.place_id)) colours[k.place_id] = RankColour(colours.size());
+    }
     for (const RenderedKeyframe& k : keyframes) {
       const cv::Point at = canvas.ToPixel(k.position);
       if (k.place_id == 0) {
         cv::drawMarker(image, at, cv::Scalar(0, 0, 0), cv::MARKER_CROSS, 2 * dot, 1);
         continue;
       }
-      cv::circle(image, at, dot, PlaceColour(k.place_id), cv::FILLED, cv::LINE_AA);
+      cv::circle(image, at, dot, colours[k.place_id], cv::FILLED, cv::LINE_AA);
       sums.try_emplace(k.place_id, Eigen::Vector2d::Zero()).first->second += k.position;
       ++counts[k.place_id];
     }

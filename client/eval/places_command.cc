@@ -14,7 +14,6 @@
 #include "client/eval/place_evaluation.h"
 #include "client/eval/run_flags.h"
 #include "client/eval/score_table.h"
-#include "client/sim/world.h"
 
 namespace placegraph::eval {
 namespace {
@@ -22,9 +21,9 @@ namespace {
 constexpr char kUsage[] = "usage: placegraph-eval places --floorplan F.png [--gt F_gt.png] [flags]\n";
 
 void DefineFlags(cli::Flags& flags) {
-  flags.DefineString("floorplan", "", "F.png", "floor plan (grey PNG, free >= 250)");
-  flags.DefineString("gt", "", "G.png", "ground-truth rooms (default: F_gt_segmentation.png beside F)");
+  DefinePlanFlags(flags, /*with_files=*/true);
   DefineRunFlags(flags);
+  DefineOutputFlags(flags);
   flags.DefineString("png", "", "OUT.png", "draw the first run's places over the plan");
   flags.DefineBool("via-daemon", "map through a real placegraphd over DDS instead of in-process");
   flags.DefineInt("domain", 77, 0, 232, "N", "DDS domain of the private placegraphd (--via-daemon)");
@@ -32,11 +31,10 @@ void DefineFlags(cli::Flags& flags) {
 }
 
 Status ReadOptions(const cli::Flags& flags, PlaceEvaluationOptions& options) {
-  if (Status s = ReadRunFlags(flags, options); !s.ok()) return s;
-  options.plan.floorplan = flags.GetString("floorplan");
-  if (options.plan.floorplan.empty()) return InvalidArgument("--floorplan is required");
-  options.plan.ground_truth = flags.GetString("gt").empty() ? sim::GroundTruthPathFor(options.plan.floorplan)
-                                                            : std::filesystem::path(flags.GetString("gt"));
+  auto plan = ReadPlanFlags(flags, /*with_files=*/true);
+  if (!plan.ok()) return plan.status();
+  options.plan = *plan;
+  ReadRunFlags(flags, options);
   options.png = flags.GetString("png");
   options.via_daemon = flags.GetBool("via-daemon");
   options.daemon.domain = static_cast<int>(flags.GetInt("domain"));
@@ -53,16 +51,8 @@ int RunPlacesCommand(const std::vector<std::string>& args, const SegmenterFactor
   cli::Flags flags;
   DefineFlags(flags);
   PlaceEvaluationOptions options;
-  Status parsed = flags.Parse(args);
-  if (parsed.ok() && flags.GetBool("help")) {
-    out << kUsage << flags.Describe();
-    return kExitOk;
-  }
-  if (parsed.ok()) parsed = ReadOptions(flags, options);
-  if (!parsed.ok()) {
-    err << "placegraph-eval places: " << parsed.message() << "\n\n" << kUsage << flags.Describe();
-    return kExitUsage;
-  }
+  const auto read = [&] { return ReadOptions(flags, options); };
+  if (auto exit_code = ParseCommandLine(flags, args, "places", kUsage, read, out, err)) return *exit_code;
   auto evaluation = EvaluatePlaces(options, segmenters);
   if (!evaluation.ok()) {
     err << "placegraph-eval places: " << evaluation.status().ToString() << "\n";

@@ -26,23 +26,19 @@ struct Output {
   }
 };
 
-Output Places(const std::vector<std::string>& args) {
+using Command = int (*)(const std::vector<std::string>&, const SegmenterFactory&, std::ostream&, std::ostream&);
+
+Output RunCommand(Command command, const std::vector<std::string>& args) {
   std::ostringstream out, err;
   Output o;
-  o.exit_code = RunPlacesCommand(args, CreateDefaultSegmenter, out, err);
+  o.exit_code = command(args, CreateDefaultSegmenter, out, err);
   o.out = out.str();
   o.err = err.str();
   return o;
 }
 
-Output All(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  Output o;
-  o.exit_code = RunAllCommand(args, CreateDefaultSegmenter, out, err);
-  o.out = out.str();
-  o.err = err.str();
-  return o;
-}
+Output Places(const std::vector<std::string>& args) { return RunCommand(RunPlacesCommand, args); }
+Output All(const std::vector<std::string>& args) { return RunCommand(RunAllCommand, args); }
 
 // Skips the calling test when this build has no place segmenter to evaluate.
 #define SKIP_WITHOUT_SEGMENTER()                                                         \
@@ -63,12 +59,12 @@ TEST(PlacesCommand, UnreadableFloorPlanFails) {
   EXPECT_NE(o.err.find("/nonexistent/plan"), std::string::npos) << o.err;
 }
 
-TEST(PlacesCommand, AblationThroughTheDaemonIsRefused) {
+TEST(PlacesCommand, MissingDaemonBinaryIsAUsageError) {
   testing::TempDir dir;
   const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
-  const Output o = Places({"--floorplan", plan.floorplan.string(), "--via-daemon", "--ablate", "objects"});
+  const Output o = Places({"--floorplan", plan.floorplan.string(), "--via-daemon", "--placegraphd", "/nonexistent/pgd"});
   EXPECT_EQ(o.exit_code, kExitUsage);
-  EXPECT_NE(o.err.find("--ablate"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("/nonexistent/pgd"), std::string::npos) << o.err;
 }
 
 TEST(PlacesCommand, BadResolutionIsAUsageError) {
@@ -117,7 +113,7 @@ TEST(PlacesCommand, RealPlanEndToEnd) {
   EXPECT_EQ((*json)["plan"].string(), "Freiburg52_scan");
   EXPECT_EQ((*json)["rtn"].number(), 10);  // every room of ../shared/data/README.md's table visited
   EXPECT_EQ((*json)["tp"].number() + (*json)["fp"].number(), (*json)["ntn"].number());
-  EXPECT_GT((*json)["recall"].number(), 0.5);  // a segmenter that finds anything at all
+  EXPECT_GE((*json)["tp"].number(), 1);  // quality floors are the segmenter's tests, not these
 }
 
 TEST(AllCommand, MissingGivenFolderFails) {

@@ -1,38 +1,67 @@
 #include "client/eval/run_flags.h"
 
 #include <cstdlib>
-#include <string>
+
+#include "client/eval/eval_commands.h"
+#include "client/sim/world.h"
 
 namespace placegraph::eval {
+
+void DefinePlanFlags(cli::Flags& flags, bool with_files) {
+  if (with_files) {
+    flags.DefineString("floorplan", "", "F.png", "floor plan (grey PNG, free >= 250)");
+    flags.DefineString("gt", "", "G.png", "ground-truth rooms (default: F_gt_segmentation.png beside F)");
+  }
+  flags.DefineString("resolution", "0.05", "M", "metres per floor-plan pixel");
+}
+
+Result<PlanFiles> ReadPlanFlags(const cli::Flags& flags, bool with_files) {
+  PlanFiles plan;
+  const std::string& text = flags.GetString("resolution");
+  char* end = nullptr;
+  plan.resolution = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(plan.resolution > 0.0)) {
+    return InvalidArgument("--resolution must be a number of metres > 0, got '" + text + "'");
+  }
+  if (!with_files) return plan;
+  plan.floorplan = flags.GetString("floorplan");
+  if (plan.floorplan.empty()) return InvalidArgument("--floorplan is required");
+  plan.ground_truth = flags.GetString("gt").empty() ? sim::GroundTruthPathFor(plan.floorplan)
+                                                    : std::filesystem::path(flags.GetString("gt"));
+  return plan;
+}
 
 void DefineRunFlags(cli::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots in each simulated fleet");
   flags.DefineInt("seed", 1, 0, INT32_MAX, "S", "seed of the first run; run i uses S + i");
   flags.DefineInt("repeat", 1, 1, 1000, "K", "runs (seeds) to average over");
   flags.DefineChoice("ablate", "none", AblationNames(), "segmenter part to switch off");
-  flags.DefineString("resolution", "0.05", "M", "metres per floor-plan pixel");
-  flags.DefineBool("json", "print only the JSON object");
-  flags.DefineBool("help", "print this help");
 }
 
-Result<double> ParseResolution(const std::string& text) {
-  char* end = nullptr;
-  const double resolution = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(resolution > 0.0)) {
-    return InvalidArgument("--resolution must be a number of metres > 0, got '" + text + "'");
-  }
-  return resolution;
-}
-
-Status ReadRunFlags(const cli::Flags& flags, PlaceEvaluationOptions& options) {
-  auto resolution = ParseResolution(flags.GetString("resolution"));
-  if (!resolution.ok()) return resolution.status();
-  options.plan.resolution = *resolution;
+void ReadRunFlags(const cli::Flags& flags, PlaceEvaluationOptions& options) {
   options.robots = static_cast<int>(flags.GetInt("robots"));
   options.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   options.repeat = static_cast<int>(flags.GetInt("repeat"));
   options.ablation = *ParseAblation(flags.GetString("ablate"));
-  return Status::Ok();
+}
+
+void DefineOutputFlags(cli::Flags& flags) {
+  flags.DefineBool("json", "print only the JSON object");
+  flags.DefineBool("help", "print this help");
+}
+
+std::optional<int> ParseCommandLine(cli::Flags& flags, const std::vector<std::string>& args, std::string_view command,
+                                    std::string_view usage, const std::function<Status()>& read, std::ostream& out,
+                                    std::ostream& err) {
+  Status parsed = flags.Parse(args);
+  if (parsed.ok() && flags.GetBool("help")) {
+    out << usage << flags.Describe();
+    return kExitOk;
+  }
+  if (parsed.ok()) parsed = read();
+  if (parsed.ok()) return std::nullopt;
+  err << "placegraph-eval " << command << ": " << parsed.message() << "\n\n" << usage << flags.Describe();
+  return kExitUsage;
 }
 
 std::filesystem::path DefaultFloorplansDir() {

@@ -1,10 +1,15 @@
-// The flags every placegraph-eval command that simulates shares (robots, seeds, ablation, plan
-// resolution, output form), declared and read in one place. The places and all commands use it.
+// The flags the placegraph-eval commands share (plan files, robots, seeds, ablation, output form)
+// and their parse-or-exit step, declared and read in one place. Every command calls them.
 #ifndef PLACEGRAPH_CLIENT_EVAL_RUN_FLAGS_H_
 #define PLACEGRAPH_CLIENT_EVAL_RUN_FLAGS_H_
 
 #include <filesystem>
+#include <functional>
+#include <optional>
+#include <ostream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "client/cli/flags.h"
 #include "client/eval/place_evaluation.h"
@@ -12,15 +17,27 @@
 
 namespace placegraph::eval {
 
-// --robots N, --seed S, --repeat K, --ablate, --resolution M, --json, --help.
+// --resolution M, and with `with_files` also --floorplan F.png and --gt G.png.
+void DefinePlanFlags(cli::Flags& flags, bool with_files);
+// The plan those flags name (--floorplan required with `with_files`; --gt defaults to the
+// benchmark's name beside it). INVALID_ARGUMENT naming the flag.
+Result<PlanFiles> ReadPlanFlags(const cli::Flags& flags, bool with_files);
+
+// --robots N, --seed S, --repeat K, --ablate.
 void DefineRunFlags(cli::Flags& flags);
+// Copies them into `options` (not the plan).
+void ReadRunFlags(const cli::Flags& flags, PlaceEvaluationOptions& options);
 
-// Copies those flags into `options` (not the plan files). INVALID_ARGUMENT for a resolution
-// that is not a number > 0.
-Status ReadRunFlags(const cli::Flags& flags, PlaceEvaluationOptions& options);
+// --json and --help, which every command has.
+void DefineOutputFlags(cli::Flags& flags);
 
-// A --resolution value: a number of metres > 0, else INVALID_ARGUMENT quoting it.
-Result<double> ParseResolution(const std::string& text);
+// Parses `args`, then runs `read` (which copies the flags into the command's options). With
+// --help prints the usage to `out` and returns kExitOk; on a bad flag or a failed `read` prints
+// "placegraph-eval <command>: <error>" and the usage to `err` and returns kExitUsage; nullopt when
+// the command should go on.
+std::optional<int> ParseCommandLine(cli::Flags& flags, const std::vector<std::string>& args, std::string_view command,
+                                    std::string_view usage, const std::function<Status()>& read, std::ostream& out,
+                                    std::ostream& err);
 
 // The benchmark plans: $PLACEGRAPH_SHARED_DIR/data/floorplans, else ../shared/data/floorplans
 // from the working folder when it exists, else the source tree's ../shared/data/floorplans.

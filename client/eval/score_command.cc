@@ -24,28 +24,12 @@ constexpr char kUsage[] = "usage: placegraph-eval score --map M --floorplan F.pn
 
 void DefineFlags(cli::Flags& flags) {
   flags.DefineString("map", "", "M", "map id to score");
-  flags.DefineString("floorplan", "", "F.png", "the building's floor plan");
-  flags.DefineString("gt", "", "G.png", "ground-truth rooms (default: F_gt_segmentation.png beside F)");
-  flags.DefineString("resolution", "0.05", "M", "metres per floor-plan pixel");
+  DefinePlanFlags(flags, /*with_files=*/true);
   flags.DefineInt("domain", 0, 0, 232, "N", "DDS domain of the placegraphd to read");
   flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS vendor");
   flags.DefineInt("timeout", 3000, 1, 600000, "MS", "per query");
   flags.DefineString("png", "", "OUT.png", "draw the map's places over the plan");
-  flags.DefineBool("json", "print only the JSON object");
-  flags.DefineBool("help", "print this help");
-}
-
-Result<PlanFiles> ReadPlan(const cli::Flags& flags) {
-  PlanFiles plan;
-  plan.floorplan = flags.GetString("floorplan");
-  if (flags.GetString("map").empty()) return InvalidArgument("--map is required");
-  if (plan.floorplan.empty()) return InvalidArgument("--floorplan is required");
-  plan.ground_truth = flags.GetString("gt").empty() ? sim::GroundTruthPathFor(plan.floorplan)
-                                                    : std::filesystem::path(flags.GetString("gt"));
-  auto resolution = ParseResolution(flags.GetString("resolution"));
-  if (!resolution.ok()) return resolution.status();
-  plan.resolution = *resolution;
-  return plan;
+  DefineOutputFlags(flags);
 }
 
 Status Draw(const sim::World& world, const DaemonMap& map, const PlaceScore& score, const std::string& png) {
@@ -64,17 +48,16 @@ Status Draw(const sim::World& world, const DaemonMap& map, const PlaceScore& sco
 int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   cli::Flags flags;
   DefineFlags(flags);
-  Status parsed = flags.Parse(args);
-  if (parsed.ok() && flags.GetBool("help")) {
-    out << kUsage << flags.Describe();
-    return kExitOk;
-  }
-  auto plan = parsed.ok() ? ReadPlan(flags) : Result<PlanFiles>(parsed);
-  if (!plan.ok()) {
-    err << "placegraph-eval score: " << plan.status().message() << "\n\n" << kUsage << flags.Describe();
-    return kExitUsage;
-  }
-  auto world = LoadPlanWorld(*plan, 1);
+  PlanFiles plan;
+  const auto read = [&]() -> Status {
+    if (flags.GetString("map").empty()) return InvalidArgument("--map is required");
+    auto files = ReadPlanFlags(flags, /*with_files=*/true);
+    if (!files.ok()) return files.status();
+    plan = *files;
+    return Status::Ok();
+  };
+  if (auto exit_code = ParseCommandLine(flags, args, "score", kUsage, read, out, err)) return *exit_code;
+  auto world = LoadPlanWorld(plan, 1);
   if (!world.ok()) {
     err << "placegraph-eval score: " << world.status().ToString() << "\n";
     return kExitFailed;

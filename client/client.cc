@@ -47,6 +47,12 @@ Client::Client(ClientOptions options, std::unique_ptr<transport::TransportInterf
     : options_(std::move(options)), transport_(std::move(transport)) {}
 
 Client::~Client() {
+  {
+    // unique_ptr::reset nulls transport_ before the transport joins its threads, so a late
+    // ack must not reach ReleaseHistory through it any more.
+    std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+    closing_ = true;
+  }
   // The transport joins its threads before the callbacks' target (this) goes away.
   transport_.reset();
 }
@@ -146,6 +152,7 @@ void Client::HandleAck(const core::Ack& ack) {
 void Client::ReleaseAcknowledgedHistory() {
   // Holding the publish lock: no keyframe can be written between the check and the release.
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  if (closing_) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (UnsettledRobotsLocked() != 0) return;

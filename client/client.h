@@ -88,6 +88,7 @@ class Client {
   ClientOptions options_;
   std::unique_ptr<transport::TransportInterface> transport_;
   std::mutex publish_mutex_;  // orders keyframe writes against history release
+  bool closing_ = false;      // guarded by publish_mutex_: the destructor has begun
   mutable std::mutex mutex_;    // guards everything below
   size_t unreleased_ = 0;       // keyframes written since the last history release
   std::condition_variable acked_;

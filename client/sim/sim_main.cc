@@ -49,7 +49,7 @@ void PrintSummary(const World& world, const SimulationRun& run) {
       closures += e.loop_closure() ? 1 : 0;
     }
   }
-  std::printf("placegraph-sim: %s, %zu rooms, %zu landmarks, %zu objects, %zu robots: %zu keyframes, "
+  std::printf("placegraph-sim: %s, %zu rooms, %zu landmarks, %zu objects, %zu robots, %zu keyframes, "
               "%zu detection sets, %zu scans, %zu loop closures\n",
               world.name.c_str(), world.rooms.size(), world.landmarks.size(), run.truth.objects.size(),
               run.robots.size(), keyframes, detections, scans, closures);

@@ -20,13 +20,14 @@ placegraph_library(placegraph_eval
     places_command.cc
     plan_folder.cc
     pose_truth.cc
+    run_file_replay.cc
     run_flags.cc
     score_command.cc
     score_summary.cc
     score_table.cc
     segmenter_factory.cc
   PUBLIC_LIBS placegraph_sim placegraph_client placegraph_cli_lib
-  PRIVATE_LIBS placegraph_child_process opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
   PLACEGRAPH_EVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -51,6 +52,6 @@ placegraph_add_test(placegraph_eval_places_command_test
 # Starts real placegraphd processes on domains 60..63.
 placegraph_add_test(placegraph_eval_daemon_mapping_test
   SOURCES daemon_mapping_test.cc
-  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  LIBS placegraph_eval placegraph_run_file placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
   DEPENDS placegraphd placegraph
   LABELS eval dds DOMAIN 60 TIMEOUT 240)

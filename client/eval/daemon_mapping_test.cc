@@ -10,6 +10,7 @@
 #include "client/eval/eval_test_data.h"
 #include "client/eval/place_evaluation.h"
 #include "tests/testing/child_process.h"
+#include "storage/proto/run_file.h"
 #include "tests/testing/daemon_process.h"
 
 namespace placegraph::eval {
@@ -97,11 +98,26 @@ TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
 INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(Ablation::kNone, Ablation::kMerge),
                          [](const auto& info) { return std::string(AblationName(info.param)); });
 
-TEST(ScoreCommand, ScoresTheMapARunningDaemonKeeps) {
+// The last line of a command's output, parsed.
+std::optional<pt::JsonValue> LastJsonLine(std::string text) {
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return pt::JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
+}
+
+TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
   testing::TempDir dir;
-  sim::World world;
-  auto run = TwoRoomRun(dir.path(), world);
-  ASSERT_TRUE(run.ok()) << run.status().ToString();
+  auto world = LoadPlanWorld(testing::WriteTwoRoomPlan(dir.path()), 3);
+  ASSERT_TRUE(world.ok()) << world.status().ToString();
+  sim::SimulationOptions options;
+  options.seed = 3;
+  options.fleet.tour.num_robots = 2;
+  options.fleet.robot.map_id = "two-rooms";
+  auto simulated = sim::SimulateRun(*world, options);
+  ASSERT_TRUE(simulated.ok()) << simulated.status().ToString();
+  const auto run_file = dir.path() / "two_rooms.run";
+  ASSERT_TRUE(storage::WriteRunFile(*simulated, run_file).ok());
+  const EvalRun run = ToEvalRun(*simulated);
+
   pt::DaemonProcess daemon(dir.path().string(), pt::TestDomain(2));
   ASSERT_TRUE(daemon.Start());
   {
@@ -110,26 +126,29 @@ TEST(ScoreCommand, ScoresTheMapARunningDaemonKeeps) {
     client_options.require_loopback = true;
     auto client = Client::Create(client_options);
     ASSERT_TRUE(client.ok()) << client.status().ToString();
-    ASSERT_TRUE((*client)->CreateMap(run->map_id).ok());
-    for (const RunSample& s : run->samples) {
+    ASSERT_TRUE((*client)->CreateMap(run.map_id).ok());
+    for (const RunSample& s : run.samples) {
       if (const core::Keyframe* k = KeyframeOf(s)) ASSERT_TRUE((*client)->PublishKeyframe(*k).ok());
     }
     ASSERT_TRUE((*client)->WaitForAcks(std::chrono::seconds(60)).ok());
   }
-  std::ostringstream out, err;
-  const int exit_code = RunScoreCommand({"--map", run->map_id, "--floorplan", (dir.path() / "two_rooms.png").string(),
-                                         "--domain", std::to_string(daemon.domain()), "--png",
-                                         (dir.path() / "score.png").string()},
-                                        out, err);
-  ASSERT_EQ(exit_code, kExitOk) << err.str();
-  std::string text = out.str();
-  text.pop_back();
-  auto json = pt::JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
-  ASSERT_TRUE(json) << out.str();
-  EXPECT_EQ((*json)["keyframes"].number(), static_cast<double>(run->keyframe_order.size()));
-  EXPECT_EQ((*json)["rtn"].number(), 2);  // both rooms, from the keyframes' poses
-  EXPECT_EQ((*json)["tp"].number() + (*json)["fp"].number(), (*json)["ntn"].number());
-  EXPECT_TRUE(std::filesystem::exists(dir.path() / "score.png"));
+  const std::string domain = std::to_string(daemon.domain());
+  for (const std::vector<std::string>& truth_flags :
+       {std::vector<std::string>{"--run", run_file.string()},
+        std::vector<std::string>{"--map", run.map_id, "--floorplan", (dir.path() / "two_rooms.png").string()}}) {
+    std::vector<std::string> args = truth_flags;
+    args.insert(args.end(), {"--domain", domain, "--png", (dir.path() / "score.png").string()});
+    std::ostringstream out, err;
+    ASSERT_EQ(RunScoreCommand(args, out, err), kExitOk) << err.str();
+    auto json = LastJsonLine(out.str());
+    ASSERT_TRUE(json) << out.str();
+    EXPECT_EQ((*json)["truth"].string(), truth_flags[0] == "--run" ? "run" : "poses");
+    EXPECT_EQ((*json)["map"].string(), run.map_id);
+    EXPECT_EQ((*json)["keyframes"].number(), static_cast<double>(run.keyframe_order.size()));
+    EXPECT_EQ((*json)["rtn"].number(), 2);  // both rooms
+    EXPECT_EQ((*json)["tp"].number() + (*json)["fp"].number(), (*json)["ntn"].number());
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "score.png"));
+  }
   EXPECT_EQ(daemon.Stop(), 0) << daemon.Log();
 }
 

@@ -1,6 +1,5 @@
 #include "client/eval/eval_run.h"
 
-#include "client/sim/simulation_run.h"
 
 namespace placegraph::eval {
 
@@ -27,18 +26,21 @@ Result<EvalRun> SimulateEvalRun(const sim::World& world, const RunOptions& optio
   simulation.fleet.robot.map_id = options.map_id;
   auto simulated = sim::SimulateRun(world, simulation);
   if (!simulated.ok()) return simulated.status();
+  return ToEvalRun(std::move(simulated).value());
+}
 
+EvalRun ToEvalRun(sim::SimulationRun simulated) {
   EvalRun run;
-  run.world_name = world.name;
-  run.map_id = options.map_id;
-  run.robots = simulated->robots.size();
-  for (const sim::RobotRun& robot : simulated->robots) {
+  run.world_name = simulated.world_name;
+  run.map_id = simulated.map_id;
+  run.robots = simulated.robots.size();
+  for (const sim::RobotRun& robot : simulated.robots) {
     for (const sim::KeyframeTruth& truth : robot.keyframes) {
       run.true_rooms[{robot.robot_id, truth.keyframe_id}] = truth.room_label;
     }
   }
-  for (const sim::EventRef& ref : sim::FleetOrder(*simulated)) {
-    sim::SimulationEvent& event = simulated->robots[ref.robot].events[ref.event];
+  for (const sim::EventRef& ref : sim::FleetOrder(simulated)) {
+    sim::SimulationEvent& event = simulated.robots[ref.robot].events[ref.event];
     if (const core::Keyframe* k = event.keyframe()) run.keyframe_order.push_back({k->robot_id, k->keyframe_id});
     run.samples.push_back(std::move(event.message));
   }

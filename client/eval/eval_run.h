@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "client/sim/simulation_options.h"
+#include "client/sim/simulation_run.h"
 #include "client/sim/world.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/place_graph.h"
@@ -53,6 +54,9 @@ Result<sim::World> LoadPlanWorld(const PlanFiles& plan, uint64_t seed);
 // Runs the fleet in `world` (sim::SimulateRun) and lays its events out in the fleet's order.
 // Errors: invalid options, the simulator's (no free space, ...).
 Result<EvalRun> SimulateEvalRun(const sim::World& world, const RunOptions& options);
+
+// Lays a simulated run out for replay: its events in sim::FleetOrder, each keyframe's true room.
+EvalRun ToEvalRun(sim::SimulationRun run);
 
 // The keyframe held by a sample, or nullptr for other kinds.
 const core::Keyframe* KeyframeOf(const RunSample& sample);

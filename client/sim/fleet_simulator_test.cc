@@ -14,14 +14,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-const World& SmallWorld() {
-  static const World world = [] {
-    auto w = MakeGeneratedWorld(testing::SmallBuildingOptions(5), LandmarkOptions{});
-    EXPECT_TRUE(w.ok()) << w.status().ToString();
-    return std::move(w).value();
-  }();
-  return world;
-}
+const World& SmallWorld() { return testing::SmallWorld(5); }
 
 FleetOptions Fleet(uint64_t seed) {
   FleetOptions o;

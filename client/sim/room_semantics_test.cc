@@ -13,14 +13,7 @@
 namespace placegraph::sim {
 namespace {
 
-const World& SmallWorld() {
-  static const World world = [] {
-    auto w = MakeGeneratedWorld(testing::SmallBuildingOptions(3), LandmarkOptions{});
-    EXPECT_TRUE(w.ok()) << w.status().ToString();
-    return std::move(w).value();
-  }();
-  return world;
-}
+const World& SmallWorld() { return testing::SmallWorld(3); }
 
 TEST(CocoClasses, StandardOrderIdsOfTheClassesTheRoomsUse) {
   EXPECT_EQ(kCocoClassNames.size(), 80u);

@@ -3,14 +3,17 @@
 #ifndef PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_
 #define PLACEGRAPH_CLIENT_SIM_SIM_TEST_DATA_H_
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
 
 #include "client/sim/building_generator.h"
 #include "client/sim/occupancy_grid.h"
+#include "client/sim/world.h"
 
 namespace placegraph::sim::testing {
 
@@ -58,6 +61,23 @@ inline void CarveFree(OccupancyGrid& grid, const Eigen::Vector2d& lo, const Eige
       if (c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y()) grid.set({x, y}, CellState::kFree);
     }
   }
+}
+
+// The generated world of SmallBuildingOptions(seed) with default landmarks, built once per
+// seed and process; tests share it read-only.
+inline const World& SmallWorld(uint64_t seed) {
+  static std::map<uint64_t, World> worlds;
+  auto it = worlds.find(seed);
+  if (it == worlds.end()) {
+    Result<World> w = MakeGeneratedWorld(SmallBuildingOptions(seed), LandmarkOptions{});
+    if (!w.ok()) {
+      std::fprintf(stderr, "small building %llu: %s\n", static_cast<unsigned long long>(seed),
+                   w.status().ToString().c_str());
+      std::abort();
+    }
+    it = worlds.emplace(seed, std::move(w).value()).first;
+  }
+  return it->second;
 }
 
 class TempDir {

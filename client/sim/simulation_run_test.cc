@@ -12,14 +12,7 @@
 namespace placegraph::sim {
 namespace {
 
-const World& SmallWorld() {
-  static const World world = [] {
-    auto w = MakeGeneratedWorld(testing::SmallBuildingOptions(4), LandmarkOptions{});
-    EXPECT_TRUE(w.ok()) << w.status().ToString();
-    return std::move(w).value();
-  }();
-  return world;
-}
+const World& SmallWorld() { return testing::SmallWorld(4); }
 
 SimulationOptions Options(uint64_t seed = 1) {
   SimulationOptions o;

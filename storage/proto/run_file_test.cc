@@ -12,14 +12,7 @@ namespace {
 
 using sim::testing::TempDir;
 
-const sim::World& SmallWorld() {
-  static const sim::World world = [] {
-    auto w = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(6), sim::LandmarkOptions{});
-    EXPECT_TRUE(w.ok()) << w.status().ToString();
-    return std::move(w).value();
-  }();
-  return world;
-}
+const sim::World& SmallWorld() { return sim::testing::SmallWorld(6); }
 
 sim::SimulationOptions Options(uint64_t seed) {
   sim::SimulationOptions o;

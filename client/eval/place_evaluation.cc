@@ -49,6 +49,7 @@ Status Render(const sim::World& world, const EvalRun& run, const MappedRun& map,
     RenderedKeyframe r;
     r.robot_id = k->robot_id;
     r.position = k->pose.translation.head<2>();
+    r.relocalized = k->tracking == core::TrackingState::kRelocalized;
     if (auto it = map.place_of.find({k->robot_id, k->keyframe_id}); it != map.place_of.end()) r.place_id = it->second;
     keyframes.push_back(std::move(r));
   }

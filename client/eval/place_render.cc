@@ -99,7 +99,7 @@ Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>
     std::map<std::string, cv::Point> last_of_robot;
     for (const RenderedKeyframe& k : keyframes) {
       const cv::Point at = canvas.ToPixel(k.position);
-      if (auto it = last_of_robot.find(k.robot_id); it != last_of_robot.end()) {
+      if (auto it = last_of_robot.find(k.robot_id); it != last_of_robot.end() && !k.relocalized) {
         cv::line(image, it->second, at, cv::Scalar(170, 170, 170), 1, cv::LINE_AA);
       }
       last_of_robot[k.robot_id] = at;
@@ -113,6 +113,8 @@ Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>
     for (const RenderedKeyframe& k : keyframes) {
       const cv::Point at = canvas.ToPixel(k.position);
       if (k.place_id == 0) {
+        // Haloed, so an unplaced keyframe shows on walls too (drifted poses land there).
+        cv::drawMarker(image, at, cv::Scalar(255, 255, 255), cv::MARKER_CROSS, 2 * dot, 3);
         cv::drawMarker(image, at, cv::Scalar(0, 0, 0), cv::MARKER_CROSS, 2 * dot, 1);
         continue;
       }

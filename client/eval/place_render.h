@@ -21,6 +21,7 @@ struct RenderedKeyframe {
   std::string robot_id;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // as the robot reported it, world metres
   uint64_t place_id = 0;                               // live place; 0: none
+  bool relocalized = false;  // first keyframe after tracking was lost: no track line leads to it
 };
 
 struct RenderOptions {
@@ -30,8 +31,8 @@ struct RenderOptions {
 };
 
 // Writes a PNG: walls dark, free space white, ground-truth door lines and specks (free cells of
-// no room) light grey; each robot's track thin grey; keyframes as dots in their place's colour
-// (black crosses when unplaced); edges between place centroids; each place id at its centroid,
+// no room) light grey; each robot's track thin grey (broken where tracking was lost); keyframes as dots in their place's colour
+// (haloed black crosses when unplaced); edges between place centroids; each place id at its centroid,
 // red when `verdicts` call it a false positive. `keyframes` are in order per robot.
 // Errors: invalid options, kInternal naming the file when OpenCV cannot write it.
 Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>& keyframes,

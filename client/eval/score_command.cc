@@ -68,7 +68,8 @@ Status Draw(const sim::World& world, const DaemonMap& map, const PlaceScore& sco
   std::vector<RenderedKeyframe> keyframes;
   for (const core::KeyframeInfo& k : map.keyframes) {
     auto it = map.map.place_of.find({k.robot_id, k.keyframe_id});
-    keyframes.push_back({k.robot_id, k.pose.translation.head<2>(), it == map.map.place_of.end() ? 0 : it->second});
+    keyframes.push_back({k.robot_id, k.pose.translation.head<2>(), it == map.map.place_of.end() ? 0 : it->second,
+                         k.tracking == core::TrackingState::kRelocalized});
   }
   RenderOptions render;
   render.title = world.name + ": " + std::to_string(score.ntn) + " places, " + std::to_string(score.rtn) + " rooms";

@@ -98,12 +98,6 @@ TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
 INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(Ablation::kNone, Ablation::kMerge),
                          [](const auto& info) { return std::string(AblationName(info.param)); });
 
-// The last line of a command's output, parsed.
-std::optional<pt::JsonValue> LastJsonLine(std::string text) {
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  return pt::JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
-}
-
 TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
   testing::TempDir dir;
   auto world = LoadPlanWorld(testing::WriteTwoRoomPlan(dir.path()), 3);
@@ -140,7 +134,7 @@ TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
     args.insert(args.end(), {"--domain", domain, "--png", (dir.path() / "score.png").string()});
     std::ostringstream out, err;
     ASSERT_EQ(RunScoreCommand(args, out, err), kExitOk) << err.str();
-    auto json = LastJsonLine(out.str());
+    auto json = testing::LastJsonLine(out.str());
     ASSERT_TRUE(json) << out.str();
     EXPECT_EQ((*json)["truth"].string(), truth_flags[0] == "--run" ? "run" : "poses");
     EXPECT_EQ((*json)["map"].string(), run.map_id);

@@ -1,9 +1,11 @@
-// What the eval tests share: a small two-room floor plan written to a temporary folder, and
-// where the real benchmark plans are (../shared/data/floorplans; tests skip without it).
+// What the eval tests share: a small two-room floor plan written to a temporary folder, where the
+// real benchmark plans are (../shared/data/floorplans; tests skip without it), the JSON line.
 #ifndef PLACEGRAPH_CLIENT_EVAL_EVAL_TEST_DATA_H_
 #define PLACEGRAPH_CLIENT_EVAL_EVAL_TEST_DATA_H_
 
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -11,6 +13,7 @@
 
 #include "client/eval/eval_run.h"
 #include "client/sim/sim_test_data.h"
+#include "tests/testing/json_value.h"
 
 namespace placegraph::eval::testing {
 
@@ -30,6 +33,13 @@ inline PlanFiles WriteTwoRoomPlan(const std::filesystem::path& dir) {
   cv::imwrite(files.floorplan.string(), plan);
   cv::imwrite(files.ground_truth.string(), gt);
   return files;
+}
+
+// The last line of a command's output, which every placegraph-eval command prints as one JSON
+// object; nullopt when it is not JSON.
+inline std::optional<placegraph::testing::JsonValue> LastJsonLine(std::string text) {
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return placegraph::testing::JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
 }
 
 }  // namespace placegraph::eval::testing

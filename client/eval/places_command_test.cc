@@ -18,12 +18,7 @@ struct Output {
   int exit_code = -1;
   std::string out;
   std::string err;
-  // The last line, which every command prints as one JSON object.
-  std::optional<JsonValue> Json() const {
-    std::string text = out;
-    while (!text.empty() && text.back() == '\n') text.pop_back();
-    return JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
-  }
+  std::optional<JsonValue> Json() const { return testing::LastJsonLine(out); }
 };
 
 using Command = int (*)(const std::vector<std::string>&, const SegmenterFactory&, std::ostream&, std::ostream&);

@@ -15,23 +15,28 @@ target_link_libraries(placegraph_idl_cyclonedds PUBLIC CycloneDDS::ddsc)
 # Generated code is not ours to fix; its warnings would drown ours.
 target_compile_options(placegraph_idl_cyclonedds PRIVATE -w)
 
+# The CYCLONEDDS_URI check alone: no generated types, so raw test peers can use it too.
+placegraph_library(placegraph_cyclonedds_loopback_guard
+  SOURCES loopback_guard.cc network_settings.cc
+  PUBLIC_LIBS placegraph_transport_api)
+
 placegraph_library(placegraph_transport_cyclonedds
   SOURCES
     conversions.cc
     cyclonedds_transport.cc
     endpoint_qos.cc
     ingest_conversions.cc
-    loopback_guard.cc
     map_query_conversions.cc
-    network_settings.cc
     participant.cc
     query_conversions.cc
     reader_thread.cc
     wire_fields.cc
   PUBLIC_LIBS placegraph_transport_api
   # placegraph_transport_fastdds for its vendor-neutral ServiceClient only (fastdds/service_client.h).
-  PRIVATE_LIBS placegraph_idl_cyclonedds CycloneDDS::ddsc placegraph_transport_fastdds
-               Threads::Threads)
+  PRIVATE_LIBS placegraph_idl_cyclonedds placegraph_cyclonedds_loopback_guard CycloneDDS::ddsc
+               placegraph_transport_fastdds Threads::Threads)
+
+add_subdirectory(testing)
 
 placegraph_add_test(cyclonedds_conversions_test
   SOURCES conversions_test.cc
@@ -39,7 +44,7 @@ placegraph_add_test(cyclonedds_conversions_test
 
 placegraph_add_test(cyclonedds_loopback_guard_test
   SOURCES loopback_guard_test.cc
-  LIBS placegraph_transport_cyclonedds GTest::gmock
+  LIBS placegraph_transport_cyclonedds placegraph_cyclonedds_loopback_guard GTest::gmock
   LABELS dds)
 
 # Each case runs Cyclone to Cyclone and across vendors, so these link both adapters.

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cassert>
 #include <mutex>
+#include <shared_mutex>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -82,7 +83,15 @@ struct CycloneDdsTransport::Impl {
     std::unique_ptr<ServiceClient> client;
   };
 
+  // A topic's writer. Writes share `mutex`; ReleaseHistory replaces `handle` holding it alone.
+  struct TopicWriter {
+    std::shared_mutex mutex;
+    dds_entity_t handle = 0;  // 0 until created
+  };
+
   Status EnsureWriter(Topic topic);
+  // Creates a writer of `topic` with its QoS into `writer`.
+  Status CreateWriter(Topic topic, dds_entity_t& writer);
   dds_entity_t Writer(Topic topic);
   Result<ClientEndpoints*> EnsureClient(Service service);
   // Starts the thread that feeds `reader`'s samples to `handler`.
@@ -93,8 +102,7 @@ struct CycloneDdsTransport::Impl {
   std::string client_id;
   std::array<std::atomic<uint64_t>, kTopicCount> dropped{};
 
-  std::mutex writers_mutex;
-  std::array<dds_entity_t, kTopicCount> writers{};  // 0 until created
+  std::array<TopicWriter, kTopicCount> writers;
   std::mutex readers_mutex;
   std::array<bool, kTopicCount> subscribed{};
   std::array<bool, kServiceCount> served{};
@@ -103,10 +111,7 @@ struct CycloneDdsTransport::Impl {
   std::array<ClientEndpoints, kServiceCount> clients{};
 };
 
-Status CycloneDdsTransport::Impl::EnsureWriter(Topic topic) {
-  std::lock_guard<std::mutex> lock(writers_mutex);
-  dds_entity_t& writer = writers[static_cast<size_t>(topic)];
-  if (writer > 0) return Status::Ok();
+Status CycloneDdsTransport::Impl::CreateWriter(Topic topic, dds_entity_t& writer) {
   return ForTopicType(topic, [&](auto type) {
     using Core = typename decltype(type)::type;
     Result<dds_entity_t> created = participant->CreateWriter(
@@ -118,9 +123,21 @@ Status CycloneDdsTransport::Impl::EnsureWriter(Topic topic) {
   });
 }
 
+Status CycloneDdsTransport::Impl::EnsureWriter(Topic topic) {
+  TopicWriter& writer = writers[static_cast<size_t>(topic)];
+  {
+    std::shared_lock<std::shared_mutex> lock(writer.mutex);
+    if (writer.handle > 0) return Status::Ok();
+  }
+  std::unique_lock<std::shared_mutex> lock(writer.mutex);
+  if (writer.handle > 0) return Status::Ok();
+  return CreateWriter(topic, writer.handle);
+}
+
 dds_entity_t CycloneDdsTransport::Impl::Writer(Topic topic) {
-  std::lock_guard<std::mutex> lock(writers_mutex);
-  return writers[static_cast<size_t>(topic)];
+  TopicWriter& writer = writers[static_cast<size_t>(topic)];
+  std::shared_lock<std::shared_mutex> lock(writer.mutex);
+  return writer.handle;
 }
 
 Status CycloneDdsTransport::Impl::StartReader(dds_entity_t reader,
@@ -215,7 +232,9 @@ Status CycloneDdsTransport::Publish(const TopicMessage& message) {
         WireBuffers buffers;
         if (Status converted = ToWire(core, wire, buffers); !converted.ok()) return converted;
         if (Status advertised = impl_->EnsureWriter(topic); !advertised.ok()) return advertised;
-        return WriteSample(impl_->Writer(topic), &wire, TopicName(topic));
+        Impl::TopicWriter& writer = impl_->writers[static_cast<size_t>(topic)];
+        std::shared_lock<std::shared_mutex> lock(writer.mutex);
+        return WriteSample(writer.handle, &wire, TopicName(topic));
       },
       message);
 }
@@ -255,17 +274,20 @@ Status CycloneDdsTransport::Subscribe(Topic topic, std::function<void(TopicMessa
 }
 
 Status CycloneDdsTransport::ReleaseHistory(Topic topic) {
-  const dds_entity_t writer = impl_->Writer(topic);
-  if (writer <= 0) return Status::Ok();  // nothing was ever written
-  return ForTopicType(topic, [&](auto type) {
-    using Core = typename decltype(type)::type;
-    // The types have no key: any sample names the topic's one instance.
-    const WireOf<Core> instance{};
-    const dds_return_t code = dds_unregister_instance(writer, &instance);
-    // Nothing written since the last release: there is no instance to unregister.
-    if (code == DDS_RETCODE_OK || code == DDS_RETCODE_PRECONDITION_NOT_MET) return Status::Ok();
-    return CycloneError("Cyclone DDS could not release the history of " + TopicName(topic), code);
-  });
+  Impl::TopicWriter& writer = impl_->writers[static_cast<size_t>(topic)];
+  std::unique_lock<std::shared_mutex> lock(writer.mutex);
+  if (writer.handle <= 0) return Status::Ok();  // nothing was ever written
+  // Cyclone has no clear_history, and unregistering the (single) instance, which does drop the
+  // transient-local history, makes a Fast DDS reader stop acknowledging that writer now and then
+  // (measured: a Cyclone robot's writes blocked for over 30 s against a Fast DDS daemon). A fresh
+  // writer has an empty history; the old one lingers until its last samples are acknowledged.
+  dds_entity_t fresh = 0;
+  if (Status created = impl_->CreateWriter(topic, fresh); !created.ok()) return created;
+  const dds_entity_t old = std::exchange(writer.handle, fresh);
+  if (dds_return_t code = dds_delete(old); code != DDS_RETCODE_OK) {
+    return CycloneError("Cyclone DDS could not delete the old writer of " + TopicName(topic), code);
+  }
+  return Status::Ok();
 }
 
 Status CycloneDdsTransport::Serve(Service service, std::function<Reply(const Request&)> handler) {

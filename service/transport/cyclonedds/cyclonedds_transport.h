@@ -31,15 +31,15 @@ class CycloneDdsTransport final : public TransportInterface {
   CycloneDdsTransport(const CycloneDdsTransport&) = delete;
   CycloneDdsTransport& operator=(const CycloneDdsTransport&) = delete;
 
-  // A write of an ingest topic waits up to 5 s while Cyclone throttles on unacknowledged data,
+  // A write of an ingest topic waits up to 30 s while Cyclone throttles on unacknowledged data,
   // then is refused with kUnavailable.
   Status Publish(const TopicMessage& message) override;
   Status Advertise(Topic topic) override;
   // Each subscription has its own thread (not one of Cyclone's): a handler may publish, subscribe
   // or Call on this transport; it holds up only later samples of its own topic.
   Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) override;
-  // Unregisters the topic's single instance, which drops every acknowledged sample from the
-  // writer's transient-local history (Cyclone has no clear_history).
+  // Replaces the topic's writer by a fresh one (Cyclone has no clear_history); the old writer
+  // lingers until its samples are acknowledged (at most 1 s, Cyclone's WriterLingerDuration).
   Status ReleaseHistory(Topic topic) override;
   // A request the adapter cannot read is answered with kInvalidArgument; a reply that does not
   // fit the IDL is replaced by a kInternal reply naming the broken bound.

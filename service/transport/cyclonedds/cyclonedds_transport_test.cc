@@ -31,17 +31,18 @@ constexpr int kDomain = 150;
 
 class CyclonePubSub : public ::testing::TestWithParam<VendorPair> {
  protected:
-  // Publishes `message` every 100 ms until `inbox` holds one message (at most 3 s) and returns
+  // Publishes `message` every 400 ms until `inbox` holds one message (at most 6 s) and returns
   // how many publishes that took. A Cyclone VOLATILE reader takes samples of a writer of another
   // vendor only once it has itself matched that writer; the writer may match first and send
   // before (Cyclone's proxy_writer_add_connection starts such a reader "in sync"), so a sample
   // written right after WaitForReaders may be lost. The daemon re-sends acks every second;
-  // callers re-send requests every 200 ms.
+  // callers re-send requests every 200 ms. The other way round the first sample can come a
+  // heartbeat (100 ms) late, but it comes.
   template <typename Core>
   int PublishUntilReceived(TransportInterface& sender, const Core& message, Inbox<Core>& inbox) {
-    for (int published = 1; published <= 30; ++published) {
+    for (int published = 1; published <= 15; ++published) {
       EXPECT_TRUE(sender.Publish(message).ok());
-      if (inbox.WaitFor(1, 100ms)) return published;
+      if (inbox.WaitFor(1, 400ms)) return published;
     }
     return 0;
   }

@@ -11,8 +11,9 @@ constexpr int32_t kRequestReplyDepth = 100;
 // Cyclone throttles a reliable writer on unacknowledged bytes (Internal/Watermarks/WhcHigh,
 // 500 kB by default), not on its history bound: one 4 MB keyframe or a burst of small ones
 // exceeds it at once, and each later write waits for acknowledgements. Cyclone's default of
-// 100 ms would refuse writes a robot should simply wait through.
-constexpr dds_duration_t kIngestMaxBlocking = DDS_SECS(5);
+// 100 ms would refuse writes a robot should simply wait through; 30 s outlasts the lease (20 s for
+// Fast DDS peers) after which a vanished daemon no longer holds writes back.
+constexpr dds_duration_t kIngestMaxBlocking = DDS_SECS(30);
 constexpr dds_duration_t kDefaultMaxBlocking = DDS_MSECS(100);
 
 struct Shape {
@@ -70,15 +71,12 @@ QosPtr WriterQos(QosClass qos_class, int ingest_history_limit) {
   const Shape shape = ShapeOf(qos_class, ingest_history_limit);
   QosPtr qos = CommonQos(shape);
   // A TRANSIENT_LOCAL writer serves late joiners from its durability_service history, not from
-  // its history QoS, and that defaults to KEEP_LAST 1: a late joiner would get one sample. A
-  // KEEP_LAST bound (not KEEP_ALL) also lets ReleaseHistory drop acknowledged samples: Cyclone
-  // never drops anything from a KEEP_ALL transient-local history.
+  // its history QoS, and that defaults to KEEP_LAST 1: a late joiner would get one sample. Give
+  // it the history's own shape (KEEP_ALL for ingest: until ReleaseHistory replaces the writer).
   if (shape.durability == DDS_DURABILITY_TRANSIENT_LOCAL) {
-    dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, shape.samples, shape.samples,
-                                1, shape.samples);
+    dds_qset_durability_service(qos.get(), 0, shape.history, shape.samples, shape.samples, 1,
+                                shape.samples);
   }
-  // ReleaseHistory unregisters the (single) instance; it must not dispose it as well.
-  dds_qset_writer_data_lifecycle(qos.get(), false);
   // Fast DDS 2.9 reads XCDR1 only; Cyclone picks it for @final types anyway, say so explicitly.
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos.get(), 1, &xcdr1);

@@ -8,3 +8,17 @@ placegraph_add_test(daemon_crash_test SOURCES daemon_crash_test.cc
 placegraph_add_test(sim_fleet_test SOURCES sim_fleet_test.cc
   LIBS placegraph_testing
   DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds DOMAIN 30 TIMEOUT 240)
+# Interop: the daemon, robots and the CLI on different DDS vendors (interop_fleet.h).
+placegraph_add_test(interop_fastdds_daemon_test SOURCES interop_fastdds_daemon_test.cc
+  LIBS placegraph_client placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds interop DOMAIN 140 TIMEOUT 120)
+placegraph_add_test(interop_cyclonedds_daemon_test SOURCES interop_cyclonedds_daemon_test.cc
+  LIBS placegraph_client placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds interop DOMAIN 142 TIMEOUT 120)
+placegraph_add_test(interop_mixed_fleet_test SOURCES interop_mixed_fleet_test.cc
+  LIBS placegraph_client placegraph_testing
+  DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds interop DOMAIN 144 TIMEOUT 120)
+placegraph_add_test(interop_bounds_test SOURCES interop_bounds_test.cc
+  LIBS placegraph_client placegraph_testing
+  DEPENDS placegraphd placegraph placegraph-overbound-peer LABELS integration dds interop
+  DOMAIN 146 TIMEOUT 120)

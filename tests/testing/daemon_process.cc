@@ -51,6 +51,10 @@ RunResult DaemonProcess::Cli(std::vector<std::string> args, std::chrono::millise
   argv.insert(argv.end(), args.begin(), args.end());
   argv.push_back("--domain");
   argv.push_back(std::to_string(domain_));
+  if (!cli_vendor_.empty()) {
+    argv.push_back("--dds");
+    argv.push_back(cli_vendor_);
+  }
   return Run(argv, dir_ + "/cli-" + std::to_string(++cli_runs_), timeout);
 }
 

@@ -27,6 +27,11 @@ class DaemonProcess {
   // SIGKILL, no chance to drain.
   void Kill();
 
+  // Every later Cli() (and Start()'s readiness check) adds `--dds vendor` ("fastdds" or
+  // "cyclonedds"); without it the CLI uses its default. Start the daemon on a vendor with
+  // extra_args {"--dds", vendor}: the two are independent, so a test can mix vendors.
+  void SetCliVendor(std::string vendor) { cli_vendor_ = std::move(vendor); }
+
   // Runs `placegraph <args> --domain D` and returns what it printed and its exit code.
   RunResult Cli(std::vector<std::string> args, std::chrono::milliseconds timeout = std::chrono::seconds(20));
   // The same with --json, parsed; nullopt (and a test failure) when it failed or is not JSON.
@@ -41,6 +46,7 @@ class DaemonProcess {
   std::string db_path_;
   int domain_;
   std::vector<std::string> extra_args_;
+  std::string cli_vendor_;  // empty: the CLI's default
   std::unique_ptr<ChildProcess> process_;
   int starts_ = 0;
   int cli_runs_ = 0;

@@ -1,11 +1,15 @@
-# placegraph-bench-ingest: end-to-end committed keyframes/s against the SQLite and DDS floors.
+# placegraph-bench-ingest: end-to-end committed keyframes/s against the SQLite, DDS and round-trip
+# floors, for each DDS vendor.
 add_executable(placegraph-bench-ingest
   dds_floor.cc
   end_to_end.cc
   main.cc
+  round_trip_floor.cc
   sample_set.cc
-  sqlite_floor.cc)
+  sqlite_floor.cc
+  vendor_report.cc)
 target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)
 target_link_libraries(placegraph-bench-ingest PRIVATE
-  placegraph_client placegraph_storage placegraph_child_process placegraph_cli_lib SQLite::SQLite3)
+  placegraph_client placegraph_storage placegraph_child_process placegraph_cli_lib
+  placegraph_cyclonedds_loopback_guard SQLite::SQLite3)
 add_dependencies(placegraph-bench-ingest placegraphd)

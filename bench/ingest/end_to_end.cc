@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "bench/ingest/vendor_name.h"
 #include "client/client.h"
 #include "tests/testing/child_process.h"
 
@@ -28,7 +29,7 @@ Result<EndToEndResult> MeasureEndToEnd(const std::vector<RobotSamples>& samples,
   std::remove(db.c_str());
   testing::ChildProcess daemon(
       {options.daemon_path, "--db", db, "--domain", std::to_string(options.domain_id),
-       "--dds", options.vendor == transport::Vendor::kFastDds ? "fastdds" : "cyclonedds",
+       "--dds", VendorName(options.vendor),
        "--log-level", "warning"},
       options.work_dir + "/placegraphd");
 

@@ -1,6 +1,8 @@
 // placegraph-bench-ingest: N robots x M keyframes (200 landmark ids, 10 detections each) as fast
-// as the transport takes them. Prints end-to-end committed keyframes/s and, measured in the same
-// run, the two floors it is judged against; the last line is one JSON object.
+// as the transport takes them. Prints, per DDS vendor (both unless --dds names one), end-to-end
+// committed keyframes/s next to the floors measured in the same run (a raw SQLite batched insert,
+// raw DDS delivery, and the vendor's request/reply round trip); the last line is one JSON object.
+// It also runs itself as a child (--role floor-subscriber | rtt-server) for the DDS floors.
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,36 +13,96 @@
 
 #include "bench/ingest/dds_floor.h"
 #include "bench/ingest/end_to_end.h"
+#include "bench/ingest/round_trip_floor.h"
 #include "bench/ingest/sample_set.h"
 #include "bench/ingest/sqlite_floor.h"
+#include "bench/ingest/vendor_name.h"
+#include "bench/ingest/vendor_report.h"
 #include "client/cli/flags.h"
 
 namespace {
 
-std::string SiblingPath(const char* argv0, const std::string& relative) {
+using namespace placegraph;
+
+std::string SelfPath(const char* argv0) {
   std::error_code ec;
   auto self = std::filesystem::canonical("/proc/self/exe", ec);
   if (ec) self = std::filesystem::absolute(argv0);
-  return (self.parent_path() / relative).lexically_normal().string();
+  return self.string();
 }
 
-int Fail(const placegraph::Status& s) {
+int Fail(const Status& s) {
   std::fprintf(stderr, "placegraph-bench-ingest: %s\n", s.ToString().c_str());
   return 1;
+}
+
+void DefineFlags(cli::Flags& flags) {
+  flags.DefineInt("robots", 3, 1, 64, "N", "robots publishing at once");
+  flags.DefineInt("keyframes", 2000, 1, 1000000, "M", "keyframes per robot");
+  flags.DefineInt("domain", 60, 0, 230, "N", "DDS domain (the next two are used as well)");
+  flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"},
+                     "measure only this DDS vendor (default: both)");
+  flags.DefineBool("both", "measure both DDS vendors (the default unless --dds is given)");
+  flags.DefineInt("round-trip-ms", 2000, 100, 60000, "MS", "how long each round-trip floor runs");
+  flags.DefineString("work-dir", "", "DIR", "where databases and logs go (default: a temp dir)");
+  flags.DefineString("daemon", "", "FILE", "placegraphd binary (default: the build's)");
+  flags.DefineChoice("role", "bench", {"bench", "floor-subscriber", "rtt-server"},
+                     "internal: the child roles of the DDS floors");
+  flags.DefineInt("expect", 0, 0, INT64_MAX, "N", "internal: keyframes the floor subscriber waits for");
+  flags.DefineBool("help", "print this help");
+}
+
+// Every figure of one vendor; the SQLite floor is shared.
+Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
+                                          const std::vector<bench::RobotSamples>& samples,
+                                          double sqlite_floor, const cli::Flags& flags,
+                                          const std::string& self, const std::string& work) {
+  const int domain = static_cast<int>(flags.GetInt("domain"));
+  bench::VendorReport report;
+  report.vendor = vendor;
+  bench::ChildRoleOptions child{vendor, domain, self, work};
+  auto floor = bench::MeasureDdsFloor(samples, child);
+  if (!floor.ok()) return floor.status();
+  report.dds_floor_keyframes_per_s = *floor;
+
+  bench::EndToEndOptions e2e_options;
+  e2e_options.daemon_path =
+      flags.GetString("daemon").empty()
+          ? (std::filesystem::path(self).parent_path() / "../../service/daemon/placegraphd")
+                .lexically_normal()
+                .string()
+          : flags.GetString("daemon");
+  e2e_options.work_dir = work;
+  e2e_options.map_id = bench::SampleSetOptions{}.map_id;
+  e2e_options.vendor = vendor;
+  e2e_options.domain_id = domain + 1;
+  auto e2e = bench::MeasureEndToEnd(samples, e2e_options);
+  if (!e2e.ok()) return e2e.status();
+  report.end_to_end_keyframes_per_s = e2e->keyframes_per_second;
+  report.keyframes_stored = e2e->keyframes_stored;
+  for (const auto& r : samples) report.keyframes_expected += r.keyframes.size();
+  report.end_to_end_over_lower_floor =
+      e2e->keyframes_per_second / std::min(sqlite_floor, report.dds_floor_keyframes_per_s);
+
+  child.domain_id = domain + 2;
+  const std::chrono::milliseconds round_trip_time(flags.GetInt("round-trip-ms"));
+  auto round_trip = bench::MeasureTransportRoundTrip(child, round_trip_time);
+  if (!round_trip.ok()) return round_trip.status();
+  report.transport_round_trip = *round_trip;
+  if (vendor == transport::Vendor::kCycloneDds) {
+    const int seconds = std::max<int>(2, static_cast<int>(round_trip_time.count() / 1000));
+    auto ddsperf = bench::MeasureDdsperfRoundTrip(domain + 2, work, seconds);
+    if (!ddsperf.ok()) return ddsperf.status();
+    report.ddsperf_round_trip = *ddsperf;
+  }
+  return report;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace placegraph;
   cli::Flags flags;
-  flags.DefineInt("robots", 3, 1, 64, "N", "robots publishing at once");
-  flags.DefineInt("keyframes", 2000, 1, 1000000, "M", "keyframes per robot");
-  flags.DefineInt("domain", 60, 0, 230, "N", "DDS domain (the next one is used as well)");
-  flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS vendor");
-  flags.DefineString("work-dir", "", "DIR", "where databases and logs go (default: a temp dir)");
-  flags.DefineString("daemon", "", "FILE", "placegraphd binary (default: the build's)");
-  flags.DefineBool("help", "print this help");
+  DefineFlags(flags);
   if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
     std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
     return 2;
@@ -49,57 +111,55 @@ int main(int argc, char** argv) {
     std::printf("usage: placegraph-bench-ingest [flags]\n%s", flags.Describe().c_str());
     return 0;
   }
+  const auto chosen = *transport::ParseVendor(flags.GetString("dds"));
+  const int domain = static_cast<int>(flags.GetInt("domain"));
+  if (flags.GetString("role") == "floor-subscriber") {
+    return bench::RunFloorSubscriber(chosen, domain, static_cast<size_t>(flags.GetInt("expect")));
+  }
+  if (flags.GetString("role") == "rtt-server") return bench::RunRoundTripServer(chosen, domain);
+
   std::string work = flags.GetString("work-dir");
   if (work.empty()) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "placegraph-bench-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "placegraph-bench-XXXXXX").string();
     work = mkdtemp(pattern.data());
   }
   std::filesystem::create_directories(work);
-  const auto vendor = *transport::ParseVendor(flags.GetString("dds"));
-  const int domain = static_cast<int>(flags.GetInt("domain"));
+  std::vector<transport::Vendor> vendors = {chosen};
+  if (flags.GetBool("both") || !flags.WasSet("dds")) {
+    vendors = {transport::Vendor::kFastDds, transport::Vendor::kCycloneDds};
+  }
 
   bench::SampleSetOptions set_options;
   set_options.robots = static_cast<int>(flags.GetInt("robots"));
   set_options.keyframes_per_robot = static_cast<int>(flags.GetInt("keyframes"));
   const auto samples = bench::MakeSampleSet(set_options);
-  const double total = static_cast<double>(set_options.robots) * set_options.keyframes_per_robot;
-  std::printf("ingest benchmark: %d robots x %d keyframes (%d landmark ids, %d detections each), %s\n",
+  std::printf("ingest benchmark: %d robots x %d keyframes (%d landmark ids, %d detections each)\n",
               set_options.robots, set_options.keyframes_per_robot, set_options.landmarks,
-              set_options.detections, flags.GetString("dds").c_str());
-
+              set_options.detections);
   auto sqlite_floor = bench::MeasureSqliteFloor(samples, work + "/floor.db", set_options.map_id);
   if (!sqlite_floor.ok()) return Fail(sqlite_floor.status());
-  std::printf("  SQLite floor   %10.0f rows/s        (raw batched insert, 1000-row WAL transactions)\n",
+  std::printf("  SQLite floor   %10.0f rows/s        (raw batched insert, 1000-row WAL "
+              "transactions)\n",
               *sqlite_floor);
+  std::fflush(stdout);
 
-  auto dds_floor = bench::MeasureDdsFloor(samples, vendor, domain);
-  if (!dds_floor.ok()) return Fail(dds_floor.status());
-  std::printf("  DDS floor      %10.0f keyframes/s   (publisher to subscriber, no storage)\n", *dds_floor);
-
-  bench::EndToEndOptions e2e_options;
-  e2e_options.daemon_path =
-      flags.GetString("daemon").empty() ? SiblingPath(argv[0], "../../service/daemon/placegraphd")
-                                        : flags.GetString("daemon");
-  e2e_options.work_dir = work;
-  e2e_options.map_id = set_options.map_id;
-  e2e_options.vendor = vendor;
-  e2e_options.domain_id = domain + 1;
-  auto e2e = bench::MeasureEndToEnd(samples, e2e_options);
-  if (!e2e.ok()) return Fail(e2e.status());
-  const double lower_floor = std::min(*sqlite_floor, *dds_floor);
-  const double ratio = e2e->keyframes_per_second / lower_floor;
-  std::printf("  end to end     %10.0f keyframes/s   (robots -> placegraphd -> SQLite commit -> ack)\n",
-              e2e->keyframes_per_second);
-  std::printf("  end to end / lower floor = %.2f (target >= 0.50); stored %llu of %.0f\n", ratio,
-              static_cast<unsigned long long>(e2e->keyframes_stored), total);
-  const bool complete = e2e->keyframes_stored == static_cast<uint64_t>(total);
+  std::string vendors_json;
+  bool meets_target = true, all_stored = true;
+  for (transport::Vendor vendor : vendors) {
+    auto report = MeasureVendor(vendor, samples, *sqlite_floor, flags, SelfPath(argv[0]), work);
+    if (!report.ok()) return Fail(report.status());
+    std::printf("%s", bench::FormatReport(*report).c_str());
+    std::fflush(stdout);
+    vendors_json += (vendors_json.empty() ? "" : ",") + bench::ReportJson(*report);
+    meets_target = meets_target && report->meets_target();
+    all_stored = all_stored && report->all_stored();
+  }
   std::printf(
-      "{\"benchmark\":\"ingest\",\"dds\":\"%s\",\"robots\":%d,\"keyframes_per_robot\":%d,"
-      "\"sqlite_floor_rows_per_s\":%.0f,\"dds_floor_keyframes_per_s\":%.0f,"
-      "\"end_to_end_keyframes_per_s\":%.0f,\"end_to_end_over_lower_floor\":%.3f,"
-      "\"target_ratio\":0.5,\"meets_target\":%s,\"all_stored\":%s}\n",
-      flags.GetString("dds").c_str(), set_options.robots, set_options.keyframes_per_robot,
-      *sqlite_floor, *dds_floor, e2e->keyframes_per_second, ratio, ratio >= 0.5 ? "true" : "false",
-      complete ? "true" : "false");
-  return complete ? 0 : 1;
+      "{\"benchmark\":\"ingest\",\"robots\":%d,\"keyframes_per_robot\":%d,"
+      "\"sqlite_floor_rows_per_s\":%.0f,\"target_ratio\":%.1f,\"meets_target\":%s,"
+      "\"all_stored\":%s,\"vendors\":[%s]}\n",
+      set_options.robots, set_options.keyframes_per_robot, *sqlite_floor, bench::kTargetRatio,
+      meets_target ? "true" : "false", all_stored ? "true" : "false", vendors_json.c_str());
+  return all_stored ? 0 : 1;
 }

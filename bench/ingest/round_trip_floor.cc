@@ -1,0 +1,131 @@
+#include "bench/ingest/round_trip_floor.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <numeric>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "bench/ingest/vendor_name.h"
+#include "service/transport/cyclonedds/loopback_guard.h"
+#include "tests/testing/child_process.h"
+
+namespace placegraph::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// `name` found on PATH, or empty.
+std::string FindProgram(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path == nullptr ? "/usr/bin" : path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string candidate = dir + "/" + name;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+}  // namespace
+
+int RunRoundTripServer(transport::Vendor vendor, int domain_id) {
+  // Blocked before the transport starts its threads, so they inherit the mask and only sigwait
+  // below takes SIGTERM.
+  sigset_t stop;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+  transport::TransportOptions options;
+  options.domain_id = domain_id;
+  options.participant_name = "bench-rtt-server";
+  auto server = transport::CreateTransport(vendor, options);
+  Status s = server.ok() ? (*server)->Serve(transport::Service::kMapQuery,
+                                            [](const transport::Request&) {
+                                              return transport::Reply(core::MapQueryReply{});
+                                            })
+                         : server.status();
+  if (!s.ok()) {
+    std::fprintf(stderr, "rtt server: %s\n", s.ToString().c_str());
+    return 1;
+  }
+  int signal_number = 0;
+  sigwait(&stop, &signal_number);
+  return 0;
+}
+
+Result<RoundTripFigures> MeasureTransportRoundTrip(const ChildRoleOptions& options,
+                                                   std::chrono::milliseconds duration) {
+  testing::ChildProcess server({options.self_path, "--role", "rtt-server", "--dds",
+                                VendorName(options.vendor), "--domain",
+                                std::to_string(options.domain_id)},
+                               options.work_dir + "/rtt-server-" + VendorName(options.vendor));
+  transport::TransportOptions transport_options;
+  transport_options.domain_id = options.domain_id;
+  transport_options.participant_name = "bench-rtt-client";
+  auto client = transport::CreateTransport(options.vendor, transport_options);
+  if (!client.ok()) return client.status();
+  const transport::Request request = core::MapQueryRequest{};
+  // The first call waits for discovery and may be re-sent; it is not a round trip of interest.
+  if (auto first = (*client)->Call(request, std::chrono::seconds(10)); !first.ok()) {
+    return Status(first.status().code(), "round-trip floor: " + first.status().message() +
+                                             " (server: " + server.Stderr() + ")");
+  }
+  std::vector<double> micros;
+  const auto end = Clock::now() + duration;
+  while (Clock::now() < end) {
+    const auto start = Clock::now();
+    auto reply = (*client)->Call(request, std::chrono::seconds(2));
+    if (!reply.ok()) return reply.status();
+    micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+  }
+  server.Signal(SIGTERM);
+  server.Wait(std::chrono::seconds(5));
+  RoundTripFigures figures;
+  figures.round_trips = micros.size();
+  figures.mean_us = std::accumulate(micros.begin(), micros.end(), 0.0) / micros.size();
+  std::nth_element(micros.begin(), micros.begin() + micros.size() / 2, micros.end());
+  figures.median_us = micros[micros.size() / 2];
+  return figures;
+}
+
+Result<RoundTripFigures> MeasureDdsperfRoundTrip(int domain_id, const std::string& work_dir,
+                                                 int seconds) {
+  const std::string ddsperf = FindProgram("ddsperf");
+  if (ddsperf.empty()) return Unavailable("ddsperf not found (install cyclonedds-tools)");
+  if (transport::cyclonedds::LoopbackRequired(transport::TransportOptions{})) {
+    Status guard = transport::cyclonedds::CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), domain_id);
+    if (!guard.ok()) return guard;
+  }
+  const std::string domain = std::to_string(domain_id);
+  // pong outlives ping by a second so ping's last period still gets answers.
+  testing::ChildProcess pong({ddsperf, "-i", domain, "-D", std::to_string(seconds + 1), "pong"},
+                             work_dir + "/ddsperf-pong");
+  testing::RunResult ping =
+      testing::Run({ddsperf, "-i", domain, "-D", std::to_string(seconds), "ping"},
+                   work_dir + "/ddsperf-ping", std::chrono::seconds(seconds + 10));
+  pong.Wait(std::chrono::seconds(5));
+  if (ping.exit_code != 0) {
+    return Unavailable("ddsperf ping exited " + std::to_string(ping.exit_code) + ": " + ping.err);
+  }
+  // "[pid] 3.000  host:pid size 12 mean 6.920us min 4.107us 50% 4.327us 90% ... cnt 71480"
+  const std::regex line(R"(size \d+ mean ([0-9.]+)us min [0-9.]+us 50% ([0-9.]+)us.* cnt (\d+))");
+  RoundTripFigures figures;
+  std::istringstream lines(ping.out);
+  std::string text;
+  std::smatch m;
+  while (std::getline(lines, text)) {
+    if (!std::regex_search(text, m, line)) continue;
+    figures.mean_us = std::stod(m[1]);
+    figures.median_us = std::stod(m[2]);
+    figures.round_trips += std::stoul(m[3]);
+  }
+  if (figures.round_trips == 0) return Unavailable("ddsperf ping reported no round trips: " + ping.out);
+  return figures;
+}
+
+}  // namespace placegraph::bench

@@ -5,24 +5,16 @@
 namespace placegraph::transport {
 namespace {
 
-TEST(CreateTransport, FastDdsGivesAWorkingTransport) {
+TEST(CreateTransport, EveryVendorGivesAWorkingTransport) {
   TransportOptions options;
   options.domain_id = 124;
   options.require_loopback = true;
-  auto transport = CreateTransport(Vendor::kFastDds, options);
-  ASSERT_TRUE(transport.ok()) << transport.status().ToString();
-  EXPECT_TRUE((*transport)->Advertise(Topic::kMapEvents).ok());
-  EXPECT_EQ((*transport)->MatchedReaders(Topic::kMapEvents), 0);
-}
-
-TEST(CreateTransport, CycloneDdsGivesAWorkingTransport) {
-  TransportOptions options;
-  options.domain_id = 125;
-  options.require_loopback = true;
-  auto transport = CreateTransport(Vendor::kCycloneDds, options);
-  ASSERT_TRUE(transport.ok()) << transport.status().ToString();
-  EXPECT_TRUE((*transport)->Advertise(Topic::kMapEvents).ok());
-  EXPECT_EQ((*transport)->MatchedReaders(Topic::kMapEvents), 0);
+  for (Vendor vendor : {Vendor::kFastDds, Vendor::kCycloneDds}) {
+    auto transport = CreateTransport(vendor, options);
+    ASSERT_TRUE(transport.ok()) << transport.status().ToString();
+    EXPECT_TRUE((*transport)->Advertise(Topic::kMapEvents).ok());
+    EXPECT_EQ((*transport)->MatchedReaders(Topic::kMapEvents), 0);
+  }
 }
 
 TEST(CreateTransport, InvalidOptionsAreRefusedNamingTheRule) {

@@ -4,20 +4,35 @@
 #include "service/transport/cyclonedds/conversions.h"
 
 namespace placegraph::transport::cyclonedds {
+namespace {
+
+// Core and C types name these fields alike, so one copy serves both directions.
+template <typename In, typename Out>
+void CopyAckNumbers(const In& in, Out& out) {
+  out.last_keyframe_id = in.last_keyframe_id;
+  out.keyframes_stored = in.keyframes_stored;
+}
+
+template <typename In, typename Out>
+void CopyMapEventNumbers(const In& in, Out& out) {
+  out.sequence_number = in.sequence_number;
+  out.entity_id = in.entity_id;
+  out.merged_into_id = in.merged_into_id;
+}
+
+}  // namespace
 
 Status ToWire(const core::Ack& in, placegraph_msg_Ack& out, WireBuffers&) {
   PLACEGRAPH_WIRE_CHECK(CopyString("Ack.map_id", in.map_id, out.map_id));
   PLACEGRAPH_WIRE_CHECK(CopyString("Ack.robot_id", in.robot_id, out.robot_id));
-  out.last_keyframe_id = in.last_keyframe_id;
-  out.keyframes_stored = in.keyframes_stored;
+  CopyAckNumbers(in, out);
   return Status::Ok();
 }
 
 Status FromWire(const placegraph_msg_Ack& in, core::Ack& out) {
   out.map_id = FromFixed(in.map_id);
   out.robot_id = FromFixed(in.robot_id);
-  out.last_keyframe_id = in.last_keyframe_id;
-  out.keyframes_stored = in.keyframes_stored;
+  CopyAckNumbers(in, out);
   return Status::Ok();
 }
 
@@ -45,24 +60,20 @@ Status FromWire(const placegraph_msg_Reject& in, core::Reject& out) {
 
 Status ToWire(const core::MapEvent& in, placegraph_msg_MapEvent& out, WireBuffers&) {
   PLACEGRAPH_WIRE_CHECK(CopyString("MapEvent.map_id", in.map_id, out.map_id));
-  out.sequence_number = in.sequence_number;
+  CopyMapEventNumbers(in, out);
   PLACEGRAPH_WIRE_CHECK(
       EnumToWire("MapEvent.entity", in.entity, idl::kEntityKindCount, out.entity));
-  out.entity_id = in.entity_id;
   PLACEGRAPH_WIRE_CHECK(EnumToWire("MapEvent.kind", in.kind, idl::kEventKindCount, out.kind));
-  out.merged_into_id = in.merged_into_id;
   PLACEGRAPH_WIRE_CHECK(CopyString("MapEvent.detail", in.detail, out.detail));
   return Status::Ok();
 }
 
 Status FromWire(const placegraph_msg_MapEvent& in, core::MapEvent& out) {
   out.map_id = FromFixed(in.map_id);
-  out.sequence_number = in.sequence_number;
+  CopyMapEventNumbers(in, out);
   PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("MapEvent.entity", in.entity, idl::kEntityKindCount, out.entity));
-  out.entity_id = in.entity_id;
   PLACEGRAPH_WIRE_CHECK(EnumFromWire("MapEvent.kind", in.kind, idl::kEventKindCount, out.kind));
-  out.merged_into_id = in.merged_into_id;
   out.detail = FromFixed(in.detail);
   return Status::Ok();
 }

@@ -96,6 +96,26 @@ struct CycloneDdsTransport::Impl {
   Result<ClientEndpoints*> EnsureClient(Service service);
   // Starts the thread that feeds `reader`'s samples to `handler`.
   Status StartReader(dds_entity_t reader, ReaderThread::Handler handler);
+  // The reader of `topic` and its thread, which converts each sample for `handler`.
+  Status StartSubscription(Topic topic, std::function<void(TopicMessage)> handler);
+  // The request reader and reply writer of `service`; the reader's thread answers with `handler`.
+  Status StartServer(Service service, std::function<Reply(const Request&)> handler);
+  // Takes `slot` (a topic's subscription or a service's server; kFailedPrecondition `refusal`
+  // when taken already), runs `start`, and frees the slot again when that fails.
+  template <typename Start>
+  Status StartOnce(bool& slot, const std::string& refusal, Start start) {
+    {
+      std::lock_guard<std::mutex> lock(readers_mutex);
+      if (slot) return FailedPrecondition(refusal);
+      slot = true;
+    }
+    Status started = start();
+    if (!started.ok()) {
+      std::lock_guard<std::mutex> lock(readers_mutex);
+      slot = false;
+    }
+    return started;
+  }
 
   TransportOptions options;
   std::unique_ptr<Participant> participant;
@@ -199,6 +219,61 @@ Result<CycloneDdsTransport::Impl::ClientEndpoints*> CycloneDdsTransport::Impl::E
   return &endpoints;
 }
 
+Status CycloneDdsTransport::Impl::StartSubscription(Topic topic,
+                                                    std::function<void(TopicMessage)> handler) {
+  return ForTopicType(topic, [&](auto type) {
+    using Core = typename decltype(type)::type;
+    Result<dds_entity_t> reader =
+        participant->CreateReader(TopicName(topic), DescriptorOf<Core>(),
+                                  ReaderQos(QosClassOf(topic), options.ingest_history_limit).get());
+    if (!reader.ok()) return reader.status();
+    return StartReader(*reader, [handler = std::move(handler),
+                                 dropped = &dropped[static_cast<size_t>(topic)]](const void* sample) {
+      Core core;
+      if (!FromWire(*static_cast<const WireOf<Core>*>(sample), core).ok()) {
+        dropped->fetch_add(1);
+        return;
+      }
+      handler(TopicMessage(std::in_place_type<Core>, std::move(core)));
+    });
+  });
+}
+
+Status CycloneDdsTransport::Impl::StartServer(Service service,
+                                              std::function<Reply(const Request&)> handler) {
+  return ForServiceType(service, [&](auto type) {
+    using CoreRequest = typename decltype(type)::type;
+    using CoreReply = ReplyOf<CoreRequest>;
+    const QosClass qos = QosClass::kRequestReply;
+    Result<dds_entity_t> writer =
+        participant->CreateWriter(ServiceReplyTopicName(service), DescriptorOf<CoreReply>(),
+                                  WriterQos(qos, options.ingest_history_limit).get());
+    if (!writer.ok()) return writer.status();
+    Result<dds_entity_t> reader =
+        participant->CreateReader(ServiceRequestTopicName(service), DescriptorOf<CoreRequest>(),
+                                  ReaderQos(qos, options.ingest_history_limit).get());
+    if (!reader.ok()) return reader.status();
+    // Shared, not copied: std::function needs a copyable callable. Used by one thread only.
+    auto answered = std::make_shared<ReplyCache<CoreReply>>();
+    return StartReader(*reader, [handler = std::move(handler), writer = *writer, answered,
+                                 topic = ServiceReplyTopicName(service)](const void* sample) {
+      const auto& wire = *static_cast<const WireOf<CoreRequest>*>(sample);
+      // A re-sent request whose first reply went out already gets that reply again: the first
+      // one may have been lost to a match still under way, and the handler need not run twice.
+      const Correlation correlation = CorrelationOf(wire.header);
+      if (const CoreReply* cached = answered->Find(correlation)) {
+        WriteReply(writer, *cached, correlation, topic);
+        return;
+      }
+      CoreReply reply = Answer<CoreRequest>(wire, handler);
+      // A refused reply is not retried here: the caller re-sends its request.
+      if (WriteReply(writer, reply, correlation, topic).ok()) {
+        answered->Insert(correlation, std::move(reply));
+      }
+    });
+  });
+}
+
 Result<std::unique_ptr<CycloneDdsTransport>> CycloneDdsTransport::Create(
     const TransportOptions& options) {
   if (Status valid = options.Validate(); !valid.ok()) return valid;
@@ -242,35 +317,10 @@ Status CycloneDdsTransport::Publish(const TopicMessage& message) {
 Status CycloneDdsTransport::Advertise(Topic topic) { return impl_->EnsureWriter(topic); }
 
 Status CycloneDdsTransport::Subscribe(Topic topic, std::function<void(TopicMessage)> handler) {
-  const size_t index = static_cast<size_t>(topic);
-  {
-    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
-    if (impl_->subscribed[index]) {
-      return FailedPrecondition("a handler is already subscribed to " + TopicName(topic));
-    }
-    impl_->subscribed[index] = true;
-  }
-  Status started = ForTopicType(topic, [&](auto type) {
-    using Core = typename decltype(type)::type;
-    Result<dds_entity_t> reader = impl_->participant->CreateReader(
-        TopicName(topic), DescriptorOf<Core>(),
-        ReaderQos(QosClassOf(topic), impl_->options.ingest_history_limit).get());
-    if (!reader.ok()) return reader.status();
-    return impl_->StartReader(*reader, [handler = std::move(handler),
-                                        dropped = &impl_->dropped[index]](const void* sample) {
-      Core core;
-      if (!FromWire(*static_cast<const WireOf<Core>*>(sample), core).ok()) {
-        dropped->fetch_add(1);
-        return;
-      }
-      handler(TopicMessage(std::in_place_type<Core>, std::move(core)));
-    });
-  });
-  if (!started.ok()) {
-    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
-    impl_->subscribed[index] = false;
-  }
-  return started;
+  return impl_->StartOnce(impl_->subscribed[static_cast<size_t>(topic)],
+                          "a handler is already subscribed to " + TopicName(topic), [&] {
+                            return impl_->StartSubscription(topic, std::move(handler));
+                          });
 }
 
 Status CycloneDdsTransport::ReleaseHistory(Topic topic) {
@@ -291,52 +341,9 @@ Status CycloneDdsTransport::ReleaseHistory(Topic topic) {
 }
 
 Status CycloneDdsTransport::Serve(Service service, std::function<Reply(const Request&)> handler) {
-  const size_t index = static_cast<size_t>(service);
-  {
-    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
-    if (impl_->served[index]) {
-      return FailedPrecondition("a handler already serves " + ServiceShortName(service));
-    }
-    impl_->served[index] = true;
-  }
-  Status started = ForServiceType(service, [&](auto type) {
-    using CoreRequest = typename decltype(type)::type;
-    using CoreReply = ReplyOf<CoreRequest>;
-    const QosClass qos = QosClass::kRequestReply;
-    Result<dds_entity_t> writer = impl_->participant->CreateWriter(
-        ServiceReplyTopicName(service), DescriptorOf<CoreReply>(),
-        WriterQos(qos, impl_->options.ingest_history_limit).get());
-    if (!writer.ok()) return writer.status();
-    Result<dds_entity_t> reader = impl_->participant->CreateReader(
-        ServiceRequestTopicName(service), DescriptorOf<CoreRequest>(),
-        ReaderQos(qos, impl_->options.ingest_history_limit).get());
-    if (!reader.ok()) return reader.status();
-    // Shared, not copied: std::function needs a copyable callable. Used by one thread only.
-    auto answered = std::make_shared<ReplyCache<CoreReply>>();
-    return impl_->StartReader(
-        *reader, [handler = std::move(handler), writer = *writer, answered,
-                  topic = ServiceReplyTopicName(service)](const void* sample) {
-          const auto& wire = *static_cast<const WireOf<CoreRequest>*>(sample);
-          // A re-sent request whose first reply went out already gets that reply again: the
-          // first one may have been lost to a match still under way, and the handler need not
-          // run twice.
-          const Correlation correlation = CorrelationOf(wire.header);
-          if (const CoreReply* cached = answered->Find(correlation)) {
-            WriteReply(writer, *cached, correlation, topic);
-            return;
-          }
-          CoreReply reply = Answer<CoreRequest>(wire, handler);
-          // A refused reply is not retried here: the caller re-sends its request.
-          if (WriteReply(writer, reply, correlation, topic).ok()) {
-            answered->Insert(correlation, std::move(reply));
-          }
-        });
-  });
-  if (!started.ok()) {
-    std::lock_guard<std::mutex> lock(impl_->readers_mutex);
-    impl_->served[index] = false;
-  }
-  return started;
+  return impl_->StartOnce(impl_->served[static_cast<size_t>(service)],
+                          "a handler already serves " + ServiceShortName(service),
+                          [&] { return impl_->StartServer(service, std::move(handler)); });
 }
 
 Result<Reply> CycloneDdsTransport::Call(const Request& request,

@@ -46,6 +46,18 @@ class CyclonePubSub : public ::testing::TestWithParam<VendorPair> {
     }
     return 0;
   }
+  // A keyframe of `landmarks` landmarks (40 bytes each with descriptors) arrives field for field.
+  void ExpectKeyframeArrivesExactly(size_t landmarks) {
+    Inbox<core::Keyframe> inbox;
+    auto robot = Sender("robot");
+    auto service = Receiver("service");
+    ASSERT_TRUE(robot && service);
+    ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
+    const core::Keyframe sent = messages::MakeKeyframe(7, landmarks);
+    ASSERT_TRUE(robot->Publish(sent).ok());
+    ASSERT_TRUE(inbox.WaitFor(1, 8s));
+    messages::ExpectSameKeyframe(sent, inbox.messages().at(0));
+  }
   bool FirstSampleMayBeLost() const {
     return GetParam().sender == Vendor::kFastDds && GetParam().receiver == Vendor::kCycloneDds;
   }
@@ -58,28 +70,10 @@ class CyclonePubSub : public ::testing::TestWithParam<VendorPair> {
   }
 };
 
-TEST_P(CyclonePubSub, KeyframeWithEveryFieldArrivesExactly) {
-  Inbox<core::Keyframe> inbox;
-  auto robot = Sender("robot");
-  auto service = Receiver("service");
-  ASSERT_TRUE(robot && service);
-  ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
-  const core::Keyframe sent = messages::MakeKeyframe(7, 200);
-  ASSERT_TRUE(robot->Publish(sent).ok());
-  ASSERT_TRUE(inbox.WaitFor(1, 8s));
-  messages::ExpectSameKeyframe(sent, inbox.messages().at(0));
-}
+TEST_P(CyclonePubSub, KeyframeWithEveryFieldArrivesExactly) { ExpectKeyframeArrivesExactly(200); }
 
 TEST_P(CyclonePubSub, LargestKeyframeTheIdlAllowsArrivesExactly) {
-  Inbox<core::Keyframe> inbox;
-  auto robot = Sender("robot");
-  auto service = Receiver("service");
-  ASSERT_TRUE(robot && service);
-  ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
-  const core::Keyframe sent = messages::MakeKeyframe(7, 100000);  // 4 MB, in fragments
-  ASSERT_TRUE(robot->Publish(sent).ok());
-  ASSERT_TRUE(inbox.WaitFor(1, 8s));
-  messages::ExpectSameKeyframe(sent, inbox.messages().at(0));
+  ExpectKeyframeArrivesExactly(100000);  // 4 MB, in fragments
 }
 
 TEST_P(CyclonePubSub, DetectionsScansAndLoopClosuresArriveExactly) {
@@ -174,7 +168,9 @@ TEST_P(CyclonePubSub, RejectReachesAMatchedSubscriberWithItsReason) {
                       core::RejectReason::kBadScan, std::string(256, 'r')};
   const int published = PublishUntilReceived(*service, reject, inbox);
   ASSERT_GT(published, 0);
-  if (!FirstSampleMayBeLost()) EXPECT_EQ(published, 1);
+  if (!FirstSampleMayBeLost()) {
+    EXPECT_EQ(published, 1);
+  }
   EXPECT_EQ(inbox.messages()[0].reason, core::RejectReason::kBadScan);
   EXPECT_EQ(inbox.messages()[0].kind, core::SampleKind::kScan);
   EXPECT_EQ(inbox.messages()[0].message, reject.message);  // the full 256 characters
@@ -191,7 +187,9 @@ TEST_P(CyclonePubSub, AckReachesAMatchedSubscriber) {
   const int published =
       PublishUntilReceived(*service, core::Ack{"floor-3", std::string(64, 'a'), 41, 40}, inbox);
   ASSERT_GT(published, 0);
-  if (!FirstSampleMayBeLost()) EXPECT_EQ(published, 1);
+  if (!FirstSampleMayBeLost()) {
+    EXPECT_EQ(published, 1);
+  }
   EXPECT_EQ(inbox.messages()[0].robot_id, std::string(64, 'a'));
   EXPECT_EQ(inbox.messages()[0].last_keyframe_id, 41u);
 }

@@ -4,7 +4,9 @@
 namespace placegraph::transport::cyclonedds {
 namespace {
 
-Status DetectionToWire(const core::Detection& in, placegraph_msg_Detection& out) {
+// Core and C types name these fields alike, so one copy serves both directions.
+template <typename In, typename Out>
+Status CopyDetection(const In& in, Out& out) {
   out.class_id = in.class_id;
   out.confidence = in.confidence;
   out.bbox_cx = in.bbox_cx;
@@ -15,15 +17,14 @@ Status DetectionToWire(const core::Detection& in, placegraph_msg_Detection& out)
   return Status::Ok();
 }
 
-Status DetectionFromWire(const placegraph_msg_Detection& in, core::Detection& out) {
-  out.class_id = in.class_id;
-  out.confidence = in.confidence;
-  out.bbox_cx = in.bbox_cx;
-  out.bbox_cy = in.bbox_cy;
-  out.bbox_w = in.bbox_w;
-  out.bbox_h = in.bbox_h;
-  out.bearing_rad = in.bearing_rad;
-  return Status::Ok();
+template <typename In, typename Out>
+void CopyScanNumbers(const In& in, Out& out) {
+  out.scan_id = in.scan_id;
+  out.keyframe_id = in.keyframe_id;
+  out.stamp_ns = in.stamp_ns;
+  out.angle_min_rad = in.angle_min_rad;
+  out.angle_increment_rad = in.angle_increment_rad;
+  out.range_max_m = in.range_max_m;
 }
 
 }  // namespace
@@ -67,7 +68,7 @@ Status ToWire(const core::DetectionSet& in, placegraph_msg_DetectionSet& out,
   out.keyframe_id = in.keyframe_id;
   out.stamp_ns = in.stamp_ns;
   return ConvertToWire("DetectionSet.detections", in.detections, out.detections, buffers,
-                       DetectionToWire);
+                       CopyDetection<core::Detection, placegraph_msg_Detection>);
 }
 
 Status FromWire(const placegraph_msg_DetectionSet& in, core::DetectionSet& out) {
@@ -76,7 +77,7 @@ Status FromWire(const placegraph_msg_DetectionSet& in, core::DetectionSet& out) 
   out.keyframe_id = in.keyframe_id;
   out.stamp_ns = in.stamp_ns;
   return ConvertFromWire("DetectionSet.detections", in.detections, out.detections,
-                         DetectionFromWire);
+                         CopyDetection<placegraph_msg_Detection, core::Detection>);
 }
 
 Status ToWire(const core::Scan& in, placegraph_msg_Scan& out, WireBuffers&) {
@@ -84,13 +85,8 @@ Status ToWire(const core::Scan& in, placegraph_msg_Scan& out, WireBuffers&) {
   PLACEGRAPH_WIRE_CHECK(CopyString("Scan.robot_id", in.robot_id, out.robot_id));
   PLACEGRAPH_WIRE_CHECK(CheckSequence("Scan.ranges_m", in.ranges_m.size(), idl::kMaxBeams));
   PLACEGRAPH_WIRE_CHECK(CheckSequence("Scan.qualities", in.qualities.size(), idl::kMaxBeams));
-  out.scan_id = in.scan_id;
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
+  CopyScanNumbers(in, out);
   PoseToWire(in.pose, out.pose);
-  out.angle_min_rad = in.angle_min_rad;
-  out.angle_increment_rad = in.angle_increment_rad;
-  out.range_max_m = in.range_max_m;
   LendSequence(in.ranges_m, out.ranges_m);
   LendSequence(in.qualities, out.qualities);
   return Status::Ok();
@@ -99,13 +95,8 @@ Status ToWire(const core::Scan& in, placegraph_msg_Scan& out, WireBuffers&) {
 Status FromWire(const placegraph_msg_Scan& in, core::Scan& out) {
   out.map_id = FromFixed(in.map_id);
   out.robot_id = FromFixed(in.robot_id);
-  out.scan_id = in.scan_id;
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
+  CopyScanNumbers(in, out);
   out.pose = PoseFromWire(in.pose);
-  out.angle_min_rad = in.angle_min_rad;
-  out.angle_increment_rad = in.angle_increment_rad;
-  out.range_max_m = in.range_max_m;
   CopySequence(in.ranges_m, out.ranges_m);
   CopySequence(in.qualities, out.qualities);
   return Status::Ok();

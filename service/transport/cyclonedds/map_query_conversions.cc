@@ -4,25 +4,27 @@
 namespace placegraph::transport::cyclonedds {
 namespace {
 
-Status RobotStatusToWire(const core::RobotStatus& in, placegraph_msg_RobotStatus& out) {
-  PLACEGRAPH_WIRE_CHECK(CopyString("RobotStatus.map_id", in.map_id, out.map_id));
-  PLACEGRAPH_WIRE_CHECK(CopyString("RobotStatus.robot_id", in.robot_id, out.robot_id));
+// Core and C types name these fields alike, so one copy serves both directions.
+template <typename In, typename Out>
+void CopyRobotStatusNumbers(const In& in, Out& out) {
   out.keyframes_stored = in.keyframes_stored;
   out.last_keyframe_id = in.last_keyframe_id;
   out.rejects = in.rejects;
   out.ingest_rate_hz = in.ingest_rate_hz;
   out.last_seen_ns = in.last_seen_ns;
+}
+
+Status RobotStatusToWire(const core::RobotStatus& in, placegraph_msg_RobotStatus& out) {
+  PLACEGRAPH_WIRE_CHECK(CopyString("RobotStatus.map_id", in.map_id, out.map_id));
+  PLACEGRAPH_WIRE_CHECK(CopyString("RobotStatus.robot_id", in.robot_id, out.robot_id));
+  CopyRobotStatusNumbers(in, out);
   return Status::Ok();
 }
 
 Status RobotStatusFromWire(const placegraph_msg_RobotStatus& in, core::RobotStatus& out) {
   out.map_id = FromFixed(in.map_id);
   out.robot_id = FromFixed(in.robot_id);
-  out.keyframes_stored = in.keyframes_stored;
-  out.last_keyframe_id = in.last_keyframe_id;
-  out.rejects = in.rejects;
-  out.ingest_rate_hz = in.ingest_rate_hz;
-  out.last_seen_ns = in.last_seen_ns;
+  CopyRobotStatusNumbers(in, out);
   return Status::Ok();
 }
 
@@ -42,38 +44,43 @@ Status RejectCountFromWire(const placegraph_msg_RejectCount& in, core::RejectCou
   return Status::Ok();
 }
 
-Status MapInfoToWire(const core::MapInfo& in, placegraph_msg_MapInfo& out) {
-  PLACEGRAPH_WIRE_CHECK(CopyString("MapInfo.map_id", in.map_id, out.map_id));
+template <typename In, typename Out>
+void CopyMapInfoNumbers(const In& in, Out& out) {
   out.created_ns = in.created_ns;
   out.keyframes = in.keyframes;
   out.robots = in.robots;
   out.places = in.places;
   out.junctions = in.junctions;
   out.edges = in.edges;
+}
+
+Status MapInfoToWire(const core::MapInfo& in, placegraph_msg_MapInfo& out) {
+  PLACEGRAPH_WIRE_CHECK(CopyString("MapInfo.map_id", in.map_id, out.map_id));
+  CopyMapInfoNumbers(in, out);
   return Status::Ok();
 }
 
 Status MapInfoFromWire(const placegraph_msg_MapInfo& in, core::MapInfo& out) {
   out.map_id = FromFixed(in.map_id);
-  out.created_ns = in.created_ns;
-  out.keyframes = in.keyframes;
-  out.robots = in.robots;
-  out.places = in.places;
-  out.junctions = in.junctions;
-  out.edges = in.edges;
+  CopyMapInfoNumbers(in, out);
   return Status::Ok();
+}
+
+template <typename In, typename Out>
+void CopyKeyframeInfoNumbers(const In& in, Out& out) {
+  out.keyframe_id = in.keyframe_id;
+  out.stamp_ns = in.stamp_ns;
+  out.place_id = in.place_id;
+  out.landmarks = in.landmarks;
+  out.detections = in.detections;
 }
 
 Status KeyframeInfoToWire(const core::KeyframeInfo& in, placegraph_msg_KeyframeInfo& out) {
   PLACEGRAPH_WIRE_CHECK(CopyString("KeyframeInfo.robot_id", in.robot_id, out.robot_id));
   PLACEGRAPH_WIRE_CHECK(
       EnumToWire("KeyframeInfo.tracking", in.tracking, idl::kTrackingStateCount, out.tracking));
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
+  CopyKeyframeInfoNumbers(in, out);
   PoseToWire(in.pose, out.pose);
-  out.place_id = in.place_id;
-  out.landmarks = in.landmarks;
-  out.detections = in.detections;
   return Status::Ok();
 }
 
@@ -81,12 +88,8 @@ Status KeyframeInfoFromWire(const placegraph_msg_KeyframeInfo& in, core::Keyfram
   out.robot_id = FromFixed(in.robot_id);
   PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("KeyframeInfo.tracking", in.tracking, idl::kTrackingStateCount, out.tracking));
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
+  CopyKeyframeInfoNumbers(in, out);
   out.pose = PoseFromWire(in.pose);
-  out.place_id = in.place_id;
-  out.landmarks = in.landmarks;
-  out.detections = in.detections;
   return Status::Ok();
 }
 
@@ -101,14 +104,8 @@ Status ClassCountFromWire(const placegraph_msg_ClassCount& in, std::pair<uint16_
   return Status::Ok();
 }
 
-Status PlaceInfoToWire(const core::PlaceInfo& in, placegraph_msg_PlaceInfo& out,
-                       WireBuffers& buffers) {
-  PLACEGRAPH_WIRE_CHECK(CopyString("PlaceInfo.category", in.category, out.category));
-  PLACEGRAPH_WIRE_CHECK(
-      CheckSequence("PlaceInfo.objects", in.objects.size(), idl::kMaxPlaceObjects));
-  PLACEGRAPH_WIRE_CHECK(
-      CheckSequence("PlaceInfo.neighbours", in.neighbours.size(), idl::kMaxPlaceNeighbours));
-  PLACEGRAPH_WIRE_CHECK(CheckSequence("PlaceInfo.robots", in.robots.size(), idl::kMaxPlaceRobots));
+template <typename In, typename Out>
+void CopyPlaceInfoNumbers(const In& in, Out& out) {
   out.place_id = in.place_id;
   out.keyframes = in.keyframes;
   out.centroid_x = in.centroid_x;
@@ -118,6 +115,17 @@ Status PlaceInfoToWire(const core::PlaceInfo& in, placegraph_msg_PlaceInfo& out,
   out.max_x = in.max_x;
   out.max_y = in.max_y;
   out.merged_into_id = in.merged_into_id;
+}
+
+Status PlaceInfoToWire(const core::PlaceInfo& in, placegraph_msg_PlaceInfo& out,
+                       WireBuffers& buffers) {
+  PLACEGRAPH_WIRE_CHECK(CopyString("PlaceInfo.category", in.category, out.category));
+  PLACEGRAPH_WIRE_CHECK(
+      CheckSequence("PlaceInfo.objects", in.objects.size(), idl::kMaxPlaceObjects));
+  PLACEGRAPH_WIRE_CHECK(
+      CheckSequence("PlaceInfo.neighbours", in.neighbours.size(), idl::kMaxPlaceNeighbours));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("PlaceInfo.robots", in.robots.size(), idl::kMaxPlaceRobots));
+  CopyPlaceInfoNumbers(in, out);
   LendSequence(in.neighbours, out.neighbours);
   PLACEGRAPH_WIRE_CHECK(
       ConvertToWire("PlaceInfo.objects", in.objects, out.objects, buffers, ClassCountToWire));
@@ -134,16 +142,8 @@ Status PlaceInfoToWire(const core::PlaceInfo& in, placegraph_msg_PlaceInfo& out,
 }
 
 Status PlaceInfoFromWire(const placegraph_msg_PlaceInfo& in, core::PlaceInfo& out) {
-  out.place_id = in.place_id;
+  CopyPlaceInfoNumbers(in, out);
   out.category = FromFixed(in.category);
-  out.keyframes = in.keyframes;
-  out.centroid_x = in.centroid_x;
-  out.centroid_y = in.centroid_y;
-  out.min_x = in.min_x;
-  out.min_y = in.min_y;
-  out.max_x = in.max_x;
-  out.max_y = in.max_y;
-  out.merged_into_id = in.merged_into_id;
   CopySequence(in.neighbours, out.neighbours);
   out.robots.clear();
   for (uint32_t i = 0; i < in.robots._length; ++i) out.robots.push_back(FromFixed(in.robots._buffer[i]));
@@ -151,6 +151,14 @@ Status PlaceInfoFromWire(const placegraph_msg_PlaceInfo& in, core::PlaceInfo& ou
 }
 
 }  // namespace
+
+template <typename In, typename Out>
+void CopyReplyTotals(const In& in, Out& out) {
+  out.service_time_ns = in.service_time_ns;
+  out.uptime_s = in.uptime_s;
+  out.keyframes_total = in.keyframes_total;
+  out.rejects_total = in.rejects_total;
+}
 
 Status ToWire(const core::MapQueryRequest& in, const Correlation& correlation,
               placegraph_msg_MapQueryRequest& out, WireBuffers&) {
@@ -184,10 +192,7 @@ Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
       CheckSequence("MapQueryReply.keyframes", in.keyframes.size(), idl::kMaxKeyframes));
   PLACEGRAPH_WIRE_CHECK(CheckSequence("MapQueryReply.places", in.places.size(), idl::kMaxPlaces));
   ToWire(in.status, correlation, out.header);
-  out.service_time_ns = in.service_time_ns;
-  out.uptime_s = in.uptime_s;
-  out.keyframes_total = in.keyframes_total;
-  out.rejects_total = in.rejects_total;
+  CopyReplyTotals(in, out);
   PLACEGRAPH_WIRE_CHECK(ConvertToWire("MapQueryReply.robots", in.robots, out.robots, buffers,
                                       RobotStatusToWire));
   PLACEGRAPH_WIRE_CHECK(ConvertToWire("MapQueryReply.reject_counts", in.reject_counts,
@@ -204,10 +209,7 @@ Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
 
 Status FromWire(const placegraph_msg_MapQueryReply& in, core::MapQueryReply& out) {
   out.status = StatusFromWire(in.header);
-  out.service_time_ns = in.service_time_ns;
-  out.uptime_s = in.uptime_s;
-  out.keyframes_total = in.keyframes_total;
-  out.rejects_total = in.rejects_total;
+  CopyReplyTotals(in, out);
   PLACEGRAPH_WIRE_CHECK(
       ConvertFromWire("MapQueryReply.robots", in.robots, out.robots, RobotStatusFromWire));
   PLACEGRAPH_WIRE_CHECK(ConvertFromWire("MapQueryReply.reject_counts", in.reject_counts,

@@ -5,20 +5,30 @@
 namespace placegraph::transport::cyclonedds {
 namespace {
 
-Status ObservedObjectToWire(const core::ObservedObject& in, placegraph_msg_ObservedObject& out) {
+// Core and C types name these fields alike, so one copy serves both directions.
+template <typename In, typename Out>
+Status CopyObservedObject(const In& in, Out& out) {
   out.class_id = in.class_id;
   out.d_e_m = in.d_e_m;
   out.d_n_m = in.d_n_m;
-  out.visibility = static_cast<char>(in.visibility);
+  out.visibility = static_cast<decltype(out.visibility)>(in.visibility);  // char <-> int8_t
   return Status::Ok();
 }
 
-Status ObservedObjectFromWire(const placegraph_msg_ObservedObject& in, core::ObservedObject& out) {
-  out.class_id = in.class_id;
-  out.d_e_m = in.d_e_m;
-  out.d_n_m = in.d_n_m;
-  out.visibility = static_cast<int8_t>(in.visibility);
-  return Status::Ok();
+template <typename In, typename Out>
+void CopyRouteStepNumbers(const In& in, Out& out) {
+  out.node_id = in.node_id;
+  out.x = in.x;
+  out.y = in.y;
+  out.length_m = in.length_m;
+}
+
+template <typename In, typename Out>
+void CopyRouteRequestNumbers(const In& in, Out& out) {
+  out.from_id = in.from_id;
+  out.to_id = in.to_id;
+  out.to_class = in.to_class;
+  out.avoid_blocked = in.avoid_blocked;
 }
 
 Status HypothesisFromWire(const placegraph_msg_PathHypothesis& in, core::PathHypothesis& out) {
@@ -30,19 +40,13 @@ Status HypothesisFromWire(const placegraph_msg_PathHypothesis& in, core::PathHyp
 Status RouteStepToWire(const core::RouteStep& in, placegraph_msg_RouteStep& out) {
   PLACEGRAPH_WIRE_CHECK(EnumToWire("RouteStep.kind", in.kind, idl::kNodeKindCount, out.kind));
   PLACEGRAPH_WIRE_CHECK(CopyString("RouteStep.instruction", in.instruction, out.instruction));
-  out.node_id = in.node_id;
-  out.x = in.x;
-  out.y = in.y;
-  out.length_m = in.length_m;
+  CopyRouteStepNumbers(in, out);
   return Status::Ok();
 }
 
 Status RouteStepFromWire(const placegraph_msg_RouteStep& in, core::RouteStep& out) {
   PLACEGRAPH_WIRE_CHECK(EnumFromWire("RouteStep.kind", in.kind, idl::kNodeKindCount, out.kind));
-  out.node_id = in.node_id;
-  out.x = in.x;
-  out.y = in.y;
-  out.length_m = in.length_m;
+  CopyRouteStepNumbers(in, out);
   out.instruction = FromFixed(in.instruction);
   return Status::Ok();
 }
@@ -66,7 +70,7 @@ Status ToWire(const core::LocalizeRequest& in, const Correlation& correlation,
         wire.turn_rad = step.turn_rad;
         wire.travelled_m = step.travelled_m;
         return ConvertToWire("ObservedStep.objects", step.objects, wire.objects, buffers,
-                             ObservedObjectToWire);
+                             CopyObservedObject<core::ObservedObject, placegraph_msg_ObservedObject>);
       });
 }
 
@@ -82,7 +86,7 @@ Status FromWire(const placegraph_msg_LocalizeRequest& in, core::LocalizeRequest&
         step.turn_rad = wire.turn_rad;
         step.travelled_m = wire.travelled_m;
         return ConvertFromWire("ObservedStep.objects", wire.objects, step.objects,
-                               ObservedObjectFromWire);
+                               CopyObservedObject<placegraph_msg_ObservedObject, core::ObservedObject>);
       });
 }
 
@@ -117,10 +121,7 @@ Status ToWire(const core::RouteRequest& in, const Correlation& correlation,
       EnumToWire("RouteRequest.from_kind", in.from_kind, idl::kNodeKindCount, out.from_kind));
   PLACEGRAPH_WIRE_CHECK(
       EnumToWire("RouteRequest.to_kind", in.to_kind, idl::kNodeKindCount, out.to_kind));
-  out.from_id = in.from_id;
-  out.to_id = in.to_id;
-  out.to_class = in.to_class;
-  out.avoid_blocked = in.avoid_blocked;
+  CopyRouteRequestNumbers(in, out);
   return Status::Ok();
 }
 
@@ -131,10 +132,7 @@ Status FromWire(const placegraph_msg_RouteRequest& in, core::RouteRequest& out) 
       EnumFromWire("RouteRequest.from_kind", in.from_kind, idl::kNodeKindCount, out.from_kind));
   PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("RouteRequest.to_kind", in.to_kind, idl::kNodeKindCount, out.to_kind));
-  out.from_id = in.from_id;
-  out.to_id = in.to_id;
-  out.to_class = in.to_class;
-  out.avoid_blocked = in.avoid_blocked;
+  CopyRouteRequestNumbers(in, out);
   return Status::Ok();
 }
 

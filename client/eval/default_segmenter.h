@@ -11,8 +11,8 @@
 
 namespace placegraph::eval {
 
-// A fresh segmenter with `ablation`'s part switched off. kFailedPrecondition when this build has
-// no place segmenter; otherwise the factory's errors.
+// A fresh 360ST segmenter (mapping::CreatePlaceSegmenter, default options) with `ablation`'s part
+// switched off. Errors: the options' Validate() (INVALID_ARGUMENT naming the broken rule).
 Result<std::unique_ptr<mapping::PlaceSegmenterInterface>> CreateDefaultSegmenter(Ablation ablation);
 
 }  // namespace placegraph::eval

@@ -1,3 +1,4 @@
 # Benchmarks: each prints its figures as ratios against floors measured in the same run and ends
 # with one JSON line.
 add_subdirectory(ingest)
+add_subdirectory(mapping)

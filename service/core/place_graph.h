@@ -26,7 +26,9 @@ struct KeyframeRef {
 struct Place {
   uint64_t id = 0;              // stable for clients; never reused
   uint64_t merged_into = 0;     // 0 while live; else the place that absorbed this one
-  std::vector<KeyframeRef> keyframes;  // in arrival order
+  // In the order they joined: a merge appends the absorbed place's keyframes. A merged place
+  // keeps its list, so a reader can tell which keyframes moved.
+  std::vector<KeyframeRef> keyframes;
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   Eigen::AlignedBox2d extent;   // of the keyframe positions
   std::array<uint32_t, kObjectClassCount> object_counts{};  // per-class counts (360ST Fig. 7-8)
@@ -52,6 +54,7 @@ struct PlaceChange {
   enum class Kind : uint8_t {
     kPlaceCreated, kPlaceUpdated, kPlaceMerged, kEdgeCreated, kEdgeUpdated,
     kKeyframeAssigned,  // an earlier keyframe moved to place `id` (local consistency filtering)
+    kEdgeRemoved,       // edge `id` is gone: a merge made it a loop or a twin of another edge
   };
   Kind kind = Kind::kPlaceUpdated;
   uint64_t id = 0;             // place or edge id

@@ -4,7 +4,7 @@ placegraph_library(placegraph_daemon
     daemon.cc
     daemon_options.cc
     map_query_handler.cc
-  PUBLIC_LIBS placegraph_ingest placegraph_storage placegraph_transport
+  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_storage placegraph_transport
   PRIVATE_LIBS placegraph_cli_lib Threads::Threads)
 
 add_executable(placegraphd main.cc)

@@ -20,6 +20,9 @@ void DefineFlags(cli::Flags& flags) {
   flags.DefineInt("max-batch-samples", 1000, 1, 1000000, "N", "samples per SQLite transaction");
   flags.DefineInt("max-batch-delay-ms", 20, 1, 10000, "MS", "longest wait before a commit");
   flags.DefineInt("class-count", 80, 1, 65535, "N", "size of the detector's class list");
+  flags.DefineBool("no-mapping", "store keyframes only; build no places");
+  flags.DefineChoice("ablate", "none", {"none", "objects", "covisibility", "merge"},
+                     "switch one part of the place segmenter off (360ST ablations)");
   flags.DefineBool("help", "print this help");
 }
 
@@ -59,6 +62,7 @@ Status DaemonOptions::Validate() const {
   if (Status s = store.Validate(); !s.ok()) return s;
   if (Status s = transport.Validate(); !s.ok()) return s;
   if (Status s = ingest.Validate(); !s.ok()) return s;
+  if (Status s = segmenter.Validate(); !s.ok()) return s;
   if (default_tail == 0 || default_tail > max_tail) {
     return InvalidArgument("default_tail must be in [1, max_tail]");
   }
@@ -105,6 +109,13 @@ Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args)
   o.ingest.auto_create_maps = flags.GetBool("auto-create-maps");
   o.ingest.validation.class_count = static_cast<size_t>(flags.GetInt("class-count"));
   o.log_level = *ParseLogLevel(flags.GetString("log-level"));
+  o.mapping = !flags.GetBool("no-mapping");
+  const std::string& ablate = flags.GetString("ablate");
+  const auto ablation = ablate == "objects"        ? mapping::st360::Ablation::kNoObjects
+                        : ablate == "covisibility" ? mapping::st360::Ablation::kNoCovisibility
+                        : ablate == "merge"        ? mapping::st360::Ablation::kNoMerging
+                                                   : mapping::st360::Ablation::kNone;
+  o.segmenter.st360 = mapping::st360::WithAblation(o.segmenter.st360, ablation);
   if (Status s = o.Validate(); !s.ok()) return s;
   return o;
 }

@@ -9,6 +9,7 @@
 #include "service/core/log.h"
 #include "service/core/status.h"
 #include "service/ingest/ingest_pipeline.h"
+#include "service/mapping/place_segmenter_options.h"
 #include "service/transport/transport_interface.h"
 #include "storage/map_store_interface.h"
 
@@ -19,6 +20,8 @@ struct DaemonOptions {
   transport::TransportOptions transport;     // --domain N, --loopback-only
   transport::Vendor vendor = transport::Vendor::kFastDds;  // --dds fastdds|cyclonedds
   ingest::IngestOptions ingest;              // --auto-create-maps and validation limits
+  bool mapping = true;                       // --no-mapping: store keyframes, build no places
+  mapping::PlaceSegmenterOptions segmenter;  // --ablate objects|covisibility|merge
   LogLevel log_level = LogLevel::kInfo;      // --log-level
   uint32_t default_tail = 20;                // keyframes listed when a query gives no limit
   uint32_t max_tail = 4096;                  // the IDL bound of a keyframe list

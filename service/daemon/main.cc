@@ -7,6 +7,7 @@
 #include "service/core/log.h"
 #include "service/daemon/daemon.h"
 #include "service/daemon/daemon_options.h"
+#include "service/mapping/place_segmenter_factory.h"
 
 int main(int argc, char** argv) {
   using namespace placegraph;
@@ -30,7 +31,11 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  auto started = daemon::Daemon::Start(*options);
+  daemon::Daemon::SegmenterFactory make_segmenter;
+  if (options->mapping) {
+    make_segmenter = [segmenter = options->segmenter] { return mapping::CreatePlaceSegmenter(segmenter); };
+  }
+  auto started = daemon::Daemon::Start(*options, std::move(make_segmenter));
   if (!started.ok()) {
     PG_LOG(kError) << "cannot start: " << started.status().ToString();
     return 1;

@@ -99,6 +99,7 @@ void MappingWorker::Run() {
   while (true) {
     std::vector<MappingSample> batch;
     bool stopping = false;
+    bool idle = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wakeup_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
@@ -107,13 +108,15 @@ void MappingWorker::Run() {
         queue_.pop_front();
       }
       stopping = stopping_ && queue_.empty();
+      idle = queue_.empty();
     }
     std::vector<core::KeyframeRef> added;
     for (const auto& s : batch) {
       if (auto* k = std::get_if<core::Keyframe>(&s)) added.push_back({k->robot_id, k->keyframe_id});
     }
     std::vector<core::PlaceChange> changes = Apply(batch);
-    if (stopping) {
+    // Deferred culling runs whenever the queue runs dry, so a quiet map is fully culled.
+    if (idle || stopping) {
       auto flushed = segmenter_->Flush();
       changes.insert(changes.end(), flushed.begin(), flushed.end());
     }

@@ -40,6 +40,7 @@ class MappingWorker {
   // Queues a sample already accepted by ingest (a copy: the store owns the original).
   void Submit(MappingSample sample);
   // Processes what is queued, flushes deferred culling, stores it, and joins the thread.
+  // (Culling is also flushed whenever the queue runs dry.)
   void Stop();
   // Blocks until everything submitted before the call is processed and committed (tests).
   void WaitIdle();

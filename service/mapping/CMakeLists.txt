@@ -1,1 +1,36 @@
-# mapping algorithms: filled in by their modules
+# Place segmentation: the PlaceSegmenterInterface, its factory and 360ST-Mapping (st360/).
+# Algorithms only: no DDS, no SQLite, so they run alone in tests and in placegraph-eval.
+placegraph_library(placegraph_mapping
+  SOURCES
+    place_segmenter_factory.cc
+    place_segmenter_options.cc
+    st360/change_log.cc
+    st360/change_probability.cc
+    st360/class_counts.cc
+    st360/covisibility.cc
+    st360/global_merger.cc
+    st360/keyframe_grid.cc
+    st360/keyframe_store.cc
+    st360/local_consistency_filter.cc
+    st360/place_affinity.cc
+    st360/place_extent_index.cc
+    st360/place_graph_builder.cc
+    st360/scene_reference_selector.cc
+    st360/st360_options.cc
+    st360/st360_segmenter.cc
+    st360/weighted_hamming_distance.cc
+  PUBLIC_LIBS placegraph_core)
+
+# One test program per component, all labelled "mapping".
+foreach(component change_probability class_counts covisibility global_merger local_consistency_filter
+                  place_affinity place_extent_index place_graph_builder scene_reference_selector
+                  st360_culling st360_options st360_segmenter weighted_hamming_distance)
+  placegraph_add_test(placegraph_mapping_${component}_test
+    SOURCES st360/${component}_test.cc
+    LIBS placegraph_mapping
+    LABELS mapping)
+endforeach()
+placegraph_add_test(placegraph_mapping_place_segmenter_factory_test
+  SOURCES place_segmenter_factory_test.cc
+  LIBS placegraph_mapping
+  LABELS mapping)

@@ -1,0 +1,37 @@
+#include "service/mapping/st360/covisibility.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace placegraph::mapping::st360 {
+
+double CovisibilityRatio(std::span<const uint64_t> current, std::span<const uint64_t> reference) {
+  assert(std::is_sorted(current.begin(), current.end()));
+  assert(std::is_sorted(reference.begin(), reference.end()));
+  size_t common = 0;
+  auto a = current.begin();
+  auto b = reference.begin();
+  while (a != current.end() && b != reference.end()) {
+    if (*a < *b) {
+      ++a;
+    } else if (*b < *a) {
+      ++b;
+    } else {
+      ++common;
+      ++a;
+      ++b;
+    }
+  }
+  const size_t only_current = current.size() - common;
+  const size_t only_reference = reference.size() - common;
+  const size_t all = common + only_reference + only_current;
+  return all == 0 ? 0.0 : static_cast<double>(common) / static_cast<double>(all);
+}
+
+std::vector<uint64_t> NormalizedLandmarkIds(std::vector<uint64_t> ids) {
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+}  // namespace placegraph::mapping::st360

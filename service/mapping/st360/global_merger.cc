@@ -1,0 +1,121 @@
+#include "service/mapping/st360/global_merger.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "service/mapping/st360/change_probability.h"
+
+namespace placegraph::mapping::st360 {
+namespace {
+
+// Keyframes of a place examined for resemblance: all of a small place, an even sample of a big one.
+constexpr size_t kMaxKeyframesExamined = 32;
+
+}  // namespace
+
+std::map<uint64_t, GlobalMerger::Neighbour> GlobalMerger::Surrounding(uint64_t place, const PlaceGraphBuilder& graph,
+                                                                      const PlaceExtentIndex& index,
+                                                                      const KeyframeStore& store) const {
+  const core::Place& p = graph.place(place);
+  std::map<uint64_t, Neighbour> result;
+  for (uint64_t n : graph.Neighbours(place)) result[n].distance_m = (graph.place(n).centroid - p.centroid).norm();
+  const std::vector<uint32_t>& seqs = graph.seqs(place);
+  const size_t step = std::max<size_t>(1, seqs.size() / kMaxKeyframesExamined);
+  for (size_t i = 0; i < seqs.size(); i += step) {
+    const KeyframeRecord& k = store[seqs[i]];
+    for (const auto& c : index.Near(k.position, neighbour_radius_m_, nullptr)) {
+      const uint64_t live = graph.Live(c.place);
+      if (live == place) continue;
+      auto [it, inserted] = result.try_emplace(live, Neighbour{c.distance_m, std::nullopt});
+      Neighbour& n = it->second;
+      n.distance_m = std::min(n.distance_m, c.distance_m);
+      for (uint32_t ref : c.references) {
+        const double pc = ChangeProbability(change_, k.view(), store[ref].view()).p_change;
+        if (!n.p_change || pc < *n.p_change) n.p_change = pc;
+      }
+    }
+  }
+  return result;
+}
+
+bool GlobalMerger::Resembles(const Neighbour& n) const {
+  return !options_.require_same_scene || (n.p_change && *n.p_change <= change_.change_threshold);
+}
+
+std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const PlaceGraphBuilder& graph,
+                                                         const PlaceExtentIndex& index, const KeyframeStore& store,
+                                                         const PlaceAffinity& affinity,
+                                                         const std::function<bool(uint64_t)>& occupied) const {
+  if (!graph.IsLive(place) || occupied(place)) return std::nullopt;
+  const core::Place& p = graph.place(place);
+  const std::map<uint64_t, Neighbour> around = Surrounding(place, graph, index, store);
+  if (p.keyframes.size() < static_cast<size_t>(options_.min_keyframes)) {
+    std::optional<Merge> best;
+    double best_key = std::numeric_limits<double>::infinity();
+    for (const auto& [other, n] : around) {
+      if (!Resembles(n)) continue;
+      const double key = options_.require_same_scene ? *n.p_change : n.distance_m;
+      if (key < best_key) {
+        best_key = key;
+        best = Merge{place, other, Rule::kTooFewKeyframes};
+      }
+    }
+    return best;
+  }
+  for (const auto& [other, n] : around) {
+    if (occupied(other) || !Resembles(n)) continue;
+    const core::Place& q = graph.place(other);
+    if ((q.centroid - p.centroid).norm() >= options_.min_centroid_distance_m) continue;
+    return SmallerIntoLarger(place, other, graph, Rule::kTooClose);
+  }
+  if (options_.affinity_threshold > 0.0) {
+    const size_t degree = graph.Neighbours(place).size();
+    for (uint64_t other : affinity.Partners(place)) {
+      if (!graph.IsLive(other) || occupied(other)) continue;
+      // A dead end ("a place with only one entrance and exit", a node by the paper's own criteria,
+      // §IV-B 2) does not dissolve into a hub; a piece of it (on the way in) may join it.
+      const size_t other_degree = graph.Neighbours(other).size();
+      if (options_.protect_dead_ends && ((degree <= 1 && other_degree > 2) || (other_degree <= 1 && degree > 2))) {
+        continue;
+      }
+      const PlaceAffinity::Stat s = affinity.Between(place, other);
+      if (s.pairs >= static_cast<uint32_t>(options_.affinity_min_pairs) && s.mean() >= options_.affinity_threshold) {
+        return SmallerIntoLarger(place, other, graph, Rule::kAlike);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+GlobalMerger::Merge GlobalMerger::SmallerIntoLarger(uint64_t a, uint64_t b, const PlaceGraphBuilder& graph,
+                                                   Rule rule) {
+  const size_t na = graph.keyframe_count(a);
+  const size_t nb = graph.keyframe_count(b);
+  const bool a_survives = na > nb || (na == nb && a < b);
+  return a_survives ? Merge{b, a, rule} : Merge{a, b, rule};
+}
+
+void GlobalMerger::Run(const PlaceGraphBuilder& graph, const PlaceExtentIndex& index, const KeyframeStore& store,
+                       const PlaceAffinity& affinity, const std::function<bool(uint64_t)>& occupied,
+                       const std::function<void(const Merge&)>& merge) {
+  since_run_ = 0;
+  std::set<uint64_t> kept;
+  while (!changed_.empty()) {
+    const uint64_t place = *changed_.begin();
+    changed_.erase(changed_.begin());
+    if (!graph.IsLive(place)) continue;
+    if (occupied(place)) {
+      kept.insert(place);
+      continue;
+    }
+    if (std::optional<Merge> m = Examine(place, graph, index, store, affinity, occupied)) {
+      merge(*m);
+      changed_.insert(m->target);
+    }
+  }
+  changed_ = std::move(kept);
+}
+
+}  // namespace placegraph::mapping::st360

@@ -1,0 +1,157 @@
+#include "service/mapping/st360/global_merger.h"
+
+#include <gtest/gtest.h>
+
+#include "service/mapping/st360/test_keyframes.h"
+
+namespace placegraph::mapping::st360 {
+namespace {
+
+using testing::Kf;
+using testing::Walls;
+
+class GlobalMergerTest : public ::testing::Test {
+ protected:
+  uint64_t NewPlace() { return graph_.CreatePlace(log_); }
+
+  // A decided keyframe at (x, y) in `place`, seeing `walls`, indexed as a reference.
+  uint32_t Add(uint64_t place, double x, double y, std::vector<uint64_t> walls) {
+    const uint32_t robot = store_.RobotIndex("r");
+    const uint32_t seq = store_.Add(robot, Kf("r", next_id_++, x, y, std::move(walls)));
+    store_[seq].decided = true;
+    store_[seq].place = place;
+    graph_.AddKeyframe(place, store_.Ref(seq), seq, store_[seq].position, {}, log_);
+    index_.Offer(place, seq, store_[seq].position);
+    return seq;
+  }
+  // A room of five keyframes from x0 every 0.5 m.
+  uint64_t Room(double x0, std::vector<uint64_t> walls) {
+    const uint64_t p = NewPlace();
+    for (int i = 0; i < 5; ++i) Add(p, x0 + 0.5 * i, 0.0, walls);
+    return p;
+  }
+
+  std::optional<GlobalMerger::Merge> Examine(uint64_t place, const GlobalMergeOptions& o,
+                                             std::function<bool(uint64_t)> occupied = [](uint64_t) { return false; }) {
+    GlobalMerger merger(o, ChangeOptions{}, 2.0);
+    return merger.Examine(place, graph_, index_, store_, affinity_, occupied);
+  }
+
+  PlaceMatchOptions match_;
+  KeyframeStore store_;
+  PlaceGraphBuilder graph_;
+  PlaceExtentIndex index_{match_};
+  PlaceAffinity affinity_;
+  ChangeLog log_;
+  uint64_t next_id_ = 1;
+};
+
+TEST_F(GlobalMergerTest, ASmallPlaceJoinsTheNeighbourItResembles) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t b = Room(3.0, Walls(101, 20));
+  const uint64_t small = NewPlace();
+  Add(small, 2.7, 0.0, Walls(1, 20));  // nearer to b's keyframes, but sees a's walls
+  const auto m = Examine(small, GlobalMergeOptions{});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->source, small);
+  EXPECT_EQ(m->target, a);
+  EXPECT_EQ(m->rule, GlobalMerger::Rule::kTooFewKeyframes);
+
+  GlobalMergeOptions paper;
+  paper.require_same_scene = false;
+  const auto nearest = Examine(small, paper);
+  ASSERT_TRUE(nearest);
+  EXPECT_EQ(nearest->target, b) << "the paper's rule: the nearest surrounding place";
+}
+
+TEST_F(GlobalMergerTest, ASmallPlaceLikeNoNeighbourStays) {
+  Room(0.0, Walls(1, 20));
+  const uint64_t small = NewPlace();
+  Add(small, 2.4, 0.0, Walls(301, 20));  // a brief look into a room nobody else saw
+  EXPECT_FALSE(Examine(small, GlobalMergeOptions{}));
+}
+
+TEST_F(GlobalMergerTest, APlaceARobotIsInStays) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t small = NewPlace();
+  Add(small, 2.4, 0.0, Walls(1, 20));
+  EXPECT_FALSE(Examine(small, GlobalMergeOptions{}, [&](uint64_t p) { return p == small; }));
+  EXPECT_TRUE(Examine(small, GlobalMergeOptions{}, [&](uint64_t p) { return p == a; }));
+}
+
+TEST_F(GlobalMergerTest, PlacesWithNearbyCentroidsMergeTheSmallerIntoTheLarger) {
+  const uint64_t a = Room(0.0, Walls(1, 20));  // centroid x = 1.0
+  const uint64_t b = NewPlace();
+  for (double x : {0.3, 0.8, 1.3}) Add(b, x, 0.4, Walls(1, 20));  // centroid (0.8, 0.4)
+  const auto m = Examine(a, GlobalMergeOptions{});
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->source, b);
+  EXPECT_EQ(m->target, a);
+  EXPECT_EQ(m->rule, GlobalMerger::Rule::kTooClose);
+}
+
+TEST_F(GlobalMergerTest, DistantPlacesOfEnoughKeyframesStay) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  Room(5.0, Walls(1, 20));
+  EXPECT_FALSE(Examine(a, GlobalMergeOptions{}));
+}
+
+TEST_F(GlobalMergerTest, PlacesAlikeWhereTheyMeetMerge) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t b = Room(10.0, Walls(1, 20));
+  for (int i = 0; i < 8; ++i) affinity_.Observe(a, b, 0.7);
+  GlobalMergeOptions o;
+  o.protect_dead_ends = false;
+  const auto m = Examine(a, o);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->rule, GlobalMerger::Rule::kAlike);
+  EXPECT_EQ(m->source, b) << "equal sizes: the younger into the older";
+
+  o.affinity_threshold = 0.75;
+  EXPECT_FALSE(Examine(a, o));
+  o.affinity_threshold = 0.0;
+  EXPECT_FALSE(Examine(a, o)) << "off";
+}
+
+TEST_F(GlobalMergerTest, TooFewPairsAreNoAffinity) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t b = Room(10.0, Walls(1, 20));
+  for (int i = 0; i < 7; ++i) affinity_.Observe(a, b, 0.9);
+  GlobalMergeOptions o;
+  o.protect_dead_ends = false;
+  EXPECT_FALSE(Examine(a, o));
+}
+
+TEST_F(GlobalMergerTest, ADeadEndDoesNotDissolveIntoAHub) {
+  const uint64_t room = Room(0.0, Walls(1, 20));
+  const uint64_t hub = Room(10.0, Walls(1, 20));
+  for (double x : {20.0, 30.0, 40.0}) graph_.Traverse(hub, Room(x, Walls(500 + static_cast<uint64_t>(x), 5)), log_);
+  graph_.Traverse(room, hub, log_);
+  for (int i = 0; i < 20; ++i) affinity_.Observe(room, hub, 0.9);
+  EXPECT_FALSE(Examine(room, GlobalMergeOptions{}));
+  GlobalMergeOptions o;
+  o.protect_dead_ends = false;
+  EXPECT_TRUE(Examine(room, o));
+}
+
+TEST_F(GlobalMergerTest, RunMergesEveryChangedPlaceUntilNoneIsLeft) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t s1 = NewPlace(), s2 = NewPlace();
+  Add(s1, 2.4, 0.0, Walls(1, 20));
+  Add(s2, 2.6, 0.2, Walls(1, 20));
+  GlobalMerger merger(GlobalMergeOptions{}, ChangeOptions{}, 2.0);
+  merger.MarkChanged(s1);
+  merger.MarkChanged(s2);
+  std::vector<GlobalMerger::Merge> merges;
+  merger.Run(graph_, index_, store_, affinity_, [](uint64_t) { return false; }, [&](const GlobalMerger::Merge& m) {
+    merges.push_back(m);
+    graph_.Merge(m.source, m.target, log_);
+    index_.Relabel(m.source, m.target);
+  });
+  ASSERT_EQ(merges.size(), 2u);
+  EXPECT_EQ(graph_.Live(s1), a);
+  EXPECT_EQ(graph_.Live(s2), a);
+}
+
+}  // namespace
+}  // namespace placegraph::mapping::st360

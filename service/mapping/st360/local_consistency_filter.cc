@@ -1,0 +1,57 @@
+#include "service/mapping/st360/local_consistency_filter.h"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "service/mapping/st360/covisibility.h"
+
+namespace placegraph::mapping::st360 {
+
+LocalConsistencyFilter::LocalConsistencyFilter(const LocalConsistencyOptions& options)
+    : options_(options), grid_(options.cell_size_m, options.max_keyframes_per_cell) {}
+
+void LocalConsistencyFilter::Add(uint32_t seq, const Eigen::Vector2d& position) { grid_.Insert(seq, position); }
+
+std::vector<uint32_t> LocalConsistencyFilter::Surrounding(uint32_t seq, const KeyframeStore& store, double radius,
+                                                          const std::function<bool(uint32_t)>& skip) const {
+  const Eigen::Vector2d& p = store[seq].position;
+  std::vector<std::pair<double, uint32_t>> around;
+  grid_.ForEachNear(p, radius, [&](const KeyframeGrid::Entry& e) {
+    if (e.seq != seq && !(skip && skip(e.seq))) around.emplace_back((e.position - p).squaredNorm(), e.seq);
+  });
+  std::sort(around.begin(), around.end());
+  if (around.size() > static_cast<size_t>(options_.max_neighbours)) around.resize(options_.max_neighbours);
+  std::vector<uint32_t> result;
+  for (const auto& [d2, other] : around) result.push_back(other);
+  return result;
+}
+
+std::optional<LocalConsistencyFilter::Vote> LocalConsistencyFilter::Poll(
+    uint32_t seq, const KeyframeStore& store, const std::function<uint64_t(uint64_t)>& live,
+    uint64_t current_place, const std::function<bool(uint32_t)>& skip) const {
+  const KeyframeRecord& current = store[seq];
+  std::map<uint64_t, int> votes;
+  int vital = 0;
+  for (uint32_t other : Surrounding(seq, store, options_.neighbour_radius_m, skip)) {
+    const KeyframeRecord& r = store[other];
+    if (!r.valid()) continue;
+    if (CovisibilityRatio(current.landmarks, r.landmarks) < options_.t) continue;
+    ++vital;
+    ++votes[live(r.place)];
+  }
+  if (vital < options_.min_vital_frames) return std::nullopt;
+  Vote vote;
+  for (const auto& [place, n] : votes) {
+    if (n > vote.votes) {
+      vote.place = place;
+      vote.votes = n;
+    }
+  }
+  vote.vital_frames = vital;
+  vote.current_votes = votes.count(current_place) ? votes[current_place] : 0;
+  return vote;
+}
+
+}  // namespace placegraph::mapping::st360

@@ -1,0 +1,73 @@
+#include "service/mapping/st360/place_extent_index.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "service/mapping/st360/keyframe_grid.h"
+
+namespace placegraph::mapping::st360 {
+
+void PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position) {
+  const uint64_t key = GridCell::Of(position, options_.cell_size_m).key();
+  std::vector<Entry>& cell = cells_[key];
+  if (cell.size() >= static_cast<size_t>(options_.max_entries_per_cell)) return;
+  const auto mine = std::count_if(cell.begin(), cell.end(), [&](const Entry& e) { return e.place == place; });
+  if (mine >= options_.references_per_cell) return;
+  if (mine == 0) cells_of_[place].push_back(key);
+  cell.push_back({place, seq, position});
+}
+
+void PlaceExtentIndex::Relabel(uint64_t source, uint64_t target) {
+  auto it = cells_of_.find(source);
+  if (it == cells_of_.end()) return;
+  std::vector<uint64_t>& target_cells = cells_of_[target];
+  for (uint64_t key : it->second) {
+    bool target_was_here = false;
+    for (Entry& e : cells_[key]) {
+      if (e.place == target) target_was_here = true;
+      if (e.place == source) e.place = target;
+    }
+    if (!target_was_here) target_cells.push_back(key);
+  }
+  cells_of_.erase(source);
+}
+
+std::vector<PlaceExtentIndex::Candidate> PlaceExtentIndex::Near(const Eigen::Vector2d& p, double radius,
+                                                                const std::function<bool(uint32_t)>& skip) const {
+  struct Hit {
+    uint64_t place;
+    double distance;
+    uint32_t seq;
+  };
+  std::vector<Hit> hits;  // a few cells of at most max_entries_per_cell each
+  const GridCell lo = GridCell::Of(p - Eigen::Vector2d(radius, radius), options_.cell_size_m);
+  const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), options_.cell_size_m);
+  for (int32_t x = lo.x; x <= hi.x; ++x) {
+    for (int32_t y = lo.y; y <= hi.y; ++y) {
+      auto it = cells_.find(GridCell{x, y}.key());
+      if (it == cells_.end()) continue;
+      for (const Entry& e : it->second) {
+        const double d = (e.position - p).norm();
+        if (d > radius || (skip && skip(e.seq))) continue;
+        hits.push_back({e.place, d, e.seq});
+      }
+    }
+  }
+  // By place, then distance, then seq: deterministic whatever the hash order of the cells.
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
+    return std::tie(a.place, a.distance, a.seq) < std::tie(b.place, b.distance, b.seq);
+  });
+  std::vector<Candidate> result;
+  for (const Hit& h : hits) {
+    if (result.empty() || result.back().place != h.place) result.push_back({h.place, h.distance, {}});
+    if (result.back().references.size() < static_cast<size_t>(options_.max_references_per_place)) {
+      result.back().references.push_back(h.seq);
+    }
+  }
+  std::stable_sort(result.begin(), result.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.distance_m < b.distance_m; });
+  if (result.size() > static_cast<size_t>(options_.max_candidate_places)) result.resize(options_.max_candidate_places);
+  return result;
+}
+
+}  // namespace placegraph::mapping::st360

@@ -1,0 +1,52 @@
+// A spatial index over the extents of places: per grid cell, a few reference keyframes of each
+// place that has keyframes there. The segmenter asks it which places, of any robot, lie near a
+// new keyframe, and compares the keyframe with their references.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_PLACE_EXTENT_INDEX_H_
+#define PLACEGRAPH_SERVICE_MAPPING_ST360_PLACE_EXTENT_INDEX_H_
+
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "service/mapping/st360/st360_options.h"
+
+namespace placegraph::mapping::st360 {
+
+class PlaceExtentIndex {
+ public:
+  explicit PlaceExtentIndex(const PlaceMatchOptions& options) : options_(options) {}
+
+  // Offers keyframe `seq` at `position` as a reference of live place `place`: kept while the
+  // place has fewer than references_per_cell there and the cell is not full.
+  void Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position);
+  // Live `source` was merged into `target`: its references become the target's.
+  void Relabel(uint64_t source, uint64_t target);
+
+  struct Candidate {
+    uint64_t place = 0;
+    double distance_m = 0.0;           // to its nearest reference
+    std::vector<uint32_t> references;  // nearest first, at most max_references_per_place
+  };
+  // Places with a reference within `radius` of `p`, nearest first, at most
+  // max_candidate_places; references for which `skip(seq)` is true are ignored.
+  std::vector<Candidate> Near(const Eigen::Vector2d& p, double radius,
+                              const std::function<bool(uint32_t)>& skip) const;
+
+ private:
+  struct Entry {
+    uint64_t place = 0;
+    uint32_t seq = 0;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  };
+
+  PlaceMatchOptions options_;
+  std::unordered_map<uint64_t, std::vector<Entry>> cells_;
+  std::unordered_map<uint64_t, std::vector<uint64_t>> cells_of_;  // per place, the cells it has entries in
+};
+
+}  // namespace placegraph::mapping::st360
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_ST360_PLACE_EXTENT_INDEX_H_

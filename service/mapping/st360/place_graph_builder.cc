@@ -1,0 +1,164 @@
+#include "service/mapping/st360/place_graph_builder.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace placegraph::mapping::st360 {
+
+using Kind = core::PlaceChange::Kind;
+
+uint64_t PlaceGraphBuilder::CreatePlace(ChangeLog& log) {
+  const uint64_t id = next_place_++;
+  places_[id].id = id;
+  state_[id];
+  log.Add(Kind::kPlaceCreated, id);
+  return id;
+}
+
+void PlaceGraphBuilder::AddKeyframe(uint64_t place, const core::KeyframeRef& keyframe, uint32_t seq,
+                                    const Eigen::Vector2d& position, const ClassCounts& objects, ChangeLog& log) {
+  assert(IsLive(place));
+  core::Place& p = places_[place];
+  PlaceState& s = state_[place];
+  p.keyframes.push_back(keyframe);
+  s.seqs.push_back(seq);
+  s.position_sum += position;
+  p.centroid = s.position_sum / static_cast<double>(p.keyframes.size());
+  p.extent.extend(position);
+  p.robots.insert(keyframe.robot_id);
+  for (const ClassCount& c : objects.entries()) p.object_counts[c.class_id] = std::max(p.object_counts[c.class_id], c.count);
+  log.Add(Kind::kPlaceUpdated, place);
+}
+
+void PlaceGraphBuilder::AddObjects(uint64_t place, const ClassCounts& objects, ChangeLog& log) {
+  assert(IsLive(place));
+  core::Place& p = places_[place];
+  bool changed = false;
+  for (const ClassCount& c : objects.entries()) {
+    if (c.count > p.object_counts[c.class_id]) {
+      p.object_counts[c.class_id] = c.count;
+      changed = true;
+    }
+  }
+  if (changed) log.Add(Kind::kPlaceUpdated, place);
+}
+
+void PlaceGraphBuilder::Traverse(uint64_t from, uint64_t to, ChangeLog& log) {
+  assert(IsLive(from) && IsLive(to) && from != to);
+  const auto key = std::minmax(from, to);
+  auto it = edge_between_.find(key);
+  if (it != edge_between_.end()) {
+    core::PlaceEdge& e = edges_[it->second];
+    ++e.traversals;
+    RefreshLength(e);
+    log.Add(Kind::kEdgeUpdated, e.id);
+    return;
+  }
+  const uint64_t id = next_edge_++;
+  core::PlaceEdge& e = edges_[id];
+  e.id = id;
+  e.from = key.first;
+  e.to = key.second;
+  e.kind = core::EdgeKind::kTraversed;
+  e.traversals = 1;
+  RefreshLength(e);
+  edge_between_[key] = id;
+  state_[from].edges.insert(id);
+  state_[to].edges.insert(id);
+  log.Add(Kind::kEdgeCreated, id);
+}
+
+void PlaceGraphBuilder::Merge(uint64_t source, uint64_t target, ChangeLog& log) {
+  assert(IsLive(source) && IsLive(target) && source != target);
+  core::Place& s = places_[source];
+  core::Place& t = places_[target];
+  PlaceState& ss = state_[source];
+  PlaceState& ts = state_[target];
+
+  t.keyframes.insert(t.keyframes.end(), s.keyframes.begin(), s.keyframes.end());
+  ts.seqs.insert(ts.seqs.end(), ss.seqs.begin(), ss.seqs.end());
+  ss.seqs = {};
+  ts.position_sum += ss.position_sum;
+  t.centroid = ts.position_sum / static_cast<double>(std::max<size_t>(1, t.keyframes.size()));
+  if (!s.extent.isEmpty()) t.extent.extend(s.extent);
+  for (size_t c = 0; c < t.object_counts.size(); ++c) t.object_counts[c] = std::max(t.object_counts[c], s.object_counts[c]);
+  t.robots.insert(s.robots.begin(), s.robots.end());
+  log.Add(Kind::kPlaceUpdated, target);
+
+  s.merged_into = target;
+  log.Add(Kind::kPlaceMerged, source, target);
+  for (uint64_t a : ss.absorbed) {
+    places_[a].merged_into = target;
+    log.Add(Kind::kPlaceMerged, a, target);
+  }
+  ts.absorbed.push_back(source);
+  ts.absorbed.insert(ts.absorbed.end(), ss.absorbed.begin(), ss.absorbed.end());
+  ss.absorbed.clear();
+
+  const std::set<uint64_t> moving = std::exchange(ss.edges, {});
+  for (uint64_t edge_id : moving) {
+    core::PlaceEdge& e = edges_[edge_id];
+    const uint64_t other = e.from == source ? e.to : e.from;
+    edge_between_.erase({e.from, e.to});
+    if (other == target) {
+      state_[target].edges.erase(edge_id);
+      RemoveEdge(edge_id, log);
+      continue;
+    }
+    const auto key = std::minmax(target, other);
+    if (auto twin = edge_between_.find(key); twin != edge_between_.end()) {
+      core::PlaceEdge& survivor = edges_[twin->second];
+      survivor.traversals += e.traversals;
+      survivor.blocked = survivor.blocked || e.blocked;
+      log.Add(Kind::kEdgeUpdated, survivor.id);
+      state_[other].edges.erase(edge_id);
+      RemoveEdge(edge_id, log);
+      continue;
+    }
+    e.from = key.first;
+    e.to = key.second;
+    edge_between_[key] = edge_id;
+    ts.edges.insert(edge_id);
+    log.Add(Kind::kEdgeUpdated, edge_id);
+  }
+  // The survivor's centroid moved: every edge it keeps changes length.
+  for (uint64_t edge_id : ts.edges) {
+    core::PlaceEdge& e = edges_[edge_id];
+    const double before = e.length_m;
+    RefreshLength(e);
+    if (e.length_m != before) log.Add(Kind::kEdgeUpdated, edge_id);
+  }
+}
+
+uint64_t PlaceGraphBuilder::Live(uint64_t place) const {
+  if (place == 0) return 0;
+  // merged_into always names a live place (Merge re-points the absorbed), so one hop suffices.
+  const uint64_t into = places_.at(place).merged_into;
+  return into == 0 ? place : into;
+}
+
+bool PlaceGraphBuilder::IsLive(uint64_t place) const {
+  auto it = places_.find(place);
+  return it != places_.end() && it->second.merged_into == 0;
+}
+
+std::vector<uint64_t> PlaceGraphBuilder::Neighbours(uint64_t place) const {
+  std::vector<uint64_t> result;
+  for (uint64_t edge_id : state_.at(place).edges) {
+    const core::PlaceEdge& e = edges_.at(edge_id);
+    result.push_back(e.from == place ? e.to : e.from);
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+void PlaceGraphBuilder::RemoveEdge(uint64_t edge_id, ChangeLog& log) {
+  edges_.erase(edge_id);
+  log.Add(Kind::kEdgeRemoved, edge_id);
+}
+
+void PlaceGraphBuilder::RefreshLength(core::PlaceEdge& edge) {
+  edge.length_m = (places_[edge.from].centroid - places_[edge.to].centroid).norm();
+}
+
+}  // namespace placegraph::mapping::st360

@@ -1,0 +1,162 @@
+// The segmenter's culling steps and ablation switches end to end, on constructed walks.
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "service/mapping/st360/st360_segmenter.h"
+#include "service/mapping/st360/test_keyframes.h"
+
+namespace placegraph::mapping::st360 {
+namespace {
+
+using testing::Dets;
+using testing::Kf;
+using testing::Walls;
+using Kind = core::PlaceChange::Kind;
+
+size_t LivePlaces(const PlaceSegmenterInterface& s) {
+  return std::count_if(s.places().begin(), s.places().end(), [](const auto& p) { return p.second.merged_into == 0; });
+}
+
+// Decisions at once; no place matching nor global merge, so each robot keeps its own twins.
+St360Options Twins(St360Options o = {}) {
+  o.change.max_detection_wait_keyframes = 0;
+  o.place_match.enabled = false;
+  o.global_merge.enabled = false;
+  return o;
+}
+
+void WalkTwoRooms(St360Segmenter& s, const std::string& robot) {
+  for (uint64_t i = 0; i < 12; ++i) s.AddKeyframe(Kf(robot, i + 1, 0.5 * i, 0.0, i < 6 ? Walls(1, 20) : Walls(101, 20)));
+}
+
+core::LoopClosure Closure(const std::string& robot, uint64_t id, const std::string& matched_robot, uint64_t matched) {
+  return {"test", robot, id, matched_robot, matched, {}, 0.9f};
+}
+
+TEST(LoopClosureMerge, MergesTwinPlacesAndMigratesTheirEdges) {
+  St360Segmenter s(Twins());
+  WalkTwoRooms(s, "a");
+  WalkTwoRooms(s, "b");
+  ASSERT_EQ(LivePlaces(s), 4u);
+  ASSERT_EQ(s.edges().size(), 2u);
+  const uint64_t a1 = *s.PlaceOf({"a", 1}), b1 = *s.PlaceOf({"a", 12});
+  const uint64_t a2 = *s.PlaceOf({"b", 1}), b2 = *s.PlaceOf({"b", 12});
+
+  const auto changes = s.AddLoopClosure(Closure("b", 10, "a", 10));
+  EXPECT_EQ(s.places().at(b2).merged_into, b1) << "the current keyframe's place joins the matched one's";
+  EXPECT_EQ(*s.PlaceOf({"b", 12}), b1);
+  EXPECT_TRUE(std::any_of(changes.begin(), changes.end(), [&](const core::PlaceChange& c) {
+    return c.kind == Kind::kPlaceMerged && c.id == b2 && c.merged_into == b1;
+  }));
+  s.AddLoopClosure(Closure("b", 2, "a", 2));
+  EXPECT_EQ(*s.PlaceOf({"b", 1}), a1);
+  EXPECT_EQ(LivePlaces(s), 2u);
+  ASSERT_EQ(s.edges().size(), 1u) << "a2-b1 became a twin of a1-b1";
+  const core::PlaceEdge& e = s.edges().begin()->second;
+  EXPECT_EQ(std::minmax(e.from, e.to), std::minmax(a1, b1));
+  EXPECT_EQ(e.traversals, 2u);
+  EXPECT_EQ(s.places().at(a2).merged_into, a1);
+}
+
+TEST(LoopClosureMerge, ClosuresBetweenUnlikeKeyframesMergeOnlyWhenAllowed) {
+  for (double max_p : {0.2, 1.0}) {
+    St360Options o = Twins();
+    o.loop_closure.max_p_change = max_p;
+    St360Segmenter s(o);
+    WalkTwoRooms(s, "a");
+    s.AddLoopClosure(Closure("a", 12, "a", 1));  // room B against room A: no landmark in common
+    EXPECT_EQ(LivePlaces(s), max_p < 1.0 ? 2u : 1u);
+  }
+}
+
+TEST(LoopClosureMerge, WaitsUntilBothKeyframesAreDecided) {
+  St360Options o = Twins();
+  o.change.max_detection_wait_keyframes = 5;
+  St360Segmenter s(o);
+  WalkTwoRooms(s, "a");
+  s.Flush();
+  for (uint64_t i = 0; i < 6; ++i) s.AddKeyframe(Kf("b", i + 1, 0.5 * i, 0.0, Walls(1, 20)));
+  ASSERT_FALSE(s.PlaceOf({"b", 2})) << "still waiting for detections";
+  s.AddLoopClosure(Closure("b", 2, "a", 2));
+  for (uint64_t i = 1; i <= 6; ++i) s.AddDetections(Dets("b", i, {}));
+  EXPECT_EQ(*s.PlaceOf({"b", 2}), *s.PlaceOf({"a", 2}));
+}
+
+TEST(LoopClosureMerge, OffWithoutMerging) {
+  St360Segmenter s(WithAblation(Twins(), Ablation::kNoMerging));
+  WalkTwoRooms(s, "a");
+  WalkTwoRooms(s, "b");
+  s.AddLoopClosure(Closure("b", 10, "a", 10));
+  EXPECT_EQ(LivePlaces(s), 4u);
+}
+
+TEST(LocalConsistency, AYoungPlaceSurroundedByAnotherJoinsIt) {
+  St360Options o = Twins();
+  o.local_consistency.enabled = true;
+  St360Segmenter s(o);
+  for (uint64_t i = 0; i < 11; ++i) s.AddKeyframe(Kf("b", i + 1, 0.5 * i, 0.0, Walls(1, 20)));
+  // Robot a starts in the middle of b's room; without place matching it opens a place of its own,
+  // which its vital frames (b's, sharing every landmark) vote back into b's place.
+  s.AddKeyframe(Kf("a", 1, 2.5, 0.2, Walls(1, 20)));
+  EXPECT_EQ(LivePlaces(s), 1u);
+  EXPECT_EQ(*s.PlaceOf({"a", 1}), *s.PlaceOf({"b", 1}));
+}
+
+TEST(LocalConsistency, OffLeavesTheYoungPlace) {
+  St360Segmenter s(Twins());
+  for (uint64_t i = 0; i < 11; ++i) s.AddKeyframe(Kf("b", i + 1, 0.5 * i, 0.0, Walls(1, 20)));
+  s.AddKeyframe(Kf("a", 1, 2.5, 0.2, Walls(1, 20)));
+  EXPECT_EQ(LivePlaces(s), 2u);
+}
+
+// Room A's walls 1..20 with a chair, then a view sharing 13 of 27 landmarks (P_Co = 0.52) with
+// the same chair: a marginal co-visibility change that the object cue vetoes.
+size_t PlacesOfAMarginalChange(St360Options options) {
+  options.change.max_detection_wait_keyframes = 3;  // decide with the detections
+  St360Segmenter s(options);
+  for (uint64_t i = 0; i < 8; ++i) {
+    s.AddKeyframe(Kf("r", i + 1, 0.5 * i, 0.0, i < 4 ? Walls(1, 20) : Walls(8, 20)));
+    s.AddDetections(Dets("r", i + 1, {56}));
+  }
+  return LivePlaces(s);
+}
+
+TEST(Ablation, WithoutObjectsAMarginalChangeMakesAPlace) {
+  EXPECT_EQ(PlacesOfAMarginalChange(Twins()), 1u);
+  EXPECT_EQ(PlacesOfAMarginalChange(WithAblation(Twins(), Ablation::kNoObjects)), 2u);
+}
+
+TEST(Ablation, WithoutCovisibilityNewWallsWithTheSameObjectsAreNoChange) {
+  auto places = [](St360Options o) {
+    o.change.max_detection_wait_keyframes = 3;
+    St360Segmenter s(o);
+    for (uint64_t i = 0; i < 8; ++i) {
+      s.AddKeyframe(Kf("r", i + 1, 0.5 * i, 0.0, i < 4 ? Walls(1, 20) : Walls(101, 20)));
+      s.AddDetections(Dets("r", i + 1, {56, 60}));
+    }
+    return LivePlaces(s);
+  };
+  EXPECT_EQ(places(Twins()), 2u);
+  EXPECT_EQ(places(WithAblation(Twins(), Ablation::kNoCovisibility)), 1u);
+}
+
+TEST(Ablation, PaperWeightsLetObjectsAloneMakeAChange) {
+  // Same walls, a chair then a sink: Eq. 6 gives (0 + 1) / 2 = 0.5, not above 0.5; one more
+  // landmark changed tips it. Our veto rule never lets objects alone make a place.
+  auto places = [](St360Options o) {
+    o.change.max_detection_wait_keyframes = 3;
+    o.local_consistency.enabled = false;  // the change test alone
+    St360Segmenter s(o);
+    for (uint64_t i = 0; i < 8; ++i) {
+      s.AddKeyframe(Kf("r", i + 1, 0.5 * i, 0.0, i < 4 ? Walls(1, 20) : Walls(2, 20)));
+      s.AddDetections(Dets("r", i + 1, {static_cast<uint16_t>(i < 4 ? 56 : 71)}));
+    }
+    return LivePlaces(s);
+  };
+  EXPECT_EQ(places(Twins(St360Options::Paper())), 2u);
+  EXPECT_EQ(places(Twins()), 1u);
+}
+
+}  // namespace
+}  // namespace placegraph::mapping::st360

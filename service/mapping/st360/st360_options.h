@@ -1,0 +1,171 @@
+// Every parameter of the 360ST-Mapping place segmenter, named after the paper's symbols where it
+// has one. The factory, the daemon's config and placegraph-eval's ablations fill it.
+// Defaults are ours (measured, DEPARTURES.md); St360Options::Paper() is the paper as written.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_OPTIONS_H_
+#define PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_OPTIONS_H_
+
+#include "service/core/status.h"
+
+namespace placegraph::mapping::st360 {
+
+// Algorithm 1 (§III-A).
+struct SceneReferenceOptions {
+  double min_translation_m = 1.0;  // D(KF_t-i, KF_t) > 1: the reference is at least this far away
+  // Departure §1: Algorithm 1 scans all past keyframes; we scan the robot's keyframes within this
+  // radius (a spatial grid), so the cost does not grow with the map.
+  double search_radius_m = 2.5;
+  double cell_size_m = 1.0;        // side of the grid cells the search reads
+  int max_keyframes_per_cell = 8;  // per robot; the oldest leave a full cell first
+
+  // Names the broken rule: translation >= 0, radius > translation, cell > 0, capacity >= 1.
+  Status Validate() const;
+};
+
+// Eq. 1-6 (§III-B..D), and which cues are used (the ablation switches of Table I).
+struct ChangeOptions {
+  bool use_covisibility = true;  // false: the "w/o co-visibility" ablation, P_change = P_Ob
+  bool use_objects = true;       // false: the "w/o object detection" ablation, P_change = P_Co
+  double th = 0.5;               // Eq. 5: a class is present when its count exceeds th, in (0, 1)
+  double change_threshold = 0.5;  // Eq. 6: a new place when P_change exceeds it
+  float min_confidence = 0.0f;   // detections below this confidence are not counted
+  // Departure §3: Eq. 6 weighs both cues 1/2; we use P_change = w P_Co + (1 - w) P_Ob with
+  // w = 0.85, and let the object cue only lower P_change below P_Co (kVetoOnly): with a 90° camera
+  // two views of one room rarely share classes, so P_Ob = 1 there is noise, not a change.
+  double covisibility_weight = 0.85;
+  enum class ObjectRole { kWeighted, kVetoOnly };
+  ObjectRole object_role = ObjectRole::kVetoOnly;  // kWeighted: Eq. 6 as written
+  // The rule for frames without detections (none seen, or none sent): when neither frame has any,
+  // the object cue is left out (kDropCue: P_change is P_Co alone) or counts as no difference
+  // (kZero: P_Ob = 0). When exactly one has some, Eq. 3-5 give P_Ob = 1 (true) or the cue is left
+  // out (false).
+  enum class NoDetections { kDropCue, kZero };
+  NoDetections both_empty = NoDetections::kDropCue;
+  bool one_empty_is_change = true;
+  // Departure §2: a keyframe's decision waits for its DetectionSet (which may come late) for at
+  // most this many later keyframes of its robot; 0 decides at once.
+  int max_detection_wait_keyframes = 3;
+
+  // Names the broken rule: th in (0, 1), threshold, weight and confidence in [0, 1], wait >= 0,
+  // at least one cue used.
+  Status Validate() const;
+};
+
+// §III-E.
+struct TrackingLostOptions {
+  // On resume, a new place (no edge) when the keyframe is farther than this from the scene
+  // reference the robot had before it was lost.
+  double new_place_distance_m = 3.0;
+  // Departure §4: before creating that place, look for a known place here (as a keyframe of
+  // another robot would) and join it, still without an edge.
+  bool join_known_place = true;
+
+  // Names the broken rule: distance >= 0.
+  Status Validate() const;
+};
+
+// Many robots, one map (DESIGN.md; departure §4): a keyframe that changed scene is compared with
+// the reference keyframes of nearby places of every robot before a new place is made.
+struct PlaceMatchOptions {
+  bool enabled = true;           // false: the paper's single-robot behaviour
+  double search_radius_m = 2.0;  // places with a reference keyframe this close are candidates
+  double cell_size_m = 1.5;      // side of the cells of the place index
+  int references_per_cell = 2;   // reference keyframes a place keeps per cell
+  int max_entries_per_cell = 16;  // all places together; a full cell takes no more
+  int max_candidate_places = 4;  // nearest places compared
+  int max_references_per_place = 4;  // nearest references of each compared
+  // A known place is joined when P_change against one of its references is at most this.
+  double join_threshold = 0.5;
+  // With no change against the scene reference, a nearby known place whose references resemble
+  // the keyframe better by this margin (in P_change) than both the scene reference and the
+  // current place's own references is joined anyway: the change test missed a boundary into a
+  // place already mapped. 0: off.
+  double switch_margin = 0.2;
+
+  // Names the broken rule: radius > 0, cell > 0, counts >= 1, thresholds in [0, 1].
+  Status Validate() const;
+};
+
+// §III-F 1): local consistency filtering.
+struct LocalConsistencyOptions {
+  // Departure §6: off by default. In our runs the vote near doorways merged rooms into the
+  // corridor outside more often than it removed redundant nodes (DEPARTURES.md gives figures).
+  bool enabled = false;
+  double neighbour_radius_m = 2.0;  // the "surrounding frames": any robot's keyframes this close
+  double t = 0.8;                   // a vital frame shares a co-visibility ratio R_Co >= t
+  int min_vital_frames = 3;         // "a large number": fewer vital frames start no correction
+  int max_neighbours = 32;          // nearest surrounding frames examined
+  // Only a place this young (in keyframes) is re-assigned, as the paper's redundant nodes are
+  // made "in some frames"; an established room is never dissolved by a vote at its doorway.
+  int max_place_keyframes = 5;
+  // The robot's own keyframes newer than its scene reference do not vote: they always share
+  // landmarks with it (Algorithm 1 skips them for that reason) and vote for where it came from.
+  bool skip_own_recent = true;
+  double cell_size_m = 1.0;         // grid of keyframes the neighbours come from
+  int max_keyframes_per_cell = 8;   // all robots; the oldest leave a full cell first
+
+  // Names the broken rule: radius > 0, t in (0, 1], counts >= 1, cell > 0.
+  Status Validate() const;
+};
+
+// §III-F 2): global merge.
+struct GlobalMergeOptions {
+  bool enabled = true;
+  int min_keyframes = 3;            // a place no robot is in with fewer keyframes is merged
+  double min_centroid_distance_m = 1.5;  // a place whose centroid is this close to a neighbour's
+  int period_keyframes = 20;        // run over the places changed since, every this many keyframes
+  // Departure §7: a place joins a neighbour only when some of its keyframes pass the change test
+  // (Eq. 6) against the neighbour's nearby reference keyframes, so a room visited briefly is not
+  // dissolved into the corridor outside. false: the paper's rule (the nearest place).
+  bool require_same_scene = true;
+  // Departure §8: two places whose keyframes standing within affinity_radius_m of each other
+  // share, on average over at least affinity_min_pairs such pairs, a co-visibility ratio of
+  // affinity_threshold or more look like one place where they meet (a corridor the first robot
+  // split at a corner) and merge, the smaller into the larger; 0: off.
+  double affinity_threshold = 0.55;
+  double affinity_radius_m = 1.5;
+  int affinity_min_pairs = 8;
+  // A dead end (one neighbour: "a place with only one entrance and exit", a node by the paper's
+  // own criteria, §IV-B 2) is never merged by affinity with a place of more than two neighbours.
+  bool protect_dead_ends = true;
+
+  // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity threshold in
+  // [0, 1], radius > 0, pairs >= 1.
+  Status Validate() const;
+};
+
+// §III-F 3): loop-closure merge.
+struct LoopClosureMergeOptions {
+  bool enabled = true;
+  // Departure §5: merge only when P_change (Eq. 6) between the two keyframes is at most this, so
+  // a closure near a door line does not fuse room and corridor; 1: always, as the paper.
+  double max_p_change = 0.2;
+
+  // Names the broken rule: max_p_change in [0, 1].
+  Status Validate() const;
+};
+
+struct St360Options {
+  SceneReferenceOptions scene_reference;
+  ChangeOptions change;
+  TrackingLostOptions tracking_lost;
+  PlaceMatchOptions place_match;
+  LocalConsistencyOptions local_consistency;
+  GlobalMergeOptions global_merge;
+  LoopClosureMergeOptions loop_closure;
+
+  // The paper as written, every departure off (for comparison: placegraph-eval, tests). What the
+  // paper leaves open keeps our value: t, the culling sizes, the tracking-lost distance, and the
+  // rule for frames without detections.
+  static St360Options Paper();
+
+  // The first broken rule of any part, prefixed with the part's name.
+  Status Validate() const;
+};
+
+// The paper's ablations (Table I): the options with one part switched off.
+enum class Ablation { kNone = 0, kNoObjects, kNoCovisibility, kNoMerging };
+St360Options WithAblation(St360Options options, Ablation ablation);
+
+}  // namespace placegraph::mapping::st360
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_OPTIONS_H_

@@ -1,0 +1,302 @@
+#include "service/mapping/st360/st360_segmenter.h"
+
+#include <algorithm>
+#include <cassert>
+#include <limits>
+
+#include "service/mapping/st360/change_probability.h"
+#include "service/mapping/st360/covisibility.h"
+
+namespace placegraph::mapping::st360 {
+namespace {
+
+constexpr size_t kMaxEarlyDetectionsPerRobot = 8;
+constexpr size_t kMaxWaitingClosures = 256;
+
+}  // namespace
+
+St360Segmenter::St360Segmenter(const St360Options& options)
+    : options_(options),
+      index_(options.place_match),
+      local_(options.local_consistency),
+      merger_(options.global_merge, options.change, options.place_match.search_radius_m) {
+  assert(options.Validate().ok());
+}
+
+St360Segmenter::RobotState& St360Segmenter::Robot(const std::string& robot_id) {
+  const uint32_t robot = store_.RobotIndex(robot_id);
+  while (robots_.size() <= robot) robots_.emplace_back(options_.scene_reference);
+  return robots_[robot];
+}
+
+std::vector<core::PlaceChange> St360Segmenter::AddKeyframe(const core::Keyframe& keyframe) {
+  call_first_seq_ = static_cast<uint32_t>(store_.size());
+  RobotState& robot = Robot(keyframe.robot_id);
+  if (robot.last_keyframe_id && keyframe.keyframe_id <= *robot.last_keyframe_id) return {};
+  robot.last_keyframe_id = keyframe.keyframe_id;
+  const uint32_t robot_index = *store_.FindRobot(keyframe.robot_id);
+  const uint32_t seq = store_.Add(robot_index, keyframe);
+  for (auto it = robot.early.begin(); it != robot.early.end(); ++it) {
+    if (it->keyframe_id != keyframe.keyframe_id) continue;
+    store_[seq].objects = ClassCounts::FromDetections(it->detections, options_.change.min_confidence);
+    store_[seq].objects_known = true;
+    robot.early.erase(it);
+    break;
+  }
+  robot.pending.push_back(seq);
+  Drain(robot_index, /*flush=*/false);
+  RetryLoopClosures();
+  return log_.Take();
+}
+
+std::vector<core::PlaceChange> St360Segmenter::AddDetections(const core::DetectionSet& detections) {
+  call_first_seq_ = static_cast<uint32_t>(store_.size());
+  RobotState& robot = Robot(detections.robot_id);
+  const uint32_t robot_index = *store_.FindRobot(detections.robot_id);
+  const std::optional<uint32_t> seq = store_.Find(robot_index, detections.keyframe_id);
+  if (!seq) {
+    if (!robot.last_keyframe_id || detections.keyframe_id > *robot.last_keyframe_id) {
+      if (robot.early.size() == kMaxEarlyDetectionsPerRobot) robot.early.erase(robot.early.begin());
+      robot.early.push_back(detections);
+    }
+    return {};
+  }
+  KeyframeRecord& record = store_[*seq];
+  if (record.objects_known) return {};
+  record.objects = ClassCounts::FromDetections(detections.detections, options_.change.min_confidence);
+  record.objects_known = true;
+  if (record.decided && record.place != 0) {
+    const uint64_t place = graph_.Live(record.place);
+    graph_.AddObjects(place, record.objects, log_);
+    merger_.MarkChanged(place);
+  }
+  Drain(robot_index, /*flush=*/false);
+  RetryLoopClosures();
+  return log_.Take();
+}
+
+std::vector<core::PlaceChange> St360Segmenter::AddLoopClosure(const core::LoopClosure& loop_closure) {
+  call_first_seq_ = static_cast<uint32_t>(store_.size());
+  const std::optional<uint32_t> current = store_.Find({loop_closure.robot_id, loop_closure.keyframe_id});
+  const std::optional<uint32_t> matched = store_.Find({loop_closure.matched_robot_id, loop_closure.matched_keyframe_id});
+  if (!current || !matched || *current == *matched) return {};
+  if (!ApplyLoopClosure(*current, *matched)) {
+    if (waiting_closures_.size() == kMaxWaitingClosures) waiting_closures_.pop_front();
+    waiting_closures_.emplace_back(*current, *matched);
+  }
+  return log_.Take();
+}
+
+std::vector<core::PlaceChange> St360Segmenter::Flush() {
+  call_first_seq_ = static_cast<uint32_t>(store_.size());
+  for (uint32_t robot = 0; robot < robots_.size(); ++robot) Drain(robot, /*flush=*/true);
+  RetryLoopClosures();
+  waiting_closures_.clear();  // every keyframe is decided now: the rest can never apply
+  if (options_.global_merge.enabled) RunGlobalMerge();
+  return log_.Take();
+}
+
+std::optional<uint64_t> St360Segmenter::PlaceOf(const core::KeyframeRef& keyframe) const {
+  const std::optional<uint32_t> seq = store_.Find(keyframe);
+  if (!seq || store_[*seq].place == 0) return std::nullopt;
+  return graph_.Live(store_[*seq].place);
+}
+
+void St360Segmenter::Drain(uint32_t robot_index, bool flush) {
+  RobotState& robot = robots_[robot_index];
+  const size_t wait = static_cast<size_t>(options_.change.max_detection_wait_keyframes);
+  while (!robot.pending.empty()) {
+    const uint32_t seq = robot.pending.front();
+    const bool ready =
+        flush || !options_.change.use_objects || store_[seq].objects_known || robot.pending.size() > wait;
+    if (!ready) break;
+    robot.pending.pop_front();
+    Decide(seq);
+  }
+}
+
+void St360Segmenter::Decide(uint32_t seq) {
+  KeyframeRecord& record = store_[seq];
+  RobotState& robot = robots_[record.robot];
+  record.decided = true;
+  if (record.tracking == core::TrackingState::kLost) {
+    robot.lost = true;
+    return;
+  }
+  const uint64_t current = graph_.Live(robot.place);
+  const bool resumed = current != 0 && (robot.lost || record.tracking == core::TrackingState::kRelocalized);
+  robot.lost = false;
+  const bool match = options_.place_match.enabled;
+
+  if (current == 0) {  // the robot's first placed keyframe: another robot may have mapped here
+    const std::optional<uint64_t> known = match ? MatchKnownPlace(seq, std::nullopt) : std::nullopt;
+    PlaceKeyframe(seq, known ? *known : graph_.CreatePlace(log_), 0, /*leads=*/true);
+    return;
+  }
+  if (resumed) {
+    // §III-E: far from where it was lost, the robot is elsewhere, and how it got there is unknown
+    // (no edge).
+    const std::optional<uint32_t> anchor = robot.last_reference ? robot.last_reference : robot.selector.last_leader();
+    if (anchor && (store_[*anchor].position - record.position).norm() > options_.tracking_lost.new_place_distance_m) {
+      const std::optional<uint64_t> known =
+          match && options_.tracking_lost.join_known_place ? MatchKnownPlace(seq, std::nullopt) : std::nullopt;
+      PlaceKeyframe(seq, known ? *known : graph_.CreatePlace(log_), 0, /*leads=*/true);
+      return;
+    }
+  }
+  const std::optional<uint32_t> reference = robot.selector.Select(record.position);
+  if (!reference) {
+    PlaceKeyframe(seq, current, 0, /*leads=*/false);
+    return;
+  }
+  robot.last_reference = reference;
+  const ChangeEvidence evidence = ChangeProbability(options_.change, record.view(), store_[*reference].view());
+  if (!evidence.changed) {
+    const std::optional<uint64_t> better =
+        match ? BetterKnownPlace(seq, *reference, current, evidence.p_change) : std::nullopt;
+    if (better) {
+      PlaceKeyframe(seq, *better, current, /*leads=*/true);
+    } else {
+      PlaceKeyframe(seq, current, 0, /*leads=*/false);
+    }
+    return;
+  }
+  const std::optional<uint64_t> known = match ? MatchKnownPlace(seq, reference) : std::nullopt;
+  if (known && *known == current) {
+    PlaceKeyframe(seq, current, 0, /*leads=*/false);
+    return;
+  }
+  PlaceKeyframe(seq, known ? *known : graph_.CreatePlace(log_), current, /*leads=*/true);
+}
+
+void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads) {
+  KeyframeRecord& record = store_[seq];
+  RobotState& robot = robots_[record.robot];
+  record.place = place;
+  record.leads_place = leads;
+  const core::KeyframeRef ref = store_.Ref(seq);
+  graph_.AddKeyframe(place, ref, seq, record.position, record.objects, log_);
+  if (from != 0 && from != place) graph_.Traverse(from, place, log_);
+  if (seq < call_first_seq_) log_.KeyframeAssigned(place, ref);
+  robot.place = place;
+  robot.selector.Add(seq, record.position, leads);
+  index_.Offer(place, seq, record.position);
+  local_.Add(seq, record.position);
+  merger_.MarkChanged(place);
+  if (options_.global_merge.enabled && options_.global_merge.affinity_threshold > 0.0) RecordAffinity(seq);
+  if (options_.local_consistency.enabled) CheckLocalConsistency(seq);
+  if (merger_.CountKeyframe() && options_.global_merge.enabled) RunGlobalMerge();
+}
+
+std::vector<std::pair<uint64_t, double>> St360Segmenter::Resemblances(uint32_t seq,
+                                                                      std::optional<uint32_t> own_newer_than) const {
+  const KeyframeRecord& record = store_[seq];
+  auto skip = [&](uint32_t other) {
+    return other == seq || (own_newer_than && store_[other].robot == record.robot && other > *own_newer_than);
+  };
+  std::vector<std::pair<uint64_t, double>> result;
+  for (const auto& candidate : index_.Near(record.position, options_.place_match.search_radius_m, skip)) {
+    double best = std::numeric_limits<double>::infinity();
+    for (uint32_t reference : candidate.references) {
+      best = std::min(best, ChangeProbability(options_.change, record.view(), store_[reference].view()).p_change);
+    }
+    result.emplace_back(graph_.Live(candidate.place), best);
+  }
+  std::stable_sort(result.begin(), result.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  return result;
+}
+
+std::optional<uint64_t> St360Segmenter::MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than) const {
+  const auto resemblances = Resemblances(seq, own_newer_than);
+  if (resemblances.empty() || resemblances.front().second > options_.place_match.join_threshold) return std::nullopt;
+  return resemblances.front().first;
+}
+
+std::optional<uint64_t> St360Segmenter::BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current,
+                                                         double p_reference) const {
+  const double margin = options_.place_match.switch_margin;
+  if (margin <= 0.0) return std::nullopt;
+  const auto resemblances = Resemblances(seq, reference);
+  if (resemblances.empty()) return std::nullopt;
+  double p_current = p_reference;
+  for (const auto& [place, p] : resemblances) {
+    if (place == current) p_current = std::min(p_current, p);
+  }
+  const auto& [best, p_best] = resemblances.front();
+  if (best == current || p_best > options_.place_match.join_threshold || p_best + margin > p_current) {
+    return std::nullopt;
+  }
+  return best;
+}
+
+void St360Segmenter::MergePlaces(uint64_t source, uint64_t target) {
+  graph_.Merge(source, target, log_);
+  index_.Relabel(source, target);
+  affinity_.Merge(source, target);
+  merger_.MarkChanged(target);
+}
+
+void St360Segmenter::CheckLocalConsistency(uint32_t seq) {
+  const auto live = [this](uint64_t place) { return graph_.Live(place); };
+  const KeyframeRecord& record = store_[seq];
+  const uint64_t current = graph_.Live(record.place);
+  if (graph_.keyframe_count(current) > static_cast<size_t>(options_.local_consistency.max_place_keyframes)) return;
+  const std::optional<uint32_t> reference = robots_[record.robot].last_reference;
+  const auto skip = [&](uint32_t other) {
+    return options_.local_consistency.skip_own_recent && store_[other].robot == record.robot &&
+           (!reference || other > *reference);
+  };
+  const std::optional<LocalConsistencyFilter::Vote> vote = local_.Poll(seq, store_, live, current, skip);
+  if (!vote || vote->place == 0 || vote->place == current || vote->votes <= vote->current_votes) return;
+  // Only the smaller place is re-assigned: a vote near a doorway must not dissolve a whole
+  // corridor into the room beside it.
+  if (graph_.keyframe_count(current) >= graph_.keyframe_count(vote->place)) return;
+  MergePlaces(current, vote->place);
+}
+
+void St360Segmenter::RecordAffinity(uint32_t seq) {
+  const KeyframeRecord& record = store_[seq];
+  const uint64_t place = graph_.Live(record.place);
+  for (uint32_t other : local_.Surrounding(seq, store_, options_.global_merge.affinity_radius_m, nullptr)) {
+    const KeyframeRecord& r = store_[other];
+    const uint64_t other_place = graph_.Live(r.place);
+    if (!r.valid()) continue;
+    affinity_.Observe(place, other_place, CovisibilityRatio(record.landmarks, r.landmarks));
+    if (other_place != place) merger_.MarkChanged(other_place);
+  }
+}
+
+void St360Segmenter::RunGlobalMerge() {
+  merger_.Run(
+      graph_, index_, store_, affinity_, [this](uint64_t place) { return Occupied(place); },
+      [this](const GlobalMerger::Merge& m) { MergePlaces(m.source, m.target); });
+}
+
+bool St360Segmenter::Occupied(uint64_t place) const {
+  for (const RobotState& robot : robots_) {
+    if (graph_.Live(robot.place) == place) return true;
+  }
+  return false;
+}
+
+void St360Segmenter::RetryLoopClosures() {
+  for (auto it = waiting_closures_.begin(); it != waiting_closures_.end();) {
+    it = ApplyLoopClosure(it->first, it->second) ? waiting_closures_.erase(it) : std::next(it);
+  }
+}
+
+bool St360Segmenter::ApplyLoopClosure(uint32_t current, uint32_t matched) {
+  const KeyframeRecord& a = store_[current];
+  const KeyframeRecord& b = store_[matched];
+  if (!a.decided || !b.decided) return false;
+  if (!options_.loop_closure.enabled) return true;
+  const uint64_t pa = graph_.Live(a.place);
+  const uint64_t pb = graph_.Live(b.place);
+  if (pa == 0 || pb == 0 || pa == pb) return true;
+  if (ChangeProbability(options_.change, a.view(), b.view()).p_change > options_.loop_closure.max_p_change) return true;
+  // §III-F 3): the current keyframe's place joins the matched keyframe's place.
+  MergePlaces(pa, pb);
+  return true;
+}
+
+}  // namespace placegraph::mapping::st360

@@ -1,0 +1,99 @@
+// 360ST-Mapping (all of §III) as an online place segmenter shared by many robots: the change
+// test against a scene reference, joins of places other robots made, tracking-lost handling and
+// the three culling steps. CreatePlaceSegmenter makes it for the mapping worker and placegraph-eval.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_SEGMENTER_H_
+#define PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_SEGMENTER_H_
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "service/mapping/place_segmenter_interface.h"
+#include "service/mapping/st360/change_log.h"
+#include "service/mapping/st360/global_merger.h"
+#include "service/mapping/st360/keyframe_store.h"
+#include "service/mapping/st360/local_consistency_filter.h"
+#include "service/mapping/st360/place_affinity.h"
+#include "service/mapping/st360/place_extent_index.h"
+#include "service/mapping/st360/place_graph_builder.h"
+#include "service/mapping/st360/scene_reference_selector.h"
+#include "service/mapping/st360/st360_options.h"
+
+namespace placegraph::mapping::st360 {
+
+class St360Segmenter final : public PlaceSegmenterInterface {
+ public:
+  // `options` must validate (asserted).
+  explicit St360Segmenter(const St360Options& options);
+
+  // A keyframe's place is decided once its DetectionSet has come or max_detection_wait_keyframes
+  // later keyframes of its robot have (Flush decides the rest); until then PlaceOf is nullopt and
+  // a later call reports it with kKeyframeAssigned. Repeated or out-of-order keyframe ids of a
+  // robot are ignored. A keyframe with tracking kLost gets no place.
+  std::vector<core::PlaceChange> AddKeyframe(const core::Keyframe& keyframe) override;
+  // Detections for a keyframe not yet added are held (a few per robot) until it comes; a second
+  // DetectionSet for one keyframe is ignored.
+  std::vector<core::PlaceChange> AddDetections(const core::DetectionSet& detections) override;
+  // Applied once both keyframes are decided; closures naming a keyframe never added are ignored.
+  std::vector<core::PlaceChange> AddLoopClosure(const core::LoopClosure& loop_closure) override;
+  // Decides every waiting keyframe and runs the global merge over every changed place.
+  std::vector<core::PlaceChange> Flush() override;
+
+  const std::map<uint64_t, core::Place>& places() const override { return graph_.places(); }
+  const std::map<uint64_t, core::PlaceEdge>& edges() const override { return graph_.edges(); }
+  std::optional<uint64_t> PlaceOf(const core::KeyframeRef& keyframe) const override;
+
+ private:
+  struct RobotState {
+    explicit RobotState(const SceneReferenceOptions& options) : selector(options) {}
+    SceneReferenceSelector selector;
+    std::deque<uint32_t> pending;                  // added, not yet decided, in id order
+    std::vector<core::DetectionSet> early;         // detections that came before their keyframe
+    std::optional<uint64_t> last_keyframe_id;      // newest added
+    uint64_t place = 0;                            // place of its newest placed keyframe
+    std::optional<uint32_t> last_reference;        // scene reference of its newest decision
+    bool lost = false;                             // a kLost keyframe came, no resume yet
+  };
+
+  void Drain(uint32_t robot, bool flush);
+  void Decide(uint32_t seq);
+  // Puts keyframe `seq` in live place `place`; `from` (when not 0) is the place its robot walked
+  // from, which gets an edge; `leads` when the keyframe starts the robot's stay in the place.
+  void PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads);
+  // The live place, of any robot, whose nearby reference keyframes pass the change test with
+  // keyframe `seq` best; the robot's own keyframes newer than `own_newer_than` are not compared
+  // (Algorithm 1 avoids them for a reason).
+  std::optional<uint64_t> MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than) const;
+  // Per nearby live place, the lowest P_change between keyframe `seq` and its references, lowest first.
+  std::vector<std::pair<uint64_t, double>> Resemblances(uint32_t seq, std::optional<uint32_t> own_newer_than) const;
+  // With no change against `reference` (P_change `p_reference`), a nearby known place that
+  // resembles keyframe `seq` better by switch_margin than the reference and the current place's
+  // own references do: the change test missed a boundary into it.
+  std::optional<uint64_t> BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current, double p_reference) const;
+  void MergePlaces(uint64_t source, uint64_t target);
+  void CheckLocalConsistency(uint32_t seq);
+  void RecordAffinity(uint32_t seq);
+  void RunGlobalMerge();
+  void RetryLoopClosures();
+  bool ApplyLoopClosure(uint32_t current, uint32_t matched);
+  bool Occupied(uint64_t place) const;
+  RobotState& Robot(const std::string& robot_id);
+
+  St360Options options_;
+  KeyframeStore store_;
+  PlaceGraphBuilder graph_;
+  PlaceExtentIndex index_;
+  LocalConsistencyFilter local_;
+  GlobalMerger merger_;
+  PlaceAffinity affinity_;
+  std::vector<RobotState> robots_;  // by KeyframeStore robot index
+  std::deque<std::pair<uint32_t, uint32_t>> waiting_closures_;  // (current, matched) seqs
+  ChangeLog log_;
+  uint32_t call_first_seq_ = 0;  // keyframes from this seq on were added by the current call
+};
+
+}  // namespace placegraph::mapping::st360
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_SEGMENTER_H_

@@ -40,8 +40,7 @@ void DefineFlags(cli::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots publishing at once");
   flags.DefineInt("keyframes", 2000, 1, 1000000, "M", "keyframes per robot");
   flags.DefineInt("domain", 60, 0, 230, "N", "DDS domain (the next two are used as well)");
-  flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"},
-                     "measure only this DDS vendor (default: both)");
+  flags.DefineString("dds", "", "fastdds|cyclonedds", "measure only this DDS vendor (default: both)");
   flags.DefineBool("both", "measure both DDS vendors (the default unless --dds is given)");
   flags.DefineInt("round-trip-ms", 2000, 100, 60000, "MS", "how long each round-trip floor runs");
   flags.DefineString("work-dir", "", "DIR", "where databases and logs go (default: a temp dir)");
@@ -111,7 +110,13 @@ int main(int argc, char** argv) {
     std::printf("usage: placegraph-bench-ingest [flags]\n%s", flags.Describe().c_str());
     return 0;
   }
-  const auto chosen = *transport::ParseVendor(flags.GetString("dds"));
+  const std::string dds = flags.GetString("dds").empty() ? "fastdds" : flags.GetString("dds");
+  const Result<transport::Vendor> parsed = transport::ParseVendor(dds);
+  if (!parsed.ok()) {
+    std::fprintf(stderr, "%s\n%s", parsed.status().message().c_str(), flags.Describe().c_str());
+    return 2;
+  }
+  const transport::Vendor chosen = *parsed;
   const int domain = static_cast<int>(flags.GetInt("domain"));
   if (flags.GetString("role") == "floor-subscriber") {
     return bench::RunFloorSubscriber(chosen, domain, static_cast<size_t>(flags.GetInt("expect")));
@@ -126,7 +131,7 @@ int main(int argc, char** argv) {
   }
   std::filesystem::create_directories(work);
   std::vector<transport::Vendor> vendors = {chosen};
-  if (flags.GetBool("both") || !flags.WasSet("dds")) {
+  if (flags.GetBool("both") || flags.GetString("dds").empty()) {
     vendors = {transport::Vendor::kFastDds, transport::Vendor::kCycloneDds};
   }
 

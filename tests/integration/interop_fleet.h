@@ -34,13 +34,8 @@ inline std::string VendorFlag(Vendor vendor) {
 struct InteropRobot {
   std::unique_ptr<Client> client;
   std::string id;
-  std::chrono::steady_clock::time_point created = std::chrono::steady_clock::now();
 };
 
-// Across vendors a participant can miss the other's first discovery heartbeat and match its
-// endpoints only at the next one, a second later (README, "Cyclone DDS and interoperability"):
-// a reject (VOLATILE, sent once) published before that is lost. Acks recover, being re-sent.
-inline constexpr std::chrono::milliseconds kDiscoverySettled{1500};
 
 class InteropFleet : public ::testing::Test {
  protected:
@@ -128,24 +123,33 @@ class InteropFleet : public ::testing::Test {
     EXPECT_TRUE(found) << robot_id << " missing from placegraph status";
   }
 
-  // A keyframe with a NaN pose and one for an unknown map, sent once discovery has settled: both
-  // come back to the robot as rejects with their reasons, which lets WaitForAcks return.
+  // A keyframe with a NaN pose and one for an unknown map: both come back to the robot as rejects
+  // with their reasons, which lets WaitForAcks return. Across vendors a participant can miss the
+  // other's first discovery heartbeat and match its endpoints a second or more later (README,
+  // "Cyclone DDS and interoperability"); a reject (VOLATILE, sent once) published before that is
+  // lost, so the pair is sent again, with new ids, until a reject came back (at most 10 times).
   void ExpectRejectsReach(InteropRobot& robot, uint64_t next_id) {
-    std::this_thread::sleep_until(robot.created + kDiscoverySettled);
-    core::Keyframe nan_pose = MakeKeyframe(kMap, robot.id, next_id);
-    nan_pose.pose.translation.x() = std::numeric_limits<double>::quiet_NaN();
-    ASSERT_TRUE(robot.client->PublishKeyframe(nan_pose).ok());
-    ASSERT_TRUE(robot.client->PublishKeyframe(MakeKeyframe("no-such-floor", robot.id, 1)).ok());
-    const Status settled = robot.client->WaitForAcks(std::chrono::seconds(15));
-    ASSERT_TRUE(settled.ok()) << robot.id << ": " << settled.ToString() << "\nthe daemon says: "
-                              << daemon_->Cli({"status", "--json"}).out;
     std::multiset<std::string> reasons;
-    for (const core::Reject& reject : robot.client->Rejects()) {
-      if (reject.robot_id != robot.id) continue;
-      reasons.insert(std::string(core::RejectReasonName(reject.reason)));
-      EXPECT_FALSE(reject.message.empty());
+    for (int attempt = 0; attempt < 10 && reasons.empty(); ++attempt) {
+      core::Keyframe nan_pose = MakeKeyframe(kMap, robot.id, next_id + attempt);
+      nan_pose.pose.translation.x() = std::numeric_limits<double>::quiet_NaN();
+      ASSERT_TRUE(robot.client->PublishKeyframe(nan_pose).ok());
+      ASSERT_TRUE(
+          robot.client->PublishKeyframe(MakeKeyframe("no-such-floor", robot.id, 1 + attempt)).ok());
+      const Status settled = robot.client->WaitForAcks(std::chrono::seconds(1));
+      if (!settled.ok() && attempt == 9) {
+        ADD_FAILURE() << robot.id << ": " << settled.ToString() << "\nthe daemon says: "
+                      << daemon_->Cli({"status", "--json"}).out;
+      }
+      for (const core::Reject& reject : robot.client->Rejects()) {
+        if (reject.robot_id != robot.id) continue;
+        reasons.insert(std::string(core::RejectReasonName(reject.reason)));
+        EXPECT_FALSE(reject.message.empty());
+      }
     }
-    EXPECT_EQ(reasons, (std::multiset<std::string>{"non_finite_pose", "unknown_map"})) << robot.id;
+    EXPECT_EQ(std::set<std::string>(reasons.begin(), reasons.end()),
+              (std::set<std::string>{"non_finite_pose", "unknown_map"}))
+        << robot.id;
   }
 
   // The CLI creates a second map (the daemon publishes a map event) and lists both; a robot's

@@ -48,6 +48,8 @@ class CycloneRequestReply : public ::testing::TestWithParam<VendorPair> {
   std::unique_ptr<TransportInterface> Server(const std::string& name) {
     return MakeTransport(GetParam().receiver, kDomain, name);
   }
+  // For cases about the serving side alone: the Fast DDS adapter's own tests cover its server.
+  bool ServerIsFastDds() const { return GetParam().receiver == Vendor::kFastDds; }
 };
 
 TEST_P(CycloneRequestReply, ConcurrentCallersEachGetTheirOwnReply) {
@@ -156,6 +158,7 @@ TEST_P(CycloneRequestReply, ServerErrorAndRouteStepsReachTheCaller) {
 }
 
 TEST_P(CycloneRequestReply, ReplyBeyondTheIdlBoundsBecomesAnInternalError) {
+  if (ServerIsFastDds()) GTEST_SKIP() << "covered by fastdds_request_reply_test";
   auto server = Server("server");
   auto client = Client("client");
   ASSERT_TRUE(server && client);
@@ -175,6 +178,7 @@ TEST_P(CycloneRequestReply, ReplyBeyondTheIdlBoundsBecomesAnInternalError) {
 }
 
 TEST_P(CycloneRequestReply, SlowHandlerRunsOnceThoughTheCallerResends) {
+  if (ServerIsFastDds()) GTEST_SKIP() << "covered by fastdds_request_reply_test";
   std::atomic<int> handled{0};
   auto server = Server("server");
   auto client = Client("client");

@@ -8,6 +8,7 @@ placegraph_library(placegraph_mapping
     st360/change_probability.cc
     st360/class_counts.cc
     st360/covisibility.cc
+    st360/covisibility_calibration.cc
     st360/global_merger.cc
     st360/keyframe_grid.cc
     st360/keyframe_store.cc
@@ -22,9 +23,10 @@ placegraph_library(placegraph_mapping
   PUBLIC_LIBS placegraph_core)
 
 # One test program per component, all labelled "mapping".
-foreach(component change_probability class_counts covisibility global_merger local_consistency_filter
-                  place_affinity place_extent_index place_graph_builder scene_reference_selector
-                  st360_culling st360_options st360_segmenter weighted_hamming_distance)
+foreach(component change_probability class_counts covisibility covisibility_calibration global_merger
+                  local_consistency_filter place_affinity place_extent_index place_graph_builder
+                  scene_reference_selector st360_culling st360_options st360_segmenter
+                  weighted_hamming_distance)
   placegraph_add_test(placegraph_mapping_${component}_test
     SOURCES st360/${component}_test.cc
     LIBS placegraph_mapping

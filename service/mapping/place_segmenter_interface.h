@@ -18,15 +18,19 @@ class PlaceSegmenterInterface {
   virtual ~PlaceSegmenterInterface() = default;
 
   // Adds a keyframe of one map; keyframes of one robot arrive in id order, robots interleave.
-  // Returns what changed (the keyframe's place created or updated, merges, edges). Single-threaded:
-  // one mapping worker per map calls every method.
+  // Returns what changed (the keyframe's place created or updated, merges, edges). A segmenter may
+  // defer a keyframe's decision (360ST waits briefly for its detections): PlaceOf is nullopt until
+  // then, and the call that decides it reports kKeyframeAssigned. Single-threaded: one mapping
+  // worker per map calls every method.
   virtual std::vector<core::PlaceChange> AddKeyframe(const core::Keyframe& keyframe) = 0;
-  // Detections of a keyframe already added (they may come late): updates that place's semantics
-  // and may re-evaluate the keyframe. Detections of an unknown keyframe are ignored.
+  // Detections of a keyframe (they may come late): updates that place's semantics and may decide
+  // or re-evaluate the keyframe. Detections of a keyframe not yet added may be held until it comes;
+  // those of a keyframe that will never come are ignored.
   virtual std::vector<core::PlaceChange> AddDetections(const core::DetectionSet& detections) = 0;
   // A loop closure between two added keyframes: may merge their places.
   virtual std::vector<core::PlaceChange> AddLoopClosure(const core::LoopClosure& loop_closure) = 0;
-  // Runs the deferred culling steps now (the worker calls it when idle, eval at the end).
+  // Decides every deferred keyframe and runs the deferred culling steps now (the worker calls it
+  // when idle, eval at the end): afterwards every added keyframe that can have a place has one.
   virtual std::vector<core::PlaceChange> Flush() = 0;
 
   // The current graph. Places merged away stay listed with merged_into set.

@@ -29,8 +29,10 @@ struct ChangeEvidence {
 // neither frame observed anything for it (no landmarks in either; no detections in either: Eq. 4
 // is 0/0 and an empty room says nothing about which room it is), and P_change is then the one
 // cue left; with no cue left it is 0 (no evidence of a change). A frame with detections against
-// one without keeps the formula's value, P_Ob = 1.
-ChangeEvidence ChangeProbability(const ChangeOptions& options, const SceneView& current, const SceneView& reference);
+// one without keeps the formula's value, P_Ob = 1. R_Co is divided by `same_spot_ratio` (at most
+// 1 after; see CovisibilityCalibration) before P_Co = 1 - R_Co.
+ChangeEvidence ChangeProbability(const ChangeOptions& options, const SceneView& current, const SceneView& reference,
+                                 double same_spot_ratio = 1.0);
 
 }  // namespace placegraph::mapping::st360
 

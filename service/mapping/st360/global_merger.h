@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 
+#include "service/mapping/st360/covisibility_calibration.h"
 #include "service/mapping/st360/keyframe_store.h"
 #include "service/mapping/st360/place_affinity.h"
 #include "service/mapping/st360/place_extent_index.h"
@@ -21,8 +22,10 @@ class GlobalMerger {
  public:
   // `change` is the change test a merge must pass when require_same_scene; surrounding places
   // are those with an edge and those indexed within `neighbour_radius_m` of the place's keyframes.
-  GlobalMerger(const GlobalMergeOptions& options, const ChangeOptions& change, double neighbour_radius_m)
-      : options_(options), change_(change), neighbour_radius_m_(neighbour_radius_m) {}
+  // `calibration` (owned by the caller, outliving this) scales R_Co in those tests.
+  GlobalMerger(const GlobalMergeOptions& options, const ChangeOptions& change, double neighbour_radius_m,
+               const CovisibilityCalibration& calibration)
+      : options_(options), change_(change), neighbour_radius_m_(neighbour_radius_m), calibration_(calibration) {}
 
   // A place gained keyframes or absorbed another: it is examined at the next Run.
   void MarkChanged(uint64_t place) { changed_.insert(place); }
@@ -65,6 +68,7 @@ class GlobalMerger {
   GlobalMergeOptions options_;
   ChangeOptions change_;
   double neighbour_radius_m_;
+  const CovisibilityCalibration& calibration_;
   std::set<uint64_t> changed_;
   int since_run_ = 0;
 };

@@ -33,10 +33,11 @@ class GlobalMergerTest : public ::testing::Test {
 
   std::optional<GlobalMerger::Merge> Examine(uint64_t place, const GlobalMergeOptions& o,
                                              std::function<bool(uint64_t)> occupied = [](uint64_t) { return false; }) {
-    GlobalMerger merger(o, ChangeOptions{}, 2.0);
+    GlobalMerger merger(o, ChangeOptions{}, 2.0, calibration_);
     return merger.Examine(place, graph_, index_, store_, affinity_, occupied);
   }
 
+  CovisibilityCalibration calibration_{CalibrationOptions{}};  // a tracker that misses nothing
   PlaceMatchOptions match_;
   KeyframeStore store_;
   PlaceGraphBuilder graph_;
@@ -139,7 +140,7 @@ TEST_F(GlobalMergerTest, RunMergesEveryChangedPlaceUntilNoneIsLeft) {
   const uint64_t s1 = NewPlace(), s2 = NewPlace();
   Add(s1, 2.4, 0.0, Walls(1, 20));
   Add(s2, 2.6, 0.2, Walls(1, 20));
-  GlobalMerger merger(GlobalMergeOptions{}, ChangeOptions{}, 2.0);
+  GlobalMerger merger(GlobalMergeOptions{}, ChangeOptions{}, 2.0, calibration_);
   merger.MarkChanged(s1);
   merger.MarkChanged(s2);
   std::vector<GlobalMerger::Merge> merges;

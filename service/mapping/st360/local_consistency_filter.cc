@@ -30,14 +30,14 @@ std::vector<uint32_t> LocalConsistencyFilter::Surrounding(uint32_t seq, const Ke
 
 std::optional<LocalConsistencyFilter::Vote> LocalConsistencyFilter::Poll(
     uint32_t seq, const KeyframeStore& store, const std::function<uint64_t(uint64_t)>& live,
-    uint64_t current_place, const std::function<bool(uint32_t)>& skip) const {
+    uint64_t current_place, const std::function<bool(uint32_t)>& skip, double same_spot_ratio) const {
   const KeyframeRecord& current = store[seq];
   std::map<uint64_t, int> votes;
   int vital = 0;
   for (uint32_t other : Surrounding(seq, store, options_.neighbour_radius_m, skip)) {
     const KeyframeRecord& r = store[other];
     if (!r.valid()) continue;
-    if (CovisibilityRatio(current.landmarks, r.landmarks) < options_.t) continue;
+    if (CovisibilityRatio(current.landmarks, r.landmarks) / same_spot_ratio < options_.t) continue;
     ++vital;
     ++votes[live(r.place)];
   }

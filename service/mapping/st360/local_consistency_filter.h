@@ -36,9 +36,11 @@ class LocalConsistencyFilter {
   // The vote around keyframe `seq`: the up to max_neighbours nearest remembered keyframes within
   // neighbour_radius_m for which `skip` is false (and not `seq` itself); a vital frame has
   // R_Co >= t with it. nullopt when fewer than min_vital_frames are vital. `live` maps a stored
-  // place to its live one; `current_place` is the keyframe's own live place.
+  // place to its live one; `current_place` is the keyframe's own live place. R_Co is divided by
+  // `same_spot_ratio` (CovisibilityCalibration) before the comparison with t.
   std::optional<Vote> Poll(uint32_t seq, const KeyframeStore& store, const std::function<uint64_t(uint64_t)>& live,
-                           uint64_t current_place, const std::function<bool(uint32_t)>& skip) const;
+                           uint64_t current_place, const std::function<bool(uint32_t)>& skip,
+                           double same_spot_ratio = 1.0) const;
 
  private:
   LocalConsistencyOptions options_;

@@ -18,10 +18,12 @@ size_t LivePlaces(const PlaceSegmenterInterface& s) {
   return std::count_if(s.places().begin(), s.places().end(), [](const auto& p) { return p.second.merged_into == 0; });
 }
 
-// Decisions at once; no place matching nor global merge, so each robot keeps its own twins.
+// Decisions at once; no place matching, local consistency nor global merge, so each robot keeps
+// its own twins.
 St360Options Twins(St360Options o = {}) {
   o.change.max_detection_wait_keyframes = 0;
   o.place_match.enabled = false;
+  o.local_consistency.enabled = false;
   o.global_merge.enabled = false;
   return o;
 }

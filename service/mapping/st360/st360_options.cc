@@ -41,6 +41,15 @@ Status ChangeOptions::Validate() const {
   return Status::Ok();
 }
 
+Status CalibrationOptions::Validate() const {
+  if (!(same_spot_m >= 0.0)) return InvalidArgument("same_spot_m must be >= 0");
+  if (!(rate > 0.0 && rate <= 1.0)) return InvalidArgument("rate must be in (0, 1]");
+  if (!(min_same_spot_ratio > 0.0 && min_same_spot_ratio <= 1.0)) {
+    return InvalidArgument("min_same_spot_ratio must be in (0, 1]");
+  }
+  return Status::Ok();
+}
+
 Status TrackingLostOptions::Validate() const {
   if (!(new_place_distance_m >= 0.0)) return InvalidArgument("new_place_distance_m must be >= 0");
   return Status::Ok();
@@ -90,6 +99,7 @@ St360Options St360Options::Paper() {
   St360Options o;
   o.change.covisibility_weight = 0.5;
   o.change.object_role = ChangeOptions::ObjectRole::kWeighted;
+  o.calibration.enabled = false;
   o.tracking_lost.join_known_place = false;
   o.place_match.enabled = false;
   o.place_match.switch_margin = 0.0;
@@ -105,6 +115,7 @@ St360Options St360Options::Paper() {
 Status St360Options::Validate() const {
   if (Status s = Prefixed("scene_reference", scene_reference.Validate()); !s.ok()) return s;
   if (Status s = Prefixed("change", change.Validate()); !s.ok()) return s;
+  if (Status s = Prefixed("calibration", calibration.Validate()); !s.ok()) return s;
   if (Status s = Prefixed("tracking_lost", tracking_lost.Validate()); !s.ok()) return s;
   if (Status s = Prefixed("place_match", place_match.Validate()); !s.ok()) return s;
   if (Status s = Prefixed("local_consistency", local_consistency.Validate()); !s.ok()) return s;

@@ -50,6 +50,20 @@ struct ChangeOptions {
   Status Validate() const;
 };
 
+// Departure §9: landmark trackers miss landmarks; R_Co is divided by the ratio two keyframes taken
+// on the spot share (learned online), so the thresholds mean the same with a lossy tracker; and a
+// keyframe taken on the spot of its robot's previous one keeps its place (turning changes no room).
+struct CalibrationOptions {
+  bool enabled = true;
+  double same_spot_m = 0.15;  // consecutive keyframes of a robot this close were taken on the spot
+  double rate = 0.05;         // weight of each new same-spot ratio in the running estimate (at
+                              // least 1/n for the n-th, so the first ones average)
+  double min_same_spot_ratio = 0.3;  // the estimate is never taken below this
+
+  // Names the broken rule: distance >= 0, rate in (0, 1], minimum in (0, 1].
+  Status Validate() const;
+};
+
 // §III-E.
 struct TrackingLostOptions {
   // On resume, a new place (no edge) when the keyframe is farther than this from the scene
@@ -87,15 +101,14 @@ struct PlaceMatchOptions {
 
 // §III-F 1): local consistency filtering.
 struct LocalConsistencyOptions {
-  // Departure §6: off by default. In our runs the vote near doorways merged rooms into the
-  // corridor outside more often than it removed redundant nodes (DEPARTURES.md gives figures).
-  bool enabled = false;
+  bool enabled = true;
   double neighbour_radius_m = 2.0;  // the "surrounding frames": any robot's keyframes this close
   double t = 0.8;                   // a vital frame shares a co-visibility ratio R_Co >= t
   int min_vital_frames = 3;         // "a large number": fewer vital frames start no correction
   int max_neighbours = 32;          // nearest surrounding frames examined
-  // Only a place this young (in keyframes) is re-assigned, as the paper's redundant nodes are
-  // made "in some frames"; an established room is never dissolved by a vote at its doorway.
+  // Departure §6: only a place this young (in keyframes) is re-assigned, as the paper's redundant
+  // nodes are made "in some frames"; an established room is never dissolved by a vote at its
+  // doorway (and only into a larger place).
   int max_place_keyframes = 5;
   // The robot's own keyframes newer than its scene reference do not vote: they always share
   // landmarks with it (Algorithm 1 skips them for that reason) and vote for where it came from.
@@ -147,6 +160,7 @@ struct LoopClosureMergeOptions {
 struct St360Options {
   SceneReferenceOptions scene_reference;
   ChangeOptions change;
+  CalibrationOptions calibration;
   TrackingLostOptions tracking_lost;
   PlaceMatchOptions place_match;
   LocalConsistencyOptions local_consistency;

@@ -17,9 +17,10 @@ constexpr size_t kMaxWaitingClosures = 256;
 
 St360Segmenter::St360Segmenter(const St360Options& options)
     : options_(options),
+      calibration_(options.calibration),
       index_(options.place_match),
       local_(options.local_consistency),
-      merger_(options.global_merge, options.change, options.place_match.search_radius_m) {
+      merger_(options.global_merge, options.change, options.place_match.search_radius_m, calibration_) {
   assert(options.Validate().ok());
 }
 
@@ -144,13 +145,18 @@ void St360Segmenter::Decide(uint32_t seq) {
       return;
     }
   }
+  // Turning on the spot changes no place: the landmark camera sees all round, so a change here
+  // is only the tracker's noise (it still teaches the calibration).
+  const bool on_the_spot =
+      robot.last_decided &&
+      (store_[*robot.last_decided].position - record.position).norm() <= options_.calibration.same_spot_m;
   const std::optional<uint32_t> reference = robot.selector.Select(record.position);
-  if (!reference) {
+  if (!reference || (on_the_spot && options_.calibration.enabled)) {
     PlaceKeyframe(seq, current, 0, /*leads=*/false);
     return;
   }
   robot.last_reference = reference;
-  const ChangeEvidence evidence = ChangeProbability(options_.change, record.view(), store_[*reference].view());
+  const ChangeEvidence evidence = Change(seq, *reference);
   if (!evidence.changed) {
     const std::optional<uint64_t> better =
         match ? BetterKnownPlace(seq, *reference, current, evidence.p_change) : std::nullopt;
@@ -178,6 +184,12 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
   graph_.AddKeyframe(place, ref, seq, record.position, record.objects, log_);
   if (from != 0 && from != place) graph_.Traverse(from, place, log_);
   if (seq < call_first_seq_) log_.KeyframeAssigned(place, ref);
+  if (robot.last_decided) {
+    const KeyframeRecord& previous = store_[*robot.last_decided];
+    calibration_.Observe(CovisibilityRatio(record.landmarks, previous.landmarks),
+                         (record.position - previous.position).norm());
+  }
+  robot.last_decided = seq;
   robot.place = place;
   robot.selector.Add(seq, record.position, leads);
   index_.Offer(place, seq, record.position);
@@ -186,6 +198,11 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
   if (options_.global_merge.enabled && options_.global_merge.affinity_threshold > 0.0) RecordAffinity(seq);
   if (options_.local_consistency.enabled) CheckLocalConsistency(seq);
   if (merger_.CountKeyframe() && options_.global_merge.enabled) RunGlobalMerge();
+}
+
+ChangeEvidence St360Segmenter::Change(uint32_t current, uint32_t reference) const {
+  return ChangeProbability(options_.change, store_[current].view(), store_[reference].view(),
+                           calibration_.same_spot_ratio());
 }
 
 std::vector<std::pair<uint64_t, double>> St360Segmenter::Resemblances(uint32_t seq,
@@ -198,7 +215,7 @@ std::vector<std::pair<uint64_t, double>> St360Segmenter::Resemblances(uint32_t s
   for (const auto& candidate : index_.Near(record.position, options_.place_match.search_radius_m, skip)) {
     double best = std::numeric_limits<double>::infinity();
     for (uint32_t reference : candidate.references) {
-      best = std::min(best, ChangeProbability(options_.change, record.view(), store_[reference].view()).p_change);
+      best = std::min(best, Change(seq, reference).p_change);
     }
     result.emplace_back(graph_.Live(candidate.place), best);
   }
@@ -246,7 +263,8 @@ void St360Segmenter::CheckLocalConsistency(uint32_t seq) {
     return options_.local_consistency.skip_own_recent && store_[other].robot == record.robot &&
            (!reference || other > *reference);
   };
-  const std::optional<LocalConsistencyFilter::Vote> vote = local_.Poll(seq, store_, live, current, skip);
+  const std::optional<LocalConsistencyFilter::Vote> vote =
+      local_.Poll(seq, store_, live, current, skip, calibration_.same_spot_ratio());
   if (!vote || vote->place == 0 || vote->place == current || vote->votes <= vote->current_votes) return;
   // Only the smaller place is re-assigned: a vote near a doorway must not dissolve a whole
   // corridor into the room beside it.
@@ -261,7 +279,7 @@ void St360Segmenter::RecordAffinity(uint32_t seq) {
     const KeyframeRecord& r = store_[other];
     const uint64_t other_place = graph_.Live(r.place);
     if (!r.valid()) continue;
-    affinity_.Observe(place, other_place, CovisibilityRatio(record.landmarks, r.landmarks));
+    affinity_.Observe(place, other_place, calibration_.Normalize(CovisibilityRatio(record.landmarks, r.landmarks)));
     if (other_place != place) merger_.MarkChanged(other_place);
   }
 }
@@ -293,7 +311,7 @@ bool St360Segmenter::ApplyLoopClosure(uint32_t current, uint32_t matched) {
   const uint64_t pa = graph_.Live(a.place);
   const uint64_t pb = graph_.Live(b.place);
   if (pa == 0 || pb == 0 || pa == pb) return true;
-  if (ChangeProbability(options_.change, a.view(), b.view()).p_change > options_.loop_closure.max_p_change) return true;
+  if (Change(current, matched).p_change > options_.loop_closure.max_p_change) return true;
   // §III-F 3): the current keyframe's place joins the matched keyframe's place.
   MergePlaces(pa, pb);
   return true;

@@ -12,6 +12,8 @@
 
 #include "service/mapping/place_segmenter_interface.h"
 #include "service/mapping/st360/change_log.h"
+#include "service/mapping/st360/change_probability.h"
+#include "service/mapping/st360/covisibility_calibration.h"
 #include "service/mapping/st360/global_merger.h"
 #include "service/mapping/st360/keyframe_store.h"
 #include "service/mapping/st360/local_consistency_filter.h"
@@ -54,6 +56,7 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     std::optional<uint64_t> last_keyframe_id;      // newest added
     uint64_t place = 0;                            // place of its newest placed keyframe
     std::optional<uint32_t> last_reference;        // scene reference of its newest decision
+    std::optional<uint32_t> last_decided;          // its newest decided keyframe with a place
     bool lost = false;                             // a kLost keyframe came, no resume yet
   };
 
@@ -81,7 +84,11 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   bool Occupied(uint64_t place) const;
   RobotState& Robot(const std::string& robot_id);
 
+  // The change test with this map's calibration.
+  ChangeEvidence Change(uint32_t current, uint32_t reference) const;
+
   St360Options options_;
+  CovisibilityCalibration calibration_;  // before merger_, which keeps a reference to it
   KeyframeStore store_;
   PlaceGraphBuilder graph_;
   PlaceExtentIndex index_;

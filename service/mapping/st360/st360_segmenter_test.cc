@@ -103,6 +103,7 @@ TEST(St360Segmenter, ARobotEnteringAPlaceAnotherMadeJoinsIt) {
 TEST(St360Segmenter, WithoutPlaceMatchingEachRobotMakesItsOwnPlaces) {
   St360Options o = Immediate();
   o.place_match.enabled = false;
+  o.local_consistency.enabled = false;
   o.global_merge.enabled = false;
   St360Segmenter s(o);
   for (uint64_t i = 0; i < 6; ++i) s.AddKeyframe(Kf("a", i + 1, 0.5 * i, 0.0, Walls(1, 20)));
@@ -133,6 +134,7 @@ TEST(St360Segmenter, ResumingInAPlaceAnotherRobotMadeJoinsIt) {
   for (bool join : {true, false}) {
     St360Options o = Immediate();
     o.tracking_lost.join_known_place = join;
+    o.local_consistency.enabled = false;  // it would fold the new place into a's afterwards
     St360Segmenter s(o);
     for (uint64_t i = 0; i < 6; ++i) s.AddKeyframe(Kf("a", i + 1, 20.0 + 0.5 * i, 0.0, Walls(201, 20)));
     for (uint64_t i = 0; i < 6; ++i) s.AddKeyframe(Kf("b", i + 1, 0.5 * i, 0.0, Walls(1, 20)));
@@ -209,6 +211,34 @@ TEST(St360Segmenter, LateDetectionsUpdateThePlace) {
   EXPECT_TRUE(Reported(changes, Kind::kPlaceUpdated));
   EXPECT_EQ(s.places().at(*s.PlaceOf({"r", 1})).object_counts[62], 2u);
   EXPECT_TRUE(s.AddDetections(Dets("r", 1, {1})).empty()) << "a second set for one keyframe is ignored";
+}
+
+// A tracker that keeps 60 % of the landmarks in view, a different 60 % each keyframe.
+std::vector<uint64_t> Lossy(uint64_t first, uint64_t count, uint64_t keyframe) {
+  std::vector<uint64_t> kept;
+  for (uint64_t id : Walls(first, count)) {
+    if ((id * 7 + keyframe * 3) % 5 >= 2) kept.push_back(id);
+  }
+  return kept;
+}
+
+TEST(St360Segmenter, ALossyTrackerDoesNotSplitARoom) {
+  // The robot turns on the spot (which teaches how alike one spot looks to this tracker), then
+  // crosses the room; its views share about 43 % of their landmarks, P_Co 0.57 uncalibrated.
+  auto places = [](bool calibrate) {
+    St360Options o = Immediate();
+    o.calibration.enabled = calibrate;
+    o.place_match.enabled = false;
+    o.local_consistency.enabled = false;
+    o.global_merge.enabled = false;
+    St360Segmenter s(o);
+    uint64_t id = 1;
+    for (int i = 0; i < 40; ++i, ++id) s.AddKeyframe(Kf("r", id, 0.0, 0.0, Lossy(1, 60, id)));
+    for (int i = 1; i <= 10; ++i, ++id) s.AddKeyframe(Kf("r", id, 0.5 * i, 0.0, Lossy(1, 60, id)));
+    return LivePlaces(s);
+  };
+  EXPECT_EQ(places(true), 1u);
+  EXPECT_GT(places(false), 1u);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ placegraph_library(placegraph_mapping
   PUBLIC_LIBS placegraph_core)
 
 # One test program per component, all labelled "mapping".
-foreach(component change_probability class_counts covisibility covisibility_calibration global_merger
+foreach(component block_grid change_probability class_counts covisibility covisibility_calibration global_merger
                   local_consistency_filter place_affinity place_extent_index place_graph_builder
                   scene_reference_selector st360_culling st360_options st360_segmenter
                   weighted_hamming_distance)

@@ -6,22 +6,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
-namespace placegraph::mapping::st360 {
+#include "service/mapping/st360/block_grid.h"
 
-// A cell of a square grid with its origin at (0, 0), packed into one key.
-struct GridCell {
-  int32_t x = 0;
-  int32_t y = 0;
-  static GridCell Of(const Eigen::Vector2d& p, double cell_size) {
-    return {static_cast<int32_t>(std::floor(p.x() / cell_size)), static_cast<int32_t>(std::floor(p.y() / cell_size))};
-  }
-  uint64_t key() const { return (static_cast<uint64_t>(static_cast<uint32_t>(x)) << 32) | static_cast<uint32_t>(y); }
-};
+namespace placegraph::mapping::st360 {
 
 class KeyframeGrid {
  public:
@@ -40,15 +31,11 @@ class KeyframeGrid {
     const GridCell lo = GridCell::Of(p - Eigen::Vector2d(radius, radius), cell_size_);
     const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), cell_size_);
     const double r2 = radius * radius;
-    for (int32_t x = lo.x; x <= hi.x; ++x) {
-      for (int32_t y = lo.y; y <= hi.y; ++y) {
-        auto it = cells_.find(GridCell{x, y}.key());
-        if (it == cells_.end()) continue;
-        for (const Entry& e : it->second.entries) {
-          if ((e.position - p).squaredNorm() <= r2) f(e);
-        }
+    cells_.ForEachIn(lo, hi, [&](const Cell& cell) {
+      for (const Entry& e : cell.entries) {
+        if ((e.position - p).squaredNorm() <= r2) f(e);
       }
-    }
+    });
   }
 
  private:
@@ -59,7 +46,7 @@ class KeyframeGrid {
 
   double cell_size_;
   int capacity_;
-  std::unordered_map<uint64_t, Cell> cells_;
+  BlockGrid<Cell> cells_;
 };
 
 }  // namespace placegraph::mapping::st360

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <tuple>
 
-#include "service/mapping/st360/keyframe_grid.h"
 
 namespace placegraph::mapping::st360 {
 
 void PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position) {
-  const uint64_t key = GridCell::Of(position, options_.cell_size_m).key();
-  std::vector<Entry>& cell = cells_[key];
+  const GridCell key = GridCell::Of(position, options_.cell_size_m);
+  std::vector<Entry>& cell = cells_.At(key);
   if (cell.size() >= static_cast<size_t>(options_.max_entries_per_cell)) return;
   const auto mine = std::count_if(cell.begin(), cell.end(), [&](const Entry& e) { return e.place == place; });
   if (mine >= options_.references_per_cell) return;
@@ -20,10 +19,10 @@ void PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d
 void PlaceExtentIndex::Relabel(uint64_t source, uint64_t target) {
   auto it = cells_of_.find(source);
   if (it == cells_of_.end()) return;
-  std::vector<uint64_t>& target_cells = cells_of_[target];
-  for (uint64_t key : it->second) {
+  std::vector<GridCell>& target_cells = cells_of_[target];
+  for (GridCell key : it->second) {
     bool target_was_here = false;
-    for (Entry& e : cells_[key]) {
+    for (Entry& e : *cells_.Find(key)) {
       if (e.place == target) target_was_here = true;
       if (e.place == source) e.place = target;
     }
@@ -42,17 +41,13 @@ std::vector<PlaceExtentIndex::Candidate> PlaceExtentIndex::Near(const Eigen::Vec
   std::vector<Hit> hits;  // a few cells of at most max_entries_per_cell each
   const GridCell lo = GridCell::Of(p - Eigen::Vector2d(radius, radius), options_.cell_size_m);
   const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), options_.cell_size_m);
-  for (int32_t x = lo.x; x <= hi.x; ++x) {
-    for (int32_t y = lo.y; y <= hi.y; ++y) {
-      auto it = cells_.find(GridCell{x, y}.key());
-      if (it == cells_.end()) continue;
-      for (const Entry& e : it->second) {
-        const double d = (e.position - p).norm();
-        if (d > radius || (skip && skip(e.seq))) continue;
-        hits.push_back({e.place, d, e.seq});
-      }
+  cells_.ForEachIn(lo, hi, [&](const std::vector<Entry>& cell) {
+    for (const Entry& e : cell) {
+      const double d = (e.position - p).norm();
+      if (d > radius || (skip && skip(e.seq))) continue;
+      hits.push_back({e.place, d, e.seq});
     }
-  }
+  });
   // By place, then distance, then seq: deterministic whatever the hash order of the cells.
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
     return std::tie(a.place, a.distance, a.seq) < std::tie(b.place, b.distance, b.seq);

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "service/mapping/st360/block_grid.h"
 #include "service/mapping/st360/st360_options.h"
 
 namespace placegraph::mapping::st360 {
@@ -43,8 +44,8 @@ class PlaceExtentIndex {
   };
 
   PlaceMatchOptions options_;
-  std::unordered_map<uint64_t, std::vector<Entry>> cells_;
-  std::unordered_map<uint64_t, std::vector<uint64_t>> cells_of_;  // per place, the cells it has entries in
+  BlockGrid<std::vector<Entry>> cells_;
+  std::unordered_map<uint64_t, std::vector<GridCell>> cells_of_;  // per place, the cells it has entries in
 };
 
 }  // namespace placegraph::mapping::st360

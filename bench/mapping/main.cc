@@ -1,8 +1,15 @@
 // placegraph-bench-mapping: the place segmenter's per-keyframe cost at 1k and at 1M keyframes
 // in the map, measured in one run over the same synthetic floor; the figure is their ratio
 // (target <= 1.5: the cost does not grow with the map). The last line is one JSON object.
+//
+// The two sizes are timed in alternating rounds (a fresh small map each round, the large map
+// going on), and each figure is the median over rounds of the thread's CPU time, so other
+// processes on a noisy machine neither inflate one size nor the other.
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +21,41 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// CPU time of this thread: time the machine gave to other processes is not counted.
+double ThreadCpuMicros() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) / 1e3;
+}
+using placegraph::bench::SyntheticFloor;
+using placegraph::mapping::PlaceSegmenterInterface;
+
+// A segmenter fed from its own copy of the floor.
+struct GrowingMap {
+  std::unique_ptr<PlaceSegmenterInterface> segmenter =
+      placegraph::mapping::CreatePlaceSegmenter(placegraph::mapping::PlaceSegmenterOptions{});
+  SyntheticFloor floor{{}};
+
+  void FillTo(uint64_t size) {
+    while (floor.produced() < size) segmenter->AddKeyframe(floor.Next());
+  }
+  // CPU microseconds per keyframe over the next `count`; they are made first so only the segmenter
+  // is timed.
+  double TimeNext(uint64_t count) {
+    std::vector<placegraph::core::Keyframe> batch;
+    batch.reserve(count);
+    for (uint64_t i = 0; i < count; ++i) batch.push_back(floor.Next());
+    const double start = ThreadCpuMicros();
+    for (const auto& k : batch) segmenter->AddKeyframe(k);
+    return (ThreadCpuMicros() - start) / static_cast<double>(count);
+  }
+};
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -21,7 +63,8 @@ int main(int argc, char** argv) {
   cli::Flags flags;
   flags.DefineInt("small", 1000, 100, 100000000, "N", "map size of the baseline window");
   flags.DefineInt("large", 1000000, 1000, 100000000, "N", "map size of the measured window");
-  flags.DefineInt("window", 1000, 10, 1000000, "N", "keyframes timed at each size");
+  flags.DefineInt("window", 1000, 10, 1000000, "N", "keyframes timed at each size in each round");
+  flags.DefineInt("rounds", 7, 1, 1000, "N", "alternating rounds; each figure is their median");
   flags.DefineBool("help", "print this help");
   if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
     std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
@@ -34,47 +77,43 @@ int main(int argc, char** argv) {
   const uint64_t small = static_cast<uint64_t>(flags.GetInt("small"));
   const uint64_t large = static_cast<uint64_t>(flags.GetInt("large"));
   const uint64_t window = static_cast<uint64_t>(flags.GetInt("window"));
-  if (large <= small + window) {
-    std::fprintf(stderr, "--large must exceed --small + --window\n");
+  const int rounds = static_cast<int>(flags.GetInt("rounds"));
+  if (small <= window / 2 || large <= small + window * static_cast<uint64_t>(rounds)) {
+    std::fprintf(stderr, "need --small > --window / 2 and --large > --small + --window * --rounds\n");
     return 2;
   }
 
-  mapping::PlaceSegmenterOptions options;
-  auto segmenter = mapping::CreatePlaceSegmenter(options);
-  bench::SyntheticFloor floor({});
-  // Keyframes are made ahead of each timed window so only the segmenter is timed.
-  auto timed_window = [&](uint64_t count) {
-    std::vector<core::Keyframe> batch;
-    batch.reserve(count);
-    for (uint64_t i = 0; i < count; ++i) batch.push_back(floor.Next());
-    const auto start = Clock::now();
-    for (const auto& k : batch) segmenter->AddKeyframe(k);
-    return std::chrono::duration<double, std::micro>(Clock::now() - start).count() /
-           static_cast<double>(count);
-  };
-  auto fill_to = [&](uint64_t size) {
-    while (floor.produced() < size) segmenter->AddKeyframe(floor.Next());
-  };
-
-  std::printf("mapping benchmark: 360ST segmenter, synthetic floor, 3 robots\n");
-  fill_to(small - window / 2);
-  const double small_us = timed_window(window);
-  std::printf("  per keyframe at %8llu keyframes: %8.2f us (baseline)\n",
-              static_cast<unsigned long long>(small), small_us);
+  std::printf("mapping benchmark: 360ST segmenter, synthetic floor, 3 robots, %d rounds of %llu keyframes\n",
+              rounds, static_cast<unsigned long long>(window));
+  GrowingMap large_map;
   const auto fill_start = Clock::now();
-  fill_to(large - window / 2);
+  // The large map's rounds run from just below `large` to just above it.
+  large_map.FillTo(large - window * static_cast<uint64_t>(rounds) / 2);
   const double fill_s = std::chrono::duration<double>(Clock::now() - fill_start).count();
-  const double large_us = timed_window(window);
+  std::vector<double> small_us, large_us;
+  for (int r = 0; r < rounds; ++r) {
+    GrowingMap small_map;  // the same floor from the start: the window is centred on `small`
+    small_map.FillTo(small - window / 2);
+    small_us.push_back(small_map.TimeNext(window));
+    large_us.push_back(large_map.TimeNext(window));
+  }
   size_t live = 0;
-  for (const auto& [id, place] : segmenter->places()) live += place.merged_into == 0;
-  std::printf("  per keyframe at %8llu keyframes: %8.2f us (%zu live places; filling took %.1f s)\n",
-              static_cast<unsigned long long>(large), large_us, live, fill_s);
-  const double ratio = large_us / small_us;
+  for (const auto& [id, place] : large_map.segmenter->places()) live += place.merged_into == 0;
+  const double small_median = Median(small_us), large_median = Median(large_us);
+  std::printf("  per keyframe at %8llu keyframes: %8.2f us (baseline; rounds %.2f .. %.2f)\n",
+              static_cast<unsigned long long>(small), small_median,
+              *std::min_element(small_us.begin(), small_us.end()), *std::max_element(small_us.begin(), small_us.end()));
+  std::printf("  per keyframe at %8llu keyframes: %8.2f us (rounds %.2f .. %.2f; %zu live places; filling took %.1f s)\n",
+              static_cast<unsigned long long>(large), large_median,
+              *std::min_element(large_us.begin(), large_us.end()), *std::max_element(large_us.begin(), large_us.end()),
+              live, fill_s);
+  const double ratio = large_median / small_median;
   std::printf("  ratio large / small = %.2f (target <= 1.5)\n", ratio);
-  std::printf("{\"benchmark\":\"mapping\",\"small_keyframes\":%llu,\"large_keyframes\":%llu,"
-              "\"small_us_per_keyframe\":%.3f,\"large_us_per_keyframe\":%.3f,\"ratio\":%.3f,"
+  std::printf("{\"benchmark\":\"mapping\",\"small_keyframes\":%llu,\"large_keyframes\":%llu,\"rounds\":%d,"
+              "\"window\":%llu,\"small_us_per_keyframe\":%.3f,\"large_us_per_keyframe\":%.3f,\"ratio\":%.3f,"
               "\"target_ratio\":1.5,\"meets_target\":%s,\"live_places\":%zu}\n",
-              static_cast<unsigned long long>(small), static_cast<unsigned long long>(large),
-              small_us, large_us, ratio, ratio <= 1.5 ? "true" : "false", live);
+              static_cast<unsigned long long>(small), static_cast<unsigned long long>(large), rounds,
+              static_cast<unsigned long long>(window), small_median, large_median, ratio,
+              ratio <= 1.5 ? "true" : "false", live);
   return 0;
 }

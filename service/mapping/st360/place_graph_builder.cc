@@ -11,6 +11,7 @@ uint64_t PlaceGraphBuilder::CreatePlace(ChangeLog& log) {
   const uint64_t id = next_place_++;
   places_[id].id = id;
   state_[id];
+  merged_into_.resize(id + 1, 0);
   log.Add(Kind::kPlaceCreated, id);
   return id;
 }
@@ -85,10 +86,10 @@ void PlaceGraphBuilder::Merge(uint64_t source, uint64_t target, ChangeLog& log) 
   t.robots.insert(s.robots.begin(), s.robots.end());
   log.Add(Kind::kPlaceUpdated, target);
 
-  s.merged_into = target;
+  s.merged_into = merged_into_[source] = target;
   log.Add(Kind::kPlaceMerged, source, target);
   for (uint64_t a : ss.absorbed) {
-    places_[a].merged_into = target;
+    places_[a].merged_into = merged_into_[a] = target;
     log.Add(Kind::kPlaceMerged, a, target);
   }
   ts.absorbed.push_back(source);
@@ -133,13 +134,13 @@ void PlaceGraphBuilder::Merge(uint64_t source, uint64_t target, ChangeLog& log) 
 uint64_t PlaceGraphBuilder::Live(uint64_t place) const {
   if (place == 0) return 0;
   // merged_into always names a live place (Merge re-points the absorbed), so one hop suffices.
-  const uint64_t into = places_.at(place).merged_into;
+  assert(place < merged_into_.size());
+  const uint64_t into = merged_into_[place];
   return into == 0 ? place : into;
 }
 
 bool PlaceGraphBuilder::IsLive(uint64_t place) const {
-  auto it = places_.find(place);
-  return it != places_.end() && it->second.merged_into == 0;
+  return place != 0 && place < merged_into_.size() && merged_into_[place] == 0;
 }
 
 std::vector<uint64_t> PlaceGraphBuilder::Neighbours(uint64_t place) const {

@@ -69,6 +69,9 @@ class PlaceGraphBuilder {
   std::map<uint64_t, core::PlaceEdge> edges_;
   std::unordered_map<uint64_t, PlaceState> state_;
   std::map<std::pair<uint64_t, uint64_t>, uint64_t> edge_between_;  // (low, high) -> edge id
+  // By place id (ids are dense from 1): Place::merged_into again, so Live() is one array read
+  // however many places the map holds.
+  std::vector<uint64_t> merged_into_{0};
   uint64_t next_place_ = 1;
   uint64_t next_edge_ = 1;
 };

@@ -6,7 +6,6 @@ placegraph_library(placegraph_sim
     building_generator.cc
     building_layout.cc
     category_objects.cc
-    coco_classes.cc
     corridor_lattice.cc
     fleet_simulator.cc
     grey_image.cc

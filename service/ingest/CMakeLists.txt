@@ -5,9 +5,11 @@ placegraph_library(placegraph_ingest
     ingest_statistics.cc
     mapping_worker.cc
     validation.cc
-  PUBLIC_LIBS placegraph_core)
+  PUBLIC_LIBS placegraph_core placegraph_mapping)
 # The store interface is a header of storage/; the implementation is linked by the daemon.
 
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
+  LIBS placegraph_ingest placegraph_storage LABELS unit)
+placegraph_add_test(mapping_worker_test SOURCES mapping_worker_test.cc
   LIBS placegraph_ingest placegraph_storage LABELS unit)

@@ -52,7 +52,7 @@ Status MappingWorker::Rebuild() {
   // The rebuilt layer replaces what the file held: every place, edge and keyframe place.
   storage::PlaceGraphUpdate update;
   update.map_id = map_id_;
-  for (const auto& [id, place] : segmenter_->places()) update.places.push_back(place);
+  for (const auto& [id, place] : segmenter_->places()) update.places.push_back(Categorized(place));
   for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(edge);
   for (const core::Keyframe& k : *keyframes) {
     if (auto place = segmenter_->PlaceOf({k.robot_id, k.keyframe_id})) {
@@ -64,6 +64,11 @@ Status MappingWorker::Rebuild() {
   PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size()
                 << " places from " << keyframes->size() << " keyframes";
   return Status::Ok();
+}
+
+core::Place MappingWorker::Categorized(core::Place place) const {
+  if (place.category.empty()) place.category = categories_.Guess(place);
+  return place;
 }
 
 void MappingWorker::Start() {
@@ -171,7 +176,7 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
   for (const auto& [id, kind] : places) {
     auto it = segmenter_->places().find(id);
     if (it == segmenter_->places().end()) continue;
-    update.places.push_back(it->second);
+    update.places.push_back(Categorized(it->second));
     // A merged place's keyframes now belong to the survivor.
     if (kind == core::EventKind::kMerged) moved.insert(it->second.keyframes.begin(), it->second.keyframes.end());
   }

@@ -16,6 +16,7 @@
 #include "service/core/ingest_messages.h"
 #include "service/core/place_graph.h"
 #include "service/core/service_messages.h"
+#include "service/mapping/place_category_guesser.h"
 #include "service/mapping/place_segmenter_interface.h"
 #include "storage/map_store_interface.h"
 
@@ -47,6 +48,8 @@ class MappingWorker {
 
  private:
   void Run();
+  // `place` as it is stored: with its category guess.
+  core::Place Categorized(core::Place place) const;
   // Applies samples to the segmenter; returns the changes they caused.
   std::vector<core::PlaceChange> Apply(std::vector<MappingSample>& samples);
   // Stores the state of everything `changes` touched and publishes one event per entity.
@@ -54,6 +57,7 @@ class MappingWorker {
 
   const std::string map_id_;
   std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter_;
+  mapping::PlaceCategoryGuesser categories_;  // names each place as it is stored
   storage::MapStoreInterface* const store_;
   const EventSink on_event_;
 

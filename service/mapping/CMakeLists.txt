@@ -2,6 +2,7 @@
 # Algorithms only: no DDS, no SQLite, so they run alone in tests and in placegraph-eval.
 placegraph_library(placegraph_mapping
   SOURCES
+    place_category_guesser.cc
     place_segmenter_factory.cc
     place_segmenter_options.cc
     st360/change_log.cc
@@ -32,6 +33,10 @@ foreach(component block_grid change_probability class_counts covisibility covisi
     LIBS placegraph_mapping
     LABELS mapping)
 endforeach()
+placegraph_add_test(placegraph_mapping_place_category_guesser_test
+  SOURCES place_category_guesser_test.cc
+  LIBS placegraph_mapping
+  LABELS mapping)
 placegraph_add_test(placegraph_mapping_place_segmenter_factory_test
   SOURCES place_segmenter_factory_test.cc
   LIBS placegraph_mapping

@@ -5,4 +5,5 @@ placegraph_library(placegraph_client
 
 add_subdirectory(cli)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(eval)

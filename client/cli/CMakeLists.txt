@@ -14,12 +14,15 @@ placegraph_library(placegraph_cli_commands
     command_runner.cc
     keyframes_command.cc
     map_create_command.cc
+    map_layer_query.cc
     maps_command.cc
     place_command.cc
     place_format.cc
     places_command.cc
+    render_command.cc
     status_command.cc
-  PUBLIC_LIBS placegraph_cli_lib placegraph_client)
+  PUBLIC_LIBS placegraph_cli_lib placegraph_client
+  PRIVATE_LIBS placegraph_render)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)
@@ -41,6 +44,7 @@ placegraph_add_test(placegraph_cli_commands_test
     keyframes_command_test.cc
     map_create_command_test.cc
     maps_command_test.cc
+    render_command_test.cc
     status_command_test.cc
-  LIBS placegraph_cli_commands
+  LIBS placegraph_cli_commands opencv_core opencv_imgcodecs
   LABELS cli)

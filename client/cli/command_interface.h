@@ -1,4 +1,4 @@
-// CommandInterface: one `placegraph` subcommand (status, maps, map create, keyframes).
+// CommandInterface: one `placegraph` subcommand (status, maps, map create, keyframes, places, render).
 // The command runner picks one from the command line, then drives it through these steps.
 #ifndef PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_
 #define PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_
@@ -37,6 +37,9 @@ class CommandInterface {
 
   // Asks placegraphd; blocks up to the client's request timeout. Returns what the client returned.
   virtual Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const = 0;
+  // Makes the files the command produces from the reply, before Print() (render: the PNG). A
+  // non-OK status is an error (exit 1): its message is shown and nothing is printed.
+  virtual Status WriteFiles(const core::MapQueryReply& reply, const Flags& flags) const { return Status::Ok(); }
   // Error codes the command reports as success (map create: kAlreadyExists); the runner then
   // passes Print() a reply whose status holds that error.
   virtual bool TreatsAsSuccess(ErrorCode code) const { return false; }
@@ -53,6 +56,7 @@ std::unique_ptr<CommandInterface> CreateMapCreateCommand();
 std::unique_ptr<CommandInterface> CreateKeyframesCommand();
 std::unique_ptr<CommandInterface> CreatePlacesCommand();
 std::unique_ptr<CommandInterface> CreatePlaceCommand();
+std::unique_ptr<CommandInterface> CreateRenderCommand();
 
 }  // namespace placegraph::cli
 

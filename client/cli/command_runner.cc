@@ -170,6 +170,10 @@ int RunCommandLine(const std::vector<std::unique_ptr<CommandInterface>>& command
   } else {
     reply.status = status;
   }
+  if (Status written = command->WriteFiles(reply, flags); !written.ok()) {
+    err << "placegraph: " << ErrorText(written) << "\n";
+    return kExitServiceError;
+  }
   command->Print(reply, flags, flags.GetBool("json"), out);
   return kExitOk;
 }

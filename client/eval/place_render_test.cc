@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "client/eval/eval_test_data.h"
+#include "client/render/render_test_data.h"
 
 namespace placegraph::eval {
 namespace {
@@ -29,13 +30,30 @@ class RenderPlacesTest : public ::testing::Test {
   std::vector<RenderedKeyframe> keyframes_;
 };
 
-bool IsGrey(const cv::Vec3b& c) { return c[0] == c[1] && c[1] == c[2]; }
+const std::vector<NodeVerdict> kNoVerdicts;
+
+using render::testing::IsGrey;
+
+TEST_F(RenderPlacesTest, FalsePositiveIdsAreDrawnRedTruePositivesNot) {
+  const auto plain = dir_.path() / "plain.png", judged = dir_.path() / "judged.png";
+  ASSERT_TRUE(RenderPlaces(world_, keyframes_, {}, kNoVerdicts, plain, RenderOptions{}).ok());
+  const std::vector<NodeVerdict> verdicts = {{.place_id = 1, .room = 1, .true_positive = true},
+                                             {.place_id = 2, .room = 1, .true_positive = false}};
+  ASSERT_TRUE(RenderPlaces(world_, keyframes_, {}, verdicts, judged, RenderOptions{}).ok());
+  const cv::Mat a = cv::imread(plain.string(), cv::IMREAD_COLOR), b = cv::imread(judged.string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(a.size(), b.size());
+  // Left of the middle wall is place 1, right of it place 2.
+  const int left = render::testing::PixelsTurnedRed(a, b, cv::Rect(0, 0, a.cols / 2, a.rows));
+  const int right = render::testing::PixelsTurnedRed(a, b, cv::Rect(a.cols / 2, 0, a.cols - a.cols / 2, a.rows));
+  EXPECT_EQ(left, 0);
+  EXPECT_GT(right, 0);
+}
 
 TEST_F(RenderPlacesTest, EachPlaceInItsOwnColourOverThePlan) {
   const auto png = dir_.path() / "places.png";
   RenderOptions options;
   options.pixels_per_cell = 3;
-  ASSERT_TRUE(RenderPlaces(world_, keyframes_, {{1, 2}}, {}, png, options).ok());
+  ASSERT_TRUE(RenderPlaces(world_, keyframes_, {{1, 2}}, kNoVerdicts, png, options).ok());
   const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
   ASSERT_EQ(image.cols, 160 * 3);
   ASSERT_EQ(image.rows, 80 * 3);
@@ -51,7 +69,7 @@ TEST_F(RenderPlacesTest, EachPlaceInItsOwnColourOverThePlan) {
 }
 
 TEST_F(RenderPlacesTest, UnwritablePathIsAnError) {
-  const Status s = RenderPlaces(world_, keyframes_, {}, {}, "/nonexistent/folder/places.png", RenderOptions{});
+  const Status s = RenderPlaces(world_, keyframes_, {}, kNoVerdicts, "/nonexistent/folder/places.png", RenderOptions{});
   EXPECT_EQ(s.code(), ErrorCode::kInternal);
   EXPECT_NE(s.message().find("/nonexistent/folder/places.png"), std::string::npos);
 }
@@ -59,7 +77,7 @@ TEST_F(RenderPlacesTest, UnwritablePathIsAnError) {
 TEST_F(RenderPlacesTest, ScaleOutOfRangeIsRejected) {
   RenderOptions options;
   options.pixels_per_cell = 0;
-  EXPECT_EQ(RenderPlaces(world_, keyframes_, {}, {}, dir_.path() / "x.png", options).code(),
+  EXPECT_EQ(RenderPlaces(world_, keyframes_, {}, kNoVerdicts, dir_.path() / "x.png", options).code(),
             ErrorCode::kInvalidArgument);
 }
 

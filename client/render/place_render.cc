@@ -1,4 +1,4 @@
-#include "client/eval/place_render.h"
+#include "client/render/place_render.h"
 
 #include <cmath>
 #include <map>
@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace placegraph::eval {
+namespace placegraph::render {
 namespace {
 
 // Golden-ratio hues over the places' ranks (order of first keyframe): neighbours in time, which
@@ -69,7 +69,9 @@ class Canvas {
       case sim::CellState::kUnknown: return cv::Scalar(150, 150, 150);
       case sim::CellState::kFree: break;
     }
-    return world_.labels.LabelAt(c) == 0 ? cv::Scalar(205, 205, 205) : cv::Scalar(255, 255, 255);
+    // Without room labels (a plain canvas) no free cell stands outside a room.
+    const bool outside_rooms = !world_.labels.labels().empty() && world_.labels.LabelAt(c) == 0;
+    return outside_rooms ? cv::Scalar(205, 205, 205) : cv::Scalar(255, 255, 255);
   }
 
   const sim::World& world_;
@@ -88,7 +90,7 @@ Status RenderOptions::Validate() const {
 
 Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>& keyframes,
                     const std::vector<std::pair<uint64_t, uint64_t>>& edges,
-                    const std::vector<NodeVerdict>& verdicts, const std::filesystem::path& png,
+                    const std::set<uint64_t>& flagged_places, const std::filesystem::path& png,
                     const RenderOptions& options) {
   if (Status s = options.Validate(); !s.ok()) return s;
   try {
@@ -130,11 +132,9 @@ Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>
                  cv::LINE_AA);
       }
     }
-    std::map<uint64_t, bool> false_positive;
-    for (const NodeVerdict& v : verdicts) false_positive[v.place_id] = !v.true_positive;
     const double text_size = 0.3 + 0.1 * options.pixels_per_cell;
     for (const auto& [id, at] : centroids) {
-      canvas.Label(std::to_string(id), at, false_positive[id] ? cv::Scalar(0, 0, 220) : cv::Scalar(0, 0, 0),
+      canvas.Label(std::to_string(id), at, flagged_places.count(id) ? cv::Scalar(0, 0, 220) : cv::Scalar(0, 0, 0),
                    text_size);
     }
     if (!options.title.empty()) {
@@ -148,4 +148,4 @@ Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>
   return Status::Ok();
 }
 
-}  // namespace placegraph::eval
+}  // namespace placegraph::render

@@ -22,3 +22,7 @@ placegraph_add_test(interop_bounds_test SOURCES interop_bounds_test.cc
   LIBS placegraph_client placegraph_testing
   DEPENDS placegraphd placegraph placegraph-overbound-peer LABELS integration dds interop
   DOMAIN 146 TIMEOUT 120)
+# The place commands (places, place, render) on a map two simulated robots made.
+placegraph_add_test(cli_places_test SOURCES cli_places_test.cc
+  LIBS placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds cli DOMAIN 40 TIMEOUT 120)

@@ -1,0 +1,23 @@
+// Reads one map's keyframes (every robot's) and places from placegraphd with several map queries,
+// so a command can show the whole place layer. `placegraph render` calls it.
+#ifndef PLACEGRAPH_CLIENT_CLI_MAP_LAYER_QUERY_H_
+#define PLACEGRAPH_CLIENT_CLI_MAP_LAYER_QUERY_H_
+
+#include <string>
+
+#include "client/client.h"
+#include "service/core/queries.h"
+#include "service/core/status.h"
+
+namespace placegraph::cli {
+
+// One reply holding `map_id`'s places (LIST_PLACES, merged ones included) and the keyframes of
+// every robot the daemon's status lists for the map (LIST_KEYFRAMES each), robot by robot in id
+// order. Blocks up to the client's timeout per query. Errors: the first failing query's
+// (kNotFound for an unknown map, kTimeout), kFailedPrecondition when a robot holds more keyframes
+// than one list reply carries (the IDL bound, 4096).
+Result<core::MapQueryReply> QueryMapLayer(Client& client, const std::string& map_id);
+
+}  // namespace placegraph::cli
+
+#endif  // PLACEGRAPH_CLIENT_CLI_MAP_LAYER_QUERY_H_

@@ -1,0 +1,107 @@
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "client/cli/command_interface.h"
+#include "client/cli/printed_reply.h"
+
+namespace placegraph::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RenderCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "placegraph-render-XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+    // Two places of three keyframes each, 4 m apart, one robot.
+    for (uint64_t i = 1; i <= 6; ++i) {
+      core::KeyframeInfo k;
+      k.robot_id = "robot-1";
+      k.keyframe_id = i;
+      k.pose = core::Pose::Planar(i <= 3 ? 1.0 + 0.2 * i : 5.0 + 0.2 * i, 2.0, 0.0);
+      k.place_id = i <= 3 ? 1 : 2;
+      reply_.keyframes.push_back(k);
+    }
+    reply_.places.resize(2);
+    reply_.places[0].place_id = 1;
+    reply_.places[0].neighbours = {2};
+    reply_.places[1].place_id = 2;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Status CheckArguments(const std::vector<std::string>& args) const {
+    return command_->CheckArguments(ParsedFlags(*command_, args));
+  }
+  Status WriteFiles(const std::vector<std::string>& args) const {
+    return command_->WriteFiles(reply_, ParsedFlags(*command_, args));
+  }
+  std::string Png(const std::string& name) const { return (dir_ / name).string(); }
+
+  std::unique_ptr<CommandInterface> command_ = CreateRenderCommand();
+  fs::path dir_;
+  core::MapQueryReply reply_;
+};
+
+TEST_F(RenderCommandTest, MapAndPngAreRequired) {
+  EXPECT_NE(CheckArguments({"--png", Png("a.png")}).message().find("--map"), std::string::npos);
+  EXPECT_NE(CheckArguments({"--map", "lab"}).message().find("--png"), std::string::npos);
+  EXPECT_TRUE(CheckArguments({"--map", "lab", "--png", Png("a.png")}).ok());
+}
+
+TEST_F(RenderCommandTest, BadPathsAndResolutionAreUsageErrors) {
+  EXPECT_NE(CheckArguments({"--map", "lab", "--png", Png("no/such/folder/a.png")}).message().find("no folder"),
+            std::string::npos);
+  EXPECT_NE(CheckArguments({"--map", "lab", "--png", Png("a.jpg")}).message().find(".png"), std::string::npos);
+  EXPECT_NE(CheckArguments({"--map", "lab", "--png", Png("a.png"), "--floorplan", Png("missing.png")})
+                .message()
+                .find("missing.png"),
+            std::string::npos);
+  EXPECT_NE(CheckArguments({"--map", "lab", "--png", Png("a.png"), "--resolution", "0"}).message().find("--resolution"),
+            std::string::npos);
+}
+
+TEST_F(RenderCommandTest, WithoutAPlanTheCanvasSpansTheKeyframes) {
+  ASSERT_TRUE(WriteFiles({"--map", "lab", "--png", Png("map.png"), "--resolution", "0.1", "--scale", "1"}).ok());
+  const cv::Mat image = cv::imread(Png("map.png"), cv::IMREAD_COLOR);
+  // Keyframes span x 1.2..6.2 m, y 2 m; a 2 m margin each side at 0.1 m per cell.
+  EXPECT_EQ(image.cols, 90);
+  EXPECT_EQ(image.rows, 40);
+}
+
+TEST_F(RenderCommandTest, OverAPlanTheImageIsThePlanScaled) {
+  cv::Mat plan(80, 160, CV_8UC1, cv::Scalar(255));
+  plan.row(0).setTo(0);  // a wall along the top
+  ASSERT_TRUE(cv::imwrite(Png("plan.png"), plan));
+  ASSERT_TRUE(WriteFiles({"--map", "lab", "--png", Png("map.png"), "--floorplan", Png("plan.png"), "--scale", "3"}).ok());
+  const cv::Mat image = cv::imread(Png("map.png"), cv::IMREAD_COLOR);
+  EXPECT_EQ(image.cols, 160 * 3);
+  EXPECT_EQ(image.rows, 80 * 3);
+}
+
+TEST_F(RenderCommandTest, APlanThatIsNoImageFailsAndWritesNothing) {
+  std::ofstream(Png("plan.png")) << "not a png";
+  const Status s = WriteFiles({"--map", "lab", "--png", Png("map.png"), "--floorplan", Png("plan.png")});
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("plan.png"), std::string::npos) << s.message();
+  EXPECT_FALSE(fs::exists(Png("map.png")));
+}
+
+TEST_F(RenderCommandTest, PrintsWhatItWrote) {
+  EXPECT_EQ(PrintedReply(*command_, reply_, {"--map", "lab", "--png", "out.png"}),
+            "wrote out.png: map lab, 2 places, 6 keyframes, on a plain canvas\n");
+  EXPECT_EQ(PrintedReply(*command_, reply_, {"--map", "lab", "--png", "out.png", "--json"}),
+            R"({"map_id":"lab","png":"out.png","floorplan":"","places":2,"keyframes":6})"
+            "\n");
+}
+
+}  // namespace
+}  // namespace placegraph::cli

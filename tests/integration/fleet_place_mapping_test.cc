@@ -1,0 +1,60 @@
+// placegraphd's place map of three simulated robots in a generated building, scored against the
+// building's rooms (360ST-Mapping Table I): the precision and recall floors, end to end.
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "client/eval/daemon_mapping.h"
+#include "client/eval/eval_run.h"
+#include "client/eval/mapped_run.h"
+#include "client/eval/place_scorer.h"
+#include "client/sim/sim_test_data.h"
+#include "client/sim/world.h"
+#include "tests/testing/child_process.h"
+
+namespace placegraph::testing {
+namespace {
+
+// The building is sim_test_data.h's small one (48 m x 36 m, about fifty rooms), toured in seconds.
+// Measured with the 360ST defaults of 2026-12-14, this test run for seeds 1-5: seed 1 gave 5586
+// keyframes, TP 50 FP 5 FN 6, precision 0.909, recall 0.893 in 6 s; seeds 2-5 precision
+// 0.769-0.877, recall 0.862-0.948. The floors leave room for tuning and catch a broken segmenter.
+constexpr uint64_t kSeed = 1;
+constexpr double kPrecisionFloor = 0.75;
+constexpr double kRecallFloor = 0.75;
+
+TEST(FleetPlaceMapping, ThreeRobotsThroughTheDaemonMeetThePrecisionAndRecallFloors) {
+  auto world = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(kSeed), sim::LandmarkOptions{.seed = kSeed});
+  ASSERT_TRUE(world.ok()) << world.status().ToString();
+  eval::RunOptions run_options;
+  run_options.robots = 3;
+  run_options.seed = kSeed;
+  run_options.map_id = "fleet";
+  auto run = eval::SimulateEvalRun(*world, run_options);
+  ASSERT_TRUE(run.ok()) << run.status().ToString();
+  ASSERT_EQ(run->robots, 3u);
+
+  eval::DaemonRunOptions daemon;
+  daemon.placegraphd = BinaryPath("service/daemon/placegraphd");
+  daemon.domain = TestDomain();
+  auto map = eval::MapThroughDaemon(*run, daemon);
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  ASSERT_EQ(map->keyframes.size(), run->keyframe_order.size()) << "the daemon kept every robot's keyframes";
+  std::set<std::string> robots;
+  for (const core::KeyframeInfo& k : map->keyframes) robots.insert(k.robot_id);
+  EXPECT_EQ(robots.size(), 3u);
+
+  const eval::PlaceScore score = eval::ScorePlaces(eval::JoinTruth(run->keyframe_order, run->true_rooms, map->map));
+  std::printf("seed %llu: %zu keyframes, TP %lld FP %lld FN %lld NTN %lld RTN %lld, P %.3f R %.3f RR %.3f\n",
+              static_cast<unsigned long long>(kSeed), run->keyframe_order.size(), static_cast<long long>(score.tp),
+              static_cast<long long>(score.fp), static_cast<long long>(score.fn), static_cast<long long>(score.ntn),
+              static_cast<long long>(score.rtn), score.precision, score.recall, score.rr);
+  EXPECT_GT(score.rtn, 20) << "the fleet toured the building, not a corner of it";
+  EXPECT_GE(score.precision, kPrecisionFloor);
+  EXPECT_GE(score.recall, kRecallFloor);
+}
+
+}  // namespace
+}  // namespace placegraph::testing

@@ -8,6 +8,7 @@ endif()
 placegraph_library(placegraph_eval
   SOURCES
     all_command.cc
+    category_scorer.cc
     daemon_map_reader.cc
     default_segmenter.cc
     daemon_mapping.cc
@@ -37,7 +38,7 @@ target_compile_features(placegraph-eval PRIVATE cxx_std_20)
 target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
-foreach(component place_scorer score_summary plan_folder pose_truth place_render)
+foreach(component category_scorer place_scorer score_summary plan_folder pose_truth place_render)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs

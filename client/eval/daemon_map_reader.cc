@@ -58,6 +58,7 @@ Result<DaemonMap> ReadDaemonMap(Client& client, const std::string& map_id) {
   std::set<std::pair<uint64_t, uint64_t>> edges;
   for (const core::PlaceInfo& p : result.places) {
     if (p.merged_into_id != 0) continue;
+    result.map.category_of[p.place_id] = p.category;
     for (uint64_t n : p.neighbours) {
       const uint64_t other = Live(merged_into, n);
       if (other != p.place_id) edges.insert(std::minmax(p.place_id, other));

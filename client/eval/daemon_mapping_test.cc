@@ -93,6 +93,10 @@ TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
   EXPECT_EQ(a.fn, b.fn);
   EXPECT_EQ(a.ntn, b.ntn);
   EXPECT_EQ(a.rtn, b.rtn);
+  // placegraphd stores the category guess the offline run makes from the same places.
+  EXPECT_GT(a.categories_judged, 0);
+  EXPECT_EQ(a.categories_judged, b.categories_judged);
+  EXPECT_DOUBLE_EQ(a.category_accuracy, b.category_accuracy);
 }
 
 INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(Ablation::kNone, Ablation::kMerge),

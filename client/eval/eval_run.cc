@@ -34,6 +34,9 @@ EvalRun ToEvalRun(sim::SimulationRun simulated) {
   run.world_name = simulated.world_name;
   run.map_id = simulated.map_id;
   run.robots = simulated.robots.size();
+  for (const sim::RoomTruth& room : simulated.truth.rooms) {
+    run.room_categories[room.label] = std::string(sim::RoomCategoryName(room.category));
+  }
   for (const sim::RobotRun& robot : simulated.robots) {
     for (const sim::KeyframeTruth& truth : robot.keyframes) {
       run.true_rooms[{robot.robot_id, truth.keyframe_id}] = truth.room_label;

@@ -27,6 +27,7 @@ struct EvalRun {
   std::string map_id;
   std::vector<RunSample> samples;  // sim::FleetOrder: by publish time, ties to the lower robot
   std::map<core::KeyframeRef, uint32_t> true_rooms;  // ground-truth room per keyframe (0: none)
+  std::map<uint32_t, std::string> room_categories;   // ground-truth category name per room label
   std::vector<core::KeyframeRef> keyframe_order;     // every keyframe, in sample order
   size_t robots = 0;
 };

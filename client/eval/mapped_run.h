@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace placegraph::eval {
 struct MappedRun {
   std::map<core::KeyframeRef, uint64_t> place_of;      // live place per keyframe; absent or 0: none
   std::vector<std::pair<uint64_t, uint64_t>> edges;  // live places a robot walked between, first < second
+  std::map<uint64_t, std::string> category_of;       // live place -> its category guess ("": none)
 };
 
 // The scorer's input: each keyframe of `order` with its true room and the place `map` gave it.

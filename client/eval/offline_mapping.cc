@@ -4,6 +4,8 @@
 #include <utility>
 #include <variant>
 
+#include "service/mapping/place_category_guesser.h"
+
 namespace placegraph::eval {
 
 uint64_t LivePlace(const std::map<uint64_t, core::Place>& places, uint64_t place_id) {
@@ -41,6 +43,11 @@ MappedRun MapOffline(const EvalRun& run, mapping::PlaceSegmenterInterface& segme
     if (a != b) edges.insert(std::minmax(a, b));
   }
   map.edges.assign(edges.begin(), edges.end());
+  // The guess placegraphd stores with each place (its mapping worker uses the same guesser).
+  const mapping::PlaceCategoryGuesser guesser;
+  for (const auto& [id, place] : segmenter.places()) {
+    if (place.merged_into == 0) map.category_of[id] = guesser.Guess(place);
+  }
   return map;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "client/eval/category_scorer.h"
 #include "client/eval/mapped_run.h"
 #include "client/eval/offline_mapping.h"
 #include "client/eval/place_render.h"
@@ -96,6 +97,9 @@ Result<PlaceEvaluation> EvaluatePlaces(const PlaceEvaluationOptions& options, co
     seed_score.keyframes = run->keyframe_order.size();
     seed_score.mapping_seconds = mapped->seconds;
     seed_score.score = ScorePlaces(JoinTruth(run->keyframe_order, run->true_rooms, mapped->map));
+    const CategoryScore categories = ScoreCategories(seed_score.score, mapped->map.category_of, run->room_categories);
+    seed_score.score.category_accuracy = categories.accuracy;
+    seed_score.score.categories_judged = categories.judged;
     if (i == 0 && !options.png.empty()) {
       if (Status s = Render(*world, *run, mapped->map, seed_score.score, options); !s.ok()) return s;
     }

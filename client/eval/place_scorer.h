@@ -32,6 +32,10 @@ struct PlaceScore {
   double precision = 0.0;  // tp / ntn (0 when ntn is 0)
   double recall = 0.0;     // tp / rtn (0 when rtn is 0)
   double rr = 0.0;         // (ntn - rtn) / rtn, the redundancy rate (0 when rtn is 0)
+  // Not Table I: the share of TP nodes whose category guess is their room's (category_scorer.h);
+  // ScorePlaces leaves it 0, the evaluation fills it.
+  double category_accuracy = 0.0;
+  int64_t categories_judged = 0;  // the TP nodes it is over; 0: not scored (no truth categories)
   std::vector<NodeVerdict> nodes;  // in the order of each node's first keyframe
 };
 

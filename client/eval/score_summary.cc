@@ -8,7 +8,7 @@ namespace placegraph::eval {
 namespace {
 
 // The metrics in the order they are printed, with their JSON names.
-constexpr std::array<std::pair<const char*, MetricSummary ScoreSummary::*>, 8> kMetrics = {{
+constexpr std::array<std::pair<const char*, MetricSummary ScoreSummary::*>, 9> kMetrics = {{
     {"tp", &ScoreSummary::tp},
     {"fp", &ScoreSummary::fp},
     {"fn", &ScoreSummary::fn},
@@ -17,12 +17,13 @@ constexpr std::array<std::pair<const char*, MetricSummary ScoreSummary::*>, 8> k
     {"ntn", &ScoreSummary::ntn},
     {"rtn", &ScoreSummary::rtn},
     {"rr", &ScoreSummary::rr},
+    {"category_accuracy", &ScoreSummary::category_accuracy},
 }};
 using MetricRow = std::array<double, kMetrics.size()>;  // one value per metric, kMetrics order
 
 MetricRow RowOf(const PlaceScore& s) {
   return {static_cast<double>(s.tp),  static_cast<double>(s.fp),  static_cast<double>(s.fn), s.precision, s.recall,
-          static_cast<double>(s.ntn), static_cast<double>(s.rtn), s.rr};
+          static_cast<double>(s.ntn), static_cast<double>(s.rtn), s.rr, s.category_accuracy};
 }
 
 MetricRow MeansOf(const ScoreSummary& s) {
@@ -75,7 +76,8 @@ void WriteScoreFields(const PlaceScore& score, cli::JsonWriter& writer) {
       .Field("recall", score.recall)
       .Field("ntn", score.ntn)
       .Field("rtn", score.rtn)
-      .Field("rr", score.rr);
+      .Field("rr", score.rr)
+      .Field("category_accuracy", score.category_accuracy);
 }
 
 }  // namespace placegraph::eval

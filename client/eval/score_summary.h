@@ -17,7 +17,7 @@ struct MetricSummary {
 
 struct ScoreSummary {
   int runs = 0;
-  MetricSummary tp, fp, fn, ntn, rtn, precision, recall, rr;
+  MetricSummary tp, fp, fn, ntn, rtn, precision, recall, rr, category_accuracy;
 };
 
 // Each metric's mean and spread over `scores` (empty: every field 0).
@@ -25,9 +25,9 @@ ScoreSummary Summarize(const std::vector<PlaceScore>& scores);
 // Each metric's mean and spread over the means of `summaries` (one per plan, say).
 ScoreSummary SummarizeMeans(const std::vector<ScoreSummary>& summaries);
 
-// The members "tp", "tp_std", "fp", "fp_std", ... "rr", "rr_std" into the open object.
+// The members "tp", "tp_std", "fp", "fp_std", ... "rr", "rr_std", "category_accuracy", its std.
 void WriteSummaryFields(const ScoreSummary& summary, cli::JsonWriter& writer);
-// The members "tp" ... "rr" of one run into the open object.
+// The members "tp" ... "rr", "category_accuracy" of one run into the open object.
 void WriteScoreFields(const PlaceScore& score, cli::JsonWriter& writer);
 
 }  // namespace placegraph::eval

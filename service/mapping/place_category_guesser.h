@@ -16,12 +16,15 @@ namespace placegraph::mapping {
 struct PlaceCategoryOptions {
   double corridor_min_length_m = 8.0;    // a corridor's keyframes span at least this length
   double corridor_min_elongation = 4.0;  // and this many times their width
+  double network_min_length_m = 15.0;    // keyframes spanning this are a corridor network, any shape
   // A corridor's shape yields to object evidence this strong (a long kitchen is a kitchen).
-  double corridor_override_evidence = 4.0;
+  double corridor_override_evidence = 6.0;
   double min_evidence = 1.5;  // below this (summed weights) the guess is "" (unknown)
   int count_cap = 3;          // a class counts at most this many times: ten chairs are not ten cues
+  int min_cue_classes = 2;    // a category needs cues of this many different classes
 
-  // Names the broken rule: lengths, elongation and evidence > 0 (elongation >= 1), cap >= 1.
+  // Names the broken rule: lengths, elongation and evidence > 0 (elongation >= 1), cap and
+  // cue classes >= 1.
   Status Validate() const;
 };
 

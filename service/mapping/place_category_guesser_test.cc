@@ -32,6 +32,7 @@ TEST(PlaceCategoryGuesser, ALongNarrowPlaceIsACorridorUnlessItsObjectsSayOtherwi
   EXPECT_EQ(g.Guess(PlaceWith({{"potted plant", 1}}, 12.0, 2.0)), "corridor");
   EXPECT_EQ(g.Guess(PlaceWith({{"refrigerator", 1}, {"microwave", 1}}, 12.0, 2.0)), "kitchen");
   EXPECT_EQ(g.Guess(PlaceWith({}, 6.0, 1.0)), "") << "too short for a corridor, no objects";
+  EXPECT_EQ(g.Guess(PlaceWith({{"cup", 2}, {"bowl", 1}}, 20.0, 12.0)), "corridor") << "a network spans 20 m";
 }
 
 TEST(PlaceCategoryGuesser, TooLittleEvidenceIsNoGuess) {
@@ -40,10 +41,19 @@ TEST(PlaceCategoryGuesser, TooLittleEvidenceIsNoGuess) {
   EXPECT_EQ(g.Guess(PlaceWith({{"chair", 1}})), "") << "one chair is no meeting room";
 }
 
+TEST(PlaceCategoryGuesser, OneClassAloneIsNoCategory) {
+  PlaceCategoryGuesser g;
+  // A single refrigerator may be a false detection or one seen through the door.
+  EXPECT_EQ(g.Guess(PlaceWith({{"refrigerator", 1}})), "");
+  PlaceCategoryOptions o;
+  o.min_cue_classes = 1;
+  EXPECT_EQ(PlaceCategoryGuesser(o).Guess(PlaceWith({{"refrigerator", 1}})), "kitchen");
+}
+
 TEST(PlaceCategoryGuesser, ManyOfOneClassCountOnlyUpToTheCap) {
   PlaceCategoryGuesser g;
-  // Twenty chairs weigh no more than three: a washroom's toilet still wins.
-  EXPECT_EQ(g.Guess(PlaceWith({{"chair", 20}, {"toilet", 1}})), "washroom");
+  // Twenty chairs weigh no more than three: a washroom's toilet and sink still win.
+  EXPECT_EQ(g.Guess(PlaceWith({{"chair", 20}, {"toilet", 1}, {"sink", 1}})), "washroom");
 }
 
 TEST(PlaceCategoryOptions, ValidateNamesTheBrokenRule) {

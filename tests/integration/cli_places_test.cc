@@ -74,6 +74,20 @@ class CliPlaces : public ::testing::Test {
       last = now;
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
+    auto places = daemon_->CliJson({"places", "--map", kMap});
+    ASSERT_TRUE(places);
+    places_ = new JsonValue((*places)["places"]);
+    ASSERT_GE(places_->size(), 1u) << "the daemon made no places";
+    keyframes_ = new std::vector<ListedKeyframe>;
+    for (const std::string robot : {"robot-1", "robot-2"}) {
+      auto listed = daemon_->CliJson({"keyframes", "--map", kMap, "--robot", robot, "--tail", "4096"});
+      ASSERT_TRUE(listed);
+      for (const JsonValue& k : (*listed)["keyframes"].array()) {
+        keyframes_->push_back({robot, k["place_id"].number(), k["x"].number(), k["y"].number()});
+      }
+    }
+    ASSERT_GT(keyframes_->size(), 20u);
+    ready_ = true;
   }
   static void TearDownTestSuite() {
     const bool failed = ::testing::UnitTest::GetInstance()->failed_test_count() > 0;
@@ -82,21 +96,11 @@ class CliPlaces : public ::testing::Test {
     daemon_ = nullptr;
     if (!failed) RemoveTree(dir_->string());
     delete dir_;
+    delete places_;
+    delete keyframes_;
   }
   void SetUp() override {
-    if (daemon_ == nullptr || ::testing::Test::HasFatalFailure()) GTEST_SKIP() << "suite set-up failed";
-    auto places = daemon_->CliJson({"places", "--map", kMap});
-    ASSERT_TRUE(places);
-    places_ = (*places)["places"];
-    ASSERT_GE(places_.size(), 1u) << "the daemon made no places";
-    for (const std::string robot : {"robot-1", "robot-2"}) {
-      auto listed = daemon_->CliJson({"keyframes", "--map", kMap, "--robot", robot, "--tail", "4096"});
-      ASSERT_TRUE(listed);
-      for (const JsonValue& k : (*listed)["keyframes"].array()) {
-        keyframes_.push_back({robot, k["place_id"].number(), k["x"].number(), k["y"].number()});
-      }
-    }
-    ASSERT_GT(keyframes_.size(), 20u);
+    if (!ready_) GTEST_SKIP() << "the suite's set-up failed (reported above)";
   }
 
   // A file in the suite's folder.
@@ -104,22 +108,26 @@ class CliPlaces : public ::testing::Test {
 
   static fs::path* dir_;
   static DaemonProcess* daemon_;
-  JsonValue places_;                  // `places --json`: the live places
-  std::vector<ListedKeyframe> keyframes_;  // `keyframes --json` of both robots
+  static JsonValue* places_;                    // `places --json`: the live places
+  static std::vector<ListedKeyframe>* keyframes_;  // `keyframes --json` of both robots
+  static bool ready_;                           // the set-up ran to its end
 };
 
 fs::path* CliPlaces::dir_ = nullptr;
 DaemonProcess* CliPlaces::daemon_ = nullptr;
+JsonValue* CliPlaces::places_ = nullptr;
+std::vector<ListedKeyframe>* CliPlaces::keyframes_ = nullptr;
+bool CliPlaces::ready_ = false;
 
 TEST_F(CliPlaces, PlacesListEachLivePlaceOnceWithTheRobotsAndKeyframesThatMadeIt) {
   std::map<double, std::set<std::string>> robots_of;
   std::map<double, int> keyframes_of;
-  for (const ListedKeyframe& k : keyframes_) {
+  for (const ListedKeyframe& k : *keyframes_) {
     robots_of[k.place].insert(k.robot);
     ++keyframes_of[k.place];
   }
   std::set<double> ids;
-  for (const JsonValue& p : places_.array()) {
+  for (const JsonValue& p : places_->array()) {
     const double id = p["place_id"].number();
     EXPECT_TRUE(ids.insert(id).second) << "place " << id << " listed twice";
     EXPECT_EQ(p["merged_into"].number(), 0) << "a merged place without --all";
@@ -138,9 +146,9 @@ TEST_F(CliPlaces, PlacesListEachLivePlaceOnceWithTheRobotsAndKeyframesThatMadeIt
 
 TEST_F(CliPlaces, PlaceShowsWhatPlacesListsWithSymmetricNeighbours) {
   std::set<double> ids;
-  for (const JsonValue& p : places_.array()) ids.insert(p["place_id"].number());
+  for (const JsonValue& p : places_->array()) ids.insert(p["place_id"].number());
   bool any_objects = false;
-  for (const JsonValue& listed : places_.array()) {
+  for (const JsonValue& listed : places_->array()) {
     const std::string id = std::to_string(static_cast<uint64_t>(listed["place_id"].number()));
     auto shown = daemon_->CliJson({"place", id, "--map", kMap});
     ASSERT_TRUE(shown);
@@ -178,7 +186,7 @@ TEST_F(CliPlaces, PlacesTableHasARowPerPlaceWithItsTopObjects) {
   const RunResult table = daemon_->Cli({"places", "--map", kMap});
   ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_EQ(table.out.rfind("PLACE", 0), 0u) << table.out;
-  for (const JsonValue& p : places_.array()) {
+  for (const JsonValue& p : places_->array()) {
     std::string row_start = std::to_string(static_cast<uint64_t>(p["place_id"].number()));
     bool found = false;
     std::istringstream lines(table.out);
@@ -248,9 +256,9 @@ TEST_F(CliPlaces, RenderDrawsThePlacesOverTheFloorPlan) {
   EXPECT_EQ(image.cols, 160 * 2);  // the plan, 2 pixels per plan pixel by default
   EXPECT_EQ(image.rows, 80 * 2);
   int coloured = 0, placed = 0;
-  const auto colours = PlaceColours(image, keyframes_, 0.0, 0.0, 0.05, 2, &coloured, &placed);
+  const auto colours = PlaceColours(image, *keyframes_, 0.0, 0.0, 0.05, 2, &coloured, &placed);
   EXPECT_GT(coloured, placed / 2) << "most placed keyframes are drawn as coloured dots";
-  EXPECT_GE(colours.size(), std::min<size_t>(places_.size(), 2));
+  EXPECT_GE(colours.size(), std::min<size_t>(places_->size(), 2));
   EXPECT_LT(PixelAt(image, 4.0, 0.5, 0.0, 0.0, 0.05, 2)[0], 80);  // the plan's wall is drawn
 }
 
@@ -260,10 +268,10 @@ TEST_F(CliPlaces, RenderWithoutAPlanSpansTheKeyframes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto json = JsonValue::Parse(r.out);
   ASSERT_TRUE(json) << r.out;
-  EXPECT_EQ((*json)["keyframes"].number(), static_cast<double>(keyframes_.size()));
-  EXPECT_EQ((*json)["places"].number(), static_cast<double>(places_.size()));
+  EXPECT_EQ((*json)["keyframes"].number(), static_cast<double>(keyframes_->size()));
+  EXPECT_EQ((*json)["places"].number(), static_cast<double>(places_->size()));
   double min_x = 1e9, min_y = 1e9, max_x = -1e9, max_y = -1e9;
-  for (const ListedKeyframe& k : keyframes_) {
+  for (const ListedKeyframe& k : *keyframes_) {
     min_x = std::min(min_x, k.x), max_x = std::max(max_x, k.x);
     min_y = std::min(min_y, k.y), max_y = std::max(max_y, k.y);
   }
@@ -273,9 +281,9 @@ TEST_F(CliPlaces, RenderWithoutAPlanSpansTheKeyframes) {
   EXPECT_NEAR(image.cols, (max_x - min_x + 4.0) / 0.1 * 2, 4.0);
   EXPECT_NEAR(image.rows, (max_y - min_y + 4.0) / 0.1 * 2, 4.0);
   int coloured = 0, placed = 0;
-  const auto colours = PlaceColours(image, keyframes_, min_x - 2.0, min_y - 2.0, 0.1, 2, &coloured, &placed);
+  const auto colours = PlaceColours(image, *keyframes_, min_x - 2.0, min_y - 2.0, 0.1, 2, &coloured, &placed);
   EXPECT_GT(coloured, placed / 2);
-  EXPECT_GE(colours.size(), std::min<size_t>(places_.size(), 2));
+  EXPECT_GE(colours.size(), std::min<size_t>(places_->size(), 2));
 }
 
 TEST_F(CliPlaces, RenderErrorsSayWhatIsWrongAndWriteNothing) {

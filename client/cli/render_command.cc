@@ -65,7 +65,7 @@ class RenderCommand : public CommandInterface {
  public:
   std::string name() const override { return "render"; }
   std::string synopsis() const override {
-    return "render --map M --png OUT [--floorplan PLAN.png] [--resolution M] [--scale N]";
+    return "render --map M --png OUT [--floorplan PLAN.png]";
   }
   std::string summary() const override { return "draw the live map into a PNG, over its floor plan if given"; }
   void DefineFlags(Flags* flags) const override {

@@ -3,6 +3,7 @@
 #ifndef PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_
 #define PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -32,12 +33,33 @@ struct CommittedBatch {
   size_t samples = 0;                 // every queued item the batch committed
 };
 
+// A place as the store keeps it: its row and object counts, not its keyframe list (each keyframe
+// row names its place), so storing a place costs the same however many keyframes it holds.
+struct StoredPlace {
+  uint64_t id = 0;
+  uint64_t merged_into = 0;  // 0 while live
+  std::string category;      // "" when unknown
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  Eigen::AlignedBox2d extent;
+  uint64_t keyframe_count = 0;
+  std::array<uint32_t, core::kObjectClassCount> object_counts{};
+
+  static StoredPlace Of(const core::Place& place) {
+    return {place.id,       place.merged_into,      place.category, place.centroid,
+            place.extent,   place.keyframes.size(), place.object_counts};
+  }
+};
+
 // What a mapping step changed in one map's place layer: the full state of every changed place
 // and edge (upserted) and the keyframes whose place changed.
 struct PlaceGraphUpdate {
   std::string map_id;
-  std::vector<core::Place> places;
+  // A rebuilt layer: the map's places, edges and keyframe places are cleared before this update
+  // is written, so nothing of an earlier segmentation outlives it.
+  bool replaces_layer = false;
+  std::vector<StoredPlace> places;
   std::vector<core::PlaceEdge> edges;
+  std::vector<uint64_t> removed_edges;  // edge ids gone (a merge made them loops or twins)
   std::vector<std::pair<core::KeyframeRef, uint64_t>> keyframe_places;  // keyframe -> place id
 };
 

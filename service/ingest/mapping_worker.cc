@@ -52,6 +52,7 @@ Status MappingWorker::Rebuild() {
   // The rebuilt layer replaces what the file held: every place, edge and keyframe place.
   storage::PlaceGraphUpdate update;
   update.map_id = map_id_;
+  update.replaces_layer = true;
   for (const auto& [id, place] : segmenter_->places()) update.places.push_back(Categorized(place));
   for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(edge);
   for (const core::Keyframe& k : *keyframes) {
@@ -66,9 +67,10 @@ Status MappingWorker::Rebuild() {
   return Status::Ok();
 }
 
-core::Place MappingWorker::Categorized(core::Place place) const {
-  if (place.category.empty()) place.category = categories_.Guess(place);
-  return place;
+storage::StoredPlace MappingWorker::Categorized(const core::Place& place) const {
+  storage::StoredPlace stored = storage::StoredPlace::Of(place);
+  if (stored.category.empty()) stored.category = categories_.Guess(place);
+  return stored;
 }
 
 void MappingWorker::Start() {
@@ -168,6 +170,7 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
         break;
       case Kind::kEdgeCreated: edges[c.id] = core::EventKind::kCreated; break;
       case Kind::kEdgeUpdated: edges.try_emplace(c.id, core::EventKind::kUpdated); break;
+      case Kind::kEdgeRemoved: edges[c.id] = core::EventKind::kRemoved; break;
       case Kind::kKeyframeAssigned: moved.insert(c.keyframe); break;
     }
   }
@@ -181,7 +184,11 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
     if (kind == core::EventKind::kMerged) moved.insert(it->second.keyframes.begin(), it->second.keyframes.end());
   }
   for (const auto& [id, kind] : edges) {
-    if (auto it = segmenter_->edges().find(id); it != segmenter_->edges().end()) update.edges.push_back(it->second);
+    if (kind == core::EventKind::kRemoved) {
+      update.removed_edges.push_back(id);
+    } else if (auto it = segmenter_->edges().find(id); it != segmenter_->edges().end()) {
+      update.edges.push_back(it->second);
+    }
   }
   for (const core::KeyframeRef& k : moved) {
     if (auto place = segmenter_->PlaceOf(k)) update.keyframe_places.emplace_back(k, *place);

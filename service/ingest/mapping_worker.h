@@ -49,7 +49,7 @@ class MappingWorker {
  private:
   void Run();
   // `place` as it is stored: with its category guess.
-  core::Place Categorized(core::Place place) const;
+  storage::StoredPlace Categorized(const core::Place& place) const;
   // Applies samples to the segmenter; returns the changes they caused.
   std::vector<core::PlaceChange> Apply(std::vector<MappingSample>& samples);
   // Stores the state of everything `changes` touched and publishes one event per entity.

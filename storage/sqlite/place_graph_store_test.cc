@@ -7,7 +7,7 @@
 namespace placegraph::storage::sqlite {
 namespace {
 
-core::Place MakePlace(uint64_t id, double x) {
+StoredPlace MakePlace(uint64_t id, double x) {
   core::Place p;
   p.id = id;
   p.centroid = Eigen::Vector2d(x, 1.0);
@@ -16,7 +16,7 @@ core::Place MakePlace(uint64_t id, double x) {
   p.keyframes = {{"r1", id}};
   p.object_counts[56] = 3;  // chairs
   p.object_counts[62] = 1;  // a tv
-  return p;
+  return StoredPlace::Of(p);
 }
 
 TEST_F(SqliteMapStoreTest, PlacesEdgesAndKeyframePlacesComeBack) {
@@ -65,6 +65,53 @@ TEST_F(SqliteMapStoreTest, MergedPlaceKeepsItsIdAndNamesItsSurvivor) {
   EXPECT_EQ((*places)[1].merged_into_id, 1u);
   EXPECT_TRUE((*places)[1].objects.empty());
   EXPECT_EQ((*store->ListMaps())[0].places, 1u);  // live places only
+}
+
+TEST_F(SqliteMapStoreTest, ARemovedEdgeIsNoLongerANeighbour) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.places = {MakePlace(1, 0.0), MakePlace(2, 5.0), MakePlace(3, 9.0)};
+  update.edges = {core::PlaceEdge{7, 1, 2, core::EdgeKind::kTraversed, 5.0, 1, false},
+                  core::PlaceEdge{8, 2, 3, core::EdgeKind::kTraversed, 4.0, 1, false}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  PlaceGraphUpdate removal;
+  removal.map_id = "lab";
+  removal.removed_edges = {7};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(removal).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto places = store->ListPlaces("lab");
+  ASSERT_TRUE(places.ok());
+  EXPECT_TRUE((*places)[0].neighbours.empty());
+  EXPECT_EQ((*places)[1].neighbours, std::vector<uint64_t>{3});
+}
+
+TEST_F(SqliteMapStoreTest, AReplacingUpdateLeavesNothingOfTheEarlierLayer) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 2)).ok());
+  PlaceGraphUpdate before;
+  before.map_id = "lab";
+  before.places = {MakePlace(1, 0.0), MakePlace(2, 5.0)};
+  before.edges = {core::PlaceEdge{7, 1, 2, core::EdgeKind::kTraversed, 5.0, 1, false}};
+  before.keyframe_places = {{{"r1", 1}, 1}, {{"r1", 2}, 2}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(before).ok());
+  // A rebuild that made one place of both keyframes.
+  PlaceGraphUpdate rebuilt;
+  rebuilt.map_id = "lab";
+  rebuilt.replaces_layer = true;
+  rebuilt.places = {MakePlace(1, 2.5)};
+  rebuilt.keyframe_places = {{{"r1", 1}, 1}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(rebuilt).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto places = store->ListPlaces("lab");
+  ASSERT_TRUE(places.ok());
+  ASSERT_EQ(places->size(), 1u);
+  EXPECT_TRUE((*places)[0].neighbours.empty());
+  auto tail = store->TailKeyframes("lab", "r1", 10);
+  ASSERT_TRUE(tail.ok());
+  EXPECT_EQ((*tail)[0].place_id, 1u);
+  EXPECT_EQ((*tail)[1].place_id, 0u) << "keyframe 2 has no place in the rebuilt layer";
 }
 
 TEST_F(SqliteMapStoreTest, PlacesOfAnUnknownMapAreNotFound) {

@@ -42,6 +42,11 @@ Status PlaceGraphWriter::Prepare() {
        "traversals = excluded.traversals, blocked = excluded.blocked"},
       {&set_keyframe_place_,
        "UPDATE keyframes SET place_id = ?1 WHERE map_id = ?2 AND robot_id = ?3 AND keyframe_id = ?4"},
+      {&delete_edge_, "DELETE FROM edges WHERE map_id = ?1 AND edge_id = ?2"},
+      // Junction edges are not the segmenter's: a rebuilt place layer leaves them.
+      {&clear_place_edges_, "DELETE FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' AND to_kind = 'PLACE'"},
+      {&clear_places_, "DELETE FROM places WHERE map_id = ?1"},  // cascades to place_semantics
+      {&clear_keyframe_places_, "UPDATE keyframes SET place_id = NULL WHERE map_id = ?1 AND place_id IS NOT NULL"},
   };
   for (const auto& [statement, sql] : statements) {
     Result<Statement> prepared = db_->Prepare(sql);
@@ -52,11 +57,19 @@ Status PlaceGraphWriter::Prepare() {
 }
 
 Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {
-  for (const core::Place& place : update.places) {
+  if (update.replaces_layer) {
+    for (Statement* clear : {&clear_place_edges_, &clear_places_, &clear_keyframe_places_}) {
+      if (Status s = clear->BindText(1, update.map_id).Run(); !s.ok()) return s;
+    }
+  }
+  for (const StoredPlace& place : update.places) {
     if (Status s = WritePlace(update.map_id, place, now_ns); !s.ok()) return s;
   }
   for (const core::PlaceEdge& edge : update.edges) {
     if (Status s = WriteEdge(update.map_id, edge); !s.ok()) return s;
+  }
+  for (uint64_t edge_id : update.removed_edges) {
+    if (Status s = delete_edge_.BindText(1, update.map_id).BindUint64(2, edge_id).Run(); !s.ok()) return s;
   }
   for (const auto& [keyframe, place_id] : update.keyframe_places) {
     Status s = set_keyframe_place_.BindUint64(1, place_id)
@@ -69,7 +82,7 @@ Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {
   return Status::Ok();
 }
 
-Status PlaceGraphWriter::WritePlace(const std::string& map_id, const core::Place& place,
+Status PlaceGraphWriter::WritePlace(const std::string& map_id, const StoredPlace& place,
                                     int64_t now_ns) {
   const bool has_extent = !place.extent.isEmpty();
   upsert_place_.BindText(1, map_id)
@@ -81,7 +94,7 @@ Status PlaceGraphWriter::WritePlace(const std::string& map_id, const core::Place
       .BindDouble(7, has_extent ? place.extent.min().y() : place.centroid.y())
       .BindDouble(8, has_extent ? place.extent.max().x() : place.centroid.x())
       .BindDouble(9, has_extent ? place.extent.max().y() : place.centroid.y())
-      .BindInt64(10, static_cast<int64_t>(place.keyframes.size()));
+      .BindInt64(10, static_cast<int64_t>(place.keyframe_count));
   if (place.merged_into == 0) {
     upsert_place_.BindNull(11);
   } else {

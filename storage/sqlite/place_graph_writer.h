@@ -15,17 +15,19 @@ class PlaceGraphWriter {
  public:
   static Result<std::unique_ptr<PlaceGraphWriter>> Create(Database* db);
 
-  // The map must exist (the caller checks). Upserts; a repeat of the same update is a no-op.
+  // The map must exist (the caller checks). Upserts (after clearing the map's layer when the
+  // update replaces it); a repeat of the same update is a no-op.
   Status Write(const PlaceGraphUpdate& update, int64_t now_ns);
 
  private:
   explicit PlaceGraphWriter(Database* db) : db_(db) {}
   Status Prepare();
-  Status WritePlace(const std::string& map_id, const core::Place& place, int64_t now_ns);
+  Status WritePlace(const std::string& map_id, const StoredPlace& place, int64_t now_ns);
   Status WriteEdge(const std::string& map_id, const core::PlaceEdge& edge);
 
   Database* db_;
   Statement upsert_place_, clear_semantics_, insert_semantics_, upsert_edge_, set_keyframe_place_;
+  Statement delete_edge_, clear_place_edges_, clear_places_, clear_keyframe_places_;
 };
 
 }  // namespace placegraph::storage::sqlite

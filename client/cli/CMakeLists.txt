@@ -14,7 +14,6 @@ placegraph_library(placegraph_cli_commands
     command_runner.cc
     keyframes_command.cc
     map_create_command.cc
-    map_layer_query.cc
     maps_command.cc
     place_command.cc
     place_format.cc

@@ -14,7 +14,7 @@
 
 #include "client/cli/command_interface.h"
 #include "client/cli/json_writer.h"
-#include "client/cli/map_layer_query.h"
+#include "client/map_layer_query.h"
 #include "client/render/live_layer.h"
 #include "client/render/place_render.h"
 #include "client/render/plain_canvas.h"

@@ -2,8 +2,11 @@
 placegraph_library(placegraph_core
   SOURCES
     coco_classes.cc
+    listed_place_layer.cc
     log.cc
     pose.cc
     service_messages.cc
     status.cc
   PUBLIC_LIBS Eigen3::Eigen)
+
+placegraph_add_test(placegraph_core_test SOURCES listed_place_layer_test.cc LIBS placegraph_core LABELS unit)

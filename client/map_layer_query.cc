@@ -1,6 +1,6 @@
-#include "client/cli/map_layer_query.h"
+#include "client/map_layer_query.h"
 
-namespace placegraph::cli {
+namespace placegraph {
 namespace {
 
 constexpr uint32_t kMaxListed = 4096;  // sequence<KeyframeInfo, 4096> in the IDL
@@ -34,4 +34,4 @@ Result<core::MapQueryReply> QueryMapLayer(Client& client, const std::string& map
   return layer;
 }
 
-}  // namespace placegraph::cli
+}  // namespace placegraph

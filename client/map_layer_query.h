@@ -1,7 +1,7 @@
 // Reads one map's keyframes (every robot's) and places from placegraphd with several map queries,
-// so a command can show the whole place layer. `placegraph render` calls it.
-#ifndef PLACEGRAPH_CLIENT_CLI_MAP_LAYER_QUERY_H_
-#define PLACEGRAPH_CLIENT_CLI_MAP_LAYER_QUERY_H_
+// so a tool can show or score the whole place layer. `placegraph render` and placegraph-eval call it.
+#ifndef PLACEGRAPH_CLIENT_MAP_LAYER_QUERY_H_
+#define PLACEGRAPH_CLIENT_MAP_LAYER_QUERY_H_
 
 #include <string>
 
@@ -9,7 +9,7 @@
 #include "service/core/queries.h"
 #include "service/core/status.h"
 
-namespace placegraph::cli {
+namespace placegraph {
 
 // One reply holding `map_id`'s places (LIST_PLACES, merged ones included) and the keyframes of
 // every robot the daemon's status lists for the map (LIST_KEYFRAMES each), robot by robot in id
@@ -18,6 +18,6 @@ namespace placegraph::cli {
 // than one list reply carries (the IDL bound, 4096).
 Result<core::MapQueryReply> QueryMapLayer(Client& client, const std::string& map_id);
 
-}  // namespace placegraph::cli
+}  // namespace placegraph
 
-#endif  // PLACEGRAPH_CLIENT_CLI_MAP_LAYER_QUERY_H_
+#endif  // PLACEGRAPH_CLIENT_MAP_LAYER_QUERY_H_

@@ -126,7 +126,9 @@ TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
     ASSERT_TRUE(client.ok()) << client.status().ToString();
     ASSERT_TRUE((*client)->CreateMap(run.map_id).ok());
     for (const RunSample& s : run.samples) {
-      if (const core::Keyframe* k = KeyframeOf(s)) ASSERT_TRUE((*client)->PublishKeyframe(*k).ok());
+      if (const core::Keyframe* k = KeyframeOf(s)) {
+        ASSERT_TRUE((*client)->PublishKeyframe(*k).ok());
+      }
     }
     ASSERT_TRUE((*client)->WaitForAcks(std::chrono::seconds(60)).ok());
   }

@@ -29,11 +29,17 @@ class LogMessage {
   std::ostringstream stream_;
 };
 
+// Turns the streamed message into void, so PG_LOG is one expression: safe after an `if` without
+// braces (no dangling else), and nothing is formatted below the log level.
+struct LogVoidify {
+  void operator&(std::ostream&) {}
+};
+
 }  // namespace placegraph
 
-#define PG_LOG(level)                                                        \
-  if (::placegraph::LogLevel::level < ::placegraph::GetLogLevel()) {        \
-  } else                                                                     \
-    ::placegraph::LogMessage(::placegraph::LogLevel::level).stream()
+#define PG_LOG(level)                                                    \
+  (::placegraph::LogLevel::level < ::placegraph::GetLogLevel())          \
+      ? (void)0                                                          \
+      : ::placegraph::LogVoidify() & ::placegraph::LogMessage(::placegraph::LogLevel::level).stream()
 
 #endif  // PLACEGRAPH_SERVICE_CORE_LOG_H_

@@ -91,7 +91,9 @@ class CliPlaces : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     const bool failed = ::testing::UnitTest::GetInstance()->failed_test_count() > 0;
-    if (daemon_) EXPECT_EQ(daemon_->Stop(), 0) << daemon_->Log();
+    if (daemon_) {
+      EXPECT_EQ(daemon_->Stop(), 0) << daemon_->Log();
+    }
     delete daemon_;
     daemon_ = nullptr;
     if (!failed) RemoveTree(dir_->string());
@@ -140,7 +142,9 @@ TEST_F(CliPlaces, PlacesListEachLivePlaceOnceWithTheRobotsAndKeyframesThatMadeIt
   std::set<double> all_ids;
   for (const JsonValue& p : (*all)["places"].array()) all_ids.insert(p["place_id"].number());
   for (const auto& [id, n] : keyframes_of) {
-    if (id != 0) EXPECT_TRUE(all_ids.count(id)) << n << " keyframes in unlisted place " << id;
+    if (id != 0) {
+      EXPECT_TRUE(all_ids.count(id)) << n << " keyframes in unlisted place " << id;
+    }
   }
 }
 

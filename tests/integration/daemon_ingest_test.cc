@@ -93,7 +93,9 @@ TEST_F(DaemonIngestTest, ThreeRobotsHaveEveryKeyframeStoredExactlyOnce) {
       for (uint64_t k = 1; k <= kKeyframes; ++k) {
         EXPECT_TRUE(robots[r]->PublishKeyframe(MakeKeyframe("floor-1", id, k)).ok());
         // A robot that re-sends (it restarted, or its SLAM re-emitted) must not be stored twice.
-        if (k % 4 == 0) EXPECT_TRUE(robots[r]->PublishKeyframe(MakeKeyframe("floor-1", id, k)).ok());
+        if (k % 4 == 0) {
+          EXPECT_TRUE(robots[r]->PublishKeyframe(MakeKeyframe("floor-1", id, k)).ok());
+        }
       }
     });
   }

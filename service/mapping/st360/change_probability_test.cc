@@ -14,6 +14,7 @@ ClassCounts Counts(std::initializer_list<std::pair<uint16_t, uint32_t>> entries)
 // Eq. 6 as the paper writes it: both cues weighed 1/2 (the defaults depart from it, DEPARTURES.md).
 ChangeOptions Paper() {
   ChangeOptions o;
+  o.change_threshold = 0.5;
   o.covisibility_weight = 0.5;
   o.object_role = ChangeOptions::ObjectRole::kWeighted;
   o.one_empty_is_change = true;

@@ -80,13 +80,27 @@ std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const P
       if (options_.protect_dead_ends && ((degree <= 1 && other_degree > 2) || (other_degree <= 1 && degree > 2))) {
         continue;
       }
-      const PlaceAffinity::Stat s = affinity.Between(place, other);
-      if (s.pairs >= static_cast<uint32_t>(options_.affinity_min_pairs) && s.mean() >= options_.affinity_threshold) {
+      if (AffinityMerges(affinity, place, other, degree, other_degree)) {
         return SmallerIntoLarger(place, other, graph, Rule::kAlike);
       }
     }
   }
   return std::nullopt;
+}
+
+bool GlobalMerger::AffinityMerges(const PlaceAffinity& affinity, uint64_t a, uint64_t b, size_t degree_a,
+                                  size_t degree_b) const {
+  const PlaceAffinity::Stat between = affinity.Between(a, b);
+  if (between.pairs < static_cast<uint32_t>(options_.affinity_min_pairs)) return false;
+  const size_t hub = static_cast<size_t>(options_.hub_min_neighbours);
+  const bool hubs = options_.hub_affinity_threshold > 0.0 && degree_a >= hub && degree_b >= hub;
+  if (between.mean() < (hubs ? options_.hub_affinity_threshold : options_.affinity_threshold)) return false;
+  // A place with no pairs inside counts as fully coherent: only the other one's coherence binds.
+  const auto coherence = [&](uint64_t p) {
+    const PlaceAffinity::Stat within = affinity.Within(p);
+    return within.pairs == 0 ? 1.0 : within.mean();
+  };
+  return between.mean() >= options_.min_affinity_to_within * std::min(coherence(a), coherence(b));
 }
 
 GlobalMerger::Merge GlobalMerger::SmallerIntoLarger(uint64_t a, uint64_t b, const PlaceGraphBuilder& graph,

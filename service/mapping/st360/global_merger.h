@@ -44,7 +44,8 @@ class GlobalMerger {
   // surrounding place whose centroid is closer than min_centroid_distance_m (and, with
   // require_same_scene, that it resembles): the smaller into the larger (ties: younger into older).
   // Places for which `occupied` is true (a robot is in them) are left alone.
-  // Last, with affinity_threshold > 0: a place whose affinity with this one passes merges too.
+  // Last, with affinity_threshold > 0: a place whose affinity with this one passes merges too
+  // (hub_affinity_threshold between two hubs; at least min_affinity_to_within of their coherence).
   std::optional<Merge> Examine(uint64_t place, const PlaceGraphBuilder& graph, const PlaceExtentIndex& index,
                                const KeyframeStore& store, const PlaceAffinity& affinity,
                                const std::function<bool(uint64_t)>& occupied) const;
@@ -63,6 +64,8 @@ class GlobalMerger {
   std::map<uint64_t, Neighbour> Surrounding(uint64_t place, const PlaceGraphBuilder& graph,
                                             const PlaceExtentIndex& index, const KeyframeStore& store) const;
   bool Resembles(const Neighbour& n) const;
+  // The affinity rule (departure §8) for places `a` and `b` with these numbers of neighbours.
+  bool AffinityMerges(const PlaceAffinity& affinity, uint64_t a, uint64_t b, size_t degree_a, size_t degree_b) const;
   static Merge SmallerIntoLarger(uint64_t a, uint64_t b, const PlaceGraphBuilder& graph, Rule rule);
 
   GlobalMergeOptions options_;

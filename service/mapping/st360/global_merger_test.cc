@@ -31,6 +31,17 @@ class GlobalMergerTest : public ::testing::Test {
     return p;
   }
 
+  // `n` close keyframe pairs of places `a` and `b` (a == b: inside one place) sharing `r_co`.
+  void Pairs(uint64_t a, uint64_t b, int n, double r_co) {
+    for (int i = 0; i < n; ++i) affinity_.Observe(a, b, r_co);
+  }
+  // A hub: `place` with an edge to each of `count` rooms of their own walls, starting at x0.
+  void Doors(uint64_t place, double x0, int count) {
+    for (int i = 0; i < count; ++i) {
+      graph_.Traverse(place, Room(x0 + 10.0 * i, Walls(500 + 100 * static_cast<uint64_t>(x0) + 20 * i, 5)), log_);
+    }
+  }
+
   std::optional<GlobalMerger::Merge> Examine(uint64_t place, const GlobalMergeOptions& o,
                                              std::function<bool(uint64_t)> occupied = [](uint64_t) { return false; }) {
     GlobalMerger merger(o, ChangeOptions{}, 2.0, calibration_);
@@ -133,6 +144,43 @@ TEST_F(GlobalMergerTest, ADeadEndDoesNotDissolveIntoAHub) {
   GlobalMergeOptions o;
   o.protect_dead_ends = false;
   EXPECT_TRUE(Examine(room, o));
+}
+
+TEST_F(GlobalMergerTest, TwoHubsMergeFromTheLowerHubThreshold) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t b = Room(10.0, Walls(1, 20));
+  const uint64_t c = Room(20.0, Walls(1, 20));
+  Doors(a, 30.0, 3);
+  Doors(b, 60.0, 3);
+  Pairs(a, b, 8, 0.45);
+  Pairs(c, b, 8, 0.45);
+  for (uint64_t p : {a, b, c}) Pairs(p, p, 8, 0.5);  // a corridor turns: not much more alike inside
+  const auto m = Examine(a, GlobalMergeOptions{});
+  ASSERT_TRUE(m) << "two corridor pieces with doors off them, split at a corner";
+  EXPECT_EQ(m->rule, GlobalMerger::Rule::kAlike);
+  EXPECT_FALSE(Examine(c, GlobalMergeOptions{})) << "c has no neighbours: not a hub, 0.45 < 0.55";
+  GlobalMergeOptions o;
+  o.hub_affinity_threshold = 0.0;
+  EXPECT_FALSE(Examine(a, o)) << "off: affinity_threshold for hubs too";
+  o.hub_affinity_threshold = 0.4;
+  o.hub_min_neighbours = 4;
+  EXPECT_FALSE(Examine(a, o)) << "three neighbours make no hub of four";
+}
+
+TEST_F(GlobalMergerTest, APlaceAlikeWhereTheyMeetButMoreSoInsideStays) {
+  const uint64_t room = Room(0.0, Walls(1, 20));
+  const uint64_t corridor = Room(10.0, Walls(1, 20));
+  Pairs(room, corridor, 8, 0.6);
+  Pairs(room, room, 8, 0.95);
+  GlobalMergeOptions o;
+  o.protect_dead_ends = false;
+  EXPECT_FALSE(Examine(room, o)) << "0.6 < 0.7 x 0.95: a room seen through a wide opening";
+  EXPECT_FALSE(Examine(corridor, o)) << "the rule is symmetric";
+  o.min_affinity_to_within = 0.0;
+  EXPECT_TRUE(Examine(room, o)) << "off";
+  o.min_affinity_to_within = 0.7;
+  Pairs(room, room, 24, 0.6);  // within: (8 x 0.95 + 24 x 0.6) / 32 = 0.69
+  EXPECT_TRUE(Examine(room, o)) << "as alike across as 0.7 of inside: one place";
 }
 
 TEST_F(GlobalMergerTest, RunMergesEveryChangedPlaceUntilNoneIsLeft) {

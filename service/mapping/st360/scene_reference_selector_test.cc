@@ -7,8 +7,15 @@ namespace {
 
 Eigen::Vector2d At(double x) { return {x, 0.0}; }
 
+// Algorithm 1 as written: D > 1 m (the defaults depart from it, DEPARTURES.md §10).
+SceneReferenceOptions Algorithm1() {
+  SceneReferenceOptions o;
+  o.min_translation_m = 1.0;
+  return o;
+}
+
 TEST(SceneReferenceSelector, PicksTheNearestKeyframeMoreThanOneMetreAway) {
-  SceneReferenceSelector s{SceneReferenceOptions{}};
+  SceneReferenceSelector s{Algorithm1()};
   s.Add(0, At(0.0), /*leads_place=*/true);
   s.Add(1, At(0.5), false);
   s.Add(2, At(1.0), false);
@@ -18,7 +25,7 @@ TEST(SceneReferenceSelector, PicksTheNearestKeyframeMoreThanOneMetreAway) {
 }
 
 TEST(SceneReferenceSelector, PrefersTheNewestOfEquallyNearKeyframes) {
-  SceneReferenceSelector s{SceneReferenceOptions{}};
+  SceneReferenceSelector s{Algorithm1()};
   s.Add(0, At(0.0), true);
   s.Add(1, At(4.0), false);
   s.Add(2, At(0.0), false);  // back where it started
@@ -29,7 +36,7 @@ TEST(SceneReferenceSelector, AvoidsTheTrapOfFig3) {
   // Keyframes 0..3 in place A, keyframe 4 (x = 2.0) started place B. At x = 2.5 the distance rule
   // alone picks keyframe 2 (1.5 m, in A): comparing with it would start a third place. Lines 7-10
   // move the reference to B's first keyframe.
-  SceneReferenceSelector s{SceneReferenceOptions{}};
+  SceneReferenceSelector s{Algorithm1()};
   s.Add(0, At(0.0), true);
   s.Add(1, At(0.5), false);
   s.Add(2, At(1.0), false);
@@ -44,19 +51,19 @@ TEST(SceneReferenceSelector, AvoidsTheTrapOfFig3) {
 }
 
 TEST(SceneReferenceSelector, FallsBackToTheNewestPlaceStartWhenNothingIsFarEnough) {
-  SceneReferenceSelector s{SceneReferenceOptions{}};
+  SceneReferenceSelector s{Algorithm1()};
   s.Add(0, At(0.0), true);
   s.Add(1, At(0.2), false);  // turning in place
   EXPECT_EQ(s.Select(At(0.3)), 0u);
 }
 
 TEST(SceneReferenceSelector, NothingRememberedGivesNothing) {
-  SceneReferenceSelector s{SceneReferenceOptions{}};
+  SceneReferenceSelector s{Algorithm1()};
   EXPECT_FALSE(s.Select(At(0.0)));
 }
 
 TEST(SceneReferenceSelector, IgnoresKeyframesBeyondTheSearchRadius) {
-  SceneReferenceOptions o;
+  SceneReferenceOptions o = Algorithm1();
   o.search_radius_m = 2.0;
   SceneReferenceSelector s{o};
   s.Add(0, At(0.0), true);

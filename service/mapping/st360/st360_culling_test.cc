@@ -112,13 +112,13 @@ TEST(LocalConsistency, OffLeavesTheYoungPlace) {
   EXPECT_EQ(LivePlaces(s), 2u);
 }
 
-// Room A's walls 1..20 with a chair, then a view sharing 13 of 27 landmarks (P_Co = 0.52) with
-// the same chair: a marginal co-visibility change that the object cue vetoes.
+// Room A's walls 1..20 with a chair, then a view sharing 14 of 26 landmarks (P_Co = 0.46) with
+// the same chair: a marginal co-visibility change that the object cue vetoes (0.85 x 0.46 < 0.4).
 size_t PlacesOfAMarginalChange(St360Options options) {
   options.change.max_detection_wait_keyframes = 3;  // decide with the detections
   St360Segmenter s(options);
   for (uint64_t i = 0; i < 8; ++i) {
-    s.AddKeyframe(Kf("r", i + 1, 0.5 * i, 0.0, i < 4 ? Walls(1, 20) : Walls(8, 20)));
+    s.AddKeyframe(Kf("r", i + 1, 0.5 * i, 0.0, i < 4 ? Walls(1, 20) : Walls(7, 20)));
     s.AddDetections(Dets("r", i + 1, {56}));
   }
   return LivePlaces(s);

@@ -87,6 +87,13 @@ Status GlobalMergeOptions::Validate() const {
   }
   if (!(affinity_radius_m > 0.0)) return InvalidArgument("affinity_radius_m must be > 0");
   if (affinity_min_pairs < 1) return InvalidArgument("affinity_min_pairs must be >= 1");
+  if (!(hub_affinity_threshold >= 0.0 && hub_affinity_threshold <= 1.0)) {
+    return InvalidArgument("hub_affinity_threshold must be in [0, 1]");
+  }
+  if (hub_min_neighbours < 1) return InvalidArgument("hub_min_neighbours must be >= 1");
+  if (!(min_affinity_to_within >= 0.0 && min_affinity_to_within <= 1.0)) {
+    return InvalidArgument("min_affinity_to_within must be in [0, 1]");
+  }
   return Status::Ok();
 }
 
@@ -97,6 +104,8 @@ Status LoopClosureMergeOptions::Validate() const {
 
 St360Options St360Options::Paper() {
   St360Options o;
+  o.scene_reference.min_translation_m = 1.0;
+  o.change.change_threshold = 0.5;
   o.change.covisibility_weight = 0.5;
   o.change.object_role = ChangeOptions::ObjectRole::kWeighted;
   o.calibration.enabled = false;
@@ -108,6 +117,8 @@ St360Options St360Options::Paper() {
   o.local_consistency.skip_own_recent = false;
   o.global_merge.require_same_scene = false;
   o.global_merge.affinity_threshold = 0.0;
+  o.global_merge.hub_affinity_threshold = 0.0;
+  o.global_merge.min_affinity_to_within = 0.0;
   o.loop_closure.max_p_change = 1.0;
   return o;
 }

@@ -10,7 +10,9 @@ namespace placegraph::mapping::st360 {
 
 // Algorithm 1 (§III-A).
 struct SceneReferenceOptions {
-  double min_translation_m = 1.0;  // D(KF_t-i, KF_t) > 1: the reference is at least this far away
+  // D(KF_t-i, KF_t) > 1: the reference is at least this far away. Departure §10: 1.5 m; a reference
+  // 1 m back slides along with the robot through a wide opening and never sees the change.
+  double min_translation_m = 1.5;
   // Departure §1: Algorithm 1 scans all past keyframes; we scan the robot's keyframes within this
   // radius (a spatial grid), so the cost does not grow with the map.
   double search_radius_m = 2.5;
@@ -26,7 +28,10 @@ struct ChangeOptions {
   bool use_covisibility = true;  // false: the "w/o co-visibility" ablation, P_change = P_Ob
   bool use_objects = true;       // false: the "w/o object detection" ablation, P_change = P_Co
   double th = 0.5;               // Eq. 5: a class is present when its count exceeds th, in (0, 1)
-  double change_threshold = 0.5;  // Eq. 6: a new place when P_change exceeds it
+  // Eq. 6: a new place when P_change exceeds it. Departure §10: 0.4 (the paper: 0.5); rooms
+  // joined by wide openings share many landmarks, and the affinity merge (§8) takes back the
+  // extra corridor pieces a lower threshold makes.
+  double change_threshold = 0.4;
   float min_confidence = 0.0f;   // detections below this confidence are not counted
   // Departure §3: Eq. 6 weighs both cues 1/2; we use P_change = w P_Co + (1 - w) P_Ob with
   // w = 0.85, and let the object cue only lower P_change below P_Co (kVetoOnly): with a 90° camera
@@ -140,9 +145,19 @@ struct GlobalMergeOptions {
   // A dead end (one neighbour: "a place with only one entrance and exit", a node by the paper's
   // own criteria, §IV-B 2) is never merged by affinity with a place of more than two neighbours.
   bool protect_dead_ends = true;
+  // Two hubs (both with at least hub_min_neighbours neighbours: corridor pieces with doors off
+  // them) merge by affinity from hub_affinity_threshold on: a corridor network split at corners
+  // is one place, and turning a corner shares fewer landmarks than walking a straight stretch.
+  // 0: affinity_threshold for them too.
+  double hub_affinity_threshold = 0.4;
+  int hub_min_neighbours = 3;
+  // Two places merge by affinity only when their pairs share at least this fraction of what the
+  // pairs within the less coherent of the two share: a room seen through a wide opening is alike
+  // where it meets the corridor, but less so than inside itself. 0: off.
+  double min_affinity_to_within = 0.7;
 
-  // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity threshold in
-  // [0, 1], radius > 0, pairs >= 1.
+  // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity thresholds
+  // and the fraction in [0, 1], radius > 0, pairs and hub neighbours >= 1.
   Status Validate() const;
 };
 

@@ -21,6 +21,25 @@ TEST(St360Options, RejectsAReferenceSearchNoWiderThanTheTranslation) {
   EXPECT_NE(o.Validate().message().find("scene_reference: search_radius_m"), std::string::npos);
 }
 
+TEST(St360Options, PaperIsThePaperAsWritten) {
+  const St360Options paper = St360Options::Paper();
+  EXPECT_TRUE(paper.Validate().ok());
+  EXPECT_EQ(paper.scene_reference.min_translation_m, 1.0) << "Algorithm 1: D > 1";
+  EXPECT_EQ(paper.change.change_threshold, 0.5) << "Eq. 6";
+  EXPECT_EQ(paper.global_merge.affinity_threshold, 0.0);
+  EXPECT_EQ(paper.global_merge.hub_affinity_threshold, 0.0);
+  EXPECT_EQ(paper.global_merge.min_affinity_to_within, 0.0);
+}
+
+TEST(St360Options, RejectsABrokenHubRule) {
+  St360Options o;
+  o.global_merge.hub_min_neighbours = 0;
+  EXPECT_NE(o.Validate().message().find("global_merge: hub_min_neighbours"), std::string::npos);
+  o = St360Options{};
+  o.global_merge.min_affinity_to_within = 1.5;
+  EXPECT_NE(o.Validate().message().find("global_merge: min_affinity_to_within"), std::string::npos);
+}
+
 TEST(St360Options, RejectsSwitchingOffBothCues) {
   St360Options o;
   o.change.use_objects = false;

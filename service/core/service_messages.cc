@@ -9,7 +9,7 @@ constexpr std::array<std::string_view, kRejectReasonCount> kRejectNames = {
     "none",           "non_finite_pose",      "bad_quaternion",    "bad_robot_id",
     "bad_map_id",     "unknown_map",          "too_many_landmarks", "too_many_detections",
     "bad_class_id",   "bad_confidence",       "keyframe_id_regression", "bad_descriptors",
-    "bad_scan",       "unknown_keyframe",     "overloaded",
+    "bad_scan",       "unknown_keyframe",     "overloaded",        "pose_out_of_range",
 };
 
 }  // namespace

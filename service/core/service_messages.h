@@ -34,8 +34,9 @@ enum class RejectReason : uint8_t {
   kBadScan,
   kUnknownKeyframe,
   kOverloaded,
+  kPoseOutOfRange,
 };
-inline constexpr int kRejectReasonCount = 15;
+inline constexpr int kRejectReasonCount = 16;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);

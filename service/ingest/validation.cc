@@ -27,6 +27,9 @@ Status ValidationOptions::Validate() const {
     return InvalidArgument("max_id_length must be in [1, 64] (the IDL bounds ids to 64)");
   }
   if (!(quaternion_tolerance > 0.0)) return InvalidArgument("quaternion_tolerance must be > 0");
+  if (!(max_abs_position_m > 0.0 && max_abs_position_m <= 1e8)) {
+    return InvalidArgument("max_abs_position_m must be in (0, 1e8] (grid cells are 32-bit)");
+  }
   if (max_landmarks == 0 || max_landmarks > 100000) {
     return InvalidArgument("max_landmarks must be in [1, 100000] (the IDL bound)");
   }
@@ -57,6 +60,10 @@ std::optional<Rejection> ValidatePose(const core::Pose& pose, const ValidationOp
   const double values[] = {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()};
   for (double v : values) {
     if (!std::isfinite(v)) return Reject(core::RejectReason::kNonFinitePose, "pose holds NaN or infinity");
+  }
+  if (t.cwiseAbs().maxCoeff() > options.max_abs_position_m) {
+    return Reject(core::RejectReason::kPoseOutOfRange,
+                  "position coordinate beyond " + std::to_string(options.max_abs_position_m) + " m of the map origin");
   }
   const double norm = std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
   if (std::abs(norm - 1.0) > options.quaternion_tolerance) {

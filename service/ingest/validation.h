@@ -16,6 +16,9 @@ namespace placegraph::ingest {
 struct ValidationOptions {
   size_t max_id_length = 64;            // robot and map ids: 1..64 characters (IDL string<64>)
   double quaternion_tolerance = 1e-3;   // | |q| - 1 | allowed
+  // |x|, |y|, |z| allowed: a map is a building, so beyond this the pose is garbage (and the
+  // segmenter's integer grid cells could not hold it).
+  double max_abs_position_m = 1e6;
   size_t max_landmarks = 100000;        // landmark ids per keyframe
   size_t max_detections = 1000;         // detections per keyframe
   size_t class_count = 80;              // detector's class list size (COCO 80)

@@ -66,6 +66,14 @@ TEST(ValidateKeyframe, InfinityIsRefused) {
   EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kNonFinitePose);
 }
 
+TEST(ValidateKeyframe, APositionFarBeyondAnyBuildingIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.pose.translation.x() = -2e9;  // finite, but no 32-bit grid cell holds it
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kPoseOutOfRange);
+  k.pose.translation.x() = -9.9e5;
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kNone);
+}
+
 TEST(ValidateKeyframe, QuaternionNormOffByMoreThanToleranceIsRefused) {
   core::Keyframe k = GoodKeyframe();
   k.pose.rotation = Eigen::Quaterniond(1.0011, 0, 0, 0);

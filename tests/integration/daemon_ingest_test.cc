@@ -151,6 +151,12 @@ TEST_F(DaemonIngestTest, EveryBadSampleGetsARejectWithItsReasonAndStoresNothing)
     k.pose.rotation = Eigen::Quaterniond(1.01, 0, 0, 0);
     cases.push_back({"bad_quaternion", k});
   }
+  {
+    // Finite, but far beyond any building: the segmenter's grid could not hold it.
+    core::Keyframe k = MakeKeyframe("floor-1", id, 26);
+    k.pose.translation.y() = 3e12;
+    cases.push_back({"pose_out_of_range", k});
+  }
   cases.push_back({"unknown_map", MakeKeyframe("no-such-floor", id, 23)});
   cases.push_back({"bad_map_id", MakeKeyframe("", id, 24)});
   cases.push_back({"keyframe_id_regression", MakeKeyframe("floor-1", id, 15)});
@@ -182,7 +188,7 @@ TEST_F(DaemonIngestTest, EveryBadSampleGetsARejectWithItsReasonAndStoresNothing)
 
   const std::multiset<std::string> expected = {
       "non_finite_pose", "bad_quaternion", "unknown_map",    "bad_map_id",   "keyframe_id_regression",
-      "bad_descriptors", "bad_class_id",   "bad_confidence", "bad_robot_id"};
+      "bad_descriptors", "bad_class_id",   "bad_confidence", "bad_robot_id", "pose_out_of_range"};
   std::multiset<std::string> got;
   const auto deadline = std::chrono::steady_clock::now() + 20s;
   while (got.size() < expected.size() && std::chrono::steady_clock::now() < deadline) {

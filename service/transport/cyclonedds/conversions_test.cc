@@ -86,7 +86,7 @@ TEST(CycloneConversions, AnEnumOutsideTheIdlIsRefusedBothWays) {
   wire.reason = static_cast<placegraph_msg_RejectReason>(99);
   core::Reject reject;
   EXPECT_THAT(FromWire(wire, reject).message(),
-              HasSubstr("Reject.reason has value 99, outside the IDL enum (0..14)"));
+              HasSubstr("Reject.reason has value 99, outside the IDL enum (0..15)"));
   core::MapEvent event;
   event.kind = static_cast<core::EventKind>(4);
   placegraph_msg_MapEvent wire_event{};

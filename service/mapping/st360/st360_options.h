@@ -145,15 +145,15 @@ struct GlobalMergeOptions {
   // A dead end (one neighbour: "a place with only one entrance and exit", a node by the paper's
   // own criteria, §IV-B 2) is never merged by affinity with a place of more than two neighbours.
   bool protect_dead_ends = true;
-  // Two hubs (both with at least hub_min_neighbours neighbours: corridor pieces with doors off
-  // them) merge by affinity from hub_affinity_threshold on: a corridor network split at corners
-  // is one place, and turning a corner shares fewer landmarks than walking a straight stretch.
-  // 0: affinity_threshold for them too.
+  // Departure §8: two hubs (both with at least hub_min_neighbours neighbours: corridor pieces
+  // with doors off them) merge by affinity from hub_affinity_threshold on: a corridor network
+  // split at corners is one place, and turning a corner shares fewer landmarks than walking a
+  // straight stretch. 0: affinity_threshold for them too.
   double hub_affinity_threshold = 0.4;
   int hub_min_neighbours = 3;
-  // Two places merge by affinity only when their pairs share at least this fraction of what the
-  // pairs within the less coherent of the two share: a room seen through a wide opening is alike
-  // where it meets the corridor, but less so than inside itself. 0: off.
+  // Departure §8: two places merge by affinity only when their pairs share at least this fraction
+  // of what the pairs within the less coherent of the two share: a room seen through a wide
+  // opening is alike where it meets the corridor, but less so than inside itself. 0: off.
   double min_affinity_to_within = 0.7;
 
   // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity thresholds

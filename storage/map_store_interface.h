@@ -50,6 +50,16 @@ struct StoredPlace {
   }
 };
 
+// One input the place segmenter took, in the mapping log: replaying the log in order (with its
+// flushes) rebuilds exactly the place layer clients were told of, so place ids survive a restart.
+struct MappingLogEntry {
+  enum class Kind : uint8_t { kKeyframe = 0, kDetections, kLoopClosure, kFlush };
+  Kind kind = Kind::kKeyframe;
+  core::KeyframeRef keyframe;  // the keyframe, the detections' keyframe, or the closure's current one
+  core::KeyframeRef matched;   // kLoopClosure: the matched keyframe
+  bool operator==(const MappingLogEntry&) const = default;
+};
+
 // What a mapping step changed in one map's place layer: the full state of every changed place
 // and edge (upserted) and the keyframes whose place changed.
 struct PlaceGraphUpdate {
@@ -61,6 +71,9 @@ struct PlaceGraphUpdate {
   std::vector<core::PlaceEdge> edges;
   std::vector<uint64_t> removed_edges;  // edge ids gone (a merge made them loops or twins)
   std::vector<std::pair<core::KeyframeRef, uint64_t>> keyframe_places;  // keyframe -> place id
+  // The inputs that made this change, in the order the segmenter took them; appended to the
+  // map's mapping log in the same transaction as the change (never cleared by replaces_layer).
+  std::vector<MappingLogEntry> log;
 };
 
 struct MapStoreOptions {
@@ -114,6 +127,10 @@ class MapStoreInterface {
   virtual Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) = 0;
   // Whole stored keyframes of a map in arrival (commit) order; for rebuilding, tests, export.
   virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
+  // Every stored loop closure of a map, in arrival order; for rebuilding the graph.
+  virtual Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) = 0;
+  // The map's mapping log, oldest first (empty for a map mapped before the log existed).
+  virtual Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

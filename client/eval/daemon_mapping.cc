@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -120,8 +121,8 @@ Result<DaemonMap> ReadSettledMap(Client& client, const std::string& map_id, cons
   return last;
 }
 
-Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& options,
-                                 testing::ChildProcess& daemon) {
+// A client of the daemon on options.domain, once it answers.
+Result<std::unique_ptr<Client>> ServingClient(const DaemonRunOptions& options, testing::ChildProcess& daemon) {
   ClientOptions client_options;
   client_options.domain_id = options.domain;
   client_options.require_loopback = true;
@@ -130,6 +131,13 @@ Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& opt
   auto client = Client::Create(client_options);
   if (!client.ok()) return client.status();
   if (Status s = WaitUntilServing(**client, daemon, options.start_timeout); !s.ok()) return s;
+  return client;
+}
+
+Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& options,
+                                 testing::ChildProcess& daemon) {
+  auto client = ServingClient(options, daemon);
+  if (!client.ok()) return client.status();
   if (auto created = (*client)->CreateMap(run.map_id); !created.ok()) return created.status();
   if (Status s = MatchIngestTopics(**client, options.start_timeout); !s.ok()) return s;
 
@@ -163,33 +171,71 @@ Status DaemonRunOptions::Validate() const {
   return Status::Ok();
 }
 
-Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options) {
+namespace {
+
+// Runs `sessions` one after the other, each against a fresh placegraphd on one file in a
+// temporary folder, stopping each daemon with SIGTERM; the folder is kept when anything fails.
+Status WithDaemons(const DaemonRunOptions& options,
+                   const std::vector<std::function<Status(testing::ChildProcess&)>>& sessions) {
   if (Status s = options.Validate(); !s.ok()) return s;
   UseLoopbackProfile();
   auto dir = MakeWorkDir();
   if (!dir.ok()) return dir.status();
-  Result<DaemonMap> map = Internal("not run");
-  std::optional<int> exit_code;
-  {
+  Status status = Status::Ok();
+  for (size_t i = 0; i < sessions.size() && status.ok(); ++i) {
     testing::ChildProcess daemon({options.placegraphd.string(), "--db", (*dir / "map.db").string(), "--domain",
                                   std::to_string(options.domain), "--loopback-only",
                                   "--ablate", std::string(AblationName(options.ablation))},
-                                 (*dir / "placegraphd").string());
-    map = PublishAndRead(run, options, daemon);
+                                 (*dir / ("placegraphd-" + std::to_string(i + 1))).string());
+    status = sessions[i](daemon);
     daemon.Signal(SIGTERM);
-    exit_code = daemon.Wait(std::chrono::seconds(20));
+    const std::optional<int> exit_code = daemon.Wait(std::chrono::seconds(20));
+    if (status.ok() && exit_code != 0) {
+      status = Internal("placegraphd did not stop cleanly (exit " + (exit_code ? std::to_string(*exit_code) : "none") +
+                        ")");
+    }
   }  // the destructor kills a daemon that did not stop
-  if (map.ok() && exit_code != 0) {
-    map = Internal("placegraphd did not stop cleanly (exit " + (exit_code ? std::to_string(*exit_code) : "none") +
-                   "); its log is in " + dir->string());
-  }
-  if (!map.ok()) {
-    // Keep the daemon's log for whoever reads the error.
-    return Status(map.status().code(), map.status().message() + " (daemon log in " + dir->string() + ")");
+  if (!status.ok()) {
+    // Keep the daemons' logs for whoever reads the error.
+    return Status(status.code(), status.message() + " (daemon logs in " + dir->string() + ")");
   }
   std::error_code ignored;
   std::filesystem::remove_all(*dir, ignored);
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options) {
+  DaemonMap map;
+  Status s = WithDaemons(options, {[&](testing::ChildProcess& daemon) -> Status {
+                           auto published = PublishAndRead(run, options, daemon);
+                           if (!published.ok()) return published.status();
+                           map = std::move(published).value();
+                           return Status::Ok();
+                         }});
+  if (!s.ok()) return s;
   return map;
+}
+
+Result<RestartedMaps> MapThroughDaemonAndRestart(const EvalRun& run, const DaemonRunOptions& options) {
+  RestartedMaps maps;
+  Status s = WithDaemons(options, {[&](testing::ChildProcess& daemon) -> Status {
+                                     auto published = PublishAndRead(run, options, daemon);
+                                     if (!published.ok()) return published.status();
+                                     maps.before = std::move(published).value();
+                                     return Status::Ok();
+                                   },
+                                   [&](testing::ChildProcess& daemon) -> Status {
+                                     auto client = ServingClient(options, daemon);
+                                     if (!client.ok()) return client.status();
+                                     auto rebuilt = ReadSettledMap(**client, run.map_id, options);
+                                     if (!rebuilt.ok()) return rebuilt.status();
+                                     maps.after = std::move(rebuilt).value();
+                                     return Status::Ok();
+                                   }});
+  if (!s.ok()) return s;
+  return maps;
 }
 
 std::filesystem::path DefaultPlacegraphdPath() {

@@ -36,6 +36,15 @@ struct DaemonRunOptions {
 // (DaemonMap::map.place_of empty): the caller decides what that means.
 Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options);
 
+// The map before and after a restart: MapThroughDaemon's map, then placegraphd stopped (SIGTERM)
+// and started again on the same file, and the map it rebuilt read once settled. Errors: as
+// MapThroughDaemon's, for either daemon.
+struct RestartedMaps {
+  DaemonMap before;
+  DaemonMap after;
+};
+Result<RestartedMaps> MapThroughDaemonAndRestart(const EvalRun& run, const DaemonRunOptions& options);
+
 // placegraphd beside this program in the build tree (../../service/daemon/placegraphd from
 // client/eval/), else the first `placegraphd` on PATH, else empty.
 std::filesystem::path DefaultPlacegraphdPath();

@@ -36,23 +36,77 @@ MappingWorker::MappingWorker(std::string map_id,
 MappingWorker::~MappingWorker() { Stop(); }
 
 Status MappingWorker::Rebuild() {
+  using Entry = storage::MappingLogEntry;
   auto keyframes = store_->LoadKeyframes(map_id_);
   if (!keyframes.ok()) return keyframes.status();
   auto detections = store_->LoadDetections(map_id_);
   if (!detections.ok()) return detections.status();
-  std::map<core::KeyframeRef, core::DetectionSet*> detections_of;
-  for (auto& d : *detections) detections_of[{d.robot_id, d.keyframe_id}] = &d;
-  for (const core::Keyframe& k : *keyframes) {
-    segmenter_->AddKeyframe(k);
-    if (auto it = detections_of.find({k.robot_id, k.keyframe_id}); it != detections_of.end()) {
-      segmenter_->AddDetections(*it->second);
+  auto closures = store_->LoadLoopClosures(map_id_);
+  if (!closures.ok()) return closures.status();
+  auto log = store_->LoadMappingLog(map_id_);
+  if (!log.ok()) return log.status();
+  std::map<core::KeyframeRef, const core::Keyframe*> keyframe_of;
+  for (const auto& k : *keyframes) keyframe_of[{k.robot_id, k.keyframe_id}] = &k;
+  std::map<core::KeyframeRef, const core::DetectionSet*> detections_of;
+  for (const auto& d : *detections) detections_of[{d.robot_id, d.keyframe_id}] = &d;
+  std::map<std::pair<core::KeyframeRef, core::KeyframeRef>, const core::LoopClosure*> closure_of;
+  for (const auto& c : *closures) {
+    closure_of[{{c.robot_id, c.keyframe_id}, {c.matched_robot_id, c.matched_keyframe_id}}] = &c;
+  }
+
+  // The log first, exactly: the segmenter takes what it took before, flushing where it flushed,
+  // so it makes the places (and ids) clients were told of.
+  std::set<core::KeyframeRef> logged_keyframes, logged_detections;
+  std::set<std::pair<core::KeyframeRef, core::KeyframeRef>> logged_closures;
+  for (const Entry& e : *log) {
+    switch (e.kind) {
+      case Entry::Kind::kKeyframe:
+        if (auto it = keyframe_of.find(e.keyframe); it != keyframe_of.end()) segmenter_->AddKeyframe(*it->second);
+        logged_keyframes.insert(e.keyframe);
+        break;
+      case Entry::Kind::kDetections:
+        if (auto it = detections_of.find(e.keyframe); it != detections_of.end()) segmenter_->AddDetections(*it->second);
+        logged_detections.insert(e.keyframe);
+        break;
+      case Entry::Kind::kLoopClosure:
+        if (auto it = closure_of.find({e.keyframe, e.matched}); it != closure_of.end()) {
+          segmenter_->AddLoopClosure(*it->second);
+        }
+        logged_closures.insert({e.keyframe, e.matched});
+        break;
+      case Entry::Kind::kFlush: segmenter_->Flush(); break;
     }
   }
-  segmenter_->Flush();
+  // Then what the log lacks (stored before the log existed, or not yet mapped when the daemon
+  // stopped), in arrival order, logged now.
+  std::vector<Entry> appended;
+  for (const core::Keyframe& k : *keyframes) {
+    const core::KeyframeRef ref{k.robot_id, k.keyframe_id};
+    if (!logged_keyframes.count(ref)) {
+      segmenter_->AddKeyframe(k);
+      appended.push_back({Entry::Kind::kKeyframe, ref, {}});
+    }
+    if (auto it = detections_of.find(ref); it != detections_of.end() && !logged_detections.count(ref)) {
+      segmenter_->AddDetections(*it->second);
+      appended.push_back({Entry::Kind::kDetections, ref, {}});
+    }
+  }
+  for (const auto& [key, closure] : closure_of) {
+    if (logged_closures.count(key)) continue;
+    segmenter_->AddLoopClosure(*closure);
+    appended.push_back({Entry::Kind::kLoopClosure, key.first, key.second});
+  }
+  // A flush is logged like any input, so one is made only when something awaits it.
+  if (!appended.empty() || (!log->empty() && log->back().kind != Entry::Kind::kFlush)) {
+    segmenter_->Flush();
+    appended.push_back({Entry::Kind::kFlush, {}, {}});
+  }
+
   // The rebuilt layer replaces what the file held: every place, edge and keyframe place.
   storage::PlaceGraphUpdate update;
   update.map_id = map_id_;
   update.replaces_layer = true;
+  update.log = appended;
   for (const auto& [id, place] : segmenter_->places()) update.places.push_back(Categorized(place));
   for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(edge);
   for (const core::Keyframe& k : *keyframes) {
@@ -62,8 +116,9 @@ Status MappingWorker::Rebuild() {
   }
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) return s;
   if (Status s = store_->Flush(); !s.ok()) return s;
-  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size()
-                << " places from " << keyframes->size() << " keyframes";
+  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size() << " places from "
+                << keyframes->size() << " keyframes (" << log->size() << " logged inputs replayed, "
+                << appended.size() << " logged now)";
   return Status::Ok();
 }
 
@@ -121,13 +176,17 @@ void MappingWorker::Run() {
     for (const auto& s : batch) {
       if (auto* k = std::get_if<core::Keyframe>(&s)) added.push_back({k->robot_id, k->keyframe_id});
     }
+    std::vector<storage::MappingLogEntry> log = LogOf(batch);
     std::vector<core::PlaceChange> changes = Apply(batch);
+    unflushed_ = unflushed_ || !batch.empty();
     // Deferred culling runs whenever the queue runs dry, so a quiet map is fully culled.
-    if (idle || stopping) {
+    if ((idle || stopping) && unflushed_) {
+      unflushed_ = false;
       auto flushed = segmenter_->Flush();
       changes.insert(changes.end(), flushed.begin(), flushed.end());
+      log.push_back({storage::MappingLogEntry::Kind::kFlush, {}, {}});
     }
-    if (!changes.empty() || !added.empty()) Persist(changes, added);
+    if (!log.empty()) Persist(changes, added, std::move(log));
     {
       std::lock_guard<std::mutex> lock(mutex_);
       processed_ += batch.size();
@@ -153,8 +212,23 @@ std::vector<core::PlaceChange> MappingWorker::Apply(std::vector<MappingSample>& 
   return changes;
 }
 
+std::vector<storage::MappingLogEntry> MappingWorker::LogOf(const std::vector<MappingSample>& samples) {
+  using Entry = storage::MappingLogEntry;
+  std::vector<Entry> log;
+  for (const MappingSample& sample : samples) {
+    if (auto* k = std::get_if<core::Keyframe>(&sample)) {
+      log.push_back({Entry::Kind::kKeyframe, {k->robot_id, k->keyframe_id}, {}});
+    } else if (auto* d = std::get_if<core::DetectionSet>(&sample)) {
+      log.push_back({Entry::Kind::kDetections, {d->robot_id, d->keyframe_id}, {}});
+    } else if (auto* c = std::get_if<core::LoopClosure>(&sample)) {
+      log.push_back({Entry::Kind::kLoopClosure, {c->robot_id, c->keyframe_id}, {c->matched_robot_id, c->matched_keyframe_id}});
+    }
+  }
+  return log;
+}
+
 void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
-                            const std::vector<core::KeyframeRef>& added) {
+                            const std::vector<core::KeyframeRef>& added, std::vector<storage::MappingLogEntry> log) {
   using Kind = core::PlaceChange::Kind;
   std::map<uint64_t, core::EventKind> places, edges;  // one event per entity and step
   std::set<core::KeyframeRef> moved(added.begin(), added.end());
@@ -176,6 +250,7 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
   }
   storage::PlaceGraphUpdate update;
   update.map_id = map_id_;
+  update.log = std::move(log);
   for (const auto& [id, kind] : places) {
     auto it = segmenter_->places().find(id);
     if (it == segmenter_->places().end()) continue;

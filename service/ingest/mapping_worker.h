@@ -34,8 +34,10 @@ class MappingWorker {
                 storage::MapStoreInterface* store, EventSink on_event);
   ~MappingWorker();  // Stop()s
 
-  // Replays the map's stored keyframes and detections (arrival order) into the segmenter and
-  // stores the resulting place layer; call once before Start. Errors: the store's.
+  // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
+  // so the places and their ids are the ones clients were told of, then what the log lacks in
+  // arrival order (logged now), and stores the resulting place layer; call once before Start.
+  // Errors: the store's.
   Status Rebuild();
   void Start();
   // Queues a sample already accepted by ingest (a copy: the store owns the original).
@@ -52,12 +54,17 @@ class MappingWorker {
   storage::StoredPlace Categorized(const core::Place& place) const;
   // Applies samples to the segmenter; returns the changes they caused.
   std::vector<core::PlaceChange> Apply(std::vector<MappingSample>& samples);
-  // Stores the state of everything `changes` touched and publishes one event per entity.
-  void Persist(const std::vector<core::PlaceChange>& changes, const std::vector<core::KeyframeRef>& added);
+  // The mapping log entries of `samples`, in their order.
+  static std::vector<storage::MappingLogEntry> LogOf(const std::vector<MappingSample>& samples);
+  // Stores the state of everything `changes` touched with the step's `log` (one transaction)
+  // and publishes one event per entity.
+  void Persist(const std::vector<core::PlaceChange>& changes, const std::vector<core::KeyframeRef>& added,
+               std::vector<storage::MappingLogEntry> log);
 
   const std::string map_id_;
   std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter_;
   mapping::PlaceCategoryGuesser categories_;  // names each place as it is stored
+  bool unflushed_ = false;  // the segmenter took inputs since its last Flush (worker thread only)
   storage::MapStoreInterface* const store_;
   const EventSink on_event_;
 

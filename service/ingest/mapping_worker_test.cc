@@ -1,6 +1,7 @@
 // The mapping worker on a real SQLite file, fed by the real ingest pipeline as in the daemon.
 #include "service/ingest/mapping_worker.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <mutex>
 #include <vector>
@@ -96,6 +97,61 @@ TEST_F(MappingWorkerTest, AStoredPlaceCarriesItsObjectsAndItsCategoryGuess) {
   std::lock_guard<std::mutex> lock(mutex_);
   ASSERT_FALSE(events_.empty()) << "a stored place is announced";
   EXPECT_EQ(events_.front().entity_id, p.place_id);
+}
+
+TEST_F(MappingWorkerTest, ARebuildReplaysTheMappingLogToTheSamePlaces) {
+  WalkThroughRoom({"toilet", "sink"});
+  worker_->Stop();
+  auto before = store_->ListPlaces("floor");
+  ASSERT_TRUE(before.ok());
+  auto log = store_->LoadMappingLog("floor");
+  ASSERT_TRUE(log.ok());
+  // Nine keyframes and their detections, each logged once, and the flushes between steps.
+  EXPECT_EQ(std::count_if(log->begin(), log->end(),
+                          [](const auto& e) { return e.kind == storage::MappingLogEntry::Kind::kKeyframe; }),
+            9);
+  EXPECT_EQ(std::count_if(log->begin(), log->end(),
+                          [](const auto& e) { return e.kind == storage::MappingLogEntry::Kind::kDetections; }),
+            9);
+
+  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  auto after = store_->ListPlaces("floor");
+  ASSERT_TRUE(after.ok());
+  ASSERT_EQ(after->size(), before->size());
+  for (size_t i = 0; i < after->size(); ++i) {
+    EXPECT_EQ((*after)[i].place_id, (*before)[i].place_id);
+    EXPECT_EQ((*after)[i].keyframes, (*before)[i].keyframes);
+    EXPECT_EQ((*after)[i].category, "washroom");
+  }
+  auto replayed_log = store_->LoadMappingLog("floor");
+  ASSERT_TRUE(replayed_log.ok());
+  EXPECT_EQ(replayed_log->size(), log->size()) << "a log that ends in a flush needs nothing more";
+}
+
+TEST_F(MappingWorkerTest, KeyframesStoredWithoutTheLogAreMappedAndLoggedByTheRebuild) {
+  worker_->Stop();
+  // Keyframes the segmenter never took (a store from before the log, or a crash before mapping).
+  for (uint64_t id = 1; id <= 4; ++id) {
+    core::Keyframe k;
+    k.map_id = "floor";
+    k.robot_id = "r2";
+    k.keyframe_id = id;
+    k.pose = core::Pose::Planar(0.5 * static_cast<double>(id), 0.0, 0.0);
+    k.landmark_ids = {1, 2, 3, 4};
+    ASSERT_TRUE(store_->EnqueueKeyframe(k).ok());
+  }
+  ASSERT_TRUE(store_->Flush().ok());
+  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  auto places = store_->ListPlaces("floor");
+  ASSERT_TRUE(places.ok());
+  ASSERT_EQ(places->size(), 1u);
+  EXPECT_EQ(places->front().keyframes, 4u);
+  auto log = store_->LoadMappingLog("floor");
+  ASSERT_TRUE(log.ok());
+  ASSERT_EQ(log->size(), 5u) << "four keyframes and a flush";
+  EXPECT_EQ(log->back().kind, storage::MappingLogEntry::Kind::kFlush);
 }
 
 }  // namespace

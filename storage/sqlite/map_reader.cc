@@ -69,6 +69,12 @@ Status MapReader::Prepare() {
       {&load_detections_,
        "SELECT robot_id, keyframe_id, stamp_ns, detections FROM keyframes WHERE map_id = ?1 "
        "AND detections IS NOT NULL ORDER BY rowid"},
+      {&load_loop_closures_,
+       "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
+       "FROM loop_closures WHERE map_id = ?1 ORDER BY rowid"},
+      {&load_mapping_log_,
+       "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id FROM mapping_log "
+       "WHERE map_id = ?1 ORDER BY entry"},
   };
   for (const auto& [statement, sql] : statements) {
     Result<Statement> prepared = db_->Prepare(sql);
@@ -92,6 +98,8 @@ void MapReader::Close() {
   list_place_edges_ = Statement();
   list_place_robots_ = Statement();
   load_detections_ = Statement();
+  load_loop_closures_ = Statement();
+  load_mapping_log_ = Statement();
   db_.reset();
 }
 
@@ -278,6 +286,46 @@ Result<std::vector<core::DetectionSet>> MapReader::LoadDetections(const std::str
   });
   if (!status.ok()) return status;
   return sets;
+}
+
+Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  std::vector<core::LoopClosure> closures;
+  ResetOnExit reset(load_loop_closures_);
+  load_loop_closures_.BindText(1, map_id);
+  Status status = ForEachRow(load_loop_closures_, [&](Statement& row) {
+    core::LoopClosure& c = closures.emplace_back();
+    c.map_id = map_id;
+    c.robot_id = row.ColumnText(0);
+    c.keyframe_id = row.ColumnUint64(1);
+    c.matched_robot_id = row.ColumnText(2);
+    c.matched_keyframe_id = row.ColumnUint64(3);
+    c.relative_pose = PoseAt(row, 4);
+    c.score = static_cast<float>(row.ColumnDouble(11));
+    return Status::Ok();
+  });
+  if (!status.ok()) return status;
+  return closures;
+}
+
+Result<std::vector<MappingLogEntry>> MapReader::LoadMappingLog(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  std::vector<MappingLogEntry> log;
+  ResetOnExit reset(load_mapping_log_);
+  load_mapping_log_.BindText(1, map_id);
+  Status status = ForEachRow(load_mapping_log_, [&](Statement& row) {
+    const int64_t kind = row.ColumnInt64(0);
+    if (kind < 0 || kind > 3) return Internal("mapping_log holds kind " + std::to_string(kind) + ", not 0..3");
+    MappingLogEntry& e = log.emplace_back();
+    e.kind = static_cast<MappingLogEntry::Kind>(kind);
+    e.keyframe = core::KeyframeRef{std::string(row.ColumnText(1)), row.ColumnUint64(2)};
+    e.matched = core::KeyframeRef{std::string(row.ColumnText(3)), row.ColumnUint64(4)};
+    return Status::Ok();
+  });
+  if (!status.ok()) return status;
+  return log;
 }
 
 }  // namespace placegraph::storage::sqlite

@@ -32,6 +32,8 @@ class MapReader {
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id);
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id);
+  Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id);
+  Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
   void Close();
@@ -47,7 +49,7 @@ class MapReader {
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
   Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_,
-      load_detections_;
+      load_detections_, load_loop_closures_, load_mapping_log_;
 };
 
 }  // namespace placegraph::storage::sqlite

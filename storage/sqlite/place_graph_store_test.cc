@@ -114,6 +114,28 @@ TEST_F(SqliteMapStoreTest, AReplacingUpdateLeavesNothingOfTheEarlierLayer) {
   EXPECT_EQ((*tail)[1].place_id, 0u) << "keyframe 2 has no place in the rebuilt layer";
 }
 
+TEST_F(SqliteMapStoreTest, TheMappingLogComesBackInOrderAndOutlivesARebuild) {
+  using Kind = MappingLogEntry::Kind;
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  const std::vector<MappingLogEntry> first = {{Kind::kKeyframe, {"r1", 1}, {}},
+                                              {Kind::kDetections, {"r1", 1}, {}},
+                                              {Kind::kLoopClosure, {"r2", 4}, {"r1", 1}}};
+  const std::vector<MappingLogEntry> second = {{Kind::kKeyframe, {"r2", 5}, {}}, {Kind::kFlush, {}, {}}};
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.log = first;
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  update.replaces_layer = true;
+  update.log = second;
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto log = store->LoadMappingLog("lab");
+  ASSERT_TRUE(log.ok()) << log.status().ToString();
+  std::vector<MappingLogEntry> expected = first;
+  expected.insert(expected.end(), second.begin(), second.end());
+  EXPECT_EQ(*log, expected);
+}
+
 TEST_F(SqliteMapStoreTest, PlacesOfAnUnknownMapAreNotFound) {
   std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
   EXPECT_EQ(store->ListPlaces("nowhere").status().code(), ErrorCode::kNotFound);

@@ -43,6 +43,9 @@ Status PlaceGraphWriter::Prepare() {
       {&set_keyframe_place_,
        "UPDATE keyframes SET place_id = ?1 WHERE map_id = ?2 AND robot_id = ?3 AND keyframe_id = ?4"},
       {&delete_edge_, "DELETE FROM edges WHERE map_id = ?1 AND edge_id = ?2"},
+      {&append_log_,
+       "INSERT INTO mapping_log (map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id) "
+       "VALUES (?1, ?2, ?3, ?4, ?5, ?6)"},
       // Junction edges are not the segmenter's: a rebuilt place layer leaves them.
       {&clear_place_edges_, "DELETE FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' AND to_kind = 'PLACE'"},
       {&clear_places_, "DELETE FROM places WHERE map_id = ?1"},  // cascades to place_semantics
@@ -67,6 +70,16 @@ Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {
   }
   for (const core::PlaceEdge& edge : update.edges) {
     if (Status s = WriteEdge(update.map_id, edge); !s.ok()) return s;
+  }
+  for (const MappingLogEntry& e : update.log) {
+    Status s = append_log_.BindText(1, update.map_id)
+                   .BindInt64(2, static_cast<int64_t>(e.kind))
+                   .BindText(3, e.keyframe.robot_id)
+                   .BindUint64(4, e.keyframe.keyframe_id)
+                   .BindText(5, e.matched.robot_id)
+                   .BindUint64(6, e.matched.keyframe_id)
+                   .Run();
+    if (!s.ok()) return s;
   }
   for (uint64_t edge_id : update.removed_edges) {
     if (Status s = delete_edge_.BindText(1, update.map_id).BindUint64(2, edge_id).Run(); !s.ok()) return s;

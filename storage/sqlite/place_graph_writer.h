@@ -27,7 +27,7 @@ class PlaceGraphWriter {
 
   Database* db_;
   Statement upsert_place_, clear_semantics_, insert_semantics_, upsert_edge_, set_keyframe_place_;
-  Statement delete_edge_, clear_place_edges_, clear_places_, clear_keyframe_places_;
+  Statement delete_edge_, clear_place_edges_, clear_places_, clear_keyframe_places_, append_log_;
 };
 
 }  // namespace placegraph::storage::sqlite

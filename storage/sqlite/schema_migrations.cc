@@ -155,10 +155,25 @@ CREATE INDEX loop_closures_by_match
 CREATE INDEX edges_by_from ON edges (map_id, from_kind, from_id);
 CREATE INDEX edges_by_to ON edges (map_id, to_kind, to_id);
 )sql";
+// Version 3: the inputs the place segmenter took, in its order (kind 0 keyframe, 1 detections,
+// 2 loop closure, 3 flush), so a restart replays them and rebuilds the same place ids.
+constexpr const char* kV3MappingLog = R"sql(
+CREATE TABLE mapping_log (
+  entry INTEGER PRIMARY KEY,               -- the order the segmenter took them
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  kind INTEGER NOT NULL CHECK (kind BETWEEN 0 AND 3),
+  robot_id TEXT NOT NULL DEFAULT '',
+  keyframe_id INTEGER NOT NULL DEFAULT 0,
+  matched_robot_id TEXT NOT NULL DEFAULT '',
+  matched_keyframe_id INTEGER NOT NULL DEFAULT 0
+) STRICT;
+CREATE INDEX mapping_log_by_map ON mapping_log (map_id, entry);
+)sql";
 
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
+    {3, "mapping_log", kV3MappingLog},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

@@ -198,6 +198,14 @@ Result<std::vector<core::DetectionSet>> SqliteMapStore::LoadDetections(const std
   return reader_->LoadDetections(map_id);
 }
 
+Result<std::vector<core::LoopClosure>> SqliteMapStore::LoadLoopClosures(const std::string& map_id) {
+  return reader_->LoadLoopClosures(map_id);
+}
+
+Result<std::vector<MappingLogEntry>> SqliteMapStore::LoadMappingLog(const std::string& map_id) {
+  return reader_->LoadMappingLog(map_id);
+}
+
 Status SqliteMapStore::Close() {
   if (OnWriterThread()) {
     return FailedPrecondition("Close() called from the commit callback would wait for itself");

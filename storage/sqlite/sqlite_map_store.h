@@ -60,6 +60,8 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id) override;
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;
+  Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) override;
+  Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;
 

@@ -30,3 +30,7 @@ placegraph_add_test(cli_places_test SOURCES cli_places_test.cc
 placegraph_add_test(fleet_place_mapping_test SOURCES fleet_place_mapping_test.cc
   LIBS placegraph_eval placegraph_testing
   DEPENDS placegraphd LABELS integration dds eval DOMAIN 70 TIMEOUT 120)
+# Place ids stay stable for clients across a daemon restart (the layer is rebuilt from the file).
+placegraph_add_test(daemon_restart_places_test SOURCES daemon_restart_places_test.cc
+  LIBS placegraph_eval placegraph_testing
+  DEPENDS placegraphd LABELS integration dds eval DOMAIN 80 TIMEOUT 120)

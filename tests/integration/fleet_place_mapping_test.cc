@@ -18,13 +18,12 @@ namespace placegraph::testing {
 namespace {
 
 // The building is sim_test_data.h's small one (48 m x 36 m, about fifty rooms), toured in seconds.
-// Measured with the 360ST defaults of 2026-12-14 16:35 UTC (this test, seeds 1-5): seed 1 gave 5586
-// keyframes, precision 0.893-0.909 and recall 0.875-0.893 over 5 runs (the daemon's timing moves a
-// place or two), 5-7 s; seeds 2-5 precision 0.766-0.859, recall 0.845-0.948. The floors leave room
-// for tuning and catch a broken segmenter.
+// Measured with the 360ST defaults of d61f844 (2026-12-14 17:10 UTC), seed 1, four runs: 5586
+// keyframes, precision 0.931-0.964, recall 0.964 (the daemon's timing moves a place or two), 5 s.
+// The floors leave that spread and some tuning room, and catch a broken segmenter.
 constexpr uint64_t kSeed = 1;
-constexpr double kPrecisionFloor = 0.75;
-constexpr double kRecallFloor = 0.75;
+constexpr double kPrecisionFloor = 0.85;
+constexpr double kRecallFloor = 0.85;
 
 TEST(FleetPlaceMapping, ThreeRobotsThroughTheDaemonMeetThePrecisionAndRecallFloors) {
   auto world = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(kSeed), sim::LandmarkOptions{.seed = kSeed});

@@ -203,19 +203,21 @@ Result<core::MapQueryReply> Client::CreateMap(const std::string& map_id) {
 }
 
 Result<core::MapQueryReply> Client::TailKeyframes(const std::string& map_id,
-                                                  const std::string& robot_id, uint32_t limit) {
+                                                  const std::string& robot_id, uint32_t limit, uint64_t before_id) {
   core::MapQueryRequest request;
   request.kind = core::MapQueryKind::kListKeyframes;
   request.map_id = map_id;
   request.robot_id = robot_id;
   request.limit = limit;
+  request.entity_id = before_id;
   return MapQuery(request);
 }
 
-Result<core::MapQueryReply> Client::ListPlaces(const std::string& map_id) {
+Result<core::MapQueryReply> Client::ListPlaces(const std::string& map_id, uint64_t after_id) {
   core::MapQueryRequest request;
   request.kind = core::MapQueryKind::kListPlaces;
   request.map_id = map_id;
+  request.entity_id = after_id;
   return MapQuery(request);
 }
 

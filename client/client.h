@@ -64,9 +64,12 @@ class Client {
   Result<core::MapQueryReply> GetStatus();
   Result<core::MapQueryReply> ListMaps();
   Result<core::MapQueryReply> CreateMap(const std::string& map_id);
+  // The last `limit` keyframes of the robot with ids below `before_id` (0: the newest), oldest first.
   Result<core::MapQueryReply> TailKeyframes(const std::string& map_id, const std::string& robot_id,
-                                            uint32_t limit);
-  Result<core::MapQueryReply> ListPlaces(const std::string& map_id);
+                                            uint32_t limit, uint64_t before_id = 0);
+  // One page of the map's places: those with ids above `after_id`, by id, as many as one reply
+  // carries (QueryAllPlaces in map_layer_query.h reads them all).
+  Result<core::MapQueryReply> ListPlaces(const std::string& map_id, uint64_t after_id = 0);
   Result<core::MapQueryReply> GetPlace(const std::string& map_id, uint64_t place_id);
   Result<core::LocalizeReply> Localize(const core::LocalizeRequest& request);
   Result<core::RouteReply> Route(const core::RouteRequest& request);

@@ -11,12 +11,15 @@
 
 namespace placegraph {
 
-// One reply holding `map_id`'s places (LIST_PLACES, merged ones included) and the keyframes of
-// every robot the daemon's status lists for the map (LIST_KEYFRAMES each), robot by robot in id
-// order. Blocks up to the client's timeout per query. Errors: the first failing query's
-// (kNotFound for an unknown map, kTimeout), kFailedPrecondition when a robot holds more keyframes
-// than one list reply carries (the IDL bound, 4096).
+// One reply holding `map_id`'s places (LIST_PLACES, merged ones included) and every keyframe of
+// every robot the daemon's status lists for the map (LIST_KEYFRAMES pages of up to 4096, paged
+// back by id), robot by robot in id order. Blocks up to the client's timeout per query. Errors:
+// the first failing query's (kNotFound for an unknown map, kTimeout).
 Result<core::MapQueryReply> QueryMapLayer(Client& client, const std::string& map_id);
+
+// One reply holding every place of `map_id` (LIST_PLACES paged by id, merged ones included).
+// Errors: the first failing query's.
+Result<core::MapQueryReply> QueryAllPlaces(Client& client, const std::string& map_id);
 
 }  // namespace placegraph
 

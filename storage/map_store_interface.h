@@ -112,10 +112,11 @@ class MapStoreInterface {
   // Reads on a separate read-only connection (WAL): never waits for the writer. Thread-safe.
   virtual Result<std::vector<core::MapInfo>> ListMaps() = 0;
   virtual Result<std::vector<RobotProgress>> ListRobotProgress() = 0;
-  // The last `limit` keyframes of robot in map, oldest first.
+  // The last `limit` keyframes of robot in map with ids below `before_id` (0: no bound), oldest
+  // first; a reader pages back through a robot's keyframes with it.
   virtual Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id,
                                                                 const std::string& robot_id,
-                                                                uint32_t limit) = 0;
+                                                                uint32_t limit, uint64_t before_id = 0) = 0;
   // Whether (map, robot, keyframe id) is stored; ingest tells a replayed repeat (acked again)
   // from a never-stored lower id (a regression, rejected). Added by the lead for ingest.
   virtual Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,

@@ -8,6 +8,7 @@
 #include "client/cli/json_writer.h"
 #include "client/cli/place_format.h"
 #include "client/cli/table_printer.h"
+#include "client/map_layer_query.h"
 
 namespace placegraph::cli {
 namespace {
@@ -28,7 +29,7 @@ class PlacesCommand : public CommandInterface {
     return Status::Ok();
   }
   Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
-    return client.ListPlaces(flags.GetString("map"));
+    return QueryAllPlaces(client, flags.GetString("map"));
   }
   void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
              std::ostream& out) const override {

@@ -20,8 +20,8 @@ struct DaemonMap {
 };
 
 // Asks `client`'s service for every robot's keyframes in `map_id` and for its places. Errors: the
-// query's (kTimeout, kNotFound for an unknown map), kFailedPrecondition when a robot holds more
-// keyframes than one list reply carries (the IDL bound, 4096).
+// query's (kTimeout, kNotFound for an unknown map). Robots with more keyframes than one list
+// reply carries are read page by page (QueryMapLayer).
 Result<DaemonMap> ReadDaemonMap(Client& client, const std::string& map_id);
 
 // The keyframes of `map` as the scorer orders them (by stamp).

@@ -6,6 +6,8 @@
 namespace placegraph::daemon {
 namespace {
 
+constexpr size_t kMaxPlacesPerReply = 4096;  // sequence<PlaceInfo, 4096> in the IDL
+
 core::MapQueryReply Failed(Status status) {
   core::MapQueryReply reply;
   reply.status = std::move(status);
@@ -80,7 +82,8 @@ core::MapQueryReply MapQueryHandler::ListKeyframes(const core::MapQueryRequest& 
   if (Status s = CheckMapExists(request.map_id); !s.ok()) return Failed(std::move(s));
   if (request.robot_id.empty()) return Failed(InvalidArgument("robot id is required"));
   const uint32_t limit = request.limit == 0 ? default_tail_ : std::min(request.limit, max_tail_);
-  auto keyframes = store_->TailKeyframes(request.map_id, request.robot_id, limit);
+  // entity_id pages back: only keyframes with lower ids (0: from the newest).
+  auto keyframes = store_->TailKeyframes(request.map_id, request.robot_id, limit, request.entity_id);
   if (!keyframes.ok()) return Failed(keyframes.status());
   core::MapQueryReply reply;
   reply.keyframes = std::move(keyframes).value();
@@ -91,14 +94,19 @@ core::MapQueryReply MapQueryHandler::ListPlaces(const core::MapQueryRequest& req
   auto places = store_->ListPlaces(request.map_id);
   if (!places.ok()) return Failed(places.status());
   core::MapQueryReply reply;
-  reply.places = std::move(places).value();
+  // A page: the places with ids above entity_id (listed by id), as many as one reply carries.
+  for (core::PlaceInfo& p : *places) {
+    if (p.place_id <= request.entity_id) continue;
+    if (reply.places.size() == kMaxPlacesPerReply) break;
+    reply.places.push_back(std::move(p));
+  }
   return reply;
 }
 
 core::MapQueryReply MapQueryHandler::GetPlace(const core::MapQueryRequest& request) {
-  core::MapQueryReply all = ListPlaces(request);
-  if (!all.status.ok()) return all;
-  for (core::PlaceInfo& p : all.places) {
+  auto places = store_->ListPlaces(request.map_id);
+  if (!places.ok()) return Failed(places.status());
+  for (core::PlaceInfo& p : *places) {
     if (p.place_id != request.entity_id) continue;
     core::MapQueryReply reply;
     reply.places.push_back(std::move(p));

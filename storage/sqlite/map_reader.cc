@@ -46,7 +46,7 @@ Status MapReader::Prepare() {
       {&tail_keyframes_,
        "SELECT keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, tracking, place_id, "
        "length(landmark_ids) / 8, detection_count FROM keyframes "
-       "WHERE map_id = ?1 AND robot_id = ?2 ORDER BY keyframe_id DESC LIMIT ?3"},
+       "WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id < ?4 ORDER BY keyframe_id DESC LIMIT ?3"},
       {&has_keyframe_,
        "SELECT 1 FROM keyframes WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3"},
       {&load_keyframes_,
@@ -143,14 +143,16 @@ Result<std::vector<RobotProgress>> MapReader::ListRobotProgress() {
 }
 
 Result<std::vector<core::KeyframeInfo>> MapReader::TailKeyframes(const std::string& map_id,
-                                                                 const std::string& robot_id,
-                                                                 uint32_t limit) {
+                                                                 const std::string& robot_id, uint32_t limit,
+                                                                 uint64_t before_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (Status s = CheckOpen(); !s.ok()) return s;
   std::vector<core::KeyframeInfo> keyframes;
   {
     ResetOnExit reset(tail_keyframes_);
-    tail_keyframes_.BindText(1, map_id).BindText(2, robot_id).BindInt64(3, limit);
+    // Keyframe ids are stored as SQLite's signed 64-bit integers: "no bound" is its maximum.
+    const uint64_t bound = before_id == 0 || before_id > uint64_t{INT64_MAX} ? uint64_t{INT64_MAX} : before_id;
+    tail_keyframes_.BindText(1, map_id).BindText(2, robot_id).BindInt64(3, limit).BindUint64(4, bound);
     Status status = ForEachRow(tail_keyframes_, [&](Statement& row) {
       core::KeyframeInfo& info = keyframes.emplace_back();
       info.robot_id = robot_id;

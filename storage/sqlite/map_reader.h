@@ -24,9 +24,8 @@ class MapReader {
   // Thread-safe: callers take turns on the one connection (each query is short).
   Result<std::vector<core::MapInfo>> ListMaps();
   Result<std::vector<RobotProgress>> ListRobotProgress();
-  Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id,
-                                                        const std::string& robot_id,
-                                                        uint32_t limit);
+  Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id, const std::string& robot_id,
+                                                        uint32_t limit, uint64_t before_id);
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id);
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);

@@ -176,9 +176,9 @@ Result<std::vector<RobotProgress>> SqliteMapStore::ListRobotProgress() {
 }
 
 Result<std::vector<core::KeyframeInfo>> SqliteMapStore::TailKeyframes(const std::string& map_id,
-                                                                      const std::string& robot_id,
-                                                                      uint32_t limit) {
-  return reader_->TailKeyframes(map_id, robot_id, limit);
+                                                                     const std::string& robot_id, uint32_t limit,
+                                                                     uint64_t before_id) {
+  return reader_->TailKeyframes(map_id, robot_id, limit, before_id);
 }
 
 Result<bool> SqliteMapStore::HasKeyframe(const std::string& map_id, const std::string& robot_id,

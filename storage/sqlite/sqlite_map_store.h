@@ -52,9 +52,8 @@ class SqliteMapStore final : public MapStoreInterface {
   Status CreateMap(const std::string& map_id) override;
   Result<std::vector<core::MapInfo>> ListMaps() override;
   Result<std::vector<RobotProgress>> ListRobotProgress() override;
-  Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id,
-                                                        const std::string& robot_id,
-                                                        uint32_t limit) override;
+  Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id, const std::string& robot_id,
+                                                        uint32_t limit, uint64_t before_id = 0) override;
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id) override;
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;

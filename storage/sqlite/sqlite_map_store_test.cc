@@ -216,6 +216,14 @@ TEST_F(SqliteMapStoreTest, TailKeyframesGivesTheNewestOldestFirst) {
   EXPECT_EQ((*tail)[2].robot_id, "r1");
   EXPECT_EQ((*tail)[2].pose.translation.x(), 5.0);
   EXPECT_EQ((*tail)[2].place_id, 0u);  // not assigned yet
+  // Paging back: the three below id 8, then the last two.
+  Result<std::vector<core::KeyframeInfo>> page = store->TailKeyframes("lab", "r1", 3, 8);
+  ASSERT_TRUE(page.ok());
+  ASSERT_EQ(page->size(), 3u);
+  EXPECT_EQ((*page)[0].keyframe_id, 5u);
+  EXPECT_EQ((*page)[2].keyframe_id, 7u);
+  EXPECT_EQ(store->TailKeyframes("lab", "r1", 3, 3)->size(), 2u);
+  EXPECT_TRUE(store->TailKeyframes("lab", "r1", 3, 1)->empty());
   EXPECT_TRUE(store->TailKeyframes("lab", "r9", 3)->empty());
   EXPECT_EQ(store->TailKeyframes("annex", "r1", 3).status().code(), ErrorCode::kNotFound);
 }

@@ -1,6 +1,7 @@
 // placegraphd end to end: real daemon process, real DDS robots, the real CLI, a real SQLite file.
 #include <sqlite3.h>
 
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -233,6 +234,49 @@ TEST(DaemonAutoCreate, UnknownMapIsCreatedWithAutoCreateMaps) {
     ASSERT_EQ((*maps)["maps"].size(), 1u);
     EXPECT_EQ((*maps)["maps"][0]["map_id"].string(), "new-floor");
     EXPECT_EQ((*maps)["maps"][0]["keyframes"].number(), 1);
+    EXPECT_EQ(daemon.Stop(), 0);
+  }
+  RemoveTree(dir);
+}
+
+TEST(DaemonLongRun, RenderReadsEveryKeyframeOfARobotWithMoreThanOneListReplyHolds) {
+  // 4500 keyframes: more than the 4096 one LIST_KEYFRAMES reply carries, so the reader pages.
+  // (Places page the same way: LIST_PLACES from an id on.)
+  constexpr uint64_t kKeyframes = 4500;
+  const std::string dir = MakeTempDir("placegraph-longrun");
+  {
+    DaemonProcess daemon(dir, TestDomain(2), {"--auto-create-maps"});
+    ASSERT_TRUE(daemon.Start());
+    auto robot = MakeRobotClient(daemon.domain(), "long-robot");
+    ASSERT_NE(robot, nullptr);
+    for (uint64_t id = 1; id <= kKeyframes; ++id) {
+      // One corridor walked up and down: the same walls in view, so a few places, not thousands.
+      core::Keyframe k = MakeKeyframe("long-floor", "robot-a", id, 0);
+      k.pose = core::Pose::Planar(0.01 * static_cast<double>(id % 500), 1.0, 0.0);
+      for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
+      ASSERT_TRUE(robot->PublishKeyframe(k).ok());
+    }
+    ASSERT_TRUE(robot->WaitForAcks(60s).ok());
+    const std::string png = dir + "/long.png";
+    auto rendered = daemon.CliJson({"render", "--map", "long-floor", "--png", png});
+    ASSERT_TRUE(rendered);
+    EXPECT_EQ((*rendered)["keyframes"].number(), static_cast<double>(kKeyframes));
+    EXPECT_TRUE(std::filesystem::exists(png));
+
+    // Keyframes that share few landmarks each start a place: more places than one reply holds.
+    for (uint64_t id = 1; id <= 4200; ++id) {
+      ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("many-places", "robot-a", id, 20)).ok());
+    }
+    ASSERT_TRUE(robot->WaitForAcks(60s).ok());
+    size_t listed = 0;
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
+    while (listed <= 4096 && std::chrono::steady_clock::now() < deadline) {
+      auto places = daemon.CliJson({"places", "--map", "many-places", "--all"});
+      ASSERT_TRUE(places);
+      listed = (*places)["places"].size();
+      if (listed <= 4096) std::this_thread::sleep_for(200ms);
+    }
+    EXPECT_GT(listed, 4096u) << "places are listed page by page";
     EXPECT_EQ(daemon.Stop(), 0);
   }
   RemoveTree(dir);

@@ -32,6 +32,9 @@ struct Place {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   Eigen::AlignedBox2d extent;   // of the keyframe positions
   std::array<uint32_t, kObjectClassCount> object_counts{};  // per-class counts (360ST Fig. 7-8)
+  // Per class, how many of its keyframes saw it: a class seen once may be a false detection or a
+  // glimpse through a door (the category guess weighs it so).
+  std::array<uint32_t, kObjectClassCount> object_sightings{};
   std::set<std::string> robots;  // robots whose keyframes it holds
   std::string category;          // best category guess, empty when unknown
 };

@@ -22,7 +22,7 @@ const std::vector<std::pair<std::string_view, std::vector<Cue>>>& CueTable() {
       {"washroom", {{"toilet", 4}, {"toothbrush", 3}, {"hair drier", 3}, {"sink", 0.8}}},
       {"office", {{"keyboard", 1.5}, {"mouse", 1.5}, {"laptop", 1}, {"tv", 0.5}, {"book", 0.5},
                   {"dining table", 0.3}, {"chair", 0.3}}},
-      {"meeting_room", {{"chair", 1}, {"dining table", 0.5}, {"tv", 0.3}}},
+      {"meeting_room", {{"chair", 0.9}, {"dining table", 0.5}, {"tv", 0.3}}},
       {"lab", {{"scissors", 2}, {"bottle", 0.5}, {"keyboard", 0.5}, {"tv", 0.5}, {"dining table", 0.5}}},
       {"hall", {{"couch", 3}, {"bench", 1.5}, {"potted plant", 0.5}}},
       {"storage", {{"suitcase", 3}, {"backpack", 2}, {"vase", 1}, {"book", 0.5}}},
@@ -41,6 +41,7 @@ Status PlaceCategoryOptions::Validate() const {
   if (!(min_evidence > 0.0)) return InvalidArgument("min_evidence must be > 0");
   if (count_cap < 1) return InvalidArgument("count_cap must be >= 1");
   if (min_cue_classes < 1) return InvalidArgument("min_cue_classes must be >= 1");
+  if (min_sightings < 1) return InvalidArgument("min_sightings must be >= 1");
   return Status::Ok();
 }
 
@@ -75,6 +76,7 @@ std::string PlaceCategoryGuesser::Guess(const core::Place& place) const {
     int classes = 0;
     for (size_t k = 0; k < place.object_counts.size(); ++k) {
       if (weights_[c][k] == 0.0 || place.object_counts[k] == 0) continue;
+      if (place.object_sightings[k] < static_cast<uint32_t>(options_.min_sightings)) continue;
       score += weights_[c][k] * std::min<uint32_t>(place.object_counts[k], options_.count_cap);
       ++classes;
     }

@@ -19,12 +19,13 @@ struct PlaceCategoryOptions {
   double network_min_length_m = 15.0;    // keyframes spanning this are a corridor network, any shape
   // A corridor's shape yields to object evidence this strong (a long kitchen is a kitchen).
   double corridor_override_evidence = 6.0;
-  double min_evidence = 1.5;  // below this (summed weights) the guess is "" (unknown)
+  double min_evidence = 1.0;  // below this (summed weights) the guess is "" (unknown)
   int count_cap = 3;          // a class counts at most this many times: ten chairs are not ten cues
-  int min_cue_classes = 2;    // a category needs cues of this many different classes
+  int min_cue_classes = 1;    // a category needs cues of this many different classes
+  int min_sightings = 2;      // a class is a cue once this many of the place's keyframes saw it
 
   // Names the broken rule: lengths, elongation and evidence > 0 (elongation >= 1), cap and
-  // cue classes >= 1.
+  // cue classes >= 1, sightings >= 1.
   Status Validate() const;
 };
 

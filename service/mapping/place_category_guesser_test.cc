@@ -10,7 +10,10 @@ namespace {
 core::Place PlaceWith(std::initializer_list<std::pair<const char*, uint32_t>> objects, double length = 4.0,
                       double width = 3.0) {
   core::Place p;
-  for (const auto& [name, count] : objects) p.object_counts[*core::CocoClassId(name)] = count;
+  for (const auto& [name, count] : objects) {
+    p.object_counts[*core::CocoClassId(name)] = count;
+    p.object_sightings[*core::CocoClassId(name)] = 3;  // seen from several keyframes
+  }
   p.extent.extend(Eigen::Vector2d(0.0, 0.0));
   p.extent.extend(Eigen::Vector2d(length, width));
   return p;
@@ -41,13 +44,20 @@ TEST(PlaceCategoryGuesser, TooLittleEvidenceIsNoGuess) {
   EXPECT_EQ(g.Guess(PlaceWith({{"chair", 1}})), "") << "one chair is no meeting room";
 }
 
-TEST(PlaceCategoryGuesser, OneClassAloneIsNoCategory) {
-  PlaceCategoryGuesser g;
-  // A single refrigerator may be a false detection or one seen through the door.
-  EXPECT_EQ(g.Guess(PlaceWith({{"refrigerator", 1}})), "");
+TEST(PlaceCategoryGuesser, MinCueClassesAsksForSeveralKindsOfEvidence) {
+  EXPECT_EQ(PlaceCategoryGuesser().Guess(PlaceWith({{"refrigerator", 1}})), "kitchen");
   PlaceCategoryOptions o;
-  o.min_cue_classes = 1;
-  EXPECT_EQ(PlaceCategoryGuesser(o).Guess(PlaceWith({{"refrigerator", 1}})), "kitchen");
+  o.min_cue_classes = 2;
+  EXPECT_EQ(PlaceCategoryGuesser(o).Guess(PlaceWith({{"refrigerator", 1}})), "");
+  EXPECT_EQ(PlaceCategoryGuesser(o).Guess(PlaceWith({{"refrigerator", 1}, {"sink", 1}})), "kitchen");
+}
+
+TEST(PlaceCategoryGuesser, AClassOnlyOneKeyframeSawIsNoCue) {
+  PlaceCategoryGuesser g;
+  core::Place p = PlaceWith({{"toilet", 1}, {"sink", 1}});
+  EXPECT_EQ(g.Guess(p), "washroom");
+  p.object_sightings[*core::CocoClassId("toilet")] = 1;  // a false detection, say
+  EXPECT_EQ(g.Guess(p), "");
 }
 
 TEST(PlaceCategoryGuesser, ManyOfOneClassCountOnlyUpToTheCap) {

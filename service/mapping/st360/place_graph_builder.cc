@@ -27,7 +27,10 @@ void PlaceGraphBuilder::AddKeyframe(uint64_t place, const core::KeyframeRef& key
   p.centroid = s.position_sum / static_cast<double>(p.keyframes.size());
   p.extent.extend(position);
   p.robots.insert(keyframe.robot_id);
-  for (const ClassCount& c : objects.entries()) p.object_counts[c.class_id] = std::max(p.object_counts[c.class_id], c.count);
+  for (const ClassCount& c : objects.entries()) {
+    p.object_counts[c.class_id] = std::max(p.object_counts[c.class_id], c.count);
+    ++p.object_sightings[c.class_id];
+  }
   log.Add(Kind::kPlaceUpdated, place);
 }
 
@@ -36,10 +39,11 @@ void PlaceGraphBuilder::AddObjects(uint64_t place, const ClassCounts& objects, C
   core::Place& p = places_[place];
   bool changed = false;
   for (const ClassCount& c : objects.entries()) {
+    ++p.object_sightings[c.class_id];
     if (c.count > p.object_counts[c.class_id]) {
       p.object_counts[c.class_id] = c.count;
-      changed = true;
     }
+    changed = true;
   }
   if (changed) log.Add(Kind::kPlaceUpdated, place);
 }
@@ -82,7 +86,10 @@ void PlaceGraphBuilder::Merge(uint64_t source, uint64_t target, ChangeLog& log) 
   ts.position_sum += ss.position_sum;
   t.centroid = ts.position_sum / static_cast<double>(std::max<size_t>(1, t.keyframes.size()));
   if (!s.extent.isEmpty()) t.extent.extend(s.extent);
-  for (size_t c = 0; c < t.object_counts.size(); ++c) t.object_counts[c] = std::max(t.object_counts[c], s.object_counts[c]);
+  for (size_t c = 0; c < t.object_counts.size(); ++c) {
+    t.object_counts[c] = std::max(t.object_counts[c], s.object_counts[c]);
+    t.object_sightings[c] += s.object_sightings[c];
+  }
   t.robots.insert(s.robots.begin(), s.robots.end());
   log.Add(Kind::kPlaceUpdated, target);
 

@@ -38,14 +38,16 @@ TEST(PlaceGraphBuilder, PlaceSemanticsFollowItsKeyframes) {
   EXPECT_FALSE(Has(changes, Kind::kPlaceUpdated, p)) << "an update of a place created in the same step is implied";
 }
 
-TEST(PlaceGraphBuilder, LateObjectsRaiseTheCountsOnly) {
+TEST(PlaceGraphBuilder, LateObjectsRaiseTheCountsAndAddASighting) {
   PlaceGraphBuilder g;
   ChangeLog log;
   const uint64_t p = g.CreatePlace(log);
   g.AddKeyframe(p, {"a", 1}, static_cast<uint32_t>(1), {0.0, 0.0}, Objects(62, 3), log);
   log.Take();
   g.AddObjects(p, Objects(62, 1), log);
-  EXPECT_TRUE(log.empty());
+  EXPECT_EQ(g.place(p).object_counts[62], 3u) << "the most one keyframe saw";
+  EXPECT_EQ(g.place(p).object_sightings[62], 2u) << "two keyframes saw it";
+  EXPECT_TRUE(Has(log.Take(), Kind::kPlaceUpdated, p));
   g.AddObjects(p, Objects(72, 1), log);
   EXPECT_EQ(g.place(p).object_counts[72], 1u);
   EXPECT_TRUE(Has(log.Take(), Kind::kPlaceUpdated, p));

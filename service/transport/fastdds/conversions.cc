@@ -7,8 +7,8 @@
 namespace placegraph::transport::fastdds {
 
 Status ToWire(const core::Ack& in, msg::Ack& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("Ack.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("Ack.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Ack.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Ack.robot_id", in.robot_id, out.robot_id()));
   out.last_keyframe_id(in.last_keyframe_id);
   out.keyframes_stored(in.keyframes_stored);
   return Status::Ok();
@@ -23,51 +23,51 @@ Status FromWire(const msg::Ack& in, core::Ack& out) {
 }
 
 Status ToWire(const core::Reject& in, msg::Reject& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("Reject.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("Reject.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(EnumToWire("Reject.kind", in.kind, kSampleKindCount, out.kind()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Reject.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Reject.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(EnumToWire("Reject.kind", in.kind, kSampleKindCount, out.kind()));
   out.sample_id(in.sample_id);
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("Reject.reason", in.reason, core::kRejectReasonCount, out.reason()));
-  PLACEGRAPH_WIRE_TRY(CopyString("Reject.message", in.message, out.message()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Reject.message", in.message, out.message()));
   return Status::Ok();
 }
 
 Status FromWire(const msg::Reject& in, core::Reject& out) {
   out.map_id = FromFixed(in.map_id());
   out.robot_id = FromFixed(in.robot_id());
-  PLACEGRAPH_WIRE_TRY(EnumFromWire("Reject.kind", in.kind(), kSampleKindCount, out.kind));
+  PLACEGRAPH_WIRE_CHECK(EnumFromWire("Reject.kind", in.kind(), kSampleKindCount, out.kind));
   out.sample_id = in.sample_id();
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("Reject.reason", in.reason(), core::kRejectReasonCount, out.reason));
   out.message = FromFixed(in.message());
   return Status::Ok();
 }
 
 Status ToWire(const core::MapEvent& in, msg::MapEvent& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("MapEvent.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("MapEvent.map_id", in.map_id, out.map_id()));
   out.sequence_number(in.sequence_number);
-  PLACEGRAPH_WIRE_TRY(EnumToWire("MapEvent.entity", in.entity, kEntityKindCount, out.entity()));
+  PLACEGRAPH_WIRE_CHECK(EnumToWire("MapEvent.entity", in.entity, kEntityKindCount, out.entity()));
   out.entity_id(in.entity_id);
-  PLACEGRAPH_WIRE_TRY(EnumToWire("MapEvent.kind", in.kind, kEventKindCount, out.kind()));
+  PLACEGRAPH_WIRE_CHECK(EnumToWire("MapEvent.kind", in.kind, kEventKindCount, out.kind()));
   out.merged_into_id(in.merged_into_id);
-  PLACEGRAPH_WIRE_TRY(CopyString("MapEvent.detail", in.detail, out.detail()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("MapEvent.detail", in.detail, out.detail()));
   return Status::Ok();
 }
 
 Status FromWire(const msg::MapEvent& in, core::MapEvent& out) {
   out.map_id = FromFixed(in.map_id());
   out.sequence_number = in.sequence_number();
-  PLACEGRAPH_WIRE_TRY(EnumFromWire("MapEvent.entity", in.entity(), kEntityKindCount, out.entity));
+  PLACEGRAPH_WIRE_CHECK(EnumFromWire("MapEvent.entity", in.entity(), kEntityKindCount, out.entity));
   out.entity_id = in.entity_id();
-  PLACEGRAPH_WIRE_TRY(EnumFromWire("MapEvent.kind", in.kind(), kEventKindCount, out.kind));
+  PLACEGRAPH_WIRE_CHECK(EnumFromWire("MapEvent.kind", in.kind(), kEventKindCount, out.kind));
   out.merged_into_id = in.merged_into_id();
   out.detail = FromFixed(in.detail());
   return Status::Ok();
 }
 
 Status ToWire(const Correlation& correlation, msg::RequestHeader& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       CopyString("RequestHeader.client_id", correlation.client_id, out.client_id()));
   out.sequence_number(correlation.sequence_number);
   return Status::Ok();

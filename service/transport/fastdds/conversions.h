@@ -18,14 +18,12 @@
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
 #include "service/core/status.h"
+#include "service/transport/reply_cache.h"
 
 namespace placegraph::transport::fastdds {
 
-// What RequestHeader carries and ReplyHeader echoes.
-struct Correlation {
-  std::string client_id;         // at most 64 characters
-  uint64_t sequence_number = 0;  // per client, increasing
-};
+// Correlation (what RequestHeader carries and ReplyHeader echoes) is reply_cache.h's, shared with
+// the Cyclone DDS adapter.
 
 // ---------------------------------------------------------------- topics (robot -> service)
 Status ToWire(const core::Keyframe& in, msg::Keyframe& out);

@@ -10,7 +10,6 @@
 #include "service/transport/fastdds/conversions.h"
 #include "service/transport/fastdds/endpoint_qos.h"
 #include "service/transport/fastdds/participant.h"
-#include "service/transport/fastdds/reply_cache.h"
 #include "service/transport/fastdds/sample_listener.h"
 #include "service/transport/fastdds/service_client.h"
 #include "service/transport/fastdds/wire_types.h"
@@ -23,9 +22,10 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 constexpr size_t kServiceCount = std::variant_size_v<Request>;
 
-Status WriteSample(dds::DataWriter* writer, void* sample, const std::string& topic_name) {
+Status WriteSample(dds::DataWriter* writer, const void* sample, const std::string& topic_name) {
+  // DataWriter::write takes a non-const pointer but only serializes the sample.
   const ReturnCode_t code =
-      writer->write(sample, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+      writer->write(const_cast<void*>(sample), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   if (code == ReturnCode_t::RETCODE_OK) return Status::Ok();
   std::string why = "return code " + std::to_string(code());
   if (code == ReturnCode_t::RETCODE_TIMEOUT || code == ReturnCode_t::RETCODE_OUT_OF_RESOURCES) {
@@ -280,7 +280,7 @@ Status FastDdsTransport::Serve(Service service, std::function<Reply(const Reques
           // first one may have been lost to a match still under way, and the handler need not
           // run twice.
           const Correlation correlation = CorrelationOf(wire.header());
-          if (WireOf<CoreReply>* cached = answered->Find(correlation)) {
+          if (const WireOf<CoreReply>* cached = answered->Find(correlation)) {
             WriteSample(writer, cached, topic);
             return;
           }

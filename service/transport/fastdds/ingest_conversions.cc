@@ -5,11 +5,8 @@
 namespace placegraph::transport::fastdds {
 namespace {
 
-// Sequence bounds of idl/placegraph.idl.
-constexpr size_t kMaxLandmarks = 100000;
-constexpr size_t kMaxDescriptorBytes = 3200000;
-constexpr size_t kMaxDetections = 1000;
-constexpr size_t kMaxBeams = 4096;
+// The bounds of idl/placegraph.idl (wire_bounds.h).
+using namespace idl;
 
 msg::Detection DetectionToWire(const core::Detection& in) {
   msg::Detection out;
@@ -38,13 +35,13 @@ core::Detection DetectionFromWire(const msg::Detection& in) {
 }  // namespace
 
 Status ToWire(const core::Keyframe& in, msg::Keyframe& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("Keyframe.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("Keyframe.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CopyString("Keyframe.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Keyframe.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("Keyframe.landmark_ids", in.landmark_ids.size(), kMaxLandmarks));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("Keyframe.descriptors", in.descriptors.size(), kMaxDescriptorBytes));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("Keyframe.tracking", in.tracking, kTrackingStateCount, out.tracking()));
   out.keyframe_id(in.keyframe_id);
   out.stamp_ns(in.stamp_ns);
@@ -55,7 +52,7 @@ Status ToWire(const core::Keyframe& in, msg::Keyframe& out) {
 }
 
 Status FromWire(const msg::Keyframe& in, core::Keyframe& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("Keyframe.tracking", in.tracking(), kTrackingStateCount, out.tracking));
   out.map_id = FromFixed(in.map_id());
   out.robot_id = FromFixed(in.robot_id());
@@ -68,9 +65,9 @@ Status FromWire(const msg::Keyframe& in, core::Keyframe& out) {
 }
 
 Status ToWire(const core::DetectionSet& in, msg::DetectionSet& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("DetectionSet.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("DetectionSet.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CopyString("DetectionSet.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("DetectionSet.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("DetectionSet.detections", in.detections.size(), kMaxDetections));
   out.keyframe_id(in.keyframe_id);
   out.stamp_ns(in.stamp_ns);
@@ -96,10 +93,10 @@ Status FromWire(const msg::DetectionSet& in, core::DetectionSet& out) {
 }
 
 Status ToWire(const core::Scan& in, msg::Scan& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("Scan.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("Scan.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("Scan.ranges_m", in.ranges_m.size(), kMaxBeams));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("Scan.qualities", in.qualities.size(), kMaxBeams));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Scan.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("Scan.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("Scan.ranges_m", in.ranges_m.size(), kMaxBeams));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("Scan.qualities", in.qualities.size(), kMaxBeams));
   out.scan_id(in.scan_id);
   out.keyframe_id(in.keyframe_id);
   out.stamp_ns(in.stamp_ns);
@@ -128,9 +125,9 @@ Status FromWire(const msg::Scan& in, core::Scan& out) {
 }
 
 Status ToWire(const core::LoopClosure& in, msg::LoopClosure& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("LoopClosure.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("LoopClosure.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CopyString("LoopClosure.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("LoopClosure.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(
       CopyString("LoopClosure.matched_robot_id", in.matched_robot_id, out.matched_robot_id()));
   out.keyframe_id(in.keyframe_id);
   out.matched_keyframe_id(in.matched_keyframe_id);

@@ -5,19 +5,12 @@
 namespace placegraph::transport::fastdds {
 namespace {
 
-// Bounds of idl/placegraph.idl.
-constexpr size_t kMaxRobots = 1024;
-constexpr size_t kMaxRejectCounts = 4096;
-constexpr size_t kMaxMaps = 1024;
-constexpr size_t kMaxKeyframes = 4096;
-constexpr size_t kMaxPlaces = 4096;
-constexpr size_t kMaxPlaceObjects = 80;
-constexpr size_t kMaxPlaceNeighbours = 64;
-constexpr size_t kMaxPlaceRobots = 32;
+// The bounds of idl/placegraph.idl (wire_bounds.h).
+using namespace idl;
 
 Status RobotStatusToWire(const core::RobotStatus& in, msg::RobotStatus& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("RobotStatus.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("RobotStatus.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("RobotStatus.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("RobotStatus.robot_id", in.robot_id, out.robot_id()));
   out.keyframes_stored(in.keyframes_stored);
   out.last_keyframe_id(in.last_keyframe_id);
   out.rejects(in.rejects);
@@ -38,8 +31,8 @@ Status RobotStatusFromWire(const msg::RobotStatus& in, core::RobotStatus& out) {
 }
 
 Status RejectCountToWire(const core::RejectCount& in, msg::RejectCount& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("RejectCount.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CopyString("RejectCount.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("RejectCount.reason", in.reason, core::kRejectReasonCount, out.reason()));
   out.count(in.count);
   return Status::Ok();
@@ -47,14 +40,14 @@ Status RejectCountToWire(const core::RejectCount& in, msg::RejectCount& out) {
 
 Status RejectCountFromWire(const msg::RejectCount& in, core::RejectCount& out) {
   out.robot_id = FromFixed(in.robot_id());
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("RejectCount.reason", in.reason(), core::kRejectReasonCount, out.reason));
   out.count = in.count();
   return Status::Ok();
 }
 
 Status MapInfoToWire(const core::MapInfo& in, msg::MapInfo& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("MapInfo.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("MapInfo.map_id", in.map_id, out.map_id()));
   out.created_ns(in.created_ns);
   out.keyframes(in.keyframes);
   out.robots(in.robots);
@@ -76,8 +69,8 @@ Status MapInfoFromWire(const msg::MapInfo& in, core::MapInfo& out) {
 }
 
 Status KeyframeInfoToWire(const core::KeyframeInfo& in, msg::KeyframeInfo& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("KeyframeInfo.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CopyString("KeyframeInfo.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("KeyframeInfo.tracking", in.tracking, kTrackingStateCount, out.tracking()));
   out.keyframe_id(in.keyframe_id);
   out.stamp_ns(in.stamp_ns);
@@ -90,7 +83,7 @@ Status KeyframeInfoToWire(const core::KeyframeInfo& in, msg::KeyframeInfo& out) 
 
 Status KeyframeInfoFromWire(const msg::KeyframeInfo& in, core::KeyframeInfo& out) {
   out.robot_id = FromFixed(in.robot_id());
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("KeyframeInfo.tracking", in.tracking(), kTrackingStateCount, out.tracking));
   out.keyframe_id = in.keyframe_id();
   out.stamp_ns = in.stamp_ns();
@@ -102,11 +95,11 @@ Status KeyframeInfoFromWire(const msg::KeyframeInfo& in, core::KeyframeInfo& out
 }
 
 Status PlaceInfoToWire(const core::PlaceInfo& in, msg::PlaceInfo& out) {
-  PLACEGRAPH_WIRE_TRY(CopyString("PlaceInfo.category", in.category, out.category()));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("PlaceInfo.objects", in.objects.size(), kMaxPlaceObjects));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CopyString("PlaceInfo.category", in.category, out.category()));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("PlaceInfo.objects", in.objects.size(), kMaxPlaceObjects));
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("PlaceInfo.neighbours", in.neighbours.size(), kMaxPlaceNeighbours));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("PlaceInfo.robots", in.robots.size(), kMaxPlaceRobots));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("PlaceInfo.robots", in.robots.size(), kMaxPlaceRobots));
   out.place_id(in.place_id);
   out.keyframes(in.keyframes);
   out.centroid_x(in.centroid_x);
@@ -155,17 +148,17 @@ Status PlaceInfoFromWire(const msg::PlaceInfo& in, core::PlaceInfo& out) {
 
 Status ToWire(const core::MapQueryRequest& in, const Correlation& correlation,
               msg::MapQueryRequest& out) {
-  PLACEGRAPH_WIRE_TRY(ToWire(correlation, out.header()));
-  PLACEGRAPH_WIRE_TRY(EnumToWire("MapQueryRequest.kind", in.kind, kMapQueryKindCount, out.kind()));
-  PLACEGRAPH_WIRE_TRY(CopyString("MapQueryRequest.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("MapQueryRequest.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(ToWire(correlation, out.header()));
+  PLACEGRAPH_WIRE_CHECK(EnumToWire("MapQueryRequest.kind", in.kind, kMapQueryKindCount, out.kind()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("MapQueryRequest.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("MapQueryRequest.robot_id", in.robot_id, out.robot_id()));
   out.entity_id(in.entity_id);
   out.limit(in.limit);
   return Status::Ok();
 }
 
 Status FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("MapQueryRequest.kind", in.kind(), kMapQueryKindCount, out.kind));
   out.map_id = FromFixed(in.map_id());
   out.robot_id = FromFixed(in.robot_id());
@@ -176,23 +169,23 @@ Status FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out) {
 
 Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
               msg::MapQueryReply& out) {
-  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.robots", in.robots.size(), kMaxRobots));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("MapQueryReply.robots", in.robots.size(), kMaxRobots));
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("MapQueryReply.reject_counts", in.reject_counts.size(), kMaxRejectCounts));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.maps", in.maps.size(), kMaxMaps));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.keyframes", in.keyframes.size(), kMaxKeyframes));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("MapQueryReply.places", in.places.size(), kMaxPlaces));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("MapQueryReply.maps", in.maps.size(), kMaxMaps));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("MapQueryReply.keyframes", in.keyframes.size(), kMaxKeyframes));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("MapQueryReply.places", in.places.size(), kMaxPlaces));
   ToWire(in.status, correlation, out.header());
   out.service_time_ns(in.service_time_ns);
   out.uptime_s(in.uptime_s);
   out.keyframes_total(in.keyframes_total);
   out.rejects_total(in.rejects_total);
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       ConvertSequence("MapQueryReply.robots", in.robots, out.robots(), RobotStatusToWire));
-  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts,
+  PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts,
                                       out.reject_counts(), RejectCountToWire));
-  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.maps", in.maps, out.maps(), MapInfoToWire));
-  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.keyframes", in.keyframes, out.keyframes(),
+  PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.maps", in.maps, out.maps(), MapInfoToWire));
+  PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.keyframes", in.keyframes, out.keyframes(),
                                       KeyframeInfoToWire));
   return ConvertSequence("MapQueryReply.places", in.places, out.places(), PlaceInfoToWire);
 }
@@ -203,12 +196,12 @@ Status FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
   out.uptime_s = in.uptime_s();
   out.keyframes_total = in.keyframes_total();
   out.rejects_total = in.rejects_total();
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       ConvertSequence("MapQueryReply.robots", in.robots(), out.robots, RobotStatusFromWire));
-  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts(),
+  PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts(),
                                       out.reject_counts, RejectCountFromWire));
-  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.maps", in.maps(), out.maps, MapInfoFromWire));
-  PLACEGRAPH_WIRE_TRY(ConvertSequence("MapQueryReply.keyframes", in.keyframes(), out.keyframes,
+  PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.maps", in.maps(), out.maps, MapInfoFromWire));
+  PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.keyframes", in.keyframes(), out.keyframes,
                                       KeyframeInfoFromWire));
   return ConvertSequence("MapQueryReply.places", in.places(), out.places, PlaceInfoFromWire);
 }

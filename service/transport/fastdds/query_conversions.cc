@@ -6,12 +6,8 @@
 namespace placegraph::transport::fastdds {
 namespace {
 
-// Bounds of idl/placegraph.idl.
-constexpr size_t kMaxStepObjects = 64;
-constexpr size_t kMaxSteps = 64;
-constexpr size_t kMaxPathJunctions = 64;
-constexpr size_t kMaxHypotheses = 32;
-constexpr size_t kMaxRouteSteps = 1024;
+// The bounds of idl/placegraph.idl (wire_bounds.h).
+using namespace idl;
 
 Status ObservedObjectToWire(const core::ObservedObject& in, msg::ObservedObject& out) {
   out.class_id(in.class_id);
@@ -30,16 +26,16 @@ Status ObservedObjectFromWire(const msg::ObservedObject& in, core::ObservedObjec
 }
 
 Status ObservedStepToWire(const core::ObservedStep& in, msg::ObservedStep& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("ObservedStep.junction", in.junction, kJunctionTypeCount, out.junction()));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("ObservedStep.objects", in.objects.size(), kMaxStepObjects));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("ObservedStep.objects", in.objects.size(), kMaxStepObjects));
   out.turn_rad(in.turn_rad);
   out.travelled_m(in.travelled_m);
   return ConvertSequence("ObservedStep.objects", in.objects, out.objects(), ObservedObjectToWire);
 }
 
 Status ObservedStepFromWire(const msg::ObservedStep& in, core::ObservedStep& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("ObservedStep.junction", in.junction(), kJunctionTypeCount, out.junction));
   out.turn_rad = in.turn_rad();
   out.travelled_m = in.travelled_m();
@@ -47,7 +43,7 @@ Status ObservedStepFromWire(const msg::ObservedStep& in, core::ObservedStep& out
 }
 
 Status HypothesisToWire(const core::PathHypothesis& in, msg::PathHypothesis& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("PathHypothesis.junction_ids", in.junction_ids.size(), kMaxPathJunctions));
   out.junction_ids(in.junction_ids);
   out.weight(in.weight);
@@ -61,8 +57,8 @@ Status HypothesisFromWire(const msg::PathHypothesis& in, core::PathHypothesis& o
 }
 
 Status RouteStepToWire(const core::RouteStep& in, msg::RouteStep& out) {
-  PLACEGRAPH_WIRE_TRY(EnumToWire("RouteStep.kind", in.kind, kNodeKindCount, out.kind()));
-  PLACEGRAPH_WIRE_TRY(CopyString("RouteStep.instruction", in.instruction, out.instruction()));
+  PLACEGRAPH_WIRE_CHECK(EnumToWire("RouteStep.kind", in.kind, kNodeKindCount, out.kind()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("RouteStep.instruction", in.instruction, out.instruction()));
   out.node_id(in.node_id);
   out.x(in.x);
   out.y(in.y);
@@ -71,7 +67,7 @@ Status RouteStepToWire(const core::RouteStep& in, msg::RouteStep& out) {
 }
 
 Status RouteStepFromWire(const msg::RouteStep& in, core::RouteStep& out) {
-  PLACEGRAPH_WIRE_TRY(EnumFromWire("RouteStep.kind", in.kind(), kNodeKindCount, out.kind));
+  PLACEGRAPH_WIRE_CHECK(EnumFromWire("RouteStep.kind", in.kind(), kNodeKindCount, out.kind));
   out.node_id = in.node_id();
   out.x = in.x();
   out.y = in.y();
@@ -84,10 +80,10 @@ Status RouteStepFromWire(const msg::RouteStep& in, core::RouteStep& out) {
 
 Status ToWire(const core::LocalizeRequest& in, const Correlation& correlation,
               msg::LocalizeRequest& out) {
-  PLACEGRAPH_WIRE_TRY(ToWire(correlation, out.header()));
-  PLACEGRAPH_WIRE_TRY(CopyString("LocalizeRequest.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("LocalizeRequest.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(CheckSequence("LocalizeRequest.steps", in.steps.size(), kMaxSteps));
+  PLACEGRAPH_WIRE_CHECK(ToWire(correlation, out.header()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("LocalizeRequest.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("LocalizeRequest.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("LocalizeRequest.steps", in.steps.size(), kMaxSteps));
   out.max_hypotheses(in.max_hypotheses);
   return ConvertSequence("LocalizeRequest.steps", in.steps, out.steps(), ObservedStepToWire);
 }
@@ -101,7 +97,7 @@ Status FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out) {
 
 Status ToWire(const core::LocalizeReply& in, const Correlation& correlation,
               msg::LocalizeReply& out) {
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       CheckSequence("LocalizeReply.hypotheses", in.hypotheses.size(), kMaxHypotheses));
   ToWire(in.status, correlation, out.header());
   return ConvertSequence("LocalizeReply.hypotheses", in.hypotheses, out.hypotheses(),
@@ -116,12 +112,12 @@ Status FromWire(const msg::LocalizeReply& in, core::LocalizeReply& out) {
 
 Status ToWire(const core::RouteRequest& in, const Correlation& correlation,
               msg::RouteRequest& out) {
-  PLACEGRAPH_WIRE_TRY(ToWire(correlation, out.header()));
-  PLACEGRAPH_WIRE_TRY(CopyString("RouteRequest.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_TRY(CopyString("RouteRequest.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(ToWire(correlation, out.header()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("RouteRequest.map_id", in.map_id, out.map_id()));
+  PLACEGRAPH_WIRE_CHECK(CopyString("RouteRequest.robot_id", in.robot_id, out.robot_id()));
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("RouteRequest.from_kind", in.from_kind, kNodeKindCount, out.from_kind()));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumToWire("RouteRequest.to_kind", in.to_kind, kNodeKindCount, out.to_kind()));
   out.from_id(in.from_id);
   out.to_id(in.to_id);
@@ -133,9 +129,9 @@ Status ToWire(const core::RouteRequest& in, const Correlation& correlation,
 Status FromWire(const msg::RouteRequest& in, core::RouteRequest& out) {
   out.map_id = FromFixed(in.map_id());
   out.robot_id = FromFixed(in.robot_id());
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("RouteRequest.from_kind", in.from_kind(), kNodeKindCount, out.from_kind));
-  PLACEGRAPH_WIRE_TRY(
+  PLACEGRAPH_WIRE_CHECK(
       EnumFromWire("RouteRequest.to_kind", in.to_kind(), kNodeKindCount, out.to_kind));
   out.from_id = in.from_id();
   out.to_id = in.to_id();
@@ -145,7 +141,7 @@ Status FromWire(const msg::RouteRequest& in, core::RouteRequest& out) {
 }
 
 Status ToWire(const core::RouteReply& in, const Correlation& correlation, msg::RouteReply& out) {
-  PLACEGRAPH_WIRE_TRY(CheckSequence("RouteReply.steps", in.steps.size(), kMaxRouteSteps));
+  PLACEGRAPH_WIRE_CHECK(CheckSequence("RouteReply.steps", in.steps.size(), kMaxRouteSteps));
   ToWire(in.status, correlation, out.header());
   out.length_m(in.length_m);
   return ConvertSequence("RouteReply.steps", in.steps, out.steps(), RouteStepToWire);

@@ -1,38 +1,6 @@
 #include "service/transport/fastdds/wire_fields.h"
 
 namespace placegraph::transport::fastdds {
-namespace {
-
-constexpr size_t kStatusMessageBound = 256;  // ReplyHeader.message is string<256>
-
-}  // namespace
-
-Status CheckString(std::string_view field, const std::string& value, size_t bound) {
-  if (value.size() > bound) {
-    return InvalidArgument(std::string(field) + " has " + std::to_string(value.size()) +
-                           " characters, the IDL allows at most " + std::to_string(bound));
-  }
-  if (value.find('\0') != std::string::npos) {
-    return InvalidArgument(std::string(field) + " contains a NUL character");
-  }
-  return Status::Ok();
-}
-
-Status CheckSequence(std::string_view field, size_t size, size_t bound) {
-  if (size > bound) {
-    return InvalidArgument(std::string(field) + " has " + std::to_string(size) +
-                           " elements, the IDL allows at most " + std::to_string(bound));
-  }
-  return Status::Ok();
-}
-
-Status CheckEnum(std::string_view field, uint32_t value, uint32_t count) {
-  if (value >= count) {
-    return InvalidArgument(std::string(field) + " has value " + std::to_string(value) +
-                           ", outside the IDL enum (0.." + std::to_string(count - 1) + ")");
-  }
-  return Status::Ok();
-}
 
 void PoseToWire(const core::Pose& in, msg::Pose3D& out) {
   out.x(in.translation.x());
@@ -54,7 +22,7 @@ core::Pose PoseFromWire(const msg::Pose3D& in) {
 void StatusToWire(const Status& status, msg::ReplyHeader& out) {
   // The core and wire error codes are the same list (status.h says so).
   out.error(static_cast<msg::ErrorCode>(status.code()));
-  std::string message = status.message().substr(0, kStatusMessageBound);
+  std::string message = status.message().substr(0, idl::kTextLength);
   // A NUL would cut the CDR string anyway; make the cut explicit.
   message = message.substr(0, message.find('\0'));
   out.message() = message;

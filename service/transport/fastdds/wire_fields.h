@@ -13,14 +13,20 @@
 #include "placegraph.h"
 #include "service/core/pose.h"
 #include "service/core/status.h"
+#include "service/transport/wire_bounds.h"
 
 namespace placegraph::transport::fastdds {
 
-// kInvalidArgument "<field> has N characters, the IDL allows at most <bound>" (or a NUL byte, which
-// the CDR string would silently cut at), else OK.
-Status CheckString(std::string_view field, const std::string& value, size_t bound);
-// kInvalidArgument "<field> has N elements, the IDL allows at most <bound>", else OK.
-Status CheckSequence(std::string_view field, size_t size, size_t bound);
+// CheckString, CheckSequence, CheckEnum, the IDL's enum counts and PLACEGRAPH_WIRE_CHECK are the
+// vendor-neutral ones of wire_bounds.h, shared with the Cyclone DDS adapter.
+using idl::kEntityKindCount;
+using idl::kErrorCodeCount;
+using idl::kEventKindCount;
+using idl::kJunctionTypeCount;
+using idl::kMapQueryKindCount;
+using idl::kNodeKindCount;
+using idl::kSampleKindCount;
+using idl::kTrackingStateCount;
 
 // Checks `value` against string<N> and copies it; `out` is untouched on error.
 template <size_t N>
@@ -36,21 +42,7 @@ std::string FromFixed(const eprosima::fastrtps::fixed_string<N>& value) {
   return std::string(value.c_str(), value.size());
 }
 
-// Enums: core and IDL enums list the same values in the same order (kept so by hand), so a value
-// maps by its index. `count` is the number of values; anything at or beyond it is refused, which
-// covers a peer built from a newer IDL and garbage alike.
-Status CheckEnum(std::string_view field, uint32_t value, uint32_t count);
-
-// Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
-inline constexpr uint32_t kTrackingStateCount = 3;
-inline constexpr uint32_t kSampleKindCount = 4;
-inline constexpr uint32_t kEntityKindCount = 4;
-inline constexpr uint32_t kEventKindCount = 4;
-inline constexpr uint32_t kErrorCodeCount = 8;
-inline constexpr uint32_t kMapQueryKindCount = 6;
-inline constexpr uint32_t kJunctionTypeCount = 5;
-inline constexpr uint32_t kNodeKindCount = 2;
-
+// Enums map by index (CheckEnum); a value at or beyond `count` is refused.
 template <typename WireEnum, typename CoreEnum>
 Status EnumToWire(std::string_view field, CoreEnum value, uint32_t count, WireEnum& out) {
   Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
@@ -90,14 +82,6 @@ Status ConvertSequence(std::string_view field, const std::vector<In>& in, std::v
   }
   return Status::Ok();
 }
-
-// Runs each conversion step in turn and stops at the first error:
-// PLACEGRAPH_WIRE_TRY(CopyString(...)).
-#define PLACEGRAPH_WIRE_TRY(expr)          \
-  do {                                     \
-    ::placegraph::Status status_ = (expr); \
-    if (!status_.ok()) return status_;     \
-  } while (false)
 
 }  // namespace placegraph::transport::fastdds
 

@@ -91,10 +91,11 @@ Status MappingWorker::Rebuild() {
       appended.push_back({Entry::Kind::kDetections, ref, {}});
     }
   }
-  for (const auto& [key, closure] : closure_of) {
-    if (logged_closures.count(key)) continue;
-    segmenter_->AddLoopClosure(*closure);
-    appended.push_back({Entry::Kind::kLoopClosure, key.first, key.second});
+  for (const core::LoopClosure& c : *closures) {  // arrival order
+    const core::KeyframeRef current{c.robot_id, c.keyframe_id}, matched{c.matched_robot_id, c.matched_keyframe_id};
+    if (logged_closures.count({current, matched})) continue;
+    segmenter_->AddLoopClosure(c);
+    appended.push_back({Entry::Kind::kLoopClosure, current, matched});
   }
   // A flush is logged like any input, so one is made only when something awaits it.
   if (!appended.empty() || (!log->empty() && log->back().kind != Entry::Kind::kFlush)) {

@@ -123,7 +123,10 @@ class MapStoreInterface {
                                    uint64_t keyframe_id) = 0;
   // Every place of a map (merged ones too, with merged_into set), with its object histogram,
   // neighbours over place edges and the robots whose keyframes it holds. kNotFound: no such map.
-  virtual Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id) = 0;
+  // With `after_id` and `limit` (0: no limit), only the page of places with ids above after_id,
+  // at most `limit` of them by id: a reply-sized page costs a page, not the whole map.
+  virtual Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id = 0,
+                                                          uint32_t limit = 0) = 0;
   // Every stored detection set of a map, in (robot, keyframe id) order; for rebuilding the graph.
   virtual Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) = 0;
   // Whole stored keyframes of a map in arrival (commit) order; for rebuilding, tests, export.

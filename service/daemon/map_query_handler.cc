@@ -6,7 +6,7 @@
 namespace placegraph::daemon {
 namespace {
 
-constexpr size_t kMaxPlacesPerReply = 4096;  // sequence<PlaceInfo, 4096> in the IDL
+constexpr uint32_t kMaxPlacesPerReply = 4096;  // sequence<PlaceInfo, 4096> in the IDL
 
 core::MapQueryReply Failed(Status status) {
   core::MapQueryReply reply;
@@ -91,20 +91,17 @@ core::MapQueryReply MapQueryHandler::ListKeyframes(const core::MapQueryRequest& 
 }
 
 core::MapQueryReply MapQueryHandler::ListPlaces(const core::MapQueryRequest& request) {
-  auto places = store_->ListPlaces(request.map_id);
+  // A page: the places with ids above entity_id (by id), as many as one reply carries.
+  auto places = store_->ListPlaces(request.map_id, request.entity_id, kMaxPlacesPerReply);
   if (!places.ok()) return Failed(places.status());
   core::MapQueryReply reply;
-  // A page: the places with ids above entity_id (listed by id), as many as one reply carries.
-  for (core::PlaceInfo& p : *places) {
-    if (p.place_id <= request.entity_id) continue;
-    if (reply.places.size() == kMaxPlacesPerReply) break;
-    reply.places.push_back(std::move(p));
-  }
+  reply.places = std::move(places).value();
   return reply;
 }
 
 core::MapQueryReply MapQueryHandler::GetPlace(const core::MapQueryRequest& request) {
-  auto places = store_->ListPlaces(request.map_id);
+  // The one-place page from just below the id.
+  auto places = store_->ListPlaces(request.map_id, request.entity_id == 0 ? 0 : request.entity_id - 1, 1);
   if (!places.ok()) return Failed(places.status());
   for (core::PlaceInfo& p : *places) {
     if (p.place_id != request.entity_id) continue;

@@ -56,16 +56,17 @@ Status MapReader::Prepare() {
       {&map_exists_, "SELECT 1 FROM maps WHERE map_id = ?1"},
       {&list_places_,
        "SELECT place_id, category, keyframe_count, centroid_x, centroid_y, min_x, min_y, max_x, "
-       "max_y, coalesce(merged_into, 0) FROM places WHERE map_id = ?1 ORDER BY place_id"},
+       "max_y, coalesce(merged_into, 0) FROM places WHERE map_id = ?1 AND place_id > ?2 ORDER BY place_id "
+       "LIMIT ?3"},
       {&list_place_semantics_,
        "SELECT place_id, class_id, count FROM place_semantics WHERE map_id = ?1 "
-       "ORDER BY place_id, count DESC, class_id"},
+       "AND place_id BETWEEN ?2 AND ?3 ORDER BY place_id, count DESC, class_id"},
       {&list_place_edges_,
        "SELECT from_id, to_id FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' "
-       "AND to_kind = 'PLACE' ORDER BY edge_id"},
+       "AND to_kind = 'PLACE' AND (from_id BETWEEN ?2 AND ?3 OR to_id BETWEEN ?2 AND ?3) ORDER BY edge_id"},
       {&list_place_robots_,
        "SELECT DISTINCT place_id, robot_id FROM keyframes WHERE map_id = ?1 "
-       "AND place_id IS NOT NULL ORDER BY place_id, robot_id"},
+       "AND place_id BETWEEN ?2 AND ?3 ORDER BY place_id, robot_id"},
       {&load_detections_,
        "SELECT robot_id, keyframe_id, stamp_ns, detections FROM keyframes WHERE map_id = ?1 "
        "AND detections IS NOT NULL ORDER BY rowid"},
@@ -209,7 +210,8 @@ Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& 
   return keyframes;
 }
 
-Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& map_id) {
+Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& map_id, uint64_t after_id,
+                                                           uint32_t limit) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (Status s = CheckOpen(); !s.ok()) return s;
   if (Status s = CheckMapExists(map_id); !s.ok()) return s;
@@ -217,7 +219,10 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
   std::map<uint64_t, size_t> index;  // place id -> position in places
   {
     ResetOnExit reset(list_places_);
-    list_places_.BindText(1, map_id);
+    // SQLite ids are signed 64-bit; LIMIT -1 is no limit.
+    list_places_.BindText(1, map_id)
+        .BindInt64(2, static_cast<int64_t>(std::min<uint64_t>(after_id, INT64_MAX)))
+        .BindInt64(3, limit == 0 ? -1 : static_cast<int64_t>(limit));
     Status status = ForEachRow(list_places_, [&](Statement& row) {
       core::PlaceInfo& p = places.emplace_back();
       p.place_id = row.ColumnUint64(0);
@@ -235,13 +240,20 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
     });
     if (!status.ok()) return status;
   }
+  if (places.empty()) return places;
+  // The page's id range bounds the per-place queries below.
+  const auto bind_range = [&](Statement& statement) {
+    statement.BindText(1, map_id)
+        .BindUint64(2, places.front().place_id)
+        .BindUint64(3, places.back().place_id);
+  };
   auto place = [&](uint64_t id) -> core::PlaceInfo* {
     auto it = index.find(id);
     return it == index.end() ? nullptr : &places[it->second];
   };
   {
     ResetOnExit reset(list_place_semantics_);
-    list_place_semantics_.BindText(1, map_id);
+    bind_range(list_place_semantics_);
     Status status = ForEachRow(list_place_semantics_, [&](Statement& row) {
       if (core::PlaceInfo* p = place(row.ColumnUint64(0))) {
         p->objects.emplace_back(static_cast<uint16_t>(row.ColumnInt64(1)),
@@ -253,7 +265,7 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
   }
   {
     ResetOnExit reset(list_place_edges_);
-    list_place_edges_.BindText(1, map_id);
+    bind_range(list_place_edges_);
     Status status = ForEachRow(list_place_edges_, [&](Statement& row) {
       const uint64_t a = row.ColumnUint64(0), b = row.ColumnUint64(1);
       if (core::PlaceInfo* p = place(a)) p->neighbours.push_back(b);
@@ -263,7 +275,7 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
     if (!status.ok()) return status;
   }
   ResetOnExit reset(list_place_robots_);
-  list_place_robots_.BindText(1, map_id);
+  bind_range(list_place_robots_);
   Status status = ForEachRow(list_place_robots_, [&](Statement& row) {
     if (core::PlaceInfo* p = place(row.ColumnUint64(0))) p->robots.emplace_back(row.ColumnText(1));
     return Status::Ok();

@@ -86,6 +86,29 @@ TEST_F(SqliteMapStoreTest, ARemovedEdgeIsNoLongerANeighbour) {
   EXPECT_EQ((*places)[1].neighbours, std::vector<uint64_t>{3});
 }
 
+TEST_F(SqliteMapStoreTest, APageOfPlacesIsWholeWithNeighboursOutsideThePage) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 2)).ok());
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.places = {MakePlace(1, 0.0), MakePlace(2, 5.0), MakePlace(3, 9.0)};
+  update.edges = {core::PlaceEdge{7, 1, 2, core::EdgeKind::kTraversed, 5.0, 1, false},
+                  core::PlaceEdge{8, 2, 3, core::EdgeKind::kTraversed, 4.0, 1, false}};
+  update.keyframe_places = {{{"r1", 2}, 2}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto page = store->ListPlaces("lab", 1, 1);
+  ASSERT_TRUE(page.ok()) << page.status().ToString();
+  ASSERT_EQ(page->size(), 1u);
+  const core::PlaceInfo& p = page->front();
+  EXPECT_EQ(p.place_id, 2u);
+  EXPECT_EQ(p.neighbours, (std::vector<uint64_t>{1, 3}));
+  EXPECT_EQ(p.objects.size(), 2u);
+  EXPECT_EQ(p.robots, std::vector<std::string>{"r1"});
+  EXPECT_EQ(store->ListPlaces("lab", 2, 0)->size(), 1u) << "no limit: place 3 only";
+  EXPECT_TRUE(store->ListPlaces("lab", 3, 10)->empty());
+}
+
 TEST_F(SqliteMapStoreTest, AReplacingUpdateLeavesNothingOfTheEarlierLayer) {
   std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
   ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());

@@ -190,8 +190,9 @@ Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::str
   return reader_->LoadKeyframes(map_id);
 }
 
-Result<std::vector<core::PlaceInfo>> SqliteMapStore::ListPlaces(const std::string& map_id) {
-  return reader_->ListPlaces(map_id);
+Result<std::vector<core::PlaceInfo>> SqliteMapStore::ListPlaces(const std::string& map_id, uint64_t after_id,
+                                                                uint32_t limit) {
+  return reader_->ListPlaces(map_id, after_id, limit);
 }
 
 Result<std::vector<core::DetectionSet>> SqliteMapStore::LoadDetections(const std::string& map_id) {

@@ -57,7 +57,8 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id) override;
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;
-  Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id) override;
+  Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id = 0,
+                                                  uint32_t limit = 0) override;
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) override;
   Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) override;

@@ -29,4 +29,17 @@ Status CheckEnum(std::string_view field, uint32_t value, uint32_t count) {
   return Status::Ok();
 }
 
+std::string ReplyMessageOf(const Status& status) {
+  std::string message = status.message().substr(0, idl::kTextLength);
+  return message.substr(0, message.find('\0'));
+}
+
+Status ReplyStatusOf(uint32_t error_code, std::string message) {
+  if (error_code >= idl::kErrorCodeCount) {
+    return Internal("reply carried unknown error code " + std::to_string(error_code) + ": " + message);
+  }
+  if (error_code == 0) return Status::Ok();
+  return Status(static_cast<ErrorCode>(error_code), std::move(message));
+}
+
 }  // namespace placegraph::transport

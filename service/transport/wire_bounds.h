@@ -55,6 +55,28 @@ Status CheckSequence(std::string_view field, size_t size, size_t bound);
 // or beyond `count` (a peer built from a newer IDL, or garbage) is kInvalidArgument.
 Status CheckEnum(std::string_view field, uint32_t value, uint32_t count);
 
+// CheckEnum, then the value cast to the other side's enum; `out` is untouched on error.
+template <typename WireEnum, typename CoreEnum>
+Status EnumToWire(std::string_view field, CoreEnum value, uint32_t count, WireEnum& out) {
+  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
+  if (status.ok()) out = static_cast<WireEnum>(value);
+  return status;
+}
+
+template <typename CoreEnum, typename WireEnum>
+Status EnumFromWire(std::string_view field, WireEnum value, uint32_t count, CoreEnum& out) {
+  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
+  if (status.ok()) out = static_cast<CoreEnum>(value);
+  return status;
+}
+
+// ReplyHeader.message of a reply with `status`: its message cut to the IDL's 256 characters and
+// at any NUL (a human-readable text is better cut than lost with the whole reply).
+std::string ReplyMessageOf(const Status& status);
+// The status a ReplyHeader carries (its error code and message); a code this build does not
+// know becomes kInternal naming the code.
+Status ReplyStatusOf(uint32_t error_code, std::string message);
+
 // Runs each conversion step in turn and stops at the first error:
 // PLACEGRAPH_WIRE_CHECK(CheckSequence(...)).
 #define PLACEGRAPH_WIRE_CHECK(expr)         \

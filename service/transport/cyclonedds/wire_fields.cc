@@ -22,20 +22,12 @@ core::Pose PoseFromWire(const placegraph_msg_Pose3D& in) {
 void StatusToWire(const Status& status, placegraph_msg_ReplyHeader& out) {
   // The core and wire error codes are the same list (status.h says so).
   out.error = static_cast<placegraph_msg_ErrorCode>(status.code());
-  std::string message = status.message().substr(0, idl::kTextLength);
-  // A NUL would end the C string anyway; make the cut explicit.
-  message = message.substr(0, message.find('\0'));
+  const std::string message = ReplyMessageOf(status);
   std::memcpy(out.message, message.c_str(), message.size() + 1);
 }
 
 Status StatusFromWire(const placegraph_msg_ReplyHeader& in) {
-  const auto code = static_cast<uint32_t>(in.error);
-  if (code >= idl::kErrorCodeCount) {
-    return Internal("reply carried unknown error code " + std::to_string(code) + ": " +
-                    FromFixed(in.message));
-  }
-  if (code == 0) return Status::Ok();
-  return Status(static_cast<ErrorCode>(code), FromFixed(in.message));
+  return ReplyStatusOf(static_cast<uint32_t>(in.error), FromFixed(in.message));
 }
 
 }  // namespace placegraph::transport::cyclonedds

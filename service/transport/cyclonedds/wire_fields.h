@@ -104,20 +104,6 @@ Status ConvertFromWire(std::string_view field, const Seq& in, std::vector<Out>& 
   return Status::Ok();
 }
 
-template <typename WireEnum, typename CoreEnum>
-Status EnumToWire(std::string_view field, CoreEnum value, uint32_t count, WireEnum& out) {
-  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
-  if (status.ok()) out = static_cast<WireEnum>(value);
-  return status;
-}
-
-template <typename CoreEnum, typename WireEnum>
-Status EnumFromWire(std::string_view field, WireEnum value, uint32_t count, CoreEnum& out) {
-  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
-  if (status.ok()) out = static_cast<CoreEnum>(value);
-  return status;
-}
-
 void PoseToWire(const core::Pose& in, placegraph_msg_Pose3D& out);
 core::Pose PoseFromWire(const placegraph_msg_Pose3D& in);
 

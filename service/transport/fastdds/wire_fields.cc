@@ -22,20 +22,11 @@ core::Pose PoseFromWire(const msg::Pose3D& in) {
 void StatusToWire(const Status& status, msg::ReplyHeader& out) {
   // The core and wire error codes are the same list (status.h says so).
   out.error(static_cast<msg::ErrorCode>(status.code()));
-  std::string message = status.message().substr(0, idl::kTextLength);
-  // A NUL would cut the CDR string anyway; make the cut explicit.
-  message = message.substr(0, message.find('\0'));
-  out.message() = message;
+  out.message() = ReplyMessageOf(status);
 }
 
 Status StatusFromWire(const msg::ReplyHeader& in) {
-  const auto code = static_cast<uint32_t>(in.error());
-  if (code >= kErrorCodeCount) {
-    return Internal("reply carried unknown error code " + std::to_string(code) + ": " +
-                    FromFixed(in.message()));
-  }
-  if (code == 0) return Status::Ok();
-  return Status(static_cast<ErrorCode>(code), FromFixed(in.message()));
+  return ReplyStatusOf(static_cast<uint32_t>(in.error()), FromFixed(in.message()));
 }
 
 }  // namespace placegraph::transport::fastdds

@@ -42,21 +42,6 @@ std::string FromFixed(const eprosima::fastrtps::fixed_string<N>& value) {
   return std::string(value.c_str(), value.size());
 }
 
-// Enums map by index (CheckEnum); a value at or beyond `count` is refused.
-template <typename WireEnum, typename CoreEnum>
-Status EnumToWire(std::string_view field, CoreEnum value, uint32_t count, WireEnum& out) {
-  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
-  if (status.ok()) out = static_cast<WireEnum>(value);
-  return status;
-}
-
-template <typename CoreEnum, typename WireEnum>
-Status EnumFromWire(std::string_view field, WireEnum value, uint32_t count, CoreEnum& out) {
-  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
-  if (status.ok()) out = static_cast<CoreEnum>(value);
-  return status;
-}
-
 void PoseToWire(const core::Pose& in, msg::Pose3D& out);
 core::Pose PoseFromWire(const msg::Pose3D& in);
 

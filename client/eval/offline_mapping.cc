@@ -26,7 +26,7 @@ MappedRun MapOffline(const EvalRun& run, mapping::PlaceSegmenterInterface& segme
           if constexpr (std::is_same_v<T, core::Keyframe>) segmenter.AddKeyframe(s);
           if constexpr (std::is_same_v<T, core::DetectionSet>) segmenter.AddDetections(s);
           if constexpr (std::is_same_v<T, core::LoopClosure>) segmenter.AddLoopClosure(s);
-          // Scans feed the junction layer, not place segmentation.
+          if constexpr (std::is_same_v<T, core::Scan>) segmenter.AddScan(s);
         },
         sample);
   }

@@ -10,6 +10,7 @@ placegraph_library(placegraph_mapping
     st360/class_counts.cc
     st360/covisibility.cc
     st360/covisibility_calibration.cc
+    st360/doorway_detector.cc
     st360/global_merger.cc
     st360/keyframe_grid.cc
     st360/keyframe_store.cc

@@ -27,6 +27,9 @@ class PlaceSegmenterInterface {
   // or re-evaluate the keyframe. Detections of a keyframe not yet added may be held until it comes;
   // those of a keyframe that will never come are ignored.
   virtual std::vector<core::PlaceChange> AddDetections(const core::DetectionSet& detections) = 0;
+  // A laser scan taken at a keyframe (keyframe_id != 0), sent before or soon after it: 360ST reads
+  // doorways from it. A segmenter that has no use for scans ignores them.
+  virtual std::vector<core::PlaceChange> AddScan(const core::Scan& /*scan*/) { return {}; }
   // A loop closure between two added keyframes: may merge their places.
   virtual std::vector<core::PlaceChange> AddLoopClosure(const core::LoopClosure& loop_closure) = 0;
   // Decides every deferred keyframe and runs the deferred culling steps now (the worker calls it

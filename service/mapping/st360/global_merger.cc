@@ -47,15 +47,17 @@ bool GlobalMerger::Resembles(const Neighbour& n) const {
 std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const PlaceGraphBuilder& graph,
                                                          const PlaceExtentIndex& index, const KeyframeStore& store,
                                                          const PlaceAffinity& affinity,
-                                                         const std::function<bool(uint64_t)>& occupied) const {
+                                                         const std::function<bool(uint64_t)>& occupied,
+                                                         const std::function<bool(uint64_t, uint64_t)>& separated) const {
   if (!graph.IsLive(place) || occupied(place)) return std::nullopt;
+  const auto apart = [&](uint64_t other) { return separated && separated(place, other); };
   const core::Place& p = graph.place(place);
   const std::map<uint64_t, Neighbour> around = Surrounding(place, graph, index, store);
   if (p.keyframes.size() < static_cast<size_t>(options_.min_keyframes)) {
     std::optional<Merge> best;
     double best_key = std::numeric_limits<double>::infinity();
     for (const auto& [other, n] : around) {
-      if (!Resembles(n)) continue;
+      if (!Resembles(n) || apart(other)) continue;
       const double key = options_.require_same_scene ? *n.p_change : n.distance_m;
       if (key < best_key) {
         best_key = key;
@@ -65,7 +67,7 @@ std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const P
     return best;
   }
   for (const auto& [other, n] : around) {
-    if (occupied(other) || !Resembles(n)) continue;
+    if (occupied(other) || !Resembles(n) || apart(other)) continue;
     const core::Place& q = graph.place(other);
     if ((q.centroid - p.centroid).norm() >= options_.min_centroid_distance_m) continue;
     return SmallerIntoLarger(place, other, graph, Rule::kTooClose);
@@ -73,14 +75,14 @@ std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const P
   if (options_.affinity_threshold > 0.0) {
     const size_t degree = graph.Neighbours(place).size();
     for (uint64_t other : affinity.Partners(place)) {
-      if (!graph.IsLive(other) || occupied(other)) continue;
+      if (!graph.IsLive(other) || occupied(other) || apart(other)) continue;
       // A dead end ("a place with only one entrance and exit", a node by the paper's own criteria,
       // §IV-B 2) does not dissolve into a hub; a piece of it (on the way in) may join it.
       const size_t other_degree = graph.Neighbours(other).size();
       if (options_.protect_dead_ends && ((degree <= 1 && other_degree > 2) || (other_degree <= 1 && degree > 2))) {
         continue;
       }
-      if (AffinityMerges(affinity, place, other, degree, other_degree)) {
+      if (AffinityMerges(affinity, graph, place, other, degree, other_degree)) {
         return SmallerIntoLarger(place, other, graph, Rule::kAlike);
       }
     }
@@ -88,13 +90,19 @@ std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const P
   return std::nullopt;
 }
 
-bool GlobalMerger::AffinityMerges(const PlaceAffinity& affinity, uint64_t a, uint64_t b, size_t degree_a,
-                                  size_t degree_b) const {
+bool GlobalMerger::AffinityMerges(const PlaceAffinity& affinity, const PlaceGraphBuilder& graph, uint64_t a,
+                                  uint64_t b, size_t degree_a, size_t degree_b) const {
   const PlaceAffinity::Stat between = affinity.Between(a, b);
   if (between.pairs < static_cast<uint32_t>(options_.affinity_min_pairs)) return false;
   const size_t hub = static_cast<size_t>(options_.hub_min_neighbours);
   const bool hubs = options_.hub_affinity_threshold > 0.0 && degree_a >= hub && degree_b >= hub;
   if (between.mean() < (hubs ? options_.hub_affinity_threshold : options_.affinity_threshold)) return false;
+  const auto network_piece = [&](uint64_t p, size_t degree) {
+    return options_.network_min_keyframes > 0 &&
+           graph.keyframe_count(p) >= static_cast<size_t>(options_.network_min_keyframes) &&
+           degree >= static_cast<size_t>(options_.network_min_neighbours);
+  };
+  if (hubs && network_piece(a, degree_a) && network_piece(b, degree_b)) return true;
   // A place with no pairs inside counts as fully coherent: only the other one's coherence binds.
   const auto coherence = [&](uint64_t p) {
     const PlaceAffinity::Stat within = affinity.Within(p);
@@ -113,7 +121,8 @@ GlobalMerger::Merge GlobalMerger::SmallerIntoLarger(uint64_t a, uint64_t b, cons
 
 void GlobalMerger::Run(const PlaceGraphBuilder& graph, const PlaceExtentIndex& index, const KeyframeStore& store,
                        const PlaceAffinity& affinity, const std::function<bool(uint64_t)>& occupied,
-                       const std::function<void(const Merge&)>& merge) {
+                       const std::function<void(const Merge&)>& merge,
+                       const std::function<bool(uint64_t, uint64_t)>& separated) {
   since_run_ = 0;
   std::set<uint64_t> kept;
   while (!changed_.empty()) {
@@ -124,7 +133,7 @@ void GlobalMerger::Run(const PlaceGraphBuilder& graph, const PlaceExtentIndex& i
       kept.insert(place);
       continue;
     }
-    if (std::optional<Merge> m = Examine(place, graph, index, store, affinity, occupied)) {
+    if (std::optional<Merge> m = Examine(place, graph, index, store, affinity, occupied, separated)) {
       merge(*m);
       changed_.insert(m->target);
     }

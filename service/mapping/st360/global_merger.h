@@ -46,15 +46,18 @@ class GlobalMerger {
   // Places for which `occupied` is true (a robot is in them) are left alone.
   // Last, with affinity_threshold > 0: a place whose affinity with this one passes merges too
   // (hub_affinity_threshold between two hubs; at least min_affinity_to_within of their coherence).
+  // Places `separated` calls apart (a doorway between them, departure §11) are never merged.
   std::optional<Merge> Examine(uint64_t place, const PlaceGraphBuilder& graph, const PlaceExtentIndex& index,
                                const KeyframeStore& store, const PlaceAffinity& affinity,
-                               const std::function<bool(uint64_t)>& occupied) const;
+                               const std::function<bool(uint64_t)>& occupied,
+                               const std::function<bool(uint64_t, uint64_t)>& separated = nullptr) const;
 
   // Examines every changed place (ascending ids), performing merges through `merge`, until none
   // is left; occupied places stay marked for the next Run.
   void Run(const PlaceGraphBuilder& graph, const PlaceExtentIndex& index, const KeyframeStore& store,
            const PlaceAffinity& affinity, const std::function<bool(uint64_t)>& occupied,
-           const std::function<void(const Merge&)>& merge);
+           const std::function<void(const Merge&)>& merge,
+           const std::function<bool(uint64_t, uint64_t)>& separated = nullptr);
 
  private:
   struct Neighbour {
@@ -65,7 +68,8 @@ class GlobalMerger {
                                             const PlaceExtentIndex& index, const KeyframeStore& store) const;
   bool Resembles(const Neighbour& n) const;
   // The affinity rule (departure §8) for places `a` and `b` with these numbers of neighbours.
-  bool AffinityMerges(const PlaceAffinity& affinity, uint64_t a, uint64_t b, size_t degree_a, size_t degree_b) const;
+  bool AffinityMerges(const PlaceAffinity& affinity, const PlaceGraphBuilder& graph, uint64_t a, uint64_t b,
+                      size_t degree_a, size_t degree_b) const;
   static Merge SmallerIntoLarger(uint64_t a, uint64_t b, const PlaceGraphBuilder& graph, Rule rule);
 
   GlobalMergeOptions options_;

@@ -120,6 +120,7 @@ St360Options St360Options::Paper() {
   o.global_merge.hub_affinity_threshold = 0.0;
   o.global_merge.min_affinity_to_within = 0.0;
   o.loop_closure.max_p_change = 1.0;
+  o.doorway.enabled = false;
   return o;
 }
 
@@ -131,7 +132,8 @@ Status St360Options::Validate() const {
   if (Status s = Prefixed("place_match", place_match.Validate()); !s.ok()) return s;
   if (Status s = Prefixed("local_consistency", local_consistency.Validate()); !s.ok()) return s;
   if (Status s = Prefixed("global_merge", global_merge.Validate()); !s.ok()) return s;
-  return Prefixed("loop_closure", loop_closure.Validate());
+  if (Status s = Prefixed("loop_closure", loop_closure.Validate()); !s.ok()) return s;
+  return Prefixed("doorway", doorway.Validate());
 }
 
 St360Options WithAblation(St360Options options, Ablation ablation) {

@@ -5,6 +5,7 @@
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_OPTIONS_H_
 
 #include "service/core/status.h"
+#include "service/mapping/st360/doorway_detector.h"
 
 namespace placegraph::mapping::st360 {
 
@@ -155,6 +156,11 @@ struct GlobalMergeOptions {
   // of what the pairs within the less coherent of the two share: a room seen through a wide
   // opening is alike where it meets the corridor, but less so than inside itself. 0: off.
   double min_affinity_to_within = 0.7;
+  // Departure §8: two hubs both this large (keyframes) and this connected (neighbours) are pieces
+  // of the corridor network every robot walks through, not rooms; they merge from
+  // hub_affinity_threshold without the coherence rule. 0: off.
+  int network_min_keyframes = 150;
+  int network_min_neighbours = 5;
 
   // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity thresholds
   // and the fraction in [0, 1], radius > 0, pairs and hub neighbours >= 1.
@@ -181,6 +187,7 @@ struct St360Options {
   LocalConsistencyOptions local_consistency;
   GlobalMergeOptions global_merge;
   LoopClosureMergeOptions loop_closure;
+  DoorwayOptions doorway;  // departure §11: laser scans show doorways
 
   // The paper as written, every departure off (for comparison: placegraph-eval, tests). What the
   // paper leaves open keeps our value: t, the culling sizes, the tracking-lost distance, and the

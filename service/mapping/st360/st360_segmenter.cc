@@ -12,6 +12,9 @@ namespace {
 
 constexpr size_t kMaxEarlyDetectionsPerRobot = 8;
 constexpr size_t kMaxWaitingClosures = 256;
+// Scans kept per robot: a decision waits at most max_detection_wait_keyframes keyframes, so the
+// scan of the step's first keyframe is among the newest few.
+constexpr size_t kMaxScansPerRobot = 8;
 
 }  // namespace
 
@@ -88,6 +91,16 @@ std::vector<core::PlaceChange> St360Segmenter::AddLoopClosure(const core::LoopCl
   return log_.Take();
 }
 
+std::vector<core::PlaceChange> St360Segmenter::AddScan(const core::Scan& scan) {
+  if (!options_.doorway.enabled || scan.keyframe_id == 0) return {};
+  RobotState& robot = Robot(scan.robot_id);
+  // Only a scan whose keyframe may still start a judged step is worth keeping.
+  if (robot.last_decided && scan.keyframe_id < store_[*robot.last_decided].keyframe_id) return {};
+  if (robot.scans.size() == kMaxScansPerRobot) robot.scans.pop_front();
+  robot.scans.emplace_back(scan.keyframe_id, ToScanPoints(scan));
+  return {};
+}
+
 std::vector<core::PlaceChange> St360Segmenter::Flush() {
   call_first_seq_ = static_cast<uint32_t>(store_.size());
   for (uint32_t robot = 0; robot < robots_.size(); ++robot) Drain(robot, /*flush=*/true);
@@ -150,6 +163,7 @@ void St360Segmenter::Decide(uint32_t seq) {
   const bool on_the_spot =
       robot.last_decided &&
       (store_[*robot.last_decided].position - record.position).norm() <= options_.calibration.same_spot_m;
+  step_through_doorway_ = StepThroughDoorway(robot, seq);
   const std::optional<uint32_t> reference = robot.selector.Select(record.position);
   if (!reference || (on_the_spot && options_.calibration.enabled)) {
     PlaceKeyframe(seq, current, 0, /*leads=*/false);
@@ -157,7 +171,9 @@ void St360Segmenter::Decide(uint32_t seq) {
   }
   robot.last_reference = reference;
   const ChangeEvidence evidence = Change(seq, *reference);
-  if (!evidence.changed) {
+  // Through a doorway the robot has left its place: the place beyond is another one, known or new.
+  const bool left_through_doorway = step_through_doorway_ && options_.doorway.forces_change;
+  if (!evidence.changed && !left_through_doorway) {
     const std::optional<uint64_t> better =
         match ? BetterKnownPlace(seq, *reference, current, evidence.p_change) : std::nullopt;
     if (better) {
@@ -167,7 +183,8 @@ void St360Segmenter::Decide(uint32_t seq) {
     }
     return;
   }
-  const std::optional<uint64_t> known = match ? MatchKnownPlace(seq, reference) : std::nullopt;
+  const std::optional<uint64_t> known =
+      match ? MatchKnownPlace(seq, reference, left_through_doorway ? current : 0) : std::nullopt;
   if (known && *known == current) {
     PlaceKeyframe(seq, current, 0, /*leads=*/false);
     return;
@@ -178,6 +195,22 @@ void St360Segmenter::Decide(uint32_t seq) {
 void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads) {
   KeyframeRecord& record = store_[seq];
   RobotState& robot = robots_[record.robot];
+  // The change test may fire a step or two after the doorway: the place the robot is in within
+  // doorway.settle_keyframes of it is the one on the doorway's far side.
+  if (step_through_doorway_ && robot.place != 0) {
+    robot.doorway_from = robot.place;
+    robot.doorway_steps_left = options_.doorway.settle_keyframes;
+  }
+  step_through_doorway_ = false;
+  if (robot.doorway_steps_left > 0) {
+    const uint64_t before = graph_.Live(robot.doorway_from);
+    if (before != place) {
+      doorways_.Observe(before, place, 1.0);
+      robot.doorway_steps_left = 0;
+    } else {
+      --robot.doorway_steps_left;
+    }
+  }
   record.place = place;
   record.leads_place = leads;
   const core::KeyframeRef ref = store_.Ref(seq);
@@ -223,10 +256,13 @@ std::vector<std::pair<uint64_t, double>> St360Segmenter::Resemblances(uint32_t s
   return result;
 }
 
-std::optional<uint64_t> St360Segmenter::MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than) const {
-  const auto resemblances = Resemblances(seq, own_newer_than);
-  if (resemblances.empty() || resemblances.front().second > options_.place_match.join_threshold) return std::nullopt;
-  return resemblances.front().first;
+std::optional<uint64_t> St360Segmenter::MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than,
+                                                        uint64_t excluded) const {
+  for (const auto& [place, p_change] : Resemblances(seq, own_newer_than)) {
+    if (p_change > options_.place_match.join_threshold) break;
+    if (place != excluded) return place;
+  }
+  return std::nullopt;
 }
 
 std::optional<uint64_t> St360Segmenter::BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current,
@@ -246,10 +282,25 @@ std::optional<uint64_t> St360Segmenter::BetterKnownPlace(uint32_t seq, uint32_t 
   return best;
 }
 
+bool St360Segmenter::StepThroughDoorway(const RobotState& robot, uint32_t seq) const {
+  if (!options_.doorway.enabled || !robot.last_decided) return false;
+  const uint64_t from_id = store_[*robot.last_decided].keyframe_id;
+  for (const auto& [keyframe_id, scan] : robot.scans) {
+    if (keyframe_id == from_id) return CrossesDoorway(scan, store_[seq].position, options_.doorway);
+  }
+  return false;
+}
+
+bool St360Segmenter::Separated(uint64_t a, uint64_t b) const {
+  const int needed = options_.doorway.separating_crossings;
+  return options_.doorway.enabled && needed > 0 && doorways_.Between(a, b).pairs >= static_cast<uint32_t>(needed);
+}
+
 void St360Segmenter::MergePlaces(uint64_t source, uint64_t target) {
   graph_.Merge(source, target, log_);
   index_.Relabel(source, target);
   affinity_.Merge(source, target);
+  doorways_.Merge(source, target);
   merger_.MarkChanged(target);
 }
 
@@ -266,6 +317,7 @@ void St360Segmenter::CheckLocalConsistency(uint32_t seq) {
   const std::optional<LocalConsistencyFilter::Vote> vote =
       local_.Poll(seq, store_, live, current, skip, calibration_.same_spot_ratio());
   if (!vote || vote->place == 0 || vote->place == current || vote->votes <= vote->current_votes) return;
+  if (Separated(current, vote->place)) return;
   // Only the smaller place is re-assigned: a vote near a doorway must not dissolve a whole
   // corridor into the room beside it.
   if (graph_.keyframe_count(current) >= graph_.keyframe_count(vote->place)) return;
@@ -287,7 +339,8 @@ void St360Segmenter::RecordAffinity(uint32_t seq) {
 void St360Segmenter::RunGlobalMerge() {
   merger_.Run(
       graph_, index_, store_, affinity_, [this](uint64_t place) { return Occupied(place); },
-      [this](const GlobalMerger::Merge& m) { MergePlaces(m.source, m.target); });
+      [this](const GlobalMerger::Merge& m) { MergePlaces(m.source, m.target); },
+      [this](uint64_t a, uint64_t b) { return Separated(a, b); });
 }
 
 bool St360Segmenter::Occupied(uint64_t place) const {
@@ -310,7 +363,7 @@ bool St360Segmenter::ApplyLoopClosure(uint32_t current, uint32_t matched) {
   if (!options_.loop_closure.enabled) return true;
   const uint64_t pa = graph_.Live(a.place);
   const uint64_t pb = graph_.Live(b.place);
-  if (pa == 0 || pb == 0 || pa == pb) return true;
+  if (pa == 0 || pb == 0 || pa == pb || Separated(pa, pb)) return true;
   if (Change(current, matched).p_change > options_.loop_closure.max_p_change) return true;
   // §III-F 3): the current keyframe's place joins the matched keyframe's place.
   MergePlaces(pa, pb);

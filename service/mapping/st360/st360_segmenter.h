@@ -14,6 +14,7 @@
 #include "service/mapping/st360/change_log.h"
 #include "service/mapping/st360/change_probability.h"
 #include "service/mapping/st360/covisibility_calibration.h"
+#include "service/mapping/st360/doorway_detector.h"
 #include "service/mapping/st360/global_merger.h"
 #include "service/mapping/st360/keyframe_store.h"
 #include "service/mapping/st360/local_consistency_filter.h"
@@ -40,6 +41,9 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   std::vector<core::PlaceChange> AddDetections(const core::DetectionSet& detections) override;
   // Applied once both keyframes are decided; closures naming a keyframe never added are ignored.
   std::vector<core::PlaceChange> AddLoopClosure(const core::LoopClosure& loop_closure) override;
+  // Kept (the newest few per robot) until the step from its keyframe to the robot's next decided
+  // one is judged: a step through a doorway changes the scene (departure §11).
+  std::vector<core::PlaceChange> AddScan(const core::Scan& scan) override;
   // Decides every waiting keyframe and runs the global merge over every changed place.
   std::vector<core::PlaceChange> Flush() override;
 
@@ -58,6 +62,9 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     std::optional<uint32_t> last_reference;        // scene reference of its newest decision
     std::optional<uint32_t> last_decided;          // its newest decided keyframe with a place
     bool lost = false;                             // a kLost keyframe came, no resume yet
+    std::deque<std::pair<uint64_t, ScanPoints>> scans;  // newest few, by keyframe id
+    uint64_t doorway_from = 0;    // the place it left through a doorway, while steps are left
+    int doorway_steps_left = 0;   // placed keyframes left to see the place beyond that doorway
   };
 
   void Drain(uint32_t robot, bool flush);
@@ -67,14 +74,19 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   void PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads);
   // The live place, of any robot, whose nearby reference keyframes pass the change test with
   // keyframe `seq` best; the robot's own keyframes newer than `own_newer_than` are not compared
-  // (Algorithm 1 avoids them for a reason).
-  std::optional<uint64_t> MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than) const;
+  // (Algorithm 1 avoids them for a reason), nor the place `excluded` (0: none).
+  std::optional<uint64_t> MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than,
+                                          uint64_t excluded = 0) const;
   // Per nearby live place, the lowest P_change between keyframe `seq` and its references, lowest first.
   std::vector<std::pair<uint64_t, double>> Resemblances(uint32_t seq, std::optional<uint32_t> own_newer_than) const;
   // With no change against `reference` (P_change `p_reference`), a nearby known place that
   // resembles keyframe `seq` better by switch_margin than the reference and the current place's
   // own references do: the change test missed a boundary into it.
   std::optional<uint64_t> BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current, double p_reference) const;
+  // Whether the robot's step from its last decided keyframe to `seq` went through a doorway.
+  bool StepThroughDoorway(const RobotState& robot, uint32_t seq) const;
+  // A doorway lies between the two live places (crossed separating_crossings times).
+  bool Separated(uint64_t a, uint64_t b) const;
   void MergePlaces(uint64_t source, uint64_t target);
   void CheckLocalConsistency(uint32_t seq);
   void RecordAffinity(uint32_t seq);
@@ -95,6 +107,8 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   LocalConsistencyFilter local_;
   GlobalMerger merger_;
   PlaceAffinity affinity_;
+  PlaceAffinity doorways_;  // per pair of live places, the doorway crossings between them (pairs)
+  bool step_through_doorway_ = false;  // of the keyframe being decided
   std::vector<RobotState> robots_;  // by KeyframeStore robot index
   std::deque<std::pair<uint32_t, uint32_t>> waiting_closures_;  // (current, matched) seqs
   ChangeLog log_;

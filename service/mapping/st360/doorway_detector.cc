@@ -1,0 +1,94 @@
+#include "service/mapping/st360/doorway_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace placegraph::mapping::st360 {
+namespace {
+
+constexpr double kNone = std::numeric_limits<double>::infinity();
+constexpr double kMinStepM = 0.05;  // shorter steps (turning on the spot) cross nothing
+
+}  // namespace
+
+Status DoorwayOptions::Validate() const {
+  if (!(max_width_m > 0.0)) return InvalidArgument("doorway max_width_m must be > 0");
+  if (!(open_from_m > 0.0) || !(open_from_m <= open_to_m)) {
+    return InvalidArgument("doorway open_from_m must be > 0 and <= open_to_m");
+  }
+  if (!(open_margin_m >= 0.0)) return InvalidArgument("doorway open_margin_m must be >= 0");
+  if (!(slack_m >= 0.0)) return InvalidArgument("doorway slack_m must be >= 0");
+  if (separating_crossings < 0) return InvalidArgument("doorway separating_crossings must be >= 0");
+  if (settle_keyframes < 0) return InvalidArgument("doorway settle_keyframes must be >= 0");
+  return Status::Ok();
+}
+
+ScanPoints ToScanPoints(const core::Scan& scan) {
+  ScanPoints result;
+  result.origin = scan.pose.translation.head<2>();
+  const double yaw = scan.pose.yaw();
+  result.points.reserve(scan.ranges_m.size());
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    if (!std::isfinite(r) || r <= 0.0 || r >= scan.range_max_m) continue;
+    const double a = yaw + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+    result.points.emplace_back(result.origin + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return result;
+}
+
+bool CrossesDoorway(const ScanPoints& scan, const Eigen::Vector2d& to, const DoorwayOptions& options) {
+  Eigen::Vector2d along = to - scan.origin;
+  const double step = along.norm();
+  if (step < kMinStepM) return false;
+  along /= step;
+  const Eigen::Vector2d left(-along.y(), along.x());
+  // Jamb candidates: obstacles beside the step (slack before and after it included).
+  const double reach = options.max_width_m;
+  std::vector<Eigen::Vector2d> lefts, rights;
+  for (const Eigen::Vector2d& p : scan.points) {
+    const Eigen::Vector2d d = p - scan.origin;
+    const double s = d.dot(along);
+    const double t = d.dot(left);
+    if (s < -options.slack_m - reach || s > step + options.slack_m + reach || std::abs(t) > reach) continue;
+    (t > 0.0 ? lefts : rights).push_back(p);
+  }
+  // The narrowest gap between a left and a right obstacle that the step passes through.
+  double best = kNone;
+  Eigen::Vector2d best_a, best_b;
+  for (const Eigen::Vector2d& a : lefts) {
+    for (const Eigen::Vector2d& b : rights) {
+      const double width = (a - b).norm();
+      if (width > options.max_width_m || width >= best) continue;
+      // Where the step's line crosses the segment ab: a + (b - a) * u with u in [0, 1].
+      const Eigen::Vector2d ab = b - a;
+      const double denom = along.x() * ab.y() - along.y() * ab.x();
+      if (std::abs(denom) < 1e-9) continue;
+      const Eigen::Vector2d ao = a - scan.origin;
+      const double s = (ao.x() * ab.y() - ao.y() * ab.x()) / denom;  // along the step
+      if (s < -options.slack_m || s > step + options.slack_m) continue;
+      best = width;
+      best_a = a;
+      best_b = b;
+    }
+  }
+  if (best == kNone) return false;
+  // Past the gap (along its normal, the way the robot goes) the band it opens into is clear of
+  // obstacles beyond the jambs' own width plus a margin: a doorway opens, a narrow corridor goes on.
+  const Eigen::Vector2d centre = 0.5 * (best_a + best_b);
+  const Eigen::Vector2d across = (best_a - best_b) / best;
+  Eigen::Vector2d normal(-across.y(), across.x());
+  if (normal.dot(along) < 0.0) normal = -normal;
+  const double half_band = 0.5 * best + options.open_margin_m;
+  for (const Eigen::Vector2d& p : scan.points) {
+    const Eigen::Vector2d d = p - centre;
+    const double forward = d.dot(normal);
+    if (forward >= options.open_from_m && forward <= options.open_to_m && std::abs(d.dot(across)) < half_band) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace placegraph::mapping::st360

@@ -1,0 +1,53 @@
+// Whether a robot's step between two keyframes passed through a doorway, read from the laser scan
+// taken at the first: a narrowing across the step that opens up right behind it on both sides.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_DOORWAY_DETECTOR_H_
+#define PLACEGRAPH_SERVICE_MAPPING_ST360_DOORWAY_DETECTOR_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/status.h"
+
+namespace placegraph::mapping::st360 {
+
+// Not in the paper (departure §11): 360ST-Mapping sees rooms only through landmarks; a door is
+// where the walls on both sides of the path come close and then fall away.
+struct DoorwayOptions {
+  bool enabled = true;           // false: scans are ignored, as in the paper
+  double max_width_m = 1.3;      // a doorway is a gap between two obstacles at most this wide
+  // Past the gap, from open_from_m to open_to_m along its normal, no obstacle lies within the
+  // gap's width plus open_margin_m on each side: it opens up, where a narrow corridor goes on.
+  double open_from_m = 0.3;
+  double open_to_m = 0.9;
+  double open_margin_m = 0.3;
+  double slack_m = 0.1;          // the gap may lie this far before or after the step
+  // How the segmenter uses it. Two places a robot changed between through a doorway this many
+  // times are never merged (a room's door is crossed in and out); 0: doorways keep nothing apart.
+  int separating_crossings = 2;
+  // Eq. 6 fires a step or two after the door: a place change within this many keyframes after a
+  // doorway is one through it.
+  int settle_keyframes = 4;
+  // true: a step through a doorway is a change of scene even when Eq. 6 does not fire, into a
+  // place other than the one left (measured: no better, DEPARTURES.md §11).
+  bool forces_change = false;
+
+  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, slack, crossings and
+  // settle keyframes >= 0.
+  Status Validate() const;
+};
+
+// A scan's obstacle points in the map frame (beams at range_max are not obstacles).
+struct ScanPoints {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> points;
+};
+ScanPoints ToScanPoints(const core::Scan& scan);
+
+// True when the straight step from scan.origin to `to` crosses a doorway the scan saw.
+bool CrossesDoorway(const ScanPoints& scan, const Eigen::Vector2d& to, const DoorwayOptions& options);
+
+}  // namespace placegraph::mapping::st360
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_ST360_DOORWAY_DETECTOR_H_

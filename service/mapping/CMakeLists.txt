@@ -25,8 +25,8 @@ placegraph_library(placegraph_mapping
   PUBLIC_LIBS placegraph_core)
 
 # One test program per component, all labelled "mapping".
-foreach(component block_grid change_probability class_counts covisibility covisibility_calibration global_merger
-                  local_consistency_filter place_affinity place_extent_index place_graph_builder
+foreach(component block_grid change_probability class_counts covisibility covisibility_calibration doorway_detector
+                  global_merger local_consistency_filter place_affinity place_extent_index place_graph_builder
                   scene_reference_selector st360_culling st360_options st360_segmenter
                   weighted_hamming_distance)
   placegraph_add_test(placegraph_mapping_${component}_test

@@ -13,14 +13,14 @@ constexpr double kMinStepM = 0.05;  // shorter steps (turning on the spot) cross
 }  // namespace
 
 Status DoorwayOptions::Validate() const {
-  if (!(max_width_m > 0.0)) return InvalidArgument("doorway max_width_m must be > 0");
+  if (!(max_width_m > 0.0)) return InvalidArgument("max_width_m must be > 0");
   if (!(open_from_m > 0.0) || !(open_from_m <= open_to_m)) {
-    return InvalidArgument("doorway open_from_m must be > 0 and <= open_to_m");
+    return InvalidArgument("open_from_m must be > 0 and <= open_to_m");
   }
-  if (!(open_margin_m >= 0.0)) return InvalidArgument("doorway open_margin_m must be >= 0");
-  if (!(slack_m >= 0.0)) return InvalidArgument("doorway slack_m must be >= 0");
-  if (separating_crossings < 0) return InvalidArgument("doorway separating_crossings must be >= 0");
-  if (settle_keyframes < 0) return InvalidArgument("doorway settle_keyframes must be >= 0");
+  if (!(open_margin_m >= 0.0)) return InvalidArgument("open_margin_m must be >= 0");
+  if (!(slack_m >= 0.0)) return InvalidArgument("slack_m must be >= 0");
+  if (separating_crossings < 0) return InvalidArgument("separating_crossings must be >= 0");
+  if (settle_keyframes < 0) return InvalidArgument("settle_keyframes must be >= 0");
   return Status::Ok();
 }
 
@@ -56,7 +56,7 @@ bool CrossesDoorway(const ScanPoints& scan, const Eigen::Vector2d& to, const Doo
   }
   // The narrowest gap between a left and a right obstacle that the step passes through.
   double best = kNone;
-  Eigen::Vector2d best_a, best_b;
+  Eigen::Vector2d best_a = Eigen::Vector2d::Zero(), best_b = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& a : lefts) {
     for (const Eigen::Vector2d& b : rights) {
       const double width = (a - b).norm();

@@ -43,9 +43,10 @@ class GlobalMergerTest : public ::testing::Test {
   }
 
   std::optional<GlobalMerger::Merge> Examine(uint64_t place, const GlobalMergeOptions& o,
-                                             std::function<bool(uint64_t)> occupied = [](uint64_t) { return false; }) {
+                                             std::function<bool(uint64_t)> occupied = [](uint64_t) { return false; },
+                                             std::function<bool(uint64_t, uint64_t)> separated = nullptr) {
     GlobalMerger merger(o, ChangeOptions{}, 2.0, calibration_);
-    return merger.Examine(place, graph_, index_, store_, affinity_, occupied);
+    return merger.Examine(place, graph_, index_, store_, affinity_, occupied, separated);
   }
 
   CovisibilityCalibration calibration_{CalibrationOptions{}};  // a tracker that misses nothing
@@ -181,6 +182,37 @@ TEST_F(GlobalMergerTest, APlaceAlikeWhereTheyMeetButMoreSoInsideStays) {
   o.min_affinity_to_within = 0.7;
   Pairs(room, room, 24, 0.6);  // within: (8 x 0.95 + 24 x 0.6) / 32 = 0.69
   EXPECT_TRUE(Examine(room, o)) << "as alike across as 0.7 of inside: one place";
+}
+
+TEST_F(GlobalMergerTest, CorridorNetworkPiecesMergeWithoutTheCoherenceRule) {
+  const uint64_t a = Room(0.0, Walls(1, 20));
+  const uint64_t b = Room(10.0, Walls(1, 20));
+  Doors(a, 30.0, 5);
+  Doors(b, 90.0, 5);
+  Pairs(a, b, 8, 0.45);
+  Pairs(a, a, 8, 0.8);
+  Pairs(b, b, 8, 0.8);
+  GlobalMergeOptions o;
+  o.network_min_keyframes = 6;
+  EXPECT_FALSE(Examine(a, o)) << "pieces of five keyframes are no network pieces: 0.45 < 0.7 x 0.8";
+  o.network_min_keyframes = 5;
+  o.network_min_neighbours = 6;
+  EXPECT_FALSE(Examine(a, o)) << "five doors are fewer than six";
+  o.network_min_neighbours = 5;
+  const auto m = Examine(a, o);
+  ASSERT_TRUE(m) << "two large hubs: pieces of the corridor network every robot walks";
+  EXPECT_EQ(m->rule, GlobalMerger::Rule::kAlike);
+  o.network_min_keyframes = 0;
+  EXPECT_FALSE(Examine(a, o)) << "off";
+}
+
+TEST_F(GlobalMergerTest, PlacesADoorwaySeparatesNeverMerge) {
+  const uint64_t room = Room(0.0, Walls(1, 20));
+  const uint64_t small = NewPlace();
+  Add(small, 0.5, 0.2, Walls(1, 20));
+  const auto apart = [&](uint64_t x, uint64_t y) { return std::minmax(x, y) == std::minmax(room, small); };
+  ASSERT_TRUE(Examine(small, GlobalMergeOptions{})) << "a one-keyframe place like its neighbour joins it";
+  EXPECT_FALSE(Examine(small, GlobalMergeOptions{}, [](uint64_t) { return false; }, apart));
 }
 
 TEST_F(GlobalMergerTest, RunMergesEveryChangedPlaceUntilNoneIsLeft) {

@@ -1,10 +1,12 @@
 // The segmenter's culling steps and ablation switches end to end, on constructed walks.
 #include <algorithm>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "service/mapping/st360/st360_segmenter.h"
 #include "service/mapping/st360/test_keyframes.h"
+#include "service/mapping/st360/test_scans.h"
 
 namespace placegraph::mapping::st360 {
 namespace {
@@ -91,6 +93,48 @@ TEST(LoopClosureMerge, OffWithoutMerging) {
   WalkTwoRooms(s, "b");
   s.AddLoopClosure(Closure("b", 10, "a", 10));
   EXPECT_EQ(LivePlaces(s), 4u);
+}
+
+// Robot "a" walks from room 1 (x < 2.75) through a 0.9 m door into room 2 and back, a scan with
+// every keyframe; `scans` false sends none.
+void WalkThroughDoorAndBack(St360Segmenter& s, bool scans) {
+  const auto walls = testing::WallWithDoor(2.75, 0.9);
+  for (uint64_t i = 0; i < 24; ++i) {
+    const bool back = i >= 12;
+    const double x = 0.5 * (back ? 23 - i : i);
+    if (scans) s.AddScan(testing::RaycastScan("a", i + 1, x, 0.0, back ? std::numbers::pi : 0.0, walls));
+    s.AddKeyframe(Kf("a", i + 1, x, 0.0, x < 2.75 ? Walls(1, 20) : Walls(101, 20)));
+  }
+}
+
+TEST(DoorwayMerge, PlacesADoorwaySeparatesStayApartUnderALoopClosure) {
+  for (const bool scans : {true, false}) {
+    St360Options o = Twins();
+    o.place_match.enabled = true;      // the walk back joins room 1 again
+    o.loop_closure.max_p_change = 1.0;  // the paper: every closure merges
+    St360Segmenter s(o);
+    WalkThroughDoorAndBack(s, scans);
+    const uint64_t room1 = *s.PlaceOf({"a", 1}), room2 = *s.PlaceOf({"a", 12});
+    ASSERT_NE(room1, room2);
+    ASSERT_EQ(*s.PlaceOf({"a", 24}), room1) << "came back into room 1";
+    s.AddLoopClosure(Closure("a", 12, "a", 5));
+    if (scans) {
+      EXPECT_NE(*s.PlaceOf({"a", 12}), *s.PlaceOf({"a", 5})) << "crossed the doorway twice: two rooms";
+    } else {
+      EXPECT_EQ(*s.PlaceOf({"a", 12}), *s.PlaceOf({"a", 5})) << "without scans the closure merges";
+    }
+  }
+}
+
+TEST(DoorwayMerge, OffWhenDisabled) {
+  St360Options o = Twins();
+  o.place_match.enabled = true;
+  o.loop_closure.max_p_change = 1.0;
+  o.doorway.enabled = false;
+  St360Segmenter s(o);
+  WalkThroughDoorAndBack(s, /*scans=*/true);
+  s.AddLoopClosure(Closure("a", 12, "a", 5));
+  EXPECT_EQ(*s.PlaceOf({"a", 12}), *s.PlaceOf({"a", 5}));
 }
 
 TEST(LocalConsistency, AYoungPlaceSurroundedByAnotherJoinsIt) {

@@ -94,6 +94,8 @@ Status GlobalMergeOptions::Validate() const {
   if (!(min_affinity_to_within >= 0.0 && min_affinity_to_within <= 1.0)) {
     return InvalidArgument("min_affinity_to_within must be in [0, 1]");
   }
+  if (network_min_keyframes < 0) return InvalidArgument("network_min_keyframes must be >= 0");
+  if (network_min_neighbours < 1) return InvalidArgument("network_min_neighbours must be >= 1");
   return Status::Ok();
 }
 
@@ -119,6 +121,7 @@ St360Options St360Options::Paper() {
   o.global_merge.affinity_threshold = 0.0;
   o.global_merge.hub_affinity_threshold = 0.0;
   o.global_merge.min_affinity_to_within = 0.0;
+  o.global_merge.network_min_keyframes = 0;
   o.loop_closure.max_p_change = 1.0;
   o.doorway.enabled = false;
   return o;

@@ -163,7 +163,8 @@ struct GlobalMergeOptions {
   int network_min_neighbours = 5;
 
   // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity thresholds
-  // and the fraction in [0, 1], radius > 0, pairs and hub neighbours >= 1.
+  // and the fraction in [0, 1], radius > 0, pairs, hub and network neighbours >= 1, network
+  // keyframes >= 0.
   Status Validate() const;
 };
 

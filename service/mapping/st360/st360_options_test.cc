@@ -29,6 +29,8 @@ TEST(St360Options, PaperIsThePaperAsWritten) {
   EXPECT_EQ(paper.global_merge.affinity_threshold, 0.0);
   EXPECT_EQ(paper.global_merge.hub_affinity_threshold, 0.0);
   EXPECT_EQ(paper.global_merge.min_affinity_to_within, 0.0);
+  EXPECT_EQ(paper.global_merge.network_min_keyframes, 0);
+  EXPECT_FALSE(paper.doorway.enabled) << "the paper reads no scans";
 }
 
 TEST(St360Options, RejectsABrokenHubRule) {
@@ -38,6 +40,15 @@ TEST(St360Options, RejectsABrokenHubRule) {
   o = St360Options{};
   o.global_merge.min_affinity_to_within = 1.5;
   EXPECT_NE(o.Validate().message().find("global_merge: min_affinity_to_within"), std::string::npos);
+}
+
+TEST(St360Options, RejectsABrokenNetworkOrDoorwayRule) {
+  St360Options o;
+  o.global_merge.network_min_neighbours = 0;
+  EXPECT_NE(o.Validate().message().find("global_merge: network_min_neighbours"), std::string::npos);
+  o = St360Options{};
+  o.doorway.settle_keyframes = -1;
+  EXPECT_NE(o.Validate().message().find("doorway: settle_keyframes"), std::string::npos) << o.Validate().message();
 }
 
 TEST(St360Options, RejectsSwitchingOffBothCues) {

@@ -1,0 +1,69 @@
+#include "service/mapping/st360/doorway_detector.h"
+
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "service/mapping/st360/test_scans.h"
+
+namespace placegraph::mapping::st360 {
+namespace {
+
+using testing::Corridor;
+using testing::RaycastScan;
+using testing::Wall;
+using testing::WallWithDoor;
+
+bool Crosses(const std::vector<Wall>& walls, Eigen::Vector2d from, double yaw, Eigen::Vector2d to,
+             const DoorwayOptions& options = {}) {
+  return CrossesDoorway(ToScanPoints(RaycastScan("r", 1, from.x(), from.y(), yaw, walls)), to, options);
+}
+
+TEST(DoorwayDetector, AStepThroughADoorIntoARoomCrossesIt) {
+  const auto walls = WallWithDoor(0.3, 0.9);
+  EXPECT_TRUE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}));
+  EXPECT_TRUE(Crosses(walls, {0, 0.2}, 0.0, {0.5, 0.1})) << "off the door's centre line";
+}
+
+TEST(DoorwayDetector, AStepShortOfTheDoorOrPastItDoesNot) {
+  const auto walls = WallWithDoor(1.0, 0.9);
+  EXPECT_FALSE(Crosses(walls, {0, 0}, 0.0, {0.5, 0})) << "the door lies beyond the step and its slack";
+  EXPECT_FALSE(Crosses(walls, {0, 0}, 0.0, {0.02, 0})) << "turning on the spot crosses nothing";
+}
+
+TEST(DoorwayDetector, AStepSlantingThroughTheDoorCrossesIt) {
+  const double yaw = std::numbers::pi / 5;  // 36° off the door's normal
+  const Eigen::Vector2d from(0.3 - 0.3 * std::cos(yaw), -0.3 * std::sin(yaw));
+  const Eigen::Vector2d to = from + 0.5 * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  EXPECT_TRUE(Crosses(WallWithDoor(0.3, 1.0), from, yaw, to));
+}
+
+TEST(DoorwayDetector, AWideOpeningIsNoDoor) {
+  EXPECT_FALSE(Crosses(WallWithDoor(0.3, 2.0), {0, 0}, 0.0, {0.5, 0}));
+}
+
+TEST(DoorwayDetector, ANarrowCorridorGoingOnIsNoDoor) {
+  EXPECT_FALSE(Crosses(Corridor(-1.0, 10.0, 1.1), {0, 0}, 0.0, {0.5, 0}));
+}
+
+TEST(DoorwayDetector, ACorridorEndingInADoorIntoARoomCrossesIt) {
+  auto walls = Corridor(-3.0, 0.3, 1.8);
+  for (const Wall& w : WallWithDoor(0.3, 0.9)) walls.push_back(w);
+  EXPECT_TRUE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}));
+}
+
+TEST(DoorwayDetector, OptionsNameTheBrokenRule) {
+  EXPECT_TRUE(DoorwayOptions{}.Validate().ok());
+  DoorwayOptions o;
+  o.max_width_m = 0;
+  EXPECT_NE(o.Validate().message().find("max_width_m"), std::string::npos);
+  o = {};
+  o.open_to_m = 0.1;
+  EXPECT_NE(o.Validate().message().find("open_to_m"), std::string::npos);
+  o = {};
+  o.separating_crossings = -1;
+  EXPECT_NE(o.Validate().message().find("separating_crossings"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace placegraph::mapping::st360

@@ -53,10 +53,12 @@ struct StoredPlace {
 // One input the place segmenter took, in the mapping log: replaying the log in order (with its
 // flushes) rebuilds exactly the place layer clients were told of, so place ids survive a restart.
 struct MappingLogEntry {
-  enum class Kind : uint8_t { kKeyframe = 0, kDetections, kLoopClosure, kFlush };
+  enum class Kind : uint8_t { kKeyframe = 0, kDetections, kLoopClosure, kFlush, kScan };
   Kind kind = Kind::kKeyframe;
-  core::KeyframeRef keyframe;  // the keyframe, the detections' keyframe, or the closure's current one
+  // The keyframe, the detections' or scan's keyframe, or the closure's current one.
+  core::KeyframeRef keyframe;
   core::KeyframeRef matched;   // kLoopClosure: the matched keyframe
+  uint64_t scan_id = 0;        // kScan: the scan (a keyframe may have several)
   bool operator==(const MappingLogEntry&) const = default;
 };
 
@@ -133,6 +135,9 @@ class MapStoreInterface {
   virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
   // Every stored loop closure of a map, in arrival order; for rebuilding the graph.
   virtual Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) = 0;
+  // Every stored scan of a map taken at a keyframe (keyframe_id != 0), in arrival order; for
+  // rebuilding the graph (scans of no keyframe feed no place and are left out).
+  virtual Result<std::vector<core::Scan>> LoadScans(const std::string& map_id) = 0;
   // The map's mapping log, oldest first (empty for a map mapped before the log existed).
   virtual Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) = 0;
 

@@ -1,8 +1,8 @@
 #include "storage/sqlite/map_reader.h"
 
-#include <map>
-
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <utility>
 
 #include "storage/sqlite/blob_codec.h"
@@ -73,8 +73,11 @@ Status MapReader::Prepare() {
       {&load_loop_closures_,
        "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
        "FROM loop_closures WHERE map_id = ?1 ORDER BY rowid"},
+      {&load_scans_,
+       "SELECT robot_id, scan_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, angle_min, angle_increment, "
+       "range_max, ranges, qualities FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL ORDER BY rowid"},
       {&load_mapping_log_,
-       "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id FROM mapping_log "
+       "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, scan_id FROM mapping_log "
        "WHERE map_id = ?1 ORDER BY entry"},
   };
   for (const auto& [statement, sql] : statements) {
@@ -100,6 +103,7 @@ void MapReader::Close() {
   list_place_robots_ = Statement();
   load_detections_ = Statement();
   load_loop_closures_ = Statement();
+  load_scans_ = Statement();
   load_mapping_log_ = Statement();
   db_.reset();
 }
@@ -284,32 +288,31 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
   return places;
 }
 
-Result<std::vector<core::DetectionSet>> MapReader::LoadDetections(const std::string& map_id) {
+template <typename T>
+Result<std::vector<T>> MapReader::LoadRows(Statement& statement, const std::string& map_id,
+                                           const std::function<Status(const Statement&, T&)>& decode) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (Status s = CheckOpen(); !s.ok()) return s;
-  std::vector<core::DetectionSet> sets;
-  ResetOnExit reset(load_detections_);
-  load_detections_.BindText(1, map_id);
-  Status status = ForEachRow(load_detections_, [&](Statement& row) {
-    core::DetectionSet& d = sets.emplace_back();
+  std::vector<T> rows;
+  ResetOnExit reset(statement);
+  statement.BindText(1, map_id);
+  Status status = ForEachRow(statement, [&](Statement& row) { return decode(row, rows.emplace_back()); });
+  if (!status.ok()) return status;
+  return rows;
+}
+
+Result<std::vector<core::DetectionSet>> MapReader::LoadDetections(const std::string& map_id) {
+  return LoadRows<core::DetectionSet>(load_detections_, map_id, [&](const Statement& row, core::DetectionSet& d) {
     d.map_id = map_id;
     d.robot_id = row.ColumnText(0);
     d.keyframe_id = row.ColumnUint64(1);
     d.stamp_ns = row.ColumnInt64(2);
     return DecodeDetections(row.ColumnBlob(3), &d.detections);
   });
-  if (!status.ok()) return status;
-  return sets;
 }
 
 Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::string& map_id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (Status s = CheckOpen(); !s.ok()) return s;
-  std::vector<core::LoopClosure> closures;
-  ResetOnExit reset(load_loop_closures_);
-  load_loop_closures_.BindText(1, map_id);
-  Status status = ForEachRow(load_loop_closures_, [&](Statement& row) {
-    core::LoopClosure& c = closures.emplace_back();
+  return LoadRows<core::LoopClosure>(load_loop_closures_, map_id, [&](const Statement& row, core::LoopClosure& c) {
     c.map_id = map_id;
     c.robot_id = row.ColumnText(0);
     c.keyframe_id = row.ColumnUint64(1);
@@ -319,27 +322,34 @@ Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::st
     c.score = static_cast<float>(row.ColumnDouble(11));
     return Status::Ok();
   });
-  if (!status.ok()) return status;
-  return closures;
+}
+
+Result<std::vector<core::Scan>> MapReader::LoadScans(const std::string& map_id) {
+  return LoadRows<core::Scan>(load_scans_, map_id, [&](const Statement& row, core::Scan& s) {
+    s.map_id = map_id;
+    s.robot_id = row.ColumnText(0);
+    s.scan_id = row.ColumnUint64(1);
+    s.keyframe_id = row.ColumnUint64(2);
+    s.stamp_ns = row.ColumnInt64(3);
+    s.pose = PoseAt(row, 4);
+    s.angle_min_rad = static_cast<float>(row.ColumnDouble(11));
+    s.angle_increment_rad = static_cast<float>(row.ColumnDouble(12));
+    s.range_max_m = static_cast<float>(row.ColumnDouble(13));
+    if (Status d = DecodeFloats(row.ColumnBlob(14), &s.ranges_m); !d.ok()) return d;
+    return DecodeFloats(row.ColumnBlob(15), &s.qualities);
+  });
 }
 
 Result<std::vector<MappingLogEntry>> MapReader::LoadMappingLog(const std::string& map_id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (Status s = CheckOpen(); !s.ok()) return s;
-  std::vector<MappingLogEntry> log;
-  ResetOnExit reset(load_mapping_log_);
-  load_mapping_log_.BindText(1, map_id);
-  Status status = ForEachRow(load_mapping_log_, [&](Statement& row) {
+  return LoadRows<MappingLogEntry>(load_mapping_log_, map_id, [](const Statement& row, MappingLogEntry& e) {
     const int64_t kind = row.ColumnInt64(0);
-    if (kind < 0 || kind > 3) return Internal("mapping_log holds kind " + std::to_string(kind) + ", not 0..3");
-    MappingLogEntry& e = log.emplace_back();
+    if (kind < 0 || kind > 4) return Internal("mapping_log holds kind " + std::to_string(kind) + ", not 0..4");
     e.kind = static_cast<MappingLogEntry::Kind>(kind);
     e.keyframe = core::KeyframeRef{std::string(row.ColumnText(1)), row.ColumnUint64(2)};
     e.matched = core::KeyframeRef{std::string(row.ColumnText(3)), row.ColumnUint64(4)};
+    e.scan_id = row.ColumnUint64(5);
     return Status::Ok();
   });
-  if (!status.ok()) return status;
-  return log;
 }
 
 }  // namespace placegraph::storage::sqlite

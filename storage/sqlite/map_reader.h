@@ -3,6 +3,7 @@
 #ifndef PLACEGRAPH_STORAGE_SQLITE_MAP_READER_H_
 #define PLACEGRAPH_STORAGE_SQLITE_MAP_READER_H_
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -32,6 +33,7 @@ class MapReader {
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id, uint32_t limit);
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id);
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id);
+  Result<std::vector<core::Scan>> LoadScans(const std::string& map_id);
   Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
@@ -43,12 +45,16 @@ class MapReader {
   // NOT_FOUND unless the map exists; for queries whose empty answer would be ambiguous.
   Status CheckMapExists(const std::string& map_id);
   Status CheckOpen() const;
+  // Runs `statement` (its ?1 bound to map_id) under the lock, one `decode`d T per row.
+  template <typename T>
+  Result<std::vector<T>> LoadRows(Statement& statement, const std::string& map_id,
+                                  const std::function<Status(const Statement&, T&)>& decode);
 
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
   Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_,
-      load_detections_, load_loop_closures_, load_mapping_log_;
+      load_detections_, load_loop_closures_, load_scans_, load_mapping_log_;
 };
 
 }  // namespace placegraph::storage::sqlite

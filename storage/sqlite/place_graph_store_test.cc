@@ -141,6 +141,7 @@ TEST_F(SqliteMapStoreTest, TheMappingLogComesBackInOrderAndOutlivesARebuild) {
   using Kind = MappingLogEntry::Kind;
   std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
   const std::vector<MappingLogEntry> first = {{Kind::kKeyframe, {"r1", 1}, {}},
+                                              {Kind::kScan, {"r1", 1}, {}, 7},
                                               {Kind::kDetections, {"r1", 1}, {}},
                                               {Kind::kLoopClosure, {"r2", 4}, {"r1", 1}}};
   const std::vector<MappingLogEntry> second = {{Kind::kKeyframe, {"r2", 5}, {}}, {Kind::kFlush, {}, {}}};

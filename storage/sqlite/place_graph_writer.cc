@@ -44,8 +44,8 @@ Status PlaceGraphWriter::Prepare() {
        "UPDATE keyframes SET place_id = ?1 WHERE map_id = ?2 AND robot_id = ?3 AND keyframe_id = ?4"},
       {&delete_edge_, "DELETE FROM edges WHERE map_id = ?1 AND edge_id = ?2"},
       {&append_log_,
-       "INSERT INTO mapping_log (map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id) "
-       "VALUES (?1, ?2, ?3, ?4, ?5, ?6)"},
+       "INSERT INTO mapping_log (map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, "
+       "scan_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"},
       // Junction edges are not the segmenter's: a rebuilt place layer leaves them.
       {&clear_place_edges_, "DELETE FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' AND to_kind = 'PLACE'"},
       {&clear_places_, "DELETE FROM places WHERE map_id = ?1"},  // cascades to place_semantics
@@ -78,6 +78,7 @@ Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {
                    .BindUint64(4, e.keyframe.keyframe_id)
                    .BindText(5, e.matched.robot_id)
                    .BindUint64(6, e.matched.keyframe_id)
+                   .BindUint64(7, e.scan_id)
                    .Run();
     if (!s.ok()) return s;
   }

@@ -170,10 +170,31 @@ CREATE TABLE mapping_log (
 CREATE INDEX mapping_log_by_map ON mapping_log (map_id, entry);
 )sql";
 
+// Version 4: the mapping log also records the scans the segmenter took (kind 4, with their
+// scan_id). SQLite cannot alter a CHECK, so the table is rebuilt with its rows and index.
+constexpr const char* kV4MappingLogScans = R"sql(
+CREATE TABLE mapping_log_v4 (
+  entry INTEGER PRIMARY KEY,               -- the order the segmenter took them
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  kind INTEGER NOT NULL CHECK (kind BETWEEN 0 AND 4),
+  robot_id TEXT NOT NULL DEFAULT '',
+  keyframe_id INTEGER NOT NULL DEFAULT 0,
+  matched_robot_id TEXT NOT NULL DEFAULT '',
+  matched_keyframe_id INTEGER NOT NULL DEFAULT 0,
+  scan_id INTEGER NOT NULL DEFAULT 0       -- kind 4: the scan
+) STRICT;
+INSERT INTO mapping_log_v4 (entry, map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id)
+  SELECT entry, map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id FROM mapping_log;
+DROP TABLE mapping_log;
+ALTER TABLE mapping_log_v4 RENAME TO mapping_log;
+CREATE INDEX mapping_log_by_map ON mapping_log (map_id, entry);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
     {3, "mapping_log", kV3MappingLog},
+    {4, "mapping_log records scans", kV4MappingLogScans},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

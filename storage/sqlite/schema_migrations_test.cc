@@ -123,6 +123,49 @@ TEST(SchemaMigrations, StoreUpgradesAVersionOneFileAndKeepsItsRows) {
   EXPECT_EQ(VersionOf(path), LatestSchemaVersion());
 }
 
+TEST(SchemaMigrations, StoreUpgradesAVersionThreeMappingLogKeepingItsOrderAndIndex) {
+  TempDir dir;
+  const std::string path = dir.File("v3.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(MigrateTo(*db, 3).ok());
+    WriteV1Rows(*db);
+    // What a v3 worker logged: keyframe, detections, a closure, a flush (entries 7..10).
+    ASSERT_TRUE(db->Execute("INSERT INTO mapping_log (entry, map_id, kind, robot_id, keyframe_id, "
+                            "matched_robot_id, matched_keyframe_id) VALUES "
+                            "(7, 'lab', 0, 'r1', 1, '', 0), (8, 'lab', 1, 'r1', 1, '', 0), "
+                            "(9, 'lab', 2, 'r2', 10, 'r1', 1), (10, 'lab', 3, '', 0, '', 0)")
+                    .ok());
+    EXPECT_FALSE(db->Execute("INSERT INTO mapping_log (map_id, kind) VALUES ('lab', 4)").ok())
+        << "v3 knows no scan entries";
+  }
+  using Kind = MappingLogEntry::Kind;
+  {
+    Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(OptionsFor(path));
+    ASSERT_TRUE(store.ok()) << store.status().ToString();
+    PlaceGraphUpdate update;
+    update.map_id = "lab";
+    update.log = {{Kind::kScan, {"r1", 2}, {}, 5}};
+    ASSERT_TRUE((*store)->EnqueuePlaceGraphUpdate(update).ok());
+    ASSERT_TRUE((*store)->Flush().ok());
+    auto log = (*store)->LoadMappingLog("lab");
+    ASSERT_TRUE(log.ok()) << log.status().ToString();
+    const std::vector<MappingLogEntry> expected = {{Kind::kKeyframe, {"r1", 1}, {}},
+                                                   {Kind::kDetections, {"r1", 1}, {}},
+                                                   {Kind::kLoopClosure, {"r2", 10}, {"r1", 1}},
+                                                   {Kind::kFlush, {}, {}},
+                                                   {Kind::kScan, {"r1", 2}, {}, 5}};
+    EXPECT_EQ(*log, expected);
+  }
+  EXPECT_EQ(VersionOf(path), LatestSchemaVersion());
+  std::unique_ptr<Database> db = OpenFile(path);
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE type = 'index' AND name = 'mapping_log_by_map' "
+                           "AND tbl_name = 'mapping_log'"),
+            1);
+  EXPECT_EQ(CountRows(*db, "SELECT max(entry) FROM mapping_log"), 11) << "new entries follow the copied ones";
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE name = 'mapping_log_v4'"), 0);
+}
+
 TEST(SchemaMigrations, NewerFileIsRefusedWithBothVersions) {
   TempDir dir;
   const std::string path = dir.File("future.db");

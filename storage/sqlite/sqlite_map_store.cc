@@ -203,6 +203,10 @@ Result<std::vector<core::LoopClosure>> SqliteMapStore::LoadLoopClosures(const st
   return reader_->LoadLoopClosures(map_id);
 }
 
+Result<std::vector<core::Scan>> SqliteMapStore::LoadScans(const std::string& map_id) {
+  return reader_->LoadScans(map_id);
+}
+
 Result<std::vector<MappingLogEntry>> SqliteMapStore::LoadMappingLog(const std::string& map_id) {
   return reader_->LoadMappingLog(map_id);
 }

@@ -61,6 +61,7 @@ class SqliteMapStore final : public MapStoreInterface {
                                                   uint32_t limit = 0) override;
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) override;
+  Result<std::vector<core::Scan>> LoadScans(const std::string& map_id) override;
   Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <tuple>
 
 #include "storage/sqlite/blob_codec.h"
 #include "storage/sqlite/sqlite_map_store_fixture.h"
@@ -159,6 +160,47 @@ TEST_F(SqliteMapStoreTest, ScansAndLoopClosuresAreStoredOnce) {
   ASSERT_TRUE(DecodeFloats(select->ColumnBlob(2), &ranges).ok());
   EXPECT_EQ(ranges, scan.ranges_m);
   EXPECT_EQ(select->ColumnInt64(3), 1);
+}
+
+TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  // Robot r2's scan 9 arrives before r1's scan 3; r1's scan 4 belongs to no keyframe.
+  const std::tuple<const char*, uint64_t, uint64_t> arrivals[] = {{"r2", 9, 1}, {"r1", 4, 0}, {"r1", 3, 2}};
+  for (const auto& [robot, scan_id, keyframe_id] : arrivals) {
+    core::Scan scan;
+    scan.map_id = "lab";
+    scan.robot_id = robot;
+    scan.scan_id = scan_id;
+    scan.keyframe_id = keyframe_id;
+    scan.stamp_ns = 100 + static_cast<int64_t>(scan_id);
+    scan.pose = core::Pose::Planar(1.5, -2.0, 0.25);
+    scan.angle_min_rad = -1.5f;
+    scan.angle_increment_rad = 0.25f;
+    scan.range_max_m = 8.f;
+    scan.ranges_m = {1.f, 2.f, static_cast<float>(scan_id)};
+    scan.qualities = {10.f, 20.f, 30.f};
+    ASSERT_TRUE(store->EnqueueScan(scan).ok());
+  }
+  ASSERT_TRUE(store->Flush().ok());
+  auto scans = store->LoadScans("lab");
+  ASSERT_TRUE(scans.ok()) << scans.status().ToString();
+  ASSERT_EQ(scans->size(), 2u) << "the scan of no keyframe is left out";
+  EXPECT_EQ((*scans)[0].robot_id, "r2");
+  EXPECT_EQ((*scans)[0].scan_id, 9u);
+  EXPECT_EQ((*scans)[1].robot_id, "r1");
+  EXPECT_EQ((*scans)[1].scan_id, 3u);
+  const core::Scan& s = (*scans)[1];
+  EXPECT_EQ(s.map_id, "lab");
+  EXPECT_EQ(s.keyframe_id, 2u);
+  EXPECT_EQ(s.stamp_ns, 103);
+  EXPECT_DOUBLE_EQ(s.pose.translation.x(), 1.5);
+  EXPECT_DOUBLE_EQ(s.pose.translation.y(), -2.0);
+  EXPECT_FLOAT_EQ(s.angle_min_rad, -1.5f);
+  EXPECT_FLOAT_EQ(s.angle_increment_rad, 0.25f);
+  EXPECT_FLOAT_EQ(s.range_max_m, 8.f);
+  EXPECT_EQ(s.ranges_m, (std::vector<float>{1.f, 2.f, 3.f}));
+  EXPECT_EQ(s.qualities, (std::vector<float>{10.f, 20.f, 30.f}));
+  EXPECT_TRUE(store->LoadScans("nowhere")->empty());
 }
 
 TEST_F(SqliteMapStoreTest, CreateMapTwiceIsAlreadyExists) {

@@ -226,8 +226,14 @@ void IngestPipeline::OnScan(core::Scan scan) {
     return Refuse(scan.map_id, scan.robot_id, core::SampleKind::kScan, id, *r);
   }
   const std::string map_id = scan.map_id, robot_id = scan.robot_id;
-  AcceptUnordered(map_id, robot_id, core::SampleKind::kScan, id,
-                  [&] { return store_->EnqueueScan(std::move(scan)); });
+  // Only a scan taken at a keyframe tells the segmenter anything (a doorway between keyframes).
+  std::optional<core::Scan> copy;
+  if (on_accepted_ && scan.keyframe_id != 0) copy = scan;
+  AcceptUnordered(
+      map_id, robot_id, core::SampleKind::kScan, id, [&] { return store_->EnqueueScan(std::move(scan)); },
+      [&] {
+        if (copy) on_accepted_(map_id, std::move(*copy));
+      });
 }
 
 void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {

@@ -38,9 +38,9 @@ class IngestPipeline {
   using RejectSink = std::function<void(const core::Reject&)>;
   using AckSink = std::function<void(const core::Ack&)>;
   using Clock = std::function<int64_t()>;  // nanoseconds
-  // Gets a copy of every keyframe, detection set and loop closure once queued for the store, in
-  // store order per map (the mapping workers); called with the pipeline's lock held, so it must
-  // only queue.
+  // Gets a copy of every keyframe, detection set, keyframe scan (keyframe_id != 0) and loop
+  // closure once queued for the store, in store order per map (the mapping workers); called with
+  // the pipeline's lock held, so it must only queue.
   using AcceptedSink = std::function<void(const std::string& map_id, MappingSample sample)>;
 
   // `store` outlives the pipeline. Sinks are called without the pipeline's lock held.

@@ -43,6 +43,10 @@ Status MappingWorker::Rebuild() {
   if (!detections.ok()) return detections.status();
   auto closures = store_->LoadLoopClosures(map_id_);
   if (!closures.ok()) return closures.status();
+  // Every keyframe scan of the map is held until Rebuild returns, like the keyframes: a large
+  // map's scans cost their ranges in memory here.
+  auto scans = store_->LoadScans(map_id_);
+  if (!scans.ok()) return scans.status();
   auto log = store_->LoadMappingLog(map_id_);
   if (!log.ok()) return log.status();
   std::map<core::KeyframeRef, const core::Keyframe*> keyframe_of;
@@ -53,11 +57,15 @@ Status MappingWorker::Rebuild() {
   for (const auto& c : *closures) {
     closure_of[{{c.robot_id, c.keyframe_id}, {c.matched_robot_id, c.matched_keyframe_id}}] = &c;
   }
+  using ScanKey = std::pair<std::string, uint64_t>;  // (robot, scan id): a scan's row
+  std::map<ScanKey, const core::Scan*> scan_of;
+  for (const auto& s : *scans) scan_of[{s.robot_id, s.scan_id}] = &s;
 
   // The log first, exactly: the segmenter takes what it took before, flushing where it flushed,
   // so it makes the places (and ids) clients were told of.
   std::set<core::KeyframeRef> logged_keyframes, logged_detections;
   std::set<std::pair<core::KeyframeRef, core::KeyframeRef>> logged_closures;
+  std::set<ScanKey> logged_scans;
   for (const Entry& e : *log) {
     switch (e.kind) {
       case Entry::Kind::kKeyframe:
@@ -74,22 +82,45 @@ Status MappingWorker::Rebuild() {
         }
         logged_closures.insert({e.keyframe, e.matched});
         break;
+      case Entry::Kind::kScan:
+        if (auto it = scan_of.find({e.keyframe.robot_id, e.scan_id}); it != scan_of.end()) segmenter_->AddScan(*it->second);
+        logged_scans.insert({e.keyframe.robot_id, e.scan_id});
+        break;
       case Entry::Kind::kFlush: segmenter_->Flush(); break;
     }
   }
   // Then what the log lacks (stored before the log existed, or not yet mapped when the daemon
-  // stopped), in arrival order, logged now.
+  // stopped), in arrival order, logged now: each keyframe, its scans, its detections (the order a
+  // robot sends them), then scans of keyframes never stored, then loop closures.
   std::vector<Entry> appended;
+  std::map<core::KeyframeRef, std::vector<const core::Scan*>> unlogged_scans_at;  // arrival order each
+  for (const core::Scan& s : *scans) {
+    if (!logged_scans.count({s.robot_id, s.scan_id})) unlogged_scans_at[{s.robot_id, s.keyframe_id}].push_back(&s);
+  }
+  const auto add_scan = [&](const core::Scan& s) {
+    segmenter_->AddScan(s);
+    appended.push_back({Entry::Kind::kScan, {s.robot_id, s.keyframe_id}, {}, s.scan_id});
+  };
+  const auto add_scans_at = [&](const core::KeyframeRef& ref) {
+    auto it = unlogged_scans_at.find(ref);
+    if (it == unlogged_scans_at.end()) return;
+    for (const core::Scan* s : it->second) add_scan(*s);
+    unlogged_scans_at.erase(it);
+  };
   for (const core::Keyframe& k : *keyframes) {
     const core::KeyframeRef ref{k.robot_id, k.keyframe_id};
     if (!logged_keyframes.count(ref)) {
       segmenter_->AddKeyframe(k);
       appended.push_back({Entry::Kind::kKeyframe, ref, {}});
     }
+    add_scans_at(ref);
     if (auto it = detections_of.find(ref); it != detections_of.end() && !logged_detections.count(ref)) {
       segmenter_->AddDetections(*it->second);
       appended.push_back({Entry::Kind::kDetections, ref, {}});
     }
+  }
+  for (const core::Scan& s : *scans) {  // what is left: scans of keyframes never stored
+    if (unlogged_scans_at.count({s.robot_id, s.keyframe_id}) && !logged_scans.count({s.robot_id, s.scan_id})) add_scan(s);
   }
   for (const core::LoopClosure& c : *closures) {  // arrival order
     const core::KeyframeRef current{c.robot_id, c.keyframe_id}, matched{c.matched_robot_id, c.matched_keyframe_id};
@@ -205,6 +236,7 @@ std::vector<core::PlaceChange> MappingWorker::Apply(std::vector<MappingSample>& 
           using T = std::decay_t<decltype(s)>;
           if constexpr (std::is_same_v<T, core::Keyframe>) return segmenter_->AddKeyframe(s);
           else if constexpr (std::is_same_v<T, core::DetectionSet>) return segmenter_->AddDetections(s);
+          else if constexpr (std::is_same_v<T, core::Scan>) return segmenter_->AddScan(s);
           else return segmenter_->AddLoopClosure(s);
         },
         sample);
@@ -223,6 +255,8 @@ std::vector<storage::MappingLogEntry> MappingWorker::LogOf(const std::vector<Map
       log.push_back({Entry::Kind::kDetections, {d->robot_id, d->keyframe_id}, {}});
     } else if (auto* c = std::get_if<core::LoopClosure>(&sample)) {
       log.push_back({Entry::Kind::kLoopClosure, {c->robot_id, c->keyframe_id}, {c->matched_robot_id, c->matched_keyframe_id}});
+    } else if (auto* s = std::get_if<core::Scan>(&sample)) {
+      log.push_back({Entry::Kind::kScan, {s->robot_id, s->keyframe_id}, {}, s->scan_id});
     }
   }
   return log;

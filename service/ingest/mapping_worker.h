@@ -22,7 +22,7 @@
 
 namespace placegraph::ingest {
 
-using MappingSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure>;
+using MappingSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure, core::Scan>;
 
 class MappingWorker {
  public:

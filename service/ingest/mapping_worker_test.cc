@@ -3,6 +3,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
 #include <mutex>
 #include <vector>
 
@@ -16,6 +21,73 @@
 namespace placegraph::ingest {
 namespace {
 
+// The real segmenter, noting each input it takes ("keyframe r1/2", "scan r1#12@2", "flush"...):
+// the order the worker feeds it is what a restart must repeat.
+class RecordingSegmenter final : public mapping::PlaceSegmenterInterface {
+ public:
+  explicit RecordingSegmenter(std::vector<std::string>* inputs)
+      : real_(mapping::CreatePlaceSegmenter({})), inputs_(inputs) {}
+  std::vector<core::PlaceChange> AddKeyframe(const core::Keyframe& k) override {
+    inputs_->push_back("keyframe " + k.robot_id + "/" + std::to_string(k.keyframe_id));
+    return real_->AddKeyframe(k);
+  }
+  std::vector<core::PlaceChange> AddDetections(const core::DetectionSet& d) override {
+    inputs_->push_back("detections " + d.robot_id + "/" + std::to_string(d.keyframe_id));
+    return real_->AddDetections(d);
+  }
+  std::vector<core::PlaceChange> AddScan(const core::Scan& s) override {
+    inputs_->push_back("scan " + s.robot_id + "#" + std::to_string(s.scan_id) + "@" + std::to_string(s.keyframe_id));
+    return real_->AddScan(s);
+  }
+  std::vector<core::PlaceChange> AddLoopClosure(const core::LoopClosure& c) override {
+    inputs_->push_back("loop closure " + c.robot_id + "/" + std::to_string(c.keyframe_id));
+    return real_->AddLoopClosure(c);
+  }
+  std::vector<core::PlaceChange> Flush() override {
+    inputs_->push_back("flush");
+    return real_->Flush();
+  }
+  const std::map<uint64_t, core::Place>& places() const override { return real_->places(); }
+  const std::map<uint64_t, core::PlaceEdge>& edges() const override { return real_->edges(); }
+  std::optional<uint64_t> PlaceOf(const core::KeyframeRef& k) const override { return real_->PlaceOf(k); }
+
+ private:
+  std::unique_ptr<mapping::PlaceSegmenterInterface> real_;
+  std::vector<std::string>* inputs_;
+};
+
+// A 360-beam scan in a round room 3 m across.
+core::Scan ScanAt(const std::string& robot_id, uint64_t scan_id, uint64_t keyframe_id, const core::Pose& pose) {
+  core::Scan scan;
+  scan.map_id = "floor";
+  scan.robot_id = robot_id;
+  scan.scan_id = scan_id;
+  scan.keyframe_id = keyframe_id;
+  scan.pose = pose;
+  scan.angle_min_rad = -3.14159f;
+  scan.angle_increment_rad = 2.f * 3.14159f / 360.f;
+  scan.range_max_m = 10.f;
+  scan.ranges_m.assign(360, 3.f);
+  scan.qualities.assign(360, 1.f);
+  return scan;
+}
+
+// Keyframe `id` of robot r2, walking 0.5 m per keyframe and seeing four landmarks.
+core::Keyframe StepOfRobotTwo(uint64_t id) {
+  core::Keyframe k;
+  k.map_id = "floor";
+  k.robot_id = "r2";
+  k.keyframe_id = id;
+  k.pose = core::Pose::Planar(0.5 * static_cast<double>(id), 0.0, 0.0);
+  k.landmark_ids = {1, 2, 3, 4};
+  return k;
+}
+
+std::vector<std::string> WithoutFlushes(std::vector<std::string> inputs) {
+  inputs.erase(std::remove(inputs.begin(), inputs.end(), "flush"), inputs.end());
+  return inputs;
+}
+
 class MappingWorkerTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -26,7 +98,7 @@ class MappingWorkerTest : public ::testing::Test {
     auto store = storage::CreateSqliteMapStore(so);
     ASSERT_TRUE(store.ok()) << store.status().ToString();
     store_ = std::move(store).value();
-    worker_ = std::make_unique<MappingWorker>("floor", mapping::CreatePlaceSegmenter({}), store_.get(),
+    worker_ = std::make_unique<MappingWorker>("floor", std::make_unique<RecordingSegmenter>(&inputs_), store_.get(),
                                               [this](core::MapEvent e) {
                                                 std::lock_guard<std::mutex> lock(mutex_);
                                                 events_.push_back(std::move(e));
@@ -53,8 +125,9 @@ class MappingWorkerTest : public ::testing::Test {
   }
 
   // A robot walking 4 m through one room whose walls it sees all round, its camera seeing
-  // `objects` from every keyframe.
-  void WalkThroughRoom(const std::vector<const char*>& objects) {
+  // `objects` from every keyframe; with `scans`, its laser scan follows each keyframe (scan id
+  // 10 + keyframe id).
+  void WalkThroughRoom(const std::vector<const char*>& objects, bool scans = false) {
     for (uint64_t id = 1; id <= 9; ++id) {
       core::Keyframe k;
       k.map_id = "floor";
@@ -64,6 +137,7 @@ class MappingWorkerTest : public ::testing::Test {
       k.pose = core::Pose::Planar(0.5 * static_cast<double>(id), 0.0, 0.0);
       for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
       pipeline_->OnKeyframe(k);
+      if (scans) pipeline_->OnScan(ScanAt("r1", 10 + id, id, k.pose));
       core::DetectionSet d;
       d.map_id = "floor";
       d.robot_id = "r1";
@@ -82,6 +156,7 @@ class MappingWorkerTest : public ::testing::Test {
   std::unique_ptr<IngestPipeline> pipeline_;
   std::mutex mutex_;
   std::vector<core::MapEvent> events_;
+  std::vector<std::string> inputs_;  // what worker_'s segmenter took (worker thread; read when idle)
   int64_t now_ns_ = 0;
 };
 
@@ -100,22 +175,22 @@ TEST_F(MappingWorkerTest, AStoredPlaceCarriesItsObjectsAndItsCategoryGuess) {
 }
 
 TEST_F(MappingWorkerTest, ARebuildReplaysTheMappingLogToTheSamePlaces) {
-  WalkThroughRoom({"toilet", "sink"});
+  WalkThroughRoom({"toilet", "sink"}, /*scans=*/true);
   worker_->Stop();
   auto before = store_->ListPlaces("floor");
   ASSERT_TRUE(before.ok());
   auto log = store_->LoadMappingLog("floor");
   ASSERT_TRUE(log.ok());
-  // Nine keyframes and their detections, each logged once, and the flushes between steps.
-  EXPECT_EQ(std::count_if(log->begin(), log->end(),
-                          [](const auto& e) { return e.kind == storage::MappingLogEntry::Kind::kKeyframe; }),
-            9);
-  EXPECT_EQ(std::count_if(log->begin(), log->end(),
-                          [](const auto& e) { return e.kind == storage::MappingLogEntry::Kind::kDetections; }),
-            9);
+  // Nine keyframes, their scans and detections, each logged once, and the flushes between steps.
+  for (auto kind : {storage::MappingLogEntry::Kind::kKeyframe, storage::MappingLogEntry::Kind::kScan,
+                    storage::MappingLogEntry::Kind::kDetections}) {
+    EXPECT_EQ(std::count_if(log->begin(), log->end(), [&](const auto& e) { return e.kind == kind; }), 9);
+  }
 
-  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {});
+  std::vector<std::string> replayed;
+  MappingWorker restarted("floor", std::make_unique<RecordingSegmenter>(&replayed), store_.get(), [](core::MapEvent) {});
   ASSERT_TRUE(restarted.Rebuild().ok());
+  EXPECT_EQ(replayed, inputs_) << "the same inputs in the same order, flushes where they were";
   auto after = store_->ListPlaces("floor");
   ASSERT_TRUE(after.ok());
   ASSERT_EQ(after->size(), before->size());
@@ -132,15 +207,7 @@ TEST_F(MappingWorkerTest, ARebuildReplaysTheMappingLogToTheSamePlaces) {
 TEST_F(MappingWorkerTest, KeyframesStoredWithoutTheLogAreMappedAndLoggedByTheRebuild) {
   worker_->Stop();
   // Keyframes the segmenter never took (a store from before the log, or a crash before mapping).
-  for (uint64_t id = 1; id <= 4; ++id) {
-    core::Keyframe k;
-    k.map_id = "floor";
-    k.robot_id = "r2";
-    k.keyframe_id = id;
-    k.pose = core::Pose::Planar(0.5 * static_cast<double>(id), 0.0, 0.0);
-    k.landmark_ids = {1, 2, 3, 4};
-    ASSERT_TRUE(store_->EnqueueKeyframe(k).ok());
-  }
+  for (uint64_t id = 1; id <= 4; ++id) ASSERT_TRUE(store_->EnqueueKeyframe(StepOfRobotTwo(id)).ok());
   ASSERT_TRUE(store_->Flush().ok());
   MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {});
   ASSERT_TRUE(restarted.Rebuild().ok());
@@ -152,6 +219,59 @@ TEST_F(MappingWorkerTest, KeyframesStoredWithoutTheLogAreMappedAndLoggedByTheReb
   ASSERT_TRUE(log.ok());
   ASSERT_EQ(log->size(), 5u) << "four keyframes and a flush";
   EXPECT_EQ(log->back().kind, storage::MappingLogEntry::Kind::kFlush);
+}
+
+TEST_F(MappingWorkerTest, KeyframeScansReachTheSegmenterInArrivalOrderAndAreLogged) {
+  pipeline_->OnScan(ScanAt("r1", 5, 0, core::Pose::Planar(0, 0, 0)));  // of no keyframe: no use to it
+  WalkThroughRoom({"bed"}, /*scans=*/true);
+  std::vector<std::string> expected;
+  for (int id = 1; id <= 9; ++id) {
+    const std::string k = std::to_string(id);
+    expected.insert(expected.end(),
+                    {"keyframe r1/" + k, "scan r1#" + std::to_string(10 + id) + "@" + k, "detections r1/" + k});
+  }
+  EXPECT_EQ(WithoutFlushes(inputs_), expected);
+  auto log = store_->LoadMappingLog("floor");
+  ASSERT_TRUE(log.ok()) << log.status().ToString();
+  std::vector<storage::MappingLogEntry> scans;
+  std::copy_if(log->begin(), log->end(), std::back_inserter(scans),
+               [](const auto& e) { return e.kind == storage::MappingLogEntry::Kind::kScan; });
+  ASSERT_EQ(scans.size(), 9u);
+  EXPECT_EQ(scans.front(), (storage::MappingLogEntry{storage::MappingLogEntry::Kind::kScan, {"r1", 1}, {}, 11}));
+  EXPECT_EQ(scans.back(), (storage::MappingLogEntry{storage::MappingLogEntry::Kind::kScan, {"r1", 9}, {}, 19}));
+}
+
+TEST_F(MappingWorkerTest, ScansStoredWithoutTheLogAreMappedAfterTheirKeyframesByTheRebuild) {
+  worker_->Stop();
+  // What the store took while the segmenter did not (a crash before mapping): a scan of a
+  // keyframe never stored first, then keyframes each followed by its scan.
+  ASSERT_TRUE(store_->EnqueueScan(ScanAt("r2", 1, 7, core::Pose::Planar(0, 0, 0))).ok());
+  for (uint64_t id = 1; id <= 2; ++id) {
+    const core::Keyframe k = StepOfRobotTwo(id);
+    ASSERT_TRUE(store_->EnqueueKeyframe(k).ok());
+    ASSERT_TRUE(store_->EnqueueScan(ScanAt("r2", 1 + id, id, k.pose)).ok());
+  }
+  ASSERT_TRUE(store_->Flush().ok());
+  std::vector<std::string> fed;
+  MappingWorker restarted("floor", std::make_unique<RecordingSegmenter>(&fed), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  EXPECT_EQ(fed, (std::vector<std::string>{"keyframe r2/1", "scan r2#2@1", "keyframe r2/2", "scan r2#3@2",
+                                           "scan r2#1@7", "flush"}));
+  using Entry = storage::MappingLogEntry;
+  auto log = store_->LoadMappingLog("floor");
+  ASSERT_TRUE(log.ok());
+  EXPECT_EQ(*log, (std::vector<Entry>{{Entry::Kind::kKeyframe, {"r2", 1}, {}},
+                                      {Entry::Kind::kScan, {"r2", 1}, {}, 2},
+                                      {Entry::Kind::kKeyframe, {"r2", 2}, {}},
+                                      {Entry::Kind::kScan, {"r2", 2}, {}, 3},
+                                      {Entry::Kind::kScan, {"r2", 7}, {}, 1},
+                                      {Entry::Kind::kFlush, {}, {}}}));
+  // Logged now, so a second restart replays them rather than mapping them again.
+  std::vector<std::string> again;
+  MappingWorker second("floor", std::make_unique<RecordingSegmenter>(&again), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(second.Rebuild().ok());
+  EXPECT_EQ(again, fed);
+  EXPECT_EQ(store_->LoadMappingLog("floor")->size(), log->size());
 }
 
 }  // namespace

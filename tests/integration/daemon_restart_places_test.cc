@@ -1,9 +1,10 @@
 // A restarted placegraphd rebuilds its place map from the file: the places clients were told of
-// keep their ids, keyframes and neighbours, and every keyframe keeps its place.
+// keep their ids, keyframes and neighbours, and every keyframe keeps its place, with laser scans flowing.
 #include <algorithm>
 #include <map>
 #include <string>
 #include <tuple>
+#include <variant>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +40,13 @@ TEST(DaemonRestart, TheRebuiltPlaceMapIsTheOneClientsSawBefore) {
   run_options.map_id = "restart";
   auto run = eval::SimulateEvalRun(*world, run_options);
   ASSERT_TRUE(run.ok()) << run.status().ToString();
+  // The robots send a laser scan with every keyframe: the daemon's segmenter reads doorways from
+  // them, so the rebuild must replay them too.
+  const size_t keyframe_scans = std::count_if(run->samples.begin(), run->samples.end(), [](const eval::RunSample& s) {
+    const auto* scan = std::get_if<core::Scan>(&s);
+    return scan != nullptr && scan->keyframe_id != 0;
+  });
+  ASSERT_EQ(keyframe_scans, run->keyframe_order.size());
 
   eval::DaemonRunOptions daemon;
   daemon.placegraphd = BinaryPath("service/daemon/placegraphd");

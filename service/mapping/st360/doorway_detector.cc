@@ -21,6 +21,9 @@ Status DoorwayOptions::Validate() const {
   if (!(slack_m >= 0.0)) return InvalidArgument("slack_m must be >= 0");
   if (separating_crossings < 0) return InvalidArgument("separating_crossings must be >= 0");
   if (settle_keyframes < 0) return InvalidArgument("settle_keyframes must be >= 0");
+  if (!(change_threshold >= 0.0 && change_threshold <= 1.0)) {
+    return InvalidArgument("change_threshold must be in [0, 1]");
+  }
   return Status::Ok();
 }
 

@@ -29,12 +29,12 @@ struct DoorwayOptions {
   // Eq. 6 fires a step or two after the door: a place change within this many keyframes after a
   // doorway is one through it.
   int settle_keyframes = 4;
-  // true: a step through a doorway is a change of scene even when Eq. 6 does not fire, into a
-  // place other than the one left (measured: no better, DEPARTURES.md §11).
-  bool forces_change = false;
+  // On a step through a doorway Eq. 6 also fires above this P_change, into a place other than the
+  // one left (0: every doorway step changes place). 1: only ChangeOptions::change_threshold.
+  double change_threshold = 1.0;
 
   // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, slack, crossings and
-  // settle keyframes >= 0.
+  // settle keyframes >= 0, change threshold in [0, 1].
   Status Validate() const;
 };
 

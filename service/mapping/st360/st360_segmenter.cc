@@ -172,7 +172,8 @@ void St360Segmenter::Decide(uint32_t seq) {
   robot.last_reference = reference;
   const ChangeEvidence evidence = Change(seq, *reference);
   // Through a doorway the robot has left its place: the place beyond is another one, known or new.
-  const bool left_through_doorway = step_through_doorway_ && options_.doorway.forces_change;
+  const bool left_through_doorway =
+      step_through_doorway_ && evidence.p_change > options_.doorway.change_threshold;
   if (!evidence.changed && !left_through_doorway) {
     const std::optional<uint64_t> better =
         match ? BetterKnownPlace(seq, *reference, current, evidence.p_change) : std::nullopt;

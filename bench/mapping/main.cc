@@ -30,11 +30,38 @@ double ThreadCpuMicros() {
 using placegraph::bench::SyntheticFloor;
 using placegraph::mapping::PlaceSegmenterInterface;
 
+// The process's peak resident memory (VmHWM), in MiB; 0 when /proc cannot tell.
+double PeakRssMib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return 0.0;
+  char line[256];
+  double kib = 0.0;
+  while (std::fgets(line, sizeof line, f) != nullptr) {
+    if (std::sscanf(line, "VmHWM: %lf kB", &kib) == 1) break;
+  }
+  std::fclose(f);
+  return kib / 1024.0;
+}
+
+placegraph::mapping::PlaceSegmenterOptions SegmenterOptions(bool keep_landmarks) {
+  placegraph::mapping::PlaceSegmenterOptions options;
+  options.st360.release_landmarks = !keep_landmarks;
+  return options;
+}
+
+placegraph::bench::SyntheticFloorOptions FloorOptions(int patrol_rows) {
+  placegraph::bench::SyntheticFloorOptions options;
+  options.rows = patrol_rows;
+  return options;
+}
+
 // A segmenter fed from its own copy of the floor.
 struct GrowingMap {
-  std::unique_ptr<PlaceSegmenterInterface> segmenter =
-      placegraph::mapping::CreatePlaceSegmenter(placegraph::mapping::PlaceSegmenterOptions{});
-  SyntheticFloor floor{{}};
+  GrowingMap(bool keep_landmarks, int patrol_rows)
+      : segmenter(placegraph::mapping::CreatePlaceSegmenter(SegmenterOptions(keep_landmarks))),
+        floor(FloorOptions(patrol_rows)) {}
+  std::unique_ptr<PlaceSegmenterInterface> segmenter;
+  SyntheticFloor floor;
 
   void FillTo(uint64_t size) {
     while (floor.produced() < size) segmenter->AddKeyframe(floor.Next());
@@ -65,6 +92,8 @@ int main(int argc, char** argv) {
   flags.DefineInt("large", 1000000, 1000, 100000000, "N", "map size of the measured window");
   flags.DefineInt("window", 1000, 10, 1000000, "N", "keyframes timed at each size in each round");
   flags.DefineInt("rounds", 7, 1, 1000, "N", "alternating rounds; each figure is their median");
+  flags.DefineInt("patrol-rows", 0, 0, 1000000, "N", "0: an endless floor; else N rows swept again and again");
+  flags.DefineBool("keep-landmarks", "keep every keyframe's landmark ids (release_landmarks off)");
   flags.DefineBool("help", "print this help");
   if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
     std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
@@ -85,14 +114,16 @@ int main(int argc, char** argv) {
 
   std::printf("mapping benchmark: 360ST segmenter, synthetic floor, 3 robots, %d rounds of %llu keyframes\n",
               rounds, static_cast<unsigned long long>(window));
-  GrowingMap large_map;
+  const bool keep_landmarks = flags.GetBool("keep-landmarks");
+  const int patrol_rows = static_cast<int>(flags.GetInt("patrol-rows"));
+  GrowingMap large_map(keep_landmarks, patrol_rows);
   const auto fill_start = Clock::now();
   // The large map's rounds run from just below `large` to just above it.
   large_map.FillTo(large - window * static_cast<uint64_t>(rounds) / 2);
   const double fill_s = std::chrono::duration<double>(Clock::now() - fill_start).count();
   std::vector<double> small_us, large_us;
   for (int r = 0; r < rounds; ++r) {
-    GrowingMap small_map;  // the same floor from the start: the window is centred on `small`
+    GrowingMap small_map(keep_landmarks, patrol_rows);  // the same floor from the start: the window is centred on `small`
     small_map.FillTo(small - window / 2);
     small_us.push_back(small_map.TimeNext(window));
     large_us.push_back(large_map.TimeNext(window));
@@ -109,11 +140,15 @@ int main(int argc, char** argv) {
               live, fill_s);
   const double ratio = large_median / small_median;
   std::printf("  ratio large / small = %.2f (target <= 1.5)\n", ratio);
+  const double peak_rss = PeakRssMib();
+  std::printf("  peak resident memory %.0f MiB (landmark ids of keyframes no grid holds %s)\n", peak_rss,
+              keep_landmarks ? "kept" : "released");
   std::printf("{\"benchmark\":\"mapping\",\"small_keyframes\":%llu,\"large_keyframes\":%llu,\"rounds\":%d,"
               "\"window\":%llu,\"small_us_per_keyframe\":%.3f,\"large_us_per_keyframe\":%.3f,\"ratio\":%.3f,"
-              "\"target_ratio\":1.5,\"meets_target\":%s,\"live_places\":%zu}\n",
+              "\"target_ratio\":1.5,\"meets_target\":%s,\"live_places\":%zu,\"keep_landmarks\":%s,"
+              "\"patrol_rows\":%d,\"peak_rss_mib\":%.0f}\n",
               static_cast<unsigned long long>(small), static_cast<unsigned long long>(large), rounds,
               static_cast<unsigned long long>(window), small_median, large_median, ratio,
-              ratio <= 1.5 ? "true" : "false", live);
+              ratio <= 1.5 ? "true" : "false", live, keep_landmarks ? "true" : "false", patrol_rows, peak_rss);
   return 0;
 }

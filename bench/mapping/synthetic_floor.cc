@@ -11,7 +11,8 @@ core::Keyframe SyntheticFloor::Next() {
   const uint64_t k = n / static_cast<uint64_t>(o.robots);  // this robot's keyframe index
   const double row_length = o.room_size_m * o.rooms_per_row;
   const uint64_t per_row = static_cast<uint64_t>(row_length / o.step_m);
-  const uint64_t row = (k / per_row) * static_cast<uint64_t>(o.robots) + static_cast<uint64_t>(robot);
+  const uint64_t swept = (k / per_row) * static_cast<uint64_t>(o.robots) + static_cast<uint64_t>(robot);
+  const uint64_t row = o.rows > 0 ? swept % static_cast<uint64_t>(o.rows) : swept;
   const double along = static_cast<double>(k % per_row) * o.step_m;
   // Boustrophedon: odd rows run back; the row's centre line runs through its rooms.
   const bool back = (row % 2) == 1;

@@ -17,6 +17,8 @@ struct SyntheticFloorOptions {
   int landmarks_per_wall = 40;       // landmarks on each of a room's 4 walls
   double step_m = 0.5;               // keyframe spacing (360ST: every 0.5 m)
   int robots = 3;                    // robots sweeping interleaved rows
+  int rows = 0;                      // 0: endless; else the floor has this many rows, swept again
+                                     // and again (a patrol: every place revisited)
   std::string map_id = "bench-floor";
 };
 

@@ -32,6 +32,7 @@ std::map<uint64_t, GlobalMerger::Neighbour> GlobalMerger::Surrounding(uint64_t p
       Neighbour& n = it->second;
       n.distance_m = std::min(n.distance_m, c.distance_m);
       for (uint32_t ref : c.references) {
+        if (k.landmarks_released) break;  // its place and distance count, its view is gone
         const double pc = ChangeProbability(change_, k.view(), store[ref].view(), calibration_.same_spot_ratio()).p_change;
         if (!n.p_change || pc < *n.p_change) n.p_change = pc;
       }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,7 +24,8 @@ class KeyframeGrid {
 
   KeyframeGrid(double cell_size_m, int capacity_per_cell) : cell_size_(cell_size_m), capacity_(capacity_per_cell) {}
 
-  void Insert(uint32_t seq, const Eigen::Vector2d& position);
+  // Returns the entry a full cell let go to make room, if any.
+  std::optional<uint32_t> Insert(uint32_t seq, const Eigen::Vector2d& position);
 
   // Calls f(entry) for every stored entry within `radius` of `p` (any order).
   template <typename F>

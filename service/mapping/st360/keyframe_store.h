@@ -29,6 +29,10 @@ struct KeyframeRecord {
   bool decided = false;        // its place decision has been taken
   uint64_t place = 0;          // the place it was put in (follow merged_into); 0: none
   bool leads_place = false;    // it started its robot's stay in a place (Algorithm 1, line 9)
+  // The grids and the index that still hold it (scene reference, local consistency, place
+  // references); when none does, its landmark ids are released (St360Options::release_landmarks).
+  uint8_t holders = 0;
+  bool landmarks_released = false;
 
   // Valid for Algorithm 1 (line 3): decided, tracked and in a place.
   bool valid() const { return decided && place != 0 && tracking != core::TrackingState::kLost; }

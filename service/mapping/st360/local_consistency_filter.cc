@@ -12,7 +12,9 @@ namespace placegraph::mapping::st360 {
 LocalConsistencyFilter::LocalConsistencyFilter(const LocalConsistencyOptions& options)
     : options_(options), grid_(options.cell_size_m, options.max_keyframes_per_cell) {}
 
-void LocalConsistencyFilter::Add(uint32_t seq, const Eigen::Vector2d& position) { grid_.Insert(seq, position); }
+std::optional<uint32_t> LocalConsistencyFilter::Add(uint32_t seq, const Eigen::Vector2d& position) {
+  return grid_.Insert(seq, position);
+}
 
 std::vector<uint32_t> LocalConsistencyFilter::Surrounding(uint32_t seq, const KeyframeStore& store, double radius,
                                                           const std::function<bool(uint32_t)>& skip) const {

@@ -20,7 +20,8 @@ class LocalConsistencyFilter {
   explicit LocalConsistencyFilter(const LocalConsistencyOptions& options);
 
   // Remembers a placed, valid keyframe of any robot as a possible surrounding frame.
-  void Add(uint32_t seq, const Eigen::Vector2d& position);
+  // Returns the keyframe a full cell let go, if any.
+  std::optional<uint32_t> Add(uint32_t seq, const Eigen::Vector2d& position);
 
   // Up to max_neighbours remembered keyframes within `radius` of keyframe `seq`, nearest first,
   // without `seq` itself and those for which `skip` is true.

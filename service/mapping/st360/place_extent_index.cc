@@ -6,14 +6,15 @@
 
 namespace placegraph::mapping::st360 {
 
-void PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position) {
+bool PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position) {
   const GridCell key = GridCell::Of(position, options_.cell_size_m);
   std::vector<Entry>& cell = cells_.At(key);
-  if (cell.size() >= static_cast<size_t>(options_.max_entries_per_cell)) return;
+  if (cell.size() >= static_cast<size_t>(options_.max_entries_per_cell)) return false;
   const auto mine = std::count_if(cell.begin(), cell.end(), [&](const Entry& e) { return e.place == place; });
-  if (mine >= options_.references_per_cell) return;
+  if (mine >= options_.references_per_cell) return false;
   if (mine == 0) cells_of_[place].push_back(key);
   cell.push_back({place, seq, position});
+  return true;
 }
 
 void PlaceExtentIndex::Relabel(uint64_t source, uint64_t target) {

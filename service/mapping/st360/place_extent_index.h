@@ -21,8 +21,9 @@ class PlaceExtentIndex {
   explicit PlaceExtentIndex(const PlaceMatchOptions& options) : options_(options) {}
 
   // Offers keyframe `seq` at `position` as a reference of live place `place`: kept while the
-  // place has fewer than references_per_cell there and the cell is not full.
-  void Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position);
+  // place has fewer than references_per_cell there and the cell is not full (true: kept; a kept
+  // reference stays for good).
+  bool Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position);
   // Live `source` was merged into `target`: its references become the target's.
   void Relabel(uint64_t source, uint64_t target);
 

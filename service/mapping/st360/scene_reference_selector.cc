@@ -8,12 +8,12 @@ namespace placegraph::mapping::st360 {
 SceneReferenceSelector::SceneReferenceSelector(const SceneReferenceOptions& options)
     : options_(options), grid_(options.cell_size_m, options.max_keyframes_per_cell) {}
 
-void SceneReferenceSelector::Add(uint32_t seq, const Eigen::Vector2d& position, bool leads_place) {
-  grid_.Insert(seq, position);
+std::optional<uint32_t> SceneReferenceSelector::Add(uint32_t seq, const Eigen::Vector2d& position, bool leads_place) {
   if (leads_place) {
     assert(!last_leader_ || *last_leader_ < seq);
     last_leader_ = seq;
   }
+  return grid_.Insert(seq, position);
 }
 
 std::optional<uint32_t> SceneReferenceSelector::Select(const Eigen::Vector2d& current) const {

@@ -19,7 +19,8 @@ class SceneReferenceSelector {
 
   // Remembers a valid keyframe of this robot once its place is decided; `leads_place` when it
   // started the robot's stay in a place (a new place, or one it joined). Seqs must increase.
-  void Add(uint32_t seq, const Eigen::Vector2d& position, bool leads_place);
+  // Returns the keyframe a full cell let go, if any.
+  std::optional<uint32_t> Add(uint32_t seq, const Eigen::Vector2d& position, bool leads_place);
 
   // Algorithm 1 for a keyframe at `current`: lines 2-6, the nearest remembered keyframe farther
   // than min_translation_m (ties to the newest); lines 7-10, replaced by the newest keyframe that

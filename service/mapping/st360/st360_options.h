@@ -189,6 +189,10 @@ struct St360Options {
   GlobalMergeOptions global_merge;
   LoopClosureMergeOptions loop_closure;
   DoorwayOptions doorway;  // departure §11: laser scans show doorways
+  // A keyframe no grid or index holds any more is never a reference, a vital frame or an affinity
+  // pair again: its landmark ids are freed so memory does not grow with every keyframe kept.
+  // Culling then skips it, and a loop closure naming it merges nothing. false: keep them all.
+  bool release_landmarks = true;
 
   // The paper as written, every departure off (for comparison: placegraph-eval, tests). What the
   // paper leaves open keeps our value: t, the culling sizes, the tracking-lost distance, and the

@@ -218,16 +218,16 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
   graph_.AddKeyframe(place, ref, seq, record.position, record.objects, log_);
   if (from != 0 && from != place) graph_.Traverse(from, place, log_);
   if (seq < call_first_seq_) log_.KeyframeAssigned(place, ref);
-  if (robot.last_decided) {
+  if (robot.last_decided && !store_[*robot.last_decided].landmarks_released) {
     const KeyframeRecord& previous = store_[*robot.last_decided];
     calibration_.Observe(CovisibilityRatio(record.landmarks, previous.landmarks),
                          (record.position - previous.position).norm());
   }
   robot.last_decided = seq;
   robot.place = place;
-  robot.selector.Add(seq, record.position, leads);
-  index_.Offer(place, seq, record.position);
-  local_.Add(seq, record.position);
+  record.holders = 2 + (index_.Offer(place, seq, record.position) ? 1 : 0);
+  if (const std::optional<uint32_t> gone = robot.selector.Add(seq, record.position, leads)) LetGo(*gone);
+  if (const std::optional<uint32_t> gone = local_.Add(seq, record.position)) LetGo(*gone);
   merger_.MarkChanged(place);
   if (options_.global_merge.enabled && options_.global_merge.affinity_threshold > 0.0) RecordAffinity(seq);
   if (options_.local_consistency.enabled) CheckLocalConsistency(seq);
@@ -290,6 +290,15 @@ bool St360Segmenter::StepThroughDoorway(const RobotState& robot, uint32_t seq) c
     if (keyframe_id == from_id) return CrossesDoorway(scan, store_[seq].position, options_.doorway);
   }
   return false;
+}
+
+void St360Segmenter::LetGo(uint32_t seq) {
+  KeyframeRecord& record = store_[seq];
+  assert(record.holders > 0);
+  if (--record.holders > 0 || !options_.release_landmarks) return;
+  std::vector<uint64_t>().swap(record.landmarks);
+  record.landmarks_released = true;
+  ++landmarks_released_;
 }
 
 bool St360Segmenter::Separated(uint64_t a, uint64_t b) const {
@@ -365,6 +374,7 @@ bool St360Segmenter::ApplyLoopClosure(uint32_t current, uint32_t matched) {
   const uint64_t pa = graph_.Live(a.place);
   const uint64_t pb = graph_.Live(b.place);
   if (pa == 0 || pb == 0 || pa == pb || Separated(pa, pb)) return true;
+  if (a.landmarks_released || b.landmarks_released) return true;  // too old to compare
   if (Change(current, matched).p_change > options_.loop_closure.max_p_change) return true;
   // §III-F 3): the current keyframe's place joins the matched keyframe's place.
   MergePlaces(pa, pb);

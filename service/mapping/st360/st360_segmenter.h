@@ -50,6 +50,8 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   const std::map<uint64_t, core::Place>& places() const override { return graph_.places(); }
   const std::map<uint64_t, core::PlaceEdge>& edges() const override { return graph_.edges(); }
   std::optional<uint64_t> PlaceOf(const core::KeyframeRef& keyframe) const override;
+  // Keyframes whose landmark ids are still kept (all of them without release_landmarks).
+  size_t keyframes_with_landmarks() const { return store_.size() - landmarks_released_; }
 
  private:
   struct RobotState {
@@ -87,6 +89,8 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   bool StepThroughDoorway(const RobotState& robot, uint32_t seq) const;
   // A doorway lies between the two live places (crossed separating_crossings times).
   bool Separated(uint64_t a, uint64_t b) const;
+  // A grid or the index no longer holds keyframe `seq`; the last one to let go frees its landmarks.
+  void LetGo(uint32_t seq);
   void MergePlaces(uint64_t source, uint64_t target);
   void CheckLocalConsistency(uint32_t seq);
   void RecordAffinity(uint32_t seq);
@@ -109,6 +113,7 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   PlaceAffinity affinity_;
   PlaceAffinity doorways_;  // per pair of live places, the doorway crossings between them (pairs)
   bool step_through_doorway_ = false;  // of the keyframe being decided
+  size_t landmarks_released_ = 0;      // keyframes whose landmark ids were freed
   std::vector<RobotState> robots_;  // by KeyframeStore robot index
   std::deque<std::pair<uint32_t, uint32_t>> waiting_closures_;  // (current, matched) seqs
   ChangeLog log_;

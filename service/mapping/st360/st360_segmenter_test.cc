@@ -33,6 +33,29 @@ void WalkTwoRooms(St360Segmenter& s, const std::string& robot = "r") {
   for (uint64_t i = 0; i < 12; ++i) s.AddKeyframe(Kf(robot, i + 1, 0.5 * i, 0.0, i < 6 ? Walls(1, 20) : Walls(101, 20)));
 }
 
+TEST(St360Segmenter, APatrolKeepsTheLandmarksOfABoundedNumberOfKeyframes) {
+  for (const bool release : {true, false}) {
+    St360Options o;
+    o.release_landmarks = release;
+    St360Segmenter s(o);
+    // Back and forth along a 4 m corridor, 100 times: 800 keyframes on the same few cells.
+    uint64_t id = 0;
+    for (int pass = 0; pass < 100; ++pass) {
+      for (int i = 0; i < 8; ++i) {
+        const double x = 0.5 * (pass % 2 == 0 ? i : 7 - i);
+        s.AddKeyframe(Kf("r", ++id, x, 0.0, Walls(1, 30)));
+      }
+    }
+    s.Flush();
+    if (release) {
+      EXPECT_LT(s.keyframes_with_landmarks(), 100u) << "the grids hold 8 per 1 m cell; the rest are freed";
+    } else {
+      EXPECT_EQ(s.keyframes_with_landmarks(), 800u);
+    }
+    EXPECT_EQ(*s.PlaceOf({"r", 1}), *s.PlaceOf({"r", id})) << "one corridor either way";
+  }
+}
+
 TEST(St360Segmenter, ASceneChangeMakesOnePlaceNotTwo) {
   // Keyframe 8 (x = 3.5) has keyframe 5 (x = 2.0, room A) as its nearest keyframe beyond 1 m:
   // compared with it, it would open a third place (the trap of Fig. 3). Algorithm 1 compares it

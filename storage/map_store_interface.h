@@ -62,6 +62,15 @@ struct MappingLogEntry {
   bool operator==(const MappingLogEntry&) const = default;
 };
 
+// Where a stored scan sits: its row key (robot, scan id) and its keyframe. A rebuild lists these
+// (a few bytes a scan) and loads each scan only when the segmenter takes it.
+struct ScanKey {
+  std::string robot_id;
+  uint64_t scan_id = 0;
+  uint64_t keyframe_id = 0;
+  bool operator==(const ScanKey&) const = default;
+};
+
 // What a mapping step changed in one map's place layer: the full state of every changed place
 // and edge (upserted) and the keyframes whose place changed.
 struct PlaceGraphUpdate {
@@ -138,6 +147,12 @@ class MapStoreInterface {
   // Every stored scan of a map taken at a keyframe (keyframe_id != 0), in arrival order; for
   // rebuilding the graph (scans of no keyframe feed no place and are left out).
   virtual Result<std::vector<core::Scan>> LoadScans(const std::string& map_id) = 0;
+  // The keys of the scans LoadScans returns, in the same (arrival) order, without their ranges:
+  // a rebuild walks them and LoadScan()s each when it is due. Empty for no such map.
+  virtual Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) = 0;
+  // One stored scan taken at a keyframe, by its row key. kNotFound when the map holds no such
+  // scan or it belongs to no keyframe (as LoadScans leaves those out).
+  virtual Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) = 0;
   // The map's mapping log, oldest first (empty for a map mapped before the log existed).
   virtual Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) = 0;
 

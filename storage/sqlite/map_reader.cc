@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <string>
 #include <map>
 #include <utility>
 
@@ -20,6 +21,26 @@ core::Pose PoseAt(const Statement& row, int first) {
   return pose;
 }
 
+// The scan columns robot_id, scan_id, keyframe_id, stamp_ns, pose, angle_min, angle_increment,
+// range_max, ranges, qualities (load_scans_ and load_scan_ select them alike).
+constexpr const char* kScanColumns =
+    "robot_id, scan_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, angle_min, angle_increment, "
+    "range_max, ranges, qualities";
+
+Status DecodeScan(const Statement& row, const std::string& map_id, core::Scan& s) {
+  s.map_id = map_id;
+  s.robot_id = row.ColumnText(0);
+  s.scan_id = row.ColumnUint64(1);
+  s.keyframe_id = row.ColumnUint64(2);
+  s.stamp_ns = row.ColumnInt64(3);
+  s.pose = PoseAt(row, 4);
+  s.angle_min_rad = static_cast<float>(row.ColumnDouble(11));
+  s.angle_increment_rad = static_cast<float>(row.ColumnDouble(12));
+  s.range_max_m = static_cast<float>(row.ColumnDouble(13));
+  if (Status d = DecodeFloats(row.ColumnBlob(14), &s.ranges_m); !d.ok()) return d;
+  return DecodeFloats(row.ColumnBlob(15), &s.qualities);
+}
+
 }  // namespace
 
 Result<std::unique_ptr<MapReader>> MapReader::Create(std::unique_ptr<Database> db) {
@@ -29,7 +50,7 @@ Result<std::unique_ptr<MapReader>> MapReader::Create(std::unique_ptr<Database> d
 }
 
 Status MapReader::Prepare() {
-  const std::pair<Statement*, const char*> statements[] = {
+  const std::pair<Statement*, std::string> statements[] = {
       // Keyframe totals come from ingest_log (one row per robot), not from counting keyframes.
       {&list_maps_,
        "SELECT m.map_id, m.created_ns, "
@@ -74,8 +95,15 @@ Status MapReader::Prepare() {
        "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
        "FROM loop_closures WHERE map_id = ?1 ORDER BY rowid"},
       {&load_scans_,
-       "SELECT robot_id, scan_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, angle_min, angle_increment, "
-       "range_max, ranges, qualities FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL ORDER BY rowid"},
+       std::string("SELECT ") + kScanColumns +
+           " FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL ORDER BY rowid"},
+      {&list_scan_keys_,
+       "SELECT robot_id, scan_id, keyframe_id FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL "
+       "ORDER BY rowid"},
+      // The primary key (map_id, robot_id, scan_id) finds the row.
+      {&load_scan_,
+       std::string("SELECT ") + kScanColumns +
+           " FROM scans WHERE map_id = ?1 AND robot_id = ?2 AND scan_id = ?3 AND keyframe_id IS NOT NULL"},
       {&load_mapping_log_,
        "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, scan_id FROM mapping_log "
        "WHERE map_id = ?1 ORDER BY entry"},
@@ -104,6 +132,8 @@ void MapReader::Close() {
   load_detections_ = Statement();
   load_loop_closures_ = Statement();
   load_scans_ = Statement();
+  list_scan_keys_ = Statement();
+  load_scan_ = Statement();
   load_mapping_log_ = Statement();
   db_.reset();
 }
@@ -325,19 +355,32 @@ Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::st
 }
 
 Result<std::vector<core::Scan>> MapReader::LoadScans(const std::string& map_id) {
-  return LoadRows<core::Scan>(load_scans_, map_id, [&](const Statement& row, core::Scan& s) {
-    s.map_id = map_id;
-    s.robot_id = row.ColumnText(0);
-    s.scan_id = row.ColumnUint64(1);
-    s.keyframe_id = row.ColumnUint64(2);
-    s.stamp_ns = row.ColumnInt64(3);
-    s.pose = PoseAt(row, 4);
-    s.angle_min_rad = static_cast<float>(row.ColumnDouble(11));
-    s.angle_increment_rad = static_cast<float>(row.ColumnDouble(12));
-    s.range_max_m = static_cast<float>(row.ColumnDouble(13));
-    if (Status d = DecodeFloats(row.ColumnBlob(14), &s.ranges_m); !d.ok()) return d;
-    return DecodeFloats(row.ColumnBlob(15), &s.qualities);
+  return LoadRows<core::Scan>(load_scans_, map_id,
+                              [&](const Statement& row, core::Scan& s) { return DecodeScan(row, map_id, s); });
+}
+
+Result<std::vector<ScanKey>> MapReader::ListScanKeys(const std::string& map_id) {
+  return LoadRows<ScanKey>(list_scan_keys_, map_id, [](const Statement& row, ScanKey& k) {
+    k.robot_id = row.ColumnText(0);
+    k.scan_id = row.ColumnUint64(1);
+    k.keyframe_id = row.ColumnUint64(2);
+    return Status::Ok();
   });
+}
+
+Result<core::Scan> MapReader::LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  ResetOnExit reset(load_scan_);
+  Result<bool> row = load_scan_.BindText(1, map_id).BindText(2, robot_id).BindUint64(3, scan_id).Step();
+  if (!row.ok()) return row.status();
+  if (!*row) {
+    return NotFound("map '" + map_id + "' holds no scan " + std::to_string(scan_id) + " of robot '" + robot_id +
+                    "' taken at a keyframe");
+  }
+  core::Scan scan;
+  if (Status s = DecodeScan(load_scan_, map_id, scan); !s.ok()) return s;
+  return scan;
 }
 
 Result<std::vector<MappingLogEntry>> MapReader::LoadMappingLog(const std::string& map_id) {

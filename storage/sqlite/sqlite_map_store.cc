@@ -207,6 +207,15 @@ Result<std::vector<core::Scan>> SqliteMapStore::LoadScans(const std::string& map
   return reader_->LoadScans(map_id);
 }
 
+Result<std::vector<ScanKey>> SqliteMapStore::ListScanKeys(const std::string& map_id) {
+  return reader_->ListScanKeys(map_id);
+}
+
+Result<core::Scan> SqliteMapStore::LoadScan(const std::string& map_id, const std::string& robot_id,
+                                            uint64_t scan_id) {
+  return reader_->LoadScan(map_id, robot_id, scan_id);
+}
+
 Result<std::vector<MappingLogEntry>> SqliteMapStore::LoadMappingLog(const std::string& map_id) {
   return reader_->LoadMappingLog(map_id);
 }

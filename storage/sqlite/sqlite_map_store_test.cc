@@ -162,9 +162,9 @@ TEST_F(SqliteMapStoreTest, ScansAndLoopClosuresAreStoredOnce) {
   EXPECT_EQ(select->ColumnInt64(3), 1);
 }
 
-TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
-  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
-  // Robot r2's scan 9 arrives before r1's scan 3; r1's scan 4 belongs to no keyframe.
+// Robot r2's scan 9 (at keyframe 1) arrives before r1's scan 3 (at keyframe 2); r1's scan 4
+// between them belongs to no keyframe.
+void StoreScansOfTwoRobots(SqliteMapStore* store) {
   const std::tuple<const char*, uint64_t, uint64_t> arrivals[] = {{"r2", 9, 1}, {"r1", 4, 0}, {"r1", 3, 2}};
   for (const auto& [robot, scan_id, keyframe_id] : arrivals) {
     core::Scan scan;
@@ -182,6 +182,11 @@ TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
     ASSERT_TRUE(store->EnqueueScan(scan).ok());
   }
   ASSERT_TRUE(store->Flush().ok());
+}
+
+TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  StoreScansOfTwoRobots(store.get());
   auto scans = store->LoadScans("lab");
   ASSERT_TRUE(scans.ok()) << scans.status().ToString();
   ASSERT_EQ(scans->size(), 2u) << "the scan of no keyframe is left out";
@@ -189,8 +194,29 @@ TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
   EXPECT_EQ((*scans)[0].scan_id, 9u);
   EXPECT_EQ((*scans)[1].robot_id, "r1");
   EXPECT_EQ((*scans)[1].scan_id, 3u);
-  const core::Scan& s = (*scans)[1];
+  EXPECT_TRUE(store->LoadScans("nowhere")->empty());
+}
+
+TEST_F(SqliteMapStoreTest, KeyframeScanKeysListInArrivalOrderWithTheirKeyframes) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  StoreScansOfTwoRobots(store.get());
+  auto keys = store->ListScanKeys("lab");
+  ASSERT_TRUE(keys.ok()) << keys.status().ToString();
+  EXPECT_EQ(*keys, (std::vector<ScanKey>{{"r2", 9, 1}, {"r1", 3, 2}})) << "the scan of no keyframe is left out";
+  auto none = store->ListScanKeys("nowhere");
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->empty());
+}
+
+TEST_F(SqliteMapStoreTest, AKeyframeScanLoadsWholeByItsKey) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  StoreScansOfTwoRobots(store.get());
+  Result<core::Scan> loaded = store->LoadScan("lab", "r1", 3);
+  ASSERT_TRUE(loaded.ok()) << loaded.status().ToString();
+  const core::Scan& s = *loaded;
   EXPECT_EQ(s.map_id, "lab");
+  EXPECT_EQ(s.robot_id, "r1");
+  EXPECT_EQ(s.scan_id, 3u);
   EXPECT_EQ(s.keyframe_id, 2u);
   EXPECT_EQ(s.stamp_ns, 103);
   EXPECT_DOUBLE_EQ(s.pose.translation.x(), 1.5);
@@ -200,7 +226,19 @@ TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
   EXPECT_FLOAT_EQ(s.range_max_m, 8.f);
   EXPECT_EQ(s.ranges_m, (std::vector<float>{1.f, 2.f, 3.f}));
   EXPECT_EQ(s.qualities, (std::vector<float>{10.f, 20.f, 30.f}));
-  EXPECT_TRUE(store->LoadScans("nowhere")->empty());
+  Result<core::Scan> other = store->LoadScan("lab", "r2", 9);
+  ASSERT_TRUE(other.ok()) << other.status().ToString();
+  EXPECT_EQ(other->ranges_m, (std::vector<float>{1.f, 2.f, 9.f}));
+}
+
+TEST_F(SqliteMapStoreTest, LoadScanOfAMissingOrKeyframelessScanIsNotFound) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  StoreScansOfTwoRobots(store.get());
+  EXPECT_EQ(store->LoadScan("lab", "r1", 4).status().code(), ErrorCode::kNotFound) << "stored, of no keyframe";
+  EXPECT_EQ(store->LoadScan("lab", "r1", 9).status().code(), ErrorCode::kNotFound) << "r2's id, not r1's";
+  EXPECT_EQ(store->LoadScan("nowhere", "r2", 9).status().code(), ErrorCode::kNotFound);
+  ASSERT_TRUE(store->Close().ok());
+  EXPECT_EQ(store->LoadScan("lab", "r1", 3).status().code(), ErrorCode::kUnavailable);
 }
 
 TEST_F(SqliteMapStoreTest, CreateMapTwiceIsAlreadyExists) {

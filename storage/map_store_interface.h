@@ -144,14 +144,12 @@ class MapStoreInterface {
   virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
   // Every stored loop closure of a map, in arrival order; for rebuilding the graph.
   virtual Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) = 0;
-  // Every stored scan of a map taken at a keyframe (keyframe_id != 0), in arrival order; for
-  // rebuilding the graph (scans of no keyframe feed no place and are left out).
-  virtual Result<std::vector<core::Scan>> LoadScans(const std::string& map_id) = 0;
-  // The keys of the scans LoadScans returns, in the same (arrival) order, without their ranges:
-  // a rebuild walks them and LoadScan()s each when it is due. Empty for no such map.
+  // The keys of every stored scan of a map taken at a keyframe (keyframe_id != 0), in arrival
+  // order, without their ranges: a rebuild walks them and LoadScan()s each when it is due (scans
+  // of no keyframe feed no place and are left out). Empty for no such map.
   virtual Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) = 0;
   // One stored scan taken at a keyframe, by its row key. kNotFound when the map holds no such
-  // scan or it belongs to no keyframe (as LoadScans leaves those out).
+  // scan or it belongs to no keyframe.
   virtual Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) = 0;
   // The map's mapping log, oldest first (empty for a map mapped before the log existed).
   virtual Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) = 0;

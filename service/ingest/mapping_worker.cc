@@ -43,10 +43,10 @@ Status MappingWorker::Rebuild() {
   if (!detections.ok()) return detections.status();
   auto closures = store_->LoadLoopClosures(map_id_);
   if (!closures.ok()) return closures.status();
-  // Every keyframe scan of the map is held until Rebuild returns, like the keyframes: a large
-  // map's scans cost their ranges in memory here.
-  auto scans = store_->LoadScans(map_id_);
-  if (!scans.ok()) return scans.status();
+  // Only the keys of the map's keyframe scans: each scan is loaded when the segmenter takes it,
+  // so a large map's ranges never sit in memory together.
+  auto scan_keys = store_->ListScanKeys(map_id_);
+  if (!scan_keys.ok()) return scan_keys.status();
   auto log = store_->LoadMappingLog(map_id_);
   if (!log.ok()) return log.status();
   std::map<core::KeyframeRef, const core::Keyframe*> keyframe_of;
@@ -57,15 +57,13 @@ Status MappingWorker::Rebuild() {
   for (const auto& c : *closures) {
     closure_of[{{c.robot_id, c.keyframe_id}, {c.matched_robot_id, c.matched_keyframe_id}}] = &c;
   }
-  using ScanKey = std::pair<std::string, uint64_t>;  // (robot, scan id): a scan's row
-  std::map<ScanKey, const core::Scan*> scan_of;
-  for (const auto& s : *scans) scan_of[{s.robot_id, s.scan_id}] = &s;
+  using ScanRow = std::pair<std::string, uint64_t>;  // (robot, scan id): a scan's row
 
   // The log first, exactly: the segmenter takes what it took before, flushing where it flushed,
   // so it makes the places (and ids) clients were told of.
   std::set<core::KeyframeRef> logged_keyframes, logged_detections;
   std::set<std::pair<core::KeyframeRef, core::KeyframeRef>> logged_closures;
-  std::set<ScanKey> logged_scans;
+  std::set<ScanRow> logged_scans;
   for (const Entry& e : *log) {
     switch (e.kind) {
       case Entry::Kind::kKeyframe:
@@ -82,10 +80,17 @@ Status MappingWorker::Rebuild() {
         }
         logged_closures.insert({e.keyframe, e.matched});
         break;
-      case Entry::Kind::kScan:
-        if (auto it = scan_of.find({e.keyframe.robot_id, e.scan_id}); it != scan_of.end()) segmenter_->AddScan(*it->second);
+      case Entry::Kind::kScan: {
+        // A logged scan the store lacks is skipped, like a logged keyframe it lacks.
+        Result<core::Scan> scan = store_->LoadScan(map_id_, e.keyframe.robot_id, e.scan_id);
+        if (scan.ok()) {
+          segmenter_->AddScan(*scan);
+        } else if (scan.status().code() != ErrorCode::kNotFound) {
+          return scan.status();
+        }
         logged_scans.insert({e.keyframe.robot_id, e.scan_id});
         break;
+      }
       case Entry::Kind::kFlush: segmenter_->Flush(); break;
     }
   }
@@ -93,19 +98,25 @@ Status MappingWorker::Rebuild() {
   // stopped), in arrival order, logged now: each keyframe, its scans, its detections (the order a
   // robot sends them), then scans of keyframes never stored, then loop closures.
   std::vector<Entry> appended;
-  std::map<core::KeyframeRef, std::vector<const core::Scan*>> unlogged_scans_at;  // arrival order each
-  for (const core::Scan& s : *scans) {
+  std::map<core::KeyframeRef, std::vector<const storage::ScanKey*>> unlogged_scans_at;  // arrival order each
+  for (const storage::ScanKey& s : *scan_keys) {
     if (!logged_scans.count({s.robot_id, s.scan_id})) unlogged_scans_at[{s.robot_id, s.keyframe_id}].push_back(&s);
   }
-  const auto add_scan = [&](const core::Scan& s) {
-    segmenter_->AddScan(s);
-    appended.push_back({Entry::Kind::kScan, {s.robot_id, s.keyframe_id}, {}, s.scan_id});
+  const auto add_scan = [&](const storage::ScanKey& key) -> Status {
+    Result<core::Scan> scan = store_->LoadScan(map_id_, key.robot_id, key.scan_id);
+    if (!scan.ok()) return scan.status();  // listed a moment ago: the store is failing
+    segmenter_->AddScan(*scan);
+    appended.push_back({Entry::Kind::kScan, {key.robot_id, key.keyframe_id}, {}, key.scan_id});
+    return Status::Ok();
   };
-  const auto add_scans_at = [&](const core::KeyframeRef& ref) {
+  const auto add_scans_at = [&](const core::KeyframeRef& ref) -> Status {
     auto it = unlogged_scans_at.find(ref);
-    if (it == unlogged_scans_at.end()) return;
-    for (const core::Scan* s : it->second) add_scan(*s);
+    if (it == unlogged_scans_at.end()) return Status::Ok();
+    for (const storage::ScanKey* s : it->second) {
+      if (Status added = add_scan(*s); !added.ok()) return added;
+    }
     unlogged_scans_at.erase(it);
+    return Status::Ok();
   };
   for (const core::Keyframe& k : *keyframes) {
     const core::KeyframeRef ref{k.robot_id, k.keyframe_id};
@@ -113,14 +124,15 @@ Status MappingWorker::Rebuild() {
       segmenter_->AddKeyframe(k);
       appended.push_back({Entry::Kind::kKeyframe, ref, {}});
     }
-    add_scans_at(ref);
+    if (Status s = add_scans_at(ref); !s.ok()) return s;
     if (auto it = detections_of.find(ref); it != detections_of.end() && !logged_detections.count(ref)) {
       segmenter_->AddDetections(*it->second);
       appended.push_back({Entry::Kind::kDetections, ref, {}});
     }
   }
-  for (const core::Scan& s : *scans) {  // what is left: scans of keyframes never stored
-    if (unlogged_scans_at.count({s.robot_id, s.keyframe_id}) && !logged_scans.count({s.robot_id, s.scan_id})) add_scan(s);
+  for (const storage::ScanKey& s : *scan_keys) {  // what is left: scans of keyframes never stored
+    if (!unlogged_scans_at.count({s.robot_id, s.keyframe_id}) || logged_scans.count({s.robot_id, s.scan_id})) continue;
+    if (Status added = add_scan(s); !added.ok()) return added;
   }
   for (const core::LoopClosure& c : *closures) {  // arrival order
     const core::KeyframeRef current{c.robot_id, c.keyframe_id}, matched{c.matched_robot_id, c.matched_keyframe_id};

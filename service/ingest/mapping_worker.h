@@ -37,7 +37,8 @@ class MappingWorker {
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
   // so the places and their ids are the ones clients were told of, then what the log lacks in
   // arrival order (logged now), and stores the resulting place layer; call once before Start.
-  // Errors: the store's.
+  // Each scan is loaded from the store when the segmenter takes it, so a map's scans are never
+  // held together. Errors: the store's.
   Status Rebuild();
   void Start();
   // Queues a sample already accepted by ingest (a copy: the store owns the original).

@@ -2,6 +2,8 @@
 #include "service/ingest/mapping_worker.h"
 
 #include <algorithm>
+#include <chrono>
+#include <iostream>
 #include <filesystem>
 #include <iterator>
 #include <map>
@@ -272,6 +274,59 @@ TEST_F(MappingWorkerTest, ScansStoredWithoutTheLogAreMappedAfterTheirKeyframesBy
   ASSERT_TRUE(second.Rebuild().ok());
   EXPECT_EQ(again, fed);
   EXPECT_EQ(store_->LoadMappingLog("floor")->size(), log->size());
+}
+
+TEST_F(MappingWorkerTest, ARebuildSkipsALoggedScanTheStoreLacks) {
+  worker_->Stop();
+  using Entry = storage::MappingLogEntry;
+  ASSERT_TRUE(store_->EnqueueKeyframe(StepOfRobotTwo(1)).ok());
+  // The log names scan 5 of keyframe r2/1, which the store never took.
+  storage::PlaceGraphUpdate logged;
+  logged.map_id = "floor";
+  logged.log = {{Entry::Kind::kKeyframe, {"r2", 1}, {}},
+                {Entry::Kind::kScan, {"r2", 1}, {}, 5},
+                {Entry::Kind::kFlush, {}, {}}};
+  ASSERT_TRUE(store_->EnqueuePlaceGraphUpdate(logged).ok());
+  ASSERT_TRUE(store_->Flush().ok());
+  std::vector<std::string> fed;
+  MappingWorker restarted("floor", std::make_unique<RecordingSegmenter>(&fed), store_.get(), [](core::MapEvent) {});
+  Status rebuilt = restarted.Rebuild();
+  ASSERT_TRUE(rebuilt.ok()) << rebuilt.ToString();
+  EXPECT_EQ(fed, (std::vector<std::string>{"keyframe r2/1", "flush"}));
+  EXPECT_EQ(store_->LoadMappingLog("floor")->size(), 3u) << "nothing is left to map or log";
+}
+
+// Many scans stored without the log (a crash before mapping): the first rebuild maps every one
+// after its keyframe and logs it, the second replays that log, each fed the same scans. Each
+// rebuild's time is printed (scans are loaded one at a time as the segmenter takes them).
+TEST_F(MappingWorkerTest, ARebuildFeedsEveryOneOfManyStoredScansAndItsReplayFeedsThemAgain) {
+  worker_->Stop();
+  constexpr uint64_t kScans = 20000;
+  for (uint64_t id = 1; id <= kScans; ++id) {
+    const core::Keyframe k = StepOfRobotTwo(id);
+    ASSERT_TRUE(store_->EnqueueKeyframe(k).ok());
+    ASSERT_TRUE(store_->EnqueueScan(ScanAt("r2", id, id, k.pose)).ok());
+    if (id % 500 == 0) {
+      ASSERT_TRUE(store_->Flush().ok());  // bounds the store's queue
+    }
+  }
+  ASSERT_TRUE(store_->Flush().ok());
+  const auto scans_fed = [](const std::vector<std::string>& inputs) {
+    return std::count_if(inputs.begin(), inputs.end(), [](const std::string& s) { return s.rfind("scan ", 0) == 0; });
+  };
+  std::vector<std::string> fed;
+  MappingWorker first("floor", std::make_unique<RecordingSegmenter>(&fed), store_.get(), [](core::MapEvent) {});
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(first.Rebuild().ok());
+  const auto t1 = std::chrono::steady_clock::now();
+  EXPECT_EQ(scans_fed(fed), static_cast<std::ptrdiff_t>(kScans));
+  std::vector<std::string> again;
+  MappingWorker second("floor", std::make_unique<RecordingSegmenter>(&again), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(second.Rebuild().ok());
+  const auto t2 = std::chrono::steady_clock::now();
+  EXPECT_EQ(again, fed);
+  std::cout << "rebuild of " << kScans << " unlogged scans " << std::chrono::duration<double>(t1 - t0).count()
+            << " s, replay of their log " << std::chrono::duration<double>(t2 - t1).count() << " s\n";
 }
 
 }  // namespace

@@ -21,12 +21,7 @@ core::Pose PoseAt(const Statement& row, int first) {
   return pose;
 }
 
-// The scan columns robot_id, scan_id, keyframe_id, stamp_ns, pose, angle_min, angle_increment,
-// range_max, ranges, qualities (load_scans_ and load_scan_ select them alike).
-constexpr const char* kScanColumns =
-    "robot_id, scan_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, angle_min, angle_increment, "
-    "range_max, ranges, qualities";
-
+// One row of load_scan_.
 Status DecodeScan(const Statement& row, const std::string& map_id, core::Scan& s) {
   s.map_id = map_id;
   s.robot_id = row.ColumnText(0);
@@ -50,7 +45,7 @@ Result<std::unique_ptr<MapReader>> MapReader::Create(std::unique_ptr<Database> d
 }
 
 Status MapReader::Prepare() {
-  const std::pair<Statement*, std::string> statements[] = {
+  const std::pair<Statement*, const char*> statements[] = {
       // Keyframe totals come from ingest_log (one row per robot), not from counting keyframes.
       {&list_maps_,
        "SELECT m.map_id, m.created_ns, "
@@ -94,16 +89,14 @@ Status MapReader::Prepare() {
       {&load_loop_closures_,
        "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
        "FROM loop_closures WHERE map_id = ?1 ORDER BY rowid"},
-      {&load_scans_,
-       std::string("SELECT ") + kScanColumns +
-           " FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL ORDER BY rowid"},
       {&list_scan_keys_,
        "SELECT robot_id, scan_id, keyframe_id FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL "
        "ORDER BY rowid"},
       // The primary key (map_id, robot_id, scan_id) finds the row.
       {&load_scan_,
-       std::string("SELECT ") + kScanColumns +
-           " FROM scans WHERE map_id = ?1 AND robot_id = ?2 AND scan_id = ?3 AND keyframe_id IS NOT NULL"},
+       "SELECT robot_id, scan_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, angle_min, angle_increment, "
+       "range_max, ranges, qualities FROM scans "
+       "WHERE map_id = ?1 AND robot_id = ?2 AND scan_id = ?3 AND keyframe_id IS NOT NULL"},
       {&load_mapping_log_,
        "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, scan_id FROM mapping_log "
        "WHERE map_id = ?1 ORDER BY entry"},
@@ -131,7 +124,6 @@ void MapReader::Close() {
   list_place_robots_ = Statement();
   load_detections_ = Statement();
   load_loop_closures_ = Statement();
-  load_scans_ = Statement();
   list_scan_keys_ = Statement();
   load_scan_ = Statement();
   load_mapping_log_ = Statement();
@@ -352,11 +344,6 @@ Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::st
     c.score = static_cast<float>(row.ColumnDouble(11));
     return Status::Ok();
   });
-}
-
-Result<std::vector<core::Scan>> MapReader::LoadScans(const std::string& map_id) {
-  return LoadRows<core::Scan>(load_scans_, map_id,
-                              [&](const Statement& row, core::Scan& s) { return DecodeScan(row, map_id, s); });
 }
 
 Result<std::vector<ScanKey>> MapReader::ListScanKeys(const std::string& map_id) {

@@ -33,7 +33,6 @@ class MapReader {
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id, uint32_t limit);
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id);
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id);
-  Result<std::vector<core::Scan>> LoadScans(const std::string& map_id);
   Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id);
   Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id);
   Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id);
@@ -56,8 +55,7 @@ class MapReader {
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
   Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_,
-      load_detections_, load_loop_closures_, load_scans_, list_scan_keys_, load_scan_,
-      load_mapping_log_;
+      load_detections_, load_loop_closures_, list_scan_keys_, load_scan_, load_mapping_log_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -203,10 +203,6 @@ Result<std::vector<core::LoopClosure>> SqliteMapStore::LoadLoopClosures(const st
   return reader_->LoadLoopClosures(map_id);
 }
 
-Result<std::vector<core::Scan>> SqliteMapStore::LoadScans(const std::string& map_id) {
-  return reader_->LoadScans(map_id);
-}
-
 Result<std::vector<ScanKey>> SqliteMapStore::ListScanKeys(const std::string& map_id) {
   return reader_->ListScanKeys(map_id);
 }

@@ -61,7 +61,6 @@ class SqliteMapStore final : public MapStoreInterface {
                                                   uint32_t limit = 0) override;
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) override;
-  Result<std::vector<core::Scan>> LoadScans(const std::string& map_id) override;
   Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) override;
   Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) override;
   Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) override;

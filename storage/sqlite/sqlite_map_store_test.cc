@@ -184,19 +184,6 @@ void StoreScansOfTwoRobots(SqliteMapStore* store) {
   ASSERT_TRUE(store->Flush().ok());
 }
 
-TEST_F(SqliteMapStoreTest, KeyframeScansLoadInArrivalOrderForRebuilding) {
-  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
-  StoreScansOfTwoRobots(store.get());
-  auto scans = store->LoadScans("lab");
-  ASSERT_TRUE(scans.ok()) << scans.status().ToString();
-  ASSERT_EQ(scans->size(), 2u) << "the scan of no keyframe is left out";
-  EXPECT_EQ((*scans)[0].robot_id, "r2");
-  EXPECT_EQ((*scans)[0].scan_id, 9u);
-  EXPECT_EQ((*scans)[1].robot_id, "r1");
-  EXPECT_EQ((*scans)[1].scan_id, 3u);
-  EXPECT_TRUE(store->LoadScans("nowhere")->empty());
-}
-
 TEST_F(SqliteMapStoreTest, KeyframeScanKeysListInArrivalOrderWithTheirKeyframes) {
   std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
   StoreScansOfTwoRobots(store.get());

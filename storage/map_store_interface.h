@@ -141,7 +141,10 @@ class MapStoreInterface {
   // Every stored detection set of a map, in (robot, keyframe id) order; for rebuilding the graph.
   virtual Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) = 0;
   // Whole stored keyframes of a map in arrival (commit) order; for rebuilding, tests, export.
-  virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
+  // Without descriptors (32 bytes per landmark, most of a keyframe) when the caller has no use for
+  // them: a rebuild for a segmenter that reads landmark ids only.
+  virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id, bool with_descriptors) = 0;
+  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) { return LoadKeyframes(map_id, true); }
   // Every stored loop closure of a map, in arrival order; for rebuilding the graph.
   virtual Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) = 0;
   // The keys of every stored scan of a map taken at a keyframe (keyframe_id != 0), in arrival

@@ -37,7 +37,7 @@ MappingWorker::~MappingWorker() { Stop(); }
 
 Status MappingWorker::Rebuild() {
   using Entry = storage::MappingLogEntry;
-  auto keyframes = store_->LoadKeyframes(map_id_);
+  auto keyframes = store_->LoadKeyframes(map_id_, segmenter_->reads_descriptors());
   if (!keyframes.ok()) return keyframes.status();
   auto detections = store_->LoadDetections(map_id_);
   if (!detections.ok()) return detections.status();

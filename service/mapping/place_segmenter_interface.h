@@ -36,6 +36,10 @@ class PlaceSegmenterInterface {
   // when idle, eval at the end): afterwards every added keyframe that can have a place has one.
   virtual std::vector<core::PlaceChange> Flush() = 0;
 
+  // Whether keyframe descriptors matter to it (360ST reads landmark ids only): a rebuild leaves
+  // them out when they do not.
+  virtual bool reads_descriptors() const { return false; }
+
   // The current graph. Places merged away stay listed with merged_into set.
   virtual const std::map<uint64_t, core::Place>& places() const = 0;
   virtual const std::map<uint64_t, core::PlaceEdge>& edges() const = 0;

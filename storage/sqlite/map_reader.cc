@@ -67,7 +67,7 @@ Status MapReader::Prepare() {
        "SELECT 1 FROM keyframes WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3"},
       {&load_keyframes_,
        "SELECT robot_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, tracking, "
-       "landmark_ids, descriptors FROM keyframes WHERE map_id = ?1 "
+       "landmark_ids, CASE WHEN ?2 THEN descriptors END FROM keyframes WHERE map_id = ?1 "
        "ORDER BY rowid"},
       {&map_exists_, "SELECT 1 FROM maps WHERE map_id = ?1"},
       {&list_places_,
@@ -209,13 +209,13 @@ Result<bool> MapReader::HasKeyframe(const std::string& map_id, const std::string
   return has_keyframe_.BindText(1, map_id).BindText(2, robot_id).BindUint64(3, keyframe_id).Step();
 }
 
-Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& map_id) {
+Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& map_id, bool with_descriptors) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (Status s = CheckOpen(); !s.ok()) return s;
   std::vector<core::Keyframe> keyframes;
   {
     ResetOnExit reset(load_keyframes_);
-    load_keyframes_.BindText(1, map_id);
+    load_keyframes_.BindText(1, map_id).BindInt64(2, with_descriptors ? 1 : 0);
     Status status = ForEachRow(load_keyframes_, [&](Statement& row) {
       core::Keyframe& keyframe = keyframes.emplace_back();
       keyframe.map_id = map_id;

@@ -29,7 +29,7 @@ class MapReader {
                                                         uint32_t limit, uint64_t before_id);
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id);
-  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);
+  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id, bool with_descriptors = true);
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id, uint32_t limit);
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id);
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id);

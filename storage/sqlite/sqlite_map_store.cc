@@ -186,8 +186,8 @@ Result<bool> SqliteMapStore::HasKeyframe(const std::string& map_id, const std::s
   return reader_->HasKeyframe(map_id, robot_id, keyframe_id);
 }
 
-Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::string& map_id) {
-  return reader_->LoadKeyframes(map_id);
+Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::string& map_id, bool with_descriptors) {
+  return reader_->LoadKeyframes(map_id, with_descriptors);
 }
 
 Result<std::vector<core::PlaceInfo>> SqliteMapStore::ListPlaces(const std::string& map_id, uint64_t after_id,

@@ -56,7 +56,8 @@ class SqliteMapStore final : public MapStoreInterface {
                                                         uint32_t limit, uint64_t before_id = 0) override;
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id) override;
-  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;
+  using MapStoreInterface::LoadKeyframes;
+  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id, bool with_descriptors) override;
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id = 0,
                                                   uint32_t limit = 0) override;
   Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;

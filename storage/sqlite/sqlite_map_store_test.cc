@@ -34,6 +34,16 @@ TEST_F(SqliteMapStoreTest, KeyframeComesBackIntact) {
   EXPECT_EQ(got.tracking, core::TrackingState::kRelocalized);
   EXPECT_EQ(got.landmark_ids, sent.landmark_ids);
   EXPECT_EQ(got.descriptors, sent.descriptors);
+  ASSERT_FALSE(sent.descriptors.empty());
+
+  // A rebuild for a segmenter that reads landmark ids only leaves the descriptors in the file.
+  Result<std::vector<core::Keyframe>> lean = store->LoadKeyframes("lab", /*with_descriptors=*/false);
+  ASSERT_TRUE(lean.ok()) << lean.status().ToString();
+  ASSERT_EQ(lean->size(), 1u);
+  EXPECT_TRUE((*lean)[0].descriptors.empty());
+  EXPECT_EQ((*lean)[0].landmark_ids, sent.landmark_ids);
+  EXPECT_EQ((*lean)[0].pose.translation, sent.pose.translation);
+  EXPECT_EQ((*store->LoadKeyframes("lab"))[0].descriptors, sent.descriptors) << "still stored";
 }
 
 TEST_F(SqliteMapStoreTest, RepeatedKeyframeIsStoredAndCountedOnce) {

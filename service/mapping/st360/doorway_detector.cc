@@ -64,7 +64,7 @@ bool CrossesDoorway(const ScanPoints& scan, const Eigen::Vector2d& to, const Doo
     for (const Eigen::Vector2d& b : rights) {
       const double width = (a - b).norm();
       if (width > options.max_width_m || width >= best) continue;
-      // Where the step's line crosses the segment ab: a + (b - a) * u with u in [0, 1].
+      // a lies left of the step's line and b right of it, so the line crosses ab; where, along the step?
       const Eigen::Vector2d ab = b - a;
       const double denom = along.x() * ab.y() - along.y() * ab.x();
       if (std::abs(denom) < 1e-9) continue;

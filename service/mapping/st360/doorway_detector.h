@@ -1,5 +1,5 @@
 // Whether a robot's step between two keyframes passed through a doorway, read from the laser scan
-// taken at the first: a narrowing across the step that opens up right behind it on both sides.
+// taken at the first: a narrow gap the step passes through that opens up past it.
 #ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_DOORWAY_DETECTOR_H_
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_DOORWAY_DETECTOR_H_
 

@@ -163,7 +163,13 @@ void St360Segmenter::Decide(uint32_t seq) {
   const bool on_the_spot =
       robot.last_decided &&
       (store_[*robot.last_decided].position - record.position).norm() <= options_.calibration.same_spot_m;
-  step_through_doorway_ = StepThroughDoorway(robot, seq);
+  const bool through_doorway = StepThroughDoorway(robot, seq);
+  if (through_doorway) {
+    // The change test may fire a step or two after the doorway: the place the robot is in within
+    // doorway.settle_keyframes of it is the one on the doorway's far side (PlaceKeyframe).
+    robot.doorway_from = current;
+    robot.doorway_steps_left = options_.doorway.settle_keyframes;
+  }
   const std::optional<uint32_t> reference = robot.selector.Select(record.position);
   if (!reference || (on_the_spot && options_.calibration.enabled)) {
     PlaceKeyframe(seq, current, 0, /*leads=*/false);
@@ -173,7 +179,7 @@ void St360Segmenter::Decide(uint32_t seq) {
   const ChangeEvidence evidence = Change(seq, *reference);
   // Through a doorway the robot has left its place: the place beyond is another one, known or new.
   const bool left_through_doorway =
-      step_through_doorway_ && evidence.p_change > options_.doorway.change_threshold;
+      through_doorway && evidence.p_change > options_.doorway.change_threshold;
   if (!evidence.changed && !left_through_doorway) {
     const std::optional<uint64_t> better =
         match ? BetterKnownPlace(seq, *reference, current, evidence.p_change) : std::nullopt;
@@ -196,14 +202,7 @@ void St360Segmenter::Decide(uint32_t seq) {
 void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads) {
   KeyframeRecord& record = store_[seq];
   RobotState& robot = robots_[record.robot];
-  // The change test may fire a step or two after the doorway: the place the robot is in within
-  // doorway.settle_keyframes of it is the one on the doorway's far side.
-  if (step_through_doorway_ && robot.place != 0) {
-    robot.doorway_from = robot.place;
-    robot.doorway_steps_left = options_.doorway.settle_keyframes;
-  }
-  step_through_doorway_ = false;
-  if (robot.doorway_steps_left > 0) {
+  if (robot.doorway_steps_left > 0) {  // a doorway was crossed within the last few steps
     const uint64_t before = graph_.Live(robot.doorway_from);
     if (before != place) {
       doorways_.Observe(before, place, 1.0);

@@ -112,7 +112,6 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   GlobalMerger merger_;
   PlaceAffinity affinity_;
   PlaceAffinity doorways_;  // per pair of live places, the doorway crossings between them (pairs)
-  bool step_through_doorway_ = false;  // of the keyframe being decided
   size_t landmarks_released_ = 0;      // keyframes whose landmark ids were freed
   std::vector<RobotState> robots_;  // by KeyframeStore robot index
   std::deque<std::pair<uint32_t, uint32_t>> waiting_closures_;  // (current, matched) seqs

@@ -2,3 +2,4 @@
 # with one JSON line.
 add_subdirectory(ingest)
 add_subdirectory(mapping)
+add_subdirectory(restart)

@@ -1,0 +1,18 @@
+// This process's resident memory as /proc/self/status tells it: now (VmRSS) and at its peak
+// (VmHWM). placegraph-bench-restart reads both in the restarted process.
+#ifndef PLACEGRAPH_BENCH_RESTART_PROCESS_MEMORY_H_
+#define PLACEGRAPH_BENCH_RESTART_PROCESS_MEMORY_H_
+
+namespace placegraph::bench {
+
+struct ResidentMemory {
+  double now_mib = 0;   // VmRSS
+  double peak_mib = 0;  // VmHWM: the most this process ever held
+};
+
+// Zeros when /proc cannot tell.
+ResidentMemory ReadResidentMemory();
+
+}  // namespace placegraph::bench
+
+#endif  // PLACEGRAPH_BENCH_RESTART_PROCESS_MEMORY_H_

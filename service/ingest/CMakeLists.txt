@@ -4,10 +4,12 @@ placegraph_library(placegraph_ingest
     ingest_pipeline.cc
     ingest_statistics.cc
     mapping_worker.cc
+    place_id_translation.cc
     validation.cc
   PUBLIC_LIBS placegraph_core placegraph_mapping)
 # The store interface is a header of storage/; the implementation is linked by the daemon.
 
+placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
   LIBS placegraph_ingest placegraph_storage LABELS unit)

@@ -41,6 +41,10 @@ placegraph_add_test(storage_crash_recovery_test
   SOURCES sqlite/crash_recovery_test.cc
   LIBS placegraph_storage
   LABELS storage)
+placegraph_add_test(storage_rebuild_queries_test
+  SOURCES sqlite/rebuild_queries_test.cc
+  LIBS placegraph_storage
+  LABELS storage)
 placegraph_add_test(storage_place_graph_test
   SOURCES sqlite/place_graph_store_test.cc
   LIBS placegraph_storage

@@ -20,4 +20,17 @@ Status MapStoreOptions::Validate() const {
   return Status::Ok();
 }
 
+Result<std::vector<MappingLogEntry>> MapStoreInterface::LoadMappingLog(const std::string& map_id) {
+  constexpr uint32_t kPage = 4096;
+  std::vector<MappingLogEntry> log;
+  uint64_t after = 0;
+  while (true) {
+    Result<MappingLogPage> page = LoadMappingLog(map_id, after, kPage);
+    if (!page.ok()) return page.status();
+    if (page->entries.empty()) return log;
+    log.insert(log.end(), page->entries.begin(), page->entries.end());
+    after = page->last_entry;
+  }
+}
+
 }  // namespace placegraph::storage

@@ -71,6 +71,33 @@ struct ScanKey {
   bool operator==(const ScanKey&) const = default;
 };
 
+// One page of a map's mapping log, oldest first.
+struct MappingLogPage {
+  std::vector<MappingLogEntry> entries;  // empty: the log has no more
+  uint64_t last_entry = 0;               // the last entry's number: where the next page starts after
+};
+
+// Where a listing of the inputs a mapping log lacks goes on: pass a page's `next` back as it is.
+struct UnloggedCursor {
+  int stage = 0;          // 0 keyframes (with their scans and detections), 1 scans of keyframes never
+                          // stored, 2 loop closures, 3 done
+  int64_t after_row = 0;  // the stage's last row listed, in arrival order
+};
+
+// A page of the inputs a map stored that its mapping log lacks, as the entries that would log them.
+struct UnloggedInputsPage {
+  std::vector<MappingLogEntry> entries;  // empty: nothing more is unlogged
+  UnloggedCursor next;
+};
+
+// A stored keyframe and the place its row names, in arrival order.
+struct KeyframePlace {
+  int64_t row = 0;  // its position in arrival order: the next page starts after the last one's
+  core::KeyframeRef keyframe;
+  uint64_t place_id = 0;  // 0: none
+  bool operator==(const KeyframePlace&) const = default;
+};
+
 // What a mapping step changed in one map's place layer: the full state of every changed place
 // and edge (upserted) and the keyframes whose place changed.
 struct PlaceGraphUpdate {
@@ -151,11 +178,39 @@ class MapStoreInterface {
   // order, without their ranges: a rebuild walks them and LoadScan()s each when it is due (scans
   // of no keyframe feed no place and are left out). Empty for no such map.
   virtual Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) = 0;
-  // One stored scan taken at a keyframe, by its row key. kNotFound when the map holds no such
-  // scan or it belongs to no keyframe.
+
+  // Point reads by primary key, so a rebuild holds one input at a time. kNotFound when the map
+  // holds no such row.
+  // One stored keyframe; without descriptors unless asked (32 bytes per landmark, most of a
+  // keyframe: a segmenter that reads landmark ids only has no use for them).
+  virtual Result<core::Keyframe> LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
+                                              bool with_descriptors) = 0;
+  // The detections stored with a keyframe (kNotFound too while none arrived).
+  virtual Result<core::DetectionSet> LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe) = 0;
+  // One stored loop closure, by its current and matched keyframes.
+  virtual Result<core::LoopClosure> LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
+                                                    const core::KeyframeRef& matched) = 0;
+  // One stored scan taken at a keyframe, by its row key (also kNotFound when it belongs to no
+  // keyframe).
   virtual Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) = 0;
-  // The map's mapping log, oldest first (empty for a map mapped before the log existed).
-  virtual Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) = 0;
+
+  // The map's mapping log entries numbered above `after_entry` (0: from the first), at most
+  // `limit` (> 0), oldest first; empty for a map mapped before the log existed.
+  virtual Result<MappingLogPage> LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit) = 0;
+  // The whole log, page by page (tests, tools).
+  Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id);
+  // The stored inputs the map's mapping log lacks (stored before the log existed, or not yet
+  // mapped when the daemon stopped), in the order a robot sends them: the keyframes in arrival
+  // order, each as itself (if unlogged), its unlogged scans in arrival order, its detections (if
+  // unlogged); then unlogged scans of keyframes never stored, in arrival order; then unlogged loop
+  // closures in arrival order. Scans of no keyframe feed no place and are left out. A page holds
+  // the entries of at most `limit` (> 0) keyframes, scans or closures after `after` ({} first).
+  virtual Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,
+                                                        uint32_t limit) = 0;
+  // The place each stored keyframe's row names, in arrival order: at most `limit` (> 0) after
+  // row `after_row` (0: from the first); empty: no more. A rebuild compares them with its own.
+  virtual Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row,
+                                                                uint32_t limit) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

@@ -36,6 +36,51 @@ Status DecodeScan(const Statement& row, const std::string& map_id, core::Scan& s
   return DecodeFloats(row.ColumnBlob(15), &s.qualities);
 }
 
+// One row of load_keyframes_ / load_keyframe_.
+Status DecodeKeyframe(const Statement& row, const std::string& map_id, core::Keyframe& keyframe) {
+  keyframe.map_id = map_id;
+  keyframe.robot_id = row.ColumnText(0);
+  keyframe.keyframe_id = row.ColumnUint64(1);
+  keyframe.stamp_ns = row.ColumnInt64(2);
+  keyframe.pose = PoseAt(row, 3);
+  keyframe.tracking = static_cast<core::TrackingState>(row.ColumnInt64(10));
+  const std::span<const uint8_t> descriptors = row.ColumnBlob(12);
+  keyframe.descriptors.assign(descriptors.begin(), descriptors.end());
+  return DecodeLandmarkIds(row.ColumnBlob(11), &keyframe.landmark_ids);
+}
+
+// One row of load_detections_ / load_keyframe_detections_.
+Status DecodeDetectionSet(const Statement& row, const std::string& map_id, core::DetectionSet& d) {
+  d.map_id = map_id;
+  d.robot_id = row.ColumnText(0);
+  d.keyframe_id = row.ColumnUint64(1);
+  d.stamp_ns = row.ColumnInt64(2);
+  return DecodeDetections(row.ColumnBlob(3), &d.detections);
+}
+
+// One row of load_loop_closures_ / load_loop_closure_.
+Status DecodeLoopClosure(const Statement& row, const std::string& map_id, core::LoopClosure& c) {
+  c.map_id = map_id;
+  c.robot_id = row.ColumnText(0);
+  c.keyframe_id = row.ColumnUint64(1);
+  c.matched_robot_id = row.ColumnText(2);
+  c.matched_keyframe_id = row.ColumnUint64(3);
+  c.relative_pose = PoseAt(row, 4);
+  c.score = static_cast<float>(row.ColumnDouble(11));
+  return Status::Ok();
+}
+
+// SQL: whether the mapping log holds an entry of `kind` for the input in the row aliased `row`
+// (its map, robot and keyframe), `narrower` naming it further (a scan's id, a closure's match).
+// The mapping_log_by_input index answers it with one probe.
+std::string Logged(MappingLogEntry::Kind kind, const std::string& row, const std::string& narrower = "") {
+  return "EXISTS (SELECT 1 FROM mapping_log l WHERE l.map_id = " + row + ".map_id AND l.kind = " +
+         std::to_string(static_cast<int>(kind)) + " AND l.robot_id = " + row + ".robot_id AND l.keyframe_id = " +
+         row + ".keyframe_id" + narrower + ")";
+}
+
+constexpr int kUnloggedDone = 3;  // UnloggedCursor::stage once every stage is listed
+
 }  // namespace
 
 Result<std::unique_ptr<MapReader>> MapReader::Create(std::unique_ptr<Database> db) {
@@ -45,7 +90,13 @@ Result<std::unique_ptr<MapReader>> MapReader::Create(std::unique_ptr<Database> d
 }
 
 Status MapReader::Prepare() {
-  const std::pair<Statement*, const char*> statements[] = {
+  using Kind = MappingLogEntry::Kind;
+  const std::string keyframe_logged = Logged(Kind::kKeyframe, "k");
+  const std::string detections_unlogged = "(k.detections IS NOT NULL AND NOT " + Logged(Kind::kDetections, "k") + ")";
+  const std::string scan_logged = Logged(Kind::kScan, "s", " AND l.scan_id = s.scan_id");
+  // Arrival order is rowid order; "+map_id" keeps SQLite on the rowid, so a page costs a page
+  // rather than a sort of the whole map.
+  const std::pair<Statement*, std::string> statements[] = {
       // Keyframe totals come from ingest_log (one row per robot), not from counting keyframes.
       {&list_maps_,
        "SELECT m.map_id, m.created_ns, "
@@ -98,11 +149,47 @@ Status MapReader::Prepare() {
        "range_max, ranges, qualities FROM scans "
        "WHERE map_id = ?1 AND robot_id = ?2 AND scan_id = ?3 AND keyframe_id IS NOT NULL"},
       {&load_mapping_log_,
-       "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, scan_id FROM mapping_log "
-       "WHERE map_id = ?1 ORDER BY entry"},
+       "SELECT kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, scan_id, entry FROM mapping_log "
+       "WHERE map_id = ?1 AND entry > ?2 ORDER BY entry LIMIT ?3"},
+      // Point reads: the primary keys find the rows.
+      {&load_keyframe_,
+       "SELECT robot_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, tracking, "
+       "landmark_ids, CASE WHEN ?4 THEN descriptors END FROM keyframes "
+       "WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3"},
+      {&load_keyframe_detections_,
+       "SELECT robot_id, keyframe_id, stamp_ns, detections FROM keyframes "
+       "WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3 AND detections IS NOT NULL"},
+      {&load_loop_closure_,
+       "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
+       "FROM loop_closures WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3 AND matched_robot_id = ?4 "
+       "AND matched_keyframe_id = ?5"},
+      // What the mapping log lacks: keyframes with anything unlogged, then each one's unlogged scans.
+      {&unlogged_keyframes_,
+       "SELECT k.rowid, k.robot_id, k.keyframe_id, NOT " + keyframe_logged + ", " + detections_unlogged +
+           " FROM keyframes k WHERE +k.map_id = ?1 AND k.rowid > ?2 AND (NOT " + keyframe_logged + " OR " +
+           detections_unlogged + " OR EXISTS (SELECT 1 FROM scans s WHERE s.map_id = k.map_id AND "
+           "s.robot_id = k.robot_id AND s.keyframe_id = k.keyframe_id AND NOT " + scan_logged +
+           ")) ORDER BY k.rowid LIMIT ?3"},
+      {&unlogged_scans_at_,
+       "SELECT s.scan_id FROM scans s WHERE s.map_id = ?1 AND s.robot_id = ?2 AND s.keyframe_id = ?3 AND NOT " +
+           scan_logged + " ORDER BY s.rowid"},
+      {&unlogged_orphan_scans_,
+       "SELECT s.rowid, s.robot_id, s.scan_id, s.keyframe_id FROM scans s WHERE +s.map_id = ?1 AND s.rowid > ?2 "
+       "AND s.keyframe_id IS NOT NULL AND NOT " + scan_logged + " AND NOT EXISTS (SELECT 1 FROM keyframes k "
+       "WHERE k.map_id = s.map_id AND k.robot_id = s.robot_id AND k.keyframe_id = s.keyframe_id) "
+       "ORDER BY s.rowid LIMIT ?3"},
+      {&unlogged_loop_closures_,
+       "SELECT c.rowid, c.robot_id, c.keyframe_id, c.matched_robot_id, c.matched_keyframe_id FROM loop_closures c "
+       "WHERE +c.map_id = ?1 AND c.rowid > ?2 AND NOT " +
+           Logged(Kind::kLoopClosure, "c",
+                  " AND l.matched_robot_id = c.matched_robot_id AND l.matched_keyframe_id = c.matched_keyframe_id") +
+           " ORDER BY c.rowid LIMIT ?3"},
+      {&list_keyframe_places_,
+       "SELECT rowid, robot_id, keyframe_id, coalesce(place_id, 0) FROM keyframes WHERE +map_id = ?1 AND rowid > ?2 "
+       "ORDER BY rowid LIMIT ?3"},
   };
   for (const auto& [statement, sql] : statements) {
-    Result<Statement> prepared = db_->Prepare(sql);
+    Result<Statement> prepared = db_->Prepare(sql.c_str());
     if (!prepared.ok()) return prepared.status();
     *statement = std::move(*prepared);
   }
@@ -127,6 +214,10 @@ void MapReader::Close() {
   list_scan_keys_ = Statement();
   load_scan_ = Statement();
   load_mapping_log_ = Statement();
+  for (Statement* s : {&load_keyframe_, &load_keyframe_detections_, &load_loop_closure_, &unlogged_keyframes_,
+                       &unlogged_scans_at_, &unlogged_orphan_scans_, &unlogged_loop_closures_, &list_keyframe_places_}) {
+    *s = Statement();
+  }
   db_.reset();
 }
 
@@ -216,18 +307,8 @@ Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& 
   {
     ResetOnExit reset(load_keyframes_);
     load_keyframes_.BindText(1, map_id).BindInt64(2, with_descriptors ? 1 : 0);
-    Status status = ForEachRow(load_keyframes_, [&](Statement& row) {
-      core::Keyframe& keyframe = keyframes.emplace_back();
-      keyframe.map_id = map_id;
-      keyframe.robot_id = row.ColumnText(0);
-      keyframe.keyframe_id = row.ColumnUint64(1);
-      keyframe.stamp_ns = row.ColumnInt64(2);
-      keyframe.pose = PoseAt(row, 3);
-      keyframe.tracking = static_cast<core::TrackingState>(row.ColumnInt64(10));
-      const std::span<const uint8_t> descriptors = row.ColumnBlob(12);
-      keyframe.descriptors.assign(descriptors.begin(), descriptors.end());
-      return DecodeLandmarkIds(row.ColumnBlob(11), &keyframe.landmark_ids);
-    });
+    Status status = ForEachRow(
+        load_keyframes_, [&](Statement& row) { return DecodeKeyframe(row, map_id, keyframes.emplace_back()); });
     if (!status.ok()) return status;
   }
   if (keyframes.empty()) {
@@ -325,24 +406,13 @@ Result<std::vector<T>> MapReader::LoadRows(Statement& statement, const std::stri
 
 Result<std::vector<core::DetectionSet>> MapReader::LoadDetections(const std::string& map_id) {
   return LoadRows<core::DetectionSet>(load_detections_, map_id, [&](const Statement& row, core::DetectionSet& d) {
-    d.map_id = map_id;
-    d.robot_id = row.ColumnText(0);
-    d.keyframe_id = row.ColumnUint64(1);
-    d.stamp_ns = row.ColumnInt64(2);
-    return DecodeDetections(row.ColumnBlob(3), &d.detections);
+    return DecodeDetectionSet(row, map_id, d);
   });
 }
 
 Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::string& map_id) {
   return LoadRows<core::LoopClosure>(load_loop_closures_, map_id, [&](const Statement& row, core::LoopClosure& c) {
-    c.map_id = map_id;
-    c.robot_id = row.ColumnText(0);
-    c.keyframe_id = row.ColumnUint64(1);
-    c.matched_robot_id = row.ColumnText(2);
-    c.matched_keyframe_id = row.ColumnUint64(3);
-    c.relative_pose = PoseAt(row, 4);
-    c.score = static_cast<float>(row.ColumnDouble(11));
-    return Status::Ok();
+    return DecodeLoopClosure(row, map_id, c);
   });
 }
 
@@ -355,31 +425,183 @@ Result<std::vector<ScanKey>> MapReader::ListScanKeys(const std::string& map_id) 
   });
 }
 
-Result<core::Scan> MapReader::LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) {
+template <typename T>
+Result<T> MapReader::LoadOne(Statement& statement, const std::function<void(Statement&)>& bind,
+                             const std::function<Status(const Statement&, T&)>& decode,
+                             const std::function<std::string()>& missing) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (Status s = CheckOpen(); !s.ok()) return s;
-  ResetOnExit reset(load_scan_);
-  Result<bool> row = load_scan_.BindText(1, map_id).BindText(2, robot_id).BindUint64(3, scan_id).Step();
+  ResetOnExit reset(statement);
+  bind(statement);
+  Result<bool> row = statement.Step();
   if (!row.ok()) return row.status();
-  if (!*row) {
-    return NotFound("map '" + map_id + "' holds no scan " + std::to_string(scan_id) + " of robot '" + robot_id +
-                    "' taken at a keyframe");
-  }
-  core::Scan scan;
-  if (Status s = DecodeScan(load_scan_, map_id, scan); !s.ok()) return s;
-  return scan;
+  if (!*row) return NotFound(missing());
+  T value;
+  if (Status s = decode(statement, value); !s.ok()) return s;
+  return value;
 }
 
-Result<std::vector<MappingLogEntry>> MapReader::LoadMappingLog(const std::string& map_id) {
-  return LoadRows<MappingLogEntry>(load_mapping_log_, map_id, [](const Statement& row, MappingLogEntry& e) {
+Result<core::Scan> MapReader::LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) {
+  return LoadOne<core::Scan>(
+      load_scan_, [&](Statement& s) { s.BindText(1, map_id).BindText(2, robot_id).BindUint64(3, scan_id); },
+      [&](const Statement& row, core::Scan& scan) { return DecodeScan(row, map_id, scan); },
+      [&] {
+        return "map '" + map_id + "' holds no scan " + std::to_string(scan_id) + " of robot '" + robot_id +
+               "' taken at a keyframe";
+      });
+}
+
+Result<core::Keyframe> MapReader::LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
+                                               bool with_descriptors) {
+  return LoadOne<core::Keyframe>(
+      load_keyframe_,
+      [&](Statement& s) {
+        s.BindText(1, map_id).BindText(2, keyframe.robot_id).BindUint64(3, keyframe.keyframe_id);
+        s.BindInt64(4, with_descriptors ? 1 : 0);
+      },
+      [&](const Statement& row, core::Keyframe& k) { return DecodeKeyframe(row, map_id, k); },
+      [&] {
+        return "map '" + map_id + "' holds no keyframe " + std::to_string(keyframe.keyframe_id) + " of robot '" +
+               keyframe.robot_id + "'";
+      });
+}
+
+Result<core::DetectionSet> MapReader::LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe) {
+  return LoadOne<core::DetectionSet>(
+      load_keyframe_detections_,
+      [&](Statement& s) { s.BindText(1, map_id).BindText(2, keyframe.robot_id).BindUint64(3, keyframe.keyframe_id); },
+      [&](const Statement& row, core::DetectionSet& d) { return DecodeDetectionSet(row, map_id, d); },
+      [&] {
+        return "map '" + map_id + "' holds no detections of keyframe " + std::to_string(keyframe.keyframe_id) +
+               " of robot '" + keyframe.robot_id + "'";
+      });
+}
+
+Result<core::LoopClosure> MapReader::LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
+                                                     const core::KeyframeRef& matched) {
+  return LoadOne<core::LoopClosure>(
+      load_loop_closure_,
+      [&](Statement& s) {
+        s.BindText(1, map_id).BindText(2, current.robot_id).BindUint64(3, current.keyframe_id);
+        s.BindText(4, matched.robot_id).BindUint64(5, matched.keyframe_id);
+      },
+      [&](const Statement& row, core::LoopClosure& c) { return DecodeLoopClosure(row, map_id, c); },
+      [&] {
+        return "map '" + map_id + "' holds no loop closure from " + current.robot_id + "/" +
+               std::to_string(current.keyframe_id) + " to " + matched.robot_id + "/" +
+               std::to_string(matched.keyframe_id);
+      });
+}
+
+Result<MappingLogPage> MapReader::LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit) {
+  if (limit == 0) return InvalidArgument("a page of the mapping log holds at least one entry");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  MappingLogPage page;
+  page.last_entry = after_entry;
+  ResetOnExit reset(load_mapping_log_);
+  load_mapping_log_.BindText(1, map_id).BindUint64(2, after_entry).BindInt64(3, limit);
+  Status status = ForEachRow(load_mapping_log_, [&](Statement& row) {
     const int64_t kind = row.ColumnInt64(0);
     if (kind < 0 || kind > 4) return Internal("mapping_log holds kind " + std::to_string(kind) + ", not 0..4");
-    e.kind = static_cast<MappingLogEntry::Kind>(kind);
-    e.keyframe = core::KeyframeRef{std::string(row.ColumnText(1)), row.ColumnUint64(2)};
-    e.matched = core::KeyframeRef{std::string(row.ColumnText(3)), row.ColumnUint64(4)};
-    e.scan_id = row.ColumnUint64(5);
+    page.entries.push_back({static_cast<MappingLogEntry::Kind>(kind),
+                            core::KeyframeRef{std::string(row.ColumnText(1)), row.ColumnUint64(2)},
+                            core::KeyframeRef{std::string(row.ColumnText(3)), row.ColumnUint64(4)},
+                            row.ColumnUint64(5)});
+    page.last_entry = row.ColumnUint64(6);
     return Status::Ok();
   });
+  if (!status.ok()) return status;
+  return page;
+}
+
+Result<UnloggedInputsPage> MapReader::ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,
+                                                         uint32_t limit) {
+  if (limit == 0) return InvalidArgument("a page of unlogged inputs holds at least one");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  UnloggedInputsPage page;
+  page.next = after;
+  // A stage with nothing left hands over to the next, so only the end gives an empty page.
+  while (page.entries.empty() && page.next.stage < kUnloggedDone) {
+    if (Status s = ListUnloggedStage(map_id, page.next, limit, page.entries); !s.ok()) return s;
+  }
+  return page;
+}
+
+Status MapReader::ListUnloggedStage(const std::string& map_id, UnloggedCursor& at, uint32_t limit,
+                                    std::vector<MappingLogEntry>& entries) {
+  using Kind = MappingLogEntry::Kind;
+  const auto bind_page = [&](Statement& statement) {
+    statement.BindText(1, map_id).BindInt64(2, at.after_row).BindInt64(3, limit);
+  };
+  uint32_t rows = 0;
+  Status status;
+  if (at.stage == 0) {
+    struct Listed {
+      int64_t row;
+      core::KeyframeRef keyframe;
+      bool keyframe_unlogged, detections_unlogged;
+    };
+    std::vector<Listed> listed;
+    {
+      ResetOnExit reset(unlogged_keyframes_);
+      bind_page(unlogged_keyframes_);
+      status = ForEachRow(unlogged_keyframes_, [&](Statement& row) {
+        listed.push_back({row.ColumnInt64(0), {std::string(row.ColumnText(1)), row.ColumnUint64(2)},
+                          row.ColumnInt64(3) != 0, row.ColumnInt64(4) != 0});
+        return Status::Ok();
+      });
+      if (!status.ok()) return status;
+    }
+    for (const Listed& k : listed) {  // each keyframe, its scans, its detections: a robot's order
+      if (k.keyframe_unlogged) entries.push_back({Kind::kKeyframe, k.keyframe, {}});
+      ResetOnExit reset(unlogged_scans_at_);
+      unlogged_scans_at_.BindText(1, map_id).BindText(2, k.keyframe.robot_id).BindUint64(3, k.keyframe.keyframe_id);
+      status = ForEachRow(unlogged_scans_at_, [&](Statement& row) {
+        entries.push_back({Kind::kScan, k.keyframe, {}, row.ColumnUint64(0)});
+        return Status::Ok();
+      });
+      if (!status.ok()) return status;
+      if (k.detections_unlogged) entries.push_back({Kind::kDetections, k.keyframe, {}});
+      at.after_row = k.row;
+    }
+    rows = static_cast<uint32_t>(listed.size());
+  } else {
+    Statement& statement = at.stage == 1 ? unlogged_orphan_scans_ : unlogged_loop_closures_;
+    ResetOnExit reset(statement);
+    bind_page(statement);
+    status = ForEachRow(statement, [&](Statement& row) {
+      const core::KeyframeRef keyframe{std::string(row.ColumnText(1)), row.ColumnUint64(at.stage == 1 ? 3 : 2)};
+      if (at.stage == 1) {
+        entries.push_back({Kind::kScan, keyframe, {}, row.ColumnUint64(2)});
+      } else {
+        entries.push_back({Kind::kLoopClosure, keyframe, {std::string(row.ColumnText(3)), row.ColumnUint64(4)}});
+      }
+      at.after_row = row.ColumnInt64(0);
+      ++rows;
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+  }
+  if (rows < limit) at = UnloggedCursor{at.stage + 1, 0};
+  return Status::Ok();
+}
+
+Result<std::vector<KeyframePlace>> MapReader::ListKeyframePlaces(const std::string& map_id, int64_t after_row,
+                                                                 uint32_t limit) {
+  if (limit == 0) return InvalidArgument("a page of keyframe places holds at least one");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  std::vector<KeyframePlace> places;
+  ResetOnExit reset(list_keyframe_places_);
+  list_keyframe_places_.BindText(1, map_id).BindInt64(2, after_row).BindInt64(3, limit);
+  Status status = ForEachRow(list_keyframe_places_, [&](Statement& row) {
+    places.push_back({row.ColumnInt64(0), {std::string(row.ColumnText(1)), row.ColumnUint64(2)}, row.ColumnUint64(3)});
+    return Status::Ok();
+  });
+  if (!status.ok()) return status;
+  return places;
 }
 
 }  // namespace placegraph::storage::sqlite

@@ -190,11 +190,18 @@ ALTER TABLE mapping_log_v4 RENAME TO mapping_log;
 CREATE INDEX mapping_log_by_map ON mapping_log (map_id, entry);
 )sql";
 
+// Version 5: the mapping log looked up by input, so a rebuild asks the file which stored inputs the
+// log lacks (one index probe each) instead of holding every logged key in memory.
+constexpr const char* kV5MappingLogByInput = R"sql(
+CREATE INDEX mapping_log_by_input ON mapping_log (map_id, kind, robot_id, keyframe_id, scan_id);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
     {3, "mapping_log", kV3MappingLog},
     {4, "mapping_log records scans", kV4MappingLogScans},
+    {5, "mapping_log looked up by input", kV5MappingLogByInput},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

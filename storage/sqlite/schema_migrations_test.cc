@@ -162,6 +162,10 @@ TEST(SchemaMigrations, StoreUpgradesAVersionThreeMappingLogKeepingItsOrderAndInd
   EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE type = 'index' AND name = 'mapping_log_by_map' "
                            "AND tbl_name = 'mapping_log'"),
             1);
+  EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE type = 'index' AND name = 'mapping_log_by_input' "
+                           "AND tbl_name = 'mapping_log'"),
+            1)
+      << "v5 looks the log up by input";
   EXPECT_EQ(CountRows(*db, "SELECT max(entry) FROM mapping_log"), 11) << "new entries follow the copied ones";
   EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE name = 'mapping_log_v4'"), 0);
 }

@@ -212,8 +212,34 @@ Result<core::Scan> SqliteMapStore::LoadScan(const std::string& map_id, const std
   return reader_->LoadScan(map_id, robot_id, scan_id);
 }
 
-Result<std::vector<MappingLogEntry>> SqliteMapStore::LoadMappingLog(const std::string& map_id) {
-  return reader_->LoadMappingLog(map_id);
+Result<core::Keyframe> SqliteMapStore::LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
+                                                    bool with_descriptors) {
+  return reader_->LoadKeyframe(map_id, keyframe, with_descriptors);
+}
+
+Result<core::DetectionSet> SqliteMapStore::LoadDetections(const std::string& map_id,
+                                                          const core::KeyframeRef& keyframe) {
+  return reader_->LoadDetections(map_id, keyframe);
+}
+
+Result<core::LoopClosure> SqliteMapStore::LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
+                                                          const core::KeyframeRef& matched) {
+  return reader_->LoadLoopClosure(map_id, current, matched);
+}
+
+Result<MappingLogPage> SqliteMapStore::LoadMappingLog(const std::string& map_id, uint64_t after_entry,
+                                                      uint32_t limit) {
+  return reader_->LoadMappingLog(map_id, after_entry, limit);
+}
+
+Result<UnloggedInputsPage> SqliteMapStore::ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,
+                                                              uint32_t limit) {
+  return reader_->ListUnloggedInputs(map_id, after, limit);
+}
+
+Result<std::vector<KeyframePlace>> SqliteMapStore::ListKeyframePlaces(const std::string& map_id, int64_t after_row,
+                                                                      uint32_t limit) {
+  return reader_->ListKeyframePlaces(map_id, after_row, limit);
 }
 
 Status SqliteMapStore::Close() {

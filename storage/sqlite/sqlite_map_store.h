@@ -64,7 +64,17 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) override;
   Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) override;
   Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) override;
-  Result<std::vector<MappingLogEntry>> LoadMappingLog(const std::string& map_id) override;
+  Result<core::Keyframe> LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
+                                      bool with_descriptors) override;
+  Result<core::DetectionSet> LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe) override;
+  Result<core::LoopClosure> LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
+                                            const core::KeyframeRef& matched) override;
+  using MapStoreInterface::LoadMappingLog;
+  Result<MappingLogPage> LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit) override;
+  Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,
+                                                uint32_t limit) override;
+  Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row,
+                                                        uint32_t limit) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;
 

@@ -41,9 +41,12 @@ void PlaceIdTranslation::Match(const std::set<uint64_t>& segmenter_live, const s
 
 uint64_t PlaceIdTranslation::Place(uint64_t segmenter_place) {
   if (segmenter_place == 0) return 0;
-  auto [it, fresh] = place_.try_emplace(segmenter_place, next_place_);
-  if (fresh) ++next_place_;
-  return it->second;
+  if (auto it = place_.find(segmenter_place); it != place_.end()) return it->second;
+  // The segmenter's own id when no client has seen it, so an unchanged map keeps its numbering.
+  const uint64_t id = segmenter_place >= next_place_ ? segmenter_place : next_place_;
+  next_place_ = id + 1;
+  place_[segmenter_place] = id;
+  return id;
 }
 
 uint64_t PlaceIdTranslation::Edge(uint64_t segmenter_edge, uint64_t segmenter_from, uint64_t segmenter_to) {
@@ -53,10 +56,17 @@ uint64_t PlaceIdTranslation::Edge(uint64_t segmenter_edge, uint64_t segmenter_fr
   if (stored != stored_edge_of_.end() && claimed_edges_.insert(stored->second).second) {
     id = stored->second;
   } else {
-    id = next_edge_++;
+    id = segmenter_edge >= next_edge_ ? segmenter_edge : next_edge_;
+    next_edge_ = id + 1;
   }
   edge_[segmenter_edge] = id;
   return id;
+}
+
+std::optional<uint64_t> PlaceIdTranslation::KnownEdge(uint64_t segmenter_edge) const {
+  auto it = edge_.find(segmenter_edge);
+  if (it == edge_.end()) return std::nullopt;
+  return it->second;
 }
 
 core::Place PlaceIdTranslation::Public(const core::Place& place) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -35,9 +36,12 @@ class PlaceIdTranslation {
   void Match(const std::set<uint64_t>& segmenter_live, const std::set<uint64_t>& stored_ids,
              const std::vector<core::PlaceEdge>& stored_edges);
 
-  // The id clients know for a segmenter place: its match, else a fresh id it keeps from now on.
+  // The id clients know for a segmenter place: its match, else a fresh id it keeps from now on
+  // (its own when above every id given, so a new or unchanged map keeps the segmenter's numbers).
+  // Edge ids follow the same rule.
   uint64_t Place(uint64_t segmenter_place);
-  // The same for an edge between two segmenter places (its endpoints, in either order, decide).
+  // The same for an edge between two segmenter places: a stored edge between the same public
+  // places (either way round) lends its id once.
   uint64_t Edge(uint64_t segmenter_edge, uint64_t segmenter_from, uint64_t segmenter_to);
 
   // `place` and `edge` as clients see them: every id translated.
@@ -46,6 +50,8 @@ class PlaceIdTranslation {
 
   // Stored places that were live, that no rebuilt place took (after Match).
   std::vector<Retired> RetiredAmong(const std::set<uint64_t>& stored_live);
+  // A segmenter edge's public id, if it was ever translated (a removed edge: whether clients knew it).
+  std::optional<uint64_t> KnownEdge(uint64_t segmenter_edge) const;
   // Stored edges no rebuilt edge took (after every rebuilt edge was translated).
   std::vector<uint64_t> UnclaimedEdges() const;
 

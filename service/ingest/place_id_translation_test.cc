@@ -50,12 +50,14 @@ TEST(PlaceIdTranslation, RenumberedPlacesTakeTheStoredIdOfTheirKeyframes) {
 TEST(PlaceIdTranslation, ASplitPlaceKeepsItsIdForTheLargerPartAndTheRestGetsAnIdNoClientHasSeen) {
   PlaceIdTranslation t;
   Share(t, 1, 7, 4);
-  Share(t, 1, 8, 2);
-  t.Match({7, 8}, {1, 2, 3}, {});  // 2 and 3: merged places the store still names
+  Share(t, 1, 2, 2);
+  t.Match({7, 2}, {1, 2, 3}, {});  // 2 and 3: merged places the store still names
   EXPECT_EQ(t.Place(7), 1u);
-  EXPECT_EQ(t.Place(8), 4u);
-  EXPECT_EQ(t.Place(9), 5u);  // a place made after the rebuild
-  EXPECT_EQ(t.Place(8), 4u);
+  EXPECT_EQ(t.Place(2), 4u);  // 2 named another place to clients
+  EXPECT_EQ(t.Place(2), 4u);
+  // Places made after the rebuild: their own id when no client has seen it, else the next free.
+  EXPECT_EQ(t.Place(8), 8u);
+  EXPECT_EQ(t.Place(5), 9u);
 }
 
 TEST(PlaceIdTranslation, PlacesTheRebuildJoinedRetireIntoThePlaceHoldingTheirKeyframes) {

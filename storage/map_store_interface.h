@@ -62,15 +62,6 @@ struct MappingLogEntry {
   bool operator==(const MappingLogEntry&) const = default;
 };
 
-// Where a stored scan sits: its row key (robot, scan id) and its keyframe. A rebuild lists these
-// (a few bytes a scan) and loads each scan only when the segmenter takes it.
-struct ScanKey {
-  std::string robot_id;
-  uint64_t scan_id = 0;
-  uint64_t keyframe_id = 0;
-  bool operator==(const ScanKey&) const = default;
-};
-
 // One page of a map's mapping log, oldest first.
 struct MappingLogPage {
   std::vector<MappingLogEntry> entries;  // empty: the log has no more
@@ -102,13 +93,15 @@ struct KeyframePlace {
 // and edge (upserted) and the keyframes whose place changed.
 struct PlaceGraphUpdate {
   std::string map_id;
-  // A rebuilt layer: the map's places, edges and keyframe places are cleared before this update
-  // is written, so nothing of an earlier segmentation outlives it.
+  // A rebuilt layer: the map's places and place edges are cleared before this update is written,
+  // and then every keyframe row naming a place it does not hold live loses that place, so nothing
+  // of an earlier segmentation outlives it. keyframe_places need list only the keyframes whose
+  // stored place is wrong (a rebuild compares them: ListKeyframePlaces), not every keyframe.
   bool replaces_layer = false;
   std::vector<StoredPlace> places;
   std::vector<core::PlaceEdge> edges;
   std::vector<uint64_t> removed_edges;  // edge ids gone (a merge made them loops or twins)
-  std::vector<std::pair<core::KeyframeRef, uint64_t>> keyframe_places;  // keyframe -> place id
+  std::vector<std::pair<core::KeyframeRef, uint64_t>> keyframe_places;  // keyframe -> place id (0: none)
   // The inputs that made this change, in the order the segmenter took them; appended to the
   // map's mapping log in the same transaction as the change (never cleared by replaces_layer).
   std::vector<MappingLogEntry> log;
@@ -165,19 +158,9 @@ class MapStoreInterface {
   // at most `limit` of them by id: a reply-sized page costs a page, not the whole map.
   virtual Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id = 0,
                                                           uint32_t limit = 0) = 0;
-  // Every stored detection set of a map, in (robot, keyframe id) order; for rebuilding the graph.
-  virtual Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) = 0;
-  // Whole stored keyframes of a map in arrival (commit) order; for rebuilding, tests, export.
-  // Without descriptors (32 bytes per landmark, most of a keyframe) when the caller has no use for
-  // them: a rebuild for a segmenter that reads landmark ids only.
-  virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id, bool with_descriptors) = 0;
-  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) { return LoadKeyframes(map_id, true); }
-  // Every stored loop closure of a map, in arrival order; for rebuilding the graph.
-  virtual Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) = 0;
-  // The keys of every stored scan of a map taken at a keyframe (keyframe_id != 0), in arrival
-  // order, without their ranges: a rebuild walks them and LoadScan()s each when it is due (scans
-  // of no keyframe feed no place and are left out). Empty for no such map.
-  virtual Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) = 0;
+  // Whole stored keyframes of a map (with descriptors) in arrival (commit) order; for tests and
+  // export (a rebuild loads them one at a time: LoadKeyframe).
+  virtual Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) = 0;
 
   // Point reads by primary key, so a rebuild holds one input at a time. kNotFound when the map
   // holds no such row.

@@ -10,6 +10,18 @@ namespace placegraph::ingest {
 namespace {
 
 constexpr size_t kMaxSamplesPerStep = 256;  // bounds the latency of one commit + events
+constexpr uint32_t kRebuildPage = 1024;      // rows a rebuild reads from the store at a time
+
+// Hands a loaded input to `take`; one the store lacks is skipped when `skip_missing`, else an error.
+template <typename T, typename Take>
+Status TakeLoaded(Result<T> loaded, bool skip_missing, Take take) {
+  if (loaded.ok()) {
+    take(*loaded);
+    return Status::Ok();
+  }
+  if (skip_missing && loaded.status().code() == ErrorCode::kNotFound) return Status::Ok();
+  return loaded.status();
+}
 
 core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint64_t id,
                         core::EventKind kind, uint64_t merged_into, std::string detail) {
@@ -37,132 +49,89 @@ MappingWorker::~MappingWorker() { Stop(); }
 
 Status MappingWorker::Rebuild() {
   using Entry = storage::MappingLogEntry;
-  auto keyframes = store_->LoadKeyframes(map_id_, segmenter_->reads_descriptors());
-  if (!keyframes.ok()) return keyframes.status();
-  auto detections = store_->LoadDetections(map_id_);
-  if (!detections.ok()) return detections.status();
-  auto closures = store_->LoadLoopClosures(map_id_);
-  if (!closures.ok()) return closures.status();
-  // Only the keys of the map's keyframe scans: each scan is loaded when the segmenter takes it,
-  // so a large map's ranges never sit in memory together.
-  auto scan_keys = store_->ListScanKeys(map_id_);
-  if (!scan_keys.ok()) return scan_keys.status();
-  auto log = store_->LoadMappingLog(map_id_);
-  if (!log.ok()) return log.status();
-  std::map<core::KeyframeRef, const core::Keyframe*> keyframe_of;
-  for (const auto& k : *keyframes) keyframe_of[{k.robot_id, k.keyframe_id}] = &k;
-  std::map<core::KeyframeRef, const core::DetectionSet*> detections_of;
-  for (const auto& d : *detections) detections_of[{d.robot_id, d.keyframe_id}] = &d;
-  std::map<std::pair<core::KeyframeRef, core::KeyframeRef>, const core::LoopClosure*> closure_of;
-  for (const auto& c : *closures) {
-    closure_of[{{c.robot_id, c.keyframe_id}, {c.matched_robot_id, c.matched_keyframe_id}}] = &c;
-  }
-  using ScanRow = std::pair<std::string, uint64_t>;  // (robot, scan id): a scan's row
-
-  // The log first, exactly: the segmenter takes what it took before, flushing where it flushed,
-  // so it makes the places (and ids) clients were told of.
-  std::set<core::KeyframeRef> logged_keyframes, logged_detections;
-  std::set<std::pair<core::KeyframeRef, core::KeyframeRef>> logged_closures;
-  std::set<ScanRow> logged_scans;
-  for (const Entry& e : *log) {
-    switch (e.kind) {
-      case Entry::Kind::kKeyframe:
-        if (auto it = keyframe_of.find(e.keyframe); it != keyframe_of.end()) segmenter_->AddKeyframe(*it->second);
-        logged_keyframes.insert(e.keyframe);
-        break;
-      case Entry::Kind::kDetections:
-        if (auto it = detections_of.find(e.keyframe); it != detections_of.end()) segmenter_->AddDetections(*it->second);
-        logged_detections.insert(e.keyframe);
-        break;
-      case Entry::Kind::kLoopClosure:
-        if (auto it = closure_of.find({e.keyframe, e.matched}); it != closure_of.end()) {
-          segmenter_->AddLoopClosure(*it->second);
-        }
-        logged_closures.insert({e.keyframe, e.matched});
-        break;
-      case Entry::Kind::kScan: {
-        // A logged scan the store lacks is skipped, like a logged keyframe it lacks.
-        Result<core::Scan> scan = store_->LoadScan(map_id_, e.keyframe.robot_id, e.scan_id);
-        if (scan.ok()) {
-          segmenter_->AddScan(*scan);
-        } else if (scan.status().code() != ErrorCode::kNotFound) {
-          return scan.status();
-        }
-        logged_scans.insert({e.keyframe.robot_id, e.scan_id});
-        break;
-      }
-      case Entry::Kind::kFlush: segmenter_->Flush(); break;
+  // The log first, exactly, a page at a time: the segmenter takes what it took before, flushing
+  // where it flushed, so it makes the places (and ids) clients were told of. A logged input the
+  // store lacks is skipped.
+  size_t replayed = 0;
+  bool ends_in_flush = true;  // an empty log awaits no flush
+  for (uint64_t after = 0;;) {
+    Result<storage::MappingLogPage> page = store_->LoadMappingLog(map_id_, after, kRebuildPage);
+    if (!page.ok()) return page.status();
+    if (page->entries.empty()) break;
+    for (const Entry& e : page->entries) {
+      if (Status s = Take(e, /*skip_missing=*/true); !s.ok()) return s;
     }
+    replayed += page->entries.size();
+    ends_in_flush = page->entries.back().kind == Entry::Kind::kFlush;
+    after = page->last_entry;
   }
   // Then what the log lacks (stored before the log existed, or not yet mapped when the daemon
-  // stopped), in arrival order, logged now: each keyframe, its scans, its detections (the order a
-  // robot sends them), then scans of keyframes never stored, then loop closures.
+  // stopped), as the store lists it: in a robot's order (each keyframe, its scans, its detections;
+  // then scans of keyframes never stored; then loop closures), logged now.
   std::vector<Entry> appended;
-  std::map<core::KeyframeRef, std::vector<const storage::ScanKey*>> unlogged_scans_at;  // arrival order each
-  for (const storage::ScanKey& s : *scan_keys) {
-    if (!logged_scans.count({s.robot_id, s.scan_id})) unlogged_scans_at[{s.robot_id, s.keyframe_id}].push_back(&s);
-  }
-  const auto add_scan = [&](const storage::ScanKey& key) -> Status {
-    Result<core::Scan> scan = store_->LoadScan(map_id_, key.robot_id, key.scan_id);
-    if (!scan.ok()) return scan.status();  // listed a moment ago: the store is failing
-    segmenter_->AddScan(*scan);
-    appended.push_back({Entry::Kind::kScan, {key.robot_id, key.keyframe_id}, {}, key.scan_id});
-    return Status::Ok();
-  };
-  const auto add_scans_at = [&](const core::KeyframeRef& ref) -> Status {
-    auto it = unlogged_scans_at.find(ref);
-    if (it == unlogged_scans_at.end()) return Status::Ok();
-    for (const storage::ScanKey* s : it->second) {
-      if (Status added = add_scan(*s); !added.ok()) return added;
+  for (storage::UnloggedCursor at;;) {
+    Result<storage::UnloggedInputsPage> page = store_->ListUnloggedInputs(map_id_, at, kRebuildPage);
+    if (!page.ok()) return page.status();
+    if (page->entries.empty()) break;
+    for (const Entry& e : page->entries) {
+      if (Status s = Take(e, /*skip_missing=*/false); !s.ok()) return s;  // listed a moment ago
     }
-    unlogged_scans_at.erase(it);
-    return Status::Ok();
-  };
-  for (const core::Keyframe& k : *keyframes) {
-    const core::KeyframeRef ref{k.robot_id, k.keyframe_id};
-    if (!logged_keyframes.count(ref)) {
-      segmenter_->AddKeyframe(k);
-      appended.push_back({Entry::Kind::kKeyframe, ref, {}});
-    }
-    if (Status s = add_scans_at(ref); !s.ok()) return s;
-    if (auto it = detections_of.find(ref); it != detections_of.end() && !logged_detections.count(ref)) {
-      segmenter_->AddDetections(*it->second);
-      appended.push_back({Entry::Kind::kDetections, ref, {}});
-    }
-  }
-  for (const storage::ScanKey& s : *scan_keys) {  // what is left: scans of keyframes never stored
-    if (!unlogged_scans_at.count({s.robot_id, s.keyframe_id}) || logged_scans.count({s.robot_id, s.scan_id})) continue;
-    if (Status added = add_scan(s); !added.ok()) return added;
-  }
-  for (const core::LoopClosure& c : *closures) {  // arrival order
-    const core::KeyframeRef current{c.robot_id, c.keyframe_id}, matched{c.matched_robot_id, c.matched_keyframe_id};
-    if (logged_closures.count({current, matched})) continue;
-    segmenter_->AddLoopClosure(c);
-    appended.push_back({Entry::Kind::kLoopClosure, current, matched});
+    appended.insert(appended.end(), page->entries.begin(), page->entries.end());
+    at = page->next;
   }
   // A flush is logged like any input, so one is made only when something awaits it.
-  if (!appended.empty() || (!log->empty() && log->back().kind != Entry::Kind::kFlush)) {
+  if (!appended.empty() || !ends_in_flush) {
     segmenter_->Flush();
     appended.push_back({Entry::Kind::kFlush, {}, {}});
   }
 
-  // The rebuilt layer replaces what the file held: every place, edge and keyframe place.
+  // The rebuilt layer replaces the file's places and edges; of the keyframe rows, only those
+  // naming another place than the segmenter's are written (after a replay, usually none).
   storage::PlaceGraphUpdate update;
   update.map_id = map_id_;
   update.replaces_layer = true;
-  update.log = appended;
+  const size_t logged_now = appended.size();
+  update.log = std::move(appended);
   for (const auto& [id, place] : segmenter_->places()) update.places.push_back(Categorized(place));
   for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(edge);
-  for (const core::Keyframe& k : *keyframes) {
-    if (auto place = segmenter_->PlaceOf({k.robot_id, k.keyframe_id})) {
-      update.keyframe_places.emplace_back(core::KeyframeRef{k.robot_id, k.keyframe_id}, *place);
+  size_t keyframes = 0;
+  for (int64_t after = 0;;) {
+    Result<std::vector<storage::KeyframePlace>> page = store_->ListKeyframePlaces(map_id_, after, kRebuildPage);
+    if (!page.ok()) return page.status();
+    if (page->empty()) break;
+    for (const storage::KeyframePlace& k : *page) {
+      const uint64_t place = segmenter_->PlaceOf(k.keyframe).value_or(0);
+      if (place != k.place_id) update.keyframe_places.emplace_back(k.keyframe, place);
     }
+    keyframes += page->size();
+    after = page->back().row;
   }
+  const size_t corrected = update.keyframe_places.size();
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) return s;
   if (Status s = store_->Flush(); !s.ok()) return s;
-  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size() << " places from "
-                << keyframes->size() << " keyframes (" << log->size() << " logged inputs replayed, "
-                << appended.size() << " logged now)";
+  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size() << " places from " << keyframes
+                << " keyframes (" << replayed << " logged inputs replayed, " << logged_now << " logged now, "
+                << corrected << " keyframe places rewritten)";
+  return Status::Ok();
+}
+
+Status MappingWorker::Take(const storage::MappingLogEntry& e, bool skip_missing) {
+  using Kind = storage::MappingLogEntry::Kind;
+  switch (e.kind) {
+    case Kind::kKeyframe:
+      return TakeLoaded(store_->LoadKeyframe(map_id_, e.keyframe, segmenter_->reads_descriptors()), skip_missing,
+                        [this](const core::Keyframe& k) { segmenter_->AddKeyframe(k); });
+    case Kind::kDetections:
+      return TakeLoaded(store_->LoadDetections(map_id_, e.keyframe), skip_missing,
+                        [this](const core::DetectionSet& d) { segmenter_->AddDetections(d); });
+    case Kind::kLoopClosure:
+      return TakeLoaded(store_->LoadLoopClosure(map_id_, e.keyframe, e.matched), skip_missing,
+                        [this](const core::LoopClosure& c) { segmenter_->AddLoopClosure(c); });
+    case Kind::kScan:
+      return TakeLoaded(store_->LoadScan(map_id_, e.keyframe.robot_id, e.scan_id), skip_missing,
+                        [this](const core::Scan& s) { segmenter_->AddScan(s); });
+    case Kind::kFlush: segmenter_->Flush(); return Status::Ok();
+  }
   return Status::Ok();
 }
 

@@ -35,10 +35,11 @@ class MappingWorker {
   ~MappingWorker();  // Stop()s
 
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
-  // so the places and their ids are the ones clients were told of, then what the log lacks in
-  // arrival order (logged now), and stores the resulting place layer; call once before Start.
-  // Each scan is loaded from the store when the segmenter takes it, so a map's scans are never
-  // held together. Errors: the store's.
+  // so the places and their ids are the ones clients were told of, then what the log lacks in a
+  // robot's order (logged now), and stores the resulting place layer; call once before Start.
+  // Inputs are loaded from the store one at a time as the segmenter takes them, and the log, what
+  // it lacks and the keyframes' stored places are read a page at a time, so a map is never held
+  // whole: memory is the segmenter's. Errors: the store's.
   Status Rebuild();
   void Start();
   // Queues a sample already accepted by ingest (a copy: the store owns the original).
@@ -51,6 +52,9 @@ class MappingWorker {
 
  private:
   void Run();
+  // Loads the input `entry` names from the store and hands it to the segmenter (a flush: flushes).
+  // One the store lacks is skipped when `skip_missing`, else its kNotFound is returned.
+  Status Take(const storage::MappingLogEntry& entry, bool skip_missing);
   // `place` as it is stored: with its category guess.
   storage::StoredPlace Categorized(const core::Place& place) const;
   // Applies samples to the segmenter; returns the changes they caused.

@@ -276,6 +276,71 @@ TEST_F(MappingWorkerTest, ScansStoredWithoutTheLogAreMappedAfterTheirKeyframesBy
   EXPECT_EQ(store_->LoadMappingLog("floor")->size(), log->size());
 }
 
+TEST_F(MappingWorkerTest, DetectionsAndClosuresStoredWithoutTheLogFollowTheirKeyframesByTheRebuild) {
+  worker_->Stop();
+  using Entry = storage::MappingLogEntry;
+  // r2/1 was mapped before a crash; its detections, r2/2 with its own, and a loop closure between
+  // them were stored but never mapped.
+  for (uint64_t id = 1; id <= 2; ++id) ASSERT_TRUE(store_->EnqueueKeyframe(StepOfRobotTwo(id)).ok());
+  ASSERT_TRUE(store_->EnqueueLoopClosure(core::LoopClosure{"floor", "r2", 2, "r2", 1, {}, 0.9f}).ok());
+  for (uint64_t id : {2, 1}) {
+    ASSERT_TRUE(store_->EnqueueDetections(core::DetectionSet{"floor", "r2", id, 0, {{}}}).ok());
+  }
+  storage::PlaceGraphUpdate logged;
+  logged.map_id = "floor";
+  logged.log = {{Entry::Kind::kKeyframe, {"r2", 1}, {}}, {Entry::Kind::kFlush, {}, {}}};
+  ASSERT_TRUE(store_->EnqueuePlaceGraphUpdate(logged).ok());
+  ASSERT_TRUE(store_->Flush().ok());
+  std::vector<std::string> fed;
+  MappingWorker restarted("floor", std::make_unique<RecordingSegmenter>(&fed), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  EXPECT_EQ(fed, (std::vector<std::string>{"keyframe r2/1", "flush", "detections r2/1", "keyframe r2/2",
+                                           "detections r2/2", "loop closure r2/2", "flush"}));
+  auto log = store_->LoadMappingLog("floor");
+  ASSERT_TRUE(log.ok());
+  EXPECT_EQ(std::vector<Entry>(log->begin() + 2, log->end()),
+            (std::vector<Entry>{{Entry::Kind::kDetections, {"r2", 1}, {}},
+                                {Entry::Kind::kKeyframe, {"r2", 2}, {}},
+                                {Entry::Kind::kDetections, {"r2", 2}, {}},
+                                {Entry::Kind::kLoopClosure, {"r2", 2}, {"r2", 1}},
+                                {Entry::Kind::kFlush, {}, {}}}))
+      << "logged now, after what was logged before";
+}
+
+TEST_F(MappingWorkerTest, ARebuildPutsBackEveryKeyframePlaceTheFileHasWrongAndDropsGhostPlaces) {
+  WalkThroughRoom({"bed"});
+  worker_->Stop();
+  auto places = store_->ListPlaces("floor");
+  auto keyframes = store_->TailKeyframes("floor", "r1", 100);
+  ASSERT_TRUE(places.ok() && keyframes.ok());
+  ASSERT_EQ(keyframes->size(), 9u);
+  // A file that disagrees with its log (an older segmenter wrote it): a place no replay makes,
+  // holding keyframe 3, and keyframe 4 with no place.
+  storage::PlaceGraphUpdate stale;
+  stale.map_id = "floor";
+  core::Place ghost;
+  ghost.id = 99;
+  stale.places = {storage::StoredPlace::Of(ghost)};
+  stale.keyframe_places = {{{"r1", 3}, 99}, {{"r1", 4}, 0}};
+  ASSERT_TRUE(store_->EnqueuePlaceGraphUpdate(stale).ok());
+  ASSERT_TRUE(store_->Flush().ok());
+  ASSERT_EQ(store_->TailKeyframes("floor", "r1", 100)->at(3).place_id, 0u);
+
+  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  auto rebuilt_places = store_->ListPlaces("floor");
+  auto rebuilt_keyframes = store_->TailKeyframes("floor", "r1", 100);
+  ASSERT_TRUE(rebuilt_places.ok() && rebuilt_keyframes.ok());
+  ASSERT_EQ(rebuilt_places->size(), places->size()) << "place 99 is gone";
+  for (size_t i = 0; i < places->size(); ++i) {
+    EXPECT_EQ((*rebuilt_places)[i].place_id, (*places)[i].place_id);
+    EXPECT_EQ((*rebuilt_places)[i].keyframes, (*places)[i].keyframes);
+  }
+  for (size_t i = 0; i < keyframes->size(); ++i) {
+    EXPECT_EQ((*rebuilt_keyframes)[i].place_id, (*keyframes)[i].place_id) << "keyframe " << i + 1;
+  }
+}
+
 TEST_F(MappingWorkerTest, ARebuildSkipsALoggedScanTheStoreLacks) {
   worker_->Stop();
   using Entry = storage::MappingLogEntry;

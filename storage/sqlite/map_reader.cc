@@ -49,7 +49,7 @@ Status DecodeKeyframe(const Statement& row, const std::string& map_id, core::Key
   return DecodeLandmarkIds(row.ColumnBlob(11), &keyframe.landmark_ids);
 }
 
-// One row of load_detections_ / load_keyframe_detections_.
+// One row of load_keyframe_detections_.
 Status DecodeDetectionSet(const Statement& row, const std::string& map_id, core::DetectionSet& d) {
   d.map_id = map_id;
   d.robot_id = row.ColumnText(0);
@@ -58,7 +58,7 @@ Status DecodeDetectionSet(const Statement& row, const std::string& map_id, core:
   return DecodeDetections(row.ColumnBlob(3), &d.detections);
 }
 
-// One row of load_loop_closures_ / load_loop_closure_.
+// One row of load_loop_closure_.
 Status DecodeLoopClosure(const Statement& row, const std::string& map_id, core::LoopClosure& c) {
   c.map_id = map_id;
   c.robot_id = row.ColumnText(0);
@@ -118,8 +118,7 @@ Status MapReader::Prepare() {
        "SELECT 1 FROM keyframes WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3"},
       {&load_keyframes_,
        "SELECT robot_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, tracking, "
-       "landmark_ids, CASE WHEN ?2 THEN descriptors END FROM keyframes WHERE map_id = ?1 "
-       "ORDER BY rowid"},
+       "landmark_ids, descriptors FROM keyframes WHERE map_id = ?1 ORDER BY rowid"},
       {&map_exists_, "SELECT 1 FROM maps WHERE map_id = ?1"},
       {&list_places_,
        "SELECT place_id, category, keyframe_count, centroid_x, centroid_y, min_x, min_y, max_x, "
@@ -134,15 +133,6 @@ Status MapReader::Prepare() {
       {&list_place_robots_,
        "SELECT DISTINCT place_id, robot_id FROM keyframes WHERE map_id = ?1 "
        "AND place_id BETWEEN ?2 AND ?3 ORDER BY place_id, robot_id"},
-      {&load_detections_,
-       "SELECT robot_id, keyframe_id, stamp_ns, detections FROM keyframes WHERE map_id = ?1 "
-       "AND detections IS NOT NULL ORDER BY rowid"},
-      {&load_loop_closures_,
-       "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
-       "FROM loop_closures WHERE map_id = ?1 ORDER BY rowid"},
-      {&list_scan_keys_,
-       "SELECT robot_id, scan_id, keyframe_id FROM scans WHERE map_id = ?1 AND keyframe_id IS NOT NULL "
-       "ORDER BY rowid"},
       // The primary key (map_id, robot_id, scan_id) finds the row.
       {&load_scan_,
        "SELECT robot_id, scan_id, keyframe_id, stamp_ns, x, y, z, qw, qx, qy, qz, angle_min, angle_increment, "
@@ -209,9 +199,6 @@ void MapReader::Close() {
   list_place_semantics_ = Statement();
   list_place_edges_ = Statement();
   list_place_robots_ = Statement();
-  load_detections_ = Statement();
-  load_loop_closures_ = Statement();
-  list_scan_keys_ = Statement();
   load_scan_ = Statement();
   load_mapping_log_ = Statement();
   for (Statement* s : {&load_keyframe_, &load_keyframe_detections_, &load_loop_closure_, &unlogged_keyframes_,
@@ -300,13 +287,13 @@ Result<bool> MapReader::HasKeyframe(const std::string& map_id, const std::string
   return has_keyframe_.BindText(1, map_id).BindText(2, robot_id).BindUint64(3, keyframe_id).Step();
 }
 
-Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& map_id, bool with_descriptors) {
+Result<std::vector<core::Keyframe>> MapReader::LoadKeyframes(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (Status s = CheckOpen(); !s.ok()) return s;
   std::vector<core::Keyframe> keyframes;
   {
     ResetOnExit reset(load_keyframes_);
-    load_keyframes_.BindText(1, map_id).BindInt64(2, with_descriptors ? 1 : 0);
+    load_keyframes_.BindText(1, map_id);
     Status status = ForEachRow(
         load_keyframes_, [&](Statement& row) { return DecodeKeyframe(row, map_id, keyframes.emplace_back()); });
     if (!status.ok()) return status;
@@ -389,40 +376,6 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
   });
   if (!status.ok()) return status;
   return places;
-}
-
-template <typename T>
-Result<std::vector<T>> MapReader::LoadRows(Statement& statement, const std::string& map_id,
-                                           const std::function<Status(const Statement&, T&)>& decode) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (Status s = CheckOpen(); !s.ok()) return s;
-  std::vector<T> rows;
-  ResetOnExit reset(statement);
-  statement.BindText(1, map_id);
-  Status status = ForEachRow(statement, [&](Statement& row) { return decode(row, rows.emplace_back()); });
-  if (!status.ok()) return status;
-  return rows;
-}
-
-Result<std::vector<core::DetectionSet>> MapReader::LoadDetections(const std::string& map_id) {
-  return LoadRows<core::DetectionSet>(load_detections_, map_id, [&](const Statement& row, core::DetectionSet& d) {
-    return DecodeDetectionSet(row, map_id, d);
-  });
-}
-
-Result<std::vector<core::LoopClosure>> MapReader::LoadLoopClosures(const std::string& map_id) {
-  return LoadRows<core::LoopClosure>(load_loop_closures_, map_id, [&](const Statement& row, core::LoopClosure& c) {
-    return DecodeLoopClosure(row, map_id, c);
-  });
-}
-
-Result<std::vector<ScanKey>> MapReader::ListScanKeys(const std::string& map_id) {
-  return LoadRows<ScanKey>(list_scan_keys_, map_id, [](const Statement& row, ScanKey& k) {
-    k.robot_id = row.ColumnText(0);
-    k.scan_id = row.ColumnUint64(1);
-    k.keyframe_id = row.ColumnUint64(2);
-    return Status::Ok();
-  });
 }
 
 template <typename T>

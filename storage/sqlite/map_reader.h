@@ -29,11 +29,8 @@ class MapReader {
                                                         uint32_t limit, uint64_t before_id);
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id);
-  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id, bool with_descriptors = true);
+  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id, uint32_t limit);
-  Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id);
-  Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id);
-  Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id);
   Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id);
   Result<core::Keyframe> LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
                                       bool with_descriptors);
@@ -53,10 +50,6 @@ class MapReader {
   // NOT_FOUND unless the map exists; for queries whose empty answer would be ambiguous.
   Status CheckMapExists(const std::string& map_id);
   Status CheckOpen() const;
-  // Runs `statement` (its ?1 bound to map_id) under the lock, one `decode`d T per row.
-  template <typename T>
-  Result<std::vector<T>> LoadRows(Statement& statement, const std::string& map_id,
-                                  const std::function<Status(const Statement&, T&)>& decode);
   // Runs `statement` (bound by `bind`) under the lock for one `decode`d row; kNotFound with
   // `missing()` when there is none.
   template <typename T>
@@ -71,8 +64,8 @@ class MapReader {
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
-  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_,
-      load_detections_, load_loop_closures_, list_scan_keys_, load_scan_, load_mapping_log_;
+  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_, load_scan_,
+      load_mapping_log_;
   Statement load_keyframe_, load_keyframe_detections_, load_loop_closure_, unlogged_keyframes_,
       unlogged_scans_at_, unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_;
 };

@@ -165,23 +165,5 @@ TEST_F(SqliteMapStoreTest, PlacesOfAnUnknownMapAreNotFound) {
   EXPECT_EQ(store->ListPlaces("nowhere").status().code(), ErrorCode::kNotFound);
 }
 
-TEST_F(SqliteMapStoreTest, DetectionsLoadForRebuilding) {
-  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
-  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());
-  core::DetectionSet d;
-  d.map_id = "lab";
-  d.robot_id = "r1";
-  d.keyframe_id = 1;
-  d.detections.resize(2);
-  d.detections[1].class_id = 72;
-  ASSERT_TRUE(store->EnqueueDetections(d).ok());
-  ASSERT_TRUE(store->Flush().ok());
-  auto loaded = store->LoadDetections("lab");
-  ASSERT_TRUE(loaded.ok());
-  ASSERT_EQ(loaded->size(), 1u);
-  EXPECT_EQ((*loaded)[0].detections.size(), 2u);
-  EXPECT_EQ((*loaded)[0].detections[1].class_id, 72);
-}
-
 }  // namespace
 }  // namespace placegraph::storage::sqlite

@@ -49,7 +49,11 @@ Status PlaceGraphWriter::Prepare() {
       // Junction edges are not the segmenter's: a rebuilt place layer leaves them.
       {&clear_place_edges_, "DELETE FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' AND to_kind = 'PLACE'"},
       {&clear_places_, "DELETE FROM places WHERE map_id = ?1"},  // cascades to place_semantics
-      {&clear_keyframe_places_, "UPDATE keyframes SET place_id = NULL WHERE map_id = ?1 AND place_id IS NOT NULL"},
+      // After the new layer's places are written: only rows naming a place it lacks or holds merged
+      // (keyframes_by_place finds them without reading the map's other rows).
+      {&clear_stale_keyframe_places_,
+       "UPDATE keyframes SET place_id = NULL WHERE map_id = ?1 AND place_id IS NOT NULL AND place_id NOT IN "
+       "(SELECT place_id FROM places WHERE map_id = ?1 AND merged_into IS NULL)"},
   };
   for (const auto& [statement, sql] : statements) {
     Result<Statement> prepared = db_->Prepare(sql);
@@ -61,12 +65,15 @@ Status PlaceGraphWriter::Prepare() {
 
 Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {
   if (update.replaces_layer) {
-    for (Statement* clear : {&clear_place_edges_, &clear_places_, &clear_keyframe_places_}) {
+    for (Statement* clear : {&clear_place_edges_, &clear_places_}) {
       if (Status s = clear->BindText(1, update.map_id).Run(); !s.ok()) return s;
     }
   }
   for (const StoredPlace& place : update.places) {
     if (Status s = WritePlace(update.map_id, place, now_ns); !s.ok()) return s;
+  }
+  if (update.replaces_layer) {
+    if (Status s = clear_stale_keyframe_places_.BindText(1, update.map_id).Run(); !s.ok()) return s;
   }
   for (const core::PlaceEdge& edge : update.edges) {
     if (Status s = WriteEdge(update.map_id, edge); !s.ok()) return s;
@@ -86,8 +93,12 @@ Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {
     if (Status s = delete_edge_.BindText(1, update.map_id).BindUint64(2, edge_id).Run(); !s.ok()) return s;
   }
   for (const auto& [keyframe, place_id] : update.keyframe_places) {
-    Status s = set_keyframe_place_.BindUint64(1, place_id)
-                   .BindText(2, update.map_id)
+    if (place_id == 0) {
+      set_keyframe_place_.BindNull(1);
+    } else {
+      set_keyframe_place_.BindUint64(1, place_id);
+    }
+    Status s = set_keyframe_place_.BindText(2, update.map_id)
                    .BindText(3, keyframe.robot_id)
                    .BindUint64(4, keyframe.keyframe_id)
                    .Run();

@@ -15,8 +15,9 @@ class PlaceGraphWriter {
  public:
   static Result<std::unique_ptr<PlaceGraphWriter>> Create(Database* db);
 
-  // The map must exist (the caller checks). Upserts (after clearing the map's layer when the
-  // update replaces it); a repeat of the same update is a no-op.
+  // The map must exist (the caller checks). Upserts (replacing the map's places and place edges,
+  // and clearing keyframe places they no longer hold, when the update replaces the layer); a
+  // repeat of the same update is a no-op.
   Status Write(const PlaceGraphUpdate& update, int64_t now_ns);
 
  private:
@@ -27,7 +28,7 @@ class PlaceGraphWriter {
 
   Database* db_;
   Statement upsert_place_, clear_semantics_, insert_semantics_, upsert_edge_, set_keyframe_place_;
-  Statement delete_edge_, clear_place_edges_, clear_places_, clear_keyframe_places_, append_log_;
+  Statement delete_edge_, clear_place_edges_, clear_places_, clear_stale_keyframe_places_, append_log_;
 };
 
 }  // namespace placegraph::storage::sqlite

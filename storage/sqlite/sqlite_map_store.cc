@@ -186,25 +186,13 @@ Result<bool> SqliteMapStore::HasKeyframe(const std::string& map_id, const std::s
   return reader_->HasKeyframe(map_id, robot_id, keyframe_id);
 }
 
-Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::string& map_id, bool with_descriptors) {
-  return reader_->LoadKeyframes(map_id, with_descriptors);
+Result<std::vector<core::Keyframe>> SqliteMapStore::LoadKeyframes(const std::string& map_id) {
+  return reader_->LoadKeyframes(map_id);
 }
 
 Result<std::vector<core::PlaceInfo>> SqliteMapStore::ListPlaces(const std::string& map_id, uint64_t after_id,
                                                                 uint32_t limit) {
   return reader_->ListPlaces(map_id, after_id, limit);
-}
-
-Result<std::vector<core::DetectionSet>> SqliteMapStore::LoadDetections(const std::string& map_id) {
-  return reader_->LoadDetections(map_id);
-}
-
-Result<std::vector<core::LoopClosure>> SqliteMapStore::LoadLoopClosures(const std::string& map_id) {
-  return reader_->LoadLoopClosures(map_id);
-}
-
-Result<std::vector<ScanKey>> SqliteMapStore::ListScanKeys(const std::string& map_id) {
-  return reader_->ListScanKeys(map_id);
 }
 
 Result<core::Scan> SqliteMapStore::LoadScan(const std::string& map_id, const std::string& robot_id,

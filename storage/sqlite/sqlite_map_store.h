@@ -56,13 +56,9 @@ class SqliteMapStore final : public MapStoreInterface {
                                                         uint32_t limit, uint64_t before_id = 0) override;
   Result<bool> HasKeyframe(const std::string& map_id, const std::string& robot_id,
                            uint64_t keyframe_id) override;
-  using MapStoreInterface::LoadKeyframes;
-  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id, bool with_descriptors) override;
+  Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id) override;
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id = 0,
                                                   uint32_t limit = 0) override;
-  Result<std::vector<core::DetectionSet>> LoadDetections(const std::string& map_id) override;
-  Result<std::vector<core::LoopClosure>> LoadLoopClosures(const std::string& map_id) override;
-  Result<std::vector<ScanKey>> ListScanKeys(const std::string& map_id) override;
   Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id) override;
   Result<core::Keyframe> LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
                                       bool with_descriptors) override;

@@ -35,15 +35,6 @@ TEST_F(SqliteMapStoreTest, KeyframeComesBackIntact) {
   EXPECT_EQ(got.landmark_ids, sent.landmark_ids);
   EXPECT_EQ(got.descriptors, sent.descriptors);
   ASSERT_FALSE(sent.descriptors.empty());
-
-  // A rebuild for a segmenter that reads landmark ids only leaves the descriptors in the file.
-  Result<std::vector<core::Keyframe>> lean = store->LoadKeyframes("lab", /*with_descriptors=*/false);
-  ASSERT_TRUE(lean.ok()) << lean.status().ToString();
-  ASSERT_EQ(lean->size(), 1u);
-  EXPECT_TRUE((*lean)[0].descriptors.empty());
-  EXPECT_EQ((*lean)[0].landmark_ids, sent.landmark_ids);
-  EXPECT_EQ((*lean)[0].pose.translation, sent.pose.translation);
-  EXPECT_EQ((*store->LoadKeyframes("lab"))[0].descriptors, sent.descriptors) << "still stored";
 }
 
 TEST_F(SqliteMapStoreTest, RepeatedKeyframeIsStoredAndCountedOnce) {
@@ -192,17 +183,6 @@ void StoreScansOfTwoRobots(SqliteMapStore* store) {
     ASSERT_TRUE(store->EnqueueScan(scan).ok());
   }
   ASSERT_TRUE(store->Flush().ok());
-}
-
-TEST_F(SqliteMapStoreTest, KeyframeScanKeysListInArrivalOrderWithTheirKeyframes) {
-  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
-  StoreScansOfTwoRobots(store.get());
-  auto keys = store->ListScanKeys("lab");
-  ASSERT_TRUE(keys.ok()) << keys.status().ToString();
-  EXPECT_EQ(*keys, (std::vector<ScanKey>{{"r2", 9, 1}, {"r1", 3, 2}})) << "the scan of no keyframe is left out";
-  auto none = store->ListScanKeys("nowhere");
-  ASSERT_TRUE(none.ok());
-  EXPECT_TRUE(none->empty());
 }
 
 TEST_F(SqliteMapStoreTest, AKeyframeScanLoadsWholeByItsKey) {

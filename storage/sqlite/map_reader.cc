@@ -153,16 +153,17 @@ Status MapReader::Prepare() {
        "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
        "FROM loop_closures WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3 AND matched_robot_id = ?4 "
        "AND matched_keyframe_id = ?5"},
-      // What the mapping log lacks: keyframes with anything unlogged, then each one's unlogged scans.
-      {&unlogged_keyframes_,
-       "SELECT k.rowid, k.robot_id, k.keyframe_id, NOT " + keyframe_logged + ", " + detections_unlogged +
-           " FROM keyframes k WHERE +k.map_id = ?1 AND k.rowid > ?2 AND (NOT " + keyframe_logged + " OR " +
-           detections_unlogged + " OR EXISTS (SELECT 1 FROM scans s WHERE s.map_id = k.map_id AND "
-           "s.robot_id = k.robot_id AND s.keyframe_id = k.keyframe_id AND NOT " + scan_logged +
-           ")) ORDER BY k.rowid LIMIT ?3"},
-      {&unlogged_scans_at_,
-       "SELECT s.scan_id FROM scans s WHERE s.map_id = ?1 AND s.robot_id = ?2 AND s.keyframe_id = ?3 AND NOT " +
-           scan_logged + " ORDER BY s.rowid"},
+      // What the mapping log lacks: a page of keyframes with anything unlogged, each with its
+      // unlogged scans (a row each, in arrival order; one row with a NULL scan when none).
+      {&unlogged_at_keyframes_,
+       "WITH page AS (SELECT k.rowid AS row, k.map_id, k.robot_id, k.keyframe_id, NOT " + keyframe_logged +
+           " AS keyframe_unlogged, " + detections_unlogged + " AS detections_unlogged FROM keyframes k "
+           "WHERE +k.map_id = ?1 AND k.rowid > ?2 AND (NOT " + keyframe_logged + " OR " + detections_unlogged +
+           " OR EXISTS (SELECT 1 FROM scans s WHERE s.map_id = k.map_id AND s.robot_id = k.robot_id AND "
+           "s.keyframe_id = k.keyframe_id AND NOT " + scan_logged + ")) ORDER BY k.rowid LIMIT ?3) "
+           "SELECT p.row, p.robot_id, p.keyframe_id, p.keyframe_unlogged, p.detections_unlogged, s.scan_id "
+           "FROM page p LEFT JOIN scans s ON s.map_id = p.map_id AND s.robot_id = p.robot_id AND "
+           "s.keyframe_id = p.keyframe_id AND NOT " + scan_logged + " ORDER BY p.row, s.rowid"},
       {&unlogged_orphan_scans_,
        "SELECT s.rowid, s.robot_id, s.scan_id, s.keyframe_id FROM scans s WHERE +s.map_id = ?1 AND s.rowid > ?2 "
        "AND s.keyframe_id IS NOT NULL AND NOT " + scan_logged + " AND NOT EXISTS (SELECT 1 FROM keyframes k "
@@ -201,8 +202,8 @@ void MapReader::Close() {
   list_place_robots_ = Statement();
   load_scan_ = Statement();
   load_mapping_log_ = Statement();
-  for (Statement* s : {&load_keyframe_, &load_keyframe_detections_, &load_loop_closure_, &unlogged_keyframes_,
-                       &unlogged_scans_at_, &unlogged_orphan_scans_, &unlogged_loop_closures_, &list_keyframe_places_}) {
+  for (Statement* s : {&load_keyframe_, &load_keyframe_detections_, &load_loop_closure_, &unlogged_at_keyframes_,
+                       &unlogged_orphan_scans_, &unlogged_loop_closures_, &list_keyframe_places_}) {
     *s = Statement();
   }
   db_.reset();
@@ -491,35 +492,29 @@ Status MapReader::ListUnloggedStage(const std::string& map_id, UnloggedCursor& a
   uint32_t rows = 0;
   Status status;
   if (at.stage == 0) {
-    struct Listed {
-      int64_t row;
-      core::KeyframeRef keyframe;
-      bool keyframe_unlogged, detections_unlogged;
+    // Rows come grouped by keyframe: the keyframe (if unlogged) at its first row, a scan per row,
+    // its detections (if unlogged) once the next keyframe's rows begin: a robot's order.
+    bool detections_due = false;
+    core::KeyframeRef keyframe;
+    const auto close_keyframe = [&] {
+      if (detections_due) entries.push_back({Kind::kDetections, keyframe, {}});
     };
-    std::vector<Listed> listed;
-    {
-      ResetOnExit reset(unlogged_keyframes_);
-      bind_page(unlogged_keyframes_);
-      status = ForEachRow(unlogged_keyframes_, [&](Statement& row) {
-        listed.push_back({row.ColumnInt64(0), {std::string(row.ColumnText(1)), row.ColumnUint64(2)},
-                          row.ColumnInt64(3) != 0, row.ColumnInt64(4) != 0});
-        return Status::Ok();
-      });
-      if (!status.ok()) return status;
-    }
-    for (const Listed& k : listed) {  // each keyframe, its scans, its detections: a robot's order
-      if (k.keyframe_unlogged) entries.push_back({Kind::kKeyframe, k.keyframe, {}});
-      ResetOnExit reset(unlogged_scans_at_);
-      unlogged_scans_at_.BindText(1, map_id).BindText(2, k.keyframe.robot_id).BindUint64(3, k.keyframe.keyframe_id);
-      status = ForEachRow(unlogged_scans_at_, [&](Statement& row) {
-        entries.push_back({Kind::kScan, k.keyframe, {}, row.ColumnUint64(0)});
-        return Status::Ok();
-      });
-      if (!status.ok()) return status;
-      if (k.detections_unlogged) entries.push_back({Kind::kDetections, k.keyframe, {}});
-      at.after_row = k.row;
-    }
-    rows = static_cast<uint32_t>(listed.size());
+    ResetOnExit reset(unlogged_at_keyframes_);
+    bind_page(unlogged_at_keyframes_);
+    status = ForEachRow(unlogged_at_keyframes_, [&](Statement& row) {
+      if (rows == 0 || row.ColumnInt64(0) != at.after_row) {
+        close_keyframe();
+        at.after_row = row.ColumnInt64(0);
+        keyframe = {std::string(row.ColumnText(1)), row.ColumnUint64(2)};
+        if (row.ColumnInt64(3) != 0) entries.push_back({Kind::kKeyframe, keyframe, {}});
+        detections_due = row.ColumnInt64(4) != 0;
+        ++rows;
+      }
+      if (!row.ColumnIsNull(5)) entries.push_back({Kind::kScan, keyframe, {}, row.ColumnUint64(5)});
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+    close_keyframe();
   } else {
     Statement& statement = at.stage == 1 ? unlogged_orphan_scans_ : unlogged_loop_closures_;
     ResetOnExit reset(statement);

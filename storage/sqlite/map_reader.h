@@ -66,8 +66,8 @@ class MapReader {
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
   Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_, load_scan_,
       load_mapping_log_;
-  Statement load_keyframe_, load_keyframe_detections_, load_loop_closure_, unlogged_keyframes_,
-      unlogged_scans_at_, unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_;
+  Statement load_keyframe_, load_keyframe_detections_, load_loop_closure_, unlogged_at_keyframes_,
+      unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_;
 };
 
 }  // namespace placegraph::storage::sqlite

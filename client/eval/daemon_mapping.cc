@@ -185,7 +185,9 @@ Status WithDaemons(const DaemonRunOptions& options,
   for (size_t i = 0; i < sessions.size() && status.ok(); ++i) {
     testing::ChildProcess daemon({options.placegraphd.string(), "--db", (*dir / "map.db").string(), "--domain",
                                   std::to_string(options.domain), "--loopback-only",
-                                  "--ablate", std::string(AblationName(options.ablation))},
+                                  "--ablate",
+                                  std::string(AblationName(i > 0 && options.restart_ablation ? *options.restart_ablation
+                                                                                            : options.ablation))},
                                  (*dir / ("placegraphd-" + std::to_string(i + 1))).string());
     status = sessions[i](daemon);
     daemon.Signal(SIGTERM);

@@ -1,6 +1,8 @@
 #include "service/ingest/mapping_worker.h"
 
+#include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -21,6 +23,21 @@ Status TakeLoaded(Result<T> loaded, bool skip_missing, Take take) {
   }
   if (skip_missing && loaded.status().code() == ErrorCode::kNotFound) return Status::Ok();
   return loaded.status();
+}
+
+// A stored place as ListPlaces reports it, to be written back as it was.
+storage::StoredPlace AsStored(const core::PlaceInfo& p) {
+  storage::StoredPlace place;
+  place.id = p.place_id;
+  place.merged_into = p.merged_into_id;
+  place.category = p.category;
+  place.centroid = {p.centroid_x, p.centroid_y};
+  place.extent = Eigen::AlignedBox2d(Eigen::Vector2d(p.min_x, p.min_y), Eigen::Vector2d(p.max_x, p.max_y));
+  place.keyframe_count = p.keyframes;
+  for (const auto& [class_id, count] : p.objects) {
+    if (class_id < place.object_counts.size()) place.object_counts[class_id] = count;
+  }
+  return place;
 }
 
 core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint64_t id,
@@ -85,33 +102,90 @@ Status MappingWorker::Rebuild() {
     appended.push_back({Entry::Kind::kFlush, {}, {}});
   }
 
-  // The rebuilt layer replaces the file's places and edges; of the keyframe rows, only those
-  // naming another place than the segmenter's are written (after a replay, usually none).
+  return StoreRebuiltLayer(std::move(appended), replayed);
+}
+
+Status MappingWorker::ForEachStoredKeyframePlace(const std::function<void(const storage::KeyframePlace&)>& visit) {
+  for (int64_t after = 0;;) {
+    Result<std::vector<storage::KeyframePlace>> page = store_->ListKeyframePlaces(map_id_, after, kRebuildPage);
+    if (!page.ok()) return page.status();
+    if (page->empty()) return Status::Ok();
+    for (const storage::KeyframePlace& k : *page) visit(k);
+    after = page->back().row;
+  }
+}
+
+Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> appended, size_t replayed) {
+  // The rebuilt places take the stored ids of the keyframes they hold, so the ids clients know go
+  // on naming the same places when the segmenter (a new release) numbers them otherwise.
+  size_t keyframes = 0;
+  Status counted = ForEachStoredKeyframePlace([&](const storage::KeyframePlace& k) {
+    ids_.CountShared(k.place_id, segmenter_->PlaceOf(k.keyframe).value_or(0));
+    ++keyframes;
+  });
+  if (!counted.ok()) return counted;
+  std::vector<core::PlaceInfo> stored;  // every stored place, merged ones too
+  for (uint64_t after = 0;;) {
+    Result<std::vector<core::PlaceInfo>> page = store_->ListPlaces(map_id_, after, kRebuildPage);
+    if (!page.ok()) return page.status();
+    if (page->empty()) break;
+    after = page->back().place_id;
+    stored.insert(stored.end(), std::make_move_iterator(page->begin()), std::make_move_iterator(page->end()));
+  }
+  std::set<uint64_t> stored_ids, stored_live, live;
+  for (const core::PlaceInfo& p : stored) {
+    stored_ids.insert(p.place_id);
+    if (p.merged_into_id == 0) stored_live.insert(p.place_id);
+  }
+  for (const auto& [id, place] : segmenter_->places()) {
+    if (place.merged_into == 0) live.insert(id);
+  }
+  ids_.Match(live, stored_ids, {});
+  std::map<uint64_t, uint64_t> retired;  // stored id -> public place it went into (0: none, dropped)
+  for (const PlaceIdTranslation::Retired& r : ids_.RetiredAmong(stored_live)) retired[r.stored_id] = r.into;
+
+  // The rebuilt layer replaces the file's places and edges: the live places as rebuilt, the
+  // merged ones clients were told of as stored, and each retired place merged into its successor.
+  // Of the keyframe rows, only those naming another place are written (after a replay, usually none).
   storage::PlaceGraphUpdate update;
   update.map_id = map_id_;
   update.replaces_layer = true;
   const size_t logged_now = appended.size();
   update.log = std::move(appended);
-  for (const auto& [id, place] : segmenter_->places()) update.places.push_back(Categorized(place));
-  for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(edge);
-  size_t keyframes = 0;
-  for (int64_t after = 0;;) {
-    Result<std::vector<storage::KeyframePlace>> page = store_->ListKeyframePlaces(map_id_, after, kRebuildPage);
-    if (!page.ok()) return page.status();
-    if (page->empty()) break;
-    for (const storage::KeyframePlace& k : *page) {
-      const uint64_t place = segmenter_->PlaceOf(k.keyframe).value_or(0);
-      if (place != k.place_id) update.keyframe_places.emplace_back(k.keyframe, place);
-    }
-    keyframes += page->size();
-    after = page->back().row;
+  for (uint64_t id : live) update.places.push_back(Categorized(ids_.Public(segmenter_->places().at(id))));
+  for (const core::PlaceInfo& p : stored) {
+    auto it = retired.find(p.place_id);
+    if (p.merged_into_id == 0 && (it == retired.end() || it->second == 0)) continue;
+    storage::StoredPlace place = AsStored(p);
+    if (it != retired.end()) place.merged_into = it->second;
+    update.places.push_back(std::move(place));
   }
+  for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(ids_.Public(edge));
+  Status compared = ForEachStoredKeyframePlace([&](const storage::KeyframePlace& k) {
+    const uint64_t place = ids_.Place(segmenter_->PlaceOf(k.keyframe).value_or(0));
+    if (place != k.place_id) update.keyframe_places.emplace_back(k.keyframe, place);
+  });
+  if (!compared.ok()) return compared;
   const size_t corrected = update.keyframe_places.size();
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) return s;
   if (Status s = store_->Flush(); !s.ok()) return s;
-  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << segmenter_->places().size() << " places from " << keyframes
+  PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << live.size() << " live places from " << keyframes
                 << " keyframes (" << replayed << " logged inputs replayed, " << logged_now << " logged now, "
-                << corrected << " keyframe places rewritten)";
+                << corrected << " keyframe places rewritten"
+                << (ids_.identity() ? ")" : ", stored place ids kept for places segmented otherwise)");
+  if (ids_.identity()) return Status::Ok();
+  // Places segmented otherwise than clients were told: say so, once committed.
+  for (const auto& [id, into] : retired) {
+    if (into == 0) continue;
+    on_event_(EventFor(map_id_, core::EntityKind::kPlace, id, core::EventKind::kMerged, into,
+                       "place " + std::to_string(id) + ", merged into place " + std::to_string(into) + " (rebuild)"));
+  }
+  for (uint64_t id : live) {
+    const uint64_t public_id = ids_.Place(id);
+    const core::EventKind kind = stored_ids.count(public_id) ? core::EventKind::kUpdated : core::EventKind::kCreated;
+    on_event_(EventFor(map_id_, core::EntityKind::kPlace, public_id, kind, 0,
+                       "place " + std::to_string(public_id) + " (rebuild)"));
+  }
   return Status::Ok();
 }
 
@@ -270,19 +344,19 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
   for (const auto& [id, kind] : places) {
     auto it = segmenter_->places().find(id);
     if (it == segmenter_->places().end()) continue;
-    update.places.push_back(Categorized(it->second));
+    update.places.push_back(Categorized(ids_.Public(it->second)));
     // A merged place's keyframes now belong to the survivor.
     if (kind == core::EventKind::kMerged) moved.insert(it->second.keyframes.begin(), it->second.keyframes.end());
   }
   for (const auto& [id, kind] : edges) {
     if (kind == core::EventKind::kRemoved) {
-      update.removed_edges.push_back(id);
+      if (auto known = ids_.KnownEdge(id)) update.removed_edges.push_back(*known);  // else never stored
     } else if (auto it = segmenter_->edges().find(id); it != segmenter_->edges().end()) {
-      update.edges.push_back(it->second);
+      update.edges.push_back(ids_.Public(it->second));
     }
   }
   for (const core::KeyframeRef& k : moved) {
-    if (auto place = segmenter_->PlaceOf(k)) update.keyframe_places.emplace_back(k, *place);
+    if (auto place = segmenter_->PlaceOf(k)) update.keyframe_places.emplace_back(k, ids_.Place(*place));
   }
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) {
     PG_LOG(kError) << "map " << map_id_ << ": place layer not stored: " << s.ToString();
@@ -293,18 +367,21 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
     return;
   }
   // Events only once committed, so a subscriber never hears of a place the file lacks.
-  for (const auto& [id, kind] : places) {
-    const uint64_t into = kind == core::EventKind::kMerged ? merged_into[id] : 0;
+  for (const auto& [segmenter_id, kind] : places) {
+    const uint64_t id = ids_.Place(segmenter_id);
+    const uint64_t into = kind == core::EventKind::kMerged ? ids_.Place(merged_into[segmenter_id]) : 0;
     std::string detail = "place " + std::to_string(id);
-    if (auto it = segmenter_->places().find(id); it != segmenter_->places().end()) {
+    if (auto it = segmenter_->places().find(segmenter_id); it != segmenter_->places().end()) {
       detail += ": " + std::to_string(it->second.keyframes.size()) + " keyframes";
     }
     if (into) detail += ", merged into place " + std::to_string(into);
     core::MapEvent e = EventFor(map_id_, core::EntityKind::kPlace, id, kind, into, std::move(detail));
     on_event_(std::move(e));
   }
-  for (const auto& [id, kind] : edges) {
-    core::MapEvent e = EventFor(map_id_, core::EntityKind::kEdge, id, kind, 0, "edge " + std::to_string(id));
+  for (const auto& [segmenter_id, kind] : edges) {
+    const std::optional<uint64_t> id = ids_.KnownEdge(segmenter_id);
+    if (!id) continue;  // made and removed within the step: never stored
+    core::MapEvent e = EventFor(map_id_, core::EntityKind::kEdge, *id, kind, 0, "edge " + std::to_string(*id));
     on_event_(std::move(e));
   }
 }

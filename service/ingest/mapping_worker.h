@@ -16,6 +16,7 @@
 #include "service/core/ingest_messages.h"
 #include "service/core/place_graph.h"
 #include "service/core/service_messages.h"
+#include "service/ingest/place_id_translation.h"
 #include "service/mapping/place_category_guesser.h"
 #include "service/mapping/place_segmenter_interface.h"
 #include "storage/map_store_interface.h"
@@ -55,6 +56,11 @@ class MappingWorker {
   // Loads the input `entry` names from the store and hands it to the segmenter (a flush: flushes).
   // One the store lacks is skipped when `skip_missing`, else its kNotFound is returned.
   Status Take(const storage::MappingLogEntry& entry, bool skip_missing);
+  // Stores the rebuilt place layer under the ids clients know (PlaceIdTranslation) with the inputs
+  // logged now; when the segmenter numbered places otherwise, publishes what changed.
+  Status StoreRebuiltLayer(std::vector<storage::MappingLogEntry> appended, size_t replayed);
+  // Every stored keyframe row's place, a page at a time. Errors: the store's.
+  Status ForEachStoredKeyframePlace(const std::function<void(const storage::KeyframePlace&)>& visit);
   // `place` as it is stored: with its category guess.
   storage::StoredPlace Categorized(const core::Place& place) const;
   // Applies samples to the segmenter; returns the changes they caused.
@@ -69,6 +75,8 @@ class MappingWorker {
   const std::string map_id_;
   std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter_;
   mapping::PlaceCategoryGuesser categories_;  // names each place as it is stored
+  // Segmenter place and edge ids to the ones clients know (worker thread, after Rebuild).
+  PlaceIdTranslation ids_;
   bool unflushed_ = false;  // the segmenter took inputs since its last Flush (worker thread only)
   storage::MapStoreInterface* const store_;
   const EventSink on_event_;

@@ -307,7 +307,7 @@ TEST_F(MappingWorkerTest, DetectionsAndClosuresStoredWithoutTheLogFollowTheirKey
       << "logged now, after what was logged before";
 }
 
-TEST_F(MappingWorkerTest, ARebuildPutsBackEveryKeyframePlaceTheFileHasWrongAndDropsGhostPlaces) {
+TEST_F(MappingWorkerTest, ARebuildPutsBackEveryKeyframePlaceTheFileHasWrongAndRetiresGhostPlaces) {
   WalkThroughRoom({"bed"});
   worker_->Stop();
   auto places = store_->ListPlaces("floor");
@@ -326,12 +326,22 @@ TEST_F(MappingWorkerTest, ARebuildPutsBackEveryKeyframePlaceTheFileHasWrongAndDr
   ASSERT_TRUE(store_->Flush().ok());
   ASSERT_EQ(store_->TailKeyframes("floor", "r1", 100)->at(3).place_id, 0u);
 
-  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {});
+  std::vector<core::MapEvent> events;
+  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(),
+                          [&](core::MapEvent e) { events.push_back(std::move(e)); });
   ASSERT_TRUE(restarted.Rebuild().ok());
   auto rebuilt_places = store_->ListPlaces("floor");
   auto rebuilt_keyframes = store_->TailKeyframes("floor", "r1", 100);
   ASSERT_TRUE(rebuilt_places.ok() && rebuilt_keyframes.ok());
-  ASSERT_EQ(rebuilt_places->size(), places->size()) << "place 99 is gone";
+  // Clients may have been told of place 99: it stays, merged into the place now holding keyframe 3.
+  ASSERT_EQ(rebuilt_places->size(), places->size() + 1);
+  const core::PlaceInfo& retired = rebuilt_places->back();
+  EXPECT_EQ(retired.place_id, 99u);
+  EXPECT_EQ(retired.merged_into_id, (*keyframes)[2].place_id);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events[0].entity_id, 99u);
+  EXPECT_EQ(events[0].kind, core::EventKind::kMerged);
+  EXPECT_EQ(events[0].merged_into_id, (*keyframes)[2].place_id);
   for (size_t i = 0; i < places->size(); ++i) {
     EXPECT_EQ((*rebuilt_places)[i].place_id, (*places)[i].place_id);
     EXPECT_EQ((*rebuilt_places)[i].keyframes, (*places)[i].keyframes);

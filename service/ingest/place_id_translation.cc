@@ -30,7 +30,6 @@ void PlaceIdTranslation::Match(const std::set<uint64_t>& segmenter_live, const s
     taken_.insert(stored);
     identity_ = identity_ && stored == segmenter;
   }
-  for (uint64_t segmenter : segmenter_live) identity_ = identity_ && place_.count(segmenter) > 0;
   next_place_ = stored_ids.empty() ? 1 : *stored_ids.rbegin() + 1;
   for (const core::PlaceEdge& e : stored_edges) {
     stored_edge_of_[Unordered(e.from, e.to)] = e.id;
@@ -45,6 +44,7 @@ uint64_t PlaceIdTranslation::Place(uint64_t segmenter_place) {
   // The segmenter's own id when no client has seen it, so an unchanged map keeps its numbering.
   const uint64_t id = segmenter_place >= next_place_ ? segmenter_place : next_place_;
   next_place_ = id + 1;
+  identity_ = identity_ && id == segmenter_place;
   place_[segmenter_place] = id;
   return id;
 }

@@ -55,7 +55,8 @@ class PlaceIdTranslation {
   // Stored edges no rebuilt edge took (after every rebuilt edge was translated).
   std::vector<uint64_t> UnclaimedEdges() const;
 
-  // Every place matched its own id and none was left over: the rebuild numbered as the store did.
+  // Every place kept its segmenter id and no stored place was retired: the rebuild numbered as the
+  // store did (so far: a later Place() may still have to renumber).
   bool identity() const { return identity_; }
 
  private:

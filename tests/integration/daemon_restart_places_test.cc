@@ -2,6 +2,7 @@
 // keep their ids, keyframes and neighbours, and every keyframe keeps its place, with laser scans flowing.
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 #include <variant>
@@ -31,14 +32,27 @@ std::map<uint64_t, PlaceView> Places(const eval::DaemonMap& map) {
   return out;
 }
 
-TEST(DaemonRestart, TheRebuiltPlaceMapIsTheOneClientsSawBefore) {
+// Three robots touring the small generated building (seed 2) for map `map_id`.
+Result<eval::EvalRun> SmallBuildingRun(const std::string& map_id) {
   auto world = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(2), sim::LandmarkOptions{.seed = 2});
-  ASSERT_TRUE(world.ok()) << world.status().ToString();
+  if (!world.ok()) return world.status();
   eval::RunOptions run_options;
   run_options.robots = 3;
   run_options.seed = 2;
-  run_options.map_id = "restart";
-  auto run = eval::SimulateEvalRun(*world, run_options);
+  run_options.map_id = map_id;
+  return eval::SimulateEvalRun(*world, run_options);
+}
+
+// The build tree's placegraphd on this test's DDS domain.
+eval::DaemonRunOptions TestDaemon() {
+  eval::DaemonRunOptions daemon;
+  daemon.placegraphd = BinaryPath("service/daemon/placegraphd");
+  daemon.domain = TestDomain();
+  return daemon;
+}
+
+TEST(DaemonRestart, TheRebuiltPlaceMapIsTheOneClientsSawBefore) {
+  auto run = SmallBuildingRun("restart");
   ASSERT_TRUE(run.ok()) << run.status().ToString();
   // The robots send a laser scan with every keyframe: the daemon's segmenter reads doorways from
   // them, so the rebuild must replay them too.
@@ -48,15 +62,61 @@ TEST(DaemonRestart, TheRebuiltPlaceMapIsTheOneClientsSawBefore) {
   });
   ASSERT_EQ(keyframe_scans, run->keyframe_order.size());
 
-  eval::DaemonRunOptions daemon;
-  daemon.placegraphd = BinaryPath("service/daemon/placegraphd");
-  daemon.domain = TestDomain();
-  auto maps = eval::MapThroughDaemonAndRestart(*run, daemon);
+  auto maps = eval::MapThroughDaemonAndRestart(*run, TestDaemon());
   ASSERT_TRUE(maps.ok()) << maps.status().ToString();
   ASSERT_GT(maps->before.places.size(), 10u);
   EXPECT_EQ(maps->after.keyframes.size(), maps->before.keyframes.size());
   EXPECT_EQ(Places(maps->after), Places(maps->before));
   EXPECT_EQ(maps->after.map.place_of, maps->before.map.place_of);
+}
+
+// The keyframes of each live place.
+std::map<uint64_t, std::set<core::KeyframeRef>> KeyframesOfPlaces(const eval::DaemonMap& map) {
+  std::map<uint64_t, std::set<core::KeyframeRef>> out;
+  for (const auto& [keyframe, place] : map.map.place_of) out[place].insert(keyframe);
+  return out;
+}
+
+// The partition of the keyframes into places, whatever the places are called.
+std::set<std::set<core::KeyframeRef>> Partition(const eval::DaemonMap& map) {
+  std::set<std::set<core::KeyframeRef>> out;
+  for (auto& [place, keyframes] : KeyframesOfPlaces(map)) out.insert(std::move(keyframes));
+  return out;
+}
+
+// A new release segments differently: the restarted daemon replays the log into another
+// segmenter (objects switched off here), and the ids clients were told of still name the places
+// holding their keyframes; no id is given to something it did not name.
+TEST(DaemonRestart, AnotherSegmenterKeepsThePlaceIdsClientsKnow) {
+  auto run = SmallBuildingRun("upgrade");
+  ASSERT_TRUE(run.ok()) << run.status().ToString();
+  eval::DaemonRunOptions daemon = TestDaemon();
+  daemon.restart_ablation = eval::Ablation::kObjects;
+  auto maps = eval::MapThroughDaemonAndRestart(*run, daemon);
+  ASSERT_TRUE(maps.ok()) << maps.status().ToString();
+  ASSERT_NE(Partition(maps->after), Partition(maps->before)) << "the other segmenter made the same places";
+
+  std::map<uint64_t, uint64_t> merged_into;
+  for (const core::PlaceInfo& p : maps->after.places) merged_into[p.place_id] = p.merged_into_id;
+  const auto resolve = [&](uint64_t id) {
+    for (int hops = 0; hops < 1000 && merged_into.count(id) && merged_into[id] != 0; ++hops) id = merged_into[id];
+    return id;
+  };
+  const auto before = KeyframesOfPlaces(maps->before);
+  const auto after = KeyframesOfPlaces(maps->after);
+  for (const auto& [id, keyframes] : before) {
+    const uint64_t now = resolve(id);
+    ASSERT_TRUE(after.count(now)) << "place " << id << " names no live place after the restart";
+    const auto& held = after.at(now);
+    const bool shares = std::any_of(keyframes.begin(), keyframes.end(), [&](const auto& k) { return held.count(k); });
+    EXPECT_TRUE(shares) << "place " << id << " now names place " << now << ", which holds none of its keyframes";
+  }
+  for (const auto& [id, keyframes] : after) {
+    if (!before.count(id)) continue;
+    const auto& was = before.at(id);
+    const bool shares = std::any_of(keyframes.begin(), keyframes.end(), [&](const auto& k) { return was.count(k); });
+    EXPECT_TRUE(shares) << "id " << id << " was given to a place holding none of its keyframes";
+  }
 }
 
 }  // namespace

@@ -194,6 +194,9 @@ class MapStoreInterface {
   // row `after_row` (0: from the first); empty: no more. A rebuild compares them with its own.
   virtual Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row,
                                                                 uint32_t limit) = 0;
+  // The map's place-to-place edges as stored, by id (a rebuild keeps their ids). Empty for no
+  // such map.
+  virtual Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

@@ -140,7 +140,9 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
   for (const auto& [id, place] : segmenter_->places()) {
     if (place.merged_into == 0) live.insert(id);
   }
-  ids_.Match(live, stored_ids, {});
+  Result<std::vector<core::PlaceEdge>> stored_edges = store_->ListPlaceEdges(map_id_);
+  if (!stored_edges.ok()) return stored_edges.status();
+  ids_.Match(live, stored_ids, *stored_edges);
   std::map<uint64_t, uint64_t> retired;  // stored id -> public place it went into (0: none, dropped)
   for (const PlaceIdTranslation::Retired& r : ids_.RetiredAmong(stored_live)) retired[r.stored_id] = r.into;
 
@@ -173,12 +175,20 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
                 << " keyframes (" << replayed << " logged inputs replayed, " << logged_now << " logged now, "
                 << corrected << " keyframe places rewritten"
                 << (ids_.identity() ? ")" : ", stored place ids kept for places segmented otherwise)");
-  if (ids_.identity()) return Status::Ok();
-  // Places segmented otherwise than clients were told: say so, once committed.
+  if (!ids_.identity()) AnnounceRenumbering(retired, live, stored_ids);
+  return Status::Ok();
+}
+
+void MappingWorker::AnnounceRenumbering(const std::map<uint64_t, uint64_t>& retired, const std::set<uint64_t>& live,
+                                        const std::set<uint64_t>& stored_ids) {
   for (const auto& [id, into] : retired) {
     if (into == 0) continue;
     on_event_(EventFor(map_id_, core::EntityKind::kPlace, id, core::EventKind::kMerged, into,
                        "place " + std::to_string(id) + ", merged into place " + std::to_string(into) + " (rebuild)"));
+  }
+  for (uint64_t id : ids_.UnclaimedEdges()) {
+    on_event_(EventFor(map_id_, core::EntityKind::kEdge, id, core::EventKind::kRemoved, 0,
+                       "edge " + std::to_string(id) + " (rebuild)"));
   }
   for (uint64_t id : live) {
     const uint64_t public_id = ids_.Place(id);
@@ -186,7 +196,6 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
     on_event_(EventFor(map_id_, core::EntityKind::kPlace, public_id, kind, 0,
                        "place " + std::to_string(public_id) + " (rebuild)"));
   }
-  return Status::Ok();
 }
 
 Status MappingWorker::Take(const storage::MappingLogEntry& e, bool skip_missing) {

@@ -178,6 +178,9 @@ Status MapReader::Prepare() {
       {&list_keyframe_places_,
        "SELECT rowid, robot_id, keyframe_id, coalesce(place_id, 0) FROM keyframes WHERE +map_id = ?1 AND rowid > ?2 "
        "ORDER BY rowid LIMIT ?3"},
+      {&list_stored_place_edges_,
+       "SELECT edge_id, from_id, to_id, kind, length_m, traversals, blocked FROM edges WHERE map_id = ?1 "
+       "AND from_kind = 'PLACE' AND to_kind = 'PLACE' ORDER BY edge_id"},
   };
   for (const auto& [statement, sql] : statements) {
     Result<Statement> prepared = db_->Prepare(sql.c_str());
@@ -203,7 +206,8 @@ void MapReader::Close() {
   load_scan_ = Statement();
   load_mapping_log_ = Statement();
   for (Statement* s : {&load_keyframe_, &load_keyframe_detections_, &load_loop_closure_, &unlogged_at_keyframes_,
-                       &unlogged_orphan_scans_, &unlogged_loop_closures_, &list_keyframe_places_}) {
+                       &unlogged_orphan_scans_, &unlogged_loop_closures_, &list_keyframe_places_,
+                       &list_stored_place_edges_}) {
     *s = Statement();
   }
   db_.reset();
@@ -550,6 +554,28 @@ Result<std::vector<KeyframePlace>> MapReader::ListKeyframePlaces(const std::stri
   });
   if (!status.ok()) return status;
   return places;
+}
+
+Result<std::vector<core::PlaceEdge>> MapReader::ListPlaceEdges(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  std::vector<core::PlaceEdge> edges;
+  ResetOnExit reset(list_stored_place_edges_);
+  list_stored_place_edges_.BindText(1, map_id);
+  Status status = ForEachRow(list_stored_place_edges_, [&](Statement& row) {
+    core::PlaceEdge& e = edges.emplace_back();
+    e.id = row.ColumnUint64(0);
+    e.from = row.ColumnUint64(1);
+    e.to = row.ColumnUint64(2);
+    const std::string_view kind = row.ColumnText(3);
+    e.kind = kind == "WEAK" ? core::EdgeKind::kWeak : kind == "STRONG" ? core::EdgeKind::kStrong : core::EdgeKind::kTraversed;
+    e.length_m = row.ColumnDouble(4);
+    e.traversals = static_cast<uint32_t>(row.ColumnInt64(5));
+    e.blocked = row.ColumnInt64(6) != 0;
+    return Status::Ok();
+  });
+  if (!status.ok()) return status;
+  return edges;
 }
 
 }  // namespace placegraph::storage::sqlite

@@ -40,6 +40,7 @@ class MapReader {
   Result<MappingLogPage> LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit);
   Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after, uint32_t limit);
   Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row, uint32_t limit);
+  Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
   void Close();
@@ -67,7 +68,7 @@ class MapReader {
   Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_, load_scan_,
       load_mapping_log_;
   Statement load_keyframe_, load_keyframe_detections_, load_loop_closure_, unlogged_at_keyframes_,
-      unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_;
+      unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_, list_stored_place_edges_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -246,5 +246,40 @@ TEST_F(SqliteMapStoreTest, KeyframePlacesListInArrivalOrderPageByPage) {
   EXPECT_TRUE(store->ListKeyframePlaces("lab", (*second)[0].row, 2)->empty());
 }
 
+TEST_F(SqliteMapStoreTest, PlaceEdgesListAsStoredByIdForTheirMapOnly) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->CreateMap("annex").ok());
+  core::Place a, b;
+  a.id = 1;
+  b.id = 2;
+  core::PlaceEdge walked{7, 1, 2, core::EdgeKind::kTraversed, 3.5, 4, false};
+  core::PlaceEdge weak{3, 2, 1, core::EdgeKind::kWeak, 1.25, 0, true};
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.places = {StoredPlace::Of(a), StoredPlace::Of(b)};
+  update.edges = {walked, weak};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  update.map_id = "annex";
+  update.edges = {walked};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto edges = store->ListPlaceEdges("lab");
+  ASSERT_TRUE(edges.ok()) << edges.status().ToString();
+  ASSERT_EQ(edges->size(), 2u);
+  const core::PlaceEdge& first = (*edges)[0];
+  EXPECT_EQ(first.id, 3u);
+  EXPECT_EQ(first.from, 2u);
+  EXPECT_EQ(first.to, 1u);
+  EXPECT_EQ(first.kind, core::EdgeKind::kWeak);
+  EXPECT_DOUBLE_EQ(first.length_m, 1.25);
+  EXPECT_TRUE(first.blocked);
+  const core::PlaceEdge& second = (*edges)[1];
+  EXPECT_EQ(second.id, 7u);
+  EXPECT_EQ(second.kind, core::EdgeKind::kTraversed);
+  EXPECT_EQ(second.traversals, 4u);
+  EXPECT_FALSE(second.blocked);
+  EXPECT_TRUE(store->ListPlaceEdges("nowhere")->empty());
+}
+
 }  // namespace
 }  // namespace placegraph::storage::sqlite

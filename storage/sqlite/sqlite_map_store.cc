@@ -225,6 +225,10 @@ Result<UnloggedInputsPage> SqliteMapStore::ListUnloggedInputs(const std::string&
   return reader_->ListUnloggedInputs(map_id, after, limit);
 }
 
+Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
+  return reader_->ListPlaceEdges(map_id);
+}
+
 Result<std::vector<KeyframePlace>> SqliteMapStore::ListKeyframePlaces(const std::string& map_id, int64_t after_row,
                                                                       uint32_t limit) {
   return reader_->ListKeyframePlaces(map_id, after_row, limit);

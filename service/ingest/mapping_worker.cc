@@ -13,6 +13,7 @@ namespace {
 
 constexpr size_t kMaxSamplesPerStep = 256;  // bounds the latency of one commit + events
 constexpr uint32_t kRebuildPage = 1024;      // rows a rebuild reads from the store at a time
+constexpr size_t kMaxDifferingKept = 65536;  // keyframe rows to rewrite a rebuild remembers from its first read
 
 // Hands a loaded input to `take`; one the store lacks is skipped when `skip_missing`, else an error.
 template <typename T, typename Take>
@@ -119,8 +120,20 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
   // The rebuilt places take the stored ids of the keyframes they hold, so the ids clients know go
   // on naming the same places when the segmenter (a new release) numbers them otherwise.
   size_t keyframes = 0;
+  // Keyframes whose stored place is not the segmenter's: while ids pass through unchanged (the
+  // usual restart), the only rows to rewrite, so the file is read once.
+  std::vector<std::pair<core::KeyframeRef, uint64_t>> differing;  // (keyframe, stored place)
+  bool reread = false;
   Status counted = ForEachStoredKeyframePlace([&](const storage::KeyframePlace& k) {
-    ids_.CountShared(k.place_id, segmenter_->PlaceOf(k.keyframe).value_or(0));
+    const uint64_t place = segmenter_->PlaceOf(k.keyframe).value_or(0);
+    ids_.CountShared(k.place_id, place);
+    if (place != k.place_id && !reread) {
+      differing.emplace_back(k.keyframe, k.place_id);
+      if (differing.size() > kMaxDifferingKept) {
+        reread = true;  // many rows to rewrite (a map stored before the log): read the file again
+        std::vector<std::pair<core::KeyframeRef, uint64_t>>().swap(differing);
+      }
+    }
     ++keyframes;
   });
   if (!counted.ok()) return counted;
@@ -163,11 +176,16 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
     update.places.push_back(std::move(place));
   }
   for (const auto& [id, edge] : segmenter_->edges()) update.edges.push_back(ids_.Public(edge));
-  Status compared = ForEachStoredKeyframePlace([&](const storage::KeyframePlace& k) {
-    const uint64_t place = ids_.Place(segmenter_->PlaceOf(k.keyframe).value_or(0));
-    if (place != k.place_id) update.keyframe_places.emplace_back(k.keyframe, place);
-  });
-  if (!compared.ok()) return compared;
+  const auto correct = [&](const core::KeyframeRef& keyframe, uint64_t stored_place) {
+    const uint64_t place = ids_.Place(segmenter_->PlaceOf(keyframe).value_or(0));
+    if (place != stored_place) update.keyframe_places.emplace_back(keyframe, place);
+  };
+  if (ids_.identity() && !reread) {
+    for (const auto& [keyframe, stored_place] : differing) correct(keyframe, stored_place);
+  } else {
+    Status compared = ForEachStoredKeyframePlace([&](const storage::KeyframePlace& k) { correct(k.keyframe, k.place_id); });
+    if (!compared.ok()) return compared;
+  }
   const size_t corrected = update.keyframe_places.size();
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) return s;
   if (Status s = store_->Flush(); !s.ok()) return s;

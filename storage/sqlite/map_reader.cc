@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "storage/sqlite/blob_codec.h"
+#include "storage/sqlite/edge_kind_text.h"
 
 namespace placegraph::storage::sqlite {
 namespace {
@@ -567,8 +568,7 @@ Result<std::vector<core::PlaceEdge>> MapReader::ListPlaceEdges(const std::string
     e.id = row.ColumnUint64(0);
     e.from = row.ColumnUint64(1);
     e.to = row.ColumnUint64(2);
-    const std::string_view kind = row.ColumnText(3);
-    e.kind = kind == "WEAK" ? core::EdgeKind::kWeak : kind == "STRONG" ? core::EdgeKind::kStrong : core::EdgeKind::kTraversed;
+    e.kind = EdgeKindOfText(row.ColumnText(3));
     e.length_m = row.ColumnDouble(4);
     e.traversals = static_cast<uint32_t>(row.ColumnInt64(5));
     e.blocked = row.ColumnInt64(6) != 0;

@@ -1,18 +1,8 @@
 #include "storage/sqlite/place_graph_writer.h"
 
+#include "storage/sqlite/edge_kind_text.h"
+
 namespace placegraph::storage::sqlite {
-namespace {
-
-const char* EdgeKindName(core::EdgeKind kind) {
-  switch (kind) {
-    case core::EdgeKind::kWeak: return "WEAK";
-    case core::EdgeKind::kStrong: return "STRONG";
-    case core::EdgeKind::kTraversed: return "TRAVERSED";
-  }
-  return "TRAVERSED";
-}
-
-}  // namespace
 
 Result<std::unique_ptr<PlaceGraphWriter>> PlaceGraphWriter::Create(Database* db) {
   std::unique_ptr<PlaceGraphWriter> writer(new PlaceGraphWriter(db));
@@ -144,7 +134,7 @@ Status PlaceGraphWriter::WriteEdge(const std::string& map_id, const core::PlaceE
       .BindUint64(2, edge.id)
       .BindUint64(3, edge.from)
       .BindUint64(4, edge.to)
-      .BindText(5, EdgeKindName(edge.kind))
+      .BindText(5, EdgeKindText(edge.kind))
       .BindDouble(6, edge.length_m)
       .BindInt64(7, edge.traversals)
       .BindInt64(8, edge.blocked ? 1 : 0)

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -231,8 +232,15 @@ Result<RestartedMaps> MapThroughDaemonAndRestart(const EvalRun& run, const Daemo
                                    [&](testing::ChildProcess& daemon) -> Status {
                                      auto client = ServingClient(options, daemon);
                                      if (!client.ok()) return client.status();
+                                     std::mutex events_mutex;
+                                     Status subscribed = (*client)->OnMapEvent([&](const core::MapEvent& e) {
+                                       std::lock_guard<std::mutex> lock(events_mutex);
+                                       if (e.map_id == run.map_id) maps.events_after.push_back(e);
+                                     });
+                                     if (!subscribed.ok()) return subscribed;
                                      auto rebuilt = ReadSettledMap(**client, run.map_id, options);
                                      if (!rebuilt.ok()) return rebuilt.status();
+                                     std::lock_guard<std::mutex> lock(events_mutex);
                                      maps.after = std::move(rebuilt).value();
                                      return Status::Ok();
                                    }});

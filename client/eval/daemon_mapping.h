@@ -6,10 +6,12 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "client/eval/daemon_map_reader.h"
 #include "client/eval/eval_run.h"
 #include "client/eval/segmenter_factory.h"
+#include "service/core/service_messages.h"
 #include "service/core/status.h"
 
 namespace placegraph::eval {
@@ -46,6 +48,9 @@ Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& o
 struct RestartedMaps {
   DaemonMap before;
   DaemonMap after;
+  // The map events of the map the restarted daemon held (its history first) until `after` was
+  // read.
+  std::vector<core::MapEvent> events_after;
 };
 Result<RestartedMaps> MapThroughDaemonAndRestart(const EvalRun& run, const DaemonRunOptions& options);
 

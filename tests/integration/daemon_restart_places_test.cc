@@ -85,13 +85,15 @@ std::set<std::set<core::KeyframeRef>> Partition(const eval::DaemonMap& map) {
 }
 
 // A new release segments differently: the restarted daemon replays the log into another
-// segmenter (objects switched off here), and the ids clients were told of still name the places
-// holding their keyframes; no id is given to something it did not name.
+// segmenter (merging switched on here), and the ids clients were told of still name the places
+// holding their keyframes, those it joined announced as merged; no id is given to something it
+// did not name.
 TEST(DaemonRestart, AnotherSegmenterKeepsThePlaceIdsClientsKnow) {
   auto run = SmallBuildingRun("upgrade");
   ASSERT_TRUE(run.ok()) << run.status().ToString();
   eval::DaemonRunOptions daemon = TestDaemon();
-  daemon.restart_ablation = eval::Ablation::kObjects;
+  daemon.ablation = eval::Ablation::kMerge;  // the first daemon merges nothing, the restarted one culls
+  daemon.restart_ablation = eval::Ablation::kNone;
   auto maps = eval::MapThroughDaemonAndRestart(*run, daemon);
   ASSERT_TRUE(maps.ok()) << maps.status().ToString();
   ASSERT_NE(Partition(maps->after), Partition(maps->before)) << "the other segmenter made the same places";
@@ -111,6 +113,20 @@ TEST(DaemonRestart, AnotherSegmenterKeepsThePlaceIdsClientsKnow) {
     const bool shares = std::any_of(keyframes.begin(), keyframes.end(), [&](const auto& k) { return held.count(k); });
     EXPECT_TRUE(shares) << "place " << id << " now names place " << now << ", which holds none of its keyframes";
   }
+  // Clients hear of it: every id live before and merged now has its merged event, naming the same
+  // place.
+  std::map<uint64_t, uint64_t> announced;  // place -> merged into
+  for (const core::MapEvent& e : maps->events_after) {
+    if (e.entity == core::EntityKind::kPlace && e.kind == core::EventKind::kMerged) announced[e.entity_id] = e.merged_into_id;
+  }
+  size_t retired = 0;
+  for (const auto& [id, keyframes] : before) {
+    if (merged_into[id] == 0) continue;
+    ++retired;
+    ASSERT_TRUE(announced.count(id)) << "place " << id << " was merged by the rebuild without an event";
+    EXPECT_EQ(announced[id], merged_into[id]);
+  }
+  EXPECT_GT(retired, 0u) << "the other segmenter joined no places (the check above proves nothing)";
   for (const auto& [id, keyframes] : after) {
     if (!before.count(id)) continue;
     const auto& was = before.at(id);

@@ -156,6 +156,8 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
   Result<std::vector<core::PlaceEdge>> stored_edges = store_->ListPlaceEdges(map_id_);
   if (!stored_edges.ok()) return stored_edges.status();
   ids_.Match(live, stored_ids, *stored_edges);
+  std::set<uint64_t> stored_edge_ids;
+  for (const core::PlaceEdge& e : *stored_edges) stored_edge_ids.insert(e.id);
   std::map<uint64_t, uint64_t> retired;  // stored id -> public place it went into (0: none, dropped)
   for (const PlaceIdTranslation::Retired& r : ids_.RetiredAmong(stored_live)) retired[r.stored_id] = r.into;
 
@@ -193,12 +195,12 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
                 << " keyframes (" << replayed << " logged inputs replayed, " << logged_now << " logged now, "
                 << corrected << " keyframe places rewritten"
                 << (ids_.identity() ? ")" : ", stored place ids kept for places segmented otherwise)");
-  if (!ids_.identity()) AnnounceRenumbering(retired, live, stored_ids);
+  if (!ids_.identity()) AnnounceRenumbering(retired, live, stored_ids, stored_edge_ids);
   return Status::Ok();
 }
 
 void MappingWorker::AnnounceRenumbering(const std::map<uint64_t, uint64_t>& retired, const std::set<uint64_t>& live,
-                                        const std::set<uint64_t>& stored_ids) {
+                                        const std::set<uint64_t>& stored_ids, const std::set<uint64_t>& stored_edge_ids) {
   for (const auto& [id, into] : retired) {
     if (into == 0) continue;
     on_event_(EventFor(map_id_, core::EntityKind::kPlace, id, core::EventKind::kMerged, into,
@@ -207,6 +209,11 @@ void MappingWorker::AnnounceRenumbering(const std::map<uint64_t, uint64_t>& reti
   for (uint64_t id : ids_.UnclaimedEdges()) {
     on_event_(EventFor(map_id_, core::EntityKind::kEdge, id, core::EventKind::kRemoved, 0,
                        "edge " + std::to_string(id) + " (rebuild)"));
+  }
+  for (const auto& [segmenter_id, edge] : segmenter_->edges()) {
+    const uint64_t id = ids_.KnownEdge(segmenter_id).value_or(0);  // every one was stored just now
+    const core::EventKind kind = stored_edge_ids.count(id) ? core::EventKind::kUpdated : core::EventKind::kCreated;
+    on_event_(EventFor(map_id_, core::EntityKind::kEdge, id, kind, 0, "edge " + std::to_string(id) + " (rebuild)"));
   }
   for (uint64_t id : live) {
     const uint64_t public_id = ids_.Place(id);

@@ -62,9 +62,9 @@ class MappingWorker {
   // logged now; when the segmenter numbered places otherwise, publishes what changed.
   Status StoreRebuiltLayer(std::vector<storage::MappingLogEntry> appended, size_t replayed);
   // After a rebuild that numbered places otherwise than the store: the retired places (kMerged),
-  // the stored edges gone (kRemoved) and every live place (kUpdated, or kCreated when new).
+  // the stored edges gone (kRemoved), and every edge and live place (kUpdated, or kCreated when new).
   void AnnounceRenumbering(const std::map<uint64_t, uint64_t>& retired, const std::set<uint64_t>& live,
-                           const std::set<uint64_t>& stored_ids);
+                           const std::set<uint64_t>& stored_ids, const std::set<uint64_t>& stored_edge_ids);
   // Every stored keyframe row's place, a page at a time. Errors: the store's.
   Status ForEachStoredKeyframePlace(const std::function<void(const storage::KeyframePlace&)>& visit);
   // `place` as it is stored: with its category guess.

@@ -127,6 +127,13 @@ TEST(DaemonRestart, AnotherSegmenterKeepsThePlaceIdsClientsKnow) {
     EXPECT_EQ(announced[id], merged_into[id]);
   }
   EXPECT_GT(retired, 0u) << "the other segmenter joined no places (the check above proves nothing)";
+  // And of every edge the rebuild keeps, by the id it is stored under.
+  std::set<uint64_t> edges_announced;
+  for (const core::MapEvent& e : maps->events_after) {
+    const bool kept = e.kind == core::EventKind::kCreated || e.kind == core::EventKind::kUpdated;
+    if (e.entity == core::EntityKind::kEdge && kept) edges_announced.insert(e.entity_id);
+  }
+  EXPECT_GE(edges_announced.size(), maps->after.map.edges.size());
   for (const auto& [id, keyframes] : after) {
     if (!before.count(id)) continue;
     const auto& was = before.at(id);

@@ -7,12 +7,14 @@ placegraph_library(placegraph_storage
     sqlite/blob_codec.cc
     sqlite/map_reader.cc
     sqlite/place_graph_writer.cc
+    sqlite/rebuild_reader.cc
     sqlite/sample_queue.cc
     sqlite/schema_migrations.cc
     sqlite/sqlite_database.cc
     sqlite/sqlite_map_store.cc
     sqlite/sqlite_statement.cc
     sqlite/sqlite_status.cc
+    sqlite/stored_rows.cc
     sqlite/wal_checkpointer.cc
   PUBLIC_LIBS placegraph_core
   PRIVATE_LIBS SQLite::SQLite3 Threads::Threads)

@@ -29,7 +29,7 @@ Result<std::unique_ptr<BatchWriter>> BatchWriter::Create(Database* db, SkipCount
 }
 
 Status BatchWriter::Prepare() {
-  const std::pair<Statement*, const char*> statements[] = {
+  return db_->PrepareEach({
       {&map_exists_, "SELECT 1 FROM maps WHERE map_id = ?1"},
       {&insert_robot_,
        "INSERT INTO robots (map_id, robot_id, first_seen_ns) VALUES (?1, ?2, ?3) "
@@ -57,13 +57,7 @@ Status BatchWriter::Prepare() {
        "VALUES (?1, ?2, ?3, ?4, ?5) ON CONFLICT (map_id, robot_id) DO UPDATE SET "
        "last_keyframe_id = excluded.last_keyframe_id, "
        "keyframes_stored = excluded.keyframes_stored, updated_ns = excluded.updated_ns"},
-  };
-  for (const auto& [statement, sql] : statements) {
-    Result<Statement> prepared = db_->Prepare(sql);
-    if (!prepared.ok()) return prepared.status();
-    *statement = std::move(*prepared);
-  }
-  return Status::Ok();
+  });
 }
 
 Status BatchWriter::LoadCaches() {

@@ -1,9 +1,8 @@
-// The store's read queries on their own connection: in WAL mode they read the last committed
-// state and never wait for the writer. SqliteMapStore forwards its read methods here.
+// The store's read queries for clients (maps, robots, keyframes, places) on their own connection:
+// in WAL mode they read the last committed state and never wait for the writer.
 #ifndef PLACEGRAPH_STORAGE_SQLITE_MAP_READER_H_
 #define PLACEGRAPH_STORAGE_SQLITE_MAP_READER_H_
 
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -31,16 +30,6 @@ class MapReader {
                            uint64_t keyframe_id);
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id, uint32_t limit);
-  Result<core::Scan> LoadScan(const std::string& map_id, const std::string& robot_id, uint64_t scan_id);
-  Result<core::Keyframe> LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
-                                      bool with_descriptors);
-  Result<core::DetectionSet> LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe);
-  Result<core::LoopClosure> LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
-                                            const core::KeyframeRef& matched);
-  Result<MappingLogPage> LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit);
-  Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after, uint32_t limit);
-  Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row, uint32_t limit);
-  Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
   void Close();
@@ -51,24 +40,11 @@ class MapReader {
   // NOT_FOUND unless the map exists; for queries whose empty answer would be ambiguous.
   Status CheckMapExists(const std::string& map_id);
   Status CheckOpen() const;
-  // Runs `statement` (bound by `bind`) under the lock for one `decode`d row; kNotFound with
-  // `missing()` when there is none.
-  template <typename T>
-  Result<T> LoadOne(Statement& statement, const std::function<void(Statement&)>& bind,
-                    const std::function<Status(const Statement&, T&)>& decode,
-                    const std::function<std::string()>& missing);
-  // ListUnloggedInputs' stage `at.stage` from `at.after_row`: appends the entries of at most
-  // `limit` rows and moves `at` past them, to the next stage once this one has no more. Lock held.
-  Status ListUnloggedStage(const std::string& map_id, UnloggedCursor& at, uint32_t limit,
-                           std::vector<MappingLogEntry>& entries);
 
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
-  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_, load_scan_,
-      load_mapping_log_;
-  Statement load_keyframe_, load_keyframe_detections_, load_loop_closure_, unlogged_at_keyframes_,
-      unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_, list_stored_place_edges_;
+  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -11,7 +11,7 @@ Result<std::unique_ptr<PlaceGraphWriter>> PlaceGraphWriter::Create(Database* db)
 }
 
 Status PlaceGraphWriter::Prepare() {
-  const std::pair<Statement*, const char*> statements[] = {
+  return db_->PrepareEach({
       {&upsert_place_,
        "INSERT INTO places (map_id, place_id, category, centroid_x, centroid_y, min_x, min_y, "
        "max_x, max_y, keyframe_count, merged_into, created_ns, updated_ns) "
@@ -44,13 +44,7 @@ Status PlaceGraphWriter::Prepare() {
       {&clear_stale_keyframe_places_,
        "UPDATE keyframes SET place_id = NULL WHERE map_id = ?1 AND place_id IS NOT NULL AND place_id NOT IN "
        "(SELECT place_id FROM places WHERE map_id = ?1 AND merged_into IS NULL)"},
-  };
-  for (const auto& [statement, sql] : statements) {
-    Result<Statement> prepared = db_->Prepare(sql);
-    if (!prepared.ok()) return prepared.status();
-    *statement = std::move(*prepared);
-  }
-  return Status::Ok();
+  });
 }
 
 Status PlaceGraphWriter::Write(const PlaceGraphUpdate& update, int64_t now_ns) {

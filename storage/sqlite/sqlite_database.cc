@@ -87,6 +87,15 @@ Result<Statement> Database::Prepare(std::string_view sql) {
   return Statement(db_, stmt);
 }
 
+Status Database::PrepareEach(std::initializer_list<std::pair<Statement*, std::string_view>> statements) {
+  for (const auto& [statement, sql] : statements) {
+    Result<Statement> prepared = Prepare(sql);
+    if (!prepared.ok()) return prepared.status();
+    *statement = std::move(*prepared);
+  }
+  return Status::Ok();
+}
+
 Status Database::BeginImmediate() { return Execute("BEGIN IMMEDIATE"); }
 
 Status Database::Commit() { return Execute("COMMIT"); }

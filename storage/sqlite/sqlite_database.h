@@ -4,9 +4,11 @@
 #define PLACEGRAPH_STORAGE_SQLITE_SQLITE_DATABASE_H_
 
 #include <chrono>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "service/core/status.h"
 #include "storage/sqlite/sqlite_statement.h"
@@ -39,6 +41,8 @@ class Database {
   // here: they are bound to a prepared Statement.
   Status Execute(const char* sql);
   Result<Statement> Prepare(std::string_view sql);
+  // Prepares each (statement, SQL) pair into its statement; the first failure is returned.
+  Status PrepareEach(std::initializer_list<std::pair<Statement*, std::string_view>> statements);
 
   // BEGIN IMMEDIATE takes the write lock up front, so a busy file fails here (after the busy
   // timeout) and not halfway through a batch.

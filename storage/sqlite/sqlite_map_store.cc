@@ -54,6 +54,13 @@ Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptio
   Result<std::unique_ptr<MapReader>> reader = MapReader::Create(std::move(*read_db));
   if (!reader.ok()) return reader.status();
   store->reader_ = std::move(*reader);
+  // A connection of its own, so a rebuild's long walk never holds clients' queries up.
+  Result<std::unique_ptr<Database>> rebuild_db =
+      Database::Open(options.path, OpenMode::kReadOnly, tuning.busy_timeout);
+  if (!rebuild_db.ok()) return rebuild_db.status();
+  Result<std::unique_ptr<RebuildReader>> rebuild_reader = RebuildReader::Create(std::move(*rebuild_db));
+  if (!rebuild_reader.ok()) return rebuild_reader.status();
+  store->rebuild_reader_ = std::move(*rebuild_reader);
   if (!options.read_only) {
     store->writer_thread_ = std::thread([s = store.get()] { s->RunWriter(); });
     store->writer_id_ = store->writer_thread_.get_id();
@@ -197,41 +204,41 @@ Result<std::vector<core::PlaceInfo>> SqliteMapStore::ListPlaces(const std::strin
 
 Result<core::Scan> SqliteMapStore::LoadScan(const std::string& map_id, const std::string& robot_id,
                                             uint64_t scan_id) {
-  return reader_->LoadScan(map_id, robot_id, scan_id);
+  return rebuild_reader_->LoadScan(map_id, robot_id, scan_id);
 }
 
 Result<core::Keyframe> SqliteMapStore::LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
                                                     bool with_descriptors) {
-  return reader_->LoadKeyframe(map_id, keyframe, with_descriptors);
+  return rebuild_reader_->LoadKeyframe(map_id, keyframe, with_descriptors);
 }
 
 Result<core::DetectionSet> SqliteMapStore::LoadDetections(const std::string& map_id,
                                                           const core::KeyframeRef& keyframe) {
-  return reader_->LoadDetections(map_id, keyframe);
+  return rebuild_reader_->LoadDetections(map_id, keyframe);
 }
 
 Result<core::LoopClosure> SqliteMapStore::LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
                                                           const core::KeyframeRef& matched) {
-  return reader_->LoadLoopClosure(map_id, current, matched);
+  return rebuild_reader_->LoadLoopClosure(map_id, current, matched);
 }
 
 Result<MappingLogPage> SqliteMapStore::LoadMappingLog(const std::string& map_id, uint64_t after_entry,
                                                       uint32_t limit) {
-  return reader_->LoadMappingLog(map_id, after_entry, limit);
+  return rebuild_reader_->LoadMappingLog(map_id, after_entry, limit);
 }
 
 Result<UnloggedInputsPage> SqliteMapStore::ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,
                                                               uint32_t limit) {
-  return reader_->ListUnloggedInputs(map_id, after, limit);
+  return rebuild_reader_->ListUnloggedInputs(map_id, after, limit);
 }
 
 Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
-  return reader_->ListPlaceEdges(map_id);
+  return rebuild_reader_->ListPlaceEdges(map_id);
 }
 
 Result<std::vector<KeyframePlace>> SqliteMapStore::ListKeyframePlaces(const std::string& map_id, int64_t after_row,
                                                                       uint32_t limit) {
-  return reader_->ListKeyframePlaces(map_id, after_row, limit);
+  return rebuild_reader_->ListKeyframePlaces(map_id, after_row, limit);
 }
 
 Status SqliteMapStore::Close() {
@@ -246,6 +253,7 @@ Status SqliteMapStore::Close() {
   checkpointer_.reset();
   close_status_ = queue_.WaitForPushed();  // a failure no Flush() reported yet
   if (reader_) reader_->Close();
+  if (rebuild_reader_) rebuild_reader_->Close();
   {
     std::lock_guard<std::mutex> create_lock(create_mutex_);
     insert_map_ = Statement();

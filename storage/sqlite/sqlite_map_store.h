@@ -14,6 +14,7 @@
 #include "storage/map_store_interface.h"
 #include "storage/sqlite/batch_writer.h"
 #include "storage/sqlite/map_reader.h"
+#include "storage/sqlite/rebuild_reader.h"
 #include "storage/sqlite/sample_queue.h"
 #include "storage/sqlite/sqlite_database.h"
 #include "storage/sqlite/wal_checkpointer.h"
@@ -93,6 +94,7 @@ class SqliteMapStore final : public MapStoreInterface {
   std::unique_ptr<BatchWriter> writer_;
   std::unique_ptr<WalCheckpointer> checkpointer_;  // null when read-only
   std::unique_ptr<MapReader> reader_;
+  std::unique_ptr<RebuildReader> rebuild_reader_;
   std::thread writer_thread_;
   std::thread::id writer_id_;  // set once in Open; read by any thread
 

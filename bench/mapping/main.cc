@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/median.h"
+#include "bench/common/process_memory.h"
 #include "bench/mapping/synthetic_floor.h"
 #include "client/cli/flags.h"
 #include "service/mapping/place_segmenter_factory.h"
@@ -29,19 +31,6 @@ double ThreadCpuMicros() {
 }
 using placegraph::bench::SyntheticFloor;
 using placegraph::mapping::PlaceSegmenterInterface;
-
-// The process's peak resident memory (VmHWM), in MiB; 0 when /proc cannot tell.
-double PeakRssMib() {
-  std::FILE* f = std::fopen("/proc/self/status", "r");
-  if (f == nullptr) return 0.0;
-  char line[256];
-  double kib = 0.0;
-  while (std::fgets(line, sizeof line, f) != nullptr) {
-    if (std::sscanf(line, "VmHWM: %lf kB", &kib) == 1) break;
-  }
-  std::fclose(f);
-  return kib / 1024.0;
-}
 
 placegraph::mapping::PlaceSegmenterOptions SegmenterOptions(bool keep_landmarks) {
   placegraph::mapping::PlaceSegmenterOptions options;
@@ -77,11 +66,6 @@ struct GrowingMap {
     return (ThreadCpuMicros() - start) / static_cast<double>(count);
   }
 };
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
-}
 
 }  // namespace
 
@@ -130,7 +114,7 @@ int main(int argc, char** argv) {
   }
   size_t live = 0;
   for (const auto& [id, place] : large_map.segmenter->places()) live += place.merged_into == 0;
-  const double small_median = Median(small_us), large_median = Median(large_us);
+  const double small_median = placegraph::bench::Median(small_us), large_median = placegraph::bench::Median(large_us);
   std::printf("  per keyframe at %8llu keyframes: %8.2f us (baseline; rounds %.2f .. %.2f)\n",
               static_cast<unsigned long long>(small), small_median,
               *std::min_element(small_us.begin(), small_us.end()), *std::max_element(small_us.begin(), small_us.end()));
@@ -140,7 +124,7 @@ int main(int argc, char** argv) {
               live, fill_s);
   const double ratio = large_median / small_median;
   std::printf("  ratio large / small = %.2f (target <= 1.5)\n", ratio);
-  const double peak_rss = PeakRssMib();
+  const double peak_rss = placegraph::bench::ReadResidentMemory().peak_mib;
   std::printf("  peak resident memory %.0f MiB (landmark ids of keyframes no grid holds %s)\n", peak_rss,
               keep_landmarks ? "kept" : "released");
   std::printf("{\"benchmark\":\"mapping\",\"small_keyframes\":%llu,\"large_keyframes\":%llu,\"rounds\":%d,"

@@ -1,13 +1,11 @@
 # placegraph-bench-restart: rebuild time and peak memory of a daemon restart at two map sizes.
-# It compiles the mapping benchmark's synthetic floor and runs itself again for each restart.
+# It sweeps the mapping benchmark's synthetic floor and runs itself again for each restart.
 add_executable(placegraph-bench-restart
   main.cc
-  process_memory.cc
   restart_probe.cc
   room_scan.cc
-  stored_map.cc
-  ${PROJECT_SOURCE_DIR}/bench/mapping/synthetic_floor.cc)
+  stored_map.cc)
 target_compile_features(placegraph-bench-restart PRIVATE cxx_std_20)
 target_include_directories(placegraph-bench-restart PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(placegraph-bench-restart PRIVATE
-  placegraph_ingest placegraph_storage placegraph_mapping placegraph_child_process placegraph_cli_lib)
+  placegraph_bench_synthetic_floor placegraph_bench_common placegraph_ingest placegraph_storage placegraph_mapping placegraph_child_process placegraph_cli_lib)

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench/common/median.h"
 #include "bench/restart/restart_probe.h"
 #include "bench/restart/stored_map.h"
 #include "client/cli/flags.h"
@@ -37,11 +38,6 @@ Result<PlaceLayer> ReadPlaceLayer(const std::string& path, const std::string& ma
   PlaceLayer layer;
   for (const core::PlaceInfo& p : *places) layer.emplace_back(p.place_id, p.merged_into_id, p.keyframes, p.category);
   return layer;
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
 }
 
 struct SizeFigures {
@@ -79,10 +75,10 @@ Result<SizeFigures> MeasureSize(const std::string& self, const std::string& dir,
     if (!after.ok()) return after.status();
     figures.layer_kept = figures.layer_kept && *after == *before;
   }
-  figures.restart.wall_s = Median(wall);
-  figures.restart.cpu_s = Median(cpu);
-  figures.restart.opened_rss_mib = Median(opened);
-  figures.restart.rss_mib = Median(settled);
+  figures.restart.wall_s = bench::Median(wall);
+  figures.restart.cpu_s = bench::Median(cpu);
+  figures.restart.opened_rss_mib = bench::Median(opened);
+  figures.restart.rss_mib = bench::Median(settled);
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);  // GBs at large sizes
   return figures;
 }

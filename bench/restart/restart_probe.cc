@@ -6,7 +6,7 @@
 #include <malloc.h>
 #include <memory>
 
-#include "bench/restart/process_memory.h"
+#include "bench/common/process_memory.h"
 #include "service/ingest/mapping_worker.h"
 #include "service/mapping/place_segmenter_factory.h"
 #include "storage/map_store_interface.h"

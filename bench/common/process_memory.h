@@ -1,7 +1,7 @@
 // This process's resident memory as /proc/self/status tells it: now (VmRSS) and at its peak
-// (VmHWM). placegraph-bench-restart reads both in the restarted process.
-#ifndef PLACEGRAPH_BENCH_RESTART_PROCESS_MEMORY_H_
-#define PLACEGRAPH_BENCH_RESTART_PROCESS_MEMORY_H_
+// (VmHWM). The benchmarks print it beside their timings.
+#ifndef PLACEGRAPH_BENCH_COMMON_PROCESS_MEMORY_H_
+#define PLACEGRAPH_BENCH_COMMON_PROCESS_MEMORY_H_
 
 namespace placegraph::bench {
 
@@ -15,4 +15,4 @@ ResidentMemory ReadResidentMemory();
 
 }  // namespace placegraph::bench
 
-#endif  // PLACEGRAPH_BENCH_RESTART_PROCESS_MEMORY_H_
+#endif  // PLACEGRAPH_BENCH_COMMON_PROCESS_MEMORY_H_

@@ -1,4 +1,4 @@
-#include "bench/restart/process_memory.h"
+#include "bench/common/process_memory.h"
 
 #include <cstdio>
 

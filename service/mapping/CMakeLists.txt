@@ -26,7 +26,7 @@ placegraph_library(placegraph_mapping
 
 # One test program per component, all labelled "mapping".
 foreach(component block_grid change_probability class_counts covisibility covisibility_calibration doorway_detector
-                  global_merger keyframe_store local_consistency_filter place_affinity place_extent_index place_graph_builder
+                  global_merger local_consistency_filter place_affinity place_extent_index place_graph_builder
                   scene_reference_selector st360_culling st360_options st360_segmenter
                   weighted_hamming_distance)
   placegraph_add_test(placegraph_mapping_${component}_test

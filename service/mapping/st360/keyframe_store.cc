@@ -29,26 +29,9 @@ uint32_t KeyframeStore::Add(uint32_t robot, const core::Keyframe& keyframe) {
   r.keyframe_id = keyframe.keyframe_id;
   r.position = keyframe.pose.translation.head<2>();
   r.tracking = keyframe.tracking;
-  if (spare_landmarks_.empty()) {
-    r.landmarks = NormalizedLandmarkIds(keyframe.landmark_ids);
-  } else {
-    std::vector<uint64_t> ids = std::move(spare_landmarks_.back());
-    spare_landmarks_.pop_back();
-    ids.assign(keyframe.landmark_ids.begin(), keyframe.landmark_ids.end());
-    r.landmarks = NormalizedLandmarkIds(std::move(ids));
-  }
+  r.landmarks = NormalizedLandmarkIds(keyframe.landmark_ids);
   seq_of_[robot][keyframe.keyframe_id] = seq;
   return seq;
-}
-
-void KeyframeStore::ReleaseLandmarks(uint32_t seq) {
-  constexpr size_t kMaxSpare = 4096;  // released faster than keyframes come: the rest are freed
-  std::vector<uint64_t>& ids = records_[seq].landmarks;
-  if (spare_landmarks_.size() < kMaxSpare) {
-    ids.clear();
-    spare_landmarks_.push_back(std::move(ids));
-  }
-  std::vector<uint64_t>().swap(ids);
 }
 
 std::optional<uint32_t> KeyframeStore::Find(uint32_t robot, uint64_t keyframe_id) const {

@@ -50,10 +50,6 @@ class KeyframeStore {
 
   // Stores a keyframe (landmark ids normalised) and returns its seq.
   uint32_t Add(uint32_t robot, const core::Keyframe& keyframe);
-  // Frees a keyframe's landmark ids. Their buffer is kept for the next keyframe added: freeing one
-  // buffer per keyframe into a heap of a million left the allocator twice as slow in one run of
-  // two (placegraph-bench-mapping), and reusing it calls the allocator for none.
-  void ReleaseLandmarks(uint32_t seq);
   std::optional<uint32_t> Find(uint32_t robot, uint64_t keyframe_id) const;
   std::optional<uint32_t> Find(const core::KeyframeRef& ref) const;
 
@@ -67,7 +63,6 @@ class KeyframeStore {
   std::vector<std::string> robot_names_;
   std::unordered_map<std::string, uint32_t> robot_index_;
   std::vector<std::unordered_map<uint64_t, uint32_t>> seq_of_;  // per robot: keyframe id -> seq
-  std::vector<std::vector<uint64_t>> spare_landmarks_;  // released buffers, reused by Add
 };
 
 }  // namespace placegraph::mapping::st360

@@ -197,6 +197,9 @@ class MapStoreInterface {
   // The map's place-to-place edges as stored, by id (a rebuild keeps their ids). Empty for no
   // such map.
   virtual Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id) = 0;
+  // Every stored place of the map, merged ones too, as written, by id: what a rebuild keeps or
+  // retires. Empty for no such map.
+  virtual Result<std::vector<StoredPlace>> ListStoredPlaces(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

@@ -1,6 +1,5 @@
 #include "service/ingest/mapping_worker.h"
 
-#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -24,21 +23,6 @@ Status TakeLoaded(Result<T> loaded, bool skip_missing, Take take) {
   }
   if (skip_missing && loaded.status().code() == ErrorCode::kNotFound) return Status::Ok();
   return loaded.status();
-}
-
-// A stored place as ListPlaces reports it, to be written back as it was.
-storage::StoredPlace AsStored(const core::PlaceInfo& p) {
-  storage::StoredPlace place;
-  place.id = p.place_id;
-  place.merged_into = p.merged_into_id;
-  place.category = p.category;
-  place.centroid = {p.centroid_x, p.centroid_y};
-  place.extent = Eigen::AlignedBox2d(Eigen::Vector2d(p.min_x, p.min_y), Eigen::Vector2d(p.max_x, p.max_y));
-  place.keyframe_count = p.keyframes;
-  for (const auto& [class_id, count] : p.objects) {
-    if (class_id < place.object_counts.size()) place.object_counts[class_id] = count;
-  }
-  return place;
 }
 
 core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint64_t id,
@@ -137,18 +121,12 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
     ++keyframes;
   });
   if (!counted.ok()) return counted;
-  std::vector<core::PlaceInfo> stored;  // every stored place, merged ones too
-  for (uint64_t after = 0;;) {
-    Result<std::vector<core::PlaceInfo>> page = store_->ListPlaces(map_id_, after, kRebuildPage);
-    if (!page.ok()) return page.status();
-    if (page->empty()) break;
-    after = page->back().place_id;
-    stored.insert(stored.end(), std::make_move_iterator(page->begin()), std::make_move_iterator(page->end()));
-  }
+  Result<std::vector<storage::StoredPlace>> stored = store_->ListStoredPlaces(map_id_);  // merged ones too
+  if (!stored.ok()) return stored.status();
   std::set<uint64_t> stored_ids, stored_live, live;
-  for (const core::PlaceInfo& p : stored) {
-    stored_ids.insert(p.place_id);
-    if (p.merged_into_id == 0) stored_live.insert(p.place_id);
+  for (const storage::StoredPlace& p : *stored) {
+    stored_ids.insert(p.id);
+    if (p.merged_into == 0) stored_live.insert(p.id);
   }
   for (const auto& [id, place] : segmenter_->places()) {
     if (place.merged_into == 0) live.insert(id);
@@ -170,10 +148,9 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
   const size_t logged_now = appended.size();
   update.log = std::move(appended);
   for (uint64_t id : live) update.places.push_back(Categorized(ids_.Public(segmenter_->places().at(id))));
-  for (const core::PlaceInfo& p : stored) {
-    auto it = retired.find(p.place_id);
-    if (p.merged_into_id == 0 && (it == retired.end() || it->second == 0)) continue;
-    storage::StoredPlace place = AsStored(p);
+  for (storage::StoredPlace& place : *stored) {
+    auto it = retired.find(place.id);
+    if (place.merged_into == 0 && (it == retired.end() || it->second == 0)) continue;
     if (it != retired.end()) place.merged_into = it->second;
     update.places.push_back(std::move(place));
   }

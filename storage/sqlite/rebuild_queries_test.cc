@@ -281,5 +281,46 @@ TEST_F(SqliteMapStoreTest, PlaceEdgesListAsStoredByIdForTheirMapOnly) {
   EXPECT_TRUE(store->ListPlaceEdges("nowhere")->empty());
 }
 
+TEST_F(SqliteMapStoreTest, StoredPlacesListAsWrittenMergedOnesTooForTheirMapOnly) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->CreateMap("annex").ok());
+  StoredPlace kitchen;
+  kitchen.id = 4;
+  kitchen.category = "kitchen";
+  kitchen.centroid = {1.5, -2.0};
+  kitchen.extent = Eigen::AlignedBox2d(Eigen::Vector2d(0.5, -3.0), Eigen::Vector2d(2.5, -1.0));
+  kitchen.keyframe_count = 12;
+  kitchen.object_counts[45] = 3;
+  kitchen.object_counts[60] = 1;
+  StoredPlace merged;
+  merged.id = 2;
+  merged.merged_into = 4;
+  merged.keyframe_count = 5;
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.places = {kitchen, merged};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  update.map_id = "annex";
+  update.places = {merged};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto places = store->ListStoredPlaces("lab");
+  ASSERT_TRUE(places.ok()) << places.status().ToString();
+  ASSERT_EQ(places->size(), 2u);
+  EXPECT_EQ((*places)[0].id, 2u);
+  EXPECT_EQ((*places)[0].merged_into, 4u);
+  EXPECT_EQ((*places)[0].keyframe_count, 5u);
+  const StoredPlace& read = (*places)[1];
+  EXPECT_EQ(read.id, 4u);
+  EXPECT_EQ(read.merged_into, 0u);
+  EXPECT_EQ(read.category, "kitchen");
+  EXPECT_EQ(read.centroid, kitchen.centroid);
+  EXPECT_EQ(read.extent.min(), kitchen.extent.min());
+  EXPECT_EQ(read.extent.max(), kitchen.extent.max());
+  EXPECT_EQ(read.keyframe_count, 12u);
+  EXPECT_EQ(read.object_counts, kitchen.object_counts);
+  EXPECT_TRUE(store->ListStoredPlaces("nowhere")->empty());
+}
+
 }  // namespace
 }  // namespace placegraph::storage::sqlite

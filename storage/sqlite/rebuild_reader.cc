@@ -1,5 +1,6 @@
 #include "storage/sqlite/rebuild_reader.h"
 
+#include <map>
 #include <string>
 #include <utility>
 
@@ -81,6 +82,10 @@ Status RebuildReader::Prepare() {
       {&list_keyframe_places_,
        "SELECT rowid, robot_id, keyframe_id, coalesce(place_id, 0) FROM keyframes WHERE +map_id = ?1 AND rowid > ?2 "
        "ORDER BY rowid LIMIT ?3"},
+      {&list_stored_places_,
+       "SELECT place_id, coalesce(merged_into, 0), category, centroid_x, centroid_y, min_x, min_y, max_x, max_y, "
+       "keyframe_count FROM places WHERE map_id = ?1 ORDER BY place_id"},
+      {&list_stored_semantics_, "SELECT place_id, class_id, count FROM place_semantics WHERE map_id = ?1"},
       {&list_stored_place_edges_,
        "SELECT edge_id, from_id, to_id, kind, length_m, traversals, blocked FROM edges WHERE map_id = ?1 "
        "AND from_kind = 'PLACE' AND to_kind = 'PLACE' ORDER BY edge_id"},
@@ -93,7 +98,8 @@ void RebuildReader::Close() {
   // Statements first: a connection closes only once its statements are finalized.
   for (Statement* s : {&load_scan_, &load_keyframe_, &load_keyframe_detections_, &load_loop_closure_,
                        &load_mapping_log_, &unlogged_at_keyframes_, &unlogged_orphan_scans_, &unlogged_loop_closures_,
-                       &list_keyframe_places_, &list_stored_place_edges_}) {
+                       &list_keyframe_places_, &list_stored_place_edges_, &list_stored_places_,
+                       &list_stored_semantics_}) {
     *s = Statement();
   }
   db_.reset();
@@ -293,6 +299,42 @@ Result<std::vector<core::PlaceEdge>> RebuildReader::ListPlaceEdges(const std::st
   });
   if (!status.ok()) return status;
   return edges;
+}
+
+Result<std::vector<StoredPlace>> RebuildReader::ListStoredPlaces(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  std::vector<StoredPlace> places;
+  std::map<uint64_t, size_t> index;  // place id -> position in places
+  {
+    ResetOnExit reset(list_stored_places_);
+    list_stored_places_.BindText(1, map_id);
+    Status status = ForEachRow(list_stored_places_, [&](Statement& row) {
+      StoredPlace& p = places.emplace_back();
+      p.id = row.ColumnUint64(0);
+      p.merged_into = row.ColumnUint64(1);
+      p.category = row.ColumnText(2);
+      p.centroid = {row.ColumnDouble(3), row.ColumnDouble(4)};
+      p.extent = Eigen::AlignedBox2d(Eigen::Vector2d(row.ColumnDouble(5), row.ColumnDouble(6)),
+                                     Eigen::Vector2d(row.ColumnDouble(7), row.ColumnDouble(8)));
+      p.keyframe_count = row.ColumnUint64(9);
+      index[p.id] = places.size() - 1;
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+  }
+  ResetOnExit reset(list_stored_semantics_);
+  list_stored_semantics_.BindText(1, map_id);
+  Status status = ForEachRow(list_stored_semantics_, [&](Statement& row) {
+    auto it = index.find(row.ColumnUint64(0));
+    const int64_t class_id = row.ColumnInt64(1);
+    if (it != index.end() && class_id >= 0 && class_id < core::kObjectClassCount) {
+      places[it->second].object_counts[static_cast<size_t>(class_id)] = static_cast<uint32_t>(row.ColumnInt64(2));
+    }
+    return Status::Ok();
+  });
+  if (!status.ok()) return status;
+  return places;
 }
 
 }  // namespace placegraph::storage::sqlite

@@ -33,6 +33,7 @@ class RebuildReader {
   Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after, uint32_t limit);
   Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row, uint32_t limit);
   Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id);
+  Result<std::vector<StoredPlace>> ListStoredPlaces(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
   void Close();
@@ -56,7 +57,7 @@ class RebuildReader {
   std::unique_ptr<Database> db_;  // null once closed
   Statement load_scan_, load_keyframe_, load_keyframe_detections_, load_loop_closure_, load_mapping_log_;
   Statement unlogged_at_keyframes_, unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_,
-      list_stored_place_edges_;
+      list_stored_place_edges_, list_stored_places_, list_stored_semantics_;
 };
 
 }  // namespace placegraph::storage::sqlite

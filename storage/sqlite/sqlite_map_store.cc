@@ -232,6 +232,10 @@ Result<UnloggedInputsPage> SqliteMapStore::ListUnloggedInputs(const std::string&
   return rebuild_reader_->ListUnloggedInputs(map_id, after, limit);
 }
 
+Result<std::vector<StoredPlace>> SqliteMapStore::ListStoredPlaces(const std::string& map_id) {
+  return rebuild_reader_->ListStoredPlaces(map_id);
+}
+
 Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
   return rebuild_reader_->ListPlaceEdges(map_id);
 }

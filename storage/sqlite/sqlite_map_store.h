@@ -73,6 +73,7 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<std::vector<KeyframePlace>> ListKeyframePlaces(const std::string& map_id, int64_t after_row,
                                                         uint32_t limit) override;
   Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id) override;
+  Result<std::vector<StoredPlace>> ListStoredPlaces(const std::string& map_id) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;
 

@@ -56,10 +56,10 @@ class PlaceCommand : public CommandInterface {
         << FormatFixed(p.centroid_y, 2) << ")\n  extent     (" << FormatFixed(p.min_x, 2) << ", "
         << FormatFixed(p.min_y, 2) << ") .. (" << FormatFixed(p.max_x, 2) << ", "
         << FormatFixed(p.max_y, 2) << ")\n  neighbours ";
-    for (size_t i = 0; i < p.neighbours.size(); ++i) out << (i ? ", " : "") << p.neighbours[i];
-    out << (p.neighbours.empty() ? "-" : "") << "\n  robots     ";
-    for (size_t i = 0; i < p.robots.size(); ++i) out << (i ? ", " : "") << p.robots[i];
-    out << (p.robots.empty() ? "-" : "") << "\n\n";
+    std::vector<std::string> neighbours;
+    for (uint64_t n : p.neighbours) neighbours.push_back(std::to_string(n));
+    out << ListWithRest(neighbours, static_cast<uint32_t>(NeighbourCount(p))) << "\n  robots     "
+        << ListWithRest(p.robots, static_cast<uint32_t>(RobotCount(p))) << "\n\n";
     if (p.objects.empty()) {
       out << "no objects seen\n";
       return;

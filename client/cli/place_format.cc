@@ -1,5 +1,7 @@
 #include "client/cli/place_format.h"
 
+#include <algorithm>
+
 #include "client/sim/coco_classes.h"
 
 namespace placegraph::cli {
@@ -43,7 +45,26 @@ void WritePlaceJson(const core::PlaceInfo& place, JsonWriter& json) {
   for (uint64_t n : place.neighbours) json.Uint(n);
   json.EndArray().Key("robots").BeginArray();
   for (const std::string& r : place.robots) json.String(r);
-  json.EndArray().EndObject();
+  json.EndArray()
+      .Field("neighbour_count", static_cast<uint64_t>(NeighbourCount(place)))
+      .Field("robot_count", static_cast<uint64_t>(RobotCount(place)))
+      .EndObject();
 }
+
+std::string ListWithRest(const std::vector<std::string>& listed, uint32_t total) {
+  if (listed.empty() && total == 0) return "-";
+  std::string out;
+  for (const std::string& item : listed) out += (out.empty() ? "" : ", ") + item;
+  if (total > listed.size()) {
+    out += (out.empty() ? "" : " and ") + std::to_string(total - listed.size()) + " more";
+  }
+  return out;
+}
+
+size_t NeighbourCount(const core::PlaceInfo& place) {
+  return std::max<size_t>(place.neighbour_count, place.neighbours.size());
+}
+
+size_t RobotCount(const core::PlaceInfo& place) { return std::max<size_t>(place.robot_count, place.robots.size()); }
 
 }  // namespace placegraph::cli

@@ -4,6 +4,7 @@
 #define PLACEGRAPH_CLIENT_CLI_PLACE_FORMAT_H_
 
 #include <string>
+#include <vector>
 
 #include "client/cli/json_writer.h"
 #include "service/core/queries.h"
@@ -14,8 +15,13 @@ namespace placegraph::cli {
 std::string ObjectClassName(uint16_t class_id);
 // The `count` most frequent objects, "chair x3, tv x1".
 std::string TopObjects(const core::PlaceInfo& place, size_t count);
+// "3, 7, 9", then " and N more" when the daemon counted `total` but listed fewer; "-" for none.
+std::string ListWithRest(const std::vector<std::string>& listed, uint32_t total);
+// How many neighbours / robots a place has: the daemon's count, else (older daemons) those listed.
+size_t NeighbourCount(const core::PlaceInfo& place);
+size_t RobotCount(const core::PlaceInfo& place);
 // One place as a JSON object (id, category, keyframes, centroid, extent, merged_into, objects,
-// neighbours, robots).
+// neighbours, robots: the listed ones, neighbour_count, robot_count: all).
 void WritePlaceJson(const core::PlaceInfo& place, JsonWriter& json);
 
 }  // namespace placegraph::cli

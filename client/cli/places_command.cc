@@ -58,7 +58,7 @@ class PlacesCommand : public CommandInterface {
       if (p.merged_into_id) id += " -> " + std::to_string(p.merged_into_id);
       table.AddRow({id, p.category.empty() ? "-" : p.category, std::to_string(p.keyframes),
                     "(" + FormatFixed(p.centroid_x, 1) + ", " + FormatFixed(p.centroid_y, 1) + ")",
-                    std::to_string(p.robots.size()), TopObjects(p, 3)});
+                    std::to_string(RobotCount(p)), TopObjects(p, 3)});
     }
     if (shown == 0) {
       out << "no places in map " << flags.GetString("map") << " yet\n";

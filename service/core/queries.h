@@ -74,8 +74,12 @@ struct PlaceInfo {
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
   uint64_t merged_into_id = 0;
   std::vector<std::pair<uint16_t, uint32_t>> objects;  // (class id, count)
-  std::vector<uint64_t> neighbours;
-  std::vector<std::string> robots;
+  std::vector<uint64_t> neighbours;  // a reply lists the first transport::idl::kMaxPlaceNeighbours
+  std::vector<std::string> robots;   // a reply lists the first transport::idl::kMaxPlaceRobots
+  // All of them, listed or not: a corridor can have more neighbours than one reply lists. Set by
+  // the daemon's reply; 0 in what the store returns.
+  uint32_t neighbour_count = 0;
+  uint32_t robot_count = 0;
 };
 
 struct MapQueryReply {

@@ -9,3 +9,7 @@ placegraph_library(placegraph_daemon
 
 add_executable(placegraphd main.cc)
 target_link_libraries(placegraphd PRIVATE placegraph_daemon)
+
+# A real SQLite store on a temporary file; no DDS.
+placegraph_add_test(map_query_handler_test SOURCES map_query_handler_test.cc
+  LIBS placegraph_daemon placegraph_testing LABELS unit)

@@ -3,10 +3,21 @@
 #include <algorithm>
 #include <chrono>
 
+#include "service/transport/wire_bounds.h"
+
 namespace placegraph::daemon {
 namespace {
 
-constexpr uint32_t kMaxPlacesPerReply = 4096;  // sequence<PlaceInfo, 4096> in the IDL
+// A corridor can border more places than a reply lists: the reply keeps the first ones and says
+// how many there are, rather than failing the whole page at the transport.
+void FitToReply(core::PlaceInfo& place) {
+  place.neighbour_count = static_cast<uint32_t>(place.neighbours.size());
+  place.robot_count = static_cast<uint32_t>(place.robots.size());
+  if (place.neighbours.size() > transport::idl::kMaxPlaceNeighbours) {
+    place.neighbours.resize(transport::idl::kMaxPlaceNeighbours);
+  }
+  if (place.robots.size() > transport::idl::kMaxPlaceRobots) place.robots.resize(transport::idl::kMaxPlaceRobots);
+}
 
 core::MapQueryReply Failed(Status status) {
   core::MapQueryReply reply;
@@ -92,10 +103,11 @@ core::MapQueryReply MapQueryHandler::ListKeyframes(const core::MapQueryRequest& 
 
 core::MapQueryReply MapQueryHandler::ListPlaces(const core::MapQueryRequest& request) {
   // A page: the places with ids above entity_id (by id), as many as one reply carries.
-  auto places = store_->ListPlaces(request.map_id, request.entity_id, kMaxPlacesPerReply);
+  auto places = store_->ListPlaces(request.map_id, request.entity_id, transport::idl::kMaxPlaces);
   if (!places.ok()) return Failed(places.status());
   core::MapQueryReply reply;
   reply.places = std::move(places).value();
+  for (core::PlaceInfo& p : reply.places) FitToReply(p);
   return reply;
 }
 
@@ -106,6 +118,7 @@ core::MapQueryReply MapQueryHandler::GetPlace(const core::MapQueryRequest& reque
   for (core::PlaceInfo& p : *places) {
     if (p.place_id != request.entity_id) continue;
     core::MapQueryReply reply;
+    FitToReply(p);
     reply.places.push_back(std::move(p));
     return reply;
   }

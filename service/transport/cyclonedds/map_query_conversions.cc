@@ -115,6 +115,8 @@ void CopyPlaceInfoNumbers(const In& in, Out& out) {
   out.max_x = in.max_x;
   out.max_y = in.max_y;
   out.merged_into_id = in.merged_into_id;
+  out.neighbour_count = in.neighbour_count;
+  out.robot_count = in.robot_count;
 }
 
 Status PlaceInfoToWire(const core::PlaceInfo& in, placegraph_msg_PlaceInfo& out,

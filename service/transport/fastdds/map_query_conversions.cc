@@ -117,6 +117,8 @@ Status PlaceInfoToWire(const core::PlaceInfo& in, msg::PlaceInfo& out) {
     out.objects().push_back(object);
   }
   out.neighbours(in.neighbours);
+  out.neighbour_count(in.neighbour_count);
+  out.robot_count(in.robot_count);
   return ConvertSequence("PlaceInfo.robots", in.robots, out.robots(),
                          [](const std::string& robot, msg::RobotId& wire) {
                            return CopyString("robot id", robot, wire);
@@ -141,6 +143,8 @@ Status PlaceInfoFromWire(const msg::PlaceInfo& in, core::PlaceInfo& out) {
   out.neighbours = in.neighbours();
   out.robots.clear();
   for (const msg::RobotId& robot : in.robots()) out.robots.push_back(FromFixed(robot));
+  out.neighbour_count = in.neighbour_count();
+  out.robot_count = in.robot_count();
   return Status::Ok();
 }
 

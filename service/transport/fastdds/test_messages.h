@@ -77,6 +77,8 @@ inline core::MapQueryReply MakeMapQueryReply(size_t places) {
     for (int r = 0; r < 32; ++r) {
       place.robots.push_back("robot-with-a-rather-long-name-" + std::to_string(r));
     }
+    place.neighbour_count = 70 + static_cast<uint32_t>(p);  // more than listed, as a hub's
+    place.robot_count = 40;
     reply.places.push_back(place);
   }
   return reply;
@@ -116,6 +118,8 @@ inline void ExpectSameMapQueryReply(const core::MapQueryReply& a, const core::Ma
     EXPECT_EQ(a.places[i].objects, b.places[i].objects);
     EXPECT_EQ(a.places[i].neighbours, b.places[i].neighbours);
     EXPECT_EQ(a.places[i].robots, b.places[i].robots);
+    EXPECT_EQ(a.places[i].neighbour_count, b.places[i].neighbour_count);
+    EXPECT_EQ(a.places[i].robot_count, b.places[i].robot_count);
   }
 }
 

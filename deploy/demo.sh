@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job, end to end: installs and builds what it needs, starts placegraphd on a fresh
 # SQLite file, drives 3 simulated robots through a generated building over DDS, prints the map
-# summary with the CLI, and stops everything cleanly. Confined to loopback (deploy/dds/).
+# summary and its places with the CLI, draws the map over the building (build/demo/map.png), and
+# stops everything cleanly. Confined to loopback (deploy/dds/).
 #   deploy/demo.sh [--robots N] [--seed S]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,11 +42,15 @@ demo_body() {
   echo "== map summary"
   "$bin"/client/cli/placegraph maps --domain "$domain" || rc=$?
   "$bin"/client/cli/placegraph status --domain "$domain" || rc=$?
+  echo "== places"
+  "$bin"/client/cli/placegraph places --map "$map" --domain "$domain" || rc=$?
+  "$bin"/client/cli/placegraph render --map "$map" --png "$work/map.png" --floorplan "$work/building.yaml" \
+      --domain "$domain" || rc=$?
   echo "== stopping placegraphd"
   kill -TERM "$daemon_pid"
   wait "$daemon_pid" || rc=$?
   trap - EXIT
-  echo "== done (exit $rc); the map is in $work/map.db, the building in $work/building.yaml"
+  echo "== done (exit $rc); the map is in $work/map.db (drawn in $work/map.png), the building in $work/building.yaml"
   return $rc
 }
 export -f demo_body

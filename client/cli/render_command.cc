@@ -1,7 +1,7 @@
-// `placegraph render --map M --png OUT [--floorplan PLAN.png] [--resolution M] [--scale N]`: the
-// live map drawn into a PNG, over its floor plan when one is given, else on a plain canvas
-// spanning the keyframes. The rooms of PLAN_gt_segmentation.png beside the plan are used when
-// present (free cells of no room drawn grey).
+// `placegraph render --map M --png OUT [--floorplan PLAN.png|MAP.yaml] [--resolution M] [--scale N]`:
+// the live map drawn into a PNG, over its floor plan when one is given, else on a plain canvas
+// spanning the keyframes. The rooms of PLAN_gt_segmentation.png beside an image plan are used when
+// present (free cells of no room drawn grey); a map_server YAML gives its own resolution and origin.
 //
 // --json prints {"map_id": "lab", "png": "out.png", "floorplan": "plan.png" (or ""),
 // "places": 12, "keyframes": 900}.
@@ -34,10 +34,19 @@ std::optional<double> Resolution(const Flags& flags) {
   return value;
 }
 
-bool HasPngExtension(const fs::path& path) {
+std::string LowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".png";
+  return ext;
+}
+
+bool HasPngExtension(const fs::path& path) { return LowerExtension(path) == ".png"; }
+
+// A map_server map (what placegraph-sim --world-out and most robots' mappers write) carries its
+// own resolution and origin; an image is a benchmark plan at --resolution with its origin at 0.
+bool IsMapYaml(const fs::path& path) {
+  const std::string ext = LowerExtension(path);
+  return ext == ".yaml" || ext == ".yml";
 }
 
 // The plan's world with its ground-truth rooms when they lie beside it; no landmarks (not drawn).
@@ -46,8 +55,9 @@ Result<sim::World> LoadPlan(const fs::path& plan, double resolution) {
   no_landmarks.per_metre_of_wall = 0.0;
   std::optional<fs::path> rooms;
   std::error_code ec;
-  if (const fs::path gt = sim::GroundTruthPathFor(plan); fs::is_regular_file(gt, ec)) rooms = gt;
-  Result<sim::World> world = sim::LoadFloorPlanWorld(plan, no_landmarks, rooms, resolution);
+  if (const fs::path gt = sim::GroundTruthPathFor(plan); !IsMapYaml(plan) && fs::is_regular_file(gt, ec)) rooms = gt;
+  Result<sim::World> world = IsMapYaml(plan) ? sim::LoadYamlWorld(plan, no_landmarks)
+                                             : sim::LoadFloorPlanWorld(plan, no_landmarks, rooms, resolution);
   if (!world.ok()) return Status(world.status().code(), "floor plan '" + plan.string() + "': " + world.status().message());
   return world;
 }
@@ -72,7 +82,8 @@ class RenderCommand : public CommandInterface {
     flags->DefineString("map", "", "M", "map id (required)");
     flags->DefineString("png", "", "OUT", "PNG file to write (required)");
     flags->DefineString("floorplan", "", "PLAN.png",
-                        "floor plan to draw over (rooms from PLAN_gt_segmentation.png beside it, if any)");
+                        "floor plan to draw over: an image (rooms from PLAN_gt_segmentation.png beside it, "
+                        "if any) or a map_server MAP.yaml (its resolution and origin)");
     flags->DefineString("resolution", "0.05", "M", "metres per floor-plan pixel (without a plan: per canvas cell)");
     flags->DefineInt("scale", 2, 1, 8, "N", "image pixels per plan pixel or canvas cell");
   }

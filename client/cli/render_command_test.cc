@@ -87,6 +87,24 @@ TEST_F(RenderCommandTest, OverAPlanTheImageIsThePlanScaled) {
   EXPECT_EQ(image.rows, 80 * 3);
 }
 
+TEST_F(RenderCommandTest, AMapYamlPlacesTheKeyframesByItsResolutionAndOrigin) {
+  // 0.1 m pixels, the lower-left pixel at (-2, -1): the keyframes at x 1.2 .. 6.2, y 2 fall
+  // 3 m up from the bottom row and 32 .. 82 pixels from the left.
+  cv::Mat plan(60, 100, CV_8UC1, cv::Scalar(254));
+  ASSERT_TRUE(cv::imwrite(Png("floor.pgm"), plan));
+  std::ofstream(Png("floor.yaml")) << "image: floor.pgm\nresolution: 0.1\norigin: [-2.0, -1.0, 0.0]\n"
+                                      "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  ASSERT_TRUE(WriteFiles({"--map", "lab", "--png", Png("map.png"), "--floorplan", Png("floor.yaml"), "--scale", "2",
+                          "--resolution", "0.05"}).ok());
+  const cv::Mat image = cv::imread(Png("map.png"), cv::IMREAD_COLOR);
+  ASSERT_EQ(image.cols, 100 * 2) << "the YAML's image, not --resolution, sets the size";
+  ASSERT_EQ(image.rows, 60 * 2);
+  // The first keyframe at (1.4, 2.0): pixel column 34, row 60 - 1 - 30 from the top.
+  const cv::Vec3b dot = image.at<cv::Vec3b>((60 - 1 - 30) * 2 + 1, 34 * 2 + 1);
+  const cv::Vec3b empty = image.at<cv::Vec3b>(5, 5);
+  EXPECT_NE(dot, empty) << "a keyframe is drawn where the YAML's origin puts it";
+}
+
 TEST_F(RenderCommandTest, APlanThatIsNoImageFailsAndWritesNothing) {
   std::ofstream(Png("plan.png")) << "not a png";
   const Status s = WriteFiles({"--map", "lab", "--png", Png("map.png"), "--floorplan", Png("plan.png")});

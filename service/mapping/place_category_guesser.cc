@@ -87,10 +87,13 @@ std::string PlaceCategoryGuesser::Guess(const core::Place& place) const {
   if (!place.extent.isEmpty()) {
     const Eigen::Vector2d size = place.extent.sizes();
     const double length = size.maxCoeff(), width = std::max(size.minCoeff(), 0.1);
-    // A corridor network (L, T, ring) is not narrow in its bounding box, but no room is that long.
+    // A corridor network (L, T, ring) is not narrow in its bounding box, but no room is that long:
+    // what it saw through its doors sums up to any room's evidence. Only a hall can be that big.
+    const bool strong_hall = best < names.size() && names[best] == "hall" &&
+                             best_score >= options_.corridor_override_evidence;
+    if (length >= options_.network_min_length_m && !strong_hall) return "corridor";
     const bool corridor_shaped =
-        (length >= options_.corridor_min_length_m && length / width >= options_.corridor_min_elongation) ||
-        length >= options_.network_min_length_m;
+        length >= options_.corridor_min_length_m && length / width >= options_.corridor_min_elongation;
     if (corridor_shaped && best_score < options_.corridor_override_evidence) return "corridor";
   }
   return best_score >= options_.min_evidence ? std::string(names[best]) : std::string();

@@ -16,8 +16,11 @@ namespace placegraph::mapping {
 struct PlaceCategoryOptions {
   double corridor_min_length_m = 8.0;    // a corridor's keyframes span at least this length
   double corridor_min_elongation = 4.0;  // and this many times their width
-  double network_min_length_m = 15.0;    // keyframes spanning this are a corridor network, any shape
-  // A corridor's shape yields to object evidence this strong (a long kitchen is a kitchen).
+  // Keyframes spanning this are a corridor network, any shape, whatever it saw through its doors;
+  // only hall evidence of corridor_override_evidence makes it a hall.
+  double network_min_length_m = 15.0;
+  // A corridor's shape (shorter than a network) yields to object evidence this strong (a long
+  // kitchen is a kitchen).
   double corridor_override_evidence = 6.0;
   double min_evidence = 1.0;  // below this (summed weights) the guess is "" (unknown)
   int count_cap = 3;          // a class counts at most this many times: ten chairs are not ten cues

@@ -38,6 +38,15 @@ TEST(PlaceCategoryGuesser, ALongNarrowPlaceIsACorridorUnlessItsObjectsSayOtherwi
   EXPECT_EQ(g.Guess(PlaceWith({{"cup", 2}, {"bowl", 1}}, 20.0, 12.0)), "corridor") << "a network spans 20 m";
 }
 
+TEST(PlaceCategoryGuesser, ANetworkIsACorridorWhateverItSawThroughItsDoorsUnlessItIsAHall) {
+  PlaceCategoryGuesser g;
+  // 50 m x 29 m, as a generated building's corridors: a kitchen's evidence seen through doors.
+  EXPECT_EQ(g.Guess(PlaceWith({{"refrigerator", 2}, {"microwave", 1}, {"cup", 3}}, 50.0, 29.0)), "corridor");
+  EXPECT_EQ(g.Guess(PlaceWith({{"refrigerator", 2}, {"microwave", 1}, {"cup", 3}}, 10.0, 8.0)), "kitchen")
+      << "a room-sized place keeps its objects' verdict";
+  EXPECT_EQ(g.Guess(PlaceWith({{"couch", 3}, {"bench", 2}}, 24.0, 18.0)), "hall") << "a big lobby";
+}
+
 TEST(PlaceCategoryGuesser, TooLittleEvidenceIsNoGuess) {
   PlaceCategoryGuesser g;
   EXPECT_EQ(g.Guess(core::Place{}), "");

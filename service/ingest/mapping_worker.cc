@@ -1,5 +1,6 @@
 #include "service/ingest/mapping_worker.h"
 
+#include <cassert>
 #include <map>
 #include <optional>
 #include <set>
@@ -11,8 +12,6 @@ namespace placegraph::ingest {
 namespace {
 
 constexpr size_t kMaxSamplesPerStep = 256;  // bounds the latency of one commit + events
-constexpr uint32_t kRebuildPage = 1024;      // rows a rebuild reads from the store at a time
-constexpr size_t kMaxDifferingKept = 65536;  // keyframe rows to rewrite a rebuild remembers from its first read
 
 // Hands a loaded input to `take`; one the store lacks is skipped when `skip_missing`, else an error.
 template <typename T, typename Take>
@@ -39,13 +38,21 @@ core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint
 
 }  // namespace
 
+Status RebuildOptions::Validate() const {
+  if (page_rows < 1) return InvalidArgument("RebuildOptions.page_rows must be >= 1");
+  return Status::Ok();
+}
+
 MappingWorker::MappingWorker(std::string map_id,
                              std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
-                             storage::MapStoreInterface* store, EventSink on_event)
+                             storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild)
     : map_id_(std::move(map_id)),
       segmenter_(std::move(segmenter)),
       store_(store),
-      on_event_(std::move(on_event)) {}
+      on_event_(std::move(on_event)),
+      rebuild_(rebuild) {
+  assert(rebuild_.Validate().ok());
+}
 
 MappingWorker::~MappingWorker() { Stop(); }
 
@@ -57,7 +64,7 @@ Status MappingWorker::Rebuild() {
   size_t replayed = 0;
   bool ends_in_flush = true;  // an empty log awaits no flush
   for (uint64_t after = 0;;) {
-    Result<storage::MappingLogPage> page = store_->LoadMappingLog(map_id_, after, kRebuildPage);
+    Result<storage::MappingLogPage> page = store_->LoadMappingLog(map_id_, after, rebuild_.page_rows);
     if (!page.ok()) return page.status();
     if (page->entries.empty()) break;
     for (const Entry& e : page->entries) {
@@ -72,7 +79,7 @@ Status MappingWorker::Rebuild() {
   // then scans of keyframes never stored; then loop closures), logged now.
   std::vector<Entry> appended;
   for (storage::UnloggedCursor at;;) {
-    Result<storage::UnloggedInputsPage> page = store_->ListUnloggedInputs(map_id_, at, kRebuildPage);
+    Result<storage::UnloggedInputsPage> page = store_->ListUnloggedInputs(map_id_, at, rebuild_.page_rows);
     if (!page.ok()) return page.status();
     if (page->entries.empty()) break;
     for (const Entry& e : page->entries) {
@@ -92,7 +99,7 @@ Status MappingWorker::Rebuild() {
 
 Status MappingWorker::ForEachStoredKeyframePlace(const std::function<void(const storage::KeyframePlace&)>& visit) {
   for (int64_t after = 0;;) {
-    Result<std::vector<storage::KeyframePlace>> page = store_->ListKeyframePlaces(map_id_, after, kRebuildPage);
+    Result<std::vector<storage::KeyframePlace>> page = store_->ListKeyframePlaces(map_id_, after, rebuild_.page_rows);
     if (!page.ok()) return page.status();
     if (page->empty()) return Status::Ok();
     for (const storage::KeyframePlace& k : *page) visit(k);
@@ -113,7 +120,7 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
     ids_.CountShared(k.place_id, place);
     if (place != k.place_id && !reread) {
       differing.emplace_back(k.keyframe, k.place_id);
-      if (differing.size() > kMaxDifferingKept) {
+      if (differing.size() > rebuild_.max_rewrites_kept) {
         reread = true;  // many rows to rewrite (a map stored before the log): read the file again
         std::vector<std::pair<core::KeyframeRef, uint64_t>>().swap(differing);
       }

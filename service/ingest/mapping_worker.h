@@ -27,14 +27,25 @@ namespace placegraph::ingest {
 
 using MappingSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure, core::Scan>;
 
+// How a restart reads the file back (Rebuild): bounded pages, bounded memory.
+struct RebuildOptions {
+  uint32_t page_rows = 1024;  // rows of the log, of what it lacks, of keyframe places read at a time
+  // Keyframe rows whose stored place is wrong that the rebuild remembers from its first read;
+  // past this (a map stored before its mapping log) it reads the keyframe places again instead.
+  size_t max_rewrites_kept = 65536;
+
+  // Names the broken rule: page_rows >= 1.
+  Status Validate() const;
+};
+
 class MappingWorker {
  public:
   using EventSink = std::function<void(core::MapEvent)>;
 
   // `store` outlives the worker; `on_event` runs on the worker thread after each commit (the
-  // daemon numbers the events).
+  // daemon numbers the events). `rebuild` must validate (asserted).
   MappingWorker(std::string map_id, std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
-                storage::MapStoreInterface* store, EventSink on_event);
+                storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {});
   ~MappingWorker();  // Stop()s
 
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
@@ -86,6 +97,7 @@ class MappingWorker {
   bool unflushed_ = false;  // the segmenter took inputs since its last Flush (worker thread only)
   storage::MapStoreInterface* const store_;
   const EventSink on_event_;
+  const RebuildOptions rebuild_;
 
   std::mutex mutex_;
   std::condition_variable wakeup_;

@@ -351,6 +351,41 @@ TEST_F(MappingWorkerTest, ARebuildPutsBackEveryKeyframePlaceTheFileHasWrongAndRe
   }
 }
 
+TEST_F(MappingWorkerTest, ARebuildWithMoreRowsToRewriteThanItKeepsReadsThemAgainAndPutsEveryOneBack) {
+  WalkThroughRoom({"bed"});
+  worker_->Stop();
+  auto keyframes = store_->TailKeyframes("floor", "r1", 100);
+  ASSERT_TRUE(keyframes.ok());
+  ASSERT_EQ(keyframes->size(), 9u);
+  // Five rows lose their place, as in a file stored before its mapping log.
+  storage::PlaceGraphUpdate stale;
+  stale.map_id = "floor";
+  for (uint64_t id = 2; id <= 6; ++id) stale.keyframe_places.push_back({{"r1", id}, 0});
+  ASSERT_TRUE(store_->EnqueuePlaceGraphUpdate(stale).ok());
+  ASSERT_TRUE(store_->Flush().ok());
+
+  // It keeps one row to rewrite and reads two at a time: past the first, it reads the file again.
+  RebuildOptions small;
+  small.page_rows = 2;
+  small.max_rewrites_kept = 1;
+  MappingWorker restarted("floor", mapping::CreatePlaceSegmenter({}), store_.get(), [](core::MapEvent) {}, small);
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  auto rebuilt = store_->TailKeyframes("floor", "r1", 100);
+  ASSERT_TRUE(rebuilt.ok());
+  ASSERT_EQ(rebuilt->size(), keyframes->size());
+  for (size_t i = 0; i < keyframes->size(); ++i) {
+    EXPECT_NE((*rebuilt)[i].place_id, 0u) << "keyframe " << i + 1;
+    EXPECT_EQ((*rebuilt)[i].place_id, (*keyframes)[i].place_id) << "keyframe " << i + 1;
+  }
+}
+
+TEST(RebuildOptions, ValidateNamesTheBrokenRule) {
+  EXPECT_TRUE(RebuildOptions{}.Validate().ok());
+  RebuildOptions none;
+  none.page_rows = 0;
+  EXPECT_EQ(none.Validate().message(), "RebuildOptions.page_rows must be >= 1");
+}
+
 TEST_F(MappingWorkerTest, ARebuildSkipsALoggedScanTheStoreLacks) {
   worker_->Stop();
   using Entry = storage::MappingLogEntry;

@@ -178,5 +178,7 @@ int Run(const std::vector<std::string>& args) {
 }  // namespace placegraph::sim
 
 int main(int argc, char** argv) {
+  // Line by line even into a file or pipe: what a run printed survives its being killed.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   return placegraph::sim::Run(std::vector<std::string>(argv + 1, argv + argc));
 }

@@ -18,8 +18,9 @@ TEST(SimFleet, ThreeSimulatedRobotsHaveEveryKeyframeAcknowledgedAndStored) {
 
   RunResult sim = placegraph::testing::Run(
       {BinaryPath("client/sim/placegraph-sim"), "--robots", "3", "--seed", "3", "--map",
-       "sim-floor", "--domain", std::to_string(daemon.domain()), "--world-out", dir + "/building"},
-      dir + "/sim", std::chrono::seconds(120));
+       "sim-floor", "--domain", std::to_string(daemon.domain()), "--world-out", dir + "/building",
+       "--ack-timeout-s", "60"},
+      dir + "/sim", std::chrono::seconds(120));  // the sim gives up first and says on what
   ASSERT_EQ(sim.exit_code, 0) << sim.out << sim.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(sim.out, m, std::regex("3 robots, ([0-9]+) keyframes"))) << sim.out;

@@ -79,18 +79,32 @@ std::optional<int> ChildProcess::Wait(std::chrono::milliseconds timeout) {
 std::string ChildProcess::Stdout() const { return ReadFile(log_prefix_ + ".out"); }
 std::string ChildProcess::Stderr() const { return ReadFile(log_prefix_ + ".err"); }
 
+// Every thread's stack of a process that hangs, when gdb is installed ("" otherwise): a rare
+// hang is diagnosed from the one failed run instead of waited for again.
+std::string StacksOf(pid_t pid, const std::string& log_prefix) {
+  std::error_code ec;
+  if (!std::filesystem::exists("/usr/bin/gdb", ec)) return "";
+  ChildProcess gdb({"/usr/bin/gdb", "-batch", "-p", std::to_string(pid), "-ex", "thread apply all bt"},
+                   log_prefix + "-stacks");
+  if (!gdb.Wait(std::chrono::seconds(60))) gdb.Signal(SIGKILL), gdb.Wait(std::chrono::seconds(5));
+  return gdb.Stdout();
+}
+
 RunResult Run(std::vector<std::string> argv, const std::string& log_prefix,
               std::chrono::milliseconds timeout) {
   ChildProcess p(std::move(argv), log_prefix);
   RunResult r;
   auto code = p.Wait(timeout);
+  std::string stacks;
   if (!code) {
+    stacks = StacksOf(p.pid(), log_prefix);
     p.Signal(SIGKILL);
     p.Wait(std::chrono::seconds(5));
   }
   r.exit_code = code.value_or(-1);
   r.out = p.Stdout();
   r.err = p.Stderr();
+  if (!code) r.err += "\n[killed after " + std::to_string(timeout.count()) + " ms; its threads:]\n" + stacks;
   return r;
 }
 

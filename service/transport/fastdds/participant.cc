@@ -1,6 +1,7 @@
 #include "service/transport/fastdds/participant.h"
 
 #include <cstdio>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
@@ -59,6 +60,18 @@ Participant::Participant(dds::DomainParticipant* participant) : participant_(par
 }
 
 Participant::~Participant() {
+  // Fast DDS 2.9.1 releases a deleted writer's samples without the lock its periodic heartbeat
+  // takes, and a heartbeat then reading a released sample loops forever (fixed upstream in
+  // eProsima/Fast-DDS#4076, not in Debian 12's 2.9.1): seen as a placegraph-sim that printed its
+  // summary and never exited. Emptying each history first, under that lock, leaves deletion
+  // nothing to release. The history dies with the writer anyway.
+  std::vector<dds::DataWriter*> writers;
+  if (publisher_ != nullptr && publisher_->get_datawriters(writers)) {
+    for (dds::DataWriter* writer : writers) {
+      size_t removed = 0;
+      writer->clear_history(&removed);
+    }
+  }
   // Deleting a reader waits for a listener call in progress on the receive threads.
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);

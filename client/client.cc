@@ -59,6 +59,7 @@ Client::~Client() {
 
 Status Client::PublishKeyframe(const core::Keyframe& keyframe) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  ReleaseAcknowledgedHistoryLocked();
   Status s = transport_->Publish(keyframe);
   if (!s.ok()) return s;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -97,6 +98,9 @@ size_t Client::UnsettledRobotsLocked() const {
 Status Client::WaitForAcks(std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (acked_.wait_for(lock, timeout, [this] { return UnsettledRobotsLocked() == 0; })) {
+    lock.unlock();
+    std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+    ReleaseAcknowledgedHistoryLocked();
     return Status::Ok();
   }
   std::string detail;
@@ -133,7 +137,6 @@ Status Client::OnMapEvent(std::function<void(const core::MapEvent&)> callback) {
 
 void Client::HandleAck(const core::Ack& ack) {
   std::function<void(const core::Ack&)> callback;
-  bool release = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const RobotKey key{ack.map_id, ack.robot_id};
@@ -142,20 +145,20 @@ void Client::HandleAck(const core::Ack& ack) {
     auto& acked = last_acked_[key];
     acked = std::max(acked, ack.last_keyframe_id);
     callback = ack_callback_;
-    release = unreleased_ >= kReleaseEvery && UnsettledRobotsLocked() == 0;
   }
   acked_.notify_all();
-  if (release) ReleaseAcknowledgedHistory();
   if (callback) callback(ack);
 }
 
-void Client::ReleaseAcknowledgedHistory() {
-  // Holding the publish lock: no keyframe can be written between the check and the release.
-  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+void Client::ReleaseAcknowledgedHistoryLocked() {
+  // On the robot's own thread, never in the ack callback: Fast DDS and Cyclone both advise
+  // against blocking or calling back into the middleware from a listener, and a callback waiting
+  // for a write in progress held up every later ack of the participant. The publish lock is held:
+  // no keyframe can be written between the check and the release.
   if (closing_) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (UnsettledRobotsLocked() != 0) return;
+    if (unreleased_ < kReleaseEvery || UnsettledRobotsLocked() != 0) return;
     unreleased_ = 0;
   }
   transport_->ReleaseHistory(transport::Topic::kKeyframes);

@@ -81,7 +81,9 @@ class Client {
   void HandleAck(const core::Ack& ack);
   void HandleReject(const core::Reject& reject);
   size_t UnsettledRobotsLocked() const;  // robots whose last published keyframe is not settled
-  void ReleaseAcknowledgedHistory();
+  // Drops the keyframe history once everything is acked and at least kReleaseEvery are held;
+  // called with publish_mutex_ held, before a keyframe is written and when WaitForAcks settles.
+  void ReleaseAcknowledgedHistoryLocked();
 
   // Keyframe history is released once everything is acked and at least this many are held.
   static constexpr size_t kReleaseEvery = 256;

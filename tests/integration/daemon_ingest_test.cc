@@ -1,6 +1,7 @@
 // placegraphd end to end: real daemon process, real DDS robots, the real CLI, a real SQLite file.
 #include <sqlite3.h>
 
+#include <atomic>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "client/client.h"
+#include "service/transport/transport_interface.h"
 #include "tests/integration/keyframe_factory.h"
 #include "tests/testing/child_process.h"
 #include "tests/testing/daemon_process.h"
@@ -127,6 +129,35 @@ TEST_F(DaemonIngestTest, ThreeRobotsHaveEveryKeyframeStoredExactlyOnce) {
   DatabaseCheck check = CheckDatabase(daemon_->db_path());
   EXPECT_EQ(check.integrity, "ok");
   EXPECT_EQ(check.keyframes, kRobots * kKeyframes);
+}
+
+// A restarted service is a late-joining reader of the robots' TRANSIENT_LOCAL history: once
+// acknowledged, keyframes leave that history, so a restart is not sent the robot's whole past.
+TEST_F(DaemonIngestTest, AcknowledgedKeyframesAreNotSentAgainToALateJoiningReader) {
+  std::unique_ptr<Client> robot = MakeRobotClient(daemon_->domain(), "robot-1");
+  ASSERT_NE(robot, nullptr);
+  constexpr uint64_t kKeyframes = 300;  // more than the client's release batch (256)
+  for (uint64_t k = 1; k <= kKeyframes; ++k) {
+    ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", "robot-1", k, 20)).ok());
+  }
+  ASSERT_TRUE(robot->WaitForAcks(30s).ok());
+  EXPECT_EQ(robot->LastAcked("floor-1", "robot-1"), kKeyframes);
+
+  transport::TransportOptions options;
+  options.domain_id = daemon_->domain();
+  options.require_loopback = true;
+  options.participant_name = "late-reader";
+  auto late = transport::CreateTransport(transport::Vendor::kFastDds, options);
+  ASSERT_TRUE(late.ok()) << late.status().ToString();
+  std::atomic<int> replayed{0};
+  ASSERT_TRUE((*late)->Subscribe(transport::Topic::kKeyframes, [&](transport::TopicMessage) { ++replayed; }).ok());
+  // A keyframe published now, unacknowledged yet, is what a late reader must still receive.
+  ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", "robot-1", kKeyframes + 1, 20)).ok());
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (replayed.load() < 1 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(1500ms);  // what history still held would have arrived by now
+  EXPECT_EQ(replayed.load(), 1) << "the late reader got the new keyframe and none of the 300 acknowledged";
+  EXPECT_TRUE(robot->WaitForAcks(30s).ok());
 }
 
 TEST_F(DaemonIngestTest, EveryBadSampleGetsARejectWithItsReasonAndStoresNothing) {

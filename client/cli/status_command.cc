@@ -2,14 +2,16 @@
 //
 // --json prints one object (numbers as JSON numbers, ids as strings):
 //   {"uptime_s": 312.5, "keyframes_total": 1200, "rejects_total": 3,
-//    "service_time_ns": 1714564800123456789,
+//    "robot_count": 2, "reject_pair_count": 1, "service_time_ns": 1714564800123456789,
 //    "map_id": "lab",                                   <- only with --map
 //    "robots": [{"map_id": "lab", "robot_id": "r1", "keyframes_stored": 600,
 //                "last_keyframe_id": 600, "ingest_rate_hz": 2.5, "rejects": 1,
 //                "last_seen_ns": 1475353881795}],
 //    "reject_counts": [{"robot_id": "r1", "reason": "non_finite_pose", "count": 1}]}
-// "reason" is core::RejectReasonName(). uptime_s, keyframes_total and rejects_total are the whole
-// service's even with --map; robots are those of the map, reject_counts those of its robots.
+// "reason" is core::RejectReasonName(). uptime_s, keyframes_total, rejects_total, robot_count and
+// reject_pair_count are the whole service's even with --map; robots are those of the map,
+// reject_counts those of its robots. The daemon lists its 1,024 most recently seen robots and its
+// 4,096 largest reject counts; robot_count and reject_pair_count count them all.
 // last_seen_ns is on the service's own steady clock (IDL), so the table does not show it as a date.
 
 #include <algorithm>
@@ -47,6 +49,8 @@ void WriteJson(const core::MapQueryReply& reply, const std::string& map_id, std:
       .Field("uptime_s", reply.uptime_s)
       .Field("keyframes_total", reply.keyframes_total)
       .Field("rejects_total", reply.rejects_total)
+      .Field("robot_count", static_cast<uint64_t>(reply.robot_count))
+      .Field("reject_pair_count", static_cast<uint64_t>(reply.reject_pair_count))
       .Field("service_time_ns", reply.service_time_ns);
   if (!map_id.empty()) json.Field("map_id", map_id);
   json.Key("robots").BeginArray();
@@ -106,6 +110,18 @@ void PrintTables(const core::MapQueryReply& reply, std::ostream& out) {
   rejects.Print(out);
 }
 
+// What the daemon left out of its reply (it lists what fits the IDL), before --map narrows it.
+void PrintOmissions(const core::MapQueryReply& reply, std::ostream& out) {
+  if (reply.robot_count > reply.robots.size()) {
+    out << "(the daemon listed the " << reply.robots.size() << " most recently seen of its "
+        << reply.robot_count << " robots)\n";
+  }
+  if (reply.reject_pair_count > reply.reject_counts.size()) {
+    out << "(the daemon listed the " << reply.reject_counts.size() << " largest of its "
+        << reply.reject_pair_count << " reject counts)\n";
+  }
+}
+
 class StatusCommand : public CommandInterface {
  public:
   std::string name() const override { return "status"; }
@@ -124,11 +140,16 @@ class StatusCommand : public CommandInterface {
   void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
              std::ostream& out) const override {
     const std::string& map_id = flags.GetString("map");
-    const core::MapQueryReply shown = map_id.empty() ? reply : OnlyMap(reply, map_id);
+    core::MapQueryReply shown = map_id.empty() ? reply : OnlyMap(reply, map_id);
+    // The service's counts (an older daemon sends none: then what it listed).
+    shown.robot_count = static_cast<uint32_t>(std::max<size_t>(reply.robot_count, reply.robots.size()));
+    shown.reject_pair_count =
+        static_cast<uint32_t>(std::max<size_t>(reply.reject_pair_count, reply.reject_counts.size()));
     if (json) {
       WriteJson(shown, map_id, out);
     } else {
       PrintTables(shown, out);
+      PrintOmissions(reply, out);
     }
   }
 };

@@ -34,7 +34,7 @@ core::MapQueryReply TwoMapsReply() {
 
 TEST(StatusCommand, JsonHoldsTotalsRobotsAndRejectReasonNames) {
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), TwoMapsReply(), {"--json"}),
-            R"({"uptime_s":303.5,"keyframes_total":130,"rejects_total":4,)"
+            R"({"uptime_s":303.5,"keyframes_total":130,"rejects_total":4,"robot_count":2,"reject_pair_count":2,)"
             R"("service_time_ns":1714564800000000000,"robots":[)"
             R"({"map_id":"lab","robot_id":"r1","keyframes_stored":120,"last_keyframe_id":121,)"
             R"("ingest_rate_hz":2.5,"rejects":3,"last_seen_ns":1714564800000000000},)"
@@ -71,13 +71,25 @@ TEST(StatusCommand, TablesShowRobotsTotalsAndRejectsByReason) {
             "r\"2    keyframe_id_regression      1\n");
 }
 
+TEST(StatusCommand, WhatTheDaemonLeftOutOfItsReplyIsSaid) {
+  core::MapQueryReply reply = TwoMapsReply();
+  reply.robot_count = 1100;
+  reply.reject_pair_count = 5000;
+  const std::string text = PrintedReply(*CreateStatusCommand(), reply, {});
+  EXPECT_NE(text.find("(the daemon listed the 2 most recently seen of its 1100 robots)"), std::string::npos) << text;
+  EXPECT_NE(text.find("(the daemon listed the 2 largest of its 5000 reject counts)"), std::string::npos) << text;
+  EXPECT_EQ(PrintedReply(*CreateStatusCommand(), TwoMapsReply(), {}).find("the daemon listed"), std::string::npos);
+  const std::string json = PrintedReply(*CreateStatusCommand(), reply, {"--map", "hall", "--json"});
+  EXPECT_NE(json.find(R"("robot_count":1100,"reject_pair_count":5000)"), std::string::npos) << json;
+}
+
 TEST(StatusCommand, EmptyServiceSaysSoInsteadOfEmptyTables) {
   core::MapQueryReply reply;
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), reply, {}),
             "uptime 0s, keyframes accepted 0, rejects 0\n\nrobots: none yet\n\n"
             "rejects by reason: none\n");
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), reply, {"--json"}),
-            R"({"uptime_s":0,"keyframes_total":0,"rejects_total":0,"service_time_ns":0,)"
+            R"({"uptime_s":0,"keyframes_total":0,"rejects_total":0,"robot_count":0,"reject_pair_count":0,"service_time_ns":0,)"
             R"("robots":[],"reject_counts":[]})"
             "\n");
 }

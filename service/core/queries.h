@@ -93,6 +93,10 @@ struct MapQueryReply {
   std::vector<MapInfo> maps;
   std::vector<KeyframeInfo> keyframes;
   std::vector<PlaceInfo> places;
+  // Status: how many robots and (robot, reason) reject pairs there are, listed or not (a reply
+  // lists the most recently seen robots and the largest counts that fit the IDL). Set by the daemon.
+  uint32_t robot_count = 0;
+  uint32_t reject_pair_count = 0;
 };
 
 // ---------------------------------------------------------------- localize

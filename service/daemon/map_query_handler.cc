@@ -19,6 +19,21 @@ void FitToReply(core::PlaceInfo& place) {
   if (place.robots.size() > transport::idl::kMaxPlaceRobots) place.robots.resize(transport::idl::kMaxPlaceRobots);
 }
 
+// Keeps the `limit` rows first by `before`, in the order they had (by map and robot).
+template <typename Row, typename Before>
+void KeepFirst(std::vector<Row>& rows, size_t limit, Before before) {
+  if (rows.size() <= limit) return;
+  std::vector<size_t> order(rows.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return before(rows[a], rows[b]); });
+  order.resize(limit);
+  std::sort(order.begin(), order.end());
+  std::vector<Row> kept;
+  kept.reserve(limit);
+  for (size_t i : order) kept.push_back(std::move(rows[i]));
+  rows = std::move(kept);
+}
+
 core::MapQueryReply Failed(Status status) {
   core::MapQueryReply reply;
   reply.status = std::move(status);
@@ -59,7 +74,18 @@ core::MapQueryReply MapQueryHandler::Handle(const core::MapQueryRequest& request
   return reply;
 }
 
-core::MapQueryReply MapQueryHandler::StatusReport() { return pipeline_->StatusReply(); }
+core::MapQueryReply MapQueryHandler::StatusReport() {
+  core::MapQueryReply reply = pipeline_->StatusReply();
+  // As a place's neighbours: more robots or reject pairs than one reply lists are listed in part
+  // (the most recently seen robots, the largest counts) and counted, not a failed status.
+  reply.robot_count = static_cast<uint32_t>(reply.robots.size());
+  reply.reject_pair_count = static_cast<uint32_t>(reply.reject_counts.size());
+  KeepFirst(reply.robots, transport::idl::kMaxRobots,
+            [](const core::RobotStatus& a, const core::RobotStatus& b) { return a.last_seen_ns > b.last_seen_ns; });
+  KeepFirst(reply.reject_counts, transport::idl::kMaxRejectCounts,
+            [](const core::RejectCount& a, const core::RejectCount& b) { return a.count > b.count; });
+  return reply;
+}
 
 core::MapQueryReply MapQueryHandler::ListMaps() {
   auto maps = store_->ListMaps();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "service/ingest/ingest_pipeline.h"
 #include "service/transport/wire_bounds.h"
 #include "storage/sqlite/sqlite_map_store.h"
 #include "tests/integration/keyframe_factory.h"
@@ -102,6 +103,33 @@ TEST_F(MapQueryHandlerTest, EveryRoomOffTheHubIsListedWithItsOneNeighbour) {
     EXPECT_EQ(reply.places[i].neighbour_count, 1u);
     EXPECT_EQ(reply.places[i].robot_count, 0u);
   }
+}
+
+TEST_F(MapQueryHandlerTest, AStatusOfMoreRobotsThanAReplyListsKeepsTheMostRecentAndCountsAll) {
+  int64_t now = 0;
+  ingest::IngestPipeline pipeline({}, store_.get(), [](const core::Reject&) {}, [](const core::Ack&) {},
+                                  [&now] { return now += 1000; });
+  ASSERT_TRUE(pipeline.Start().ok());
+  MapQueryHandler handler(store_.get(), &pipeline, [](core::MapEvent) {}, 10, 100);
+  // A misconfigured fleet: 1,100 robot ids for a map that does not exist, each refused.
+  const int sent = 1100;
+  for (int r = 0; r < sent; ++r) pipeline.OnKeyframe(MakeKeyframe("no-such-map", "robot-" + std::to_string(r), 1, 4));
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kStatus;
+  const core::MapQueryReply reply = handler.Handle(request);
+  ASSERT_TRUE(reply.status.ok()) << reply.status.ToString();
+  EXPECT_EQ(reply.robot_count, static_cast<uint32_t>(sent + kRobots)) << "and the 40 of the stored map";
+  ASSERT_EQ(reply.robots.size(), transport::idl::kMaxRobots);
+  EXPECT_EQ(reply.rejects_total, static_cast<uint64_t>(sent));
+  int64_t oldest_listed = INT64_MAX;
+  for (const core::RobotStatus& r : reply.robots) oldest_listed = std::min(oldest_listed, r.last_seen_ns);
+  int listed_before = 0;  // robots seen no later than the oldest listed one
+  for (const core::RobotStatus& r : reply.robots) listed_before += r.last_seen_ns <= oldest_listed;
+  EXPECT_EQ(listed_before, 1) << "the listed robots are the most recently seen ones";
+  for (size_t i = 1; i < reply.robots.size(); ++i) {
+    EXPECT_LT(reply.robots[i - 1].robot_id, reply.robots[i].robot_id) << "still in the order of their ids";
+  }
+  pipeline.StopIntake();
 }
 
 }  // namespace

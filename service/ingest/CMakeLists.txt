@@ -11,6 +11,7 @@ placegraph_library(placegraph_ingest
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
+placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
   LIBS placegraph_ingest placegraph_storage LABELS unit)
 placegraph_add_test(mapping_worker_test SOURCES mapping_worker_test.cc

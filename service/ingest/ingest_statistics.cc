@@ -7,7 +7,27 @@ constexpr int64_t kNsPerSecond = 1'000'000'000;
 
 IngestStatistics::RobotCounters& IngestStatistics::CountersLocked(const std::string& map_id,
                                                                   const std::string& robot_id) {
-  return robots_[{map_id, robot_id}];
+  auto key = std::make_pair(map_id, robot_id);
+  if (auto it = robots_.find(key); it != robots_.end()) return it->second;
+  if (robots_.size() >= kMaxTrackedRobots) {
+    // Scans every pair, but only when a new one arrives at the bound.
+    auto evicted = robots_.end();
+    for (auto it = robots_.begin(); it != robots_.end(); ++it) {
+      const bool never_accepted = it->second.accepted == 0;
+      if (evicted == robots_.end()) {
+        evicted = it;
+        continue;
+      }
+      const bool evicted_never_accepted = evicted->second.accepted == 0;
+      if (never_accepted != evicted_never_accepted) {
+        if (never_accepted) evicted = it;
+      } else if (it->second.last_seen_ns < evicted->second.last_seen_ns) {
+        evicted = it;
+      }
+    }
+    robots_.erase(evicted);
+  }
+  return robots_[std::move(key)];
 }
 
 void IngestStatistics::RecordAccepted(const std::string& map_id, const std::string& robot_id,

@@ -20,6 +20,10 @@ class IngestStatistics {
  public:
   // Rate window: accepted keyframes per second averaged over this many seconds.
   static constexpr int kRateWindowSeconds = 10;
+  // (map, robot) pairs with counters. A robot sending ever new ids must not grow them without
+  // bound: a new pair beyond this replaces the least recently seen one that never had a keyframe
+  // accepted (else the least recently seen). The totals still count everything.
+  static constexpr size_t kMaxTrackedRobots = 4096;
 
   void RecordAccepted(const std::string& map_id, const std::string& robot_id, int64_t now_ns);
   void RecordRejected(const std::string& map_id, const std::string& robot_id,

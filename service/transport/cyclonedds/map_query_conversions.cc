@@ -160,6 +160,8 @@ void CopyReplyTotals(const In& in, Out& out) {
   out.uptime_s = in.uptime_s;
   out.keyframes_total = in.keyframes_total;
   out.rejects_total = in.rejects_total;
+  out.robot_count = in.robot_count;
+  out.reject_pair_count = in.reject_pair_count;
 }
 
 Status ToWire(const core::MapQueryRequest& in, const Correlation& correlation,

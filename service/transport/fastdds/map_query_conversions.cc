@@ -184,6 +184,8 @@ Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
   out.uptime_s(in.uptime_s);
   out.keyframes_total(in.keyframes_total);
   out.rejects_total(in.rejects_total);
+  out.robot_count(in.robot_count);
+  out.reject_pair_count(in.reject_pair_count);
   PLACEGRAPH_WIRE_CHECK(
       ConvertSequence("MapQueryReply.robots", in.robots, out.robots(), RobotStatusToWire));
   PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts,
@@ -200,6 +202,8 @@ Status FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
   out.uptime_s = in.uptime_s();
   out.keyframes_total = in.keyframes_total();
   out.rejects_total = in.rejects_total();
+  out.robot_count = in.robot_count();
+  out.reject_pair_count = in.reject_pair_count();
   PLACEGRAPH_WIRE_CHECK(
       ConvertSequence("MapQueryReply.robots", in.robots(), out.robots, RobotStatusFromWire));
   PLACEGRAPH_WIRE_CHECK(ConvertSequence("MapQueryReply.reject_counts", in.reject_counts(),

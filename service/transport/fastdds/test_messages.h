@@ -56,6 +56,8 @@ inline core::MapQueryReply MakeMapQueryReply(size_t places) {
   reply.uptime_s = 12.5;
   reply.keyframes_total = 9000;
   reply.rejects_total = 3;
+  reply.robot_count = 1100;  // more than listed, as a status of a big fleet
+  reply.reject_pair_count = 5000;
   reply.robots.push_back({"floor-3", "robot-a", 10, 99, 1, 2.5, 77});
   reply.reject_counts.push_back({"robot-a", core::RejectReason::kBadQuaternion, 4});
   reply.maps.push_back({"floor-3", 5, 6, 7, 8, 9, 10});
@@ -91,6 +93,8 @@ inline void ExpectSameMapQueryReply(const core::MapQueryReply& a, const core::Ma
   EXPECT_EQ(a.uptime_s, b.uptime_s);
   EXPECT_EQ(a.keyframes_total, b.keyframes_total);
   EXPECT_EQ(a.rejects_total, b.rejects_total);
+  EXPECT_EQ(a.robot_count, b.robot_count);
+  EXPECT_EQ(a.reject_pair_count, b.reject_pair_count);
   ASSERT_EQ(a.robots.size(), b.robots.size());
   for (size_t i = 0; i < a.robots.size(); ++i) {
     EXPECT_EQ(a.robots[i].robot_id, b.robots[i].robot_id);

@@ -59,7 +59,7 @@ Client::~Client() {
 
 Status Client::PublishKeyframe(const core::Keyframe& keyframe) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
-  ReleaseAcknowledgedHistoryLocked();
+  ReleaseSettledHistory();
   Status s = transport_->Publish(keyframe);
   if (!s.ok()) return s;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -100,7 +100,7 @@ Status Client::WaitForAcks(std::chrono::milliseconds timeout) {
   if (acked_.wait_for(lock, timeout, [this] { return UnsettledRobotsLocked() == 0; })) {
     lock.unlock();
     std::lock_guard<std::mutex> publish_lock(publish_mutex_);
-    ReleaseAcknowledgedHistoryLocked();
+    ReleaseSettledHistory();
     return Status::Ok();
   }
   std::string detail;
@@ -150,7 +150,7 @@ void Client::HandleAck(const core::Ack& ack) {
   if (callback) callback(ack);
 }
 
-void Client::ReleaseAcknowledgedHistoryLocked() {
+void Client::ReleaseSettledHistory() {
   // On the robot's own thread, never in the ack callback: Fast DDS and Cyclone both advise
   // against blocking or calling back into the middleware from a listener, and a callback waiting
   // for a write in progress held up every later ack of the participant. The publish lock is held:

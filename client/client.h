@@ -81,9 +81,10 @@ class Client {
   void HandleAck(const core::Ack& ack);
   void HandleReject(const core::Reject& reject);
   size_t UnsettledRobotsLocked() const;  // robots whose last published keyframe is not settled
-  // Drops the keyframe history once everything is acked and at least kReleaseEvery are held;
-  // called with publish_mutex_ held, before a keyframe is written and when WaitForAcks settles.
-  void ReleaseAcknowledgedHistoryLocked();
+  // Drops the keyframe history once everything is acked and at least kReleaseEvery are held.
+  // Call with publish_mutex_ held (it takes mutex_ itself, unlike the *Locked helpers), before a
+  // keyframe is written and when WaitForAcks settles.
+  void ReleaseSettledHistory();
 
   // Keyframe history is released once everything is acked and at least this many are held.
   static constexpr size_t kReleaseEvery = 256;

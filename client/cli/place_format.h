@@ -17,7 +17,8 @@ std::string ObjectClassName(uint16_t class_id);
 std::string TopObjects(const core::PlaceInfo& place, size_t count);
 // "3, 7, 9", then " and N more" when the daemon counted `total` but listed fewer; "-" for none.
 std::string ListWithRest(const std::vector<std::string>& listed, uint32_t total);
-// How many neighbours / robots a place has: the daemon's count, else (older daemons) those listed.
+// How many neighbours / robots a place has: the daemon's count; 0 when the reply was not made by
+// the daemon's handler (a test's, a store's), then those listed.
 size_t NeighbourCount(const core::PlaceInfo& place);
 size_t RobotCount(const core::PlaceInfo& place);
 // One place as a JSON object (id, category, keyframes, centroid, extent, merged_into, objects,

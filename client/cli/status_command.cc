@@ -141,7 +141,7 @@ class StatusCommand : public CommandInterface {
              std::ostream& out) const override {
     const std::string& map_id = flags.GetString("map");
     core::MapQueryReply shown = map_id.empty() ? reply : OnlyMap(reply, map_id);
-    // The service's counts (an older daemon sends none: then what it listed).
+    // The service's counts; 0 when the reply was not made by the daemon's handler: what it lists.
     shown.robot_count = static_cast<uint32_t>(std::max<size_t>(reply.robot_count, reply.robots.size()));
     shown.reject_pair_count =
         static_cast<uint32_t>(std::max<size_t>(reply.reject_pair_count, reply.reject_counts.size()));

@@ -86,7 +86,10 @@ std::string StacksOf(pid_t pid, const std::string& log_prefix) {
   if (!std::filesystem::exists("/usr/bin/gdb", ec)) return "";
   ChildProcess gdb({"/usr/bin/gdb", "-batch", "-p", std::to_string(pid), "-ex", "thread apply all bt"},
                    log_prefix + "-stacks");
-  if (!gdb.Wait(std::chrono::seconds(60))) gdb.Signal(SIGKILL), gdb.Wait(std::chrono::seconds(5));
+  if (!gdb.Wait(std::chrono::seconds(60))) {
+    gdb.Signal(SIGKILL);
+    gdb.Wait(std::chrono::seconds(5));
+  }
   return gdb.Stdout();
 }
 

@@ -70,10 +70,15 @@ Status Client::PublishKeyframe(const core::Keyframe& keyframe) {
 }
 
 Status Client::PublishDetections(const core::DetectionSet& detections) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   return transport_->Publish(detections);
 }
-Status Client::PublishScan(const core::Scan& scan) { return transport_->Publish(scan); }
+Status Client::PublishScan(const core::Scan& scan) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  return transport_->Publish(scan);
+}
 Status Client::PublishLoopClosure(const core::LoopClosure& loop_closure) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   return transport_->Publish(loop_closure);
 }
 
@@ -162,6 +167,12 @@ void Client::ReleaseSettledHistory() {
     unreleased_ = 0;
   }
   transport_->ReleaseHistory(transport::Topic::kKeyframes);
+  // The service acknowledges keyframes only. Kept, what came with them would fill a robot's
+  // memory over months and be sent again, all of it, to every restarted service.
+  for (transport::Topic topic :
+       {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures}) {
+    transport_->ReleaseDeliveredHistory(topic, kDeliveryWait);
+  }
 }
 
 void Client::HandleReject(const core::Reject& reject) {

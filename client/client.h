@@ -81,19 +81,23 @@ class Client {
   void HandleAck(const core::Ack& ack);
   void HandleReject(const core::Reject& reject);
   size_t UnsettledRobotsLocked() const;  // robots whose last published keyframe is not settled
-  // Drops the keyframe history once everything is acked and at least kReleaseEvery are held.
-  // Call with publish_mutex_ held (it takes mutex_ itself, unlike the *Locked helpers), before a
-  // keyframe is written and when WaitForAcks settles.
+  // Drops the keyframe history once everything is acked and at least kReleaseEvery are held,
+  // and then the detections, scans and loop closures DDS has delivered to every reader. Call with
+  // publish_mutex_ held (it takes mutex_ itself, unlike the *Locked helpers), before a keyframe
+  // is written and when WaitForAcks settles.
   void ReleaseSettledHistory();
 
   // Keyframe history is released once everything is acked and at least this many are held.
   static constexpr size_t kReleaseEvery = 256;
+  // How long a release waits for DDS to deliver the last detections, scans or loop closures: a
+  // few heartbeat periods (100 ms), once per kReleaseEvery keyframes at most.
+  static constexpr std::chrono::milliseconds kDeliveryWait{200};
   static constexpr size_t kMaxRejectsKept = 10000;
 
   using RobotKey = std::pair<std::string, std::string>;  // (map id, robot id)
   ClientOptions options_;
   std::unique_ptr<transport::TransportInterface> transport_;
-  std::mutex publish_mutex_;  // orders keyframe writes against history release
+  std::mutex publish_mutex_;  // orders every write against history release
   bool closing_ = false;      // guarded by publish_mutex_: the destructor has begun
   mutable std::mutex mutex_;    // guards everything below
   size_t unreleased_ = 0;       // keyframes written since the last history release

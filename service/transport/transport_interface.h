@@ -68,6 +68,13 @@ class TransportInterface {
   // the service acknowledged all it published, so KEEP_ALL history stays bounded.
   virtual Status ReleaseHistory(Topic topic) = 0;
 
+  // Drops the writer history of `topic` only when at least one reader is matched and every
+  // sample written is acknowledged by each matched reader (at the DDS level), waiting at most
+  // `max_wait` for that: for the ingest topics the service does not acknowledge itself
+  // (detections, scans, loop closures). Returns whether it dropped the history. A sample written
+  // concurrently from another thread may be dropped undelivered: the caller orders its writes.
+  virtual Result<bool> ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) = 0;
+
   // Serves `service`: `handler` runs on a transport thread for each request and its reply is sent
   // back with the request's client id and sequence number. One handler per service.
   virtual Status Serve(Service service, std::function<Reply(const Request&)> handler) = 0;

@@ -132,13 +132,16 @@ TEST_F(DaemonIngestTest, ThreeRobotsHaveEveryKeyframeStoredExactlyOnce) {
 }
 
 // A restarted service is a late-joining reader of the robots' TRANSIENT_LOCAL history: once
-// acknowledged, keyframes leave that history, so a restart is not sent the robot's whole past.
-TEST_F(DaemonIngestTest, AcknowledgedKeyframesAreNotSentAgainToALateJoiningReader) {
+// acknowledged (keyframes) or delivered (what came with them), samples leave that history, so a
+// restart is not sent the robot's whole past and a robot's memory does not grow with it.
+TEST_F(DaemonIngestTest, SettledSamplesAreNotSentAgainToALateJoiningReader) {
   std::unique_ptr<Client> robot = MakeRobotClient(daemon_->domain(), "robot-1");
   ASSERT_NE(robot, nullptr);
   constexpr uint64_t kKeyframes = 300;  // more than the client's release batch (256)
   for (uint64_t k = 1; k <= kKeyframes; ++k) {
     ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", "robot-1", k, 20)).ok());
+    ASSERT_TRUE(robot->PublishScan(MakeScan("floor-1", "robot-1", k)).ok());
+    ASSERT_TRUE(robot->PublishDetections(MakeDetections("floor-1", "robot-1", k)).ok());
   }
   ASSERT_TRUE(robot->WaitForAcks(30s).ok());
   EXPECT_EQ(robot->LastAcked("floor-1", "robot-1"), kKeyframes);
@@ -149,14 +152,23 @@ TEST_F(DaemonIngestTest, AcknowledgedKeyframesAreNotSentAgainToALateJoiningReade
   options.participant_name = "late-reader";
   auto late = transport::CreateTransport(transport::Vendor::kFastDds, options);
   ASSERT_TRUE(late.ok()) << late.status().ToString();
-  std::atomic<int> replayed{0};
-  ASSERT_TRUE((*late)->Subscribe(transport::Topic::kKeyframes, [&](transport::TopicMessage) { ++replayed; }).ok());
-  // A keyframe published now, unacknowledged yet, is what a late reader must still receive.
+  std::atomic<int> keyframes{0}, scans{0}, detections{0};
+  ASSERT_TRUE((*late)->Subscribe(transport::Topic::kKeyframes, [&](transport::TopicMessage) { ++keyframes; }).ok());
+  ASSERT_TRUE((*late)->Subscribe(transport::Topic::kScans, [&](transport::TopicMessage) { ++scans; }).ok());
+  ASSERT_TRUE((*late)->Subscribe(transport::Topic::kDetections, [&](transport::TopicMessage) { ++detections; }).ok());
+  // Samples published now, unacknowledged yet, are what a late reader must still receive.
   ASSERT_TRUE(robot->PublishKeyframe(MakeKeyframe("floor-1", "robot-1", kKeyframes + 1, 20)).ok());
+  ASSERT_TRUE(robot->PublishScan(MakeScan("floor-1", "robot-1", kKeyframes + 1)).ok());
+  ASSERT_TRUE(robot->PublishDetections(MakeDetections("floor-1", "robot-1", kKeyframes + 1)).ok());
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (replayed.load() < 1 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
+  while ((keyframes.load() < 1 || scans.load() < 1 || detections.load() < 1) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
   std::this_thread::sleep_for(1500ms);  // what history still held would have arrived by now
-  EXPECT_EQ(replayed.load(), 1) << "the late reader got the new keyframe and none of the 300 acknowledged";
+  EXPECT_EQ(keyframes.load(), 1) << "the late reader got the new keyframe and none of the 300 acknowledged";
+  EXPECT_EQ(scans.load(), 1) << "the late reader got the new scan and none of the 300 delivered";
+  EXPECT_EQ(detections.load(), 1) << "the late reader got the new detections and none of the 300 delivered";
   EXPECT_TRUE(robot->WaitForAcks(30s).ok());
 }
 

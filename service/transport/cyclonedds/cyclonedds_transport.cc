@@ -90,6 +90,8 @@ struct CycloneDdsTransport::Impl {
   };
 
   Status EnsureWriter(Topic topic);
+  // Swaps `writer` (its mutex held alone) for a fresh one, which has an empty history.
+  Status ReplaceWriter(Topic topic, TopicWriter& writer);
   // Creates a writer of `topic` with its QoS into `writer`.
   Status CreateWriter(Topic topic, dds_entity_t& writer);
   dds_entity_t Writer(Topic topic);
@@ -327,12 +329,36 @@ Status CycloneDdsTransport::ReleaseHistory(Topic topic) {
   Impl::TopicWriter& writer = impl_->writers[static_cast<size_t>(topic)];
   std::unique_lock<std::shared_mutex> lock(writer.mutex);
   if (writer.handle <= 0) return Status::Ok();  // nothing was ever written
+  return impl_->ReplaceWriter(topic, writer);
+}
+
+Result<bool> CycloneDdsTransport::ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) {
+  Impl::TopicWriter& writer = impl_->writers[static_cast<size_t>(topic)];
+  // Held alone, so no sample is written between the acknowledgement check and the release.
+  std::unique_lock<std::shared_mutex> lock(writer.mutex);
+  if (writer.handle <= 0) return false;  // nothing was ever written
+  // With no reader matched the wait below succeeds at once, yet a restarted service still needs
+  // every sample: TRANSIENT_LOCAL keeps them for it.
+  dds_publication_matched_status_t matched;
+  if (dds_get_publication_matched_status(writer.handle, &matched) != DDS_RETCODE_OK || matched.current_count == 0) {
+    return false;
+  }
+  const dds_return_t acked = dds_wait_for_acks(writer.handle, DDS_MSECS(max_wait.count()));
+  if (acked == DDS_RETCODE_TIMEOUT) return false;
+  if (acked != DDS_RETCODE_OK) {
+    return CycloneError("Cyclone DDS could not wait for the acknowledgements of " + TopicName(topic), acked);
+  }
+  if (Status replaced = impl_->ReplaceWriter(topic, writer); !replaced.ok()) return replaced;
+  return true;
+}
+
+Status CycloneDdsTransport::Impl::ReplaceWriter(Topic topic, TopicWriter& writer) {
   // Cyclone has no clear_history, and unregistering the (single) instance, which does drop the
   // transient-local history, makes a Fast DDS reader stop acknowledging that writer now and then
   // (measured: a Cyclone robot's writes blocked for over 30 s against a Fast DDS daemon). A fresh
   // writer has an empty history; the old one lingers until its last samples are acknowledged.
   dds_entity_t fresh = 0;
-  if (Status created = impl_->CreateWriter(topic, fresh); !created.ok()) return created;
+  if (Status created = CreateWriter(topic, fresh); !created.ok()) return created;
   const dds_entity_t old = std::exchange(writer.handle, fresh);
   if (dds_return_t code = dds_delete(old); code != DDS_RETCODE_OK) {
     return CycloneError("Cyclone DDS could not delete the old writer of " + TopicName(topic), code);

@@ -41,6 +41,7 @@ class CycloneDdsTransport final : public TransportInterface {
   // Replaces the topic's writer by a fresh one (Cyclone has no clear_history); the old writer
   // lingers until its samples are acknowledged (at most 1 s, Cyclone's WriterLingerDuration).
   Status ReleaseHistory(Topic topic) override;
+  Result<bool> ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) override;
   // A request the adapter cannot read is answered with kInvalidArgument; a reply that does not
   // fit the IDL is replaced by a kInternal reply naming the broken bound.
   Status Serve(Service service, std::function<Reply(const Request&)> handler) override;

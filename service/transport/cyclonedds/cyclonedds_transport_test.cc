@@ -155,6 +155,40 @@ TEST_P(CyclonePubSub, ReleasedHistoryIsNotReplayedToALateSubscriber) {
   EXPECT_EQ(inbox.messages()[0].keyframe_id, 2u);
 }
 
+// What the service does not acknowledge itself leaves a robot's history once DDS delivered it:
+// kept while no reader is matched (a restarted service needs it), dropped once every reader has it.
+TEST_P(CyclonePubSub, DeliveredHistoryIsReleasedAndUndeliveredHistoryKept) {
+  auto robot = Sender("robot");
+  ASSERT_TRUE(robot);
+  ASSERT_TRUE(robot->Publish(messages::MakeKeyframe(1, 1)).ok());
+  Result<bool> alone = robot->ReleaseDeliveredHistory(Topic::kKeyframes, 100ms);
+  ASSERT_TRUE(alone.ok()) << alone.status().ToString();
+  EXPECT_FALSE(*alone) << "no reader is matched, so the sample must wait for one";
+
+  Inbox<core::Keyframe> service_inbox;
+  auto service = Receiver("service");
+  ASSERT_TRUE(service);
+  ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, service_inbox.Handler()).ok());
+  ASSERT_TRUE(service_inbox.WaitFor(1, 8s)) << "the kept sample reaches the reader that joins late";
+  bool released = false;  // its acknowledgement follows a heartbeat (100 ms)
+  for (int attempt = 0; attempt < 20 && !released; ++attempt) {
+    Result<bool> r = robot->ReleaseDeliveredHistory(Topic::kKeyframes, 500ms);
+    ASSERT_TRUE(r.ok()) << r.status().ToString();
+    released = *r;
+  }
+  EXPECT_TRUE(released);
+
+  ASSERT_TRUE(robot->Publish(messages::MakeKeyframe(2, 1)).ok());
+  Inbox<core::Keyframe> late_inbox;
+  auto late = Receiver("late");
+  ASSERT_TRUE(late);
+  ASSERT_TRUE(late->Subscribe(Topic::kKeyframes, late_inbox.Handler()).ok());
+  ASSERT_TRUE(late_inbox.WaitFor(1, 8s));
+  std::this_thread::sleep_for(200ms);
+  ASSERT_EQ(late_inbox.size(), 1u) << "the delivered sample was released";
+  EXPECT_EQ(late_inbox.messages()[0].keyframe_id, 2u);
+}
+
 TEST_P(CyclonePubSub, RejectReachesAMatchedSubscriberWithItsReason) {
   Inbox<core::Reject> inbox;
   auto service = Sender("service");

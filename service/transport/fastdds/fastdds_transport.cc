@@ -255,6 +255,25 @@ Status FastDdsTransport::ReleaseHistory(Topic topic) {
   return Status::Ok();
 }
 
+Result<bool> FastDdsTransport::ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) {
+  dds::DataWriter* writer = impl_->Writer(topic);
+  if (writer == nullptr) return false;  // nothing was ever written
+  // With no reader matched the wait below succeeds at once, yet a restarted service still needs
+  // every sample: TRANSIENT_LOCAL keeps them for it.
+  if (MatchedReaders(topic) == 0) return false;
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(max_wait);
+  const auto nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(max_wait - seconds);
+  const eprosima::fastrtps::Duration_t wait(static_cast<int32_t>(seconds.count()),
+                                            static_cast<uint32_t>(nanoseconds.count()));
+  // RETCODE_ERROR (Fast DDS's answer on timeout too): some sample is not acknowledged yet.
+  if (writer->wait_for_acknowledgments(wait) != ReturnCode_t::RETCODE_OK) return false;
+  size_t removed = 0;
+  if (writer->clear_history(&removed) != ReturnCode_t::RETCODE_OK) {
+    return Unavailable("Fast DDS could not clear the history of " + TopicName(topic));
+  }
+  return true;
+}
+
 Status FastDdsTransport::Serve(Service service, std::function<Reply(const Request&)> handler) {
   if (impl_->InOwnHandler()) {
     return FailedPrecondition("cannot start serving from a handler of the same transport");

@@ -38,6 +38,7 @@ class FastDdsTransport final : public TransportInterface {
   // the same transport returns kFailedPrecondition, because Fast DDS 2.9 would deadlock.
   Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) override;
   Status ReleaseHistory(Topic topic) override;
+  Result<bool> ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) override;
   // A request the adapter cannot read is answered with kInvalidArgument; a reply that does not
   // fit the IDL is replaced by a kInternal reply naming the broken bound.
   Status Serve(Service service, std::function<Reply(const Request&)> handler) override;

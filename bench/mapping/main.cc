@@ -106,8 +106,15 @@ int main(int argc, char** argv) {
   large_map.FillTo(large - window * static_cast<uint64_t>(rounds) / 2);
   const double fill_s = std::chrono::duration<double>(Clock::now() - fill_start).count();
   std::vector<double> small_us, large_us;
+  // Each round's small map is kept, so its window takes fresh memory from the system as the
+  // growing large map's does. Reusing the memory of a freed small map made the baseline cheaper
+  // than any growing map: on a virtual machine the first touch of memory the host has not backed
+  // yet costs more than the segmenter's work (measured: --large 1000000 went from 4.9 to 9.8 us
+  // per keyframe with the heap on transparent huge pages, all of it page zeroing).
+  std::vector<std::unique_ptr<GrowingMap>> small_maps;
   for (int r = 0; r < rounds; ++r) {
-    GrowingMap small_map(keep_landmarks, patrol_rows);  // the same floor from the start: the window is centred on `small`
+    // The same floor from the start: the window is centred on `small`.
+    GrowingMap& small_map = *small_maps.emplace_back(std::make_unique<GrowingMap>(keep_landmarks, patrol_rows));
     small_map.FillTo(small - window / 2);
     small_us.push_back(small_map.TimeNext(window));
     large_us.push_back(large_map.TimeNext(window));

@@ -43,10 +43,11 @@ struct StoredPlace {
   Eigen::AlignedBox2d extent;
   uint64_t keyframe_count = 0;
   std::array<uint32_t, core::kObjectClassCount> object_counts{};
+  std::array<uint32_t, core::kObjectClassCount> object_sightings{};  // keyframes that saw each class
 
   static StoredPlace Of(const core::Place& place) {
-    return {place.id,       place.merged_into,      place.category, place.centroid,
-            place.extent,   place.keyframes.size(), place.object_counts};
+    return {place.id,     place.merged_into,      place.category,      place.centroid,
+            place.extent, place.keyframes.size(), place.object_counts, place.object_sightings};
   }
 };
 

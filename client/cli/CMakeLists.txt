@@ -43,6 +43,7 @@ placegraph_add_test(placegraph_cli_commands_test
     keyframes_command_test.cc
     map_create_command_test.cc
     maps_command_test.cc
+    place_format_test.cc
     render_command_test.cc
     status_command_test.cc
   LIBS placegraph_cli_commands opencv_core opencv_imgcodecs

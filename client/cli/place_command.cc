@@ -64,9 +64,11 @@ class PlaceCommand : public CommandInterface {
       out << "no objects seen\n";
       return;
     }
-    TablePrinter table({{"OBJECT"}, {"CLASS", Align::kRight}, {"COUNT", Align::kRight}});
-    for (const auto& [class_id, n] : p.objects) {
-      table.AddRow({ObjectClassName(class_id), std::to_string(class_id), std::to_string(n)});
+    // SEEN: how many of the place's keyframes saw the class; once may be a false detection.
+    TablePrinter table({{"OBJECT"}, {"CLASS", Align::kRight}, {"COUNT", Align::kRight}, {"SEEN", Align::kRight}});
+    for (const core::ObjectCount& object : p.objects) {
+      table.AddRow({ObjectClassName(object.class_id), std::to_string(object.class_id), std::to_string(object.count),
+                    object.sightings == 0 ? "-" : std::to_string(object.sightings)});
     }
     table.Print(out);
   }

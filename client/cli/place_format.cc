@@ -13,9 +13,13 @@ std::string ObjectClassName(uint16_t class_id) {
 
 std::string TopObjects(const core::PlaceInfo& place, size_t count) {
   std::string text;
-  for (size_t i = 0; i < place.objects.size() && i < count; ++i) {
+  size_t listed = 0;
+  for (const core::ObjectCount& object : place.objects) {
+    if (listed == count) break;
+    if (object.sightings != 0 && object.sightings < kMinSightings) continue;
     if (!text.empty()) text += ", ";
-    text += ObjectClassName(place.objects[i].first) + " x" + std::to_string(place.objects[i].second);
+    text += ObjectClassName(object.class_id) + " x" + std::to_string(object.count);
+    ++listed;
   }
   return text.empty() ? "-" : text;
 }
@@ -34,11 +38,12 @@ void WritePlaceJson(const core::PlaceInfo& place, JsonWriter& json) {
       .Field("merged_into", place.merged_into_id)
       .Key("objects")
       .BeginArray();
-  for (const auto& [class_id, n] : place.objects) {
+  for (const core::ObjectCount& object : place.objects) {
     json.BeginObject()
-        .Field("class_id", static_cast<uint64_t>(class_id))
-        .Field("name", ObjectClassName(class_id))
-        .Field("count", static_cast<uint64_t>(n))
+        .Field("class_id", static_cast<uint64_t>(object.class_id))
+        .Field("name", ObjectClassName(object.class_id))
+        .Field("count", static_cast<uint64_t>(object.count))
+        .Field("sightings", static_cast<uint64_t>(object.sightings))
         .EndObject();
   }
   json.EndArray().Key("neighbours").BeginArray();

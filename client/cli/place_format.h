@@ -13,7 +13,10 @@ namespace placegraph::cli {
 
 // "chair" for 56; "class 99" outside the COCO-80 list.
 std::string ObjectClassName(uint16_t class_id);
-// The `count` most frequent objects, "chair x3, tv x1".
+// The `count` most frequent objects seen from at least kMinSightings of the place's keyframes,
+// "chair x3, tv x1"; "-" for none. A class one keyframe saw may be a false detection or a glimpse
+// through a door; `placegraph place` lists it. Sightings 0 (a row older than the count) is kept.
+inline constexpr uint32_t kMinSightings = 2;
 std::string TopObjects(const core::PlaceInfo& place, size_t count);
 // "3, 7, 9", then " and N more" when the daemon counted `total` but listed fewer; "-" for none.
 std::string ListWithRest(const std::vector<std::string>& listed, uint32_t total);

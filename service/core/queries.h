@@ -66,6 +66,14 @@ struct KeyframeInfo {
   uint32_t detections = 0;
 };
 
+// One class of a place's object histogram (360ST Fig. 7-8).
+struct ObjectCount {
+  uint16_t class_id = 0;
+  uint32_t count = 0;      // the most any one of the place's keyframes saw
+  uint32_t sightings = 0;  // the place's keyframes that saw it (1: maybe a false detection)
+  bool operator==(const ObjectCount&) const = default;
+};
+
 struct PlaceInfo {
   uint64_t place_id = 0;
   std::string category;
@@ -73,7 +81,7 @@ struct PlaceInfo {
   double centroid_x = 0, centroid_y = 0;
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
   uint64_t merged_into_id = 0;
-  std::vector<std::pair<uint16_t, uint32_t>> objects;  // (class id, count)
+  std::vector<ObjectCount> objects;  // by count, largest first
   std::vector<uint64_t> neighbours;  // a reply lists the first transport::idl::kMaxPlaceNeighbours
   std::vector<std::string> robots;   // a reply lists the first transport::idl::kMaxPlaceRobots
   // All of them, listed or not: a corridor can have more neighbours than one reply lists. Set by

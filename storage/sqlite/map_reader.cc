@@ -46,7 +46,7 @@ Status MapReader::Prepare() {
        "max_y, coalesce(merged_into, 0) FROM places WHERE map_id = ?1 AND place_id > ?2 ORDER BY place_id "
        "LIMIT ?3"},
       {&list_place_semantics_,
-       "SELECT place_id, class_id, count FROM place_semantics WHERE map_id = ?1 "
+       "SELECT place_id, class_id, count, sightings FROM place_semantics WHERE map_id = ?1 "
        "AND place_id BETWEEN ?2 AND ?3 ORDER BY place_id, count DESC, class_id"},
       {&list_place_edges_,
        "SELECT from_id, to_id FROM edges WHERE map_id = ?1 AND from_kind = 'PLACE' "
@@ -209,8 +209,8 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
     bind_range(list_place_semantics_);
     Status status = ForEachRow(list_place_semantics_, [&](Statement& row) {
       if (core::PlaceInfo* p = place(row.ColumnUint64(0))) {
-        p->objects.emplace_back(static_cast<uint16_t>(row.ColumnInt64(1)),
-                                static_cast<uint32_t>(row.ColumnInt64(2)));
+        p->objects.push_back({static_cast<uint16_t>(row.ColumnInt64(1)), static_cast<uint32_t>(row.ColumnInt64(2)),
+                              static_cast<uint32_t>(row.ColumnInt64(3))});
       }
       return Status::Ok();
     });

@@ -15,7 +15,9 @@ StoredPlace MakePlace(uint64_t id, double x) {
   p.extent.extend(Eigen::Vector2d(x + 1, 2));
   p.keyframes = {{"r1", id}};
   p.object_counts[56] = 3;  // chairs
+  p.object_sightings[56] = 4;  // seen from 4 keyframes
   p.object_counts[62] = 1;  // a tv
+  p.object_sightings[62] = 1;
   return StoredPlace::Of(p);
 }
 
@@ -39,7 +41,8 @@ TEST_F(SqliteMapStoreTest, PlacesEdgesAndKeyframePlacesComeBack) {
   EXPECT_EQ(first.keyframes, 1u);
   EXPECT_DOUBLE_EQ(first.max_x, 1.0);
   ASSERT_EQ(first.objects.size(), 2u);
-  EXPECT_EQ(first.objects[0], (std::pair<uint16_t, uint32_t>{56, 3}));  // most frequent first
+  EXPECT_EQ(first.objects[0], (core::ObjectCount{56, 3, 4}));  // most frequent first, with its sightings
+  EXPECT_EQ(first.objects[1], (core::ObjectCount{62, 1, 1}));
   EXPECT_EQ(first.neighbours, std::vector<uint64_t>{2});
   EXPECT_EQ(first.robots, std::vector<std::string>{"r1"});
   auto tail = store->TailKeyframes("lab", "r1", 10);

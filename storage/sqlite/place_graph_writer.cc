@@ -23,7 +23,7 @@ Status PlaceGraphWriter::Prepare() {
        "merged_into = excluded.merged_into, updated_ns = excluded.updated_ns"},
       {&clear_semantics_, "DELETE FROM place_semantics WHERE map_id = ?1 AND place_id = ?2"},
       {&insert_semantics_,
-       "INSERT INTO place_semantics (map_id, place_id, class_id, count) VALUES (?1, ?2, ?3, ?4)"},
+       "INSERT INTO place_semantics (map_id, place_id, class_id, count, sightings) VALUES (?1, ?2, ?3, ?4, ?5)"},
       {&upsert_edge_,
        "INSERT INTO edges (map_id, edge_id, from_kind, from_id, to_kind, to_id, kind, length_m, "
        "likelihood, traversals, blocked) VALUES (?1, ?2, 'PLACE', ?3, 'PLACE', ?4, ?5, ?6, NULL, "
@@ -117,6 +117,7 @@ Status PlaceGraphWriter::WritePlace(const std::string& map_id, const StoredPlace
                    .BindUint64(2, place.id)
                    .BindInt64(3, c)
                    .BindInt64(4, place.object_counts[static_cast<size_t>(c)])
+                   .BindInt64(5, place.object_sightings[static_cast<size_t>(c)])
                    .Run();
     if (!s.ok()) return s;
   }

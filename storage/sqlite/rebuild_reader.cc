@@ -85,7 +85,7 @@ Status RebuildReader::Prepare() {
       {&list_stored_places_,
        "SELECT place_id, coalesce(merged_into, 0), category, centroid_x, centroid_y, min_x, min_y, max_x, max_y, "
        "keyframe_count FROM places WHERE map_id = ?1 ORDER BY place_id"},
-      {&list_stored_semantics_, "SELECT place_id, class_id, count FROM place_semantics WHERE map_id = ?1"},
+      {&list_stored_semantics_, "SELECT place_id, class_id, count, sightings FROM place_semantics WHERE map_id = ?1"},
       {&list_stored_place_edges_,
        "SELECT edge_id, from_id, to_id, kind, length_m, traversals, blocked FROM edges WHERE map_id = ?1 "
        "AND from_kind = 'PLACE' AND to_kind = 'PLACE' ORDER BY edge_id"},
@@ -330,6 +330,7 @@ Result<std::vector<StoredPlace>> RebuildReader::ListStoredPlaces(const std::stri
     const int64_t class_id = row.ColumnInt64(1);
     if (it != index.end() && class_id >= 0 && class_id < core::kObjectClassCount) {
       places[it->second].object_counts[static_cast<size_t>(class_id)] = static_cast<uint32_t>(row.ColumnInt64(2));
+      places[it->second].object_sightings[static_cast<size_t>(class_id)] = static_cast<uint32_t>(row.ColumnInt64(3));
     }
     return Status::Ok();
   });

@@ -196,12 +196,20 @@ constexpr const char* kV5MappingLogByInput = R"sql(
 CREATE INDEX mapping_log_by_input ON mapping_log (map_id, kind, robot_id, keyframe_id, scan_id);
 )sql";
 
+// Version 6: per class, how many of a place's keyframes saw it, so a listing can tell a class seen
+// once (a false detection, a glimpse through a door) from one seen all over the place. Rows of
+// older files hold 0 (unknown) until the daemon's next start rewrites its place layer.
+constexpr const char* kV6PlaceSemanticsSightings = R"sql(
+ALTER TABLE place_semantics ADD COLUMN sightings INTEGER NOT NULL DEFAULT 0;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
     {3, "mapping_log", kV3MappingLog},
     {4, "mapping_log records scans", kV4MappingLogScans},
     {5, "mapping_log looked up by input", kV5MappingLogByInput},
+    {6, "place_semantics counts sightings", kV6PlaceSemanticsSightings},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

@@ -170,6 +170,42 @@ TEST(SchemaMigrations, StoreUpgradesAVersionThreeMappingLogKeepingItsOrderAndInd
   EXPECT_EQ(CountRows(*db, "SELECT count(*) FROM sqlite_schema WHERE name = 'mapping_log_v4'"), 0);
 }
 
+TEST(SchemaMigrations, StoreUpgradesAVersionFivePlaceHistogramWithSightingsUnknown) {
+  TempDir dir;
+  const std::string path = dir.File("v5.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(MigrateTo(*db, 5).ok());
+    WriteV1Rows(*db);
+    // A v5 worker's place with 3 chairs.
+    ASSERT_TRUE(db->Execute("INSERT INTO places (map_id, place_id, keyframe_count, created_ns, updated_ns) "
+                            "VALUES ('lab', 1, 4, 1, 1);"
+                            "INSERT INTO place_semantics (map_id, place_id, class_id, count) VALUES ('lab', 1, 56, 3);")
+                    .ok());
+  }
+  Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(OptionsFor(path));
+  ASSERT_TRUE(store.ok()) << store.status().ToString();
+  auto places = (*store)->ListPlaces("lab");
+  ASSERT_TRUE(places.ok()) << places.status().ToString();
+  ASSERT_EQ(places->size(), 1u);
+  EXPECT_EQ((*places)[0].objects, (std::vector<core::ObjectCount>{{56, 3, 0}})) << "kept, its sightings unknown";
+
+  PlaceGraphUpdate update;  // what the daemon's next start writes
+  update.map_id = "lab";
+  StoredPlace place;
+  place.id = 1;
+  place.keyframe_count = 4;
+  place.object_counts[56] = 3;
+  place.object_sightings[56] = 4;
+  update.places = {place};
+  ASSERT_TRUE((*store)->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE((*store)->Flush().ok());
+  places = (*store)->ListPlaces("lab");
+  ASSERT_TRUE(places.ok());
+  EXPECT_EQ((*places)[0].objects, (std::vector<core::ObjectCount>{{56, 3, 4}}));
+  EXPECT_EQ(VersionOf(path), LatestSchemaVersion());
+}
+
 TEST(SchemaMigrations, NewerFileIsRefusedWithBothVersions) {
   TempDir dir;
   const std::string path = dir.File("future.db");

@@ -200,11 +200,18 @@ TEST_F(CliPlaces, PlacesTableHasARowPerPlaceWithItsTopObjects) {
       words >> first;
       if (first != row_start) continue;
       found = true;
-      if (p["objects"].size() > 0) {
-        const JsonValue& top = p["objects"][0];
-        const std::string cell =
-            top["name"].string() + " x" + std::to_string(static_cast<uint64_t>(top["count"].number()));
-        EXPECT_NE(line.find(cell), std::string::npos) << line;
+      // Top objects: by count, of the classes at least two of the place's keyframes saw.
+      bool first_listed = true;
+      for (const JsonValue& o : p["objects"].array()) {
+        const uint64_t sightings = static_cast<uint64_t>(o["sightings"].number());
+        EXPECT_GE(sightings, 1u) << "the daemon counts the keyframes that saw " << o["name"].string();
+        const std::string cell = o["name"].string() + " x" + std::to_string(static_cast<uint64_t>(o["count"].number()));
+        if (sightings == 1) {
+          EXPECT_EQ(line.find(cell), std::string::npos) << "seen once, yet a top object: " << line;
+        } else if (first_listed) {
+          EXPECT_NE(line.find(cell), std::string::npos) << line;
+          first_listed = false;
+        }
       }
       EXPECT_NE(line.find(" " + std::to_string(static_cast<uint64_t>(p["keyframes"].number())) + " "),
                 std::string::npos)

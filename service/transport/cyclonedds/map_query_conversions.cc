@@ -93,14 +93,15 @@ Status KeyframeInfoFromWire(const placegraph_msg_KeyframeInfo& in, core::Keyfram
   return Status::Ok();
 }
 
-Status ClassCountToWire(const std::pair<uint16_t, uint32_t>& in, placegraph_msg_ClassCount& out) {
-  out.class_id = in.first;
-  out.count = in.second;
+Status ClassCountToWire(const core::ObjectCount& in, placegraph_msg_ClassCount& out) {
+  out.class_id = in.class_id;
+  out.count = in.count;
+  out.sightings = in.sightings;
   return Status::Ok();
 }
 
-Status ClassCountFromWire(const placegraph_msg_ClassCount& in, std::pair<uint16_t, uint32_t>& out) {
-  out = {in.class_id, in.count};
+Status ClassCountFromWire(const placegraph_msg_ClassCount& in, core::ObjectCount& out) {
+  out = {in.class_id, in.count, in.sightings};
   return Status::Ok();
 }
 

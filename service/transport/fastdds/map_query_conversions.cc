@@ -110,10 +110,11 @@ Status PlaceInfoToWire(const core::PlaceInfo& in, msg::PlaceInfo& out) {
   out.max_y(in.max_y);
   out.merged_into_id(in.merged_into_id);
   out.objects().clear();
-  for (const auto& [class_id, count] : in.objects) {
+  for (const core::ObjectCount& in_object : in.objects) {
     msg::ClassCount object;
-    object.class_id(class_id);
-    object.count(count);
+    object.class_id(in_object.class_id);
+    object.count(in_object.count);
+    object.sightings(in_object.sightings);
     out.objects().push_back(object);
   }
   out.neighbours(in.neighbours);
@@ -138,7 +139,7 @@ Status PlaceInfoFromWire(const msg::PlaceInfo& in, core::PlaceInfo& out) {
   out.merged_into_id = in.merged_into_id();
   out.objects.clear();
   for (const msg::ClassCount& object : in.objects()) {
-    out.objects.emplace_back(object.class_id(), object.count());
+    out.objects.push_back({object.class_id(), object.count(), object.sightings()});
   }
   out.neighbours = in.neighbours();
   out.robots.clear();

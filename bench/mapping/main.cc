@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
   // The large map's rounds run from just below `large` to just above it.
   large_map.FillTo(large - window * static_cast<uint64_t>(rounds) / 2);
   const double fill_s = std::chrono::duration<double>(Clock::now() - fill_start).count();
+  // The large map's own memory: the baseline maps kept below would add to a later reading.
+  const double peak_rss = placegraph::bench::ReadResidentMemory().peak_mib;
   std::vector<double> small_us, large_us;
   // Each round's small map is kept, so its window takes fresh memory from the system as the
   // growing large map's does. Reusing the memory of a freed small map made the baseline cheaper
@@ -131,8 +133,7 @@ int main(int argc, char** argv) {
               live, fill_s);
   const double ratio = large_median / small_median;
   std::printf("  ratio large / small = %.2f (target <= 1.5)\n", ratio);
-  const double peak_rss = placegraph::bench::ReadResidentMemory().peak_mib;
-  std::printf("  peak resident memory %.0f MiB (landmark ids of keyframes no grid holds %s)\n", peak_rss,
+  std::printf("  peak resident memory %.0f MiB once the large map is filled (landmark ids of keyframes no grid holds %s)\n", peak_rss,
               keep_landmarks ? "kept" : "released");
   std::printf("{\"benchmark\":\"mapping\",\"small_keyframes\":%llu,\"large_keyframes\":%llu,\"rounds\":%d,"
               "\"window\":%llu,\"small_us_per_keyframe\":%.3f,\"large_us_per_keyframe\":%.3f,\"ratio\":%.3f,"

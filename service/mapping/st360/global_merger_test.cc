@@ -129,10 +129,12 @@ TEST_F(GlobalMergerTest, PlacesAlikeWhereTheyMeetMerge) {
 TEST_F(GlobalMergerTest, TooFewPairsAreNoAffinity) {
   const uint64_t a = Room(0.0, Walls(1, 20));
   const uint64_t b = Room(10.0, Walls(1, 20));
-  for (int i = 0; i < 7; ++i) affinity_.Observe(a, b, 0.9);
   GlobalMergeOptions o;
   o.protect_dead_ends = false;
-  EXPECT_FALSE(Examine(a, o));
+  for (int i = 1; i < o.affinity_min_pairs; ++i) affinity_.Observe(a, b, 0.9);
+  EXPECT_FALSE(Examine(a, o)) << "one pair short of affinity_min_pairs";
+  affinity_.Observe(a, b, 0.9);
+  EXPECT_TRUE(Examine(a, o));
 }
 
 TEST_F(GlobalMergerTest, ADeadEndDoesNotDissolveIntoAHub) {

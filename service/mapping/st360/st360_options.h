@@ -87,7 +87,7 @@ struct TrackingLostOptions {
 // the reference keyframes of nearby places of every robot before a new place is made.
 struct PlaceMatchOptions {
   bool enabled = true;           // false: the paper's single-robot behaviour
-  double search_radius_m = 2.0;  // places with a reference keyframe this close are candidates
+  double search_radius_m = 2.5;  // places with a reference keyframe this close are candidates
   double cell_size_m = 1.5;      // side of the cells of the place index
   int references_per_cell = 2;   // reference keyframes a place keeps per cell
   int max_entries_per_cell = 16;  // all places together; a full cell takes no more
@@ -141,8 +141,8 @@ struct GlobalMergeOptions {
   // affinity_threshold or more look like one place where they meet (a corridor the first robot
   // split at a corner) and merge, the smaller into the larger; 0: off.
   double affinity_threshold = 0.55;
-  double affinity_radius_m = 1.5;
-  int affinity_min_pairs = 8;
+  double affinity_radius_m = 1.75;
+  int affinity_min_pairs = 6;
   // A dead end (one neighbour: "a place with only one entrance and exit", a node by the paper's
   // own criteria, §IV-B 2) is never merged by affinity with a place of more than two neighbours.
   bool protect_dead_ends = true;

@@ -39,7 +39,9 @@ class Client {
   Client& operator=(const Client&) = delete;
 
   // ---- robot side. Samples stay in DDS history (RELIABLE, KEEP_ALL, TRANSIENT_LOCAL) until the
-  // service acknowledges them, so a restarted service catches up by itself. Thread-safe.
+  // service acknowledges them (keyframes) or DDS has delivered them to every matched reader (the
+  // rest), so a restarted service catches up by itself. Thread-safe; the writes are serialised,
+  // and at most once in 256 keyframes one waits up to 0.6 s while history is released.
   Status PublishKeyframe(const core::Keyframe& keyframe);
   Status PublishDetections(const core::DetectionSet& detections);
   Status PublishScan(const core::Scan& scan);
@@ -55,7 +57,7 @@ class Client {
   // Called on a transport thread for every ack / reject addressed to any robot.
   void OnAck(std::function<void(const core::Ack&)> callback);
   void OnReject(std::function<void(const core::Reject&)> callback);
-  // Subscribes to map events (TRANSIENT_LOCAL: the current state arrives first).
+  // Subscribes to map events (TRANSIENT_LOCAL: the daemon's last 10,000 events arrive first).
   Status OnMapEvent(std::function<void(const core::MapEvent&)> callback);
 
   // ---- queries. kTimeout when no service answers within options.request_timeout; otherwise the

@@ -74,7 +74,10 @@ inline core::MapQueryReply MakeMapQueryReply(size_t places) {
     place.keyframes = static_cast<uint32_t>(p);
     place.centroid_x = 0.5 * p;
     place.max_y = -1.0 * p;
-    for (uint16_t c = 0; c < 80; ++c) place.objects.push_back({c, c * 3u + p, c * 5u + p + 1});
+    for (uint16_t c = 0; c < 80; ++c) {
+      const auto n = static_cast<uint32_t>(p);
+      place.objects.push_back({c, c * 3u + n, c * 5u + n + 1});
+    }
     for (uint64_t n = 0; n < 64; ++n) place.neighbours.push_back(p * 100 + n);
     for (int r = 0; r < 32; ++r) {
       place.robots.push_back("robot-with-a-rather-long-name-" + std::to_string(r));

@@ -9,14 +9,20 @@
 
 namespace placegraph::testing {
 
+// When and where the robot takes keyframe `keyframe_id`: every 0.5 s, 0.5 m further along x.
+inline int64_t StampOf(uint64_t keyframe_id) { return static_cast<int64_t>(keyframe_id) * 500'000'000; }
+inline core::Pose PoseOf(uint64_t keyframe_id) {
+  return core::Pose::Planar(0.5 * static_cast<double>(keyframe_id), 1.0, 0.1);
+}
+
 inline core::Keyframe MakeKeyframe(const std::string& map_id, const std::string& robot_id,
                                    uint64_t keyframe_id, size_t landmarks = 200) {
   core::Keyframe k;
   k.map_id = map_id;
   k.robot_id = robot_id;
   k.keyframe_id = keyframe_id;
-  k.stamp_ns = static_cast<int64_t>(keyframe_id) * 500'000'000;
-  k.pose = core::Pose::Planar(0.5 * static_cast<double>(keyframe_id), 1.0, 0.1);
+  k.stamp_ns = StampOf(keyframe_id);
+  k.pose = PoseOf(keyframe_id);
   for (size_t i = 0; i < landmarks; ++i) k.landmark_ids.push_back(keyframe_id * 10 + i);
   return k;
 }
@@ -28,7 +34,7 @@ inline core::DetectionSet MakeDetections(const std::string& map_id, const std::s
   d.map_id = map_id;
   d.robot_id = robot_id;
   d.keyframe_id = keyframe_id;
-  d.stamp_ns = static_cast<int64_t>(keyframe_id) * 500'000'000;
+  d.stamp_ns = StampOf(keyframe_id);
   core::Detection chair;
   chair.class_id = 56;  // COCO "chair"
   chair.confidence = 0.9f;
@@ -45,8 +51,8 @@ inline core::Scan MakeScan(const std::string& map_id, const std::string& robot_i
   s.robot_id = robot_id;
   s.scan_id = keyframe_id;
   s.keyframe_id = keyframe_id;
-  s.stamp_ns = static_cast<int64_t>(keyframe_id) * 500'000'000;
-  s.pose = core::Pose::Planar(0.5 * static_cast<double>(keyframe_id), 1.0, 0.1);
+  s.stamp_ns = StampOf(keyframe_id);
+  s.pose = PoseOf(keyframe_id);
   s.angle_min_rad = -3.14159265f;
   s.angle_increment_rad = 2.f * 3.14159265f / 360.f;
   s.range_max_m = 10.f;

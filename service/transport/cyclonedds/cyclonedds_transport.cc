@@ -34,6 +34,13 @@ Status WriteSample(dds_entity_t writer, const void* sample, const std::string& t
   return Unavailable("Cyclone DDS refused the write on " + topic_name + " (" + why + ")");
 }
 
+// Readers matched with `writer` now; 0 when Cyclone cannot tell.
+int MatchedReadersOf(dds_entity_t writer) {
+  dds_publication_matched_status_t status;
+  if (dds_get_publication_matched_status(writer, &status) != DDS_RETCODE_OK) return 0;
+  return static_cast<int>(status.current_count);
+}
+
 // "map_query" from "placegraph/v1/map_query/request".
 std::string ServiceShortName(Service service) {
   std::string name = ServiceRequestTopicName(service);
@@ -339,10 +346,7 @@ Result<bool> CycloneDdsTransport::ReleaseDeliveredHistory(Topic topic, std::chro
   if (writer.handle <= 0) return false;  // nothing was ever written
   // With no reader matched the wait below succeeds at once, yet a restarted service still needs
   // every sample: TRANSIENT_LOCAL keeps them for it.
-  dds_publication_matched_status_t matched;
-  if (dds_get_publication_matched_status(writer.handle, &matched) != DDS_RETCODE_OK || matched.current_count == 0) {
-    return false;
-  }
+  if (MatchedReadersOf(writer.handle) == 0) return false;
   const dds_return_t acked = dds_wait_for_acks(writer.handle, DDS_MSECS(max_wait.count()));
   if (acked == DDS_RETCODE_TIMEOUT) return false;
   if (acked != DDS_RETCODE_OK) {
@@ -399,10 +403,7 @@ Result<Reply> CycloneDdsTransport::Call(const Request& request,
 
 int CycloneDdsTransport::MatchedReaders(Topic topic) {
   const dds_entity_t writer = impl_->Writer(topic);
-  if (writer <= 0) return 0;
-  dds_publication_matched_status_t status;
-  if (dds_get_publication_matched_status(writer, &status) != DDS_RETCODE_OK) return 0;
-  return static_cast<int>(status.current_count);
+  return writer <= 0 ? 0 : MatchedReadersOf(writer);
 }
 
 uint64_t CycloneDdsTransport::DroppedSamples(Topic topic) const {

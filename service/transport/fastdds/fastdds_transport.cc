@@ -261,10 +261,7 @@ Result<bool> FastDdsTransport::ReleaseDeliveredHistory(Topic topic, std::chrono:
   // With no reader matched the wait below succeeds at once, yet a restarted service still needs
   // every sample: TRANSIENT_LOCAL keeps them for it.
   if (MatchedReaders(topic) == 0) return false;
-  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(max_wait);
-  const auto nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(max_wait - seconds);
-  const eprosima::fastrtps::Duration_t wait(static_cast<int32_t>(seconds.count()),
-                                            static_cast<uint32_t>(nanoseconds.count()));
+  const eprosima::fastrtps::Duration_t wait(std::chrono::duration<long double>(max_wait).count());
   // RETCODE_ERROR (Fast DDS's answer on timeout too): some sample is not acknowledged yet.
   if (writer->wait_for_acknowledgments(wait) != ReturnCode_t::RETCODE_OK) return false;
   size_t removed = 0;

@@ -18,9 +18,11 @@ Status DoorwayOptions::Validate() const {
     return InvalidArgument("open_from_m must be > 0 and <= open_to_m");
   }
   if (!(open_margin_m >= 0.0)) return InvalidArgument("open_margin_m must be >= 0");
+  if (!(jamb_inset_m >= 0.0)) return InvalidArgument("jamb_inset_m must be >= 0");
   if (!(slack_m >= 0.0)) return InvalidArgument("slack_m must be >= 0");
   if (separating_crossings < 0) return InvalidArgument("separating_crossings must be >= 0");
-  if (settle_keyframes < 0) return InvalidArgument("settle_keyframes must be >= 0");
+  if (settle_keyframes < 1) return InvalidArgument("settle_keyframes must be >= 1");
+  if (lookback_keyframes < 1) return InvalidArgument("lookback_keyframes must be >= 1");
   if (!(change_threshold >= 0.0 && change_threshold <= 1.0)) {
     return InvalidArgument("change_threshold must be in [0, 1]");
   }
@@ -84,12 +86,19 @@ bool CrossesDoorway(const ScanPoints& scan, const Eigen::Vector2d& to, const Doo
   Eigen::Vector2d normal(-across.y(), across.x());
   if (normal.dot(along) < 0.0) normal = -normal;
   const double half_band = 0.5 * best + options.open_margin_m;
+  // Without corner doors every obstacle in the band blocks; with them, only walls on both sides.
+  const double inner = options.corner_doors ? 0.5 * best - options.jamb_inset_m : 0.0;
+  bool blocked_a = false, blocked_b = false;
   for (const Eigen::Vector2d& p : scan.points) {
     const Eigen::Vector2d d = p - centre;
     const double forward = d.dot(normal);
-    if (forward >= options.open_from_m && forward <= options.open_to_m && std::abs(d.dot(across)) < half_band) {
-      return false;
-    }
+    if (forward < options.open_from_m || forward > options.open_to_m) continue;
+    const double side = d.dot(across);
+    if (std::abs(side) >= half_band) continue;
+    if (!options.corner_doors) return false;
+    if (side >= inner) blocked_a = true;
+    if (side <= -inner) blocked_b = true;
+    if (blocked_a && blocked_b) return false;
   }
   return true;
 }

@@ -22,19 +22,27 @@ struct DoorwayOptions {
   double open_from_m = 0.3;
   double open_to_m = 0.9;
   double open_margin_m = 0.3;
+  // A door in a room's corner opens on one side only: the room's wall runs on flush with one jamb.
+  // So only obstacles past the gap on both sides, within jamb_inset_m inside the jambs or beyond,
+  // make a narrow corridor going on. false: the whole band past the gap must be clear.
+  bool corner_doors = true;
+  double jamb_inset_m = 0.15;
   double slack_m = 0.1;          // the gap may lie this far before or after the step
   // How the segmenter uses it. Two places a robot changed between through a doorway this many
-  // times are never merged (a room's door is crossed in and out); 0: doorways keep nothing apart.
-  int separating_crossings = 2;
-  // Eq. 6 fires a step or two after the door: a place change within this many keyframes after a
-  // doorway is one through it.
+  // times are never merged; 0: doorways keep nothing apart.
+  int separating_crossings = 1;
+  // Eq. 6 fires a step or two off the door, before or after it: a passage through a doorway
+  // (doorway steps each within settle_keyframes of the last) leads from the place the robot was
+  // in lookback_keyframes keyframes before its first step to the place it is in settle_keyframes
+  // keyframes after its last, so a sliver placed at the door itself separates nothing.
   int settle_keyframes = 4;
+  int lookback_keyframes = 2;
   // On a step through a doorway Eq. 6 also fires above this P_change, into a place other than the
   // one left (0: every doorway step changes place). 1: only ChangeOptions::change_threshold.
   double change_threshold = 1.0;
 
-  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, slack, crossings and
-  // settle keyframes >= 0, change threshold in [0, 1].
+  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, inset, slack and crossings
+  // >= 0, settle and lookback keyframes >= 1, change threshold in [0, 1].
   Status Validate() const;
 };
 

@@ -46,6 +46,16 @@ TEST(DoorwayDetector, ANarrowCorridorGoingOnIsNoDoor) {
   EXPECT_FALSE(Crosses(Corridor(-1.0, 10.0, 1.1), {0, 0}, 0.0, {0.5, 0}));
 }
 
+TEST(DoorwayDetector, ADoorInARoomsCornerCrossesIt) {
+  // The room's wall runs on flush with the door's lower jamb: it opens on one side only.
+  auto walls = WallWithDoor(0.3, 0.9);
+  walls.push_back({{0.3, -0.45}, {3.0, -0.45}});
+  EXPECT_TRUE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}));
+  DoorwayOptions both_sides;
+  both_sides.corner_doors = false;
+  EXPECT_FALSE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}, both_sides)) << "the band past it is not clear";
+}
+
 TEST(DoorwayDetector, ACorridorEndingInADoorIntoARoomCrossesIt) {
   auto walls = Corridor(-3.0, 0.3, 1.8);
   for (const Wall& w : WallWithDoor(0.3, 0.9)) walls.push_back(w);
@@ -60,6 +70,12 @@ TEST(DoorwayDetector, OptionsNameTheBrokenRule) {
   o = {};
   o.open_to_m = 0.1;
   EXPECT_NE(o.Validate().message().find("open_to_m"), std::string::npos);
+  o = {};
+  o.jamb_inset_m = -0.1;
+  EXPECT_NE(o.Validate().message().find("jamb_inset_m"), std::string::npos);
+  o = {};
+  o.lookback_keyframes = 0;
+  EXPECT_NE(o.Validate().message().find("lookback_keyframes"), std::string::npos);
   o = {};
   o.separating_crossings = -1;
   EXPECT_NE(o.Validate().message().find("separating_crossings"), std::string::npos);

@@ -126,6 +126,46 @@ TEST(DoorwayMerge, PlacesADoorwaySeparatesStayApartUnderALoopClosure) {
   }
 }
 
+// Robot "a" walks once from room 1 (x < 2.75) through a 0.9 m door into room 2, a scan with every
+// keyframe. With `sliver`, the keyframe just before the door sees something else again: the change
+// test opens a place there, as it does a step off a real door.
+void WalkThroughDoor(St360Segmenter& s, bool sliver) {
+  const auto walls = testing::WallWithDoor(2.75, 0.9);
+  for (uint64_t i = 0; i < 12; ++i) {
+    const double x = 0.5 * i;
+    s.AddScan(testing::RaycastScan("a", i + 1, x, 0.0, 0.0, walls));
+    const auto seen = sliver && i == 5 ? Walls(201, 20) : x < 2.75 ? Walls(1, 20) : Walls(101, 20);
+    s.AddKeyframe(Kf("a", i + 1, x, 0.0, seen));
+  }
+}
+
+St360Options AllClosuresMerge() {
+  St360Options o = Twins();
+  o.loop_closure.max_p_change = 1.0;  // the paper: every closure merges, unless a doorway separates
+  return o;
+}
+
+TEST(DoorwayMerge, OnePassageSeparatesTheRoomsEitherSide) {
+  St360Segmenter s(AllClosuresMerge());
+  WalkThroughDoor(s, /*sliver=*/false);
+  ASSERT_NE(*s.PlaceOf({"a", 2}), *s.PlaceOf({"a", 12}));
+  s.AddLoopClosure(Closure("a", 12, "a", 2));
+  EXPECT_NE(*s.PlaceOf({"a", 2}), *s.PlaceOf({"a", 12})) << "walked through the doorway once: two rooms";
+}
+
+TEST(DoorwayMerge, ASliverAtTheDoorIsSeparatedFromNeitherSide) {
+  St360Segmenter s(AllClosuresMerge());
+  WalkThroughDoor(s, /*sliver=*/true);
+  const uint64_t room1 = *s.PlaceOf({"a", 2}), sliver = *s.PlaceOf({"a", 6}), room2 = *s.PlaceOf({"a", 12});
+  ASSERT_NE(sliver, room1);
+  ASSERT_NE(sliver, room2);
+  // The passage runs from where the robot was before the sliver to where it is past the door.
+  s.AddLoopClosure(Closure("a", 6, "a", 10));
+  EXPECT_EQ(*s.PlaceOf({"a", 6}), room2) << "the sliver and the room beyond are not separated";
+  s.AddLoopClosure(Closure("a", 12, "a", 2));
+  EXPECT_NE(*s.PlaceOf({"a", 2}), *s.PlaceOf({"a", 12})) << "the rooms either side are";
+}
+
 TEST(DoorwayMerge, OffWhenDisabled) {
   St360Options o = Twins();
   o.place_match.enabled = true;

@@ -165,10 +165,16 @@ void St360Segmenter::Decide(uint32_t seq) {
       (store_[*robot.last_decided].position - record.position).norm() <= options_.calibration.same_spot_m;
   const bool through_doorway = StepThroughDoorway(robot, seq);
   if (through_doorway) {
-    // The change test may fire a step or two after the doorway: the place the robot is in within
-    // doorway.settle_keyframes of it is the one on the doorway's far side (PlaceKeyframe).
-    robot.doorway_from = current;
-    robot.doorway_steps_left = options_.doorway.settle_keyframes;
+    // A doorway often shows in several steps in a row: steps within settle_keyframes of the last
+    // are one passage, whose sides are compared once (PlaceKeyframe). A new one starts where the
+    // robot was a few keyframes back, as the change test may fire just before the door.
+    if (robot.steps_since_doorway > options_.doorway.settle_keyframes) {
+      robot.passage_from = robot.recent_places.empty() ? current : robot.recent_places.front();
+      robot.passage_steps_left = options_.doorway.settle_keyframes;
+    } else if (robot.passage_steps_left > 0) {
+      robot.passage_steps_left = options_.doorway.settle_keyframes;
+    }
+    robot.steps_since_doorway = -1;  // this keyframe is placed next: 0 steps since
   }
   const std::optional<uint32_t> reference = robot.selector.Select(record.position);
   if (!reference || (on_the_spot && options_.calibration.enabled)) {
@@ -202,14 +208,15 @@ void St360Segmenter::Decide(uint32_t seq) {
 void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads) {
   KeyframeRecord& record = store_[seq];
   RobotState& robot = robots_[record.robot];
-  if (robot.doorway_steps_left > 0) {  // a doorway was crossed within the last few steps
-    const uint64_t before = graph_.Live(robot.doorway_from);
-    if (before != place) {
-      doorways_.Observe(before, place, 1.0);
-      robot.doorway_steps_left = 0;
-    } else {
-      --robot.doorway_steps_left;
-    }
+  ++robot.steps_since_doorway;
+  if (robot.passage_steps_left > 0 && --robot.passage_steps_left == 0) {
+    // The passage ends: a doorway lies between where it began and where the robot is now.
+    const uint64_t before = graph_.Live(robot.passage_from);
+    if (before != 0 && before != place) doorways_.Observe(before, place, 1.0);
+  }
+  robot.recent_places.push_back(place);
+  if (robot.recent_places.size() > static_cast<size_t>(options_.doorway.lookback_keyframes)) {
+    robot.recent_places.pop_front();
   }
   record.place = place;
   record.leads_place = leads;

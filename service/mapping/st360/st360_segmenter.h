@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <map>
 #include <optional>
 #include <vector>
@@ -65,8 +66,10 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     std::optional<uint32_t> last_decided;          // its newest decided keyframe with a place
     bool lost = false;                             // a kLost keyframe came, no resume yet
     std::deque<std::pair<uint64_t, ScanPoints>> scans;  // newest few, by keyframe id
-    uint64_t doorway_from = 0;    // the place it left through a doorway, while steps are left
-    int doorway_steps_left = 0;   // placed keyframes left to see the place beyond that doorway
+    std::deque<uint64_t> recent_places;  // of its newest lookback_keyframes placed keyframes
+    uint64_t passage_from = 0;      // the place before the doorway it is passing, while steps are left
+    int passage_steps_left = 0;     // placed keyframes until the place beyond that doorway is read
+    int steps_since_doorway = std::numeric_limits<int>::max() / 2;  // placed keyframes since its last doorway step
   };
 
   void Drain(uint32_t robot, bool flush);

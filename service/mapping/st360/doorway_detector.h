@@ -37,12 +37,20 @@ struct DoorwayOptions {
   // keyframes after its last, so a sliver placed at the door itself separates nothing.
   int settle_keyframes = 4;
   int lookback_keyframes = 2;
+  // An excursion: a passage that changed no place, then one back out through the same doorway
+  // (their steps' midpoints within excursion_door_radius_m) with the robot in that place all
+  // along. Its keyframes in between, when at least excursion_min_keyframes and at most
+  // excursion_max_keyframes, were a room the change test missed and become a place. 0: off.
+  double excursion_door_radius_m = 1.0;
+  int excursion_min_keyframes = 3;
+  int excursion_max_keyframes = 200;
   // On a step through a doorway Eq. 6 also fires above this P_change, into a place other than the
   // one left (0: every doorway step changes place). 1: only ChangeOptions::change_threshold.
   double change_threshold = 1.0;
 
-  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, inset, slack and crossings
-  // >= 0, settle and lookback keyframes >= 1, change threshold in [0, 1].
+  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, inset, slack, crossings
+  // and excursion radius >= 0, settle, lookback and excursion keyframes >= 1 (min <= max), change
+  // threshold in [0, 1].
   Status Validate() const;
 };
 

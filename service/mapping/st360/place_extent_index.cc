@@ -18,18 +18,27 @@ bool PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d
 }
 
 void PlaceExtentIndex::Relabel(uint64_t source, uint64_t target) {
+  MoveReferences(source, target, [](uint32_t) { return true; });
+  cells_of_.erase(source);
+}
+
+void PlaceExtentIndex::Reassign(uint64_t source, const std::set<uint32_t>& seqs, uint64_t target) {
+  MoveReferences(source, target, [&](uint32_t seq) { return seqs.count(seq) > 0; });
+}
+
+void PlaceExtentIndex::MoveReferences(uint64_t source, uint64_t target, const std::function<bool(uint32_t)>& moves) {
+  std::vector<GridCell>& target_cells = cells_of_[target];  // first: inserting may rehash
   auto it = cells_of_.find(source);
   if (it == cells_of_.end()) return;
-  std::vector<GridCell>& target_cells = cells_of_[target];
   for (GridCell key : it->second) {
-    bool target_was_here = false;
+    bool target_here = false;
     for (Entry& e : *cells_.Find(key)) {
-      if (e.place == target) target_was_here = true;
-      if (e.place == source) e.place = target;
+      if (e.place == source && moves(e.seq)) e.place = target;
+      if (e.place == target) target_here = true;
     }
-    if (!target_was_here) target_cells.push_back(key);
+    const auto same = [&](GridCell c) { return c.x == key.x && c.y == key.y; };
+    if (target_here && std::none_of(target_cells.begin(), target_cells.end(), same)) target_cells.push_back(key);
   }
-  cells_of_.erase(source);
 }
 
 std::vector<PlaceExtentIndex::Candidate> PlaceExtentIndex::Near(const Eigen::Vector2d& p, double radius,

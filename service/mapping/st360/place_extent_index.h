@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <unordered_map>
 #include <vector>
 
@@ -26,6 +27,9 @@ class PlaceExtentIndex {
   bool Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position);
   // Live `source` was merged into `target`: its references become the target's.
   void Relabel(uint64_t source, uint64_t target);
+  // Keyframes `seqs` of `source` were split off into `target`: those of them that are references
+  // become the target's.
+  void Reassign(uint64_t source, const std::set<uint32_t>& seqs, uint64_t target);
 
   struct Candidate {
     uint64_t place = 0;
@@ -43,6 +47,9 @@ class PlaceExtentIndex {
     uint32_t seq = 0;
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
   };
+
+  // References of `source` for which `moves(seq)` holds become `target`'s.
+  void MoveReferences(uint64_t source, uint64_t target, const std::function<bool(uint32_t)>& moves);
 
   PlaceMatchOptions options_;
   BlockGrid<std::vector<Entry>> cells_;

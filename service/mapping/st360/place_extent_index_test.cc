@@ -54,6 +54,22 @@ TEST(PlaceExtentIndex, RelabelMovesReferencesToTheSurvivor) {
   EXPECT_EQ(near[0].references, (std::vector<uint32_t>{20}));
 }
 
+TEST(PlaceExtentIndex, ReassignMovesOnlyTheSplitKeyframesReferences) {
+  PlaceExtentIndex index(Options());
+  index.Offer(1, 10, {0.2, 0.2});
+  index.Offer(1, 11, {3.2, 0.2});
+  index.Reassign(1, {11}, 2);
+  const auto near_split = index.Near({3.0, 0.0}, 1.0, nullptr);
+  ASSERT_EQ(near_split.size(), 1u);
+  EXPECT_EQ(near_split[0].place, 2u);
+  EXPECT_EQ(near_split[0].references, (std::vector<uint32_t>{11}));
+  const auto near_kept = index.Near({0.0, 0.0}, 1.0, nullptr);
+  ASSERT_EQ(near_kept.size(), 1u);
+  EXPECT_EQ(near_kept[0].place, 1u);
+  index.Relabel(2, 3);  // the split place's cells are known: a later merge moves its references
+  EXPECT_EQ(index.Near({3.0, 0.0}, 1.0, nullptr).at(0).place, 3u);
+}
+
 TEST(PlaceExtentIndex, CapsTheCandidatePlaces) {
   PlaceMatchOptions o = Options();
   o.max_candidate_places = 2;

@@ -129,13 +129,39 @@ void PlaceGraphBuilder::Merge(uint64_t source, uint64_t target, ChangeLog& log) 
     ts.edges.insert(edge_id);
     log.Add(Kind::kEdgeUpdated, edge_id);
   }
-  // The survivor's centroid moved: every edge it keeps changes length.
-  for (uint64_t edge_id : ts.edges) {
-    core::PlaceEdge& e = edges_[edge_id];
-    const double before = e.length_m;
-    RefreshLength(e);
-    if (e.length_m != before) log.Add(Kind::kEdgeUpdated, edge_id);
+  RefreshLengths(target, log);  // the survivor's centroid moved
+}
+
+uint64_t PlaceGraphBuilder::Split(uint64_t place, const std::set<uint32_t>& moving,
+                                  const std::function<Eigen::Vector2d(uint32_t)>& position,
+                                  const std::function<const ClassCounts&(uint32_t)>& objects, ChangeLog& log) {
+  assert(IsLive(place));
+  const uint64_t split = CreatePlace(log);  // before the references: it may grow state_
+  core::Place& p = places_[place];
+  PlaceState& s = state_[place];
+  std::vector<core::KeyframeRef> kept_keyframes;
+  std::vector<uint32_t> kept_seqs;
+  std::vector<std::pair<core::KeyframeRef, uint32_t>> moved;
+  for (size_t i = 0; i < s.seqs.size(); ++i) {
+    if (moving.count(s.seqs[i]) > 0) {
+      moved.emplace_back(p.keyframes[i], s.seqs[i]);
+    } else {
+      kept_keyframes.push_back(p.keyframes[i]);
+      kept_seqs.push_back(s.seqs[i]);
+    }
   }
+  assert(!moved.empty() && !kept_seqs.empty());
+  p.keyframes.clear();
+  s.seqs.clear();
+  s.position_sum = Eigen::Vector2d::Zero();
+  p.extent.setEmpty();
+  p.robots.clear();
+  p.object_counts.fill(0);
+  p.object_sightings.fill(0);
+  for (size_t i = 0; i < kept_seqs.size(); ++i) AddKeyframe(place, kept_keyframes[i], kept_seqs[i], position(kept_seqs[i]), objects(kept_seqs[i]), log);
+  for (const auto& [keyframe, seq] : moved) AddKeyframe(split, keyframe, seq, position(seq), objects(seq), log);
+  RefreshLengths(place, log);
+  return split;
 }
 
 uint64_t PlaceGraphBuilder::Live(uint64_t place) const {
@@ -167,6 +193,15 @@ void PlaceGraphBuilder::RemoveEdge(uint64_t edge_id, ChangeLog& log) {
 
 void PlaceGraphBuilder::RefreshLength(core::PlaceEdge& edge) {
   edge.length_m = (places_[edge.from].centroid - places_[edge.to].centroid).norm();
+}
+
+void PlaceGraphBuilder::RefreshLengths(uint64_t place, ChangeLog& log) {
+  for (uint64_t edge_id : state_[place].edges) {
+    core::PlaceEdge& e = edges_[edge_id];
+    const double before = e.length_m;
+    RefreshLength(e);
+    if (e.length_m != before) log.Add(Kind::kEdgeUpdated, edge_id);
+  }
 }
 
 }  // namespace placegraph::mapping::st360

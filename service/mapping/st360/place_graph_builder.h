@@ -4,6 +4,7 @@
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_PLACE_GRAPH_BUILDER_H_
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -41,6 +42,13 @@ class PlaceGraphBuilder {
   // twin's traversals are added to the survivor).
   void Merge(uint64_t source, uint64_t target, ChangeLog& log);
 
+  // Keyframes `moving` (seqs of live `place`, some but not all of them) leave it for a new live
+  // place, whose id is returned: a stretch the change test missed. `position` and `objects` give
+  // each keyframe's, from which what `place` keeps is computed again.
+  uint64_t Split(uint64_t place, const std::set<uint32_t>& moving,
+                 const std::function<Eigen::Vector2d(uint32_t)>& position,
+                 const std::function<const ClassCounts&(uint32_t)>& objects, ChangeLog& log);
+
   // The live place `place` ended in (itself when live); 0 for 0.
   uint64_t Live(uint64_t place) const;
   bool IsLive(uint64_t place) const;
@@ -64,6 +72,8 @@ class PlaceGraphBuilder {
 
   void RemoveEdge(uint64_t edge_id, ChangeLog& log);
   void RefreshLength(core::PlaceEdge& edge);
+  // Lengths of the edges touching `place`, whose centroid moved; changed ones are logged.
+  void RefreshLengths(uint64_t place, ChangeLog& log);
 
   std::map<uint64_t, core::Place> places_;
   std::map<uint64_t, core::PlaceEdge> edges_;

@@ -1,6 +1,8 @@
 #include "service/mapping/st360/place_graph_builder.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -134,6 +136,41 @@ TEST(PlaceGraphBuilder, MergeMigratesEdges) {
   EXPECT_TRUE(Has(changes, Kind::kEdgeUpdated, bd));
   EXPECT_EQ(g.Neighbours(a), (std::vector<uint64_t>{c, d}));
   EXPECT_EQ(g.Neighbours(d), (std::vector<uint64_t>{a}));
+}
+
+TEST(PlaceGraphBuilder, SplitMovesKeyframesAndComputesBothPlacesAgain) {
+  PlaceGraphBuilder g;
+  ChangeLog log;
+  const uint64_t corridor = g.CreatePlace(log), hall = g.CreatePlace(log);
+  std::map<uint32_t, Eigen::Vector2d> at = {{1, {0, 0}}, {2, {2, 0}}, {3, {4, 2}}, {4, {4, 4}}};
+  std::map<uint32_t, ClassCounts> seen = {{1, Objects(56, 1)}, {2, {}}, {3, Objects(62, 3)}, {4, Objects(62, 1)}};
+  for (uint32_t seq = 1; seq <= 4; ++seq) g.AddKeyframe(corridor, {"a", seq}, seq, at[seq], seen[seq], log);
+  g.AddKeyframe(hall, {"a", 9}, 9, {0, -2}, {}, log);
+  g.Traverse(corridor, hall, log);
+  log.Take();
+
+  const uint64_t room = g.Split(
+      corridor, {3, 4}, [&](uint32_t seq) { return at.at(seq); },
+      [&](uint32_t seq) -> const ClassCounts& { return seen.at(seq); }, log);
+  const core::Place& kept = g.place(corridor);
+  const core::Place& split = g.place(room);
+  EXPECT_TRUE(g.IsLive(room));
+  EXPECT_EQ(kept.keyframes, (std::vector<core::KeyframeRef>{{"a", 1}, {"a", 2}}));
+  EXPECT_EQ(g.seqs(room), (std::vector<uint32_t>{3, 4}));
+  EXPECT_TRUE(kept.centroid.isApprox(Eigen::Vector2d(1, 0)));
+  EXPECT_TRUE(kept.extent.max().isApprox(Eigen::Vector2d(2, 0))) << "the extent shrinks to what stays";
+  EXPECT_TRUE(split.centroid.isApprox(Eigen::Vector2d(4, 3)));
+  EXPECT_EQ(kept.object_counts[62], 0u) << "the TVs were in the split-off room";
+  EXPECT_EQ(kept.object_counts[56], 1u);
+  EXPECT_EQ(split.object_counts[62], 3u);
+  EXPECT_EQ(split.object_sightings[62], 2u);
+  EXPECT_EQ(split.robots, (std::set<std::string>{"a"}));
+  ASSERT_EQ(g.edges().size(), 1u);
+  EXPECT_NEAR(g.edges().begin()->second.length_m, std::sqrt(5.0), 1e-9) << "the kept place's edge follows its centroid";
+  const auto changes = log.Take();
+  EXPECT_TRUE(Has(changes, Kind::kPlaceCreated, room));
+  EXPECT_TRUE(Has(changes, Kind::kPlaceUpdated, corridor));
+  EXPECT_TRUE(Has(changes, Kind::kEdgeUpdated, g.edges().begin()->first));
 }
 
 TEST(ChangeLog, ReportsEachChangeOnceInOrder) {

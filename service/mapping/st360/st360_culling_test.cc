@@ -166,6 +166,47 @@ TEST(DoorwayMerge, ASliverAtTheDoorIsSeparatedFromNeitherSide) {
   EXPECT_NE(*s.PlaceOf({"a", 2}), *s.PlaceOf({"a", 12})) << "the rooms either side are";
 }
 
+// Robot "a" walks through a 0.9 m door at x = 2.75 and back out by it, seeing the same landmarks
+// on both sides, so the change test never fires; returns every change the segmenter reported.
+std::vector<core::PlaceChange> LookThroughDoorUnseen(St360Segmenter& s) {
+  const auto walls = testing::WallWithDoor(2.75, 0.9);
+  std::vector<core::PlaceChange> changes;
+  for (uint64_t i = 0; i < 20; ++i) {
+    const bool back = i >= 10;
+    const double x = 0.5 * (back ? 19 - i : i);
+    s.AddScan(testing::RaycastScan("a", i + 1, x, 0.0, back ? std::numbers::pi : 0.0, walls));
+    for (auto& c : s.AddKeyframe(Kf("a", i + 1, x, 0.0, Walls(1, 20)))) changes.push_back(c);
+  }
+  return changes;
+}
+
+TEST(DoorwayExcursion, InAndOutByOneDoorMakesTheKeyframesBeyondItAPlace) {
+  St360Segmenter s(AllClosuresMerge());
+  const auto changes = LookThroughDoorUnseen(s);
+  const uint64_t outside = *s.PlaceOf({"a", 1}), room = *s.PlaceOf({"a", 8});
+  EXPECT_NE(room, outside);
+  for (uint64_t id = 7; id <= 14; ++id) EXPECT_EQ(*s.PlaceOf({"a", id}), room) << "keyframe " << id << " stood beyond the door";
+  EXPECT_EQ(*s.PlaceOf({"a", 6}), outside);
+  EXPECT_EQ(*s.PlaceOf({"a", 20}), outside) << "back out";
+  EXPECT_EQ(s.places().at(room).keyframes.size(), 8u);
+  EXPECT_TRUE(std::any_of(changes.begin(), changes.end(), [&](const core::PlaceChange& c) {
+    return c.kind == Kind::kKeyframeAssigned && c.id == room && c.keyframe == core::KeyframeRef{"a", 10};
+  })) << "the daemon hears which keyframes moved";
+  ASSERT_EQ(s.edges().size(), 1u);
+  EXPECT_EQ(s.edges().begin()->second.traversals, 2u) << "walked in and out";
+  s.AddLoopClosure(Closure("a", 10, "a", 2));
+  EXPECT_NE(*s.PlaceOf({"a", 10}), *s.PlaceOf({"a", 2})) << "the doorway separates them";
+}
+
+TEST(DoorwayExcursion, OffWithNoRadius) {
+  St360Options o = AllClosuresMerge();
+  o.doorway.excursion_door_radius_m = 0.0;
+  St360Segmenter s(o);
+  LookThroughDoorUnseen(s);
+  EXPECT_EQ(*s.PlaceOf({"a", 8}), *s.PlaceOf({"a", 1}));
+  EXPECT_EQ(LivePlaces(s), 1u);
+}
+
 TEST(DoorwayMerge, OffWhenDisabled) {
   St360Options o = Twins();
   o.place_match.enabled = true;

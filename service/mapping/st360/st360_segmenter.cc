@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <limits>
+#include <set>
 
 #include "service/mapping/st360/change_probability.h"
 #include "service/mapping/st360/covisibility.h"
@@ -171,6 +172,8 @@ void St360Segmenter::Decide(uint32_t seq) {
     if (robot.steps_since_doorway > options_.doorway.settle_keyframes) {
       robot.passage_from = robot.recent_places.empty() ? current : robot.recent_places.front();
       robot.passage_steps_left = options_.doorway.settle_keyframes;
+      robot.passage_first = seq;
+      robot.passage_door = 0.5 * (store_[*robot.last_decided].position + record.position);
     } else if (robot.passage_steps_left > 0) {
       robot.passage_steps_left = options_.doorway.settle_keyframes;
     }
@@ -209,10 +212,16 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
   KeyframeRecord& record = store_[seq];
   RobotState& robot = robots_[record.robot];
   ++robot.steps_since_doorway;
+  if (robot.excursion && graph_.Live(robot.excursion->place) != place) robot.excursion.reset();
   if (robot.passage_steps_left > 0 && --robot.passage_steps_left == 0) {
     // The passage ends: a doorway lies between where it began and where the robot is now.
     const uint64_t before = graph_.Live(robot.passage_from);
-    if (before != 0 && before != place) doorways_.Observe(before, place, 1.0);
+    if (before != 0 && before != place) {
+      doorways_.Observe(before, place, 1.0);
+      robot.excursion.reset();
+    } else if (before == place) {
+      PassageChangedNoPlace(record.robot, place);
+    }
   }
   robot.recent_places.push_back(place);
   if (robot.recent_places.size() > static_cast<size_t>(options_.doorway.lookback_keyframes)) {
@@ -305,6 +314,45 @@ void St360Segmenter::LetGo(uint32_t seq) {
   std::vector<uint64_t>().swap(record.landmarks);
   record.landmarks_released = true;
   ++landmarks_released_;
+}
+
+void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place) {
+  RobotState& robot = robots_[robot_index];
+  const DoorwayOptions& o = options_.doorway;
+  if (o.excursion_door_radius_m <= 0.0) return;
+  if (!robot.excursion || (robot.excursion->door - robot.passage_door).norm() > o.excursion_door_radius_m) {
+    robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door};  // in, perhaps
+    return;
+  }
+  // Back out through the doorway it came in by: its keyframes in between were beyond it.
+  const uint32_t first = robot.excursion->first;
+  robot.excursion.reset();
+  std::set<uint32_t> inside;
+  for (uint32_t seq = first; seq < robot.passage_first; ++seq) {
+    const KeyframeRecord& k = store_[seq];
+    if (k.robot != robot_index || !k.decided || k.place == 0) continue;
+    if (graph_.Live(k.place) != place) return;  // not one stay after all
+    inside.insert(seq);
+    if (inside.size() > static_cast<size_t>(o.excursion_max_keyframes)) return;  // a stay, not a look in
+  }
+  // The last keyframe before the step back out is inside too; the place keeps what lies outside.
+  if (inside.size() < static_cast<size_t>(o.excursion_min_keyframes) || inside.size() >= graph_.keyframe_count(place)) {
+    return;
+  }
+  const uint64_t room = graph_.Split(
+      place, inside, [this](uint32_t seq) { return store_[seq].position; },
+      [this](uint32_t seq) -> const ClassCounts& { return store_[seq].objects; }, log_);
+  for (uint32_t seq : inside) {
+    store_[seq].place = room;
+    log_.KeyframeAssigned(room, store_.Ref(seq));
+  }
+  index_.Reassign(place, inside, room);
+  graph_.Traverse(place, room, log_);
+  graph_.Traverse(room, place, log_);
+  doorways_.Observe(place, room, 1.0);  // in and out
+  doorways_.Observe(place, room, 1.0);
+  merger_.MarkChanged(place);
+  merger_.MarkChanged(room);
 }
 
 bool St360Segmenter::Separated(uint64_t a, uint64_t b) const {

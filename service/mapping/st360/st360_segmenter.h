@@ -70,6 +70,14 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     uint64_t passage_from = 0;      // the place before the doorway it is passing, while steps are left
     int passage_steps_left = 0;     // placed keyframes until the place beyond that doorway is read
     int steps_since_doorway = std::numeric_limits<int>::max() / 2;  // placed keyframes since its last doorway step
+    uint32_t passage_first = 0;     // the keyframe the passage's first doorway step reached
+    Eigen::Vector2d passage_door = Eigen::Vector2d::Zero();  // the midpoint of that step
+    struct Excursion {
+      uint64_t place = 0;   // the place a passage led into without changing it
+      uint32_t first = 0;   // the keyframe past its doorway
+      Eigen::Vector2d door = Eigen::Vector2d::Zero();
+    };
+    std::optional<Excursion> excursion;  // while the robot stays in that place
   };
 
   void Drain(uint32_t robot, bool flush);
@@ -90,6 +98,9 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   std::optional<uint64_t> BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current, double p_reference) const;
   // Whether the robot's step from its last decided keyframe to `seq` went through a doorway.
   bool StepThroughDoorway(const RobotState& robot, uint32_t seq) const;
+  // A passage of robot `robot` ended in the place it began in (`place`): it went into a room the
+  // change test missed, or came back out of one, whose keyframes then become a place.
+  void PassageChangedNoPlace(uint32_t robot, uint64_t place);
   // A doorway lies between the two live places (crossed separating_crossings times).
   bool Separated(uint64_t a, uint64_t b) const;
   // A grid or the index no longer holds keyframe `seq`; the last one to let go frees its landmarks.

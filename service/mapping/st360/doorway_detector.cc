@@ -23,7 +23,7 @@ Status DoorwayOptions::Validate() const {
   if (separating_crossings < 0) return InvalidArgument("separating_crossings must be >= 0");
   if (settle_keyframes < 1) return InvalidArgument("settle_keyframes must be >= 1");
   if (lookback_keyframes < 1) return InvalidArgument("lookback_keyframes must be >= 1");
-  if (!(excursion_door_radius_m >= 0.0)) return InvalidArgument("excursion_door_radius_m must be >= 0");
+  if (!(same_doorway_m >= 0.0)) return InvalidArgument("same_doorway_m must be >= 0");
   if (excursion_min_keyframes < 1 || excursion_max_keyframes < excursion_min_keyframes) {
     return InvalidArgument("excursion_min_keyframes must be >= 1 and <= excursion_max_keyframes");
   }

@@ -32,16 +32,18 @@ struct DoorwayOptions {
   // times are never merged; 0: doorways keep nothing apart.
   int separating_crossings = 1;
   // Eq. 6 fires a step or two off the door, before or after it: a passage through a doorway
-  // (doorway steps each within settle_keyframes of the last) leads from the place the robot was
-  // in lookback_keyframes keyframes before its first step to the place it is in settle_keyframes
-  // keyframes after its last, so a sliver placed at the door itself separates nothing.
+  // (doorway steps each within settle_keyframes of the last, and within same_doorway_m of the
+  // first: steps' midpoints) leads from the place the robot was in lookback_keyframes keyframes
+  // before its first step to the place it is in settle_keyframes keyframes after its last (or at
+  // the next doorway), so a sliver placed at the door itself separates nothing.
   int settle_keyframes = 4;
   int lookback_keyframes = 2;
+  double same_doorway_m = 1.5;
   // An excursion: a passage that changed no place, then one back out through the same doorway
-  // (their steps' midpoints within excursion_door_radius_m) with the robot in that place all
-  // along. Its keyframes in between, when at least excursion_min_keyframes and at most
-  // excursion_max_keyframes, were a room the change test missed and become a place. 0: off.
-  double excursion_door_radius_m = 1.0;
+  // with the robot in that place all along. Its keyframes in between, when at least
+  // excursion_min_keyframes and at most excursion_max_keyframes, were a room the change test
+  // missed and become a place.
+  bool excursions = true;
   int excursion_min_keyframes = 3;
   int excursion_max_keyframes = 200;
   // On a step through a doorway Eq. 6 also fires above this P_change, into a place other than the
@@ -49,7 +51,7 @@ struct DoorwayOptions {
   double change_threshold = 1.0;
 
   // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, inset, slack, crossings
-  // and excursion radius >= 0, settle, lookback and excursion keyframes >= 1 (min <= max), change
+  // and same-doorway distance >= 0, settle, lookback and excursion keyframes >= 1 (min <= max), change
   // threshold in [0, 1].
   Status Validate() const;
 };

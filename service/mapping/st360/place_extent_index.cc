@@ -1,6 +1,8 @@
 #include "service/mapping/st360/place_extent_index.h"
 
 #include <algorithm>
+#include <set>
+#include <utility>
 #include <tuple>
 
 
@@ -18,21 +20,34 @@ bool PlaceExtentIndex::Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d
 }
 
 void PlaceExtentIndex::Relabel(uint64_t source, uint64_t target) {
-  MoveReferences(source, target, [](uint32_t) { return true; });
-  cells_of_.erase(source);
-}
-
-void PlaceExtentIndex::Reassign(uint64_t source, const std::set<uint32_t>& seqs, uint64_t target) {
-  MoveReferences(source, target, [&](uint32_t seq) { return seqs.count(seq) > 0; });
-}
-
-void PlaceExtentIndex::MoveReferences(uint64_t source, uint64_t target, const std::function<bool(uint32_t)>& moves) {
-  std::vector<GridCell>& target_cells = cells_of_[target];  // first: inserting may rehash
   auto it = cells_of_.find(source);
   if (it == cells_of_.end()) return;
-  for (GridCell key : it->second) {
+  const std::vector<GridCell> cells = std::move(it->second);
+  cells_of_.erase(it);
+  MoveReferences(source, target, cells, [](uint32_t) { return true; });
+}
+
+void PlaceExtentIndex::Reassign(uint64_t source, const std::vector<std::pair<uint32_t, Eigen::Vector2d>>& keyframes,
+                                uint64_t target) {
+  // Only the cells the split-off keyframes stand in: a large source has many more.
+  std::vector<GridCell> cells;
+  std::set<uint32_t> seqs;
+  for (const auto& [seq, position] : keyframes) {
+    seqs.insert(seq);
+    const GridCell c = GridCell::Of(position, options_.cell_size_m);
+    if (std::none_of(cells.begin(), cells.end(), [&](GridCell o) { return o.x == c.x && o.y == c.y; })) cells.push_back(c);
+  }
+  MoveReferences(source, target, cells, [&](uint32_t seq) { return seqs.count(seq) > 0; });
+}
+
+void PlaceExtentIndex::MoveReferences(uint64_t source, uint64_t target, const std::vector<GridCell>& cells,
+                                      const std::function<bool(uint32_t)>& moves) {
+  std::vector<GridCell>& target_cells = cells_of_[target];
+  for (GridCell key : cells) {
+    std::vector<Entry>* cell = cells_.Find(key);
+    if (cell == nullptr) continue;
     bool target_here = false;
-    for (Entry& e : *cells_.Find(key)) {
+    for (Entry& e : *cell) {
       if (e.place == source && moves(e.seq)) e.place = target;
       if (e.place == target) target_here = true;
     }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <set>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
@@ -27,9 +28,9 @@ class PlaceExtentIndex {
   bool Offer(uint64_t place, uint32_t seq, const Eigen::Vector2d& position);
   // Live `source` was merged into `target`: its references become the target's.
   void Relabel(uint64_t source, uint64_t target);
-  // Keyframes `seqs` of `source` were split off into `target`: those of them that are references
-  // become the target's.
-  void Reassign(uint64_t source, const std::set<uint32_t>& seqs, uint64_t target);
+  // Keyframes (seq, position) of `source` were split off into `target`: those of them that are
+  // references become the target's.
+  void Reassign(uint64_t source, const std::vector<std::pair<uint32_t, Eigen::Vector2d>>& keyframes, uint64_t target);
 
   struct Candidate {
     uint64_t place = 0;
@@ -48,8 +49,9 @@ class PlaceExtentIndex {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
   };
 
-  // References of `source` for which `moves(seq)` holds become `target`'s.
-  void MoveReferences(uint64_t source, uint64_t target, const std::function<bool(uint32_t)>& moves);
+  // References of `source` in `cells` for which `moves(seq)` holds become `target`'s.
+  void MoveReferences(uint64_t source, uint64_t target, const std::vector<GridCell>& cells,
+                      const std::function<bool(uint32_t)>& moves);
 
   PlaceMatchOptions options_;
   BlockGrid<std::vector<Entry>> cells_;

@@ -58,7 +58,7 @@ TEST(PlaceExtentIndex, ReassignMovesOnlyTheSplitKeyframesReferences) {
   PlaceExtentIndex index(Options());
   index.Offer(1, 10, {0.2, 0.2});
   index.Offer(1, 11, {3.2, 0.2});
-  index.Reassign(1, {11}, 2);
+  index.Reassign(1, {{11, Eigen::Vector2d(3.2, 0.2)}}, 2);
   const auto near_split = index.Near({3.0, 0.0}, 1.0, nullptr);
   ASSERT_EQ(near_split.size(), 1u);
   EXPECT_EQ(near_split[0].place, 2u);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstddef>
+#include <utility>
 
 namespace placegraph::mapping::st360 {
 
@@ -139,26 +141,40 @@ uint64_t PlaceGraphBuilder::Split(uint64_t place, const std::set<uint32_t>& movi
   const uint64_t split = CreatePlace(log);  // before the references: it may grow state_
   core::Place& p = places_[place];
   PlaceState& s = state_[place];
-  std::vector<core::KeyframeRef> kept_keyframes;
-  std::vector<uint32_t> kept_seqs;
+  // The split-off keyframes joined lately: look for them from the back only.
   std::vector<std::pair<core::KeyframeRef, uint32_t>> moved;
-  for (size_t i = 0; i < s.seqs.size(); ++i) {
-    if (moving.count(s.seqs[i]) > 0) {
-      moved.emplace_back(p.keyframes[i], s.seqs[i]);
-    } else {
-      kept_keyframes.push_back(p.keyframes[i]);
-      kept_seqs.push_back(s.seqs[i]);
-    }
+  for (size_t i = s.seqs.size(); i-- > 0 && moved.size() < moving.size();) {
+    if (moving.count(s.seqs[i]) == 0) continue;
+    moved.emplace_back(p.keyframes[i], s.seqs[i]);
+    p.keyframes.erase(p.keyframes.begin() + static_cast<std::ptrdiff_t>(i));
+    s.seqs.erase(s.seqs.begin() + static_cast<std::ptrdiff_t>(i));
   }
-  assert(!moved.empty() && !kept_seqs.empty());
-  p.keyframes.clear();
-  s.seqs.clear();
-  s.position_sum = Eigen::Vector2d::Zero();
-  p.extent.setEmpty();
-  p.robots.clear();
-  p.object_counts.fill(0);
-  p.object_sightings.fill(0);
-  for (size_t i = 0; i < kept_seqs.size(); ++i) AddKeyframe(place, kept_keyframes[i], kept_seqs[i], position(kept_seqs[i]), objects(kept_seqs[i]), log);
+  std::reverse(moved.begin(), moved.end());
+  assert(moved.size() == moving.size() && !s.seqs.empty());
+  if (s.seqs.size() <= kExactSplitKeyframes) {
+    // Small enough to compute everything again from what it keeps.
+    const std::vector<core::KeyframeRef> kept_keyframes = std::exchange(p.keyframes, {});
+    const std::vector<uint32_t> kept_seqs = std::exchange(s.seqs, {});
+    s.position_sum = Eigen::Vector2d::Zero();
+    p.extent.setEmpty();
+    p.robots.clear();
+    p.object_counts.fill(0);
+    p.object_sightings.fill(0);
+    for (size_t i = 0; i < kept_seqs.size(); ++i) {
+      AddKeyframe(place, kept_keyframes[i], kept_seqs[i], position(kept_seqs[i]), objects(kept_seqs[i]), log);
+    }
+  } else {
+    // Sums come apart exactly; maxima, the extent and the robots stay (an over-estimate) but for
+    // classes no kept keyframe saw.
+    for (const auto& [keyframe, seq] : moved) {
+      s.position_sum -= position(seq);
+      for (const ClassCount& c : objects(seq).entries()) {
+        if (--p.object_sightings[c.class_id] == 0) p.object_counts[c.class_id] = 0;
+      }
+    }
+    p.centroid = s.position_sum / static_cast<double>(p.keyframes.size());
+    log.Add(Kind::kPlaceUpdated, place);
+  }
   for (const auto& [keyframe, seq] : moved) AddKeyframe(split, keyframe, seq, position(seq), objects(seq), log);
   RefreshLengths(place, log);
   return split;

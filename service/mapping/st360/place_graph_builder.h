@@ -42,9 +42,12 @@ class PlaceGraphBuilder {
   // twin's traversals are added to the survivor).
   void Merge(uint64_t source, uint64_t target, ChangeLog& log);
 
-  // Keyframes `moving` (seqs of live `place`, some but not all of them) leave it for a new live
-  // place, whose id is returned: a stretch the change test missed. `position` and `objects` give
-  // each keyframe's, from which what `place` keeps is computed again.
+  // Keyframes `moving` (seqs of live `place`, some but not all of them, among the latest to join
+  // it) leave it for a new live place, whose id is returned: a stretch the change test missed.
+  // `position` and `objects` give each keyframe's. A place of up to kExactSplitKeyframes kept
+  // keyframes has everything computed again; a larger one (a corridor network: the cost must not
+  // grow with it) only its centroid and sightings, its extent, robots and per-class maxima stay.
+  static constexpr size_t kExactSplitKeyframes = 4096;
   uint64_t Split(uint64_t place, const std::set<uint32_t>& moving,
                  const std::function<Eigen::Vector2d(uint32_t)>& position,
                  const std::function<const ClassCounts&(uint32_t)>& objects, ChangeLog& log);

@@ -173,6 +173,26 @@ TEST(PlaceGraphBuilder, SplitMovesKeyframesAndComputesBothPlacesAgain) {
   EXPECT_TRUE(Has(changes, Kind::kEdgeUpdated, g.edges().begin()->first));
 }
 
+TEST(PlaceGraphBuilder, SplittingALargePlaceCostsOnlyWhatMoves) {
+  PlaceGraphBuilder g;
+  ChangeLog log;
+  const uint64_t network = g.CreatePlace(log);
+  const uint32_t n = static_cast<uint32_t>(PlaceGraphBuilder::kExactSplitKeyframes) + 3;  // one more kept
+  const ClassCounts none, tv = Objects(62, 2);
+  const auto at = [](uint32_t seq) { return Eigen::Vector2d(seq, 0.0); };
+  for (uint32_t seq = 0; seq < n; ++seq) g.AddKeyframe(network, {"a", seq}, seq, at(seq), seq >= n - 2 ? tv : none, log);
+  const uint64_t room = g.Split(
+      network, {n - 2, n - 1}, at, [&](uint32_t seq) -> const ClassCounts& { return seq >= n - 2 ? tv : none; }, log);
+  const core::Place& kept = g.place(network);
+  EXPECT_EQ(kept.keyframes.size(), n - 2);
+  EXPECT_TRUE(kept.centroid.isApprox(Eigen::Vector2d((n - 3) / 2.0, 0.0))) << "sums come apart exactly";
+  EXPECT_EQ(kept.object_sightings[62], 0u);
+  EXPECT_EQ(kept.object_counts[62], 0u) << "no kept keyframe saw a TV";
+  EXPECT_DOUBLE_EQ(kept.extent.max().x(), n - 1.0) << "the extent stays: computing it again would cost the place's size";
+  EXPECT_EQ(g.place(room).keyframes.size(), 2u);
+  EXPECT_EQ(g.place(room).object_counts[62], 2u);
+}
+
 TEST(ChangeLog, ReportsEachChangeOnceInOrder) {
   ChangeLog log;
   log.Add(Kind::kPlaceUpdated, 3);

@@ -198,9 +198,9 @@ TEST(DoorwayExcursion, InAndOutByOneDoorMakesTheKeyframesBeyondItAPlace) {
   EXPECT_NE(*s.PlaceOf({"a", 10}), *s.PlaceOf({"a", 2})) << "the doorway separates them";
 }
 
-TEST(DoorwayExcursion, OffWithNoRadius) {
+TEST(DoorwayExcursion, OffWhenDisabled) {
   St360Options o = AllClosuresMerge();
-  o.doorway.excursion_door_radius_m = 0.0;
+  o.doorway.excursions = false;
   St360Segmenter s(o);
   LookThroughDoorUnseen(s);
   EXPECT_EQ(*s.PlaceOf({"a", 8}), *s.PlaceOf({"a", 1}));

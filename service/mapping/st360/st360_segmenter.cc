@@ -166,14 +166,18 @@ void St360Segmenter::Decide(uint32_t seq) {
       (store_[*robot.last_decided].position - record.position).norm() <= options_.calibration.same_spot_m;
   const bool through_doorway = StepThroughDoorway(robot, seq);
   if (through_doorway) {
-    // A doorway often shows in several steps in a row: steps within settle_keyframes of the last
-    // are one passage, whose sides are compared once (PlaceKeyframe). A new one starts where the
-    // robot was a few keyframes back, as the change test may fire just before the door.
-    if (robot.steps_since_doorway > options_.doorway.settle_keyframes) {
+    // A doorway often shows in several steps in a row: steps close in time and place are one
+    // passage, whose sides are compared once (EndPassage). A new one starts where the robot was a
+    // few keyframes back, as the change test may fire just before the door.
+    const Eigen::Vector2d door = 0.5 * (store_[*robot.last_decided].position + record.position);
+    const bool same_doorway = robot.steps_since_doorway <= options_.doorway.settle_keyframes &&
+                              (door - robot.passage_door).norm() <= options_.doorway.same_doorway_m;
+    if (!same_doorway) {
+      if (robot.passage_steps_left > 0) EndPassage(record.robot, current);  // the next doorway came first
       robot.passage_from = robot.recent_places.empty() ? current : robot.recent_places.front();
       robot.passage_steps_left = options_.doorway.settle_keyframes;
       robot.passage_first = seq;
-      robot.passage_door = 0.5 * (store_[*robot.last_decided].position + record.position);
+      robot.passage_door = door;
     } else if (robot.passage_steps_left > 0) {
       robot.passage_steps_left = options_.doorway.settle_keyframes;
     }
@@ -213,16 +217,7 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
   RobotState& robot = robots_[record.robot];
   ++robot.steps_since_doorway;
   if (robot.excursion && graph_.Live(robot.excursion->place) != place) robot.excursion.reset();
-  if (robot.passage_steps_left > 0 && --robot.passage_steps_left == 0) {
-    // The passage ends: a doorway lies between where it began and where the robot is now.
-    const uint64_t before = graph_.Live(robot.passage_from);
-    if (before != 0 && before != place) {
-      doorways_.Observe(before, place, 1.0);
-      robot.excursion.reset();
-    } else if (before == place) {
-      PassageChangedNoPlace(record.robot, place);
-    }
-  }
+  if (robot.passage_steps_left > 0 && --robot.passage_steps_left == 0) EndPassage(record.robot, place);
   robot.recent_places.push_back(place);
   if (robot.recent_places.size() > static_cast<size_t>(options_.doorway.lookback_keyframes)) {
     robot.recent_places.pop_front();
@@ -316,11 +311,24 @@ void St360Segmenter::LetGo(uint32_t seq) {
   ++landmarks_released_;
 }
 
+void St360Segmenter::EndPassage(uint32_t robot_index, uint64_t place) {
+  RobotState& robot = robots_[robot_index];
+  robot.passage_steps_left = 0;
+  // A doorway lies between where the passage began and where the robot is now.
+  const uint64_t before = graph_.Live(robot.passage_from);
+  if (before != 0 && before != place) {
+    doorways_.Observe(before, place, 1.0);
+    robot.excursion.reset();
+  } else if (before == place) {
+    PassageChangedNoPlace(robot_index, place);
+  }
+}
+
 void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place) {
   RobotState& robot = robots_[robot_index];
   const DoorwayOptions& o = options_.doorway;
-  if (o.excursion_door_radius_m <= 0.0) return;
-  if (!robot.excursion || (robot.excursion->door - robot.passage_door).norm() > o.excursion_door_radius_m) {
+  if (!o.excursions) return;
+  if (!robot.excursion || (robot.excursion->door - robot.passage_door).norm() > o.same_doorway_m) {
     robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door};  // in, perhaps
     return;
   }
@@ -346,7 +354,9 @@ void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place)
     store_[seq].place = room;
     log_.KeyframeAssigned(room, store_.Ref(seq));
   }
-  index_.Reassign(place, inside, room);
+  std::vector<std::pair<uint32_t, Eigen::Vector2d>> moved;
+  for (uint32_t seq : inside) moved.emplace_back(seq, store_[seq].position);
+  index_.Reassign(place, moved, room);
   graph_.Traverse(place, room, log_);
   graph_.Traverse(room, place, log_);
   doorways_.Observe(place, room, 1.0);  // in and out

@@ -98,6 +98,8 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   std::optional<uint64_t> BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current, double p_reference) const;
   // Whether the robot's step from its last decided keyframe to `seq` went through a doorway.
   bool StepThroughDoorway(const RobotState& robot, uint32_t seq) const;
+  // Robot `robot`'s passage through a doorway ends with the robot in live `place`.
+  void EndPassage(uint32_t robot, uint64_t place);
   // A passage of robot `robot` ended in the place it began in (`place`): it went into a room the
   // change test missed, or came back out of one, whose keyframes then become a place.
   void PassageChangedNoPlace(uint32_t robot, uint64_t place);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iterator>
 #include <map>
+#include <numbers>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "service/core/coco_classes.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/mapping/place_segmenter_factory.h"
+#include "service/mapping/st360/test_scans.h"
 #include "storage/map_store_interface.h"
 
 namespace placegraph::ingest {
@@ -174,6 +176,52 @@ TEST_F(MappingWorkerTest, AStoredPlaceCarriesItsObjectsAndItsCategoryGuess) {
   std::lock_guard<std::mutex> lock(mutex_);
   ASSERT_FALSE(events_.empty()) << "a stored place is announced";
   EXPECT_EQ(events_.front().entity_id, p.place_id);
+}
+
+TEST_F(MappingWorkerTest, ARoomLookedIntoByOneDoorIsStoredAsAPlaceOfItsOwn) {
+  // r1 walks through a 0.9 m door at x = 2.75 and back out by it, seeing the same landmarks on
+  // both sides: only the scans tell the room beyond apart.
+  const auto walls = mapping::st360::testing::WallWithDoor(2.75, 0.9);
+  for (uint64_t i = 0; i < 20; ++i) {
+    const bool back = i >= 10;
+    const double x = 0.5 * static_cast<double>(back ? 19 - i : i), yaw = back ? std::numbers::pi : 0.0;
+    core::Keyframe k;
+    k.map_id = "floor";
+    k.robot_id = "r1";
+    k.keyframe_id = i + 1;
+    k.stamp_ns = static_cast<int64_t>(i + 1) * 500'000'000;
+    k.pose = core::Pose::Planar(x, 0.0, yaw);
+    for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
+    pipeline_->OnKeyframe(k);
+    core::Scan scan = mapping::st360::testing::RaycastScan("r1", i + 1, x, 0.0, yaw, walls);
+    scan.map_id = "floor";
+    scan.scan_id = 100 + i;
+    scan.qualities.assign(scan.ranges_m.size(), 1.f);
+    pipeline_->OnScan(scan);
+    core::DetectionSet d;  // nothing seen: decided without waiting
+    d.map_id = "floor";
+    d.robot_id = "r1";
+    d.keyframe_id = i + 1;
+    d.stamp_ns = k.stamp_ns;
+    pipeline_->OnDetections(d);
+  }
+  ASSERT_TRUE(store_->Flush().ok());
+  worker_->WaitIdle();
+
+  auto places = store_->ListPlaces("floor");
+  ASSERT_TRUE(places.ok()) << places.status().ToString();
+  ASSERT_EQ(places->size(), 2u) << "the place outside and the room";
+  auto rows = store_->ListKeyframePlaces("floor", 0, 100);
+  ASSERT_TRUE(rows.ok()) << rows.status().ToString();
+  std::map<uint64_t, uint64_t> place_of;
+  for (const storage::KeyframePlace& r : *rows) place_of[r.keyframe.keyframe_id] = r.place_id;
+  ASSERT_EQ(place_of.size(), 20u);
+  EXPECT_NE(place_of[8], place_of[1]) << "stored beyond the door";
+  EXPECT_EQ(place_of[20], place_of[1]) << "back out";
+  std::lock_guard<std::mutex> lock(mutex_);
+  EXPECT_TRUE(std::any_of(events_.begin(), events_.end(), [&](const core::MapEvent& e) {
+    return e.entity == core::EntityKind::kPlace && e.entity_id == place_of[8] && e.kind == core::EventKind::kCreated;
+  })) << "the room is announced";
 }
 
 TEST_F(MappingWorkerTest, ARebuildReplaysTheMappingLogToTheSamePlaces) {

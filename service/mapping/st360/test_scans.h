@@ -1,5 +1,5 @@
 // Constructed laser scans for the segmenter tests: 180° scans ray-cast against wall segments.
-// Only the tests beside this header include it.
+// Only tests include it (the mapping worker's too, for a walk through a door).
 #ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_TEST_SCANS_H_
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_TEST_SCANS_H_
 

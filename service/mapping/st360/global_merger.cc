@@ -54,6 +54,20 @@ std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const P
   const auto apart = [&](uint64_t other) { return separated && separated(place, other); };
   const core::Place& p = graph.place(place);
   const std::map<uint64_t, Neighbour> around = Surrounding(place, graph, index, store);
+  if (options_.sliver_extent_m > 0.0 && !around.empty() && !p.extent.isEmpty() &&
+      p.extent.diagonal().norm() < options_.sliver_extent_m && graph.Neighbours(place).size() >= 2) {
+    // Robots turn and wait in doorways: a place that small between two others is no room.
+    std::optional<Merge> best;
+    double best_key = std::numeric_limits<double>::infinity();
+    for (const auto& [other, n] : around) {
+      const double key = n.p_change ? *n.p_change : 1.0 + n.distance_m;  // compared ones first
+      if (key < best_key) {
+        best_key = key;
+        best = Merge{place, other, Rule::kSliver};
+      }
+    }
+    return best;
+  }
   if (p.keyframes.size() < static_cast<size_t>(options_.min_keyframes)) {
     std::optional<Merge> best;
     double best_key = std::numeric_limits<double>::infinity();

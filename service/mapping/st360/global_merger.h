@@ -32,13 +32,15 @@ class GlobalMerger {
   // Counts one placed keyframe; true once period_keyframes have been counted since the last Run.
   bool CountKeyframe() { return ++since_run_ >= options_.period_keyframes; }
 
-  enum class Rule { kTooFewKeyframes, kTooClose, kAlike };
+  enum class Rule { kSliver, kTooFewKeyframes, kTooClose, kAlike };
   struct Merge {
     uint64_t source = 0;
     uint64_t target = 0;
     Rule rule = Rule::kTooFewKeyframes;
   };
-  // The merge one place asks for, if any. With fewer than min_keyframes: into the surrounding
+  // The merge one place asks for, if any. A sliver (less than sliver_extent_m across, two or more
+  // neighbours): into the surrounding place it resembles most, doorway or not (the nearest when
+  // none can be compared). With fewer than min_keyframes: into the surrounding
   // place it resembles most (lowest P_change between its keyframes and that place's nearby
   // references; without require_same_scene, the one whose references come closest). Else with a
   // surrounding place whose centroid is closer than min_centroid_distance_m (and, with

@@ -59,6 +59,30 @@ class GlobalMergerTest : public ::testing::Test {
   uint64_t next_id_ = 1;
 };
 
+TEST_F(GlobalMergerTest, ASliverInADoorwayJoinsThePlaceItResemblesDoorwayOrNot) {
+  const uint64_t corridor = Room(0.0, Walls(1, 20));
+  const uint64_t room = Room(3.5, Walls(101, 20));
+  const uint64_t sliver = NewPlace();
+  for (int i = 0; i < 6; ++i) Add(sliver, 2.9 + 0.05 * (i % 2), 0.0, Walls(101, 20));  // waiting in the door
+  graph_.Traverse(corridor, sliver, log_);
+  graph_.Traverse(sliver, room, log_);
+  const auto separated = [](uint64_t, uint64_t) { return true; };  // passages both ways
+  const auto m = Examine(sliver, GlobalMergeOptions{}, [](uint64_t) { return false; }, separated);
+  ASSERT_TRUE(m) << "six keyframes, but 5 cm across between two places";
+  EXPECT_EQ(m->rule, GlobalMerger::Rule::kSliver);
+  EXPECT_EQ(m->target, room) << "it sees the room's walls";
+  GlobalMergeOptions off;
+  off.sliver_extent_m = 0.0;
+  EXPECT_FALSE(Examine(sliver, off, [](uint64_t) { return false; }, separated));
+  // A brief look into a room off the corridor (one neighbour) is kept, however small.
+  const uint64_t look = NewPlace();
+  Add(look, -2.0, 0.0, Walls(301, 20));
+  Add(look, -2.05, 0.0, Walls(301, 20));
+  Add(look, -2.1, 0.0, Walls(301, 20));
+  graph_.Traverse(corridor, look, log_);
+  EXPECT_FALSE(Examine(look, GlobalMergeOptions{}, [](uint64_t) { return false; }, separated));
+}
+
 TEST_F(GlobalMergerTest, ASmallPlaceJoinsTheNeighbourItResembles) {
   const uint64_t a = Room(0.0, Walls(1, 20));
   const uint64_t b = Room(3.0, Walls(101, 20));

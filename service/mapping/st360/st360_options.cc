@@ -81,6 +81,7 @@ Status LocalConsistencyOptions::Validate() const {
 Status GlobalMergeOptions::Validate() const {
   if (min_keyframes < 0) return InvalidArgument("min_keyframes must be >= 0");
   if (!(min_centroid_distance_m >= 0.0)) return InvalidArgument("min_centroid_distance_m must be >= 0");
+  if (!(sliver_extent_m >= 0.0)) return InvalidArgument("sliver_extent_m must be >= 0");
   if (period_keyframes < 1) return InvalidArgument("period_keyframes must be >= 1");
   if (!(affinity_threshold >= 0.0 && affinity_threshold <= 1.0)) {
     return InvalidArgument("affinity_threshold must be in [0, 1]");
@@ -122,6 +123,7 @@ St360Options St360Options::Paper() {
   o.global_merge.hub_affinity_threshold = 0.0;
   o.global_merge.min_affinity_to_within = 0.0;
   o.global_merge.network_min_keyframes = 0;
+  o.global_merge.sliver_extent_m = 0.0;
   o.loop_closure.max_p_change = 1.0;
   o.doorway.enabled = false;
   return o;

@@ -93,8 +93,10 @@ struct PlaceMatchOptions {
   int max_entries_per_cell = 16;  // all places together; a full cell takes no more
   int max_candidate_places = 4;  // nearest places compared
   int max_references_per_place = 4;  // nearest references of each compared
-  // A known place is joined when P_change against one of its references is at most this.
-  double join_threshold = 0.5;
+  // A known place is joined when P_change against one of its references is at most this: the
+  // change test's own bar (ChangeOptions::change_threshold, §10), so what does not count as a
+  // change against the scene reference does not count as one against a known place either.
+  double join_threshold = 0.4;
   // With no change against the scene reference, a nearby known place whose references resemble
   // the keyframe better by this margin (in P_change) than both the scene reference and the
   // current place's own references is joined anyway: the change test missed a boundary into a
@@ -161,8 +163,12 @@ struct GlobalMergeOptions {
   // hub_affinity_threshold without the coherence rule. 0: off.
   int network_min_keyframes = 150;
   int network_min_neighbours = 5;
+  // Departure §12: a place less than sliver_extent_m across (its extent's diagonal) with two or
+  // more neighbours is a sliver at a doorway, where robots turn and wait, not a room: it joins the
+  // surrounding place it resembles most, whether a doorway lies between them or not. 0: off.
+  double sliver_extent_m = 0.75;
 
-  // Names the broken rule: min_keyframes >= 0, distance >= 0, period >= 1, affinity thresholds
+  // Names the broken rule: min_keyframes >= 0, distance and sliver extent >= 0, period >= 1, affinity thresholds
   // and the fraction in [0, 1], radius > 0, pairs, hub and network neighbours >= 1, network
   // keyframes >= 0.
   Status Validate() const;

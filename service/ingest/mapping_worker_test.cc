@@ -133,25 +133,33 @@ class MappingWorkerTest : public ::testing::Test {
   // 10 + keyframe id).
   void WalkThroughRoom(const std::vector<const char*>& objects, bool scans = false) {
     for (uint64_t id = 1; id <= 9; ++id) {
-      core::Keyframe k;
-      k.map_id = "floor";
-      k.robot_id = "r1";
-      k.keyframe_id = id;
-      k.stamp_ns = static_cast<int64_t>(id) * 500'000'000;
-      k.pose = core::Pose::Planar(0.5 * static_cast<double>(id), 0.0, 0.0);
-      for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
-      pipeline_->OnKeyframe(k);
-      if (scans) pipeline_->OnScan(ScanAt("r1", 10 + id, id, k.pose));
-      core::DetectionSet d;
-      d.map_id = "floor";
-      d.robot_id = "r1";
-      d.keyframe_id = id;
-      d.stamp_ns = k.stamp_ns;
-      for (const char* name : objects) d.detections.push_back({*core::CocoClassId(name), 0.9f});
-      pipeline_->OnDetections(d);
+      const core::Pose pose = core::Pose::Planar(0.5 * static_cast<double>(id), 0.0, 0.0);
+      Step(id, pose, objects, scans ? std::optional(ScanAt("r1", 10 + id, id, pose)) : std::nullopt);
     }
     ASSERT_TRUE(store_->Flush().ok());
     worker_->WaitIdle();
+  }
+
+  // Keyframe `id` of r1 at `pose`, seeing landmarks 1..40; then its scan, if any, and the
+  // detections of `objects` (none: decided without waiting).
+  void Step(uint64_t id, const core::Pose& pose, const std::vector<const char*>& objects,
+            const std::optional<core::Scan>& scan) {
+    core::Keyframe k;
+    k.map_id = "floor";
+    k.robot_id = "r1";
+    k.keyframe_id = id;
+    k.stamp_ns = static_cast<int64_t>(id) * 500'000'000;
+    k.pose = pose;
+    for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
+    pipeline_->OnKeyframe(k);
+    if (scan) pipeline_->OnScan(*scan);
+    core::DetectionSet d;
+    d.map_id = "floor";
+    d.robot_id = "r1";
+    d.keyframe_id = id;
+    d.stamp_ns = k.stamp_ns;
+    for (const char* name : objects) d.detections.push_back({*core::CocoClassId(name), 0.9f});
+    pipeline_->OnDetections(d);
   }
 
   std::string path_;
@@ -185,25 +193,11 @@ TEST_F(MappingWorkerTest, ARoomLookedIntoByOneDoorIsStoredAsAPlaceOfItsOwn) {
   for (uint64_t i = 0; i < 20; ++i) {
     const bool back = i >= 10;
     const double x = 0.5 * static_cast<double>(back ? 19 - i : i), yaw = back ? std::numbers::pi : 0.0;
-    core::Keyframe k;
-    k.map_id = "floor";
-    k.robot_id = "r1";
-    k.keyframe_id = i + 1;
-    k.stamp_ns = static_cast<int64_t>(i + 1) * 500'000'000;
-    k.pose = core::Pose::Planar(x, 0.0, yaw);
-    for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
-    pipeline_->OnKeyframe(k);
     core::Scan scan = mapping::st360::testing::RaycastScan("r1", i + 1, x, 0.0, yaw, walls);
     scan.map_id = "floor";
     scan.scan_id = 100 + i;
     scan.qualities.assign(scan.ranges_m.size(), 1.f);
-    pipeline_->OnScan(scan);
-    core::DetectionSet d;  // nothing seen: decided without waiting
-    d.map_id = "floor";
-    d.robot_id = "r1";
-    d.keyframe_id = i + 1;
-    d.stamp_ns = k.stamp_ns;
-    pipeline_->OnDetections(d);
+    Step(i + 1, core::Pose::Planar(x, 0.0, yaw), {}, scan);
   }
   ASSERT_TRUE(store_->Flush().ok());
   worker_->WaitIdle();

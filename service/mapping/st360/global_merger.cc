@@ -57,29 +57,15 @@ std::optional<GlobalMerger::Merge> GlobalMerger::Examine(uint64_t place, const P
   if (options_.sliver_extent_m > 0.0 && !around.empty() && !p.extent.isEmpty() &&
       p.extent.diagonal().norm() < options_.sliver_extent_m && graph.Neighbours(place).size() >= 2) {
     // Robots turn and wait in doorways: a place that small between two others is no room.
-    std::optional<Merge> best;
-    double best_key = std::numeric_limits<double>::infinity();
-    for (const auto& [other, n] : around) {
-      const double key = n.p_change ? *n.p_change : 1.0 + n.distance_m;  // compared ones first
-      if (key < best_key) {
-        best_key = key;
-        best = Merge{place, other, Rule::kSliver};
-      }
-    }
-    return best;
+    return Nearest(place, around, Rule::kSliver, [](uint64_t, const Neighbour& n) -> std::optional<double> {
+      return n.p_change ? *n.p_change : 1.0 + n.distance_m;  // compared ones first
+    });
   }
   if (p.keyframes.size() < static_cast<size_t>(options_.min_keyframes)) {
-    std::optional<Merge> best;
-    double best_key = std::numeric_limits<double>::infinity();
-    for (const auto& [other, n] : around) {
-      if (!Resembles(n) || apart(other)) continue;
-      const double key = options_.require_same_scene ? *n.p_change : n.distance_m;
-      if (key < best_key) {
-        best_key = key;
-        best = Merge{place, other, Rule::kTooFewKeyframes};
-      }
-    }
-    return best;
+    return Nearest(place, around, Rule::kTooFewKeyframes, [&](uint64_t other, const Neighbour& n) -> std::optional<double> {
+      if (!Resembles(n) || apart(other)) return std::nullopt;
+      return options_.require_same_scene ? *n.p_change : n.distance_m;
+    });
   }
   for (const auto& [other, n] : around) {
     if (occupied(other) || !Resembles(n) || apart(other)) continue;
@@ -124,6 +110,21 @@ bool GlobalMerger::AffinityMerges(const PlaceAffinity& affinity, const PlaceGrap
     return within.pairs == 0 ? 1.0 : within.mean();
   };
   return between.mean() >= options_.min_affinity_to_within * std::min(coherence(a), coherence(b));
+}
+
+std::optional<GlobalMerger::Merge> GlobalMerger::Nearest(
+    uint64_t place, const std::map<uint64_t, Neighbour>& around, Rule rule,
+    const std::function<std::optional<double>(uint64_t, const Neighbour&)>& key) {
+  std::optional<Merge> best;
+  double best_key = std::numeric_limits<double>::infinity();
+  for (const auto& [other, n] : around) {
+    const std::optional<double> k = key(other, n);
+    if (k && *k < best_key) {
+      best_key = *k;
+      best = Merge{place, other, rule};
+    }
+  }
+  return best;
 }
 
 GlobalMerger::Merge GlobalMerger::SmallerIntoLarger(uint64_t a, uint64_t b, const PlaceGraphBuilder& graph,

@@ -73,6 +73,9 @@ class GlobalMerger {
   bool AffinityMerges(const PlaceAffinity& affinity, const PlaceGraphBuilder& graph, uint64_t a, uint64_t b,
                       size_t degree_a, size_t degree_b) const;
   static Merge SmallerIntoLarger(uint64_t a, uint64_t b, const PlaceGraphBuilder& graph, Rule rule);
+  // `place` into the surrounding place of lowest `key` (nullopt: not a candidate), if any.
+  static std::optional<Merge> Nearest(uint64_t place, const std::map<uint64_t, Neighbour>& around, Rule rule,
+                                      const std::function<std::optional<double>(uint64_t, const Neighbour&)>& key);
 
   GlobalMergeOptions options_;
   ChangeOptions change_;

@@ -173,15 +173,13 @@ void St360Segmenter::Decide(uint32_t seq) {
     const bool same_doorway = robot.steps_since_doorway <= options_.doorway.settle_keyframes &&
                               (door - robot.passage_door).norm() <= options_.doorway.same_doorway_m;
     if (!same_doorway) {
-      if (robot.passage_steps_left > 0) EndPassage(record.robot, current);  // the next doorway came first
+      if (robot.passage_open) EndPassage(record.robot, current);  // the next doorway came first
       robot.passage_from = robot.recent_places.empty() ? current : robot.recent_places.front();
-      robot.passage_steps_left = options_.doorway.settle_keyframes;
+      robot.passage_open = true;
       robot.passage_first = seq;
       robot.passage_door = door;
-    } else if (robot.passage_steps_left > 0) {
-      robot.passage_steps_left = options_.doorway.settle_keyframes;
     }
-    robot.steps_since_doorway = -1;  // this keyframe is placed next: 0 steps since
+    robot.steps_since_doorway = -1;  // this keyframe is placed next: 0 steps since (an open passage goes on)
   }
   const std::optional<uint32_t> reference = robot.selector.Select(record.position);
   if (!reference || (on_the_spot && options_.calibration.enabled)) {
@@ -217,7 +215,10 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
   RobotState& robot = robots_[record.robot];
   ++robot.steps_since_doorway;
   if (robot.excursion && graph_.Live(robot.excursion->place) != place) robot.excursion.reset();
-  if (robot.passage_steps_left > 0 && --robot.passage_steps_left == 0) EndPassage(record.robot, place);
+  // The far side is read settle_keyframes keyframes from the last doorway step, this one counted.
+  if (robot.passage_open && robot.steps_since_doorway == options_.doorway.settle_keyframes - 1) {
+    EndPassage(record.robot, place);
+  }
   robot.recent_places.push_back(place);
   if (robot.recent_places.size() > static_cast<size_t>(options_.doorway.lookback_keyframes)) {
     robot.recent_places.pop_front();
@@ -313,7 +314,7 @@ void St360Segmenter::LetGo(uint32_t seq) {
 
 void St360Segmenter::EndPassage(uint32_t robot_index, uint64_t place) {
   RobotState& robot = robots_[robot_index];
-  robot.passage_steps_left = 0;
+  robot.passage_open = false;
   // A doorway lies between where the passage began and where the robot is now.
   const uint64_t before = graph_.Live(robot.passage_from);
   if (before != 0 && before != place) {

@@ -67,8 +67,8 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     bool lost = false;                             // a kLost keyframe came, no resume yet
     std::deque<std::pair<uint64_t, ScanPoints>> scans;  // newest few, by keyframe id
     std::deque<uint64_t> recent_places;  // of its newest lookback_keyframes placed keyframes
-    uint64_t passage_from = 0;      // the place before the doorway it is passing, while steps are left
-    int passage_steps_left = 0;     // placed keyframes until the place beyond that doorway is read
+    uint64_t passage_from = 0;      // the place before the doorway it is passing, while the passage is open
+    bool passage_open = false;      // its place beyond that doorway is not read yet
     int steps_since_doorway = std::numeric_limits<int>::max() / 2;  // placed keyframes since its last doorway step
     uint32_t passage_first = 0;     // the keyframe the passage's first doorway step reached
     Eigen::Vector2d passage_door = Eigen::Vector2d::Zero();  // the midpoint of that step

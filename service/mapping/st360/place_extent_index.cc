@@ -56,6 +56,19 @@ void PlaceExtentIndex::MoveReferences(uint64_t source, uint64_t target, const st
   }
 }
 
+std::vector<Eigen::Vector2d> PlaceExtentIndex::ReferencesOf(uint64_t place, const Eigen::Vector2d& p, double radius,
+                                                           const std::function<bool(uint32_t)>& skip) const {
+  std::vector<Eigen::Vector2d> result;
+  const GridCell lo = GridCell::Of(p - Eigen::Vector2d(radius, radius), options_.cell_size_m);
+  const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), options_.cell_size_m);
+  cells_.ForEachIn(lo, hi, [&](const std::vector<Entry>& cell) {
+    for (const Entry& e : cell) {
+      if (e.place == place && (e.position - p).norm() <= radius && !(skip && skip(e.seq))) result.push_back(e.position);
+    }
+  });
+  return result;
+}
+
 std::vector<PlaceExtentIndex::Candidate> PlaceExtentIndex::Near(const Eigen::Vector2d& p, double radius,
                                                                 const std::function<bool(uint32_t)>& skip) const {
   struct Hit {

@@ -37,6 +37,9 @@ class PlaceExtentIndex {
     double distance_m = 0.0;           // to its nearest reference
     std::vector<uint32_t> references;  // nearest first, at most max_references_per_place
   };
+  // The positions of live `place`'s references within `radius` of `p` whose seq `skip` passes over not.
+  std::vector<Eigen::Vector2d> ReferencesOf(uint64_t place, const Eigen::Vector2d& p, double radius,
+                                            const std::function<bool(uint32_t)>& skip) const;
   // Places with a reference within `radius` of `p`, nearest first, at most
   // max_candidate_places; references for which `skip(seq)` is true are ignored.
   std::vector<Candidate> Near(const Eigen::Vector2d& p, double radius,

@@ -34,6 +34,21 @@ TEST(PlaceExtentIndex, KeepsAFewReferencesPerPlaceAndCell) {
   EXPECT_EQ(near[0].references, (std::vector<uint32_t>{10, 12}));
 }
 
+TEST(PlaceExtentIndex, ListsOnePlacesReferencesNearAPoint) {
+  PlaceExtentIndex index(Options());
+  index.Offer(1, 10, {0.2, 0.2});
+  index.Offer(1, 11, {2.5, 0.2});
+  index.Offer(1, 12, {6.0, 0.2});  // too far
+  index.Offer(2, 20, {0.6, 0.6});  // another place's
+  const auto all = index.ReferencesOf(1, {1.0, 0.2}, 2.0, nullptr);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(std::min(all[0].x(), all[1].x()), 0.2);
+  EXPECT_EQ(std::max(all[0].x(), all[1].x()), 2.5);
+  const auto kept = index.ReferencesOf(1, {1.0, 0.2}, 2.0, [](uint32_t seq) { return seq == 10; });
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].x(), 2.5);
+}
+
 TEST(PlaceExtentIndex, SkippedReferencesAreNotCandidates) {
   PlaceExtentIndex index(Options());
   index.Offer(1, 10, {0.2, 0.2});

@@ -198,6 +198,27 @@ TEST(DoorwayExcursion, InAndOutByOneDoorMakesTheKeyframesBeyondItAPlace) {
   EXPECT_NE(*s.PlaceOf({"a", 10}), *s.PlaceOf({"a", 2})) << "the doorway separates them";
 }
 
+// Robot "b" maps room 2 (x > 2.75); robot "a" then comes from room 1, joins b's place a few steps
+// before the 0.9 m door (it already sees room 2's landmarks through it), walks in and back out.
+TEST(DoorwayExcursion, ARoomEnteredFromItsOwnPlaceIsNotSplitAgain) {
+  St360Options o = AllClosuresMerge();
+  o.place_match.enabled = true;
+  St360Segmenter s(o);
+  for (uint64_t i = 0; i < 8; ++i) s.AddKeyframe(Kf("b", i + 1, 3.0 + 0.5 * i, 0.0, Walls(101, 20)));
+  const auto walls = testing::WallWithDoor(2.75, 0.9);
+  for (uint64_t i = 0; i < 21; ++i) {
+    const bool back = i >= 11;
+    const double x = 0.5 * (back ? 20 - i : i);
+    s.AddScan(testing::RaycastScan("a", i + 1, x, 0.0, back ? std::numbers::pi : 0.0, walls));
+    s.AddKeyframe(Kf("a", i + 1, x, 0.0, x >= 1.0 ? Walls(101, 20) : Walls(1, 20)));
+  }
+  const uint64_t room2 = *s.PlaceOf({"b", 1});
+  ASSERT_EQ(*s.PlaceOf({"a", 5}), room2) << "joined before the door";
+  ASSERT_EQ(*s.PlaceOf({"a", 18}), room2) << "still in it after the door on the way out";
+  for (uint64_t id = 7; id <= 15; ++id) EXPECT_EQ(*s.PlaceOf({"a", id}), room2) << "keyframe " << id << " stood in room 2";
+  EXPECT_EQ(LivePlaces(s), 2u) << "room 1 and room 2, no third";
+}
+
 TEST(DoorwayExcursion, OffWhenDisabled) {
   St360Options o = AllClosuresMerge();
   o.doorway.excursions = false;

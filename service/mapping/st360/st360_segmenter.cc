@@ -178,6 +178,7 @@ void St360Segmenter::Decide(uint32_t seq) {
       robot.passage_open = true;
       robot.passage_first = seq;
       robot.passage_door = door;
+      robot.passage_heading = (record.position - store_[*robot.last_decided].position).normalized();
     }
     robot.steps_since_doorway = -1;  // this keyframe is placed next: 0 steps since (an open passage goes on)
   }
@@ -330,11 +331,13 @@ void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place)
   const DoorwayOptions& o = options_.doorway;
   if (!o.excursions) return;
   if (!robot.excursion || (robot.excursion->door - robot.passage_door).norm() > o.same_doorway_m) {
-    robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door};  // in, perhaps
+    robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door,
+                                            robot.passage_heading};  // in, perhaps
     return;
   }
   // Back out through the doorway it came in by: its keyframes in between were beyond it.
-  const uint32_t first = robot.excursion->first;
+  const RobotState::Excursion excursion = *robot.excursion;
+  const uint32_t first = excursion.first;
   robot.excursion.reset();
   std::set<uint32_t> inside;
   for (uint32_t seq = first; seq < robot.passage_first; ++seq) {
@@ -348,6 +351,17 @@ void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place)
   if (inside.size() < static_cast<size_t>(o.excursion_min_keyframes) || inside.size() >= graph_.keyframe_count(place)) {
     return;
   }
+  // The place may be the room itself, joined a step before its door on a revisit: then most of
+  // its references around the door lie beyond it, and the keyframes already are where they belong.
+  double reach = 0.0;
+  for (uint32_t seq : inside) reach = std::max(reach, (store_[seq].position - excursion.door).norm());
+  size_t beyond = 0;
+  const auto references = index_.ReferencesOf(place, excursion.door, reach,
+                                              [&](uint32_t seq) { return inside.count(seq) > 0; });
+  for (const Eigen::Vector2d& p : references) {
+    if ((p - excursion.door).dot(excursion.inward) > 0.0) ++beyond;
+  }
+  if (2 * beyond > references.size()) return;
   const uint64_t room = graph_.Split(
       place, inside, [this](uint32_t seq) { return store_[seq].position; },
       [this](uint32_t seq) -> const ClassCounts& { return store_[seq].objects; }, log_);

@@ -72,10 +72,12 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     int steps_since_doorway = std::numeric_limits<int>::max() / 2;  // placed keyframes since its last doorway step
     uint32_t passage_first = 0;     // the keyframe the passage's first doorway step reached
     Eigen::Vector2d passage_door = Eigen::Vector2d::Zero();  // the midpoint of that step
+    Eigen::Vector2d passage_heading = Eigen::Vector2d::Zero();  // that step's direction (unit)
     struct Excursion {
       uint64_t place = 0;   // the place a passage led into without changing it
       uint32_t first = 0;   // the keyframe past its doorway
       Eigen::Vector2d door = Eigen::Vector2d::Zero();
+      Eigen::Vector2d inward = Eigen::Vector2d::Zero();  // the way in through it (unit)
     };
     std::optional<Excursion> excursion;  // while the robot stays in that place
   };

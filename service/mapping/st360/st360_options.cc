@@ -97,6 +97,7 @@ Status GlobalMergeOptions::Validate() const {
   }
   if (network_min_keyframes < 0) return InvalidArgument("network_min_keyframes must be >= 0");
   if (network_min_neighbours < 1) return InvalidArgument("network_min_neighbours must be >= 1");
+  if (parked_after_keyframes < 0) return InvalidArgument("parked_after_keyframes must be >= 0");
   return Status::Ok();
 }
 

@@ -167,10 +167,15 @@ struct GlobalMergeOptions {
   // more neighbours is a sliver at a doorway, where robots turn and wait, not a room: it joins the
   // surrounding place it resembles most, whether a doorway lies between them or not. 0: off.
   double sliver_extent_m = 0.75;
+  // Not in the paper: a place a robot is in is left alone (it is still growing), unless the rest of
+  // the fleet added this many keyframes since the robot's newest: it parked or left, and its place
+  // is as settled as any. Counted in keyframes, not time, as robots' clocks need not agree.
+  // 0: a robot holds its place for good.
+  int parked_after_keyframes = 100;
 
   // Names the broken rule: min_keyframes >= 0, distance and sliver extent >= 0, period >= 1, affinity thresholds
   // and the fraction in [0, 1], radius > 0, pairs, hub and network neighbours >= 1, network
-  // keyframes >= 0.
+  // and parked-after keyframes >= 0.
   Status Validate() const;
 };
 

@@ -41,6 +41,7 @@ std::vector<core::PlaceChange> St360Segmenter::AddKeyframe(const core::Keyframe&
   robot.last_keyframe_id = keyframe.keyframe_id;
   const uint32_t robot_index = *store_.FindRobot(keyframe.robot_id);
   const uint32_t seq = store_.Add(robot_index, keyframe);
+  robot.newest_seq = seq;
   for (auto it = robot.early.begin(); it != robot.early.end(); ++it) {
     if (it->keyframe_id != keyframe.keyframe_id) continue;
     store_[seq].objects = ClassCounts::FromDetections(it->detections, options_.change.min_confidence);
@@ -433,8 +434,12 @@ void St360Segmenter::RunGlobalMerge() {
 }
 
 bool St360Segmenter::Occupied(uint64_t place) const {
+  const auto parked = [this](const RobotState& robot) {
+    const int after = options_.global_merge.parked_after_keyframes;
+    return after > 0 && store_.size() - robot.newest_seq > static_cast<size_t>(after);
+  };
   for (const RobotState& robot : robots_) {
-    if (graph_.Live(robot.place) == place) return true;
+    if (graph_.Live(robot.place) == place && !parked(robot)) return true;
   }
   return false;
 }

@@ -61,6 +61,7 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     std::deque<uint32_t> pending;                  // added, not yet decided, in id order
     std::vector<core::DetectionSet> early;         // detections that came before their keyframe
     std::optional<uint64_t> last_keyframe_id;      // newest added
+    uint32_t newest_seq = 0;                       // and its seq
     uint64_t place = 0;                            // place of its newest placed keyframe
     std::optional<uint32_t> last_reference;        // scene reference of its newest decision
     std::optional<uint32_t> last_decided;          // its newest decided keyframe with a place

@@ -134,6 +134,31 @@ TEST(St360Segmenter, WithoutPlaceMatchingEachRobotMakesItsOwnPlaces) {
   EXPECT_EQ(LivePlaces(s), 2u);
 }
 
+// Without place matching robot b's two keyframes in a's room make a place of their own, too small
+// to keep; it joins a's once b has parked, while the rest of the fleet maps on.
+TEST(St360Segmenter, APlaceARobotParkedInIsMergedOnceTheFleetMovesOn) {
+  for (const int parked_after : {100, 0}) {
+    St360Options o = Immediate();
+    o.place_match.enabled = false;
+    o.local_consistency.enabled = false;
+    o.global_merge.parked_after_keyframes = parked_after;
+    St360Segmenter s(o);
+    for (uint64_t i = 0; i < 6; ++i) s.AddKeyframe(Kf("a", i + 1, 0.5 * i, 0.0, Walls(1, 20)));
+    for (uint64_t i = 0; i < 2; ++i) s.AddKeyframe(Kf("b", i + 1, 1.2 + 0.4 * i, 0.3, Walls(1, 20)));
+    s.Flush();
+    ASSERT_NE(*s.PlaceOf({"b", 1}), *s.PlaceOf({"a", 1})) << "b is still in it";
+    // a patrols its room; b sends nothing more.
+    for (uint64_t i = 6; i < 6 + 120; ++i) s.AddKeyframe(Kf("a", i + 1, 0.5 * (i % 6), 0.0, Walls(1, 20)));
+    s.Flush();
+    if (parked_after > 0) {
+      EXPECT_EQ(*s.PlaceOf({"b", 1}), *s.PlaceOf({"a", 1})) << "parked: its place is merged like any";
+      EXPECT_EQ(LivePlaces(s), 1u);
+    } else {
+      EXPECT_NE(*s.PlaceOf({"b", 1}), *s.PlaceOf({"a", 1})) << "a robot holds its place for good";
+    }
+  }
+}
+
 TEST(St360Segmenter, ResumingFarAwayStartsAPlaceWithoutAnEdge) {
   St360Segmenter s(Immediate());
   for (uint64_t i = 0; i < 6; ++i) s.AddKeyframe(Kf("r", i + 1, 0.5 * i, 0.0, Walls(1, 20)));

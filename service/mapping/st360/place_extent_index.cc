@@ -59,14 +59,22 @@ void PlaceExtentIndex::MoveReferences(uint64_t source, uint64_t target, const st
 std::vector<Eigen::Vector2d> PlaceExtentIndex::ReferencesOf(uint64_t place, const Eigen::Vector2d& p, double radius,
                                                            const std::function<bool(uint32_t)>& skip) const {
   std::vector<Eigen::Vector2d> result;
+  ForEachWithin(p, radius, skip, [&](const Entry& e, double) {
+    if (e.place == place) result.push_back(e.position);
+  });
+  return result;
+}
+
+void PlaceExtentIndex::ForEachWithin(const Eigen::Vector2d& p, double radius, const std::function<bool(uint32_t)>& skip,
+                                     const std::function<void(const Entry&, double)>& visit) const {
   const GridCell lo = GridCell::Of(p - Eigen::Vector2d(radius, radius), options_.cell_size_m);
   const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), options_.cell_size_m);
   cells_.ForEachIn(lo, hi, [&](const std::vector<Entry>& cell) {
     for (const Entry& e : cell) {
-      if (e.place == place && (e.position - p).norm() <= radius && !(skip && skip(e.seq))) result.push_back(e.position);
+      const double d = (e.position - p).norm();
+      if (d <= radius && !(skip && skip(e.seq))) visit(e, d);
     }
   });
-  return result;
 }
 
 std::vector<PlaceExtentIndex::Candidate> PlaceExtentIndex::Near(const Eigen::Vector2d& p, double radius,
@@ -77,15 +85,7 @@ std::vector<PlaceExtentIndex::Candidate> PlaceExtentIndex::Near(const Eigen::Vec
     uint32_t seq;
   };
   std::vector<Hit> hits;  // a few cells of at most max_entries_per_cell each
-  const GridCell lo = GridCell::Of(p - Eigen::Vector2d(radius, radius), options_.cell_size_m);
-  const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), options_.cell_size_m);
-  cells_.ForEachIn(lo, hi, [&](const std::vector<Entry>& cell) {
-    for (const Entry& e : cell) {
-      const double d = (e.position - p).norm();
-      if (d > radius || (skip && skip(e.seq))) continue;
-      hits.push_back({e.place, d, e.seq});
-    }
-  });
+  ForEachWithin(p, radius, skip, [&](const Entry& e, double d) { hits.push_back({e.place, d, e.seq}); });
   // By place, then distance, then seq: deterministic whatever the hash order of the cells.
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
     return std::tie(a.place, a.distance, a.seq) < std::tie(b.place, b.distance, b.seq);

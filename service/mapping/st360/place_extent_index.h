@@ -52,6 +52,9 @@ class PlaceExtentIndex {
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
   };
 
+  // Every entry within `radius` of `p` that `skip` passes over not, with its distance.
+  void ForEachWithin(const Eigen::Vector2d& p, double radius, const std::function<bool(uint32_t)>& skip,
+                     const std::function<void(const Entry&, double)>& visit) const;
   // References of `source` in `cells` for which `moves(seq)` holds become `target`'s.
   void MoveReferences(uint64_t source, uint64_t target, const std::vector<GridCell>& cells,
                       const std::function<bool(uint32_t)>& moves);

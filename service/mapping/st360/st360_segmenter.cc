@@ -37,11 +37,10 @@ St360Segmenter::RobotState& St360Segmenter::Robot(const std::string& robot_id) {
 std::vector<core::PlaceChange> St360Segmenter::AddKeyframe(const core::Keyframe& keyframe) {
   call_first_seq_ = static_cast<uint32_t>(store_.size());
   RobotState& robot = Robot(keyframe.robot_id);
-  if (robot.last_keyframe_id && keyframe.keyframe_id <= *robot.last_keyframe_id) return {};
-  robot.last_keyframe_id = keyframe.keyframe_id;
+  if (robot.newest && keyframe.keyframe_id <= store_[*robot.newest].keyframe_id) return {};
   const uint32_t robot_index = *store_.FindRobot(keyframe.robot_id);
   const uint32_t seq = store_.Add(robot_index, keyframe);
-  robot.newest_seq = seq;
+  robot.newest = seq;
   for (auto it = robot.early.begin(); it != robot.early.end(); ++it) {
     if (it->keyframe_id != keyframe.keyframe_id) continue;
     store_[seq].objects = ClassCounts::FromDetections(it->detections, options_.change.min_confidence);
@@ -61,7 +60,7 @@ std::vector<core::PlaceChange> St360Segmenter::AddDetections(const core::Detecti
   const uint32_t robot_index = *store_.FindRobot(detections.robot_id);
   const std::optional<uint32_t> seq = store_.Find(robot_index, detections.keyframe_id);
   if (!seq) {
-    if (!robot.last_keyframe_id || detections.keyframe_id > *robot.last_keyframe_id) {
+    if (!robot.newest || detections.keyframe_id > store_[*robot.newest].keyframe_id) {
       if (robot.early.size() == kMaxEarlyDetectionsPerRobot) robot.early.erase(robot.early.begin());
       robot.early.push_back(detections);
     }
@@ -179,7 +178,6 @@ void St360Segmenter::Decide(uint32_t seq) {
       robot.passage_open = true;
       robot.passage_first = seq;
       robot.passage_door = door;
-      robot.passage_heading = (record.position - store_[*robot.last_decided].position).normalized();
     }
     robot.steps_since_doorway = -1;  // this keyframe is placed next: 0 steps since (an open passage goes on)
   }
@@ -332,8 +330,7 @@ void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place)
   const DoorwayOptions& o = options_.doorway;
   if (!o.excursions) return;
   if (!robot.excursion || (robot.excursion->door - robot.passage_door).norm() > o.same_doorway_m) {
-    robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door,
-                                            robot.passage_heading};  // in, perhaps
+    robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door};  // in, perhaps
     return;
   }
   // Back out through the doorway it came in by: its keyframes in between were beyond it.
@@ -356,11 +353,13 @@ void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place)
   // its references around the door lie beyond it, and the keyframes already are where they belong.
   double reach = 0.0;
   for (uint32_t seq : inside) reach = std::max(reach, (store_[seq].position - excursion.door).norm());
+  // The step to `first` went in, from `door`, its midpoint.
+  const Eigen::Vector2d inward = store_[first].position - excursion.door;
   size_t beyond = 0;
   const auto references = index_.ReferencesOf(place, excursion.door, reach,
                                               [&](uint32_t seq) { return inside.count(seq) > 0; });
   for (const Eigen::Vector2d& p : references) {
-    if ((p - excursion.door).dot(excursion.inward) > 0.0) ++beyond;
+    if ((p - excursion.door).dot(inward) > 0.0) ++beyond;
   }
   if (2 * beyond > references.size()) return;
   const uint64_t room = graph_.Split(
@@ -436,7 +435,7 @@ void St360Segmenter::RunGlobalMerge() {
 bool St360Segmenter::Occupied(uint64_t place) const {
   const auto parked = [this](const RobotState& robot) {
     const int after = options_.global_merge.parked_after_keyframes;
-    return after > 0 && store_.size() - robot.newest_seq > static_cast<size_t>(after);
+    return after > 0 && robot.newest && store_.size() - *robot.newest > static_cast<size_t>(after);
   };
   for (const RobotState& robot : robots_) {
     if (graph_.Live(robot.place) == place && !parked(robot)) return true;

@@ -60,8 +60,7 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     SceneReferenceSelector selector;
     std::deque<uint32_t> pending;                  // added, not yet decided, in id order
     std::vector<core::DetectionSet> early;         // detections that came before their keyframe
-    std::optional<uint64_t> last_keyframe_id;      // newest added
-    uint32_t newest_seq = 0;                       // and its seq
+    std::optional<uint32_t> newest;                // seq of the newest added
     uint64_t place = 0;                            // place of its newest placed keyframe
     std::optional<uint32_t> last_reference;        // scene reference of its newest decision
     std::optional<uint32_t> last_decided;          // its newest decided keyframe with a place
@@ -73,12 +72,10 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     int steps_since_doorway = std::numeric_limits<int>::max() / 2;  // placed keyframes since its last doorway step
     uint32_t passage_first = 0;     // the keyframe the passage's first doorway step reached
     Eigen::Vector2d passage_door = Eigen::Vector2d::Zero();  // the midpoint of that step
-    Eigen::Vector2d passage_heading = Eigen::Vector2d::Zero();  // that step's direction (unit)
     struct Excursion {
       uint64_t place = 0;   // the place a passage led into without changing it
       uint32_t first = 0;   // the keyframe past its doorway
-      Eigen::Vector2d door = Eigen::Vector2d::Zero();
-      Eigen::Vector2d inward = Eigen::Vector2d::Zero();  // the way in through it (unit)
+      Eigen::Vector2d door = Eigen::Vector2d::Zero();  // the midpoint of the step to `first`
     };
     std::optional<Excursion> excursion;  // while the robot stays in that place
   };

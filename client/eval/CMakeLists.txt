@@ -13,8 +13,10 @@ placegraph_library(placegraph_eval
     default_segmenter.cc
     daemon_mapping.cc
     eval_run.cc
+    fleet_command.cc
     mapped_run.cc
     offline_mapping.cc
+    paired_difference.cc
     place_evaluation.cc
     place_render.cc
     place_scorer.cc
@@ -38,7 +40,7 @@ target_compile_features(placegraph-eval PRIVATE cxx_std_20)
 target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
-foreach(component category_scorer place_scorer score_summary plan_folder pose_truth place_render)
+foreach(component category_scorer paired_difference place_scorer score_summary plan_folder pose_truth place_render)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs

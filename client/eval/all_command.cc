@@ -11,11 +11,11 @@
 // With the default folder absent (../shared is not everywhere) it prints why and
 // {"skipped": "..."}, exit 0; a folder given with --floorplans must exist.
 #include <limits>
+#include <variant>
 
 #include "client/cli/json_writer.h"
 #include "client/eval/eval_commands.h"
 #include "client/eval/place_evaluation.h"
-#include "client/eval/plan_folder.h"
 #include "client/eval/run_flags.h"
 #include "client/eval/score_table.h"
 
@@ -79,7 +79,7 @@ void WriteJson(const std::filesystem::path& dir, const PlaceEvaluationOptions& o
 int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
                   std::ostream& err) {
   cli::Flags flags;
-  flags.DefineString("floorplans", "", "DIR", "folder of plans (default: the shared benchmark plans)");
+  DefineFolderFlags(flags);
   flags.DefineString("png-dir", "", "DIR", "draw each plan's first run as DIR/<plan>.png");
   DefinePlanFlags(flags, /*with_files=*/false);
   DefineRunFlags(flags);
@@ -93,23 +93,13 @@ int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& 
     return Status::Ok();
   };
   if (auto exit_code = ParseCommandLine(flags, args, "all", kUsage, read, out, err)) return *exit_code;
-  const bool default_dir = flags.GetString("floorplans").empty();
-  const std::filesystem::path dir =
-      default_dir ? DefaultFloorplansDir() : std::filesystem::path(flags.GetString("floorplans"));
-  auto plans = ListPlans(dir, options.plan.resolution);
-  if (!plans.ok() && default_dir) {
-    const std::string why = "no benchmark floor plans: " + plans.status().message() + "; skipped";
-    if (!flags.GetBool("json")) out << "placegraph-eval all: " << why << "\n";
-    out << cli::JsonWriter().BeginObject().Field("skipped", why).EndObject().str() << "\n";
-    return kExitOk;
-  }
-  if (!plans.ok()) {
-    err << "placegraph-eval all: " << plans.status().ToString() << "\n";
-    return kExitFailed;
-  }
+  auto opened = OpenPlanFolder(flags, options.plan.resolution, "all", out, err);
+  if (const int* exit_code = std::get_if<int>(&opened)) return *exit_code;
+  const std::filesystem::path& dir = std::get<PlanFolder>(opened).dir;
+  const std::vector<PlanFiles>& plans = std::get<PlanFolder>(opened).plans;
 
   std::vector<PlanOutcome> outcomes;
-  for (const PlanFiles& plan : *plans) {
+  for (const PlanFiles& plan : plans) {
     PlaceEvaluationOptions plan_options = options;
     plan_options.plan = plan;
     if (!flags.GetString("png-dir").empty()) {
@@ -123,7 +113,7 @@ int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& 
   }
   bool failed = false;
   if (!flags.GetBool("json")) {
-    out << dir.string() << ": " << plans->size() << " plans, " << options.robots << " robots, " << options.repeat
+    out << dir.string() << ": " << plans.size() << " plans, " << options.robots << " robots, " << options.repeat
         << " run(s) each from seed " << options.seed << ", ablate " << AblationName(options.ablation) << "\n";
     ScoreTable table("PLAN");
     std::vector<ScoreSummary> summaries;

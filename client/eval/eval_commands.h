@@ -22,6 +22,10 @@ int RunPlacesCommand(const std::vector<std::string>& args, const SegmenterFactor
 // `all [--floorplans DIR] ...`: every plan of a folder, a table and the means.
 int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
                   std::ostream& err);
+// `fleet [--floorplans DIR] --robots N --against M ...`: every plan mapped by two fleet sizes on
+// the same seeds, their RR and redundant nodes per room compared seed by seed.
+int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
+                    std::ostream& err);
 // `score --map M --floorplan F.png ...`: scores a map a running placegraphd keeps.
 int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

@@ -1,5 +1,6 @@
 // placegraph-eval: evaluates place segmentation. `places` scores one floor plan, `all` every plan
-// of a folder, `score` a map a running placegraphd keeps. main only binds the segmenter and dispatches.
+// of a folder, `fleet` two fleet sizes on every plan, `score` a map a running placegraphd keeps.
+// main only binds the segmenter and dispatches.
 #include <iostream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ constexpr char kUsage[] =
     "usage: placegraph-eval COMMAND [flags]   (COMMAND --help for its flags)\n"
     "  places  one floor plan: simulate, map, score (Table I of 360ST-Mapping)\n"
     "  all     every floor plan of a folder, a table and the means\n"
+    "  fleet   every floor plan mapped by N robots and by M on the same seeds: RR compared\n"
     "  score   a map a running placegraphd keeps, against a floor plan's rooms\n"
     "The last line printed is one JSON object with the figures.\n";
 
@@ -25,6 +27,7 @@ int Run(const std::vector<std::string>& args) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (args[0] == "places") return RunPlacesCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
   if (args[0] == "all") return RunAllCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
+  if (args[0] == "fleet") return RunFleetCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
   if (args[0] == "score") return RunScoreCommand(rest, std::cout, std::cerr);
   std::cerr << "placegraph-eval: unknown command '" << args[0] << "'\n\n" << kUsage;
   return kExitUsage;

@@ -34,6 +34,7 @@ Output RunCommand(Command command, const std::vector<std::string>& args) {
 
 Output Places(const std::vector<std::string>& args) { return RunCommand(RunPlacesCommand, args); }
 Output All(const std::vector<std::string>& args) { return RunCommand(RunAllCommand, args); }
+Output Fleet(const std::vector<std::string>& args) { return RunCommand(RunFleetCommand, args); }
 
 // Skips the calling test when this build has no place segmenter to evaluate.
 #define SKIP_WITHOUT_SEGMENTER()                                                         \
@@ -144,6 +145,48 @@ TEST(AllCommand, EveryPlanOfAFolderHasARowAndTheMeanCloses) {
   EXPECT_EQ((*json)["plans"][0]["plan"].string(), "two_rooms");
   EXPECT_EQ((*json)["mean"]["rtn"].number(), 2);
   EXPECT_EQ((*json)["min_precision_plan"].string(), "two_rooms");
+}
+
+TEST(FleetCommand, TheSameFleetSizeOnBothSidesIsAUsageError) {
+  const Output o = Fleet({"--robots", "2", "--against", "2"});
+  EXPECT_EQ(o.exit_code, kExitUsage);
+  EXPECT_NE(o.err.find("--against must differ from --robots"), std::string::npos) << o.err;
+}
+
+TEST(FleetCommand, ComparesWhatAllGivesForEachFleetOnTheSameSeeds) {
+  SKIP_WITHOUT_SEGMENTER();
+  testing::TempDir dir;
+  testing::WriteTwoRoomPlan(dir.path());
+  const std::vector<std::string> common = {"--floorplans", dir.path().string(), "--repeat", "2", "--seed", "3"};
+  const auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), common.begin(), common.end());
+    return extra;
+  };
+  const Output fleet = Fleet(with({"--robots", "2", "--against", "1"}));
+  ASSERT_EQ(fleet.exit_code, kExitOk) << fleet.err;
+  EXPECT_NE(fleet.out.find("2 robots against 1"), std::string::npos) << fleet.out;
+  const Output two = All(with({"--robots", "2"}));
+  const Output one = All(with({"--robots", "1"}));
+  ASSERT_EQ(two.exit_code, kExitOk) << two.err;
+  ASSERT_EQ(one.exit_code, kExitOk) << one.err;
+  auto f = fleet.Json(), t = two.Json(), s = one.Json();
+  ASSERT_TRUE(f && t && s);
+  ASSERT_EQ((*f)["plans"].size(), 1u);
+  const JsonValue& plan = (*f)["plans"][0];
+  EXPECT_EQ(plan["plan"].string(), "two_rooms");
+  EXPECT_DOUBLE_EQ(plan["rr"].number(), (*t)["plans"][0]["rr"].number());
+  EXPECT_DOUBLE_EQ(plan["rr_against"].number(), (*s)["plans"][0]["rr"].number());
+  EXPECT_DOUBLE_EQ(plan["recall_against"].number(), (*s)["plans"][0]["recall"].number());
+  EXPECT_NEAR(plan["rr_diff"].number(), plan["rr"].number() - plan["rr_against"].number(), 1e-12);
+  // Redundant nodes per room, seed by seed: FP / RTN of each run of the 2-robot fleet.
+  double fp_per_room = 0.0;
+  for (size_t i = 0; i < (*t)["plans"][0]["runs"].size(); ++i) {
+    const JsonValue& run = (*t)["plans"][0]["runs"][i];
+    fp_per_room += run["fp"].number() / run["rtn"].number() / 2.0;
+  }
+  EXPECT_NEAR(plan["fp_per_room"].number(), fp_per_room, 1e-12);
+  const bool higher = plan["rr_diff"].number() > 0.0;
+  EXPECT_EQ((*f)["rr_higher"].size(), higher ? 1u : 0u);
 }
 
 }  // namespace

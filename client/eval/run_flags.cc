@@ -2,7 +2,9 @@
 
 #include <cstdlib>
 
+#include "client/cli/json_writer.h"
 #include "client/eval/eval_commands.h"
+#include "client/eval/plan_folder.h"
 #include "client/sim/world.h"
 
 namespace placegraph::eval {
@@ -72,6 +74,30 @@ std::filesystem::path DefaultFloorplansDir() {
   if (std::filesystem::is_directory(beside)) return beside;
   return (std::filesystem::path(PLACEGRAPH_EVAL_SOURCE_DIR) / ".." / "shared" / "data" / "floorplans")
       .lexically_normal();
+}
+
+void DefineFolderFlags(cli::Flags& flags) {
+  flags.DefineString("floorplans", "", "DIR", "folder of plans (default: the shared benchmark plans)");
+}
+
+std::variant<PlanFolder, int> OpenPlanFolder(const cli::Flags& flags, double resolution, std::string_view command,
+                                             std::ostream& out, std::ostream& err) {
+  const bool default_dir = flags.GetString("floorplans").empty();
+  PlanFolder folder;
+  folder.dir = default_dir ? DefaultFloorplansDir() : std::filesystem::path(flags.GetString("floorplans"));
+  auto plans = ListPlans(folder.dir, resolution);
+  if (!plans.ok() && default_dir) {
+    const std::string why = "no benchmark floor plans: " + plans.status().message() + "; skipped";
+    if (!flags.GetBool("json")) out << "placegraph-eval " << command << ": " << why << "\n";
+    out << cli::JsonWriter().BeginObject().Field("skipped", why).EndObject().str() << "\n";
+    return kExitOk;
+  }
+  if (!plans.ok()) {
+    err << "placegraph-eval " << command << ": " << plans.status().ToString() << "\n";
+    return kExitFailed;
+  }
+  folder.plans = std::move(*plans);
+  return folder;
 }
 
 }  // namespace placegraph::eval

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "client/cli/flags.h"
@@ -42,6 +43,18 @@ std::optional<int> ParseCommandLine(cli::Flags& flags, const std::vector<std::st
 // The benchmark plans: $PLACEGRAPH_SHARED_DIR/data/floorplans, else ../shared/data/floorplans
 // from the working folder when it exists, else the source tree's ../shared/data/floorplans.
 std::filesystem::path DefaultFloorplansDir();
+
+// --floorplans DIR (default: DefaultFloorplansDir()).
+void DefineFolderFlags(cli::Flags& flags);
+struct PlanFolder {
+  std::filesystem::path dir;
+  std::vector<PlanFiles> plans;
+};
+// The plans of --floorplans. With the default folder absent (../shared is not everywhere) it
+// prints why and {"skipped": "..."} to `out` and gives exit code kExitOk; a folder given that
+// cannot be listed prints "placegraph-eval <command>: <error>" to `err` and gives kExitFailed.
+std::variant<PlanFolder, int> OpenPlanFolder(const cli::Flags& flags, double resolution, std::string_view command,
+                                             std::ostream& out, std::ostream& err);
 
 }  // namespace placegraph::eval
 

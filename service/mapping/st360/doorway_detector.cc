@@ -10,6 +10,23 @@ namespace {
 constexpr double kNone = std::numeric_limits<double>::infinity();
 constexpr double kMinStepM = 0.05;  // shorter steps (turning on the spot) cross nothing
 
+// One side of a gap is open past it. Obstacles on that side's jamb line (at `jamb_side` along
+// `across` from `centre`), beyond the band, spanning corridor_wall_m along the path: the corridor's
+// wall comes back after a side opening; a room's wall flush with a corner door does not.
+bool CorridorGoesOn(const ScanPoints& scan, const Eigen::Vector2d& centre, const Eigen::Vector2d& normal,
+                    const Eigen::Vector2d& across, double jamb_side, const DoorwayOptions& options) {
+  double nearest = kNone, farthest = -kNone;
+  for (const Eigen::Vector2d& p : scan.points) {
+    const Eigen::Vector2d d = p - centre;
+    const double forward = d.dot(normal);
+    if (forward <= options.open_to_m || forward > options.corridor_resume_m) continue;
+    if (std::abs(d.dot(across) - jamb_side) > options.corridor_line_m) continue;
+    nearest = std::min(nearest, forward);
+    farthest = std::max(farthest, forward);
+  }
+  return farthest - nearest >= options.corridor_wall_m;
+}
+
 }  // namespace
 
 Status DoorwayOptions::Validate() const {
@@ -19,6 +36,12 @@ Status DoorwayOptions::Validate() const {
   }
   if (!(open_margin_m >= 0.0)) return InvalidArgument("open_margin_m must be >= 0");
   if (!(jamb_inset_m >= 0.0)) return InvalidArgument("jamb_inset_m must be >= 0");
+  if (!(corridor_resume_m == 0.0 || corridor_resume_m > open_to_m)) {
+    return InvalidArgument("corridor_resume_m must be 0 or > open_to_m");
+  }
+  if (!(corridor_line_m >= 0.0) || !(corridor_wall_m >= 0.0)) {
+    return InvalidArgument("corridor_line_m and corridor_wall_m must be >= 0");
+  }
   if (!(slack_m >= 0.0)) return InvalidArgument("slack_m must be >= 0");
   if (separating_crossings < 0) return InvalidArgument("separating_crossings must be >= 0");
   if (settle_keyframes < 1) return InvalidArgument("settle_keyframes must be >= 1");
@@ -104,7 +127,8 @@ bool CrossesDoorway(const ScanPoints& scan, const Eigen::Vector2d& to, const Doo
     if (side <= -inner) blocked_b = true;
     if (blocked_a && blocked_b) return false;
   }
-  return true;
+  if (blocked_a == blocked_b || options.corridor_resume_m <= 0.0) return true;
+  return !CorridorGoesOn(scan, centre, normal, across, blocked_a ? -0.5 * best : 0.5 * best, options);
 }
 
 }  // namespace placegraph::mapping::st360

@@ -27,6 +27,13 @@ struct DoorwayOptions {
   // make a narrow corridor going on. false: the whole band past the gap must be clear.
   bool corner_doors = true;
   double jamb_inset_m = 0.15;
+  // A narrow corridor passing a side opening opens on one side too, but its wall comes back: past
+  // the band, up to corridor_resume_m from the gap, obstacles on the open side's jamb line (within
+  // corridor_line_m of it) spanning corridor_wall_m or more along the path mean a corridor goes
+  // on, not a room. 0: a corner door needs only the one open side.
+  double corridor_resume_m = 2.0;
+  double corridor_line_m = 0.15;
+  double corridor_wall_m = 0.3;
   double slack_m = 0.1;          // the gap may lie this far before or after the step
   // How the segmenter uses it. Two places a robot changed between through a doorway this many
   // times are never merged; 0: doorways keep nothing apart.
@@ -50,7 +57,8 @@ struct DoorwayOptions {
   // one left (0: every doorway step changes place). 1: only ChangeOptions::change_threshold.
   double change_threshold = 1.0;
 
-  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, inset, slack, crossings
+  // Names the broken rule: width > 0, 0 < open_from <= open_to, margin, inset, corridor resume
+  // (0 or > open_to), line and wall >= 0, slack, crossings
   // and same-doorway distance >= 0, settle, lookback and excursion keyframes >= 1 (min <= max), change
   // threshold in [0, 1].
   Status Validate() const;

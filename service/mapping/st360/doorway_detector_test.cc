@@ -56,6 +56,27 @@ TEST(DoorwayDetector, ADoorInARoomsCornerCrossesIt) {
   EXPECT_FALSE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}, both_sides)) << "the band past it is not clear";
 }
 
+TEST(DoorwayDetector, ANarrowCorridorPassingASideOpeningIsNoDoor) {
+  // Its lower wall breaks off at x = 0.6 for a 1.3 m side opening, then comes back: one side opens
+  // past the gap, as at a corner door, but the corridor goes on.
+  const std::vector<Wall> walls = {{{0.3, 0.55}, {10.0, 0.55}},
+                                   {{0.3, -0.55}, {0.6, -0.55}},
+                                   {{1.9, -0.55}, {10.0, -0.55}}};
+  EXPECT_FALSE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}));
+  DoorwayOptions open_side_only;
+  open_side_only.corridor_resume_m = 0.0;
+  EXPECT_TRUE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}, open_side_only)) << "what the corner rule alone sees";
+}
+
+TEST(DoorwayDetector, ACorridorOpeningIntoARoomAlongItsWallCrossesIt) {
+  // The room's upper wall runs on flush with the corridor's; the room opens below, and no wall
+  // comes back on that side.
+  std::vector<Wall> walls = {{{-3.0, 0.55}, {6.0, 0.55}}, {{-3.0, -0.55}, {0.3, -0.55}}, {{0.3, -0.55}, {0.3, -5.0}}};
+  EXPECT_TRUE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}));
+  walls.push_back({{0.3, -5.0}, {6.0, -5.0}});  // the room's far wall, well past the reach
+  EXPECT_TRUE(Crosses(walls, {0, 0}, 0.0, {0.5, 0}));
+}
+
 TEST(DoorwayDetector, ACorridorEndingInADoorIntoARoomCrossesIt) {
   auto walls = Corridor(-3.0, 0.3, 1.8);
   for (const Wall& w : WallWithDoor(0.3, 0.9)) walls.push_back(w);
@@ -73,6 +94,12 @@ TEST(DoorwayDetector, OptionsNameTheBrokenRule) {
   o = {};
   o.jamb_inset_m = -0.1;
   EXPECT_NE(o.Validate().message().find("jamb_inset_m"), std::string::npos);
+  o = {};
+  o.corridor_resume_m = 0.5;  // within the band
+  EXPECT_NE(o.Validate().message().find("corridor_resume_m"), std::string::npos);
+  o = {};
+  o.corridor_wall_m = -1;
+  EXPECT_NE(o.Validate().message().find("corridor_wall_m"), std::string::npos);
   o = {};
   o.lookback_keyframes = 0;
   EXPECT_NE(o.Validate().message().find("lookback_keyframes"), std::string::npos);

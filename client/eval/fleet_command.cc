@@ -31,41 +31,26 @@ namespace {
 
 constexpr char kUsage[] = "usage: placegraph-eval fleet [--floorplans DIR] [--robots N] [--against M] [flags]\n";
 
-// One plan's two fleets over the same seeds.
+// One plan's two fleets over the same seeds (in each PairedDifference, a is the fleet compared).
 struct FleetComparison {
   std::string plan;
   PairedDifference rr, fp_per_room;
-  double rr_mean = 0.0, rr_against = 0.0;
-  double fp_per_room_mean = 0.0, fp_per_room_against = 0.0;
   double recall = 0.0, recall_against = 0.0;
 };
 
 double FpPerRoom(const PlaceScore& s) { return s.rtn == 0 ? 0.0 : static_cast<double>(s.fp) / s.rtn; }
 
-double Mean(const std::vector<double>& v) {
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0.0 : sum / v.size();
-}
-
 FleetComparison Compare(const PlaceEvaluation& fleet, const PlaceEvaluation& against) {
-  std::vector<double> rr, rr_against, fp, fp_against;
-  for (const SeedScore& run : fleet.runs) {
-    rr.push_back(run.score.rr);
-    fp.push_back(FpPerRoom(run.score));
-  }
-  for (const SeedScore& run : against.runs) {
-    rr_against.push_back(run.score.rr);
-    fp_against.push_back(FpPerRoom(run.score));
-  }
+  const auto per_run = [](const PlaceEvaluation& e, double (*metric)(const PlaceScore&)) {
+    std::vector<double> values;
+    for (const SeedScore& run : e.runs) values.push_back(metric(run.score));
+    return values;
+  };
+  const auto rr = [](const PlaceScore& s) { return s.rr; };
   FleetComparison c;
   c.plan = fleet.plan;
-  c.rr = Pair(rr, rr_against);
-  c.fp_per_room = Pair(fp, fp_against);
-  c.rr_mean = Mean(rr);
-  c.rr_against = Mean(rr_against);
-  c.fp_per_room_mean = Mean(fp);
-  c.fp_per_room_against = Mean(fp_against);
+  c.rr = Pair(per_run(fleet, rr), per_run(against, rr));
+  c.fp_per_room = Pair(per_run(fleet, FpPerRoom), per_run(against, FpPerRoom));
   c.recall = fleet.summary.recall.mean;
   c.recall_against = against.summary.recall.mean;
   return c;
@@ -98,9 +83,9 @@ void PrintTable(const std::vector<FleetComparison>& plans, int robots, int again
                            {"RECALL" + n, Align::kRight},
                            {"RECALL" + m, Align::kRight}});
   for (const FleetComparison& c : plans) {
-    table.AddRow({c.plan, cli::FormatFixed(c.rr_mean, 3), cli::FormatFixed(c.rr_against, 3),
+    table.AddRow({c.plan, cli::FormatFixed(c.rr.mean_a, 3), cli::FormatFixed(c.rr.mean_b, 3),
                   cli::FormatFixed(c.rr.mean, 3), cli::FormatFixed(c.rr.standard_error, 3),
-                  cli::FormatFixed(c.fp_per_room_mean, 3), cli::FormatFixed(c.fp_per_room_against, 3),
+                  cli::FormatFixed(c.fp_per_room.mean_a, 3), cli::FormatFixed(c.fp_per_room.mean_b, 3),
                   cli::FormatFixed(c.fp_per_room.mean, 3), cli::FormatFixed(c.fp_per_room.standard_error, 3),
                   cli::FormatFixed(c.recall, 3), cli::FormatFixed(c.recall_against, 3)});
   }
@@ -177,12 +162,12 @@ int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory
   for (const FleetComparison& c : compared) {
     json.BeginObject()
         .Field("plan", c.plan)
-        .Field("rr", c.rr_mean)
-        .Field("rr_against", c.rr_against)
+        .Field("rr", c.rr.mean_a)
+        .Field("rr_against", c.rr.mean_b)
         .Field("rr_diff", c.rr.mean)
         .Field("rr_diff_se", c.rr.standard_error)
-        .Field("fp_per_room", c.fp_per_room_mean)
-        .Field("fp_per_room_against", c.fp_per_room_against)
+        .Field("fp_per_room", c.fp_per_room.mean_a)
+        .Field("fp_per_room_against", c.fp_per_room.mean_b)
         .Field("fp_per_room_diff", c.fp_per_room.mean)
         .Field("fp_per_room_diff_se", c.fp_per_room.standard_error)
         .Field("recall", c.recall)

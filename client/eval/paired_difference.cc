@@ -10,6 +10,12 @@ PairedDifference Pair(std::span<const double> a, std::span<const double> b) {
   PairedDifference d;
   d.n = static_cast<int>(a.size());
   if (d.n == 0) return d;
+  for (size_t i = 0; i < a.size(); ++i) {
+    d.mean_a += a[i];
+    d.mean_b += b[i];
+  }
+  d.mean_a /= d.n;
+  d.mean_b /= d.n;
   for (size_t i = 0; i < a.size(); ++i) d.mean += a[i] - b[i];
   d.mean /= d.n;
   if (d.n < 2) return d;

@@ -8,6 +8,8 @@
 namespace placegraph::eval {
 
 struct PairedDifference {
+  double mean_a = 0.0;          // of a[i]
+  double mean_b = 0.0;          // of b[i]
   double mean = 0.0;            // of a[i] - b[i]
   double standard_error = 0.0;  // sample standard deviation of the differences / sqrt(n); 0 for n < 2
   int n = 0;

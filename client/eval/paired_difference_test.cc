@@ -14,6 +14,8 @@ TEST(PairedDifference, MeanAndStandardErrorOfTheDifferences) {
   const std::vector<double> b = {0.1, 0.2, 0.2, 0.1};
   const PairedDifference d = Pair(a, b);
   EXPECT_EQ(d.n, 4);
+  EXPECT_NEAR(d.mean_a, 0.3, 1e-12);
+  EXPECT_NEAR(d.mean_b, 0.15, 1e-12);
   EXPECT_NEAR(d.mean, 0.15, 1e-12);
   EXPECT_NEAR(d.standard_error, std::sqrt(0.05 / 3.0) / 2.0, 1e-12);
   EXPECT_NEAR(d.z(), 0.15 / (std::sqrt(0.05 / 3.0) / 2.0), 1e-9);

@@ -104,6 +104,14 @@ bool GlobalMerger::AffinityMerges(const PlaceAffinity& affinity, const PlaceGrap
            degree >= static_cast<size_t>(options_.network_min_neighbours);
   };
   if (hubs && network_piece(a, degree_a) && network_piece(b, degree_b)) return true;
+  if (hubs && options_.network_joiner_min_keyframes > 0) {
+    const bool a_larger = graph.keyframe_count(a) >= graph.keyframe_count(b);
+    const uint64_t smaller = a_larger ? b : a;
+    if (network_piece(a_larger ? a : b, a_larger ? degree_a : degree_b) &&
+        graph.keyframe_count(smaller) >= static_cast<size_t>(options_.network_joiner_min_keyframes)) {
+      return true;
+    }
+  }
   // A place with no pairs inside counts as fully coherent: only the other one's coherence binds.
   const auto coherence = [&](uint64_t p) {
     const PlaceAffinity::Stat within = affinity.Within(p);

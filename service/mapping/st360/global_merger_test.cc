@@ -232,6 +232,33 @@ TEST_F(GlobalMergerTest, CorridorNetworkPiecesMergeWithoutTheCoherenceRule) {
   EXPECT_FALSE(Examine(a, o)) << "off";
 }
 
+TEST_F(GlobalMergerTest, AHubJoinsALargerNetworkPieceWithoutTheCoherenceRule) {
+  const uint64_t network = Room(0.0, Walls(1, 20));
+  for (int i = 0; i < 5; ++i) Add(network, 2.5 + 0.5 * i, 0.0, Walls(1, 20));  // ten keyframes
+  const uint64_t piece = Room(10.0, Walls(1, 20));  // five
+  Doors(network, 30.0, 5);
+  Doors(piece, 90.0, 3);
+  Pairs(network, piece, 8, 0.45);
+  Pairs(network, network, 8, 0.8);
+  Pairs(piece, piece, 8, 0.8);
+  GlobalMergeOptions o;
+  o.network_min_keyframes = 10;
+  o.network_joiner_min_keyframes = 0;
+  EXPECT_FALSE(Examine(piece, o)) << "off: the piece has three neighbours, no network piece; 0.45 < 0.7 x 0.8";
+  o.network_joiner_min_keyframes = 6;
+  EXPECT_FALSE(Examine(piece, o)) << "five keyframes are fewer than six";
+  o.network_joiner_min_keyframes = 5;
+  const auto m = Examine(piece, o);
+  ASSERT_TRUE(m) << "a hub beside a larger network piece is a piece of the corridor too";
+  EXPECT_EQ(m->source, piece);
+  EXPECT_EQ(m->target, network);
+  o.network_min_keyframes = 11;
+  EXPECT_FALSE(Examine(piece, o)) << "the larger one is no network piece either";
+  o.network_min_keyframes = 10;
+  o.hub_min_neighbours = 4;
+  EXPECT_FALSE(Examine(piece, o)) << "three neighbours make no hub: the rule is for hubs only";
+}
+
 TEST_F(GlobalMergerTest, PlacesADoorwaySeparatesNeverMerge) {
   const uint64_t room = Room(0.0, Walls(1, 20));
   const uint64_t small = NewPlace();

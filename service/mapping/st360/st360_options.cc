@@ -97,6 +97,7 @@ Status GlobalMergeOptions::Validate() const {
   }
   if (network_min_keyframes < 0) return InvalidArgument("network_min_keyframes must be >= 0");
   if (network_min_neighbours < 1) return InvalidArgument("network_min_neighbours must be >= 1");
+  if (network_joiner_min_keyframes < 0) return InvalidArgument("network_joiner_min_keyframes must be >= 0");
   if (parked_after_keyframes < 0) return InvalidArgument("parked_after_keyframes must be >= 0");
   return Status::Ok();
 }
@@ -124,6 +125,7 @@ St360Options St360Options::Paper() {
   o.global_merge.hub_affinity_threshold = 0.0;
   o.global_merge.min_affinity_to_within = 0.0;
   o.global_merge.network_min_keyframes = 0;
+  o.global_merge.network_joiner_min_keyframes = 0;
   o.global_merge.sliver_extent_m = 0.0;
   o.loop_closure.max_p_change = 1.0;
   o.doorway.enabled = false;

@@ -163,6 +163,10 @@ struct GlobalMergeOptions {
   // hub_affinity_threshold without the coherence rule. 0: off.
   int network_min_keyframes = 150;
   int network_min_neighbours = 5;
+  // Departure §8: a hub of at least this many keyframes joins a network piece larger than itself
+  // the same way: a piece of the corridor that has not met five places of its own yet (a robot
+  // began there, or the corridor was split before it was walked). 0: both must be network pieces.
+  int network_joiner_min_keyframes = 20;
   // Departure §12: a place less than sliver_extent_m across (its extent's diagonal) with two or
   // more neighbours is a sliver at a doorway, where robots turn and wait, not a room: it joins the
   // surrounding place it resembles most, whether a doorway lies between them or not. 0: off.

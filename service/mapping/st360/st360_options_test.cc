@@ -30,6 +30,7 @@ TEST(St360Options, PaperIsThePaperAsWritten) {
   EXPECT_EQ(paper.global_merge.hub_affinity_threshold, 0.0);
   EXPECT_EQ(paper.global_merge.min_affinity_to_within, 0.0);
   EXPECT_EQ(paper.global_merge.network_min_keyframes, 0);
+  EXPECT_EQ(paper.global_merge.network_joiner_min_keyframes, 0);
   EXPECT_FALSE(paper.doorway.enabled) << "the paper reads no scans";
 }
 
@@ -46,6 +47,9 @@ TEST(St360Options, RejectsABrokenNetworkOrDoorwayRule) {
   St360Options o;
   o.global_merge.network_min_neighbours = 0;
   EXPECT_NE(o.Validate().message().find("global_merge: network_min_neighbours"), std::string::npos);
+  o = St360Options{};
+  o.global_merge.network_joiner_min_keyframes = -1;
+  EXPECT_NE(o.Validate().message().find("global_merge: network_joiner_min_keyframes"), std::string::npos);
   o = St360Options{};
   o.doorway.settle_keyframes = -1;
   EXPECT_NE(o.Validate().message().find("doorway: settle_keyframes"), std::string::npos) << o.Validate().message();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "service/mapping/st360/change_probability.h"
@@ -103,14 +104,14 @@ bool GlobalMerger::AffinityMerges(const PlaceAffinity& affinity, const PlaceGrap
            graph.keyframe_count(p) >= static_cast<size_t>(options_.network_min_keyframes) &&
            degree >= static_cast<size_t>(options_.network_min_neighbours);
   };
-  if (hubs && network_piece(a, degree_a) && network_piece(b, degree_b)) return true;
-  if (hubs && options_.network_joiner_min_keyframes > 0) {
+  if (hubs) {
+    // The larger a network piece, the smaller one too or a hub large enough to join it.
     const bool a_larger = graph.keyframe_count(a) >= graph.keyframe_count(b);
-    const uint64_t smaller = a_larger ? b : a;
-    if (network_piece(a_larger ? a : b, a_larger ? degree_a : degree_b) &&
-        graph.keyframe_count(smaller) >= static_cast<size_t>(options_.network_joiner_min_keyframes)) {
-      return true;
-    }
+    const auto [larger, larger_degree, smaller, smaller_degree] =
+        a_larger ? std::tuple{a, degree_a, b, degree_b} : std::tuple{b, degree_b, a, degree_a};
+    const int joiner = options_.network_joiner_min_keyframes;
+    const bool joins = joiner > 0 && graph.keyframe_count(smaller) >= static_cast<size_t>(joiner);
+    if (network_piece(larger, larger_degree) && (joins || network_piece(smaller, smaller_degree))) return true;
   }
   // A place with no pairs inside counts as fully coherent: only the other one's coherence binds.
   const auto coherence = [&](uint64_t p) {

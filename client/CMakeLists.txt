@@ -3,6 +3,7 @@ placegraph_library(placegraph_client
   SOURCES client.cc map_layer_query.cc
   PUBLIC_LIBS placegraph_transport Threads::Threads)
 
+add_subdirectory(process)
 add_subdirectory(cli)
 add_subdirectory(sim)
 add_subdirectory(render)

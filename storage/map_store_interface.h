@@ -1,5 +1,5 @@
 // Durable storage of maps: one writer that commits queued samples in batches, and read queries
-// for the query workers. The daemon owns one; the SQLite implementation lives in storage/sqlite/.
+// for the query workers. The daemon owns one; storage/sqlite/ implements it (CreateSqliteMapStore).
 #ifndef PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_
 #define PLACEGRAPH_STORAGE_MAP_STORE_INTERFACE_H_
 
@@ -205,9 +205,6 @@ class MapStoreInterface {
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;
 };
-
-// Opens (creating and migrating as needed) the SQLite store at options.path.
-Result<std::unique_ptr<MapStoreInterface>> CreateSqliteMapStore(const MapStoreOptions& options);
 
 }  // namespace placegraph::storage
 

@@ -46,11 +46,5 @@ TEST(MapStoreOptions, QueueSmallerThanABatchNamesBothSizes) {
             "MapStoreOptions.max_queue_samples (100) must be at least max_batch_samples (500)");
 }
 
-TEST(MapStoreOptions, CreateSqliteMapStoreRefusesInvalidOptions) {
-  Result<std::unique_ptr<MapStoreInterface>> store = CreateSqliteMapStore(MapStoreOptions{});
-  ASSERT_FALSE(store.ok());
-  EXPECT_EQ(store.status().code(), ErrorCode::kInvalidArgument);
-}
-
 }  // namespace
 }  // namespace placegraph::storage

@@ -1,4 +1,2 @@
 add_subdirectory(testing)
-if(PLACEGRAPH_BUILD_TESTS)
-  add_subdirectory(integration)
-endif()
+add_subdirectory(integration)

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "bench/ingest/vendor_name.h"
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 
 namespace placegraph::bench {
 namespace {
@@ -59,7 +59,7 @@ Result<double> MeasureDdsFloor(const std::vector<RobotSamples>& samples,
                                const ChildRoleOptions& options) {
   size_t expected = 0;
   for (const auto& r : samples) expected += r.keyframes.size();
-  testing::ChildProcess child(
+  process::ChildProcess child(
       {options.self_path, "--role", "floor-subscriber", "--dds", VendorName(options.vendor),
        "--domain", std::to_string(options.domain_id), "--expect", std::to_string(expected)},
       options.work_dir + "/floor-subscriber-" + VendorName(options.vendor));

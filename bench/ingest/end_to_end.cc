@@ -7,7 +7,7 @@
 
 #include "bench/ingest/vendor_name.h"
 #include "client/client.h"
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 
 namespace placegraph::bench {
 namespace {
@@ -27,7 +27,7 @@ Result<EndToEndResult> MeasureEndToEnd(const std::vector<RobotSamples>& samples,
                                        const EndToEndOptions& options) {
   const std::string db = options.work_dir + "/bench.db";
   std::remove(db.c_str());
-  testing::ChildProcess daemon(
+  process::ChildProcess daemon(
       {options.daemon_path, "--db", db, "--domain", std::to_string(options.domain_id),
        "--dds", VendorName(options.vendor),
        "--log-level", "warning"},

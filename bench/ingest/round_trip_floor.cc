@@ -12,7 +12,7 @@
 
 #include "bench/ingest/vendor_name.h"
 #include "service/transport/cyclonedds/loopback_guard.h"
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 
 namespace placegraph::bench {
 namespace {

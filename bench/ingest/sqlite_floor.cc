@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "storage/map_store_interface.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::bench {
 namespace {

@@ -16,9 +16,10 @@
 #include "bench/restart/restart_probe.h"
 #include "bench/restart/stored_map.h"
 #include "client/cli/flags.h"
+#include "client/process/child_process.h"
 #include "service/core/log.h"
 #include "storage/map_store_interface.h"
-#include "tests/testing/child_process.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace {
 
@@ -135,7 +136,7 @@ int main(int argc, char** argv) {
   options.floor.rooms_per_row = static_cast<int>(flags.GetInt("rooms-per-row"));
   const int restarts = static_cast<int>(flags.GetInt("restarts"));
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::string dir = testing::MakeTempDir("placegraph-bench-restart");
+  const std::string dir = process::MakeTempDir("placegraph-bench-restart");
   if (dir.empty()) {
     std::fprintf(stderr, "cannot make a temporary folder\n");
     return 1;
@@ -149,13 +150,13 @@ int main(int argc, char** argv) {
     auto figures = MeasureSize(self, dir, options, restarts);
     if (!figures.ok()) {
       std::fprintf(stderr, "%s\n", figures.status().ToString().c_str());
-      testing::RemoveTree(dir);
+      process::RemoveTree(dir);
       return 1;
     }
     PrintSize(*figures);
     sizes.push_back(*figures);
   }
-  testing::RemoveTree(dir);
+  process::RemoveTree(dir);
   const SizeFigures &s = sizes[0], &l = sizes[1];
   const double cpu_ratio = l.cpu_us() / s.cpu_us(), wall_ratio = l.wall_us() / s.wall_us();
   const double transient = l.restart.peak_rss_mib / l.restart.rss_mib;

@@ -7,10 +7,11 @@
 #include <memory>
 
 #include "bench/common/process_memory.h"
+#include "client/process/child_process.h"
 #include "service/ingest/mapping_worker.h"
 #include "service/mapping/place_segmenter_factory.h"
 #include "storage/map_store_interface.h"
-#include "tests/testing/child_process.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::bench {
 namespace {
@@ -70,8 +71,8 @@ int RunRebuildOnly(const std::string& path, const std::string& map_id) {
 
 Result<RestartFigures> RestartInChild(const std::string& self, const std::string& path, const std::string& map_id,
                                       const std::string& log_prefix) {
-  const testing::RunResult run =
-      testing::Run({self, "--rebuild-only", path, map_id}, log_prefix, std::chrono::hours(1));
+  const process::RunResult run =
+      process::Run({self, "--rebuild-only", path, map_id}, log_prefix, std::chrono::hours(1));
   RestartFigures f;
   unsigned long long keyframes = 0;
   if (run.exit_code != 0 || std::sscanf(run.out.c_str(), kFigures, &keyframes, &f.wall_s, &f.cpu_s, &f.opened_rss_mib,

@@ -8,6 +8,7 @@
 #include "service/ingest/mapping_worker.h"
 #include "service/mapping/place_segmenter_factory.h"
 #include "storage/map_store_interface.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::bench {
 

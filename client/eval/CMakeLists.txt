@@ -1,9 +1,6 @@
 # placegraph-eval: scores place segmentation against ground-truth rooms (360ST-Mapping Table I) on
 # simulated runs, in-process or through a real placegraphd, and on maps a running daemon keeps.
-# It starts placegraphd as a child the way the benchmarks do (placegraph_child_process, tests/testing).
-if(NOT (PLACEGRAPH_BUILD_TESTS OR PLACEGRAPH_BUILD_BENCH))
-  return()  # tests/testing, which holds placegraph_child_process, is not configured
-endif()
+# It starts placegraphd as a child the way the benchmarks do (placegraph_child_process, client/process).
 
 placegraph_library(placegraph_eval
   SOURCES

@@ -13,7 +13,7 @@
 #include <thread>
 #include <variant>
 
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 
 namespace placegraph::eval {
 namespace {
@@ -90,7 +90,7 @@ Status PublishInOrder(Client& client, const EvalRun& run) {
   return Status::Ok();
 }
 
-Status WaitUntilServing(Client& client, testing::ChildProcess& daemon, std::chrono::seconds timeout) {
+Status WaitUntilServing(Client& client, process::ChildProcess& daemon, std::chrono::seconds timeout) {
   const auto deadline = Clock::now() + timeout;
   while (Clock::now() < deadline) {
     if (!daemon.Running()) return Unavailable("placegraphd exited at start: " + daemon.Stderr());
@@ -123,7 +123,7 @@ Result<DaemonMap> ReadSettledMap(Client& client, const std::string& map_id, cons
 }
 
 // A client of the daemon on options.domain, once it answers.
-Result<std::unique_ptr<Client>> ServingClient(const DaemonRunOptions& options, testing::ChildProcess& daemon) {
+Result<std::unique_ptr<Client>> ServingClient(const DaemonRunOptions& options, process::ChildProcess& daemon) {
   ClientOptions client_options;
   client_options.domain_id = options.domain;
   client_options.require_loopback = true;
@@ -136,7 +136,7 @@ Result<std::unique_ptr<Client>> ServingClient(const DaemonRunOptions& options, t
 }
 
 Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& options,
-                                 testing::ChildProcess& daemon) {
+                                 process::ChildProcess& daemon) {
   auto client = ServingClient(options, daemon);
   if (!client.ok()) return client.status();
   if (auto created = (*client)->CreateMap(run.map_id); !created.ok()) return created.status();
@@ -177,14 +177,14 @@ namespace {
 // Runs `sessions` one after the other, each against a fresh placegraphd on one file in a
 // temporary folder, stopping each daemon with SIGTERM; the folder is kept when anything fails.
 Status WithDaemons(const DaemonRunOptions& options,
-                   const std::vector<std::function<Status(testing::ChildProcess&)>>& sessions) {
+                   const std::vector<std::function<Status(process::ChildProcess&)>>& sessions) {
   if (Status s = options.Validate(); !s.ok()) return s;
   UseLoopbackProfile();
   auto dir = MakeWorkDir();
   if (!dir.ok()) return dir.status();
   Status status = Status::Ok();
   for (size_t i = 0; i < sessions.size() && status.ok(); ++i) {
-    testing::ChildProcess daemon({options.placegraphd.string(), "--db", (*dir / "map.db").string(), "--domain",
+    process::ChildProcess daemon({options.placegraphd.string(), "--db", (*dir / "map.db").string(), "--domain",
                                   std::to_string(options.domain), "--loopback-only",
                                   "--ablate",
                                   std::string(AblationName(i > 0 && options.restart_ablation ? *options.restart_ablation
@@ -211,7 +211,7 @@ Status WithDaemons(const DaemonRunOptions& options,
 
 Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options) {
   DaemonMap map;
-  Status s = WithDaemons(options, {[&](testing::ChildProcess& daemon) -> Status {
+  Status s = WithDaemons(options, {[&](process::ChildProcess& daemon) -> Status {
                            auto published = PublishAndRead(run, options, daemon);
                            if (!published.ok()) return published.status();
                            map = std::move(published).value();
@@ -223,13 +223,13 @@ Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& o
 
 Result<RestartedMaps> MapThroughDaemonAndRestart(const EvalRun& run, const DaemonRunOptions& options) {
   RestartedMaps maps;
-  Status s = WithDaemons(options, {[&](testing::ChildProcess& daemon) -> Status {
+  Status s = WithDaemons(options, {[&](process::ChildProcess& daemon) -> Status {
                                      auto published = PublishAndRead(run, options, daemon);
                                      if (!published.ok()) return published.status();
                                      maps.before = std::move(published).value();
                                      return Status::Ok();
                                    },
-                                   [&](testing::ChildProcess& daemon) -> Status {
+                                   [&](process::ChildProcess& daemon) -> Status {
                                      auto client = ServingClient(options, daemon);
                                      if (!client.ok()) return client.status();
                                      std::mutex events_mutex;

@@ -9,8 +9,8 @@
 #include "client/eval/eval_commands.h"
 #include "client/eval/eval_test_data.h"
 #include "client/eval/place_evaluation.h"
-#include "tests/testing/child_process.h"
-#include "storage/proto/run_file.h"
+#include "client/process/child_process.h"
+#include "client/sim/run_file/run_file.h"
 #include "tests/testing/daemon_process.h"
 
 namespace placegraph::eval {
@@ -20,8 +20,8 @@ namespace pt = placegraph::testing;
 
 DaemonRunOptions DaemonOptions(int domain_offset) {
   DaemonRunOptions options;
-  options.placegraphd = pt::BinaryPath("service/daemon/placegraphd");
-  options.domain = pt::TestDomain(domain_offset);
+  options.placegraphd = process::BinaryPath("service/daemon/placegraphd");
+  options.domain = process::TestDomain(domain_offset);
   return options;
 }
 
@@ -113,10 +113,10 @@ TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
   auto simulated = sim::SimulateRun(*world, options);
   ASSERT_TRUE(simulated.ok()) << simulated.status().ToString();
   const auto run_file = dir.path() / "two_rooms.run";
-  ASSERT_TRUE(storage::WriteRunFile(*simulated, run_file).ok());
+  ASSERT_TRUE(sim::run_file::WriteRunFile(*simulated, run_file).ok());
   const EvalRun run = ToEvalRun(*simulated);
 
-  pt::DaemonProcess daemon(dir.path().string(), pt::TestDomain(2));
+  pt::DaemonProcess daemon(dir.path().string(), process::TestDomain(2));
   ASSERT_TRUE(daemon.Start());
   {
     ClientOptions client_options;
@@ -155,7 +155,7 @@ TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
 TEST(ScoreCommand, UnknownMapFails) {
   testing::TempDir dir;
   testing::WriteTwoRoomPlan(dir.path());
-  pt::DaemonProcess daemon(dir.path().string(), pt::TestDomain(3));
+  pt::DaemonProcess daemon(dir.path().string(), process::TestDomain(3));
   ASSERT_TRUE(daemon.Start());
   std::ostringstream out, err;
   const int exit_code = RunScoreCommand({"--map", "nowhere", "--floorplan", (dir.path() / "two_rooms.png").string(),

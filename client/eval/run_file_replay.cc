@@ -1,11 +1,11 @@
 #include "client/eval/run_file_replay.h"
 
-#include "storage/proto/run_file.h"
+#include "client/sim/run_file/run_file.h"
 
 namespace placegraph::eval {
 
 Result<ReplayedRun> ReadRunForReplay(const std::filesystem::path& path) {
-  auto simulated = storage::ReadRunFile(path);
+  auto simulated = sim::run_file::ReadRunFile(path);
   if (!simulated.ok()) return simulated.status();
   ReplayedRun replayed;
   replayed.world.name = simulated->world_name;

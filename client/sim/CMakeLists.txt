@@ -53,6 +53,8 @@ placegraph_add_test(placegraph_sim_flags_test
   LIBS placegraph_sim_flags
   LABELS sim)
 
+add_subdirectory(run_file)
+
 # placegraph-sim: the fleet over DDS (one Client per robot), or into a run file.
 add_executable(placegraph-sim sim_main.cc)
 target_compile_features(placegraph-sim PRIVATE cxx_std_20)

@@ -12,9 +12,9 @@
 #include "client/cli/flags.h"
 #include "client/client.h"
 #include "client/sim/grid_io.h"
+#include "client/sim/run_file/run_file.h"
 #include "client/sim/sim_flags.h"
 #include "client/sim/simulation_run.h"
-#include "storage/proto/run_file.h"
 
 namespace placegraph::sim {
 namespace {
@@ -164,7 +164,7 @@ int Run(const std::vector<std::string>& args) {
   }
   PrintSummary(*world, *run);
   if (!run_out.empty()) {
-    if (Status s = storage::WriteRunFile(*run, run_out); !s.ok()) {
+    if (Status s = run_file::WriteRunFile(*run, run_out); !s.ok()) {
       std::fprintf(stderr, "placegraph-sim: %s\n", s.ToString().c_str());
       return 1;
     }

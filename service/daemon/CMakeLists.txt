@@ -4,12 +4,12 @@ placegraph_library(placegraph_daemon
     daemon.cc
     daemon_options.cc
     map_query_handler.cc
-  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_storage placegraph_transport
-  PRIVATE_LIBS placegraph_cli_lib Threads::Threads)
+  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_storage_api placegraph_transport
+  PRIVATE_LIBS placegraph_storage_sqlite placegraph_cli_lib Threads::Threads)
 
 add_executable(placegraphd main.cc)
 target_link_libraries(placegraphd PRIVATE placegraph_daemon)
 
 # A real SQLite store on a temporary file; no DDS.
 placegraph_add_test(map_query_handler_test SOURCES map_query_handler_test.cc
-  LIBS placegraph_daemon placegraph_testing LABELS unit)
+  LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "service/core/log.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
 namespace {

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "client/process/child_process.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/transport/wire_bounds.h"
 #include "storage/sqlite/sqlite_map_store.h"
-#include "tests/integration/keyframe_factory.h"
-#include "tests/testing/child_process.h"
+#include "tests/testing/keyframe_factory.h"
 
 namespace placegraph::daemon {
 namespace {
@@ -71,10 +71,10 @@ class MapQueryHandlerTest : public ::testing::Test {
     if (store_) {
       EXPECT_TRUE(store_->Close().ok());
     }
-    testing::RemoveTree(dir_);
+    process::RemoveTree(dir_);
   }
 
-  const std::string dir_ = testing::MakeTempDir("placegraph-map-query-handler");
+  const std::string dir_ = process::MakeTempDir("placegraph-map-query-handler");
   std::unique_ptr<storage::sqlite::SqliteMapStore> store_;
   std::unique_ptr<MapQueryHandler> handler_;
 };

@@ -6,13 +6,12 @@ placegraph_library(placegraph_ingest
     mapping_worker.cc
     place_id_translation.cc
     validation.cc
-  PUBLIC_LIBS placegraph_core placegraph_mapping)
-# The store interface is a header of storage/; the implementation is linked by the daemon.
+  PUBLIC_LIBS placegraph_core placegraph_mapping placegraph_storage_api)
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
-  LIBS placegraph_ingest placegraph_storage LABELS unit)
+  LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)
 placegraph_add_test(mapping_worker_test SOURCES mapping_worker_test.cc
-  LIBS placegraph_ingest placegraph_storage LABELS unit)
+  LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "storage/sqlite/create_sqlite_map_store.h"
+
 namespace placegraph::ingest {
 namespace {
 

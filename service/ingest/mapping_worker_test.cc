@@ -21,6 +21,7 @@
 #include "service/mapping/place_segmenter_factory.h"
 #include "service/mapping/st360/test_scans.h"
 #include "storage/map_store_interface.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::ingest {
 namespace {

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "service/core/log.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 #include "storage/sqlite/schema_migrations.h"
 
 namespace placegraph::storage {

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "storage/sqlite/blob_codec.h"
+#include "storage/sqlite/create_sqlite_map_store.h"
 #include "storage/sqlite/sqlite_map_store_fixture.h"
 
 namespace placegraph::storage::sqlite {
@@ -327,6 +328,12 @@ TEST_F(SqliteMapStoreTest, FileThatIsNotADatabaseIsRefused) {
   ASSERT_FALSE(store.ok());
   EXPECT_NE(store.status().message().find("not a database"), std::string::npos)
       << store.status().message();
+}
+
+TEST(CreateSqliteMapStore, RefusesInvalidOptions) {
+  Result<std::unique_ptr<MapStoreInterface>> store = CreateSqliteMapStore(MapStoreOptions{});
+  ASSERT_FALSE(store.ok());
+  EXPECT_EQ(store.status().code(), ErrorCode::kInvalidArgument);
 }
 
 }  // namespace

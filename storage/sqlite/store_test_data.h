@@ -10,7 +10,7 @@
 
 #include "service/core/ingest_messages.h"
 #include "storage/map_store_interface.h"
-#include "tests/integration/keyframe_factory.h"
+#include "tests/testing/keyframe_factory.h"
 
 namespace placegraph::storage::sqlite {
 

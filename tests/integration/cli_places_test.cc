@@ -16,8 +16,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "client/process/child_process.h"
 #include "client/render/render_test_data.h"
-#include "tests/testing/child_process.h"
 #include "tests/testing/daemon_process.h"
 
 namespace placegraph::testing {
@@ -56,12 +56,12 @@ std::set<std::string> Strings(const JsonValue& array) {
 class CliPlaces : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(MakeTempDir("placegraph-cli-places"));
+    dir_ = new fs::path(process::MakeTempDir("placegraph-cli-places"));
     WriteTwoRoomPlan(*dir_);
-    daemon_ = new DaemonProcess(dir_->string(), TestDomain());
+    daemon_ = new DaemonProcess(dir_->string(), process::TestDomain());
     ASSERT_TRUE(daemon_->Start());
     ASSERT_EQ(daemon_->Cli({"map", "create", kMap}).exit_code, 0);
-    const RunResult sim = placegraph::testing::Run({BinaryPath("client/sim/placegraph-sim"), "--world", (*dir_ / "two_rooms.png").string(),
+    const process::RunResult sim = placegraph::process::Run({process::BinaryPath("client/sim/placegraph-sim"), "--world", (*dir_ / "two_rooms.png").string(),
                                "--robots", "2", "--seed", "3", "--map", kMap, "--domain",
                                std::to_string(daemon_->domain())},
                               (*dir_ / "sim").string(), std::chrono::seconds(60));
@@ -96,7 +96,7 @@ class CliPlaces : public ::testing::Test {
     }
     delete daemon_;
     daemon_ = nullptr;
-    if (!failed) RemoveTree(dir_->string());
+    if (!failed) process::RemoveTree(dir_->string());
     delete dir_;
     delete places_;
     delete keyframes_;
@@ -176,7 +176,7 @@ TEST_F(CliPlaces, PlaceShowsWhatPlacesListsWithSymmetricNeighbours) {
       EXPECT_TRUE(back.count(listed["place_id"].number())) << "place " << n.number() << " does not list " << id;
     }
     // The table form: the id, the category and the objects by name with their counts.
-    const RunResult table = daemon_->Cli({"place", id, "--map", kMap});
+    const process::RunResult table = daemon_->Cli({"place", id, "--map", kMap});
     ASSERT_EQ(table.exit_code, 0) << table.err;
     EXPECT_NE(table.out.find("place " + id + " in map " + kMap), std::string::npos) << table.out;
     for (const JsonValue& o : p["objects"].array()) {
@@ -187,7 +187,7 @@ TEST_F(CliPlaces, PlaceShowsWhatPlacesListsWithSymmetricNeighbours) {
 }
 
 TEST_F(CliPlaces, PlacesTableHasARowPerPlaceWithItsTopObjects) {
-  const RunResult table = daemon_->Cli({"places", "--map", kMap});
+  const process::RunResult table = daemon_->Cli({"places", "--map", kMap});
   ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_EQ(table.out.rfind("PLACE", 0), 0u) << table.out;
   for (const JsonValue& p : places_->array()) {
@@ -225,7 +225,7 @@ TEST_F(CliPlaces, UnknownPlaceOrMapIsTheDaemonsNotFound) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"place", "999999", "--map", kMap}, std::vector<std::string>{"places", "--map", "nowhere"},
         std::vector<std::string>{"place", "1", "--map", "nowhere"}}) {
-    const RunResult r = daemon_->Cli(args);
+    const process::RunResult r = daemon_->Cli(args);
     EXPECT_EQ(r.exit_code, 1) << args[0] << " " << args[1] << ": " << r.out << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
     EXPECT_NE(r.err.find(args[1] == "999999" ? "999999" : "nowhere"), std::string::npos) << r.err;
@@ -259,7 +259,7 @@ std::set<std::vector<uint8_t>> PlaceColours(const cv::Mat& image, const std::vec
 
 TEST_F(CliPlaces, RenderDrawsThePlacesOverTheFloorPlan) {
   const std::string png = Path("over_plan.png");
-  const RunResult r = daemon_->Cli({"render", "--map", kMap, "--png", png, "--floorplan", Path("two_rooms.png")});
+  const process::RunResult r = daemon_->Cli({"render", "--map", kMap, "--png", png, "--floorplan", Path("two_rooms.png")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + png), std::string::npos) << r.out;
   const cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
@@ -275,7 +275,7 @@ TEST_F(CliPlaces, RenderDrawsThePlacesOverTheFloorPlan) {
 
 TEST_F(CliPlaces, RenderWithoutAPlanSpansTheKeyframes) {
   const std::string png = Path("canvas.png");
-  const RunResult r = daemon_->Cli({"render", "--map", kMap, "--png", png, "--resolution", "0.1", "--json"});
+  const process::RunResult r = daemon_->Cli({"render", "--map", kMap, "--png", png, "--resolution", "0.1", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto json = JsonValue::Parse(r.out);
   ASSERT_TRUE(json) << r.out;
@@ -313,7 +313,7 @@ TEST_F(CliPlaces, RenderErrorsSayWhatIsWrongAndWriteNothing) {
       {{"render", "--png", png}, 2, "--map"},
   };
   for (const Case& c : cases) {
-    const RunResult r = daemon_->Cli(c.args);
+    const process::RunResult r = daemon_->Cli(c.args);
     EXPECT_EQ(r.exit_code, c.exit_code) << c.args[2] << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(png)) << "written despite: " << r.err;

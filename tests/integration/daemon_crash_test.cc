@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "client/client.h"
-#include "tests/integration/keyframe_factory.h"
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 #include "tests/testing/daemon_process.h"
+#include "tests/testing/keyframe_factory.h"
 
 namespace placegraph::testing {
 namespace {
@@ -37,8 +37,8 @@ std::set<uint64_t> StoredIds(const std::string& db_path, const std::string& robo
 }
 
 TEST(DaemonCrash, KillNineLosesNoAcknowledgedKeyframeAndTheRestArrives) {
-  const std::string dir = MakeTempDir("placegraph-crash");
-  DaemonProcess daemon(dir, TestDomain());
+  const std::string dir = process::MakeTempDir("placegraph-crash");
+  DaemonProcess daemon(dir, process::TestDomain());
   ASSERT_TRUE(daemon.Start());
   ASSERT_EQ(daemon.Cli({"map", "create", "floor-1"}).exit_code, 0);
 
@@ -102,7 +102,7 @@ TEST(DaemonCrash, KillNineLosesNoAcknowledgedKeyframeAndTheRestArrives) {
     for (uint64_t k = 1; k <= kKeyframes; ++k) EXPECT_EQ(ids.count(k), 1u) << id << " " << k;
   }
   EXPECT_EQ(daemon.Stop(), 0) << daemon.Log();
-  if (!::testing::Test::HasFailure()) RemoveTree(dir);
+  if (!::testing::Test::HasFailure()) process::RemoveTree(dir);
 }
 
 }  // namespace

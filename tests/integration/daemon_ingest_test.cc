@@ -13,10 +13,10 @@
 #include <gtest/gtest.h>
 
 #include "client/client.h"
+#include "client/process/child_process.h"
 #include "service/transport/transport_interface.h"
-#include "tests/integration/keyframe_factory.h"
-#include "tests/testing/child_process.h"
 #include "tests/testing/daemon_process.h"
+#include "tests/testing/keyframe_factory.h"
 
 namespace placegraph::testing {
 namespace {
@@ -68,15 +68,15 @@ std::map<std::string, const JsonValue*> RobotsById(const JsonValue& status,
 class DaemonIngestTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = MakeTempDir("placegraph-ingest");
-    daemon_ = std::make_unique<DaemonProcess>(dir_, TestDomain());
+    dir_ = process::MakeTempDir("placegraph-ingest");
+    daemon_ = std::make_unique<DaemonProcess>(dir_, process::TestDomain());
     ASSERT_TRUE(daemon_->Start());
-    RunResult created = daemon_->Cli({"map", "create", "floor-1"});
+    process::RunResult created = daemon_->Cli({"map", "create", "floor-1"});
     ASSERT_EQ(created.exit_code, 0) << created.err;
   }
   void TearDown() override {
     daemon_.reset();
-    if (!HasFailure()) RemoveTree(dir_);
+    if (!HasFailure()) process::RemoveTree(dir_);
   }
   std::string dir_;
   std::unique_ptr<DaemonProcess> daemon_;
@@ -264,9 +264,9 @@ TEST_F(DaemonIngestTest, EveryBadSampleGetsARejectWithItsReasonAndStoresNothing)
 }
 
 TEST(DaemonAutoCreate, UnknownMapIsCreatedWithAutoCreateMaps) {
-  const std::string dir = MakeTempDir("placegraph-autocreate");
+  const std::string dir = process::MakeTempDir("placegraph-autocreate");
   {
-    DaemonProcess daemon(dir, TestDomain(1), {"--auto-create-maps"});
+    DaemonProcess daemon(dir, process::TestDomain(1), {"--auto-create-maps"});
     ASSERT_TRUE(daemon.Start());
     auto robot = MakeRobotClient(daemon.domain(), "auto-robot");
     ASSERT_NE(robot, nullptr);
@@ -279,16 +279,16 @@ TEST(DaemonAutoCreate, UnknownMapIsCreatedWithAutoCreateMaps) {
     EXPECT_EQ((*maps)["maps"][0]["keyframes"].number(), 1);
     EXPECT_EQ(daemon.Stop(), 0);
   }
-  RemoveTree(dir);
+  process::RemoveTree(dir);
 }
 
 TEST(DaemonLongRun, RenderReadsEveryKeyframeOfARobotWithMoreThanOneListReplyHolds) {
   // 4500 keyframes: more than the 4096 one LIST_KEYFRAMES reply carries, so the reader pages.
   // (Places page the same way: LIST_PLACES from an id on.)
   constexpr uint64_t kKeyframes = 4500;
-  const std::string dir = MakeTempDir("placegraph-longrun");
+  const std::string dir = process::MakeTempDir("placegraph-longrun");
   {
-    DaemonProcess daemon(dir, TestDomain(2), {"--auto-create-maps"});
+    DaemonProcess daemon(dir, process::TestDomain(2), {"--auto-create-maps"});
     ASSERT_TRUE(daemon.Start());
     auto robot = MakeRobotClient(daemon.domain(), "long-robot");
     ASSERT_NE(robot, nullptr);
@@ -322,17 +322,17 @@ TEST(DaemonLongRun, RenderReadsEveryKeyframeOfARobotWithMoreThanOneListReplyHold
     EXPECT_GT(listed, 4096u) << "places are listed page by page";
     EXPECT_EQ(daemon.Stop(), 0);
   }
-  RemoveTree(dir);
+  process::RemoveTree(dir);
 }
 
 TEST(Cli, ExitsWithCode2WhenNoDaemonAnswers) {
-  const std::string dir = MakeTempDir("placegraph-nodaemon");
-  RunResult r = placegraph::testing::Run({BinaryPath("client/cli/placegraph"), "status", "--domain",
-                     std::to_string(TestDomain(2)), "--timeout", "700"},
+  const std::string dir = process::MakeTempDir("placegraph-nodaemon");
+  process::RunResult r = placegraph::process::Run({process::BinaryPath("client/cli/placegraph"), "status", "--domain",
+                     std::to_string(process::TestDomain(2)), "--timeout", "700"},
                     dir + "/cli");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no placegraphd answered"), std::string::npos) << r.err;
-  RemoveTree(dir);
+  process::RemoveTree(dir);
 }
 
 }  // namespace

@@ -11,9 +11,9 @@
 
 #include "client/eval/daemon_mapping.h"
 #include "client/eval/eval_run.h"
+#include "client/process/child_process.h"
 #include "client/sim/sim_test_data.h"
 #include "client/sim/world.h"
-#include "tests/testing/child_process.h"
 
 namespace placegraph::testing {
 namespace {
@@ -46,8 +46,8 @@ Result<eval::EvalRun> SmallBuildingRun(const std::string& map_id) {
 // The build tree's placegraphd on this test's DDS domain.
 eval::DaemonRunOptions TestDaemon() {
   eval::DaemonRunOptions daemon;
-  daemon.placegraphd = BinaryPath("service/daemon/placegraphd");
-  daemon.domain = TestDomain();
+  daemon.placegraphd = process::BinaryPath("service/daemon/placegraphd");
+  daemon.domain = process::TestDomain();
   return daemon;
 }
 

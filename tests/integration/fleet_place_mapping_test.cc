@@ -10,9 +10,9 @@
 #include "client/eval/eval_run.h"
 #include "client/eval/mapped_run.h"
 #include "client/eval/place_scorer.h"
+#include "client/process/child_process.h"
 #include "client/sim/sim_test_data.h"
 #include "client/sim/world.h"
-#include "tests/testing/child_process.h"
 
 namespace placegraph::testing {
 namespace {
@@ -37,8 +37,8 @@ TEST(FleetPlaceMapping, ThreeRobotsThroughTheDaemonMeetThePrecisionAndRecallFloo
   ASSERT_EQ(run->robots, 3u);
 
   eval::DaemonRunOptions daemon;
-  daemon.placegraphd = BinaryPath("service/daemon/placegraphd");
-  daemon.domain = TestDomain();
+  daemon.placegraphd = process::BinaryPath("service/daemon/placegraphd");
+  daemon.domain = process::TestDomain();
   auto map = eval::MapThroughDaemon(*run, daemon);
   ASSERT_TRUE(map.ok()) << map.status().ToString();
   ASSERT_EQ(map->keyframes.size(), run->keyframe_order.size()) << "the daemon kept every robot's keyframes";

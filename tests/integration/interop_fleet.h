@@ -18,9 +18,9 @@
 #include <gtest/gtest.h>
 
 #include "client/client.h"
-#include "tests/integration/keyframe_factory.h"
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 #include "tests/testing/daemon_process.h"
+#include "tests/testing/keyframe_factory.h"
 
 namespace placegraph::testing {
 
@@ -43,19 +43,19 @@ class InteropFleet : public ::testing::Test {
 
   // Starts placegraphd on `daemon`, points the CLI at `cli` and creates kMap through the CLI.
   void StartDaemon(Vendor daemon, Vendor cli) {
-    dir_ = MakeTempDir("placegraph-interop");
-    daemon_ = std::make_unique<DaemonProcess>(dir_, TestDomain(),
+    dir_ = process::MakeTempDir("placegraph-interop");
+    daemon_ = std::make_unique<DaemonProcess>(dir_, process::TestDomain(),
                                               std::vector<std::string>{"--dds", VendorFlag(daemon)});
     daemon_->SetCliVendor(VendorFlag(cli));
     ASSERT_TRUE(daemon_->Start());
-    RunResult created = daemon_->Cli({"map", "create", kMap});
+    process::RunResult created = daemon_->Cli({"map", "create", kMap});
     ASSERT_EQ(created.exit_code, 0) << created.err;
   }
 
   void TearDown() override {
     robots_.clear();
     daemon_.reset();
-    if (!HasFailure()) RemoveTree(dir_);
+    if (!HasFailure()) process::RemoveTree(dir_);
   }
 
   static std::unique_ptr<Client> MakeClient(Vendor vendor, int domain, const std::string& name) {
@@ -155,7 +155,7 @@ class InteropFleet : public ::testing::Test {
   // The CLI creates a second map (the daemon publishes a map event) and lists both; a robot's
   // own client gets a status reply over its vendor.
   void ExpectQueriesAnswer(InteropRobot& robot) {
-    RunResult created = daemon_->Cli({"map", "create", "floor-2"});
+    process::RunResult created = daemon_->Cli({"map", "create", "floor-2"});
     ASSERT_EQ(created.exit_code, 0) << created.err;
     auto maps = daemon_->CliJson({"maps"});
     ASSERT_TRUE(maps);

@@ -16,7 +16,7 @@ TEST_F(InteropFleet, RobotsOfBothVendorsShareOneMap) {
   AddRobot(Vendor::kCycloneDds, "cyclone-robot-1");
   AddRobot(Vendor::kFastDds, "fastdds-robot-1");
   // The simulator's robot is robot-1, on Cyclone DDS, in its own process.
-  ChildProcess sim({BinaryPath("client/sim/placegraph-sim"), "--robots", "1", "--seed", "14", "--no-scans",
+  process::ChildProcess sim({process::BinaryPath("client/sim/placegraph-sim"), "--robots", "1", "--seed", "14", "--no-scans",
                     "--map", kMap, "--domain", std::to_string(daemon_->domain()), "--dds",
                     "cyclonedds"},
                    dir_ + "/sim");

@@ -4,20 +4,20 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 #include "tests/testing/daemon_process.h"
 
 namespace placegraph::testing {
 namespace {
 
 TEST(SimFleet, ThreeSimulatedRobotsHaveEveryKeyframeAcknowledgedAndStored) {
-  const std::string dir = MakeTempDir("placegraph-sim-fleet");
-  DaemonProcess daemon(dir, TestDomain());
+  const std::string dir = process::MakeTempDir("placegraph-sim-fleet");
+  DaemonProcess daemon(dir, process::TestDomain());
   ASSERT_TRUE(daemon.Start());
   ASSERT_EQ(daemon.Cli({"map", "create", "sim-floor"}).exit_code, 0);
 
-  RunResult sim = placegraph::testing::Run(
-      {BinaryPath("client/sim/placegraph-sim"), "--robots", "3", "--seed", "3", "--map",
+  process::RunResult sim = placegraph::process::Run(
+      {process::BinaryPath("client/sim/placegraph-sim"), "--robots", "3", "--seed", "3", "--map",
        "sim-floor", "--domain", std::to_string(daemon.domain()), "--world-out", dir + "/building",
        "--ack-timeout-s", "60"},
       dir + "/sim", std::chrono::seconds(120));  // the sim gives up first and says on what
@@ -39,7 +39,7 @@ TEST(SimFleet, ThreeSimulatedRobotsHaveEveryKeyframeAcknowledgedAndStored) {
   EXPECT_EQ(stored, published);
   EXPECT_EQ((*status)["rejects_total"].number(), 0);
   EXPECT_EQ(daemon.Stop(), 0) << daemon.Log();
-  if (!::testing::Test::HasFailure()) RemoveTree(dir);
+  if (!::testing::Test::HasFailure()) process::RemoveTree(dir);
 }
 
 }  // namespace

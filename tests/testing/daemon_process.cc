@@ -17,17 +17,17 @@ DaemonProcess::~DaemonProcess() {
 }
 
 bool DaemonProcess::Start(std::chrono::milliseconds timeout) {
-  std::vector<std::string> argv = {BinaryPath("service/daemon/placegraphd"), "--db", db_path_,
+  std::vector<std::string> argv = {process::BinaryPath("service/daemon/placegraphd"), "--db", db_path_,
                                    "--domain", std::to_string(domain_), "--loopback-only"};
   argv.insert(argv.end(), extra_args_.begin(), extra_args_.end());
-  process_ = std::make_unique<ChildProcess>(argv, dir_ + "/placegraphd-" + std::to_string(++starts_));
+  process_ = std::make_unique<process::ChildProcess>(argv, dir_ + "/placegraphd-" + std::to_string(++starts_));
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     if (!process_->Running()) {
       ADD_FAILURE() << "placegraphd exited early:\n" << Log();
       return false;
     }
-    RunResult r = Cli({"status", "--timeout", "1000"});
+    process::RunResult r = Cli({"status", "--timeout", "1000"});
     if (r.exit_code == 0) return true;
   }
   ADD_FAILURE() << "placegraphd did not answer within the timeout:\n" << Log();
@@ -46,8 +46,8 @@ void DaemonProcess::Kill() {
   process_->Wait(std::chrono::seconds(5));
 }
 
-RunResult DaemonProcess::Cli(std::vector<std::string> args, std::chrono::milliseconds timeout) {
-  std::vector<std::string> argv = {BinaryPath("client/cli/placegraph")};
+process::RunResult DaemonProcess::Cli(std::vector<std::string> args, std::chrono::milliseconds timeout) {
+  std::vector<std::string> argv = {process::BinaryPath("client/cli/placegraph")};
   argv.insert(argv.end(), args.begin(), args.end());
   argv.push_back("--domain");
   argv.push_back(std::to_string(domain_));
@@ -55,12 +55,12 @@ RunResult DaemonProcess::Cli(std::vector<std::string> args, std::chrono::millise
     argv.push_back("--dds");
     argv.push_back(cli_vendor_);
   }
-  return Run(argv, dir_ + "/cli-" + std::to_string(++cli_runs_), timeout);
+  return process::Run(argv, dir_ + "/cli-" + std::to_string(++cli_runs_), timeout);
 }
 
 std::optional<JsonValue> DaemonProcess::CliJson(std::vector<std::string> args) {
   args.push_back("--json");
-  RunResult r = Cli(args);
+  process::RunResult r = Cli(args);
   if (r.exit_code != 0) {
     ADD_FAILURE() << "placegraph exited " << r.exit_code << ": " << r.err;
     return std::nullopt;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 #include "tests/testing/json_value.h"
 
 namespace placegraph::testing {
@@ -33,7 +33,7 @@ class DaemonProcess {
   void SetCliVendor(std::string vendor) { cli_vendor_ = std::move(vendor); }
 
   // Runs `placegraph <args> --domain D` and returns what it printed and its exit code.
-  RunResult Cli(std::vector<std::string> args, std::chrono::milliseconds timeout = std::chrono::seconds(20));
+  process::RunResult Cli(std::vector<std::string> args, std::chrono::milliseconds timeout = std::chrono::seconds(20));
   // The same with --json, parsed; nullopt (and a test failure) when it failed or is not JSON.
   std::optional<JsonValue> CliJson(std::vector<std::string> args);
 
@@ -47,7 +47,7 @@ class DaemonProcess {
   int domain_;
   std::vector<std::string> extra_args_;
   std::string cli_vendor_;  // empty: the CLI's default
-  std::unique_ptr<ChildProcess> process_;
+  std::unique_ptr<process::ChildProcess> process_;
   int starts_ = 0;
   int cli_runs_ = 0;
 };

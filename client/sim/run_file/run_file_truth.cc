@@ -1,9 +1,9 @@
 #include <string>
 #include <vector>
 
-#include "storage/proto/run_file_codec.h"
+#include "client/sim/run_file/run_file_codec.h"
 
-namespace placegraph::storage {
+namespace placegraph::sim::run_file {
 namespace {
 
 constexpr uint32_t kMaxJunctionType = static_cast<uint32_t>(core::JunctionType::kCross);
@@ -149,4 +149,4 @@ Result<sim::GroundTruth> FromProto(const proto::GroundTruth& in) {
   return out;
 }
 
-}  // namespace placegraph::storage
+}  // namespace placegraph::sim::run_file

@@ -1,7 +1,7 @@
 // Run files: a whole simulated run (events per robot and ground truth) in one protobuf
 // message on disk. placegraph-sim --run-out writes them; the evaluation tools replay them.
-#ifndef PLACEGRAPH_STORAGE_PROTO_RUN_FILE_H_
-#define PLACEGRAPH_STORAGE_PROTO_RUN_FILE_H_
+#ifndef PLACEGRAPH_CLIENT_SIM_RUN_FILE_RUN_FILE_H_
+#define PLACEGRAPH_CLIENT_SIM_RUN_FILE_RUN_FILE_H_
 
 #include <filesystem>
 #include <string>
@@ -10,7 +10,7 @@
 #include "client/sim/simulation_run.h"
 #include "service/core/status.h"
 
-namespace placegraph::storage {
+namespace placegraph::sim::run_file {
 
 inline constexpr uint32_t kRunFileFormatVersion = 1;
 
@@ -29,6 +29,6 @@ Status WriteRunFile(const sim::SimulationRun& run, const std::filesystem::path& 
 // prefixed with the path.
 Result<sim::SimulationRun> ReadRunFile(const std::filesystem::path& path);
 
-}  // namespace placegraph::storage
+}  // namespace placegraph::sim::run_file
 
-#endif  // PLACEGRAPH_STORAGE_PROTO_RUN_FILE_H_
+#endif  // PLACEGRAPH_CLIENT_SIM_RUN_FILE_RUN_FILE_H_

@@ -1,8 +1,8 @@
-#include "storage/proto/run_file_codec.h"
+#include "client/sim/run_file/run_file_codec.h"
 
 #include <limits>
 
-namespace placegraph::storage {
+namespace placegraph::sim::run_file {
 namespace {
 
 void KeyframeToProto(const core::Keyframe& in, proto::Keyframe* out) {
@@ -182,4 +182,4 @@ Result<sim::SimulationEvent> FromProto(const proto::Event& in) {
   return out;
 }
 
-}  // namespace placegraph::storage
+}  // namespace placegraph::sim::run_file

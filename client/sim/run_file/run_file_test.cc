@@ -1,4 +1,4 @@
-#include "storage/proto/run_file.h"
+#include "client/sim/run_file/run_file.h"
 
 #include <fstream>
 #include <iterator>
@@ -7,7 +7,7 @@
 
 #include "client/sim/sim_test_data.h"
 
-namespace placegraph::storage {
+namespace placegraph::sim::run_file {
 namespace {
 
 using sim::testing::TempDir;
@@ -156,4 +156,4 @@ TEST(RunFile, UnwritablePathIsUnavailable) {
 }
 
 }  // namespace
-}  // namespace placegraph::storage
+}  // namespace placegraph::sim::run_file

@@ -1,13 +1,13 @@
 // Conversions between the simulator's run types and the generated run_file.proto messages.
 // Internal to placegraph_run_file: only run_file.cc and the codec's own files include it.
-#ifndef PLACEGRAPH_STORAGE_PROTO_RUN_FILE_CODEC_H_
-#define PLACEGRAPH_STORAGE_PROTO_RUN_FILE_CODEC_H_
+#ifndef PLACEGRAPH_CLIENT_SIM_RUN_FILE_RUN_FILE_CODEC_H_
+#define PLACEGRAPH_CLIENT_SIM_RUN_FILE_RUN_FILE_CODEC_H_
 
 #include "client/sim/simulation_run.h"
 #include "service/core/status.h"
-#include "storage/proto/run_file.pb.h"
+#include "client/sim/run_file/run_file.pb.h"
 
-namespace placegraph::storage {
+namespace placegraph::sim::run_file {
 
 // Messages a robot publishes (run_file_messages.cc).
 void ToProto(const core::Pose& in, proto::Pose* out);
@@ -25,6 +25,6 @@ void ToProto(const sim::GroundTruth& in, proto::GroundTruth* out);
 // INVALID_ARGUMENT for an unknown enum value or a raster whose runs do not fill it.
 Result<sim::GroundTruth> FromProto(const proto::GroundTruth& in);
 
-}  // namespace placegraph::storage
+}  // namespace placegraph::sim::run_file
 
-#endif  // PLACEGRAPH_STORAGE_PROTO_RUN_FILE_CODEC_H_
+#endif  // PLACEGRAPH_CLIENT_SIM_RUN_FILE_RUN_FILE_CODEC_H_

@@ -1,7 +1,7 @@
-// A real child process for integration tests: placegraphd, the CLI, the simulator.
-// Output goes to files in the test's temporary folder; the destructor kills what still runs.
-#ifndef PLACEGRAPH_TESTS_TESTING_CHILD_PROCESS_H_
-#define PLACEGRAPH_TESTS_TESTING_CHILD_PROCESS_H_
+// A real child process (placegraphd, the CLI, the simulator) for the integration tests, the
+// benchmarks and placegraph-eval. Output goes to files; the destructor kills what still runs.
+#ifndef PLACEGRAPH_CLIENT_PROCESS_CHILD_PROCESS_H_
+#define PLACEGRAPH_CLIENT_PROCESS_CHILD_PROCESS_H_
 
 #include <sys/types.h>
 
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace placegraph::testing {
+namespace placegraph::process {
 
 class ChildProcess {
  public:
@@ -51,6 +51,14 @@ std::string MakeTempDir(const std::string& name);     // removed by RemoveTree
 void RemoveTree(const std::string& path);
 int TestDomain(int offset = 0);  // PLACEGRAPH_TEST_DOMAIN + offset
 
+}  // namespace placegraph::process
+
+// bench/ingest/round_trip_floor.cc (the transport engineer's file) still names these testing::;
+// remove once it says process::.
+namespace placegraph::testing {
+using process::ChildProcess;
+using process::Run;
+using process::RunResult;
 }  // namespace placegraph::testing
 
-#endif  // PLACEGRAPH_TESTS_TESTING_CHILD_PROCESS_H_
+#endif  // PLACEGRAPH_CLIENT_PROCESS_CHILD_PROCESS_H_

@@ -1,4 +1,4 @@
-#include "tests/testing/child_process.h"
+#include "client/process/child_process.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-namespace placegraph::testing {
+namespace placegraph::process {
 namespace {
 
 std::string ReadFile(const std::string& path) {
@@ -132,4 +132,4 @@ void RemoveTree(const std::string& path) {
 
 int TestDomain(int offset) { return std::atoi(EnvOr("PLACEGRAPH_TEST_DOMAIN", "50").c_str()) + offset; }
 
-}  // namespace placegraph::testing
+}  // namespace placegraph::process

@@ -1,7 +1,7 @@
-// Builds valid robot samples for integration tests and benchmarks: a robot driving a straight
+// Builds valid robot samples for the integration and unit tests: a robot driving a straight
 // line, 200 landmark ids a keyframe by default.
-#ifndef PLACEGRAPH_TESTS_INTEGRATION_KEYFRAME_FACTORY_H_
-#define PLACEGRAPH_TESTS_INTEGRATION_KEYFRAME_FACTORY_H_
+#ifndef PLACEGRAPH_TESTS_TESTING_KEYFRAME_FACTORY_H_
+#define PLACEGRAPH_TESTS_TESTING_KEYFRAME_FACTORY_H_
 
 #include <string>
 
@@ -63,4 +63,4 @@ inline core::Scan MakeScan(const std::string& map_id, const std::string& robot_i
 
 }  // namespace placegraph::testing
 
-#endif  // PLACEGRAPH_TESTS_INTEGRATION_KEYFRAME_FACTORY_H_
+#endif  // PLACEGRAPH_TESTS_TESTING_KEYFRAME_FACTORY_H_

@@ -1,4 +1,4 @@
-#include "storage/proto/run_file.h"
+#include "client/sim/run_file/run_file.h"
 
 #include <cstdio>
 #include <fstream>
@@ -8,9 +8,9 @@
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
-#include "storage/proto/run_file_codec.h"
+#include "client/sim/run_file/run_file_codec.h"
 
-namespace placegraph::storage {
+namespace placegraph::sim::run_file {
 namespace {
 
 proto::RunFile ToProto(const sim::SimulationRun& run) {
@@ -22,10 +22,10 @@ proto::RunFile ToProto(const sim::SimulationRun& run) {
   for (const sim::RobotRun& robot : run.robots) {
     proto::RobotRun* r = out.add_robots();
     r->set_robot_id(robot.robot_id);
-    for (const sim::SimulationEvent& e : robot.events) storage::ToProto(e, r->add_events());
-    for (const sim::KeyframeTruth& k : robot.keyframes) storage::ToProto(k, r->add_keyframes());
+    for (const sim::SimulationEvent& e : robot.events) run_file::ToProto(e, r->add_events());
+    for (const sim::KeyframeTruth& k : robot.keyframes) run_file::ToProto(k, r->add_keyframes());
   }
-  storage::ToProto(run.truth, out.mutable_truth());
+  run_file::ToProto(run.truth, out.mutable_truth());
   return out;
 }
 
@@ -42,18 +42,18 @@ Result<sim::SimulationRun> FromProto(const proto::RunFile& in) {
     sim::RobotRun robot;
     robot.robot_id = r.robot_id();
     for (const proto::Event& e : r.events()) {
-      Result<sim::SimulationEvent> event = storage::FromProto(e);
+      Result<sim::SimulationEvent> event = run_file::FromProto(e);
       if (!event.ok()) return InvalidArgument(robot.robot_id + ": " + event.status().message());
       robot.events.push_back(std::move(event).value());
     }
     for (const proto::KeyframeTruth& k : r.keyframes()) {
-      Result<sim::KeyframeTruth> truth = storage::FromProto(k);
+      Result<sim::KeyframeTruth> truth = run_file::FromProto(k);
       if (!truth.ok()) return InvalidArgument(robot.robot_id + ": " + truth.status().message());
       robot.keyframes.push_back(std::move(truth).value());
     }
     run.robots.push_back(std::move(robot));
   }
-  Result<sim::GroundTruth> truth = storage::FromProto(in.truth());
+  Result<sim::GroundTruth> truth = run_file::FromProto(in.truth());
   if (!truth.ok()) return truth.status();
   run.truth = std::move(truth).value();
   return run;
@@ -114,4 +114,4 @@ Result<sim::SimulationRun> ReadRunFile(const std::filesystem::path& path) {
   return run;
 }
 
-}  // namespace placegraph::storage
+}  // namespace placegraph::sim::run_file

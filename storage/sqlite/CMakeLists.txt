@@ -1,0 +1,31 @@
+# MapStoreInterface on SQLite (CreateSqliteMapStore): schema, migrations, the batch writer and the
+# readers. sqlite3.h stays inside this folder: SQLite is a PRIVATE dependency.
+placegraph_library(placegraph_storage_sqlite
+  SOURCES
+    batch_writer.cc
+    blob_codec.cc
+    map_reader.cc
+    place_graph_writer.cc
+    rebuild_reader.cc
+    sample_queue.cc
+    schema_migrations.cc
+    sqlite_database.cc
+    sqlite_map_store.cc
+    sqlite_statement.cc
+    sqlite_status.cc
+    stored_rows.cc
+    wal_checkpointer.cc
+  PUBLIC_LIBS placegraph_storage_api
+  PRIVATE_LIBS SQLite::SQLite3 Threads::Threads)
+
+# The tests' robot samples come from tests/testing/keyframe_factory.h (placegraph_testing).
+foreach(component blob_codec schema_migrations sqlite_map_store store_writer crash_recovery rebuild_queries)
+  placegraph_add_test(storage_${component}_test
+    SOURCES ${component}_test.cc
+    LIBS placegraph_storage_sqlite placegraph_testing
+    LABELS storage)
+endforeach()
+placegraph_add_test(storage_place_graph_test
+  SOURCES place_graph_store_test.cc
+  LIBS placegraph_storage_sqlite placegraph_testing
+  LABELS storage)

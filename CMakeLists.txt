@@ -66,6 +66,14 @@ add_subdirectory(storage)
 add_subdirectory(client)
 if(PLACEGRAPH_BUILD_TESTS)
   add_subdirectory(tests)
+  # Every #include points down the layers of ARCHITECTURE.md; the second test shows the check fails
+  # on one that does not.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME architecture_layers
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/check-layers.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME architecture_layers_self_test
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/check_layers_test.py)
+  set_tests_properties(architecture_layers architecture_layers_self_test PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 if(PLACEGRAPH_BUILD_BENCH)
   add_subdirectory(bench)

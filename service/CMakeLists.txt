@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(options)
 add_subdirectory(transport)
 add_subdirectory(ingest)
 add_subdirectory(mapping)

@@ -18,7 +18,7 @@
 #include "bench/ingest/sqlite_floor.h"
 #include "bench/ingest/vendor_name.h"
 #include "bench/ingest/vendor_report.h"
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ int Fail(const Status& s) {
   return 1;
 }
 
-void DefineFlags(cli::Flags& flags) {
+void DefineFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots publishing at once");
   flags.DefineInt("keyframes", 2000, 1, 1000000, "M", "keyframes per robot");
   flags.DefineInt("domain", 60, 0, 230, "N", "DDS domain (the next two are used as well)");
@@ -54,7 +54,7 @@ void DefineFlags(cli::Flags& flags) {
 // Every figure of one vendor; the SQLite floor is shared.
 Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
                                           const std::vector<bench::RobotSamples>& samples,
-                                          double sqlite_floor, const cli::Flags& flags,
+                                          double sqlite_floor, const options::Flags& flags,
                                           const std::string& self, const std::string& work) {
   const int domain = static_cast<int>(flags.GetInt("domain"));
   bench::VendorReport report;
@@ -100,7 +100,7 @@ Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFlags(flags);
   if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
     std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());

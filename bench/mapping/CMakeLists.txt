@@ -7,4 +7,4 @@ target_link_libraries(placegraph_bench_synthetic_floor PUBLIC placegraph_core)
 # placegraph-bench-mapping: per-keyframe segmenter cost at 1k vs 1M keyframes.
 add_executable(placegraph-bench-mapping main.cc)
 target_link_libraries(placegraph-bench-mapping PRIVATE
-  placegraph_bench_synthetic_floor placegraph_bench_common placegraph_mapping placegraph_cli_lib)
+  placegraph_bench_synthetic_floor placegraph_bench_common placegraph_mapping placegraph_options)

@@ -16,7 +16,7 @@
 #include "bench/common/median.h"
 #include "bench/common/process_memory.h"
 #include "bench/mapping/synthetic_floor.h"
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "service/mapping/place_segmenter_factory.h"
 
 namespace {
@@ -71,7 +71,7 @@ struct GrowingMap {
 
 int main(int argc, char** argv) {
   using namespace placegraph;
-  cli::Flags flags;
+  options::Flags flags;
   flags.DefineInt("small", 1000, 100, 100000000, "N", "map size of the baseline window");
   flags.DefineInt("large", 1000000, 1000, 100000000, "N", "map size of the measured window");
   flags.DefineInt("window", 1000, 10, 1000000, "N", "keyframes timed at each size in each round");

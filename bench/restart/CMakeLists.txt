@@ -8,4 +8,4 @@ add_executable(placegraph-bench-restart
 target_compile_features(placegraph-bench-restart PRIVATE cxx_std_20)
 target_include_directories(placegraph-bench-restart PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(placegraph-bench-restart PRIVATE
-  placegraph_bench_synthetic_floor placegraph_bench_common placegraph_ingest placegraph_storage placegraph_mapping placegraph_child_process placegraph_cli_lib)
+  placegraph_bench_synthetic_floor placegraph_bench_common placegraph_ingest placegraph_storage placegraph_mapping placegraph_child_process placegraph_options)

@@ -15,7 +15,7 @@
 #include "bench/common/median.h"
 #include "bench/restart/restart_probe.h"
 #include "bench/restart/stored_map.h"
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "service/core/log.h"
 #include "storage/map_store_interface.h"
 #include "tests/testing/child_process.h"
@@ -106,7 +106,7 @@ void PrintJsonFields(const char* size, const SizeFigures& f) {
 int main(int argc, char** argv) {
   // The hidden mode the benchmark runs itself in: one measured restart.
   if (argc == 4 && std::string(argv[1]) == "--rebuild-only") return bench::RunRebuildOnly(argv[2], argv[3]);
-  cli::Flags flags;
+  options::Flags flags;
   flags.DefineInt("small", 20000, 100, 100000000, "N", "keyframes in the baseline map");
   flags.DefineInt("large", 200000, 1000, 100000000, "N", "keyframes in the measured map (at least 10x --small)");
   flags.DefineInt("robots", 3, 1, 100, "N", "robots sweeping the floor");

@@ -1,9 +1,8 @@
 # The `placegraph` command-line tool.
-# placegraph_cli_lib: flags, JSON writer, table printer; no DDS, so it builds and tests alone.
+# placegraph_cli_lib: cell format, JSON writer, table printer; no DDS, so it builds and tests alone.
 placegraph_library(placegraph_cli_lib
   SOURCES
     cell_format.cc
-    flags.cc
     json_writer.cc
     table_printer.cc
   PUBLIC_LIBS placegraph_core)
@@ -20,7 +19,7 @@ placegraph_library(placegraph_cli_commands
     places_command.cc
     render_command.cc
     status_command.cc
-  PUBLIC_LIBS placegraph_cli_lib placegraph_client
+  PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
   PRIVATE_LIBS placegraph_render)
 
 add_executable(placegraph main.cc)
@@ -31,7 +30,6 @@ target_link_libraries(placegraph PRIVATE placegraph_cli_commands)
 placegraph_add_test(placegraph_cli_lib_test
   SOURCES
     cell_format_test.cc
-    flags_test.cc
     json_writer_test.cc
     table_printer_test.cc
   LIBS placegraph_cli_lib

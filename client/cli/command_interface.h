@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "client/client.h"
 #include "service/core/queries.h"
 #include "service/core/status.h"
@@ -30,23 +30,23 @@ class CommandInterface {
   virtual std::vector<std::string> positional_names() const { return {}; }
 
   // Declares the command's own flags; the runner has already declared the common ones.
-  virtual void DefineFlags(Flags* flags) const {}
+  virtual void DefineFlags(options::Flags* flags) const {}
   // Checks flag values before any DDS participant starts. A non-OK status is a usage error (exit
   // 2) and its message is shown to the user.
-  virtual Status CheckArguments(const Flags& flags) const { return Status::Ok(); }
+  virtual Status CheckArguments(const options::Flags& flags) const { return Status::Ok(); }
 
   // Asks placegraphd; blocks up to the client's request timeout. Returns what the client returned.
-  virtual Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const = 0;
+  virtual Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const = 0;
   // Makes the files the command produces from the reply, before Print() (render: the PNG). A
   // non-OK status is an error (exit 1): its message is shown and nothing is printed.
-  virtual Status WriteFiles(const core::MapQueryReply& reply, const Flags& flags) const { return Status::Ok(); }
+  virtual Status WriteFiles(const core::MapQueryReply& reply, const options::Flags& flags) const { return Status::Ok(); }
   // Error codes the command reports as success (map create: kAlreadyExists); the runner then
   // passes Print() a reply whose status holds that error.
   virtual bool TreatsAsSuccess(ErrorCode code) const { return false; }
 
   // Writes the reply on `out`: aligned tables, or exactly one JSON object and a newline when
   // `json` is set.
-  virtual void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  virtual void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
                      std::ostream& out) const = 0;
 };
 

@@ -46,7 +46,7 @@ std::string GlobalUsage(const std::vector<std::unique_ptr<CommandInterface>>& co
     out << "  " << synopsis << std::string(width - synopsis.size() + 2, ' ') << command->summary()
         << "\n";
   }
-  Flags common;
+  options::Flags common;
   DefineCommonFlags(&common);
   out << "\nflags every command takes:\n"
       << common.Describe()
@@ -56,13 +56,13 @@ std::string GlobalUsage(const std::vector<std::unique_ptr<CommandInterface>>& co
   return out.str();
 }
 
-std::string CommandUsage(const CommandInterface& command, const Flags& flags) {
+std::string CommandUsage(const CommandInterface& command, const options::Flags& flags) {
   return "usage: placegraph " + command.synopsis() + " [flags]\n\n" + command.summary() +
          "\n\nflags:\n" + flags.Describe();
 }
 
 // Positional arguments against what the command names; a usage error says what is wrong.
-Status CheckPositional(const CommandInterface& command, const Flags& flags) {
+Status CheckPositional(const CommandInterface& command, const options::Flags& flags) {
   const std::vector<std::string> names = command.positional_names();
   const std::vector<std::string>& given = flags.positional();
   if (given.size() < names.size()) {
@@ -77,7 +77,7 @@ Status CheckPositional(const CommandInterface& command, const Flags& flags) {
   return Status::Ok();
 }
 
-Result<ClientOptions> ClientOptionsFromFlags(const Flags& flags) {
+Result<ClientOptions> ClientOptionsFromFlags(const options::Flags& flags) {
   Result<transport::Vendor> vendor = transport::ParseVendor(flags.GetString("dds"));
   if (!vendor.ok()) return vendor.status();
   ClientOptions options;
@@ -100,7 +100,7 @@ std::string ErrorText(const Status& status) {
 
 }  // namespace
 
-void DefineCommonFlags(Flags* flags) {
+void DefineCommonFlags(options::Flags* flags) {
   flags->DefineInt("domain", 0, 0, kMaxDomainId, "N", "DDS domain id of placegraphd");
   flags->DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS implementation");
   flags->DefineInt("timeout", 3000, 1, kMaxTimeoutMs, "MS",
@@ -130,7 +130,7 @@ int RunCommandLine(const std::vector<std::unique_ptr<CommandInterface>>& command
     return UsageError("unknown command '" + args[0] + "'", GlobalUsage(commands), err);
   }
 
-  Flags flags;
+  options::Flags flags;
   command->DefineFlags(&flags);  // first, so a command's help lists its own flags on top
   DefineCommonFlags(&flags);
   const Status parsed =

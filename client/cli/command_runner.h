@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "client/cli/command_interface.h"
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 
 namespace placegraph::cli {
 
@@ -18,7 +18,7 @@ inline constexpr int kExitServiceError = 1;  // the service (or the local client
 inline constexpr int kExitNoAnswerOrUsage = 2;  // no placegraphd answered in time, or bad usage
 
 // Declares the flags every command takes: --domain, --dds, --timeout, --json, --help.
-void DefineCommonFlags(Flags* flags);
+void DefineCommonFlags(options::Flags* flags);
 
 // Picks the command named by the first words of `args` (argv without the program name), parses
 // its flags, asks placegraphd and prints the reply on `out`. Errors and usage go to `err` as

@@ -36,7 +36,7 @@ std::string TrackingName(core::TrackingState tracking) {
 
 double Degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
-void WriteJson(const core::MapQueryReply& reply, const Flags& flags, std::ostream& out) {
+void WriteJson(const core::MapQueryReply& reply, const options::Flags& flags, std::ostream& out) {
   JsonWriter json;
   json.BeginObject()
       .Field("map_id", flags.GetString("map"))
@@ -63,7 +63,7 @@ void WriteJson(const core::MapQueryReply& reply, const Flags& flags, std::ostrea
   out << json.str() << "\n";
 }
 
-void PrintTable(const core::MapQueryReply& reply, const Flags& flags, std::ostream& out) {
+void PrintTable(const core::MapQueryReply& reply, const options::Flags& flags, std::ostream& out) {
   if (reply.keyframes.empty()) {
     out << "no keyframes stored for robot " << flags.GetString("robot") << " in map "
         << flags.GetString("map") << "\n";
@@ -96,12 +96,12 @@ class KeyframesCommand : public CommandInterface {
   std::string summary() const override {
     return "a robot's newest keyframes: pose, tracking, place, counts";
   }
-  void DefineFlags(Flags* flags) const override {
+  void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required)");
     flags->DefineString("robot", "", "R", "robot id (required)");
     flags->DefineInt("tail", kDefaultTail, 1, kMaxTail, "N", "how many of the newest keyframes");
   }
-  Status CheckArguments(const Flags& flags) const override {
+  Status CheckArguments(const options::Flags& flags) const override {
     for (const char* required : {"map", "robot"}) {
       if (flags.GetString(required).empty()) {
         return InvalidArgument(std::string("keyframes needs --") + required);
@@ -110,12 +110,12 @@ class KeyframesCommand : public CommandInterface {
     return Status::Ok();
   }
 
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return client.TailKeyframes(flags.GetString("map"), flags.GetString("robot"),
                                 static_cast<uint32_t>(flags.GetInt("tail")));
   }
 
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
              std::ostream& out) const override {
     if (json) {
       WriteJson(reply, flags, out);

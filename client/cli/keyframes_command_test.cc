@@ -63,7 +63,7 @@ TEST(KeyframesCommand, NoKeyframesNamesTheRobotAndMap) {
 
 TEST(KeyframesCommand, MapAndRobotAreRequired) {
   const auto command = CreateKeyframesCommand();
-  Flags flags;
+  options::Flags flags;
   DefineCommonFlags(&flags);
   command->DefineFlags(&flags);
   ASSERT_TRUE(flags.Parse({"--map", "lab"}).ok());

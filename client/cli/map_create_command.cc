@@ -17,13 +17,13 @@ class MapCreateCommand : public CommandInterface {
   std::string summary() const override { return "create map NAME (fine if it exists)"; }
   std::vector<std::string> positional_names() const override { return {"NAME"}; }
 
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return client.CreateMap(flags.positional()[0]);
   }
   // Scripts run "map create" before every start; an existing map is what they wanted.
   bool TreatsAsSuccess(ErrorCode code) const override { return code == ErrorCode::kAlreadyExists; }
 
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
              std::ostream& out) const override {
     const std::string& map_id = flags.positional()[0];
     const bool created = reply.status.code() != ErrorCode::kAlreadyExists;

@@ -23,11 +23,11 @@ class MapsCommand : public CommandInterface {
     return "every map with its keyframes, robots, places, junctions, edges";
   }
 
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return client.ListMaps();
   }
 
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
              std::ostream& out) const override {
     if (json) {
       JsonWriter writer;

@@ -15,7 +15,7 @@ namespace {
 
 using Align = TablePrinter::Align;
 
-uint64_t PlaceId(const Flags& flags) { return std::strtoull(flags.positional()[0].c_str(), nullptr, 10); }
+uint64_t PlaceId(const options::Flags& flags) { return std::strtoull(flags.positional()[0].c_str(), nullptr, 10); }
 
 class PlaceCommand : public CommandInterface {
  public:
@@ -23,10 +23,10 @@ class PlaceCommand : public CommandInterface {
   std::string synopsis() const override { return "place ID --map M"; }
   std::string summary() const override { return "one place: object histogram, neighbours, robots"; }
   std::vector<std::string> positional_names() const override { return {"ID"}; }
-  void DefineFlags(Flags* flags) const override {
+  void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required)");
   }
-  Status CheckArguments(const Flags& flags) const override {
+  Status CheckArguments(const options::Flags& flags) const override {
     if (flags.GetString("map").empty()) return InvalidArgument("place needs --map");
     const std::string& id = flags.positional()[0];
     if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
@@ -34,10 +34,10 @@ class PlaceCommand : public CommandInterface {
     }
     return Status::Ok();
   }
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return client.GetPlace(flags.GetString("map"), PlaceId(flags));
   }
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
              std::ostream& out) const override {
     if (reply.places.empty()) return;
     const core::PlaceInfo& p = reply.places.front();

@@ -20,18 +20,18 @@ class PlacesCommand : public CommandInterface {
   std::string name() const override { return "places"; }
   std::string synopsis() const override { return "places --map M [--all]"; }
   std::string summary() const override { return "a map's places: category, keyframes, top objects"; }
-  void DefineFlags(Flags* flags) const override {
+  void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required)");
     flags->DefineBool("all", "also list places merged into others");
   }
-  Status CheckArguments(const Flags& flags) const override {
+  Status CheckArguments(const options::Flags& flags) const override {
     if (flags.GetString("map").empty()) return InvalidArgument("places needs --map");
     return Status::Ok();
   }
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return QueryAllPlaces(client, flags.GetString("map"));
   }
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
              std::ostream& out) const override {
     const bool all = flags.GetBool("all");
     if (json) {

@@ -14,8 +14,8 @@
 namespace placegraph::cli {
 
 // `args` are the flags and positional arguments after the command words, as a user types them.
-inline Flags ParsedFlags(const CommandInterface& command, const std::vector<std::string>& args) {
-  Flags flags;
+inline options::Flags ParsedFlags(const CommandInterface& command, const std::vector<std::string>& args) {
+  options::Flags flags;
   DefineCommonFlags(&flags);
   command.DefineFlags(&flags);
   const Status parsed = flags.Parse(args);
@@ -26,7 +26,7 @@ inline Flags ParsedFlags(const CommandInterface& command, const std::vector<std:
 
 inline std::string PrintedReply(const CommandInterface& command, const core::MapQueryReply& reply,
                                 const std::vector<std::string>& args) {
-  const Flags flags = ParsedFlags(command, args);
+  const options::Flags flags = ParsedFlags(command, args);
   std::ostringstream out;
   command.Print(reply, flags, flags.GetBool("json"), out);
   return out.str();

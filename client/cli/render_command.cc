@@ -26,7 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Metres per plan pixel (or canvas cell); nullopt unless a number > 0.
-std::optional<double> Resolution(const Flags& flags) {
+std::optional<double> Resolution(const options::Flags& flags) {
   const std::string& text = flags.GetString("resolution");
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
@@ -63,7 +63,7 @@ Result<sim::World> LoadPlan(const fs::path& plan, double resolution) {
 }
 
 // What the map is drawn on: the floor plan when given, else a plain canvas around the keyframes.
-Result<sim::World> Backdrop(const Flags& flags, const render::LiveLayer& layer) {
+Result<sim::World> Backdrop(const options::Flags& flags, const render::LiveLayer& layer) {
   const double resolution = Resolution(flags).value_or(0.05);
   if (const std::string plan = flags.GetString("floorplan"); !plan.empty()) return LoadPlan(plan, resolution);
   render::PlainCanvasOptions canvas;
@@ -78,7 +78,7 @@ class RenderCommand : public CommandInterface {
     return "render --map M --png OUT [--floorplan PLAN.png]";
   }
   std::string summary() const override { return "draw the live map into a PNG, over its floor plan if given"; }
-  void DefineFlags(Flags* flags) const override {
+  void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required)");
     flags->DefineString("png", "", "OUT", "PNG file to write (required)");
     flags->DefineString("floorplan", "", "PLAN.png",
@@ -87,7 +87,7 @@ class RenderCommand : public CommandInterface {
     flags->DefineString("resolution", "0.05", "M", "metres per floor-plan pixel (without a plan: per canvas cell)");
     flags->DefineInt("scale", 2, 1, 8, "N", "image pixels per plan pixel or canvas cell");
   }
-  Status CheckArguments(const Flags& flags) const override {
+  Status CheckArguments(const options::Flags& flags) const override {
     if (flags.GetString("map").empty()) return InvalidArgument("render needs --map");
     const fs::path png = flags.GetString("png");
     if (png.empty()) return InvalidArgument("render needs --png");
@@ -106,10 +106,10 @@ class RenderCommand : public CommandInterface {
     }
     return Status::Ok();
   }
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return QueryMapLayer(client, flags.GetString("map"));
   }
-  Status WriteFiles(const core::MapQueryReply& reply, const Flags& flags) const override {
+  Status WriteFiles(const core::MapQueryReply& reply, const options::Flags& flags) const override {
     const render::LiveLayer layer = render::MakeLiveLayer(reply.keyframes, reply.places);
     Result<sim::World> world = Backdrop(flags, layer);
     if (!world.ok()) return world.status();
@@ -119,7 +119,7 @@ class RenderCommand : public CommandInterface {
                     std::to_string(layer.keyframes.size()) + " keyframes";
     return render::RenderPlaces(*world, layer.keyframes, layer.edges, {}, flags.GetString("png"), options);
   }
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json, std::ostream& out) const override {
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json, std::ostream& out) const override {
     const size_t places = static_cast<size_t>(
         std::count_if(reply.places.begin(), reply.places.end(), [](const auto& p) { return p.merged_into_id == 0; }));
     const std::string plan = flags.GetString("floorplan");

@@ -129,15 +129,15 @@ class StatusCommand : public CommandInterface {
   std::string summary() const override {
     return "ingest per robot, service totals, rejects by reason";
   }
-  void DefineFlags(Flags* flags) const override {
+  void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "only the robots of this map");
   }
 
-  Result<core::MapQueryReply> Query(Client& client, const Flags& flags) const override {
+  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
     return client.GetStatus();
   }
 
-  void Print(const core::MapQueryReply& reply, const Flags& flags, bool json,
+  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json,
              std::ostream& out) const override {
     const std::string& map_id = flags.GetString("map");
     core::MapQueryReply shown = map_id.empty() ? reply : OnlyMap(reply, map_id);

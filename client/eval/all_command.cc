@@ -78,7 +78,7 @@ void WriteJson(const std::filesystem::path& dir, const PlaceEvaluationOptions& o
 
 int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
                   std::ostream& err) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFolderFlags(flags);
   flags.DefineString("png-dir", "", "DIR", "draw each plan's first run as DIR/<plan>.png");
   DefinePlanFlags(flags, /*with_files=*/false);

@@ -106,7 +106,7 @@ void PrintTable(const std::vector<FleetComparison>& plans, int robots, int again
 
 int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
                     std::ostream& err) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFolderFlags(flags);
   DefinePlanFlags(flags, /*with_files=*/false);
   DefineRunFlags(flags);

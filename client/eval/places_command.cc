@@ -20,7 +20,7 @@ namespace {
 
 constexpr char kUsage[] = "usage: placegraph-eval places --floorplan F.png [--gt F_gt.png] [flags]\n";
 
-void DefineFlags(cli::Flags& flags) {
+void DefineFlags(options::Flags& flags) {
   DefinePlanFlags(flags, /*with_files=*/true);
   DefineRunFlags(flags);
   DefineOutputFlags(flags);
@@ -30,7 +30,7 @@ void DefineFlags(cli::Flags& flags) {
   flags.DefineString("placegraphd", "", "PATH", "the daemon binary (default: the build tree's, else PATH)");
 }
 
-Status ReadOptions(const cli::Flags& flags, PlaceEvaluationOptions& options) {
+Status ReadOptions(const options::Flags& flags, PlaceEvaluationOptions& options) {
   auto plan = ReadPlanFlags(flags, /*with_files=*/true);
   if (!plan.ok()) return plan.status();
   options.plan = *plan;
@@ -48,7 +48,7 @@ Status ReadOptions(const cli::Flags& flags, PlaceEvaluationOptions& options) {
 
 int RunPlacesCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
                      std::ostream& err) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFlags(flags);
   PlaceEvaluationOptions options;
   const auto read = [&] { return ReadOptions(flags, options); };

@@ -9,7 +9,7 @@
 
 namespace placegraph::eval {
 
-void DefinePlanFlags(cli::Flags& flags, bool with_files) {
+void DefinePlanFlags(options::Flags& flags, bool with_files) {
   if (with_files) {
     flags.DefineString("floorplan", "", "F.png", "floor plan (grey PNG, free >= 250)");
     flags.DefineString("gt", "", "G.png", "ground-truth rooms (default: F_gt_segmentation.png beside F)");
@@ -17,7 +17,7 @@ void DefinePlanFlags(cli::Flags& flags, bool with_files) {
   flags.DefineString("resolution", "0.05", "M", "metres per floor-plan pixel");
 }
 
-Result<PlanFiles> ReadPlanFlags(const cli::Flags& flags, bool with_files) {
+Result<PlanFiles> ReadPlanFlags(const options::Flags& flags, bool with_files) {
   PlanFiles plan;
   const std::string& text = flags.GetString("resolution");
   char* end = nullptr;
@@ -33,26 +33,26 @@ Result<PlanFiles> ReadPlanFlags(const cli::Flags& flags, bool with_files) {
   return plan;
 }
 
-void DefineRunFlags(cli::Flags& flags) {
+void DefineRunFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots in each simulated fleet");
   flags.DefineInt("seed", 1, 0, INT32_MAX, "S", "seed of the first run; run i uses S + i");
   flags.DefineInt("repeat", 1, 1, 1000, "K", "runs (seeds) to average over");
   flags.DefineChoice("ablate", "none", AblationNames(), "segmenter part to switch off");
 }
 
-void ReadRunFlags(const cli::Flags& flags, PlaceEvaluationOptions& options) {
+void ReadRunFlags(const options::Flags& flags, PlaceEvaluationOptions& options) {
   options.robots = static_cast<int>(flags.GetInt("robots"));
   options.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   options.repeat = static_cast<int>(flags.GetInt("repeat"));
   options.ablation = *ParseAblation(flags.GetString("ablate"));
 }
 
-void DefineOutputFlags(cli::Flags& flags) {
+void DefineOutputFlags(options::Flags& flags) {
   flags.DefineBool("json", "print only the JSON object");
   flags.DefineBool("help", "print this help");
 }
 
-std::optional<int> ParseCommandLine(cli::Flags& flags, const std::vector<std::string>& args, std::string_view command,
+std::optional<int> ParseCommandLine(options::Flags& flags, const std::vector<std::string>& args, std::string_view command,
                                     std::string_view usage, const std::function<Status()>& read, std::ostream& out,
                                     std::ostream& err) {
   Status parsed = flags.Parse(args);
@@ -76,11 +76,11 @@ std::filesystem::path DefaultFloorplansDir() {
       .lexically_normal();
 }
 
-void DefineFolderFlags(cli::Flags& flags) {
+void DefineFolderFlags(options::Flags& flags) {
   flags.DefineString("floorplans", "", "DIR", "folder of plans (default: the shared benchmark plans)");
 }
 
-std::variant<PlanFolder, int> OpenPlanFolder(const cli::Flags& flags, double resolution, std::string_view command,
+std::variant<PlanFolder, int> OpenPlanFolder(const options::Flags& flags, double resolution, std::string_view command,
                                              std::ostream& out, std::ostream& err) {
   const bool default_dir = flags.GetString("floorplans").empty();
   PlanFolder folder;

@@ -12,31 +12,31 @@
 #include <variant>
 #include <vector>
 
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "client/eval/place_evaluation.h"
 #include "service/core/status.h"
 
 namespace placegraph::eval {
 
 // --resolution M, and with `with_files` also --floorplan F.png and --gt G.png.
-void DefinePlanFlags(cli::Flags& flags, bool with_files);
+void DefinePlanFlags(options::Flags& flags, bool with_files);
 // The plan those flags name (--floorplan required with `with_files`; --gt defaults to the
 // benchmark's name beside it). INVALID_ARGUMENT naming the flag.
-Result<PlanFiles> ReadPlanFlags(const cli::Flags& flags, bool with_files);
+Result<PlanFiles> ReadPlanFlags(const options::Flags& flags, bool with_files);
 
 // --robots N, --seed S, --repeat K, --ablate.
-void DefineRunFlags(cli::Flags& flags);
+void DefineRunFlags(options::Flags& flags);
 // Copies them into `options` (not the plan).
-void ReadRunFlags(const cli::Flags& flags, PlaceEvaluationOptions& options);
+void ReadRunFlags(const options::Flags& flags, PlaceEvaluationOptions& options);
 
 // --json and --help, which every command has.
-void DefineOutputFlags(cli::Flags& flags);
+void DefineOutputFlags(options::Flags& flags);
 
 // Parses `args`, then runs `read` (which copies the flags into the command's options). With
 // --help prints the usage to `out` and returns kExitOk; on a bad flag or a failed `read` prints
 // "placegraph-eval <command>: <error>" and the usage to `err` and returns kExitUsage; nullopt when
 // the command should go on.
-std::optional<int> ParseCommandLine(cli::Flags& flags, const std::vector<std::string>& args, std::string_view command,
+std::optional<int> ParseCommandLine(options::Flags& flags, const std::vector<std::string>& args, std::string_view command,
                                     std::string_view usage, const std::function<Status()>& read, std::ostream& out,
                                     std::ostream& err);
 
@@ -45,7 +45,7 @@ std::optional<int> ParseCommandLine(cli::Flags& flags, const std::vector<std::st
 std::filesystem::path DefaultFloorplansDir();
 
 // --floorplans DIR (default: DefaultFloorplansDir()).
-void DefineFolderFlags(cli::Flags& flags);
+void DefineFolderFlags(options::Flags& flags);
 struct PlanFolder {
   std::filesystem::path dir;
   std::vector<PlanFiles> plans;
@@ -53,7 +53,7 @@ struct PlanFolder {
 // The plans of --floorplans. With the default folder absent (../shared is not everywhere) it
 // prints why and {"skipped": "..."} to `out` and gives exit code kExitOk; a folder given that
 // cannot be listed prints "placegraph-eval <command>: <error>" to `err` and gives kExitFailed.
-std::variant<PlanFolder, int> OpenPlanFolder(const cli::Flags& flags, double resolution, std::string_view command,
+std::variant<PlanFolder, int> OpenPlanFolder(const options::Flags& flags, double resolution, std::string_view command,
                                              std::ostream& out, std::ostream& err);
 
 }  // namespace placegraph::eval

@@ -27,7 +27,7 @@ constexpr char kUsage[] =
     "usage: placegraph-eval score --run RUN.pb [--map M] [flags]\n"
     "       placegraph-eval score --map M --floorplan F.png [--gt F_gt.png] [flags]\n";
 
-void DefineFlags(cli::Flags& flags) {
+void DefineFlags(options::Flags& flags) {
   flags.DefineString("map", "", "M", "map id to score (default with --run: the run's map id)");
   flags.DefineString("run", "", "FILE", "run file that fed the map (placegraph-sim --run-out): its ground truth");
   DefinePlanFlags(flags, /*with_files=*/true);
@@ -46,7 +46,7 @@ struct Truth {
   bool from_run = false;
 };
 
-Result<Truth> LoadTruth(const cli::Flags& flags, const PlanFiles& plan) {
+Result<Truth> LoadTruth(const options::Flags& flags, const PlanFiles& plan) {
   Truth truth;
   truth.map_id = flags.GetString("map");
   if (flags.GetString("run").empty()) {
@@ -84,7 +84,7 @@ int Fail(std::ostream& err, const Status& status) {
 }  // namespace
 
 int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFlags(flags);
   PlanFiles plan;
   const auto read = [&]() -> Status {

@@ -47,7 +47,7 @@ endforeach()
 # placegraph-sim's flags (no DDS either, so they are tested alone).
 placegraph_library(placegraph_sim_flags
   SOURCES sim_flags.cc
-  PUBLIC_LIBS placegraph_sim placegraph_cli_lib)
+  PUBLIC_LIBS placegraph_sim placegraph_options)
 placegraph_add_test(placegraph_sim_flags_test
   SOURCES sim_flags_test.cc
   LIBS placegraph_sim_flags

@@ -41,7 +41,7 @@ void ForEachRealFlag(SimulationOptions& o, Visit visit) {
 }
 
 // Parses a real-valued flag; INVALID_ARGUMENT naming it when the text is no number.
-Status ParseReal(const cli::Flags& flags, const char* name, double& value) {
+Status ParseReal(const options::Flags& flags, const char* name, double& value) {
   const std::string& text = flags.GetString(name);
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size()) {
@@ -52,7 +52,7 @@ Status ParseReal(const cli::Flags& flags, const char* name, double& value) {
 
 }  // namespace
 
-void DefineSimulationFlags(cli::Flags& flags) {
+void DefineSimulationFlags(options::Flags& flags) {
   flags.DefineString("world", "", "FILE",
                      "building: a ROS map YAML or a floor-plan PNG (0.05 m/px); default: generated from --seed");
   flags.DefineInt("robots", 3, 1, 64, "N", "robots in the fleet");
@@ -72,7 +72,7 @@ void DefineSimulationFlags(cli::Flags& flags) {
   });
 }
 
-Result<SimulationOptions> SimulationOptionsFromFlags(const cli::Flags& flags) {
+Result<SimulationOptions> SimulationOptionsFromFlags(const options::Flags& flags) {
   SimulationOptions o;
   o.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   o.fleet.tour.num_robots = static_cast<int>(flags.GetInt("robots"));
@@ -93,7 +93,7 @@ Result<SimulationOptions> SimulationOptionsFromFlags(const cli::Flags& flags) {
   return o;
 }
 
-Result<World> WorldFromFlags(const cli::Flags& flags) {
+Result<World> WorldFromFlags(const options::Flags& flags) {
   LandmarkOptions landmarks;
   landmarks.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   if (Status s = ParseReal(flags, "landmarks-per-m", landmarks.per_metre_of_wall); !s.ok()) return s;

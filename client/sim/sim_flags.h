@@ -3,7 +3,7 @@
 #ifndef PLACEGRAPH_CLIENT_SIM_SIM_FLAGS_H_
 #define PLACEGRAPH_CLIENT_SIM_SIM_FLAGS_H_
 
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "client/sim/simulation_options.h"
 #include "client/sim/world.h"
 #include "service/core/status.h"
@@ -11,15 +11,15 @@
 namespace placegraph::sim {
 
 // Declares --world, --robots, --seed, --map and the model flags; defaults are the options' own.
-void DefineSimulationFlags(cli::Flags& flags);
+void DefineSimulationFlags(options::Flags& flags);
 
 // The options the parsed flags describe. INVALID_ARGUMENT naming the flag whose value is no
 // number, or the broken rule when the options do not validate.
-Result<SimulationOptions> SimulationOptionsFromFlags(const cli::Flags& flags);
+Result<SimulationOptions> SimulationOptionsFromFlags(const options::Flags& flags);
 
 // The world --world names: a ROS map YAML, a floor-plan PNG (with its _gt_segmentation.png
 // when present), or, without --world, a building generated from --seed.
-Result<World> WorldFromFlags(const cli::Flags& flags);
+Result<World> WorldFromFlags(const options::Flags& flags);
 
 }  // namespace placegraph::sim
 

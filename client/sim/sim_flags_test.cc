@@ -6,7 +6,7 @@ namespace placegraph::sim {
 namespace {
 
 Result<SimulationOptions> Parse(const std::vector<std::string>& args) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineSimulationFlags(flags);
   if (Status s = flags.Parse(args); !s.ok()) return s;
   return SimulationOptionsFromFlags(flags);

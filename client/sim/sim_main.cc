@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "client/client.h"
 #include "client/sim/grid_io.h"
 #include "client/sim/sim_flags.h"
@@ -19,7 +19,7 @@
 namespace placegraph::sim {
 namespace {
 
-void DefineFlags(cli::Flags& flags) {
+void DefineFlags(options::Flags& flags) {
   DefineSimulationFlags(flags);
   flags.DefineString("run-out", "", "FILE", "write the run and its ground truth to FILE instead of publishing");
   flags.DefineInt("start-ns", -1, -1, INT64_MAX, "NS",
@@ -56,7 +56,7 @@ void PrintSummary(const World& world, const SimulationRun& run) {
 }
 
 // Publishes every robot's events from its own thread and waits for the acknowledgements.
-int PublishRun(const cli::Flags& flags, const SimulationRun& run) {
+int PublishRun(const options::Flags& flags, const SimulationRun& run) {
   ClientOptions client_options;
   client_options.vendor = *transport::ParseVendor(flags.GetString("dds"));
   client_options.domain_id = static_cast<int>(flags.GetInt("domain"));
@@ -120,7 +120,7 @@ int PublishRun(const cli::Flags& flags, const SimulationRun& run) {
 }
 
 int Run(const std::vector<std::string>& args) {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFlags(flags);
   if (Status s = flags.Parse(args); !s.ok()) {
     std::fprintf(stderr, "placegraph-sim: %s\n\nusage: placegraph-sim [flags]\n%s", s.message().c_str(),

@@ -5,7 +5,7 @@ placegraph_library(placegraph_daemon
     daemon_options.cc
     map_query_handler.cc
   PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_storage placegraph_transport
-  PRIVATE_LIBS placegraph_cli_lib Threads::Threads)
+  PRIVATE_LIBS placegraph_options Threads::Threads)
 
 add_executable(placegraphd main.cc)
 target_link_libraries(placegraphd PRIVATE placegraph_daemon)

@@ -3,12 +3,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 
 namespace placegraph::daemon {
 namespace {
 
-void DefineFlags(cli::Flags& flags) {
+void DefineFlags(options::Flags& flags) {
   flags.DefineString("db", "", "FILE", "SQLite map database (created when missing); required");
   flags.DefineInt("domain", 0, 0, 232, "N", "DDS domain id");
   flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS vendor");
@@ -70,14 +70,14 @@ Status DaemonOptions::Validate() const {
 }
 
 std::string DaemonUsage() {
-  cli::Flags flags;
+  options::Flags flags;
   DefineFlags(flags);
   return "usage: placegraphd --db FILE [--domain N] [--config FILE] [--auto-create-maps] "
          "[--log-level L]\n\n" + flags.Describe();
 }
 
 Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args) {
-  cli::Flags probe;
+  options::Flags probe;
   DefineFlags(probe);
   if (Status s = probe.Parse(args); !s.ok()) return s;
   std::vector<std::string> all;
@@ -87,7 +87,7 @@ Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args)
     all = std::move(from_file).value();
   }
   all.insert(all.end(), args.begin(), args.end());
-  cli::Flags flags;
+  options::Flags flags;
   DefineFlags(flags);
   if (Status s = flags.Parse(all); !s.ok()) return s;
   if (!flags.positional().empty()) {

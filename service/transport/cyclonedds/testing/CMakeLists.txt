@@ -24,4 +24,4 @@ target_include_directories(placegraph-overbound-peer PRIVATE ${PROJECT_SOURCE_DI
   ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(placegraph-overbound-peer PRIVATE
   placegraph_cyclonedds_loopback_guard placegraph_transport_fastdds placegraph_idl_fastdds
-  placegraph_cli_lib CycloneDDS::ddsc fastrtps)
+  placegraph_options CycloneDDS::ddsc fastrtps)

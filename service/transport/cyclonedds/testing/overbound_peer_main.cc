@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 #include "service/transport/cyclonedds/testing/overbound_writers.h"
 
 int main(int argc, char** argv) {

@@ -1,8 +1,8 @@
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 
 #include <gtest/gtest.h>
 
-namespace placegraph::cli {
+namespace placegraph::options {
 namespace {
 
 // The flags of `placegraph keyframes` plus the common ones, as a user meets them.
@@ -157,4 +157,4 @@ TEST(Flags, DescribeListsEveryFlagAlignedWithItsDefault) {
 }
 
 }  // namespace
-}  // namespace placegraph::cli
+}  // namespace placegraph::options

@@ -1,7 +1,7 @@
-// Flags: the command-line flags of one `placegraph` command, declared with defaults, then parsed.
-// The command runner declares the common flags, each command adds its own, then Parse() fills them.
-#ifndef PLACEGRAPH_CLIENT_CLI_FLAGS_H_
-#define PLACEGRAPH_CLIENT_CLI_FLAGS_H_
+// Flags: the command-line flags of one program, declared with defaults, then parsed. The CLI's
+// command runner, placegraphd's option table, the simulator, placegraph-eval and the benchmarks use it.
+#ifndef PLACEGRAPH_SERVICE_OPTIONS_FLAGS_H_
+#define PLACEGRAPH_SERVICE_OPTIONS_FLAGS_H_
 
 #include <cstdint>
 #include <map>
@@ -11,7 +11,7 @@
 
 #include "service/core/status.h"
 
-namespace placegraph::cli {
+namespace placegraph::options {
 
 class Flags {
  public:
@@ -70,6 +70,13 @@ class Flags {
   std::vector<std::string> positional_;
 };
 
+}  // namespace placegraph::options
+
+namespace placegraph::cli {
+// The flag parser lived in client/cli until it moved down here; only
+// service/transport/cyclonedds/testing/overbound_peer_main.cc (the transport branch's file) still
+// spells it cli::Flags. Remove once that file says options::Flags.
+using Flags = options::Flags;
 }  // namespace placegraph::cli
 
-#endif  // PLACEGRAPH_CLIENT_CLI_FLAGS_H_
+#endif  // PLACEGRAPH_SERVICE_OPTIONS_FLAGS_H_

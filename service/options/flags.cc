@@ -1,11 +1,11 @@
-#include "client/cli/flags.h"
+#include "service/options/flags.h"
 
 #include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <sstream>
 
-namespace placegraph::cli {
+namespace placegraph::options {
 namespace {
 
 std::string JoinChoices(const std::vector<std::string>& choices) {
@@ -198,4 +198,4 @@ std::string Flags::Describe() const {
   return out.str();
 }
 
-}  // namespace placegraph::cli
+}  // namespace placegraph::options

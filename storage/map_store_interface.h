@@ -109,11 +109,18 @@ struct PlaceGraphUpdate {
 };
 
 struct MapStoreOptions {
+  // The longest max_batch_delay: acknowledgements wait for the commit, and robots for them.
+  static constexpr std::chrono::milliseconds kMaxBatchDelay{60'000};
+
   std::string path;                     // SQLite file; created when missing
   size_t max_batch_samples = 1000;      // a transaction commits after this many queued items
-  std::chrono::milliseconds max_batch_delay{20};  // ... or when the oldest waited this long
+  // ... or when the oldest waited this long; 0: as soon as the writer is free (no waiting).
+  std::chrono::milliseconds max_batch_delay{20};
   size_t max_queue_samples = 100000;    // Enqueue* refuses beyond this (back-pressure)
   bool read_only = false;               // open for queries only (CLI tools, eval)
+
+  // Names the broken rule, opening with the member: path not empty, max_batch_samples >= 1,
+  // max_batch_delay in [0, kMaxBatchDelay], max_queue_samples >= max_batch_samples.
   Status Validate() const;
 };
 

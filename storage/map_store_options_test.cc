@@ -36,14 +36,25 @@ TEST(MapStoreOptions, NegativeDelayIsRefused) {
   EXPECT_NE(status.message().find("max_batch_delay"), std::string::npos) << status.message();
 }
 
+TEST(MapStoreOptions, ZeroDelayIsAllowed) {
+  MapStoreOptions options = ValidOptions();
+  options.max_batch_delay = std::chrono::milliseconds(0);
+  EXPECT_TRUE(options.Validate().ok());
+}
+
+TEST(MapStoreOptions, DelayAboveAMinuteNamesTheRange) {
+  MapStoreOptions options = ValidOptions();
+  options.max_batch_delay = std::chrono::milliseconds(60'001);
+  EXPECT_EQ(options.Validate().message(), "max_batch_delay must be between 0 and 60000 ms, got 60001");
+}
+
 TEST(MapStoreOptions, QueueSmallerThanABatchNamesBothSizes) {
   MapStoreOptions options = ValidOptions();
   options.max_batch_samples = 500;
   options.max_queue_samples = 100;
   Status status = options.Validate();
   EXPECT_EQ(status.code(), ErrorCode::kInvalidArgument);
-  EXPECT_EQ(status.message(),
-            "MapStoreOptions.max_queue_samples (100) must be at least max_batch_samples (500)");
+  EXPECT_EQ(status.message(), "max_queue_samples (100) must be at least max_batch_samples (500)");
 }
 
 TEST(MapStoreOptions, CreateSqliteMapStoreRefusesInvalidOptions) {

@@ -28,7 +28,6 @@ placegraph_library(placegraph_eval
     score_command.cc
     score_summary.cc
     score_table.cc
-    segmenter_factory.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
   PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE

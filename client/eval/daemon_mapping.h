@@ -19,10 +19,10 @@ namespace placegraph::eval {
 struct DaemonRunOptions {
   std::filesystem::path placegraphd;            // the daemon binary (DefaultPlacegraphdPath())
   int domain = 77;                              // DDS domain of the private daemon, not a fleet's
-  Ablation ablation = Ablation::kNone;          // placegraphd --ablate
+  mapping::st360::Ablation ablation = mapping::st360::Ablation::kNone;          // placegraphd --ablate
   // The restarted daemon's --ablate (MapThroughDaemonAndRestart): another segmenter, as after an
   // upgrade. Unset: `ablation`.
-  std::optional<Ablation> restart_ablation;
+  std::optional<mapping::st360::Ablation> restart_ablation;
   std::chrono::seconds start_timeout{20};       // until the daemon answers a status query
   std::chrono::seconds ack_timeout{120};        // until every keyframe is acknowledged
   std::chrono::milliseconds settle{600};        // places unchanged this long are final

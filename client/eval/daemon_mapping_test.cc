@@ -63,7 +63,7 @@ TEST(MapThroughDaemon, MissingBinaryIsRefusedBeforeAnythingStarts) {
   EXPECT_EQ(map.status().code(), ErrorCode::kInvalidArgument);
 }
 
-class ViaDaemon : public ::testing::TestWithParam<Ablation> {};
+class ViaDaemon : public ::testing::TestWithParam<mapping::st360::Ablation> {};
 
 TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
   auto probe = CreateDefaultSegmenter(GetParam());
@@ -99,7 +99,7 @@ TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
   EXPECT_DOUBLE_EQ(a.category_accuracy, b.category_accuracy);
 }
 
-INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(Ablation::kNone, Ablation::kMerge),
+INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(mapping::st360::Ablation::kNone, mapping::st360::Ablation::kNoMerging),
                          [](const auto& info) { return std::string(AblationName(info.param)); });
 
 TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {

@@ -13,7 +13,7 @@ namespace placegraph::eval {
 
 // A fresh 360ST segmenter (mapping::CreatePlaceSegmenter, default options) with `ablation`'s part
 // switched off. Errors: the options' Validate() (INVALID_ARGUMENT naming the broken rule).
-Result<std::unique_ptr<mapping::PlaceSegmenterInterface>> CreateDefaultSegmenter(Ablation ablation);
+Result<std::unique_ptr<mapping::PlaceSegmenterInterface>> CreateDefaultSegmenter(mapping::st360::Ablation ablation);
 
 }  // namespace placegraph::eval
 

@@ -22,7 +22,7 @@ struct PlaceEvaluationOptions {
   int robots = 3;                   // robots per run
   uint64_t seed = 1;                // the first run's seed; run i uses seed + i
   int repeat = 1;                   // runs (seeds) to average over
-  Ablation ablation = Ablation::kNone;  // the segmenter part switched off
+  mapping::st360::Ablation ablation = mapping::st360::Ablation::kNone;  // the segmenter part switched off
   std::filesystem::path png;        // draw the first run's map here; empty: no drawing
   bool via_daemon = false;          // map through a real placegraphd instead of in-process
   DaemonRunOptions daemon;          // used when via_daemon; its ablation is set from `ablation`

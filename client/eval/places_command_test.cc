@@ -39,7 +39,7 @@ Output Fleet(const std::vector<std::string>& args) { return RunCommand(RunFleetC
 // Skips the calling test when this build has no place segmenter to evaluate.
 #define SKIP_WITHOUT_SEGMENTER()                                                         \
   do {                                                                                    \
-    auto probe = CreateDefaultSegmenter(Ablation::kNone);                                 \
+    auto probe = CreateDefaultSegmenter(mapping::st360::Ablation::kNone);                                 \
     if (!probe.ok()) GTEST_SKIP() << "no place segmenter: " << probe.status().message(); \
   } while (false)
 

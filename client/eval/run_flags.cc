@@ -37,14 +37,14 @@ void DefineRunFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots in each simulated fleet");
   flags.DefineInt("seed", 1, 0, INT32_MAX, "S", "seed of the first run; run i uses S + i");
   flags.DefineInt("repeat", 1, 1, 1000, "K", "runs (seeds) to average over");
-  flags.DefineChoice("ablate", "none", AblationNames(), "segmenter part to switch off");
+  flags.DefineChoice("ablate", "none", mapping::st360::AblationNames(), "segmenter part to switch off");
 }
 
 void ReadRunFlags(const options::Flags& flags, PlaceEvaluationOptions& options) {
   options.robots = static_cast<int>(flags.GetInt("robots"));
   options.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   options.repeat = static_cast<int>(flags.GetInt("repeat"));
-  options.ablation = *ParseAblation(flags.GetString("ablate"));
+  options.ablation = *mapping::st360::ParseAblation(flags.GetString("ablate"));
 }
 
 void DefineOutputFlags(options::Flags& flags) {

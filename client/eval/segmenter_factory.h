@@ -5,26 +5,18 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
-#include <string_view>
-#include <vector>
 
 #include "service/core/status.h"
 #include "service/mapping/place_segmenter_interface.h"
+#include "service/mapping/st360/st360_options.h"
 
 namespace placegraph::eval {
 
-// The part of 360ST-Mapping a run goes without (the paper's ablation table).
-enum class Ablation { kNone = 0, kObjects, kCovisibility, kMerge };
-
-// "none", "objects", "covisibility", "merge": the --ablate values.
-std::string_view AblationName(Ablation ablation);
-std::optional<Ablation> ParseAblation(std::string_view name);
-std::vector<std::string> AblationNames();
-
-// A fresh segmenter for one run, or the error that prevents it (invalid options, ...).
+// A fresh segmenter for one run with the part `ablation` names switched off (the paper's ablation
+// table; the mapping library's enum and names, as placegraphd's --ablate), or the error that
+// prevents it (invalid options, ...).
 using SegmenterFactory =
-    std::function<Result<std::unique_ptr<mapping::PlaceSegmenterInterface>>(Ablation ablation)>;
+    std::function<Result<std::unique_ptr<mapping::PlaceSegmenterInterface>>(mapping::st360::Ablation ablation)>;
 
 }  // namespace placegraph::eval
 

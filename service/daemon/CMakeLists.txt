@@ -4,8 +4,8 @@ placegraph_library(placegraph_daemon
     daemon.cc
     daemon_options.cc
     map_query_handler.cc
-  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_storage placegraph_transport
-  PRIVATE_LIBS placegraph_options Threads::Threads)
+  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_options placegraph_storage placegraph_transport
+  PRIVATE_LIBS Threads::Threads)
 
 add_executable(placegraphd main.cc)
 target_link_libraries(placegraphd PRIVATE placegraph_daemon)
@@ -13,3 +13,9 @@ target_link_libraries(placegraphd PRIVATE placegraph_daemon)
 # A real SQLite store on a temporary file; no DDS.
 placegraph_add_test(map_query_handler_test SOURCES map_query_handler_test.cc
   LIBS placegraph_daemon placegraph_testing LABELS unit)
+
+# ParseDaemonArguments, and deploy/placegraphd.conf and README checked against the option table.
+placegraph_add_test(daemon_options_test SOURCES daemon_options_test.cc LIBS placegraph_daemon LABELS unit)
+if(TARGET daemon_options_test)
+  target_compile_definitions(daemon_options_test PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -30,6 +30,8 @@ core::RouteReply RoutingUnavailable() {
 Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonOptions& options,
                                               SegmenterFactory make_segmenter) {
   if (Status s = options.Validate(); !s.ok()) return s;
+  // The --print-config text, so a log shows what every run was told.
+  PG_LOG(kInfo) << "placegraphd options:\n" << options::FormatConfig(DescribeDaemonOptions(options));
   std::unique_ptr<Daemon> daemon(new Daemon(options, std::move(make_segmenter)));
   if (Status s = daemon->Init(); !s.ok()) return s;
   return daemon;

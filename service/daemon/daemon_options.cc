@@ -1,95 +1,128 @@
 #include "service/daemon/daemon_options.h"
 
-#include <fstream>
-#include <sstream>
+#include <utility>
 
+#include "service/options/config_file.h"
 #include "service/options/flags.h"
 
 namespace placegraph::daemon {
 namespace {
 
-void DefineFlags(options::Flags& flags) {
-  flags.DefineString("db", "", "FILE", "SQLite map database (created when missing); required");
-  flags.DefineInt("domain", 0, 0, 232, "N", "DDS domain id");
-  flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS vendor");
-  flags.DefineString("config", "", "FILE", "config file of `key = value` lines, read before flags");
-  flags.DefineBool("auto-create-maps", "create a map on its first sample instead of rejecting it");
-  flags.DefineChoice("log-level", "info", {"debug", "info", "warning", "error"}, "stderr log level");
-  flags.DefineBool("loopback-only",
-                   "refuse to start unless the DDS profile is confined to loopback (tests, demo)");
-  flags.DefineInt("max-batch-samples", 1000, 1, 1000000, "N", "samples per SQLite transaction");
-  flags.DefineInt("max-batch-delay-ms", 20, 1, 10000, "MS", "longest wait before a commit");
-  flags.DefineInt("class-count", 80, 1, 65535, "N", "size of the detector's class list");
-  flags.DefineBool("no-mapping", "store keyframes only; build no places");
-  flags.DefineChoice("ablate", "none", {"none", "objects", "covisibility", "merge"},
-                     "switch one part of the place segmenter off (360ST ablations)");
-  flags.DefineBool("help", "print this help");
+using options::Choice;
+using options::Value;
+using Table = options::OptionTable<DaemonOptions>;
+
+// --no-mapping is the inverse of DaemonOptions::mapping.
+options::Option<DaemonOptions> NoMapping() {
+  options::Option<DaemonOptions> option;
+  option.key = "no-mapping";
+  option.member = "mapping";
+  option.comment = "store keyframes only; build no places";
+  option.kind = options::ValueKind::kBool;
+  option.print = [](const DaemonOptions& o) { return options::Codec<bool>::Print(!o.mapping); };
+  option.parse = [](DaemonOptions& o, std::string_view text) {
+    bool off = false;
+    if (Status s = options::Codec<bool>::Parse(text, off); !s.ok()) return s;
+    o.mapping = !off;
+    return Status::Ok();
+  };
+  return option;
 }
 
-// Turns config lines into "--key=value" arguments placed before the real ones.
-Result<std::vector<std::string>> ReadConfigFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return InvalidArgument("cannot read config file '" + path + "'");
-  std::vector<std::string> args;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos) continue;
-    const auto eq = line.find('=');
-    if (eq == std::string::npos) {
-      return InvalidArgument(path + ":" + std::to_string(number) + ": expected `key = value`");
-    }
-    auto trim = [](std::string s) {
-      const auto b = s.find_first_not_of(" \t\r");
-      const auto e = s.find_last_not_of(" \t\r");
-      return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-    };
-    const std::string key = trim(line.substr(0, eq));
-    const std::string value = trim(line.substr(eq + 1));
-    if (key == "config") return InvalidArgument(path + ": a config file cannot name another");
-    args.push_back("--" + key + "=" + value);
-  }
-  return args;
+// The daemon's own keys: its flags, named before the option tables were.
+const Table& FlagTable() {
+  static const Table table = {
+      Value<DaemonOptions>("db", "store.path", [](DaemonOptions& o) -> auto& { return o.store.path; },
+                           "SQLite map database (created when missing); required", "FILE"),
+      Value<DaemonOptions>("domain", "transport.domain_id",
+                           [](DaemonOptions& o) -> auto& { return o.transport.domain_id; }, "DDS domain id"),
+      Choice<DaemonOptions>("dds", "vendor", [](DaemonOptions& o) -> auto& { return o.vendor; },
+                            {"fastdds", "cyclonedds"}, [](const std::string& name) { return transport::ParseVendor(name); },
+                            "DDS vendor"),
+      Value<DaemonOptions>("auto-create-maps", "ingest.auto_create_maps",
+                           [](DaemonOptions& o) -> auto& { return o.ingest.auto_create_maps; },
+                           "create a map on its first sample instead of rejecting it"),
+      Choice<DaemonOptions>("log-level", "log_level", [](DaemonOptions& o) -> auto& { return o.log_level; },
+                            {"debug", "info", "warning", "error"},
+                            [](const std::string& name) { return ParseLogLevel(name); }, "stderr log level"),
+      Value<DaemonOptions>("loopback-only", "transport.require_loopback",
+                           [](DaemonOptions& o) -> auto& { return o.transport.require_loopback; },
+                           "refuse to start unless the DDS profile is confined to loopback (tests, demo)"),
+      Value<DaemonOptions>("max-batch-samples", "store.max_batch_samples",
+                           [](DaemonOptions& o) -> auto& { return o.store.max_batch_samples; },
+                           "samples per SQLite transaction"),
+      Value<DaemonOptions>("max-batch-delay-ms", "store.max_batch_delay",
+                           [](DaemonOptions& o) -> auto& { return o.store.max_batch_delay; },
+                           "longest wait before a commit; 0: commit without waiting", "MS"),
+      Value<DaemonOptions>("class-count", "ingest.validation.class_count",
+                           [](DaemonOptions& o) -> auto& { return o.ingest.validation.class_count; },
+                           "size of the detector's class list (COCO has 80 classes)"),
+      NoMapping(),
+      Choice<DaemonOptions>("ablate", "segmenter.ablation", [](DaemonOptions& o) -> auto& { return o.segmenter.ablation; },
+                            mapping::st360::AblationNames(),
+                            [](const std::string& name) { return mapping::st360::ParseAblation(name); },
+                            "switch one part of the place segmenter off (360ST ablations)"),
+  };
+  return table;
+}
+
+// --config, --print-config and --help: what to do, not how to run.
+void DefineActionFlags(options::Flags& flags) {
+  flags.DefineString("config", "", "FILE", "config file of `key = value` lines, read before flags");
+  flags.DefineBool("print-config", "print every option as a config file and exit");
+  flags.DefineBool("help", "print this help");
 }
 
 }  // namespace
 
+const options::OptionTable<DaemonOptions>& DaemonOptionTable() {
+  static const Table table = [] {
+    Table t = FlagTable();
+    options::AddPart(t, "segmenter", &DaemonOptions::segmenter, mapping::PlaceSegmenterOptionTable());
+    return t;
+  }();
+  return table;
+}
+
 Status DaemonOptions::Validate() const {
-  if (store.path.empty()) return InvalidArgument("--db FILE is required");
-  if (Status s = store.Validate(); !s.ok()) return s;
-  if (Status s = transport.Validate(); !s.ok()) return s;
-  if (Status s = ingest.Validate(); !s.ok()) return s;
-  if (Status s = segmenter.Validate(); !s.ok()) return s;
+  const std::pair<const char*, Status> parts[] = {
+      {"store", store.Validate()},
+      {"transport", transport.Validate()},
+      {"ingest", ingest.Validate()},
+      {"segmenter", segmenter.Validate()},
+  };
+  for (const auto& [part, status] : parts) {
+    if (!status.ok()) {
+      return options::NamingKeys(DaemonOptionTable(), InvalidArgument(std::string(part) + "." + status.message()));
+    }
+  }
   if (default_tail == 0 || default_tail > max_tail) {
     return InvalidArgument("default_tail must be in [1, max_tail]");
   }
   return Status::Ok();
 }
 
+std::vector<options::OptionLine> DescribeDaemonOptions(const DaemonOptions& options) {
+  return options::DescribeOptions(DaemonOptionTable(), options);
+}
+
 std::string DaemonUsage() {
   options::Flags flags;
-  DefineFlags(flags);
+  options::DefineFlags(FlagTable(), DaemonOptions{}, flags);
+  DefineActionFlags(flags);
   return "usage: placegraphd --db FILE [--domain N] [--config FILE] [--auto-create-maps] "
-         "[--log-level L]\n\n" + flags.Describe();
+         "[--log-level L] [--print-config]\n\n" +
+         flags.Describe() +
+         "  --segmenter.KEY VALUE  any segmenter key --print-config lists, e.g. "
+         "--segmenter.st360.change.change_threshold 0.4\n";
 }
 
 Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args) {
-  options::Flags probe;
-  DefineFlags(probe);
-  if (Status s = probe.Parse(args); !s.ok()) return s;
-  std::vector<std::string> all;
-  if (!probe.GetString("config").empty()) {
-    auto from_file = ReadConfigFile(probe.GetString("config"));
-    if (!from_file.ok()) return from_file.status();
-    all = std::move(from_file).value();
-  }
-  all.insert(all.end(), args.begin(), args.end());
+  const Table& table = DaemonOptionTable();
   options::Flags flags;
-  DefineFlags(flags);
-  if (Status s = flags.Parse(all); !s.ok()) return s;
+  options::DefineFlags(table, DaemonOptions{}, flags);
+  DefineActionFlags(flags);
+  if (Status s = flags.Parse(args); !s.ok()) return s;
   if (!flags.positional().empty()) {
     return InvalidArgument("unexpected argument '" + flags.positional().front() + "'");
   }
@@ -99,23 +132,16 @@ Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args)
     o.help = true;
     return o;
   }
-  o.store.path = flags.GetString("db");
-  o.store.max_batch_samples = static_cast<size_t>(flags.GetInt("max-batch-samples"));
-  o.store.max_batch_delay = std::chrono::milliseconds(flags.GetInt("max-batch-delay-ms"));
-  o.transport.domain_id = static_cast<int>(flags.GetInt("domain"));
-  o.transport.require_loopback = flags.GetBool("loopback-only");
-  o.transport.participant_name = "placegraphd";
-  o.vendor = *transport::ParseVendor(flags.GetString("dds"));
-  o.ingest.auto_create_maps = flags.GetBool("auto-create-maps");
-  o.ingest.validation.class_count = static_cast<size_t>(flags.GetInt("class-count"));
-  o.log_level = *ParseLogLevel(flags.GetString("log-level"));
-  o.mapping = !flags.GetBool("no-mapping");
-  const std::string& ablate = flags.GetString("ablate");
-  const auto ablation = ablate == "objects"        ? mapping::st360::Ablation::kNoObjects
-                        : ablate == "covisibility" ? mapping::st360::Ablation::kNoCovisibility
-                        : ablate == "merge"        ? mapping::st360::Ablation::kNoMerging
-                                                   : mapping::st360::Ablation::kNone;
-  o.segmenter.st360 = mapping::st360::WithAblation(o.segmenter.st360, ablation);
+  if (const std::string& path = flags.GetString("config"); !path.empty()) {
+    auto settings = options::ReadConfigFile(path);
+    if (!settings.ok()) return settings.status();
+    for (const options::ConfigSetting& setting : *settings) {
+      if (setting.key == "config") return InvalidArgument(setting.where + ": a config file cannot name another");
+      if (Status s = options::SetOption(table, o, setting.key, setting.value, setting.where); !s.ok()) return s;
+    }
+  }
+  if (Status s = options::ApplyFlags(table, flags, o); !s.ok()) return s;
+  o.print_config = flags.GetBool("print-config");
   if (Status s = o.Validate(); !s.ok()) return s;
   return o;
 }

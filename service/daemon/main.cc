@@ -8,6 +8,7 @@
 #include "service/daemon/daemon.h"
 #include "service/daemon/daemon_options.h"
 #include "service/mapping/place_segmenter_factory.h"
+#include "service/options/option_table.h"
 
 int main(int argc, char** argv) {
   using namespace placegraph;
@@ -20,6 +21,10 @@ int main(int argc, char** argv) {
   }
   if (options->help) {
     std::fputs(daemon::DaemonUsage().c_str(), stdout);
+    return 0;
+  }
+  if (options->print_config) {
+    std::fputs(options::FormatConfig(daemon::DescribeDaemonOptions(*options)).c_str(), stdout);
     return 0;
   }
   SetLogLevel(options->log_level);

@@ -22,7 +22,7 @@ std::string CountableId(const std::string& id) {
 }  // namespace
 
 Status IngestOptions::Validate() const {
-  if (Status s = validation.Validate(); !s.ok()) return s;
+  if (Status s = validation.Validate(); !s.ok()) return InvalidArgument("validation." + s.message());
   if (max_pending_detections == 0) return InvalidArgument("max_pending_detections must be > 0");
   if (ack_min_interval_ns < 0) return InvalidArgument("ack_min_interval_ns must be >= 0");
   if (ack_heartbeat_ns <= 0) return InvalidArgument("ack_heartbeat_ns must be > 0");

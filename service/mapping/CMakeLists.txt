@@ -22,7 +22,7 @@ placegraph_library(placegraph_mapping
     st360/st360_options.cc
     st360/st360_segmenter.cc
     st360/weighted_hamming_distance.cc
-  PUBLIC_LIBS placegraph_core)
+  PUBLIC_LIBS placegraph_core placegraph_options)
 
 # One test program per component, all labelled "mapping".
 foreach(component block_grid change_probability class_counts covisibility covisibility_calibration doorway_detector

@@ -10,7 +10,7 @@ std::unique_ptr<PlaceSegmenterInterface> CreatePlaceSegmenter(const PlaceSegment
   assert(options.Validate().ok());
   switch (options.algorithm) {
     case SegmenterAlgorithm::kSt360:
-      return std::make_unique<st360::St360Segmenter>(options.st360);
+      return std::make_unique<st360::St360Segmenter>(st360::WithAblation(options.st360, options.ablation));
   }
   return nullptr;
 }

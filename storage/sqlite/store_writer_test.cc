@@ -74,6 +74,19 @@ TEST_F(SqliteMapStoreTest, BatchCommitsAfterMaxDelayWithoutFlush) {
   EXPECT_EQ(log_.batches()[0].robots[0].last_keyframe_id, 1u);
 }
 
+// max-batch-delay-ms = 0 is allowed: the writer commits what is queued as soon as it is free,
+// without waiting (and without spinning: it still sleeps until a sample comes).
+TEST_F(SqliteMapStoreTest, ZeroDelayCommitsWithoutWaitingForMore) {
+  MapStoreOptions options = OptionsFor(path_);
+  options.max_batch_delay = milliseconds(0);
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(options);
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());
+  ASSERT_TRUE(log_.WaitForBatches(1, milliseconds(5000)));
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 2)).ok());
+  ASSERT_TRUE(log_.WaitForBatches(2, milliseconds(5000)));
+  EXPECT_EQ(log_.batches()[1].robots[0].last_keyframe_id, 2u);
+}
+
 TEST_F(SqliteMapStoreTest, FullQueueIsRefusedAsUnavailable) {
   MapStoreOptions options = OptionsFor(path_);
   options.max_batch_samples = 2;

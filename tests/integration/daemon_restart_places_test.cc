@@ -92,8 +92,8 @@ TEST(DaemonRestart, AnotherSegmenterKeepsThePlaceIdsClientsKnow) {
   auto run = SmallBuildingRun("upgrade");
   ASSERT_TRUE(run.ok()) << run.status().ToString();
   eval::DaemonRunOptions daemon = TestDaemon();
-  daemon.ablation = eval::Ablation::kMerge;  // the first daemon merges nothing, the restarted one culls
-  daemon.restart_ablation = eval::Ablation::kNone;
+  daemon.ablation = mapping::st360::Ablation::kNoMerging;  // the first daemon merges nothing, the restarted one culls
+  daemon.restart_ablation = mapping::st360::Ablation::kNone;
   auto maps = eval::MapThroughDaemonAndRestart(*run, daemon);
   ASSERT_TRUE(maps.ok()) << maps.status().ToString();
   ASSERT_NE(Partition(maps->after), Partition(maps->before)) << "the other segmenter made the same places";

@@ -56,6 +56,35 @@ Status DoorwayOptions::Validate() const {
   return Status::Ok();
 }
 
+const options::OptionTable<DoorwayOptions>& DoorwayOptionTable() {
+  using O = DoorwayOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("enabled", &O::enabled, "read doorways from laser scans (departure 11); false: ignore scans"),
+      Field("max_width_m", &O::max_width_m, "a doorway is a gap between two obstacles at most this wide"),
+      Field("open_from_m", &O::open_from_m, "start of the band past the gap (along its normal) that must be clear"),
+      Field("open_to_m", &O::open_to_m, "end of that band"),
+      Field("open_margin_m", &O::open_margin_m, "clearance on each side of the gap past it"),
+      Field("corner_doors", &O::corner_doors, "a door may open on one side only (in a room's corner)"),
+      Field("jamb_inset_m", &O::jamb_inset_m, "corner doors: obstacles this far inside the jambs count"),
+      Field("corridor_resume_m", &O::corridor_resume_m, "a wall coming back up to here means a corridor; 0: off"),
+      Field("corridor_line_m", &O::corridor_line_m, "obstacles this close to the open jamb's line are its wall"),
+      Field("corridor_wall_m", &O::corridor_wall_m, "a wall spanning this far along the path goes on"),
+      Field("slack_m", &O::slack_m, "the gap may lie this far before or after the step"),
+      Field("separating_crossings", &O::separating_crossings,
+            "places changed between through a doorway this often never merge; 0: off"),
+      Field("settle_keyframes", &O::settle_keyframes, "a passage ends this many keyframes after its last step"),
+      Field("lookback_keyframes", &O::lookback_keyframes, "a passage starts this many keyframes before its first"),
+      Field("same_doorway_m", &O::same_doorway_m, "steps' midpoints this close are one doorway"),
+      Field("excursions", &O::excursions, "an in-and-out through one doorway that changed no place makes one"),
+      Field("excursion_min_keyframes", &O::excursion_min_keyframes, "fewest keyframes of such an excursion"),
+      Field("excursion_max_keyframes", &O::excursion_max_keyframes, "most keyframes of such an excursion"),
+      Field("change_threshold", &O::change_threshold,
+            "a doorway step changes place above this P_change; 1: only change.change_threshold"),
+  };
+  return table;
+}
+
 ScanPoints ToScanPoints(const core::Scan& scan) {
   ScanPoints result;
   result.origin = scan.pose.translation.head<2>();

@@ -9,6 +9,7 @@
 
 #include "service/core/ingest_messages.h"
 #include "service/core/status.h"
+#include "service/options/option_table.h"
 
 namespace placegraph::mapping::st360 {
 
@@ -62,7 +63,10 @@ struct DoorwayOptions {
   // and same-doorway distance >= 0, settle, lookback and excursion keyframes >= 1 (min <= max), change
   // threshold in [0, 1].
   Status Validate() const;
+  bool operator==(const DoorwayOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<DoorwayOptions>& DoorwayOptionTable();
 
 // A scan's obstacle points in the map frame (beams at range_max are not obstacles).
 struct ScanPoints {

@@ -8,8 +8,23 @@ namespace {
 
 Status Prefixed(const std::string& part, const Status& status) {
   if (status.ok()) return status;
-  return InvalidArgument(part + ": " + status.message());
+  return InvalidArgument(part + "." + status.message());
 }
+
+constexpr options::EnumNames<ChangeOptions::ObjectRole, 2> kObjectRoles = {{
+    {ChangeOptions::ObjectRole::kWeighted, "weighted"},
+    {ChangeOptions::ObjectRole::kVetoOnly, "veto_only"},
+}};
+constexpr options::EnumNames<ChangeOptions::NoDetections, 2> kNoDetections = {{
+    {ChangeOptions::NoDetections::kDropCue, "drop_cue"},
+    {ChangeOptions::NoDetections::kZero, "zero"},
+}};
+constexpr options::EnumNames<Ablation, 4> kAblations = {{
+    {Ablation::kNone, "none"},
+    {Ablation::kNoObjects, "objects"},
+    {Ablation::kNoCovisibility, "covisibility"},
+    {Ablation::kNoMerging, "merge"},
+}};
 
 }  // namespace
 
@@ -36,7 +51,7 @@ Status ChangeOptions::Validate() const {
   }
   if (max_detection_wait_keyframes < 0) return InvalidArgument("max_detection_wait_keyframes must be >= 0");
   if (!use_covisibility && !use_objects) {
-    return InvalidArgument("at least one of use_covisibility and use_objects must be true");
+    return InvalidArgument("use_covisibility and use_objects must not both be false");
   }
   return Status::Ok();
 }
@@ -107,6 +122,159 @@ Status LoopClosureMergeOptions::Validate() const {
   return Status::Ok();
 }
 
+const options::OptionTable<SceneReferenceOptions>& SceneReferenceOptionTable() {
+  using O = SceneReferenceOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("min_translation_m", &O::min_translation_m, "Algorithm 1: the reference is at least this far (paper: 1)"),
+      Field("search_radius_m", &O::search_radius_m, "the robot's keyframes within this radius are searched"),
+      Field("cell_size_m", &O::cell_size_m, "side of the grid cells the search reads"),
+      Field("max_keyframes_per_cell", &O::max_keyframes_per_cell, "per robot; the oldest leave a full cell first"),
+  };
+  return table;
+}
+
+const options::OptionTable<ChangeOptions>& ChangeOptionTable() {
+  using O = ChangeOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("use_covisibility", &O::use_covisibility, "false: the w/o co-visibility ablation, P_change = P_Ob"),
+      Field("use_objects", &O::use_objects, "false: the w/o object detection ablation, P_change = P_Co"),
+      Field("th", &O::th, "Eq. 5: a class is present when its count exceeds th, in (0, 1)"),
+      Field("change_threshold", &O::change_threshold, "Eq. 6: a new place when P_change exceeds it (paper: 0.5)"),
+      Field("min_confidence", &O::min_confidence, "detections below this confidence are not counted"),
+      Field("covisibility_weight", &O::covisibility_weight, "w in P_change = w P_Co + (1 - w) P_Ob (paper: 0.5)"),
+      options::ChoiceField("object_role", &O::object_role, options::EnumChoices(kObjectRoles),
+                           [](std::string_view name) { return options::ParseEnum(kObjectRoles, name); },
+                           "veto_only: objects only lower P_change below P_Co; weighted: Eq. 6 as written"),
+      options::ChoiceField("both_empty", &O::both_empty, options::EnumChoices(kNoDetections),
+                           [](std::string_view name) { return options::ParseEnum(kNoDetections, name); },
+                           "neither frame has detections: drop_cue (P_Co alone) or zero (P_Ob = 0)"),
+      Field("one_empty_is_change", &O::one_empty_is_change, "one frame has detections: P_Ob = 1 (true) or no cue"),
+      Field("max_detection_wait_keyframes", &O::max_detection_wait_keyframes,
+            "a decision waits this many later keyframes for late detections; 0: at once"),
+  };
+  return table;
+}
+
+const options::OptionTable<CalibrationOptions>& CalibrationOptionTable() {
+  using O = CalibrationOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("enabled", &O::enabled, "divide R_Co by the ratio keyframes on one spot share (departure 9)"),
+      Field("same_spot_m", &O::same_spot_m, "consecutive keyframes this close were taken on the spot"),
+      Field("rate", &O::rate, "weight of each new same-spot ratio in the running estimate"),
+      Field("min_same_spot_ratio", &O::min_same_spot_ratio, "the estimate is never taken below this"),
+  };
+  return table;
+}
+
+const options::OptionTable<TrackingLostOptions>& TrackingLostOptionTable() {
+  using O = TrackingLostOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("new_place_distance_m", &O::new_place_distance_m,
+            "on resume, a new place when this far from the reference before the loss"),
+      Field("join_known_place", &O::join_known_place, "before that, join a known place there (departure 4)"),
+  };
+  return table;
+}
+
+const options::OptionTable<PlaceMatchOptions>& PlaceMatchOptionTable() {
+  using O = PlaceMatchOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("enabled", &O::enabled, "compare a changed keyframe with nearby places of every robot"),
+      Field("search_radius_m", &O::search_radius_m, "places with a reference keyframe this close are candidates"),
+      Field("cell_size_m", &O::cell_size_m, "side of the cells of the place index"),
+      Field("references_per_cell", &O::references_per_cell, "reference keyframes a place keeps per cell"),
+      Field("max_entries_per_cell", &O::max_entries_per_cell, "all places together; a full cell takes no more"),
+      Field("max_candidate_places", &O::max_candidate_places, "nearest places compared"),
+      Field("max_references_per_place", &O::max_references_per_place, "nearest references of each compared"),
+      Field("join_threshold", &O::join_threshold, "a known place is joined at P_change at most this"),
+      Field("switch_margin", &O::switch_margin,
+            "join a known place resembling the keyframe better by this margin; 0: off"),
+  };
+  return table;
+}
+
+const options::OptionTable<LocalConsistencyOptions>& LocalConsistencyOptionTable() {
+  using O = LocalConsistencyOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("enabled", &O::enabled, "local consistency filtering (III-F 1)"),
+      Field("neighbour_radius_m", &O::neighbour_radius_m, "the surrounding frames: any robot's keyframes this close"),
+      Field("t", &O::t, "a vital frame shares a co-visibility ratio R_Co >= t"),
+      Field("min_vital_frames", &O::min_vital_frames, "fewer vital frames start no correction"),
+      Field("max_neighbours", &O::max_neighbours, "nearest surrounding frames examined"),
+      Field("max_place_keyframes", &O::max_place_keyframes, "only a place this young is re-assigned (departure 6)"),
+      Field("skip_own_recent", &O::skip_own_recent, "the robot's keyframes newer than its reference do not vote"),
+      Field("cell_size_m", &O::cell_size_m, "grid of keyframes the neighbours come from"),
+      Field("max_keyframes_per_cell", &O::max_keyframes_per_cell, "all robots; the oldest leave a full cell first"),
+  };
+  return table;
+}
+
+const options::OptionTable<GlobalMergeOptions>& GlobalMergeOptionTable() {
+  using O = GlobalMergeOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("enabled", &O::enabled, "global merge (III-F 2)"),
+      Field("min_keyframes", &O::min_keyframes, "a place no robot is in with fewer keyframes is merged"),
+      Field("min_centroid_distance_m", &O::min_centroid_distance_m, "a place this close to a neighbour's is merged"),
+      Field("period_keyframes", &O::period_keyframes, "run over the places changed since, every this many keyframes"),
+      Field("require_same_scene", &O::require_same_scene, "join only a neighbour passing the change test (departure 7)"),
+      Field("affinity_threshold", &O::affinity_threshold, "mean R_Co where two places meet to merge them; 0: off"),
+      Field("affinity_radius_m", &O::affinity_radius_m, "keyframes this close form an affinity pair"),
+      Field("affinity_min_pairs", &O::affinity_min_pairs, "fewest affinity pairs averaged"),
+      Field("protect_dead_ends", &O::protect_dead_ends, "a dead end never merges by affinity into a hub"),
+      Field("hub_affinity_threshold", &O::hub_affinity_threshold,
+            "affinity threshold between two hubs; 0: affinity_threshold"),
+      Field("hub_min_neighbours", &O::hub_min_neighbours, "a hub has at least this many neighbours"),
+      Field("min_affinity_to_within", &O::min_affinity_to_within,
+            "pairs must share this fraction of the less coherent place's own; 0: off"),
+      Field("network_min_keyframes", &O::network_min_keyframes, "a corridor-network piece is this large; 0: off"),
+      Field("network_min_neighbours", &O::network_min_neighbours, "... and this connected"),
+      Field("network_joiner_min_keyframes", &O::network_joiner_min_keyframes,
+            "a hub this large joins a larger network piece; 0: both must be pieces"),
+      Field("sliver_extent_m", &O::sliver_extent_m, "a place less across with two neighbours is a sliver; 0: off"),
+      Field("parked_after_keyframes", &O::parked_after_keyframes,
+            "a robot's place is settled after this many fleet keyframes; 0: never"),
+  };
+  return table;
+}
+
+const options::OptionTable<LoopClosureMergeOptions>& LoopClosureMergeOptionTable() {
+  using O = LoopClosureMergeOptions;
+  using options::Field;
+  static const options::OptionTable<O> table = {
+      Field("enabled", &O::enabled, "loop-closure merge (III-F 3)"),
+      Field("max_p_change", &O::max_p_change, "merge only at P_change at most this (departure 5); 1: always"),
+  };
+  return table;
+}
+
+const options::OptionTable<St360Options>& St360OptionTable() {
+  using O = St360Options;
+  static const options::OptionTable<O> table = [] {
+    options::OptionTable<O> t = {
+        options::Field("release_landmarks", &O::release_landmarks,
+                       "free the landmark ids of keyframes no grid holds; false: keep all"),
+    };
+    options::AddPart(t, "scene_reference", &O::scene_reference, SceneReferenceOptionTable());
+    options::AddPart(t, "change", &O::change, ChangeOptionTable());
+    options::AddPart(t, "calibration", &O::calibration, CalibrationOptionTable());
+    options::AddPart(t, "tracking_lost", &O::tracking_lost, TrackingLostOptionTable());
+    options::AddPart(t, "place_match", &O::place_match, PlaceMatchOptionTable());
+    options::AddPart(t, "local_consistency", &O::local_consistency, LocalConsistencyOptionTable());
+    options::AddPart(t, "global_merge", &O::global_merge, GlobalMergeOptionTable());
+    options::AddPart(t, "loop_closure", &O::loop_closure, LoopClosureMergeOptionTable());
+    options::AddPart(t, "doorway", &O::doorway, DoorwayOptionTable());
+    return t;
+  }();
+  return table;
+}
+
 St360Options St360Options::Paper() {
   St360Options o;
   o.scene_reference.min_translation_m = 1.0;
@@ -165,5 +333,11 @@ St360Options WithAblation(St360Options options, Ablation ablation) {
   }
   return options;
 }
+
+std::string_view AblationName(Ablation ablation) { return options::EnumName(kAblations, ablation); }
+
+std::optional<Ablation> ParseAblation(std::string_view name) { return options::ParseEnum(kAblations, name); }
+
+std::vector<std::string> AblationNames() { return options::EnumChoices(kAblations); }
 
 }  // namespace placegraph::mapping::st360

@@ -4,8 +4,14 @@
 #ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_OPTIONS_H_
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_ST360_OPTIONS_H_
 
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "service/core/status.h"
 #include "service/mapping/st360/doorway_detector.h"
+#include "service/options/option_table.h"
 
 namespace placegraph::mapping::st360 {
 
@@ -22,7 +28,10 @@ struct SceneReferenceOptions {
 
   // Names the broken rule: translation >= 0, radius > translation, cell > 0, capacity >= 1.
   Status Validate() const;
+  bool operator==(const SceneReferenceOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<SceneReferenceOptions>& SceneReferenceOptionTable();
 
 // Eq. 1-6 (§III-B..D), and which cues are used (the ablation switches of Table I).
 struct ChangeOptions {
@@ -54,7 +63,10 @@ struct ChangeOptions {
   // Names the broken rule: th in (0, 1), threshold, weight and confidence in [0, 1], wait >= 0,
   // at least one cue used.
   Status Validate() const;
+  bool operator==(const ChangeOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<ChangeOptions>& ChangeOptionTable();
 
 // Departure §9: landmark trackers miss landmarks; R_Co is divided by the ratio two keyframes taken
 // on the spot share (learned online), so the thresholds mean the same with a lossy tracker; and a
@@ -68,7 +80,10 @@ struct CalibrationOptions {
 
   // Names the broken rule: distance >= 0, rate in (0, 1], minimum in (0, 1].
   Status Validate() const;
+  bool operator==(const CalibrationOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<CalibrationOptions>& CalibrationOptionTable();
 
 // §III-E.
 struct TrackingLostOptions {
@@ -81,7 +96,10 @@ struct TrackingLostOptions {
 
   // Names the broken rule: distance >= 0.
   Status Validate() const;
+  bool operator==(const TrackingLostOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<TrackingLostOptions>& TrackingLostOptionTable();
 
 // Many robots, one map (DESIGN.md; departure §4): a keyframe that changed scene is compared with
 // the reference keyframes of nearby places of every robot before a new place is made.
@@ -105,7 +123,10 @@ struct PlaceMatchOptions {
 
   // Names the broken rule: radius > 0, cell > 0, counts >= 1, thresholds in [0, 1].
   Status Validate() const;
+  bool operator==(const PlaceMatchOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<PlaceMatchOptions>& PlaceMatchOptionTable();
 
 // §III-F 1): local consistency filtering.
 struct LocalConsistencyOptions {
@@ -126,7 +147,10 @@ struct LocalConsistencyOptions {
 
   // Names the broken rule: radius > 0, t in (0, 1], counts >= 1, cell > 0.
   Status Validate() const;
+  bool operator==(const LocalConsistencyOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<LocalConsistencyOptions>& LocalConsistencyOptionTable();
 
 // §III-F 2): global merge.
 struct GlobalMergeOptions {
@@ -181,7 +205,10 @@ struct GlobalMergeOptions {
   // and the fraction in [0, 1], radius > 0, pairs, hub and network neighbours >= 1, network
   // and parked-after keyframes >= 0.
   Status Validate() const;
+  bool operator==(const GlobalMergeOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<GlobalMergeOptions>& GlobalMergeOptionTable();
 
 // §III-F 3): loop-closure merge.
 struct LoopClosureMergeOptions {
@@ -192,7 +219,10 @@ struct LoopClosureMergeOptions {
 
   // Names the broken rule: max_p_change in [0, 1].
   Status Validate() const;
+  bool operator==(const LoopClosureMergeOptions&) const = default;
 };
+// Every member under its own name, with a comment (the daemon's config keys, --print-config).
+const options::OptionTable<LoopClosureMergeOptions>& LoopClosureMergeOptionTable();
 
 struct St360Options {
   SceneReferenceOptions scene_reference;
@@ -214,13 +244,24 @@ struct St360Options {
   // rule for frames without detections.
   static St360Options Paper();
 
-  // The first broken rule of any part, prefixed with the part's name.
+  // The first broken rule of any part, prefixed with the part's name and a dot
+  // ("change.th must be in (0, 1)"): the broken member's path.
   Status Validate() const;
+  bool operator==(const St360Options&) const = default;
 };
+// Every member by its path ("release_landmarks", "change.th"), with a comment: the tables of the
+// parts above, prefixed with the member that holds each.
+const options::OptionTable<St360Options>& St360OptionTable();
 
-// The paper's ablations (Table I): the options with one part switched off.
+// The paper's ablations (Table I): the options with one part switched off. The daemon's and
+// placegraph-eval's --ablate take the names.
 enum class Ablation { kNone = 0, kNoObjects, kNoCovisibility, kNoMerging };
 St360Options WithAblation(St360Options options, Ablation ablation);
+
+// "none", "objects", "covisibility", "merge": the --ablate values, in enum order.
+std::string_view AblationName(Ablation ablation);
+std::optional<Ablation> ParseAblation(std::string_view name);
+std::vector<std::string> AblationNames();
 
 }  // namespace placegraph::mapping::st360
 

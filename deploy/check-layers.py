@@ -26,7 +26,9 @@ import sys
 # service/transport/fastdds/ is the Fast DDS adapter and not the neutral core.
 LAYERS = [
     ("core", ["service/core/"], []),
-    ("mapping", ["service/mapping/"], ["core"]),
+    # Flags, config files and option tables: what every program's options are read with.
+    ("options", ["service/options/"], ["core"]),
+    ("mapping", ["service/mapping/"], ["core", "options"]),
     ("transport", ["service/transport/"], ["core"]),  # the vendor-neutral core
     ("fastdds", ["service/transport/fastdds/"], ["transport"]),
     # Cyclone reaches into fastdds/ for ServiceClient (vendor-neutral, still kept there) and for
@@ -34,14 +36,14 @@ LAYERS = [
     ("cyclonedds", ["service/transport/cyclonedds/"], ["transport", "fastdds"]),
     ("transport-factory", ["service/transport/create_transport"], ["fastdds", "cyclonedds"]),
     # One conformance suite over both adapters (STYLE.md's layout).
-    ("transport-testing", ["service/transport/testing/"], ["transport-factory"]),
+    ("transport-testing", ["service/transport/testing/"], ["transport-factory", "options"]),
     ("storage", ["storage/"], ["core"]),  # MapStoreInterface: placegraph_storage_api
     ("storage-sqlite", ["storage/sqlite/"], ["storage"]),
     ("ingest", ["service/ingest/"], ["mapping", "storage"]),
     ("daemon", ["service/daemon/"], ["ingest", "transport-factory", "storage-sqlite"]),
     ("client", ["client/"], ["transport"]),  # client.h, map_layer_query.h: placegraph_client
     ("process", ["client/process/"], []),
-    ("sim", ["client/sim/"], ["core", "client"]),  # run_file/ included
+    ("sim", ["client/sim/"], ["core", "options", "client"]),  # run_file/ included
     ("render", ["client/render/"], ["sim"]),
     ("cli", ["client/cli/"], ["client", "render", "sim"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process"]),
@@ -75,11 +77,8 @@ VENDOR_HEADERS = [
 # allowed to include it for now; the check fails once an entry is no longer needed, so it is
 # deleted when the fix merges.
 KNOWN_EXCEPTIONS = {
-    # Flags move down out of client/cli (the options engineer's part of issue 17).
-    "client/cli/flags.h": [
-        "service/daemon/daemon_options.cc",
-        "client/sim/sim_flags.h",
-        "client/sim/sim_main.cc",
+    # The over-bound test peer reads flags; it moves to service/transport/testing/ (transport core).
+    "service/options/flags.h": [
         "service/transport/cyclonedds/testing/overbound_peer_main.cc",
     ],
     # The benchmark's ddsperf floor stops reaching into the Cyclone adapter (the transport

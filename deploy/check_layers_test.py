@@ -11,6 +11,15 @@ import unittest
 CHECK = os.path.join(os.path.dirname(os.path.abspath(__file__)), "check-layers.py")
 
 
+def KnownExceptions():
+    """The script's KNOWN_EXCEPTIONS, read from the script itself (its name is no module name)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("check_layers", CHECK)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.KNOWN_EXCEPTIONS
+
+
 class CheckLayersTest(unittest.TestCase):
     def run_check(self, files, *flags):
         with tempfile.TemporaryDirectory(prefix="placegraph-check-layers-") as root:
@@ -78,9 +87,12 @@ class CheckLayersTest(unittest.TestCase):
         self.expect_failure({"common/util.h": ""}, "common/util.h: no layer")
 
     def test_a_known_exception_that_is_no_longer_needed_fails(self):
-        code, out = self.run_check({"service/daemon/daemon_options.cc": '#include "service/core/status.h"\n'})
+        exceptions = [f for files in KnownExceptions().values() for f in files]
+        if not exceptions:
+            self.skipTest("KNOWN_EXCEPTIONS is empty: no exception left to outlive its need")
+        code, out = self.run_check({exceptions[0]: '#include "service/core/status.h"\n'})
         self.assertEqual(code, 1, out)
-        self.assertIn("service/daemon/daemon_options.cc: known exception no longer needed", out)
+        self.assertIn(exceptions[0] + ": known exception no longer needed", out)
 
 
 if __name__ == "__main__":

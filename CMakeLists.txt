@@ -38,17 +38,21 @@ function(placegraph_add_test name)
   if(ARG_DEPENDS)
     add_dependencies(${name} ${ARG_DEPENDS})
   endif()
-  set(domain 50)
-  if(ARG_DOMAIN)
-    set(domain ${ARG_DOMAIN})
+  placegraph_set_test_environment(${name} "${ARG_DOMAIN}" "${ARG_TIMEOUT}" "${ARG_LABELS}")
+endfunction()
+
+# The properties placegraph_add_test gives its test, for tests registered with add_test directly
+# (several runs of one binary): DDS domain (default 50), timeout in s (default 120), labels.
+function(placegraph_set_test_environment test domain timeout labels)
+  if(NOT domain)
+    set(domain 50)
   endif()
-  set(timeout 120)
-  if(ARG_TIMEOUT)
-    set(timeout ${ARG_TIMEOUT})
+  if(NOT timeout)
+    set(timeout 120)
   endif()
-  set_tests_properties(${name} PROPERTIES
+  set_tests_properties(${test} PROPERTIES
     TIMEOUT ${timeout}
-    LABELS "${ARG_LABELS}"
+    LABELS "${labels}"
     ENVIRONMENT "PLACEGRAPH_TEST_DOMAIN=${domain};PLACEGRAPH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PLACEGRAPH_BINARY_DIR=${PROJECT_BINARY_DIR};FASTRTPS_DEFAULT_PROFILES_FILE=${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml;CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds_loopback.xml;PLACEGRAPH_LOOPBACK_ONLY=1")
 endfunction()
 

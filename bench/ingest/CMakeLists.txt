@@ -11,5 +11,5 @@ add_executable(placegraph-bench-ingest
 target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)
 target_link_libraries(placegraph-bench-ingest PRIVATE
   placegraph_client placegraph_storage placegraph_child_process placegraph_cli_lib
-  placegraph_cyclonedds_loopback_guard SQLite::SQLite3)
+  placegraph_transport SQLite::SQLite3)
 add_dependencies(placegraph-bench-ingest placegraphd)

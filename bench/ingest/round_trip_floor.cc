@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench/ingest/vendor_name.h"
-#include "service/transport/cyclonedds/loopback_guard.h"
+#include "service/transport/transport_interface.h"
 #include "tests/testing/child_process.h"
 
 namespace placegraph::bench {
@@ -97,9 +97,11 @@ Result<RoundTripFigures> MeasureDdsperfRoundTrip(int domain_id, const std::strin
                                                  int seconds) {
   const std::string ddsperf = FindProgram("ddsperf");
   if (ddsperf.empty()) return Unavailable("ddsperf not found (install cyclonedds-tools)");
-  if (transport::cyclonedds::LoopbackRequired(transport::TransportOptions{})) {
-    Status guard = transport::cyclonedds::CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), domain_id);
-    if (!guard.ok()) return guard;
+  transport::TransportOptions options;
+  options.domain_id = domain_id;
+  if (Status guard = transport::CheckLoopbackConfinement(transport::Vendor::kCycloneDds, options);
+      !guard.ok()) {
+    return guard;
   }
   const std::string domain = std::to_string(domain_id);
   // pong outlives ping by a second so ping's last period still gets answers.

@@ -1,16 +1,27 @@
-# The vendor-neutral transport seam; adapters live in fastdds/ and cyclonedds/.
+# The vendor-neutral transport: TransportInterface and DdsTransport, the wire bounds, QoS policy,
+# reply cache and service client. The adapters in fastdds/ and cyclonedds/ implement only
+# ParticipantInterface (field copies and entities); their vendor libraries stay PRIVATE to them.
 placegraph_library(placegraph_transport_api
-  SOURCES transport_interface.cc wire_bounds.cc
-  PUBLIC_LIBS placegraph_core)
+  SOURCES
+    dds_transport.cc
+    endpoint_qos.cc
+    service_client.cc
+    transport_interface.cc
+    wire_bounds.cc
+  PUBLIC_LIBS placegraph_core Threads::Threads)
 
 add_subdirectory(fastdds)
 add_subdirectory(cyclonedds)
 
-# CreateTransport(): picks the adapter at run time.
+# CreateTransport(), CreateParticipant(), CheckLoopbackConfinement(): pick the adapter at run time.
 placegraph_library(placegraph_transport
   SOURCES create_transport.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_transport_fastdds placegraph_transport_cyclonedds)
+
+placegraph_add_test(wire_bounds_test
+  SOURCES wire_bounds_test.cc
+  LIBS placegraph_transport_api GTest::gmock)
 
 placegraph_add_test(create_transport_test
   SOURCES create_transport_test.cc
@@ -21,3 +32,5 @@ if(PLACEGRAPH_BUILD_TESTS)
   set_property(TEST create_transport_test APPEND PROPERTY ENVIRONMENT
     "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()
+
+add_subdirectory(testing)

@@ -1,29 +1,48 @@
-// CreateTransport(): the one place that maps a Vendor to its adapter.
-#include "service/transport/cyclonedds/cyclonedds_transport.h"
-#include "service/transport/fastdds/fastdds_transport.h"
+// CreateTransport(), CreateParticipant() and CheckLoopbackConfinement(): the one place that maps
+// a Vendor to its adapter.
+#include "service/transport/cyclonedds/cyclonedds_adapter.h"
+#include "service/transport/dds_transport.h"
+#include "service/transport/fastdds/fastdds_adapter.h"
+#include "service/transport/participant_interface.h"
 #include "service/transport/transport_interface.h"
 
 namespace placegraph::transport {
-namespace {
 
-template <typename Adapter>
-Result<std::unique_ptr<TransportInterface>> Upcast(Result<std::unique_ptr<Adapter>> transport) {
-  if (!transport.ok()) return transport.status();
-  return std::unique_ptr<TransportInterface>(std::move(*transport));
-}
-
-}  // namespace
-
-Result<std::unique_ptr<TransportInterface>> CreateTransport(Vendor vendor,
-                                                            const TransportOptions& options) {
+Result<std::unique_ptr<ParticipantInterface>> CreateParticipant(Vendor vendor,
+                                                                const TransportOptions& options) {
   if (Status valid = options.Validate(); !valid.ok()) return valid;
   switch (vendor) {
     case Vendor::kFastDds:
-      return Upcast(fastdds::FastDdsTransport::Create(options));
+      return fastdds::CreateParticipant(options);
     case Vendor::kCycloneDds:
-      return Upcast(cyclonedds::CycloneDdsTransport::Create(options));
+      return cyclonedds::CreateParticipant(options);
   }
   return InvalidArgument("unknown DDS vendor " + std::to_string(static_cast<int>(vendor)));
+}
+
+Status CheckLoopbackConfinement(Vendor vendor, const TransportOptions& options) {
+  if (!LoopbackRequired(options)) return Status::Ok();
+  switch (vendor) {
+    case Vendor::kFastDds:
+      return fastdds::CheckLoopbackConfinement(options);
+    case Vendor::kCycloneDds:
+      return cyclonedds::CheckLoopbackConfinement(options);
+  }
+  return InvalidArgument("unknown DDS vendor " + std::to_string(static_cast<int>(vendor)));
+}
+
+Result<std::unique_ptr<DdsTransport>> CreateDdsTransport(Vendor vendor,
+                                                         const TransportOptions& options) {
+  Result<std::unique_ptr<ParticipantInterface>> participant = CreateParticipant(vendor, options);
+  if (!participant.ok()) return participant.status();
+  return std::make_unique<DdsTransport>(std::move(*participant), options);
+}
+
+Result<std::unique_ptr<TransportInterface>> CreateTransport(Vendor vendor,
+                                                            const TransportOptions& options) {
+  Result<std::unique_ptr<DdsTransport>> transport = CreateDdsTransport(vendor, options);
+  if (!transport.ok()) return transport.status();
+  return std::unique_ptr<TransportInterface>(std::move(*transport));
 }
 
 }  // namespace placegraph::transport

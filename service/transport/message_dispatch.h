@@ -1,9 +1,11 @@
-// Compile-time dispatch from a Topic or Service value to its core message types, for the vendor
-// adapters that build one typed endpoint per topic (cyclonedds/; fastdds/ has its own copy).
+// Compile-time dispatch from a Topic, a Service or a wire type index to its core message types,
+// for DdsTransport and the vendor adapters that build one typed endpoint per wire type.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_MESSAGE_DISPATCH_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_MESSAGE_DISPATCH_H_
 
+#include <cassert>
 #include <cstddef>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -16,11 +18,13 @@ namespace internal {
 template <typename Variant, typename F, size_t... I>
 auto ForAlternative(size_t index, F&& f, std::index_sequence<I...>) {
   using Result = decltype(f(std::type_identity<std::variant_alternative_t<0, Variant>>{}));
-  Result result{};
-  ((index == I ? (result = f(std::type_identity<std::variant_alternative_t<I, Variant>>{}), true)
+  std::optional<Result> result;
+  ((index == I ? (result.emplace(f(std::type_identity<std::variant_alternative_t<I, Variant>>{})),
+                  true)
                : false) ||
    ...);
-  return result;
+  assert(result.has_value() && "index outside the variant");
+  return std::move(*result);
 }
 
 template <typename T, typename Variant>
@@ -37,8 +41,37 @@ struct IndexIn<T, std::variant<Ts...>> {
 
 }  // namespace internal
 
-// Calls f(std::type_identity<Core>{}) with the core type of `topic` (the TopicMessage alternative
-// of the same index) and returns what f returns.
+// Every type on the wire: the topics' messages (index = Topic), then each service's request
+// (kTopicCount + Service), then each service's reply (kTopicCount + kServiceCount + Service).
+using WireMessage =
+    std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure, core::Ack,
+                 core::Reject, core::MapEvent, core::MapQueryRequest, core::LocalizeRequest,
+                 core::RouteRequest, core::MapQueryReply, core::LocalizeReply, core::RouteReply>;
+inline constexpr size_t kServiceCount = std::variant_size_v<Request>;
+
+// The WireMessage index of `Core`.
+template <typename Core>
+inline constexpr size_t kWireIndex = internal::IndexIn<Core, WireMessage>::value;
+inline size_t WireIndexOf(Topic topic) { return static_cast<size_t>(topic); }
+inline size_t RequestWireIndex(Service service) { return kTopicCount + static_cast<size_t>(service); }
+inline size_t ReplyWireIndex(Service service) {
+  return kTopicCount + kServiceCount + static_cast<size_t>(service);
+}
+// Requests and replies carry a header (client id, sequence number); topic messages do not.
+template <typename Core>
+inline constexpr bool kHasHeader = kWireIndex<Core> >= static_cast<size_t>(kTopicCount);
+template <typename Core>
+inline constexpr bool kIsReply = kWireIndex<Core> >= kTopicCount + kServiceCount;
+
+// Calls f(std::type_identity<Core>{}) with the WireMessage alternative `index` and returns what
+// f returns.
+template <typename F>
+auto ForWireType(size_t index, F&& f) {
+  return internal::ForAlternative<WireMessage>(
+      index, std::forward<F>(f), std::make_index_sequence<std::variant_size_v<WireMessage>>{});
+}
+
+// Calls f(std::type_identity<Core>{}) with the core type of `topic`.
 template <typename F>
 auto ForTopicType(Topic topic, F&& f) {
   return internal::ForAlternative<TopicMessage>(
@@ -57,8 +90,6 @@ auto ForServiceType(Service service, F&& f) {
 // The core reply type that answers `CoreRequest`.
 template <typename CoreRequest>
 using ReplyOf = std::variant_alternative_t<internal::IndexIn<CoreRequest, Request>::value, Reply>;
-
-inline constexpr size_t kServiceCount = std::variant_size_v<Request>;
 
 }  // namespace placegraph::transport
 

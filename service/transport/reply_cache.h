@@ -1,6 +1,7 @@
 // The last few replies a server wrote, keyed by the request's client id and sequence number, so a
-// re-sent request is answered again without running the handler twice. The Cyclone DDS adapter
-// keeps one per served service and uses it from that service's request thread only (no lock).
+// re-sent request is answered again without running the handler twice. DdsTransport keeps one per
+// served service and uses it from that service's request callback only, which the vendor adapters
+// run one request at a time (no lock).
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_REPLY_CACHE_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_REPLY_CACHE_H_
 

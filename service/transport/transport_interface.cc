@@ -1,6 +1,7 @@
 #include "service/transport/transport_interface.h"
 
 #include <array>
+#include <cstdlib>
 
 namespace placegraph::transport {
 namespace {
@@ -31,6 +32,12 @@ Status TransportOptions::Validate() const {
   if (ingest_history_limit <= 0) return InvalidArgument("ingest_history_limit must be positive");
   if (participant_name.empty()) return InvalidArgument("participant_name must not be empty");
   return Status::Ok();
+}
+
+bool LoopbackRequired(const TransportOptions& options) {
+  if (options.require_loopback) return true;
+  const char* env = std::getenv("PLACEGRAPH_LOOPBACK_ONLY");
+  return env != nullptr && std::string(env) == "1";
 }
 
 Result<Vendor> ParseVendor(const std::string& name) {

@@ -1,9 +1,25 @@
 // The seam between placegraph and a DDS vendor: publish/subscribe on the placegraph topics and
 // request/reply with client-id + sequence correlation. Daemon, client library and tools use it.
+//
+// How it is built: DdsTransport (dds_transport.h) implements all of it once, over a small
+// per-vendor ParticipantInterface (participant_interface.h) that fastdds/ and cyclonedds/
+// implement with field copies and entity creation only. The neutral pieces: the IDL bounds and
+// one list of bounded fields per type (wire_bounds.h), the QoS policy (endpoint_qos.h), the
+// reply cache and the service client. Adding a request/reply type takes:
+//   1. the request and reply structs in idl/placegraph.idl (@final, every bound given);
+//   2. one core type each (service/core/), added to Request and Reply below, and in the same
+//      place to WireMessage (message_dispatch.h); a VisitWireFields overload per type listing
+//      its bounded fields (wire_bounds.h, with the bounds in namespace idl);
+//   3. in each adapter, the wire type's name (wire_types.h) and one field-copy function per
+//      direction (ToWire / FromWire in conversions);
+//   4. a handler where the daemon serves it, and the service's name in transport_interface.cc.
+// A topic is the same without the reply, plus its QosClass in endpoint_qos.cc. The conformance
+// suite (testing/) then runs it over both vendors once it has a round-trip case.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_
 
 #include <chrono>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -92,9 +108,21 @@ class TransportInterface {
 enum class Vendor { kFastDds = 0, kCycloneDds };
 Result<Vendor> ParseVendor(const std::string& name);  // "fastdds" | "cyclonedds"
 
-// Creates the transport of `vendor` (Cyclone DDS arrives with its own issue).
+// Creates the transport of `vendor`: Fast DDS 2.9 (fastdds/) or Cyclone DDS 0.10 (cyclonedds/).
+// Errors: kInvalidArgument from options.Validate(), kFailedPrecondition from the loopback guard,
+// kUnavailable when the vendor refuses the participant.
 Result<std::unique_ptr<TransportInterface>> CreateTransport(Vendor vendor,
                                                             const TransportOptions& options);
+
+// True when options.require_loopback is set or the environment has PLACEGRAPH_LOOPBACK_ONLY=1.
+bool LoopbackRequired(const TransportOptions& options);
+
+// The loopback guard CreateTransport applies, for programs that start DDS peers of their own
+// (benchmarks): OK when loopback is not required or the profile `vendor` would load for
+// options.domain_id keeps every participant on 127.0.0.1 (Fast DDS:
+// FASTRTPS_DEFAULT_PROFILES_FILE, Cyclone DDS: CYCLONEDDS_URI); otherwise kFailedPrecondition
+// saying what is wrong and which deploy/dds profile to load.
+Status CheckLoopbackConfinement(Vendor vendor, const TransportOptions& options);
 
 }  // namespace placegraph::transport
 

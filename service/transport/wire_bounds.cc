@@ -29,6 +29,11 @@ Status CheckEnum(std::string_view field, uint32_t value, uint32_t count) {
   return Status::Ok();
 }
 
+void WireCheck::PrefixElement(std::string_view label, size_t index) {
+  status_ = Status(status_.code(), std::string(label) + "[" + std::to_string(index) + "]: " +
+                                       status_.message());
+}
+
 std::string ReplyMessageOf(const Status& status) {
   std::string message = status.message().substr(0, idl::kTextLength);
   return message.substr(0, message.find('\0'));

@@ -1,14 +1,23 @@
-// The bounds of idl/placegraph.idl and the checks every vendor adapter runs before a write, so a
-// sample over a bound is refused with the same message whichever DDS carries it.
+// The bounds of idl/placegraph.idl and the one description per message type of its bounded
+// fields, from which DdsTransport checks every sample before a write (CheckWireBounds) and every
+// sample it takes (CheckWireEnums), so a sample is refused with the same message whichever DDS
+// carries it. The vendor adapters only copy fields.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_WIRE_BOUNDS_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_WIRE_BOUNDS_H_
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "service/core/ingest_messages.h"
+#include "service/core/queries.h"
+#include "service/core/service_messages.h"
 #include "service/core/status.h"
+#include "service/transport/reply_cache.h"
 
 namespace placegraph::transport {
 
@@ -55,21 +64,6 @@ Status CheckSequence(std::string_view field, size_t size, size_t bound);
 // or beyond `count` (a peer built from a newer IDL, or garbage) is kInvalidArgument.
 Status CheckEnum(std::string_view field, uint32_t value, uint32_t count);
 
-// CheckEnum, then the value cast to the other side's enum; `out` is untouched on error.
-template <typename WireEnum, typename CoreEnum>
-Status EnumToWire(std::string_view field, CoreEnum value, uint32_t count, WireEnum& out) {
-  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
-  if (status.ok()) out = static_cast<WireEnum>(value);
-  return status;
-}
-
-template <typename CoreEnum, typename WireEnum>
-Status EnumFromWire(std::string_view field, WireEnum value, uint32_t count, CoreEnum& out) {
-  Status status = CheckEnum(field, static_cast<uint32_t>(value), count);
-  if (status.ok()) out = static_cast<CoreEnum>(value);
-  return status;
-}
-
 // ReplyHeader.message of a reply with `status`: its message cut to the IDL's 256 characters and
 // at any NUL (a human-readable text is better cut than lost with the whole reply).
 std::string ReplyMessageOf(const Status& status);
@@ -77,13 +71,235 @@ std::string ReplyMessageOf(const Status& status);
 // know becomes kInternal naming the code.
 Status ReplyStatusOf(uint32_t error_code, std::string message);
 
-// Runs each conversion step in turn and stops at the first error:
-// PLACEGRAPH_WIRE_CHECK(CheckSequence(...)).
-#define PLACEGRAPH_WIRE_CHECK(expr)         \
-  do {                                      \
-    ::placegraph::Status check_ = (expr);   \
-    if (!check_.ok()) return check_;        \
-  } while (false)
+// The core value of a received IDL enum: values beyond the core enum's range stay out of range
+// (so CheckWireEnums refuses them) instead of wrapping around into it.
+template <typename CoreEnum>
+CoreEnum EnumFromWire(uint32_t value) {
+  return static_cast<CoreEnum>(std::min<uint32_t>(value, std::numeric_limits<uint8_t>::max()));
+}
+
+// ---------------------------------------------------------------- the bounded fields per type
+// VisitWireFields(message, visitor) calls, in the order the checks run,
+//   visitor.String(label, value, bound)     for each string<bound>,
+//   visitor.Sequence(label, size, bound)    for each sequence<T, bound>,
+//   visitor.Enum(label, value, count)       for each IDL enum of `count` values,
+//   visitor.Each(label, elements, visit)    for sequences whose elements have bounded fields;
+// `visit(element)` describes one element, whose errors the visitor prefixes with "label[i]: ".
+// A new message type needs its overload here (and, if it is nested, its elements' too).
+
+template <typename V>
+void VisitWireFields(const core::Keyframe& m, V& v) {
+  v.String("Keyframe.map_id", m.map_id, idl::kIdLength);
+  v.String("Keyframe.robot_id", m.robot_id, idl::kIdLength);
+  v.Sequence("Keyframe.landmark_ids", m.landmark_ids.size(), idl::kMaxLandmarks);
+  v.Sequence("Keyframe.descriptors", m.descriptors.size(), idl::kMaxDescriptorBytes);
+  v.Enum("Keyframe.tracking", m.tracking, idl::kTrackingStateCount);
+}
+
+template <typename V>
+void VisitWireFields(const core::DetectionSet& m, V& v) {
+  v.String("DetectionSet.map_id", m.map_id, idl::kIdLength);
+  v.String("DetectionSet.robot_id", m.robot_id, idl::kIdLength);
+  v.Sequence("DetectionSet.detections", m.detections.size(), idl::kMaxDetections);
+}
+
+template <typename V>
+void VisitWireFields(const core::Scan& m, V& v) {
+  v.String("Scan.map_id", m.map_id, idl::kIdLength);
+  v.String("Scan.robot_id", m.robot_id, idl::kIdLength);
+  v.Sequence("Scan.ranges_m", m.ranges_m.size(), idl::kMaxBeams);
+  v.Sequence("Scan.qualities", m.qualities.size(), idl::kMaxBeams);
+}
+
+template <typename V>
+void VisitWireFields(const core::LoopClosure& m, V& v) {
+  v.String("LoopClosure.map_id", m.map_id, idl::kIdLength);
+  v.String("LoopClosure.robot_id", m.robot_id, idl::kIdLength);
+  v.String("LoopClosure.matched_robot_id", m.matched_robot_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::Ack& m, V& v) {
+  v.String("Ack.map_id", m.map_id, idl::kIdLength);
+  v.String("Ack.robot_id", m.robot_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::Reject& m, V& v) {
+  v.String("Reject.map_id", m.map_id, idl::kIdLength);
+  v.String("Reject.robot_id", m.robot_id, idl::kIdLength);
+  v.Enum("Reject.kind", m.kind, idl::kSampleKindCount);
+  v.Enum("Reject.reason", m.reason, core::kRejectReasonCount);
+  v.String("Reject.message", m.message, idl::kTextLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::MapEvent& m, V& v) {
+  v.String("MapEvent.map_id", m.map_id, idl::kIdLength);
+  v.Enum("MapEvent.entity", m.entity, idl::kEntityKindCount);
+  v.Enum("MapEvent.kind", m.kind, idl::kEventKindCount);
+  v.String("MapEvent.detail", m.detail, idl::kTextLength);
+}
+
+template <typename V>
+void VisitWireFields(const Correlation& m, V& v) {
+  v.String("RequestHeader.client_id", m.client_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::MapQueryRequest& m, V& v) {
+  v.Enum("MapQueryRequest.kind", m.kind, idl::kMapQueryKindCount);
+  v.String("MapQueryRequest.map_id", m.map_id, idl::kIdLength);
+  v.String("MapQueryRequest.robot_id", m.robot_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::RobotStatus& m, V& v) {
+  v.String("RobotStatus.map_id", m.map_id, idl::kIdLength);
+  v.String("RobotStatus.robot_id", m.robot_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::RejectCount& m, V& v) {
+  v.String("RejectCount.robot_id", m.robot_id, idl::kIdLength);
+  v.Enum("RejectCount.reason", m.reason, core::kRejectReasonCount);
+}
+
+template <typename V>
+void VisitWireFields(const core::MapInfo& m, V& v) {
+  v.String("MapInfo.map_id", m.map_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::KeyframeInfo& m, V& v) {
+  v.String("KeyframeInfo.robot_id", m.robot_id, idl::kIdLength);
+  v.Enum("KeyframeInfo.tracking", m.tracking, idl::kTrackingStateCount);
+}
+
+template <typename V>
+void VisitWireFields(const core::PlaceInfo& m, V& v) {
+  v.String("PlaceInfo.category", m.category, idl::kIdLength);
+  v.Sequence("PlaceInfo.objects", m.objects.size(), idl::kMaxPlaceObjects);
+  v.Sequence("PlaceInfo.neighbours", m.neighbours.size(), idl::kMaxPlaceNeighbours);
+  v.Sequence("PlaceInfo.robots", m.robots.size(), idl::kMaxPlaceRobots);
+  v.Each("PlaceInfo.robots", m.robots,
+         [&v](const std::string& robot) { v.String("robot id", robot, idl::kIdLength); });
+}
+
+template <typename V>
+void VisitWireFields(const core::MapQueryReply& m, V& v) {
+  v.Sequence("MapQueryReply.robots", m.robots.size(), idl::kMaxRobots);
+  v.Sequence("MapQueryReply.reject_counts", m.reject_counts.size(), idl::kMaxRejectCounts);
+  v.Sequence("MapQueryReply.maps", m.maps.size(), idl::kMaxMaps);
+  v.Sequence("MapQueryReply.keyframes", m.keyframes.size(), idl::kMaxKeyframes);
+  v.Sequence("MapQueryReply.places", m.places.size(), idl::kMaxPlaces);
+  const auto nested = [&v](const auto& element) { VisitWireFields(element, v); };
+  v.Each("MapQueryReply.robots", m.robots, nested);
+  v.Each("MapQueryReply.reject_counts", m.reject_counts, nested);
+  v.Each("MapQueryReply.maps", m.maps, nested);
+  v.Each("MapQueryReply.keyframes", m.keyframes, nested);
+  v.Each("MapQueryReply.places", m.places, nested);
+}
+
+template <typename V>
+void VisitWireFields(const core::ObservedStep& m, V& v) {
+  v.Enum("ObservedStep.junction", m.junction, idl::kJunctionTypeCount);
+  v.Sequence("ObservedStep.objects", m.objects.size(), idl::kMaxStepObjects);
+}
+
+template <typename V>
+void VisitWireFields(const core::LocalizeRequest& m, V& v) {
+  v.String("LocalizeRequest.map_id", m.map_id, idl::kIdLength);
+  v.String("LocalizeRequest.robot_id", m.robot_id, idl::kIdLength);
+  v.Sequence("LocalizeRequest.steps", m.steps.size(), idl::kMaxSteps);
+  v.Each("LocalizeRequest.steps", m.steps, [&v](const auto& step) { VisitWireFields(step, v); });
+}
+
+template <typename V>
+void VisitWireFields(const core::PathHypothesis& m, V& v) {
+  v.Sequence("PathHypothesis.junction_ids", m.junction_ids.size(), idl::kMaxPathJunctions);
+}
+
+template <typename V>
+void VisitWireFields(const core::LocalizeReply& m, V& v) {
+  v.Sequence("LocalizeReply.hypotheses", m.hypotheses.size(), idl::kMaxHypotheses);
+  v.Each("LocalizeReply.hypotheses", m.hypotheses,
+         [&v](const auto& hypothesis) { VisitWireFields(hypothesis, v); });
+}
+
+template <typename V>
+void VisitWireFields(const core::RouteRequest& m, V& v) {
+  v.String("RouteRequest.map_id", m.map_id, idl::kIdLength);
+  v.String("RouteRequest.robot_id", m.robot_id, idl::kIdLength);
+  v.Enum("RouteRequest.from_kind", m.from_kind, idl::kNodeKindCount);
+  v.Enum("RouteRequest.to_kind", m.to_kind, idl::kNodeKindCount);
+}
+
+template <typename V>
+void VisitWireFields(const core::RouteStep& m, V& v) {
+  v.Enum("RouteStep.kind", m.kind, idl::kNodeKindCount);
+  v.String("RouteStep.instruction", m.instruction, idl::kInstructionLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::RouteReply& m, V& v) {
+  v.Sequence("RouteReply.steps", m.steps.size(), idl::kMaxRouteSteps);
+  v.Each("RouteReply.steps", m.steps, [&v](const auto& step) { VisitWireFields(step, v); });
+}
+
+// ---------------------------------------------------------------- the checks derived from them
+
+// A visitor of VisitWireFields that keeps the first broken rule. With `enums_only` it checks the
+// enum ranges alone: what a reader must refuse (Cyclone drops over-long samples itself, and Fast
+// DDS reads them; the daemon then rejects them by reason, e.g. too_many_landmarks).
+class WireCheck {
+ public:
+  explicit WireCheck(bool enums_only) : enums_only_(enums_only) {}
+
+  void String(std::string_view label, const std::string& value, size_t bound) {
+    if (!enums_only_ && status_.ok()) status_ = CheckString(label, value, bound);
+  }
+  void Sequence(std::string_view label, size_t size, size_t bound) {
+    if (!enums_only_ && status_.ok()) status_ = CheckSequence(label, size, bound);
+  }
+  template <typename CoreEnum>
+  void Enum(std::string_view label, CoreEnum value, uint32_t count) {
+    if (status_.ok()) status_ = CheckEnum(label, static_cast<uint32_t>(value), count);
+  }
+  template <typename T, typename Visit>
+  void Each(std::string_view label, const std::vector<T>& elements, Visit visit) {
+    for (size_t i = 0; i < elements.size() && status_.ok(); ++i) {
+      visit(elements[i]);
+      if (!status_.ok()) PrefixElement(label, i);
+    }
+  }
+
+  const Status& status() const { return status_; }
+
+ private:
+  void PrefixElement(std::string_view label, size_t index);
+
+  const bool enums_only_;
+  Status status_;
+};
+
+// kInvalidArgument naming the first field over its IDL bound (or an enum outside the IDL), else
+// OK: what a writer must refuse before anything is sent.
+template <typename Core>
+Status CheckWireBounds(const Core& message) {
+  WireCheck check(/*enums_only=*/false);
+  VisitWireFields(message, check);
+  return check.status();
+}
+
+// kInvalidArgument naming the first enum outside the IDL's list (a peer built from a newer IDL,
+// or garbage), else OK: what a reader must drop (or, for a request, answer with an error).
+template <typename Core>
+Status CheckWireEnums(const Core& message) {
+  WireCheck check(/*enums_only=*/true);
+  VisitWireFields(message, check);
+  return check.status();
+}
 
 }  // namespace placegraph::transport
 

@@ -17,7 +17,7 @@ constexpr uint64_t kValidKeyframeId = 10;  // what placegraph-overbound-peer wri
 // DDS level) every bad sample and the valid keyframe after them.
 void RunOverboundPeer(Vendor vendor, int domain, const std::string& robot_id,
                       const std::string& dir) {
-  RunResult peer = Run({BinaryPath("service/transport/cyclonedds/testing/placegraph-overbound-peer"),
+  RunResult peer = Run({BinaryPath("service/transport/testing/placegraph-overbound-peer"),
                         "--dds", VendorFlag(vendor), "--domain", std::to_string(domain), "--map",
                         "floor-1", "--robot", robot_id},
                        dir + "/peer-" + robot_id, std::chrono::seconds(40));

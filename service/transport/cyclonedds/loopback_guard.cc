@@ -1,6 +1,5 @@
 #include "service/transport/cyclonedds/loopback_guard.h"
 
-#include <cstdlib>
 #include <string>
 
 #include "service/transport/cyclonedds/network_settings.h"
@@ -31,12 +30,6 @@ bool IsLoopbackInterface(const NetworkInterfaceSetting& interface) {
 }
 
 }  // namespace
-
-bool LoopbackRequired(const TransportOptions& options) {
-  if (options.require_loopback) return true;
-  const char* env = std::getenv("PLACEGRAPH_LOOPBACK_ONLY");
-  return env != nullptr && std::string(env) == "1";
-}
 
 Status CheckLoopbackOnly(const char* uri, int domain_id) {
   if (uri == nullptr || std::string(uri).empty()) {

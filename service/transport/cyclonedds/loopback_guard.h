@@ -1,5 +1,6 @@
 // Refuses a Cyclone DDS configuration that could send traffic beyond 127.0.0.1 (tests, the demo
-// and benchmarks must stay on loopback). Participant::Create calls it before creating anything.
+// and benchmarks must stay on loopback). CheckLoopbackConfinement calls it before any participant
+// is created.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_LOOPBACK_GUARD_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_LOOPBACK_GUARD_H_
 
@@ -7,9 +8,6 @@
 #include "service/transport/transport_interface.h"
 
 namespace placegraph::transport::cyclonedds {
-
-// True when options.require_loopback is set or the environment has PLACEGRAPH_LOOPBACK_ONLY=1.
-bool LoopbackRequired(const TransportOptions& options);
 
 // OK when `uri` (the value of CYCLONEDDS_URI, nullptr when unset) selects, for `domain_id`, only
 // the lo interface (name "lo" or an address in 127/8, never autodetermined), sets AllowMulticast

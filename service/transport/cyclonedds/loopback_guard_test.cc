@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "service/transport/cyclonedds/cyclonedds_transport.h"
+#include "service/transport/transport_interface.h"
 
 namespace placegraph::transport::cyclonedds {
 namespace {
@@ -125,7 +125,7 @@ TEST(CycloneLoopbackGuard, TransportRefusesToStartWithoutCreatingAParticipant) {
   TransportOptions options;
   options.domain_id = 152;
   options.require_loopback = true;
-  auto transport = CycloneDdsTransport::Create(options);
+  auto transport = CreateTransport(Vendor::kCycloneDds, options);
   setenv("CYCLONEDDS_URI", saved.c_str(), 1);
   ASSERT_FALSE(transport.ok());
   EXPECT_EQ(transport.status().code(), ErrorCode::kFailedPrecondition);

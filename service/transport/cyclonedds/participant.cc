@@ -1,9 +1,20 @@
-#include "service/transport/cyclonedds/participant.h"
-
+// The Cyclone DDS ParticipantInterface: one participant (C API) with its topics, typed writers,
+// and one ReaderThread per reader that copies each sample to its core type.
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <mutex>
+#include <utility>
+#include <vector>
 
+#include <dds/dds.h>
+
+#include "service/transport/cyclonedds/conversions.h"
+#include "service/transport/cyclonedds/cyclonedds_adapter.h"
+#include "service/transport/cyclonedds/endpoint_qos.h"
 #include "service/transport/cyclonedds/loopback_guard.h"
+#include "service/transport/cyclonedds/reader_thread.h"
+#include "service/transport/cyclonedds/wire_types.h"
 
 namespace placegraph::transport::cyclonedds {
 namespace {
@@ -18,16 +29,116 @@ std::string Hex(const uint8_t* bytes, size_t size) {
   return hex;
 }
 
-}  // namespace
+template <typename Core>
+class Writer final : public WriterInterface {
+ public:
+  Writer(dds_entity_t participant, dds_entity_t topic, const EndpointSpec& spec,
+         dds_entity_t writer)
+      : participant_(participant), topic_(topic), spec_(spec), writer_(writer) {}
 
-Status CycloneError(const std::string& what, dds_return_t code) {
-  return Unavailable(what + ": " + dds_strretcode(code));
-}
+  Status Write(WireMessageRef message, const Correlation& correlation) override {
+    WireOf<Core> wire{};
+    WireBuffers buffers;
+    CopyToWire(*std::get<const Core*>(message), correlation, wire, buffers);
+    const dds_return_t code = dds_write(writer_, &wire);
+    if (code == DDS_RETCODE_OK) return Status::Ok();
+    std::string why = dds_strretcode(code);
+    if (code == DDS_RETCODE_TIMEOUT || code == DDS_RETCODE_OUT_OF_RESOURCES) {
+      why += ": writer history full of unacknowledged samples";
+    }
+    return Unavailable("Cyclone DDS refused the write on " + spec_.topic_name + " (" + why + ")");
+  }
 
-Result<std::unique_ptr<Participant>> Participant::Create(const TransportOptions& options) {
+  // Cyclone has no clear_history, and unregistering the (single) instance, which does drop the
+  // transient-local history, makes a Fast DDS reader stop acknowledging that writer now and then
+  // (measured: a Cyclone robot's writes blocked for over 30 s against a Fast DDS daemon). A fresh
+  // writer has an empty history; the old one lingers until its last samples are acknowledged (at
+  // most 1 s, Cyclone's WriterLingerDuration).
+  Status ClearHistory() override {
+    const dds_entity_t fresh =
+        dds_create_writer(participant_, topic_, WriterQos(spec_.qos).get(), nullptr);
+    if (fresh < 0) return CycloneError("Cyclone DDS refused a writer on " + spec_.topic_name, fresh);
+    const dds_entity_t old = std::exchange(writer_, fresh);
+    if (dds_return_t code = dds_delete(old); code != DDS_RETCODE_OK) {
+      return CycloneError("Cyclone DDS could not delete the old writer of " + spec_.topic_name,
+                          code);
+    }
+    return Status::Ok();
+  }
+
+  Result<bool> WaitForAcknowledgments(std::chrono::milliseconds max_wait) override {
+    const dds_return_t acked = dds_wait_for_acks(writer_, DDS_MSECS(max_wait.count()));
+    if (acked == DDS_RETCODE_TIMEOUT) return false;
+    if (acked != DDS_RETCODE_OK) {
+      return CycloneError(
+          "Cyclone DDS could not wait for the acknowledgements of " + spec_.topic_name, acked);
+    }
+    return true;
+  }
+
+  int MatchedReaders() override {
+    dds_publication_matched_status_t status;
+    if (dds_get_publication_matched_status(writer_, &status) != DDS_RETCODE_OK) return 0;
+    return static_cast<int>(status.current_count);
+  }
+
+ private:
+  const dds_entity_t participant_;
+  const dds_entity_t topic_;
+  const EndpointSpec spec_;
+  dds_entity_t writer_;
+};
+
+class Reader final : public ReaderInterface {
+ public:
+  explicit Reader(dds_entity_t reader) : reader_(reader) {}
+  int MatchedWriters() override {
+    dds_subscription_matched_status_t status;
+    if (dds_get_subscription_matched_status(reader_, &status) != DDS_RETCODE_OK) return 0;
+    return static_cast<int>(status.current_count);
+  }
+
+ private:
+  const dds_entity_t reader_;
+};
+
+class Participant final : public ParticipantInterface {
+ public:
+  static Result<std::unique_ptr<ParticipantInterface>> Create(const TransportOptions& options);
+
+  ~Participant() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto& thread : reader_threads_) thread->Stop();
+    }
+    // Deletes every topic, reader, writer, waitset and condition with it.
+    dds_delete(participant_);
+  }
+
+  Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) override;
+  Result<std::unique_ptr<ReaderInterface>> CreateReader(const EndpointSpec& spec,
+                                                        SampleCallback callback) override;
+  const std::string& client_id() const override { return client_id_; }
+  bool InCallback() const override { return ReaderThread::CurrentOwner() == this; }
+  std::string_view CallbackRestriction() const override { return {}; }
+
+ private:
+  Participant(dds_entity_t participant, std::string guid)
+      : participant_(participant), client_id_("cyclonedds-" + std::move(guid)) {}
+  Result<dds_entity_t> FindOrCreateTopic(const std::string& topic_name,
+                                         const dds_topic_descriptor_t* type);
+
+  const dds_entity_t participant_;
+  const std::string client_id_;
+  std::mutex mutex_;  // guards topics_ and reader_threads_
+  std::map<std::string, dds_entity_t> topics_;
+  std::vector<std::unique_ptr<ReaderThread>> reader_threads_;  // stopped first
+};
+
+Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
+    const TransportOptions& options) {
   if (LoopbackRequired(options)) {
-    Status guard = CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), options.domain_id);
-    if (!guard.ok()) return guard;
+    if (Status guard = CheckLoopbackConfinement(options); !guard.ok()) return guard;
   }
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, options.participant_name.c_str());
@@ -44,17 +155,13 @@ Result<std::unique_ptr<Participant>> Participant::Create(const TransportOptions&
     dds_delete(participant);
     return CycloneError("Cyclone DDS gave no participant GUID", rc);
   }
-  return std::unique_ptr<Participant>(
+  return std::unique_ptr<ParticipantInterface>(
       new Participant(participant, Hex(guid.v, sizeof(guid.v))));
 }
 
-Participant::Participant(dds_entity_t participant, std::string guid)
-    : participant_(participant), guid_(std::move(guid)) {}
-
-Participant::~Participant() { dds_delete(participant_); }
-
 Result<dds_entity_t> Participant::FindOrCreateTopic(const std::string& topic_name,
                                                     const dds_topic_descriptor_t* type) {
+  std::lock_guard<std::mutex> lock(mutex_);
   auto it = topics_.find(topic_name);
   if (it != topics_.end()) return it->second;
   const dds_entity_t topic =
@@ -64,26 +171,48 @@ Result<dds_entity_t> Participant::FindOrCreateTopic(const std::string& topic_nam
   return topic;
 }
 
-Result<dds_entity_t> Participant::CreateWriter(const std::string& topic_name,
-                                               const dds_topic_descriptor_t* type,
-                                               const dds_qos_t* qos) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Result<dds_entity_t> topic = FindOrCreateTopic(topic_name, type);
-  if (!topic.ok()) return topic.status();
-  const dds_entity_t writer = dds_create_writer(participant_, *topic, qos, nullptr);
-  if (writer < 0) return CycloneError("Cyclone DDS refused a writer on " + topic_name, writer);
-  return writer;
+Result<std::unique_ptr<WriterInterface>> Participant::CreateWriter(const EndpointSpec& spec) {
+  return ForWireType(spec.wire_type, [&](auto type) -> Result<std::unique_ptr<WriterInterface>> {
+    using Core = typename decltype(type)::type;
+    Result<dds_entity_t> topic = FindOrCreateTopic(spec.topic_name, DescriptorOf<Core>());
+    if (!topic.ok()) return topic.status();
+    const dds_entity_t writer =
+        dds_create_writer(participant_, *topic, WriterQos(spec.qos).get(), nullptr);
+    if (writer < 0) return CycloneError("Cyclone DDS refused a writer on " + spec.topic_name, writer);
+    return std::unique_ptr<WriterInterface>(new Writer<Core>(participant_, *topic, spec, writer));
+  });
 }
 
-Result<dds_entity_t> Participant::CreateReader(const std::string& topic_name,
-                                               const dds_topic_descriptor_t* type,
-                                               const dds_qos_t* qos) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Result<dds_entity_t> topic = FindOrCreateTopic(topic_name, type);
-  if (!topic.ok()) return topic.status();
-  const dds_entity_t reader = dds_create_reader(participant_, *topic, qos, nullptr);
-  if (reader < 0) return CycloneError("Cyclone DDS refused a reader on " + topic_name, reader);
-  return reader;
+Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const EndpointSpec& spec,
+                                                                   SampleCallback callback) {
+  return ForWireType(spec.wire_type, [&](auto type) -> Result<std::unique_ptr<ReaderInterface>> {
+    using Core = typename decltype(type)::type;
+    Result<dds_entity_t> topic = FindOrCreateTopic(spec.topic_name, DescriptorOf<Core>());
+    if (!topic.ok()) return topic.status();
+    const dds_entity_t reader =
+        dds_create_reader(participant_, *topic, ReaderQos(spec.qos).get(), nullptr);
+    if (reader < 0) return CycloneError("Cyclone DDS refused a reader on " + spec.topic_name, reader);
+    Result<std::unique_ptr<ReaderThread>> thread = ReaderThread::Start(
+        this, participant_, reader, [callback = std::move(callback)](const void* sample) {
+          Core core;
+          Correlation correlation = CopyFromWire(*static_cast<const WireOf<Core>*>(sample), core);
+          callback(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation));
+        });
+    if (!thread.ok()) return thread.status();
+    std::lock_guard<std::mutex> lock(mutex_);
+    reader_threads_.push_back(std::move(*thread));
+    return std::unique_ptr<ReaderInterface>(new Reader(reader));
+  });
+}
+
+}  // namespace
+
+Result<std::unique_ptr<ParticipantInterface>> CreateParticipant(const TransportOptions& options) {
+  return Participant::Create(options);
+}
+
+Status CheckLoopbackConfinement(const TransportOptions& options) {
+  return CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), options.domain_id);
 }
 
 }  // namespace placegraph::transport::cyclonedds

@@ -3,7 +3,6 @@
 #include <cassert>
 #include <utility>
 
-#include "service/transport/cyclonedds/participant.h"
 
 namespace placegraph::transport::cyclonedds {
 namespace {
@@ -12,6 +11,10 @@ namespace {
 constexpr int32_t kTakeBatch = 32;
 
 }  // namespace
+
+Status CycloneError(const std::string& what, dds_return_t code) {
+  return Unavailable(what + ": " + dds_strretcode(code));
+}
 
 Result<std::unique_ptr<ReaderThread>> ReaderThread::Start(const void* owner,
                                                           dds_entity_t participant,

@@ -1,5 +1,5 @@
 // One thread per Cyclone DDS reader that waits for its samples and hands each valid one to a
-// handler, one at a time, until stopped. CycloneDdsTransport starts one per reader it creates, so
+// handler, one at a time, until stopped. The Participant starts one per reader it creates, so
 // handlers never run on Cyclone's own receive or delivery threads and may publish, subscribe or
 // call freely; a slow handler holds up only its own topic.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_READER_THREAD_H_
@@ -8,6 +8,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include <dds/dds.h>
@@ -15,6 +16,9 @@
 #include "service/core/status.h"
 
 namespace placegraph::transport::cyclonedds {
+
+// A failed Cyclone call as a Status: kUnavailable "<what>: <Cyclone's reason>".
+Status CycloneError(const std::string& what, dds_return_t code);
 
 class ReaderThread {
  public:

@@ -1,5 +1,5 @@
-// Which idlc-generated C type (and topic descriptor) carries each core message. Used by
-// CycloneDdsTransport and its conversions; the generated header is reachable from this folder only.
+// Which idlc-generated C type (and topic descriptor) carries each core message. Used by this
+// adapter's Participant and conversions; the generated header is reachable from this folder only.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_WIRE_TYPES_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_WIRE_TYPES_H_
 

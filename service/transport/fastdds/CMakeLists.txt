@@ -33,39 +33,20 @@ placegraph_library(placegraph_transport_fastdds
   SOURCES
     conversions.cc
     endpoint_qos.cc
-    fastdds_transport.cc
-    ingest_conversions.cc
     loopback_guard.cc
-    map_query_conversions.cc
     participant.cc
-    query_conversions.cc
-    service_client.cc
-    wire_fields.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_fastdds fastrtps fastcdr Threads::Threads)
 
-placegraph_add_test(fastdds_conversions_test
-  SOURCES conversions_test.cc
-  LIBS placegraph_transport_fastdds placegraph_idl_fastdds GTest::gmock)
-
 placegraph_add_test(fastdds_loopback_guard_test
   SOURCES loopback_guard_test.cc
-  LIBS placegraph_transport_fastdds fastrtps GTest::gmock
-  LABELS dds)
-
-placegraph_add_test(fastdds_transport_test
-  SOURCES fastdds_transport_test.cc
-  LIBS placegraph_transport_fastdds placegraph_idl_fastdds fastrtps GTest::gmock
-  LABELS dds)
-
-placegraph_add_test(fastdds_request_reply_test
-  SOURCES request_reply_test.cc
-  LIBS placegraph_transport_fastdds GTest::gmock Threads::Threads
+  LIBS placegraph_transport placegraph_transport_fastdds fastrtps GTest::gmock
   LABELS dds)
 
 # Fast DDS 2.9.1 itself deletes its StatisticsReaderImpl through a base of another size; under the
-# asan preset that aborts every test that deletes a reader. Ignore that one report for these tests.
+# asan preset that aborts every test that deletes a reader. Ignore that one report for these tests
+# (and every other test that runs Fast DDS: see testing/CMakeLists.txt).
 if(PLACEGRAPH_BUILD_TESTS)
-  set_property(TEST fastdds_loopback_guard_test fastdds_transport_test fastdds_request_reply_test
+  set_property(TEST fastdds_loopback_guard_test
     APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
 endif()

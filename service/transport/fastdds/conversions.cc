@@ -1,91 +1,415 @@
-// Service -> robot topics (acks, rejects, map events) and the request/reply headers.
-// Ingest topics are in ingest_conversions.cc, query payloads in query_conversions.cc.
 #include "service/transport/fastdds/conversions.h"
 
-#include "service/transport/fastdds/wire_fields.h"
+#include <string>
+
+#include "service/transport/wire_bounds.h"
 
 namespace placegraph::transport::fastdds {
+namespace {
 
-Status ToWire(const core::Ack& in, msg::Ack& out) {
-  PLACEGRAPH_WIRE_CHECK(CopyString("Ack.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_CHECK(CopyString("Ack.robot_id", in.robot_id, out.robot_id()));
+template <size_t N>
+std::string Text(const eprosima::fastrtps::fixed_string<N>& value) {
+  return std::string(value.c_str(), value.size());
+}
+
+template <typename CoreEnum, typename WireEnum>
+CoreEnum Enum(WireEnum value) {
+  return EnumFromWire<CoreEnum>(static_cast<uint32_t>(value));
+}
+
+void ToWire(const core::Pose& in, msg::Pose3D& out) {
+  out.x(in.translation.x());
+  out.y(in.translation.y());
+  out.z(in.translation.z());
+  out.qw(in.rotation.w());
+  out.qx(in.rotation.x());
+  out.qy(in.rotation.y());
+  out.qz(in.rotation.z());
+}
+
+core::Pose FromWire(const msg::Pose3D& in) {
+  core::Pose pose;
+  pose.translation = Eigen::Vector3d(in.x(), in.y(), in.z());
+  pose.rotation = Eigen::Quaterniond(in.qw(), in.qx(), in.qy(), in.qz());
+  return pose;
+}
+
+// Element-wise copies of the nested types.
+template <typename In, typename Out, typename Copy>
+void CopyEach(const std::vector<In>& in, std::vector<Out>& out, Copy copy) {
+  out.clear();
+  out.resize(in.size());
+  for (size_t i = 0; i < in.size(); ++i) copy(in[i], out[i]);
+}
+
+}  // namespace
+
+void ToWire(const core::Keyframe& in, msg::Keyframe& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.keyframe_id(in.keyframe_id);
+  out.stamp_ns(in.stamp_ns);
+  ToWire(in.pose, out.pose());
+  out.tracking(static_cast<msg::TrackingState>(in.tracking));
+  out.landmark_ids(in.landmark_ids);
+  out.descriptors(in.descriptors);
+}
+
+void FromWire(const msg::Keyframe& in, core::Keyframe& out) {
+  out.map_id = Text(in.map_id());
+  out.robot_id = Text(in.robot_id());
+  out.keyframe_id = in.keyframe_id();
+  out.stamp_ns = in.stamp_ns();
+  out.pose = FromWire(in.pose());
+  out.tracking = Enum<core::TrackingState>(in.tracking());
+  out.landmark_ids = in.landmark_ids();
+  out.descriptors = in.descriptors();
+}
+
+void ToWire(const core::DetectionSet& in, msg::DetectionSet& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.keyframe_id(in.keyframe_id);
+  out.stamp_ns(in.stamp_ns);
+  CopyEach(in.detections, out.detections(), [](const core::Detection& d, msg::Detection& w) {
+    w.class_id(d.class_id);
+    w.confidence(d.confidence);
+    w.bbox_cx(d.bbox_cx);
+    w.bbox_cy(d.bbox_cy);
+    w.bbox_w(d.bbox_w);
+    w.bbox_h(d.bbox_h);
+    w.bearing_rad(d.bearing_rad);
+  });
+}
+
+void FromWire(const msg::DetectionSet& in, core::DetectionSet& out) {
+  out.map_id = Text(in.map_id());
+  out.robot_id = Text(in.robot_id());
+  out.keyframe_id = in.keyframe_id();
+  out.stamp_ns = in.stamp_ns();
+  CopyEach(in.detections(), out.detections, [](const msg::Detection& w, core::Detection& d) {
+    d = {w.class_id(), w.confidence(), w.bbox_cx(), w.bbox_cy(),
+         w.bbox_w(),   w.bbox_h(),     w.bearing_rad()};
+  });
+}
+
+void ToWire(const core::Scan& in, msg::Scan& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.scan_id(in.scan_id);
+  out.keyframe_id(in.keyframe_id);
+  out.stamp_ns(in.stamp_ns);
+  ToWire(in.pose, out.pose());
+  out.angle_min_rad(in.angle_min_rad);
+  out.angle_increment_rad(in.angle_increment_rad);
+  out.range_max_m(in.range_max_m);
+  out.ranges_m(in.ranges_m);
+  out.qualities(in.qualities);
+}
+
+void FromWire(const msg::Scan& in, core::Scan& out) {
+  out.map_id = Text(in.map_id());
+  out.robot_id = Text(in.robot_id());
+  out.scan_id = in.scan_id();
+  out.keyframe_id = in.keyframe_id();
+  out.stamp_ns = in.stamp_ns();
+  out.pose = FromWire(in.pose());
+  out.angle_min_rad = in.angle_min_rad();
+  out.angle_increment_rad = in.angle_increment_rad();
+  out.range_max_m = in.range_max_m();
+  out.ranges_m = in.ranges_m();
+  out.qualities = in.qualities();
+}
+
+void ToWire(const core::LoopClosure& in, msg::LoopClosure& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.keyframe_id(in.keyframe_id);
+  out.matched_robot_id() = in.matched_robot_id;
+  out.matched_keyframe_id(in.matched_keyframe_id);
+  ToWire(in.relative_pose, out.relative_pose());
+  out.score(in.score);
+}
+
+void FromWire(const msg::LoopClosure& in, core::LoopClosure& out) {
+  out.map_id = Text(in.map_id());
+  out.robot_id = Text(in.robot_id());
+  out.keyframe_id = in.keyframe_id();
+  out.matched_robot_id = Text(in.matched_robot_id());
+  out.matched_keyframe_id = in.matched_keyframe_id();
+  out.relative_pose = FromWire(in.relative_pose());
+  out.score = in.score();
+}
+
+void ToWire(const core::Ack& in, msg::Ack& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
   out.last_keyframe_id(in.last_keyframe_id);
   out.keyframes_stored(in.keyframes_stored);
-  return Status::Ok();
 }
 
-Status FromWire(const msg::Ack& in, core::Ack& out) {
-  out.map_id = FromFixed(in.map_id());
-  out.robot_id = FromFixed(in.robot_id());
-  out.last_keyframe_id = in.last_keyframe_id();
-  out.keyframes_stored = in.keyframes_stored();
-  return Status::Ok();
+void FromWire(const msg::Ack& in, core::Ack& out) {
+  out = {Text(in.map_id()), Text(in.robot_id()), in.last_keyframe_id(), in.keyframes_stored()};
 }
 
-Status ToWire(const core::Reject& in, msg::Reject& out) {
-  PLACEGRAPH_WIRE_CHECK(CopyString("Reject.map_id", in.map_id, out.map_id()));
-  PLACEGRAPH_WIRE_CHECK(CopyString("Reject.robot_id", in.robot_id, out.robot_id()));
-  PLACEGRAPH_WIRE_CHECK(EnumToWire("Reject.kind", in.kind, kSampleKindCount, out.kind()));
+void ToWire(const core::Reject& in, msg::Reject& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.kind(static_cast<msg::SampleKind>(in.kind));
   out.sample_id(in.sample_id);
-  PLACEGRAPH_WIRE_CHECK(
-      EnumToWire("Reject.reason", in.reason, core::kRejectReasonCount, out.reason()));
-  PLACEGRAPH_WIRE_CHECK(CopyString("Reject.message", in.message, out.message()));
-  return Status::Ok();
+  out.reason(static_cast<msg::RejectReason>(in.reason));
+  out.message() = in.message;
 }
 
-Status FromWire(const msg::Reject& in, core::Reject& out) {
-  out.map_id = FromFixed(in.map_id());
-  out.robot_id = FromFixed(in.robot_id());
-  PLACEGRAPH_WIRE_CHECK(EnumFromWire("Reject.kind", in.kind(), kSampleKindCount, out.kind));
-  out.sample_id = in.sample_id();
-  PLACEGRAPH_WIRE_CHECK(
-      EnumFromWire("Reject.reason", in.reason(), core::kRejectReasonCount, out.reason));
-  out.message = FromFixed(in.message());
-  return Status::Ok();
+void FromWire(const msg::Reject& in, core::Reject& out) {
+  out = {Text(in.map_id()), Text(in.robot_id()), Enum<core::SampleKind>(in.kind()),
+         in.sample_id(),    Enum<core::RejectReason>(in.reason()), Text(in.message())};
 }
 
-Status ToWire(const core::MapEvent& in, msg::MapEvent& out) {
-  PLACEGRAPH_WIRE_CHECK(CopyString("MapEvent.map_id", in.map_id, out.map_id()));
+void ToWire(const core::MapEvent& in, msg::MapEvent& out) {
+  out.map_id() = in.map_id;
   out.sequence_number(in.sequence_number);
-  PLACEGRAPH_WIRE_CHECK(EnumToWire("MapEvent.entity", in.entity, kEntityKindCount, out.entity()));
+  out.entity(static_cast<msg::EntityKind>(in.entity));
   out.entity_id(in.entity_id);
-  PLACEGRAPH_WIRE_CHECK(EnumToWire("MapEvent.kind", in.kind, kEventKindCount, out.kind()));
+  out.kind(static_cast<msg::EventKind>(in.kind));
   out.merged_into_id(in.merged_into_id);
-  PLACEGRAPH_WIRE_CHECK(CopyString("MapEvent.detail", in.detail, out.detail()));
-  return Status::Ok();
+  out.detail() = in.detail;
 }
 
-Status FromWire(const msg::MapEvent& in, core::MapEvent& out) {
-  out.map_id = FromFixed(in.map_id());
-  out.sequence_number = in.sequence_number();
-  PLACEGRAPH_WIRE_CHECK(EnumFromWire("MapEvent.entity", in.entity(), kEntityKindCount, out.entity));
-  out.entity_id = in.entity_id();
-  PLACEGRAPH_WIRE_CHECK(EnumFromWire("MapEvent.kind", in.kind(), kEventKindCount, out.kind));
-  out.merged_into_id = in.merged_into_id();
-  out.detail = FromFixed(in.detail());
-  return Status::Ok();
+void FromWire(const msg::MapEvent& in, core::MapEvent& out) {
+  out = {Text(in.map_id()),  in.sequence_number(), Enum<core::EntityKind>(in.entity()),
+         in.entity_id(),     Enum<core::EventKind>(in.kind()), in.merged_into_id(),
+         Text(in.detail())};
 }
 
-Status ToWire(const Correlation& correlation, msg::RequestHeader& out) {
-  PLACEGRAPH_WIRE_CHECK(
-      CopyString("RequestHeader.client_id", correlation.client_id, out.client_id()));
+void ToWire(const core::MapQueryRequest& in, msg::MapQueryRequest& out) {
+  out.kind(static_cast<msg::MapQueryKind>(in.kind));
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.entity_id(in.entity_id);
+  out.limit(in.limit);
+}
+
+void FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out) {
+  out = {Enum<core::MapQueryKind>(in.kind()), Text(in.map_id()), Text(in.robot_id()),
+         in.entity_id(), in.limit()};
+}
+
+void ToWire(const core::MapQueryReply& in, msg::MapQueryReply& out) {
+  out.service_time_ns(in.service_time_ns);
+  out.uptime_s(in.uptime_s);
+  out.keyframes_total(in.keyframes_total);
+  out.rejects_total(in.rejects_total);
+  out.robot_count(in.robot_count);
+  out.reject_pair_count(in.reject_pair_count);
+  CopyEach(in.robots, out.robots(), [](const core::RobotStatus& r, msg::RobotStatus& w) {
+    w.map_id() = r.map_id;
+    w.robot_id() = r.robot_id;
+    w.keyframes_stored(r.keyframes_stored);
+    w.last_keyframe_id(r.last_keyframe_id);
+    w.rejects(r.rejects);
+    w.ingest_rate_hz(r.ingest_rate_hz);
+    w.last_seen_ns(r.last_seen_ns);
+  });
+  CopyEach(in.reject_counts, out.reject_counts(),
+           [](const core::RejectCount& c, msg::RejectCount& w) {
+             w.robot_id() = c.robot_id;
+             w.reason(static_cast<msg::RejectReason>(c.reason));
+             w.count(c.count);
+           });
+  CopyEach(in.maps, out.maps(), [](const core::MapInfo& m, msg::MapInfo& w) {
+    w.map_id() = m.map_id;
+    w.created_ns(m.created_ns);
+    w.keyframes(m.keyframes);
+    w.robots(m.robots);
+    w.places(m.places);
+    w.junctions(m.junctions);
+    w.edges(m.edges);
+  });
+  CopyEach(in.keyframes, out.keyframes(), [](const core::KeyframeInfo& k, msg::KeyframeInfo& w) {
+    w.robot_id() = k.robot_id;
+    w.keyframe_id(k.keyframe_id);
+    w.stamp_ns(k.stamp_ns);
+    ToWire(k.pose, w.pose());
+    w.tracking(static_cast<msg::TrackingState>(k.tracking));
+    w.place_id(k.place_id);
+    w.landmarks(k.landmarks);
+    w.detections(k.detections);
+  });
+  CopyEach(in.places, out.places(), [](const core::PlaceInfo& p, msg::PlaceInfo& w) {
+    w.place_id(p.place_id);
+    w.category() = p.category;
+    w.keyframes(p.keyframes);
+    w.centroid_x(p.centroid_x);
+    w.centroid_y(p.centroid_y);
+    w.min_x(p.min_x);
+    w.min_y(p.min_y);
+    w.max_x(p.max_x);
+    w.max_y(p.max_y);
+    w.merged_into_id(p.merged_into_id);
+    CopyEach(p.objects, w.objects(), [](const core::ObjectCount& o, msg::ClassCount& c) {
+      c.class_id(o.class_id);
+      c.count(o.count);
+      c.sightings(o.sightings);
+    });
+    w.neighbours(p.neighbours);
+    CopyEach(p.robots, w.robots(), [](const std::string& r, msg::RobotId& id) { id = r; });
+    w.neighbour_count(p.neighbour_count);
+    w.robot_count(p.robot_count);
+  });
+}
+
+void FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
+  out.service_time_ns = in.service_time_ns();
+  out.uptime_s = in.uptime_s();
+  out.keyframes_total = in.keyframes_total();
+  out.rejects_total = in.rejects_total();
+  out.robot_count = in.robot_count();
+  out.reject_pair_count = in.reject_pair_count();
+  CopyEach(in.robots(), out.robots, [](const msg::RobotStatus& w, core::RobotStatus& r) {
+    r = {Text(w.map_id()), Text(w.robot_id()), w.keyframes_stored(), w.last_keyframe_id(),
+         w.rejects(),      w.ingest_rate_hz(), w.last_seen_ns()};
+  });
+  CopyEach(in.reject_counts(), out.reject_counts,
+           [](const msg::RejectCount& w, core::RejectCount& c) {
+             c = {Text(w.robot_id()), Enum<core::RejectReason>(w.reason()), w.count()};
+           });
+  CopyEach(in.maps(), out.maps, [](const msg::MapInfo& w, core::MapInfo& m) {
+    m = {Text(w.map_id()), w.created_ns(), w.keyframes(), w.robots(),
+         w.places(),       w.junctions(),  w.edges()};
+  });
+  CopyEach(in.keyframes(), out.keyframes, [](const msg::KeyframeInfo& w, core::KeyframeInfo& k) {
+    k = {Text(w.robot_id()), w.keyframe_id(), w.stamp_ns(),  FromWire(w.pose()),
+         Enum<core::TrackingState>(w.tracking()), w.place_id(), w.landmarks(), w.detections()};
+  });
+  CopyEach(in.places(), out.places, [](const msg::PlaceInfo& w, core::PlaceInfo& p) {
+    p.place_id = w.place_id();
+    p.category = Text(w.category());
+    p.keyframes = w.keyframes();
+    p.centroid_x = w.centroid_x();
+    p.centroid_y = w.centroid_y();
+    p.min_x = w.min_x();
+    p.min_y = w.min_y();
+    p.max_x = w.max_x();
+    p.max_y = w.max_y();
+    p.merged_into_id = w.merged_into_id();
+    CopyEach(w.objects(), p.objects, [](const msg::ClassCount& c, core::ObjectCount& o) {
+      o = {c.class_id(), c.count(), c.sightings()};
+    });
+    p.neighbours = w.neighbours();
+    CopyEach(w.robots(), p.robots, [](const msg::RobotId& id, std::string& r) { r = Text(id); });
+    p.neighbour_count = w.neighbour_count();
+    p.robot_count = w.robot_count();
+  });
+}
+
+void ToWire(const core::LocalizeRequest& in, msg::LocalizeRequest& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.max_hypotheses(in.max_hypotheses);
+  CopyEach(in.steps, out.steps(), [](const core::ObservedStep& s, msg::ObservedStep& w) {
+    w.junction(static_cast<msg::JunctionType>(s.junction));
+    w.turn_rad(s.turn_rad);
+    w.travelled_m(s.travelled_m);
+    CopyEach(s.objects, w.objects(), [](const core::ObservedObject& o, msg::ObservedObject& c) {
+      c.class_id(o.class_id);
+      c.d_e_m(o.d_e_m);
+      c.d_n_m(o.d_n_m);
+      c.visibility(static_cast<char>(o.visibility));
+    });
+  });
+}
+
+void FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out) {
+  out.map_id = Text(in.map_id());
+  out.robot_id = Text(in.robot_id());
+  out.max_hypotheses = in.max_hypotheses();
+  CopyEach(in.steps(), out.steps, [](const msg::ObservedStep& w, core::ObservedStep& s) {
+    s.junction = Enum<core::JunctionType>(w.junction());
+    s.turn_rad = w.turn_rad();
+    s.travelled_m = w.travelled_m();
+    CopyEach(w.objects(), s.objects, [](const msg::ObservedObject& c, core::ObservedObject& o) {
+      o = {c.class_id(), c.d_e_m(), c.d_n_m(), static_cast<int8_t>(c.visibility())};
+    });
+  });
+}
+
+void ToWire(const core::LocalizeReply& in, msg::LocalizeReply& out) {
+  CopyEach(in.hypotheses, out.hypotheses(),
+           [](const core::PathHypothesis& h, msg::PathHypothesis& w) {
+             w.junction_ids(h.junction_ids);
+             w.weight(h.weight);
+           });
+}
+
+void FromWire(const msg::LocalizeReply& in, core::LocalizeReply& out) {
+  CopyEach(in.hypotheses(), out.hypotheses,
+           [](const msg::PathHypothesis& w, core::PathHypothesis& h) {
+             h = {w.junction_ids(), w.weight()};
+           });
+}
+
+void ToWire(const core::RouteRequest& in, msg::RouteRequest& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.from_kind(static_cast<msg::NodeKind>(in.from_kind));
+  out.from_id(in.from_id);
+  out.to_kind(static_cast<msg::NodeKind>(in.to_kind));
+  out.to_id(in.to_id);
+  out.to_class(in.to_class);
+  out.avoid_blocked(in.avoid_blocked);
+}
+
+void FromWire(const msg::RouteRequest& in, core::RouteRequest& out) {
+  out = {Text(in.map_id()), Text(in.robot_id()), Enum<core::NodeKind>(in.from_kind()),
+         in.from_id(),      Enum<core::NodeKind>(in.to_kind()), in.to_id(),
+         in.to_class(),     in.avoid_blocked()};
+}
+
+void ToWire(const core::RouteReply& in, msg::RouteReply& out) {
+  out.length_m(in.length_m);
+  CopyEach(in.steps, out.steps(), [](const core::RouteStep& s, msg::RouteStep& w) {
+    w.kind(static_cast<msg::NodeKind>(s.kind));
+    w.node_id(s.node_id);
+    w.x(s.x);
+    w.y(s.y);
+    w.length_m(s.length_m);
+    w.instruction() = s.instruction;
+  });
+}
+
+void FromWire(const msg::RouteReply& in, core::RouteReply& out) {
+  out.length_m = in.length_m();
+  CopyEach(in.steps(), out.steps, [](const msg::RouteStep& w, core::RouteStep& s) {
+    s = {Enum<core::NodeKind>(w.kind()), w.node_id(), w.x(), w.y(), w.length_m(),
+         Text(w.instruction())};
+  });
+}
+
+void ToWire(const Correlation& correlation, msg::RequestHeader& out) {
+  out.client_id() = correlation.client_id;
   out.sequence_number(correlation.sequence_number);
-  return Status::Ok();
-}
-
-Correlation CorrelationOf(const msg::RequestHeader& header) {
-  return {FromFixed(header.client_id()), header.sequence_number()};
-}
-
-Correlation CorrelationOf(const msg::ReplyHeader& header) {
-  return {FromFixed(header.client_id()), header.sequence_number()};
 }
 
 void ToWire(const Status& status, const Correlation& correlation, msg::ReplyHeader& out) {
   // The id came from a request header, so it fits string<64> already.
   out.client_id() = correlation.client_id;
   out.sequence_number(correlation.sequence_number);
-  StatusToWire(status, out);
+  // The core and wire error codes are the same list (status.h says so).
+  out.error(static_cast<msg::ErrorCode>(status.code()));
+  out.message() = ReplyMessageOf(status);
+}
+
+Correlation CorrelationOf(const msg::RequestHeader& header) {
+  return {Text(header.client_id()), header.sequence_number()};
+}
+
+Correlation CorrelationOf(const msg::ReplyHeader& header) {
+  return {Text(header.client_id()), header.sequence_number()};
+}
+
+Status StatusFromWire(const msg::ReplyHeader& in) {
+  return ReplyStatusOf(static_cast<uint32_t>(in.error()), Text(in.message()));
 }
 
 }  // namespace placegraph::transport::fastdds

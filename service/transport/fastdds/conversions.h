@@ -1,74 +1,81 @@
-// Converts placegraph's core value types to and from the fastddsgen types of idl/placegraph.idl.
-// FastDdsTransport calls ToWire before every write and FromWire on every sample it takes.
-//
-// ToWire checks every IDL bound (string<64> ids, sequence bounds, string<256> texts, enum ranges)
-// and returns kInvalidArgument naming the field and the bound; `out` is then half-written and must
-// not be sent. Fast DDS itself does not check bounds on write, and a reader drops (or a writer
-// aborts on) a sample that exceeds its type's maximum size, so nothing over-long may reach it.
-// FromWire returns kInvalidArgument when an enum value is outside the IDL's list (a peer built
-// from a newer IDL, or garbage); the caller drops and counts such a sample.
+// Copies placegraph's core value types to and from the fastddsgen types of idl/placegraph.idl,
+// field by field. The Participant's writers call CopyToWire before every write, its readers
+// CopyFromWire on every sample they take. Nothing is checked here: DdsTransport checks every
+// bound before a write and every enum after a read (wire_bounds.h). Fast DDS reads sequences of
+// any length and cuts strings at their bound; the daemon rejects what is too long.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_CONVERSIONS_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_CONVERSIONS_H_
-
-#include <cstdint>
-#include <string>
 
 #include "placegraph.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
 #include "service/core/status.h"
+#include "service/transport/message_dispatch.h"
 #include "service/transport/reply_cache.h"
+#include "service/transport/fastdds/wire_types.h"
 
 namespace placegraph::transport::fastdds {
 
-// Correlation (what RequestHeader carries and ReplyHeader echoes) is reply_cache.h's, shared with
-// the Cyclone DDS adapter.
+void ToWire(const core::Keyframe& in, msg::Keyframe& out);
+void FromWire(const msg::Keyframe& in, core::Keyframe& out);
+void ToWire(const core::DetectionSet& in, msg::DetectionSet& out);
+void FromWire(const msg::DetectionSet& in, core::DetectionSet& out);
+void ToWire(const core::Scan& in, msg::Scan& out);
+void FromWire(const msg::Scan& in, core::Scan& out);
+void ToWire(const core::LoopClosure& in, msg::LoopClosure& out);
+void FromWire(const msg::LoopClosure& in, core::LoopClosure& out);
+void ToWire(const core::Ack& in, msg::Ack& out);
+void FromWire(const msg::Ack& in, core::Ack& out);
+void ToWire(const core::Reject& in, msg::Reject& out);
+void FromWire(const msg::Reject& in, core::Reject& out);
+void ToWire(const core::MapEvent& in, msg::MapEvent& out);
+void FromWire(const msg::MapEvent& in, core::MapEvent& out);
+// Requests and replies: the payload only (the header is CopyToWire's).
+void ToWire(const core::MapQueryRequest& in, msg::MapQueryRequest& out);
+void FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out);
+void ToWire(const core::LocalizeRequest& in, msg::LocalizeRequest& out);
+void FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out);
+void ToWire(const core::RouteRequest& in, msg::RouteRequest& out);
+void FromWire(const msg::RouteRequest& in, core::RouteRequest& out);
+void ToWire(const core::MapQueryReply& in, msg::MapQueryReply& out);
+void FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out);
+void ToWire(const core::LocalizeReply& in, msg::LocalizeReply& out);
+void FromWire(const msg::LocalizeReply& in, core::LocalizeReply& out);
+void ToWire(const core::RouteReply& in, msg::RouteReply& out);
+void FromWire(const msg::RouteReply& in, core::RouteReply& out);
 
-// ---------------------------------------------------------------- topics (robot -> service)
-Status ToWire(const core::Keyframe& in, msg::Keyframe& out);
-Status FromWire(const msg::Keyframe& in, core::Keyframe& out);
-Status ToWire(const core::DetectionSet& in, msg::DetectionSet& out);
-Status FromWire(const msg::DetectionSet& in, core::DetectionSet& out);
-Status ToWire(const core::Scan& in, msg::Scan& out);
-Status FromWire(const msg::Scan& in, core::Scan& out);
-Status ToWire(const core::LoopClosure& in, msg::LoopClosure& out);
-Status FromWire(const msg::LoopClosure& in, core::LoopClosure& out);
-
-// ---------------------------------------------------------------- topics (service -> robots)
-Status ToWire(const core::Ack& in, msg::Ack& out);
-Status FromWire(const msg::Ack& in, core::Ack& out);
-Status ToWire(const core::Reject& in, msg::Reject& out);
-Status FromWire(const msg::Reject& in, core::Reject& out);
-Status ToWire(const core::MapEvent& in, msg::MapEvent& out);
-Status FromWire(const msg::MapEvent& in, core::MapEvent& out);
-
-// ---------------------------------------------------------------- request / reply
-Status ToWire(const Correlation& correlation, msg::RequestHeader& out);
-Correlation CorrelationOf(const msg::RequestHeader& header);
-Correlation CorrelationOf(const msg::ReplyHeader& header);
+void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.
 void ToWire(const Status& status, const Correlation& correlation, msg::ReplyHeader& out);
+Correlation CorrelationOf(const msg::RequestHeader& header);
+Correlation CorrelationOf(const msg::ReplyHeader& header);
+// An error code this build does not know becomes kInternal naming the code.
+Status StatusFromWire(const msg::ReplyHeader& in);
 
-// Requests: the header is written from `correlation`.
-Status ToWire(const core::MapQueryRequest& in, const Correlation& correlation,
-              msg::MapQueryRequest& out);
-Status FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out);
-Status ToWire(const core::LocalizeRequest& in, const Correlation& correlation,
-              msg::LocalizeRequest& out);
-Status FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out);
-Status ToWire(const core::RouteRequest& in, const Correlation& correlation, msg::RouteRequest& out);
-Status FromWire(const msg::RouteRequest& in, core::RouteRequest& out);
+// The whole sample: payload, and the header of a request (from `correlation`) or reply (from
+// `correlation` and in.status).
+template <typename Core>
+void CopyToWire(const Core& in, const Correlation& correlation, WireOf<Core>& out) {
+  if constexpr (kIsReply<Core>) {
+    ToWire(in.status, correlation, out.header());
+  } else if constexpr (kHasHeader<Core>) {
+    ToWire(correlation, out.header());
+  }
+  ToWire(in, out);
+}
 
-// Replies: `in.status` goes to the header's error and message; the header echoes `correlation`.
-Status ToWire(const core::MapQueryReply& in, const Correlation& correlation,
-              msg::MapQueryReply& out);
-Status FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out);
-Status ToWire(const core::LocalizeReply& in, const Correlation& correlation,
-              msg::LocalizeReply& out);
-Status FromWire(const msg::LocalizeReply& in, core::LocalizeReply& out);
-Status ToWire(const core::RouteReply& in, const Correlation& correlation, msg::RouteReply& out);
-Status FromWire(const msg::RouteReply& in, core::RouteReply& out);
+// The whole sample; returns the header's correlation (empty for topic messages).
+template <typename Core>
+Correlation CopyFromWire(const WireOf<Core>& in, Core& out) {
+  FromWire(in, out);
+  if constexpr (kIsReply<Core>) out.status = StatusFromWire(in.header());
+  if constexpr (kHasHeader<Core>) {
+    return CorrelationOf(in.header());
+  } else {
+    return {};
+  }
+}
 
 }  // namespace placegraph::transport::fastdds
 

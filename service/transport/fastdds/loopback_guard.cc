@@ -1,6 +1,5 @@
 #include "service/transport/fastdds/loopback_guard.h"
 
-#include <cstdlib>
 #include <string>
 
 #include <fastdds/rtps/common/Locator.h>
@@ -27,12 +26,6 @@ bool IsLoopbackUdpv4(const eprosima::fastrtps::rtps::Locator_t& locator) {
 }
 
 }  // namespace
-
-bool LoopbackRequired(const TransportOptions& options) {
-  if (options.require_loopback) return true;
-  const char* env = std::getenv("PLACEGRAPH_LOOPBACK_ONLY");
-  return env != nullptr && std::string(env) == "1";
-}
 
 Status CheckLoopbackOnly(const eprosima::fastdds::dds::DomainParticipantQos& qos) {
   const auto& transport = qos.transport();

@@ -1,5 +1,6 @@
 // Refuses a Fast DDS participant QoS that could send traffic beyond 127.0.0.1 (tests, the demo
-// and benchmarks must stay on loopback). Participant::Create calls it before creating anything.
+// and benchmarks must stay on loopback). CheckLoopbackConfinement calls it before any participant
+// is created.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_LOOPBACK_GUARD_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_LOOPBACK_GUARD_H_
 
@@ -9,9 +10,6 @@
 #include "service/transport/transport_interface.h"
 
 namespace placegraph::transport::fastdds {
-
-// True when options.require_loopback is set or the environment has PLACEGRAPH_LOOPBACK_ONLY=1.
-bool LoopbackRequired(const TransportOptions& options);
 
 // OK when `qos` uses no builtin transport, has at least one user transport, every user transport
 // is UDPv4 with an interface whitelist of 127.0.0.1 only, and every initial peer is a loopback

@@ -18,7 +18,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "service/transport/fastdds/fastdds_transport.h"
+#include "service/transport/transport_interface.h"
 
 extern char** environ;
 
@@ -146,7 +146,7 @@ TEST(TransportCreationChild, IsRefusedByTheGuard) {
   TransportOptions options;
   options.domain_id = 101;
   options.require_loopback = true;
-  auto transport = FastDdsTransport::Create(options);
+  auto transport = CreateTransport(Vendor::kFastDds, options);
   ASSERT_FALSE(transport.ok());
   EXPECT_EQ(transport.status().code(), ErrorCode::kFailedPrecondition);
   EXPECT_THAT(transport.status().message(), HasSubstr("whitelists 127.0.0.2"));

@@ -1,17 +1,40 @@
-#include "service/transport/fastdds/participant.h"
-
+// The Fast DDS ParticipantInterface: one DomainParticipant with its publisher, subscriber and
+// topics, typed writers, and one listener per reader that copies each sample to its core type.
+#include <array>
+#include <atomic>
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <vector>
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 
+#include "service/transport/fastdds/conversions.h"
+#include "service/transport/fastdds/endpoint_qos.h"
+#include "service/transport/fastdds/fastdds_adapter.h"
 #include "service/transport/fastdds/loopback_guard.h"
+#include "service/transport/fastdds/wire_types.h"
 
 namespace placegraph::transport::fastdds {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
+
+// Fast DDS 2.9 deadlocks when a reader's callback creates an entity of the same participant (the
+// receive thread holds the lock that creation needs), and a reply can never reach a Call made
+// from the thread that would deliver it.
+constexpr std::string_view kCallbackRestriction =
+    "Fast DDS 2.9 deadlocks creating an entity on its receive thread, and a reply cannot reach a "
+    "Call waiting on the thread that delivers it";
 
 std::string Hex(const unsigned char* bytes, size_t size) {
   std::string hex;
@@ -23,22 +46,164 @@ std::string Hex(const unsigned char* bytes, size_t size) {
   return hex;
 }
 
-}  // namespace
+Status WriteSample(dds::DataWriter* writer, const void* sample, const std::string& topic_name) {
+  // DataWriter::write takes a non-const pointer but only serializes the sample.
+  const ReturnCode_t code =
+      writer->write(const_cast<void*>(sample), eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  if (code == ReturnCode_t::RETCODE_OK) return Status::Ok();
+  std::string why = "return code " + std::to_string(code());
+  if (code == ReturnCode_t::RETCODE_TIMEOUT || code == ReturnCode_t::RETCODE_OUT_OF_RESOURCES) {
+    why += ": writer history full of unacknowledged samples";
+  }
+  return Unavailable("Fast DDS refused the write on " + topic_name + " (" + why + ")");
+}
 
-Result<std::unique_ptr<Participant>> Participant::Create(const TransportOptions& options) {
+template <typename Core>
+class Writer final : public WriterInterface {
+ public:
+  Writer(dds::DataWriter* writer, std::string topic_name)
+      : writer_(writer), topic_name_(std::move(topic_name)) {}
+
+  Status Write(WireMessageRef message, const Correlation& correlation) override {
+    WireOf<Core> wire;
+    CopyToWire(*std::get<const Core*>(message), correlation, wire);
+    Status written = WriteSample(writer_, &wire, topic_name_);
+    if (written.ok()) written_since_clear_ = true;
+    return written;
+  }
+
+  Status ClearHistory() override {
+    // Fast DDS answers RETCODE_ERROR for an empty history; releasing one twice is no error.
+    if (!written_since_clear_.exchange(false)) return Status::Ok();
+    size_t removed = 0;
+    if (writer_->clear_history(&removed) != ReturnCode_t::RETCODE_OK) {
+      return Unavailable("Fast DDS could not clear the history of " + topic_name_);
+    }
+    return Status::Ok();
+  }
+
+  Result<bool> WaitForAcknowledgments(std::chrono::milliseconds max_wait) override {
+    const eprosima::fastrtps::Duration_t wait(std::chrono::duration<long double>(max_wait).count());
+    // RETCODE_ERROR (Fast DDS's answer on timeout too): some sample is not acknowledged yet.
+    return writer_->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK;
+  }
+
+  int MatchedReaders() override {
+    dds::PublicationMatchedStatus status;
+    if (writer_->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK) return 0;
+    return status.current_count;
+  }
+
+ private:
+  dds::DataWriter* const writer_;
+  const std::string topic_name_;
+  std::atomic<bool> written_since_clear_{false};
+};
+
+class Reader final : public ReaderInterface {
+ public:
+  explicit Reader(dds::DataReader* reader) : reader_(reader) {}
+  int MatchedWriters() override {
+    dds::SubscriptionMatchedStatus status;
+    if (reader_->get_subscription_matched_status(status) != ReturnCode_t::RETCODE_OK) return 0;
+    return status.current_count;
+  }
+
+ private:
+  dds::DataReader* const reader_;
+};
+
+// A listener that takes every sample its reader holds and hands each valid one, copied to its
+// core type, to a callback, one at a time, until Close().
+class Listener : public dds::DataReaderListener {
+ public:
+  explicit Listener(const void* owner) : owner_(owner) {}
+
+  // Waits for a callback in progress, then makes every later one a no-op, so no callback runs
+  // once the owner's destructor has passed this point. Must not be called from a callback.
+  void Close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+  }
+
+  // The owner whose callback runs on the calling thread, nullptr outside callbacks.
+  static const void* CurrentOwner() { return current_owner_; }
+
+ protected:
+  // Marks the calling thread as running `owner_`'s callback for the scope's lifetime.
+  class Scope {
+   public:
+    explicit Scope(const void* owner) : previous_(current_owner_) { current_owner_ = owner; }
+    ~Scope() { current_owner_ = previous_; }
+
+   private:
+    const void* const previous_;
+  };
+
+  const void* const owner_;
+  // Held for a whole on_data_available: Fast DDS may call it from several receive threads, and
+  // the transport promises one sample at a time per topic.
+  std::mutex mutex_;
+  bool closed_ = false;
+
+ private:
+  static inline thread_local const void* current_owner_ = nullptr;
+};
+
+template <typename Core>
+class TypedListener final : public Listener {
+ public:
+  TypedListener(const void* owner, SampleCallback callback)
+      : Listener(owner), callback_(std::move(callback)) {}
+
+  void on_data_available(dds::DataReader* reader) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Scope scope(owner_);
+    WireOf<Core> sample;
+    dds::SampleInfo info;
+    while (!closed_ && reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      // Samples without valid data only announce a writer's disposal or departure.
+      if (!info.valid_data) continue;
+      Core core;
+      Correlation correlation = CopyFromWire(sample, core);
+      callback_(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation));
+    }
+  }
+
+ private:
+  const SampleCallback callback_;
+};
+
+class Participant final : public ParticipantInterface {
+ public:
+  static Result<std::unique_ptr<ParticipantInterface>> Create(const TransportOptions& options);
+  ~Participant() override;
+
+  Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) override;
+  Result<std::unique_ptr<ReaderInterface>> CreateReader(const EndpointSpec& spec,
+                                                        SampleCallback callback) override;
+  const std::string& client_id() const override { return client_id_; }
+  bool InCallback() const override { return Listener::CurrentOwner() == this; }
+  std::string_view CallbackRestriction() const override { return kCallbackRestriction; }
+
+ private:
+  explicit Participant(dds::DomainParticipant* participant);
+  Result<dds::Topic*> FindOrCreateTopic(const std::string& topic_name, dds::TypeSupport type);
+
+  dds::DomainParticipant* const participant_;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::string client_id_;
+  std::mutex mutex_;  // guards topics_, listeners_ and entity creation
+  std::map<std::string, dds::Topic*> topics_;
+  std::vector<std::unique_ptr<Listener>> listeners_;  // closed before anything is deleted
+};
+
+Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
+    const TransportOptions& options) {
+  if (Status guard = CheckLoopbackConfinement(options); !guard.ok()) return guard;
   dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
-  // The default participant QoS reflects the XML profile only once the profiles are loaded;
-  // the guard must see that QoS, not the compiled-in one.
-  if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) {
-    return FailedPrecondition(
-        "Fast DDS could not load its XML profiles "
-        "(FASTRTPS_DEFAULT_PROFILES_FILE)");
-  }
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
-  if (LoopbackRequired(options)) {
-    Status guard = CheckLoopbackOnly(qos);
-    if (!guard.ok()) return guard;
-  }
   qos.name(options.participant_name);
   dds::DomainParticipant* participant = factory->create_participant(options.domain_id, qos);
   if (participant == nullptr) {
@@ -51,15 +216,19 @@ Result<std::unique_ptr<Participant>> Participant::Create(const TransportOptions&
   if (result->publisher_ == nullptr || result->subscriber_ == nullptr) {
     return Unavailable("Fast DDS refused to create a publisher or subscriber");
   }
-  return result;
+  return std::unique_ptr<ParticipantInterface>(std::move(result));
 }
 
 Participant::Participant(dds::DomainParticipant* participant) : participant_(participant) {
   const auto& prefix = participant->guid().guidPrefix;
-  guid_prefix_ = Hex(prefix.value, sizeof(prefix.value));
+  client_id_ = "fastdds-" + Hex(prefix.value, sizeof(prefix.value));
 }
 
 Participant::~Participant() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& listener : listeners_) listener->Close();
+  }
   // Fast DDS 2.9.1 releases a deleted writer's samples without the lock its periodic heartbeat
   // takes, and a heartbeat then reading a released sample loops forever (fixed upstream in
   // eProsima/Fast-DDS#4076, not in Debian 12's 2.9.1): seen as a placegraph-sim that printed its
@@ -72,7 +241,8 @@ Participant::~Participant() {
       writer->clear_history(&removed);
     }
   }
-  // Deleting a reader waits for a listener call in progress on the receive threads.
+  // Deleting a reader waits for a listener call in progress on the receive threads; the
+  // listeners themselves go after the participant, with listeners_.
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
@@ -92,27 +262,54 @@ Result<dds::Topic*> Participant::FindOrCreateTopic(const std::string& topic_name
   return topic;
 }
 
-Result<dds::DataWriter*> Participant::CreateWriter(const std::string& topic_name,
-                                                   dds::TypeSupport type,
-                                                   const dds::DataWriterQos& qos) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Result<dds::Topic*> topic = FindOrCreateTopic(topic_name, type);
-  if (!topic.ok()) return topic.status();
-  dds::DataWriter* writer = publisher_->create_datawriter(*topic, qos);
-  if (writer == nullptr) return Unavailable("Fast DDS refused to create a writer on " + topic_name);
-  return writer;
+Result<std::unique_ptr<WriterInterface>> Participant::CreateWriter(const EndpointSpec& spec) {
+  return ForWireType(spec.wire_type, [&](auto type) -> Result<std::unique_ptr<WriterInterface>> {
+    using Core = typename decltype(type)::type;
+    std::lock_guard<std::mutex> lock(mutex_);
+    Result<dds::Topic*> topic = FindOrCreateTopic(spec.topic_name, TypeSupportOf<Core>());
+    if (!topic.ok()) return topic.status();
+    dds::DataWriter* writer = publisher_->create_datawriter(*topic, WriterQos(spec.qos));
+    if (writer == nullptr) {
+      return Unavailable("Fast DDS refused to create a writer on " + spec.topic_name);
+    }
+    return std::unique_ptr<WriterInterface>(new Writer<Core>(writer, spec.topic_name));
+  });
 }
 
-Result<dds::DataReader*> Participant::CreateReader(const std::string& topic_name,
-                                                   dds::TypeSupport type,
-                                                   const dds::DataReaderQos& qos,
-                                                   dds::DataReaderListener* listener) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Result<dds::Topic*> topic = FindOrCreateTopic(topic_name, type);
-  if (!topic.ok()) return topic.status();
-  dds::DataReader* reader = subscriber_->create_datareader(*topic, qos, listener);
-  if (reader == nullptr) return Unavailable("Fast DDS refused to create a reader on " + topic_name);
-  return reader;
+Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const EndpointSpec& spec,
+                                                                   SampleCallback callback) {
+  return ForWireType(spec.wire_type, [&](auto type) -> Result<std::unique_ptr<ReaderInterface>> {
+    using Core = typename decltype(type)::type;
+    std::lock_guard<std::mutex> lock(mutex_);
+    Result<dds::Topic*> topic = FindOrCreateTopic(spec.topic_name, TypeSupportOf<Core>());
+    if (!topic.ok()) return topic.status();
+    auto listener = std::make_unique<TypedListener<Core>>(this, std::move(callback));
+    dds::DataReader* reader =
+        subscriber_->create_datareader(*topic, ReaderQos(spec.qos), listener.get());
+    if (reader == nullptr) {
+      return Unavailable("Fast DDS refused to create a reader on " + spec.topic_name);
+    }
+    listeners_.push_back(std::move(listener));
+    return std::unique_ptr<ReaderInterface>(new Reader(reader));
+  });
+}
+
+}  // namespace
+
+Result<std::unique_ptr<ParticipantInterface>> CreateParticipant(const TransportOptions& options) {
+  return Participant::Create(options);
+}
+
+Status CheckLoopbackConfinement(const TransportOptions& options) {
+  dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
+  // The default participant QoS reflects the XML profile only once the profiles are loaded;
+  // the guard must see that QoS, not the compiled-in one.
+  if (factory->load_profiles() != ReturnCode_t::RETCODE_OK) {
+    return FailedPrecondition(
+        "Fast DDS could not load its XML profiles (FASTRTPS_DEFAULT_PROFILES_FILE)");
+  }
+  if (!LoopbackRequired(options)) return Status::Ok();
+  return CheckLoopbackOnly(factory->get_default_participant_qos());
 }
 
 }  // namespace placegraph::transport::fastdds

@@ -1,13 +1,14 @@
-// Which fastddsgen type carries each core message, and compile-time dispatch from a Topic or
-// Service value to its core types. Used by FastDdsTransport to build its typed endpoints.
+// Which fastddsgen type carries each core message. Used by this adapter's Participant to build
+// its typed endpoints (the dispatch from a wire type index to the core type is message_dispatch.h's).
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_WIRE_TYPES_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_WIRE_TYPES_H_
 
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "placegraphPubSubTypes.h"
-#include "service/transport/message_dispatch.h"
-#include "service/transport/transport_interface.h"
+#include "service/core/ingest_messages.h"
+#include "service/core/queries.h"
+#include "service/core/service_messages.h"
 
 namespace placegraph::transport::fastdds {
 
@@ -44,9 +45,6 @@ template <typename Core>
 eprosima::fastdds::dds::TypeSupport TypeSupportOf() {
   return eprosima::fastdds::dds::TypeSupport(new typename WireType<Core>::PubSub());
 }
-
-// ForTopicType, ForServiceType and ReplyOf, the dispatch from a Topic or Service to its core
-// types, are message_dispatch.h's (shared with the Cyclone DDS adapter).
 
 }  // namespace placegraph::transport::fastdds
 

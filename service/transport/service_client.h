@@ -1,8 +1,8 @@
 // The client half of one request/reply service: sequence numbers, waiting for the reply that
-// echoes them, re-sending while none came. FastDdsTransport::Call uses one per service; it knows
-// nothing of DDS (sending and matching are passed in), so another vendor adapter can reuse it.
-#ifndef PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_SERVICE_CLIENT_H_
-#define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_SERVICE_CLIENT_H_
+// echoes them, re-sending while none came. DdsTransport::Call uses one per service; it knows
+// nothing of DDS (sending and matching are passed in).
+#ifndef PLACEGRAPH_SERVICE_TRANSPORT_SERVICE_CLIENT_H_
+#define PLACEGRAPH_SERVICE_TRANSPORT_SERVICE_CLIENT_H_
 
 #include <atomic>
 #include <chrono>
@@ -17,7 +17,7 @@
 #include "service/core/status.h"
 #include "service/transport/transport_interface.h"
 
-namespace placegraph::transport::fastdds {
+namespace placegraph::transport {
 
 class ServiceClient {
  public:
@@ -53,6 +53,6 @@ class ServiceClient {
   std::map<uint64_t, std::optional<Result<Reply>>> pending_;  // by sequence number
 };
 
-}  // namespace placegraph::transport::fastdds
+}  // namespace placegraph::transport
 
-#endif  // PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_SERVICE_CLIENT_H_
+#endif  // PLACEGRAPH_SERVICE_TRANSPORT_SERVICE_CLIENT_H_

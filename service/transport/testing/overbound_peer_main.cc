@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "client/cli/flags.h"
-#include "service/transport/cyclonedds/testing/overbound_writers.h"
+#include "service/transport/testing/overbound_writers.h"
 
 int main(int argc, char** argv) {
   using namespace placegraph;
@@ -19,13 +19,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
     return 2;
   }
-  transport::cyclonedds::testing::OverboundOptions options;
+  transport::testing::OverboundOptions options;
   options.domain_id = static_cast<int>(flags.GetInt("domain"));
   options.map_id = flags.GetString("map");
   options.robot_id = flags.GetString("robot");
   const Status sent = flags.GetString("dds") == "fastdds"
-                          ? transport::cyclonedds::testing::SendOverboundFromFastDds(options)
-                          : transport::cyclonedds::testing::SendOverboundFromCyclone(options);
+                          ? transport::testing::SendOverboundFromFastDds(options)
+                          : transport::testing::SendOverboundFromCyclone(options);
   if (!sent.ok()) {
     std::fprintf(stderr, "placegraph-overbound-peer: %s\n", sent.ToString().c_str());
     return 1;

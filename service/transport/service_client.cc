@@ -1,10 +1,10 @@
-#include "service/transport/fastdds/service_client.h"
+#include "service/transport/service_client.h"
 
 #include <algorithm>
 #include <thread>
 #include <utility>
 
-namespace placegraph::transport::fastdds {
+namespace placegraph::transport {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -68,4 +68,4 @@ void ServiceClient::OnReply(uint64_t sequence, Result<Reply> reply) {
   replied_.notify_all();
 }
 
-}  // namespace placegraph::transport::fastdds
+}  // namespace placegraph::transport

@@ -1,7 +1,7 @@
-// Fully populated core messages and field-by-field comparisons for the Fast DDS adapter's tests
-// (conversions_test, fastdds_transport_test, request_reply_test). Test code only.
-#ifndef PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_TEST_MESSAGES_H_
-#define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_TEST_MESSAGES_H_
+// Fully populated core messages and field-by-field comparisons for the transport tests (the
+// conformance suite over both vendors). Test code only.
+#ifndef PLACEGRAPH_SERVICE_TRANSPORT_TESTING_TEST_MESSAGES_H_
+#define PLACEGRAPH_SERVICE_TRANSPORT_TESTING_TEST_MESSAGES_H_
 
 #include <cstdint>
 #include <string>
@@ -10,8 +10,9 @@
 
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
+#include "service/core/service_messages.h"
 
-namespace placegraph::transport::fastdds::testing {
+namespace placegraph::transport::testing {
 
 // Every field set to a distinct, non-default value; `landmarks` ids with 32 descriptor bytes each.
 inline core::Keyframe MakeKeyframe(uint64_t keyframe_id, size_t landmarks) {
@@ -64,8 +65,12 @@ inline core::MapQueryReply MakeMapQueryReply(size_t places) {
   core::KeyframeInfo keyframe;
   keyframe.robot_id = "robot-a";
   keyframe.keyframe_id = 99;
+  keyframe.stamp_ns = -5;
+  keyframe.pose = core::Pose::Planar(1, 2, 0.5);
   keyframe.tracking = core::TrackingState::kLost;
   keyframe.place_id = 4;
+  keyframe.landmarks = 300;
+  keyframe.detections = 7;
   reply.keyframes.push_back(keyframe);
   for (size_t p = 0; p < places; ++p) {
     core::PlaceInfo place;
@@ -73,7 +78,12 @@ inline core::MapQueryReply MakeMapQueryReply(size_t places) {
     place.category = "corridor";
     place.keyframes = static_cast<uint32_t>(p);
     place.centroid_x = 0.5 * p;
+    place.centroid_y = 0.25 * p;
+    place.min_x = -2.0 * p;
+    place.min_y = -3.0 * p;
+    place.max_x = 4.0 * p;
     place.max_y = -1.0 * p;
+    place.merged_into_id = p % 3;
     for (uint16_t c = 0; c < 80; ++c) {
       const auto n = static_cast<uint32_t>(p);
       place.objects.push_back({c, c * 3u + n, c * 5u + n + 1});
@@ -100,28 +110,53 @@ inline void ExpectSameMapQueryReply(const core::MapQueryReply& a, const core::Ma
   EXPECT_EQ(a.reject_pair_count, b.reject_pair_count);
   ASSERT_EQ(a.robots.size(), b.robots.size());
   for (size_t i = 0; i < a.robots.size(); ++i) {
+    EXPECT_EQ(a.robots[i].map_id, b.robots[i].map_id);
     EXPECT_EQ(a.robots[i].robot_id, b.robots[i].robot_id);
+    EXPECT_EQ(a.robots[i].keyframes_stored, b.robots[i].keyframes_stored);
+    EXPECT_EQ(a.robots[i].last_keyframe_id, b.robots[i].last_keyframe_id);
+    EXPECT_EQ(a.robots[i].rejects, b.robots[i].rejects);
     EXPECT_EQ(a.robots[i].ingest_rate_hz, b.robots[i].ingest_rate_hz);
     EXPECT_EQ(a.robots[i].last_seen_ns, b.robots[i].last_seen_ns);
   }
   ASSERT_EQ(a.reject_counts.size(), b.reject_counts.size());
   for (size_t i = 0; i < a.reject_counts.size(); ++i) {
+    EXPECT_EQ(a.reject_counts[i].robot_id, b.reject_counts[i].robot_id);
     EXPECT_EQ(a.reject_counts[i].reason, b.reject_counts[i].reason);
     EXPECT_EQ(a.reject_counts[i].count, b.reject_counts[i].count);
   }
   ASSERT_EQ(a.maps.size(), b.maps.size());
-  for (size_t i = 0; i < a.maps.size(); ++i) EXPECT_EQ(a.maps[i].edges, b.maps[i].edges);
+  for (size_t i = 0; i < a.maps.size(); ++i) {
+    EXPECT_EQ(a.maps[i].map_id, b.maps[i].map_id);
+    EXPECT_EQ(a.maps[i].created_ns, b.maps[i].created_ns);
+    EXPECT_EQ(a.maps[i].keyframes, b.maps[i].keyframes);
+    EXPECT_EQ(a.maps[i].robots, b.maps[i].robots);
+    EXPECT_EQ(a.maps[i].places, b.maps[i].places);
+    EXPECT_EQ(a.maps[i].junctions, b.maps[i].junctions);
+    EXPECT_EQ(a.maps[i].edges, b.maps[i].edges);
+  }
   ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
   for (size_t i = 0; i < a.keyframes.size(); ++i) {
+    EXPECT_EQ(a.keyframes[i].robot_id, b.keyframes[i].robot_id);
+    EXPECT_EQ(a.keyframes[i].keyframe_id, b.keyframes[i].keyframe_id);
+    EXPECT_EQ(a.keyframes[i].stamp_ns, b.keyframes[i].stamp_ns);
+    ExpectSamePose(a.keyframes[i].pose, b.keyframes[i].pose);
     EXPECT_EQ(a.keyframes[i].tracking, b.keyframes[i].tracking);
     EXPECT_EQ(a.keyframes[i].place_id, b.keyframes[i].place_id);
+    EXPECT_EQ(a.keyframes[i].landmarks, b.keyframes[i].landmarks);
+    EXPECT_EQ(a.keyframes[i].detections, b.keyframes[i].detections);
   }
   ASSERT_EQ(a.places.size(), b.places.size());
   for (size_t i = 0; i < a.places.size(); ++i) {
     EXPECT_EQ(a.places[i].place_id, b.places[i].place_id);
     EXPECT_EQ(a.places[i].category, b.places[i].category);
+    EXPECT_EQ(a.places[i].keyframes, b.places[i].keyframes);
     EXPECT_EQ(a.places[i].centroid_x, b.places[i].centroid_x);
+    EXPECT_EQ(a.places[i].centroid_y, b.places[i].centroid_y);
+    EXPECT_EQ(a.places[i].min_x, b.places[i].min_x);
+    EXPECT_EQ(a.places[i].min_y, b.places[i].min_y);
+    EXPECT_EQ(a.places[i].max_x, b.places[i].max_x);
     EXPECT_EQ(a.places[i].max_y, b.places[i].max_y);
+    EXPECT_EQ(a.places[i].merged_into_id, b.places[i].merged_into_id);
     EXPECT_EQ(a.places[i].objects, b.places[i].objects);
     EXPECT_EQ(a.places[i].neighbours, b.places[i].neighbours);
     EXPECT_EQ(a.places[i].robots, b.places[i].robots);
@@ -130,6 +165,6 @@ inline void ExpectSameMapQueryReply(const core::MapQueryReply& a, const core::Ma
   }
 }
 
-}  // namespace placegraph::transport::fastdds::testing
+}  // namespace placegraph::transport::testing
 
-#endif  // PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_TEST_MESSAGES_H_
+#endif  // PLACEGRAPH_SERVICE_TRANSPORT_TESTING_TEST_MESSAGES_H_

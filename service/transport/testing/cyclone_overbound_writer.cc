@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "service/transport/cyclonedds/loopback_guard.h"
-#include "service/transport/cyclonedds/testing/overbound_writers.h"
+#include "service/transport/testing/overbound_writers.h"
 #include "service/transport/transport_interface.h"
 #include "unbounded_placegraph.h"
 
-namespace placegraph::transport::cyclonedds::testing {
+namespace placegraph::transport::testing {
 namespace {
 
 constexpr dds_duration_t kWait = DDS_SECS(15);
@@ -64,7 +64,7 @@ placegraph_msg_Keyframe Keyframe(const OverboundOptions& options, uint64_t id,
 }  // namespace
 
 Status SendOverboundFromCyclone(const OverboundOptions& options) {
-  if (Status guard = CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), options.domain_id);
+  if (Status guard = cyclonedds::CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), options.domain_id);
       !guard.ok()) {
     return guard;
   }
@@ -132,4 +132,4 @@ Status SendOverboundFromCyclone(const OverboundOptions& options) {
   return status;
 }
 
-}  // namespace placegraph::transport::cyclonedds::testing
+}  // namespace placegraph::transport::testing

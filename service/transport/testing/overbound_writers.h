@@ -2,15 +2,15 @@
 // bounds to a running placegraphd, then one valid keyframe, and waits until every sample was
 // acknowledged at the DDS level (a reader that stalls on a bad sample fails that wait).
 // Test tooling for tests/integration/interop_bounds_test.cc only.
-#ifndef PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_TESTING_OVERBOUND_WRITERS_H_
-#define PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_TESTING_OVERBOUND_WRITERS_H_
+#ifndef PLACEGRAPH_SERVICE_TRANSPORT_TESTING_OVERBOUND_WRITERS_H_
+#define PLACEGRAPH_SERVICE_TRANSPORT_TESTING_OVERBOUND_WRITERS_H_
 
 #include <cstdint>
 #include <string>
 
 #include "service/core/status.h"
 
-namespace placegraph::transport::cyclonedds::testing {
+namespace placegraph::transport::testing {
 
 struct OverboundOptions {
   int domain_id = 0;
@@ -25,11 +25,12 @@ struct OverboundOptions {
 // 5,000 detections, and a map_query request whose client id has 1,000 characters.
 Status SendOverboundFromCyclone(const OverboundOptions& options);
 
-// Through Fast DDS with the real generated types, which do not check sequence bounds on write: a
+// Through the Fast DDS adapter, whose writers copy fields unchecked (Fast DDS checks no sequence
+// bound on write): a
 // keyframe of 150,000 landmark ids, a keyframe whose tracking state is 7 (outside the enum), and
 // a scan of 5,000 beams.
 Status SendOverboundFromFastDds(const OverboundOptions& options);
 
-}  // namespace placegraph::transport::cyclonedds::testing
+}  // namespace placegraph::transport::testing
 
-#endif  // PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_TESTING_OVERBOUND_WRITERS_H_
+#endif  // PLACEGRAPH_SERVICE_TRANSPORT_TESTING_OVERBOUND_WRITERS_H_

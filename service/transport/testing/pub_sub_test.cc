@@ -1,0 +1,467 @@
+// Publish/subscribe conformance of both vendors' transports in one process over loopback UDP:
+// every case runs each vendor with itself and across vendors (Fast DDS <-> Cyclone: @final types,
+// XCDR1 both ways), or once per vendor where one transport is enough. Cases share the binary's
+// domains one after another; inboxes are declared before the transports because handlers write
+// into them until those are gone.
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "service/transport/participant_interface.h"
+#include "service/transport/testing/test_messages.h"
+#include "service/transport/testing/test_transport.h"
+
+namespace placegraph::transport::testing {
+namespace {
+
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+class PubSub : public ::testing::TestWithParam<VendorPair> {
+ protected:
+  std::unique_ptr<DdsTransport> Sender(const std::string& name) {
+    return MakeTransport(GetParam().sender, Domain(0), name);
+  }
+  std::unique_ptr<DdsTransport> Receiver(const std::string& name) {
+    return MakeTransport(GetParam().receiver, Domain(0), name);
+  }
+  // A Cyclone VOLATILE reader takes samples of a writer of another vendor only once it has itself
+  // matched that writer; the writer may match first and send before (Cyclone's
+  // proxy_writer_add_connection starts such a reader "in sync"), so a sample written right after
+  // WaitForReaders may be lost. The daemon re-sends acks every second; callers re-send requests
+  // every 200 ms. The other way round the first sample can come a heartbeat (100 ms) late.
+  bool FirstSampleMayBeLost() const {
+    return GetParam().sender == Vendor::kFastDds && GetParam().receiver == Vendor::kCycloneDds;
+  }
+  // Publishes `message` every 400 ms until `inbox` holds one message (at most 6 s) and returns
+  // how many publishes that took (0: none arrived).
+  template <typename Core>
+  int PublishUntilReceived(TransportInterface& sender, const Core& message, Inbox<Core>& inbox) {
+    for (int published = 1; published <= 15; ++published) {
+      EXPECT_TRUE(sender.Publish(message).ok());
+      if (inbox.WaitFor(1, 400ms)) return published;
+    }
+    return 0;
+  }
+  // A keyframe of `landmarks` landmarks (40 bytes each with descriptors) arrives field for field.
+  void ExpectKeyframeArrivesExactly(size_t landmarks) {
+    Inbox<core::Keyframe> inbox;
+    auto robot = Sender("robot");
+    auto service = Receiver("service");
+    ASSERT_TRUE(robot && service);
+    ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
+    const core::Keyframe sent = MakeKeyframe(7, landmarks);
+    ASSERT_TRUE(robot->Publish(sent).ok());
+    ASSERT_TRUE(inbox.WaitFor(1, 8s));
+    ExpectSameKeyframe(sent, inbox.messages().at(0));
+  }
+};
+
+TEST_P(PubSub, KeyframeWithEveryFieldArrivesExactly) { ExpectKeyframeArrivesExactly(200); }
+
+TEST_P(PubSub, LargestKeyframeTheIdlAllowsArrivesInFragments) {
+  ExpectKeyframeArrivesExactly(100000);  // 4 MB, some 60 UDP datagrams
+}
+
+TEST_P(PubSub, DetectionsScansAndLoopClosuresArriveExactly) {
+  Inbox<core::DetectionSet> detections;
+  Inbox<core::Scan> scans;
+  Inbox<core::LoopClosure> closures;
+  auto robot = Sender("robot");
+  auto service = Receiver("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(service->Subscribe(Topic::kDetections, detections.Handler()).ok());
+  ASSERT_TRUE(service->Subscribe(Topic::kScans, scans.Handler()).ok());
+  ASSERT_TRUE(service->Subscribe(Topic::kLoopClosures, closures.Handler()).ok());
+  core::DetectionSet set{"floor-3", "robot-a", 7, 11, {}};
+  set.detections.push_back({12, 0.75f, 0.5f, 0.25f, 0.125f, 0.0625f, -0.5f});
+  set.detections.push_back({79, 1.0f, 0.f, 1.f, 0.5f, 0.5f, 0.25f});
+  core::Scan scan;
+  scan.map_id = "floor-3";
+  scan.robot_id = "robot-a";
+  scan.scan_id = 3;
+  scan.keyframe_id = 7;
+  scan.stamp_ns = 123;
+  scan.pose = core::Pose::Planar(4, 5, 0.25);
+  scan.angle_min_rad = -1.5f;
+  scan.angle_increment_rad = 0.0625f;
+  scan.range_max_m = 12.f;
+  scan.ranges_m = {1.f, 2.5f, 4.f};
+  scan.qualities = {10.f, 20.f, 30.f};
+  core::LoopClosure closure{"floor-3", "robot-a", 9, "robot-b", 2, core::Pose::Planar(1, 2, 3),
+                            0.875f};
+  ASSERT_TRUE(robot->Publish(set).ok());
+  ASSERT_TRUE(robot->Publish(scan).ok());
+  ASSERT_TRUE(robot->Publish(closure).ok());
+  ASSERT_TRUE(detections.WaitFor(1, 8s) && scans.WaitFor(1) && closures.WaitFor(1));
+  const core::DetectionSet got = detections.messages()[0];
+  EXPECT_EQ(got.map_id, "floor-3");
+  EXPECT_EQ(got.robot_id, "robot-a");
+  EXPECT_EQ(got.keyframe_id, 7u);
+  EXPECT_EQ(got.stamp_ns, 11);
+  ASSERT_EQ(got.detections.size(), 2u);
+  const core::Detection& d = got.detections[0];
+  EXPECT_EQ(d.class_id, 12);
+  EXPECT_EQ(d.confidence, 0.75f);
+  EXPECT_EQ(d.bbox_cx, 0.5f);
+  EXPECT_EQ(d.bbox_cy, 0.25f);
+  EXPECT_EQ(d.bbox_w, 0.125f);
+  EXPECT_EQ(d.bbox_h, 0.0625f);
+  EXPECT_EQ(d.bearing_rad, -0.5f);
+  EXPECT_EQ(got.detections[1].class_id, 79);
+  const core::Scan got_scan = scans.messages()[0];
+  EXPECT_EQ(got_scan.robot_id, "robot-a");
+  EXPECT_EQ(got_scan.scan_id, 3u);
+  EXPECT_EQ(got_scan.keyframe_id, 7u);
+  EXPECT_EQ(got_scan.stamp_ns, 123);
+  ExpectSamePose(got_scan.pose, scan.pose);
+  EXPECT_EQ(got_scan.angle_min_rad, -1.5f);
+  EXPECT_EQ(got_scan.angle_increment_rad, 0.0625f);
+  EXPECT_EQ(got_scan.range_max_m, 12.f);
+  EXPECT_EQ(got_scan.ranges_m, scan.ranges_m);
+  EXPECT_EQ(got_scan.qualities, scan.qualities);
+  const core::LoopClosure got_closure = closures.messages()[0];
+  EXPECT_EQ(got_closure.map_id, "floor-3");
+  EXPECT_EQ(got_closure.keyframe_id, 9u);
+  EXPECT_EQ(got_closure.matched_robot_id, "robot-b");
+  EXPECT_EQ(got_closure.matched_keyframe_id, 2u);
+  ExpectSamePose(got_closure.relative_pose, closure.relative_pose);
+  EXPECT_EQ(got_closure.score, 0.875f);
+}
+
+// Cyclone serves late joiners from the durability_service history (KEEP_LAST 1 unless set):
+// every sample must arrive, not only the last.
+TEST_P(PubSub, LateSubscriberReceivesEveryIngestSampleAndMapEventPublishedBefore) {
+  Inbox<core::Keyframe> keyframes;
+  Inbox<core::MapEvent> events;
+  auto robot = Sender("robot");
+  ASSERT_TRUE(robot);
+  for (uint64_t id = 1; id <= 5; ++id) ASSERT_TRUE(robot->Publish(MakeKeyframe(id, 2)).ok());
+  for (uint64_t seq = 1; seq <= 3; ++seq) {
+    ASSERT_TRUE(robot
+                    ->Publish(core::MapEvent{"floor-3", seq, core::EntityKind::kJunction, 8 + seq,
+                                             core::EventKind::kMerged, 5,
+                                             "junction merged " + std::to_string(seq)})
+                    .ok());
+  }
+  auto late = Receiver("late");
+  ASSERT_TRUE(late);
+  ASSERT_TRUE(late->Subscribe(Topic::kKeyframes, keyframes.Handler()).ok());
+  ASSERT_TRUE(late->Subscribe(Topic::kMapEvents, events.Handler()).ok());
+  ASSERT_TRUE(keyframes.WaitFor(5, 8s)) << keyframes.size();
+  ASSERT_TRUE(events.WaitFor(3)) << events.size();
+  for (uint64_t i = 0; i < 5; ++i) EXPECT_EQ(keyframes.messages()[i].keyframe_id, i + 1);
+  const core::MapEvent event = events.messages()[2];
+  EXPECT_EQ(event.map_id, "floor-3");
+  EXPECT_EQ(event.sequence_number, 3u);
+  EXPECT_EQ(event.entity, core::EntityKind::kJunction);
+  EXPECT_EQ(event.entity_id, 11u);
+  EXPECT_EQ(event.kind, core::EventKind::kMerged);
+  EXPECT_EQ(event.merged_into_id, 5u);
+  EXPECT_EQ(event.detail, "junction merged 3");
+}
+
+TEST_P(PubSub, ReleasedHistoryIsNotReplayedToALateSubscriber) {
+  Inbox<core::Keyframe> inbox;
+  auto robot = Sender("robot");
+  ASSERT_TRUE(robot);
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(1, 1)).ok());
+  ASSERT_TRUE(robot->ReleaseHistory(Topic::kKeyframes).ok());
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(2, 1)).ok());
+  auto late = Receiver("late");
+  ASSERT_TRUE(late);
+  ASSERT_TRUE(late->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
+  ASSERT_TRUE(inbox.WaitFor(1, 8s));
+  std::this_thread::sleep_for(200ms);
+  ASSERT_EQ(inbox.size(), 1u);
+  EXPECT_EQ(inbox.messages()[0].keyframe_id, 2u);
+}
+
+// What the service does not acknowledge itself leaves a robot's history once DDS delivered it:
+// kept while no reader is matched (a restarted service needs it), dropped once every reader has it.
+TEST_P(PubSub, DeliveredHistoryIsReleasedAndUndeliveredHistoryKept) {
+  auto robot = Sender("robot");
+  ASSERT_TRUE(robot);
+  Result<bool> unwritten = robot->ReleaseDeliveredHistory(Topic::kScans, 100ms);
+  ASSERT_TRUE(unwritten.ok());
+  EXPECT_FALSE(*unwritten) << "no writer yet";
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(1, 1)).ok());
+  Result<bool> alone = robot->ReleaseDeliveredHistory(Topic::kKeyframes, 100ms);
+  ASSERT_TRUE(alone.ok()) << alone.status().ToString();
+  EXPECT_FALSE(*alone) << "no reader is matched, so the sample must wait for one";
+
+  Inbox<core::Keyframe> service_inbox;
+  auto service = Receiver("service");
+  ASSERT_TRUE(service);
+  ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, service_inbox.Handler()).ok());
+  ASSERT_TRUE(service_inbox.WaitFor(1, 8s)) << "the kept sample reaches the reader that joins late";
+  bool released = false;  // its acknowledgement follows a heartbeat (100 ms)
+  for (int attempt = 0; attempt < 20 && !released; ++attempt) {
+    Result<bool> r = robot->ReleaseDeliveredHistory(Topic::kKeyframes, 500ms);
+    ASSERT_TRUE(r.ok()) << r.status().ToString();
+    released = *r;
+  }
+  EXPECT_TRUE(released);
+
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(2, 1)).ok());
+  Inbox<core::Keyframe> late_inbox;
+  auto late = Receiver("late");
+  ASSERT_TRUE(late);
+  ASSERT_TRUE(late->Subscribe(Topic::kKeyframes, late_inbox.Handler()).ok());
+  ASSERT_TRUE(late_inbox.WaitFor(1, 8s));
+  std::this_thread::sleep_for(200ms);
+  ASSERT_EQ(late_inbox.size(), 1u) << "the delivered sample was released";
+  EXPECT_EQ(late_inbox.messages()[0].keyframe_id, 2u);
+}
+
+TEST_P(PubSub, RejectReachesAMatchedSubscriberWithItsReason) {
+  Inbox<core::Reject> inbox;
+  auto service = Sender("service");
+  auto robot = Receiver("robot");
+  ASSERT_TRUE(service && robot);
+  EXPECT_EQ(service->MatchedReaders(Topic::kRejects), 0);  // no writer yet
+  ASSERT_TRUE(robot->Subscribe(Topic::kRejects, inbox.Handler()).ok());
+  ASSERT_TRUE(service->Advertise(Topic::kRejects).ok());
+  ASSERT_TRUE(WaitForReaders(*service, Topic::kRejects, 1));
+  core::Reject reject{"floor-3", "robot-a", core::SampleKind::kScan, 12,
+                      core::RejectReason::kBadScan, std::string(256, 'r')};
+  const int published = PublishUntilReceived(*service, reject, inbox);
+  ASSERT_GT(published, 0);
+  if (!FirstSampleMayBeLost()) {
+    EXPECT_EQ(published, 1);
+  }
+  const core::Reject got = inbox.messages()[0];
+  EXPECT_EQ(got.map_id, "floor-3");
+  EXPECT_EQ(got.robot_id, "robot-a");
+  EXPECT_EQ(got.kind, core::SampleKind::kScan);
+  EXPECT_EQ(got.sample_id, 12u);
+  EXPECT_EQ(got.reason, core::RejectReason::kBadScan);
+  EXPECT_EQ(got.message, reject.message);  // the full 256 characters
+}
+
+TEST_P(PubSub, AckReachesAMatchedSubscriber) {
+  Inbox<core::Ack> inbox;
+  auto service = Sender("service");
+  auto robot = Receiver("robot");
+  ASSERT_TRUE(service && robot);
+  ASSERT_TRUE(robot->Subscribe(Topic::kAcks, inbox.Handler()).ok());
+  ASSERT_TRUE(service->Advertise(Topic::kAcks).ok());
+  ASSERT_TRUE(WaitForReaders(*service, Topic::kAcks, 1));
+  const int published =
+      PublishUntilReceived(*service, core::Ack{"floor-3", std::string(64, 'a'), 41, 40}, inbox);
+  ASSERT_GT(published, 0);
+  if (!FirstSampleMayBeLost()) {
+    EXPECT_EQ(published, 1);
+  }
+  EXPECT_EQ(inbox.messages()[0].map_id, "floor-3");
+  EXPECT_EQ(inbox.messages()[0].robot_id, std::string(64, 'a'));
+  EXPECT_EQ(inbox.messages()[0].last_keyframe_id, 41u);
+  EXPECT_EQ(inbox.messages()[0].keyframes_stored, 40u);
+}
+
+TEST_P(PubSub, OverBoundSamplesAreRefusedAndNeverArrive) {
+  Inbox<core::Keyframe> inbox;
+  auto robot = Sender("robot");
+  auto service = Receiver("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(service->Subscribe(Topic::kKeyframes, inbox.Handler()).ok());
+  core::Keyframe bad = MakeKeyframe(1, 3);
+  bad.robot_id = std::string(65, 'x');
+  const Status refused = robot->Publish(bad);
+  EXPECT_EQ(refused.code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(refused.message(), "Keyframe.robot_id has 65 characters, the IDL allows at most 64");
+  EXPECT_THAT(robot->Publish(MakeKeyframe(1, 100001)).message(),
+              HasSubstr("Keyframe.landmark_ids has 100001 elements"));
+  // Reliable and ordered: once the good sample is in, the refused ones would have been before it.
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(2, 3)).ok());
+  ASSERT_TRUE(inbox.WaitFor(1, 8s));
+  std::this_thread::sleep_for(100ms);
+  ASSERT_EQ(inbox.size(), 1u);
+  EXPECT_EQ(inbox.messages()[0].keyframe_id, 2u);
+}
+
+TEST_P(PubSub, HandlerMayPublishOnAnAdvertisedTopic) {
+  Inbox<core::Ack> acks;
+  auto robot = Sender("robot");
+  auto service = Receiver("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(robot->Subscribe(Topic::kAcks, acks.Handler()).ok());
+  ASSERT_TRUE(service->Advertise(Topic::kAcks).ok());
+  ASSERT_TRUE(WaitForReaders(*service, Topic::kAcks, 1));
+  ASSERT_TRUE(service
+                  ->Subscribe(Topic::kKeyframes,
+                              [&](TopicMessage message) {
+                                const auto& keyframe = std::get<core::Keyframe>(message);
+                                EXPECT_TRUE(service
+                                                ->Publish(core::Ack{keyframe.map_id,
+                                                                    keyframe.robot_id,
+                                                                    keyframe.keyframe_id, 1})
+                                                .ok());
+                              })
+                  .ok());
+  // Each keyframe is acknowledged; a first ack may be lost across vendors (see above).
+  for (uint64_t id = 5; id < 20 && !acks.WaitFor(1, 400ms); ++id) {
+    ASSERT_TRUE(robot->Publish(MakeKeyframe(id, 1)).ok());
+  }
+  ASSERT_GE(acks.size(), 1u);
+  EXPECT_GE(acks.messages()[0].last_keyframe_id, 5u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, PubSub, EveryPair(), PairName);
+
+// Cases about one transport, once per vendor.
+class OneVendor : public ::testing::TestWithParam<Vendor> {
+ protected:
+  std::unique_ptr<DdsTransport> Transport(const std::string& name) {
+    return MakeTransport(GetParam(), Domain(0), name);
+  }
+};
+
+// A peer writing the wire type directly, as a newer or broken one might: Fast DDS writes any enum
+// value. A Fast DDS reader takes the sample and the transport drops and counts it; Cyclone checks
+// enum values while deserializing and drops the sample itself, as it does over-bound ones.
+TEST_P(OneVendor, SampleWithAnEnumOutsideTheIdlIsDroppedAndCounted) {
+  Inbox<core::Reject> inbox;
+  auto robot = Transport("robot");
+  ASSERT_TRUE(robot);
+  ASSERT_TRUE(robot->Subscribe(Topic::kRejects, inbox.Handler()).ok());
+  TransportOptions options;
+  options.domain_id = Domain(0);
+  options.require_loopback = true;
+  auto peer = CreateParticipant(Vendor::kFastDds, options);
+  ASSERT_TRUE(peer.ok()) << peer.status().ToString();
+  auto writer = (*peer)->CreateWriter(
+      {TopicName(Topic::kRejects), WireIndexOf(Topic::kRejects), QosOf(QosClass::kFeedback, 1)});
+  ASSERT_TRUE(writer.ok());
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while ((*writer)->MatchedReaders() < 1) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline);
+    std::this_thread::sleep_for(5ms);
+  }
+  std::this_thread::sleep_for(200ms);  // the Cyclone reader's side of the match (see PubSub)
+  core::Reject unknown_reason;
+  unknown_reason.reason = static_cast<core::RejectReason>(99);
+  ASSERT_TRUE((*writer)->Write(&unknown_reason, {}).ok());
+  core::Reject known_reason;
+  known_reason.reason = core::RejectReason::kBadScan;
+  ASSERT_TRUE((*writer)->Write(&known_reason, {}).ok());
+  ASSERT_TRUE(inbox.WaitFor(1));
+  std::this_thread::sleep_for(50ms);
+  ASSERT_EQ(inbox.size(), 1u);
+  EXPECT_EQ(inbox.messages()[0].reason, core::RejectReason::kBadScan);
+  EXPECT_EQ(robot->DroppedSamples(Topic::kRejects), GetParam() == Vendor::kFastDds ? 1u : 0u);
+}
+
+TEST_P(OneVendor, SecondSubscriptionToATopicIsRefused) {
+  Inbox<core::Scan> inbox;
+  auto transport = Transport("service");
+  ASSERT_TRUE(transport);
+  ASSERT_TRUE(transport->Subscribe(Topic::kScans, inbox.Handler()).ok());
+  EXPECT_EQ(transport->Subscribe(Topic::kScans, inbox.Handler()).code(),
+            ErrorCode::kFailedPrecondition);
+}
+
+TEST_P(OneVendor, ReleasingAHistoryTwiceOrBeforeAnyWriteIsFine) {
+  auto robot = Transport("robot");
+  ASSERT_TRUE(robot);
+  EXPECT_TRUE(robot->ReleaseHistory(Topic::kScans).ok());  // no writer yet
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(1, 1)).ok());
+  EXPECT_TRUE(robot->ReleaseHistory(Topic::kKeyframes).ok());
+  EXPECT_TRUE(robot->ReleaseHistory(Topic::kKeyframes).ok());  // nothing written since
+  EXPECT_TRUE(robot->Publish(MakeKeyframe(2, 1)).ok());
+}
+
+TEST_P(OneVendor, ClientIdNamesTheVendorAndDiffersPerTransport) {
+  auto first = Transport("first");
+  auto second = Transport("second");
+  ASSERT_TRUE(first && second);
+  // The participant's GUID prefix (12 bytes) for Fast DDS, its whole GUID (16) for Cyclone.
+  const std::string prefix = GetParam() == Vendor::kFastDds ? "fastdds-" : "cyclonedds-";
+  EXPECT_THAT(first->client_id(), ::testing::StartsWith(prefix));
+  EXPECT_EQ(first->client_id().size(), prefix.size() + (GetParam() == Vendor::kFastDds ? 24 : 32));
+  EXPECT_NE(first->client_id(), second->client_id());
+}
+
+// Fast DDS 2.9 deadlocks creating an entity on its own receive thread: refused, not hung.
+TEST_P(OneVendor, StartingANewTopicFromAHandlerFollowsTheVendorsThreadRule) {
+  Inbox<core::Ack> acks;
+  auto robot = Transport("robot");
+  auto service = Transport("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(robot->Subscribe(Topic::kAcks, acks.Handler()).ok());
+  std::atomic<int> refused{0};
+  ASSERT_TRUE(service
+                  ->Subscribe(Topic::kKeyframes,
+                              [&](TopicMessage message) {
+                                const auto& keyframe = std::get<core::Keyframe>(message);
+                                const Status status = service->Advertise(Topic::kAcks);
+                                if (status.code() == ErrorCode::kFailedPrecondition &&
+                                    status.message().find("Advertise") != std::string::npos) {
+                                  ++refused;
+                                  return;
+                                }
+                                ASSERT_TRUE(status.ok()) << status.ToString();
+                                ASSERT_TRUE(WaitForReaders(*service, Topic::kAcks, 1));
+                                EXPECT_TRUE(service
+                                                ->Publish(core::Ack{keyframe.map_id,
+                                                                    keyframe.robot_id,
+                                                                    keyframe.keyframe_id, 1})
+                                                .ok());
+                              })
+                  .ok());
+  ASSERT_TRUE(robot->Publish(MakeKeyframe(5, 1)).ok());
+  if (GetParam() == Vendor::kFastDds) {
+    const auto deadline = std::chrono::steady_clock::now() + 5s;
+    while (refused == 0 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(5ms);
+    }
+    EXPECT_EQ(refused.load(), 1);
+    // Outside the handler the same call creates the writer as usual.
+    EXPECT_TRUE(service->Publish(core::Ack{}).ok());
+    EXPECT_EQ(service->Call(core::MapQueryRequest{}, 10ms).status().code(), ErrorCode::kTimeout);
+  } else {
+    ASSERT_TRUE(acks.WaitFor(1));
+    EXPECT_EQ(acks.messages()[0].last_keyframe_id, 5u);
+    EXPECT_EQ(refused.load(), 0);
+  }
+}
+
+TEST_P(OneVendor, NoHandlerRunsAfterTheTransportIsDestroyed) {
+  std::atomic<int> calls{0};
+  auto robot = Transport("robot");
+  auto service = Transport("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(service->Subscribe(Topic::kScans, [&](TopicMessage) { ++calls; }).ok());
+  std::atomic<bool> stop{false};
+  std::thread publisher([&] {
+    core::Scan scan;
+    scan.map_id = "floor-3";
+    scan.robot_id = "robot-a";
+    scan.ranges_m.assign(720, 2.0f);
+    scan.qualities.assign(720, 40.0f);
+    while (!stop) {
+      robot->Publish(scan);
+      ++scan.scan_id;
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (calls < 5 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  ASSERT_GE(calls.load(), 5);
+  service.reset();
+  const int after_destruction = calls;
+  std::this_thread::sleep_for(100ms);
+  stop = true;
+  publisher.join();
+  EXPECT_EQ(calls.load(), after_destruction);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, OneVendor, EveryVendor(), SingleName);
+
+}  // namespace
+}  // namespace placegraph::transport::testing

@@ -1,0 +1,391 @@
+// Request/reply conformance of both vendors' transports in one process over loopback UDP: every
+// case runs each vendor with itself and across vendors (a client of one calling a server of the
+// other), or once per vendor where one transport is enough.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "service/transport/participant_interface.h"
+#include "service/transport/testing/test_messages.h"
+#include "service/transport/testing/test_transport.h"
+
+namespace placegraph::transport::testing {
+namespace {
+
+using ::testing::HasSubstr;
+using namespace std::chrono_literals;
+
+core::MapQueryRequest StatusQuery(uint64_t tag) {
+  core::MapQueryRequest request;
+  request.kind = core::MapQueryKind::kStatus;
+  request.map_id = "floor-3";
+  request.entity_id = tag;
+  return request;
+}
+
+// Answers map_query with keyframes_total set to the request's entity_id, so each caller can tell
+// its own reply from another's.
+Reply EchoEntityId(const Request& request) {
+  core::MapQueryReply reply;
+  reply.keyframes_total = std::get<core::MapQueryRequest>(request).entity_id;
+  return reply;
+}
+
+class RequestReply : public ::testing::TestWithParam<VendorPair> {
+ protected:
+  std::unique_ptr<DdsTransport> Client(const std::string& name) {
+    return MakeTransport(GetParam().sender, Domain(0), name);
+  }
+  std::unique_ptr<DdsTransport> Server(const std::string& name) {
+    return MakeTransport(GetParam().receiver, Domain(0), name);
+  }
+};
+
+TEST_P(RequestReply, ConcurrentCallersEachGetTheirOwnReply) {
+  auto server = Server("server");
+  auto first = Client("client-1");
+  auto second = Client("client-2");
+  ASSERT_TRUE(server && first && second);
+  EXPECT_NE(first->client_id(), second->client_id());
+  ASSERT_TRUE(server->Serve(Service::kMapQuery, EchoEntityId).ok());
+  // Two transports, two threads each, all calling at once.
+  std::vector<std::thread> callers;
+  std::vector<int> answered(4, 0);
+  for (int c = 0; c < 4; ++c) {
+    callers.emplace_back([&, c] {
+      TransportInterface& client = c % 2 == 0 ? *first : *second;
+      for (uint64_t i = 0; i < 20; ++i) {
+        const uint64_t tag = c * 1000 + i;
+        Result<Reply> reply = client.Call(StatusQuery(tag), 3s);
+        if (reply.ok() && std::get<core::MapQueryReply>(*reply).keyframes_total == tag) {
+          ++answered[c];
+        }
+      }
+    });
+  }
+  for (std::thread& caller : callers) caller.join();
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(answered[c], 20) << "caller " << c;
+}
+
+TEST_P(RequestReply, EveryRequestFieldReachesTheServer) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  std::atomic<int> served{0};
+  core::MapQueryRequest query;
+  core::RouteRequest route;
+  ASSERT_TRUE(server
+                  ->Serve(Service::kMapQuery,
+                          [&](const Request& request) -> Reply {
+                            query = std::get<core::MapQueryRequest>(request);
+                            ++served;
+                            return core::MapQueryReply{};
+                          })
+                  .ok());
+  ASSERT_TRUE(server
+                  ->Serve(Service::kRoute,
+                          [&](const Request& request) -> Reply {
+                            route = std::get<core::RouteRequest>(request);
+                            ++served;
+                            return core::RouteReply{};
+                          })
+                  .ok());
+  ASSERT_TRUE(
+      client->Call(core::MapQueryRequest{core::MapQueryKind::kGetPlace, "floor-3", "robot-a", 17, 9},
+                   3s)
+          .ok());
+  ASSERT_TRUE(client
+                  ->Call(core::RouteRequest{"floor-3", "robot-a", core::NodeKind::kJunction, 4,
+                                            core::NodeKind::kPlace, 9, 72, false},
+                         3s)
+                  .ok());
+  ASSERT_EQ(served.load(), 2);
+  EXPECT_EQ(query.kind, core::MapQueryKind::kGetPlace);
+  EXPECT_EQ(query.map_id, "floor-3");
+  EXPECT_EQ(query.robot_id, "robot-a");
+  EXPECT_EQ(query.entity_id, 17u);
+  EXPECT_EQ(query.limit, 9u);
+  EXPECT_EQ(route.map_id, "floor-3");
+  EXPECT_EQ(route.robot_id, "robot-a");
+  EXPECT_EQ(route.from_kind, core::NodeKind::kJunction);
+  EXPECT_EQ(route.from_id, 4u);
+  EXPECT_EQ(route.to_kind, core::NodeKind::kPlace);
+  EXPECT_EQ(route.to_id, 9u);
+  EXPECT_EQ(route.to_class, 72);
+  EXPECT_FALSE(route.avoid_blocked);
+}
+
+TEST_P(RequestReply, MegabyteMapQueryReplyArrivesIntact) {
+  core::MapQueryReply big = MakeMapQueryReply(400);  // ~1 MB on the wire
+  big.status = NotFound("map 'floor-9' does not exist");
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  ASSERT_TRUE(server->Serve(Service::kMapQuery, [&](const Request&) -> Reply { return big; }).ok());
+  Result<Reply> reply = client->Call(StatusQuery(1), 5s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  ExpectSameMapQueryReply(big, std::get<core::MapQueryReply>(*reply));
+}
+
+TEST_P(RequestReply, LocalizeRequestAndReplyCarryTheirSequences) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  core::LocalizeRequest received;
+  ASSERT_TRUE(server
+                  ->Serve(Service::kLocalize,
+                          [&](const Request& request) -> Reply {
+                            received = std::get<core::LocalizeRequest>(request);
+                            core::LocalizeReply reply;
+                            reply.hypotheses.push_back({{4, 5}, 0.72});
+                            reply.hypotheses.push_back({{}, 3.0});
+                            return reply;
+                          })
+                  .ok());
+  core::LocalizeRequest request;
+  request.map_id = "floor-3";
+  request.robot_id = "robot-a";
+  request.max_hypotheses = 4;
+  request.steps.resize(3);
+  request.steps[1] = {core::JunctionType::kT, 1.5f, 12.25f, {{56, -0.5f, 3.0f, -1}}};
+  request.steps[2].objects.resize(2);
+  Result<Reply> reply = client->Call(request, 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  const auto& hypotheses = std::get<core::LocalizeReply>(*reply).hypotheses;
+  ASSERT_EQ(hypotheses.size(), 2u);
+  EXPECT_EQ(hypotheses[0].junction_ids, (std::vector<uint64_t>{4, 5}));
+  EXPECT_EQ(hypotheses[0].weight, 0.72);
+  EXPECT_EQ(hypotheses[1].weight, 3.0);
+  EXPECT_EQ(received.map_id, "floor-3");
+  EXPECT_EQ(received.robot_id, "robot-a");
+  EXPECT_EQ(received.max_hypotheses, 4u);
+  ASSERT_EQ(received.steps.size(), 3u);
+  EXPECT_EQ(received.steps[1].junction, core::JunctionType::kT);
+  EXPECT_EQ(received.steps[1].turn_rad, 1.5f);
+  EXPECT_EQ(received.steps[1].travelled_m, 12.25f);
+  ASSERT_EQ(received.steps[1].objects.size(), 1u);
+  const core::ObservedObject& object = received.steps[1].objects[0];
+  EXPECT_EQ(object.class_id, 56);
+  EXPECT_EQ(object.d_e_m, -0.5f);
+  EXPECT_EQ(object.d_n_m, 3.0f);
+  EXPECT_EQ(object.visibility, -1);
+  EXPECT_EQ(received.steps[2].objects.size(), 2u);
+}
+
+TEST_P(RequestReply, ServerErrorAndRouteStepsReachTheCaller) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  ASSERT_TRUE(server
+                  ->Serve(Service::kRoute,
+                          [](const Request& request) -> Reply {
+                            core::RouteReply reply;
+                            if (std::get<core::RouteRequest>(request).to_id == 9) {
+                              reply.status = NotFound("place 9 is not in map floor-3");
+                              return reply;
+                            }
+                            if (std::get<core::RouteRequest>(request).to_id == 10) {
+                              reply.status = Internal(std::string(300, 'e'));
+                              return reply;
+                            }
+                            reply.length_m = 12.5;
+                            reply.steps.push_back({core::NodeKind::kJunction, 3, 1, 2, 4.5,
+                                                   "turn left at the T junction"});
+                            return reply;
+                          })
+                  .ok());
+  core::RouteRequest request;
+  request.map_id = "floor-3";
+  request.to_id = 9;
+  Result<Reply> missing = client->Call(request, 3s);
+  ASSERT_TRUE(missing.ok()) << missing.status().ToString();
+  const Status& status = std::get<core::RouteReply>(*missing).status;
+  EXPECT_EQ(status.code(), ErrorCode::kNotFound);
+  EXPECT_EQ(status.message(), "place 9 is not in map floor-3");
+  request.to_id = 10;
+  Result<Reply> long_error = client->Call(request, 3s);
+  ASSERT_TRUE(long_error.ok()) << long_error.status().ToString();
+  EXPECT_EQ(std::get<core::RouteReply>(*long_error).status.code(), ErrorCode::kInternal);
+  EXPECT_EQ(std::get<core::RouteReply>(*long_error).status.message(), std::string(256, 'e'))
+      << "a message over the IDL's 256 characters is cut, not lost with the reply";
+  request.to_id = 4;
+  Result<Reply> found = client->Call(request, 3s);
+  ASSERT_TRUE(found.ok()) << found.status().ToString();
+  const auto& route = std::get<core::RouteReply>(*found);
+  EXPECT_TRUE(route.status.ok());
+  EXPECT_EQ(route.length_m, 12.5);
+  ASSERT_EQ(route.steps.size(), 1u);
+  EXPECT_EQ(route.steps[0].kind, core::NodeKind::kJunction);
+  EXPECT_EQ(route.steps[0].node_id, 3u);
+  EXPECT_EQ(route.steps[0].x, 1);
+  EXPECT_EQ(route.steps[0].y, 2);
+  EXPECT_EQ(route.steps[0].length_m, 4.5);
+  EXPECT_EQ(route.steps[0].instruction, "turn left at the T junction");
+}
+
+TEST_P(RequestReply, ReplyBeyondTheIdlBoundsBecomesAnInternalError) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  ASSERT_TRUE(server
+                  ->Serve(Service::kLocalize,
+                          [](const Request&) -> Reply {
+                            core::LocalizeReply reply;
+                            reply.hypotheses.resize(33);
+                            return reply;
+                          })
+                  .ok());
+  ASSERT_TRUE(server
+                  ->Serve(Service::kRoute,
+                          [](const Request&) -> Reply { return core::MapQueryReply{}; })
+                  .ok());  // the wrong reply type
+  Result<Reply> reply = client->Call(core::LocalizeRequest{}, 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  const Status& status = std::get<core::LocalizeReply>(*reply).status;
+  EXPECT_EQ(status.code(), ErrorCode::kInternal);
+  EXPECT_EQ(status.message(), "reply does not fit the IDL: LocalizeReply.hypotheses has 33 "
+                              "elements, the IDL allows at most 32");
+  Result<Reply> route = client->Call(core::RouteRequest{}, 3s);
+  ASSERT_TRUE(route.ok()) << route.status().ToString();
+  EXPECT_EQ(std::get<core::RouteReply>(*route).status.message(),
+            "the handler answered with another service's reply");
+}
+
+TEST_P(RequestReply, SlowHandlerRunsOnceThoughTheCallerResends) {
+  std::atomic<int> handled{0};
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  ASSERT_TRUE(server
+                  ->Serve(Service::kMapQuery,
+                          [&](const Request& request) {
+                            ++handled;
+                            // Longer than two re-send periods: the caller sends three copies.
+                            std::this_thread::sleep_for(450ms);
+                            return EchoEntityId(request);
+                          })
+                  .ok());
+  Result<Reply> reply = client->Call(StatusQuery(5), 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  EXPECT_EQ(std::get<core::MapQueryReply>(*reply).keyframes_total, 5u);
+  std::this_thread::sleep_for(200ms);  // let the duplicates reach the server
+  EXPECT_EQ(handled.load(), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RequestReply, EveryPair(), PairName);
+
+class OneVendorRequestReply : public ::testing::TestWithParam<Vendor> {
+ protected:
+  std::unique_ptr<DdsTransport> Transport(const std::string& name) {
+    return MakeTransport(GetParam(), Domain(0), name);
+  }
+};
+
+TEST_P(OneVendorRequestReply, CallWithoutServerTimesOutAfterRoughlyTheTimeout) {
+  auto client = Transport("client");
+  ASSERT_TRUE(client);
+  const auto start = std::chrono::steady_clock::now();
+  Result<Reply> reply = client->Call(StatusQuery(1), 300ms);
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  ASSERT_FALSE(reply.ok());
+  EXPECT_EQ(reply.status().code(), ErrorCode::kTimeout);
+  EXPECT_EQ(reply.status().message(), "no placegraph service answered map_query within 300 ms");
+  EXPECT_GE(elapsed, 300ms);
+  EXPECT_LT(elapsed, 1000ms);
+}
+
+TEST_P(OneVendorRequestReply, RequestBeyondTheIdlBoundsIsRefusedWithoutSending) {
+  auto client = Transport("client");
+  ASSERT_TRUE(client);
+  core::MapQueryRequest request = StatusQuery(1);
+  request.map_id = std::string(65, 'm');
+  const auto start = std::chrono::steady_clock::now();
+  Result<Reply> reply = client->Call(request, 2s);
+  EXPECT_EQ(reply.status().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(reply.status().message(),
+            "MapQueryRequest.map_id has 65 characters, the IDL allows at most 64");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 500ms);
+}
+
+TEST_P(OneVendorRequestReply, SecondServerForAServiceIsRefused) {
+  auto server = Transport("server");
+  ASSERT_TRUE(server);
+  ASSERT_TRUE(server->Serve(Service::kMapQuery, EchoEntityId).ok());
+  const Status second = server->Serve(Service::kMapQuery, EchoEntityId);
+  EXPECT_EQ(second.code(), ErrorCode::kFailedPrecondition);
+  EXPECT_EQ(second.message(), "a handler already serves map_query");
+}
+
+// A raw Fast DDS peer sends a request with an enum outside the IDL, as a newer or broken client
+// might: a Fast DDS server answers it with kInvalidArgument naming the field; a Cyclone one never
+// sees it (Cyclone drops it while deserializing), so the caller times out and re-sends.
+TEST_P(OneVendorRequestReply, RequestWithAnEnumOutsideTheIdlIsAnsweredWithAnError) {
+  auto server = Transport("server");
+  ASSERT_TRUE(server);
+  std::atomic<int> handled{0};
+  ASSERT_TRUE(server
+                  ->Serve(Service::kMapQuery,
+                          [&](const Request& request) {
+                            ++handled;
+                            return EchoEntityId(request);
+                          })
+                  .ok());
+  TransportOptions options;
+  options.domain_id = Domain(0);
+  options.require_loopback = true;
+  auto peer = CreateParticipant(Vendor::kFastDds, options);
+  ASSERT_TRUE(peer.ok()) << peer.status().ToString();
+  const EndpointQos qos = QosOf(QosClass::kRequestReply, 1);
+  auto writer = (*peer)->CreateWriter({ServiceRequestTopicName(Service::kMapQuery),
+                                       RequestWireIndex(Service::kMapQuery), qos});
+  ASSERT_TRUE(writer.ok());
+  std::mutex mutex;
+  std::condition_variable replied;
+  std::optional<Status> answer;  // the reply's status, once one came
+  auto reader = (*peer)->CreateReader(
+      {ServiceReplyTopicName(Service::kMapQuery), ReplyWireIndex(Service::kMapQuery), qos},
+      [&](WireMessage message, const Correlation& correlation) {
+        if (correlation.client_id != "raw-peer" || correlation.sequence_number != 7) return;
+        std::lock_guard<std::mutex> lock(mutex);
+        answer = std::get<core::MapQueryReply>(message).status;
+        replied.notify_all();
+      });
+  ASSERT_TRUE(reader.ok());
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while ((*writer)->MatchedReaders() < 1 || (*reader)->MatchedWriters() < 1) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline);
+    std::this_thread::sleep_for(5ms);
+  }
+  core::MapQueryRequest request = StatusQuery(1);
+  request.kind = static_cast<core::MapQueryKind>(99);
+  for (int sent = 0; sent < 5; ++sent) {
+    ASSERT_TRUE((*writer)->Write(&request, Correlation{"raw-peer", 7}).ok());
+    std::unique_lock<std::mutex> lock(mutex);
+    if (replied.wait_for(lock, 200ms, [&] { return answer.has_value(); })) break;
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(handled.load(), 0);
+  if (GetParam() == Vendor::kFastDds) {
+    ASSERT_TRUE(answer.has_value());
+    EXPECT_EQ(answer->code(), ErrorCode::kInvalidArgument);
+    EXPECT_EQ(answer->message(),
+              "request could not be read: MapQueryRequest.kind has value 99, outside the IDL enum "
+              "(0..5)");
+  } else {
+    EXPECT_FALSE(answer.has_value());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, OneVendorRequestReply, EveryVendor(), SingleName);
+
+}  // namespace
+}  // namespace placegraph::transport::testing

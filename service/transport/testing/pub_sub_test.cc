@@ -343,18 +343,29 @@ TEST_P(OneVendor, SampleWithAnEnumOutsideTheIdlIsDroppedAndCounted) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline);
     std::this_thread::sleep_for(5ms);
   }
-  std::this_thread::sleep_for(200ms);  // the Cyclone reader's side of the match (see PubSub)
   core::Reject unknown_reason;
   unknown_reason.reason = static_cast<core::RejectReason>(99);
-  ASSERT_TRUE((*writer)->Write(&unknown_reason, {}).ok());
   core::Reject known_reason;
   known_reason.reason = core::RejectReason::kBadScan;
-  ASSERT_TRUE((*writer)->Write(&known_reason, {}).ok());
+  // A Cyclone reader may miss what a Fast DDS writer sends right after matching (see PubSub).
+  int pairs = 0;
+  while (pairs < 15 && !inbox.WaitFor(1, pairs == 0 ? 0ms : 400ms)) {
+    ASSERT_TRUE((*writer)->Write(&unknown_reason, {}).ok());
+    ASSERT_TRUE((*writer)->Write(&known_reason, {}).ok());
+    ++pairs;
+  }
   ASSERT_TRUE(inbox.WaitFor(1));
   std::this_thread::sleep_for(50ms);
-  ASSERT_EQ(inbox.size(), 1u);
-  EXPECT_EQ(inbox.messages()[0].reason, core::RejectReason::kBadScan);
-  EXPECT_EQ(robot->DroppedSamples(Topic::kRejects), GetParam() == Vendor::kFastDds ? 1u : 0u);
+  for (const core::Reject& reject : inbox.messages()) {
+    EXPECT_EQ(reject.reason, core::RejectReason::kBadScan);
+  }
+  if (GetParam() == Vendor::kFastDds) {
+    EXPECT_EQ(pairs, 1);
+    EXPECT_EQ(inbox.size(), 1u);
+    EXPECT_EQ(robot->DroppedSamples(Topic::kRejects), 1u);
+  } else {
+    EXPECT_EQ(robot->DroppedSamples(Topic::kRejects), 0u);
+  }
 }
 
 TEST_P(OneVendor, SecondSubscriptionToATopicIsRefused) {

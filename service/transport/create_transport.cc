@@ -1,10 +1,9 @@
 // CreateTransport(), CreateParticipant() and CheckLoopbackConfinement(): the one place that maps
 // a Vendor to its adapter.
-#include "service/transport/cyclonedds/cyclonedds_adapter.h"
 #include "service/transport/dds_transport.h"
-#include "service/transport/fastdds/fastdds_adapter.h"
 #include "service/transport/participant_interface.h"
 #include "service/transport/transport_interface.h"
+#include "service/transport/vendor_adapters.h"
 
 namespace placegraph::transport {
 

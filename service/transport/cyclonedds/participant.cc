@@ -10,11 +10,11 @@
 #include <dds/dds.h>
 
 #include "service/transport/cyclonedds/conversions.h"
-#include "service/transport/cyclonedds/cyclonedds_adapter.h"
 #include "service/transport/cyclonedds/endpoint_qos.h"
 #include "service/transport/cyclonedds/loopback_guard.h"
 #include "service/transport/cyclonedds/reader_thread.h"
 #include "service/transport/cyclonedds/wire_types.h"
+#include "service/transport/vendor_adapters.h"
 
 namespace placegraph::transport::cyclonedds {
 namespace {

@@ -19,9 +19,9 @@
 
 #include "service/transport/fastdds/conversions.h"
 #include "service/transport/fastdds/endpoint_qos.h"
-#include "service/transport/fastdds/fastdds_adapter.h"
 #include "service/transport/fastdds/loopback_guard.h"
 #include "service/transport/fastdds/wire_types.h"
+#include "service/transport/vendor_adapters.h"
 
 namespace placegraph::transport::fastdds {
 namespace {

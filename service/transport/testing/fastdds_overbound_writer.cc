@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "service/transport/fastdds/fastdds_adapter.h"
+#include "service/transport/vendor_adapters.h"
 #include "service/transport/testing/overbound_writers.h"
 
 namespace placegraph::transport::testing {

@@ -7,14 +7,17 @@
 // one list of bounded fields per type (wire_bounds.h), the QoS policy (endpoint_qos.h), the
 // reply cache and the service client. Adding a request/reply type takes:
 //   1. the request and reply structs in idl/placegraph.idl (@final, every bound given);
-//   2. one core type each (service/core/), added to Request and Reply below, and in the same
-//      place to WireMessage (message_dispatch.h); a VisitWireFields overload per type listing
-//      its bounded fields (wire_bounds.h, with the bounds in namespace idl);
+//   2. one core type each (service/core/), appended to Request and Reply below (with its
+//      Service value) and to WireMessage after the last request and the last reply
+//      (message_dispatch.h); a VisitWireFields overload per type listing its bounded fields
+//      (wire_bounds.h, with the bounds in namespace idl);
 //   3. in each adapter, the wire type's name (wire_types.h) and one field-copy function per
 //      direction (ToWire / FromWire in conversions);
 //   4. a handler where the daemon serves it, and the service's name in transport_interface.cc.
-// A topic is the same without the reply, plus its QosClass in endpoint_qos.cc. The conformance
-// suite (testing/) then runs it over both vendors once it has a round-trip case.
+// A topic is the same with one type (appended to TopicMessage, Topic, kTopicCount and the topic
+// part of WireMessage), plus its QosClass in endpoint_qos.cc and its name in
+// transport_interface.cc. The conformance suite (testing/) runs either over both vendors once it
+// has a round-trip case.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_TRANSPORT_INTERFACE_H_
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fails when an #include runs up placegraph's layers (ARCHITECTURE.md).
 
-Usage: deploy/check-layers.py [ROOT] [--without-known-exceptions]
+Usage: deploy/check-layers.py [ROOT] [--without-known-exceptions] [--known-exception=HEADER:FILE]
 
 Reads the #include lines of every tracked .h/.cc file under ROOT (git ls-files; a plain walk when
 ROOT is no git work tree), maps each file and each included header to a layer by its path (the
@@ -66,8 +66,10 @@ VENDOR_HEADERS = [
     ("<fastrtps/", ["fastdds"]),
     ("<fastcdr/", ["fastdds"]),
     ('"placegraphPubSubTypes.h"', ["fastdds"]),
-    ("<dds/", ["cyclonedds"]),
-    ('"unbounded_placegraph.h"', ["cyclonedds"]),
+    # transport-testing: the over-bound test peer writes, through Cyclone's raw C API and unbounded
+    # twins of the types, what the adapters refuse to send (tests/integration/interop_bounds_test).
+    ("<dds/", ["cyclonedds", "transport-testing"]),
+    ('"unbounded_placegraph.h"', ["cyclonedds", "transport-testing"]),
     ('"placegraph.h"', ["fastdds", "cyclonedds"]),
     ("<sqlite3.h>", ["storage-sqlite", "bench", "tests/integration"]),
     ("<google/protobuf/", ["sim"]),
@@ -77,15 +79,6 @@ VENDOR_HEADERS = [
 # allowed to include it for now; the check fails once an entry is no longer needed, so it is
 # deleted when the fix merges.
 KNOWN_EXCEPTIONS = {
-    # The over-bound test peer reads flags; it moves to service/transport/testing/ (transport core).
-    "service/options/flags.h": [
-        "service/transport/cyclonedds/testing/overbound_peer_main.cc",
-    ],
-    # The benchmark's ddsperf floor stops reaching into the Cyclone adapter (the transport
-    # engineer's part of issue 17).
-    "service/transport/cyclonedds/loopback_guard.h": [
-        "bench/ingest/round_trip_floor.cc",
-    ],
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"][^>"]+[>"])')
@@ -188,7 +181,12 @@ def check(root, known_exceptions):
 
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
-    known = {} if "--without-known-exceptions" in argv else KNOWN_EXCEPTIONS
+    known = {} if "--without-known-exceptions" in argv else dict(KNOWN_EXCEPTIONS)
+    # --known-exception=HEADER:FILE adds one (the self-test's way to test an outlived exception).
+    for a in argv:
+        if a.startswith("--known-exception="):
+            header, _, path = a.split("=", 1)[1].partition(":")
+            known.setdefault(header, []).append(path)
     root = args[0] if args else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
     files, includes, problems = check(root, known)
     for p in problems:

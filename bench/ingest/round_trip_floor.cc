@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "bench/ingest/vendor_name.h"
-#include "service/transport/cyclonedds/loopback_guard.h"
 #include "client/process/child_process.h"
+#include "service/transport/transport_interface.h"
 
 namespace placegraph::bench {
 namespace {
@@ -60,7 +60,7 @@ int RunRoundTripServer(transport::Vendor vendor, int domain_id) {
 
 Result<RoundTripFigures> MeasureTransportRoundTrip(const ChildRoleOptions& options,
                                                    std::chrono::milliseconds duration) {
-  testing::ChildProcess server({options.self_path, "--role", "rtt-server", "--dds",
+  process::ChildProcess server({options.self_path, "--role", "rtt-server", "--dds",
                                 VendorName(options.vendor), "--domain",
                                 std::to_string(options.domain_id)},
                                options.work_dir + "/rtt-server-" + VendorName(options.vendor));
@@ -97,16 +97,18 @@ Result<RoundTripFigures> MeasureDdsperfRoundTrip(int domain_id, const std::strin
                                                  int seconds) {
   const std::string ddsperf = FindProgram("ddsperf");
   if (ddsperf.empty()) return Unavailable("ddsperf not found (install cyclonedds-tools)");
-  if (transport::cyclonedds::LoopbackRequired(transport::TransportOptions{})) {
-    Status guard = transport::cyclonedds::CheckLoopbackOnly(std::getenv("CYCLONEDDS_URI"), domain_id);
-    if (!guard.ok()) return guard;
+  transport::TransportOptions options;
+  options.domain_id = domain_id;
+  if (Status guard = transport::CheckLoopbackConfinement(transport::Vendor::kCycloneDds, options);
+      !guard.ok()) {
+    return guard;
   }
   const std::string domain = std::to_string(domain_id);
   // pong outlives ping by a second so ping's last period still gets answers.
-  testing::ChildProcess pong({ddsperf, "-i", domain, "-D", std::to_string(seconds + 1), "pong"},
+  process::ChildProcess pong({ddsperf, "-i", domain, "-D", std::to_string(seconds + 1), "pong"},
                              work_dir + "/ddsperf-pong");
-  testing::RunResult ping =
-      testing::Run({ddsperf, "-i", domain, "-D", std::to_string(seconds), "ping"},
+  process::RunResult ping =
+      process::Run({ddsperf, "-i", domain, "-D", std::to_string(seconds), "ping"},
                    work_dir + "/ddsperf-ping", std::chrono::seconds(seconds + 10));
   pong.Wait(std::chrono::seconds(5));
   if (ping.exit_code != 0) {

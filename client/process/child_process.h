@@ -53,12 +53,4 @@ int TestDomain(int offset = 0);  // PLACEGRAPH_TEST_DOMAIN + offset
 
 }  // namespace placegraph::process
 
-// bench/ingest/round_trip_floor.cc (the transport engineer's file) still names these testing::;
-// remove once it says process::.
-namespace placegraph::testing {
-using process::ChildProcess;
-using process::Run;
-using process::RunResult;
-}  // namespace placegraph::testing
-
 #endif  // PLACEGRAPH_CLIENT_PROCESS_CHILD_PROCESS_H_

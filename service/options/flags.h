@@ -72,11 +72,4 @@ class Flags {
 
 }  // namespace placegraph::options
 
-namespace placegraph::cli {
-// The flag parser lived in client/cli until it moved down here; only
-// service/transport/cyclonedds/testing/overbound_peer_main.cc (the transport branch's file) still
-// spells it cli::Flags. Remove once that file says options::Flags.
-using Flags = options::Flags;
-}  // namespace placegraph::cli
-
 #endif  // PLACEGRAPH_SERVICE_OPTIONS_FLAGS_H_

@@ -251,4 +251,9 @@ Result<core::RouteReply> Client::Route(const core::RouteRequest& request) {
   return UnpackReply<core::RouteReply>(transport_->Call(request, options_.request_timeout));
 }
 
+Result<core::ConfigReply> Client::GetConfig() {
+  return UnpackReply<core::ConfigReply>(
+      transport_->Call(core::ConfigRequest{}, options_.request_timeout));
+}
+
 }  // namespace placegraph

@@ -75,6 +75,8 @@ class Client {
   Result<core::MapQueryReply> GetPlace(const std::string& map_id, uint64_t place_id);
   Result<core::LocalizeReply> Localize(const core::LocalizeRequest& request);
   Result<core::RouteReply> Route(const core::RouteRequest& request);
+  // The options the daemon runs with (`placegraph config`), in --print-config's order.
+  Result<core::ConfigReply> GetConfig();
 
   transport::TransportInterface& transport() { return *transport_; }
 

@@ -100,6 +100,18 @@ std::string ErrorText(const Status& status) {
 
 }  // namespace
 
+int ReportFailure(const Status& status, bool treated_as_success, const ClientOptions& options,
+                  std::ostream& err) {
+  if (status.code() == ErrorCode::kTimeout) {
+    err << "placegraph: no placegraphd answered on domain " << options.domain_id << " within "
+        << options.request_timeout.count() << " ms (is it running? same --domain/--dds?)\n";
+    return kExitNoAnswerOrUsage;
+  }
+  if (status.ok() || treated_as_success) return kExitOk;
+  err << "placegraph: " << ErrorText(status) << "\n";
+  return kExitServiceError;
+}
+
 void DefineCommonFlags(options::Flags* flags) {
   flags->DefineInt("domain", 0, 0, kMaxDomainId, "N", "DDS domain id of placegraphd");
   flags->DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS implementation");
@@ -152,30 +164,7 @@ int RunCommandLine(const std::vector<std::unique_ptr<CommandInterface>>& command
     err << "placegraph: cannot start the DDS client: " << ErrorText(client.status()) << "\n";
     return kExitServiceError;
   }
-  Result<core::MapQueryReply> result = command->Query(**client, flags);
-  // The client may hand back an answered error either as its result or inside the reply.
-  const Status status = result.ok() ? result->status : result.status();
-  if (status.code() == ErrorCode::kTimeout) {
-    err << "placegraph: no placegraphd answered on domain " << options->domain_id << " within "
-        << options->request_timeout.count() << " ms (is it running? same --domain/--dds?)\n";
-    return kExitNoAnswerOrUsage;
-  }
-  if (!status.ok() && !command->TreatsAsSuccess(status.code())) {
-    err << "placegraph: " << ErrorText(status) << "\n";
-    return kExitServiceError;
-  }
-  core::MapQueryReply reply;
-  if (result.ok()) {
-    reply = std::move(*result);
-  } else {
-    reply.status = status;
-  }
-  if (Status written = command->WriteFiles(reply, flags); !written.ok()) {
-    err << "placegraph: " << ErrorText(written) << "\n";
-    return kExitServiceError;
-  }
-  command->Print(reply, flags, flags.GetBool("json"), out);
-  return kExitOk;
+  return command->Execute(**client, *options, flags, out, err);
 }
 
 }  // namespace placegraph::cli

@@ -89,7 +89,7 @@ void PrintTable(const core::MapQueryReply& reply, const options::Flags& flags, s
   table.Print(out);
 }
 
-class KeyframesCommand : public CommandInterface {
+class KeyframesCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "keyframes"; }
   std::string synopsis() const override { return "keyframes --map M --robot R [--tail N]"; }

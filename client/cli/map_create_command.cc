@@ -10,7 +10,7 @@
 namespace placegraph::cli {
 namespace {
 
-class MapCreateCommand : public CommandInterface {
+class MapCreateCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "map create"; }
   std::string synopsis() const override { return "map create NAME"; }

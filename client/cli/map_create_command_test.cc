@@ -26,9 +26,9 @@ TEST(MapCreateCommand, ExistingMapIsReportedAsExisting) {
 
 TEST(MapCreateCommand, OnlyAlreadyExistsCountsAsSuccess) {
   const auto command = CreateMapCreateCommand();
-  EXPECT_TRUE(command->TreatsAsSuccess(ErrorCode::kAlreadyExists));
-  EXPECT_FALSE(command->TreatsAsSuccess(ErrorCode::kInvalidArgument));
-  EXPECT_FALSE(command->TreatsAsSuccess(ErrorCode::kTimeout));
+  EXPECT_TRUE(Typed(*command).TreatsAsSuccess(ErrorCode::kAlreadyExists));
+  EXPECT_FALSE(Typed(*command).TreatsAsSuccess(ErrorCode::kInvalidArgument));
+  EXPECT_FALSE(Typed(*command).TreatsAsSuccess(ErrorCode::kTimeout));
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 
 using Align = TablePrinter::Align;
 
-class MapsCommand : public CommandInterface {
+class MapsCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "maps"; }
   std::string synopsis() const override { return "maps"; }

@@ -17,7 +17,7 @@ using Align = TablePrinter::Align;
 
 uint64_t PlaceId(const options::Flags& flags) { return std::strtoull(flags.positional()[0].c_str(), nullptr, 10); }
 
-class PlaceCommand : public CommandInterface {
+class PlaceCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "place"; }
   std::string synopsis() const override { return "place ID --map M"; }

@@ -15,7 +15,7 @@ namespace {
 
 using Align = TablePrinter::Align;
 
-class PlacesCommand : public CommandInterface {
+class PlacesCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "places"; }
   std::string synopsis() const override { return "places --map M [--all]"; }

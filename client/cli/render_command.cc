@@ -71,7 +71,7 @@ Result<sim::World> Backdrop(const options::Flags& flags, const render::LiveLayer
   return render::MakePlainCanvas(layer.keyframes, canvas);
 }
 
-class RenderCommand : public CommandInterface {
+class RenderCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "render"; }
   std::string synopsis() const override {

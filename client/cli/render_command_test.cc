@@ -42,7 +42,7 @@ class RenderCommandTest : public ::testing::Test {
     return command_->CheckArguments(ParsedFlags(*command_, args));
   }
   Status WriteFiles(const std::vector<std::string>& args) const {
-    return command_->WriteFiles(reply_, ParsedFlags(*command_, args));
+    return Typed(*command_).WriteFiles(reply_, ParsedFlags(*command_, args));
   }
   std::string Png(const std::string& name) const { return (dir_ / name).string(); }
 

@@ -122,7 +122,7 @@ void PrintOmissions(const core::MapQueryReply& reply, std::ostream& out) {
   }
 }
 
-class StatusCommand : public CommandInterface {
+class StatusCommand : public MapQueryCommand {
  public:
   std::string name() const override { return "status"; }
   std::string synopsis() const override { return "status [--map M]"; }

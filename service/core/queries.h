@@ -172,6 +172,22 @@ struct RouteReply {
   std::vector<RouteStep> steps;
 };
 
+// ---------------------------------------------------------------- config
+
+// The options the service runs with; the request asks for all of them.
+struct ConfigRequest {};
+
+struct ConfigEntry {
+  std::string key;      // config-file key
+  std::string value;    // as the config file spells it
+  std::string comment;  // one line
+};
+
+struct ConfigReply {
+  Status status;
+  std::vector<ConfigEntry> entries;  // in --print-config order
+};
+
 }  // namespace placegraph::core
 
 #endif  // PLACEGRAPH_SERVICE_CORE_QUERIES_H_

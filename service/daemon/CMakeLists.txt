@@ -1,6 +1,7 @@
 # placegraphd: options, wiring and the request handlers; main only wires.
 placegraph_library(placegraph_daemon
   SOURCES
+    config_handler.cc
     daemon.cc
     daemon_options.cc
     map_query_handler.cc

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "service/core/log.h"
+#include "service/daemon/config_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -117,6 +118,13 @@ Status Daemon::Init() {
   s = transport_->Serve(transport::Service::kRoute, [](const transport::Request&) {
     return transport::Reply(RoutingUnavailable());
   });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kConfig,
+                        [config = ConfigHandler(DescribeDaemonOptions(options_))](
+                            const transport::Request& r) {
+                          return transport::Reply(
+                              config.Handle(std::get<core::ConfigRequest>(r)));
+                        });
   if (!s.ok()) return s;
 
   // Ingest last: samples replayed from robots' TRANSIENT_LOCAL history start flowing now.

@@ -42,9 +42,11 @@ enum class Topic { kKeyframes = 0, kDetections, kScans, kLoopClosures, kAcks, kR
 inline constexpr int kTopicCount = 7;
 
 // Request and reply of one of the query services; index i of Request pairs with index i of Reply.
-using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest>;
-using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply>;
-enum class Service { kMapQuery = 0, kLocalize, kRoute };
+using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest,
+                             core::ConfigRequest>;
+using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply,
+                           core::ConfigReply>;
+enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig };
 
 // The topic a message travels on ("placegraph/v1/keyframes").
 Topic TopicOf(const TopicMessage& message);

@@ -43,6 +43,9 @@ inline constexpr size_t kMaxSteps = 64;
 inline constexpr size_t kMaxPathJunctions = 64;
 inline constexpr size_t kMaxHypotheses = 32;
 inline constexpr size_t kMaxRouteSteps = 1024;
+inline constexpr size_t kConfigKeyLength = 128;     // ConfigEntry.key
+inline constexpr size_t kConfigValueLength = 1024;  // ConfigEntry.value
+inline constexpr size_t kMaxConfigEntries = 1024;
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
@@ -245,6 +248,22 @@ template <typename V>
 void VisitWireFields(const core::RouteReply& m, V& v) {
   v.Sequence("RouteReply.steps", m.steps.size(), idl::kMaxRouteSteps);
   v.Each("RouteReply.steps", m.steps, [&v](const auto& step) { VisitWireFields(step, v); });
+}
+
+template <typename V>
+void VisitWireFields(const core::ConfigRequest&, V&) {}  // the header only
+
+template <typename V>
+void VisitWireFields(const core::ConfigEntry& m, V& v) {
+  v.String("ConfigEntry.key", m.key, idl::kConfigKeyLength);
+  v.String("ConfigEntry.value", m.value, idl::kConfigValueLength);
+  v.String("ConfigEntry.comment", m.comment, idl::kTextLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::ConfigReply& m, V& v) {
+  v.Sequence("ConfigReply.entries", m.entries.size(), idl::kMaxConfigEntries);
+  v.Each("ConfigReply.entries", m.entries, [&v](const auto& entry) { VisitWireFields(entry, v); });
 }
 
 // ---------------------------------------------------------------- the checks derived from them

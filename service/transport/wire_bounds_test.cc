@@ -71,6 +71,19 @@ TEST(CheckWireBounds, AnEnumOutsideTheIdlIsRefusedBeforeAWrite) {
   EXPECT_THAT(CheckWireBounds(request).message(), HasSubstr("RouteRequest.to_kind has value 2"));
 }
 
+TEST(CheckWireBounds, AConfigEntryOverItsBoundsIsRefusedNamingIt) {
+  core::ConfigReply reply;
+  reply.entries = {{"db", "/var/lib/placegraph/map.db", "SQLite map database"},
+                   {std::string(128, 'k'), std::string(1024, 'v'), std::string(256, 'c')}};
+  EXPECT_TRUE(CheckWireBounds(reply).ok()) << CheckWireBounds(reply).ToString();
+  reply.entries[1].value.push_back('v');
+  EXPECT_EQ(CheckWireBounds(reply).message(),
+            "ConfigReply.entries[1]: ConfigEntry.value has 1025 characters, the IDL allows at most "
+            "1024");
+  reply.entries.resize(1025);
+  EXPECT_THAT(CheckWireBounds(reply).message(), HasSubstr("ConfigReply.entries has 1025 elements"));
+}
+
 TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
   core::MapQueryReply reply;
   reply.places.resize(2);

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -320,6 +321,38 @@ TEST(DaemonLongRun, RenderReadsEveryKeyframeOfARobotWithMoreThanOneListReplyHold
       if (listed <= 4096) std::this_thread::sleep_for(200ms);
     }
     EXPECT_GT(listed, 4096u) << "places are listed page by page";
+    EXPECT_EQ(daemon.Stop(), 0);
+  }
+  process::RemoveTree(dir);
+}
+
+TEST(DaemonConfig, PlacegraphConfigPrintsWhatTheDaemonRunsWith) {
+  const std::string dir = process::MakeTempDir("placegraph-config");
+  {
+    const std::string conf = dir + "/placegraphd.conf";
+    std::ofstream(conf) << "segmenter.st360.change.th = 0.45\nmax-batch-delay-ms = 7\n";
+    // A flag wins over the config file.
+    const std::vector<std::string> extra = {"--config", conf, "--max-batch-delay-ms", "9"};
+    DaemonProcess daemon(dir, process::TestDomain(3), extra);
+    ASSERT_TRUE(daemon.Start());
+    process::RunResult config = daemon.Cli({"config"});
+    ASSERT_EQ(config.exit_code, 0) << config.err;
+    EXPECT_NE(config.out.find("segmenter.st360.change.th = 0.45"), std::string::npos) << config.out;
+    EXPECT_NE(config.out.find("max-batch-delay-ms = 9"), std::string::npos) << config.out;
+    // What the daemon says over DDS is what --print-config says for the same command line.
+    std::vector<std::string> argv = {process::BinaryPath("service/daemon/placegraphd"), "--db",
+                                     daemon.db_path(), "--domain",
+                                     std::to_string(daemon.domain()), "--loopback-only"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    argv.push_back("--print-config");
+    process::RunResult printed = process::Run(argv, dir + "/print-config");
+    ASSERT_EQ(printed.exit_code, 0) << printed.err;
+    EXPECT_EQ(config.out, printed.out);
+    auto json = daemon.CliJson({"config"});
+    ASSERT_TRUE(json);
+    EXPECT_GT((*json)["options"].size(), 50u);
+    EXPECT_EQ((*json)["options"][0]["key"].string(), "db");
+    EXPECT_EQ((*json)["options"][0]["value"].string(), daemon.db_path());
     EXPECT_EQ(daemon.Stop(), 0);
   }
   process::RemoveTree(dir);

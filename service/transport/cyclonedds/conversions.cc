@@ -465,6 +465,22 @@ void FromWire(const placegraph_msg_RouteReply& in, core::RouteReply& out) {
   });
 }
 
+void ToWire(const core::ConfigReply& in, placegraph_msg_ConfigReply& out, WireBuffers& buffers) {
+  ToWireEach(in.entries, out.entries, buffers,
+             [](const core::ConfigEntry& e, placegraph_msg_ConfigEntry& w) {
+               CopyString(e.key, w.key);
+               CopyString(e.value, w.value);
+               CopyString(e.comment, w.comment);
+             });
+}
+
+void FromWire(const placegraph_msg_ConfigReply& in, core::ConfigReply& out) {
+  FromWireEach(in.entries, out.entries,
+               [](const placegraph_msg_ConfigEntry& w, core::ConfigEntry& e) {
+                 e = {Text(w.key), Text(w.value), Text(w.comment)};
+               });
+}
+
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out) {
   CopyString(correlation.client_id, out.client_id);
   out.sequence_number = correlation.sequence_number;

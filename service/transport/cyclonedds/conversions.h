@@ -73,6 +73,10 @@ void ToWire(const core::LocalizeReply& in, placegraph_msg_LocalizeReply& out,
 void FromWire(const placegraph_msg_LocalizeReply& in, core::LocalizeReply& out);
 void ToWire(const core::RouteReply& in, placegraph_msg_RouteReply& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_RouteReply& in, core::RouteReply& out);
+inline void ToWire(const core::ConfigRequest&, placegraph_msg_ConfigRequest&, WireBuffers&) {}
+inline void FromWire(const placegraph_msg_ConfigRequest&, core::ConfigRequest&) {}  // header only
+void ToWire(const core::ConfigReply& in, placegraph_msg_ConfigReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ConfigReply& in, core::ConfigReply& out);
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -386,6 +386,20 @@ void FromWire(const msg::RouteReply& in, core::RouteReply& out) {
   });
 }
 
+void ToWire(const core::ConfigReply& in, msg::ConfigReply& out) {
+  CopyEach(in.entries, out.entries(), [](const core::ConfigEntry& e, msg::ConfigEntry& w) {
+    w.key() = e.key;
+    w.value() = e.value;
+    w.comment() = e.comment;
+  });
+}
+
+void FromWire(const msg::ConfigReply& in, core::ConfigReply& out) {
+  CopyEach(in.entries(), out.entries, [](const msg::ConfigEntry& w, core::ConfigEntry& e) {
+    e = {Text(w.key()), Text(w.value()), Text(w.comment())};
+  });
+}
+
 void ToWire(const Correlation& correlation, msg::RequestHeader& out) {
   out.client_id() = correlation.client_id;
   out.sequence_number(correlation.sequence_number);

@@ -44,6 +44,10 @@ void ToWire(const core::LocalizeReply& in, msg::LocalizeReply& out);
 void FromWire(const msg::LocalizeReply& in, core::LocalizeReply& out);
 void ToWire(const core::RouteReply& in, msg::RouteReply& out);
 void FromWire(const msg::RouteReply& in, core::RouteReply& out);
+inline void ToWire(const core::ConfigRequest&, msg::ConfigRequest&) {}  // the header only
+inline void FromWire(const msg::ConfigRequest&, core::ConfigRequest&) {}
+void ToWire(const core::ConfigReply& in, msg::ConfigReply& out);
+void FromWire(const msg::ConfigReply& in, core::ConfigReply& out);
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

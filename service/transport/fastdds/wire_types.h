@@ -35,6 +35,8 @@ PLACEGRAPH_WIRE_TYPE(LocalizeRequest, LocalizeRequest);
 PLACEGRAPH_WIRE_TYPE(LocalizeReply, LocalizeReply);
 PLACEGRAPH_WIRE_TYPE(RouteRequest, RouteRequest);
 PLACEGRAPH_WIRE_TYPE(RouteReply, RouteReply);
+PLACEGRAPH_WIRE_TYPE(ConfigRequest, ConfigRequest);
+PLACEGRAPH_WIRE_TYPE(ConfigReply, ConfigReply);
 
 #undef PLACEGRAPH_WIRE_TYPE
 

@@ -181,6 +181,38 @@ TEST_P(RequestReply, LocalizeRequestAndReplyCarryTheirSequences) {
   EXPECT_EQ(received.steps[2].objects.size(), 2u);
 }
 
+TEST_P(RequestReply, ConfigEntriesReachTheCallerInOrderAtTheirBounds) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  // The longest key, value and comment the IDL allows, and an empty value, each survive.
+  const core::ConfigEntry longest{std::string(128, 'k'), std::string(1024, 'v'),
+                                  std::string(256, 'c')};
+  ASSERT_TRUE(server
+                  ->Serve(Service::kConfig,
+                          [&](const Request&) -> Reply {
+                            core::ConfigReply reply;
+                            reply.entries = {{"max-batch-delay-ms", "20", "longest wait"},
+                                             {"db", "", ""},
+                                             longest};
+                            return reply;
+                          })
+                  .ok());
+  Result<Reply> reply = client->Call(core::ConfigRequest{}, 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  const core::ConfigReply& config = std::get<core::ConfigReply>(*reply);
+  ASSERT_TRUE(config.status.ok()) << config.status.ToString();
+  ASSERT_EQ(config.entries.size(), 3u);
+  EXPECT_EQ(config.entries[0].key, "max-batch-delay-ms");
+  EXPECT_EQ(config.entries[0].value, "20");
+  EXPECT_EQ(config.entries[0].comment, "longest wait");
+  EXPECT_EQ(config.entries[1].key, "db");
+  EXPECT_EQ(config.entries[1].value, "");
+  EXPECT_EQ(config.entries[2].key, longest.key);
+  EXPECT_EQ(config.entries[2].value, longest.value);
+  EXPECT_EQ(config.entries[2].comment, longest.comment);
+}
+
 TEST_P(RequestReply, ServerErrorAndRouteStepsReachTheCaller) {
   auto server = Server("server");
   auto client = Client("client");

@@ -14,6 +14,10 @@ packages=(
   # tests: GoogleTest, network namespaces for the DDS tests, gdb for the stacks of a hung child,
   # Python 3 for the include-layer check (deploy/check-layers.py)
   googletest libgtest-dev libgmock-dev iproute2 gdb python3
+  # deployment tests (tests/deploy/): podman with runc (crun refuses this kind of machine's cgroup
+  # layout) and catatonit (the pod's pause process), nftables for packet loss between network
+  # namespaces (no tc netem here), systemd-analyze for the service unit, strip (binutils)
+  podman runc catatonit nftables systemd binutils
 )
 
 missing=()

@@ -9,4 +9,8 @@ export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
 source deploy/loopback-netns.sh
 cmake --preset default
 cmake --build --preset default
-run_confined ctest --preset default "$@"
+rc=0
+run_confined ctest --preset default "$@" || rc=$?
+# ctest reports a skipped test but not why; the deployment tests print "SKIPPED: <reason>".
+grep -h "^SKIPPED: " build/default/Testing/Temporary/LastTest.log 2>/dev/null | sed 's|^|deploy/test.sh: |' || true
+exit $rc

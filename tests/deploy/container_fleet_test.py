@@ -12,6 +12,8 @@ machine; the loopback profiles the image carries (/etc/placegraph/dds/) confine 
   4. the stopped daemon's database on the volume (owned by the image's uid 10001) passes
      PRAGMA integrity_check.
 
+PLACEGRAPH_TEST_IMAGE_ARCHIVE=FILE runs the same on an image saved with `podman save` (one built
+from deploy/Containerfile where debian:12 can be had) instead of building the test image.
 podman runs with runc and ulimits 1024 (what this machine allows) and its own storage in a
 temporary folder, so it neither needs nor touches the machine's containers. Skips (exit 77) where
 podman cannot run. Inside deploy/test.sh's network namespace `ip netns exec` hides the cgroup
@@ -144,10 +146,18 @@ def main():
         dt.log(f"podman {pod.podman('--version').stdout.split()[-1]}, runtime and storage: {info.stdout.strip()}")
 
         t = time.monotonic()
-        built = subprocess.run([os.path.join(REPO, "deploy/build-test-image.sh"), build, pod.image],
-                               capture_output=True, text=True, timeout=300)
-        print(built.stdout, built.stderr, flush=True)
-        if not checks.expect(built.returncode == 0, f"image {pod.image} built in {time.monotonic() - t:.0f} s"):
+        archive = os.environ.get("PLACEGRAPH_TEST_IMAGE_ARCHIVE")
+        if archive:  # an image made elsewhere, e.g. from deploy/Containerfile: `podman save -o FILE IMAGE`
+            loaded = pod.podman("load", "-i", archive, check=False, timeout=300)
+            source = loaded.stdout.strip().split()[-1] if loaded.returncode == 0 else ""
+            ok = bool(source) and pod.podman("tag", source, pod.image, check=False).returncode == 0
+            what = f"image {archive} loaded as {pod.image}: {loaded.stdout.strip()} {loaded.stderr.strip()}"
+        else:
+            built = subprocess.run([os.path.join(REPO, "deploy/build-test-image.sh"), build, pod.image],
+                                   capture_output=True, text=True, timeout=300)
+            print(built.stdout, built.stderr, flush=True)
+            ok, what = built.returncode == 0, f"image {pod.image} built in {time.monotonic() - t:.0f} s"
+        if not checks.expect(ok, what):
             return checks.exit_code()
 
         plan_dir = os.path.join(work, "plan")

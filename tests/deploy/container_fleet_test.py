@@ -37,6 +37,7 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 DOMAIN = 62
 RATE_HZ = 12        # 353, 322 and 351 keyframes on 3 x 3 rooms: about 30 s per robot
 ROBOTS = 3
+BUDGET_S = 240     # waits end by then, so cleanup runs before ctest's 300 s timeout kills the test
 CONTAINERS_CONF = """# podman as this machine allows: crun refuses its cgroup layout, limits cannot be raised.
 [containers]
 default_ulimits = ["nofile=1024:1024", "nproc=1024:1024"]
@@ -227,7 +228,7 @@ def main():
 
         published = {}
         for m, name in robots.items():
-            code = pod.podman("wait", name, timeout=180).stdout.strip()
+            code = pod.podman("wait", name, timeout=max(5, started + BUDGET_S - time.monotonic())).stdout.strip()
             out = pod.podman("logs", name).stdout
             checks.expect(code == "0", f"{name} exited {code}" + ("" if code == "0" else f":\n{out}"))
             published[m] = dt.published_keyframes(out).get("robot-1", -1)

@@ -35,6 +35,7 @@ DOMAIN = 61
 RATE_HZ = 6         # keyframes per second per robot: 656 and 612 keyframes last ~105 s
 CUT_S = 30
 LOSS_PHASE_S = 20
+BUDGET_S = 240      # waits end by then, so cleanup runs before ctest's 300 s timeout kills the test
 SUBNET = "10.231.7"  # only ever assigned inside this test's namespaces
 HOSTS = {           # name: (last address byte, DDS vendor)
     "daemon": (1, "fastdds"),
@@ -105,6 +106,7 @@ class Network:
         for ns in run("ip", "netns", "list").stdout.split():
             m = re.fullmatch(r"pgmh(\d+)-\w+", ns)
             if m and not os.path.exists(f"/proc/{m.group(1)}"):
+                self.kill_all_in(ns)
                 run("ip", "netns", "del", ns, check=False)
         run("ip", "netns", "add", self.parent)
         self.made.append(self.parent)
@@ -143,17 +145,20 @@ class Network:
                 proc.kill()
                 proc.wait()
         for ns in reversed(self.made):
-            # Anything still running in a namespace keeps it alive: kill it first.
-            pids = run("ip", "netns", "pids", ns, check=False).stdout.split()
-            for pid in pids:
-                try:
-                    os.kill(int(pid), signal.SIGKILL)
-                except ProcessLookupError:
-                    pass
+            self.kill_all_in(ns)
             run("ip", "netns", "del", ns, check=False)
         left = [ns for ns in self.made if ns in run("ip", "netns", "list", check=False).stdout.split()]
         dt.log("network: every namespace deleted" if not left else f"network: LEFT BEHIND {left}")
         return False
+
+    @staticmethod
+    def kill_all_in(ns):
+        """Anything still running in a namespace keeps it alive after `ip netns del`."""
+        for pid in run("ip", "netns", "pids", ns, check=False).stdout.split():
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
 
     def profile(self, host, vendor):
         return os.path.join(self.work, f"{host}_{vendor}.xml")
@@ -288,7 +293,7 @@ def main():
         # 4. Everything arrives once.
         for host, proc in sims.items():
             try:
-                proc.wait(timeout=180)
+                proc.wait(timeout=max(5, started + BUDGET_S - time.monotonic()))
             except subprocess.TimeoutExpired:
                 proc.kill()
                 proc.wait()

@@ -3,8 +3,6 @@
 //
 // --json prints one object:
 //   {"options": [{"key": "max-batch-delay-ms", "value": "20", "comment": "longest wait ..."}, ...]}
-#include <vector>
-
 #include "client/cli/command_interface.h"
 #include "client/cli/json_writer.h"
 #include "service/options/option_table.h"
@@ -40,12 +38,7 @@ class ConfigCommand : public QueryCommand<core::ConfigReply> {
       out << writer.str() << "\n";
       return;
     }
-    std::vector<options::OptionLine> lines;
-    lines.reserve(reply.entries.size());
-    for (const core::ConfigEntry& entry : reply.entries) {
-      lines.push_back({entry.key, entry.value, entry.comment});
-    }
-    out << options::FormatConfig(lines);
+    out << options::FormatConfig(reply.entries);
   }
 };
 

@@ -181,6 +181,7 @@ struct ConfigEntry {
   std::string key;      // config-file key
   std::string value;    // as the config file spells it
   std::string comment;  // one line
+  bool operator==(const ConfigEntry&) const = default;
 };
 
 struct ConfigReply {

@@ -1,12 +1,11 @@
 #include "service/daemon/config_handler.h"
 
+#include <utility>
+
 namespace placegraph::daemon {
 
-ConfigHandler::ConfigHandler(const std::vector<options::OptionLine>& lines) {
-  reply_.entries.reserve(lines.size());
-  for (const options::OptionLine& line : lines) {
-    reply_.entries.push_back({line.key, line.value, line.comment});
-  }
+ConfigHandler::ConfigHandler(std::vector<options::OptionLine> lines) {
+  reply_.entries = std::move(lines);
 }
 
 core::ConfigReply ConfigHandler::Handle(const core::ConfigRequest&) const { return reply_; }

@@ -13,7 +13,7 @@ namespace placegraph::daemon {
 class ConfigHandler {
  public:
   // `lines`: DescribeDaemonOptions of the options the daemon started with.
-  explicit ConfigHandler(const std::vector<options::OptionLine>& lines);
+  explicit ConfigHandler(std::vector<options::OptionLine> lines);
 
   // Every line as an entry. Thread-safe (it only reads). A value too long for the wire (a path
   // over 1,024 bytes) makes the transport answer kInternal naming the entry, never a cut value.

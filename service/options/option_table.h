@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "service/core/queries.h"
 #include "service/core/status.h"
 #include "service/options/flags.h"
 
@@ -47,13 +48,9 @@ struct Option {
 template <typename T>
 using OptionTable = std::vector<Option<T>>;
 
-// A key, its value as text and its comment: one line of a config file.
-struct OptionLine {
-  std::string key;
-  std::string value;
-  std::string comment;
-  bool operator==(const OptionLine&) const = default;
-};
+// A key, its value as text and its comment: one line of a config file, and what the `config`
+// service sends (the same type, so the daemon serves its lines as they are).
+using OptionLine = core::ConfigEntry;
 
 // How one C++ type reads and prints. Specialised for bool, integers, reals, strings and
 // milliseconds; printing then parsing gives back the same value.

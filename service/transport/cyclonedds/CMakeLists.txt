@@ -23,10 +23,11 @@ placegraph_library(placegraph_cyclonedds_loopback_guard
 
 placegraph_library(placegraph_transport_cyclonedds
   SOURCES
-    conversions.cc
     endpoint_qos.cc
     participant.cc
+    query_conversions.cc
     reader_thread.cc
+    topic_conversions.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_cyclonedds placegraph_cyclonedds_loopback_guard CycloneDDS::ddsc
                Threads::Threads)

@@ -1,105 +1,11 @@
+// The query services' conversions (conversions.h): requests, replies and their headers.
 #include "service/transport/cyclonedds/conversions.h"
-
-#include <algorithm>
-#include <cstring>
-#include <string>
-
-#include "service/transport/wire_bounds.h"
+#include "service/transport/cyclonedds/wire_fields.h"
 
 namespace placegraph::transport::cyclonedds {
 namespace {
 
-// Copies `value` into a string<N - 1> (the C array holds the NUL). DdsTransport checked the
-// bound; a longer value is cut rather than allowed to overrun the array.
-template <size_t N>
-void CopyString(const std::string& value, char (&out)[N]) {
-  const size_t size = std::min(value.size(), N - 1);
-  std::memcpy(out, value.data(), size);
-  out[size] = '\0';
-}
-
-// A received string; a peer's unterminated array is read up to its end, never beyond.
-template <size_t N>
-std::string Text(const char (&in)[N]) {
-  return std::string(in, strnlen(in, N));
-}
-
-template <typename CoreEnum, typename WireEnum>
-CoreEnum Enum(WireEnum value) {
-  return EnumFromWire<CoreEnum>(static_cast<uint32_t>(value));
-}
-
-template <typename WireEnum, typename CoreEnum>
-WireEnum ToEnum(CoreEnum value) {
-  return static_cast<WireEnum>(value);
-}
-
-// Points `out` at `in`'s elements without copying: the wire sample borrows from `in`, which must
-// outlive the write. Cyclone serializes during dds_write and never frees a non-released buffer.
-template <typename Seq, typename T>
-void Lend(const std::vector<T>& in, Seq& out) {
-  static_assert(std::is_same_v<std::remove_pointer_t<decltype(out._buffer)>, T>,
-                "element types must match to lend a buffer");
-  out._buffer = const_cast<T*>(in.data());
-  out._length = out._maximum = static_cast<uint32_t>(in.size());
-  out._release = false;
-}
-
-template <typename Seq, typename T>
-void Copy(const Seq& in, std::vector<T>& out) {
-  out.assign(in._buffer, in._buffer + in._length);
-}
-
-// Copies each element into an array owned by `buffers` with `copy(const In&, Out&)`.
-template <typename In, typename Seq, typename CopyElement>
-void ToWireEach(const std::vector<In>& in, Seq& out, WireBuffers& buffers, CopyElement copy) {
-  using Out = std::remove_pointer_t<decltype(out._buffer)>;
-  out._buffer = buffers.Allocate<Out>(in.size());
-  out._length = out._maximum = static_cast<uint32_t>(in.size());
-  out._release = false;
-  for (size_t i = 0; i < in.size(); ++i) copy(in[i], out._buffer[i]);
-}
-
-template <typename Seq, typename Out, typename CopyElement>
-void FromWireEach(const Seq& in, std::vector<Out>& out, CopyElement copy) {
-  out.clear();
-  out.resize(in._length);
-  for (size_t i = 0; i < in._length; ++i) copy(in._buffer[i], out[i]);
-}
-
-void ToWire(const core::Pose& in, placegraph_msg_Pose3D& out) {
-  out = {in.translation.x(), in.translation.y(), in.translation.z(), in.rotation.w(),
-         in.rotation.x(),    in.rotation.y(),    in.rotation.z()};
-}
-
-core::Pose FromWire(const placegraph_msg_Pose3D& in) {
-  core::Pose pose;
-  pose.translation = Eigen::Vector3d(in.x, in.y, in.z);
-  pose.rotation = Eigen::Quaterniond(in.qw, in.qx, in.qy, in.qz);
-  return pose;
-}
-
-// Core and C types name these fields alike, so one copy serves both directions.
-template <typename In, typename Out>
-void CopyDetection(const In& in, Out& out) {
-  out.class_id = in.class_id;
-  out.confidence = in.confidence;
-  out.bbox_cx = in.bbox_cx;
-  out.bbox_cy = in.bbox_cy;
-  out.bbox_w = in.bbox_w;
-  out.bbox_h = in.bbox_h;
-  out.bearing_rad = in.bearing_rad;
-}
-
-template <typename In, typename Out>
-void CopyScanNumbers(const In& in, Out& out) {
-  out.scan_id = in.scan_id;
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
-  out.angle_min_rad = in.angle_min_rad;
-  out.angle_increment_rad = in.angle_increment_rad;
-  out.range_max_m = in.range_max_m;
-}
+using namespace wire;
 
 template <typename In, typename Out>
 void CopyRobotStatusNumbers(const In& in, Out& out) {
@@ -185,121 +91,8 @@ void CopyRouteRequestNumbers(const In& in, Out& out) {
   out.avoid_blocked = in.avoid_blocked;
 }
 
+
 }  // namespace
-
-void ToWire(const core::Keyframe& in, placegraph_msg_Keyframe& out, WireBuffers&) {
-  CopyString(in.map_id, out.map_id);
-  CopyString(in.robot_id, out.robot_id);
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
-  ToWire(in.pose, out.pose);
-  out.tracking = ToEnum<placegraph_msg_TrackingState>(in.tracking);
-  Lend(in.landmark_ids, out.landmark_ids);
-  Lend(in.descriptors, out.descriptors);
-}
-
-void FromWire(const placegraph_msg_Keyframe& in, core::Keyframe& out) {
-  out.map_id = Text(in.map_id);
-  out.robot_id = Text(in.robot_id);
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
-  out.pose = FromWire(in.pose);
-  out.tracking = Enum<core::TrackingState>(in.tracking);
-  Copy(in.landmark_ids, out.landmark_ids);
-  Copy(in.descriptors, out.descriptors);
-}
-
-void ToWire(const core::DetectionSet& in, placegraph_msg_DetectionSet& out, WireBuffers& buffers) {
-  CopyString(in.map_id, out.map_id);
-  CopyString(in.robot_id, out.robot_id);
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
-  ToWireEach(in.detections, out.detections, buffers,
-             CopyDetection<core::Detection, placegraph_msg_Detection>);
-}
-
-void FromWire(const placegraph_msg_DetectionSet& in, core::DetectionSet& out) {
-  out.map_id = Text(in.map_id);
-  out.robot_id = Text(in.robot_id);
-  out.keyframe_id = in.keyframe_id;
-  out.stamp_ns = in.stamp_ns;
-  FromWireEach(in.detections, out.detections,
-               CopyDetection<placegraph_msg_Detection, core::Detection>);
-}
-
-void ToWire(const core::Scan& in, placegraph_msg_Scan& out, WireBuffers&) {
-  CopyString(in.map_id, out.map_id);
-  CopyString(in.robot_id, out.robot_id);
-  CopyScanNumbers(in, out);
-  ToWire(in.pose, out.pose);
-  Lend(in.ranges_m, out.ranges_m);
-  Lend(in.qualities, out.qualities);
-}
-
-void FromWire(const placegraph_msg_Scan& in, core::Scan& out) {
-  out.map_id = Text(in.map_id);
-  out.robot_id = Text(in.robot_id);
-  CopyScanNumbers(in, out);
-  out.pose = FromWire(in.pose);
-  Copy(in.ranges_m, out.ranges_m);
-  Copy(in.qualities, out.qualities);
-}
-
-void ToWire(const core::LoopClosure& in, placegraph_msg_LoopClosure& out, WireBuffers&) {
-  CopyString(in.map_id, out.map_id);
-  CopyString(in.robot_id, out.robot_id);
-  CopyString(in.matched_robot_id, out.matched_robot_id);
-  out.keyframe_id = in.keyframe_id;
-  out.matched_keyframe_id = in.matched_keyframe_id;
-  ToWire(in.relative_pose, out.relative_pose);
-  out.score = in.score;
-}
-
-void FromWire(const placegraph_msg_LoopClosure& in, core::LoopClosure& out) {
-  out = {Text(in.map_id),          Text(in.robot_id),      in.keyframe_id,
-         Text(in.matched_robot_id), in.matched_keyframe_id, FromWire(in.relative_pose),
-         in.score};
-}
-
-void ToWire(const core::Ack& in, placegraph_msg_Ack& out, WireBuffers&) {
-  CopyString(in.map_id, out.map_id);
-  CopyString(in.robot_id, out.robot_id);
-  out.last_keyframe_id = in.last_keyframe_id;
-  out.keyframes_stored = in.keyframes_stored;
-}
-
-void FromWire(const placegraph_msg_Ack& in, core::Ack& out) {
-  out = {Text(in.map_id), Text(in.robot_id), in.last_keyframe_id, in.keyframes_stored};
-}
-
-void ToWire(const core::Reject& in, placegraph_msg_Reject& out, WireBuffers&) {
-  CopyString(in.map_id, out.map_id);
-  CopyString(in.robot_id, out.robot_id);
-  out.kind = ToEnum<placegraph_msg_SampleKind>(in.kind);
-  out.sample_id = in.sample_id;
-  out.reason = ToEnum<placegraph_msg_RejectReason>(in.reason);
-  CopyString(in.message, out.message);
-}
-
-void FromWire(const placegraph_msg_Reject& in, core::Reject& out) {
-  out = {Text(in.map_id), Text(in.robot_id), Enum<core::SampleKind>(in.kind), in.sample_id,
-         Enum<core::RejectReason>(in.reason), Text(in.message)};
-}
-
-void ToWire(const core::MapEvent& in, placegraph_msg_MapEvent& out, WireBuffers&) {
-  CopyString(in.map_id, out.map_id);
-  out.sequence_number = in.sequence_number;
-  out.entity = ToEnum<placegraph_msg_EntityKind>(in.entity);
-  out.entity_id = in.entity_id;
-  out.kind = ToEnum<placegraph_msg_EventKind>(in.kind);
-  out.merged_into_id = in.merged_into_id;
-  CopyString(in.detail, out.detail);
-}
-
-void FromWire(const placegraph_msg_MapEvent& in, core::MapEvent& out) {
-  out = {Text(in.map_id), in.sequence_number, Enum<core::EntityKind>(in.entity), in.entity_id,
-         Enum<core::EventKind>(in.kind), in.merged_into_id, Text(in.detail)};
-}
 
 void ToWire(const core::MapQueryRequest& in, placegraph_msg_MapQueryRequest& out, WireBuffers&) {
   out.kind = ToEnum<placegraph_msg_MapQueryKind>(in.kind);
@@ -507,5 +300,6 @@ Correlation CorrelationOf(const placegraph_msg_ReplyHeader& header) {
 Status StatusFromWire(const placegraph_msg_ReplyHeader& in) {
   return ReplyStatusOf(static_cast<uint32_t>(in.error), Text(in.message));
 }
+
 
 }  // namespace placegraph::transport::cyclonedds

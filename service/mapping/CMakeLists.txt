@@ -42,3 +42,8 @@ placegraph_add_test(placegraph_mapping_place_segmenter_factory_test
   SOURCES place_segmenter_factory_test.cc
   LIBS placegraph_mapping
   LABELS mapping)
+
+# The laser junction classifier (junctions/) and the online junction layer built on it.
+add_library(placegraph_junction_classifier_interface INTERFACE)
+target_include_directories(placegraph_junction_classifier_interface INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(placegraph_junction_classifier_interface INTERFACE placegraph_core)

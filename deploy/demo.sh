@@ -36,8 +36,8 @@ demo_body() {
   trap 'kill -TERM $daemon_pid 2>/dev/null || true' EXIT
   echo "== placegraphd started (pid $daemon_pid, database $work/map.db, log $work/placegraphd.log)"
   "$bin"/client/cli/placegraph map create "$map" --domain "$domain" --timeout 15000
-  echo "== $robots simulated robots touring a generated building (seed $seed)"
-  "$bin"/client/sim/placegraph-sim --robots "$robots" --seed "$seed" --map "$map" \
+  echo "== $robots simulated robots touring a generated building (seed $seed, realistic SLAM and sensor errors)"
+  "$bin"/client/sim/placegraph-sim --robots "$robots" --seed "$seed" --map "$map" --profile realistic \
       --domain "$domain" --world-out "$work/building" || rc=$?
   echo "== map summary"
   "$bin"/client/cli/placegraph maps --domain "$domain" || rc=$?

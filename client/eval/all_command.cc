@@ -37,7 +37,8 @@ void WriteJson(const std::filesystem::path& dir, const PlaceEvaluationOptions& o
       .Field("robots", options.robots)
       .Field("repeat", options.repeat)
       .Field("seed", options.seed)
-      .Field("ablate", std::string(AblationName(options.ablation)));
+      .Field("ablate", std::string(AblationName(options.ablation)))
+      .Field("profile", std::string(sim::SensorProfileName(options.profile)));
   std::vector<ScoreSummary> summaries;
   double min_precision = std::numeric_limits<double>::infinity();
   std::string min_precision_plan;

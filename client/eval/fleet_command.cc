@@ -157,7 +157,8 @@ int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory
       .Field("against", against)
       .Field("repeat", options.repeat)
       .Field("seed", options.seed)
-      .Field("ablate", std::string(AblationName(options.ablation)));
+      .Field("ablate", std::string(AblationName(options.ablation)))
+      .Field("profile", std::string(sim::SensorProfileName(options.profile)));
   json.Key("plans").BeginArray();
   for (const FleetComparison& c : compared) {
     json.BeginObject()

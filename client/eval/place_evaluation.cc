@@ -86,6 +86,7 @@ Result<PlaceEvaluation> EvaluatePlaces(const PlaceEvaluationOptions& options, co
     RunOptions run_options;
     run_options.robots = options.robots;
     run_options.seed = seed;
+    sim::ApplySensorProfile(options.profile, run_options.simulation);
     run_options.map_id = "eval-" + world->name.substr(0, kMaxMapIdNameChars) + "-" + std::to_string(seed);
     auto run = SimulateEvalRun(*world, run_options);
     if (!run.ok()) return run.status();
@@ -123,6 +124,7 @@ void WritePlaceEvaluation(const PlaceEvaluationOptions& options, const PlaceEval
       .Field("repeat", options.repeat)
       .Field("seed", options.seed)
       .Field("ablate", std::string(AblationName(options.ablation)))
+      .Field("profile", std::string(sim::SensorProfileName(options.profile)))
       .Field("via_daemon", options.via_daemon);
   WriteSummaryFields(evaluation.summary, writer);
   writer.Field("keyframes", static_cast<uint64_t>(keyframes))

@@ -13,6 +13,7 @@
 #include "client/eval/place_scorer.h"
 #include "client/eval/score_summary.h"
 #include "client/eval/segmenter_factory.h"
+#include "client/sim/sensor_profile.h"
 #include "service/core/status.h"
 
 namespace placegraph::eval {
@@ -23,6 +24,7 @@ struct PlaceEvaluationOptions {
   uint64_t seed = 1;                // the first run's seed; run i uses seed + i
   int repeat = 1;                   // runs (seeds) to average over
   mapping::st360::Ablation ablation = mapping::st360::Ablation::kNone;  // the segmenter part switched off
+  sim::SensorProfile profile = sim::SensorProfile::kIdeal;  // the robots' SLAM and sensor errors (--profile)
   std::filesystem::path png;        // draw the first run's map here; empty: no drawing
   bool via_daemon = false;          // map through a real placegraphd instead of in-process
   DaemonRunOptions daemon;          // used when via_daemon; its ablation is set from `ablation`
@@ -49,7 +51,7 @@ struct PlaceEvaluation {
 // the renderer's.
 Result<PlaceEvaluation> EvaluatePlaces(const PlaceEvaluationOptions& options, const SegmenterFactory& segmenters);
 
-// The members of one evaluation into the open object: plan, robots, repeat, seed, ablate,
+// The members of one evaluation into the open object: plan, robots, repeat, seed, ablate, profile,
 // via_daemon, the summary (tp, tp_std, ... rr, rr_std), keyframes, ms_per_keyframe, runs[].
 void WritePlaceEvaluation(const PlaceEvaluationOptions& options, const PlaceEvaluation& evaluation,
                           cli::JsonWriter& writer);

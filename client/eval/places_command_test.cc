@@ -98,6 +98,26 @@ TEST(PlacesCommand, JsonFlagPrintsOnlyTheObject) {
   EXPECT_TRUE(JsonValue::Parse(o.out)) << o.out;
 }
 
+TEST(PlacesCommand, AProfileChangesWhatTheRobotsSendAndIsNamedInTheJson) {
+  SKIP_WITHOUT_SEGMENTER();
+  testing::TempDir dir;
+  const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
+  const std::vector<std::string> args = {"--floorplan", plan.floorplan.string(), "--robots", "2", "--json"};
+  const Output ideal = Places(args);
+  std::vector<std::string> harsh_args = args;
+  harsh_args.insert(harsh_args.end(), {"--profile", "harsh"});
+  const Output harsh = Places(harsh_args);
+  ASSERT_EQ(ideal.exit_code, kExitOk) << ideal.err;
+  ASSERT_EQ(harsh.exit_code, kExitOk) << harsh.err;
+  auto ideal_json = ideal.Json(), harsh_json = harsh.Json();
+  ASSERT_TRUE(ideal_json && harsh_json);
+  EXPECT_EQ((*ideal_json)["profile"].string(), "ideal");
+  EXPECT_EQ((*harsh_json)["profile"].string(), "harsh");
+  // Tracking losses drop keyframes: the same seed sends a different run.
+  EXPECT_NE((*ideal_json)["keyframes"].number(), (*harsh_json)["keyframes"].number());
+  EXPECT_EQ(Places({"--floorplan", plan.floorplan.string(), "--profile", "perfect"}).exit_code, kExitUsage);
+}
+
 TEST(PlacesCommand, RealPlanEndToEnd) {
   SKIP_WITHOUT_SEGMENTER();
   auto plans = testing::FloorPlanDir();

@@ -5,6 +5,7 @@
 #include "client/cli/json_writer.h"
 #include "client/eval/eval_commands.h"
 #include "client/eval/plan_folder.h"
+#include "client/sim/sensor_profile.h"
 #include "client/sim/world.h"
 
 namespace placegraph::eval {
@@ -38,6 +39,7 @@ void DefineRunFlags(options::Flags& flags) {
   flags.DefineInt("seed", 1, 0, INT32_MAX, "S", "seed of the first run; run i uses S + i");
   flags.DefineInt("repeat", 1, 1, 1000, "K", "runs (seeds) to average over");
   flags.DefineChoice("ablate", "none", mapping::st360::AblationNames(), "segmenter part to switch off");
+  flags.DefineChoice("profile", "ideal", sim::SensorProfileNames(), "the robots' SLAM and sensor errors");
 }
 
 void ReadRunFlags(const options::Flags& flags, PlaceEvaluationOptions& options) {
@@ -45,6 +47,7 @@ void ReadRunFlags(const options::Flags& flags, PlaceEvaluationOptions& options) 
   options.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   options.repeat = static_cast<int>(flags.GetInt("repeat"));
   options.ablation = *mapping::st360::ParseAblation(flags.GetString("ablate"));
+  options.profile = *sim::ParseSensorProfile(flags.GetString("profile"));
 }
 
 void DefineOutputFlags(options::Flags& flags) {

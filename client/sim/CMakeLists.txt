@@ -20,6 +20,7 @@ placegraph_library(placegraph_sim
     occupancy_grid.cc
     path_planner.cc
     rng.cc
+    sensor_profile.cc
     robot_simulator.cc
     room_category.cc
     room_labels.cc
@@ -37,7 +38,7 @@ placegraph_library(placegraph_sim
 # One test program per component, all labelled "sim".
 foreach(component building_generator fleet_simulator grid_io junction_truth laser_scanner
                   loop_closure_detector map_yaml object_detector path_planner room_labels room_semantics
-                  simulation_run slam_error_model visibility world)
+                  sensor_profile simulation_run slam_error_model visibility world)
   placegraph_add_test(placegraph_sim_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_sim

@@ -1,5 +1,7 @@
 #include "client/sim/sim_flags.h"
 
+#include "client/sim/sensor_profile.h"
+
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -58,6 +60,8 @@ void DefineSimulationFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots in the fleet");
   flags.DefineInt("seed", 1, 0, INT64_MAX, "S", "seed of the building, starts, tours and every sensor");
   flags.DefineString("map", "sim", "M", "map id the messages go to");
+  flags.DefineChoice("profile", "ideal", SensorProfileNames(),
+                     "SLAM and sensor errors (README \"Sensor profiles\"); the model flags below override it");
   flags.DefineInt("revisits", TourOptions{}.revisits_per_robot, 0, 1000, "N", "rooms each robot revisits");
   flags.DefineBool("descriptors", "attach landmark descriptors to keyframes");
   flags.DefineInt("detection-delay", 0, 0, 1000, "K", "detections are published K keyframes late");
@@ -80,13 +84,17 @@ Result<SimulationOptions> SimulationOptionsFromFlags(const options::Flags& flags
   o.fleet.robot.map_id = flags.GetString("map");
   o.fleet.robot.attach_descriptors = flags.GetBool("descriptors");
   o.detections.delay_keyframes = static_cast<int>(flags.GetInt("detection-delay"));
-  o.detections.delay_jitter_keyframes = static_cast<int>(flags.GetInt("detection-delay-jitter"));
+  // The profile first; then only the flags given on the command line, so each overrides it.
+  ApplySensorProfile(*ParseSensorProfile(flags.GetString("profile")), o);
+  if (flags.WasSet("detection-delay-jitter")) {
+    o.detections.delay_jitter_keyframes = static_cast<int>(flags.GetInt("detection-delay-jitter"));
+  }
   o.detections.enabled = !flags.GetBool("no-detections");
   o.scans.enabled = !flags.GetBool("no-scans");
   o.loop_closures.enabled = !flags.GetBool("no-loop-closures");
   Status bad;
   ForEachRealFlag(o, [&](const char* name, const char*, double& value) {
-    if (bad.ok()) bad = ParseReal(flags, name, value);
+    if (bad.ok() && flags.WasSet(name)) bad = ParseReal(flags, name, value);
   });
   if (!bad.ok()) return bad;
   if (Status s = o.Validate(); !s.ok()) return s;

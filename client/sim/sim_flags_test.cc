@@ -43,6 +43,26 @@ TEST(SimulationOptionsFromFlags, ModelFlagsReachTheirOptions) {
   EXPECT_EQ(o->fleet.tour.revisits_per_robot, 5);
 }
 
+TEST(SimulationOptionsFromFlags, AProfileSetsItsFiguresAndAFlagOverridesOne) {
+  const auto o = Parse({"--profile", "realistic", "--landmark-dropout", "0.1"});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->slam.drift_xy_m_per_sqrt_m, 0.02);
+  EXPECT_EQ(o->detections.delay_jitter_keyframes, 3);
+  EXPECT_EQ(o->slam.landmark_dropout, 0.1);
+}
+
+TEST(SimulationOptionsFromFlags, WithoutAProfileTheRunIsIdeal) {
+  const auto o = Parse({});
+  ASSERT_TRUE(o.ok()) << o.status().ToString();
+  EXPECT_EQ(o->slam.drift_xy_m_per_sqrt_m, 0.0);
+  EXPECT_EQ(o->slam.landmark_dropout, 0.0);
+}
+
+TEST(SimulationOptionsFromFlags, AnUnknownProfileIsRefused) {
+  const auto o = Parse({"--profile", "perfect"});
+  EXPECT_EQ(o.status().code(), ErrorCode::kInvalidArgument);
+}
+
 TEST(SimulationOptionsFromFlags, ANonNumberNamesTheFlag) {
   const auto o = Parse({"--miss-probability", "often"});
   EXPECT_EQ(o.status().code(), ErrorCode::kInvalidArgument);

@@ -19,6 +19,7 @@ placegraph_library(placegraph_eval
     place_scorer.cc
     places_command.cc
     plan_folder.cc
+    plan_split.cc
     pose_truth.cc
     run_file_replay.cc
     run_flags.cc
@@ -36,7 +37,7 @@ target_compile_features(placegraph-eval PRIVATE cxx_std_20)
 target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
-foreach(component category_scorer paired_difference place_scorer score_summary plan_folder pose_truth place_render)
+foreach(component category_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs

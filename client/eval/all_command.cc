@@ -3,14 +3,17 @@
 //
 // The last line is one JSON object:
 //   {"floorplans": "../shared/data/floorplans", "robots": 3, "repeat": 5, "seed": 1, "ablate": "none",
-//    "plans": [{"plan": "Freiburg52_scan", "tp": ..., "tp_std": ..., ..., "rr_std": ...,
+//    "profile": "ideal",
+//    "plans": [{"set": "tuning", "plan": "Freiburg52_scan", "tp": ..., "tp_std": ..., ..., "rr_std": ...,
 //               "keyframes": ..., "ms_per_keyframe": ...}, ...],
 //    "failed": [{"plan": ..., "error": ...}],
-//    "mean": {"tp": ..., "tp_std": ..., ...},   // over plans; _std is the spread between plans
-//    "min_precision": 0.71, "min_precision_plan": "lab_intel"}
+//    "tuning": {"plans": [...], "tp": ..., "tp_std": ..., ..., "min_precision": 0.71, "min_precision_plan": ...},
+//    "validation": {...},   // as "tuning", over the validation plans (--split; plans in neither set)
+//    "mean": {...}}         // as "tuning", over every plan; _std is the spread between plans
 // With the default folder absent (../shared is not everywhere) it prints why and
 // {"skipped": "..."}, exit 0; a folder given with --floorplans must exist.
 #include <limits>
+#include <optional>
 #include <variant>
 
 #include "client/cli/json_writer.h"
@@ -29,32 +32,50 @@ struct PlanOutcome {
   Result<PlaceEvaluation> evaluation = Internal("not run");
 };
 
-void WriteJson(const std::filesystem::path& dir, const PlaceEvaluationOptions& options,
-               const std::vector<PlanOutcome>& outcomes, std::ostream& out) {
-  cli::JsonWriter json;
-  json.BeginObject()
-      .Field("floorplans", dir.string())
-      .Field("robots", options.robots)
-      .Field("repeat", options.repeat)
-      .Field("seed", options.seed)
-      .Field("ablate", std::string(AblationName(options.ablation)))
-      .Field("profile", std::string(sim::SensorProfileName(options.profile)));
+// The mean over the plans of one set (or of every plan when `set` is empty) and its lowest
+// precision: {"plans": [...], "tp": ..., ..., "min_precision": ..., "min_precision_plan": ...}.
+void WriteSetMeans(const std::vector<PlanOutcome>& outcomes, const PlanSplit& split, std::optional<PlanSet> set,
+                   cli::JsonWriter& json) {
   std::vector<ScoreSummary> summaries;
   double min_precision = std::numeric_limits<double>::infinity();
   std::string min_precision_plan;
   json.Key("plans").BeginArray();
   for (const PlanOutcome& o : outcomes) {
-    if (!o.evaluation.ok()) continue;
-    PlaceEvaluationOptions plan_options = options;
-    plan_options.plan = o.plan;
-    json.BeginObject();
-    WritePlaceEvaluation(plan_options, *o.evaluation, json);
-    json.EndObject();
+    if (!o.evaluation.ok() || (set && split.SetOf(o.evaluation->plan) != *set)) continue;
+    json.String(o.evaluation->plan);
     summaries.push_back(o.evaluation->summary);
     if (o.evaluation->summary.precision.mean < min_precision) {
       min_precision = o.evaluation->summary.precision.mean;
       min_precision_plan = o.evaluation->plan;
     }
+  }
+  json.EndArray();
+  WriteSummaryFields(SummarizeMeans(summaries), json);
+  if (summaries.empty()) {
+    json.Key("min_precision").Null().Field("min_precision_plan", "");
+  } else {
+    json.Field("min_precision", min_precision).Field("min_precision_plan", min_precision_plan);
+  }
+}
+
+void WriteJson(const PlanFolder& folder, const PlaceEvaluationOptions& options,
+               const std::vector<PlanOutcome>& outcomes, std::ostream& out) {
+  cli::JsonWriter json;
+  json.BeginObject()
+      .Field("floorplans", folder.dir.string())
+      .Field("robots", options.robots)
+      .Field("repeat", options.repeat)
+      .Field("seed", options.seed)
+      .Field("ablate", std::string(AblationName(options.ablation)))
+      .Field("profile", std::string(sim::SensorProfileName(options.profile)));
+  json.Key("plans").BeginArray();
+  for (const PlanOutcome& o : outcomes) {
+    if (!o.evaluation.ok()) continue;
+    PlaceEvaluationOptions plan_options = options;
+    plan_options.plan = o.plan;
+    json.BeginObject().Field("set", std::string(PlanSetName(folder.split.SetOf(o.evaluation->plan))));
+    WritePlaceEvaluation(plan_options, *o.evaluation, json);
+    json.EndObject();
   }
   json.EndArray().Key("failed").BeginArray();
   for (const PlanOutcome& o : outcomes) {
@@ -64,14 +85,15 @@ void WriteJson(const std::filesystem::path& dir, const PlaceEvaluationOptions& o
         .Field("error", o.evaluation.status().ToString())
         .EndObject();
   }
-  json.EndArray().Key("mean").BeginObject();
-  WriteSummaryFields(SummarizeMeans(summaries), json);
-  json.EndObject();
-  if (summaries.empty()) {
-    json.Key("min_precision").Null().Field("min_precision_plan", "");
-  } else {
-    json.Field("min_precision", min_precision).Field("min_precision_plan", min_precision_plan);
+  json.EndArray();
+  for (PlanSet set : {PlanSet::kTuning, PlanSet::kValidation}) {
+    json.Key(std::string(PlanSetName(set))).BeginObject();
+    WriteSetMeans(outcomes, folder.split, set, json);
+    json.EndObject();
   }
+  json.Key("mean").BeginObject();
+  WriteSetMeans(outcomes, folder.split, std::nullopt, json);
+  json.EndObject();
   out << json.EndObject().str() << "\n";
 }
 
@@ -96,8 +118,9 @@ int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& 
   if (auto exit_code = ParseCommandLine(flags, args, "all", kUsage, read, out, err)) return *exit_code;
   auto opened = OpenPlanFolder(flags, options.plan.resolution, "all", out, err);
   if (const int* exit_code = std::get_if<int>(&opened)) return *exit_code;
-  const std::filesystem::path& dir = std::get<PlanFolder>(opened).dir;
-  const std::vector<PlanFiles>& plans = std::get<PlanFolder>(opened).plans;
+  const PlanFolder& folder = std::get<PlanFolder>(opened);
+  const std::filesystem::path& dir = folder.dir;
+  const std::vector<PlanFiles>& plans = folder.plans;
 
   std::vector<PlanOutcome> outcomes;
   for (const PlanFiles& plan : plans) {
@@ -115,19 +138,27 @@ int RunAllCommand(const std::vector<std::string>& args, const SegmenterFactory& 
   bool failed = false;
   if (!flags.GetBool("json")) {
     out << dir.string() << ": " << plans.size() << " plans, " << options.robots << " robots, " << options.repeat
-        << " run(s) each from seed " << options.seed << ", ablate " << AblationName(options.ablation) << "\n";
+        << " run(s) each from seed " << options.seed << ", ablate " << AblationName(options.ablation) << ", profile "
+        << sim::SensorProfileName(options.profile) << "\n";
+    // Tuning plans first, then validation plans, each set with its own mean row.
     ScoreTable table("PLAN");
     std::vector<ScoreSummary> summaries;
-    for (const PlanOutcome& o : outcomes) {
-      if (!o.evaluation.ok()) continue;
-      table.AddRow(o.evaluation->plan, o.evaluation->summary);
-      summaries.push_back(o.evaluation->summary);
+    for (PlanSet set : {PlanSet::kTuning, PlanSet::kValidation}) {
+      std::vector<ScoreSummary> in_set;
+      for (const PlanOutcome& o : outcomes) {
+        if (!o.evaluation.ok() || folder.split.SetOf(o.evaluation->plan) != set) continue;
+        table.AddRow(o.evaluation->plan, o.evaluation->summary);
+        in_set.push_back(o.evaluation->summary);
+        summaries.push_back(o.evaluation->summary);
+      }
+      table.AddRow("mean " + std::string(PlanSetName(set)) + " (" + std::to_string(in_set.size()) + ")",
+                   SummarizeMeans(in_set));
     }
-    table.AddRow("mean", SummarizeMeans(summaries));
+    table.AddRow("mean (all " + std::to_string(summaries.size()) + ")", SummarizeMeans(summaries));
     table.Print(out);
   }
   for (const PlanOutcome& o : outcomes) failed = failed || !o.evaluation.ok();
-  WriteJson(dir, options, outcomes, out);
+  WriteJson(folder, options, outcomes, out);
   return failed ? kExitFailed : kExitOk;
 }
 

@@ -5,11 +5,14 @@
 // recall too: each room found is a node).
 //
 // The last line is one JSON object:
-//   {"floorplans": ..., "robots": 3, "against": 1, "repeat": 5, "seed": 1, "ablate": "none",
+//   {"floorplans": ..., "robots": 3, "against": 1, "repeat": 5, "seed": 1, "ablate": "none", "profile": "ideal",
 //    "plans": [{"plan": "lab_ipa", "rr": ..., "rr_against": ..., "rr_diff": ..., "rr_diff_se": ...,
 //               "fp_per_room": ..., "fp_per_room_against": ..., "fp_per_room_diff": ...,
 //               "fp_per_room_diff_se": ..., "recall": ..., "recall_against": ...}, ...],
 //    "failed": [{"plan": ..., "error": ...}],
+//    "tuning": {"plans": [...], "rr": ..., "rr_against": ..., "fp_per_room": ..., "fp_per_room_against": ...,
+//               "recall": ..., "recall_against": ...},   // means over the tuning plans (--split)
+//    "validation": {...},                                // ... and over every other plan
 //    "rr_higher": ["lab_ipa", ...],              // plans where N robots' mean RR is higher
 //    "rr_higher_beyond_2se": [...],              // ... by more than twice its standard error
 //    "fp_per_room_higher": [...], "fp_per_room_higher_beyond_2se": [...]}
@@ -102,6 +105,51 @@ void PrintTable(const std::vector<FleetComparison>& plans, int robots, int again
       << fp_beyond << ")\n";
 }
 
+// The means over one set's plans of each figure both fleets have.
+struct SetMeans {
+  std::vector<std::string> plans;
+  double rr = 0, rr_against = 0, fp_per_room = 0, fp_per_room_against = 0, recall = 0, recall_against = 0;
+};
+
+SetMeans MeansOf(const std::vector<FleetComparison>& compared, const PlanSplit& split, PlanSet set) {
+  SetMeans m;
+  for (const FleetComparison& c : compared) {
+    if (split.SetOf(c.plan) != set) continue;
+    m.plans.push_back(c.plan);
+    m.rr += c.rr.mean_a;
+    m.rr_against += c.rr.mean_b;
+    m.fp_per_room += c.fp_per_room.mean_a;
+    m.fp_per_room_against += c.fp_per_room.mean_b;
+    m.recall += c.recall;
+    m.recall_against += c.recall_against;
+  }
+  const double n = m.plans.empty() ? 1.0 : static_cast<double>(m.plans.size());
+  for (double* v : {&m.rr, &m.rr_against, &m.fp_per_room, &m.fp_per_room_against, &m.recall, &m.recall_against}) *v /= n;
+  return m;
+}
+
+void WriteSetMeans(const SetMeans& m, cli::JsonWriter& json) {
+  json.Key("plans").BeginArray();
+  for (const std::string& plan : m.plans) json.String(plan);
+  json.EndArray()
+      .Field("rr", m.rr)
+      .Field("rr_against", m.rr_against)
+      .Field("fp_per_room", m.fp_per_room)
+      .Field("fp_per_room_against", m.fp_per_room_against)
+      .Field("recall", m.recall)
+      .Field("recall_against", m.recall_against);
+}
+
+void PrintSetMeans(const std::vector<FleetComparison>& compared, const PlanSplit& split, std::ostream& out) {
+  for (PlanSet set : {PlanSet::kTuning, PlanSet::kValidation}) {
+    const SetMeans m = MeansOf(compared, split, set);
+    out << "mean " << PlanSetName(set) << " (" << m.plans.size() << " plans): RR " << cli::FormatFixed(m.rr, 3)
+        << " against " << cli::FormatFixed(m.rr_against, 3) << ", FP/RTN " << cli::FormatFixed(m.fp_per_room, 3)
+        << " against " << cli::FormatFixed(m.fp_per_room_against, 3) << ", recall " << cli::FormatFixed(m.recall, 3)
+        << " against " << cli::FormatFixed(m.recall_against, 3) << "\n";
+  }
+}
+
 }  // namespace
 
 int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory& segmenters, std::ostream& out,
@@ -149,6 +197,7 @@ int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory
         << against << ", " << options.repeat << " run(s) each from seed " << options.seed << ", ablate "
         << AblationName(options.ablation) << "\n";
     PrintTable(compared, options.robots, against, out);
+    PrintSetMeans(compared, folder.split, out);
   }
   cli::JsonWriter json;
   json.BeginObject()
@@ -178,6 +227,11 @@ int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory
   json.EndArray().Key("failed").BeginArray();
   for (const auto& [plan, status] : failed) json.BeginObject().Field("plan", plan).Field("error", status.ToString()).EndObject();
   json.EndArray();
+  for (PlanSet set : {PlanSet::kTuning, PlanSet::kValidation}) {
+    json.Key(std::string(PlanSetName(set))).BeginObject();
+    WriteSetMeans(MeansOf(compared, folder.split, set), json);
+    json.EndObject();
+  }
   WritePlanList(compared, "rr_higher", [](const FleetComparison& c) { return Higher(c.rr); }, json);
   WritePlanList(compared, "rr_higher_beyond_2se", [](const FleetComparison& c) { return BeyondTwoStandardErrors(c.rr); }, json);
   WritePlanList(compared, "fp_per_room_higher", [](const FleetComparison& c) { return Higher(c.fp_per_room); }, json);

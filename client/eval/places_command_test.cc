@@ -1,5 +1,7 @@
 // placegraph-eval's commands as a user runs them: flags, exit codes, the closing JSON line.
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -164,7 +166,33 @@ TEST(AllCommand, EveryPlanOfAFolderHasARowAndTheMeanCloses) {
   ASSERT_EQ((*json)["plans"].size(), 1u);
   EXPECT_EQ((*json)["plans"][0]["plan"].string(), "two_rooms");
   EXPECT_EQ((*json)["mean"]["rtn"].number(), 2);
-  EXPECT_EQ((*json)["min_precision_plan"].string(), "two_rooms");
+  EXPECT_EQ((*json)["mean"]["min_precision_plan"].string(), "two_rooms");
+}
+
+TEST(AllCommand, TuningAndValidationPlansAreReportedApart) {
+  SKIP_WITHOUT_SEGMENTER();
+  testing::TempDir dir;
+  const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
+  std::filesystem::copy_file(plan.floorplan, dir.path() / "twin.png");
+  std::filesystem::copy_file(plan.ground_truth, dir.path() / "twin_gt_segmentation.png");
+  const auto split = dir.path() / "split.txt";
+  std::ofstream(split) << "tuning twin\n";
+  const Output o = All({"--floorplans", dir.path().string(), "--robots", "1", "--split", split.string()});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  EXPECT_NE(o.out.find("mean tuning (1)"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("mean validation (1)"), std::string::npos) << o.out;
+  auto json = o.Json();
+  ASSERT_TRUE(json) << o.out;
+  ASSERT_EQ((*json)["tuning"]["plans"].size(), 1u);
+  EXPECT_EQ((*json)["tuning"]["plans"][0].string(), "twin");
+  ASSERT_EQ((*json)["validation"]["plans"].size(), 1u);  // a plan the split does not name is validation
+  EXPECT_EQ((*json)["validation"]["plans"][0].string(), "two_rooms");
+  EXPECT_EQ((*json)["mean"]["plans"].size(), 2u);
+
+  std::ofstream(split) << "tuning twin\nvalidation twin\n";  // a plan cannot be in both
+  const Output both = All({"--floorplans", dir.path().string(), "--split", split.string()});
+  EXPECT_EQ(both.exit_code, kExitUsage);
+  EXPECT_NE(both.err.find("both"), std::string::npos) << both.err;
 }
 
 TEST(FleetCommand, TheSameFleetSizeOnBothSidesIsAUsageError) {
@@ -198,6 +226,11 @@ TEST(FleetCommand, ComparesWhatAllGivesForEachFleetOnTheSameSeeds) {
   EXPECT_DOUBLE_EQ(plan["rr_against"].number(), (*s)["plans"][0]["rr"].number());
   EXPECT_DOUBLE_EQ(plan["recall_against"].number(), (*s)["plans"][0]["recall"].number());
   EXPECT_NEAR(plan["rr_diff"].number(), plan["rr"].number() - plan["rr_against"].number(), 1e-12);
+  // The one plan is named by no split: it is a validation plan, and the validation means are its figures.
+  EXPECT_EQ((*f)["tuning"]["plans"].size(), 0u);
+  ASSERT_EQ((*f)["validation"]["plans"].size(), 1u);
+  EXPECT_DOUBLE_EQ((*f)["validation"]["rr"].number(), plan["rr"].number());
+  EXPECT_DOUBLE_EQ((*f)["validation"]["recall_against"].number(), plan["recall_against"].number());
   // Redundant nodes per room, seed by seed: FP / RTN of each run of the 2-robot fleet.
   double fp_per_room = 0.0;
   for (size_t i = 0; i < (*t)["plans"][0]["runs"].size(); ++i) {

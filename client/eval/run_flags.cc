@@ -81,12 +81,24 @@ std::filesystem::path DefaultFloorplansDir() {
 
 void DefineFolderFlags(options::Flags& flags) {
   flags.DefineString("floorplans", "", "DIR", "folder of plans (default: the shared benchmark plans)");
+  flags.DefineString("split", "", "FILE",
+                     "tuning and validation plans, 'tuning NAME' / 'validation NAME' lines (default: DEPARTURES.md's)");
 }
 
 std::variant<PlanFolder, int> OpenPlanFolder(const options::Flags& flags, double resolution, std::string_view command,
                                              std::ostream& out, std::ostream& err) {
   const bool default_dir = flags.GetString("floorplans").empty();
   PlanFolder folder;
+  if (const std::string& file = flags.GetString("split"); !file.empty()) {
+    auto split = ReadPlanSplit(file);
+    if (!split.ok()) {
+      err << "placegraph-eval " << command << ": --split: " << split.status().message() << "\n";
+      return kExitUsage;
+    }
+    folder.split = std::move(*split);
+  } else {
+    folder.split = DefaultPlanSplit();
+  }
   folder.dir = default_dir ? DefaultFloorplansDir() : std::filesystem::path(flags.GetString("floorplans"));
   auto plans = ListPlans(folder.dir, resolution);
   if (!plans.ok() && default_dir) {

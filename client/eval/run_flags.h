@@ -14,6 +14,7 @@
 
 #include "service/options/flags.h"
 #include "client/eval/place_evaluation.h"
+#include "client/eval/plan_split.h"
 #include "service/core/status.h"
 
 namespace placegraph::eval {
@@ -44,15 +45,17 @@ std::optional<int> ParseCommandLine(options::Flags& flags, const std::vector<std
 // from the working folder when it exists, else the source tree's ../shared/data/floorplans.
 std::filesystem::path DefaultFloorplansDir();
 
-// --floorplans DIR (default: DefaultFloorplansDir()).
+// --floorplans DIR (default: DefaultFloorplansDir()) and --split FILE (default: DefaultPlanSplit()).
 void DefineFolderFlags(options::Flags& flags);
 struct PlanFolder {
   std::filesystem::path dir;
   std::vector<PlanFiles> plans;
+  PlanSplit split;  // which of them are tuning plans
 };
 // The plans of --floorplans. With the default folder absent (../shared is not everywhere) it
 // prints why and {"skipped": "..."} to `out` and gives exit code kExitOk; a folder given that
-// cannot be listed prints "placegraph-eval <command>: <error>" to `err` and gives kExitFailed.
+// cannot be listed prints "placegraph-eval <command>: <error>" to `err` and gives kExitFailed, a
+// --split file that cannot be read or puts a plan in both sets kExitUsage.
 std::variant<PlanFolder, int> OpenPlanFolder(const options::Flags& flags, double resolution, std::string_view command,
                                              std::ostream& out, std::ostream& err);
 

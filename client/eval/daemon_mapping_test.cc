@@ -66,8 +66,10 @@ TEST(MapThroughDaemon, MissingBinaryIsRefusedBeforeAnythingStarts) {
 class ViaDaemon : public ::testing::TestWithParam<mapping::st360::Ablation> {};
 
 TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
+  // The default segmenter and a daemon that segments are what this test exists to check: their
+  // absence is a failure, not a skip.
   auto probe = CreateDefaultSegmenter(GetParam());
-  if (!probe.ok()) GTEST_SKIP() << "no place segmenter for the offline run: " << probe.status().message();
+  ASSERT_TRUE(probe.ok()) << "no place segmenter for the offline run: " << probe.status().message();
   testing::TempDir dir;
   PlaceEvaluationOptions options;
   options.plan = testing::WriteTwoRoomPlan(dir.path());
@@ -82,9 +84,6 @@ TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
   options.via_daemon = true;
   options.daemon = DaemonOptions(1);
   auto via_daemon = EvaluatePlaces(options, CreateDefaultSegmenter);
-  if (!via_daemon.ok() && via_daemon.status().message().find("runs no place segmenter") != std::string::npos) {
-    GTEST_SKIP() << "placegraphd does not segment yet: " << via_daemon.status().message();
-  }
   ASSERT_TRUE(via_daemon.ok()) << via_daemon.status().ToString();
   const PlaceScore& a = offline->runs[0].score;
   const PlaceScore& b = via_daemon->runs[0].score;

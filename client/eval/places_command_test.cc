@@ -38,11 +38,12 @@ Output Places(const std::vector<std::string>& args) { return RunCommand(RunPlace
 Output All(const std::vector<std::string>& args) { return RunCommand(RunAllCommand, args); }
 Output Fleet(const std::vector<std::string>& args) { return RunCommand(RunFleetCommand, args); }
 
-// Skips the calling test when this build has no place segmenter to evaluate.
-#define SKIP_WITHOUT_SEGMENTER()                                                         \
-  do {                                                                                    \
-    auto probe = CreateDefaultSegmenter(mapping::st360::Ablation::kNone);                                 \
-    if (!probe.ok()) GTEST_SKIP() << "no place segmenter: " << probe.status().message(); \
+// Fails the calling test when this build cannot make the default segmenter: every command below
+// needs it, and a build without it is broken, not incomplete.
+#define REQUIRE_SEGMENTER()                                                                   \
+  do {                                                                                              \
+    auto probe = CreateDefaultSegmenter(mapping::st360::Ablation::kNone);                           \
+    ASSERT_TRUE(probe.ok()) << "no place segmenter: " << probe.status().message();                  \
   } while (false)
 
 TEST(PlacesCommand, MissingFloorPlanIsAUsageError) {
@@ -72,7 +73,7 @@ TEST(PlacesCommand, BadResolutionIsAUsageError) {
 }
 
 TEST(PlacesCommand, TwoRoomPlanPrintsTheScoresAsTheLastLineAndDraws) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   testing::TempDir dir;
   const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
   const auto png = dir.path() / "two_rooms_places.png";
@@ -92,7 +93,7 @@ TEST(PlacesCommand, TwoRoomPlanPrintsTheScoresAsTheLastLineAndDraws) {
 }
 
 TEST(PlacesCommand, JsonFlagPrintsOnlyTheObject) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   testing::TempDir dir;
   const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
   const Output o = Places({"--floorplan", plan.floorplan.string(), "--robots", "1", "--json"});
@@ -101,7 +102,7 @@ TEST(PlacesCommand, JsonFlagPrintsOnlyTheObject) {
 }
 
 TEST(PlacesCommand, AProfileChangesWhatTheRobotsSendAndIsNamedInTheJson) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   testing::TempDir dir;
   const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
   const std::vector<std::string> args = {"--floorplan", plan.floorplan.string(), "--robots", "2", "--json"};
@@ -121,7 +122,7 @@ TEST(PlacesCommand, AProfileChangesWhatTheRobotsSendAndIsNamedInTheJson) {
 }
 
 TEST(PlacesCommand, RealPlanEndToEnd) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   auto plans = testing::FloorPlanDir();
   if (!plans) GTEST_SKIP() << "../shared/data/floorplans not found (set PLACEGRAPH_SHARED_DIR)";
   const Output o = Places({"--floorplan", (*plans / "Freiburg52_scan.png").string(), "--robots", "3", "--seed", "1"});
@@ -154,7 +155,7 @@ TEST(AllCommand, AbsentDefaultFolderIsSkippedWithAReason) {
 }
 
 TEST(AllCommand, EveryPlanOfAFolderHasARowAndTheMeanCloses) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   testing::TempDir dir;
   testing::WriteTwoRoomPlan(dir.path());
   const Output o = All({"--floorplans", dir.path().string(), "--robots", "2"});
@@ -170,7 +171,7 @@ TEST(AllCommand, EveryPlanOfAFolderHasARowAndTheMeanCloses) {
 }
 
 TEST(AllCommand, TuningAndValidationPlansAreReportedApart) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   testing::TempDir dir;
   const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
   std::filesystem::copy_file(plan.floorplan, dir.path() / "twin.png");
@@ -202,7 +203,7 @@ TEST(FleetCommand, TheSameFleetSizeOnBothSidesIsAUsageError) {
 }
 
 TEST(FleetCommand, ComparesWhatAllGivesForEachFleetOnTheSameSeeds) {
-  SKIP_WITHOUT_SEGMENTER();
+  REQUIRE_SEGMENTER();
   testing::TempDir dir;
   testing::WriteTwoRoomPlan(dir.path());
   const std::vector<std::string> common = {"--floorplans", dir.path().string(), "--repeat", "2", "--seed", "3"};

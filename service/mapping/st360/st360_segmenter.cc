@@ -12,7 +12,6 @@ namespace placegraph::mapping::st360 {
 namespace {
 
 constexpr size_t kMaxEarlyDetectionsPerRobot = 8;
-constexpr size_t kMaxWaitingClosures = 256;
 // Scans kept per robot: a decision waits at most max_detection_wait_keyframes keyframes, so the
 // scan of the step's first keyframe is among the newest few.
 constexpr size_t kMaxScansPerRobot = 8;
@@ -24,7 +23,13 @@ St360Segmenter::St360Segmenter(const St360Options& options)
       calibration_(options.calibration),
       index_(options.place_match),
       local_(options.local_consistency),
-      merger_(options.global_merge, options.change, options.place_match.search_radius_m, calibration_) {
+      merger_(options.global_merge, options.change, options.place_match.search_radius_m, calibration_),
+      matcher_(options.place_match, store_, index_, graph_,
+               [this](uint32_t current, uint32_t reference) { return Change(current, reference).p_change; }),
+      closures_(
+          options.loop_closure, store_, graph_,
+          [this](uint32_t current, uint32_t reference) { return Change(current, reference).p_change; },
+          [this](uint64_t a, uint64_t b) { return Separated(a, b); }) {
   assert(options.Validate().ok());
 }
 
@@ -85,10 +90,7 @@ std::vector<core::PlaceChange> St360Segmenter::AddLoopClosure(const core::LoopCl
   const std::optional<uint32_t> current = store_.Find({loop_closure.robot_id, loop_closure.keyframe_id});
   const std::optional<uint32_t> matched = store_.Find({loop_closure.matched_robot_id, loop_closure.matched_keyframe_id});
   if (!current || !matched || *current == *matched) return {};
-  if (!ApplyLoopClosure(*current, *matched)) {
-    if (waiting_closures_.size() == kMaxWaitingClosures) waiting_closures_.pop_front();
-    waiting_closures_.emplace_back(*current, *matched);
-  }
+  closures_.Offer(*current, *matched, [this](uint64_t source, uint64_t target) { MergePlaces(source, target); });
   return log_.Take();
 }
 
@@ -106,7 +108,7 @@ std::vector<core::PlaceChange> St360Segmenter::Flush() {
   call_first_seq_ = static_cast<uint32_t>(store_.size());
   for (uint32_t robot = 0; robot < robots_.size(); ++robot) Drain(robot, /*flush=*/true);
   RetryLoopClosures();
-  waiting_closures_.clear();  // every keyframe is decided now: the rest can never apply
+  closures_.Clear();  // every keyframe is decided now: the rest can never apply
   if (options_.global_merge.enabled) RunGlobalMerge();
   return log_.Take();
 }
@@ -144,7 +146,7 @@ void St360Segmenter::Decide(uint32_t seq) {
   const bool match = options_.place_match.enabled;
 
   if (current == 0) {  // the robot's first placed keyframe: another robot may have mapped here
-    const std::optional<uint64_t> known = match ? MatchKnownPlace(seq, std::nullopt) : std::nullopt;
+    const std::optional<uint64_t> known = match ? matcher_.Match(seq, std::nullopt) : std::nullopt;
     PlaceKeyframe(seq, known ? *known : graph_.CreatePlace(log_), 0, /*leads=*/true);
     return;
   }
@@ -154,7 +156,7 @@ void St360Segmenter::Decide(uint32_t seq) {
     const std::optional<uint32_t> anchor = robot.last_reference ? robot.last_reference : robot.selector.last_leader();
     if (anchor && (store_[*anchor].position - record.position).norm() > options_.tracking_lost.new_place_distance_m) {
       const std::optional<uint64_t> known =
-          match && options_.tracking_lost.join_known_place ? MatchKnownPlace(seq, std::nullopt) : std::nullopt;
+          match && options_.tracking_lost.join_known_place ? matcher_.Match(seq, std::nullopt) : std::nullopt;
       PlaceKeyframe(seq, known ? *known : graph_.CreatePlace(log_), 0, /*leads=*/true);
       return;
     }
@@ -193,7 +195,7 @@ void St360Segmenter::Decide(uint32_t seq) {
       through_doorway && evidence.p_change > options_.doorway.change_threshold;
   if (!evidence.changed && !left_through_doorway) {
     const std::optional<uint64_t> better =
-        match ? BetterKnownPlace(seq, *reference, current, evidence.p_change) : std::nullopt;
+        match ? matcher_.Better(seq, *reference, current, evidence.p_change) : std::nullopt;
     if (better) {
       PlaceKeyframe(seq, *better, current, /*leads=*/true);
     } else {
@@ -202,7 +204,7 @@ void St360Segmenter::Decide(uint32_t seq) {
     return;
   }
   const std::optional<uint64_t> known =
-      match ? MatchKnownPlace(seq, reference, left_through_doorway ? current : 0) : std::nullopt;
+      match ? matcher_.Match(seq, reference, left_through_doorway ? current : 0) : std::nullopt;
   if (known && *known == current) {
     PlaceKeyframe(seq, current, 0, /*leads=*/false);
     return;
@@ -248,50 +250,6 @@ void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, 
 ChangeEvidence St360Segmenter::Change(uint32_t current, uint32_t reference) const {
   return ChangeProbability(options_.change, store_[current].view(), store_[reference].view(),
                            calibration_.same_spot_ratio());
-}
-
-std::vector<std::pair<uint64_t, double>> St360Segmenter::Resemblances(uint32_t seq,
-                                                                      std::optional<uint32_t> own_newer_than) const {
-  const KeyframeRecord& record = store_[seq];
-  auto skip = [&](uint32_t other) {
-    return other == seq || (own_newer_than && store_[other].robot == record.robot && other > *own_newer_than);
-  };
-  std::vector<std::pair<uint64_t, double>> result;
-  for (const auto& candidate : index_.Near(record.position, options_.place_match.search_radius_m, skip)) {
-    double best = std::numeric_limits<double>::infinity();
-    for (uint32_t reference : candidate.references) {
-      best = std::min(best, Change(seq, reference).p_change);
-    }
-    result.emplace_back(graph_.Live(candidate.place), best);
-  }
-  std::stable_sort(result.begin(), result.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  return result;
-}
-
-std::optional<uint64_t> St360Segmenter::MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than,
-                                                        uint64_t excluded) const {
-  for (const auto& [place, p_change] : Resemblances(seq, own_newer_than)) {
-    if (p_change > options_.place_match.join_threshold) break;
-    if (place != excluded) return place;
-  }
-  return std::nullopt;
-}
-
-std::optional<uint64_t> St360Segmenter::BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current,
-                                                         double p_reference) const {
-  const double margin = options_.place_match.switch_margin;
-  if (margin <= 0.0) return std::nullopt;
-  const auto resemblances = Resemblances(seq, reference);
-  if (resemblances.empty()) return std::nullopt;
-  double p_current = p_reference;
-  for (const auto& [place, p] : resemblances) {
-    if (place == current) p_current = std::min(p_current, p);
-  }
-  const auto& [best, p_best] = resemblances.front();
-  if (best == current || p_best > options_.place_match.join_threshold || p_best + margin > p_current) {
-    return std::nullopt;
-  }
-  return best;
 }
 
 bool St360Segmenter::StepThroughDoorway(const RobotState& robot, uint32_t seq) const {
@@ -444,24 +402,7 @@ bool St360Segmenter::Occupied(uint64_t place) const {
 }
 
 void St360Segmenter::RetryLoopClosures() {
-  for (auto it = waiting_closures_.begin(); it != waiting_closures_.end();) {
-    it = ApplyLoopClosure(it->first, it->second) ? waiting_closures_.erase(it) : std::next(it);
-  }
-}
-
-bool St360Segmenter::ApplyLoopClosure(uint32_t current, uint32_t matched) {
-  const KeyframeRecord& a = store_[current];
-  const KeyframeRecord& b = store_[matched];
-  if (!a.decided || !b.decided) return false;
-  if (!options_.loop_closure.enabled) return true;
-  const uint64_t pa = graph_.Live(a.place);
-  const uint64_t pb = graph_.Live(b.place);
-  if (pa == 0 || pb == 0 || pa == pb || Separated(pa, pb)) return true;
-  if (a.landmarks_released || b.landmarks_released) return true;  // too old to compare
-  if (Change(current, matched).p_change > options_.loop_closure.max_p_change) return true;
-  // §III-F 3): the current keyframe's place joins the matched keyframe's place.
-  MergePlaces(pa, pb);
-  return true;
+  closures_.Retry([this](uint64_t source, uint64_t target) { MergePlaces(source, target); });
 }
 
 }  // namespace placegraph::mapping::st360

@@ -18,7 +18,9 @@
 #include "service/mapping/st360/doorway_detector.h"
 #include "service/mapping/st360/global_merger.h"
 #include "service/mapping/st360/keyframe_store.h"
+#include "service/mapping/st360/known_place_matcher.h"
 #include "service/mapping/st360/local_consistency_filter.h"
+#include "service/mapping/st360/loop_closure_correction.h"
 #include "service/mapping/st360/place_affinity.h"
 #include "service/mapping/st360/place_extent_index.h"
 #include "service/mapping/st360/place_graph_builder.h"
@@ -85,17 +87,6 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   // Puts keyframe `seq` in live place `place`; `from` (when not 0) is the place its robot walked
   // from, which gets an edge; `leads` when the keyframe starts the robot's stay in the place.
   void PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads);
-  // The live place, of any robot, whose nearby reference keyframes pass the change test with
-  // keyframe `seq` best; the robot's own keyframes newer than `own_newer_than` are not compared
-  // (Algorithm 1 avoids them for a reason), nor the place `excluded` (0: none).
-  std::optional<uint64_t> MatchKnownPlace(uint32_t seq, std::optional<uint32_t> own_newer_than,
-                                          uint64_t excluded = 0) const;
-  // Per nearby live place, the lowest P_change between keyframe `seq` and its references, lowest first.
-  std::vector<std::pair<uint64_t, double>> Resemblances(uint32_t seq, std::optional<uint32_t> own_newer_than) const;
-  // With no change against `reference` (P_change `p_reference`), a nearby known place that
-  // resembles keyframe `seq` better by switch_margin than the reference and the current place's
-  // own references do: the change test missed a boundary into it.
-  std::optional<uint64_t> BetterKnownPlace(uint32_t seq, uint32_t reference, uint64_t current, double p_reference) const;
   // Whether the robot's step from its last decided keyframe to `seq` went through a doorway.
   bool StepThroughDoorway(const RobotState& robot, uint32_t seq) const;
   // Robot `robot`'s passage through a doorway ends with the robot in live `place`.
@@ -111,8 +102,8 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   void CheckLocalConsistency(uint32_t seq);
   void RecordAffinity(uint32_t seq);
   void RunGlobalMerge();
+  // Loop closures whose keyframes are decided now are judged.
   void RetryLoopClosures();
-  bool ApplyLoopClosure(uint32_t current, uint32_t matched);
   bool Occupied(uint64_t place) const;
   RobotState& Robot(const std::string& robot_id);
 
@@ -128,9 +119,10 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   GlobalMerger merger_;
   PlaceAffinity affinity_;
   PlaceAffinity doorways_;  // per pair of live places, the doorway crossings between them (pairs)
+  KnownPlaceMatcher matcher_;       // over store_, index_ and graph_
+  LoopClosureCorrection closures_;  // over store_ and graph_
   size_t landmarks_released_ = 0;      // keyframes whose landmark ids were freed
   std::vector<RobotState> robots_;  // by KeyframeStore robot index
-  std::deque<std::pair<uint32_t, uint32_t>> waiting_closures_;  // (current, matched) seqs
   ChangeLog log_;
   uint32_t call_first_seq_ = 0;  // keyframes from this seq on were added by the current call
 };

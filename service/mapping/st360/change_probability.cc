@@ -11,7 +11,8 @@ ChangeEvidence ChangeProbability(const ChangeOptions& options, const SceneView& 
                                  double same_spot_ratio) {
   ChangeEvidence evidence;
   if (options.use_covisibility && !(current.landmarks.empty() && reference.landmarks.empty())) {
-    evidence.p_co = 1.0 - std::min(1.0, CovisibilityRatio(current.landmarks, reference.landmarks) / same_spot_ratio);
+    evidence.p_co = CovisibilityChangeProbability(
+        CalibratedCovisibility(CovisibilityRatio(current.landmarks, reference.landmarks), same_spot_ratio));
   }
   if (options.use_objects) {
     const bool both_empty = current.objects.empty() && reference.objects.empty();

@@ -5,6 +5,13 @@
 
 namespace placegraph::mapping::st360 {
 
+double CalibratedCovisibility(double r_co, double same_spot_ratio) {
+  assert(same_spot_ratio > 0.0);
+  return std::min(1.0, r_co / same_spot_ratio);
+}
+
+double CovisibilityChangeProbability(double calibrated_r_co) { return 1.0 - calibrated_r_co; }
+
 double CovisibilityRatio(std::span<const uint64_t> current, std::span<const uint64_t> reference) {
   assert(std::is_sorted(current.begin(), current.end()));
   assert(std::is_sorted(reference.begin(), reference.end()));

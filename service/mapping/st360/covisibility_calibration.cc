@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "service/mapping/st360/covisibility.h"
+
 namespace placegraph::mapping::st360 {
 
 void CovisibilityCalibration::Observe(double r_co, double moved_m) {
@@ -13,9 +15,6 @@ void CovisibilityCalibration::Observe(double r_co, double moved_m) {
   same_spot_ = std::clamp(same_spot_, options_.min_same_spot_ratio, 1.0);
 }
 
-double CovisibilityCalibration::Normalize(double r_co) const {
-  if (!options_.enabled) return r_co;
-  return std::min(1.0, r_co / same_spot_);
-}
+double CovisibilityCalibration::Normalize(double r_co) const { return CalibratedCovisibility(r_co, same_spot_); }
 
 }  // namespace placegraph::mapping::st360

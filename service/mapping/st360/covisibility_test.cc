@@ -35,5 +35,17 @@ TEST(NormalizedLandmarkIds, SortsAndDropsDuplicates) {
   EXPECT_EQ(NormalizedLandmarkIds({5, 1, 5, 3, 1}), (std::vector<uint64_t>{1, 3, 5}));
 }
 
+TEST(CalibratedCovisibility, DividesBySameSpotRatioAndStopsAtOne) {
+  EXPECT_DOUBLE_EQ(CalibratedCovisibility(0.4, 1.0), 0.4);   // a tracker that misses nothing
+  EXPECT_DOUBLE_EQ(CalibratedCovisibility(0.4, 0.5), 0.8);   // one that re-observes half of a spot
+  EXPECT_DOUBLE_EQ(CalibratedCovisibility(0.6, 0.5), 1.0);
+}
+
+TEST(CovisibilityChangeProbability, IsOneMinusRCo) {
+  EXPECT_DOUBLE_EQ(CovisibilityChangeProbability(1.0), 0.0);  // the same view: no change
+  EXPECT_DOUBLE_EQ(CovisibilityChangeProbability(0.0), 1.0);  // nothing shared
+  EXPECT_DOUBLE_EQ(CovisibilityChangeProbability(0.25), 0.75);
+}
+
 }  // namespace
 }  // namespace placegraph::mapping::st360

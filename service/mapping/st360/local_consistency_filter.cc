@@ -39,7 +39,7 @@ std::optional<LocalConsistencyFilter::Vote> LocalConsistencyFilter::Poll(
   for (uint32_t other : Surrounding(seq, store, options_.neighbour_radius_m, skip)) {
     const KeyframeRecord& r = store[other];
     if (!r.valid()) continue;
-    if (CovisibilityRatio(current.landmarks, r.landmarks) / same_spot_ratio < options_.t) continue;
+    if (CalibratedCovisibility(CovisibilityRatio(current.landmarks, r.landmarks), same_spot_ratio) < options_.t) continue;
     ++vital;
     ++votes[live(r.place)];
   }

@@ -11,6 +11,7 @@ placegraph_library(placegraph_mapping
     st360/covisibility.cc
     st360/covisibility_calibration.cc
     st360/doorway_detector.cc
+    st360/doorway_passage.cc
     st360/global_merger.cc
     st360/keyframe_grid.cc
     st360/keyframe_store.cc
@@ -27,7 +28,7 @@ placegraph_library(placegraph_mapping
   PUBLIC_LIBS placegraph_core placegraph_options)
 
 # One test program per component, all labelled "mapping".
-foreach(component block_grid change_probability class_counts covisibility covisibility_calibration doorway_detector
+foreach(component block_grid change_probability class_counts covisibility covisibility_calibration doorway_detector doorway_passage
                   global_merger known_place_matcher local_consistency_filter loop_closure_correction place_affinity place_extent_index place_graph_builder
                   scene_reference_selector st360_culling st360_options st360_segmenter
                   weighted_hamming_distance)

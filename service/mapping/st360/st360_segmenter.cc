@@ -12,9 +12,6 @@ namespace placegraph::mapping::st360 {
 namespace {
 
 constexpr size_t kMaxEarlyDetectionsPerRobot = 8;
-// Scans kept per robot: a decision waits at most max_detection_wait_keyframes keyframes, so the
-// scan of the step's first keyframe is among the newest few.
-constexpr size_t kMaxScansPerRobot = 8;
 
 }  // namespace
 
@@ -35,7 +32,7 @@ St360Segmenter::St360Segmenter(const St360Options& options)
 
 St360Segmenter::RobotState& St360Segmenter::Robot(const std::string& robot_id) {
   const uint32_t robot = store_.RobotIndex(robot_id);
-  while (robots_.size() <= robot) robots_.emplace_back(options_.scene_reference);
+  while (robots_.size() <= robot) robots_.emplace_back(options_.scene_reference, options_.doorway);
   return robots_[robot];
 }
 
@@ -99,8 +96,7 @@ std::vector<core::PlaceChange> St360Segmenter::AddScan(const core::Scan& scan) {
   RobotState& robot = Robot(scan.robot_id);
   // Only a scan whose keyframe may still start a judged step is worth keeping.
   if (robot.last_decided && scan.keyframe_id < store_[*robot.last_decided].keyframe_id) return {};
-  if (robot.scans.size() == kMaxScansPerRobot) robot.scans.pop_front();
-  robot.scans.emplace_back(scan.keyframe_id, ToScanPoints(scan));
+  robot.passage.KeepScan(scan.keyframe_id, ToScanPoints(scan));
   return {};
 }
 
@@ -168,20 +164,8 @@ void St360Segmenter::Decide(uint32_t seq) {
       (store_[*robot.last_decided].position - record.position).norm() <= options_.calibration.same_spot_m;
   const bool through_doorway = StepThroughDoorway(robot, seq);
   if (through_doorway) {
-    // A doorway often shows in several steps in a row: steps close in time and place are one
-    // passage, whose sides are compared once (EndPassage). A new one starts where the robot was a
-    // few keyframes back, as the change test may fire just before the door.
     const Eigen::Vector2d door = 0.5 * (store_[*robot.last_decided].position + record.position);
-    const bool same_doorway = robot.steps_since_doorway <= options_.doorway.settle_keyframes &&
-                              (door - robot.passage_door).norm() <= options_.doorway.same_doorway_m;
-    if (!same_doorway) {
-      if (robot.passage_open) EndPassage(record.robot, current);  // the next doorway came first
-      robot.passage_from = robot.recent_places.empty() ? current : robot.recent_places.front();
-      robot.passage_open = true;
-      robot.passage_first = seq;
-      robot.passage_door = door;
-    }
-    robot.steps_since_doorway = -1;  // this keyframe is placed next: 0 steps since (an open passage goes on)
+    if (const auto ended = robot.passage.OnDoorwayStep(door, seq, current)) EndPassage(record.robot, *ended, current);
   }
   const std::optional<uint32_t> reference = robot.selector.Select(record.position);
   if (!reference || (on_the_spot && options_.calibration.enabled)) {
@@ -215,15 +199,8 @@ void St360Segmenter::Decide(uint32_t seq) {
 void St360Segmenter::PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads) {
   KeyframeRecord& record = store_[seq];
   RobotState& robot = robots_[record.robot];
-  ++robot.steps_since_doorway;
-  if (robot.excursion && graph_.Live(robot.excursion->place) != place) robot.excursion.reset();
-  // The far side is read settle_keyframes keyframes from the last doorway step, this one counted.
-  if (robot.passage_open && robot.steps_since_doorway == options_.doorway.settle_keyframes - 1) {
-    EndPassage(record.robot, place);
-  }
-  robot.recent_places.push_back(place);
-  if (robot.recent_places.size() > static_cast<size_t>(options_.doorway.lookback_keyframes)) {
-    robot.recent_places.pop_front();
+  if (const auto ended = robot.passage.OnPlaced(place, [this](uint64_t p) { return graph_.Live(p); })) {
+    EndPassage(record.robot, *ended, place);
   }
   record.place = place;
   record.leads_place = leads;
@@ -254,11 +231,7 @@ ChangeEvidence St360Segmenter::Change(uint32_t current, uint32_t reference) cons
 
 bool St360Segmenter::StepThroughDoorway(const RobotState& robot, uint32_t seq) const {
   if (!options_.doorway.enabled || !robot.last_decided) return false;
-  const uint64_t from_id = store_[*robot.last_decided].keyframe_id;
-  for (const auto& [keyframe_id, scan] : robot.scans) {
-    if (keyframe_id == from_id) return CrossesDoorway(scan, store_[seq].position, options_.doorway);
-  }
-  return false;
+  return robot.passage.StepCrosses(store_[*robot.last_decided].keyframe_id, store_[seq].position);
 }
 
 void St360Segmenter::LetGo(uint32_t seq) {
@@ -270,33 +243,26 @@ void St360Segmenter::LetGo(uint32_t seq) {
   ++landmarks_released_;
 }
 
-void St360Segmenter::EndPassage(uint32_t robot_index, uint64_t place) {
-  RobotState& robot = robots_[robot_index];
-  robot.passage_open = false;
+void St360Segmenter::EndPassage(uint32_t robot_index, const DoorwayPassage::Ended& ended, uint64_t place) {
+  DoorwayPassage& passage = robots_[robot_index].passage;
   // A doorway lies between where the passage began and where the robot is now.
-  const uint64_t before = graph_.Live(robot.passage_from);
+  const uint64_t before = graph_.Live(ended.from);
   if (before != 0 && before != place) {
     doorways_.Observe(before, place, 1.0);
-    robot.excursion.reset();
+    passage.ForgetExcursion();
   } else if (before == place) {
-    PassageChangedNoPlace(robot_index, place);
+    if (const auto excursion = passage.ChangedNoPlace(place, ended)) {
+      SplitExcursion(robot_index, place, *excursion, ended.first);
+    }
   }
 }
 
-void St360Segmenter::PassageChangedNoPlace(uint32_t robot_index, uint64_t place) {
-  RobotState& robot = robots_[robot_index];
+void St360Segmenter::SplitExcursion(uint32_t robot_index, uint64_t place, const DoorwayPassage::Excursion& excursion,
+                                    uint32_t end) {
   const DoorwayOptions& o = options_.doorway;
-  if (!o.excursions) return;
-  if (!robot.excursion || (robot.excursion->door - robot.passage_door).norm() > o.same_doorway_m) {
-    robot.excursion = RobotState::Excursion{place, robot.passage_first, robot.passage_door};  // in, perhaps
-    return;
-  }
-  // Back out through the doorway it came in by: its keyframes in between were beyond it.
-  const RobotState::Excursion excursion = *robot.excursion;
   const uint32_t first = excursion.first;
-  robot.excursion.reset();
   std::set<uint32_t> inside;
-  for (uint32_t seq = first; seq < robot.passage_first; ++seq) {
+  for (uint32_t seq = first; seq < end; ++seq) {
     const KeyframeRecord& k = store_[seq];
     if (k.robot != robot_index || !k.decided || k.place == 0) continue;
     if (graph_.Live(k.place) != place) return;  // not one stay after all

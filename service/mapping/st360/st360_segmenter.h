@@ -16,6 +16,7 @@
 #include "service/mapping/st360/change_probability.h"
 #include "service/mapping/st360/covisibility_calibration.h"
 #include "service/mapping/st360/doorway_detector.h"
+#include "service/mapping/st360/doorway_passage.h"
 #include "service/mapping/st360/global_merger.h"
 #include "service/mapping/st360/keyframe_store.h"
 #include "service/mapping/st360/known_place_matcher.h"
@@ -58,8 +59,10 @@ class St360Segmenter final : public PlaceSegmenterInterface {
 
  private:
   struct RobotState {
-    explicit RobotState(const SceneReferenceOptions& options) : selector(options) {}
+    RobotState(const SceneReferenceOptions& scene_reference, const DoorwayOptions& doorway)
+        : selector(scene_reference), passage(doorway) {}
     SceneReferenceSelector selector;
+    DoorwayPassage passage;                        // its scans and passages through doorways
     std::deque<uint32_t> pending;                  // added, not yet decided, in id order
     std::vector<core::DetectionSet> early;         // detections that came before their keyframe
     std::optional<uint32_t> newest;                // seq of the newest added
@@ -67,19 +70,6 @@ class St360Segmenter final : public PlaceSegmenterInterface {
     std::optional<uint32_t> last_reference;        // scene reference of its newest decision
     std::optional<uint32_t> last_decided;          // its newest decided keyframe with a place
     bool lost = false;                             // a kLost keyframe came, no resume yet
-    std::deque<std::pair<uint64_t, ScanPoints>> scans;  // newest few, by keyframe id
-    std::deque<uint64_t> recent_places;  // of its newest lookback_keyframes placed keyframes
-    uint64_t passage_from = 0;      // the place before the doorway it is passing, while the passage is open
-    bool passage_open = false;      // its place beyond that doorway is not read yet
-    int steps_since_doorway = std::numeric_limits<int>::max() / 2;  // placed keyframes since its last doorway step
-    uint32_t passage_first = 0;     // the keyframe the passage's first doorway step reached
-    Eigen::Vector2d passage_door = Eigen::Vector2d::Zero();  // the midpoint of that step
-    struct Excursion {
-      uint64_t place = 0;   // the place a passage led into without changing it
-      uint32_t first = 0;   // the keyframe past its doorway
-      Eigen::Vector2d door = Eigen::Vector2d::Zero();  // the midpoint of the step to `first`
-    };
-    std::optional<Excursion> excursion;  // while the robot stays in that place
   };
 
   void Drain(uint32_t robot, bool flush);
@@ -89,11 +79,11 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   void PlaceKeyframe(uint32_t seq, uint64_t place, uint64_t from, bool leads);
   // Whether the robot's step from its last decided keyframe to `seq` went through a doorway.
   bool StepThroughDoorway(const RobotState& robot, uint32_t seq) const;
-  // Robot `robot`'s passage through a doorway ends with the robot in live `place`.
-  void EndPassage(uint32_t robot, uint64_t place);
-  // A passage of robot `robot` ended in the place it began in (`place`): it went into a room the
-  // change test missed, or came back out of one, whose keyframes then become a place.
-  void PassageChangedNoPlace(uint32_t robot, uint64_t place);
+  // Robot `robot`'s passage `ended` through a doorway ends with the robot in live `place`.
+  void EndPassage(uint32_t robot, const DoorwayPassage::Ended& ended, uint64_t place);
+  // The robot's keyframes from excursion.first up to `end` (the step back out) were in a room the
+  // change test missed, inside live `place`: they become a place of their own.
+  void SplitExcursion(uint32_t robot, uint64_t place, const DoorwayPassage::Excursion& excursion, uint32_t end);
   // A doorway lies between the two live places (crossed separating_crossings times).
   bool Separated(uint64_t a, uint64_t b) const;
   // A grid or the index no longer holds keyframe `seq`; the last one to let go frees its landmarks.

@@ -56,4 +56,17 @@ std::optional<LocalConsistencyFilter::Vote> LocalConsistencyFilter::Poll(
   return vote;
 }
 
+std::optional<uint64_t> LocalConsistencyFilter::Correction(
+    uint32_t seq, const KeyframeStore& store, const PlaceGraphBuilder& graph, const std::function<bool(uint32_t)>& skip,
+    const std::function<bool(uint64_t, uint64_t)>& separated, double same_spot_ratio) const {
+  const uint64_t current = graph.Live(store[seq].place);
+  if (graph.keyframe_count(current) > static_cast<size_t>(options_.max_place_keyframes)) return std::nullopt;
+  const auto live = [&graph](uint64_t place) { return graph.Live(place); };
+  const std::optional<Vote> vote = Poll(seq, store, live, current, skip, same_spot_ratio);
+  if (!vote || vote->place == 0 || vote->place == current || vote->votes <= vote->current_votes) return std::nullopt;
+  if (separated(current, vote->place)) return std::nullopt;
+  if (graph.keyframe_count(current) >= graph.keyframe_count(vote->place)) return std::nullopt;
+  return vote->place;
+}
+
 }  // namespace placegraph::mapping::st360

@@ -1,6 +1,6 @@
 // Local consistency filtering (360ST §III-F 1): the keyframes around a new keyframe that share
 // enough landmarks with it (vital frames) vote on the place it belongs to. The segmenter feeds it
-// every placed keyframe and acts on the vote.
+// every placed keyframe and joins the places the vote corrects.
 #ifndef PLACEGRAPH_SERVICE_MAPPING_ST360_LOCAL_CONSISTENCY_FILTER_H_
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_LOCAL_CONSISTENCY_FILTER_H_
 
@@ -11,6 +11,7 @@
 
 #include "service/mapping/st360/keyframe_grid.h"
 #include "service/mapping/st360/keyframe_store.h"
+#include "service/mapping/st360/place_graph_builder.h"
 #include "service/mapping/st360/st360_options.h"
 
 namespace placegraph::mapping::st360 {
@@ -42,6 +43,16 @@ class LocalConsistencyFilter {
   std::optional<Vote> Poll(uint32_t seq, const KeyframeStore& store, const std::function<uint64_t(uint64_t)>& live,
                            uint64_t current_place, const std::function<bool(uint32_t)>& skip,
                            double same_spot_ratio = 1.0) const;
+
+  // The live place keyframe `seq`'s live place joins after the vote around it, if any. None when
+  // its place has more than max_place_keyframes, the vote (Poll) is not taken or names its place or
+  // has no more votes in the mode than in its place, `separated` says a doorway lies between the
+  // two, or its place is not the smaller one: a vote near a doorway must not dissolve a whole
+  // corridor into the room beside it.
+  std::optional<uint64_t> Correction(uint32_t seq, const KeyframeStore& store, const PlaceGraphBuilder& graph,
+                                     const std::function<bool(uint32_t)>& skip,
+                                     const std::function<bool(uint64_t, uint64_t)>& separated,
+                                     double same_spot_ratio) const;
 
  private:
   LocalConsistencyOptions options_;

@@ -66,5 +66,47 @@ TEST_F(LocalConsistencyFilterTest, SkippedFramesDoNotVote) {
   EXPECT_FALSE(filter_.Poll(current, store_, [](uint64_t p) { return p; }, 3, [&](uint32_t s) { return s == a; }));
 }
 
+// Correction: the vote acted on, over a real place graph.
+class LocalConsistencyCorrectionTest : public ::testing::Test {
+ protected:
+  uint32_t Add(double x, uint64_t place, std::vector<uint64_t> walls) {
+    const uint32_t seq = store_.Add(store_.RobotIndex("r"), Kf("r", next_id_++, x, 0.0, std::move(walls)));
+    store_[seq].decided = true;
+    store_[seq].place = place;
+    graph_.AddKeyframe(place, store_.Ref(seq), seq, store_[seq].position, {}, log_);
+    filter_.Add(seq, store_[seq].position);
+    return seq;
+  }
+  std::optional<uint64_t> Correction(uint32_t seq, bool separated = false) {
+    return filter_.Correction(
+        seq, store_, graph_, nullptr, [separated](uint64_t, uint64_t) { return separated; }, 1.0);
+  }
+
+  LocalConsistencyOptions options_;
+  KeyframeStore store_;
+  PlaceGraphBuilder graph_;
+  ChangeLog log_;
+  LocalConsistencyFilter filter_{options_};
+  uint64_t next_id_ = 1;
+};
+
+TEST_F(LocalConsistencyCorrectionTest, ASmallPlaceInsideAnotherJoinsIt) {
+  const uint64_t room = graph_.CreatePlace(log_);
+  const uint64_t sliver = graph_.CreatePlace(log_);
+  for (double x : {0.0, 0.3, 0.6, 0.9}) Add(x, room, Walls(1, 20));
+  const uint32_t current = Add(0.5, sliver, Walls(1, 20));
+  EXPECT_EQ(Correction(current), room);
+  EXPECT_EQ(Correction(current, /*separated=*/true), std::nullopt) << "a doorway between them";
+}
+
+TEST_F(LocalConsistencyCorrectionTest, TheLargerPlaceIsNeverDissolvedIntoTheSmaller) {
+  const uint64_t room = graph_.CreatePlace(log_);
+  const uint64_t corridor = graph_.CreatePlace(log_);
+  for (double x : {0.0, 0.3, 0.6}) Add(x, room, Walls(1, 20));
+  for (double x : {5.0, 5.5, 6.0, 6.5}) Add(x, corridor, Walls(501, 20));  // far away: more keyframes
+  const uint32_t current = Add(0.5, corridor, Walls(1, 20));
+  EXPECT_EQ(Correction(current), std::nullopt) << "the corridor (5) is larger than the room (3)";
+}
+
 }  // namespace
 }  // namespace placegraph::mapping::st360

@@ -318,23 +318,16 @@ void St360Segmenter::MergePlaces(uint64_t source, uint64_t target) {
 }
 
 void St360Segmenter::CheckLocalConsistency(uint32_t seq) {
-  const auto live = [this](uint64_t place) { return graph_.Live(place); };
   const KeyframeRecord& record = store_[seq];
-  const uint64_t current = graph_.Live(record.place);
-  if (graph_.keyframe_count(current) > static_cast<size_t>(options_.local_consistency.max_place_keyframes)) return;
   const std::optional<uint32_t> reference = robots_[record.robot].last_reference;
   const auto skip = [&](uint32_t other) {
     return options_.local_consistency.skip_own_recent && store_[other].robot == record.robot &&
            (!reference || other > *reference);
   };
-  const std::optional<LocalConsistencyFilter::Vote> vote =
-      local_.Poll(seq, store_, live, current, skip, calibration_.same_spot_ratio());
-  if (!vote || vote->place == 0 || vote->place == current || vote->votes <= vote->current_votes) return;
-  if (Separated(current, vote->place)) return;
-  // Only the smaller place is re-assigned: a vote near a doorway must not dissolve a whole
-  // corridor into the room beside it.
-  if (graph_.keyframe_count(current) >= graph_.keyframe_count(vote->place)) return;
-  MergePlaces(current, vote->place);
+  const auto separated = [this](uint64_t a, uint64_t b) { return Separated(a, b); };
+  if (const auto target = local_.Correction(seq, store_, graph_, skip, separated, calibration_.same_spot_ratio())) {
+    MergePlaces(graph_.Live(record.place), *target);
+  }
 }
 
 void St360Segmenter::RecordAffinity(uint32_t seq) {

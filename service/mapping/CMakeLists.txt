@@ -5,6 +5,7 @@ placegraph_library(placegraph_mapping
     place_category_guesser.cc
     place_segmenter_factory.cc
     place_segmenter_options.cc
+    sample_sequencer.cc
     st360/change_log.cc
     st360/change_probability.cc
     st360/class_counts.cc
@@ -39,6 +40,10 @@ foreach(component block_grid change_probability class_counts covisibility covisi
 endforeach()
 placegraph_add_test(placegraph_mapping_place_category_guesser_test
   SOURCES place_category_guesser_test.cc
+  LIBS placegraph_mapping
+  LABELS mapping)
+placegraph_add_test(placegraph_mapping_sample_sequencer_test
+  SOURCES sample_sequencer_test.cc
   LIBS placegraph_mapping
   LABELS mapping)
 placegraph_add_test(placegraph_mapping_place_segmenter_factory_test

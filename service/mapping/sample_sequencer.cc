@@ -1,0 +1,173 @@
+#include "service/mapping/sample_sequencer.h"
+
+#include <algorithm>
+#include <cassert>
+#include <iterator>
+#include <tuple>
+
+namespace placegraph::mapping {
+namespace {
+
+constexpr size_t kMaxWaitingClosures = 256;
+
+}  // namespace
+
+Status SampleSequencerOptions::Validate() const {
+  if (max_wait_keyframes < 0) return InvalidArgument("max_wait_keyframes must be >= 0");
+  if (watermark_ns < 0) return InvalidArgument("watermark_ns must be >= 0");
+  if (max_held_keyframes < 1) return InvalidArgument("max_held_keyframes must be >= 1");
+  if (max_held_per_keyframe < 1) return InvalidArgument("max_held_per_keyframe must be >= 1");
+  return Status::Ok();
+}
+
+SampleSequencer::SampleSequencer(const SampleSequencerOptions& options) : options_(options) {
+  assert(options.Validate().ok());
+}
+
+bool SampleSequencer::Released(const std::string& robot, uint64_t keyframe_id) const {
+  const auto it = robots_.find(robot);
+  return it != robots_.end() && it->second.released && keyframe_id <= *it->second.released;
+}
+
+std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
+  std::vector<Sample> out;
+  if (auto* keyframe = std::get_if<core::Keyframe>(&sample)) {
+    RobotQueue& robot = robots_[keyframe->robot_id];
+    KeyframeSlot* slot = nullptr;
+    if (!Released(keyframe->robot_id, keyframe->keyframe_id)) slot = &robot.slots[keyframe->keyframe_id];
+    if (slot == nullptr || slot->keyframe) {
+      out.push_back(std::move(sample));  // an old or repeated id: the segmenter ignores it
+      return out;
+    }
+    if (!robot.newest_stamp_ns || keyframe->stamp_ns > *robot.newest_stamp_ns) robot.newest_stamp_ns = keyframe->stamp_ns;
+    slot->keyframe = std::move(*keyframe);
+    ++held_keyframes_;
+  } else if (auto* detections = std::get_if<core::DetectionSet>(&sample)) {
+    if (Released(detections->robot_id, detections->keyframe_id)) {
+      out.push_back(std::move(sample));
+      return out;
+    }
+    KeyframeSlot& slot = robots_[detections->robot_id].slots[detections->keyframe_id];
+    if (slot.detections.size() == options_.max_held_per_keyframe) {
+      out.push_back(std::move(sample));
+      return out;
+    }
+    slot.detections.push_back(std::move(*detections));
+  } else if (auto* scan = std::get_if<core::Scan>(&sample)) {
+    if (scan->keyframe_id == 0 || Released(scan->robot_id, scan->keyframe_id)) {
+      out.push_back(std::move(sample));
+      return out;
+    }
+    KeyframeSlot& slot = robots_[scan->robot_id].slots[scan->keyframe_id];
+    if (slot.scans.size() == options_.max_held_per_keyframe) {
+      out.push_back(std::move(sample));
+      return out;
+    }
+    slot.scans.push_back(std::move(*scan));
+  } else {
+    auto& closure = std::get<core::LoopClosure>(sample);
+    if (closures_.size() == kMaxWaitingClosures) {
+      out.emplace_back(std::move(closures_.front()));
+      closures_.pop_front();
+    }
+    closures_.push_back(std::move(closure));
+  }
+  Release(/*draining=*/false, out);
+  return out;
+}
+
+std::vector<SampleSequencer::Sample> SampleSequencer::Drain() {
+  std::vector<Sample> out;
+  Release(/*draining=*/true, out);
+  return out;
+}
+
+std::optional<uint64_t> SampleSequencer::ReadyHead(const RobotQueue& robot, bool draining) const {
+  for (auto it = robot.slots.begin(); it != robot.slots.end(); ++it) {
+    if (!it->second.keyframe) continue;
+    const KeyframeSlot& head = it->second;
+    if (draining || (!head.detections.empty() && !head.scans.empty())) return it->first;
+    int later = 0;
+    for (auto next = std::next(it); next != robot.slots.end(); ++next) later += next->second.keyframe ? 1 : 0;
+    return later >= options_.max_wait_keyframes ? std::optional(it->first) : std::nullopt;
+  }
+  return std::nullopt;
+}
+
+void SampleSequencer::Release(bool draining, std::vector<Sample>& out) {
+  while (true) {
+    // The robot whose next keyframe is the oldest, (stamp, robot id), ready or not.
+    RobotQueue* first = nullptr;
+    std::optional<std::tuple<int64_t, std::string, uint64_t>> oldest;
+    for (auto& [id, robot] : robots_) {
+      for (const auto& [keyframe_id, slot] : robot.slots) {
+        if (!slot.keyframe) continue;
+        const auto key = std::make_tuple(slot.keyframe->stamp_ns, id, keyframe_id);
+        if (!oldest || key < *oldest) {
+          oldest = key;
+          first = &robot;
+        }
+        break;
+      }
+    }
+    if (first == nullptr) break;
+    const auto& [stamp, robot_id, keyframe_id] = *oldest;
+    const bool overflow = held_keyframes_ > options_.max_held_keyframes;
+    bool may_go = draining || overflow;
+    if (!may_go && ReadyHead(*first, false) == keyframe_id) {
+      // No robot without a held keyframe may still send an older one, unless it is late.
+      may_go = true;
+      for (const auto& [id, robot] : robots_) {
+        if (&robot == first || !robot.newest_stamp_ns) continue;
+        const bool holds = std::any_of(robot.slots.begin(), robot.slots.end(),
+                                       [](const auto& s) { return s.second.keyframe.has_value(); });
+        if (holds) continue;  // its held keyframes are newer, or it would be `first`
+        const int64_t newest = *robot.newest_stamp_ns;
+        if (newest < stamp && newest >= stamp - options_.watermark_ns) may_go = false;
+      }
+    }
+    if (!may_go) break;
+    ReleaseKeyframe(*first, keyframe_id, out);
+  }
+  // Detections and scans of keyframes that never came: ids below a robot's newest released one,
+  // and the oldest when a robot holds more slots than max_held_keyframes (it sends no keyframes).
+  for (auto& [id, robot] : robots_) {
+    for (auto it = robot.slots.begin(); it != robot.slots.end();) {
+      const bool orphan = !it->second.keyframe && (draining || (robot.released && it->first <= *robot.released) ||
+                                                   robot.slots.size() > options_.max_held_keyframes);
+      if (!orphan) {
+        ++it;
+        continue;
+      }
+      for (auto& d : it->second.detections) out.emplace_back(std::move(d));
+      for (auto& s : it->second.scans) out.emplace_back(std::move(s));
+      it = robot.slots.erase(it);
+    }
+  }
+  ReleaseClosures(draining, out);
+}
+
+void SampleSequencer::ReleaseKeyframe(RobotQueue& robot, uint64_t id, std::vector<Sample>& out) {
+  auto it = robot.slots.find(id);
+  assert(it != robot.slots.end() && it->second.keyframe);
+  out.emplace_back(std::move(*it->second.keyframe));
+  for (auto& d : it->second.detections) out.emplace_back(std::move(d));
+  for (auto& s : it->second.scans) out.emplace_back(std::move(s));
+  robot.slots.erase(it);
+  robot.released = id;
+  --held_keyframes_;
+}
+
+void SampleSequencer::ReleaseClosures(bool draining, std::vector<Sample>& out) {
+  for (auto it = closures_.begin(); it != closures_.end();) {
+    if (draining || (Released(it->robot_id, it->keyframe_id) &&
+                     Released(it->matched_robot_id, it->matched_keyframe_id))) {
+      out.emplace_back(std::move(*it));
+      it = closures_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace placegraph::mapping

@@ -1,0 +1,83 @@
+// Puts one map's samples in the order that defines its map, whatever order DDS delivered them in:
+// each robot's keyframes in id order, each followed by its detections and scans, robots merged by
+// stamp behind a watermark. The mapping worker feeds the segmenter through it.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_SAMPLE_SEQUENCER_H_
+#define PLACEGRAPH_SERVICE_MAPPING_SAMPLE_SEQUENCER_H_
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/status.h"
+
+namespace placegraph::mapping {
+
+// The rule (README "The map of a run"): a robot's keyframe is released once its detections and a
+// scan of it have come, or once max_wait_keyframes later keyframes of that robot have; of the
+// robots' released-next keyframes the one with the lowest (stamp, robot id) goes first, once no
+// other robot heard from can still send an older one: each other robot's newest keyframe is at
+// least as new, or older by more than watermark_ns (that robot is late and is not waited for).
+// The same samples give the same order whenever each keyframe's detections and scan come within
+// max_wait_keyframes of it and no robot lags the others by more than watermark_ns.
+struct SampleSequencerOptions {
+  int max_wait_keyframes = 8;   // later keyframes of a robot after which a keyframe goes without its detections or scan
+  int64_t watermark_ns = 5'000'000'000;  // a robot whose newest keyframe is older than this is not waited for
+  size_t max_held_keyframes = 4096;  // past this, the oldest ready keyframe goes without the watermark
+  size_t max_held_per_keyframe = 8;  // scans (or detection sets) kept for one keyframe not yet come
+
+  // Names the broken rule: max_wait_keyframes >= 0, watermark_ns >= 0, held limits >= 1.
+  Status Validate() const;
+};
+
+class SampleSequencer {
+ public:
+  using Sample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure>;
+
+  // `options` must validate (asserted).
+  explicit SampleSequencer(const SampleSequencerOptions& options);
+
+  // Takes one sample (any map id: one sequencer serves one map); returns the samples it releases
+  // now, in the order the segmenter is to take them. A keyframe id at or below its robot's newest
+  // released one, and what refers only to it, is released at once (the segmenter ignores it).
+  std::vector<Sample> Add(Sample sample);
+
+  // Releases everything held, by the same rules without waiting (the map has been quiet, or the
+  // service stops): keyframes without their detections, loop closures to keyframes never sent.
+  std::vector<Sample> Drain();
+
+  size_t held_keyframes() const { return held_keyframes_; }
+
+ private:
+  struct KeyframeSlot {
+    std::optional<core::Keyframe> keyframe;
+    std::vector<core::DetectionSet> detections;
+    std::vector<core::Scan> scans;
+  };
+  struct RobotQueue {
+    std::map<uint64_t, KeyframeSlot> slots;       // by keyframe id, held
+    std::optional<uint64_t> released;             // newest keyframe id released
+    std::optional<int64_t> newest_stamp_ns;       // newest keyframe stamp seen
+  };
+
+  // The robot's next keyframe to release and whether it may go (complete, or waited for long enough).
+  std::optional<uint64_t> ReadyHead(const RobotQueue& robot, bool draining) const;
+  // Releases what the rules allow; `draining` ignores the waits.
+  void Release(bool draining, std::vector<Sample>& out);
+  void ReleaseKeyframe(RobotQueue& robot, uint64_t id, std::vector<Sample>& out);
+  void ReleaseClosures(bool draining, std::vector<Sample>& out);
+  bool Released(const std::string& robot, uint64_t keyframe_id) const;
+
+  SampleSequencerOptions options_;
+  std::map<std::string, RobotQueue> robots_;  // by robot id: ties in stamp go to the lower id
+  std::deque<core::LoopClosure> closures_;    // waiting for their keyframes, oldest first
+  size_t held_keyframes_ = 0;
+};
+
+}  // namespace placegraph::mapping
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_SAMPLE_SEQUENCER_H_

@@ -29,6 +29,16 @@ bool SampleSequencer::Released(const std::string& robot, uint64_t keyframe_id) c
   return it != robots_.end() && it->second.released && keyframe_id <= *it->second.released;
 }
 
+template <typename T>
+bool SampleSequencer::Hold(const std::string& robot, uint64_t keyframe_id, std::vector<T> KeyframeSlot::*held,
+                           T& sample) {
+  if (Released(robot, keyframe_id)) return false;
+  std::vector<T>& kept = robots_[robot].slots[keyframe_id].*held;
+  if (kept.size() == options_.max_held_per_keyframe) return false;
+  kept.push_back(std::move(sample));
+  return true;
+}
+
 std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
   std::vector<Sample> out;
   if (auto* keyframe = std::get_if<core::Keyframe>(&sample)) {
@@ -43,27 +53,15 @@ std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
     slot->keyframe = std::move(*keyframe);
     ++held_keyframes_;
   } else if (auto* detections = std::get_if<core::DetectionSet>(&sample)) {
-    if (Released(detections->robot_id, detections->keyframe_id)) {
+    if (!Hold(detections->robot_id, detections->keyframe_id, &KeyframeSlot::detections, *detections)) {
       out.push_back(std::move(sample));
       return out;
     }
-    KeyframeSlot& slot = robots_[detections->robot_id].slots[detections->keyframe_id];
-    if (slot.detections.size() == options_.max_held_per_keyframe) {
-      out.push_back(std::move(sample));
-      return out;
-    }
-    slot.detections.push_back(std::move(*detections));
   } else if (auto* scan = std::get_if<core::Scan>(&sample)) {
-    if (scan->keyframe_id == 0 || Released(scan->robot_id, scan->keyframe_id)) {
+    if (scan->keyframe_id == 0 || !Hold(scan->robot_id, scan->keyframe_id, &KeyframeSlot::scans, *scan)) {
       out.push_back(std::move(sample));
       return out;
     }
-    KeyframeSlot& slot = robots_[scan->robot_id].slots[scan->keyframe_id];
-    if (slot.scans.size() == options_.max_held_per_keyframe) {
-      out.push_back(std::move(sample));
-      return out;
-    }
-    slot.scans.push_back(std::move(*scan));
   } else {
     auto& closure = std::get<core::LoopClosure>(sample);
     if (closures_.size() == kMaxWaitingClosures) {

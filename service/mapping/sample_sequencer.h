@@ -71,6 +71,10 @@ class SampleSequencer {
   void ReleaseKeyframe(RobotQueue& robot, uint64_t id, std::vector<Sample>& out);
   void ReleaseClosures(bool draining, std::vector<Sample>& out);
   bool Released(const std::string& robot, uint64_t keyframe_id) const;
+  // Keeps a detection set or scan of a keyframe not released yet (false: it goes on at once, its
+  // keyframe released already or max_held_per_keyframe kept for it).
+  template <typename T>
+  bool Hold(const std::string& robot, uint64_t keyframe_id, std::vector<T> KeyframeSlot::*held, T& sample);
 
   SampleSequencerOptions options_;
   std::map<std::string, RobotQueue> robots_;  // by robot id: ties in stamp go to the lower id

@@ -3,8 +3,10 @@
 #include <set>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "service/mapping/place_category_guesser.h"
+#include "service/mapping/sample_sequencer.h"
 
 namespace placegraph::eval {
 
@@ -19,7 +21,14 @@ uint64_t LivePlace(const std::map<uint64_t, core::Place>& places, uint64_t place
 }
 
 MappedRun MapOffline(const EvalRun& run, mapping::PlaceSegmenterInterface& segmenter) {
+  // In the run's order, as placegraphd's mapping worker feeds its segmenter (README "The map of a run").
+  mapping::SampleSequencer sequencer(mapping::SampleSequencerOptions{});
+  std::vector<RunSample> ordered;
   for (const RunSample& sample : run.samples) {
+    for (RunSample& released : sequencer.Add(sample)) ordered.push_back(std::move(released));
+  }
+  for (RunSample& released : sequencer.Drain()) ordered.push_back(std::move(released));
+  for (const RunSample& sample : ordered) {
     std::visit(
         [&](const auto& s) {
           using T = std::decay_t<decltype(s)>;

@@ -38,6 +38,12 @@ core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint
 
 }  // namespace
 
+Status ArrivalOrderOptions::Validate() const {
+  if (Status s = sequencer.Validate(); !s.ok()) return s;
+  if (quiet.count() <= 0) return InvalidArgument("quiet must be > 0 ms");
+  return Status::Ok();
+}
+
 Status RebuildOptions::Validate() const {
   if (page_rows < 1) return InvalidArgument("RebuildOptions.page_rows must be >= 1");
   return Status::Ok();
@@ -45,12 +51,16 @@ Status RebuildOptions::Validate() const {
 
 MappingWorker::MappingWorker(std::string map_id,
                              std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
-                             storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild)
+                             storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild,
+                             ArrivalOrderOptions order)
     : map_id_(std::move(map_id)),
       segmenter_(std::move(segmenter)),
       store_(store),
       on_event_(std::move(on_event)),
-      rebuild_(rebuild) {
+      rebuild_(rebuild),
+      order_(order),
+      sequencer_(order.sequencer) {
+  assert(order.Validate().ok());
   assert(rebuild_.Validate().ok());
 }
 
@@ -259,33 +269,50 @@ void MappingWorker::Stop() {
 void MappingWorker::WaitIdle() {
   std::unique_lock<std::mutex> lock(mutex_);
   const uint64_t target = submitted_;
-  idle_.wait(lock, [&] { return processed_ >= target || !thread_.joinable(); });
+  idle_.wait(lock, [&] { return settled_ >= target || !thread_.joinable(); });
 }
 
 void MappingWorker::Run() {
   while (true) {
     std::vector<MappingSample> batch;
     bool stopping = false;
-    bool idle = false;
+    bool quiet = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wakeup_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      const auto woken = [&] { return stopping_ || !queue_.empty(); };
+      if (!sequencer_.empty() || unflushed_) {
+        quiet = !wakeup_.wait_for(lock, order_.quiet, woken);  // something awaits the quiet point
+      } else {
+        wakeup_.wait(lock, woken);
+      }
       while (!queue_.empty() && batch.size() < kMaxSamplesPerStep) {
         batch.push_back(std::move(queue_.front()));
         queue_.pop_front();
       }
       stopping = stopping_ && queue_.empty();
-      idle = queue_.empty();
     }
+    const bool settle = quiet || stopping;
+    // The segmenter takes the samples in the run's order, not the order they came in.
+    std::vector<MappingSample> ordered;
+    const auto take = [&ordered](std::vector<mapping::SampleSequencer::Sample> released) {
+      for (auto& r : released) {
+        ordered.push_back(std::visit([](auto&& x) -> MappingSample { return std::move(x); }, std::move(r)));
+      }
+    };
+    for (MappingSample& s : batch) {
+      take(sequencer_.Add(std::visit([](auto&& x) -> mapping::SampleSequencer::Sample { return std::move(x); },
+                                     std::move(s))));
+    }
+    if (settle) take(sequencer_.Drain());
     std::vector<core::KeyframeRef> added;
-    for (const auto& s : batch) {
+    for (const auto& s : ordered) {
       if (auto* k = std::get_if<core::Keyframe>(&s)) added.push_back({k->robot_id, k->keyframe_id});
     }
-    std::vector<storage::MappingLogEntry> log = LogOf(batch);
-    std::vector<core::PlaceChange> changes = Apply(batch);
-    unflushed_ = unflushed_ || !batch.empty();
-    // Deferred culling runs whenever the queue runs dry, so a quiet map is fully culled.
-    if ((idle || stopping) && unflushed_) {
+    std::vector<storage::MappingLogEntry> log = LogOf(ordered);
+    std::vector<core::PlaceChange> changes = Apply(ordered);
+    unflushed_ = unflushed_ || !ordered.empty();
+    // Deferred culling runs at the quiet point, so a quiet map is fully culled.
+    if (settle && unflushed_) {
       unflushed_ = false;
       auto flushed = segmenter_->Flush();
       changes.insert(changes.end(), flushed.begin(), flushed.end());
@@ -295,6 +322,7 @@ void MappingWorker::Run() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       processed_ += batch.size();
+      if (settle || (sequencer_.empty() && !unflushed_)) settled_ = processed_;
     }
     idle_.notify_all();
     if (stopping) return;

@@ -1,8 +1,9 @@
-// One thread per map: feeds the map's accepted samples to its place segmenter in arrival order,
+// One thread per map: feeds the map's accepted samples to its place segmenter in the run's order,
 // stores what changed, then publishes map events. The daemon owns one per map it serves.
 #ifndef PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_
 #define PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_
 
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -21,6 +22,7 @@
 #include "service/ingest/place_id_translation.h"
 #include "service/mapping/place_category_guesser.h"
 #include "service/mapping/place_segmenter_interface.h"
+#include "service/mapping/sample_sequencer.h"
 #include "storage/map_store_interface.h"
 
 namespace placegraph::ingest {
@@ -38,14 +40,27 @@ struct RebuildOptions {
   Status Validate() const;
 };
 
+// How the worker makes a map independent of when DDS delivered its samples (README "The map of a
+// run"): the order the segmenter takes them in, and the quiet point where the rest goes.
+struct ArrivalOrderOptions {
+  mapping::SampleSequencerOptions sequencer;  // each robot's keyframes with their detections and scans, robots by stamp
+  // The map quiet this long (no sample queued): held samples go and deferred culling runs. The
+  // defined point of a run's end (or pause), not whenever the queue happens to run dry.
+  std::chrono::milliseconds quiet{250};
+
+  // Names the broken rule: the sequencer's, quiet > 0.
+  Status Validate() const;
+};
+
 class MappingWorker {
  public:
   using EventSink = std::function<void(core::MapEvent)>;
 
   // `store` outlives the worker; `on_event` runs on the worker thread after each commit (the
-  // daemon numbers the events). `rebuild` must validate (asserted).
+  // daemon numbers the events). `rebuild` and `order` must validate (asserted).
   MappingWorker(std::string map_id, std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
-                storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {});
+                storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {},
+                ArrivalOrderOptions order = {});
   ~MappingWorker();  // Stop()s
 
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
@@ -58,10 +73,11 @@ class MappingWorker {
   void Start();
   // Queues a sample already accepted by ingest (a copy: the store owns the original).
   void Submit(MappingSample sample);
-  // Processes what is queued, flushes deferred culling, stores it, and joins the thread.
-  // (Culling is also flushed whenever the queue runs dry.)
+  // Processes what is queued and held, flushes deferred culling, stores it, and joins the thread.
+  // (The same happens whenever the map has been quiet for ArrivalOrderOptions::quiet.)
   void Stop();
-  // Blocks until everything submitted before the call is processed and committed (tests).
+  // Blocks until everything submitted before the call is processed, the quiet point that follows
+  // it has passed, and all of it is committed (tests, the restart benchmark).
   void WaitIdle();
 
  private:
@@ -95,6 +111,8 @@ class MappingWorker {
   // Segmenter place and edge ids to the ones clients know (worker thread, after Rebuild).
   PlaceIdTranslation ids_;
   bool unflushed_ = false;  // the segmenter took inputs since its last Flush (worker thread only)
+  const ArrivalOrderOptions order_;
+  mapping::SampleSequencer sequencer_;  // worker thread only
   storage::MapStoreInterface* const store_;
   const EventSink on_event_;
   const RebuildOptions rebuild_;
@@ -105,6 +123,7 @@ class MappingWorker {
   std::deque<MappingSample> queue_;
   uint64_t submitted_ = 0;
   uint64_t processed_ = 0;
+  uint64_t settled_ = 0;  // processed_ at the newest quiet point
   bool stopping_ = false;
   std::thread thread_;
 };

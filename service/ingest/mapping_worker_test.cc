@@ -266,14 +266,16 @@ TEST_F(MappingWorkerTest, KeyframesStoredWithoutTheLogAreMappedAndLoggedByTheReb
   EXPECT_EQ(log->back().kind, storage::MappingLogEntry::Kind::kFlush);
 }
 
-TEST_F(MappingWorkerTest, KeyframeScansReachTheSegmenterInArrivalOrderAndAreLogged) {
+TEST_F(MappingWorkerTest, KeyframeScansReachTheSegmenterInTheRunsOrderAndAreLogged) {
   pipeline_->OnScan(ScanAt("r1", 5, 0, core::Pose::Planar(0, 0, 0)));  // of no keyframe: no use to it
   WalkThroughRoom({"bed"}, /*scans=*/true);
   std::vector<std::string> expected;
   for (int id = 1; id <= 9; ++id) {
     const std::string k = std::to_string(id);
+    // Each keyframe, then its detections, then its scans (README "The map of a run"), whatever
+    // order they came in.
     expected.insert(expected.end(),
-                    {"keyframe r1/" + k, "scan r1#" + std::to_string(10 + id) + "@" + k, "detections r1/" + k});
+                    {"keyframe r1/" + k, "detections r1/" + k, "scan r1#" + std::to_string(10 + id) + "@" + k});
   }
   EXPECT_EQ(WithoutFlushes(inputs_), expected);
   auto log = store_->LoadMappingLog("floor");

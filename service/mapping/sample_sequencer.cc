@@ -15,6 +15,7 @@ constexpr size_t kMaxWaitingClosures = 256;
 Status SampleSequencerOptions::Validate() const {
   if (max_wait_keyframes < 0) return InvalidArgument("max_wait_keyframes must be >= 0");
   if (watermark_ns < 0) return InvalidArgument("watermark_ns must be >= 0");
+  if (startup_ns < 0) return InvalidArgument("startup_ns must be >= 0");
   if (max_held_keyframes < 1) return InvalidArgument("max_held_keyframes must be >= 1");
   if (max_held_per_keyframe < 1) return InvalidArgument("max_held_per_keyframe must be >= 1");
   return Status::Ok();
@@ -50,6 +51,8 @@ std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
       return out;
     }
     if (!robot.newest_stamp_ns || keyframe->stamp_ns > *robot.newest_stamp_ns) robot.newest_stamp_ns = keyframe->stamp_ns;
+    if (!first_stamp_ns_ || keyframe->stamp_ns < *first_stamp_ns_) first_stamp_ns_ = keyframe->stamp_ns;
+    if (!newest_stamp_ns_ || keyframe->stamp_ns > *newest_stamp_ns_) newest_stamp_ns_ = keyframe->stamp_ns;
     slot->keyframe = std::move(*keyframe);
     ++held_keyframes_;
   } else if (auto* detections = std::get_if<core::DetectionSet>(&sample)) {
@@ -72,6 +75,14 @@ std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
   }
   Release(/*draining=*/false, out);
   return out;
+}
+
+bool SampleSequencer::empty() const {
+  if (!closures_.empty()) return false;
+  for (const auto& [id, robot] : robots_) {
+    if (!robot.slots.empty()) return false;
+  }
+  return true;
 }
 
 std::vector<SampleSequencer::Sample> SampleSequencer::Drain() {
@@ -113,8 +124,9 @@ void SampleSequencer::Release(bool draining, std::vector<Sample>& out) {
     const bool overflow = held_keyframes_ > options_.max_held_keyframes;
     bool may_go = draining || overflow;
     if (!may_go && ReadyHead(*first, false) == keyframe_id) {
-      // No robot without a held keyframe may still send an older one, unless it is late.
-      may_go = true;
+      // No robot without a held keyframe may still send an older one, unless it is late; at the
+      // start, a robot not heard from yet may.
+      may_go = stamp - *first_stamp_ns_ >= options_.startup_ns || *newest_stamp_ns_ - stamp >= options_.startup_ns;
       for (const auto& [id, robot] : robots_) {
         if (&robot == first || !robot.newest_stamp_ns) continue;
         const bool holds = std::any_of(robot.slots.begin(), robot.slots.end(),

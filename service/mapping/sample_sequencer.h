@@ -22,15 +22,18 @@ namespace placegraph::mapping {
 // robots' released-next keyframes the one with the lowest (stamp, robot id) goes first, once no
 // other robot heard from can still send an older one: each other robot's newest keyframe is at
 // least as new, or older by more than watermark_ns (that robot is late and is not waited for).
+// Robots start at different moments, so within startup_ns of the map's first stamp a keyframe
+// goes only once some keyframe startup_ns newer has come: a robot that starts then is heard from.
 // The same samples give the same order whenever each keyframe's detections and scan come within
 // max_wait_keyframes of it and no robot lags the others by more than watermark_ns.
 struct SampleSequencerOptions {
   int max_wait_keyframes = 8;   // later keyframes of a robot after which a keyframe goes without its detections or scan
   int64_t watermark_ns = 5'000'000'000;  // a robot whose newest keyframe is older than this is not waited for
+  int64_t startup_ns = 2'000'000'000;    // robots heard from this soon after the map's first keyframe are waited for
   size_t max_held_keyframes = 4096;  // past this, the oldest ready keyframe goes without the watermark
   size_t max_held_per_keyframe = 8;  // scans (or detection sets) kept for one keyframe not yet come
 
-  // Names the broken rule: max_wait_keyframes >= 0, watermark_ns >= 0, held limits >= 1.
+  // Names the broken rule: max_wait_keyframes >= 0, watermark_ns and startup_ns >= 0, held limits >= 1.
   Status Validate() const;
 };
 
@@ -51,6 +54,8 @@ class SampleSequencer {
   std::vector<Sample> Drain();
 
   size_t held_keyframes() const { return held_keyframes_; }
+  // Nothing is held: no keyframe, detection set, scan or loop closure.
+  bool empty() const;
 
  private:
   struct KeyframeSlot {
@@ -79,6 +84,8 @@ class SampleSequencer {
   SampleSequencerOptions options_;
   std::map<std::string, RobotQueue> robots_;  // by robot id: ties in stamp go to the lower id
   std::deque<core::LoopClosure> closures_;    // waiting for their keyframes, oldest first
+  std::optional<int64_t> first_stamp_ns_;     // of the map's first keyframe
+  std::optional<int64_t> newest_stamp_ns_;    // of any robot's newest keyframe
   size_t held_keyframes_ = 0;
 };
 

@@ -45,6 +45,13 @@ std::string Name(const Sample& s) {
   return "L " + l.robot_id + " " + std::to_string(l.keyframe_id);
 }
 
+// The rules without the start-up wait (its own test below).
+SampleSequencerOptions Started() {
+  SampleSequencerOptions options;
+  options.startup_ns = 0;
+  return options;
+}
+
 std::vector<std::string> Feed(SampleSequencer& sequencer, const std::vector<Sample>& samples, bool drain = true) {
   std::vector<std::string> order;
   for (const Sample& s : samples) {
@@ -57,7 +64,7 @@ std::vector<std::string> Feed(SampleSequencer& sequencer, const std::vector<Samp
 }
 
 TEST(SampleSequencer, AKeyframeGoesOnceItsDetectionsAndScanHaveComeFollowedByThem) {
-  SampleSequencer sequencer({});
+  SampleSequencer sequencer(Started());
   EXPECT_TRUE(sequencer.Add(Kf("a", 1, 0)).empty());
   EXPECT_TRUE(sequencer.Add(Scan("a", 1)).empty());
   std::vector<std::string> out;
@@ -70,7 +77,7 @@ TEST(SampleSequencer, AKeyframeGoesOnceItsDetectionsAndScanHaveComeFollowedByThe
 }
 
 TEST(SampleSequencer, AKeyframeWithoutDetectionsGoesAfterMaxWaitLaterKeyframes) {
-  SampleSequencerOptions options;
+  SampleSequencerOptions options = Started();
   options.max_wait_keyframes = 2;
   SampleSequencer sequencer(options);
   std::vector<Sample> samples = {Kf("a", 1, 0), Kf("a", 2, 100)};
@@ -84,7 +91,7 @@ TEST(SampleSequencer, AKeyframeWithoutDetectionsGoesAfterMaxWaitLaterKeyframes) 
 }
 
 TEST(SampleSequencer, RobotsAreMergedByStampBehindTheWatermark) {
-  SampleSequencer sequencer({});
+  SampleSequencer sequencer(Started());
   // b's keyframe at 50 ms is complete first, but a (heard from at 0 ms) may still send older ones.
   std::vector<Sample> samples = {Kf("a", 1, 0),   Kf("b", 1, 50), Det("b", 1), Scan("b", 1),
                                  Det("a", 1),     Scan("a", 1)};
@@ -95,7 +102,7 @@ TEST(SampleSequencer, RobotsAreMergedByStampBehindTheWatermark) {
 }
 
 TEST(SampleSequencer, ALateRobotIsNotWaitedFor) {
-  SampleSequencerOptions options;
+  SampleSequencerOptions options = Started();
   options.watermark_ns = 1'000'000'000;  // 1 s
   SampleSequencer sequencer(options);
   Feed(sequencer, {Kf("b", 1, 0), Det("b", 1), Scan("b", 1)}, /*drain=*/false);
@@ -105,7 +112,7 @@ TEST(SampleSequencer, ALateRobotIsNotWaitedFor) {
 }
 
 TEST(SampleSequencer, OrphanDetectionsAndOldIdsPassOnAndNothingIsHeldForever) {
-  SampleSequencerOptions options;
+  SampleSequencerOptions options = Started();
   options.max_held_keyframes = 4;
   SampleSequencer sequencer(options);
   // Detections of keyframe 1 that never comes, then keyframe 2 complete: 1's go after it.
@@ -121,8 +128,22 @@ TEST(SampleSequencer, OrphanDetectionsAndOldIdsPassOnAndNothingIsHeldForever) {
   EXPECT_EQ(order.front(), "D z 10");
 }
 
+TEST(SampleSequencer, AtTheStartARobotNotHeardFromYetIsWaitedFor) {
+  SampleSequencerOptions options;
+  options.startup_ns = 1'000'000'000;  // 1 s
+  SampleSequencer sequencer(options);
+  // a is complete at once, but b's first keyframe (20 ms) comes after it: it still goes first.
+  auto order = Feed(sequencer, {Kf("a", 1, 50), Det("a", 1), Scan("a", 1), Kf("b", 1, 20), Det("b", 1), Scan("b", 1)},
+                    /*drain=*/false);
+  EXPECT_TRUE(order.empty()) << "nothing goes within 1 s of the first stamp ...";
+  order = Feed(sequencer, {Kf("a", 2, 1100)}, /*drain=*/false);
+  EXPECT_EQ(order, (std::vector<std::string>{"K b 1", "D b 1", "S b 1"})) << "... until a keyframe 1 s newer has come";
+  order = Feed(sequencer, {Kf("b", 2, 1200)}, /*drain=*/false);
+  EXPECT_EQ(order, (std::vector<std::string>{"K a 1", "D a 1", "S a 1"})) << "b is past a's keyframe now";
+}
+
 TEST(SampleSequencer, LoopClosuresWaitForBothKeyframes) {
-  SampleSequencer sequencer({});
+  SampleSequencer sequencer(Started());
   core::LoopClosure closure;
   closure.robot_id = "a";
   closure.keyframe_id = 2;
@@ -151,12 +172,12 @@ TEST(SampleSequencer, EveryArrivalInterleavingGivesTheSameOrder) {
     streams.push_back(detections);
     streams.push_back(scans);
   }
-  SampleSequencerOptions options;
+  SampleSequencerOptions options;  // with the start-up wait
   options.max_wait_keyframes = 1000;  // here every keyframe's detections and scan do come
   std::vector<std::string> first;
   std::mt19937 rng(7);
   for (int run = 0; run < 50; ++run) {
-    // Every robot is heard from first (a robot is waited for once its first keyframe came) ...
+    // Every robot is heard from at the start (within startup_ns; later robots are late joiners) ...
     std::vector<Sample> arrival;
     std::vector<size_t> next(streams.size(), 0);
     for (size_t s = 0; s < streams.size(); s += 3) arrival.push_back(streams[s][next[s]++]);

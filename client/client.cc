@@ -1,5 +1,7 @@
 #include "client/client.h"
 
+#include <algorithm>
+
 #include <utility>
 
 namespace placegraph {
@@ -71,15 +73,31 @@ Status Client::PublishKeyframe(const core::Keyframe& keyframe) {
 
 Status Client::PublishDetections(const core::DetectionSet& detections) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  written_.insert(transport::Topic::kDetections);
   return transport_->Publish(detections);
 }
 Status Client::PublishScan(const core::Scan& scan) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  written_.insert(transport::Topic::kScans);
   return transport_->Publish(scan);
 }
 Status Client::PublishLoopClosure(const core::LoopClosure& loop_closure) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  written_.insert(transport::Topic::kLoopClosures);
   return transport_->Publish(loop_closure);
+}
+
+Status Client::WaitForDelivery(std::chrono::milliseconds timeout) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (transport::Topic topic : written_) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    auto delivered = transport_->ReleaseDeliveredHistory(topic, std::max(left, std::chrono::milliseconds(0)));
+    if (!delivered.ok()) return delivered.status();
+    if (!*delivered) return Timeout(transport::TopicName(topic) + " not delivered to the service within " +
+                                    std::to_string(timeout.count()) + " ms");
+  }
+  return Status::Ok();
 }
 
 uint64_t Client::LastAcked(const std::string& map_id, const std::string& robot_id) const {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <condition_variable>
 #include <mutex>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,6 +53,11 @@ class Client {
   // Blocks until every keyframe published through this client is acknowledged or rejected.
   // Errors: kTimeout, naming how many keyframes are still unacknowledged.
   Status WaitForAcks(std::chrono::milliseconds timeout);
+  // Blocks until the detections, scans and loop closures published through this client have
+  // reached every matched service reader (acknowledged at the DDS level: the service acknowledges
+  // keyframes only), and releases their history. A robot that stops right after WaitForAcks would
+  // otherwise lose those still in flight. Errors: kTimeout naming the topic not delivered.
+  Status WaitForDelivery(std::chrono::milliseconds timeout);
   // Rejects received so far (of every robot: the topic is shared), oldest first, last 10,000.
   std::vector<core::Reject> Rejects() const;
   // Called on a transport thread for every ack / reject addressed to any robot.
@@ -103,6 +109,7 @@ class Client {
   std::unique_ptr<transport::TransportInterface> transport_;
   std::mutex publish_mutex_;  // orders every write against history release
   bool closing_ = false;      // guarded by publish_mutex_: the destructor has begun
+  std::set<transport::Topic> written_;  // guarded by publish_mutex_: the topics written on
   mutable std::mutex mutex_;    // guards everything below
   size_t unreleased_ = 0;       // keyframes written since the last history release
   std::condition_variable acked_;

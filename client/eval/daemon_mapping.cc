@@ -5,13 +5,18 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <algorithm>
+#include <condition_variable>
 #include <functional>
+#include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <variant>
+#include <vector>
 
 #include "client/process/child_process.h"
 
@@ -66,26 +71,134 @@ Status MatchIngestTopics(Client& client, std::chrono::seconds timeout) {
   return client.GetStatus().status();
 }
 
-// Which samples must reach the daemon in the run's order relative to each other: keyframes,
-// detections and loop closures travel on separate topics, so DDS keeps their order only within
-// one topic. Scans feed no place and need no order.
-int OrderClass(const RunSample& sample) {
-  return std::holds_alternative<core::Scan>(sample) ? -1 : static_cast<int>(sample.index());
+// The robot a sample belongs to.
+const std::string& RobotOf(const RunSample& sample) {
+  return std::visit([](const auto& s) -> const std::string& { return s.robot_id; }, sample);
 }
 
-// Publishes every sample in the run's order. Where the order passes from one topic to another, a
-// status request waits for the daemon first: the daemon's participant takes datagrams in order
-// on one receive thread, so its reply means the samples written before it have been handed to
-// ingest, and the next topic's samples cannot overtake them.
-Status PublishInOrder(Client& client, const EvalRun& run) {
-  int last_class = -1;
-  for (const RunSample& sample : run.samples) {
-    const int order_class = OrderClass(sample);
-    if (order_class >= 0 && last_class >= 0 && order_class != last_class) {
-      if (auto status = client.GetStatus(); !status.ok()) return status.status();
+// Each robot's samples in the run's order; with detections_first, a keyframe's detections and
+// scans move before it.
+std::map<std::string, std::vector<RunSample>> SamplesByRobot(const EvalRun& run, bool detections_first) {
+  std::map<std::string, std::vector<RunSample>> robots;
+  for (const RunSample& sample : run.samples) robots[RobotOf(sample)].push_back(sample);
+  if (!detections_first) return robots;
+  for (auto& [robot, samples] : robots) {
+    std::map<uint64_t, std::vector<RunSample>> early;  // by keyframe id
+    for (const RunSample& sample : samples) {
+      if (const auto* d = std::get_if<core::DetectionSet>(&sample)) early[d->keyframe_id].push_back(sample);
+      if (const auto* c = std::get_if<core::Scan>(&sample); c && c->keyframe_id != 0) early[c->keyframe_id].push_back(sample);
     }
-    if (order_class >= 0) last_class = order_class;
-    if (Status s = Publish(client, sample); !s.ok()) return s;
+    std::vector<RunSample> reordered;
+    for (const RunSample& sample : samples) {
+      if (const auto* k = std::get_if<core::Keyframe>(&sample)) {
+        for (RunSample& e : early[k->keyframe_id]) reordered.push_back(std::move(e));
+        early.erase(k->keyframe_id);
+        reordered.push_back(sample);
+      } else if (std::holds_alternative<core::LoopClosure>(sample) ||
+                 (std::holds_alternative<core::Scan>(sample) && std::get<core::Scan>(sample).keyframe_id == 0)) {
+        reordered.push_back(sample);
+      }
+    }
+    for (auto& [id, rest] : early) {  // of keyframes the robot never sent
+      for (RunSample& e : rest) reordered.push_back(std::move(e));
+    }
+    samples = std::move(reordered);
+  }
+  return robots;
+}
+
+// The stamp a sample is published at: its keyframe's (a keyframe's own; the newest keyframe's
+// before it for the rest).
+int64_t PublishStamp(const RunSample& sample, int64_t newest_keyframe_stamp) {
+  if (const auto* k = std::get_if<core::Keyframe>(&sample)) return k->stamp_ns;
+  return newest_keyframe_stamp;
+}
+
+// Waits until every robot has matched its writers, then lets them start together.
+class StartLine {
+ public:
+  explicit StartLine(size_t robots) : waiting_(robots) {}
+  // False when a robot failed before the start: the others give up too.
+  bool Arrive(bool ready) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    failed_ = failed_ || !ready;
+    if (--waiting_ == 0) {
+      start_ = Clock::now();
+      cv_.notify_all();
+    }
+    cv_.wait(lock, [&] { return waiting_ == 0; });
+    return !failed_;
+  }
+  Clock::time_point start() const { return start_; }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  size_t waiting_;
+  bool failed_ = false;
+  Clock::time_point start_;
+};
+
+// One robot: its own participant, its writers matched, then (all robots together) its samples
+// paced by stamp from `first_stamp`, after `delay`; waits for its acks and for DDS to deliver the
+// rest. Rejects are errors (a run the daemon refuses is no evaluation).
+Status PublishAsRobot(const std::string& robot, const std::vector<RunSample>& samples, const DaemonRunOptions& options,
+                      std::chrono::milliseconds delay, const std::string& map_id, int64_t first_stamp,
+                      StartLine& start_line) {
+  ClientOptions client_options;
+  client_options.domain_id = options.domain;
+  client_options.require_loopback = true;
+  client_options.request_timeout = std::chrono::milliseconds(1000);
+  client_options.participant_name = "placegraph-eval-" + robot;
+  auto client = Client::Create(client_options);
+  Status matched = client.ok() ? MatchIngestTopics(**client, options.start_timeout) : client.status();
+  if (!start_line.Arrive(matched.ok())) return matched.ok() ? Unavailable("another robot did not start") : matched;
+  const Clock::time_point start = start_line.start() + delay;
+  int in_burst = 0;
+  int64_t stamp = first_stamp;
+  for (const RunSample& sample : samples) {
+    stamp = PublishStamp(sample, stamp);
+    const auto due = start + std::chrono::nanoseconds(static_cast<int64_t>(
+                                 static_cast<double>(stamp - first_stamp) / options.arrival.speedup));
+    std::this_thread::sleep_until(due);
+    if (Status s = Publish(**client, sample); !s.ok()) return s;
+    if (options.arrival.burst > 0 && ++in_burst == options.arrival.burst) {
+      in_burst = 0;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  if (Status s = (*client)->WaitForAcks(options.ack_timeout); !s.ok()) return s;
+  if (Status s = (*client)->WaitForDelivery(options.ack_timeout); !s.ok()) return s;
+  for (const core::Reject& reject : (*client)->Rejects()) {
+    if (reject.map_id == map_id && reject.robot_id == robot) {
+      return FailedPrecondition("placegraphd rejected a sample of " + reject.robot_id + ": " + reject.message);
+    }
+  }
+  return Status::Ok();
+}
+
+// Every robot at once, each in its own thread (ArrivalPlan); the first error.
+Status PublishAsRobots(const EvalRun& run, const DaemonRunOptions& options) {
+  const auto robots = SamplesByRobot(run, options.arrival.detections_first);
+  std::vector<std::string> ids;
+  for (const auto& [robot, samples] : robots) ids.push_back(robot);
+  if (options.arrival.reverse_start) std::reverse(ids.begin(), ids.end());
+  int64_t first_stamp = std::numeric_limits<int64_t>::max();
+  for (const RunSample& sample : run.samples) {
+    if (const auto* k = std::get_if<core::Keyframe>(&sample)) first_stamp = std::min(first_stamp, k->stamp_ns);
+  }
+  StartLine start_line(ids.size());
+  std::vector<Status> results(ids.size());
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    threads.emplace_back([&, i] {
+      results[i] = PublishAsRobot(ids[i], robots.at(ids[i]), options, options.arrival.stagger * static_cast<int>(i),
+                                  run.map_id, first_stamp, start_line);
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (const Status& s : results) {
+    if (!s.ok()) return s;
   }
   return Status::Ok();
 }
@@ -140,15 +253,7 @@ Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& opt
   auto client = ServingClient(options, daemon);
   if (!client.ok()) return client.status();
   if (auto created = (*client)->CreateMap(run.map_id); !created.ok()) return created.status();
-  if (Status s = MatchIngestTopics(**client, options.start_timeout); !s.ok()) return s;
-
-  if (Status s = PublishInOrder(**client, run); !s.ok()) return s;
-  if (Status s = (*client)->WaitForAcks(options.ack_timeout); !s.ok()) return s;
-  for (const core::Reject& reject : (*client)->Rejects()) {
-    if (reject.map_id == run.map_id) {
-      return FailedPrecondition("placegraphd rejected a sample of " + reject.robot_id + ": " + reject.message);
-    }
-  }
+  if (Status s = PublishAsRobots(run, options); !s.ok()) return s;
   auto map = ReadSettledMap(**client, run.map_id, options);
   if (!map.ok()) return map;
   if (map->keyframes.size() != run.keyframe_order.size()) {
@@ -169,6 +274,8 @@ Status DaemonRunOptions::Validate() const {
       settle_timeout.count() <= 0) {
     return InvalidArgument("every daemon run timeout must be > 0");
   }
+  if (!(arrival.speedup > 0.0)) return InvalidArgument("arrival.speedup must be > 0");
+  if (arrival.burst < 0 || arrival.stagger.count() < 0) return InvalidArgument("arrival burst and stagger must be >= 0");
   return Status::Ok();
 }
 

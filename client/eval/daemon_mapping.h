@@ -16,6 +16,18 @@
 
 namespace placegraph::eval {
 
+// How the robots' samples reach the daemon. Each robot is its own participant publishing at once,
+// as a fleet does; the plan varies what DDS would vary anyway, for the tests of order independence.
+struct ArrivalPlan {
+  // The robots start together and publish each sample at its keyframe's stamp (from the run's
+  // first), this many times faster than real time, as a fleet does (so robots interleave by stamp).
+  double speedup = 100.0;
+  bool detections_first = false;  // each robot publishes a keyframe's detections and scans before it
+  std::chrono::milliseconds stagger{0};  // robot i (in robot id order) starts i x this late
+  int burst = 0;                  // robots pause 20 ms after every `burst` samples; 0: no pauses
+  bool reverse_start = false;     // the robots start in reverse id order (with stagger)
+};
+
 struct DaemonRunOptions {
   std::filesystem::path placegraphd;            // the daemon binary (DefaultPlacegraphdPath())
   int domain = 77;                              // DDS domain of the private daemon, not a fleet's
@@ -27,13 +39,14 @@ struct DaemonRunOptions {
   std::chrono::seconds ack_timeout{120};        // until every keyframe is acknowledged
   std::chrono::milliseconds settle{600};        // places unchanged this long are final
   std::chrono::seconds settle_timeout{60};      // give up waiting for the places to settle
+  ArrivalPlan arrival;                          // how the robots publish
   Status Validate() const;  // the binary exists, domain in [0, 232], every duration > 0
 };
 
-// Publishes `run` in its sample order through one placegraph::Client, waits until the daemon's
-// places have settled, and returns the map it kept. The daemon sees the offline order: the
-// ingest writers are matched before the first sample, and where the order passes from one topic
-// to another a status round trip lets the earlier topic's samples arrive first.
+// Publishes `run` as its robots would: one placegraph::Client (participant) per robot, all
+// publishing at once in threads, each its own samples in the run's order (as options.arrival
+// varies it); waits for every robot's acks and until the daemon's places have settled, and returns
+// the map it kept. The map does not depend on how DDS interleaves them (README "The map of a run").
 // DDS participants load the loopback profile (FASTRTPS_DEFAULT_PROFILES_FILE, set to the source
 // tree's deploy/dds/fastdds_loopback.xml when unset) and refuse anything else. The temporary
 // folder is removed unless the run fails (its path is in the error). Errors: the daemon did not

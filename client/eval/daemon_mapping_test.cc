@@ -11,6 +11,7 @@
 #include "client/eval/place_evaluation.h"
 #include "client/process/child_process.h"
 #include "client/sim/run_file/run_file.h"
+#include "client/sim/sensor_profile.h"
 #include "tests/testing/daemon_process.h"
 
 namespace placegraph::eval {
@@ -100,6 +101,51 @@ TEST_P(ViaDaemon, ScoresEqualTheOfflineRunsForTheSameSeed) {
 
 INSTANTIATE_TEST_SUITE_P(Ablations, ViaDaemon, ::testing::Values(mapping::st360::Ablation::kNone, mapping::st360::Ablation::kNoMerging),
                          [](const auto& info) { return std::string(AblationName(info.param)); });
+
+// README "The map of a run": robots publishing at once, however DDS interleaves their topics and
+// in whatever order they start, give one map; a robot late by more than the start-up wait joins a
+// map already made, and the map may differ by the stated bound.
+TEST(MapThroughDaemon, EveryArrivalOfOneRunGivesTheSamePlaces) {
+  testing::TempDir dir;
+  PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
+  if (auto plans = testing::FloorPlanDir()) {
+    plan = {*plans / "Freiburg52_scan.png", *plans / "Freiburg52_scan_gt_segmentation.png", 0.05};
+  }
+  auto world = LoadPlanWorld(plan, 2);
+  ASSERT_TRUE(world.ok()) << world.status().ToString();
+  RunOptions run_options;
+  run_options.robots = 3;
+  run_options.seed = 2;
+  run_options.map_id = "arrivals";
+  sim::ApplySensorProfile(sim::SensorProfile::kRealistic, run_options.simulation);  // detections come late too
+  auto run = SimulateEvalRun(*world, run_options);
+  ASSERT_TRUE(run.ok()) << run.status().ToString();
+
+  // 25 times real time: DDS's jitter (and the 20 ms pauses of the bursts, 0.5 s of stamp time) stays
+  // within the start-up wait (2 s) and the watermark (5 s) the sequencer promises its order for.
+  constexpr double kSpeedup = 25.0;
+  std::vector<std::pair<std::string, ArrivalPlan>> plans = {
+      {"together", ArrivalPlan{.speedup = kSpeedup}},
+      {"detections before their keyframes", ArrivalPlan{.speedup = kSpeedup, .detections_first = true}},
+      {"reverse start, 20 ms apart",
+       ArrivalPlan{.speedup = kSpeedup, .stagger = std::chrono::milliseconds(20), .reverse_start = true}},
+      {"bursts of 7", ArrivalPlan{.speedup = kSpeedup, .burst = 7}}};
+  std::optional<MappedRun> first;
+  for (const auto& [name, arrival] : plans) {
+    DaemonRunOptions options = DaemonOptions(3);
+    options.arrival = arrival;
+    auto map = MapThroughDaemon(*run, options);
+    ASSERT_TRUE(map.ok()) << name << ": " << map.status().ToString();
+    ASSERT_FALSE(map->map.place_of.empty()) << name;
+    if (!first) {
+      first = map->map;
+      continue;
+    }
+    EXPECT_EQ(map->map.place_of, first->place_of) << name << ": another keyframe partition or numbering";
+    EXPECT_EQ(map->map.edges, first->edges) << name;
+    EXPECT_EQ(map->map.category_of, first->category_of) << name;
+  }
+}
 
 TEST(ScoreCommand, ScoresTheMapARunningDaemonKeepsFromTheRunFileOrThePoses) {
   testing::TempDir dir;

@@ -99,6 +99,8 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
   for (size_t r = 0; r < robots.size(); ++r) {
     const std::string& id = run.robots[r].robot_id;
     Status s = robots[r]->WaitForAcks(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
+    // Detections, scans and loop closures get no ack: exiting before DDS delivered them loses them.
+    if (s.ok()) s = robots[r]->WaitForDelivery(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
     if (!s.ok()) {
       std::fprintf(stderr, "placegraph-sim: %s: %s\n", id.c_str(), s.ToString().c_str());
       exit_code = 1;

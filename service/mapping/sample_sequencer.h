@@ -27,7 +27,7 @@ namespace placegraph::mapping {
 // The same samples give the same order whenever each keyframe's detections and scan come within
 // max_wait_keyframes of it and no robot lags the others by more than watermark_ns.
 struct SampleSequencerOptions {
-  int max_wait_keyframes = 8;   // later keyframes of a robot after which a keyframe goes without its detections or scan
+  int max_wait_keyframes = 64;  // later keyframes of a robot after which a keyframe goes without its detections or scan
   int64_t watermark_ns = 5'000'000'000;  // a robot whose newest keyframe is older than this is not waited for
   int64_t startup_ns = 2'000'000'000;    // robots heard from this soon after the map's first keyframe are waited for
   size_t max_held_keyframes = 4096;  // past this, the oldest ready keyframe goes without the watermark

@@ -67,6 +67,12 @@ std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
     }
   } else {
     auto& closure = std::get<core::LoopClosure>(sample);
+    // It goes just before its robot's next keyframe: a robot sends it with the keyframe it closes
+    // at, so it has come by then, whatever the topics' interleaving.
+    if (Released(closure.robot_id, closure.keyframe_id + 1)) {
+      out.push_back(std::move(sample));
+      return out;
+    }
     if (closures_.size() == kMaxWaitingClosures) {
       out.emplace_back(std::move(closures_.front()));
       closures_.pop_front();
@@ -160,6 +166,16 @@ void SampleSequencer::Release(bool draining, std::vector<Sample>& out) {
 void SampleSequencer::ReleaseKeyframe(RobotQueue& robot, uint64_t id, std::vector<Sample>& out) {
   auto it = robot.slots.find(id);
   assert(it != robot.slots.end() && it->second.keyframe);
+  // The robot's loop closures at earlier keyframes whose matched keyframe went already.
+  const std::string& robot_id = it->second.keyframe->robot_id;
+  for (auto c = closures_.begin(); c != closures_.end();) {
+    if (c->robot_id == robot_id && c->keyframe_id < id && Released(c->matched_robot_id, c->matched_keyframe_id)) {
+      out.emplace_back(std::move(*c));
+      c = closures_.erase(c);
+    } else {
+      ++c;
+    }
+  }
   out.emplace_back(std::move(*it->second.keyframe));
   for (auto& d : it->second.detections) out.emplace_back(std::move(d));
   for (auto& s : it->second.scans) out.emplace_back(std::move(s));
@@ -169,8 +185,9 @@ void SampleSequencer::ReleaseKeyframe(RobotQueue& robot, uint64_t id, std::vecto
 }
 
 void SampleSequencer::ReleaseClosures(bool draining, std::vector<Sample>& out) {
+  // Only those whose robot's next keyframe went already (the matched one was not released then).
   for (auto it = closures_.begin(); it != closures_.end();) {
-    if (draining || (Released(it->robot_id, it->keyframe_id) &&
+    if (draining || (Released(it->robot_id, it->keyframe_id + 1) &&
                      Released(it->matched_robot_id, it->matched_keyframe_id))) {
       out.emplace_back(std::move(*it));
       it = closures_.erase(it);

@@ -18,7 +18,8 @@
 namespace placegraph::mapping {
 
 // The rule (README "The map of a run"): a robot's keyframe is released once its detections and a
-// scan of it have come, or once max_wait_keyframes later keyframes of that robot have; of the
+// scan of it have come, or once max_wait_keyframes later keyframes of that robot have (a loop
+// closure at a keyframe goes just before the robot's next keyframe, its matched one released); of the
 // robots' released-next keyframes the one with the lowest (stamp, robot id) goes first, once no
 // other robot heard from can still send an older one: each other robot's newest keyframe is at
 // least as new, or older by more than watermark_ns (that robot is late and is not waited for).

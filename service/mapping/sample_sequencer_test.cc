@@ -149,11 +149,14 @@ TEST(SampleSequencer, LoopClosuresWaitForBothKeyframes) {
   closure.keyframe_id = 2;
   closure.matched_robot_id = "a";
   closure.matched_keyframe_id = 1;
-  const auto order = Feed(sequencer, {closure, Kf("a", 1, 0), Det("a", 1), Scan("a", 1), Kf("a", 2, 100),
-                                      Det("a", 2), Scan("a", 2)},
-                          /*drain=*/false);
-  EXPECT_EQ(order.back(), "L a 2");
-  EXPECT_EQ(order.size(), 7u);
+  auto order = Feed(sequencer, {closure, Kf("a", 1, 0), Det("a", 1), Scan("a", 1), Kf("a", 2, 100),
+                                Det("a", 2), Scan("a", 2)},
+                    /*drain=*/false);
+  EXPECT_EQ(order.size(), 6u) << "the closure at keyframe 2 goes just before keyframe 3";
+  order = Feed(sequencer, {Kf("a", 3, 200), Det("a", 3), Scan("a", 3)}, /*drain=*/false);
+  EXPECT_EQ(order, (std::vector<std::string>{"L a 2", "K a 3", "D a 3", "S a 3"}));
+  closure.keyframe_id = 1;  // late: robot a's keyframe 2 went already
+  EXPECT_EQ(Feed(sequencer, {closure}, /*drain=*/false), (std::vector<std::string>{"L a 1"}));
 }
 
 // The rule's promise: however the three robots' three topics interleave on arrival (each topic of

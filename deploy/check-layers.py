@@ -66,10 +66,12 @@ VENDOR_HEADERS = [
     ("<fastrtps/", ["fastdds"]),
     ("<fastcdr/", ["fastdds"]),
     ('"placegraphPubSubTypes.h"', ["fastdds"]),
-    # transport-testing: the over-bound test peer writes, through Cyclone's raw C API and unbounded
-    # twins of the types, what the adapters refuse to send (tests/integration/interop_bounds_test).
+    # transport-testing: the over-bound and raw test peers write, through Cyclone's raw C API and
+    # twins of the types, what the adapters refuse to send (tests/integration/interop_bounds_test,
+    # bad_input_corpus_test).
     ("<dds/", ["cyclonedds", "transport-testing"]),
     ('"unbounded_placegraph.h"', ["cyclonedds", "transport-testing"]),
+    ('"raw_placegraph.h"', ["transport-testing"]),
     ('"placegraph.h"', ["fastdds", "cyclonedds"]),
     ("<sqlite3.h>", ["storage-sqlite", "bench", "tests/integration"]),
     ("<google/protobuf/", ["sim"]),

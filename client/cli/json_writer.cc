@@ -5,37 +5,10 @@
 #include <charconv>
 #include <cmath>
 
+#include "service/core/utf8.h"
+
 namespace placegraph::cli {
-namespace {
 
-// Length of the well-formed UTF-8 sequence at the start of `s` (RFC 3629: no overlong forms, no
-// surrogates, nothing above U+10FFFF), or 0 when it is not one.
-size_t Utf8SequenceLength(std::string_view s) {
-  const auto byte = [&](size_t i) { return static_cast<unsigned char>(s[i]); };
-  const unsigned char lead = byte(0);
-  size_t length = 0;
-  unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    if (lead == 0xE0) low = 0xA0;
-    if (lead == 0xED) high = 0x9F;
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    if (lead == 0xF0) low = 0x90;
-    if (lead == 0xF4) high = 0x8F;
-  } else {
-    return 0;
-  }
-  if (s.size() < length || byte(1) < low || byte(1) > high) return 0;
-  for (size_t i = 2; i < length; ++i) {
-    if (byte(i) < 0x80 || byte(i) > 0xBF) return 0;
-  }
-  return length;
-}
-
-}  // namespace
 
 void JsonWriter::BeginValue() {
   assert(!(stack_.empty() && !text_.empty()) && "the root value is already complete");
@@ -98,9 +71,13 @@ void JsonWriter::AppendEscaped(std::string_view value) {
   while (i < value.size()) {
     const auto c = static_cast<unsigned char>(value[i]);
     if (c >= 0x80) {
-      const size_t length = Utf8SequenceLength(value.substr(i));
+      const size_t length = core::DecodeUtf8(value.substr(i)).length;
       if (length == 0) {
-        text_ += "\\ufffd";
+        // A lone low surrogate U+DC80..U+DCFF per byte (Python's "surrogateescape"): no UTF-8
+        // text holds one, so two ids that differ in such bytes stay two ids.
+        text_ += "\\udc";
+        text_ += kHex[c >> 4];
+        text_ += kHex[c & 0xF];
         ++i;
       } else {
         text_.append(value.substr(i, length));

@@ -21,8 +21,9 @@ class JsonWriter {
   // The key of the next member; only inside an object.
   JsonWriter& Key(std::string_view key);
 
-  // Escapes quote, backslash and control characters; invalid UTF-8 bytes become U+FFFD so the
-  // output always parses.
+  // Escapes quote, backslash and control characters; each byte of malformed UTF-8 becomes the
+  // lone surrogate \udcXX (XX the byte, as Python's surrogateescape), so the output always parses
+  // and distinct byte strings stay distinct.
   JsonWriter& String(std::string_view value);
   JsonWriter& Int(int64_t value);
   JsonWriter& Uint(uint64_t value);

@@ -99,11 +99,16 @@ TEST(JsonWriter, ValidUtf8PassesThrough) {
   EXPECT_EQ(EscapedString("café Ω 漢 😀"), "\"café Ω 漢 😀\"");
 }
 
-TEST(JsonWriter, InvalidUtf8BecomesReplacementCharacter) {
-  EXPECT_EQ(EscapedString(std::string("a\xff") + "b"), R"("a\ufffdb")");
-  EXPECT_EQ(EscapedString("\xc3"), R"("\ufffd")");                      // truncated sequence
-  EXPECT_EQ(EscapedString("\xc0\xaf"), R"("\ufffd\ufffd")");            // overlong '/'
-  EXPECT_EQ(EscapedString("\xed\xa0\x80"), R"("\ufffd\ufffd\ufffd")");  // UTF-16 surrogate
+TEST(JsonWriter, InvalidUtf8BytesBecomeLoneSurrogatesNamingTheByte) {
+  EXPECT_EQ(EscapedString(std::string("a\xff") + "b"), R"("a\udcffb")");
+  EXPECT_EQ(EscapedString("\xc3"), R"("\udcc3")");                      // truncated sequence
+  EXPECT_EQ(EscapedString("\xc0\xaf"), R"("\udcc0\udcaf")");            // overlong '/'
+  EXPECT_EQ(EscapedString("\xed\xa0\x80"), R"("\udced\udca0\udc80")");  // UTF-16 surrogate
+}
+
+TEST(JsonWriter, DistinctInvalidIdsStayDistinct) {
+  EXPECT_NE(EscapedString("r\xfe"), EscapedString("r\xff"));
+  EXPECT_NE(EscapedString("r\xff"), EscapedString("r\xc3\xbf"));  // the byte 0xFF is not U+00FF
 }
 
 TEST(JsonWriter, IntegersKeepEveryDigit) {

@@ -7,7 +7,12 @@
 //    "robots": [{"map_id": "lab", "robot_id": "r1", "keyframes_stored": 600,
 //                "last_keyframe_id": 600, "ingest_rate_hz": 2.5, "rejects": 1,
 //                "last_seen_ns": 1475353881795}],
-//    "reject_counts": [{"robot_id": "r1", "reason": "non_finite_pose", "count": 1}]}
+//    "reject_counts": [{"robot_id": "r1", "reason": "non_finite_pose", "count": 1}],
+//    "undecodable_total": 2,
+//    "undecodable": [{"writer": "0110c3a3...0102", "kind": "keyframe", "map_id": "lab",
+//                     "robot_id": "r1", "count": 2}]}
+// "undecodable" lists per DDS writer the samples the daemon could not decode, with the robot the
+// writer announced in an earlier sample ("" when none); with --map, those of the map's robots.
 // "reason" is core::RejectReasonName(). uptime_s, keyframes_total, rejects_total, robot_count and
 // reject_pair_count are the whole service's even with --map; robots are those of the map,
 // reject_counts those of its robots. The daemon lists its 1,024 most recently seen robots and its
@@ -40,6 +45,10 @@ core::MapQueryReply OnlyMap(core::MapQueryReply reply, const std::string& map_id
       std::remove_if(counts.begin(), counts.end(),
                      [&](const core::RejectCount& c) { return robot_ids.count(c.robot_id) == 0; }),
       counts.end());
+  auto& undecodable = reply.undecodable;
+  undecodable.erase(std::remove_if(undecodable.begin(), undecodable.end(),
+                                   [&](const core::UndecodableCount& u) { return u.map_id != map_id; }),
+                    undecodable.end());
   return reply;
 }
 
@@ -73,6 +82,16 @@ void WriteJson(const core::MapQueryReply& reply, const std::string& map_id, std:
         .Field("count", count.count)
         .EndObject();
   }
+  json.EndArray().Field("undecodable_total", reply.undecodable_total).Key("undecodable").BeginArray();
+  for (const core::UndecodableCount& u : reply.undecodable) {
+    json.BeginObject()
+        .Field("writer", u.writer)
+        .Field("kind", core::SampleKindName(u.kind))
+        .Field("map_id", u.map_id)
+        .Field("robot_id", u.robot_id)
+        .Field("count", u.count)
+        .EndObject();
+  }
   json.EndArray().EndObject();
   out << json.str() << "\n";
 }
@@ -99,15 +118,25 @@ void PrintTables(const core::MapQueryReply& reply, std::ostream& out) {
   out << "\n";
   if (reply.reject_counts.empty()) {
     out << "rejects by reason: none\n";
-    return;
+  } else {
+    out << "rejects by reason:\n";
+    TablePrinter rejects({{"ROBOT"}, {"REASON"}, {"COUNT", Align::kRight}});
+    for (const core::RejectCount& count : reply.reject_counts) {
+      rejects.AddRow({count.robot_id, std::string(core::RejectReasonName(count.reason)),
+                      std::to_string(count.count)});
+    }
+    rejects.Print(out);
   }
-  out << "rejects by reason:\n";
-  TablePrinter rejects({{"ROBOT"}, {"REASON"}, {"COUNT", Align::kRight}});
-  for (const core::RejectCount& count : reply.reject_counts) {
-    rejects.AddRow({count.robot_id, std::string(core::RejectReasonName(count.reason)),
-                    std::to_string(count.count)});
+  if (reply.undecodable.empty()) return;
+  out << "\nundecodable samples by writer (" << reply.undecodable_total << " in all):\n";
+  TablePrinter undecodable(
+      {{"WRITER"}, {"TOPIC"}, {"MAP"}, {"ROBOT"}, {"COUNT", Align::kRight}});
+  for (const core::UndecodableCount& u : reply.undecodable) {
+    undecodable.AddRow({u.writer, std::string(core::SampleKindName(u.kind)),
+                        u.map_id.empty() ? "-" : u.map_id, u.robot_id.empty() ? "-" : u.robot_id,
+                        std::to_string(u.count)});
   }
-  rejects.Print(out);
+  undecodable.Print(out);
 }
 
 // What the daemon left out of its reply (it lists what fits the IDL), before --map narrows it.

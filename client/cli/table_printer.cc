@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "service/core/utf8.h"
+
 namespace placegraph::cli {
 namespace {
 
@@ -21,6 +23,8 @@ TablePrinter::TablePrinter(std::vector<Column> columns) : columns_(std::move(col
 
 void TablePrinter::AddRow(std::vector<std::string> cells) {
   assert(cells.size() == columns_.size() && "row length differs from the column count");
+  // Cells hold ids robots chose: a terminal must not act on them, nor two ids look alike.
+  for (std::string& cell : cells) cell = core::EscapeText(cell);
   rows_.push_back(std::move(cells));
 }
 

@@ -19,7 +19,9 @@ class TablePrinter {
 
   explicit TablePrinter(std::vector<Column> columns);
 
-  // One cell per column; a row of another length is a programmer error.
+  // One cell per column; a row of another length is a programmer error. Each cell is printed as
+  // core::EscapeText writes it: control characters and malformed UTF-8 as \xNN, a backslash as
+  // two.
   void AddRow(std::vector<std::string> cells);
   size_t rows() const { return rows_.size(); }
 

@@ -67,5 +67,20 @@ TEST(TablePrinter, HeaderAloneWhenThereAreNoRows) {
   EXPECT_EQ(Printed(table), "MAP  EDGES\n---  -----\n");
 }
 
+TEST(TablePrinter, ControlCharactersAndMalformedBytesArePrintedEscaped) {
+  TablePrinter table({{"ROBOT"}, {"N", TablePrinter::Align::kRight}});
+  table.AddRow({"\x1b[2Jr1\nfake", "1"});
+  table.AddRow({"r\xff", "2"});
+  table.AddRow({"r\\xff", "3"});
+  std::ostringstream out;
+  table.Print(out);
+  EXPECT_EQ(out.str(),
+            "ROBOT              N\n"
+            "-----------------  -\n"
+            "\\x1b[2Jr1\\x0afake  1\n"
+            "r\\xff              2\n"
+            "r\\\\xff             3\n");
+}
+
 }  // namespace
 }  // namespace placegraph::cli

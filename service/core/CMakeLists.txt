@@ -7,6 +7,7 @@ placegraph_library(placegraph_core
     pose.cc
     service_messages.cc
     status.cc
+    utf8.cc
   PUBLIC_LIBS Eigen3::Eigen)
 
-placegraph_add_test(placegraph_core_test SOURCES listed_place_layer_test.cc LIBS placegraph_core LABELS unit)
+placegraph_add_test(placegraph_core_test SOURCES listed_place_layer_test.cc utf8_test.cc LIBS placegraph_core LABELS unit)

@@ -12,6 +12,7 @@
 namespace placegraph::core {
 
 enum class TrackingState : uint8_t { kOk = 0, kLost = 1, kRelocalized = 2 };
+inline constexpr uint32_t kTrackingStateCount = 3;  // a received value at or above is refused
 
 inline constexpr size_t kDescriptorBytes = 32;  // 256-bit binary descriptor per landmark
 

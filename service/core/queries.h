@@ -45,6 +45,15 @@ struct RejectCount {
   uint64_t count = 0;
 };
 
+// Samples one DDS writer sent that the service could not decode (status).
+struct UndecodableCount {
+  std::string writer;  // GUID, 32 hex digits
+  SampleKind kind = SampleKind::kKeyframe;
+  std::string map_id;    // what its last decodable sample announced; empty when none
+  std::string robot_id;
+  uint64_t count = 0;
+};
+
 struct MapInfo {
   std::string map_id;
   int64_t created_ns = 0;
@@ -105,6 +114,9 @@ struct MapQueryReply {
   // lists the most recently seen robots and the largest counts that fit the IDL). Set by the daemon.
   uint32_t robot_count = 0;
   uint32_t reject_pair_count = 0;
+  // Status: undecodable samples in all, and per writer (the most recent writers first).
+  uint64_t undecodable_total = 0;
+  std::vector<UndecodableCount> undecodable;
 };
 
 // ---------------------------------------------------------------- localize

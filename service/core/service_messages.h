@@ -35,8 +35,14 @@ enum class RejectReason : uint8_t {
   kUnknownKeyframe,
   kOverloaded,
   kPoseOutOfRange,
+  kBadKeyframeId,        // 0, or beyond the store's signed 64-bit integer
+  kBadTracking,          // tracking state outside the IDL's TrackingState
+  kBadDetection,         // bounding box or bearing not finite, or a negative size
+  kBadLoopClosure,       // a loop closure to its own keyframe
+  kDuplicateDetections,  // a second, different detection set for one keyframe
+  kUndecodable,          // the sample could not be decoded (sender known from its writer)
 };
-inline constexpr int kRejectReasonCount = 16;
+inline constexpr int kRejectReasonCount = 22;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);
@@ -52,6 +58,17 @@ struct Reject {
   uint64_t sample_id = 0;
   RejectReason reason = RejectReason::kNone;
   std::string message;  // at most 256 characters on the wire
+};
+
+// A sample a transport received and could not decode (malformed CDR, a string over its bound or
+// without its closing NUL, an enum value the vendor refuses), with what is known of its sender:
+// the ids its writer's last decodable sample carried (empty when it sent none).
+struct UndecodableSample {
+  SampleKind kind = SampleKind::kKeyframe;  // the topic it came on
+  std::string writer;    // the DDS writer's GUID, 32 hex digits
+  std::string map_id;
+  std::string robot_id;
+  std::string what;      // why, as far as the vendor tells
 };
 
 enum class EntityKind : uint8_t { kMap = 0, kPlace, kJunction, kEdge };

@@ -128,6 +128,9 @@ Status Daemon::Init() {
   if (!s.ok()) return s;
 
   // Ingest last: samples replayed from robots' TRANSIENT_LOCAL history start flowing now.
+  s = transport_->SubscribeUndecodable(
+      [this](core::UndecodableSample u) { pipeline_->OnUndecodable(u); });
+  if (!s.ok()) return s;
   s = transport_->Subscribe(Topic::kKeyframes, [this](transport::TopicMessage m) {
     pipeline_->OnKeyframe(std::get<core::Keyframe>(std::move(m)));
   });

@@ -4,6 +4,8 @@
 #include <tuple>
 #include <utility>
 
+#include "service/core/utf8.h"
+
 namespace placegraph::ingest {
 namespace {
 
@@ -13,10 +15,46 @@ std::string Clip(std::string s) {
   return s;
 }
 
-// Counted under an id the wire can carry, even when the robot's own id is what was wrong.
+// Counted under an id the wire can carry, even when the robot's own id is what was wrong: a
+// refused id is escaped (no NUL or control byte goes back out) and cut to 64 bytes.
 std::string CountableId(const std::string& id) {
   if (id.empty()) return "(empty)";
-  return id.size() > 64 ? id.substr(0, 61) + "..." : id;
+  std::string printable = core::EscapeText(id);
+  if (printable.size() <= 64) return printable;
+  size_t cut = 61;
+  // Never split a UTF-8 sequence: back up to the start of one.
+  while (cut > 0 && (static_cast<unsigned char>(printable[cut]) & 0xC0) == 0x80) --cut;
+  return printable.substr(0, cut) + "...";
+}
+
+// FNV-1a over the detections' fields: equal sets, equal digests.
+uint64_t DigestOf(const std::vector<core::Detection>& detections) {
+  uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  };
+  for (const core::Detection& d : detections) {
+    mix(&d.class_id, sizeof d.class_id);
+    for (float f : {d.confidence, d.bbox_cx, d.bbox_cy, d.bbox_w, d.bbox_h, d.bearing_rad}) {
+      mix(&f, sizeof f);
+    }
+  }
+  return h;
+}
+
+core::SampleKind KindOf(const HeldPayload& payload) {
+  switch (payload.index()) {
+    case 0: return core::SampleKind::kDetections;
+    case 1: return core::SampleKind::kScan;
+    default: return core::SampleKind::kLoopClosure;
+  }
+}
+
+// The id a reject names: a scan's own id, the keyframe id of the others.
+uint64_t SampleIdOf(const HeldSample& held) {
+  if (const auto* scan = std::get_if<core::Scan>(&held.payload)) return scan->scan_id;
+  return held.keyframe_id;
 }
 
 }  // namespace
@@ -24,6 +62,9 @@ std::string CountableId(const std::string& id) {
 Status IngestOptions::Validate() const {
   if (Status s = validation.Validate(); !s.ok()) return InvalidArgument("validation." + s.message());
   if (max_pending_detections == 0) return InvalidArgument("max_pending_detections must be > 0");
+  if (max_pending_per_robot == 0) return InvalidArgument("max_pending_per_robot must be > 0");
+  if (max_keyframe_wait.count() <= 0) return InvalidArgument("max_keyframe_wait must be > 0");
+  if (recent_detections_ns <= 0) return InvalidArgument("recent_detections_ns must be > 0");
   if (ack_min_interval_ns < 0) return InvalidArgument("ack_min_interval_ns must be >= 0");
   if (ack_heartbeat_ns <= 0) return InvalidArgument("ack_heartbeat_ns must be > 0");
   if (active_robot_ns <= 0) return InvalidArgument("active_robot_ns must be > 0");
@@ -38,7 +79,8 @@ IngestPipeline::IngestPipeline(IngestOptions options, storage::MapStoreInterface
       on_reject_(std::move(on_reject)),
       on_ack_(std::move(on_ack)),
       clock_(std::move(clock)),
-      on_accepted_(std::move(on_accepted)) {}
+      on_accepted_(std::move(on_accepted)),
+      held_(options_.max_pending_detections, options_.max_pending_per_robot) {}
 
 Status IngestPipeline::Start() {
   auto maps = store_->ListMaps();
@@ -73,6 +115,24 @@ void IngestPipeline::Refuse(const std::string& map_id, const std::string& robot_
   r.message = Clip(std::string(core::SampleKindName(kind)) + " " + std::to_string(sample_id) +
                    " refused: " + rejection.message);
   on_reject_(r);
+}
+
+void IngestPipeline::RefuseAll(const std::vector<core::Reject>& rejects) {
+  for (const core::Reject& r : rejects) {
+    Refuse(r.map_id, r.robot_id, r.kind, r.sample_id, Rejection{r.reason, r.message});
+  }
+}
+
+void IngestPipeline::SendAcks(const std::vector<core::Ack>& acks) {
+  std::lock_guard<std::mutex> lock(ack_mutex_);
+  for (const core::Ack& a : acks) {
+    auto& sent = acked_[{a.map_id, a.robot_id}];
+    const std::pair<uint64_t, uint64_t> progress{a.last_keyframe_id, a.keyframes_stored};
+    // Made earlier on another thread and overtaken by a later one: the robot knows more already.
+    if (progress < sent) continue;
+    sent = progress;
+    on_ack_(a);
+  }
 }
 
 std::optional<Rejection> IngestPipeline::EnsureMapLocked(const std::string& map_id) {
@@ -150,36 +210,42 @@ void IngestPipeline::OnKeyframe(core::Keyframe keyframe) {
         state.highest_accepted = id;
         state.pending.insert(id);
         statistics_.RecordAccepted(key.first, key.second, now);
-        SettlePendingDetectionsLocked(key, id, &stale_detections);
+        SettleHeldLocked(key, id, &stale_detections);
       }
     }
   }
   if (refusal) Refuse(map_id, robot_id, core::SampleKind::kKeyframe, id, *refusal);
-  for (auto& r : stale_detections) {
-    Refuse(r.map_id, r.robot_id, core::SampleKind::kDetections, r.sample_id,
-           Rejection{r.reason, r.message});
-  }
-  if (ack) on_ack_(*ack);
+  RefuseAll(stale_detections);
+  if (ack) SendAcks({*ack});
 }
 
-void IngestPipeline::SettlePendingDetectionsLocked(const RobotKey& key, uint64_t accepted_id,
-                                                   std::vector<core::Reject>* rejects) {
-  auto it = pending_detections_.lower_bound({key.first, key.second, 0});
-  while (it != pending_detections_.end() && std::get<0>(it->first) == key.first &&
-         std::get<1>(it->first) == key.second && std::get<2>(it->first) <= accepted_id) {
-    const uint64_t kf = std::get<2>(it->first);
-    if (kf == accepted_id || KeyframeKnownLocked(key, kf)) {
-      if (Status s = EnqueueDetectionsLocked(std::move(it->second)); !s.ok()) {
-        rejects->push_back({key.first, key.second, core::SampleKind::kDetections, kf,
-                            core::RejectReason::kOverloaded, s.message()});
-      }
-    } else {
-      // The robot moved past this keyframe without it arriving: it never will.
-      rejects->push_back({key.first, key.second, core::SampleKind::kDetections, kf,
-                          core::RejectReason::kUnknownKeyframe,
-                          "keyframe " + std::to_string(kf) + " was never received"});
-    }
-    it = pending_detections_.erase(it);
+void IngestPipeline::SettleHeldLocked(const RobotKey& key, uint64_t accepted_id,
+                                      std::vector<core::Reject>* rejects) {
+  for (HeldSample& held : held_.TakeUpTo(key.first, key.second, accepted_id)) {
+    const bool arrived = held.keyframe_id == accepted_id || KeyframeKnownLocked(key, held.keyframe_id);
+    SettleLocked(std::move(held), arrived, rejects);
+  }
+}
+
+void IngestPipeline::SettleLocked(HeldSample held, bool keyframe_arrived,
+                                  std::vector<core::Reject>* rejects) {
+  const core::SampleKind kind = KindOf(held.payload);
+  const uint64_t sample_id = SampleIdOf(held);
+  std::optional<Rejection> refusal;
+  if (!keyframe_arrived) {
+    // The robot moved past this keyframe without it arriving (or it did not come in time).
+    refusal = Rejection{core::RejectReason::kUnknownKeyframe,
+                        "keyframe " + std::to_string(held.keyframe_id) + " was never received"};
+  } else if (auto* d = std::get_if<core::DetectionSet>(&held.payload)) {
+    refusal = AcceptDetectionsLocked(std::move(*d));
+  } else if (auto* scan = std::get_if<core::Scan>(&held.payload)) {
+    refusal = AcceptScanLocked(std::move(*scan));
+  } else {
+    refusal = AcceptLoopClosureLocked(std::get<core::LoopClosure>(std::move(held.payload)));
+  }
+  if (refusal) {
+    rejects->push_back({held.map_id, held.robot_id, kind, sample_id, refusal->reason,
+                        std::move(refusal->message)});
   }
 }
 
@@ -190,6 +256,89 @@ Status IngestPipeline::EnqueueDetectionsLocked(core::DetectionSet detections) {
   Status s = store_->EnqueueDetections(std::move(detections));
   if (s.ok() && copy) on_accepted_(map_id, std::move(*copy));
   return s;
+}
+
+std::optional<uint64_t> IngestPipeline::AcceptedDetectionsLocked(const KeyframeKey& key) {
+  if (auto it = recent_detections_.find(key); it != recent_detections_.end()) return it->second.digest;
+  const auto& [map_id, robot_id, keyframe_id] = key;
+  const RobotKey robot{map_id, robot_id};
+  auto state = robots_.find(robot);
+  // Only a committed keyframe can have committed detections.
+  if (state == robots_.end() || keyframe_id > state->second.last_committed ||
+      state->second.pending.count(keyframe_id)) {
+    return std::nullopt;
+  }
+  auto stored = store_->LoadDetections(map_id, core::KeyframeRef{robot_id, keyframe_id});
+  if (!stored.ok()) return std::nullopt;  // kNotFound: none stored
+  return DigestOf(stored->detections);
+}
+
+std::optional<Rejection> IngestPipeline::AcceptDetectionsLocked(core::DetectionSet detections) {
+  const KeyframeKey key{detections.map_id, detections.robot_id, detections.keyframe_id};
+  const uint64_t digest = DigestOf(detections.detections);
+  if (std::optional<uint64_t> accepted = AcceptedDetectionsLocked(key)) {
+    if (*accepted == digest) return std::nullopt;  // a replay (robot or service restarted)
+    return Rejection{core::RejectReason::kDuplicateDetections,
+                     "keyframe " + std::to_string(detections.keyframe_id) +
+                         " already has a different detection set (the first one stands)"};
+  }
+  if (Status s = EnqueueDetectionsLocked(std::move(detections)); !s.ok()) {
+    return Rejection{core::RejectReason::kOverloaded, s.message()};
+  }
+  recent_detections_[key] = {digest, clock_()};
+  return std::nullopt;
+}
+
+std::optional<Rejection> IngestPipeline::AcceptScanLocked(core::Scan scan) {
+  // Only a scan taken at a keyframe tells the segmenter anything (a doorway between keyframes).
+  std::optional<core::Scan> copy;
+  if (on_accepted_ && scan.keyframe_id != 0) copy = scan;
+  const std::string map_id = scan.map_id;
+  if (Status s = store_->EnqueueScan(std::move(scan)); !s.ok()) {
+    return Rejection{core::RejectReason::kOverloaded, s.message()};
+  }
+  if (copy) on_accepted_(map_id, std::move(*copy));
+  return std::nullopt;
+}
+
+std::optional<Rejection> IngestPipeline::AcceptLoopClosureLocked(core::LoopClosure loop_closure) {
+  const RobotKey matched{loop_closure.map_id, loop_closure.matched_robot_id};
+  if (!KeyframeKnownLocked(matched, loop_closure.matched_keyframe_id)) {
+    return Rejection{core::RejectReason::kUnknownKeyframe,
+                     "matched keyframe " + std::to_string(loop_closure.matched_keyframe_id) +
+                         " of robot '" + core::EscapeText(loop_closure.matched_robot_id) +
+                         "' was never received"};
+  }
+  std::optional<core::LoopClosure> copy;
+  if (on_accepted_) copy = loop_closure;
+  const std::string map_id = loop_closure.map_id;
+  if (Status s = store_->EnqueueLoopClosure(std::move(loop_closure)); !s.ok()) {
+    return Rejection{core::RejectReason::kOverloaded, s.message()};
+  }
+  if (copy) on_accepted_(map_id, std::move(*copy));
+  return std::nullopt;
+}
+
+bool IngestPipeline::KeyframeMissedLocked(const RobotKey& key, uint64_t keyframe_id) {
+  auto it = robots_.find(key);
+  return it != robots_.end() && keyframe_id <= it->second.highest_accepted &&
+         !KeyframeKnownLocked(key, keyframe_id);
+}
+
+std::optional<Rejection> IngestPipeline::HoldLocked(const std::string& map_id,
+                                                    const std::string& robot_id,
+                                                    uint64_t keyframe_id, HeldPayload payload) {
+  if (KeyframeMissedLocked({map_id, robot_id}, keyframe_id)) {
+    return Rejection{core::RejectReason::kUnknownKeyframe,
+                     "keyframe " + std::to_string(keyframe_id) + " was never received"};
+  }
+  if (!held_.Hold({map_id, robot_id, keyframe_id, clock_(), std::move(payload)})) {
+    return Rejection{core::RejectReason::kOverloaded,
+                     "too many samples wait for keyframes (" +
+                         std::to_string(options_.max_pending_per_robot) + " per robot, " +
+                         std::to_string(options_.max_pending_detections) + " in all)"};
+  }
+  return std::nullopt;
 }
 
 void IngestPipeline::OnDetections(core::DetectionSet detections) {
@@ -204,17 +353,16 @@ void IngestPipeline::OnDetections(core::DetectionSet detections) {
     const RobotKey key{map_id, robot_id};
     if ((refusal = IntakeRefusalLocked(map_id))) {
     } else if (KeyframeKnownLocked(key, id)) {
-      if (Status s = EnqueueDetectionsLocked(std::move(detections)); !s.ok()) {
-        refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
+      refusal = AcceptDetectionsLocked(std::move(detections));
+    } else if (const core::DetectionSet* held = held_.FindDetections(map_id, robot_id, id)) {
+      if (DigestOf(held->detections) != DigestOf(detections.detections)) {
+        refusal = Rejection{core::RejectReason::kDuplicateDetections,
+                            "keyframe " + std::to_string(id) +
+                                " already has a different detection set waiting (the first one stands)"};
       }
-    } else if (auto it = robots_.find(key); it != robots_.end() && id <= it->second.highest_accepted) {
-      refusal = Rejection{core::RejectReason::kUnknownKeyframe,
-                          "keyframe " + std::to_string(id) + " was never received"};
-    } else if (pending_detections_.size() >= options_.max_pending_detections) {
-      refusal = Rejection{core::RejectReason::kOverloaded, "too many detections wait for keyframes"};
     } else {
       // Arrived before its keyframe (separate topics): held until the keyframe comes.
-      pending_detections_[{map_id, robot_id, id}] = std::move(detections);
+      refusal = HoldLocked(map_id, robot_id, id, std::move(detections));
     }
   }
   if (refusal) Refuse(map_id, robot_id, core::SampleKind::kDetections, id, *refusal);
@@ -226,14 +374,18 @@ void IngestPipeline::OnScan(core::Scan scan) {
     return Refuse(scan.map_id, scan.robot_id, core::SampleKind::kScan, id, *r);
   }
   const std::string map_id = scan.map_id, robot_id = scan.robot_id;
-  // Only a scan taken at a keyframe tells the segmenter anything (a doorway between keyframes).
-  std::optional<core::Scan> copy;
-  if (on_accepted_ && scan.keyframe_id != 0) copy = scan;
-  AcceptUnordered(
-      map_id, robot_id, core::SampleKind::kScan, id, [&] { return store_->EnqueueScan(std::move(scan)); },
-      [&] {
-        if (copy) on_accepted_(map_id, std::move(*copy));
-      });
+  std::optional<Rejection> refusal;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const uint64_t keyframe_id = scan.keyframe_id;
+    if ((refusal = IntakeRefusalLocked(map_id))) {
+    } else if (keyframe_id == 0 || KeyframeKnownLocked({map_id, robot_id}, keyframe_id)) {
+      refusal = AcceptScanLocked(std::move(scan));
+    } else {
+      refusal = HoldLocked(map_id, robot_id, keyframe_id, std::move(scan));
+    }
+  }
+  if (refusal) Refuse(map_id, robot_id, core::SampleKind::kScan, id, *refusal);
 }
 
 void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {
@@ -242,32 +394,26 @@ void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {
     return Refuse(loop_closure.map_id, loop_closure.robot_id, core::SampleKind::kLoopClosure, id, *r);
   }
   const std::string map_id = loop_closure.map_id, robot_id = loop_closure.robot_id;
-  std::optional<core::LoopClosure> copy;
-  if (on_accepted_) copy = loop_closure;
-  AcceptUnordered(
-      map_id, robot_id, core::SampleKind::kLoopClosure, id,
-      [&] { return store_->EnqueueLoopClosure(std::move(loop_closure)); },
-      [&] {
-        if (copy) on_accepted_(map_id, std::move(*copy));
-      });
-}
-
-void IngestPipeline::AcceptUnordered(const std::string& map_id, const std::string& robot_id,
-                                     core::SampleKind kind, uint64_t id,
-                                     const std::function<Status()>& enqueue,
-                                     const std::function<void()>& on_queued) {
   std::optional<Rejection> refusal;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!(refusal = IntakeRefusalLocked(map_id))) {
-      if (Status s = enqueue(); !s.ok()) {
-        refusal = Rejection{core::RejectReason::kOverloaded, s.message()};
-      } else if (on_queued) {
-        on_queued();
-      }
+    if ((refusal = IntakeRefusalLocked(map_id))) {
+    } else if (KeyframeKnownLocked({map_id, robot_id}, id)) {
+      refusal = AcceptLoopClosureLocked(std::move(loop_closure));
+    } else {
+      refusal = HoldLocked(map_id, robot_id, id, std::move(loop_closure));
     }
   }
-  if (refusal) Refuse(map_id, robot_id, kind, id, *refusal);
+  if (refusal) Refuse(map_id, robot_id, core::SampleKind::kLoopClosure, id, *refusal);
+}
+
+void IngestPipeline::OnUndecodable(const core::UndecodableSample& sample) {
+  statistics_.RecordUndecodable(sample, clock_());
+  if (sample.robot_id.empty()) return;  // nobody to tell
+  Refuse(sample.map_id, sample.robot_id, sample.kind, 0,
+         Rejection{core::RejectReason::kUndecodable,
+                   "a sample from writer " + sample.writer + " could not be decoded" +
+                       (sample.what.empty() ? "" : " (" + sample.what + ")")});
 }
 
 std::optional<Rejection> IngestPipeline::IntakeRefusalLocked(const std::string& map_id) {
@@ -290,16 +436,31 @@ void IngestPipeline::OnCommitted(const storage::CommittedBatch& batch) {
       acks.push_back(AckLocked(key, state, now));
     }
   }
-  for (const auto& a : acks) on_ack_(a);
+  SendAcks(acks);
 }
 
 void IngestPipeline::Tick() {
   std::vector<core::Ack> acks;
+  std::vector<core::Reject> expired;
   const int64_t now = clock_();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool heartbeat = now - last_heartbeat_ns_ >= options_.ack_heartbeat_ns;
     if (heartbeat) last_heartbeat_ns_ = now;
+    // Expiry and pruning run with the heartbeat (once a second): both walk what they hold.
+    for (HeldSample& held :
+         heartbeat ? held_.TakeHeldBefore(now - WaitNs()) : std::vector<HeldSample>{}) {
+      const std::string map_id = held.map_id, robot_id = held.robot_id;
+      const uint64_t keyframe_id = held.keyframe_id;
+      expired.push_back({map_id, robot_id, KindOf(held.payload), SampleIdOf(held),
+                         core::RejectReason::kUnknownKeyframe,
+                         "keyframe " + std::to_string(keyframe_id) + " did not arrive within " +
+                             std::to_string(options_.max_keyframe_wait.count()) + " ms"});
+    }
+    for (auto it = recent_detections_.begin(); heartbeat && it != recent_detections_.end();) {
+      it = now - it->second.accepted_ns > options_.recent_detections_ns ? recent_detections_.erase(it)
+                                                                          : std::next(it);
+    }
     for (auto& [key, state] : robots_) {
       const bool active = now - state.last_sample_ns < options_.active_robot_ns;
       // Heartbeats repair acks lost on a VOLATILE topic (a robot that matched late).
@@ -308,7 +469,8 @@ void IngestPipeline::Tick() {
       }
     }
   }
-  for (const auto& a : acks) on_ack_(a);
+  RefuseAll(expired);
+  SendAcks(acks);
 }
 
 Status IngestPipeline::CreateMap(const std::string& map_id) {
@@ -327,6 +489,8 @@ core::MapQueryReply IngestPipeline::StatusReply() const {
   reply.keyframes_total = snapshot.keyframes_total;
   reply.rejects_total = snapshot.rejects_total;
   reply.reject_counts = std::move(snapshot.reject_counts);
+  reply.undecodable_total = snapshot.undecodable_total;
+  reply.undecodable = std::move(snapshot.undecodable);
   std::lock_guard<std::mutex> lock(mutex_);
   std::map<RobotKey, core::RobotStatus> merged;
   for (auto& r : snapshot.robots) merged[{r.map_id, r.robot_id}] = std::move(r);

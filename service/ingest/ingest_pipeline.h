@@ -4,18 +4,22 @@
 #ifndef PLACEGRAPH_SERVICE_INGEST_INGEST_PIPELINE_H_
 #define PLACEGRAPH_SERVICE_INGEST_INGEST_PIPELINE_H_
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <set>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
+#include "service/ingest/held_samples.h"
 #include "service/ingest/ingest_statistics.h"
 #include "service/ingest/mapping_worker.h"
 #include "service/ingest/validation.h"
@@ -26,7 +30,15 @@ namespace placegraph::ingest {
 struct IngestOptions {
   ValidationOptions validation;        // per-sample rules
   bool auto_create_maps = false;       // --auto-create-maps: unknown map ids create the map
-  size_t max_pending_detections = 10000;  // detections waiting for their keyframe
+  size_t max_pending_detections = 10000;  // samples (detections, scans, loop closures) waiting for their keyframe
+  size_t max_pending_per_robot = 2000;    // of those, from one robot
+  // A sample waits at most this long for its keyframe, then is refused as unknown_keyframe (a
+  // robot that never sends the keyframe cannot make the service hold it for ever).
+  std::chrono::milliseconds max_keyframe_wait{30000};
+  // How long an accepted detection set is remembered in memory to tell a replay (the same set
+  // again: ignored) from a different set (duplicate_detections); older ones are read back from the
+  // store.
+  int64_t recent_detections_ns = 60'000'000'000;
   int64_t ack_min_interval_ns = 20'000'000;   // at most one ack per robot per 20 ms; Tick sends the rest
   int64_t ack_heartbeat_ns = 1'000'000'000;   // re-send the latest ack of active robots this often
   int64_t active_robot_ns = 30'000'000'000;   // a robot is active this long after its last sample
@@ -52,7 +64,10 @@ class IngestPipeline {
   // From then on every sample is refused with kOverloaded (shutdown drains what was queued).
   void StopIntake();
 
-  // Thread-safe; each validates, then queues or rejects.
+  // Thread-safe; each validates, then queues or rejects. A detection set, keyframe scan or loop
+  // closure whose keyframe has not arrived is held for it (IngestOptions bounds how long and how
+  // many); a repeated detection set equal to the accepted one is a replay and ignored, a
+  // different one is refused (duplicate_detections): the keyframe was segmented with the first.
   void OnKeyframe(core::Keyframe keyframe);
   void OnDetections(core::DetectionSet detections);
   void OnScan(core::Scan scan);
@@ -61,7 +76,13 @@ class IngestPipeline {
   // Store writer thread, after each commit: updates progress and acknowledges robots.
   void OnCommitted(const storage::CommittedBatch& batch);
 
-  // Sends acks that were held back by the rate limit, and heartbeat acks. Call every ~20 ms.
+  // A sample a transport could not decode, from a writer that announced `robot_id` in `map_id`
+  // with an earlier sample (both empty when it announced none): refused as undecodable when the
+  // robot is known, counted per writer either way. Thread-safe.
+  void OnUndecodable(const core::UndecodableSample& sample);
+
+  // Sends acks that were held back by the rate limit, and heartbeat acks; refuses held samples
+  // whose keyframe did not come in time. Call every ~20 ms.
   void Tick();
 
   // Creates a map now (committed on return). kAlreadyExists when it exists.
@@ -85,21 +106,37 @@ class IngestPipeline {
 
   void Refuse(const std::string& map_id, const std::string& robot_id, core::SampleKind kind,
               uint64_t sample_id, Rejection rejection);
+  void RefuseAll(const std::vector<core::Reject>& rejects);
+  // Publishes acks in order, skipping one lower than what the robot was already told (acks are
+  // made under the lock but sent outside it, by several threads).
+  void SendAcks(const std::vector<core::Ack>& acks);
+  // Settles one held sample now that its keyframe arrived (or the robot moved past it).
+  void SettleLocked(HeldSample held, bool keyframe_arrived, std::vector<core::Reject>* rejects);
+  // Queues an accepted detection set, a replay ignored, a different repeat refused.
+  std::optional<Rejection> AcceptDetectionsLocked(core::DetectionSet detections);
+  // Digest of the detection set already accepted for the keyframe, if any.
+  std::optional<uint64_t> AcceptedDetectionsLocked(const KeyframeKey& key);
+  std::optional<Rejection> AcceptScanLocked(core::Scan scan);
+  std::optional<Rejection> AcceptLoopClosureLocked(core::LoopClosure loop_closure);
+  // Holds a sample for its keyframe, or the reason it cannot be held.
+  std::optional<Rejection> HoldLocked(const std::string& map_id, const std::string& robot_id,
+                                      uint64_t keyframe_id, HeldPayload payload);
+  int64_t WaitNs() const {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(options_.max_keyframe_wait).count();
+  }
+  // The robot already moved past `keyframe_id` without it arriving.
+  bool KeyframeMissedLocked(const RobotKey& key, uint64_t keyframe_id);
   // Known map, or created when auto_create_maps; otherwise the rejection.
   std::optional<Rejection> EnsureMapLocked(const std::string& map_id);
   // Refused while shutting down or for an unknown map; nullopt when intake may go on.
   std::optional<Rejection> IntakeRefusalLocked(const std::string& map_id);
-  // Scans and loop closures: no order rule, just intake checks and the store queue.
-  void AcceptUnordered(const std::string& map_id, const std::string& robot_id, core::SampleKind kind,
-                       uint64_t id, const std::function<Status()>& enqueue,
-                       const std::function<void()>& on_queued = nullptr);
   // Whether the robot's keyframe was accepted (queued or stored).
   bool KeyframeKnownLocked(const RobotKey& key, uint64_t keyframe_id);
   core::Ack AckLocked(const RobotKey& key, RobotState& state, int64_t now_ns);
   // Queues detections for the store, then hands a copy to the mapping sink.
   Status EnqueueDetectionsLocked(core::DetectionSet detections);
-  void SettlePendingDetectionsLocked(const RobotKey& key, uint64_t accepted_id,
-                                     std::vector<core::Reject>* rejects);
+  void SettleHeldLocked(const RobotKey& key, uint64_t accepted_id,
+                        std::vector<core::Reject>* rejects);
 
   const IngestOptions options_;
   storage::MapStoreInterface* const store_;
@@ -113,8 +150,16 @@ class IngestPipeline {
   bool accepting_ = false;
   std::set<std::string> maps_;
   std::map<RobotKey, RobotState> robots_;
-  std::map<KeyframeKey, core::DetectionSet> pending_detections_;
+  HeldSamples held_;
+  struct RecentDetections {
+    uint64_t digest = 0;
+    int64_t accepted_ns = 0;
+  };
+  std::map<KeyframeKey, RecentDetections> recent_detections_;
   int64_t last_heartbeat_ns_ = 0;
+
+  std::mutex ack_mutex_;  // serializes SendAcks; taken without mutex_ held
+  std::map<RobotKey, std::pair<uint64_t, uint64_t>> acked_;  // (last id, stored) last sent
 };
 
 }  // namespace placegraph::ingest

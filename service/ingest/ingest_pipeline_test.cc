@@ -21,6 +21,42 @@ core::Keyframe Kf(const std::string& map, const std::string& robot, uint64_t id)
   return k;
 }
 
+core::DetectionSet Dets(const std::string& robot, uint64_t keyframe_id, float confidence) {
+  core::DetectionSet d;
+  d.map_id = "floor";
+  d.robot_id = robot;
+  d.keyframe_id = keyframe_id;
+  d.detections.resize(2);
+  d.detections[0].confidence = d.detections[1].confidence = confidence;
+  return d;
+}
+
+core::Scan ScanAt(const std::string& robot, uint64_t scan_id, uint64_t keyframe_id) {
+  core::Scan s;
+  s.map_id = "floor";
+  s.robot_id = robot;
+  s.scan_id = scan_id;
+  s.keyframe_id = keyframe_id;
+  s.angle_min_rad = -1.5f;
+  s.angle_increment_rad = 0.01f;
+  s.range_max_m = 12.f;
+  s.ranges_m = {1.f, 2.f, 3.f};
+  s.qualities = {20.f, 20.f, 20.f};
+  return s;
+}
+
+core::LoopClosure Loop(const std::string& robot, uint64_t keyframe_id, const std::string& matched,
+                       uint64_t matched_id) {
+  core::LoopClosure l;
+  l.map_id = "floor";
+  l.robot_id = robot;
+  l.keyframe_id = keyframe_id;
+  l.matched_robot_id = matched;
+  l.matched_keyframe_id = matched_id;
+  l.score = 0.9f;
+  return l;
+}
+
 // The real pipeline on a real SQLite file; acks and rejects are collected as a robot sees them.
 class IngestPipelineTest : public ::testing::Test {
  protected:
@@ -209,6 +245,116 @@ TEST_F(IngestPipelineTest, AfterStopIntakeEverySampleIsRefused) {
   pipeline_->OnKeyframe(Kf("floor", "r1", 1));
   ASSERT_EQ(Rejects().size(), 1u);
   EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kOverloaded);
+}
+
+TEST_F(IngestPipelineTest, ARepeatedEqualDetectionSetIsAReplayAndADifferentOneIsRefused) {
+  pipeline_->OnKeyframe(Kf("floor", "r1", 1));
+  pipeline_->OnDetections(Dets("r1", 1, 0.9f));
+  pipeline_->OnDetections(Dets("r1", 1, 0.9f));  // replay: ignored
+  pipeline_->OnDetections(Dets("r1", 1, 0.5f));  // a second, different set
+  Commit();
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kDuplicateDetections);
+  auto stored = store_->LoadDetections("floor", core::KeyframeRef{"r1", 1});
+  ASSERT_TRUE(stored.ok());
+  EXPECT_EQ(stored->detections[0].confidence, 0.9f);  // the first one stands
+}
+
+TEST_F(IngestPipelineTest, ADifferentDetectionSetAfterARestartIsRefusedAndTheSameOneIgnored) {
+  pipeline_->OnKeyframe(Kf("floor", "r1", 1));
+  pipeline_->OnDetections(Dets("r1", 1, 0.9f));
+  Commit();
+  Close();
+  Open(false);
+  pipeline_->OnDetections(Dets("r1", 1, 0.9f));
+  pipeline_->OnDetections(Dets("r1", 1, 0.4f));
+  Commit();
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kDuplicateDetections);
+}
+
+TEST_F(IngestPipelineTest, TwoDifferentDetectionSetsWaitingForOneKeyframeKeepTheFirst) {
+  pipeline_->OnDetections(Dets("r1", 1, 0.9f));
+  pipeline_->OnDetections(Dets("r1", 1, 0.3f));
+  pipeline_->OnKeyframe(Kf("floor", "r1", 1));
+  Commit();
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kDuplicateDetections);
+  auto stored = store_->LoadDetections("floor", core::KeyframeRef{"r1", 1});
+  ASSERT_TRUE(stored.ok());
+  EXPECT_EQ(stored->detections[0].confidence, 0.9f);
+}
+
+TEST_F(IngestPipelineTest, DetectionsOfARobotThatNeverSendsKeyframesAreRefusedAfterTheWait) {
+  pipeline_->OnDetections(Dets("silent", 5, 0.9f));
+  pipeline_->Tick();
+  EXPECT_TRUE(Rejects().empty());
+  now_ns_ += std::chrono::nanoseconds(IngestOptions{}.max_keyframe_wait).count() + 2'000'000'000;
+  pipeline_->Tick();
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kUnknownKeyframe);
+  EXPECT_EQ(Rejects()[0].robot_id, "silent");
+  pipeline_->OnKeyframe(Kf("floor", "silent", 5));  // too late: the set is gone, not stored
+  Commit();
+  EXPECT_FALSE(store_->LoadDetections("floor", core::KeyframeRef{"silent", 5}).ok());
+}
+
+TEST_F(IngestPipelineTest, OneRobotCannotHoldMoreThanItsShareOfWaitingSamples) {
+  const size_t share = IngestOptions{}.max_pending_per_robot;
+  for (size_t i = 1; i <= share + 1; ++i) pipeline_->OnDetections(Dets("flood", 100 + i, 0.9f));
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kOverloaded);
+  pipeline_->OnDetections(Dets("other", 1, 0.9f));  // another robot still gets its share
+  EXPECT_EQ(Rejects().size(), 1u);
+}
+
+TEST_F(IngestPipelineTest, AScanWaitsForItsKeyframeAndIsRefusedWhenTheRobotMovesPastIt) {
+  pipeline_->OnScan(ScanAt("r1", 1, 1));  // before keyframe 1: held
+  pipeline_->OnScan(ScanAt("r1", 2, 2));  // keyframe 2 never comes
+  pipeline_->OnKeyframe(Kf("floor", "r1", 1));
+  pipeline_->OnKeyframe(Kf("floor", "r1", 3));
+  pipeline_->OnScan(ScanAt("r1", 3, 0));  // no keyframe: stored as it is
+  Commit();
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kUnknownKeyframe);
+  EXPECT_EQ(Rejects()[0].kind, core::SampleKind::kScan);
+  EXPECT_EQ(Rejects()[0].sample_id, 2u);
+  EXPECT_TRUE(store_->LoadScan("floor", "r1", 1).ok());
+  EXPECT_FALSE(store_->LoadScan("floor", "r1", 2).ok());
+}
+
+TEST_F(IngestPipelineTest, ALoopClosureToAKeyframeOrRobotThatDoesNotExistIsRefused) {
+  pipeline_->OnKeyframe(Kf("floor", "r1", 1));
+  pipeline_->OnKeyframe(Kf("floor", "r1", 2));
+  pipeline_->OnLoopClosure(Loop("r1", 2, "r1", 1));      // stored
+  pipeline_->OnLoopClosure(Loop("r1", 2, "ghost", 1));   // no such robot
+  pipeline_->OnLoopClosure(Loop("r1", 2, "r1", 40));     // no such keyframe
+  Commit();
+  ASSERT_EQ(Rejects().size(), 2u);
+  for (const auto& r : Rejects()) EXPECT_EQ(r.reason, core::RejectReason::kUnknownKeyframe);
+  EXPECT_TRUE(store_->LoadLoopClosure("floor", {"r1", 2}, {"r1", 1}).ok());
+  EXPECT_FALSE(store_->LoadLoopClosure("floor", {"r1", 2}, {"ghost", 1}).ok());
+}
+
+TEST_F(IngestPipelineTest, AnUndecodableSampleIsRefusedToTheRobotItsWriterAnnouncedAndCounted) {
+  pipeline_->OnUndecodable({core::SampleKind::kKeyframe, "00aa", "floor", "r1", "malformed CDR"});
+  pipeline_->OnUndecodable({core::SampleKind::kScan, "00bb", "", "", "malformed CDR"});
+  ASSERT_EQ(Rejects().size(), 1u);  // the unknown writer has nobody to tell
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kUndecodable);
+  EXPECT_EQ(Rejects()[0].robot_id, "r1");
+  core::MapQueryReply status = pipeline_->StatusReply();
+  EXPECT_EQ(status.undecodable_total, 2u);
+  ASSERT_EQ(status.undecodable.size(), 2u);
+}
+
+TEST_F(IngestPipelineTest, ARefusedIdIsReportedEscapedAndCut) {
+  core::Keyframe k = Kf("floor", std::string("r\x1b[2J") + std::string(70, 'x'), 1);
+  pipeline_->OnKeyframe(k);
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kBadRobotId);
+  EXPECT_LE(Rejects()[0].robot_id.size(), 64u);
+  EXPECT_EQ(Rejects()[0].robot_id.find('\x1b'), std::string::npos);
+  EXPECT_EQ(Rejects()[0].robot_id.substr(0, 9), "r\\x1b[2Jx");
 }
 
 }  // namespace

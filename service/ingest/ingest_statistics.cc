@@ -1,5 +1,7 @@
 #include "service/ingest/ingest_statistics.h"
 
+#include <algorithm>
+
 namespace placegraph::ingest {
 namespace {
 constexpr int64_t kNsPerSecond = 1'000'000'000;
@@ -53,9 +55,40 @@ void IngestStatistics::RecordRejected(const std::string& map_id, const std::stri
   ++c.by_reason[static_cast<size_t>(reason)];
 }
 
+void IngestStatistics::RecordUndecodable(const core::UndecodableSample& sample, int64_t now_ns) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++undecodable_total_;
+  auto it = writers_.find(sample.writer);
+  if (it == writers_.end()) {
+    if (writers_.size() >= kMaxTrackedWriters) {
+      auto oldest = writers_.begin();
+      for (auto w = writers_.begin(); w != writers_.end(); ++w) {
+        if (w->second.last_seen_ns < oldest->second.last_seen_ns) oldest = w;
+      }
+      writers_.erase(oldest);
+    }
+    it = writers_.emplace(sample.writer, WriterCounters{}).first;
+    it->second.count.writer = sample.writer;
+  }
+  core::UndecodableCount& c = it->second.count;
+  c.kind = sample.kind;
+  if (!sample.robot_id.empty()) {
+    c.map_id = sample.map_id;
+    c.robot_id = sample.robot_id;
+  }
+  ++c.count;
+  it->second.last_seen_ns = now_ns;
+}
+
 IngestStatistics::Snapshot IngestStatistics::TakeSnapshot(int64_t now_ns) const {
   std::lock_guard<std::mutex> lock(mutex_);
   Snapshot s;
+  s.undecodable_total = undecodable_total_;
+  std::vector<const WriterCounters*> writers;
+  for (const auto& [guid, w] : writers_) writers.push_back(&w);
+  std::sort(writers.begin(), writers.end(),
+            [](const WriterCounters* a, const WriterCounters* b) { return a->last_seen_ns > b->last_seen_ns; });
+  for (const WriterCounters* w : writers) s.undecodable.push_back(w->count);
   s.keyframes_total = keyframes_total_;
   s.rejects_total = rejects_total_;
   const int64_t now_s = now_ns / kNsPerSecond;

@@ -28,6 +28,9 @@ class IngestStatistics {
   void RecordAccepted(const std::string& map_id, const std::string& robot_id, int64_t now_ns);
   void RecordRejected(const std::string& map_id, const std::string& robot_id,
                       core::RejectReason reason, int64_t now_ns);
+  // Writers with undecodable counts: a new one beyond this replaces the least recently seen.
+  static constexpr size_t kMaxTrackedWriters = 1024;
+  void RecordUndecodable(const core::UndecodableSample& sample, int64_t now_ns);
 
   // Per-robot figures (stored counts are filled in by the caller), reject counts, totals.
   struct Snapshot {
@@ -35,6 +38,8 @@ class IngestStatistics {
     std::vector<core::RejectCount> reject_counts;
     uint64_t keyframes_total = 0;
     uint64_t rejects_total = 0;
+    std::vector<core::UndecodableCount> undecodable;  // most recently seen writer first
+    uint64_t undecodable_total = 0;
   };
   Snapshot TakeSnapshot(int64_t now_ns) const;
 
@@ -53,6 +58,12 @@ class IngestStatistics {
   std::map<std::pair<std::string, std::string>, RobotCounters> robots_;  // (map, robot)
   uint64_t keyframes_total_ = 0;
   uint64_t rejects_total_ = 0;
+  struct WriterCounters {
+    core::UndecodableCount count;
+    int64_t last_seen_ns = 0;
+  };
+  std::map<std::string, WriterCounters> writers_;  // by writer GUID
+  uint64_t undecodable_total_ = 0;
 };
 
 }  // namespace placegraph::ingest

@@ -1,7 +1,11 @@
 #include "service/ingest/validation.h"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
+
+#include "service/core/utf8.h"
 
 namespace placegraph::ingest {
 namespace {
@@ -10,15 +14,56 @@ Rejection Reject(core::RejectReason reason, std::string message) {
   return Rejection{reason, std::move(message)};
 }
 
+std::string HexByte(unsigned char byte) {
+  char text[8];
+  std::snprintf(text, sizeof(text), "0x%02x", byte);
+  return text;
+}
+
 std::optional<Rejection> ValidateId(const std::string& id, const char* what,
                                     core::RejectReason reason, size_t max_length) {
-  if (id.empty()) return Reject(reason, std::string(what) + " is empty");
+  const std::string name(what);
+  if (id.empty()) return Reject(reason, name + " is empty");
   if (id.size() > max_length) {
-    return Reject(reason, std::string(what) + " has " + std::to_string(id.size()) +
-                              " characters, more than " + std::to_string(max_length));
+    return Reject(reason, name + " has " + std::to_string(id.size()) + " bytes, more than " +
+                              std::to_string(max_length));
+  }
+  if (id.front() == ' ' || id.back() == ' ') {
+    return Reject(reason, name + " starts or ends with a space");
+  }
+  std::string_view rest(id);
+  while (!rest.empty()) {
+    const size_t at = id.size() - rest.size();
+    const core::CodePoint c = core::DecodeUtf8(rest);
+    if (c.length == 0) {
+      return Reject(reason, name + " is not UTF-8 at byte " + std::to_string(at) + " (" +
+                                HexByte(static_cast<unsigned char>(rest.front())) + ")");
+    }
+    if (core::IsControlCodePoint(c.value)) {
+      return Reject(reason, name + " holds control character U+" +
+                                [&] {
+                                  char hex[16];
+                                  std::snprintf(hex, sizeof(hex), "%04X",
+                                                static_cast<unsigned>(c.value));
+                                  return std::string(hex);
+                                }() +
+                                " at byte " + std::to_string(at));
+    }
+    rest.remove_prefix(c.length);
   }
   return std::nullopt;
 }
+
+std::optional<Rejection> ValidateKeyframeRef(uint64_t id, const char* what) {
+  if (id == 0 || id > static_cast<uint64_t>(std::numeric_limits<int64_t>::max())) {
+    return Reject(core::RejectReason::kBadKeyframeId,
+                  std::string(what) + " " + std::to_string(id) +
+                      " is outside 1..9223372036854775807 (the store's signed 64-bit ids)");
+  }
+  return std::nullopt;
+}
+
+bool Finite(float v) { return std::isfinite(v); }
 
 }  // namespace
 
@@ -77,6 +122,13 @@ std::optional<Rejection> ValidatePose(const core::Pose& pose, const ValidationOp
 std::optional<Rejection> ValidateKeyframe(const core::Keyframe& keyframe,
                                           const ValidationOptions& options) {
   if (auto r = ValidateIds(keyframe.map_id, keyframe.robot_id, options)) return r;
+  if (auto r = ValidateKeyframeRef(keyframe.keyframe_id, "keyframe id")) return r;
+  if (static_cast<uint32_t>(keyframe.tracking) >= core::kTrackingStateCount) {
+    return Reject(core::RejectReason::kBadTracking,
+                  "tracking state " + std::to_string(static_cast<uint32_t>(keyframe.tracking)) +
+                      " is not one of the " + std::to_string(core::kTrackingStateCount) +
+                      " the IDL lists");
+  }
   if (auto r = ValidatePose(keyframe.pose, options)) return r;
   if (keyframe.landmark_ids.size() > options.max_landmarks) {
     return Reject(core::RejectReason::kTooManyLandmarks,
@@ -96,6 +148,7 @@ std::optional<Rejection> ValidateKeyframe(const core::Keyframe& keyframe,
 std::optional<Rejection> ValidateDetections(const core::DetectionSet& detections,
                                             const ValidationOptions& options) {
   if (auto r = ValidateIds(detections.map_id, detections.robot_id, options)) return r;
+  if (auto r = ValidateKeyframeRef(detections.keyframe_id, "keyframe id")) return r;
   if (detections.detections.size() > options.max_detections) {
     return Reject(core::RejectReason::kTooManyDetections,
                   std::to_string(detections.detections.size()) + " detections, more than " +
@@ -114,26 +167,52 @@ std::optional<Rejection> ValidateDetections(const core::DetectionSet& detections
                     "detection " + std::to_string(i) + " has confidence " +
                         std::to_string(d.confidence) + ", outside [0, 1]");
     }
+    if (!Finite(d.bbox_cx) || !Finite(d.bbox_cy) || !Finite(d.bbox_w) || !Finite(d.bbox_h) ||
+        !Finite(d.bearing_rad)) {
+      return Reject(core::RejectReason::kBadDetection,
+                    "detection " + std::to_string(i) + " has a box or bearing that is NaN or infinite");
+    }
+    if (d.bbox_w < 0.f || d.bbox_h < 0.f) {
+      return Reject(core::RejectReason::kBadDetection,
+                    "detection " + std::to_string(i) + " has a negative box size");
+    }
   }
   return std::nullopt;
 }
 
 std::optional<Rejection> ValidateScan(const core::Scan& scan, const ValidationOptions& options) {
   if (auto r = ValidateIds(scan.map_id, scan.robot_id, options)) return r;
+  if (auto r = ValidateKeyframeRef(scan.scan_id, "scan id")) return r;
+  // keyframe_id 0 says "no keyframe"; any other must be one the store can hold.
+  if (scan.keyframe_id != 0) {
+    if (auto r = ValidateKeyframeRef(scan.keyframe_id, "keyframe id")) return r;
+  }
   if (auto r = ValidatePose(scan.pose, options)) return r;
-  if (scan.ranges_m.size() > options.max_scan_beams || scan.ranges_m.size() != scan.qualities.size()) {
+  if (scan.ranges_m.empty() || scan.ranges_m.size() > options.max_scan_beams ||
+      scan.ranges_m.size() != scan.qualities.size()) {
     return Reject(core::RejectReason::kBadScan,
                   std::to_string(scan.ranges_m.size()) + " ranges and " +
-                      std::to_string(scan.qualities.size()) + " qualities (must be equal, at most " +
+                      std::to_string(scan.qualities.size()) + " qualities (must be equal, 1 to " +
                       std::to_string(options.max_scan_beams) + ")");
   }
-  if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) ||
-      !(scan.range_max_m > 0.f) || !std::isfinite(scan.range_max_m)) {
-    return Reject(core::RejectReason::kBadScan, "scan geometry is not finite and positive");
+  if (!Finite(scan.angle_min_rad) || !Finite(scan.angle_increment_rad) ||
+      !(scan.angle_increment_rad > 0.f)) {
+    return Reject(core::RejectReason::kBadScan, "scan angles are not finite or the angle step is not > 0");
+  }
+  // The beams must not wrap past one turn: the classifier reads them as one sweep.
+  if (static_cast<double>(scan.angle_increment_rad) * static_cast<double>(scan.ranges_m.size() - 1) >
+      2.0 * M_PI + 1e-3) {
+    return Reject(core::RejectReason::kBadScan, "scan beams span more than one turn");
+  }
+  if (!(scan.range_max_m > 0.f) || !Finite(scan.range_max_m)) {
+    return Reject(core::RejectReason::kBadScan, "scan range_max is not finite and positive");
   }
   for (float r : scan.ranges_m) {
     // Infinity is how some drivers say "no return"; NaN is not a range.
     if (std::isnan(r) || r < 0.f) return Reject(core::RejectReason::kBadScan, "scan range is NaN or negative");
+  }
+  for (float q : scan.qualities) {
+    if (!Finite(q)) return Reject(core::RejectReason::kBadScan, "scan quality is NaN or infinite");
   }
   return std::nullopt;
 }
@@ -144,6 +223,12 @@ std::optional<Rejection> ValidateLoopClosure(const core::LoopClosure& loop_closu
   if (auto r = ValidateId(loop_closure.matched_robot_id, "matched robot id",
                           core::RejectReason::kBadRobotId, options.max_id_length)) {
     return r;
+  }
+  if (auto r = ValidateKeyframeRef(loop_closure.keyframe_id, "keyframe id")) return r;
+  if (auto r = ValidateKeyframeRef(loop_closure.matched_keyframe_id, "matched keyframe id")) return r;
+  if (loop_closure.matched_robot_id == loop_closure.robot_id &&
+      loop_closure.matched_keyframe_id == loop_closure.keyframe_id) {
+    return Reject(core::RejectReason::kBadLoopClosure, "loop closure from a keyframe to itself");
   }
   if (auto r = ValidatePose(loop_closure.relative_pose, options)) return r;
   if (!(loop_closure.score >= 0.f && loop_closure.score <= 1.f)) {

@@ -41,7 +41,8 @@ std::optional<Rejection> ValidateScan(const core::Scan& scan, const ValidationOp
 std::optional<Rejection> ValidateLoopClosure(const core::LoopClosure& loop_closure,
                                              const ValidationOptions& options);
 
-// Shared by all four: 1..max_id_length characters.
+// Shared by all four: 1..max_id_length bytes of well-formed UTF-8 with no control or formatting
+// character (core::IsControlCodePoint) and no space at either end.
 std::optional<Rejection> ValidateIds(const std::string& map_id, const std::string& robot_id,
                                      const ValidationOptions& options);
 // Finite values and a unit quaternion within tolerance.

@@ -155,28 +155,168 @@ TEST(ValidateDetections, ConfidenceOutsideUnitIntervalIsRefused) {
   EXPECT_FALSE(ValidateDetections(d, kOptions).has_value());
 }
 
-TEST(ValidateScan, MismatchedQualitiesAreRefused) {
+core::Scan GoodScan() {
   core::Scan s;
   s.map_id = "floor-1";
   s.robot_id = "robot-1";
+  s.scan_id = 3;
+  s.keyframe_id = 7;
   s.range_max_m = 12.f;
+  s.angle_min_rad = -1.5f;
   s.angle_increment_rad = 0.01f;
   s.ranges_m = {1.f, 2.f};
   s.qualities = {10.f, 10.f};
+  return s;
+}
+
+core::LoopClosure GoodLoopClosure() {
+  core::LoopClosure l;
+  l.map_id = "floor-1";
+  l.robot_id = "robot-1";
+  l.keyframe_id = 9;
+  l.matched_robot_id = "robot-2";
+  l.matched_keyframe_id = 4;
+  l.score = 0.5f;
+  return l;
+}
+
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+TEST(ValidateScan, MismatchedQualitiesAreRefused) {
+  core::Scan s = GoodScan();
   EXPECT_FALSE(ValidateScan(s, kOptions).has_value());
   s.qualities.pop_back();
   EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan);
 }
 
+TEST(ValidateScan, ZeroNegativeOrNonFiniteAngleStepIsRefused) {
+  for (float step : {0.f, -0.01f, kNan, kInf}) {
+    core::Scan s = GoodScan();
+    s.angle_increment_rad = step;
+    EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan) << step;
+  }
+}
+
+TEST(ValidateScan, NoBeamsIsRefused) {
+  core::Scan s = GoodScan();
+  s.ranges_m.clear();
+  s.qualities.clear();
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan);
+}
+
+TEST(ValidateScan, NonFiniteQualityOrNanRangeIsRefusedButInfiniteRangeIsNoReturn) {
+  core::Scan s = GoodScan();
+  s.ranges_m[0] = kInf;
+  EXPECT_FALSE(ValidateScan(s, kOptions).has_value());
+  s.ranges_m[0] = kNan;
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan);
+  s = GoodScan();
+  s.qualities[1] = kNan;
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan);
+  s.qualities[1] = -kInf;
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadScan);
+}
+
+TEST(ValidateScan, IdsBeyondTheStoresIntegerAreRefused) {
+  core::Scan s = GoodScan();
+  s.keyframe_id = 0;  // no keyframe: allowed
+  EXPECT_FALSE(ValidateScan(s, kOptions).has_value());
+  s.keyframe_id = uint64_t{1} << 63;
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadKeyframeId);
+  s = GoodScan();
+  s.scan_id = ~uint64_t{0};
+  EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadKeyframeId);
+}
+
 TEST(ValidateLoopClosure, ScoreOutsideUnitIntervalIsRefused) {
-  core::LoopClosure l;
-  l.map_id = "floor-1";
-  l.robot_id = "robot-1";
-  l.matched_robot_id = "robot-2";
-  l.score = 0.5f;
+  core::LoopClosure l = GoodLoopClosure();
   EXPECT_FALSE(ValidateLoopClosure(l, kOptions).has_value());
   l.score = 2.f;
   EXPECT_EQ(ReasonOf(ValidateLoopClosure(l, kOptions)), RejectReason::kBadConfidence);
+}
+
+TEST(ValidateLoopClosure, AClosureToItsOwnKeyframeIsRefused) {
+  core::LoopClosure l = GoodLoopClosure();
+  l.matched_robot_id = l.robot_id;
+  l.matched_keyframe_id = l.keyframe_id;
+  EXPECT_EQ(ReasonOf(ValidateLoopClosure(l, kOptions)), RejectReason::kBadLoopClosure);
+  l.matched_keyframe_id = 3;  // an earlier keyframe of the same robot is a loop
+  EXPECT_FALSE(ValidateLoopClosure(l, kOptions).has_value());
+}
+
+TEST(ValidateLoopClosure, BadMatchedIdsAreRefused) {
+  core::LoopClosure l = GoodLoopClosure();
+  l.matched_robot_id = "r\x1b";
+  EXPECT_EQ(ReasonOf(ValidateLoopClosure(l, kOptions)), RejectReason::kBadRobotId);
+  l = GoodLoopClosure();
+  l.matched_keyframe_id = uint64_t{1} << 63;
+  EXPECT_EQ(ReasonOf(ValidateLoopClosure(l, kOptions)), RejectReason::kBadKeyframeId);
+}
+
+TEST(ValidateDetections, NonFiniteBoxOrBearingIsRefused) {
+  for (int field = 0; field < 5; ++field) {
+    core::DetectionSet d = GoodDetections();
+    core::Detection& det = d.detections[0];
+    float* fields[] = {&det.bbox_cx, &det.bbox_cy, &det.bbox_w, &det.bbox_h, &det.bearing_rad};
+    *fields[field] = field % 2 ? kInf : kNan;
+    EXPECT_EQ(ReasonOf(ValidateDetections(d, kOptions)), RejectReason::kBadDetection) << field;
+  }
+}
+
+TEST(ValidateDetections, NegativeBoxSizeIsRefused) {
+  core::DetectionSet d = GoodDetections();
+  d.detections[0].bbox_w = -0.1f;
+  EXPECT_EQ(ReasonOf(ValidateDetections(d, kOptions)), RejectReason::kBadDetection);
+}
+
+TEST(ValidateKeyframe, IdZeroOrBeyondSigned64BitIsRefused) {
+  for (uint64_t id : {uint64_t{0}, uint64_t{1} << 63, ~uint64_t{0}}) {
+    core::Keyframe k = GoodKeyframe();
+    k.keyframe_id = id;
+    EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadKeyframeId) << id;
+  }
+  core::Keyframe k = GoodKeyframe();
+  k.keyframe_id = (uint64_t{1} << 63) - 1;
+  EXPECT_FALSE(ValidateKeyframe(k, kOptions).has_value());
+}
+
+TEST(ValidateKeyframe, TrackingStateOutsideTheIdlIsRefused) {
+  core::Keyframe k = GoodKeyframe();
+  k.tracking = static_cast<core::TrackingState>(7);
+  EXPECT_EQ(ReasonOf(ValidateKeyframe(k, kOptions)), RejectReason::kBadTracking);
+}
+
+TEST(ValidateIds, OnlyPrintableUtf8Of1To64BytesPasses) {
+  const std::string refused[] = {
+      std::string(65, 'A'),           // one byte over, never cut
+      std::string("m1\0evil", 7),     // embedded NUL
+      "r\x1b[31m",                    // ANSI escape
+      "r\n1",                         // newline
+      "r\xff",                        // not UTF-8
+      "r\xc0\xaf",                    // overlong encoding
+      "r\xe2\x80\xae" "1",           // right-to-left override
+      "r\xc2\x85",                    // C1 next-line
+      " r1",                          // leading space
+      "r1 ",                          // trailing space
+  };
+  for (const std::string& id : refused) {
+    EXPECT_EQ(ReasonOf(ValidateIds("floor-1", id, kOptions)), RejectReason::kBadRobotId) << id;
+    EXPECT_EQ(ReasonOf(ValidateIds(id, "robot-1", kOptions)), RejectReason::kBadMapId) << id;
+  }
+  for (const std::string id : {std::string(64, 'A'), std::string("caf\xc3\xa9 r\xc3\xb6" "bot"),
+                               std::string("\xe6\xa9\x9f\xe5\x99\xa8-1"), std::string("r1/a\\b")}) {
+    EXPECT_FALSE(ValidateIds(id, id, kOptions).has_value()) << id;
+  }
+}
+
+TEST(ValidateIds, TheMessageSaysWhereTheIdBreaksTheRule) {
+  auto r = ValidateIds("floor-1", std::string(65, 'A'), kOptions);
+  ASSERT_TRUE(r);
+  EXPECT_NE(r->message.find("65 bytes"), std::string::npos) << r->message;
+  r = ValidateIds("floor-1", "ab\xff", kOptions);
+  ASSERT_TRUE(r);
+  EXPECT_NE(r->message.find("byte 2 (0xff)"), std::string::npos) << r->message;
 }
 
 TEST(ValidationOptions, ValidateNamesTheBrokenRule) {

@@ -8,6 +8,7 @@ placegraph_library(placegraph_transport_api
     service_client.cc
     transport_interface.cc
     wire_bounds.cc
+    writer_directory.cc
   PUBLIC_LIBS placegraph_core Threads::Threads)
 
 add_subdirectory(fastdds)
@@ -22,6 +23,10 @@ placegraph_library(placegraph_transport
 placegraph_add_test(wire_bounds_test
   SOURCES wire_bounds_test.cc
   LIBS placegraph_transport_api GTest::gmock)
+
+placegraph_add_test(writer_directory_test
+  SOURCES writer_directory_test.cc
+  LIBS placegraph_transport_api)
 
 placegraph_add_test(create_transport_test
   SOURCES create_transport_test.cc

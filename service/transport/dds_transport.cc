@@ -1,6 +1,7 @@
 #include "service/transport/dds_transport.h"
 
 #include <cassert>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -41,6 +42,12 @@ ReplyOf<CoreRequest> Answer(CoreRequest request,
   return std::move(*typed);
 }
 
+// Robots' topics: their samples name the robot, and a refused one gets a reject by reason.
+template <typename Core>
+inline constexpr bool kFromRobot =
+    std::is_same_v<Core, core::Keyframe> || std::is_same_v<Core, core::DetectionSet> ||
+    std::is_same_v<Core, core::Scan> || std::is_same_v<Core, core::LoopClosure>;
+
 }  // namespace
 
 std::string ServiceShortName(Service service) {
@@ -51,7 +58,41 @@ std::string ServiceShortName(Service service) {
 
 DdsTransport::DdsTransport(std::unique_ptr<ParticipantInterface> participant,
                            const TransportOptions& options)
-    : participant_(std::move(participant)), options_(options) {}
+    : participant_(std::move(participant)), options_(options) {
+  participant_->SetUndecodableCallback(
+      [this](const std::string& topic_name, const std::string& writer, const std::string& what) {
+        OnUndecodable(topic_name, writer, what);
+      });
+}
+
+void DdsTransport::OnUndecodable(const std::string& topic_name, const std::string& writer,
+                                 const std::string& what) {
+  static constexpr std::pair<Topic, core::SampleKind> kRobotTopics[] = {
+      {Topic::kKeyframes, core::SampleKind::kKeyframe},
+      {Topic::kDetections, core::SampleKind::kDetections},
+      {Topic::kScans, core::SampleKind::kScan},
+      {Topic::kLoopClosures, core::SampleKind::kLoopClosure}};
+  for (const auto& [topic, kind] : kRobotTopics) {
+    if (TopicName(topic) != topic_name) continue;
+    dropped_[static_cast<size_t>(topic)].fetch_add(1);
+    std::function<void(core::UndecodableSample)> handler;
+    {
+      std::lock_guard<std::mutex> lock(readers_mutex_);
+      handler = undecodable_handler_;
+    }
+    if (!handler) return;
+    auto [map_id, robot_id] = writers_by_guid_.Find(writer);
+    handler(core::UndecodableSample{kind, writer, std::move(map_id), std::move(robot_id), what});
+    return;
+  }
+}
+
+Status DdsTransport::SubscribeUndecodable(std::function<void(core::UndecodableSample)> handler) {
+  std::lock_guard<std::mutex> lock(readers_mutex_);
+  if (undecodable_handler_) return FailedPrecondition("a handler already takes undecodable samples");
+  undecodable_handler_ = std::move(handler);
+  return Status::Ok();
+}
 
 DdsTransport::~DdsTransport() {
   assert(!participant_->InCallback() && "a handler destroyed its own transport");
@@ -135,10 +176,12 @@ Status DdsTransport::Subscribe(Topic topic, std::function<void(TopicMessage)> ha
     return ForTopicType(topic, [&](auto type) -> Status {
       using Core = typename decltype(type)::type;
       Result<std::unique_ptr<ReaderInterface>> reader = participant_->CreateReader(
-          TopicSpec(topic), [handler = std::move(handler), dropped = &dropped_[index]](
-                                WireMessage message, const Correlation&) {
+          TopicSpec(topic), [this, handler = std::move(handler), dropped = &dropped_[index]](
+                                WireMessage message, const Correlation&, const std::string& writer) {
             Core& core = std::get<Core>(message);
-            if (!CheckWireEnums(core).ok()) {
+            if constexpr (kFromRobot<Core>) {
+              writers_by_guid_.Record(writer, core.map_id, core.robot_id);
+            } else if (!CheckWireEnums(core).ok()) {
               dropped->fetch_add(1);
               return;
             }
@@ -192,8 +235,8 @@ Status DdsTransport::StartServer(Service service, std::function<Reply(const Requ
     auto answered = std::make_shared<ReplyCache<CoreReply>>();
     Result<std::unique_ptr<ReaderInterface>> reader = participant_->CreateReader(
         ServiceSpec(ServiceRequestTopicName(service), RequestWireIndex(service)),
-        [handler = std::move(handler), replies, answered](WireMessage message,
-                                                          Correlation correlation) {
+        [handler = std::move(handler), replies, answered](
+            WireMessage message, Correlation correlation, const std::string&) {
           // A re-sent request whose first reply went out already gets that reply again: the
           // first one may have been lost to a match still under way, and the handler need not
           // run twice.
@@ -230,8 +273,8 @@ Result<DdsTransport::ClientEndpoints*> DdsTransport::EnsureClient(Service servic
     // Every client's replies reach every reader of the topic; keep only this client's.
     Result<std::unique_ptr<ReaderInterface>> reader = participant_->CreateReader(
         ServiceSpec(ServiceReplyTopicName(service), ReplyWireIndex(service)),
-        [receiver = client.get(), id = client_id()](WireMessage message,
-                                                    const Correlation& correlation) {
+        [receiver = client.get(), id = client_id()](
+            WireMessage message, const Correlation& correlation, const std::string&) {
           if (correlation.client_id != id) return;
           CoreReply& reply = std::get<CoreReply>(message);
           if (Status read = CheckWireEnums(reply); !read.ok()) {

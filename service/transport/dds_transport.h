@@ -19,6 +19,7 @@
 #include "service/transport/participant_interface.h"
 #include "service/transport/service_client.h"
 #include "service/transport/transport_interface.h"
+#include "service/transport/writer_directory.h"
 
 namespace placegraph::transport {
 
@@ -41,6 +42,7 @@ class DdsTransport final : public TransportInterface {
   Status Publish(const TopicMessage& message) override;
   Status Advertise(Topic topic) override;
   Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) override;
+  Status SubscribeUndecodable(std::function<void(core::UndecodableSample)> handler) override;
   Status ReleaseHistory(Topic topic) override;
   Result<bool> ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) override;
   // A request with an enum outside the IDL is answered with kInvalidArgument; a reply that does
@@ -49,7 +51,8 @@ class DdsTransport final : public TransportInterface {
   Result<Reply> Call(const Request& request, std::chrono::milliseconds timeout) override;
   int MatchedReaders(Topic topic) override;
 
-  // Samples received on `topic` and dropped because an enum value is outside the IDL's list.
+  // Samples received on `topic` and dropped because an enum value is outside the IDL's list (on
+  // the ingest topics they go to the handler instead), or because they could not be decoded.
   // Thread-safe.
   uint64_t DroppedSamples(Topic topic) const;
 
@@ -76,6 +79,9 @@ class DdsTransport final : public TransportInterface {
   Result<ClientEndpoints*> EnsureClient(Service service);
   Status StartServer(Service service, std::function<Reply(const Request&)> handler);
   void Keep(std::unique_ptr<ReaderInterface> reader);
+  // An undecodable sample from the participant: counted, and on an ingest topic handed on.
+  void OnUndecodable(const std::string& topic_name, const std::string& writer,
+                     const std::string& what);
   // Takes `slot` (a topic's subscription or a service's server; kFailedPrecondition `refusal`
   // when taken already), runs `start` outside the lock, and frees the slot when that fails.
   Status StartOnce(bool& slot, const std::string& refusal, const std::function<Status()>& start);
@@ -87,12 +93,14 @@ class DdsTransport final : public TransportInterface {
   std::mutex readers_mutex_;  // guards subscribed_, served_ and readers_
   std::array<bool, kTopicCount> subscribed_{};
   std::array<bool, kServiceCount> served_{};
+  std::function<void(core::UndecodableSample)> undecodable_handler_;  // guarded by readers_mutex_
+  WriterDirectory writers_by_guid_;
   std::vector<std::unique_ptr<ReaderInterface>> readers_;
   std::mutex clients_mutex_;
   std::array<ClientEndpoints, kServiceCount> clients_;
 };
 
-// "map_query" from "placegraph/v1/map_query/request".
+// "map_query" from "placegraph/v2/map_query/request".
 std::string ServiceShortName(Service service);
 
 // CreateParticipant(vendor, options) in a DdsTransport; the same errors.

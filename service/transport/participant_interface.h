@@ -79,9 +79,19 @@ class ReaderInterface {
 };
 
 // Receives each valid sample a reader takes, copied into its core type (no check done: the caller
-// checks the enums), and for a request or reply its header's client id and sequence number
-// (empty for topic messages). Runs on a thread of the participant, one sample at a time per reader.
-using SampleCallback = std::function<void(WireMessage message, Correlation correlation)>;
+// checks the enums; ids as sent, never cut), for a request or reply its header's client id and
+// sequence number (empty for topic messages), and the GUID of the DDS writer that sent it (32 hex
+// digits; empty when the vendor cannot tell). Runs on a thread of the participant, one sample at
+// a time per reader.
+using SampleCallback =
+    std::function<void(WireMessage message, Correlation correlation, const std::string& writer)>;
+
+// Receives each sample a reader of the participant got and could not decode (malformed CDR, a
+// string over its bound or without its closing NUL, an enum the vendor refuses): its topic name,
+// its writer's GUID (as in SampleCallback) and why, as far as the vendor tells. Runs on a
+// participant or vendor thread.
+using UndecodableCallback = std::function<void(
+    const std::string& topic_name, const std::string& writer, const std::string& what)>;
 
 class ParticipantInterface {
  public:
@@ -94,6 +104,10 @@ class ParticipantInterface {
   virtual Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) = 0;
   virtual Result<std::unique_ptr<ReaderInterface>> CreateReader(const EndpointSpec& spec,
                                                                 SampleCallback callback) = 0;
+
+  // Where undecodable samples go from now on. Call once, before the first CreateReader; the
+  // callback must outlive the participant's readers.
+  virtual void SetUndecodableCallback(UndecodableCallback callback) = 0;
 
   // "<vendor>-<participant GUID in hex>": unique per participant, at most 64 characters.
   virtual const std::string& client_id() const = 0;

@@ -6,11 +6,14 @@
 namespace placegraph::transport {
 namespace {
 
+// Each with its version: a changed type gets a new one (DESIGN.md). v2: RejectReason grew, which
+// changed Reject and MapQueryReply (its RejectCount).
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
-    "keyframes", "detections", "scans", "loop_closures", "acks", "rejects", "map_events"};
+    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
+    "v1/map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "map_query", "localize", "route", "config"};
-constexpr const char* kPrefix = "placegraph/v1/";
+    "v2/map_query", "v1/localize", "v1/route", "v1/config"};
+constexpr const char* kPrefix = "placegraph/";
 
 }  // namespace
 

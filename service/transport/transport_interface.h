@@ -85,6 +85,13 @@ class TransportInterface {
   // At most one handler per topic; a second call returns kFailedPrecondition.
   virtual Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) = 0;
 
+  // Calls `handler` with every sample received on an ingest topic (keyframes, detections, scans,
+  // loop closures) that could not be decoded, naming the robot its writer announced with an
+  // earlier decodable sample (empty ids when none), on a transport thread. At most one handler;
+  // a second call returns kFailedPrecondition. Samples of those topics whose enums are outside
+  // the IDL are delivered to the topic's handler (which refuses them by reason), not dropped.
+  virtual Status SubscribeUndecodable(std::function<void(core::UndecodableSample)> handler) = 0;
+
   // Drops from the writer history of `topic` every sample already written: called by a robot once
   // the service acknowledged all it published, so KEEP_ALL history stays bounded.
   virtual Status ReleaseHistory(Topic topic) = 0;

@@ -33,6 +33,7 @@ inline constexpr size_t kMaxBeams = 4096;
 inline constexpr size_t kMaxRobots = 1024;
 inline constexpr size_t kMaxRejectCounts = 4096;
 inline constexpr size_t kMaxMaps = 1024;
+inline constexpr size_t kMaxUndecodable = 1024;  // MapQueryReply.undecodable
 inline constexpr size_t kMaxKeyframes = 4096;
 inline constexpr size_t kMaxPlaces = 4096;
 inline constexpr size_t kMaxPlaceObjects = 80;
@@ -169,6 +170,14 @@ void VisitWireFields(const core::RejectCount& m, V& v) {
 }
 
 template <typename V>
+void VisitWireFields(const core::UndecodableCount& m, V& v) {
+  v.String("UndecodableCount.writer", m.writer, idl::kIdLength);
+  v.Enum("UndecodableCount.kind", m.kind, idl::kSampleKindCount);
+  v.String("UndecodableCount.map_id", m.map_id, idl::kIdLength);
+  v.String("UndecodableCount.robot_id", m.robot_id, idl::kIdLength);
+}
+
+template <typename V>
 void VisitWireFields(const core::MapInfo& m, V& v) {
   v.String("MapInfo.map_id", m.map_id, idl::kIdLength);
 }
@@ -196,7 +205,9 @@ void VisitWireFields(const core::MapQueryReply& m, V& v) {
   v.Sequence("MapQueryReply.maps", m.maps.size(), idl::kMaxMaps);
   v.Sequence("MapQueryReply.keyframes", m.keyframes.size(), idl::kMaxKeyframes);
   v.Sequence("MapQueryReply.places", m.places.size(), idl::kMaxPlaces);
+  v.Sequence("MapQueryReply.undecodable", m.undecodable.size(), idl::kMaxUndecodable);
   const auto nested = [&v](const auto& element) { VisitWireFields(element, v); };
+  v.Each("MapQueryReply.undecodable", m.undecodable, nested);
   v.Each("MapQueryReply.robots", m.robots, nested);
   v.Each("MapQueryReply.reject_counts", m.reject_counts, nested);
   v.Each("MapQueryReply.maps", m.maps, nested);

@@ -34,3 +34,7 @@ placegraph_add_test(fleet_place_mapping_test SOURCES fleet_place_mapping_test.cc
 placegraph_add_test(daemon_restart_places_test SOURCES daemon_restart_places_test.cc
   LIBS placegraph_eval placegraph_testing
   DEPENDS placegraphd LABELS integration dds eval DOMAIN 80 TIMEOUT 120)
+# The bad-input corpus: every class of refused sample, on each vendor (raw CDR from placegraph-raw-peer).
+placegraph_add_test(bad_input_corpus_test SOURCES bad_input_corpus_test.cc
+  LIBS placegraph_client placegraph_testing SQLite::SQLite3
+  DEPENDS placegraphd placegraph placegraph-raw-peer LABELS integration dds DOMAIN 148 TIMEOUT 180)

@@ -23,6 +23,7 @@ placegraph_library(placegraph_cyclonedds_loopback_guard
 
 placegraph_library(placegraph_transport_cyclonedds
   SOURCES
+    deserialization_log.cc
     endpoint_qos.cc
     participant.cc
     query_conversions.cc
@@ -40,3 +41,7 @@ placegraph_add_test(cyclonedds_loopback_guard_test
 placegraph_add_test(cyclonedds_conversions_test
   SOURCES conversions_test.cc
   LIBS placegraph_transport_cyclonedds placegraph_idl_cyclonedds)
+
+placegraph_add_test(cyclonedds_deserialization_log_test
+  SOURCES deserialization_log_test.cc
+  LIBS placegraph_transport_cyclonedds CycloneDDS::ddsc)

@@ -10,6 +10,7 @@
 #include <dds/dds.h>
 
 #include "service/transport/cyclonedds/conversions.h"
+#include "service/transport/cyclonedds/deserialization_log.h"
 #include "service/transport/cyclonedds/endpoint_qos.h"
 #include "service/transport/cyclonedds/loopback_guard.h"
 #include "service/transport/cyclonedds/reader_thread.h"
@@ -113,6 +114,11 @@ class Participant final : public ParticipantInterface {
     }
     // Deletes every topic, reader, writer, waitset and condition with it.
     dds_delete(participant_);
+    if (watch_ != 0) StopWatching(watch_);
+  }
+
+  void SetUndecodableCallback(UndecodableCallback callback) override {
+    watch_ = WatchDeserializationFailures(domain_id_, std::move(callback));
   }
 
   Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) override;
@@ -123,13 +129,17 @@ class Participant final : public ParticipantInterface {
   std::string_view CallbackRestriction() const override { return {}; }
 
  private:
-  Participant(dds_entity_t participant, std::string guid)
-      : participant_(participant), client_id_("cyclonedds-" + std::move(guid)) {}
+  Participant(dds_entity_t participant, uint32_t domain_id, std::string guid)
+      : participant_(participant),
+        domain_id_(domain_id),
+        client_id_("cyclonedds-" + std::move(guid)) {}
   Result<dds_entity_t> FindOrCreateTopic(const std::string& topic_name,
                                          const dds_topic_descriptor_t* type);
 
   const dds_entity_t participant_;
+  const uint32_t domain_id_;
   const std::string client_id_;
+  uint64_t watch_ = 0;  // of the deserialization log, 0 when none
   std::mutex mutex_;  // guards topics_ and reader_threads_
   std::map<std::string, dds_entity_t> topics_;
   std::vector<std::unique_ptr<ReaderThread>> reader_threads_;  // stopped first
@@ -156,7 +166,7 @@ Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
     return CycloneError("Cyclone DDS gave no participant GUID", rc);
   }
   return std::unique_ptr<ParticipantInterface>(
-      new Participant(participant, Hex(guid.v, sizeof(guid.v))));
+      new Participant(participant, static_cast<uint32_t>(options.domain_id), Hex(guid.v, sizeof(guid.v))));
 }
 
 Result<dds_entity_t> Participant::FindOrCreateTopic(const std::string& topic_name,
@@ -193,10 +203,12 @@ Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const Endpoin
         dds_create_reader(participant_, *topic, ReaderQos(spec.qos).get(), nullptr);
     if (reader < 0) return CycloneError("Cyclone DDS refused a reader on " + spec.topic_name, reader);
     Result<std::unique_ptr<ReaderThread>> thread = ReaderThread::Start(
-        this, participant_, reader, [callback = std::move(callback)](const void* sample) {
+        this, participant_, reader, DescriptorOf<Core>(),
+        [callback = std::move(callback)](const void* sample, const std::string& writer) {
           Core core;
           Correlation correlation = CopyFromWire(*static_cast<const WireOf<Core>*>(sample), core);
-          callback(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation));
+          callback(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation),
+                   writer);
         });
     if (!thread.ok()) return thread.status();
     std::lock_guard<std::mutex> lock(mutex_);

@@ -65,6 +65,7 @@ void CopyReplyTotals(const In& in, Out& out) {
   out.rejects_total = in.rejects_total;
   out.robot_count = in.robot_count;
   out.reject_pair_count = in.reject_pair_count;
+  out.undecodable_total = in.undecodable_total;
 }
 
 template <typename In, typename Out>
@@ -110,6 +111,14 @@ void FromWire(const placegraph_msg_MapQueryRequest& in, core::MapQueryRequest& o
 void ToWire(const core::MapQueryReply& in, placegraph_msg_MapQueryReply& out,
             WireBuffers& buffers) {
   CopyReplyTotals(in, out);
+  ToWireEach(in.undecodable, out.undecodable, buffers,
+             [](const core::UndecodableCount& c, placegraph_msg_UndecodableCount& w) {
+               CopyString(c.writer, w.writer);
+               w.kind = ToEnum<placegraph_msg_SampleKind>(c.kind);
+               CopyString(c.map_id, w.map_id);
+               CopyString(c.robot_id, w.robot_id);
+               w.count = c.count;
+             });
   ToWireEach(in.robots, out.robots, buffers,
              [](const core::RobotStatus& r, placegraph_msg_RobotStatus& w) {
                CopyString(r.map_id, w.map_id);
@@ -149,6 +158,11 @@ void ToWire(const core::MapQueryReply& in, placegraph_msg_MapQueryReply& out,
 
 void FromWire(const placegraph_msg_MapQueryReply& in, core::MapQueryReply& out) {
   CopyReplyTotals(in, out);
+  FromWireEach(in.undecodable, out.undecodable,
+               [](const placegraph_msg_UndecodableCount& w, core::UndecodableCount& c) {
+                 c = {Text(w.writer), Enum<core::SampleKind>(w.kind), Text(w.map_id),
+                      Text(w.robot_id), w.count};
+               });
   FromWireEach(in.robots, out.robots, [](const placegraph_msg_RobotStatus& w, core::RobotStatus& r) {
     r.map_id = Text(w.map_id);
     r.robot_id = Text(w.robot_id);

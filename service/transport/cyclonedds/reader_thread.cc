@@ -1,6 +1,8 @@
 #include "service/transport/cyclonedds/reader_thread.h"
 
 #include <cassert>
+#include <cstdio>
+#include <cstring>
 #include <utility>
 
 
@@ -18,7 +20,9 @@ Status CycloneError(const std::string& what, dds_return_t code) {
 
 Result<std::unique_ptr<ReaderThread>> ReaderThread::Start(const void* owner,
                                                           dds_entity_t participant,
-                                                          dds_entity_t reader, Handler handler) {
+                                                          dds_entity_t reader,
+                                                          const dds_topic_descriptor_t* type,
+                                                          Handler handler) {
   const dds_entity_t waitset = dds_create_waitset(participant);
   if (waitset < 0) return CycloneError("Cyclone DDS refused a waitset", waitset);
   const dds_entity_t data = dds_create_readcondition(reader, DDS_ANY_STATE);
@@ -31,20 +35,43 @@ Result<std::unique_ptr<ReaderThread>> ReaderThread::Start(const void* owner,
     }
   }
   std::unique_ptr<ReaderThread> thread(
-      new ReaderThread(owner, reader, waitset, stop, std::move(handler)));
+      new ReaderThread(owner, reader, waitset, stop, type, std::move(handler)));
   thread->thread_ = std::thread([raw = thread.get()] { raw->Run(); });
   return thread;
 }
 
 ReaderThread::ReaderThread(const void* owner, dds_entity_t reader, dds_entity_t waitset,
-                           dds_entity_t stop, Handler handler)
+                           dds_entity_t stop, const dds_topic_descriptor_t* type, Handler handler)
     : owner_(owner),
       reader_(reader),
       waitset_(waitset),
       stop_condition_(stop),
-      handler_(std::move(handler)) {}
+      type_(type),
+      handler_(std::move(handler)) {
+  for (int32_t i = 0; i < kTakeBatch; ++i) samples_.push_back(dds_alloc(type_->m_size));
+}
 
-ReaderThread::~ReaderThread() { Stop(); }
+ReaderThread::~ReaderThread() {
+  Stop();
+  for (void* sample : samples_) dds_sample_free(sample, type_, DDS_FREE_ALL);
+}
+
+const std::string& ReaderThread::WriterOf(dds_instance_handle_t publication) {
+  auto it = writers_.find(publication);
+  if (it != writers_.end()) return it->second;
+  std::string guid;
+  if (dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader_, publication)) {
+    char hex[3];
+    for (uint8_t byte : endpoint->key.v) {
+      std::snprintf(hex, sizeof(hex), "%02x", byte);
+      guid += hex;
+    }
+    dds_builtintopic_free_endpoint(endpoint);
+  }
+  // Writers come and go over months: forget them all now and then rather than grow.
+  if (writers_.size() >= 4096) writers_.clear();
+  return writers_.emplace(publication, std::move(guid)).first->second;
+}
 
 void ReaderThread::Stop() {
   assert(std::this_thread::get_id() != thread_.get_id() && "a handler cannot stop its own thread");
@@ -64,18 +91,18 @@ void ReaderThread::Run() {
 }
 
 void ReaderThread::TakeAll() {
-  void* samples[kTakeBatch];
   dds_sample_info_t infos[kTakeBatch];
   while (!stopping_) {
-    // A null first pointer asks Cyclone to loan its own buffers (no copy, no allocation here).
-    samples[0] = nullptr;
-    const dds_return_t taken = dds_take(reader_, samples, infos, kTakeBatch, kTakeBatch);
+    // Into this thread's own zeroed samples, not Cyclone's loans: a loaned sample keeps bytes of
+    // earlier samples after a string's NUL.
+    const dds_return_t taken = dds_take(reader_, samples_.data(), infos, kTakeBatch, kTakeBatch);
     if (taken <= 0) return;
-    for (int32_t i = 0; i < taken && !stopping_; ++i) {
+    for (int32_t i = 0; i < taken; ++i) {
       // Samples without valid data only announce a writer's departure or an unregistration.
-      if (infos[i].valid_data) handler_(samples[i]);
+      if (infos[i].valid_data && !stopping_) handler_(samples_[i], WriterOf(infos[i].publication_handle));
+      dds_sample_free(samples_[i], type_, DDS_FREE_CONTENTS);
+      std::memset(samples_[i], 0, type_->m_size);
     }
-    dds_return_loan(reader_, samples, taken);
   }
 }
 

@@ -7,9 +7,11 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <dds/dds.h>
 
@@ -23,13 +25,18 @@ Status CycloneError(const std::string& what, dds_return_t code);
 class ReaderThread {
  public:
   // Takes every sample `reader` holds, calling `handler` with each valid one (void* points to the
-  // reader's C sample type, loaned for the call's duration). `owner` identifies the transport.
-  using Handler = std::function<void(const void* sample)>;
+  // reader's C sample type, valid for the call's duration) and its writer's GUID (32 hex digits,
+  // empty when Cyclone cannot tell). `owner` identifies the transport.
+  using Handler = std::function<void(const void* sample, const std::string& writer)>;
 
-  // Creates the waitset (under `participant`) and starts the thread. kUnavailable when Cyclone
-  // refuses the waitset or its conditions.
+  // Creates the waitset (under `participant`) and starts the thread. Samples are read into
+  // buffers of `type` that are zeroed after each use, so a string's bytes after its first NUL are
+  // what the sample held, never an earlier sample's (the conversions read a bounded string to its
+  // last non-NUL byte). kUnavailable when Cyclone refuses the waitset or its conditions.
   static Result<std::unique_ptr<ReaderThread>> Start(const void* owner, dds_entity_t participant,
-                                                     dds_entity_t reader, Handler handler);
+                                                     dds_entity_t reader,
+                                                     const dds_topic_descriptor_t* type,
+                                                     Handler handler);
 
   // Stop()s. The waitset and conditions are deleted with the participant.
   ~ReaderThread();
@@ -45,15 +52,20 @@ class ReaderThread {
 
  private:
   ReaderThread(const void* owner, dds_entity_t reader, dds_entity_t waitset, dds_entity_t stop,
-               Handler handler);
+               const dds_topic_descriptor_t* type, Handler handler);
   void Run();
   void TakeAll();
+  // The GUID of the writer behind `publication`, looked up once per writer.
+  const std::string& WriterOf(dds_instance_handle_t publication);
 
   const void* const owner_;
   const dds_entity_t reader_;
   const dds_entity_t waitset_;
   const dds_entity_t stop_condition_;
+  const dds_topic_descriptor_t* const type_;
   const Handler handler_;
+  std::vector<void*> samples_;  // kTakeBatch zeroed samples of type_, this thread's only
+  std::map<dds_instance_handle_t, std::string> writers_;
   std::atomic<bool> stopping_{false};
   std::thread thread_;
   static inline thread_local const void* current_owner_ = nullptr;

@@ -23,10 +23,14 @@ void CopyString(const std::string& value, char (&out)[N]) {
   out[size] = '\0';
 }
 
-// A received string; a peer's unterminated array is read up to its end, never beyond.
+// A received string: up to its last non-NUL byte, so a NUL inside it stays visible (the reader's
+// buffers are zeroed between samples: ReaderThread) and ingest refuses the id instead of storing
+// what comes before the NUL. An unterminated array is read up to its end, never beyond.
 template <size_t N>
 std::string Text(const char (&in)[N]) {
-  return std::string(in, strnlen(in, N));
+  size_t size = N;
+  while (size > 0 && in[size - 1] == '\0') --size;
+  return std::string(in, size);
 }
 
 template <typename CoreEnum, typename WireEnum>

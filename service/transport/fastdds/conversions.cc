@@ -202,6 +202,15 @@ void ToWire(const core::MapQueryReply& in, msg::MapQueryReply& out) {
   out.rejects_total(in.rejects_total);
   out.robot_count(in.robot_count);
   out.reject_pair_count(in.reject_pair_count);
+  out.undecodable_total(in.undecodable_total);
+  CopyEach(in.undecodable, out.undecodable(),
+           [](const core::UndecodableCount& c, msg::UndecodableCount& w) {
+             w.writer() = c.writer;
+             w.kind(static_cast<msg::SampleKind>(c.kind));
+             w.map_id() = c.map_id;
+             w.robot_id() = c.robot_id;
+             w.count(c.count);
+           });
   CopyEach(in.robots, out.robots(), [](const core::RobotStatus& r, msg::RobotStatus& w) {
     w.map_id() = r.map_id;
     w.robot_id() = r.robot_id;
@@ -266,6 +275,12 @@ void FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
   out.rejects_total = in.rejects_total();
   out.robot_count = in.robot_count();
   out.reject_pair_count = in.reject_pair_count();
+  out.undecodable_total = in.undecodable_total();
+  CopyEach(in.undecodable(), out.undecodable,
+           [](const msg::UndecodableCount& w, core::UndecodableCount& c) {
+             c = {Text(w.writer()), Enum<core::SampleKind>(w.kind()), Text(w.map_id()),
+                  Text(w.robot_id()), w.count()};
+           });
   CopyEach(in.robots(), out.robots, [](const msg::RobotStatus& w, core::RobotStatus& r) {
     r = {Text(w.map_id()), Text(w.robot_id()), w.keyframes_stored(), w.last_keyframe_id(),
          w.rejects(),      w.ingest_rate_hz(), w.last_seen_ns()};

@@ -20,6 +20,7 @@
 #include "service/transport/fastdds/conversions.h"
 #include "service/transport/fastdds/endpoint_qos.h"
 #include "service/transport/fastdds/loopback_guard.h"
+#include "service/transport/fastdds/received_sample.h"
 #include "service/transport/fastdds/wire_types.h"
 #include "service/transport/vendor_adapters.h"
 
@@ -46,6 +47,17 @@ std::string Hex(const unsigned char* bytes, size_t size) {
   return hex;
 }
 
+// The GUID of a sample's writer: 32 hex digits, prefix then entity id (as Cyclone prints them).
+std::string WriterGuid(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  return Hex(guid.guidPrefix.value, sizeof(guid.guidPrefix.value)) +
+         Hex(guid.entityId.value, sizeof(guid.entityId.value));
+}
+
+template <typename Core>
+dds::TypeSupport TypeSupportOf() {
+  return dds::TypeSupport(new ReceivedPubSubType<Core>());
+}
+
 Status WriteSample(dds::DataWriter* writer, const void* sample, const std::string& topic_name) {
   // DataWriter::write takes a non-const pointer but only serializes the sample.
   const ReturnCode_t code =
@@ -65,9 +77,9 @@ class Writer final : public WriterInterface {
       : writer_(writer), topic_name_(std::move(topic_name)) {}
 
   Status Write(WireMessageRef message, const Correlation& correlation) override {
-    WireOf<Core> wire;
-    CopyToWire(*std::get<const Core*>(message), correlation, wire);
-    Status written = WriteSample(writer_, &wire, topic_name_);
+    Received<Core> sample;
+    CopyToWire(*std::get<const Core*>(message), correlation, sample.wire);
+    Status written = WriteSample(writer_, &sample, topic_name_);
     if (written.ok()) written_since_clear_ = true;
     return written;
   }
@@ -153,25 +165,38 @@ class Listener : public dds::DataReaderListener {
 template <typename Core>
 class TypedListener final : public Listener {
  public:
-  TypedListener(const void* owner, SampleCallback callback)
-      : Listener(owner), callback_(std::move(callback)) {}
+  TypedListener(const void* owner, std::string topic_name, SampleCallback callback,
+                const UndecodableCallback* undecodable)
+      : Listener(owner),
+        topic_name_(std::move(topic_name)),
+        callback_(std::move(callback)),
+        undecodable_(undecodable) {}
 
   void on_data_available(dds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(mutex_);
     Scope scope(owner_);
-    WireOf<Core> sample;
+    Received<Core> sample;
     dds::SampleInfo info;
     while (!closed_ && reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       // Samples without valid data only announce a writer's disposal or departure.
       if (!info.valid_data) continue;
+      const std::string writer = WriterGuid(info.sample_identity.writer_guid());
+      if (!sample.fault.empty()) {
+        if (*undecodable_) (*undecodable_)(topic_name_, writer, sample.fault);
+        continue;
+      }
       Core core;
-      Correlation correlation = CopyFromWire(sample, core);
-      callback_(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation));
+      Correlation correlation = CopyFromWire(sample.wire, core);
+      RestoreIds(sample.ids, core);
+      callback_(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation),
+                writer);
     }
   }
 
  private:
+  const std::string topic_name_;
   const SampleCallback callback_;
+  const UndecodableCallback* const undecodable_;  // the participant's; set before any reader
 };
 
 class Participant final : public ParticipantInterface {
@@ -182,6 +207,9 @@ class Participant final : public ParticipantInterface {
   Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) override;
   Result<std::unique_ptr<ReaderInterface>> CreateReader(const EndpointSpec& spec,
                                                         SampleCallback callback) override;
+  void SetUndecodableCallback(UndecodableCallback callback) override {
+    undecodable_ = std::move(callback);
+  }
   const std::string& client_id() const override { return client_id_; }
   bool InCallback() const override { return Listener::CurrentOwner() == this; }
   std::string_view CallbackRestriction() const override { return kCallbackRestriction; }
@@ -197,6 +225,7 @@ class Participant final : public ParticipantInterface {
   std::mutex mutex_;  // guards topics_, listeners_ and entity creation
   std::map<std::string, dds::Topic*> topics_;
   std::vector<std::unique_ptr<Listener>> listeners_;  // closed before anything is deleted
+  UndecodableCallback undecodable_;
 };
 
 Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
@@ -283,7 +312,8 @@ Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const Endpoin
     std::lock_guard<std::mutex> lock(mutex_);
     Result<dds::Topic*> topic = FindOrCreateTopic(spec.topic_name, TypeSupportOf<Core>());
     if (!topic.ok()) return topic.status();
-    auto listener = std::make_unique<TypedListener<Core>>(this, std::move(callback));
+    auto listener = std::make_unique<TypedListener<Core>>(this, spec.topic_name, std::move(callback),
+                                                          &undecodable_);
     dds::DataReader* reader =
         subscriber_->create_datareader(*topic, ReaderQos(spec.qos), listener.get());
     if (reader == nullptr) {

@@ -43,10 +43,6 @@ PLACEGRAPH_WIRE_TYPE(ConfigReply, ConfigReply);
 template <typename Core>
 using WireOf = typename WireType<Core>::Wire;
 
-template <typename Core>
-eprosima::fastdds::dds::TypeSupport TypeSupportOf() {
-  return eprosima::fastdds::dds::TypeSupport(new typename WireType<Core>::PubSub());
-}
 
 }  // namespace placegraph::transport::fastdds
 

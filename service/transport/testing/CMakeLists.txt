@@ -55,3 +55,17 @@ target_include_directories(placegraph-overbound-peer PRIVATE ${PROJECT_SOURCE_DI
 target_link_libraries(placegraph-overbound-peer PRIVATE
   placegraph_cyclonedds_loopback_guard placegraph_transport_fastdds placegraph_options
   CycloneDDS::ddsc)
+
+# placegraph-raw-peer: raw CDR bytes (ids as byte sequences, the tracking enum as a number, a cut
+# detection set) through Cyclone's C API, for tests/integration/bad_input_corpus_test.cc. Same
+# rules as placegraph-overbound-peer: its twin types share the real ones' C names.
+idlc_generate(TARGET placegraph_idl_raw_sources NO_TYPE_INFO
+  FILES ${CMAKE_CURRENT_SOURCE_DIR}/raw_placegraph.idl)
+get_target_property(PLACEGRAPH_RAW_GEN_FILES placegraph_idl_raw_sources INTERFACE_SOURCES)
+add_executable(placegraph-raw-peer raw_peer_main.cc ${PLACEGRAPH_RAW_GEN_FILES})
+add_dependencies(placegraph-raw-peer placegraph_idl_raw_sources_generate)
+set_source_files_properties(${PLACEGRAPH_RAW_GEN_FILES} PROPERTIES COMPILE_OPTIONS -w)
+target_compile_features(placegraph-raw-peer PRIVATE cxx_std_20)
+target_include_directories(placegraph-raw-peer PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(placegraph-raw-peer PRIVATE
+  placegraph_cyclonedds_loopback_guard placegraph_options CycloneDDS::ddsc)

@@ -1,0 +1,49 @@
+#include "service/ingest/held_samples.h"
+
+#include <gtest/gtest.h>
+
+namespace placegraph::ingest {
+namespace {
+
+HeldSample Held(const std::string& robot, uint64_t keyframe_id, int64_t since_ns) {
+  core::DetectionSet d;
+  d.map_id = "m";
+  d.robot_id = robot;
+  d.keyframe_id = keyframe_id;
+  return {"m", robot, keyframe_id, since_ns, d};
+}
+
+TEST(HeldSamples, TakesARobotsSamplesUpToAKeyframeInKeyframeOrder) {
+  HeldSamples held(10, 10);
+  ASSERT_TRUE(held.Hold(Held("r1", 3, 0)));
+  ASSERT_TRUE(held.Hold(Held("r1", 1, 0)));
+  ASSERT_TRUE(held.Hold(Held("r2", 1, 0)));
+  std::vector<HeldSample> taken = held.TakeUpTo("m", "r1", 2);
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0].keyframe_id, 1u);
+  EXPECT_EQ(held.size(), 2u);
+}
+
+TEST(HeldSamples, RefusesBeyondTheRobotsShareAndTheTotal) {
+  HeldSamples held(3, 2);
+  EXPECT_TRUE(held.Hold(Held("r1", 1, 0)));
+  EXPECT_TRUE(held.Hold(Held("r1", 2, 0)));
+  EXPECT_FALSE(held.Hold(Held("r1", 3, 0)));
+  EXPECT_TRUE(held.Hold(Held("r2", 1, 0)));
+  EXPECT_FALSE(held.Hold(Held("r3", 1, 0)));
+  held.TakeUpTo("m", "r1", 1);
+  EXPECT_TRUE(held.Hold(Held("r1", 3, 0)));  // its share is free again
+}
+
+TEST(HeldSamples, GivesUpWhatWaitedTooLong) {
+  HeldSamples held(10, 10);
+  held.Hold(Held("r1", 1, 100));
+  held.Hold(Held("r1", 2, 500));
+  EXPECT_EQ(held.TakeHeldBefore(200).size(), 1u);
+  EXPECT_EQ(held.size(), 1u);
+  EXPECT_NE(held.FindDetections("m", "r1", 2), nullptr);
+  EXPECT_EQ(held.FindDetections("m", "r1", 1), nullptr);
+}
+
+}  // namespace
+}  // namespace placegraph::ingest

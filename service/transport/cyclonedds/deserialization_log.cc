@@ -11,32 +11,27 @@
 namespace placegraph::transport::cyclonedds {
 namespace {
 
-struct Watch {
-  uint32_t domain_id = 0;
-  UndecodableCallback callback;
-};
 
 std::mutex& WatchMutex() {
   static std::mutex mutex;
   return mutex;
 }
-std::map<uint64_t, Watch>& Watches() {
-  static std::map<uint64_t, Watch> watches;
+std::map<uint64_t, UndecodableCallback>& Watches() {
+  static std::map<uint64_t, UndecodableCallback> watches;
   return watches;
 }
 
 void Sink(void*, const dds_log_data_t* data) {
   // What Cyclone's default sink does with a line: stderr.
   std::fwrite(data->message, 1, data->size, stderr);
+  if (data->size == 0 || data->message[data->size - 1] != '\n') std::fputc('\n', stderr);
   std::optional<DeserializationFailure> failure =
       ParseDeserializationFailure(std::string_view(data->message, data->size));
   if (!failure) return;
   std::vector<UndecodableCallback> callbacks;
   {
     std::lock_guard<std::mutex> lock(WatchMutex());
-    for (const auto& [id, watch] : Watches()) {
-      if (watch.domain_id == data->domid) callbacks.push_back(watch.callback);
-    }
+    for (const auto& [id, callback] : Watches()) callbacks.push_back(callback);
   }
   for (const auto& callback : callbacks) callback(failure->topic_name, failure->writer, failure->why);
 }
@@ -71,7 +66,7 @@ std::optional<DeserializationFailure> ParseDeserializationFailure(std::string_vi
   return DeserializationFailure{hex, std::string(names.substr(0, slash)), std::move(why)};
 }
 
-uint64_t WatchDeserializationFailures(uint32_t domain_id, UndecodableCallback callback) {
+uint64_t WatchDeserializationFailures(UndecodableCallback callback) {
   static uint64_t next_id = 0;
   static bool installed = false;
   std::lock_guard<std::mutex> lock(WatchMutex());
@@ -79,7 +74,7 @@ uint64_t WatchDeserializationFailures(uint32_t domain_id, UndecodableCallback ca
     dds_set_log_sink(&Sink, nullptr);
     installed = true;
   }
-  Watches()[++next_id] = Watch{domain_id, std::move(callback)};
+  Watches()[++next_id] = std::move(callback);
   return next_id;
 }
 

@@ -1,8 +1,10 @@
 // Cyclone DDS tells of a received sample it could not decode (a string over its bound or without
 // its NUL, an enum outside its list, malformed CDR) only in its log: "data(application, vendor
 // 1.16): <writer GUID> #<seq>: deserialization <topic>/<type> failed (<why>)", then drops it.
-// This log sink reads those lines and hands each to the participants watching that domain; every
-// line still goes to stderr, as Cyclone's own sink does. The Participant registers itself.
+// This log sink reads those lines and hands each to every participant of the process that watches
+// (Cyclone 0.10 stamps them with domain 0 whatever the domain, so they cannot be told apart by
+// domain; a daemon has one participant, and a writer of another domain names no robot here).
+// Every line still goes to stderr, as with Cyclone's own sink. The Participant registers itself.
 #ifndef PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_DESERIALIZATION_LOG_H_
 #define PLACEGRAPH_SERVICE_TRANSPORT_CYCLONEDDS_DESERIALIZATION_LOG_H_
 
@@ -24,9 +26,9 @@ struct DeserializationFailure {
 // The failure a Cyclone log line reports, nullopt for any other line.
 std::optional<DeserializationFailure> ParseDeserializationFailure(std::string_view line);
 
-// Reports the failures logged for `domain_id` to `callback` until the returned id is passed to
+// Reports every failure Cyclone logs to `callback` until the returned id is passed to
 // StopWatching. Installs the log sink on first use. Thread-safe.
-uint64_t WatchDeserializationFailures(uint32_t domain_id, UndecodableCallback callback);
+uint64_t WatchDeserializationFailures(UndecodableCallback callback);
 void StopWatching(uint64_t watch_id);
 
 }  // namespace placegraph::transport::cyclonedds

@@ -118,7 +118,7 @@ class Participant final : public ParticipantInterface {
   }
 
   void SetUndecodableCallback(UndecodableCallback callback) override {
-    watch_ = WatchDeserializationFailures(domain_id_, std::move(callback));
+    watch_ = WatchDeserializationFailures(std::move(callback));
   }
 
   Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) override;
@@ -129,15 +129,12 @@ class Participant final : public ParticipantInterface {
   std::string_view CallbackRestriction() const override { return {}; }
 
  private:
-  Participant(dds_entity_t participant, uint32_t domain_id, std::string guid)
-      : participant_(participant),
-        domain_id_(domain_id),
-        client_id_("cyclonedds-" + std::move(guid)) {}
+  Participant(dds_entity_t participant, std::string guid)
+      : participant_(participant), client_id_("cyclonedds-" + std::move(guid)) {}
   Result<dds_entity_t> FindOrCreateTopic(const std::string& topic_name,
                                          const dds_topic_descriptor_t* type);
 
   const dds_entity_t participant_;
-  const uint32_t domain_id_;
   const std::string client_id_;
   uint64_t watch_ = 0;  // of the deserialization log, 0 when none
   std::mutex mutex_;  // guards topics_ and reader_threads_
@@ -166,7 +163,7 @@ Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
     return CycloneError("Cyclone DDS gave no participant GUID", rc);
   }
   return std::unique_ptr<ParticipantInterface>(
-      new Participant(participant, static_cast<uint32_t>(options.domain_id), Hex(guid.v, sizeof(guid.v))));
+      new Participant(participant, Hex(guid.v, sizeof(guid.v))));
 }
 
 Result<dds_entity_t> Participant::FindOrCreateTopic(const std::string& topic_name,

@@ -41,7 +41,7 @@ TEST(StatusCommand, JsonHoldsTotalsRobotsAndRejectReasonNames) {
             R"({"map_id":"hall","robot_id":"r\"2","keyframes_stored":10,"last_keyframe_id":10,)"
             R"("ingest_rate_hz":0.25,"rejects":1,"last_seen_ns":0}],"reject_counts":[)"
             R"({"robot_id":"r1","reason":"non_finite_pose","count":3},)"
-            R"({"robot_id":"r\"2","reason":"keyframe_id_regression","count":1}]})"
+            R"({"robot_id":"r\"2","reason":"keyframe_id_regression","count":1}],"undecodable_total":0,"undecodable":[]})"
             "\n");
 }
 
@@ -90,7 +90,7 @@ TEST(StatusCommand, EmptyServiceSaysSoInsteadOfEmptyTables) {
             "rejects by reason: none\n");
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), reply, {"--json"}),
             R"({"uptime_s":0,"keyframes_total":0,"rejects_total":0,"robot_count":0,"reject_pair_count":0,"service_time_ns":0,)"
-            R"("robots":[],"reject_counts":[]})"
+            R"("robots":[],"reject_counts":[],"undecodable_total":0,"undecodable":[]})"
             "\n");
 }
 

@@ -3,14 +3,39 @@
 #include <utility>
 
 namespace placegraph::ingest {
+namespace {
+
+// What a held sample costs in memory, near enough to bound it.
+size_t BytesOf(const HeldSample& sample) {
+  size_t bytes = sizeof(HeldSample) + 4 * 64;  // the sample, its ids, the map node
+  if (const auto* d = std::get_if<core::DetectionSet>(&sample.payload)) {
+    bytes += d->detections.size() * sizeof(core::Detection);
+  } else if (const auto* s = std::get_if<core::Scan>(&sample.payload)) {
+    bytes += (s->ranges_m.size() + s->qualities.size()) * sizeof(float);
+  }
+  return bytes;
+}
+
+}  // namespace
+
+const std::string& SenderOf(const HeldSample& sample) {
+  return std::visit([](const auto& payload) -> const std::string& { return payload.robot_id; },
+                    sample.payload);
+}
 
 bool HeldSamples::Hold(HeldSample sample) {
-  size_t& robot_count = per_robot_[{sample.map_id, sample.robot_id}];
-  if (samples_.size() >= max_total_ || robot_count >= max_per_robot_) {
-    if (robot_count == 0) per_robot_.erase({sample.map_id, sample.robot_id});
+  const size_t bytes = BytesOf(sample);
+  const std::pair<std::string, std::string> sender{sample.map_id, SenderOf(sample)};
+  Usage& robot = per_robot_[sender];
+  if (total_.samples + 1 > bounds_.samples || total_.bytes + bytes > bounds_.bytes ||
+      robot.samples + 1 > bounds_.samples_per_robot || robot.bytes + bytes > bounds_.bytes_per_robot) {
+    if (robot.samples == 0) per_robot_.erase(sender);
     return false;
   }
-  ++robot_count;
+  robot.samples += 1;
+  robot.bytes += bytes;
+  total_.samples += 1;
+  total_.bytes += bytes;
   Key key{sample.map_id, sample.robot_id, sample.keyframe_id};
   samples_.emplace(std::move(key), std::move(sample));
   return true;
@@ -27,8 +52,14 @@ const core::DetectionSet* HeldSamples::FindDetections(const std::string& map_id,
 }
 
 void HeldSamples::Forget(const HeldSample& sample) {
-  auto it = per_robot_.find({sample.map_id, sample.robot_id});
-  if (it != per_robot_.end() && --it->second == 0) per_robot_.erase(it);
+  const size_t bytes = BytesOf(sample);
+  total_.samples -= 1;
+  total_.bytes -= bytes;
+  auto it = per_robot_.find({sample.map_id, SenderOf(sample)});
+  if (it == per_robot_.end()) return;
+  it->second.samples -= 1;
+  it->second.bytes -= bytes;
+  if (it->second.samples == 0) per_robot_.erase(it);
 }
 
 std::vector<HeldSample> HeldSamples::TakeUpTo(const std::string& map_id,

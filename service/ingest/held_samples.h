@@ -20,19 +20,28 @@ using HeldPayload = std::variant<core::DetectionSet, core::Scan, core::LoopClosu
 
 struct HeldSample {
   std::string map_id;
-  std::string robot_id;
-  uint64_t keyframe_id = 0;  // the robot's keyframe it waits for
+  std::string robot_id;      // the robot whose keyframe it waits for (a loop closure's matched one)
+  uint64_t keyframe_id = 0;  // that keyframe
   int64_t held_since_ns = 0;
-  HeldPayload payload;
+  HeldPayload payload;       // its sender is the payload's robot_id
 };
+
+// The robot that sent a held sample.
+const std::string& SenderOf(const HeldSample& sample);
 
 // Not thread-safe: the pipeline's lock guards it.
 class HeldSamples {
  public:
-  HeldSamples(size_t max_total, size_t max_per_robot)
-      : max_total_(max_total), max_per_robot_(max_per_robot) {}
+  // Bounds in samples and in bytes (the samples' approximate memory), in all and per sender.
+  struct Bounds {
+    size_t samples = 100000;
+    size_t samples_per_robot = 20000;
+    size_t bytes = size_t{256} << 20;
+    size_t bytes_per_robot = size_t{32} << 20;
+  };
+  explicit HeldSamples(Bounds bounds) : bounds_(bounds) {}
 
-  // False (and nothing held) when the total or the robot's bound is reached.
+  // False (and nothing held) when a bound, in all or of the sample's sender, would be passed.
   bool Hold(HeldSample sample);
 
   // The held detection set of the keyframe, if any.
@@ -51,12 +60,16 @@ class HeldSamples {
 
  private:
   using Key = std::tuple<std::string, std::string, uint64_t>;  // (map, robot, keyframe)
+  struct Usage {
+    size_t samples = 0;
+    size_t bytes = 0;
+  };
   void Forget(const HeldSample& sample);
 
-  const size_t max_total_;
-  const size_t max_per_robot_;
+  const Bounds bounds_;
   std::multimap<Key, HeldSample> samples_;
-  std::map<std::pair<std::string, std::string>, size_t> per_robot_;
+  std::map<std::pair<std::string, std::string>, Usage> per_robot_;  // by (map, sender)
+  Usage total_;
 };
 
 }  // namespace placegraph::ingest

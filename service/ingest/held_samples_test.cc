@@ -14,7 +14,7 @@ HeldSample Held(const std::string& robot, uint64_t keyframe_id, int64_t since_ns
 }
 
 TEST(HeldSamples, TakesARobotsSamplesUpToAKeyframeInKeyframeOrder) {
-  HeldSamples held(10, 10);
+  HeldSamples held({});
   ASSERT_TRUE(held.Hold(Held("r1", 3, 0)));
   ASSERT_TRUE(held.Hold(Held("r1", 1, 0)));
   ASSERT_TRUE(held.Hold(Held("r2", 1, 0)));
@@ -25,7 +25,7 @@ TEST(HeldSamples, TakesARobotsSamplesUpToAKeyframeInKeyframeOrder) {
 }
 
 TEST(HeldSamples, RefusesBeyondTheRobotsShareAndTheTotal) {
-  HeldSamples held(3, 2);
+  HeldSamples held({.samples = 3, .samples_per_robot = 2});
   EXPECT_TRUE(held.Hold(Held("r1", 1, 0)));
   EXPECT_TRUE(held.Hold(Held("r1", 2, 0)));
   EXPECT_FALSE(held.Hold(Held("r1", 3, 0)));
@@ -35,8 +35,32 @@ TEST(HeldSamples, RefusesBeyondTheRobotsShareAndTheTotal) {
   EXPECT_TRUE(held.Hold(Held("r1", 3, 0)));  // its share is free again
 }
 
+TEST(HeldSamples, RefusesBeyondTheRobotsBytes) {
+  HeldSamples held({.bytes_per_robot = 64 << 10});
+  HeldSample big = Held("r1", 1, 0);
+  core::Scan scan;
+  scan.map_id = "m";
+  scan.robot_id = "r1";
+  scan.ranges_m.assign(4096, 1.f);
+  scan.qualities.assign(4096, 1.f);
+  big.payload = scan;
+  EXPECT_TRUE(held.Hold(big));   // 32 KiB
+  EXPECT_FALSE(held.Hold(big));  // a second would pass 64 KiB
+  EXPECT_TRUE(held.Hold(Held("r1", 2, 0)));
+}
+
+TEST(HeldSamples, ASampleCountsAgainstItsSenderNotTheRobotItWaitsFor) {
+  HeldSamples held({.samples_per_robot = 1});
+  core::LoopClosure closure;
+  closure.map_id = "m";
+  closure.robot_id = "sender";
+  EXPECT_TRUE(held.Hold({"m", "other", 5, 0, closure}));
+  EXPECT_FALSE(held.Hold({"m", "other", 6, 0, closure}));
+  EXPECT_TRUE(held.Hold(Held("other", 1, 0)));
+}
+
 TEST(HeldSamples, GivesUpWhatWaitedTooLong) {
-  HeldSamples held(10, 10);
+  HeldSamples held({});
   held.Hold(Held("r1", 1, 100));
   held.Hold(Held("r1", 2, 500));
   EXPECT_EQ(held.TakeHeldBefore(200).size(), 1u);

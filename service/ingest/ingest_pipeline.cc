@@ -54,6 +54,7 @@ core::SampleKind KindOf(const HeldPayload& payload) {
 // The id a reject names: a scan's own id, the keyframe id of the others.
 uint64_t SampleIdOf(const HeldSample& held) {
   if (const auto* scan = std::get_if<core::Scan>(&held.payload)) return scan->scan_id;
+  if (const auto* closure = std::get_if<core::LoopClosure>(&held.payload)) return closure->keyframe_id;
   return held.keyframe_id;
 }
 
@@ -61,8 +62,10 @@ uint64_t SampleIdOf(const HeldSample& held) {
 
 Status IngestOptions::Validate() const {
   if (Status s = validation.Validate(); !s.ok()) return InvalidArgument("validation." + s.message());
-  if (max_pending_detections == 0) return InvalidArgument("max_pending_detections must be > 0");
-  if (max_pending_per_robot == 0) return InvalidArgument("max_pending_per_robot must be > 0");
+  if (max_pending.samples == 0 || max_pending.samples_per_robot == 0 || max_pending.bytes == 0 ||
+      max_pending.bytes_per_robot == 0) {
+    return InvalidArgument("max_pending bounds must be > 0");
+  }
   if (max_keyframe_wait.count() <= 0) return InvalidArgument("max_keyframe_wait must be > 0");
   if (recent_detections_ns <= 0) return InvalidArgument("recent_detections_ns must be > 0");
   if (ack_min_interval_ns < 0) return InvalidArgument("ack_min_interval_ns must be >= 0");
@@ -80,7 +83,7 @@ IngestPipeline::IngestPipeline(IngestOptions options, storage::MapStoreInterface
       on_ack_(std::move(on_ack)),
       clock_(std::move(clock)),
       on_accepted_(std::move(on_accepted)),
-      held_(options_.max_pending_detections, options_.max_pending_per_robot) {}
+      held_(options_.max_pending) {}
 
 Status IngestPipeline::Start() {
   auto maps = store_->ListMaps();
@@ -231,6 +234,7 @@ void IngestPipeline::SettleLocked(HeldSample held, bool keyframe_arrived,
                                   std::vector<core::Reject>* rejects) {
   const core::SampleKind kind = KindOf(held.payload);
   const uint64_t sample_id = SampleIdOf(held);
+  const std::string sender = SenderOf(held);
   std::optional<Rejection> refusal;
   if (!keyframe_arrived) {
     // The robot moved past this keyframe without it arriving (or it did not come in time).
@@ -244,7 +248,7 @@ void IngestPipeline::SettleLocked(HeldSample held, bool keyframe_arrived,
     refusal = AcceptLoopClosureLocked(std::get<core::LoopClosure>(std::move(held.payload)));
   }
   if (refusal) {
-    rejects->push_back({held.map_id, held.robot_id, kind, sample_id, refusal->reason,
+    rejects->push_back({held.map_id, sender, kind, sample_id, refusal->reason,
                         std::move(refusal->message)});
   }
 }
@@ -304,6 +308,12 @@ std::optional<Rejection> IngestPipeline::AcceptScanLocked(core::Scan scan) {
 std::optional<Rejection> IngestPipeline::AcceptLoopClosureLocked(core::LoopClosure loop_closure) {
   const RobotKey matched{loop_closure.map_id, loop_closure.matched_robot_id};
   if (!KeyframeKnownLocked(matched, loop_closure.matched_keyframe_id)) {
+    // Another robot's keyframe travels on its own writer and may come later: wait for it too,
+    // unless that robot already moved past it.
+    if (!KeyframeMissedLocked(matched, loop_closure.matched_keyframe_id)) {
+      const uint64_t matched_id = loop_closure.matched_keyframe_id;
+      return HoldLocked(matched.first, matched.second, matched_id, std::move(loop_closure));
+    }
     return Rejection{core::RejectReason::kUnknownKeyframe,
                      "matched keyframe " + std::to_string(loop_closure.matched_keyframe_id) +
                          " of robot '" + core::EscapeText(loop_closure.matched_robot_id) +
@@ -328,15 +338,18 @@ bool IngestPipeline::KeyframeMissedLocked(const RobotKey& key, uint64_t keyframe
 std::optional<Rejection> IngestPipeline::HoldLocked(const std::string& map_id,
                                                     const std::string& robot_id,
                                                     uint64_t keyframe_id, HeldPayload payload) {
+  // `robot_id` is the robot whose keyframe the sample waits for.
   if (KeyframeMissedLocked({map_id, robot_id}, keyframe_id)) {
     return Rejection{core::RejectReason::kUnknownKeyframe,
                      "keyframe " + std::to_string(keyframe_id) + " was never received"};
   }
   if (!held_.Hold({map_id, robot_id, keyframe_id, clock_(), std::move(payload)})) {
     return Rejection{core::RejectReason::kOverloaded,
-                     "too many samples wait for keyframes (" +
-                         std::to_string(options_.max_pending_per_robot) + " per robot, " +
-                         std::to_string(options_.max_pending_detections) + " in all)"};
+                     "too many samples wait for keyframes (at most " +
+                         std::to_string(options_.max_pending.samples_per_robot) + " or " +
+                         std::to_string(options_.max_pending.bytes_per_robot >> 20) + " MiB per robot, " +
+                         std::to_string(options_.max_pending.samples) + " or " +
+                         std::to_string(options_.max_pending.bytes >> 20) + " MiB in all)"};
   }
   return std::nullopt;
 }
@@ -450,7 +463,7 @@ void IngestPipeline::Tick() {
     // Expiry and pruning run with the heartbeat (once a second): both walk what they hold.
     for (HeldSample& held :
          heartbeat ? held_.TakeHeldBefore(now - WaitNs()) : std::vector<HeldSample>{}) {
-      const std::string map_id = held.map_id, robot_id = held.robot_id;
+      const std::string map_id = held.map_id, robot_id = SenderOf(held);
       const uint64_t keyframe_id = held.keyframe_id;
       expired.push_back({map_id, robot_id, KindOf(held.payload), SampleIdOf(held),
                          core::RejectReason::kUnknownKeyframe,

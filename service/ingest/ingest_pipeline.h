@@ -30,8 +30,10 @@ namespace placegraph::ingest {
 struct IngestOptions {
   ValidationOptions validation;        // per-sample rules
   bool auto_create_maps = false;       // --auto-create-maps: unknown map ids create the map
-  size_t max_pending_detections = 10000;  // samples (detections, scans, loop closures) waiting for their keyframe
-  size_t max_pending_per_robot = 2000;    // of those, from one robot
+  // Samples (detections, scans, loop closures) waiting for their keyframe, in all and from one
+  // robot, in number and in memory (the DDS topics are read apart, so a fast robot's scans may
+  // run a thousand keyframes ahead of its keyframes: measured with placegraph-sim).
+  HeldSamples::Bounds max_pending;
   // A sample waits at most this long for its keyframe, then is refused as unknown_keyframe (a
   // robot that never sends the keyframe cannot make the service hold it for ever).
   std::chrono::milliseconds max_keyframe_wait{30000};

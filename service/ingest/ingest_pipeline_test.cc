@@ -300,7 +300,7 @@ TEST_F(IngestPipelineTest, DetectionsOfARobotThatNeverSendsKeyframesAreRefusedAf
 }
 
 TEST_F(IngestPipelineTest, OneRobotCannotHoldMoreThanItsShareOfWaitingSamples) {
-  const size_t share = IngestOptions{}.max_pending_per_robot;
+  const size_t share = IngestOptions{}.max_pending.samples_per_robot;
   for (size_t i = 1; i <= share + 1; ++i) pipeline_->OnDetections(Dets("flood", 100 + i, 0.9f));
   ASSERT_EQ(Rejects().size(), 1u);
   EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kOverloaded);
@@ -329,10 +329,18 @@ TEST_F(IngestPipelineTest, ALoopClosureToAKeyframeOrRobotThatDoesNotExistIsRefus
   pipeline_->OnLoopClosure(Loop("r1", 2, "r1", 1));      // stored
   pipeline_->OnLoopClosure(Loop("r1", 2, "ghost", 1));   // no such robot
   pipeline_->OnLoopClosure(Loop("r1", 2, "r1", 40));     // no such keyframe
+  pipeline_->OnLoopClosure(Loop("r1", 2, "r2", 1));      // r2's keyframe 1 comes later: waits
+  pipeline_->OnKeyframe(Kf("floor", "r2", 1));
   Commit();
+  EXPECT_TRUE(Rejects().empty());  // another robot's keyframe may still come: they wait
+  now_ns_ += std::chrono::nanoseconds(IngestOptions{}.max_keyframe_wait).count() + 2'000'000'000;
+  pipeline_->Tick();
   ASSERT_EQ(Rejects().size(), 2u);
   for (const auto& r : Rejects()) EXPECT_EQ(r.reason, core::RejectReason::kUnknownKeyframe);
+  for (const auto& r : Rejects()) EXPECT_EQ(r.robot_id, "r1");  // the sender, not the robot waited for
+  Commit();
   EXPECT_TRUE(store_->LoadLoopClosure("floor", {"r1", 2}, {"r1", 1}).ok());
+  EXPECT_TRUE(store_->LoadLoopClosure("floor", {"r1", 2}, {"r2", 1}).ok());
   EXPECT_FALSE(store_->LoadLoopClosure("floor", {"r1", 2}, {"ghost", 1}).ok());
 }
 

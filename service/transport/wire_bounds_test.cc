@@ -110,9 +110,9 @@ TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
   EXPECT_THAT(CheckWireBounds(hypotheses).message(),
               HasSubstr("LocalizeReply.hypotheses[0]: PathHypothesis.junction_ids has 65"));
   core::MapQueryReply counts;
-  counts.reject_counts.push_back({"robot-a", static_cast<core::RejectReason>(16), 1});
+  counts.reject_counts.push_back({"robot-a", static_cast<core::RejectReason>(core::kRejectReasonCount), 1});
   EXPECT_THAT(CheckWireBounds(counts).message(),
-              HasSubstr("MapQueryReply.reject_counts[0]: RejectCount.reason has value 16"));
+              HasSubstr("MapQueryReply.reject_counts[0]: RejectCount.reason has value 22"));
 }
 
 TEST(CheckWireBounds, RequestsAndTheirHeaderAreChecked) {
@@ -142,7 +142,7 @@ TEST(CheckWireEnums, OnlyEnumsAreCheckedOnTheReadSide) {
   core::Reject reject;
   reject.reason = EnumFromWire<core::RejectReason>(99);
   EXPECT_THAT(CheckWireEnums(reject).message(),
-              HasSubstr("Reject.reason has value 99, outside the IDL enum (0..15)"));
+              HasSubstr("Reject.reason has value 99, outside the IDL enum (0..21)"));
   core::LocalizeRequest request;
   request.steps.resize(3);
   request.steps[2].junction = EnumFromWire<core::JunctionType>(5);

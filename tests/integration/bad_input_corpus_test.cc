@@ -195,14 +195,20 @@ TEST_P(BadInputCorpus, EveryRefusalHasItsReasonNothingOfItIsStoredAndGoodRobotsA
   kf.keyframe_id = 0;
   refuse("hostile", "bad_keyframe_id", kf);
   Publish(hostile, MakeKeyframe(kMap, "hostile", 1));
-  for (int variant = 0; variant < 4; ++variant) {
+  for (int variant = 0; variant < 5; ++variant) {
     core::Scan s = GoodScan("hostile", 10 + variant, 1);
     if (variant == 0) s.angle_increment_rad = 0.f;
     if (variant == 1) s.angle_increment_rad = -0.05f;
     if (variant == 2) s.qualities[7] = kNan;
     if (variant == 3) s.ranges_m.clear(), s.qualities.clear();
+    if (variant == 4) s.angle_increment_rad = 0.2f;  // 60 beams over 11.8 rad: more than a turn
     refuse("hostile", "bad_scan", s);
   }
+  core::Scan far_scan = GoodScan("hostile", 16, uint64_t{1} << 63);
+  refuse("hostile", "bad_keyframe_id", far_scan);
+  core::DetectionSet far_detections = MakeDetections(kMap, "hostile", ~uint64_t{0});
+  refuse("hostile", "bad_keyframe_id", far_detections);
+  refuse("hostile", "bad_robot_id", Loop("hostile", 1, "r\x1b]0;owned\x07", 1));
   refuse("hostile", "unknown_keyframe", GoodScan("hostile", 20, 3));  // keyframe 3 never comes
   refuse("hostile", "unknown_keyframe", Loop("hostile", 1, "ghost", 1));
   refuse("hostile", "bad_loop_closure", Loop("hostile", 1, "hostile", 1));

@@ -62,14 +62,14 @@ TEST_F(InteropBounds, FastDdsDaemonRejectsOrDropsOverBoundSamplesAndKeepsServing
   auto status = daemon_->CliJson({"status"});
   ASSERT_TRUE(status);
   // Fast DDS reads sequences of any length (even the 12 MB keyframe, three times its type's
-  // maximum size) and cuts strings at their bound: the daemon's own validation refuses what is
-  // too long, and the cut map id names no map.
-  std::multiset<std::string> cyclone = RejectReasons(*status, "cyclone-peer");
-  EXPECT_EQ(cyclone.count("unknown_map"), 1u);
-  EXPECT_EQ(cyclone.count("too_many_landmarks"), 2u);
-  EXPECT_EQ(cyclone.count("too_many_detections"), 1u);
-  std::multiset<std::string> fastdds = RejectReasons(*status, "fastdds-peer");
-  EXPECT_EQ(fastdds.count("too_many_landmarks"), 1u);
+  // maximum size) and the adapter reads ids from the CDR bytes, never cut: the daemon's own
+  // validation refuses what is too long, the 107-byte map id included, and the wrong enum.
+  EXPECT_EQ(RejectReasons(*status, "cyclone-peer"),
+            (std::multiset<std::string>{"bad_map_id", "too_many_landmarks", "too_many_landmarks",
+                                        "too_many_detections"}));
+  EXPECT_EQ(RejectReasons(*status, "fastdds-peer"),
+            (std::multiset<std::string>{"too_many_landmarks", "bad_tracking", "bad_scan"}));
+  EXPECT_EQ((*status)["undecodable_total"].number(), 0);
   ExpectCleanStop();
 }
 
@@ -78,10 +78,14 @@ TEST_F(InteropBounds, CycloneDaemonDropsOverBoundSamplesAndKeepsServing) {
   ExpectDaemonSurvivesBothPeers(Vendor::kFastDds);
   auto status = daemon_->CliJson({"status"});
   ASSERT_TRUE(status);
-  // Cyclone checks every bound while deserializing and drops the sample (acknowledging it, so the
-  // writer does not stall): nothing over a bound reaches the daemon, so nothing is rejected.
+  // Cyclone checks every bound (and enum) while deserializing and drops the sample (acknowledging
+  // it, so the writer does not stall): the daemon counts each as undecodable from Cyclone's log.
+  // Every one came before its writer's first decodable sample, so no robot is named and nothing
+  // is rejected: 3 keyframes and a detection set of cyclone-peer, 2 keyframes and a scan of
+  // fastdds-peer (the over-long request's client id is no robot's sample).
   EXPECT_TRUE(RejectReasons(*status, "cyclone-peer").empty());
   EXPECT_TRUE(RejectReasons(*status, "fastdds-peer").empty());
+  EXPECT_EQ((*status)["undecodable_total"].number(), 7) << daemon_->Log();
   ExpectCleanStop();
 }
 

@@ -385,7 +385,7 @@ TEST_P(OneVendorRequestReply, RequestWithAnEnumOutsideTheIdlIsAnsweredWithAnErro
   std::optional<Status> answer;  // the reply's status, once one came
   auto reader = (*peer)->CreateReader(
       {ServiceReplyTopicName(Service::kMapQuery), ReplyWireIndex(Service::kMapQuery), qos},
-      [&](WireMessage message, const Correlation& correlation) {
+      [&](WireMessage message, const Correlation& correlation, const std::string&) {
         if (correlation.client_id != "raw-peer" || correlation.sequence_number != 7) return;
         std::lock_guard<std::mutex> lock(mutex);
         answer = std::get<core::MapQueryReply>(message).status;

@@ -56,7 +56,7 @@ const Table& FlagTable() {
                            "longest wait before a commit; 0: commit without waiting", "MS"),
       Value<DaemonOptions>("keyframe-wait-ms", "ingest.max_keyframe_wait",
                            [](DaemonOptions& o) -> auto& { return o.ingest.max_keyframe_wait; },
-                           "longest a detection set, scan or loop closure waits for its keyframe", "MS"),
+                           "longest a robot may send no keyframe while its detections, scans or loop closures wait", "MS"),
       Value<DaemonOptions>("class-count", "ingest.validation.class_count",
                            [](DaemonOptions& o) -> auto& { return o.ingest.validation.class_count; },
                            "size of the detector's class list (COCO has 80 classes)"),

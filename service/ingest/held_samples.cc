@@ -75,10 +75,11 @@ std::vector<HeldSample> HeldSamples::TakeUpTo(const std::string& map_id,
   return taken;
 }
 
-std::vector<HeldSample> HeldSamples::TakeHeldBefore(int64_t held_before_ns) {
+std::vector<HeldSample> HeldSamples::TakeHeldBefore(
+    int64_t held_before_ns, const std::function<bool(const std::string&, const std::string&)>& stale) {
   std::vector<HeldSample> taken;
   for (auto it = samples_.begin(); it != samples_.end();) {
-    if (it->second.held_since_ns < held_before_ns) {
+    if (it->second.held_since_ns < held_before_ns && stale(it->second.map_id, it->second.robot_id)) {
       Forget(it->second);
       taken.push_back(std::move(it->second));
       it = samples_.erase(it);

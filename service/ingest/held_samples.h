@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -53,8 +54,11 @@ class HeldSamples {
   std::vector<HeldSample> TakeUpTo(const std::string& map_id, const std::string& robot_id,
                                    uint64_t keyframe_id);
 
-  // Removes and returns every sample held since before `held_before_ns`.
-  std::vector<HeldSample> TakeHeldBefore(int64_t held_before_ns);
+  // Removes and returns every sample held since before `held_before_ns` that waits for a robot
+  // `stale(map_id, robot_id)` says has stopped sending keyframes.
+  std::vector<HeldSample> TakeHeldBefore(
+      int64_t held_before_ns,
+      const std::function<bool(const std::string&, const std::string&)>& stale);
 
   size_t size() const { return samples_.size(); }
 

@@ -63,7 +63,9 @@ TEST(HeldSamples, GivesUpWhatWaitedTooLong) {
   HeldSamples held({});
   held.Hold(Held("r1", 1, 100));
   held.Hold(Held("r1", 2, 500));
-  EXPECT_EQ(held.TakeHeldBefore(200).size(), 1u);
+  const auto silent = [](const std::string&, const std::string& robot) { return robot == "r1"; };
+  EXPECT_TRUE(held.TakeHeldBefore(200, [](const std::string&, const std::string&) { return false; }).empty());
+  EXPECT_EQ(held.TakeHeldBefore(200, silent).size(), 1u);
   EXPECT_EQ(held.size(), 1u);
   EXPECT_NE(held.FindDetections("m", "r1", 2), nullptr);
   EXPECT_EQ(held.FindDetections("m", "r1", 1), nullptr);

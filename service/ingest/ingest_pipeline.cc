@@ -184,6 +184,7 @@ void IngestPipeline::OnKeyframe(core::Keyframe keyframe) {
       const RobotKey key{map_id, robot_id};
       RobotState& state = robots_[key];
       state.last_sample_ns = now;
+      state.last_keyframe_ns = now;  // a replay too: the robot is sending keyframes
       if (id <= state.highest_accepted) {
         if (state.pending.count(id)) {
           // A replay of a queued keyframe: its ack follows the commit.
@@ -462,7 +463,12 @@ void IngestPipeline::Tick() {
     if (heartbeat) last_heartbeat_ns_ = now;
     // Expiry and pruning run with the heartbeat (once a second): both walk what they hold.
     for (HeldSample& held :
-         heartbeat ? held_.TakeHeldBefore(now - WaitNs()) : std::vector<HeldSample>{}) {
+         heartbeat ? held_.TakeHeldBefore(now - WaitNs(),
+                                          [&](const std::string& map_id, const std::string& robot_id) {
+                                            auto it = robots_.find({map_id, robot_id});
+                                            return it == robots_.end() ||
+                                                   now - it->second.last_keyframe_ns >= WaitNs();
+                                          }) : std::vector<HeldSample>{}) {
       const std::string map_id = held.map_id, robot_id = SenderOf(held);
       const uint64_t keyframe_id = held.keyframe_id;
       expired.push_back({map_id, robot_id, KindOf(held.payload), SampleIdOf(held),

@@ -34,8 +34,10 @@ struct IngestOptions {
   // robot, in number and in memory (the DDS topics are read apart, so a fast robot's scans may
   // run a thousand keyframes ahead of its keyframes: measured with placegraph-sim).
   HeldSamples::Bounds max_pending;
-  // A sample waits at most this long for its keyframe, then is refused as unknown_keyframe (a
-  // robot that never sends the keyframe cannot make the service hold it for ever).
+  // A sample waits for its keyframe until the robot whose keyframe it is has sent none for this
+  // long (and it waited that long), then is refused as unknown_keyframe: a robot that never sends
+  // keyframes cannot make the service hold anything for ever, and one whose keyframes lag (a
+  // backlog after a restart) settles its samples as they come.
   std::chrono::milliseconds max_keyframe_wait{30000};
   // How long an accepted detection set is remembered in memory to tell a replay (the same set
   // again: ignored) from a different set (duplicate_detections); older ones are read back from the
@@ -101,6 +103,7 @@ class IngestPipeline {
     std::set<uint64_t> pending;     // queued, not yet committed
     int64_t last_ack_ns = 0;
     int64_t last_sample_ns = 0;
+    int64_t last_keyframe_ns = 0;  // when a keyframe of the robot was last accepted
     bool ack_due = false;
   };
   using RobotKey = std::pair<std::string, std::string>;  // (map, robot)

@@ -10,6 +10,7 @@
 #include <dds/dds.h>
 
 #include "service/transport/cyclonedds/conversions.h"
+#include "service/transport/cyclonedds/deserialization_log.h"
 #include "service/transport/cyclonedds/endpoint_qos.h"
 #include "service/transport/cyclonedds/loopback_guard.h"
 #include "service/transport/cyclonedds/reader_thread.h"
@@ -113,6 +114,11 @@ class Participant final : public ParticipantInterface {
     }
     // Deletes every topic, reader, writer, waitset and condition with it.
     dds_delete(participant_);
+    if (watch_ != 0) StopWatching(watch_);
+  }
+
+  void SetUndecodableCallback(UndecodableCallback callback) override {
+    watch_ = WatchDeserializationFailures(std::move(callback));
   }
 
   Result<std::unique_ptr<WriterInterface>> CreateWriter(const EndpointSpec& spec) override;
@@ -130,6 +136,7 @@ class Participant final : public ParticipantInterface {
 
   const dds_entity_t participant_;
   const std::string client_id_;
+  uint64_t watch_ = 0;  // of the deserialization log, 0 when none
   std::mutex mutex_;  // guards topics_ and reader_threads_
   std::map<std::string, dds_entity_t> topics_;
   std::vector<std::unique_ptr<ReaderThread>> reader_threads_;  // stopped first
@@ -193,10 +200,12 @@ Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const Endpoin
         dds_create_reader(participant_, *topic, ReaderQos(spec.qos).get(), nullptr);
     if (reader < 0) return CycloneError("Cyclone DDS refused a reader on " + spec.topic_name, reader);
     Result<std::unique_ptr<ReaderThread>> thread = ReaderThread::Start(
-        this, participant_, reader, [callback = std::move(callback)](const void* sample) {
+        this, participant_, reader, DescriptorOf<Core>(),
+        [callback = std::move(callback)](const void* sample, const std::string& writer) {
           Core core;
           Correlation correlation = CopyFromWire(*static_cast<const WireOf<Core>*>(sample), core);
-          callback(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation));
+          callback(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation),
+                   writer);
         });
     if (!thread.ok()) return thread.status();
     std::lock_guard<std::mutex> lock(mutex_);

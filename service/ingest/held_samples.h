@@ -1,0 +1,81 @@
+// Samples that name a keyframe the service has not received yet (detections, keyframe scans,
+// loop closures: separate topics, so they may overtake their keyframe), held until it comes,
+// for a bounded time and in bounded number. IngestPipeline owns one and calls it under its lock.
+#ifndef PLACEGRAPH_SERVICE_INGEST_HELD_SAMPLES_H_
+#define PLACEGRAPH_SERVICE_INGEST_HELD_SAMPLES_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <tuple>
+#include <variant>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+
+namespace placegraph::ingest {
+
+using HeldPayload = std::variant<core::DetectionSet, core::Scan, core::LoopClosure>;
+
+struct HeldSample {
+  std::string map_id;
+  std::string robot_id;      // the robot whose keyframe it waits for (a loop closure's matched one)
+  uint64_t keyframe_id = 0;  // that keyframe
+  int64_t held_since_ns = 0;
+  HeldPayload payload;       // its sender is the payload's robot_id
+};
+
+// The robot that sent a held sample.
+const std::string& SenderOf(const HeldSample& sample);
+
+// Not thread-safe: the pipeline's lock guards it.
+class HeldSamples {
+ public:
+  // Bounds in samples and in bytes (the samples' approximate memory), in all and per sender.
+  struct Bounds {
+    size_t samples = 100000;
+    size_t samples_per_robot = 20000;
+    size_t bytes = size_t{256} << 20;
+    size_t bytes_per_robot = size_t{32} << 20;
+  };
+  explicit HeldSamples(Bounds bounds) : bounds_(bounds) {}
+
+  // False (and nothing held) when a bound, in all or of the sample's sender, would be passed.
+  bool Hold(HeldSample sample);
+
+  // The held detection set of the keyframe, if any.
+  const core::DetectionSet* FindDetections(const std::string& map_id, const std::string& robot_id,
+                                           uint64_t keyframe_id) const;
+
+  // Removes and returns the robot's samples waiting for keyframes up to `keyframe_id`, in
+  // keyframe order (arrival order within one keyframe).
+  std::vector<HeldSample> TakeUpTo(const std::string& map_id, const std::string& robot_id,
+                                   uint64_t keyframe_id);
+
+  // Removes and returns every sample held since before `held_before_ns` that waits for a robot
+  // `stale(map_id, robot_id)` says has stopped sending keyframes.
+  std::vector<HeldSample> TakeHeldBefore(
+      int64_t held_before_ns,
+      const std::function<bool(const std::string&, const std::string&)>& stale);
+
+  size_t size() const { return samples_.size(); }
+
+ private:
+  using Key = std::tuple<std::string, std::string, uint64_t>;  // (map, robot, keyframe)
+  struct Usage {
+    size_t samples = 0;
+    size_t bytes = 0;
+  };
+  void Forget(const HeldSample& sample);
+
+  const Bounds bounds_;
+  std::multimap<Key, HeldSample> samples_;
+  std::map<std::pair<std::string, std::string>, Usage> per_robot_;  // by (map, sender)
+  Usage total_;
+};
+
+}  // namespace placegraph::ingest
+
+#endif  // PLACEGRAPH_SERVICE_INGEST_HELD_SAMPLES_H_

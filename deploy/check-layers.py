@@ -45,6 +45,7 @@ LAYERS = [
     ("process", ["client/process/"], []),
     ("sim", ["client/sim/"], ["core", "options", "client"]),  # run_file/ included
     ("render", ["client/render/"], ["sim"]),
+    ("replay", ["client/replay/"], ["sim"]),  # placegraph-replay-carmen, its log reader, --map-out
     ("cli", ["client/cli/"], ["client", "render", "sim"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process"]),
     ("bench", ["bench/"], ["cli", "ingest", "storage-sqlite", "process"]),

@@ -11,6 +11,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools cyclonedds-dev cyclonedds-tools
   # algorithms and storage
   libeigen3-dev libopencv-dev libprotobuf-dev protobuf-compiler libsqlite3-dev sqlite3
+  zlib1g-dev  # placegraph-replay-carmen reads gzip'd CARMEN logs
   # tests: GoogleTest, network namespaces for the DDS tests, gdb for the stacks of a hung child,
   # Python 3 for the include-layer check (deploy/check-layers.py)
   googletest libgtest-dev libgmock-dev iproute2 gdb python3

@@ -11,6 +11,7 @@ placegraph_library(placegraph_eval
     daemon_mapping.cc
     eval_run.cc
     fleet_command.cc
+    junction_map_scorer.cc
     mapped_run.cc
     offline_mapping.cc
     paired_difference.cc
@@ -25,6 +26,7 @@ placegraph_library(placegraph_eval
     score_command.cc
     score_summary.cc
     score_table.cc
+    true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
   PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
@@ -36,7 +38,8 @@ target_compile_features(placegraph-eval PRIVATE cxx_std_20)
 target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
-foreach(component category_scorer paired_difference place_scorer score_summary plan_folder pose_truth place_render)
+foreach(component category_scorer paired_difference place_scorer score_summary plan_folder pose_truth place_render
+                  junction_map_scorer true_junctions)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs

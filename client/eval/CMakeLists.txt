@@ -11,6 +11,7 @@ placegraph_library(placegraph_eval
     daemon_mapping.cc
     eval_run.cc
     fleet_command.cc
+    junction_map_evaluation.cc
     junction_map_scorer.cc
     mapped_run.cc
     offline_mapping.cc

@@ -135,8 +135,8 @@ Result<std::unique_ptr<Client>> ServingClient(const DaemonRunOptions& options, p
   return client;
 }
 
-Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& options,
-                                 process::ChildProcess& daemon) {
+Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& options, process::ChildProcess& daemon,
+                                 const AfterSettled& after_settled = nullptr) {
   auto client = ServingClient(options, daemon);
   if (!client.ok()) return client.status();
   if (auto created = (*client)->CreateMap(run.map_id); !created.ok()) return created.status();
@@ -154,6 +154,9 @@ Result<DaemonMap> PublishAndRead(const EvalRun& run, const DaemonRunOptions& opt
   if (map->keyframes.size() != run.keyframe_order.size()) {
     return Internal("placegraphd lists " + std::to_string(map->keyframes.size()) + " keyframes of map '" +
                     run.map_id + "', the run has " + std::to_string(run.keyframe_order.size()));
+  }
+  if (after_settled) {
+    if (Status s = after_settled(**client); !s.ok()) return s;
   }
   return map;
 }
@@ -209,10 +212,11 @@ Status WithDaemons(const DaemonRunOptions& options,
 
 }  // namespace
 
-Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options) {
+Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options,
+                                   const AfterSettled& after_settled) {
   DaemonMap map;
   Status s = WithDaemons(options, {[&](process::ChildProcess& daemon) -> Status {
-                           auto published = PublishAndRead(run, options, daemon);
+                           auto published = PublishAndRead(run, options, daemon, after_settled);
                            if (!published.ok()) return published.status();
                            map = std::move(published).value();
                            return Status::Ok();

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -40,7 +41,12 @@ struct DaemonRunOptions {
 // start or exited, kFailedPrecondition for a rejected sample, kTimeout waiting for acks, the
 // query errors. A daemon that runs no place segmenter gives a map with no keyframe placed
 // (DaemonMap::map.place_of empty): the caller decides what that means.
-Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options);
+// `after_settled`, when set, runs once the places have settled, while the daemon still serves, with
+// the client that published (to read what else the caller scores, the junctions); its error is
+// the run's.
+using AfterSettled = std::function<Status(Client& client)>;
+Result<DaemonMap> MapThroughDaemon(const EvalRun& run, const DaemonRunOptions& options,
+                                   const AfterSettled& after_settled = nullptr);
 
 // The map before and after a restart: MapThroughDaemon's map, then placegraphd stopped (SIGTERM)
 // and started again on the same file, and the map it rebuilt read once settled. Errors: as

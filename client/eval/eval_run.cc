@@ -40,6 +40,7 @@ EvalRun ToEvalRun(sim::SimulationRun simulated) {
   for (const sim::RobotRun& robot : simulated.robots) {
     for (const sim::KeyframeTruth& truth : robot.keyframes) {
       run.true_rooms[{robot.robot_id, truth.keyframe_id}] = truth.room_label;
+      run.true_positions.push_back(truth.true_pose.translation.head<2>());
     }
   }
   for (const sim::EventRef& ref : sim::FleetOrder(simulated)) {

@@ -29,6 +29,7 @@ struct EvalRun {
   std::map<core::KeyframeRef, uint32_t> true_rooms;  // ground-truth room per keyframe (0: none)
   std::map<uint32_t, std::string> room_categories;   // ground-truth category name per room label
   std::vector<core::KeyframeRef> keyframe_order;     // every keyframe, in sample order
+  std::vector<Eigen::Vector2d> true_positions;       // where each keyframe really was, robot by robot
   size_t robots = 0;
 };
 

@@ -34,3 +34,7 @@ placegraph_add_test(fleet_place_mapping_test SOURCES fleet_place_mapping_test.cc
 placegraph_add_test(daemon_restart_places_test SOURCES daemon_restart_places_test.cc
   LIBS placegraph_eval placegraph_testing
   DEPENDS placegraphd LABELS integration dds eval DOMAIN 80 TIMEOUT 120)
+# placegraph-replay-carmen into the real daemon: a piece of the intel log (skipped without ../shared).
+placegraph_add_test(carmen_replay_test SOURCES carmen_replay_test.cc
+  LIBS placegraph_testing
+  DEPENDS placegraphd placegraph placegraph-replay-carmen LABELS integration dds replay DOMAIN 196 TIMEOUT 180)

@@ -1,0 +1,61 @@
+// The junction map a fleet builds, scored as the issue asks: simulated robots with realistic SLAM
+// error publish into a real placegraphd, its junctions are read back and matched to the plan's true
+// junctions (ScoreJunctionMap). placegraph-eval junctions and the junction-map test call it.
+#ifndef PLACEGRAPH_CLIENT_EVAL_JUNCTION_MAP_EVALUATION_H_
+#define PLACEGRAPH_CLIENT_EVAL_JUNCTION_MAP_EVALUATION_H_
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "client/client.h"
+#include "client/eval/daemon_mapping.h"
+#include "client/eval/eval_run.h"
+#include "client/eval/junction_map_scorer.h"
+#include "client/eval/true_junctions.h"
+#include "client/sim/slam_error_model.h"
+#include "client/sim/world.h"
+#include "service/core/status.h"
+
+namespace placegraph::eval {
+
+// The SLAM error the junction-map target is stated with: drift 0.02 m per sqrt(m) driven and
+// 3 cm jitter per keyframe (the simulator has no named profiles yet).
+sim::SlamErrorOptions RealisticSlamError();
+
+struct JunctionMapEvaluationOptions {
+  RunOptions run;                      // the fleet (3 robots); its simulation.slam starts as RealisticSlamError()
+  DaemonRunOptions daemon;             // the private placegraphd
+  TrueJunctionOptions truth;           // how the plan's true junctions are read
+  JunctionMapScorerOptions scorer;     // the 1.5 m match radius
+  double visited_radius_m = 1.5;       // a true junction counts once a robot's true path came this close
+  std::chrono::milliseconds settle{1000};  // junctions unchanged this long are final
+  std::chrono::seconds settle_timeout{60};  // give up waiting for them to settle
+
+  JunctionMapEvaluationOptions();
+  // Names the broken rule: each part valid, visited radius > 0, settle times > 0.
+  Status Validate() const;
+};
+
+// Reads the daemon's junctions of a map (the junctions query), as scorer points.
+using JunctionReader = std::function<Result<std::vector<JunctionPoint>>(Client& client, const std::string& map_id)>;
+
+struct JunctionMapEvaluation {
+  std::vector<JunctionPoint> built;  // the daemon's junctions, once settled
+  std::vector<JunctionPoint> truth;  // the plan's true junctions a robot came near
+  size_t truth_in_plan = 0;          // every true junction of the plan, visited or not
+  size_t keyframes = 0;              // keyframes the fleet published
+  JunctionMapScore score;            // built against truth
+};
+
+// Simulates the fleet in `world`, maps it through a fresh placegraphd (MapThroughDaemon), reads the
+// junctions with `read` until they stay unchanged for `settle`, and scores them against the true
+// junctions a robot's true path came within visited_radius_m of. Errors: invalid options, the
+// simulator's, the daemon run's, `read`'s, kTimeout when the junctions never settle.
+Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const JunctionMapEvaluationOptions& options,
+                                                  const JunctionReader& read);
+
+}  // namespace placegraph::eval
+
+#endif  // PLACEGRAPH_CLIENT_EVAL_JUNCTION_MAP_EVALUATION_H_

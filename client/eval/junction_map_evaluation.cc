@@ -1,5 +1,7 @@
 #include "client/eval/junction_map_evaluation.h"
 
+#include <array>
+#include <cstdio>
 #include <thread>
 
 namespace placegraph::eval {
@@ -87,6 +89,56 @@ Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const
   if (!score.ok()) return score.status();
   evaluation.score = std::move(score).value();
   return evaluation;
+}
+
+namespace {
+
+// The junction types a map holds, in the order the confusion table lists them.
+constexpr std::array<core::JunctionType, 4> kMapTypes = {core::JunctionType::kEnd, core::JunctionType::kT,
+                                                         core::JunctionType::kL, core::JunctionType::kCross};
+constexpr std::array<const char*, 4> kMapTypeNames = {"END", "T", "L", "CROSS"};
+
+size_t Confused(const JunctionMapScore& score, core::JunctionType truth, core::JunctionType built) {
+  return score.confusion[static_cast<size_t>(truth)][static_cast<size_t>(built)];
+}
+
+}  // namespace
+
+void WriteJunctionMapFields(const JunctionMapEvaluation& evaluation, cli::JsonWriter& json) {
+  const JunctionMapScore& s = evaluation.score;
+  json.Field("map_precision", s.precision)
+      .Field("map_recall", s.recall)
+      .Field("map_type_accuracy", s.type_accuracy)
+      .Field("map_typed_recall", s.typed_recall)
+      .Field("map_built", static_cast<uint64_t>(s.built))
+      .Field("map_true", static_cast<uint64_t>(s.truth))
+      .Field("map_true_in_plan", static_cast<uint64_t>(evaluation.truth_in_plan))
+      .Field("map_matched", static_cast<uint64_t>(s.matched));
+  json.Key("map_confusion").BeginArray();
+  for (const core::JunctionType truth : kMapTypes) {
+    json.BeginArray();
+    for (const core::JunctionType built : kMapTypes) json.Uint(Confused(s, truth, built));
+    json.EndArray();
+  }
+  json.EndArray();
+}
+
+void PrintJunctionMap(const JunctionMapEvaluation& evaluation, std::ostream& out) {
+  const JunctionMapScore& s = evaluation.score;
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "junction map: %zu built, %zu true near the robots' paths (%zu in the plan), %zu matched within "
+                "the radius: precision %.3f, recall %.3f, type accuracy %.3f, found with the right type %.3f\n",
+                s.built, s.truth, evaluation.truth_in_plan, s.matched, s.precision, s.recall, s.type_accuracy,
+                s.typed_recall);
+  out << line << "  true \\ built";
+  for (const char* name : kMapTypeNames) out << "\t" << name;
+  out << "\n";
+  for (size_t t = 0; t < kMapTypes.size(); ++t) {
+    out << "  " << kMapTypeNames[t];
+    for (const core::JunctionType built : kMapTypes) out << "\t" << Confused(s, kMapTypes[t], built);
+    out << "\n";
+  }
 }
 
 }  // namespace placegraph::eval

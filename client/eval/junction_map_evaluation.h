@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <ostream>
+
+#include "client/cli/json_writer.h"
 #include "client/client.h"
 #include "client/eval/daemon_mapping.h"
 #include "client/eval/eval_run.h"
@@ -55,6 +58,15 @@ struct JunctionMapEvaluation {
 // simulator's, the daemon run's, `read`'s, kTimeout when the junctions never settle.
 Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const JunctionMapEvaluationOptions& options,
                                                   const JunctionReader& read);
+
+// The figures as members of the caller's open JSON object: map_precision, map_recall,
+// map_type_accuracy, map_typed_recall (true junctions found with the right type), map_built,
+// map_true (visited), map_true_in_plan, map_matched, map_confusion (rows: true END, T, L, CROSS;
+// columns: built END, T, L, CROSS).
+void WriteJunctionMapFields(const JunctionMapEvaluation& evaluation, cli::JsonWriter& json);
+
+// The same for a person: one line of figures and the confusion table.
+void PrintJunctionMap(const JunctionMapEvaluation& evaluation, std::ostream& out);
 
 }  // namespace placegraph::eval
 

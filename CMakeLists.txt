@@ -13,7 +13,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 if(PLACEGRAPH_BUILD_TESTS)

@@ -46,7 +46,9 @@ LAYERS = [
     ("sim", ["client/sim/"], ["core", "options", "client"]),  # run_file/ included
     ("render", ["client/render/"], ["sim"]),
     ("cli", ["client/cli/"], ["client", "render", "sim"]),
-    ("eval", ["client/eval/"], ["cli", "mapping", "process"]),
+    # placegraph-train-junctions: labelled scans from generated buildings, the SVM trained on them.
+    ("train", ["client/train/"], ["sim", "mapping"]),
+    ("eval", ["client/eval/"], ["cli", "mapping", "process", "train"]),
     ("bench", ["bench/"], ["cli", "ingest", "storage-sqlite", "process"]),
     ("tests/testing", ["tests/testing/"], ["core", "process"]),
     ("tests/integration", ["tests/integration/"], ["tests/testing", "eval"]),

@@ -11,6 +11,8 @@ placegraph_library(placegraph_sim
     grey_image.cc
     grid_geometry.cc
     grid_io.cc
+    junction_pose_sampler.cc
+    junction_scan_set.cc
     junction_truth.cc
     landmarks.cc
     laser_scanner.cc
@@ -24,6 +26,8 @@ placegraph_library(placegraph_sim
     room_category.cc
     room_labels.cc
     room_semantics.cc
+    scan_clutter.cc
+    scanner_models.cc
     simulation_options.cc
     simulation_run.cc
     slam_error_model.cc
@@ -35,8 +39,8 @@ placegraph_library(placegraph_sim
   PRIVATE_LIBS opencv_core opencv_imgcodecs)
 
 # One test program per component, all labelled "sim".
-foreach(component building_generator fleet_simulator grid_io junction_truth laser_scanner
-                  loop_closure_detector map_yaml object_detector path_planner room_labels room_semantics
+foreach(component building_generator fleet_simulator grid_io junction_pose_sampler junction_scan_set junction_truth laser_scanner
+                  loop_closure_detector map_yaml object_detector path_planner room_labels room_semantics scanner_models
                   simulation_run slam_error_model visibility world)
   placegraph_add_test(placegraph_sim_${component}_test
     SOURCES ${component}_test.cc

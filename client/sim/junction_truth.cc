@@ -80,12 +80,17 @@ Eigen::Vector2d JunctionTruth::ProbeOrigin(const Eigen::Vector2d& position) cons
   return best;
 }
 
-core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d& pose_position) const {
-  if (room_label == 0 || room_label >= is_corridor_.size() || !is_corridor_[room_label]) {
-    return core::JunctionType::kNone;
-  }
+core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d& position) const {
+  return Probe(room_label, position).type;
+}
+
+JunctionProbe JunctionTruth::Probe(uint32_t room_label, const Eigen::Vector2d& pose_position) const {
+  JunctionProbe probe;
+  probe.origin = pose_position;
+  if (room_label == 0 || room_label >= is_corridor_.size() || !is_corridor_[room_label]) return probe;
   const JunctionTruthOptions& options = options_;
   const Eigen::Vector2d position = ProbeOrigin(pose_position);
+  probe.origin = position;
   const CellIndex origin = grid_.WorldToCell(position);
   const double width = grid_.IsFree(origin) ? 2.0 * wall_distance_[grid_.geometry().Index(origin)] : 0.0;
   const double radius = std::max(options.probe_radius_m, options.probe_width_factor * width);
@@ -101,16 +106,12 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
     deep[static_cast<size_t>(i)] = reach >= depth;
     open_count += open[static_cast<size_t>(i)] ? 1 : 0;
   }
-  if (open_count == 0 || open_count == n) return core::JunctionType::kNone;
+  if (open_count == 0 || open_count == n) return probe;
 
   // Walk the circle from a closed ray so no open sector is split at the start.
   int start = 0;
   while (open[static_cast<size_t>(start)]) ++start;
-  struct Sector {
-    int first;  // ray index, possibly negative (wrapped)
-    int count;
-  };
-  std::vector<Sector> outlets;
+  std::vector<OutletSector> outlets;
   int run = 0;
   bool run_is_deep = false;
   for (int k = 1; k <= n; ++k) {
@@ -124,6 +125,22 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
     run = 0;
     run_is_deep = false;
   }
+  for (const OutletSector& outlet : outlets) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int k = 0; k < outlet.count; ++k) {
+      const int ray = outlet.first + k;
+      if (!deep[static_cast<size_t>((ray + n) % n)]) continue;
+      sum += Eigen::Vector2d(std::cos(ray * ray_deg * kDegree), std::sin(ray * ray_deg * kDegree));
+    }
+    probe.outlet_directions_rad.push_back(std::atan2(sum.y(), sum.x()));
+  }
+  probe.type = OutletType(outlets, deep, ray_deg);
+  return probe;
+}
+
+core::JunctionType JunctionTruth::OutletType(const std::vector<OutletSector>& outlets, const std::vector<bool>& deep,
+                                             double ray_deg) const {
+  const int n = static_cast<int>(deep.size());
   switch (outlets.size()) {
     case 0: return core::JunctionType::kNone;
     case 1: return outlets[0].count * ray_deg > kOpenSpaceDeg ? core::JunctionType::kNone : core::JunctionType::kEnd;
@@ -140,7 +157,7 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
           best = std::min(best, 180.0 - between / kDegree);
         }
       }
-      return best <= options.straight_tolerance_deg ? core::JunctionType::kNone : core::JunctionType::kL;
+      return best <= options_.straight_tolerance_deg ? core::JunctionType::kNone : core::JunctionType::kL;
     }
     case 3: return core::JunctionType::kT;
     default: return core::JunctionType::kCross;

@@ -27,6 +27,13 @@ struct JunctionTruthOptions {
   Status Validate() const;
 };
 
+// What JunctionTruth::Probe found around a pose: the type and where its outlets lead.
+struct JunctionProbe {
+  core::JunctionType type = core::JunctionType::kNone;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // where the probe started (ProbeOrigin)
+  std::vector<double> outlet_directions_rad;         // world direction of each outlet's deep rays (mean)
+};
+
 class JunctionTruth {
  public:
   // Keeps references to `grid` and `labels` (which must outlive it) and computes the wall
@@ -45,10 +52,21 @@ class JunctionTruth {
   // opposite a deep ray of the other, else L; 3 -> T, 4+ -> CROSS; none, or one wider than 270° -> NONE.
   core::JunctionType At(uint32_t room_label, const Eigen::Vector2d& position) const;
 
+  // At's type with the probe origin and the outlets it counted (none outside corridors);
+  // the junction scan sampler heads robots into a junction along one of them.
+  JunctionProbe Probe(uint32_t room_label, const Eigen::Vector2d& position) const;
+
   // Where the probe starts for a pose (see At).
   Eigen::Vector2d ProbeOrigin(const Eigen::Vector2d& position) const;
 
  private:
+  struct OutletSector {
+    int first;  // ray index, possibly negative (wrapped)
+    int count;
+  };
+  // The type the outlets make (see At); `deep` per ray of the probe, `ray_deg` apart.
+  core::JunctionType OutletType(const std::vector<OutletSector>& outlets, const std::vector<bool>& deep,
+                                double ray_deg) const;
   // Free and in a corridor (or on an unlabelled door line between rooms).
   bool Passable(CellIndex c) const;
   double Reach(const Eigen::Vector2d& p, double angle, double limit) const;

@@ -47,3 +47,21 @@ placegraph_add_test(placegraph_mapping_place_segmenter_factory_test
 add_library(placegraph_junction_classifier_interface INTERFACE)
 target_include_directories(placegraph_junction_classifier_interface INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(placegraph_junction_classifier_interface INTERFACE placegraph_core)
+
+# The classifier (lidar-signature-node-classification §3.1, §5): scan signature, RBF SVM with
+# OpenCV's ml module (private: cv::Exception becomes a Status inside svm_junction_classifier.cc),
+# cross-validated C and γ, and the factory the daemon calls.
+placegraph_library(placegraph_junction_classifier
+  SOURCES
+    junctions/junction_classifier_factory.cc
+    junctions/scan_signature.cc
+    junctions/svm_junction_classifier.cc
+    junctions/svm_model_selection.cc
+  PUBLIC_LIBS placegraph_junction_classifier_interface placegraph_core
+  PRIVATE_LIBS opencv_core opencv_ml)
+foreach(component scan_signature svm_junction_classifier svm_model_selection junction_classifier_factory)
+  placegraph_add_test(placegraph_mapping_${component}_test
+    SOURCES junctions/${component}_test.cc
+    LIBS placegraph_junction_classifier
+    LABELS mapping)
+endforeach()

@@ -1,0 +1,52 @@
+#include "client/sim/junction_pose_sampler.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+#include "client/sim/wall_distance.h"
+
+namespace placegraph::sim {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+}  // namespace
+
+Status JunctionPoseOptions::Validate() const {
+  if (!(before_centre_m >= 0.0 && after_centre_m >= 0.0 && lateral_m >= 0.0)) {
+    return InvalidArgument("junction poses: before_centre_m, after_centre_m and lateral_m must be >= 0");
+  }
+  if (!(min_wall_distance_m > 0.0)) return InvalidArgument("junction poses: min_wall_distance_m must be > 0");
+  if (!(heading_noise_deg >= 0.0)) return InvalidArgument("junction poses: heading_noise_deg must be >= 0");
+  return Status::Ok();
+}
+
+JunctionPoseSampler::JunctionPoseSampler(const OccupancyGrid& grid, const RoomLabelImage& labels,
+                                         const JunctionTruth& truth, const JunctionPoseOptions& options)
+    : grid_(grid), labels_(labels), truth_(truth), options_(options), wall_distance_(WallDistance(grid)) {
+  assert(options.Validate().ok());
+}
+
+std::optional<JunctionScanPose> JunctionPoseSampler::Sample(const Eigen::Vector2d& near, Rng& rng) const {
+  const JunctionProbe probe = truth_.Probe(labels_.LabelAt(near), near);
+  if (probe.outlet_directions_rad.empty()) return std::nullopt;
+  const size_t k = static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(probe.outlet_directions_rad.size()) - 1));
+  // Coming in through outlet k: driving opposite to the direction the outlet leads.
+  const double travel = probe.outlet_directions_rad[k] + std::numbers::pi;
+  const Eigen::Vector2d along(std::cos(travel), std::sin(travel));
+  const Eigen::Vector2d side(-along.y(), along.x());
+  const double s = rng.Uniform(-options_.before_centre_m, options_.after_centre_m);
+  const double l = rng.Uniform(-options_.lateral_m, options_.lateral_m);
+  JunctionScanPose pose;
+  pose.position = probe.origin + s * along + l * side;
+  pose.yaw = travel + options_.heading_noise_deg * kDegree * rng.Normal();
+  const CellIndex cell = grid_.WorldToCell(pose.position);
+  if (!grid_.IsFree(cell) || wall_distance_[grid_.geometry().Index(cell)] < options_.min_wall_distance_m) {
+    return std::nullopt;
+  }
+  pose.truth = truth_.At(labels_.LabelAt(cell), pose.position);
+  return pose;
+}
+
+}  // namespace placegraph::sim

@@ -1,0 +1,18 @@
+# placegraph-train-junctions: the junction SVM (service/mapping/junctions/) trained on labelled
+# scans of generated buildings (client/sim/junction_scan_set.h). It writes data/junction_model.yml.gz.
+placegraph_library(placegraph_train
+  SOURCES
+    junction_class_names.cc
+    junction_confusion.cc
+    junction_training.cc
+    scan_classification.cc
+  PUBLIC_LIBS placegraph_sim placegraph_junction_classifier)
+
+add_executable(placegraph-train-junctions train_main.cc)
+target_compile_features(placegraph-train-junctions PRIVATE cxx_std_20)
+target_link_libraries(placegraph-train-junctions PRIVATE placegraph_train)
+
+placegraph_add_test(placegraph_train_junction_training_test
+  SOURCES junction_training_test.cc
+  LIBS placegraph_train
+  LABELS train)

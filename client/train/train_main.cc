@@ -1,0 +1,119 @@
+// placegraph-train-junctions: generates labelled scans from seeded generated buildings, picks
+// C and γ by 5-fold cross-validation and writes the junction SVM (data/junction_model.yml.gz).
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "client/train/junction_training.h"
+#include "client/train/scan_classification.h"
+
+namespace placegraph::train {
+namespace {
+
+constexpr char kUsage[] =
+    "usage: placegraph-train-junctions [--out FILE] [--seed S] [--buildings N] [--scans-per-class N]\n"
+    "                                  [--bins N_b] [--binary] [--no-cross-validation]\n"
+    "  --out FILE             model file (default data/junction_model.yml.gz; .gz compresses)\n"
+    "  --seed S               buildings, poses and noise (default 1)\n"
+    "  --buildings N          generated buildings (default 8)\n"
+    "  --scans-per-class N    scans of each of NONE, END, T, L, CROSS (default 400)\n"
+    "  --bins N_b             signature bins (default 50)\n"
+    "  --binary               binary features (free beyond 4 m) instead of analog\n"
+    "  --no-cross-validation  train with the paper's C = 5, gamma = 1\n";
+
+constexpr uint64_t kHeldOutSeedOffset = 1000;
+
+int Run(const std::vector<std::string>& args) {
+  JunctionTrainingOptions options;
+  std::filesystem::path out = "data/junction_model.yml.gz";
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--binary") {
+      options.signature.feature = mapping::junctions::SignatureFeature::kBinary;
+    } else if (a == "--no-cross-validation") {
+      options.cross_validate = false;
+    } else if (has_value && a == "--out") {
+      out = args[++i];
+    } else if (has_value && a == "--seed") {
+      options.scans.seed = std::stoull(args[++i]);
+    } else if (has_value && a == "--buildings") {
+      options.scans.buildings = std::stoi(args[++i]);
+    } else if (has_value && a == "--scans-per-class") {
+      options.scans.scans_per_class = std::stoi(args[++i]);
+    } else if (has_value && a == "--bins") {
+      options.signature.num_bins = std::stoi(args[++i]);
+    } else {
+      std::cerr << "placegraph-train-junctions: bad flag '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (Status s = options.Validate(); !s.ok()) {
+    std::cerr << "placegraph-train-junctions: " << s.message() << "\n";
+    return 2;
+  }
+  Result<TrainedJunctionModel> model = TrainJunctionModel(options);
+  if (!model.ok()) {
+    std::cerr << "placegraph-train-junctions: " << model.status().ToString() << "\n";
+    return 1;
+  }
+  std::cout << "training scans per class:";
+  for (const core::JunctionType t : kAllJunctionClasses) {
+    std::cout << " " << JunctionClassName(t) << " " << model->class_counts[static_cast<size_t>(t)];
+  }
+  std::cout << " (" << model->skipped << " without a signature)\n";
+  if (model->selection) {
+    std::cout << options.selection.folds << "-fold cross-validation accuracy:\n";
+    for (const auto& p : model->selection->grid) {
+      std::cout << "  C " << std::setw(5) << p.parameters.c << "  gamma " << std::setw(5) << p.parameters.gamma << "  "
+                << std::fixed << std::setprecision(4) << p.accuracy << std::defaultfloat << "\n";
+    }
+  }
+  const auto& parameters = model->classifier->parameters();
+  std::cout << "trained: C " << parameters.c << ", gamma " << parameters.gamma << ", "
+            << model->classifier->support_vector_count() << " support vectors\n";
+  if (Status s = model->classifier->Save(out); !s.ok()) {
+    std::cerr << "placegraph-train-junctions: " << s.ToString() << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << out.string() << " (" << std::filesystem::file_size(out) << " bytes)\n";
+
+  // Buildings the model never saw (another seed): what it does on generated plans.
+  sim::JunctionScanSetOptions held_out = options.scans;
+  held_out.seed = options.scans.seed + kHeldOutSeedOffset;
+  held_out.buildings = std::max(2, options.scans.buildings / 2);
+  held_out.scans_per_class = std::max(10, options.scans.scans_per_class / 2);
+  Result<std::vector<sim::LabelledScan>> scans = sim::GenerateJunctionScanSet(held_out);
+  if (!scans.ok()) {
+    std::cerr << "placegraph-train-junctions: " << scans.status().ToString() << "\n";
+    return 1;
+  }
+  const ScanClassification result = ClassifyLabelledScans(*model->classifier, *scans);
+  std::cout << "held-out buildings (seed " << held_out.seed << "): accuracy " << result.confusion.Accuracy()
+            << ", without NONE " << result.confusion.AccuracyWithoutNone() << "\n";
+  result.confusion.PrintTable(std::cout);
+  for (const auto& [scanner, confusion] : result.by_scanner) {
+    std::cout << "  " << scanner << ": accuracy " << confusion.Accuracy() << ", without NONE "
+              << confusion.AccuracyWithoutNone() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace placegraph::train
+
+int main(int argc, char** argv) {
+  try {
+    return placegraph::train::Run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& e) {  // std::stoi on a bad number
+    std::cerr << "placegraph-train-junctions: bad number: " << e.what() << "\n";
+    return 2;
+  }
+}

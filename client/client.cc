@@ -251,6 +251,11 @@ Result<core::RouteReply> Client::Route(const core::RouteRequest& request) {
   return UnpackReply<core::RouteReply>(transport_->Call(request, options_.request_timeout));
 }
 
+Result<core::JunctionsReply> Client::GetJunctions(const std::string& map_id) {
+  return UnpackReply<core::JunctionsReply>(
+      transport_->Call(core::JunctionsRequest{map_id}, options_.request_timeout));
+}
+
 Result<core::ConfigReply> Client::GetConfig() {
   return UnpackReply<core::ConfigReply>(
       transport_->Call(core::ConfigRequest{}, options_.request_timeout));

@@ -77,6 +77,8 @@ class Client {
   Result<core::RouteReply> Route(const core::RouteRequest& request);
   // The options the daemon runs with (`placegraph config`), in --print-config's order.
   Result<core::ConfigReply> GetConfig();
+  // The map's junctions and corridor edges (`placegraph junctions`); kNotFound for an unknown map.
+  Result<core::JunctionsReply> GetJunctions(const std::string& map_id);
 
   transport::TransportInterface& transport() { return *transport_; }
 

@@ -90,6 +90,27 @@ struct KeyframePlace {
   bool operator==(const KeyframePlace&) const = default;
 };
 
+// What a mapping step changed in one map's junction layer: the full state of every changed
+// junction (with the place it lies in, stored as its MEMBERSHIP edge) and corridor edge (a
+// TRAVERSED edge between two junctions), upserted; edge ids as stored (core/junction_graph.h).
+struct JunctionLayerUpdate {
+  // The map's junctions, corridor edges and membership edges are cleared first (a rebuilt layer).
+  bool replaces_layer = false;
+  std::vector<core::JunctionInfo> junctions;  // place_id 0: it lies in no place (no membership edge)
+  std::vector<uint64_t> removed_junctions;    // with their membership edges
+  std::vector<core::CorridorEdgeInfo> edges;
+  std::vector<uint64_t> removed_edges;
+  bool empty() const {
+    return !replaces_layer && junctions.empty() && removed_junctions.empty() && edges.empty() && removed_edges.empty();
+  }
+};
+
+// A map's junction layer as stored, by id.
+struct StoredJunctionLayer {
+  std::vector<core::JunctionInfo> junctions;
+  std::vector<core::CorridorEdgeInfo> edges;
+};
+
 // What a mapping step changed in one map's place layer: the full state of every changed place
 // and edge (upserted) and the keyframes whose place changed.
 struct PlaceGraphUpdate {
@@ -106,6 +127,8 @@ struct PlaceGraphUpdate {
   // The inputs that made this change, in the order the segmenter took them; appended to the
   // map's mapping log in the same transaction as the change (never cleared by replaces_layer).
   std::vector<MappingLogEntry> log;
+  // What the same inputs changed in the junction layer (its own replaces_layer).
+  JunctionLayerUpdate junctions;
 };
 
 struct MapStoreOptions {
@@ -208,6 +231,10 @@ class MapStoreInterface {
   // Every stored place of the map, merged ones too, as written, by id: what a rebuild keeps or
   // retires. Empty for no such map.
   virtual Result<std::vector<StoredPlace>> ListStoredPlaces(const std::string& map_id) = 0;
+
+  // The map's junctions (each with the place its membership edge names) and the corridor edges
+  // between them, by id. kNotFound: no such map.
+  virtual Result<StoredJunctionLayer> ListJunctionLayer(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

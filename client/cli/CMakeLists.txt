@@ -12,6 +12,7 @@ placegraph_library(placegraph_cli_commands
   SOURCES
     command_runner.cc
     config_command.cc
+    junctions_command.cc
     keyframes_command.cc
     map_create_command.cc
     maps_command.cc
@@ -40,6 +41,7 @@ placegraph_add_test(placegraph_cli_commands_test
   SOURCES
     command_runner_test.cc
     config_command_test.cc
+    junctions_command_test.cc
     keyframes_command_test.cc
     map_create_command_test.cc
     maps_command_test.cc

@@ -1,5 +1,5 @@
 // CommandInterface: one `placegraph` subcommand (status, maps, map create, keyframes, places, render,
-// config). The command runner picks one from the command line, then drives it through these steps.
+// config, junctions). The command runner picks one from the command line, then drives it through these steps.
 #ifndef PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_
 #define PLACEGRAPH_CLIENT_CLI_COMMAND_INTERFACE_H_
 
@@ -100,6 +100,7 @@ std::unique_ptr<CommandInterface> CreatePlacesCommand();
 std::unique_ptr<CommandInterface> CreatePlaceCommand();
 std::unique_ptr<CommandInterface> CreateRenderCommand();
 std::unique_ptr<CommandInterface> CreateConfigCommand();
+std::unique_ptr<CommandInterface> CreateJunctionsCommand();
 
 }  // namespace placegraph::cli
 

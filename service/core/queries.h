@@ -1,4 +1,5 @@
-// Request and reply types of the query services (map_query, localize, route), vendor-neutral.
+// Request and reply types of the query services (map_query, localize, route, config, junctions),
+// vendor-neutral.
 // Correlation (client id, sequence number) is the transport's business and is not here.
 #ifndef PLACEGRAPH_SERVICE_CORE_QUERIES_H_
 #define PLACEGRAPH_SERVICE_CORE_QUERIES_H_
@@ -187,6 +188,40 @@ struct ConfigEntry {
 struct ConfigReply {
   Status status;
   std::vector<ConfigEntry> entries;  // in --print-config order
+};
+
+// ---------------------------------------------------------------- junctions
+
+// The junction layer of one map: its junctions and the corridor edges between them.
+struct JunctionsRequest {
+  std::string map_id;
+};
+
+struct JunctionInfo {
+  uint64_t junction_id = 0;
+  JunctionType type = JunctionType::kNone;  // END, T, L or CROSS
+  double x = 0, y = 0;                      // cluster centroid
+  uint32_t observations = 0;
+  uint64_t place_id = 0;  // the place it lies in; 0: none
+  bool operator==(const JunctionInfo&) const = default;
+};
+
+struct CorridorEdgeInfo {
+  uint64_t edge_id = 0;
+  uint64_t from_id = 0;  // junction ids, from < to
+  uint64_t to_id = 0;
+  double length_m = 0;
+  double heading_change_rad = 0;  // heading at `to` minus heading at `from`
+  uint32_t traversals = 0;
+  bool operator==(const CorridorEdgeInfo&) const = default;
+};
+
+struct JunctionsReply {
+  Status status;
+  std::vector<JunctionInfo> junctions;  // by id; a reply lists the first transport::idl::kMaxJunctions
+  std::vector<CorridorEdgeInfo> edges;  // by id; the first transport::idl::kMaxCorridorEdges
+  uint32_t junction_count = 0;          // all of them, listed or not (set by the daemon)
+  uint32_t edge_count = 0;
 };
 
 }  // namespace placegraph::core

@@ -4,6 +4,7 @@ placegraph_library(placegraph_daemon
     config_handler.cc
     daemon.cc
     daemon_options.cc
+    junctions_handler.cc
     map_query_handler.cc
   PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_options placegraph_storage_api placegraph_transport
   PRIVATE_LIBS placegraph_storage_sqlite Threads::Threads)

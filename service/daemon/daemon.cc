@@ -4,6 +4,7 @@
 
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
+#include "service/daemon/junctions_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -124,6 +125,11 @@ Status Daemon::Init() {
                             const transport::Request& r) {
                           return transport::Reply(
                               config.Handle(std::get<core::ConfigRequest>(r)));
+                        });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kJunctions,
+                        [junctions = JunctionsHandler(store_.get())](const transport::Request& r) {
+                          return transport::Reply(junctions.Handle(std::get<core::JunctionsRequest>(r)));
                         });
   if (!s.ok()) return s;
 

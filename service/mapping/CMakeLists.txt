@@ -47,3 +47,20 @@ placegraph_add_test(placegraph_mapping_place_segmenter_factory_test
 add_library(placegraph_junction_classifier_interface INTERFACE)
 target_include_directories(placegraph_junction_classifier_interface INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(placegraph_junction_classifier_interface INTERFACE placegraph_core)
+
+placegraph_library(placegraph_junction_layer
+  SOURCES
+    junction_layer/corridor_edges.cc
+    junction_layer/junction_clusters.cc
+    junction_layer/junction_layer.cc
+    junction_layer/junction_layer_options.cc
+    junction_layer/patrol_passes.cc
+    junction_layer/straight_motion_gate.cc
+  PUBLIC_LIBS placegraph_core placegraph_options placegraph_junction_classifier_interface)
+foreach(component corridor_edges junction_clusters junction_layer junction_layer_options patrol_passes
+                  straight_motion_gate)
+  placegraph_add_test(placegraph_junction_layer_${component}_test
+    SOURCES junction_layer/${component}_test.cc
+    LIBS placegraph_junction_layer
+    LABELS mapping)
+endforeach()

@@ -9,7 +9,7 @@ namespace {
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
     "keyframes", "detections", "scans", "loop_closures", "acks", "rejects", "map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "map_query", "localize", "route", "config"};
+    "map_query", "localize", "route", "config", "junctions"};
 constexpr const char* kPrefix = "placegraph/v1/";
 
 }  // namespace

@@ -43,10 +43,10 @@ inline constexpr int kTopicCount = 7;
 
 // Request and reply of one of the query services; index i of Request pairs with index i of Reply.
 using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest,
-                             core::ConfigRequest>;
+                             core::ConfigRequest, core::JunctionsRequest>;
 using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply,
-                           core::ConfigReply>;
-enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig };
+                           core::ConfigReply, core::JunctionsReply>;
+enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions };
 
 // The topic a message travels on ("placegraph/v1/keyframes").
 Topic TopicOf(const TopicMessage& message);

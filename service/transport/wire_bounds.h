@@ -46,6 +46,8 @@ inline constexpr size_t kMaxRouteSteps = 1024;
 inline constexpr size_t kConfigKeyLength = 128;     // ConfigEntry.key
 inline constexpr size_t kConfigValueLength = 1024;  // ConfigEntry.value
 inline constexpr size_t kMaxConfigEntries = 1024;
+inline constexpr size_t kMaxJunctions = 4096;        // JunctionsReply.junctions
+inline constexpr size_t kMaxCorridorEdges = 8192;    // JunctionsReply.edges
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
@@ -264,6 +266,23 @@ template <typename V>
 void VisitWireFields(const core::ConfigReply& m, V& v) {
   v.Sequence("ConfigReply.entries", m.entries.size(), idl::kMaxConfigEntries);
   v.Each("ConfigReply.entries", m.entries, [&v](const auto& entry) { VisitWireFields(entry, v); });
+}
+
+template <typename V>
+void VisitWireFields(const core::JunctionsRequest& m, V& v) {
+  v.String("JunctionsRequest.map_id", m.map_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::JunctionInfo& m, V& v) {
+  v.Enum("JunctionInfo.type", m.type, idl::kJunctionTypeCount);
+}
+
+template <typename V>
+void VisitWireFields(const core::JunctionsReply& m, V& v) {
+  v.Sequence("JunctionsReply.junctions", m.junctions.size(), idl::kMaxJunctions);
+  v.Sequence("JunctionsReply.edges", m.edges.size(), idl::kMaxCorridorEdges);
+  v.Each("JunctionsReply.junctions", m.junctions, [&v](const auto& junction) { VisitWireFields(junction, v); });
 }
 
 // ---------------------------------------------------------------- the checks derived from them

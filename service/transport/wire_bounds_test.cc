@@ -84,6 +84,18 @@ TEST(CheckWireBounds, AConfigEntryOverItsBoundsIsRefusedNamingIt) {
   EXPECT_THAT(CheckWireBounds(reply).message(), HasSubstr("ConfigReply.entries has 1025 elements"));
 }
 
+TEST(CheckWireBounds, AJunctionReplyOverItsBoundsIsRefusedNamingIt) {
+  core::JunctionsReply reply;
+  reply.junctions.resize(4096);
+  reply.edges.resize(8192);
+  EXPECT_TRUE(CheckWireBounds(reply).ok()) << CheckWireBounds(reply).ToString();
+  reply.junctions[3].type = static_cast<core::JunctionType>(5);
+  EXPECT_THAT(CheckWireBounds(reply).message(), HasSubstr("JunctionsReply.junctions[3]: JunctionInfo.type has value 5"));
+  reply.junctions[3].type = core::JunctionType::kEnd;
+  reply.edges.resize(8193);
+  EXPECT_THAT(CheckWireBounds(reply).message(), HasSubstr("JunctionsReply.edges has 8193 elements"));
+}
+
 TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
   core::MapQueryReply reply;
   reply.places.resize(2);

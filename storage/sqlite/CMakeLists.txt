@@ -4,6 +4,8 @@ placegraph_library(placegraph_storage_sqlite
   SOURCES
     batch_writer.cc
     blob_codec.cc
+    junction_layer_reader.cc
+    junction_layer_writer.cc
     map_reader.cc
     place_graph_writer.cc
     rebuild_reader.cc
@@ -19,7 +21,8 @@ placegraph_library(placegraph_storage_sqlite
   PRIVATE_LIBS SQLite::SQLite3 Threads::Threads)
 
 # The tests' robot samples come from tests/testing/keyframe_factory.h (placegraph_testing).
-foreach(component blob_codec schema_migrations sqlite_map_store store_writer crash_recovery rebuild_queries)
+foreach(component blob_codec schema_migrations sqlite_map_store store_writer crash_recovery rebuild_queries
+                  junction_layer_store)
   placegraph_add_test(storage_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_storage_sqlite placegraph_testing

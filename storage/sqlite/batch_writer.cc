@@ -25,6 +25,9 @@ Result<std::unique_ptr<BatchWriter>> BatchWriter::Create(Database* db, SkipCount
   auto place_graph_writer = PlaceGraphWriter::Create(db);
   if (!place_graph_writer.ok()) return place_graph_writer.status();
   writer->place_graph_writer_ = std::move(place_graph_writer).value();
+  auto junction_layer_writer = JunctionLayerWriter::Create(db);
+  if (!junction_layer_writer.ok()) return junction_layer_writer.status();
+  writer->junction_layer_writer_ = std::move(junction_layer_writer).value();
   return writer;
 }
 
@@ -252,7 +255,9 @@ Status BatchWriter::Write(core::LoopClosure& loop_closure) {
 Status BatchWriter::Write(PlaceGraphUpdate& update) {
   Result<bool> known = MapKnownOrSkipped(update.map_id);
   if (!known.ok() || !*known) return known.status();
-  return place_graph_writer_->Write(update, batch_time_ns_);
+  if (Status s = place_graph_writer_->Write(update, batch_time_ns_); !s.ok()) return s;
+  if (update.junctions.empty()) return Status::Ok();
+  return junction_layer_writer_->Write(update.map_id, update.junctions);
 }
 
 Status BatchWriter::WriteIngestLog() {

@@ -15,6 +15,7 @@
 #include "service/core/ingest_messages.h"
 #include "service/core/status.h"
 #include "storage/map_store_interface.h"
+#include "storage/sqlite/junction_layer_writer.h"
 #include "storage/sqlite/place_graph_writer.h"
 #include "storage/sqlite/sample_queue.h"
 #include "storage/sqlite/sqlite_database.h"
@@ -88,6 +89,7 @@ class BatchWriter {
   Database* db_;
   SkipCounters* skipped_;
   std::unique_ptr<PlaceGraphWriter> place_graph_writer_;
+  std::unique_ptr<JunctionLayerWriter> junction_layer_writer_;
   Statement map_exists_, insert_robot_, insert_keyframe_, update_detections_, insert_scan_,
       insert_loop_closure_, upsert_ingest_log_;
 

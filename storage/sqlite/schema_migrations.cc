@@ -203,6 +203,12 @@ constexpr const char* kV6PlaceSemanticsSightings = R"sql(
 ALTER TABLE place_semantics ADD COLUMN sightings INTEGER NOT NULL DEFAULT 0;
 )sql";
 
+// Version 7: a corridor edge's heading change (the junction layer's TRAVERSED junction-junction
+// edges); NULL for the edges of older files and for kinds that have none.
+constexpr const char* kV7EdgeHeadingChange = R"sql(
+ALTER TABLE edges ADD COLUMN heading_change REAL;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
@@ -210,6 +216,7 @@ constexpr Migration kMigrations[] = {
     {4, "mapping_log records scans", kV4MappingLogScans},
     {5, "mapping_log looked up by input", kV5MappingLogByInput},
     {6, "place_semantics counts sightings", kV6PlaceSemanticsSightings},
+    {7, "edges hold a heading change", kV7EdgeHeadingChange},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

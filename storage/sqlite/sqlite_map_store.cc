@@ -62,6 +62,12 @@ Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptio
   Result<std::unique_ptr<RebuildReader>> rebuild_reader = RebuildReader::Create(std::move(*rebuild_db));
   if (!rebuild_reader.ok()) return rebuild_reader.status();
   store->rebuild_reader_ = std::move(*rebuild_reader);
+  Result<std::unique_ptr<Database>> junction_db =
+      Database::Open(options.path, OpenMode::kReadOnly, tuning.busy_timeout);
+  if (!junction_db.ok()) return junction_db.status();
+  Result<std::unique_ptr<JunctionLayerReader>> junction_reader = JunctionLayerReader::Create(std::move(*junction_db));
+  if (!junction_reader.ok()) return junction_reader.status();
+  store->junction_reader_ = std::move(*junction_reader);
   if (!options.read_only) {
     store->writer_thread_ = std::thread([s = store.get()] { s->RunWriter(); });
     store->writer_id_ = store->writer_thread_.get_id();
@@ -237,6 +243,10 @@ Result<std::vector<StoredPlace>> SqliteMapStore::ListStoredPlaces(const std::str
   return rebuild_reader_->ListStoredPlaces(map_id);
 }
 
+Result<StoredJunctionLayer> SqliteMapStore::ListJunctionLayer(const std::string& map_id) {
+  return junction_reader_->ListJunctionLayer(map_id);
+}
+
 Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
   return rebuild_reader_->ListPlaceEdges(map_id);
 }
@@ -259,6 +269,7 @@ Status SqliteMapStore::Close() {
   close_status_ = queue_.WaitForPushed();  // a failure no Flush() reported yet
   if (reader_) reader_->Close();
   if (rebuild_reader_) rebuild_reader_->Close();
+  if (junction_reader_) junction_reader_->Close();
   {
     std::lock_guard<std::mutex> create_lock(create_mutex_);
     insert_map_ = Statement();

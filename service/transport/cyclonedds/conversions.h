@@ -77,6 +77,10 @@ inline void ToWire(const core::ConfigRequest&, placegraph_msg_ConfigRequest&, Wi
 inline void FromWire(const placegraph_msg_ConfigRequest&, core::ConfigRequest&) {}  // header only
 void ToWire(const core::ConfigReply& in, placegraph_msg_ConfigReply& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_ConfigReply& in, core::ConfigReply& out);
+void ToWire(const core::JunctionsRequest& in, placegraph_msg_JunctionsRequest& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_JunctionsRequest& in, core::JunctionsRequest& out);
+void ToWire(const core::JunctionsReply& in, placegraph_msg_JunctionsReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_JunctionsReply& in, core::JunctionsReply& out);
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -91,6 +91,24 @@ void CopyRouteRequestNumbers(const In& in, Out& out) {
   out.avoid_blocked = in.avoid_blocked;
 }
 
+template <typename In, typename Out>
+void CopyJunctionNumbers(const In& in, Out& out) {
+  out.junction_id = in.junction_id;
+  out.x = in.x;
+  out.y = in.y;
+  out.observations = in.observations;
+  out.place_id = in.place_id;
+}
+
+template <typename In, typename Out>
+void CopyCorridorEdge(const In& in, Out& out) {
+  out.edge_id = in.edge_id;
+  out.from_id = in.from_id;
+  out.to_id = in.to_id;
+  out.length_m = in.length_m;
+  out.heading_change_rad = in.heading_change_rad;
+  out.traversals = in.traversals;
+}
 
 }  // namespace
 
@@ -272,6 +290,32 @@ void FromWire(const placegraph_msg_ConfigReply& in, core::ConfigReply& out) {
                [](const placegraph_msg_ConfigEntry& w, core::ConfigEntry& e) {
                  e = {Text(w.key), Text(w.value), Text(w.comment)};
                });
+}
+
+void ToWire(const core::JunctionsRequest& in, placegraph_msg_JunctionsRequest& out, WireBuffers&) {
+  CopyString(in.map_id, out.map_id);
+}
+
+void FromWire(const placegraph_msg_JunctionsRequest& in, core::JunctionsRequest& out) { out.map_id = Text(in.map_id); }
+
+void ToWire(const core::JunctionsReply& in, placegraph_msg_JunctionsReply& out, WireBuffers& buffers) {
+  ToWireEach(in.junctions, out.junctions, buffers, [](const core::JunctionInfo& j, placegraph_msg_JunctionInfo& w) {
+    w.type = ToEnum<placegraph_msg_JunctionType>(j.type);
+    CopyJunctionNumbers(j, w);
+  });
+  ToWireEach(in.edges, out.edges, buffers, CopyCorridorEdge<core::CorridorEdgeInfo, placegraph_msg_CorridorEdgeInfo>);
+  out.junction_count = in.junction_count;
+  out.edge_count = in.edge_count;
+}
+
+void FromWire(const placegraph_msg_JunctionsReply& in, core::JunctionsReply& out) {
+  FromWireEach(in.junctions, out.junctions, [](const placegraph_msg_JunctionInfo& w, core::JunctionInfo& j) {
+    j.type = Enum<core::JunctionType>(w.type);
+    CopyJunctionNumbers(w, j);
+  });
+  FromWireEach(in.edges, out.edges, CopyCorridorEdge<placegraph_msg_CorridorEdgeInfo, core::CorridorEdgeInfo>);
+  out.junction_count = in.junction_count;
+  out.edge_count = in.edge_count;
 }
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out) {

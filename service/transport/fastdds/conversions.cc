@@ -400,6 +400,42 @@ void FromWire(const msg::ConfigReply& in, core::ConfigReply& out) {
   });
 }
 
+void ToWire(const core::JunctionsRequest& in, msg::JunctionsRequest& out) { out.map_id() = in.map_id; }
+
+void FromWire(const msg::JunctionsRequest& in, core::JunctionsRequest& out) { out.map_id = Text(in.map_id()); }
+
+void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out) {
+  CopyEach(in.junctions, out.junctions(), [](const core::JunctionInfo& j, msg::JunctionInfo& w) {
+    w.junction_id(j.junction_id);
+    w.type(static_cast<msg::JunctionType>(j.type));
+    w.x(j.x);
+    w.y(j.y);
+    w.observations(j.observations);
+    w.place_id(j.place_id);
+  });
+  CopyEach(in.edges, out.edges(), [](const core::CorridorEdgeInfo& e, msg::CorridorEdgeInfo& w) {
+    w.edge_id(e.edge_id);
+    w.from_id(e.from_id);
+    w.to_id(e.to_id);
+    w.length_m(e.length_m);
+    w.heading_change_rad(e.heading_change_rad);
+    w.traversals(e.traversals);
+  });
+  out.junction_count(in.junction_count);
+  out.edge_count(in.edge_count);
+}
+
+void FromWire(const msg::JunctionsReply& in, core::JunctionsReply& out) {
+  CopyEach(in.junctions(), out.junctions, [](const msg::JunctionInfo& w, core::JunctionInfo& j) {
+    j = {w.junction_id(), Enum<core::JunctionType>(w.type()), w.x(), w.y(), w.observations(), w.place_id()};
+  });
+  CopyEach(in.edges(), out.edges, [](const msg::CorridorEdgeInfo& w, core::CorridorEdgeInfo& e) {
+    e = {w.edge_id(), w.from_id(), w.to_id(), w.length_m(), w.heading_change_rad(), w.traversals()};
+  });
+  out.junction_count = in.junction_count();
+  out.edge_count = in.edge_count();
+}
+
 void ToWire(const Correlation& correlation, msg::RequestHeader& out) {
   out.client_id() = correlation.client_id;
   out.sequence_number(correlation.sequence_number);

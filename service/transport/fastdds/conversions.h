@@ -48,6 +48,10 @@ inline void ToWire(const core::ConfigRequest&, msg::ConfigRequest&) {}  // the h
 inline void FromWire(const msg::ConfigRequest&, core::ConfigRequest&) {}
 void ToWire(const core::ConfigReply& in, msg::ConfigReply& out);
 void FromWire(const msg::ConfigReply& in, core::ConfigReply& out);
+void ToWire(const core::JunctionsRequest& in, msg::JunctionsRequest& out);
+void FromWire(const msg::JunctionsRequest& in, core::JunctionsRequest& out);
+void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out);
+void FromWire(const msg::JunctionsReply& in, core::JunctionsReply& out);
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

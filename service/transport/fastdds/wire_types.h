@@ -37,6 +37,8 @@ PLACEGRAPH_WIRE_TYPE(RouteRequest, RouteRequest);
 PLACEGRAPH_WIRE_TYPE(RouteReply, RouteReply);
 PLACEGRAPH_WIRE_TYPE(ConfigRequest, ConfigRequest);
 PLACEGRAPH_WIRE_TYPE(ConfigReply, ConfigReply);
+PLACEGRAPH_WIRE_TYPE(JunctionsRequest, JunctionsRequest);
+PLACEGRAPH_WIRE_TYPE(JunctionsReply, JunctionsReply);
 
 #undef PLACEGRAPH_WIRE_TYPE
 

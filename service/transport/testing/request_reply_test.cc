@@ -213,6 +213,38 @@ TEST_P(RequestReply, ConfigEntriesReachTheCallerInOrderAtTheirBounds) {
   EXPECT_EQ(config.entries[2].comment, longest.comment);
 }
 
+TEST_P(RequestReply, JunctionsAndCorridorEdgesReachTheCallerFieldByField) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  std::string asked_map;
+  ASSERT_TRUE(server
+                  ->Serve(Service::kJunctions,
+                          [&](const Request& r) -> Reply {
+                            asked_map = std::get<core::JunctionsRequest>(r).map_id;
+                            core::JunctionsReply reply;
+                            reply.junctions = {{7, core::JunctionType::kT, 12.5, -3.25, 9, 4},
+                                               {9, core::JunctionType::kCross, 0.0, 40.0, 2, 0}};
+                            reply.edges = {{281474976710657ull, 7, 9, 43.8, -1.5707, 3}};
+                            reply.junction_count = 2;
+                            reply.edge_count = 5;  // more than it lists
+                            return reply;
+                          })
+                  .ok());
+  Result<Reply> reply = client->Call(core::JunctionsRequest{"floor-3"}, 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  EXPECT_EQ(asked_map, "floor-3");
+  const auto& junctions = std::get<core::JunctionsReply>(*reply);
+  ASSERT_TRUE(junctions.status.ok()) << junctions.status.ToString();
+  ASSERT_EQ(junctions.junctions.size(), 2u);
+  EXPECT_EQ(junctions.junctions[0], (core::JunctionInfo{7, core::JunctionType::kT, 12.5, -3.25, 9, 4}));
+  EXPECT_EQ(junctions.junctions[1].type, core::JunctionType::kCross);
+  ASSERT_EQ(junctions.edges.size(), 1u);
+  EXPECT_EQ(junctions.edges[0], (core::CorridorEdgeInfo{281474976710657ull, 7, 9, 43.8, -1.5707, 3}));
+  EXPECT_EQ(junctions.junction_count, 2u);
+  EXPECT_EQ(junctions.edge_count, 5u);
+}
+
 TEST_P(RequestReply, ServerErrorAndRouteStepsReachTheCaller) {
   auto server = Server("server");
   auto client = Client("client");

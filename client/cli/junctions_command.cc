@@ -1,0 +1,113 @@
+// `placegraph junctions --map M`: a map's junctions (type, position, observations, place) and the
+// corridor edges between them (length, heading change, traversals).
+//
+// --json prints one object:
+//   {"map_id": "lab", "junctions": [{"id": 1, "type": "T", "x": 2.0, "y": 3.5, "observations": 9,
+//    "place_id": 4}, ...], "edges": [{"id": 281474976710657, "from": 1, "to": 2, "length_m": 10.4,
+//    "heading_change_deg": -90.0, "traversals": 3}, ...], "junction_count": 2, "edge_count": 1}
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "client/cli/cell_format.h"
+#include "client/cli/command_interface.h"
+#include "client/cli/json_writer.h"
+#include "client/cli/table_printer.h"
+#include "service/core/junction_graph.h"
+
+namespace placegraph::cli {
+namespace {
+
+using Align = TablePrinter::Align;
+
+double Degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+class JunctionsCommand : public QueryCommand<core::JunctionsReply> {
+ public:
+  std::string name() const override { return "junctions"; }
+  std::string synopsis() const override { return "junctions --map M"; }
+  std::string summary() const override { return "a map's junctions (END/T/L/CROSS) and corridor edges"; }
+  void DefineFlags(options::Flags* flags) const override {
+    flags->DefineString("map", "", "M", "map id (required)");
+  }
+  Status CheckArguments(const options::Flags& flags) const override {
+    if (flags.GetString("map").empty()) return InvalidArgument("junctions needs --map");
+    return Status::Ok();
+  }
+  Result<core::JunctionsReply> Query(Client& client, const options::Flags& flags) const override {
+    return client.GetJunctions(flags.GetString("map"));
+  }
+
+  void Print(const core::JunctionsReply& reply, const options::Flags& flags, bool json,
+             std::ostream& out) const override {
+    if (json) {
+      JsonWriter w;
+      w.BeginObject().Field("map_id", flags.GetString("map")).Key("junctions").BeginArray();
+      for (const core::JunctionInfo& j : reply.junctions) {
+        w.BeginObject()
+            .Field("id", j.junction_id)
+            .Field("type", std::string(core::JunctionTypeName(j.type)))
+            .Field("x", j.x)
+            .Field("y", j.y)
+            .Field("observations", j.observations)
+            .Field("place_id", j.place_id)
+            .EndObject();
+      }
+      w.EndArray().Key("edges").BeginArray();
+      for (const core::CorridorEdgeInfo& e : reply.edges) {
+        w.BeginObject()
+            .Field("id", e.edge_id)
+            .Field("from", e.from_id)
+            .Field("to", e.to_id)
+            .Field("length_m", e.length_m)
+            .Field("heading_change_deg", Degrees(e.heading_change_rad))
+            .Field("traversals", e.traversals)
+            .EndObject();
+      }
+      w.EndArray().Field("junction_count", reply.junction_count).Field("edge_count", reply.edge_count).EndObject();
+      out << w.str() << "\n";
+      return;
+    }
+    if (reply.junctions.empty()) {
+      out << "no junctions in map " << flags.GetString("map") << " yet\n";
+      return;
+    }
+    TablePrinter junctions({{"JUNCTION", Align::kRight},
+                            {"TYPE"},
+                            {"POSITION"},
+                            {"OBSERVATIONS", Align::kRight},
+                            {"PLACE", Align::kRight}});
+    for (const core::JunctionInfo& j : reply.junctions) {
+      junctions.AddRow({std::to_string(j.junction_id), std::string(core::JunctionTypeName(j.type)),
+                        "(" + FormatFixed(j.x, 1) + ", " + FormatFixed(j.y, 1) + ")", std::to_string(j.observations),
+                        j.place_id ? std::to_string(j.place_id) : "-"});
+    }
+    junctions.Print(out);
+    if (reply.junction_count > reply.junctions.size()) {
+      out << "and " << reply.junction_count - reply.junctions.size() << " more junctions\n";
+    }
+    if (reply.edges.empty()) return;
+    out << "\n";
+    TablePrinter edges({{"EDGE", Align::kRight},
+                        {"FROM", Align::kRight},
+                        {"TO", Align::kRight},
+                        {"LENGTH (m)", Align::kRight},
+                        {"TURN (deg)", Align::kRight},
+                        {"TRAVERSALS", Align::kRight}});
+    for (const core::CorridorEdgeInfo& e : reply.edges) {
+      edges.AddRow({std::to_string(e.edge_id - core::kCorridorEdgeIdBase), std::to_string(e.from_id),
+                    std::to_string(e.to_id), FormatFixed(e.length_m, 1), FormatFixed(Degrees(e.heading_change_rad), 0),
+                    std::to_string(e.traversals)});
+    }
+    edges.Print(out);
+    if (reply.edge_count > reply.edges.size()) {
+      out << "and " << reply.edge_count - reply.edges.size() << " more edges\n";
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<CommandInterface> CreateJunctionsCommand() { return std::make_unique<JunctionsCommand>(); }
+
+}  // namespace placegraph::cli

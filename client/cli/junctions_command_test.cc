@@ -1,0 +1,52 @@
+#include <gtest/gtest.h>
+
+#include "client/cli/printed_reply.h"
+#include "service/core/junction_graph.h"
+
+namespace placegraph::cli {
+namespace {
+
+core::JunctionsReply TwoJunctions() {
+  core::JunctionsReply reply;
+  reply.junctions = {{1, core::JunctionType::kT, 2.0, 3.5, 9, 4}, {2, core::JunctionType::kEnd, 12.25, 3.5, 2, 0}};
+  reply.edges = {{core::kCorridorEdgeIdBase + 1, 1, 2, 10.4, -1.5707963267948966, 3}};
+  reply.junction_count = 2;
+  reply.edge_count = 1;
+  return reply;
+}
+
+TEST(JunctionsCommand, PrintsJunctionsThenCorridorEdges) {
+  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), TwoJunctions(), {"--map", "lab"}),
+            "JUNCTION  TYPE  POSITION     OBSERVATIONS  PLACE\n"
+            "--------  ----  -----------  ------------  -----\n"
+            "       1  T     (2.0, 3.5)              9      4\n"
+            "       2  END   (12.2, 3.5)             2      -\n"
+            "\n"
+            "EDGE  FROM  TO  LENGTH (m)  TURN (deg)  TRAVERSALS\n"
+            "----  ----  --  ----------  ----------  ----------\n"
+            "   1     1   2        10.4         -90           3\n");
+}
+
+TEST(JunctionsCommand, JsonHoldsEveryField) {
+  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), TwoJunctions(), {"--map", "lab", "--json"}),
+            "{\"map_id\":\"lab\",\"junctions\":[{\"id\":1,\"type\":\"T\",\"x\":2,\"y\":3.5,\"observations\":9,"
+            "\"place_id\":4},{\"id\":2,\"type\":\"END\",\"x\":12.25,\"y\":3.5,\"observations\":2,\"place_id\":0}],"
+            "\"edges\":[{\"id\":281474976710657,\"from\":1,\"to\":2,\"length_m\":10.4,\"heading_change_deg\":-90,"
+            "\"traversals\":3}],\"junction_count\":2,\"edge_count\":1}\n");
+}
+
+TEST(JunctionsCommand, AnEmptyLayerSaysSo) {
+  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), core::JunctionsReply{}, {"--map", "lab"}),
+            "no junctions in map lab yet\n");
+}
+
+TEST(JunctionsCommand, MoreThanTheReplyListsIsCounted) {
+  core::JunctionsReply reply = TwoJunctions();
+  reply.junction_count = 4100;
+  reply.edges.clear();
+  const std::string printed = PrintedReply(*CreateJunctionsCommand(), reply, {"--map", "lab"});
+  EXPECT_NE(printed.find("and 4098 more junctions\n"), std::string::npos) << printed;
+}
+
+}  // namespace
+}  // namespace placegraph::cli

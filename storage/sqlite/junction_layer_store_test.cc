@@ -1,0 +1,76 @@
+// The junction layer goes into the store and comes back as `placegraph junctions` reads it: junctions
+// with their place (membership edge), corridor edges with their heading change, removals, a rebuild.
+#include <gtest/gtest.h>
+
+#include "service/core/junction_graph.h"
+#include "storage/sqlite/sqlite_map_store.h"
+#include "storage/sqlite/sqlite_map_store_fixture.h"
+
+namespace placegraph::storage::sqlite {
+namespace {
+
+PlaceGraphUpdate JunctionUpdate(JunctionLayerUpdate junctions) {
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.junctions = std::move(junctions);
+  return update;
+}
+
+constexpr uint64_t kEdge = core::kCorridorEdgeIdBase + 1;
+
+TEST_F(SqliteMapStoreTest, JunctionsAndCorridorEdgesComeBackWithTheirPlaces) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  JunctionLayerUpdate layer;
+  layer.junctions = {{1, core::JunctionType::kT, 2.0, 3.0, 5, 4}, {2, core::JunctionType::kEnd, 12.0, 3.0, 2, 0}};
+  layer.edges = {{kEdge, 1, 2, 10.5, -1.5, 2}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+
+  auto stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok()) << stored.status().ToString();
+  EXPECT_EQ(stored->junctions, layer.junctions) << "types, positions, observations and the place come back";
+  EXPECT_EQ(stored->edges, layer.edges);
+  const core::MapInfo map = (*store->ListMaps())[0];
+  EXPECT_EQ(map.junctions, 2u);
+  EXPECT_EQ(map.edges, 2u) << "the corridor edge and junction 1's membership edge";
+}
+
+TEST_F(SqliteMapStoreTest, ARemovedJunctionTakesItsMembershipAndARebuildReplacesTheLayer) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  JunctionLayerUpdate layer;
+  layer.junctions = {{1, core::JunctionType::kT, 2.0, 3.0, 5, 4}, {2, core::JunctionType::kL, 12.0, 3.0, 2, 7}};
+  layer.edges = {{kEdge, 1, 2, 10.5, 1.5, 1}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  JunctionLayerUpdate removal;
+  removal.removed_junctions = {2};
+  removal.removed_edges = {kEdge};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(removal)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok());
+  ASSERT_EQ(stored->junctions.size(), 1u);
+  EXPECT_EQ(stored->junctions[0].junction_id, 1u);
+  EXPECT_TRUE(stored->edges.empty());
+  EXPECT_EQ((*store->ListMaps())[0].edges, 1u) << "junction 2's membership edge went with it";
+
+  JunctionLayerUpdate rebuilt;
+  rebuilt.replaces_layer = true;
+  rebuilt.junctions = {{3, core::JunctionType::kCross, 0.0, 0.0, 9, 0}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(rebuilt)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok());
+  EXPECT_EQ(stored->junctions, rebuilt.junctions);
+  EXPECT_EQ((*store->ListMaps())[0].edges, 0u);
+}
+
+TEST_F(SqliteMapStoreTest, AnUnknownMapHasNoJunctionLayer) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  EXPECT_EQ(store->ListJunctionLayer("nowhere").status().code(), ErrorCode::kNotFound);
+  auto empty = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(empty.ok());
+  EXPECT_TRUE(empty->junctions.empty());
+}
+
+}  // namespace
+}  // namespace placegraph::storage::sqlite

@@ -31,25 +31,33 @@ core::RouteReply RoutingUnavailable() {
 }  // namespace
 
 Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonOptions& options,
-                                              SegmenterFactory make_segmenter) {
+                                              SegmenterFactory make_segmenter, Classifier classifier) {
   if (Status s = options.Validate(); !s.ok()) return s;
   // The --print-config text, so a log shows what every run was told.
   PG_LOG(kInfo) << "placegraphd options:\n" << options::FormatConfig(DescribeDaemonOptions(options));
-  std::unique_ptr<Daemon> daemon(new Daemon(options, std::move(make_segmenter)));
+  if (make_segmenter && !classifier) PG_LOG(kInfo) << "junction layer disabled: no junction classifier";
+  std::unique_ptr<Daemon> daemon(new Daemon(options, std::move(make_segmenter), std::move(classifier)));
   if (Status s = daemon->Init(); !s.ok()) return s;
   return daemon;
 }
 
-Daemon::Daemon(DaemonOptions options, SegmenterFactory make_segmenter)
-    : options_(std::move(options)), make_segmenter_(std::move(make_segmenter)) {}
+Daemon::Daemon(DaemonOptions options, SegmenterFactory make_segmenter, Classifier classifier)
+    : options_(std::move(options)), make_segmenter_(std::move(make_segmenter)), classifier_(std::move(classifier)) {}
+
+std::unique_ptr<ingest::MappingWorker> Daemon::MakeWorker(const std::string& map_id) {
+  std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions;
+  if (classifier_) junctions = std::make_unique<mapping::junction_layer::JunctionLayer>(options_.junctions, classifier_.get());
+  return std::make_unique<ingest::MappingWorker>(
+      map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
+      ingest::RebuildOptions{}, std::move(junctions));
+}
 
 Status Daemon::StartMappingWorkers() {
   if (!make_segmenter_) return Status::Ok();
   auto maps = store_->ListMaps();
   if (!maps.ok()) return maps.status();
   for (const core::MapInfo& m : *maps) {
-    auto worker = std::make_unique<ingest::MappingWorker>(
-        m.map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); });
+    auto worker = MakeWorker(m.map_id);
     if (Status s = worker->Rebuild(); !s.ok()) return s;
     worker->Start();
     std::lock_guard<std::mutex> lock(workers_mutex_);
@@ -62,8 +70,7 @@ ingest::MappingWorker* Daemon::WorkerFor(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(workers_mutex_);
   auto& worker = workers_[map_id];
   if (!worker) {
-    worker = std::make_unique<ingest::MappingWorker>(
-        map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); });
+    worker = MakeWorker(map_id);
     worker->Start();
   }
   return worker.get();

@@ -14,6 +14,7 @@
 #include "service/daemon/map_query_handler.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/ingest/mapping_worker.h"
+#include "service/mapping/junctions/junction_classifier_interface.h"
 #include "service/mapping/place_segmenter_interface.h"
 #include "service/transport/transport_interface.h"
 #include "storage/map_store_interface.h"
@@ -26,15 +27,21 @@ class Daemon {
   // transport's (a database of a newer schema, a DDS profile that is not loopback-only, ...).
   // `make_segmenter` makes the place segmenter of each map (null: keyframes are stored only).
   using SegmenterFactory = std::function<std::unique_ptr<mapping::PlaceSegmenterInterface>()>;
+  // `classifier` (null: no junction layer) classifies the scans of every map's junction layer; it
+  // is shared by the maps' workers, which call it from their threads.
+  using Classifier = std::shared_ptr<const mapping::junctions::JunctionClassifierInterface>;
   static Result<std::unique_ptr<Daemon>> Start(const DaemonOptions& options,
-                                               SegmenterFactory make_segmenter = nullptr);
+                                               SegmenterFactory make_segmenter = nullptr,
+                                               Classifier classifier = nullptr);
   ~Daemon();
 
   // Stops intake, commits everything accepted, acknowledges it, and closes. Idempotent.
   Status Shutdown();
 
  private:
-  Daemon(DaemonOptions options, SegmenterFactory make_segmenter);
+  Daemon(DaemonOptions options, SegmenterFactory make_segmenter, Classifier classifier);
+  // A worker for `map_id`, with a junction layer when there is a classifier.
+  std::unique_ptr<ingest::MappingWorker> MakeWorker(const std::string& map_id);
   // Starts a worker for every stored map, rebuilding its place layer.
   Status StartMappingWorkers();
   // The worker of a map, made on first use (maps created while running start empty).
@@ -49,6 +56,7 @@ class Daemon {
   std::unique_ptr<ingest::IngestPipeline> pipeline_;
   std::unique_ptr<MapQueryHandler> map_queries_;
   SegmenterFactory make_segmenter_;
+  Classifier classifier_;
   std::mutex workers_mutex_;
   std::map<std::string, std::unique_ptr<ingest::MappingWorker>> workers_;
   std::mutex events_mutex_;

@@ -58,6 +58,10 @@ const Table& FlagTable() {
                            [](DaemonOptions& o) -> auto& { return o.ingest.validation.class_count; },
                            "size of the detector's class list (COCO has 80 classes)"),
       NoMapping(),
+      Value<DaemonOptions>("junction-model", "junction_model",
+                           [](DaemonOptions& o) -> auto& { return o.junction_model; },
+                           "laser junction classifier model: a file, shipped (the repository's) or none (no junction layer)",
+                           "FILE"),
       Choice<DaemonOptions>("ablate", "segmenter.ablation", [](DaemonOptions& o) -> auto& { return o.segmenter.ablation; },
                             mapping::st360::AblationNames(),
                             [](const std::string& name) { return mapping::st360::ParseAblation(name); },
@@ -79,6 +83,7 @@ const options::OptionTable<DaemonOptions>& DaemonOptionTable() {
   static const Table table = [] {
     Table t = FlagTable();
     options::AddPart(t, "segmenter", &DaemonOptions::segmenter, mapping::PlaceSegmenterOptionTable());
+    options::AddPart(t, "junctions", &DaemonOptions::junctions, mapping::junction_layer::JunctionLayerOptionTable());
     return t;
   }();
   return table;
@@ -90,12 +95,14 @@ Status DaemonOptions::Validate() const {
       {"transport", transport.Validate()},
       {"ingest", ingest.Validate()},
       {"segmenter", segmenter.Validate()},
+      {"junctions", junctions.Validate()},
   };
   for (const auto& [part, status] : parts) {
     if (!status.ok()) {
       return options::NamingKeys(DaemonOptionTable(), InvalidArgument(std::string(part) + "." + status.message()));
     }
   }
+  if (junction_model.empty()) return InvalidArgument("junction-model must name a file, shipped or none");
   if (default_tail == 0 || default_tail > max_tail) {
     return InvalidArgument("default_tail must be in [1, max_tail]");
   }
@@ -114,7 +121,9 @@ std::string DaemonUsage() {
          "[--log-level L] [--print-config]\n\n" +
          flags.Describe() +
          "  --segmenter.KEY VALUE  any segmenter key --print-config lists, e.g. "
-         "--segmenter.st360.change.change_threshold 0.4\n";
+         "--segmenter.st360.change.change_threshold 0.4\n"
+         "  --junctions.KEY VALUE  any junction layer key --print-config lists, e.g. "
+         "--junctions.clustering.d_max_m 3\n";
 }
 
 Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args) {

@@ -9,6 +9,7 @@
 #include "service/core/log.h"
 #include "service/core/status.h"
 #include "service/ingest/ingest_pipeline.h"
+#include "service/mapping/junction_layer/junction_layer_options.h"
 #include "service/mapping/place_segmenter_options.h"
 #include "service/options/option_table.h"
 #include "service/transport/transport_interface.h"
@@ -25,6 +26,11 @@ struct DaemonOptions {
   ingest::IngestOptions ingest;              // auto-create-maps, class-count
   bool mapping = true;                       // no-mapping: store keyframes, build no places
   mapping::PlaceSegmenterOptions segmenter;  // ablate, and every segmenter.* key
+  // junction-model: the laser junction classifier's model file; "shipped" is the model the
+  // repository ships (data/junction_model.yml.gz, installed to share/placegraph/), "none" runs no
+  // junction layer (ResolveJunctionModel says where "shipped" is looked for).
+  std::string junction_model = "shipped";
+  mapping::junction_layer::JunctionLayerOptions junctions;  // every junctions.* key
   LogLevel log_level = LogLevel::kInfo;      // log-level
   uint32_t default_tail = 20;                // keyframes listed when a query gives no limit
   uint32_t max_tail = 4096;                  // the IDL bound of a keyframe list

@@ -243,8 +243,8 @@ TEST(DeployedConfig, ListsEveryOptionWithItsDefault) {
     } else {
       EXPECT_EQ(it->second.first, option.value) << "deploy/placegraphd.conf: another default for " << option.key;
     }
-    EXPECT_EQ(it->second.second, option.key.rfind("segmenter.", 0) == 0)
-        << option.key << ": daemon keys are set, segmenter keys commented out";
+    const bool part_key = option.key.rfind("segmenter.", 0) == 0 || option.key.rfind("junctions.", 0) == 0;
+    EXPECT_EQ(it->second.second, part_key) << option.key << ": daemon keys are set, segmenter and junctions keys commented out";
   }
   for (const auto& [key, value] : listed) {
     EXPECT_TRUE(known.count(key)) << "deploy/placegraphd.conf names an option placegraphd lacks: " << key;
@@ -270,7 +270,8 @@ TEST(ReadmeConfiguration, ListsEveryDaemonFlagWithItsDefault) {
   }
   std::set<std::string> known;
   for (const options::OptionLine& option : DescribeDaemonOptions(DaemonOptions{})) {
-    if (option.key.rfind("segmenter.", 0) == 0) continue;  // README points to --print-config for them
+    // README points to --print-config for the segmenter's and the junction layer's keys.
+    if (option.key.rfind("segmenter.", 0) == 0 || option.key.rfind("junctions.", 0) == 0) continue;
     known.insert(option.key);
     const auto it = rows.find(option.key);
     if (it == rows.end()) {

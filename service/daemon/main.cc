@@ -7,6 +7,7 @@
 #include "service/core/log.h"
 #include "service/daemon/daemon.h"
 #include "service/daemon/daemon_options.h"
+#include "service/daemon/junction_model.h"
 #include "service/mapping/place_segmenter_factory.h"
 #include "service/options/option_table.h"
 
@@ -37,10 +38,17 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   daemon::Daemon::SegmenterFactory make_segmenter;
+  daemon::Daemon::Classifier classifier;
   if (options->mapping) {
     make_segmenter = [segmenter = options->segmenter] { return mapping::CreatePlaceSegmenter(segmenter); };
+    auto loaded = daemon::LoadJunctionModel(options->junction_model);
+    if (!loaded.ok()) {
+      PG_LOG(kError) << "cannot start: " << loaded.status().ToString();
+      return 1;
+    }
+    classifier = std::move(loaded).value();
   }
-  auto started = daemon::Daemon::Start(*options, std::move(make_segmenter));
+  auto started = daemon::Daemon::Start(*options, std::move(make_segmenter), std::move(classifier));
   if (!started.ok()) {
     PG_LOG(kError) << "cannot start: " << started.status().ToString();
     return 1;

@@ -3,10 +3,11 @@ placegraph_library(placegraph_ingest
   SOURCES
     ingest_pipeline.cc
     ingest_statistics.cc
+    junction_mapper.cc
     mapping_worker.cc
     place_id_translation.cc
     validation.cc
-  PUBLIC_LIBS placegraph_core placegraph_mapping placegraph_storage_api)
+  PUBLIC_LIBS placegraph_core placegraph_mapping placegraph_junction_layer placegraph_storage_api)
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
@@ -14,4 +15,6 @@ placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIB
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
   LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)
 placegraph_add_test(mapping_worker_test SOURCES mapping_worker_test.cc
+  LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)
+placegraph_add_test(junction_mapper_test SOURCES junction_mapper_test.cc
   LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)

@@ -45,9 +45,11 @@ Status RebuildOptions::Validate() const {
 
 MappingWorker::MappingWorker(std::string map_id,
                              std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
-                             storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild)
+                             storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild,
+                             std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions)
     : map_id_(std::move(map_id)),
       segmenter_(std::move(segmenter)),
+      junctions_(junctions ? std::make_unique<JunctionMapper>(map_id_, std::move(junctions)) : nullptr),
       store_(store),
       on_event_(std::move(on_event)),
       rebuild_(rebuild) {
@@ -173,8 +175,20 @@ Status MappingWorker::StoreRebuiltLayer(std::vector<storage::MappingLogEntry> ap
     if (!compared.ok()) return compared;
   }
   const size_t corrected = update.keyframe_places.size();
+  JunctionMapper::Step junction_step;
+  if (junctions_) {
+    Result<storage::StoredJunctionLayer> stored_junctions = store_->ListJunctionLayer(map_id_);
+    if (!stored_junctions.ok()) return stored_junctions.status();
+    junction_step = junctions_->Rebuilt([this](const core::KeyframeRef& k) { return PublicPlaceOf(k); }, *stored_junctions);
+    update.junctions = std::move(junction_step.update);
+  }
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) return s;
   if (Status s = store_->Flush(); !s.ok()) return s;
+  if (junctions_) {
+    PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << junctions_->layer().junctions().size() << " junctions and "
+                  << junctions_->layer().edges().size() << " corridor edges";
+    for (core::MapEvent& e : junction_step.events) on_event_(std::move(e));
+  }
   PG_LOG(kInfo) << "map " << map_id_ << ": rebuilt " << live.size() << " live places from " << keyframes
                 << " keyframes (" << replayed << " logged inputs replayed, " << logged_now << " logged now, "
                 << corrected << " keyframe places rewritten"
@@ -221,10 +235,18 @@ Status MappingWorker::Take(const storage::MappingLogEntry& e, bool skip_missing)
                         [this](const core::LoopClosure& c) { segmenter_->AddLoopClosure(c); });
     case Kind::kScan:
       return TakeLoaded(store_->LoadScan(map_id_, e.keyframe.robot_id, e.scan_id), skip_missing,
-                        [this](const core::Scan& s) { segmenter_->AddScan(s); });
+                        [this](const core::Scan& s) {
+                          segmenter_->AddScan(s);
+                          if (junctions_) junctions_->AddScan(s);
+                        });
     case Kind::kFlush: segmenter_->Flush(); return Status::Ok();
   }
   return Status::Ok();
+}
+
+uint64_t MappingWorker::PublicPlaceOf(const core::KeyframeRef& keyframe) {
+  const std::optional<uint64_t> place = segmenter_->PlaceOf(keyframe);
+  return place ? ids_.Place(*place) : 0;
 }
 
 storage::StoredPlace MappingWorker::Categorized(const core::Place& place) const {
@@ -309,7 +331,10 @@ std::vector<core::PlaceChange> MappingWorker::Apply(std::vector<MappingSample>& 
           using T = std::decay_t<decltype(s)>;
           if constexpr (std::is_same_v<T, core::Keyframe>) return segmenter_->AddKeyframe(s);
           else if constexpr (std::is_same_v<T, core::DetectionSet>) return segmenter_->AddDetections(s);
-          else if constexpr (std::is_same_v<T, core::Scan>) return segmenter_->AddScan(s);
+          else if constexpr (std::is_same_v<T, core::Scan>) {
+            if (junctions_) junctions_->AddScan(s);
+            return segmenter_->AddScan(s);
+          }
           else return segmenter_->AddLoopClosure(s);
         },
         sample);
@@ -376,6 +401,11 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
   for (const core::KeyframeRef& k : moved) {
     if (auto place = segmenter_->PlaceOf(k)) update.keyframe_places.emplace_back(k, ids_.Place(*place));
   }
+  JunctionMapper::Step junction_step;
+  if (junctions_) {
+    junction_step = junctions_->TakeStep([this](const core::KeyframeRef& k) { return PublicPlaceOf(k); });
+    update.junctions = std::move(junction_step.update);
+  }
   if (Status s = store_->EnqueuePlaceGraphUpdate(std::move(update)); !s.ok()) {
     PG_LOG(kError) << "map " << map_id_ << ": place layer not stored: " << s.ToString();
     return;
@@ -402,6 +432,7 @@ void MappingWorker::Persist(const std::vector<core::PlaceChange>& changes,
     core::MapEvent e = EventFor(map_id_, core::EntityKind::kEdge, *id, kind, 0, "edge " + std::to_string(*id));
     on_event_(std::move(e));
   }
+  for (core::MapEvent& e : junction_step.events) on_event_(std::move(e));
 }
 
 }  // namespace placegraph::ingest

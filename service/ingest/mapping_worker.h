@@ -1,5 +1,6 @@
-// One thread per map: feeds the map's accepted samples to its place segmenter in arrival order,
-// stores what changed, then publishes map events. The daemon owns one per map it serves.
+// One thread per map: feeds the map's accepted samples to its place segmenter (and its scans to
+// the junction layer) in arrival order, stores what changed, then publishes map events. The daemon
+// owns one per map it serves.
 #ifndef PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_
 #define PLACEGRAPH_SERVICE_INGEST_MAPPING_WORKER_H_
 
@@ -18,6 +19,7 @@
 #include "service/core/ingest_messages.h"
 #include "service/core/place_graph.h"
 #include "service/core/service_messages.h"
+#include "service/ingest/junction_mapper.h"
 #include "service/ingest/place_id_translation.h"
 #include "service/mapping/place_category_guesser.h"
 #include "service/mapping/place_segmenter_interface.h"
@@ -43,9 +45,11 @@ class MappingWorker {
   using EventSink = std::function<void(core::MapEvent)>;
 
   // `store` outlives the worker; `on_event` runs on the worker thread after each commit (the
-  // daemon numbers the events). `rebuild` must validate (asserted).
+  // daemon numbers the events). `rebuild` must validate (asserted). `junctions` (may be null: no
+  // junction layer) takes every scan the segmenter takes, in the same order, replay included.
   MappingWorker(std::string map_id, std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
-                storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {});
+                storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {},
+                std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions = nullptr);
   ~MappingWorker();  // Stop()s
 
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
@@ -78,6 +82,8 @@ class MappingWorker {
                            const std::set<uint64_t>& stored_ids, const std::set<uint64_t>& stored_edge_ids);
   // Every stored keyframe row's place, a page at a time. Errors: the store's.
   Status ForEachStoredKeyframePlace(const std::function<void(const storage::KeyframePlace&)>& visit);
+  // The public id of the place `keyframe` lies in, 0 while it has none (a junction's place).
+  uint64_t PublicPlaceOf(const core::KeyframeRef& keyframe);
   // `place` as it is stored: with its category guess.
   storage::StoredPlace Categorized(const core::Place& place) const;
   // Applies samples to the segmenter; returns the changes they caused.
@@ -94,6 +100,7 @@ class MappingWorker {
   mapping::PlaceCategoryGuesser categories_;  // names each place as it is stored
   // Segmenter place and edge ids to the ones clients know (worker thread, after Rebuild).
   PlaceIdTranslation ids_;
+  std::unique_ptr<JunctionMapper> junctions_;  // null: no junction layer
   bool unflushed_ = false;  // the segmenter took inputs since its last Flush (worker thread only)
   storage::MapStoreInterface* const store_;
   const EventSink on_event_;

@@ -1,0 +1,61 @@
+// Runs one map's junction layer for the mapping worker: feeds it the map's scans and turns what
+// changed into the store's JunctionLayerUpdate (each junction with the place it lies in) and the
+// map events to publish once that is committed. The worker owns one per map; worker thread only.
+#ifndef PLACEGRAPH_SERVICE_INGEST_JUNCTION_MAPPER_H_
+#define PLACEGRAPH_SERVICE_INGEST_JUNCTION_MAPPER_H_
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "service/core/ingest_messages.h"
+#include "service/core/junction_graph.h"
+#include "service/core/service_messages.h"
+#include "service/mapping/junction_layer/junction_layer.h"
+#include "storage/map_store_interface.h"
+
+namespace placegraph::ingest {
+
+class JunctionMapper {
+ public:
+  // The public id of the place a keyframe lies in (0: none yet).
+  using PlaceOf = std::function<uint64_t(const core::KeyframeRef&)>;
+  // What to store of a step and what to announce once it is committed.
+  struct Step {
+    storage::JunctionLayerUpdate update;
+    std::vector<core::MapEvent> events;
+  };
+
+  JunctionMapper(std::string map_id, std::unique_ptr<mapping::junction_layer::JunctionLayer> layer);
+
+  // Hands the scan to the layer (in the order the worker takes inputs); its changes wait for TakeStep.
+  void AddScan(const core::Scan& scan);
+
+  // What changed since the last step: the junctions and corridor edges the scans touched, and every
+  // junction whose place (the place of the keyframe nearest it, `place_of`) is not the one stored.
+  Step TakeStep(const PlaceOf& place_of);
+
+  // The whole layer as it stands, replacing the stored one (a restart's rebuild), and the events of
+  // how it differs from `stored`, each with detail "(rebuild)".
+  Step Rebuilt(const PlaceOf& place_of, const storage::StoredJunctionLayer& stored);
+
+  const mapping::junction_layer::JunctionLayer& layer() const { return *layer_; }
+
+ private:
+  core::JunctionInfo Info(const core::Junction& junction, uint64_t place) const;
+  static core::CorridorEdgeInfo Info(const core::CorridorEdge& edge);
+  core::MapEvent Event(core::EntityKind entity, uint64_t id, core::EventKind kind, uint64_t merged_into,
+                       std::string detail) const;
+
+  const std::string map_id_;
+  std::unique_ptr<mapping::junction_layer::JunctionLayer> layer_;
+  std::vector<core::JunctionChange> pending_;
+  std::map<uint64_t, uint64_t> stored_places_;  // junction id -> the place stored with it
+};
+
+}  // namespace placegraph::ingest
+
+#endif  // PLACEGRAPH_SERVICE_INGEST_JUNCTION_MAPPER_H_

@@ -8,7 +8,7 @@ placegraph_library(placegraph_daemon
     junctions_handler.cc
     map_query_handler.cc
   PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_options placegraph_storage_api placegraph_transport
-  PRIVATE_LIBS placegraph_storage_sqlite Threads::Threads)
+  PRIVATE_LIBS placegraph_storage_sqlite placegraph_junction_classifier Threads::Threads)
 # "shipped" finds data/junction_model.yml.gz in the source tree when placegraphd runs from its build tree.
 target_compile_definitions(placegraph_daemon PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

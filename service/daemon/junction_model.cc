@@ -5,6 +5,8 @@
 #include <system_error>
 #include <vector>
 
+#include "service/mapping/junctions/junction_classifier_factory.h"
+
 namespace placegraph::daemon {
 namespace {
 
@@ -41,9 +43,14 @@ Result<std::optional<std::filesystem::path>> ResolveJunctionModel(const std::str
 Result<std::shared_ptr<const mapping::junctions::JunctionClassifierInterface>> LoadJunctionModel(
     const std::string& junction_model) {
   using Classifier = std::shared_ptr<const mapping::junctions::JunctionClassifierInterface>;
-  if (junction_model == "none") return Classifier();
-  // The SVM classifier (service/mapping/junctions/) is not in this build yet: no junction layer.
-  return Classifier();
+  auto path = ResolveJunctionModel(junction_model);
+  if (!path.ok()) return path.status();
+  if (!*path) return Classifier();
+  mapping::junctions::JunctionClassifierOptions options;
+  options.model_path = path->value().string();
+  auto classifier = mapping::junctions::CreateJunctionClassifier(options);
+  if (!classifier.ok()) return InvalidArgument("junction-model " + options.model_path + ": " + classifier.status().message());
+  return Classifier(std::move(classifier).value());
 }
 
 }  // namespace placegraph::daemon

@@ -6,6 +6,7 @@ placegraph_library(placegraph_eval
   SOURCES
     all_command.cc
     category_scorer.cc
+    daemon_junction_reader.cc
     daemon_map_reader.cc
     default_segmenter.cc
     daemon_mapping.cc

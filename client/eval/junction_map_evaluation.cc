@@ -1,5 +1,6 @@
 #include "client/eval/junction_map_evaluation.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <thread>
@@ -85,6 +86,11 @@ Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const
     return Status::Ok();
   });
   if (!mapped.ok()) return mapped.status();
+  const std::vector<uint32_t> corridors = CorridorLabels(world, options.run.simulation.semantics, options.run.seed);
+  for (const JunctionPoint& j : evaluation.built) {
+    const uint32_t label = world.labels.LabelAt(j.position);
+    if (std::find(corridors.begin(), corridors.end(), label) == corridors.end()) ++evaluation.built_off_corridors;
+  }
   auto score = ScoreJunctionMap(evaluation.built, evaluation.truth, options.scorer);
   if (!score.ok()) return score.status();
   evaluation.score = std::move(score).value();
@@ -113,7 +119,8 @@ void WriteJunctionMapFields(const JunctionMapEvaluation& evaluation, cli::JsonWr
       .Field("map_built", static_cast<uint64_t>(s.built))
       .Field("map_true", static_cast<uint64_t>(s.truth))
       .Field("map_true_in_plan", static_cast<uint64_t>(evaluation.truth_in_plan))
-      .Field("map_matched", static_cast<uint64_t>(s.matched));
+      .Field("map_matched", static_cast<uint64_t>(s.matched))
+      .Field("map_built_off_corridors", static_cast<uint64_t>(evaluation.built_off_corridors));
   json.Key("map_confusion").BeginArray();
   for (const core::JunctionType truth : kMapTypes) {
     json.BeginArray();
@@ -131,7 +138,18 @@ void PrintJunctionMap(const JunctionMapEvaluation& evaluation, std::ostream& out
                 "the radius: precision %.3f, recall %.3f, type accuracy %.3f, found with the right type %.3f\n",
                 s.built, s.truth, evaluation.truth_in_plan, s.matched, s.precision, s.recall, s.type_accuracy,
                 s.typed_recall);
-  out << line << "  true \\ built";
+  out << line << "  " << evaluation.built_off_corridors << " of the built junctions stand outside every corridor\n";
+  auto histogram = [&](const char* what, const std::vector<JunctionPoint>& points) {
+    out << "  " << what << ":";
+    for (size_t t = 0; t < kMapTypes.size(); ++t) {
+      out << " " << kMapTypeNames[t] << " "
+          << std::count_if(points.begin(), points.end(), [&](const JunctionPoint& p) { return p.type == kMapTypes[t]; });
+    }
+    out << "\n";
+  };
+  histogram("built", evaluation.built);
+  histogram("true", evaluation.truth);
+  out << "  true \\ built";
   for (const char* name : kMapTypeNames) out << "\t" << name;
   out << "\n";
   for (size_t t = 0; t < kMapTypes.size(); ++t) {

@@ -49,6 +49,7 @@ struct JunctionMapEvaluation {
   std::vector<JunctionPoint> truth;  // the plan's true junctions a robot came near
   size_t truth_in_plan = 0;          // every true junction of the plan, visited or not
   size_t keyframes = 0;              // keyframes the fleet published
+  size_t built_off_corridors = 0;    // built junctions that stand outside every corridor (in rooms, walls)
   JunctionMapScore score;            // built against truth
 };
 

@@ -14,15 +14,21 @@ Status TrueJunctionOptions::Validate() const {
   return truth.Validate();
 }
 
-Result<std::vector<JunctionPoint>> TrueJunctions(const sim::World& world, const sim::SemanticsOptions& semantics,
-                                                 uint64_t semantics_seed, const TrueJunctionOptions& options) {
-  if (Status s = options.Validate(); !s.ok()) return s;
+std::vector<uint32_t> CorridorLabels(const sim::World& world, const sim::SemanticsOptions& semantics,
+                                     uint64_t semantics_seed) {
   const sim::WorldSemantics categories = sim::MakeWorldSemantics(world, semantics, semantics_seed);
   std::vector<uint32_t> corridors;
   for (size_t i = 0; i < categories.categories.size(); ++i) {
     if (categories.categories[i] == sim::RoomCategory::kCorridor) corridors.push_back(static_cast<uint32_t>(i + 1));
   }
-  const sim::JunctionTruth truth(world.grid, world.labels, corridors, options.truth);
+  return corridors;
+}
+
+Result<std::vector<JunctionPoint>> TrueJunctions(const sim::World& world, const sim::SemanticsOptions& semantics,
+                                                 uint64_t semantics_seed, const TrueJunctionOptions& options) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  const sim::JunctionTruth truth(world.grid, world.labels, CorridorLabels(world, semantics, semantics_seed),
+                                 options.truth);
 
   // The lattice over the grid, each point typed (NONE off corridors).
   const sim::GridGeometry& g = world.grid.geometry();

@@ -37,6 +37,10 @@ struct TrueJunctionOptions {
 Result<std::vector<JunctionPoint>> TrueJunctions(const sim::World& world, const sim::SemanticsOptions& semantics,
                                                  uint64_t semantics_seed, const TrueJunctionOptions& options);
 
+// The rooms sim::MakeWorldSemantics calls corridors for `semantics_seed` (as SimulateRun does).
+std::vector<uint32_t> CorridorLabels(const sim::World& world, const sim::SemanticsOptions& semantics,
+                                     uint64_t semantics_seed);
+
 // The junctions of `truth` with some position of `visited` within `radius_m`: what robots that
 // drove through `visited` could have seen (a junction no robot came near is not a miss).
 std::vector<JunctionPoint> VisitedJunctions(const std::vector<JunctionPoint>& truth,

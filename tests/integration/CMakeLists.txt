@@ -38,3 +38,7 @@ placegraph_add_test(daemon_restart_places_test SOURCES daemon_restart_places_tes
 placegraph_add_test(carmen_replay_test SOURCES carmen_replay_test.cc
   LIBS placegraph_testing
   DEPENDS placegraphd placegraph placegraph-replay-carmen LABELS integration dds replay DOMAIN 196 TIMEOUT 180)
+# The junction-map targets: placegraphd's junctions from 3 simulated robots, scored against the truth.
+placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
+  LIBS placegraph_eval placegraph_testing
+  DEPENDS placegraphd LABELS integration dds eval DOMAIN 198 TIMEOUT 300)

@@ -1,0 +1,73 @@
+// placegraphd's junction map of three simulated robots with realistic SLAM error, scored against
+// the true junctions (within 1.5 m, one-to-one): on a generated building, and on a shared plan
+// when ../shared is there: the junction-map figures end to end, with floors under those measured.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "client/eval/daemon_junction_reader.h"
+#include "client/eval/eval_run.h"
+#include "client/eval/junction_map_evaluation.h"
+#include "client/process/child_process.h"
+#include "client/sim/sim_test_data.h"
+#include "client/sim/world.h"
+
+namespace placegraph::testing {
+namespace {
+
+// The targets are 0.9 typed recall (true junctions found with the right type) and 0.9
+// precision (at most 10 % spurious). Measured at the merge of junction-classifier 623f8f4 and
+// junction-layer 420242c (2026-12-22 02:45 UTC): generated-1 typed recall 0.556, recall 0.778,
+// precision 0.078 (90 built for 9 true, 54 of them outside every corridor); office_a 0.500, 0.625,
+// 0.074 (68 built for 8 true, 42 outside corridors). The floors below are under those figures: they
+// catch a broken pipeline (no junctions, junctions in the wrong frame), not the targets' gap, which
+// `placegraph-eval junctions` reports.
+constexpr double kTypedRecallFloor = 0.4;
+constexpr double kRecallFloor = 0.5;
+constexpr double kPrecisionFloor = 0.05;
+
+eval::JunctionMapEvaluationOptions Options(uint64_t seed, int domain_offset) {
+  eval::JunctionMapEvaluationOptions options;
+  options.run.seed = seed;
+  options.daemon.placegraphd = process::BinaryPath("service/daemon/placegraphd");
+  options.daemon.domain = process::TestDomain(domain_offset);
+  return options;
+}
+
+void Report(const std::string& name, const eval::JunctionMapEvaluation& e) {
+  std::printf("%s: %zu keyframes; ", name.c_str(), e.keyframes);
+  std::fflush(stdout);
+  eval::PrintJunctionMap(e, std::cout);
+}
+
+TEST(FleetJunctionMap, AGeneratedBuildingKeepsItsMeasuredFloors) {
+  constexpr uint64_t kSeed = 1;
+  auto world = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(kSeed), sim::LandmarkOptions{.seed = kSeed});
+  ASSERT_TRUE(world.ok()) << world.status().ToString();
+  auto e = eval::EvaluateJunctionMap(*world, Options(kSeed, 0), eval::ReadDaemonJunctions);
+  ASSERT_TRUE(e.ok()) << e.status().ToString();
+  Report(world->name, *e);
+  EXPECT_GE(e->score.truth, 8u) << "the fleet toured the building's corridors";
+  EXPECT_GE(e->score.typed_recall, kTypedRecallFloor);
+  EXPECT_GE(e->score.recall, kRecallFloor);
+  EXPECT_GE(e->score.precision, kPrecisionFloor);
+}
+
+TEST(FleetJunctionMap, ASharedPlanKeepsItsMeasuredFloors) {
+  const auto plans = sim::testing::FloorPlanDir();
+  if (!plans) GTEST_SKIP() << "../shared/data/floorplans is absent";
+  const eval::PlanFiles plan{*plans / "office_a.png", *plans / "office_a_gt_segmentation.png", 0.05};
+  auto world = eval::LoadPlanWorld(plan, 1);
+  ASSERT_TRUE(world.ok()) << world.status().ToString();
+  auto e = eval::EvaluateJunctionMap(*world, Options(1, 1), eval::ReadDaemonJunctions);
+  ASSERT_TRUE(e.ok()) << e.status().ToString();
+  Report("office_a", *e);
+  EXPECT_GE(e->score.typed_recall, kTypedRecallFloor);
+  EXPECT_GE(e->score.recall, kRecallFloor);
+  EXPECT_GE(e->score.precision, kPrecisionFloor);
+}
+
+}  // namespace
+}  // namespace placegraph::testing

@@ -11,6 +11,9 @@ placegraph_library(placegraph_eval
     daemon_mapping.cc
     eval_run.cc
     fleet_command.cc
+    junction_bin_sweep.cc
+    junction_evaluation.cc
+    junctions_command.cc
     mapped_run.cc
     offline_mapping.cc
     paired_difference.cc
@@ -22,10 +25,12 @@ placegraph_library(placegraph_eval
     pose_truth.cc
     run_file_replay.cc
     run_flags.cc
+    scans_command.cc
     score_command.cc
     score_summary.cc
     score_table.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
+    placegraph_train
   PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
@@ -42,6 +47,11 @@ foreach(component category_scorer paired_difference place_scorer score_summary p
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
     LABELS eval)
 endforeach()
+
+placegraph_add_test(placegraph_eval_junctions_command_test
+  SOURCES junctions_command_test.cc
+  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  LABELS eval)
 
 placegraph_add_test(placegraph_eval_places_command_test
   SOURCES places_command_test.cc

@@ -28,6 +28,10 @@ int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory
                     std::ostream& err);
 // `score --map M --floorplan F.png ...`: scores a map a running placegraphd keeps.
 int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `junctions --floorplan F.png [--seed S] ...`: the junction classifier on simulated scans of a plan.
+int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `scans --csv FILE --angle-min-deg A --angle-increment-deg D --range-max R ...`: real scans classified.
+int RunScansCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace placegraph::eval
 

@@ -1,5 +1,6 @@
-// placegraph-eval: evaluates place segmentation. `places` scores one floor plan, `all` every plan
-// of a folder, `fleet` two fleet sizes on every plan, `score` a map a running placegraphd keeps.
+// placegraph-eval: evaluates place segmentation (`places` one floor plan, `all` every plan of a
+// folder, `fleet` two fleet sizes, `score` a map a running placegraphd keeps) and the junction
+// classifier (`junctions` on a plan's simulated scans, `scans` on scans from a CSV file).
 // main only binds the segmenter and dispatches.
 #include <iostream>
 #include <string>
@@ -17,6 +18,8 @@ constexpr char kUsage[] =
     "  all     every floor plan of a folder, a table and the means\n"
     "  fleet   every floor plan mapped by N robots and by M on the same seeds: RR compared\n"
     "  score   a map a running placegraphd keeps, against a floor plan's rooms\n"
+    "  junctions  the junction classifier on simulated scans of a floor plan (confusion matrix)\n"
+    "  scans   scans from a CSV file (one a row) classified with the shipped junction model\n"
     "The last line printed is one JSON object with the figures.\n";
 
 int Run(const std::vector<std::string>& args) {
@@ -29,6 +32,8 @@ int Run(const std::vector<std::string>& args) {
   if (args[0] == "all") return RunAllCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
   if (args[0] == "fleet") return RunFleetCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
   if (args[0] == "score") return RunScoreCommand(rest, std::cout, std::cerr);
+  if (args[0] == "junctions") return RunJunctionsCommand(rest, std::cout, std::cerr);
+  if (args[0] == "scans") return RunScansCommand(rest, std::cout, std::cerr);
   std::cerr << "placegraph-eval: unknown command '" << args[0] << "'\n\n" << kUsage;
   return kExitUsage;
 }

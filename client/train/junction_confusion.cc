@@ -1,7 +1,6 @@
 #include "client/train/junction_confusion.h"
 
 #include <iomanip>
-#include <sstream>
 
 namespace placegraph::train {
 namespace {
@@ -63,20 +62,6 @@ void JunctionConfusion::PrintTable(std::ostream& out) const {
     for (const core::JunctionType p : kAllJunctionClasses) out << std::setw(7) << count(t, p);
     out << std::setw(8) << truth_total(t) << "\n";
   }
-}
-
-std::string JunctionConfusion::ToJson() const {
-  std::ostringstream j;
-  j << "{";
-  for (size_t t = 0; t < kAllJunctionClasses.size(); ++t) {
-    j << (t ? ", " : "") << "\"" << JunctionClassName(kAllJunctionClasses[t]) << "\": {";
-    for (size_t p = 0; p < kAllJunctionClasses.size(); ++p) {
-      j << (p ? ", " : "") << "\"" << JunctionClassName(kAllJunctionClasses[p]) << "\": " << counts_[t][p];
-    }
-    j << "}";
-  }
-  j << "}";
-  return j.str();
 }
 
 }  // namespace placegraph::train

@@ -5,7 +5,6 @@
 
 #include <array>
 #include <ostream>
-#include <string>
 
 #include "client/train/junction_class_names.h"
 #include "service/core/queries.h"
@@ -28,8 +27,6 @@ class JunctionConfusion {
 
   // Rows are the truth, columns the prediction, in kAllJunctionClasses order.
   void PrintTable(std::ostream& out) const;
-  // {"NONE": {"NONE": 12, "END": 0, ...}, ...}: truth → predicted → count.
-  std::string ToJson() const;
 
  private:
   std::array<std::array<int, kJunctionClasses>, kJunctionClasses> counts_{};

@@ -1,0 +1,138 @@
+// `placegraph-eval junctions --floorplan F.png`: the shipped junction classifier on simulated
+// scans of one floor plan (robots driving into its junctions; true types from JunctionTruth).
+// The model is trained on generated buildings only, so every real plan is one it never saw.
+//
+// The last line is one JSON object:
+//   {"plan": "office_a", "seed": 1, "scanner": "all", "scans": 3000, "skipped": 0,
+//    "accuracy": 0.93, "accuracy_without_none": 0.97,
+//    "confusion": {"NONE": {"NONE": 2100, "END": 3, ...}, ...},
+//    "by_scanner": {"sick-180": {"accuracy": ..., "accuracy_without_none": ..., "scans": ...}, ...}}
+// With --sweep-bins it also holds "sweep": [{"bins": 10, "feature": "analog", "accuracy": ...,
+// "accuracy_without_none": ..., "support_vectors": ...}, ...] (the paper's Fig. 7a and 7b).
+#include <iomanip>
+
+#include "client/cli/json_writer.h"
+#include "client/eval/eval_commands.h"
+#include "client/eval/junction_bin_sweep.h"
+#include "client/eval/junction_evaluation.h"
+#include "client/eval/run_flags.h"
+#include "client/train/junction_training.h"
+
+namespace placegraph::eval {
+namespace {
+
+constexpr char kUsage[] = "usage: placegraph-eval junctions --floorplan F.png [--seed S] [--scanner NAME] [flags]\n";
+
+void DefineFlags(options::Flags& flags) {
+  DefinePlanFlags(flags, /*with_files=*/true);
+  DefineOutputFlags(flags);
+  flags.DefineInt("seed", 1, 0, INT64_MAX, "S", "poses, noise and clutter");
+  flags.DefineInt("scans", 3000, 1, 10000000, "N", "simulated scans over the plan");
+  flags.DefineChoice("scanner", "all", {"all", "sick-180", "urg-270", "lidar-360"},
+                     "scanner model (all: the three in turn)");
+  flags.DefineString("model", "", "FILE", "SVM model (default: the shipped data/junction_model.yml.gz)");
+  flags.DefineBool("sweep-bins", "also train SVMs for N_b = 10..100, analog and binary (Fig. 7a)");
+}
+
+Status ReadOptions(const options::Flags& flags, JunctionEvaluationOptions& options) {
+  auto plan = ReadPlanFlags(flags, /*with_files=*/true);
+  if (!plan.ok()) return plan.status();
+  options.plan = *plan;
+  options.seed = static_cast<uint64_t>(flags.GetInt("seed"));
+  options.scans = static_cast<int>(flags.GetInt("scans"));
+  options.scanner = flags.GetString("scanner");
+  if (!flags.GetString("model").empty()) options.model = flags.GetString("model");
+  return options.Validate();
+}
+
+void PrintFigures(const JunctionFigures& figures, const JunctionEvaluationOptions& options, std::ostream& out) {
+  out << figures.plan << ": " << figures.scans << " simulated scans (seed " << options.seed << ", scanner "
+      << options.scanner << "), " << figures.skipped << " refused\n";
+  out << "accuracy " << std::fixed << std::setprecision(4) << figures.confusion.Accuracy() << ", without NONE "
+      << figures.confusion.AccuracyWithoutNone() << std::defaultfloat << "\n";
+  figures.confusion.PrintTable(out);
+  for (const auto& [name, confusion] : figures.by_scanner) {
+    out << "  " << name << ": accuracy " << std::fixed << std::setprecision(4) << confusion.Accuracy()
+        << ", without NONE " << confusion.AccuracyWithoutNone() << std::defaultfloat << " (" << confusion.total()
+        << " scans)\n";
+  }
+}
+
+// Fig. 7a on this plan: SVMs with the paper's C = 5, γ = 1 trained on the shipped training set.
+Result<std::vector<BinSweepPoint>> Sweep(const JunctionEvaluationOptions& options) {
+  Result<sim::World> world = LoadPlanWorld(options.plan, options.seed);
+  if (!world.ok()) return world.status();
+  Result<std::vector<sim::LabelledScan>> test =
+      SimulatePlanJunctionScans(*world, options, *ScannerModelsNamed(options.scanner));
+  if (!test.ok()) return test.status();
+  Result<std::vector<sim::LabelledScan>> training = sim::GenerateJunctionScanSet(train::JunctionTrainingOptions{}.scans);
+  if (!training.ok()) return training.status();
+  return SweepSignatureBins(*training, *test, {10, 20, 30, 40, 50, 60, 70, 80, 90, 100},
+                            mapping::junctions::SvmParameters{});
+}
+
+const char* FeatureName(mapping::junctions::SignatureFeature f) {
+  return f == mapping::junctions::SignatureFeature::kAnalog ? "analog" : "binary";
+}
+
+}  // namespace
+
+int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  options::Flags flags;
+  DefineFlags(flags);
+  JunctionEvaluationOptions options;
+  const auto read = [&] { return ReadOptions(flags, options); };
+  if (auto exit_code = ParseCommandLine(flags, args, "junctions", kUsage, read, out, err)) return *exit_code;
+  Result<JunctionFigures> figures = EvaluateJunctions(options);
+  if (!figures.ok()) {
+    err << "placegraph-eval junctions: " << figures.status().ToString() << "\n";
+    return kExitFailed;
+  }
+  const bool json_only = flags.GetBool("json");
+  if (!json_only) PrintFigures(*figures, options, out);
+  std::vector<BinSweepPoint> sweep;
+  if (flags.GetBool("sweep-bins")) {
+    auto swept = Sweep(options);
+    if (!swept.ok()) {
+      err << "placegraph-eval junctions: " << swept.status().ToString() << "\n";
+      return kExitFailed;
+    }
+    sweep = std::move(swept).value();
+    if (!json_only) {
+      out << "accuracy vs N_b (C = 5, gamma = 1; trained on the generated set):\n"
+          << "   N_b   analog   binary   (without NONE: analog binary)   support vectors: analog binary\n";
+      const size_t half = sweep.size() / 2;
+      for (size_t i = 0; i < half; ++i) {
+        const BinSweepPoint& a = sweep[i];
+        const BinSweepPoint& b = sweep[half + i];
+        out << std::setw(6) << a.bins << std::fixed << std::setprecision(4) << std::setw(9) << a.accuracy
+            << std::setw(9) << b.accuracy << std::setw(12) << a.accuracy_without_none << std::setw(8)
+            << b.accuracy_without_none << std::defaultfloat << std::setw(22) << a.support_vectors << std::setw(7)
+            << b.support_vectors << "\n";
+      }
+    }
+  }
+  cli::JsonWriter json;
+  json.BeginObject();
+  json.Field("seed", options.seed);
+  json.Field("scanner", options.scanner);
+  WriteJunctionFigures(*figures, json);
+  if (!sweep.empty()) {
+    json.Key("sweep").BeginArray();
+    for (const BinSweepPoint& p : sweep) {
+      json.BeginObject();
+      json.Field("bins", p.bins);
+      json.Field("feature", FeatureName(p.feature));
+      json.Field("accuracy", p.accuracy);
+      json.Field("accuracy_without_none", p.accuracy_without_none);
+      json.Field("support_vectors", p.support_vectors);
+      json.EndObject();
+    }
+    json.EndArray();
+  }
+  json.EndObject();
+  out << json.str() << "\n";
+  return kExitOk;
+}
+
+}  // namespace placegraph::eval

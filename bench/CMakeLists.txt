@@ -2,5 +2,6 @@
 # with one JSON line.
 add_subdirectory(common)
 add_subdirectory(ingest)
+add_subdirectory(junctions)
 add_subdirectory(mapping)
 add_subdirectory(restart)

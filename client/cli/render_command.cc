@@ -3,8 +3,11 @@
 // spanning the keyframes. The rooms of PLAN_gt_segmentation.png beside an image plan are used when
 // present (free cells of no room drawn grey); a map_server YAML gives its own resolution and origin.
 //
+// The junction layer is drawn over the places: junctions by type (END square, T triangle, L diamond,
+// CROSS star) and the corridor edges between them.
+//
 // --json prints {"map_id": "lab", "png": "out.png", "floorplan": "plan.png" (or ""),
-// "places": 12, "keyframes": 900}.
+// "places": 12, "keyframes": 900, "junctions": 8, "corridor_edges": 9}.
 
 #include <algorithm>
 #include <cctype>
@@ -71,7 +74,7 @@ Result<sim::World> Backdrop(const options::Flags& flags, const render::LiveLayer
   return render::MakePlainCanvas(layer.keyframes, canvas);
 }
 
-class RenderCommand : public MapQueryCommand {
+class RenderCommand : public QueryCommand<render::MapLayers> {
  public:
   std::string name() const override { return "render"; }
   std::string synopsis() const override {
@@ -106,20 +109,32 @@ class RenderCommand : public MapQueryCommand {
     }
     return Status::Ok();
   }
-  Result<core::MapQueryReply> Query(Client& client, const options::Flags& flags) const override {
-    return QueryMapLayer(client, flags.GetString("map"));
+  Result<render::MapLayers> Query(Client& client, const options::Flags& flags) const override {
+    render::MapLayers layers;
+    Result<core::MapQueryReply> places = QueryMapLayer(client, flags.GetString("map"));
+    if (!places.ok()) return places.status();
+    layers.places = std::move(places).value();
+    Result<core::JunctionsReply> junctions = client.GetJunctions(flags.GetString("map"));
+    if (!junctions.ok()) return junctions.status();
+    layers.junctions = std::move(junctions).value();
+    return layers;
   }
-  Status WriteFiles(const core::MapQueryReply& reply, const options::Flags& flags) const override {
+  Status WriteFiles(const render::MapLayers& layers, const options::Flags& flags) const override {
+    const core::MapQueryReply& reply = layers.places;
     const render::LiveLayer layer = render::MakeLiveLayer(reply.keyframes, reply.places);
     Result<sim::World> world = Backdrop(flags, layer);
     if (!world.ok()) return world.status();
     render::RenderOptions options;
     options.pixels_per_cell = static_cast<int>(flags.GetInt("scale"));
     options.title = "map " + flags.GetString("map") + ": " + std::to_string(layer.live_places) + " places, " +
-                    std::to_string(layer.keyframes.size()) + " keyframes";
+                    std::to_string(layer.keyframes.size()) + " keyframes, " +
+                    std::to_string(layers.junctions.junctions.size()) + " junctions";
+    options.junctions = layers.junctions.junctions;
+    options.corridors = layers.junctions.edges;
     return render::RenderPlaces(*world, layer.keyframes, layer.edges, {}, flags.GetString("png"), options);
   }
-  void Print(const core::MapQueryReply& reply, const options::Flags& flags, bool json, std::ostream& out) const override {
+  void Print(const render::MapLayers& layers, const options::Flags& flags, bool json, std::ostream& out) const override {
+    const core::MapQueryReply& reply = layers.places;
     const size_t places = static_cast<size_t>(
         std::count_if(reply.places.begin(), reply.places.end(), [](const auto& p) { return p.merged_into_id == 0; }));
     const std::string plan = flags.GetString("floorplan");
@@ -131,13 +146,15 @@ class RenderCommand : public MapQueryCommand {
           .Field("floorplan", plan)
           .Field("places", static_cast<uint64_t>(places))
           .Field("keyframes", static_cast<uint64_t>(reply.keyframes.size()))
+          .Field("junctions", static_cast<uint64_t>(layers.junctions.junctions.size()))
+          .Field("corridor_edges", static_cast<uint64_t>(layers.junctions.edges.size()))
           .EndObject();
       out << w.str() << "\n";
       return;
     }
     out << "wrote " << flags.GetString("png") << ": map "
         << flags.GetString("map") << ", " << places << " places, " << reply.keyframes.size() << " keyframes, "
-        << (plan.empty() ? "on a plain canvas" : "over " + plan) << "\n";
+        << layers.junctions.junctions.size() << " junctions, " << (plan.empty() ? "on a plain canvas" : "over " + plan) << "\n";
   }
 };
 

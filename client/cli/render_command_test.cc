@@ -10,6 +10,7 @@
 
 #include "client/cli/command_interface.h"
 #include "client/cli/printed_reply.h"
+#include "client/render/live_layer.h"
 
 namespace placegraph::cli {
 namespace {
@@ -29,12 +30,12 @@ class RenderCommandTest : public ::testing::Test {
       k.keyframe_id = i;
       k.pose = core::Pose::Planar(i <= 3 ? 1.0 + 0.2 * i : 5.0 + 0.2 * i, 2.0, 0.0);
       k.place_id = i <= 3 ? 1 : 2;
-      reply_.keyframes.push_back(k);
+      reply_.places.keyframes.push_back(k);
     }
-    reply_.places.resize(2);
-    reply_.places[0].place_id = 1;
-    reply_.places[0].neighbours = {2};
-    reply_.places[1].place_id = 2;
+    reply_.places.places.resize(2);
+    reply_.places.places[0].place_id = 1;
+    reply_.places.places[0].neighbours = {2};
+    reply_.places.places[1].place_id = 2;
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -42,13 +43,13 @@ class RenderCommandTest : public ::testing::Test {
     return command_->CheckArguments(ParsedFlags(*command_, args));
   }
   Status WriteFiles(const std::vector<std::string>& args) const {
-    return Typed(*command_).WriteFiles(reply_, ParsedFlags(*command_, args));
+    return Typed<render::MapLayers>(*command_).WriteFiles(reply_, ParsedFlags(*command_, args));
   }
   std::string Png(const std::string& name) const { return (dir_ / name).string(); }
 
   std::unique_ptr<CommandInterface> command_ = CreateRenderCommand();
   fs::path dir_;
-  core::MapQueryReply reply_;
+  render::MapLayers reply_;
 };
 
 TEST_F(RenderCommandTest, MapAndPngAreRequired) {
@@ -115,9 +116,27 @@ TEST_F(RenderCommandTest, APlanThatIsNoImageFailsAndWritesNothing) {
 
 TEST_F(RenderCommandTest, PrintsWhatItWrote) {
   EXPECT_EQ(PrintedReply(*command_, reply_, {"--map", "lab", "--png", "out.png"}),
-            "wrote out.png: map lab, 2 places, 6 keyframes, on a plain canvas\n");
+            "wrote out.png: map lab, 2 places, 6 keyframes, 0 junctions, on a plain canvas\n");
   EXPECT_EQ(PrintedReply(*command_, reply_, {"--map", "lab", "--png", "out.png", "--json"}),
-            R"({"map_id":"lab","png":"out.png","floorplan":"","places":2,"keyframes":6})"
+            R"({"map_id":"lab","png":"out.png","floorplan":"","places":2,"keyframes":6,"junctions":0,"corridor_edges":0})"
+            "\n");
+}
+
+TEST_F(RenderCommandTest, JunctionsAndCorridorEdgesAreDrawnOverThePlaces) {
+  ASSERT_TRUE(WriteFiles({"--map", "lab", "--png", Png("plain.png"), "--resolution", "0.1", "--scale", "2"}).ok());
+  reply_.junctions.junctions = {{1, core::JunctionType::kT, 2.0, 2.0, 5, 1}, {2, core::JunctionType::kEnd, 5.0, 2.0, 3, 2}};
+  reply_.junctions.edges = {{(uint64_t{1} << 48) + 1, 1, 2, 3.0, 0.0, 1}};
+  ASSERT_TRUE(WriteFiles({"--map", "lab", "--png", Png("junctions.png"), "--resolution", "0.1", "--scale", "2"}).ok());
+  const cv::Mat plain = cv::imread(Png("plain.png"), cv::IMREAD_COLOR);
+  const cv::Mat drawn = cv::imread(Png("junctions.png"), cv::IMREAD_COLOR);
+  ASSERT_EQ(plain.size(), drawn.size());
+  // Midway along the corridor edge (3.5, 2.0): 5.5 m from the canvas's left edge at x = -0.8 ... the
+  // canvas starts 2 m left of the first keyframe (1.2 m), so x = 3.5 is column (3.5 + 0.8) / 0.1 * 2.
+  const cv::Vec3b mid = drawn.at<cv::Vec3b>(drawn.rows / 2, static_cast<int>((3.5 + 0.8) / 0.1 * 2));
+  EXPECT_EQ(mid, cv::Vec3b(0, 140, 255)) << "the corridor edge is orange";
+  EXPECT_GT(cv::norm(plain, drawn, cv::NORM_L1), 0.0);
+  EXPECT_EQ(PrintedReply(*command_, reply_, {"--map", "lab", "--png", "out.png", "--json"}),
+            R"({"map_id":"lab","png":"out.png","floorplan":"","places":2,"keyframes":6,"junctions":2,"corridor_edges":1})"
             "\n");
 }
 

@@ -12,6 +12,14 @@
 
 namespace placegraph::render {
 
+// What `placegraph render` asks placegraphd for: the place layer (every keyframe and place, one
+// map_query reply) and the junction layer (the junctions service).
+struct MapLayers {
+  Status status;
+  core::MapQueryReply places;
+  core::JunctionsReply junctions;
+};
+
 struct LiveLayer {
   std::vector<RenderedKeyframe> keyframes;           // by robot, then keyframe id (track order)
   std::vector<std::pair<uint64_t, uint64_t>> edges;  // between live places, first < second, once each

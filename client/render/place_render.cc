@@ -79,6 +79,38 @@ class Canvas {
   cv::Mat image_;
 };
 
+// Marker and colour (BGR) of a junction type; NONE is never a junction.
+std::pair<cv::MarkerTypes, cv::Scalar> JunctionMarker(core::JunctionType type) {
+  switch (type) {
+    case core::JunctionType::kEnd: return {cv::MARKER_SQUARE, cv::Scalar(40, 40, 200)};
+    case core::JunctionType::kT: return {cv::MARKER_TRIANGLE_UP, cv::Scalar(180, 60, 20)};
+    case core::JunctionType::kL: return {cv::MARKER_DIAMOND, cv::Scalar(30, 140, 30)};
+    case core::JunctionType::kCross: return {cv::MARKER_STAR, cv::Scalar(160, 30, 160)};
+    case core::JunctionType::kNone: break;
+  }
+  return {cv::MARKER_TILTED_CROSS, cv::Scalar(0, 0, 0)};
+}
+
+// The junction layer over the places: corridor edges first, then the markers and ids.
+void DrawJunctionLayer(Canvas& canvas, const RenderOptions& options, double text_size) {
+  cv::Mat& image = canvas.image();
+  std::map<uint64_t, cv::Point> at;
+  for (const core::JunctionInfo& j : options.junctions) at[j.junction_id] = canvas.ToPixel({j.x, j.y});
+  const int thick = std::max(2, options.pixels_per_cell);
+  for (const core::CorridorEdgeInfo& e : options.corridors) {
+    if (at.count(e.from_id) && at.count(e.to_id)) {
+      cv::line(image, at[e.from_id], at[e.to_id], cv::Scalar(0, 140, 255), thick, cv::LINE_AA);
+    }
+  }
+  const int size = 6 + 3 * options.pixels_per_cell;
+  for (const core::JunctionInfo& j : options.junctions) {
+    const auto [marker, colour] = JunctionMarker(j.type);
+    cv::drawMarker(image, at[j.junction_id], cv::Scalar(255, 255, 255), marker, size, thick + 2, cv::LINE_AA);
+    cv::drawMarker(image, at[j.junction_id], colour, marker, size, thick, cv::LINE_AA);
+    canvas.Label("J" + std::to_string(j.junction_id), at[j.junction_id] + cv::Point(0, size), colour, text_size);
+  }
+}
+
 }  // namespace
 
 Status RenderOptions::Validate() const {
@@ -137,6 +169,7 @@ Status RenderPlaces(const sim::World& world, const std::vector<RenderedKeyframe>
       canvas.Label(std::to_string(id), at, flagged_places.count(id) ? cv::Scalar(0, 0, 220) : cv::Scalar(0, 0, 0),
                    text_size);
     }
+    DrawJunctionLayer(canvas, options, text_size);
     if (!options.title.empty()) {
       const cv::Size extent = cv::getTextSize(options.title, cv::FONT_HERSHEY_SIMPLEX, text_size, 1, nullptr);
       canvas.Label(options.title, cv::Point(6 + extent.width / 2, 6 + extent.height), cv::Scalar(0, 0, 0), text_size);

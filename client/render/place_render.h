@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "client/sim/world.h"
+#include "service/core/queries.h"
 #include "service/core/status.h"
 
 namespace placegraph::render {
@@ -27,6 +28,11 @@ struct RenderedKeyframe {
 struct RenderOptions {
   int pixels_per_cell = 2;  // the plan's cells drawn this many pixels wide
   std::string title;        // one line drawn at the top left (plan and scores); empty: none
+  // The junction layer, drawn over the places: each corridor edge a thick orange line between its
+  // junctions, each junction a marker by type (END square, T triangle, L diamond, CROSS star) with
+  // its id. Empty: none drawn.
+  std::vector<core::JunctionInfo> junctions;
+  std::vector<core::CorridorEdgeInfo> corridors;
   Status Validate() const;  // pixels_per_cell in [1, 8]
 };
 

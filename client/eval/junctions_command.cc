@@ -7,14 +7,20 @@
 //    "accuracy": 0.93, "accuracy_without_none": 0.97,
 //    "confusion": {"NONE": {"NONE": 2100, "END": 3, ...}, ...},
 //    "by_scanner": {"sick-180": {"accuracy": ..., "accuracy_without_none": ..., "scans": ...}, ...}}
+// Unless --no-map, 3 simulated robots with realistic SLAM error also map the plan through a real
+// placegraphd and its junctions are scored against the plan's true junctions (within 1.5 m):
+// "map_precision", "map_recall", "map_type_accuracy" and the rest of WriteJunctionMapFields.
 // With --sweep-bins it also holds "sweep": [{"bins": 10, "feature": "analog", "accuracy": ...,
 // "accuracy_without_none": ..., "support_vectors": ...}, ...] (the paper's Fig. 7a and 7b).
 #include <iomanip>
+#include <optional>
 
 #include "client/cli/json_writer.h"
 #include "client/eval/eval_commands.h"
 #include "client/eval/junction_bin_sweep.h"
 #include "client/eval/junction_evaluation.h"
+#include "client/eval/daemon_junction_reader.h"
+#include "client/eval/junction_map_evaluation.h"
 #include "client/eval/run_flags.h"
 #include "client/train/junction_training.h"
 
@@ -31,6 +37,9 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineChoice("scanner", "all", {"all", "sick-180", "urg-270", "lidar-360"},
                      "scanner model (all: the three in turn)");
   flags.DefineString("model", "", "FILE", "SVM model (default: the shipped data/junction_model.yml.gz)");
+  flags.DefineInt("robots", 3, 1, 64, "N", "robots mapping the plan through placegraphd (the junction map)");
+  flags.DefineInt("domain", 77, 0, 232, "N", "DDS domain of the private placegraphd (the junction map)");
+  flags.DefineBool("no-map", "score the classifier only: no junction map through placegraphd");
   flags.DefineBool("sweep-bins", "also train SVMs for N_b = 10..100, analog and binary (Fig. 7a)");
 }
 
@@ -56,6 +65,17 @@ void PrintFigures(const JunctionFigures& figures, const JunctionEvaluationOption
         << ", without NONE " << confusion.AccuracyWithoutNone() << std::defaultfloat << " (" << confusion.total()
         << " scans)\n";
   }
+}
+
+// The junction map 3 robots make of the plan through a real placegraphd, scored against its truth.
+Result<JunctionMapEvaluation> MapJunctions(const options::Flags& flags, const JunctionEvaluationOptions& options) {
+  Result<sim::World> world = LoadPlanWorld(options.plan, options.seed);
+  if (!world.ok()) return world.status();
+  JunctionMapEvaluationOptions map;
+  map.run.seed = options.seed;
+  map.run.robots = static_cast<int>(flags.GetInt("robots"));
+  map.daemon.domain = static_cast<int>(flags.GetInt("domain"));
+  return EvaluateJunctionMap(*world, map, ReadDaemonJunctions);
 }
 
 // Fig. 7a on this plan: SVMs with the paper's C = 5, γ = 1 trained on the shipped training set.
@@ -112,11 +132,22 @@ int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out,
       }
     }
   }
+  std::optional<JunctionMapEvaluation> map;
+  if (!flags.GetBool("no-map")) {
+    auto mapped = MapJunctions(flags, options);
+    if (!mapped.ok()) {
+      err << "placegraph-eval junctions: junction map: " << mapped.status().ToString() << "\n";
+      return kExitFailed;
+    }
+    map = std::move(mapped).value();
+    if (!json_only) PrintJunctionMap(*map, out);
+  }
   cli::JsonWriter json;
   json.BeginObject();
   json.Field("seed", options.seed);
   json.Field("scanner", options.scanner);
   WriteJunctionFigures(*figures, json);
+  if (map) WriteJunctionMapFields(*map, json);
   if (!sweep.empty()) {
     json.Key("sweep").BeginArray();
     for (const BinSweepPoint& p : sweep) {

@@ -49,7 +49,7 @@ TEST(JunctionsCommand, ScoresTheShippedModelOnARealPlan) {
   const auto plans = testing::FloorPlanDir();
   if (!plans) GTEST_SKIP() << "../shared/data/floorplans is absent";
   const Output o = RunEval(RunJunctionsCommand,
-                       {"--floorplan", (*plans / "office_h.png").string(), "--scans", "300", "--json"});
+                       {"--floorplan", (*plans / "office_h.png").string(), "--scans", "300", "--json", "--no-map"});
   ASSERT_EQ(o.exit_code, kExitOk) << o.err;
   const auto json = o.Json();
   ASSERT_TRUE(json.has_value()) << o.out;

@@ -41,4 +41,4 @@ placegraph_add_test(carmen_replay_test SOURCES carmen_replay_test.cc
 # The junction-map targets: placegraphd's junctions from 3 simulated robots, scored against the truth.
 placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
   LIBS placegraph_eval placegraph_testing
-  DEPENDS placegraphd LABELS integration dds eval DOMAIN 198 TIMEOUT 300)
+  DEPENDS placegraphd placegraph-eval LABELS integration dds eval DOMAIN 198 TIMEOUT 400)

@@ -13,6 +13,7 @@
 #include "client/process/child_process.h"
 #include "client/sim/sim_test_data.h"
 #include "client/sim/world.h"
+#include "tests/testing/json_value.h"
 
 namespace placegraph::testing {
 namespace {
@@ -67,6 +68,30 @@ TEST(FleetJunctionMap, ASharedPlanKeepsItsMeasuredFloors) {
   EXPECT_GE(e->score.typed_recall, kTypedRecallFloor);
   EXPECT_GE(e->score.recall, kRecallFloor);
   EXPECT_GE(e->score.precision, kPrecisionFloor);
+}
+
+// The command a user runs: its JSON line holds the junction-map figures beside the classifier's.
+TEST(FleetJunctionMap, PlacegraphEvalJunctionsPrintsTheMapFigures) {
+  const auto plans = sim::testing::FloorPlanDir();
+  if (!plans) GTEST_SKIP() << "../shared/data/floorplans is absent";
+  const std::string dir = process::MakeTempDir("placegraph-eval-junctions");
+  const process::RunResult run = process::Run(
+      {process::BinaryPath("client/eval/placegraph-eval"), "junctions", "--floorplan", (*plans / "office_a.png").string(),
+       "--seed", "1", "--scans", "100", "--domain", std::to_string(process::TestDomain(2)), "--json"},
+      dir + "/eval", std::chrono::seconds(200));
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  std::string text = run.out;
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  const auto json = JsonValue::Parse(text.substr(text.find_last_of('\n') + 1));
+  ASSERT_TRUE(json) << run.out;
+  for (const char* key : {"accuracy", "map_precision", "map_recall", "map_type_accuracy"}) {
+    ASSERT_TRUE(json->has(key)) << key << " missing: " << run.out;
+    EXPECT_GE((*json)[key].number(), 0.0) << key;
+    EXPECT_LE((*json)[key].number(), 1.0) << key;
+  }
+  EXPECT_GT((*json)["map_built"].number(), 0);
+  EXPECT_EQ((*json)["map_true"].number(), 8);  // office_a's junctions near the tours (true_junctions.h)
+  process::RemoveTree(dir);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 # The C++ client library (placegraph::Client): robots, the CLI, the simulator and tests use it.
 placegraph_library(placegraph_client
-  SOURCES client.cc map_layer_query.cc
+  SOURCES client.cc delivery_wait.cc map_layer_query.cc
   PUBLIC_LIBS placegraph_transport Threads::Threads)
 
 add_subdirectory(process)

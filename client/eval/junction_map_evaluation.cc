@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <thread>
 
+#include "client/delivery_wait.h"
+
 namespace placegraph::eval {
 namespace {
 
@@ -80,6 +82,10 @@ Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const
   evaluation.truth = VisitedJunctions(*truth, run->true_positions, options.visited_radius_m);
   evaluation.keyframes = run->keyframe_order.size();
   auto mapped = MapThroughDaemon(*run, options.daemon, [&](Client& client) -> Status {
+    // Keyframes are acknowledged, scans are not: the junctions are read once all have arrived.
+    const Status delivered =
+        WaitUntilDelivered(client, transport::Topic::kScans, Clock::now() + options.settle_timeout);
+    if (!delivered.ok()) return delivered;
     auto built = ReadSettled(client, run->map_id, read, options);
     if (!built.ok()) return built.status();
     evaluation.built = std::move(built).value();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "client/client.h"
+#include "client/delivery_wait.h"
 #include "client/replay/carmen_log.h"
 #include "client/replay/replay_plan.h"
 #include "client/replay/scan_occupancy.h"
@@ -161,7 +162,10 @@ int Run(const std::vector<std::string>& args) {
     }
     if (rate > 0 && std::holds_alternative<core::Scan>(sample)) std::this_thread::sleep_until(next += period);
   }
-  const Status acked = (*client)->WaitForAcks(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
+  const auto ack_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(flags.GetInt("ack-timeout-s"));
+  Status acked = (*client)->WaitForAcks(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
+  // Scans still in the writer's history when the participant closes would be lost.
+  if (acked.ok()) acked = WaitUntilDelivered(**client, transport::Topic::kScans, ack_deadline);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   size_t rejected = 0;
   for (const core::Reject& r : (*client)->Rejects()) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -69,6 +70,22 @@ TEST(CarmenReplay, APieceOfTheIntelLogIsStoredAndAcknowledged) {
   EXPECT_EQ((*status)["robots"][0]["robot_id"].string(), "intel-1");
   EXPECT_EQ((*status)["robots"][0]["keyframes_stored"].number(), keyframes);
   EXPECT_EQ((*status)["rejects_total"].number(), 0);
+
+  // The first 300 scans drive once round the lab's ring corridor: its corners come out as junctions
+  // (measured: 8 junctions, 5 of them L, with the shipped model of 623f8f4). The junction layer
+  // works after the acknowledgement, so the test waits for them.
+  std::optional<JsonValue> junctions;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    junctions = daemon.CliJson({"junctions", "--map", "intel"});
+    ASSERT_TRUE(junctions);
+    if ((*junctions)["junctions"].size() >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  ASSERT_GE((*junctions)["junctions"].size(), 3u) << "no junctions from a lap of the intel ring corridor";
+  size_t corners = 0;
+  for (const JsonValue& j : (*junctions)["junctions"].array()) corners += j["type"].string() == "L" ? 1 : 0;
+  EXPECT_GE(corners, 2u) << "the ring's corners are L junctions";
+  EXPECT_GE((*junctions)["edges"].size(), 1u) << "corridor edges link the junctions the robot passed";
   EXPECT_EQ(daemon.Stop(), 0) << daemon.Log();
   if (!::testing::Test::HasFailure()) process::RemoveTree(dir);
 }

@@ -11,6 +11,7 @@
 
 #include "service/options/flags.h"
 #include "client/client.h"
+#include "client/delivery_wait.h"
 #include "client/sim/grid_io.h"
 #include "client/sim/run_file/run_file.h"
 #include "client/sim/sim_flags.h"
@@ -98,7 +99,12 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
   int exit_code = 0;
   for (size_t r = 0; r < robots.size(); ++r) {
     const std::string& id = run.robots[r].robot_id;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(flags.GetInt("ack-timeout-s"));
     Status s = robots[r]->WaitForAcks(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
+    // Scans are not acknowledged: those still in the writer's history would go with the participant.
+    const bool scanned = std::any_of(run.robots[r].events.begin(), run.robots[r].events.end(),
+                                     [](const SimulationEvent& e) { return e.scan() != nullptr; });
+    if (s.ok() && scanned) s = WaitUntilDelivered(*robots[r], transport::Topic::kScans, deadline);
     if (!s.ok()) {
       std::fprintf(stderr, "placegraph-sim: %s: %s\n", id.c_str(), s.ToString().c_str());
       exit_code = 1;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "client/sim/robot_simulator.h"
 #include "client/sim/wall_distance.h"
 
 namespace placegraph::sim {
@@ -19,6 +20,9 @@ Status JunctionPoseOptions::Validate() const {
   }
   if (!(min_wall_distance_m > 0.0)) return InvalidArgument("junction poses: min_wall_distance_m must be > 0");
   if (!(heading_noise_deg >= 0.0)) return InvalidArgument("junction poses: heading_noise_deg must be >= 0");
+  if (!(arrival_tolerance_deg > 0.0 && arrival_tolerance_deg <= 180.0)) {
+    return InvalidArgument("junction poses: arrival_tolerance_deg must be in (0, 180]");
+  }
   return Status::Ok();
 }
 
@@ -45,8 +49,16 @@ std::optional<JunctionScanPose> JunctionPoseSampler::Sample(const Eigen::Vector2
   if (!grid_.IsFree(cell) || wall_distance_[grid_.geometry().Index(cell)] < options_.min_wall_distance_m) {
     return std::nullopt;
   }
-  pose.truth = truth_.At(labels_.LabelAt(cell), pose.position);
-  return pose;
+  const JunctionProbe here = truth_.Probe(labels_.LabelAt(cell), pose.position);
+  pose.truth = here.type;
+  if (here.outlet_directions_rad.empty()) return pose;
+  if ((pose.position - here.origin).dot(along) > options_.after_centre_m + grid_.resolution()) return std::nullopt;
+  for (const double outlet : here.outlet_directions_rad) {
+    if (std::abs(AngleDifference(outlet + std::numbers::pi, travel)) <= options_.arrival_tolerance_deg * kDegree) {
+      return pose;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace placegraph::sim

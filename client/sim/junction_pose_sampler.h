@@ -21,8 +21,9 @@ struct JunctionPoseOptions {
   double lateral_m = 0.3;          // uniform offset either side of the corridor's middle line
   double heading_noise_deg = 6.0;  // std dev of the heading about the corridor's direction
   double min_wall_distance_m = 0.3;  // a robot's body: poses closer to a wall are not drawn
+  double arrival_tolerance_deg = 30.0;  // the pose's own junction must have an outlet this close behind it
 
-  // Names the broken rule: distances >= 0, min_wall_distance > 0, noise >= 0.
+  // Names the broken rule: distances >= 0, min_wall_distance > 0, noise >= 0, tolerance in (0, 180].
   Status Validate() const;
 };
 
@@ -41,8 +42,11 @@ class JunctionPoseSampler {
   // Probes the corridor near `near` (JunctionTruth::Probe), picks one of its outlets and draws
   // a robot coming in through it: heading from the outlet towards the centre (with noise),
   // position along that line before (or a little past) the centre, offset sideways. The pose's
-  // truth is the type at the drawn position (NONE when it lies too far out). nullopt when
-  // `near` is in no corridor or the drawn position is not free or too near a wall.
+  // truth is the type at the drawn position (NONE when it lies too far out). The pose must be
+  // arriving at the junction it stands in too: that junction's probe has an outlet within
+  // arrival_tolerance_deg behind the heading and the pose is not past its centre (a robot
+  // leaving a junction sees none of it in front). nullopt when `near` is in no corridor, or the
+  // drawn pose is not free, too near a wall, or not arriving.
   std::optional<JunctionScanPose> Sample(const Eigen::Vector2d& near, Rng& rng) const;
 
  private:

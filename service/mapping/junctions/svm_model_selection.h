@@ -13,8 +13,8 @@
 namespace placegraph::mapping::junctions {
 
 struct SvmModelSelectionOptions {
-  std::vector<double> c_grid = {2.5, 5.0, 10.0};      // C values tried, around the paper's C = 5 (§5)
-  std::vector<double> gamma_grid = {0.5, 1.0, 2.0};  // γ values tried, around the paper's γ = 1 (§5)
+  std::vector<double> c_grid = {2.5, 5.0, 10.0, 20.0};     // C values tried, around the paper's C = 5 (§5)
+  std::vector<double> gamma_grid = {0.25, 0.5, 1.0, 2.0};  // γ values tried, around the paper's γ = 1 (§5)
   int folds = 5;                                      // k of k-fold cross-validation (§5: 5)
   uint64_t seed = 1;                                  // shuffles samples into folds (per class: stratified)
 

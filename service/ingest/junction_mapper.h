@@ -31,6 +31,11 @@ class JunctionMapper {
 
   JunctionMapper(std::string map_id, std::unique_ptr<mapping::junction_layer::JunctionLayer> layer);
 
+  // Where a candidate may become a junction (the worker: a keyframe of a corridor place).
+  void SetAdmission(mapping::junction_layer::JunctionClusters::Admission admit) {
+    layer_->SetAdmission(std::move(admit));
+  }
+
   // Hands the scan to the layer (in the order the worker takes inputs); its changes wait for TakeStep.
   void AddScan(const core::Scan& scan);
 

@@ -1,6 +1,6 @@
 // The junction layer in the mapping worker on a real SQLite file, fed by the real ingest pipeline:
 // junctions and corridor edges stored with their places and announced, and rebuilt alike on a
-// restart. The laser classifier's stand-in answers from the scan pose (a T around x = 5, a dead
+// restart. The laser classifier's stand-in answers from the scan pose (a T within 1.5 m of x = 5, a dead
 // end from x = 14.5): what scans show is the classifier's business, tested in mapping/junctions/.
 #include "service/ingest/junction_mapper.h"
 
@@ -22,7 +22,7 @@ class ClassifierByPosition final : public mapping::junctions::JunctionClassifier
  public:
   Result<core::JunctionType> Classify(const core::Scan& scan) const override {
     const double x = scan.pose.translation.x();
-    if (std::abs(x - 5.0) <= 1.0) return core::JunctionType::kT;
+    if (std::abs(x - 5.0) <= 1.5) return core::JunctionType::kT;
     if (x >= 14.5) return core::JunctionType::kEnd;
     return core::JunctionType::kNone;
   }

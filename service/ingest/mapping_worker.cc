@@ -54,6 +54,18 @@ MappingWorker::MappingWorker(std::string map_id,
       on_event_(std::move(on_event)),
       rebuild_(rebuild) {
   assert(rebuild_.Validate().ok());
+  // A junction lies in a corridor (DESIGN.md): the classifier reads a room's walls as END and L
+  // as readily as a corridor's, so a cluster becomes a junction only where its nearest keyframe's
+  // place is guessed a corridor (re-asked at each observation, so one whose corridor place was
+  // still short waits for it to grow).
+  if (junctions_) {
+    junctions_->SetAdmission([this](const core::KeyframeRef& keyframe) {
+      const std::optional<uint64_t> place = segmenter_->PlaceOf(keyframe);
+      if (!place) return false;
+      auto it = segmenter_->places().find(*place);
+      return it != segmenter_->places().end() && Categorized(it->second).category == "corridor";
+    });
+  }
 }
 
 MappingWorker::~MappingWorker() { Stop(); }

@@ -34,3 +34,8 @@ placegraph_add_test(fleet_place_mapping_test SOURCES fleet_place_mapping_test.cc
 placegraph_add_test(daemon_restart_places_test SOURCES daemon_restart_places_test.cc
   LIBS placegraph_eval placegraph_testing
   DEPENDS placegraphd LABELS integration dds eval DOMAIN 80 TIMEOUT 120)
+# The junction layer: placegraphd mapping 3 simulated robots' scans with the shipped model, against the
+# generated building's true junctions.
+placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
+  LIBS placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)

@@ -10,12 +10,20 @@ using Kind = core::JunctionChange::Kind;
 
 size_t Index(core::JunctionType t) { return static_cast<size_t>(t); }
 
+// Two clusters merge when their centroids are within this share of d_max. The classifier reads a
+// junction from up to a few metres before it, so each way in leaves its own cluster on its side;
+// 3/4 d_max joins those of one junction (measured on generated buildings: at 1/2, junctions split
+// into two or three; at 1, neighbouring clusters chained and drifted) and no two junctions of a
+// building with 2 m corridors and 4.5 m rooms lie that close.
+constexpr double kMergeShare = 0.75;
+
 }  // namespace
 
 Status JunctionClusteringOptions::Validate() const {
   if (!(d_max_m > 0)) return InvalidArgument("d_max_m must be > 0");
   if (n_min < 1) return InvalidArgument("n_min must be >= 1");
   if (vote_window < 1) return InvalidArgument("vote_window must be >= 1");
+  if (!(min_support >= 0 && min_support <= 1)) return InvalidArgument("min_support must be in [0, 1]");
   return Status::Ok();
 }
 
@@ -26,6 +34,8 @@ const options::OptionTable<JunctionClusteringOptions>& JunctionClusteringOptionT
       Field("d_max_m", &O::d_max_m, "d_max, §4: largest distance between two observations of one junction"),
       Field("n_min", &O::n_min, "N_min, §4: observations of its type a cluster needs to be a junction"),
       Field("vote_window", &O::vote_window, "a junction's type is the vote of its last this many observations"),
+      Field("min_support", &O::min_support,
+            "share of the straight scans near a cluster that must be classified into it for a junction"),
   };
   return table;
 }
@@ -97,7 +107,7 @@ uint64_t JunctionClusters::Add(const Observation& o, std::vector<core::JunctionC
     merged = false;
     const Eigen::Vector2d centre = clusters_.at(at).centroid();
     for (const auto& [id, other] : clusters_) {
-      if (id == at || (other.centroid() - centre).norm() > join) continue;
+      if (id == at || (other.centroid() - centre).norm() > kMergeShare * options_.d_max_m) continue;
       const uint64_t into = std::min(id, at), from = std::max(id, at);
       Merge(from, into, changes);
       at = into;
@@ -114,9 +124,17 @@ void JunctionClusters::Settle(Cluster& c, std::vector<core::JunctionChange>& cha
     return;
   }
   if (c.counts[Index(c.type())] < static_cast<uint32_t>(options_.n_min)) return;
+  if (c.total() < options_.min_support * c.exposures) return;
+  if (admit_ && !admit_(c.keyframe)) return;
   c.junction_id = next_junction_++;
   junction_clusters_[c.junction_id] = c.id;
   changes.push_back({Kind::kJunctionCreated, c.junction_id, 0});
+}
+
+void JunctionClusters::Reconsider(std::vector<core::JunctionChange>& changes) {
+  for (auto& [id, c] : clusters_) {
+    if (c.junction_id == 0) Settle(c, changes);
+  }
 }
 
 void JunctionClusters::Merge(uint64_t from, uint64_t into, std::vector<core::JunctionChange>& changes) {
@@ -126,6 +144,7 @@ void JunctionClusters::Merge(uint64_t from, uint64_t into, std::vector<core::Jun
     a.counts[t] += b.counts[t];
     a.sums[t] += b.sums[t];
   }
+  a.exposures += b.exposures;
   a.recent.insert(a.recent.end(), b.recent.begin(), b.recent.end());
   while (a.recent.size() > static_cast<size_t>(options_.vote_window)) a.recent.pop_front();
   const double db = (b.centroid() - a.centroid()).norm();
@@ -155,6 +174,12 @@ void JunctionClusters::Remove(uint64_t id, std::vector<core::JunctionChange>& ch
     junction_clusters_.erase(it->second.junction_id);
   }
   clusters_.erase(it);
+}
+
+void JunctionClusters::Expose(const Eigen::Vector2d& p) {
+  for (auto& [id, c] : clusters_) {
+    if ((c.centroid() - p).norm() <= options_.d_max_m / 2) ++c.exposures;
+  }
 }
 
 std::vector<uint64_t> JunctionClusters::Near(const Eigen::Vector2d& p, double radius_m) const {

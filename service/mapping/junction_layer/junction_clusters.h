@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -23,8 +24,11 @@ struct JunctionClusteringOptions {
   double d_max_m = 4.0;   // d_max, §4: the largest distance between two observations of one cluster
   int n_min = 2;          // N_min, §4: the observations of its type a cluster needs to be a junction
   int vote_window = 32;   // a junction's type is the vote of its last this many observations
+  // A cluster is a junction only while at least this share of the straight scans within d_max / 2
+  // of it were classified into it: an open door read as a side outlet now and then is no junction.
+  double min_support = 0.6;
 
-  // Names the broken rule: d_max_m > 0, n_min >= 1, vote_window >= 1.
+  // Names the broken rule: d_max_m > 0, n_min >= 1, vote_window >= 1, min_support in [0, 1].
   Status Validate() const;
   bool operator==(const JunctionClusteringOptions&) const = default;
 };
@@ -47,6 +51,7 @@ struct Cluster {
   std::deque<core::JunctionType> recent;                 // the last vote_window types, oldest first
   core::KeyframeRef keyframe;   // of the observation nearest the centroid when it came
   double keyframe_distance_m = 0;
+  uint32_t exposures = 0;       // straight scans within d_max / 2 of it (its observations among them)
 
   uint32_t total() const;
   Eigen::Vector2d centroid() const;      // of all its observations
@@ -57,14 +62,29 @@ struct Cluster {
 
 class JunctionClusters {
  public:
+  // Whether a candidate whose observation nearest it was taken at `keyframe` may become a
+  // junction (the mapping worker: the keyframe lies in a corridor place); null admits every one.
+  using Admission = std::function<bool(const core::KeyframeRef& keyframe)>;
+
   explicit JunctionClusters(const JunctionClusteringOptions& options);  // options must be valid
+  void SetAdmission(Admission admit) { admit_ = std::move(admit); }
+
+  // A straight scan at `p`: every cluster within d_max / 2 of it was exposed to the classifier.
+  void Expose(const Eigen::Vector2d& p);
 
   // Adds `o` to the nearest cluster whose centroid lies within d_max / 2 (so every two of its
   // observations lie within about d_max, the paper's bound, without keeping them), or to a new
-  // one; a cluster whose centroid then comes within d_max / 2 of another merges into the older.
+  // one; a cluster whose centroid then comes within 3/4 d_max of another merges into the older
+  // (each way into a junction leaves observations on its side: junction_clusters.cc says why).
+  // A candidate becomes a junction once its type has N_min observations, they are min_support of
+  // its exposures, and the admission (if any) admits its keyframe.
   // Returns the cluster `o` ended in and appends what changed among junctions to `changes`: a
   // candidate reaching N_min is kJunctionCreated, a junction merged into another kJunctionMerged.
   uint64_t Add(const Observation& o, std::vector<core::JunctionChange>& changes);
+
+  // Promotes the candidates that now qualify: the admission may admit what it refused before (a
+  // keyframe's place decided, a corridor place grown long enough to be guessed one).
+  void Reconsider(std::vector<core::JunctionChange>& changes);
 
   // Removes cluster `id` (patrol maintenance); a junction's removal is appended to `changes`.
   void Remove(uint64_t id, std::vector<core::JunctionChange>& changes);
@@ -86,6 +106,7 @@ class JunctionClusters {
   void Settle(Cluster& c, std::vector<core::JunctionChange>& changes);
 
   JunctionClusteringOptions options_;
+  Admission admit_;
   std::map<uint64_t, Cluster> clusters_;
   std::map<uint64_t, uint64_t> junction_clusters_;  // junction id -> cluster id
   std::vector<std::pair<uint64_t, uint64_t>> merges_;

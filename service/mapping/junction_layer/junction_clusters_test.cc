@@ -69,11 +69,11 @@ TEST(JunctionClusters, TheVoteFollowsTheRecentWindow) {
 TEST(JunctionClusters, TwoApproachesToOneJunctionMergeIntoTheOlder) {
   JunctionClusters clusters({});
   std::vector<core::JunctionChange> changes;
-  // From the west and from the east, 2.2 m apart (more than d_max / 2): two junctions at first.
-  clusters.Add(At(-1.2, 0, JunctionType::kT), changes);
-  clusters.Add(At(-1.0, 0, JunctionType::kT), changes);
-  clusters.Add(At(1.2, 0, JunctionType::kT), changes);
-  clusters.Add(At(1.0, 0, JunctionType::kT), changes);
+  // From the west and from the east, 3.4 m apart (more than 3/4 d_max): two junctions at first.
+  clusters.Add(At(-1.8, 0, JunctionType::kT), changes);
+  clusters.Add(At(-1.6, 0, JunctionType::kT), changes);
+  clusters.Add(At(1.8, 0, JunctionType::kT), changes);
+  clusters.Add(At(1.6, 0, JunctionType::kT), changes);
   ASSERT_EQ(clusters.clusters().size(), 2u);
   changes.clear();
   // A robot seen in the middle pulls the first centroid within d_max / 2 of the second.
@@ -84,6 +84,33 @@ TEST(JunctionClusters, TwoApproachesToOneJunctionMergeIntoTheOlder) {
   EXPECT_NEAR(clusters.Find(id)->position().x(), 0.0, 1e-9);
   EXPECT_EQ(clusters.FindJunction(2), nullptr);
   EXPECT_EQ(clusters.TakeMerges().size(), 1u);
+}
+
+TEST(JunctionClusters, AClusterSeenInFewOfTheScansNearItIsNoJunction) {
+  JunctionClusters clusters({});  // min_support 0.6
+  std::vector<core::JunctionChange> changes;
+  clusters.Add(At(0, 0, JunctionType::kT), changes);
+  for (int i = 0; i < 3; ++i) clusters.Expose({0.5, 0});  // three scans nearby said NONE
+  clusters.Expose({0.2, 0});
+  const uint64_t id = clusters.Add(At(0.2, 0, JunctionType::kT), changes);
+  EXPECT_TRUE(changes.empty()) << "2 observations of 4 exposures: an open door read as a T now and then";
+  clusters.Expose({0.1, 0});
+  clusters.Add(At(0.1, 0, JunctionType::kT), changes);
+  EXPECT_EQ(changes, (std::vector<core::JunctionChange>{{Kind::kJunctionCreated, 1, 0}})) << "3 of 5: a junction";
+  EXPECT_NE(clusters.Find(id)->junction_id, 0u);
+}
+
+TEST(JunctionClusters, AnAdmissionKeepsACandidateOutUntilItAdmitsItsKeyframe) {
+  JunctionClusters clusters({});
+  bool corridor = false;
+  clusters.SetAdmission([&](const core::KeyframeRef&) { return corridor; });
+  std::vector<core::JunctionChange> changes;
+  clusters.Add(At(0, 0, JunctionType::kEnd), changes);
+  clusters.Add(At(0.1, 0, JunctionType::kEnd), changes);
+  EXPECT_TRUE(changes.empty()) << "its place is no corridor (yet)";
+  corridor = true;
+  clusters.Add(At(0.2, 0, JunctionType::kEnd), changes);
+  EXPECT_EQ(changes.size(), 1u);
 }
 
 TEST(JunctionClusters, RemovingAJunctionSaysSo) {

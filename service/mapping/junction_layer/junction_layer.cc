@@ -48,12 +48,14 @@ std::vector<core::JunctionChange> JunctionLayer::Step(
   if (straight) {
     if (std::optional<core::JunctionType> type = classify()) {
       ++classified_;
+      clusters_.Expose(pose.position);
       if (*type != core::JunctionType::kNone) {
         observed = clusters_.Add({pose.position, *type, pose.keyframe}, changes);
         Follow(changes);
       }
     }
   }
+  if (!observed) clusters_.Reconsider(changes);  // an observation settled its own cluster already
   std::map<uint64_t, double> distances;
   for (uint64_t id : clusters_.Near(pose.position, options_.patrol.pass_radius_m)) {
     const Cluster& c = *clusters_.Find(id);

@@ -55,6 +55,9 @@ class JunctionLayer {
   std::vector<core::JunctionChange> Step(const ScanPose& pose,
                                          const std::function<std::optional<core::JunctionType>()>& classify);
 
+  // Where a candidate may become a junction (JunctionClusters::Admission); null: anywhere.
+  void SetAdmission(JunctionClusters::Admission admit) { clusters_.SetAdmission(std::move(admit)); }
+
   // The live junctions by id, and the corridor edges by id.
   std::map<uint64_t, core::Junction> junctions() const;
   const std::map<uint64_t, core::CorridorEdge>& edges() const { return edges_.edges(); }

@@ -189,7 +189,9 @@ TEST(JunctionLayer, ARepeatedOrOlderScanIdChangesNothing) {
 }
 
 TEST(JunctionLayer, ObservationsOfSeveralRobotsMakeOneJunction) {
-  JunctionLayer layer({}, nullptr);
+  JunctionLayerOptions options;
+  options.clustering.min_support = 0;  // one scan in a narrow zone: the support rule is JunctionClusters'
+  JunctionLayer layer(options, nullptr);
   // Each robot sees the junction once (a narrow zone): neither alone reaches N_min.
   const World narrow = [](double x) { return std::abs(x - 10) <= 0.3 ? JunctionType::kCross : JunctionType::kNone; };
   Robot a("a", layer), b("b", layer);

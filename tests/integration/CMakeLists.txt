@@ -42,3 +42,8 @@ placegraph_add_test(carmen_replay_test SOURCES carmen_replay_test.cc
 placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
   LIBS placegraph_eval placegraph_testing
   DEPENDS placegraphd placegraph-eval LABELS integration dds eval DOMAIN 198 TIMEOUT 400)
+# The junction layer: placegraphd mapping 3 simulated robots' scans with the shipped model, against the
+# generated building's true junctions.
+placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
+  LIBS placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)

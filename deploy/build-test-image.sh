@@ -28,6 +28,8 @@ mkdir -p "$root/usr/local/bin" "$root/etc/placegraph/dds" "$root/bin" "$root/tmp
 chmod 1777 "$root/tmp"
 for p in "${programs[@]}"; do strip -o "$root/usr/local/bin/$(basename "$p")" "$p"; done
 install -m 0755 "$repo/deploy/container-entrypoint.sh" "$root/usr/local/bin/placegraph-entrypoint"
+# The shipped junction model, where placegraphd looks for it beside its bin/ (junction-model = shipped).
+install -D -m 0644 "$repo/data/junction_model.yml.gz" "$root/usr/local/share/placegraph/junction_model.yml.gz"
 cp /bin/sh "$root/bin/sh"  # dash on Debian: the entrypoint's shell
 
 # Every library the programs and the shell load, at the path the loader looks for it (ldd prints

@@ -16,6 +16,8 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kOpenSpaceDeg = 270.0;
 
+constexpr int kChordDirections = 8;  // chords probed through a cell for the passage width
+
 constexpr double kOffsetPenalty = 0.5;  // metres of wall distance a metre of offset costs
 
 }  // namespace
@@ -30,6 +32,7 @@ Status JunctionTruthOptions::Validate() const {
   if (!(straight_tolerance_deg > 0.0 && straight_tolerance_deg < 180.0)) {
     return InvalidArgument("straight_tolerance_deg must be in (0, 180)");
   }
+  if (!(min_passage_width_m >= 0.0)) return InvalidArgument("min_passage_width_m must be >= 0");
   return Status::Ok();
 }
 
@@ -41,12 +44,49 @@ JunctionTruth::JunctionTruth(const OccupancyGrid& grid, const RoomLabelImage& la
   for (const uint32_t l : corridor_labels) {
     if (l < is_corridor_.size()) is_corridor_[l] = 1;
   }
+  // Cells this far from every wall have every chord at least the passage width.
+  const GridGeometry& g = grid.geometry();
+  is_wide_.assign(wall_distance_.size(), 0);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const CellIndex c{x, y};
+      const size_t i = g.Index(c);
+      if (!grid.IsFree(c)) continue;
+      is_wide_[i] = wall_distance_[i] >= 0.5 * options.min_passage_width_m || InWidePassage(c) ? 1 : 0;
+    }
+  }
+}
+
+bool JunctionTruth::InCorridor(CellIndex c) const {
+  if (!grid_.IsFree(c)) return false;
+  const uint32_t l = labels_.LabelAt(c);
+  return l == 0 || (l < is_corridor_.size() && is_corridor_[l] != 0);
 }
 
 bool JunctionTruth::Passable(CellIndex c) const {
   if (!grid_.IsFree(c)) return false;
   const uint32_t l = labels_.LabelAt(c);
-  return l == 0 || is_corridor_[l] != 0;
+  if (l != 0 && l < is_corridor_.size() && is_corridor_[l] != 0) return true;
+  return is_wide_[grid_.geometry().Index(c)] != 0;
+}
+
+bool JunctionTruth::InWidePassage(CellIndex c) const {
+  const double width = options_.min_passage_width_m;
+  const double res = grid_.resolution();
+  const Eigen::Vector2d centre = grid_.CellToWorld(c);
+  for (int k = 0; k < kChordDirections; ++k) {
+    const double a = k * std::numbers::pi / kChordDirections;
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    double chord = res;  // the cell itself
+    for (const double sign : {1.0, -1.0}) {
+      for (double t = res; chord < width; t += res) {
+        if (!grid_.IsFree(grid_.WorldToCell(centre + sign * t * d))) break;
+        chord += res;
+      }
+    }
+    if (chord < width) return false;
+  }
+  return true;
 }
 
 double JunctionTruth::Reach(const Eigen::Vector2d& p, double angle, double limit) const {
@@ -68,7 +108,7 @@ Eigen::Vector2d JunctionTruth::ProbeOrigin(const Eigen::Vector2d& position) cons
   for (int dy = -radius; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
       const CellIndex c{centre.x + dx, centre.y + dy};
-      if (dx * dx + dy * dy > radius * radius || !Passable(c) || labels_.LabelAt(c) == 0) continue;
+      if (dx * dx + dy * dy > radius * radius || !InCorridor(c) || labels_.LabelAt(c) == 0) continue;
       const double offset = std::sqrt(static_cast<double>(dx * dx + dy * dy)) * res;
       const double score = wall_distance_[grid_.geometry().Index(c)] - kOffsetPenalty * offset;
       if (score > best_score) {

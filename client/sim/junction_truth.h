@@ -21,9 +21,10 @@ struct JunctionTruthOptions {
   int num_rays = 72;               // directions probed all round
   double min_outlet_deg = 15.0;    // narrower open sectors are not outlets
   double straight_tolerance_deg = 20.0;  // two outlets with rays this close to opposite make a straight corridor
+  double min_passage_width_m = 1.2;  // outside corridor cells rays cross only free space this wide (a room's door is narrower)
 
   // Names the broken rule: radius and width factor > 0, depth factor >= 1, search >= 0,
-  // rays >= 8, angles in (0, 180).
+  // rays >= 8, angles in (0, 180), passage width >= 0.
   Status Validate() const;
 };
 
@@ -42,12 +43,20 @@ class JunctionTruth {
                 const JunctionTruthOptions& options);
 
   // The junction type at `position` in room `room_label`: NONE unless the room is a corridor.
+  //
+  // The rule is what the corridor geometry around the robot shows to a 2D scanner, whatever
+  // the segmentation calls the space: an outlet is a free direction that carries on as a
+  // corridor-wide passage beyond the probe. So rays cross free cells of corridors and any other
+  // free space at least min_passage_width_m wide (every free chord through the cell, in 8
+  // directions, at least that long: a door's cells have a short chord along its wall line),
+  // whatever room or door line it is labelled: a corridor the segmentation cuts into pieces at a door line or a room boundary
+  // carries on, a wide opening into a hall is an outlet, and a door into a room (narrower than
+  // min_passage_width_m) is no outlet.
+  //
   // The probe starts from the free corridor cell within centre_search_m that maximises
   // wall distance minus half the offset (the middle of the corridor, not the robot's lane, so
   // a robot hugging the inner wall of a corner still stands in an L); the probe radius grows
-  // with the corridor's width there, so wide corridors read like narrow ones. Rays travel
-  // through free cells of corridors and unlabelled free cells (door lines) only: a door into
-  // a room is no outlet, a fire door between two corridors does not end the corridor.
+  // with the corridor's width there, so wide corridors read like narrow ones.
   // Outlets: 1 -> END, 2 -> NONE if a deep ray of one is within straight_tolerance_deg of
   // opposite a deep ray of the other, else L; 3 -> T, 4+ -> CROSS; none, or one wider than 270° -> NONE.
   core::JunctionType At(uint32_t room_label, const Eigen::Vector2d& position) const;
@@ -67,8 +76,12 @@ class JunctionTruth {
   // The type the outlets make (see At); `deep` per ray of the probe, `ray_deg` apart.
   core::JunctionType OutletType(const std::vector<OutletSector>& outlets, const std::vector<bool>& deep,
                                 double ray_deg) const;
-  // Free and in a corridor (or on an unlabelled door line between rooms).
+  // Free and in a corridor, or free in a passage at least min_passage_width_m wide (see At).
   bool Passable(CellIndex c) const;
+  // Every free chord through `c` (8 directions) at least min_passage_width_m long.
+  bool InWidePassage(CellIndex c) const;
+  // Free and in a corridor or on an unlabelled cell (where the probe may start).
+  bool InCorridor(CellIndex c) const;
   double Reach(const Eigen::Vector2d& p, double angle, double limit) const;
 
   const OccupancyGrid& grid_;
@@ -76,6 +89,7 @@ class JunctionTruth {
   JunctionTruthOptions options_;
   std::vector<float> wall_distance_;
   std::vector<uint8_t> is_corridor_;  // by label
+  std::vector<uint8_t> is_wide_;      // per cell: free and InWidePassage (computed once)
 };
 
 }  // namespace placegraph::sim

@@ -65,6 +65,13 @@ TEST(JunctionTruth, ADoorIntoARoomIsNoOutlet) {
   EXPECT_EQ(c.At(15.0, 10.0, 2), JunctionType::kNone);  // rooms have no junctions
 }
 
+TEST(JunctionTruth, ACorridorTheSegmentationCallsAnotherRoomIsStillAnOutlet) {
+  // The corridor going down is room 2 below y = 14: a scanner sees a T all the same.
+  EXPECT_EQ(Corridors({kHorizontal, kDown}, 14.0).At(15.0, 15.0), JunctionType::kT);
+  // Without it the corridor goes straight on.
+  EXPECT_EQ(Corridors({kHorizontal}, 14.0).At(15.0, 15.0), JunctionType::kNone);
+}
+
 TEST(JunctionTruth, EveryGeneratedJunctionReadsAsItsType) {
   auto world = MakeGeneratedWorld(testing::SmallBuildingOptions(2), LandmarkOptions{});
   ASSERT_TRUE(world.ok());

@@ -53,6 +53,9 @@ Status JunctionScanSetOptions::Validate() const {
   if (!(min_corridor_width_m > 0.0 && min_corridor_width_m <= max_corridor_width_m)) {
     return InvalidArgument("junction scans: 0 < min_corridor_width_m <= max_corridor_width_m must hold");
   }
+  if (!(min_door_width_m > 0.0 && min_door_width_m <= max_door_width_m)) {
+    return InvalidArgument("junction scans: 0 < min_door_width_m <= max_door_width_m must hold");
+  }
   if (scanners.empty()) return InvalidArgument("junction scans: at least one scanner model is needed");
   for (const ScannerModel& m : scanners) {
     if (Status s = m.scan.Validate(); !s.ok()) return InvalidArgument(m.name + ": " + s.message());
@@ -69,6 +72,7 @@ Result<GeneratedBuilding> JunctionScanBuilding(const JunctionScanSetOptions& opt
   BuildingOptions building_options = options.building;
   building_options.seed = rng.NextU64();
   building_options.corridor_width_m = rng.Uniform(options.min_corridor_width_m, options.max_corridor_width_m);
+  building_options.door_width_m = rng.Uniform(options.min_door_width_m, options.max_door_width_m);
   Result<GeneratedBuilding> building = GenerateBuilding(building_options);
   if (!building.ok()) return building.status();
   CloseDoors(*building, options.door_closed_probability, rng);

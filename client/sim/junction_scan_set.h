@@ -21,9 +21,11 @@ namespace placegraph::sim {
 
 struct JunctionScanSetOptions {
   uint64_t seed = 1;                     // same seed and options: the same scans
-  int buildings = 8;                     // generated buildings (more are made while a class is short)
-  int scans_per_class = 400;             // balanced: this many of each of NONE, END, T, L, CROSS
-  double door_closed_probability = 0.5;  // per room: its doors closed (else open into the room)
+  int buildings = 12;                    // generated buildings (more are made while a class is short)
+  int scans_per_class = 600;             // balanced: this many of each of NONE, END, T, L, CROSS
+  double door_closed_probability = 0.3;  // per room: its doors closed (else open into the room, beside junctions too)
+  double min_door_width_m = 0.7;         // each building's door width is uniform in [min, max]: narrower than
+  double max_door_width_m = 1.1;         // ... JunctionTruth's min_passage_width_m, so a door is no outlet
   double min_corridor_width_m = 1.6;     // each building's corridor width is uniform in [min, max]
   double max_corridor_width_m = 3.0;
   double junction_share = 0.7;           // poses drawn at the generator's junctions; the rest anywhere in corridors
@@ -34,7 +36,7 @@ struct JunctionScanSetOptions {
   BuildingOptions building;              // the base building; seed and corridor width vary per building
 
   // Names the broken rule (and the nested options'): buildings >= 1, scans_per_class >= 1,
-  // probabilities in [0, 1], 0 < min width <= max width, at least one scanner.
+  // probabilities in [0, 1], 0 < min width <= max width (corridors and doors), at least one scanner.
   Status Validate() const;
 };
 

@@ -16,11 +16,13 @@ namespace {
 
 constexpr char kUsage[] =
     "usage: placegraph-train-junctions [--out FILE] [--seed S] [--buildings N] [--scans-per-class N]\n"
-    "                                  [--bins N_b] [--binary] [--no-cross-validation]\n"
+    "                                  [--door-closed-probability P] [--bins N_b] [--binary]\n"
+    "                                  [--no-cross-validation]\n"
     "  --out FILE             model file (default data/junction_model.yml.gz; .gz compresses)\n"
     "  --seed S               buildings, poses and noise (default 1)\n"
-    "  --buildings N          generated buildings (default 8)\n"
-    "  --scans-per-class N    scans of each of NONE, END, T, L, CROSS (default 400)\n"
+    "  --buildings N          generated buildings (default 12)\n"
+    "  --scans-per-class N    scans of each of NONE, END, T, L, CROSS (default 600)\n"
+    "  --door-closed-probability P  per room: its doors closed (default 0.3)\n"
     "  --bins N_b             signature bins (default 50)\n"
     "  --binary               binary features (free beyond 4 m) instead of analog\n"
     "  --no-cross-validation  train with the paper's C = 5, gamma = 1\n";
@@ -48,6 +50,8 @@ int Run(const std::vector<std::string>& args) {
       options.scans.buildings = std::stoi(args[++i]);
     } else if (has_value && a == "--scans-per-class") {
       options.scans.scans_per_class = std::stoi(args[++i]);
+    } else if (has_value && a == "--door-closed-probability") {
+      options.scans.door_closed_probability = std::stod(args[++i]);
     } else if (has_value && a == "--bins") {
       options.signature.num_bins = std::stoi(args[++i]);
     } else {

@@ -93,7 +93,7 @@ void JunctionLayer::EndPass(RobotState& robot, const EndedPass& ended, std::vect
   const uint64_t junction = cluster->junction_id;
   if (ended.pass.observed) {
     misses_.erase(ended.cluster);
-  } else if (++misses_[ended.cluster] >= options_.patrol.max_missed_passes) {
+  } else if (ended.pass.straight && ++misses_[ended.cluster] >= options_.patrol.max_missed_passes) {
     // Passed again and again without being observed: gone (a door closed, a corridor blocked).
     clusters_.Remove(ended.cluster, changes);
     passes_.Forget(ended.cluster);

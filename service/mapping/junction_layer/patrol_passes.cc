@@ -39,12 +39,12 @@ std::vector<EndedPass> PatrolPasses::Step(const std::string& robot, double odome
   for (const auto& [cluster, distance] : distances) {
     auto it = ongoing.find(cluster);
     if (it == ongoing.end()) {
-      if (!straight && observed != cluster) continue;
       it = ongoing.emplace(cluster, Pass{}).first;
       it->second.entry_yaw = yaw;
     }
     Pass& pass = it->second;
     if (observed == cluster) pass.observed = true;
+    if (straight) pass.straight = true;
     pass.exit_yaw = yaw;
     if (distance < pass.closest_m) {
       pass.closest_m = distance;
@@ -56,6 +56,7 @@ std::vector<EndedPass> PatrolPasses::Step(const std::string& robot, double odome
   if (observed && !distances.count(*observed)) {
     Pass& pass = ongoing[*observed];
     pass.observed = true;
+    pass.straight = true;
     if (pass.closest_m > 1e299) {
       pass.closest_m = options_.pass_radius_m;
       pass.odometer_m = odometer_m;
@@ -75,6 +76,7 @@ void PatrolPasses::Merge(uint64_t from, uint64_t into) {
     auto [at, inserted] = ongoing.emplace(into, moved);
     if (!inserted) {
       at->second.observed = at->second.observed || moved.observed;
+      at->second.straight = at->second.straight || moved.straight;
       if (moved.closest_m < at->second.closest_m) {
         at->second.closest_m = moved.closest_m;
         at->second.odometer_m = moved.odometer_m;

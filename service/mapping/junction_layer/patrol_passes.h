@@ -18,8 +18,8 @@
 namespace placegraph::mapping::junction_layer {
 
 struct PatrolOptions {
-  // A robot passes a junction while its scans lie this close to it; a pass starts at a straight
-  // (gated-in) scan, so a robot that only turns there never counts as passing it.
+  // A robot passes a junction while its scans lie this close to it. Only a pass with a straight
+  // (gated-in) scan can miss it: a robot that only turned there could not have observed it.
   double pass_radius_m = 1.5;
   // §1: a junction is removed after this many passes in a row that did not observe it.
   int max_missed_passes = 3;
@@ -33,6 +33,7 @@ const options::OptionTable<PatrolOptions>& PatrolOptionTable();
 // A robot's pass by one cluster.
 struct Pass {
   bool observed = false;            // a scan of the pass was classified into the cluster
+  bool straight = false;            // the pass had a straight scan (a chance to observe it)
   double closest_m = 1e300;         // the robot's closest approach ...
   double odometer_m = 0;            // ... and how far the robot had travelled there
   double entry_yaw = 0;             // its heading at the pass's first scan (arriving)
@@ -49,9 +50,9 @@ class PatrolPasses {
   explicit PatrolPasses(const PatrolOptions& options);  // options must be valid
 
   // One scan of `robot` at `position` (`distances`: the clusters within pass_radius_m and how far
-  // each is): passes of clusters no longer within reach end and are returned, by cluster id; when
-  // `straight`, passes of the clusters within reach start; `observed` marks the cluster this scan
-  // was classified into.
+  // each is): passes of clusters no longer within reach end and are returned, by cluster id;
+  // passes of the clusters within reach start (marked straight when the scan is); `observed`
+  // marks the cluster this scan was classified into.
   std::vector<EndedPass> Step(const std::string& robot, double odometer_m, double yaw,
                               const std::map<uint64_t, double>& distances, bool straight,
                               std::optional<uint64_t> observed);

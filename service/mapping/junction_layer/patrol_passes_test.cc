@@ -28,10 +28,12 @@ TEST(PatrolPasses, APassThatNeverObservedTheClusterSaysSo) {
   EXPECT_FALSE(ended[0].pass.observed);
 }
 
-TEST(PatrolPasses, ARobotThatOnlyTurnsThereIsNotPassingIt) {
+TEST(PatrolPasses, APassOfARobotThatOnlyTurnedThereHadNoChanceToObserve) {
   PatrolPasses passes({});
   EXPECT_TRUE(passes.Step("r1", 0.0, 0.0, {{7, 0.5}}, false, std::nullopt).empty());
-  EXPECT_TRUE(passes.Step("r1", 0.0, 1.0, {}, false, std::nullopt).empty()) << "no pass started, none ends";
+  std::vector<EndedPass> ended = passes.Step("r1", 2.0, 1.0, {}, false, std::nullopt);
+  ASSERT_EQ(ended.size(), 1u) << "it passed (a corridor edge runs through it)";
+  EXPECT_FALSE(ended[0].pass.straight) << "but cannot have missed it";
 }
 
 TEST(PatrolPasses, EachRobotHasItsOwnPassesAndMergedClustersCarryThem) {

@@ -19,10 +19,10 @@ namespace placegraph::testing {
 namespace {
 
 // The targets are 0.9 typed recall (true junctions found with the right type) and 0.9
-// precision (at most 10 % spurious). Measured at the merge of junction-classifier 7f0ae06 and
-// junction-layer 01680f3 (2026-12-22 03:20 UTC): generated-1 typed recall 0.444, recall 0.667,
-// precision 0.261 (23 built for 9 true, 6 of them outside every corridor); office_a 0.375, 0.875,
-// 0.350 (20 built for 8 true, 11 outside corridors). The floors below are under those figures: they
+// precision (at most 10 % spurious). Measured at the merge of junction-classifier 515c33d and
+// junction-layer 1381750 (2026-12-22 03:49 UTC): generated-1 typed recall 0.444, recall 0.556,
+// precision 0.294 (17 built for 9 true, 5 of them outside every corridor); office_a 0.375, 0.875,
+// 0.304 (23 built for 8 true, 14 outside corridors). The floors below are under those figures: they
 // catch a broken pipeline (no junctions, junctions in the wrong frame), not the targets' gap, which
 // `placegraph-eval junctions` reports.
 constexpr double kTypedRecallFloor = 0.25;

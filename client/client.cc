@@ -1,6 +1,7 @@
 #include "client/client.h"
 
 #include <algorithm>
+#include <thread>
 
 #include <utility>
 
@@ -90,12 +91,19 @@ Status Client::PublishLoopClosure(const core::LoopClosure& loop_closure) {
 Status Client::WaitForDelivery(std::chrono::milliseconds timeout) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
+  constexpr std::chrono::milliseconds kSlice{500};
   for (transport::Topic topic : written_) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    auto delivered = transport_->ReleaseDeliveredHistory(topic, std::max(left, std::chrono::milliseconds(0)));
-    if (!delivered.ok()) return delivered.status();
-    if (!*delivered) return Timeout(transport::TopicName(topic) + " not delivered to the service within " +
-                                    std::to_string(timeout.count()) + " ms");
+    while (true) {
+      auto delivered = transport_->ReleaseDeliveredHistory(topic, kSlice);
+      if (!delivered.ok()) return delivered.status();
+      if (*delivered) break;
+      if (std::chrono::steady_clock::now() >= deadline) {
+        return Timeout(transport::TopicName(topic) + " not delivered to the service within " +
+                       std::to_string(timeout.count()) + " ms");
+      }
+      // No reader matched (it returned at once): wait for the service to come back.
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
   }
   return Status::Ok();
 }
@@ -267,6 +275,11 @@ Result<core::LocalizeReply> Client::Localize(const core::LocalizeRequest& reques
 
 Result<core::RouteReply> Client::Route(const core::RouteRequest& request) {
   return UnpackReply<core::RouteReply>(transport_->Call(request, options_.request_timeout));
+}
+
+Result<core::JunctionsReply> Client::GetJunctions(const std::string& map_id) {
+  return UnpackReply<core::JunctionsReply>(
+      transport_->Call(core::JunctionsRequest{map_id}, options_.request_timeout));
 }
 
 Result<core::ConfigReply> Client::GetConfig() {

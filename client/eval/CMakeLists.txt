@@ -6,11 +6,17 @@ placegraph_library(placegraph_eval
   SOURCES
     all_command.cc
     category_scorer.cc
+    daemon_junction_reader.cc
     daemon_map_reader.cc
     default_segmenter.cc
     daemon_mapping.cc
     eval_run.cc
     fleet_command.cc
+    junction_bin_sweep.cc
+    junction_evaluation.cc
+    junction_map_evaluation.cc
+    junction_map_scorer.cc
+    junctions_command.cc
     mapped_run.cc
     offline_mapping.cc
     paired_difference.cc
@@ -23,10 +29,13 @@ placegraph_library(placegraph_eval
     pose_truth.cc
     run_file_replay.cc
     run_flags.cc
+    scans_command.cc
     score_command.cc
     score_summary.cc
     score_table.cc
+    true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
+    placegraph_train
   PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
@@ -37,12 +46,18 @@ target_compile_features(placegraph-eval PRIVATE cxx_std_20)
 target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
-foreach(component category_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render)
+foreach(component category_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render
+                  junction_map_scorer true_junctions)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
     LABELS eval)
 endforeach()
+
+placegraph_add_test(placegraph_eval_junctions_command_test
+  SOURCES junctions_command_test.cc
+  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  LABELS eval)
 
 placegraph_add_test(placegraph_eval_places_command_test
   SOURCES places_command_test.cc

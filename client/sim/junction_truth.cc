@@ -16,6 +16,8 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr double kOpenSpaceDeg = 270.0;
 
+constexpr int kChordDirections = 8;  // chords probed through a cell for the passage width
+
 constexpr double kOffsetPenalty = 0.5;  // metres of wall distance a metre of offset costs
 
 }  // namespace
@@ -30,6 +32,7 @@ Status JunctionTruthOptions::Validate() const {
   if (!(straight_tolerance_deg > 0.0 && straight_tolerance_deg < 180.0)) {
     return InvalidArgument("straight_tolerance_deg must be in (0, 180)");
   }
+  if (!(min_passage_width_m >= 0.0)) return InvalidArgument("min_passage_width_m must be >= 0");
   return Status::Ok();
 }
 
@@ -41,12 +44,49 @@ JunctionTruth::JunctionTruth(const OccupancyGrid& grid, const RoomLabelImage& la
   for (const uint32_t l : corridor_labels) {
     if (l < is_corridor_.size()) is_corridor_[l] = 1;
   }
+  // Cells this far from every wall have every chord at least the passage width.
+  const GridGeometry& g = grid.geometry();
+  is_wide_.assign(wall_distance_.size(), 0);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const CellIndex c{x, y};
+      const size_t i = g.Index(c);
+      if (!grid.IsFree(c)) continue;
+      is_wide_[i] = wall_distance_[i] >= 0.5 * options.min_passage_width_m || InWidePassage(c) ? 1 : 0;
+    }
+  }
+}
+
+bool JunctionTruth::InCorridor(CellIndex c) const {
+  if (!grid_.IsFree(c)) return false;
+  const uint32_t l = labels_.LabelAt(c);
+  return l == 0 || (l < is_corridor_.size() && is_corridor_[l] != 0);
 }
 
 bool JunctionTruth::Passable(CellIndex c) const {
   if (!grid_.IsFree(c)) return false;
   const uint32_t l = labels_.LabelAt(c);
-  return l == 0 || is_corridor_[l] != 0;
+  if (l != 0 && l < is_corridor_.size() && is_corridor_[l] != 0) return true;
+  return is_wide_[grid_.geometry().Index(c)] != 0;
+}
+
+bool JunctionTruth::InWidePassage(CellIndex c) const {
+  const double width = options_.min_passage_width_m;
+  const double res = grid_.resolution();
+  const Eigen::Vector2d centre = grid_.CellToWorld(c);
+  for (int k = 0; k < kChordDirections; ++k) {
+    const double a = k * std::numbers::pi / kChordDirections;
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    double chord = res;  // the cell itself
+    for (const double sign : {1.0, -1.0}) {
+      for (double t = res; chord < width; t += res) {
+        if (!grid_.IsFree(grid_.WorldToCell(centre + sign * t * d))) break;
+        chord += res;
+      }
+    }
+    if (chord < width) return false;
+  }
+  return true;
 }
 
 double JunctionTruth::Reach(const Eigen::Vector2d& p, double angle, double limit) const {
@@ -68,7 +108,7 @@ Eigen::Vector2d JunctionTruth::ProbeOrigin(const Eigen::Vector2d& position) cons
   for (int dy = -radius; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
       const CellIndex c{centre.x + dx, centre.y + dy};
-      if (dx * dx + dy * dy > radius * radius || !Passable(c) || labels_.LabelAt(c) == 0) continue;
+      if (dx * dx + dy * dy > radius * radius || !InCorridor(c) || labels_.LabelAt(c) == 0) continue;
       const double offset = std::sqrt(static_cast<double>(dx * dx + dy * dy)) * res;
       const double score = wall_distance_[grid_.geometry().Index(c)] - kOffsetPenalty * offset;
       if (score > best_score) {
@@ -80,12 +120,17 @@ Eigen::Vector2d JunctionTruth::ProbeOrigin(const Eigen::Vector2d& position) cons
   return best;
 }
 
-core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d& pose_position) const {
-  if (room_label == 0 || room_label >= is_corridor_.size() || !is_corridor_[room_label]) {
-    return core::JunctionType::kNone;
-  }
+core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d& position) const {
+  return Probe(room_label, position).type;
+}
+
+JunctionProbe JunctionTruth::Probe(uint32_t room_label, const Eigen::Vector2d& pose_position) const {
+  JunctionProbe probe;
+  probe.origin = pose_position;
+  if (room_label == 0 || room_label >= is_corridor_.size() || !is_corridor_[room_label]) return probe;
   const JunctionTruthOptions& options = options_;
   const Eigen::Vector2d position = ProbeOrigin(pose_position);
+  probe.origin = position;
   const CellIndex origin = grid_.WorldToCell(position);
   const double width = grid_.IsFree(origin) ? 2.0 * wall_distance_[grid_.geometry().Index(origin)] : 0.0;
   const double radius = std::max(options.probe_radius_m, options.probe_width_factor * width);
@@ -101,16 +146,12 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
     deep[static_cast<size_t>(i)] = reach >= depth;
     open_count += open[static_cast<size_t>(i)] ? 1 : 0;
   }
-  if (open_count == 0 || open_count == n) return core::JunctionType::kNone;
+  if (open_count == 0 || open_count == n) return probe;
 
   // Walk the circle from a closed ray so no open sector is split at the start.
   int start = 0;
   while (open[static_cast<size_t>(start)]) ++start;
-  struct Sector {
-    int first;  // ray index, possibly negative (wrapped)
-    int count;
-  };
-  std::vector<Sector> outlets;
+  std::vector<OutletSector> outlets;
   int run = 0;
   bool run_is_deep = false;
   for (int k = 1; k <= n; ++k) {
@@ -124,6 +165,22 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
     run = 0;
     run_is_deep = false;
   }
+  for (const OutletSector& outlet : outlets) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int k = 0; k < outlet.count; ++k) {
+      const int ray = outlet.first + k;
+      if (!deep[static_cast<size_t>((ray + n) % n)]) continue;
+      sum += Eigen::Vector2d(std::cos(ray * ray_deg * kDegree), std::sin(ray * ray_deg * kDegree));
+    }
+    probe.outlet_directions_rad.push_back(std::atan2(sum.y(), sum.x()));
+  }
+  probe.type = OutletType(outlets, deep, ray_deg);
+  return probe;
+}
+
+core::JunctionType JunctionTruth::OutletType(const std::vector<OutletSector>& outlets, const std::vector<bool>& deep,
+                                             double ray_deg) const {
+  const int n = static_cast<int>(deep.size());
   switch (outlets.size()) {
     case 0: return core::JunctionType::kNone;
     case 1: return outlets[0].count * ray_deg > kOpenSpaceDeg ? core::JunctionType::kNone : core::JunctionType::kEnd;
@@ -140,7 +197,7 @@ core::JunctionType JunctionTruth::At(uint32_t room_label, const Eigen::Vector2d&
           best = std::min(best, 180.0 - between / kDegree);
         }
       }
-      return best <= options.straight_tolerance_deg ? core::JunctionType::kNone : core::JunctionType::kL;
+      return best <= options_.straight_tolerance_deg ? core::JunctionType::kNone : core::JunctionType::kL;
     }
     case 3: return core::JunctionType::kT;
     default: return core::JunctionType::kCross;

@@ -55,3 +55,38 @@ placegraph_add_test(placegraph_mapping_place_segmenter_factory_test
 add_library(placegraph_junction_classifier_interface INTERFACE)
 target_include_directories(placegraph_junction_classifier_interface INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(placegraph_junction_classifier_interface INTERFACE placegraph_core)
+
+# The classifier (lidar-signature-node-classification §3.1, §5): scan signature, RBF SVM with
+# OpenCV's ml module (private: cv::Exception becomes a Status inside svm_junction_classifier.cc),
+# cross-validated C and γ, and the factory the daemon calls.
+placegraph_library(placegraph_junction_classifier
+  SOURCES
+    junctions/junction_classifier_factory.cc
+    junctions/scan_signature.cc
+    junctions/svm_junction_classifier.cc
+    junctions/svm_model_selection.cc
+  PUBLIC_LIBS placegraph_junction_classifier_interface placegraph_core
+  PRIVATE_LIBS opencv_core opencv_ml)
+foreach(component scan_signature svm_junction_classifier svm_model_selection junction_classifier_factory)
+  placegraph_add_test(placegraph_mapping_${component}_test
+    SOURCES junctions/${component}_test.cc
+    LIBS placegraph_junction_classifier
+    LABELS mapping)
+endforeach()
+
+placegraph_library(placegraph_junction_layer
+  SOURCES
+    junction_layer/corridor_edges.cc
+    junction_layer/junction_clusters.cc
+    junction_layer/junction_layer.cc
+    junction_layer/junction_layer_options.cc
+    junction_layer/patrol_passes.cc
+    junction_layer/straight_motion_gate.cc
+  PUBLIC_LIBS placegraph_core placegraph_options placegraph_junction_classifier_interface)
+foreach(component corridor_edges junction_clusters junction_layer junction_layer_options patrol_passes
+                  straight_motion_gate)
+  placegraph_add_test(placegraph_junction_layer_${component}_test
+    SOURCES junction_layer/${component}_test.cc
+    LIBS placegraph_junction_layer
+    LABELS mapping)
+endforeach()

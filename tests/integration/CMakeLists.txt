@@ -38,3 +38,16 @@ placegraph_add_test(daemon_restart_places_test SOURCES daemon_restart_places_tes
 placegraph_add_test(bad_input_corpus_test SOURCES bad_input_corpus_test.cc
   LIBS placegraph_client placegraph_testing SQLite::SQLite3
   DEPENDS placegraphd placegraph placegraph-raw-peer LABELS integration dds DOMAIN 148 TIMEOUT 180)
+# placegraph-replay-carmen into the real daemon: a piece of the intel log (skipped without ../shared).
+placegraph_add_test(carmen_replay_test SOURCES carmen_replay_test.cc
+  LIBS placegraph_testing
+  DEPENDS placegraphd placegraph placegraph-replay-carmen LABELS integration dds replay DOMAIN 196 TIMEOUT 180)
+# The junction-map targets: placegraphd's junctions from 3 simulated robots, scored against the truth.
+placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
+  LIBS placegraph_eval placegraph_testing
+  DEPENDS placegraphd placegraph-eval LABELS integration dds eval DOMAIN 198 TIMEOUT 400)
+# The junction layer: placegraphd mapping 3 simulated robots' scans with the shipped model, against the
+# generated building's true junctions.
+placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
+  LIBS placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)

@@ -62,6 +62,10 @@ TEST(JunctionScanSetOptions, ValidateNamesTheBrokenRule) {
   JunctionScanSetOptions o;
   o.scanners.clear();
   EXPECT_NE(o.Validate().message().find("scanner"), std::string::npos);
+  o = JunctionScanSetOptions{};
+  o.min_door_width_m = 1.2;
+  o.max_door_width_m = 1.0;
+  EXPECT_NE(o.Validate().message().find("door_width"), std::string::npos);
 }
 
 }  // namespace

@@ -90,6 +90,9 @@ TEST(JunctionTruthOptions, ValidateNamesTheBrokenRule) {
   o = JunctionTruthOptions{};
   o.outlet_depth_factor = 0.5;
   EXPECT_NE(o.Validate().message().find("outlet_depth_factor"), std::string::npos);
+  o = JunctionTruthOptions{};
+  o.min_passage_width_m = -1.0;
+  EXPECT_NE(o.Validate().message().find("min_passage_width_m"), std::string::npos);
 }
 
 }  // namespace

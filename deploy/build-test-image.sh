@@ -51,9 +51,6 @@ EOF
 printf 'passwd: files\ngroup: files\nhosts: files\n' > "$root/etc/nsswitch.conf"
 printf '127.0.0.1 localhost\n::1 localhost\n' > "$root/etc/hosts"
 cp "$repo/deploy/placegraphd.conf" "$root/etc/placegraph/placegraphd.conf"
-# The shipped junction model where placegraphd's junction-model = shipped finds it (../share/placegraph).
-mkdir -p "$root/usr/local/share/placegraph"
-cp "$repo/data/junction_model.yml.gz" "$root/usr/local/share/placegraph/junction_model.yml.gz"
 cp "$repo"/deploy/dds/*.xml "$root/etc/placegraph/dds/"
 
 {

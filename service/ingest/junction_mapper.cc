@@ -4,6 +4,8 @@
 #include <set>
 #include <utility>
 
+#include "service/ingest/map_event.h"
+
 namespace placegraph::ingest {
 namespace {
 
@@ -41,18 +43,6 @@ core::CorridorEdgeInfo JunctionMapper::Info(const core::CorridorEdge& e) {
   return {core::kCorridorEdgeIdBase + e.id, e.from, e.to, e.length_m, e.heading_change_rad, e.traversals};
 }
 
-core::MapEvent JunctionMapper::Event(core::EntityKind entity, uint64_t id, core::EventKind kind, uint64_t merged_into,
-                                     std::string detail) const {
-  core::MapEvent e;
-  e.map_id = map_id_;
-  e.entity = entity;
-  e.entity_id = id;
-  e.kind = kind;
-  e.merged_into_id = merged_into;
-  e.detail = std::move(detail);
-  return e;
-}
-
 JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
   // One event per entity and step: the last word on each (created wins over a later update).
   std::map<uint64_t, std::pair<core::EventKind, uint64_t>> junctions;  // id -> (kind, merged into)
@@ -83,7 +73,7 @@ JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
       if (!stored_places_.erase(id)) continue;  // made and gone within the step: never stored
       step.update.removed_junctions.push_back(id);
       const core::EventKind gone = kind == core::EventKind::kMerged ? kind : core::EventKind::kRemoved;
-      step.events.push_back(Event(core::EntityKind::kJunction, id, gone, into,
+      step.events.push_back(EventFor(map_id_, core::EntityKind::kJunction, id, gone, into,
                                   "junction " + std::to_string(id) +
                                       (into ? ", merged into junction " + std::to_string(into) : ", not seen again")));
       continue;
@@ -92,7 +82,7 @@ JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
     const bool known = stored_places_.count(id) > 0;
     stored_places_[id] = info.place_id;
     step.update.junctions.push_back(info);
-    step.events.push_back(Event(core::EntityKind::kJunction, id, known ? core::EventKind::kUpdated : core::EventKind::kCreated,
+    step.events.push_back(EventFor(map_id_, core::EntityKind::kJunction, id, known ? core::EventKind::kUpdated : core::EventKind::kCreated,
                                 0, Describe(info)));
   }
   for (const auto& [id, kind] : edges) {
@@ -100,13 +90,13 @@ JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
     const uint64_t stored_id = core::kCorridorEdgeIdBase + id;
     if (it == layer_->edges().end()) {
       step.update.removed_edges.push_back(stored_id);
-      step.events.push_back(Event(core::EntityKind::kEdge, stored_id, core::EventKind::kRemoved, 0,
+      step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, stored_id, core::EventKind::kRemoved, 0,
                                   "corridor edge " + std::to_string(id)));
       continue;
     }
     const core::CorridorEdgeInfo info = Info(it->second);
     step.update.edges.push_back(info);
-    step.events.push_back(Event(core::EntityKind::kEdge, stored_id, kind, 0, Describe(info)));
+    step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, stored_id, kind, 0, Describe(info)));
   }
   return step;
 }
@@ -131,13 +121,13 @@ JunctionMapper::Step JunctionMapper::Rebuilt(const PlaceOf& place_of, const stor
         it->second.observations == info.observations) {
       continue;  // the same as clients were told
     }
-    step.events.push_back(Event(core::EntityKind::kJunction, id,
+    step.events.push_back(EventFor(map_id_, core::EntityKind::kJunction, id,
                                 it == before.end() ? core::EventKind::kCreated : core::EventKind::kUpdated, 0,
                                 Describe(info) + " (rebuild)"));
   }
   for (const auto& [id, j] : before) {
     if (!now.count(id)) {
-      step.events.push_back(Event(core::EntityKind::kJunction, id, core::EventKind::kRemoved, 0,
+      step.events.push_back(EventFor(map_id_, core::EntityKind::kJunction, id, core::EventKind::kRemoved, 0,
                                   "junction " + std::to_string(id) + " (rebuild)"));
     }
   }
@@ -151,13 +141,13 @@ JunctionMapper::Step JunctionMapper::Rebuilt(const PlaceOf& place_of, const stor
         it->second.traversals == info.traversals) {
       continue;
     }
-    step.events.push_back(Event(core::EntityKind::kEdge, info.edge_id,
+    step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, info.edge_id,
                                 it == edges_before.end() ? core::EventKind::kCreated : core::EventKind::kUpdated, 0,
                                 Describe(info) + " (rebuild)"));
   }
   for (const auto& [id, e] : edges_before) {
     if (!edges_now.count(id)) {
-      step.events.push_back(Event(core::EntityKind::kEdge, id, core::EventKind::kRemoved, 0,
+      step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, id, core::EventKind::kRemoved, 0,
                                   "corridor edge " + std::to_string(id - core::kCorridorEdgeIdBase) + " (rebuild)"));
     }
   }

@@ -52,8 +52,6 @@ class JunctionMapper {
  private:
   core::JunctionInfo Info(const core::Junction& junction, uint64_t place) const;
   static core::CorridorEdgeInfo Info(const core::CorridorEdge& edge);
-  core::MapEvent Event(core::EntityKind entity, uint64_t id, core::EventKind kind, uint64_t merged_into,
-                       std::string detail) const;
 
   const std::string map_id_;
   std::unique_ptr<mapping::junction_layer::JunctionLayer> layer_;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "service/core/log.h"
+#include "service/ingest/map_event.h"
 
 namespace placegraph::ingest {
 namespace {
@@ -22,18 +23,6 @@ Status TakeLoaded(Result<T> loaded, bool skip_missing, Take take) {
   }
   if (skip_missing && loaded.status().code() == ErrorCode::kNotFound) return Status::Ok();
   return loaded.status();
-}
-
-core::MapEvent EventFor(const std::string& map_id, core::EntityKind entity, uint64_t id,
-                        core::EventKind kind, uint64_t merged_into, std::string detail) {
-  core::MapEvent e;
-  e.map_id = map_id;
-  e.entity = entity;
-  e.entity_id = id;
-  e.kind = kind;
-  e.merged_into_id = merged_into;
-  e.detail = std::move(detail);
-  return e;
 }
 
 }  // namespace

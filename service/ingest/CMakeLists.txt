@@ -3,6 +3,7 @@ placegraph_library(placegraph_ingest
   SOURCES
     held_samples.cc
     ingest_pipeline.cc
+    ingest_pipeline_keyframe_wait.cc
     ingest_statistics.cc
     junction_mapper.cc
     mapping_worker.cc

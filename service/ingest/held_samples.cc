@@ -90,4 +90,33 @@ std::vector<HeldSample> HeldSamples::TakeHeldBefore(
   return taken;
 }
 
+uint64_t DigestOf(const std::vector<core::Detection>& detections) {
+  uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  };
+  for (const core::Detection& d : detections) {
+    mix(&d.class_id, sizeof d.class_id);
+    for (float f : {d.confidence, d.bbox_cx, d.bbox_cy, d.bbox_w, d.bbox_h, d.bearing_rad}) {
+      mix(&f, sizeof f);
+    }
+  }
+  return h;
+}
+
+core::SampleKind KindOf(const HeldPayload& payload) {
+  switch (payload.index()) {
+    case 0: return core::SampleKind::kDetections;
+    case 1: return core::SampleKind::kScan;
+    default: return core::SampleKind::kLoopClosure;
+  }
+}
+
+uint64_t SampleIdOf(const HeldSample& held) {
+  if (const auto* scan = std::get_if<core::Scan>(&held.payload)) return scan->scan_id;
+  if (const auto* closure = std::get_if<core::LoopClosure>(&held.payload)) return closure->keyframe_id;
+  return held.keyframe_id;
+}
+
 }  // namespace placegraph::ingest

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "service/core/ingest_messages.h"
+#include "service/core/service_messages.h"
 
 namespace placegraph::ingest {
 
@@ -75,6 +76,12 @@ class HeldSamples {
   std::map<std::pair<std::string, std::string>, Usage> per_robot_;  // by (map, sender)
   Usage total_;
 };
+
+// What a reject of a held sample names: its kind, and a scan's own id or the keyframe id of the others.
+core::SampleKind KindOf(const HeldPayload& payload);
+uint64_t SampleIdOf(const HeldSample& held);
+// FNV-1a over the detections' fields: equal sets, equal digests (a replayed set is told from a second one).
+uint64_t DigestOf(const std::vector<core::Detection>& detections);
 
 }  // namespace placegraph::ingest
 

@@ -43,8 +43,8 @@ void ToWire(const core::Keyframe& in, placegraph_msg_Keyframe& out, WireBuffers&
 }
 
 void FromWire(const placegraph_msg_Keyframe& in, core::Keyframe& out) {
-  out.map_id = Text(in.map_id);
-  out.robot_id = Text(in.robot_id);
+  out.map_id = SampleText(in.map_id);
+  out.robot_id = SampleText(in.robot_id);
   out.keyframe_id = in.keyframe_id;
   out.stamp_ns = in.stamp_ns;
   out.pose = FromWire(in.pose);
@@ -63,8 +63,8 @@ void ToWire(const core::DetectionSet& in, placegraph_msg_DetectionSet& out, Wire
 }
 
 void FromWire(const placegraph_msg_DetectionSet& in, core::DetectionSet& out) {
-  out.map_id = Text(in.map_id);
-  out.robot_id = Text(in.robot_id);
+  out.map_id = SampleText(in.map_id);
+  out.robot_id = SampleText(in.robot_id);
   out.keyframe_id = in.keyframe_id;
   out.stamp_ns = in.stamp_ns;
   FromWireEach(in.detections, out.detections,
@@ -81,8 +81,8 @@ void ToWire(const core::Scan& in, placegraph_msg_Scan& out, WireBuffers&) {
 }
 
 void FromWire(const placegraph_msg_Scan& in, core::Scan& out) {
-  out.map_id = Text(in.map_id);
-  out.robot_id = Text(in.robot_id);
+  out.map_id = SampleText(in.map_id);
+  out.robot_id = SampleText(in.robot_id);
   CopyScanNumbers(in, out);
   out.pose = FromWire(in.pose);
   Copy(in.ranges_m, out.ranges_m);
@@ -100,8 +100,8 @@ void ToWire(const core::LoopClosure& in, placegraph_msg_LoopClosure& out, WireBu
 }
 
 void FromWire(const placegraph_msg_LoopClosure& in, core::LoopClosure& out) {
-  out = {Text(in.map_id),          Text(in.robot_id),      in.keyframe_id,
-         Text(in.matched_robot_id), in.matched_keyframe_id, FromWire(in.relative_pose),
+  out = {SampleText(in.map_id),          SampleText(in.robot_id),      in.keyframe_id,
+         SampleText(in.matched_robot_id), in.matched_keyframe_id, FromWire(in.relative_pose),
          in.score};
 }
 
@@ -113,7 +113,7 @@ void ToWire(const core::Ack& in, placegraph_msg_Ack& out, WireBuffers&) {
 }
 
 void FromWire(const placegraph_msg_Ack& in, core::Ack& out) {
-  out = {Text(in.map_id), Text(in.robot_id), in.last_keyframe_id, in.keyframes_stored};
+  out = {SampleText(in.map_id), SampleText(in.robot_id), in.last_keyframe_id, in.keyframes_stored};
 }
 
 void ToWire(const core::Reject& in, placegraph_msg_Reject& out, WireBuffers&) {
@@ -126,8 +126,8 @@ void ToWire(const core::Reject& in, placegraph_msg_Reject& out, WireBuffers&) {
 }
 
 void FromWire(const placegraph_msg_Reject& in, core::Reject& out) {
-  out = {Text(in.map_id), Text(in.robot_id), Enum<core::SampleKind>(in.kind), in.sample_id,
-         Enum<core::RejectReason>(in.reason), Text(in.message)};
+  out = {SampleText(in.map_id), SampleText(in.robot_id), Enum<core::SampleKind>(in.kind), in.sample_id,
+         Enum<core::RejectReason>(in.reason), SampleText(in.message)};
 }
 
 void ToWire(const core::MapEvent& in, placegraph_msg_MapEvent& out, WireBuffers&) {
@@ -141,8 +141,8 @@ void ToWire(const core::MapEvent& in, placegraph_msg_MapEvent& out, WireBuffers&
 }
 
 void FromWire(const placegraph_msg_MapEvent& in, core::MapEvent& out) {
-  out = {Text(in.map_id), in.sequence_number, Enum<core::EntityKind>(in.entity), in.entity_id,
-         Enum<core::EventKind>(in.kind), in.merged_into_id, Text(in.detail)};
+  out = {SampleText(in.map_id), in.sequence_number, Enum<core::EntityKind>(in.entity), in.entity_id,
+         Enum<core::EventKind>(in.kind), in.merged_into_id, SampleText(in.detail)};
 }
 
 }  // namespace placegraph::transport::cyclonedds

@@ -23,11 +23,19 @@ void CopyString(const std::string& value, char (&out)[N]) {
   out[size] = '\0';
 }
 
-// A received string: up to its last non-NUL byte, so a NUL inside it stays visible (the reader's
-// buffers are zeroed between samples: ReaderThread) and ingest refuses the id instead of storing
-// what comes before the NUL. An unterminated array is read up to its end, never beyond.
+// A received string up to its first NUL (an unterminated array up to its end, never beyond). For
+// strings Cyclone placed in buffers it allocated (sequence elements): their bytes after the NUL
+// are whatever the memory held.
 template <size_t N>
 std::string Text(const char (&in)[N]) {
+  return std::string(in, strnlen(in, N));
+}
+
+// A top-level string field of a sample ReaderThread took into its zeroed buffer: up to its last
+// non-NUL byte, so a NUL inside an id stays visible and ingest refuses the id instead of storing
+// what comes before the NUL.
+template <size_t N>
+std::string SampleText(const char (&in)[N]) {
   size_t size = N;
   while (size > 0 && in[size - 1] == '\0') --size;
   return std::string(in, size);

@@ -96,7 +96,10 @@ Status Client::WaitForDelivery(std::chrono::milliseconds timeout) {
     while (true) {
       auto delivered = transport_->ReleaseDeliveredHistory(topic, kSlice);
       if (!delivered.ok()) return delivered.status();
-      if (*delivered) break;
+      if (*delivered) {
+        undelivered_.erase(topic);
+        break;
+      }
       if (std::chrono::steady_clock::now() >= deadline) {
         return Timeout(transport::TopicName(topic) + " not delivered to the service within " +
                        std::to_string(timeout.count()) + " ms");
@@ -187,6 +190,10 @@ void Client::ReleaseSettledHistory() {
   // for a write in progress held up every later ack of the participant. The publish lock is held:
   // no keyframe can be written between the check and the release.
   if (closing_) return;
+  // A busy machine may not have delivered within the last release's wait: try again for free.
+  for (transport::Topic topic : std::set<transport::Topic>(undelivered_)) {
+    ReleaseDelivered(topic, std::chrono::milliseconds(0));
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (unreleased_ < kReleaseEvery || UnsettledRobotsLocked() != 0) return;
@@ -197,7 +204,16 @@ void Client::ReleaseSettledHistory() {
   // memory over months and be sent again, all of it, to every restarted service.
   for (transport::Topic topic :
        {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures}) {
-    transport_->ReleaseDeliveredHistory(topic, kDeliveryWait);
+    if (written_.count(topic)) ReleaseDelivered(topic, kDeliveryWait);
+  }
+}
+
+void Client::ReleaseDelivered(transport::Topic topic, std::chrono::milliseconds max_wait) {
+  Result<bool> released = transport_->ReleaseDeliveredHistory(topic, max_wait);
+  if (released.ok() && *released) {
+    undelivered_.erase(topic);
+  } else {
+    undelivered_.insert(topic);
   }
 }
 

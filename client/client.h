@@ -98,6 +98,9 @@ class Client {
   // publish_mutex_ held (it takes mutex_ itself, unlike the *Locked helpers), before a keyframe
   // is written and when WaitForAcks settles.
   void ReleaseSettledHistory();
+  // Drops `topic`'s history if DDS delivered all of it within `max_wait`; else keeps it in
+  // undelivered_ for a later try. Call with publish_mutex_ held.
+  void ReleaseDelivered(transport::Topic topic, std::chrono::milliseconds max_wait);
 
   // Keyframe history is released once everything is acked and at least this many are held.
   static constexpr size_t kReleaseEvery = 256;
@@ -112,6 +115,9 @@ class Client {
   std::mutex publish_mutex_;  // orders every write against history release
   bool closing_ = false;      // guarded by publish_mutex_: the destructor has begun
   std::set<transport::Topic> written_;  // guarded by publish_mutex_: the topics written on
+  // Guarded by publish_mutex_: topics whose delivered history a release could not drop yet (DDS
+  // had not delivered within kDeliveryWait); retried, without waiting, before each later write.
+  std::set<transport::Topic> undelivered_;
   mutable std::mutex mutex_;    // guards everything below
   size_t unreleased_ = 0;       // keyframes written since the last history release
   std::condition_variable acked_;

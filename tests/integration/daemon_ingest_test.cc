@@ -146,6 +146,9 @@ TEST_F(DaemonIngestTest, SettledSamplesAreNotSentAgainToALateJoiningReader) {
   }
   ASSERT_TRUE(robot->WaitForAcks(30s).ok());
   EXPECT_EQ(robot->LastAcked("floor-1", "robot-1"), kKeyframes);
+  // WaitForAcks drops the delivered history too when DDS delivers within 200 ms; on a loaded
+  // machine it may not yet, and a robot that must know calls WaitForDelivery.
+  ASSERT_TRUE(robot->WaitForDelivery(30s).ok());
 
   transport::TransportOptions options;
   options.domain_id = daemon_->domain();

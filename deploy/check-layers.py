@@ -40,13 +40,16 @@ LAYERS = [
     ("storage", ["storage/"], ["core"]),  # MapStoreInterface: placegraph_storage_api
     ("storage-sqlite", ["storage/sqlite/"], ["storage"]),
     ("ingest", ["service/ingest/"], ["mapping", "storage"]),
-    ("daemon", ["service/daemon/"], ["ingest", "transport-factory", "storage-sqlite"]),
+    # Map snapshots (placegraph export/import): snapshot.proto behind snapshot_codec.h.
+    ("snapshot", ["service/snapshot/"], ["core"]),
+    ("daemon", ["service/daemon/"], ["ingest", "transport-factory", "storage-sqlite", "snapshot"]),
     ("client", ["client/"], ["transport"]),  # client.h, map_layer_query.h: placegraph_client
     ("process", ["client/process/"], []),
     ("sim", ["client/sim/"], ["core", "options", "client"]),  # run_file/ included
     ("render", ["client/render/"], ["sim"]),
     ("replay", ["client/replay/"], ["sim"]),  # placegraph-replay-carmen, its log reader, --map-out
-    ("cli", ["client/cli/"], ["client", "render", "sim"]),
+    # client/export/: the map exporters (GeoJSON for Nav2, DOT), with the CLI's JSON writer.
+    ("cli", ["client/cli/", "client/export/"], ["client", "render", "sim", "snapshot"]),
     # placegraph-train-junctions: labelled scans from generated buildings, the SVM trained on them.
     ("train", ["client/train/"], ["sim", "mapping"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process", "train"]),
@@ -63,7 +66,8 @@ TEST_USES = {
 
 # Headers of third-party libraries and generated types, and the layers that may include them.
 # Vendor types never leave their adapter; SQLite stays in storage/sqlite (the benchmarks and
-# integration tests read a map file directly); protobuf stays behind client/sim/run_file.
+# integration tests read a map file directly); protobuf stays behind client/sim/run_file and
+# service/snapshot/snapshot_codec.h.
 VENDOR_HEADERS = [
     ("<fastdds/", ["fastdds"]),
     ("<fastrtps/", ["fastdds"]),
@@ -77,7 +81,7 @@ VENDOR_HEADERS = [
     ('"raw_placegraph.h"', ["transport-testing"]),
     ('"placegraph.h"', ["fastdds", "cyclonedds"]),
     ("<sqlite3.h>", ["storage-sqlite", "bench", "tests/integration"]),
-    ("<google/protobuf/", ["sim"]),
+    ("<google/protobuf/", ["sim", "snapshot"]),
 ]
 
 # Upward includes that other branches of issue 17 remove. Each entry is one header and the files

@@ -15,6 +15,9 @@ packages=(
   # tests: GoogleTest, network namespaces for the DDS tests, gdb for the stacks of a hung child,
   # Python 3 for the include-layer check (deploy/check-layers.py)
   googletest libgtest-dev libgmock-dev iproute2 gdb python3
+  # export tests (client/export/): a JSON reader for the Nav2 GeoJSON check, Graphviz's dot for
+  # the DOT check (both optional: the tests that need them skip without)
+  nlohmann-json3-dev graphviz
   # deployment tests (tests/deploy/): podman with runc (crun refuses this kind of machine's cgroup
   # layout) and catatonit (the pod's pause process), nftables for packet loss between network
   # namespaces (no tc netem here), systemd-analyze for the service unit, strip (binutils)

@@ -126,14 +126,27 @@ JsonWriter& JsonWriter::Uint(uint64_t value) {
   return *this;
 }
 
-JsonWriter& JsonWriter::Double(double value) {
-  if (!std::isfinite(value)) return Null();
-  BeginValue();
+void JsonWriter::AppendShortest(double value) {
   std::array<char, 32> buffer;
   const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   assert(error == std::errc());
   (void)error;
   text_.append(buffer.data(), end);
+}
+
+JsonWriter& JsonWriter::Double(double value) {
+  if (!std::isfinite(value)) return Null();
+  BeginValue();
+  AppendShortest(value);
+  return *this;
+}
+
+JsonWriter& JsonWriter::Real(double value) {
+  if (!std::isfinite(value)) return Null();
+  BeginValue();
+  const size_t start = text_.size();
+  AppendShortest(value);
+  if (text_.find_first_of(".e", start) == std::string::npos) text_ += ".0";
   return *this;
 }
 

@@ -30,6 +30,9 @@ class JsonWriter {
   // Shortest text that reads back to the same double; NaN and infinities become null (JSON has
   // no such numbers).
   JsonWriter& Double(double value);
+  // The same text with ".0" added when it reads as an integer ("2.0", not "2"), for readers that
+  // type numbers by their text (nlohmann/json, so Nav2's graph loader, keeps 2 as an integer).
+  JsonWriter& Real(double value);
   JsonWriter& Bool(bool value);
   JsonWriter& Null();
 
@@ -55,6 +58,7 @@ class JsonWriter {
     bool has_members = false;
     bool key_pending = false;  // inside an object: a key was written, its value is due
   };
+  void AppendShortest(double value);  // the shortest text that reads back to `value`
   // Writes the separator a new value needs and checks that a value may come here.
   void BeginValue();
   void AppendEscaped(std::string_view value);

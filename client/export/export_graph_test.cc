@@ -1,0 +1,45 @@
+#include "client/export/export_graph.h"
+
+#include <gtest/gtest.h>
+
+#include "service/snapshot/snapshot_test_data.h"
+
+namespace placegraph::exporting {
+namespace {
+
+TEST(BuildExportGraph, LivePlacesThenJunctionsAreTheNodes) {
+  const snapshot::MapSnapshot s = snapshot::TestSnapshot();
+  const ExportGraph g = BuildExportGraph(s);
+  ASSERT_EQ(g.nodes.size(), 6u);  // places 1-3 (4 is merged), junctions 1-3
+  EXPECT_EQ(g.nodes[0].id, 1u);
+  EXPECT_EQ(g.nodes[0].x, 2.0);   // the place's centroid
+  EXPECT_EQ(g.nodes[2].id, 3u);
+  EXPECT_EQ(g.nodes[3].kind, core::NodeKind::kJunction);
+  EXPECT_EQ(g.nodes[4].x, 8.0);   // junction 2's position
+  EXPECT_EQ(NodeCategory(g.nodes[0]), "kitchen");
+  EXPECT_EQ(NodeCategory(g.nodes[4]), "T junction");
+}
+
+TEST(BuildExportGraph, PlaceCorridorAndMembershipEdges) {
+  const snapshot::MapSnapshot s = snapshot::TestSnapshot();
+  const ExportGraph g = BuildExportGraph(s);
+  // 2 place edges, 2 corridor edges, junctions 1 and 2 lie in place 2 (junction 3 in none).
+  ASSERT_EQ(g.edges.size(), 6u);
+  EXPECT_EQ(g.edges[1].kind, "STRONG");
+  EXPECT_TRUE(g.edges[1].blocked);
+  EXPECT_EQ(g.edges[2].kind, "CORRIDOR");
+  EXPECT_EQ(g.edges[2].length_m, 3.1);
+  EXPECT_EQ(g.edges[4].kind, "MEMBERSHIP");
+  EXPECT_EQ(g.nodes[g.edges[4].from].id, 1u);  // junction 1 ...
+  EXPECT_EQ(g.nodes[g.edges[4].to].id, 2u);    // ... in place 2
+  EXPECT_DOUBLE_EQ(g.edges[4].length_m, 3.0);
+}
+
+TEST(BuildExportGraph, EdgesOfAMergedPlaceAreLeftOut) {
+  snapshot::MapSnapshot s = snapshot::TestSnapshot();
+  s.place_edges.push_back({3, 3, 4, core::EdgeKind::kWeak, 1.0, 0, false});
+  EXPECT_EQ(BuildExportGraph(s).edges.size(), 6u);
+}
+
+}  // namespace
+}  // namespace placegraph::exporting

@@ -1,0 +1,69 @@
+#include "service/snapshot/snapshot_check.h"
+
+#include <set>
+#include <string>
+#include <utility>
+
+namespace placegraph::snapshot {
+namespace {
+
+std::string Id(uint64_t id) { return std::to_string(id); }
+
+}  // namespace
+
+Status CheckSnapshot(const MapSnapshot& s) {
+  std::set<uint64_t> places;
+  for (const core::PlaceInfo& p : s.places) {
+    if (p.place_id == 0 || !places.insert(p.place_id).second) {
+      return InvalidArgument("place id " + Id(p.place_id) + " is 0 or listed twice");
+    }
+  }
+  for (const core::PlaceInfo& p : s.places) {
+    if (p.merged_into_id != 0 && !places.contains(p.merged_into_id)) {
+      return InvalidArgument("place " + Id(p.place_id) + " is merged into place " + Id(p.merged_into_id) +
+                             ", which the snapshot lacks");
+    }
+  }
+  std::set<uint64_t> ids;
+  for (const core::PlaceEdge& e : s.place_edges) {
+    if (e.id == 0 || !ids.insert(e.id).second) return InvalidArgument("place edge id " + Id(e.id) + " is 0 or listed twice");
+    if (!places.contains(e.from) || !places.contains(e.to)) {
+      return InvalidArgument("place edge " + Id(e.id) + " joins " + Id(e.from) + " and " + Id(e.to) +
+                             ", not two places of the snapshot");
+    }
+  }
+  std::set<std::pair<std::string, uint64_t>> keyframes;
+  for (const core::KeyframeInfo& k : s.keyframes) {
+    if (k.robot_id.empty() || !keyframes.emplace(k.robot_id, k.keyframe_id).second) {
+      return InvalidArgument("keyframe '" + k.robot_id + "'/" + Id(k.keyframe_id) + " has no robot or is listed twice");
+    }
+    if (k.place_id == 0) continue;
+    if (!places.contains(k.place_id)) {
+      return InvalidArgument("keyframe '" + k.robot_id + "'/" + Id(k.keyframe_id) + " names place " + Id(k.place_id) +
+                             ", which the snapshot lacks");
+    }
+  }
+  std::set<uint64_t> junctions;
+  for (const core::JunctionInfo& j : s.junctions) {
+    if (j.junction_id == 0 || !junctions.insert(j.junction_id).second) {
+      return InvalidArgument("junction id " + Id(j.junction_id) + " is 0 or listed twice");
+    }
+    if (j.place_id != 0 && !places.contains(j.place_id)) {
+      return InvalidArgument("junction " + Id(j.junction_id) + " lies in place " + Id(j.place_id) +
+                             ", which the snapshot lacks");
+    }
+  }
+  ids.clear();
+  for (const core::CorridorEdgeInfo& e : s.corridor_edges) {
+    if (e.edge_id == 0 || !ids.insert(e.edge_id).second) {
+      return InvalidArgument("corridor edge id " + Id(e.edge_id) + " is 0 or listed twice");
+    }
+    if (!junctions.contains(e.from_id) || !junctions.contains(e.to_id)) {
+      return InvalidArgument("corridor edge " + Id(e.edge_id) + " joins " + Id(e.from_id) + " and " + Id(e.to_id) +
+                             ", not two junctions of the snapshot");
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace placegraph::snapshot

@@ -1,4 +1,5 @@
-// Request and reply types of the query services (map_query, localize, route, config, junctions),
+// Request and reply types of the query services (map_query, localize, route, config, junctions,
+// snapshot, import),
 // vendor-neutral.
 // Correlation (client id, sequence number) is the transport's business and is not here.
 #ifndef PLACEGRAPH_SERVICE_CORE_QUERIES_H_
@@ -234,6 +235,43 @@ struct JunctionsReply {
   std::vector<CorridorEdgeInfo> edges;  // by id; the first transport::idl::kMaxCorridorEdges
   uint32_t junction_count = 0;          // all of them, listed or not (set by the daemon)
   uint32_t edge_count = 0;
+};
+
+// ---------------------------------------------------------------- snapshot, import
+
+// One chunk of a map snapshot (placegraph export --format snapshot).
+struct SnapshotRequest {
+  std::string map_id;
+  uint64_t snapshot_id = 0;  // 0: take a new snapshot; else one a reply named
+  uint32_t chunk_index = 0;
+};
+
+struct SnapshotReply {
+  Status status;
+  uint64_t snapshot_id = 0;
+  uint64_t total_bytes = 0;
+  uint32_t chunk_count = 0;
+  uint32_t chunk_index = 0;
+  std::vector<uint8_t> chunk;  // transport::idl::kMaxSnapshotChunkBytes at most
+};
+
+// One chunk of a map snapshot to restore as a new map (placegraph import), sent in order.
+struct ImportRequest {
+  std::string map_id;      // the new map
+  uint64_t upload_id = 0;  // the same for every chunk of one file
+  uint32_t chunk_index = 0;
+  uint32_t chunk_count = 0;
+  uint64_t total_bytes = 0;
+  std::vector<uint8_t> chunk;
+};
+
+struct ImportReply {
+  Status status;
+  uint32_t chunks_received = 0;
+  bool imported = false;  // the last chunk came and the map is stored
+  uint32_t places = 0;
+  uint32_t junctions = 0;
+  uint64_t keyframes = 0;
 };
 
 }  // namespace placegraph::core

@@ -4,10 +4,15 @@ placegraph_library(placegraph_daemon
     config_handler.cc
     daemon.cc
     daemon_options.cc
+    imported_map.cc
     junction_model.cc
     junctions_handler.cc
+    map_import_handler.cc
     map_query_handler.cc
-  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_options placegraph_storage_api placegraph_transport
+    map_snapshot_reader.cc
+    map_snapshot_writer.cc
+    snapshot_handler.cc
+  PUBLIC_LIBS placegraph_ingest placegraph_snapshot placegraph_mapping placegraph_options placegraph_storage_api placegraph_transport
   PRIVATE_LIBS placegraph_storage_sqlite placegraph_junction_classifier Threads::Threads)
 # "shipped" finds data/junction_model.yml.gz in the source tree when placegraphd runs from its build tree.
 target_compile_definitions(placegraph_daemon PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,6 +22,10 @@ target_link_libraries(placegraphd PRIVATE placegraph_daemon)
 
 # A real SQLite store on a temporary file; no DDS.
 placegraph_add_test(map_query_handler_test SOURCES map_query_handler_test.cc
+  LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)
+
+# The import and snapshot handlers on a real SQLite store: round trip and refused imports.
+placegraph_add_test(map_import_handler_test SOURCES map_import_handler_test.cc
   LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)
 
 # ParseDaemonArguments, and deploy/placegraphd.conf and README checked against the option table.

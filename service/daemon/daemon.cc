@@ -4,7 +4,10 @@
 
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
+#include "service/daemon/imported_map.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/daemon/map_import_handler.h"
+#include "service/daemon/snapshot_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -57,6 +60,13 @@ Status Daemon::StartMappingWorkers() {
   auto maps = store_->ListMaps();
   if (!maps.ok()) return maps.status();
   for (const core::MapInfo& m : *maps) {
+    Result<std::optional<std::string>> imported = ImportedFrom(*store_, m.map_id);
+    if (!imported.ok()) return imported.status();
+    if (imported->has_value()) {
+      std::lock_guard<std::mutex> lock(workers_mutex_);
+      imported_maps_.insert(m.map_id);
+      continue;
+    }
     auto worker = MakeWorker(m.map_id);
     if (Status s = worker->Rebuild(); !s.ok()) return s;
     worker->Start();
@@ -68,6 +78,7 @@ Status Daemon::StartMappingWorkers() {
 
 ingest::MappingWorker* Daemon::WorkerFor(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(workers_mutex_);
+  if (imported_maps_.contains(map_id)) return nullptr;
   auto& worker = workers_[map_id];
   if (!worker) {
     worker = MakeWorker(map_id);
@@ -99,7 +110,8 @@ Status Daemon::Init() {
       SteadyNowNs,
       make_segmenter_ ? ingest::IngestPipeline::AcceptedSink(
                             [this](const std::string& map_id, ingest::MappingSample sample) {
-                              WorkerFor(map_id)->Submit(std::move(sample));
+                              // Stored but not mapped in an imported map.
+                              if (ingest::MappingWorker* worker = WorkerFor(map_id)) worker->Submit(std::move(sample));
                             })
                       : nullptr);
   store_->SetCommitCallback(
@@ -138,6 +150,19 @@ Status Daemon::Init() {
                         [junctions = JunctionsHandler(store_.get())](const transport::Request& r) {
                           return transport::Reply(junctions.Handle(std::get<core::JunctionsRequest>(r)));
                         });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kSnapshot,
+                        [snapshots = std::make_shared<SnapshotHandler>(store_.get())](const transport::Request& r) {
+                          return transport::Reply(snapshots->Handle(std::get<core::SnapshotRequest>(r)));
+                        });
+  if (!s.ok()) return s;
+  auto imports = std::make_shared<MapImportHandler>(store_.get(), [this](const std::string& map_id) {
+    std::lock_guard<std::mutex> lock(workers_mutex_);
+    imported_maps_.insert(map_id);
+  });
+  s = transport_->Serve(transport::Service::kImport, [imports](const transport::Request& r) {
+    return transport::Reply(imports->Handle(std::get<core::ImportRequest>(r)));
+  });
   if (!s.ok()) return s;
 
   // Ingest last: samples replayed from robots' TRANSIENT_LOCAL history start flowing now.

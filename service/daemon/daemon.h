@@ -8,6 +8,8 @@
 #include <memory>
 #include <mutex>
 #include <map>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "service/daemon/daemon_options.h"
@@ -44,7 +46,8 @@ class Daemon {
   std::unique_ptr<ingest::MappingWorker> MakeWorker(const std::string& map_id);
   // Starts a worker for every stored map, rebuilding its place layer.
   Status StartMappingWorkers();
-  // The worker of a map, made on first use (maps created while running start empty).
+  // The worker of a map, made on first use (maps created while running start empty); null for an
+  // imported map, which is never remapped (README "Exports").
   ingest::MappingWorker* WorkerFor(const std::string& map_id);
   Status Init();
   void PublishEvent(core::MapEvent event);
@@ -59,6 +62,7 @@ class Daemon {
   Classifier classifier_;
   std::mutex workers_mutex_;
   std::map<std::string, std::unique_ptr<ingest::MappingWorker>> workers_;
+  std::set<std::string> imported_maps_;  // guarded by workers_mutex_
   std::mutex events_mutex_;
   std::map<std::string, uint64_t> event_sequence_;  // per map
   std::atomic<bool> running_{false};

@@ -49,6 +49,7 @@ inline constexpr size_t kConfigValueLength = 1024;  // ConfigEntry.value
 inline constexpr size_t kMaxConfigEntries = 1024;
 inline constexpr size_t kMaxJunctions = 4096;        // JunctionsReply.junctions
 inline constexpr size_t kMaxCorridorEdges = 8192;    // JunctionsReply.edges
+inline constexpr size_t kMaxSnapshotChunkBytes = size_t{1} << 20;  // SnapshotReply.chunk, ImportRequest.chunk
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
@@ -295,6 +296,25 @@ void VisitWireFields(const core::JunctionsReply& m, V& v) {
   v.Sequence("JunctionsReply.edges", m.edges.size(), idl::kMaxCorridorEdges);
   v.Each("JunctionsReply.junctions", m.junctions, [&v](const auto& junction) { VisitWireFields(junction, v); });
 }
+
+template <typename V>
+void VisitWireFields(const core::SnapshotRequest& m, V& v) {
+  v.String("SnapshotRequest.map_id", m.map_id, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::SnapshotReply& m, V& v) {
+  v.Sequence("SnapshotReply.chunk", m.chunk.size(), idl::kMaxSnapshotChunkBytes);
+}
+
+template <typename V>
+void VisitWireFields(const core::ImportRequest& m, V& v) {
+  v.String("ImportRequest.map_id", m.map_id, idl::kIdLength);
+  v.Sequence("ImportRequest.chunk", m.chunk.size(), idl::kMaxSnapshotChunkBytes);
+}
+
+template <typename V>
+void VisitWireFields(const core::ImportReply&, V&) {}  // numbers only
 
 // ---------------------------------------------------------------- the checks derived from them
 

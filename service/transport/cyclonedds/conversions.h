@@ -81,6 +81,14 @@ void ToWire(const core::JunctionsRequest& in, placegraph_msg_JunctionsRequest& o
 void FromWire(const placegraph_msg_JunctionsRequest& in, core::JunctionsRequest& out);
 void ToWire(const core::JunctionsReply& in, placegraph_msg_JunctionsReply& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_JunctionsReply& in, core::JunctionsReply& out);
+void ToWire(const core::SnapshotRequest& in, placegraph_msg_SnapshotRequest& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_SnapshotRequest& in, core::SnapshotRequest& out);
+void ToWire(const core::SnapshotReply& in, placegraph_msg_SnapshotReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_SnapshotReply& in, core::SnapshotReply& out);
+void ToWire(const core::ImportRequest& in, placegraph_msg_ImportRequest& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ImportRequest& in, core::ImportRequest& out);
+void ToWire(const core::ImportReply& in, placegraph_msg_ImportReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ImportReply& in, core::ImportReply& out);
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

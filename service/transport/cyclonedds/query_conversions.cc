@@ -332,6 +332,66 @@ void FromWire(const placegraph_msg_JunctionsReply& in, core::JunctionsReply& out
   out.edge_count = in.edge_count;
 }
 
+void ToWire(const core::SnapshotRequest& in, placegraph_msg_SnapshotRequest& out, WireBuffers&) {
+  CopyString(in.map_id, out.map_id);
+  out.snapshot_id = in.snapshot_id;
+  out.chunk_index = in.chunk_index;
+}
+
+void FromWire(const placegraph_msg_SnapshotRequest& in, core::SnapshotRequest& out) {
+  out = {Text(in.map_id), in.snapshot_id, in.chunk_index};
+}
+
+void ToWire(const core::SnapshotReply& in, placegraph_msg_SnapshotReply& out, WireBuffers&) {
+  out.snapshot_id = in.snapshot_id;
+  out.total_bytes = in.total_bytes;
+  out.chunk_count = in.chunk_count;
+  out.chunk_index = in.chunk_index;
+  Lend(in.chunk, out.chunk);
+}
+
+void FromWire(const placegraph_msg_SnapshotReply& in, core::SnapshotReply& out) {
+  out.snapshot_id = in.snapshot_id;
+  out.total_bytes = in.total_bytes;
+  out.chunk_count = in.chunk_count;
+  out.chunk_index = in.chunk_index;
+  Copy(in.chunk, out.chunk);
+}
+
+void ToWire(const core::ImportRequest& in, placegraph_msg_ImportRequest& out, WireBuffers&) {
+  CopyString(in.map_id, out.map_id);
+  out.upload_id = in.upload_id;
+  out.chunk_index = in.chunk_index;
+  out.chunk_count = in.chunk_count;
+  out.total_bytes = in.total_bytes;
+  Lend(in.chunk, out.chunk);
+}
+
+void FromWire(const placegraph_msg_ImportRequest& in, core::ImportRequest& out) {
+  out.map_id = Text(in.map_id);
+  out.upload_id = in.upload_id;
+  out.chunk_index = in.chunk_index;
+  out.chunk_count = in.chunk_count;
+  out.total_bytes = in.total_bytes;
+  Copy(in.chunk, out.chunk);
+}
+
+void ToWire(const core::ImportReply& in, placegraph_msg_ImportReply& out, WireBuffers&) {
+  out.chunks_received = in.chunks_received;
+  out.imported = in.imported;
+  out.places = in.places;
+  out.junctions = in.junctions;
+  out.keyframes = in.keyframes;
+}
+
+void FromWire(const placegraph_msg_ImportReply& in, core::ImportReply& out) {
+  out.chunks_received = in.chunks_received;
+  out.imported = in.imported;
+  out.places = in.places;
+  out.junctions = in.junctions;
+  out.keyframes = in.keyframes;
+}
+
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out) {
   CopyString(correlation.client_id, out.client_id);
   out.sequence_number = correlation.sequence_number;

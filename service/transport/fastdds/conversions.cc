@@ -451,6 +451,66 @@ void FromWire(const msg::JunctionsReply& in, core::JunctionsReply& out) {
   out.edge_count = in.edge_count();
 }
 
+void ToWire(const core::SnapshotRequest& in, msg::SnapshotRequest& out) {
+  out.map_id() = in.map_id;
+  out.snapshot_id(in.snapshot_id);
+  out.chunk_index(in.chunk_index);
+}
+
+void FromWire(const msg::SnapshotRequest& in, core::SnapshotRequest& out) {
+  out = {Text(in.map_id()), in.snapshot_id(), in.chunk_index()};
+}
+
+void ToWire(const core::SnapshotReply& in, msg::SnapshotReply& out) {
+  out.snapshot_id(in.snapshot_id);
+  out.total_bytes(in.total_bytes);
+  out.chunk_count(in.chunk_count);
+  out.chunk_index(in.chunk_index);
+  out.chunk(in.chunk);
+}
+
+void FromWire(const msg::SnapshotReply& in, core::SnapshotReply& out) {
+  out.snapshot_id = in.snapshot_id();
+  out.total_bytes = in.total_bytes();
+  out.chunk_count = in.chunk_count();
+  out.chunk_index = in.chunk_index();
+  out.chunk = in.chunk();
+}
+
+void ToWire(const core::ImportRequest& in, msg::ImportRequest& out) {
+  out.map_id() = in.map_id;
+  out.upload_id(in.upload_id);
+  out.chunk_index(in.chunk_index);
+  out.chunk_count(in.chunk_count);
+  out.total_bytes(in.total_bytes);
+  out.chunk(in.chunk);
+}
+
+void FromWire(const msg::ImportRequest& in, core::ImportRequest& out) {
+  out.map_id = Text(in.map_id());
+  out.upload_id = in.upload_id();
+  out.chunk_index = in.chunk_index();
+  out.chunk_count = in.chunk_count();
+  out.total_bytes = in.total_bytes();
+  out.chunk = in.chunk();
+}
+
+void ToWire(const core::ImportReply& in, msg::ImportReply& out) {
+  out.chunks_received(in.chunks_received);
+  out.imported(in.imported);
+  out.places(in.places);
+  out.junctions(in.junctions);
+  out.keyframes(in.keyframes);
+}
+
+void FromWire(const msg::ImportReply& in, core::ImportReply& out) {
+  out.chunks_received = in.chunks_received();
+  out.imported = in.imported();
+  out.places = in.places();
+  out.junctions = in.junctions();
+  out.keyframes = in.keyframes();
+}
+
 void ToWire(const Correlation& correlation, msg::RequestHeader& out) {
   out.client_id() = correlation.client_id;
   out.sequence_number(correlation.sequence_number);

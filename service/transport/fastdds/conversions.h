@@ -52,6 +52,14 @@ void ToWire(const core::JunctionsRequest& in, msg::JunctionsRequest& out);
 void FromWire(const msg::JunctionsRequest& in, core::JunctionsRequest& out);
 void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out);
 void FromWire(const msg::JunctionsReply& in, core::JunctionsReply& out);
+void ToWire(const core::SnapshotRequest& in, msg::SnapshotRequest& out);
+void FromWire(const msg::SnapshotRequest& in, core::SnapshotRequest& out);
+void ToWire(const core::SnapshotReply& in, msg::SnapshotReply& out);
+void FromWire(const msg::SnapshotReply& in, core::SnapshotReply& out);
+void ToWire(const core::ImportRequest& in, msg::ImportRequest& out);
+void FromWire(const msg::ImportRequest& in, core::ImportRequest& out);
+void ToWire(const core::ImportReply& in, msg::ImportReply& out);
+void FromWire(const msg::ImportReply& in, core::ImportReply& out);
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

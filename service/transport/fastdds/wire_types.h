@@ -39,6 +39,10 @@ PLACEGRAPH_WIRE_TYPE(ConfigRequest, ConfigRequest);
 PLACEGRAPH_WIRE_TYPE(ConfigReply, ConfigReply);
 PLACEGRAPH_WIRE_TYPE(JunctionsRequest, JunctionsRequest);
 PLACEGRAPH_WIRE_TYPE(JunctionsReply, JunctionsReply);
+PLACEGRAPH_WIRE_TYPE(SnapshotRequest, SnapshotRequest);
+PLACEGRAPH_WIRE_TYPE(SnapshotReply, SnapshotReply);
+PLACEGRAPH_WIRE_TYPE(ImportRequest, ImportRequest);
+PLACEGRAPH_WIRE_TYPE(ImportReply, ImportReply);
 
 #undef PLACEGRAPH_WIRE_TYPE
 

@@ -17,6 +17,7 @@
 #include "service/transport/participant_interface.h"
 #include "service/transport/testing/test_messages.h"
 #include "service/transport/testing/test_transport.h"
+#include "service/transport/wire_bounds.h"
 
 namespace placegraph::transport::testing {
 namespace {
@@ -243,6 +244,66 @@ TEST_P(RequestReply, JunctionsAndCorridorEdgesReachTheCallerFieldByField) {
   EXPECT_EQ(junctions.edges[0], (core::CorridorEdgeInfo{281474976710657ull, 7, 9, 43.8, -1.5707, 3}));
   EXPECT_EQ(junctions.junction_count, 2u);
   EXPECT_EQ(junctions.edge_count, 5u);
+}
+
+// A full 1 MiB chunk each way: the snapshot service's reply and the import service's request.
+TEST_P(RequestReply, SnapshotAndImportChunksArriveByteForByte) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  std::vector<uint8_t> chunk(idl::kMaxSnapshotChunkBytes);
+  for (size_t i = 0; i < chunk.size(); ++i) chunk[i] = static_cast<uint8_t>(i * 7 + i / 251);
+  core::ImportRequest asked;
+  ASSERT_TRUE(server
+                  ->Serve(Service::kSnapshot,
+                          [&](const Request& r) -> Reply {
+                            const auto& request = std::get<core::SnapshotRequest>(r);
+                            core::SnapshotReply reply;
+                            reply.snapshot_id = request.snapshot_id + 1;
+                            reply.total_bytes = (uint64_t{1} << 32) + 5;
+                            reply.chunk_count = 4097;
+                            reply.chunk_index = request.chunk_index;
+                            reply.chunk = chunk;
+                            return reply;
+                          })
+                  .ok());
+  ASSERT_TRUE(server
+                  ->Serve(Service::kImport,
+                          [&](const Request& r) -> Reply {
+                            asked = std::get<core::ImportRequest>(r);
+                            core::ImportReply reply;
+                            reply.chunks_received = 3;
+                            reply.imported = true;
+                            reply.places = 12;
+                            reply.junctions = 8;
+                            reply.keyframes = uint64_t{1} << 33;
+                            return reply;
+                          })
+                  .ok());
+  Result<Reply> snapshot = client->Call(core::SnapshotRequest{"floor-3", 41, 2}, 10s);
+  ASSERT_TRUE(snapshot.ok()) << snapshot.status().ToString();
+  const auto& s = std::get<core::SnapshotReply>(*snapshot);
+  ASSERT_TRUE(s.status.ok()) << s.status.ToString();
+  EXPECT_EQ(s.snapshot_id, 42u);
+  EXPECT_EQ(s.total_bytes, (uint64_t{1} << 32) + 5);
+  EXPECT_EQ(s.chunk_count, 4097u);
+  EXPECT_EQ(s.chunk_index, 2u);
+  EXPECT_TRUE(s.chunk == chunk);
+  core::ImportRequest request{"floor-3-copy", 0xfeedfacecafebeefull, 2, 3, 3 * idl::kMaxSnapshotChunkBytes, chunk};
+  Result<Reply> imported = client->Call(request, 10s);
+  ASSERT_TRUE(imported.ok()) << imported.status().ToString();
+  const auto& i = std::get<core::ImportReply>(*imported);
+  EXPECT_TRUE(i.imported);
+  EXPECT_EQ(i.chunks_received, 3u);
+  EXPECT_EQ(i.places, 12u);
+  EXPECT_EQ(i.junctions, 8u);
+  EXPECT_EQ(i.keyframes, uint64_t{1} << 33);
+  EXPECT_EQ(asked.map_id, "floor-3-copy");
+  EXPECT_EQ(asked.upload_id, 0xfeedfacecafebeefull);
+  EXPECT_EQ(asked.chunk_index, 2u);
+  EXPECT_EQ(asked.chunk_count, 3u);
+  EXPECT_EQ(asked.total_bytes, 3 * idl::kMaxSnapshotChunkBytes);
+  EXPECT_TRUE(asked.chunk == chunk);
 }
 
 TEST_P(RequestReply, ServerErrorAndRouteStepsReachTheCaller) {

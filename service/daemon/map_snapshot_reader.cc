@@ -1,0 +1,49 @@
+#include "service/daemon/map_snapshot_reader.h"
+
+#include "service/core/junction_graph.h"
+#include "service/daemon/imported_map.h"
+
+namespace placegraph::daemon {
+namespace {
+
+constexpr uint32_t kKeyframePage = 4096;
+
+}  // namespace
+
+Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store, const std::string& map_id) {
+  snapshot::MapSnapshot s;
+  Result<std::vector<core::PlaceInfo>> places = store.ListPlaces(map_id);
+  if (!places.ok()) return places.status();
+  Result<std::optional<std::string>> source = ImportedFrom(store, map_id);
+  if (!source.ok()) return source.status();
+  s.map_id = source->value_or(map_id);
+  s.places = std::move(places).value();
+  Result<std::vector<core::PlaceEdge>> edges = store.ListPlaceEdges(map_id);
+  if (!edges.ok()) return edges.status();
+  s.place_edges = std::move(edges).value();
+  Result<storage::StoredJunctionLayer> junctions = store.ListJunctionLayer(map_id);
+  if (!junctions.ok()) return junctions.status();
+  s.junctions = std::move(junctions->junctions);
+  s.corridor_edges = std::move(junctions->edges);
+  // Each robot's keyframes, paged back from the newest.
+  Result<std::vector<storage::RobotProgress>> robots = store.ListRobotProgress();
+  if (!robots.ok()) return robots.status();
+  for (const storage::RobotProgress& robot : *robots) {
+    if (robot.map_id != map_id) continue;
+    for (uint64_t before = 0;;) {
+      Result<std::vector<core::KeyframeInfo>> page = store.TailKeyframes(map_id, robot.robot_id, kKeyframePage, before);
+      if (!page.ok()) return page.status();
+      if (page->empty()) break;
+      before = page->front().keyframe_id;
+      for (core::KeyframeInfo& k : *page) {
+        k.robot_id = robot.robot_id;
+        s.keyframes.push_back(std::move(k));
+      }
+      if (page->size() < kKeyframePage || before == 0) break;
+    }
+  }
+  snapshot::SortSnapshot(s);
+  return s;
+}
+
+}  // namespace placegraph::daemon

@@ -282,6 +282,14 @@ Result<core::JunctionsReply> Client::GetJunctions(const std::string& map_id) {
       transport_->Call(core::JunctionsRequest{map_id}, options_.request_timeout));
 }
 
+Result<core::SnapshotReply> Client::GetSnapshotChunk(const core::SnapshotRequest& request) {
+  return UnpackReply<core::SnapshotReply>(transport_->Call(request, options_.request_timeout));
+}
+
+Result<core::ImportReply> Client::SendImportChunk(const core::ImportRequest& request) {
+  return UnpackReply<core::ImportReply>(transport_->Call(request, options_.request_timeout));
+}
+
 Result<core::ConfigReply> Client::GetConfig() {
   return UnpackReply<core::ConfigReply>(
       transport_->Call(core::ConfigRequest{}, options_.request_timeout));

@@ -85,6 +85,11 @@ class Client {
   Result<core::ConfigReply> GetConfig();
   // The map's junctions and corridor edges (`placegraph junctions`); kNotFound for an unknown map.
   Result<core::JunctionsReply> GetJunctions(const std::string& map_id);
+  // One chunk of a map snapshot (snapshot_id 0: the daemon takes a new one); ReadMapSnapshot in
+  // client/snapshot_transfer.h fetches them all. kNotFound: unknown map or expired snapshot.
+  Result<core::SnapshotReply> GetSnapshotChunk(const core::SnapshotRequest& request);
+  // Sends one chunk of a snapshot to restore as a new map (SendMapSnapshot sends them all).
+  Result<core::ImportReply> SendImportChunk(const core::ImportRequest& request);
 
   transport::TransportInterface& transport() { return *transport_; }
 

@@ -12,9 +12,12 @@ placegraph_library(placegraph_cli_commands
   SOURCES
     command_runner.cc
     config_command.cc
+    export_command.cc
+    import_command.cc
     junctions_command.cc
     keyframes_command.cc
     map_create_command.cc
+    map_png.cc
     maps_command.cc
     place_command.cc
     place_format.cc
@@ -22,7 +25,7 @@ placegraph_library(placegraph_cli_commands
     render_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
-  PRIVATE_LIBS placegraph_render)
+  PRIVATE_LIBS placegraph_render placegraph_export placegraph_snapshot)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)

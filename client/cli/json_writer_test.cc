@@ -130,6 +130,15 @@ TEST(JsonWriter, DoublesReadBackExactly) {
   EXPECT_EQ(JsonWriter().Double(0.25).str(), "0.25");
 }
 
+TEST(JsonWriter, RealsAlwaysReadAsFloatingPoint) {
+  EXPECT_EQ(JsonWriter().Real(2.0).str(), "2.0");
+  EXPECT_EQ(JsonWriter().Real(-0.0).str(), "-0.0");
+  EXPECT_EQ(JsonWriter().Real(0.25).str(), "0.25");
+  EXPECT_EQ(JsonWriter().Real(1e300).str(), "1e+300");
+  EXPECT_EQ(JsonWriter().BeginArray().Real(3).Real(4.5).EndArray().str(), "[3.0,4.5]");
+  EXPECT_EQ(JsonWriter().Real(std::numeric_limits<double>::quiet_NaN()).str(), "null");
+}
+
 TEST(JsonWriter, NonFiniteDoublesBecomeNull) {
   JsonWriter json;
   json.BeginArray()

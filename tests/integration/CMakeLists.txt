@@ -26,6 +26,10 @@ placegraph_add_test(interop_bounds_test SOURCES interop_bounds_test.cc
 placegraph_add_test(cli_places_test SOURCES cli_places_test.cc
   LIBS placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
   DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds cli DOMAIN 40 TIMEOUT 120)
+# placegraph export / import: the snapshot round trip through a real daemon, Nav2 GeoJSON, DOT, PNG.
+placegraph_add_test(map_export_test SOURCES map_export_test.cc
+  LIBS placegraph_testing opencv_core opencv_imgcodecs
+  DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds cli DOMAIN 44 TIMEOUT 300)
 # The issue's precision/recall floors: placegraphd mapping 3 simulated robots, scored by the eval scorer.
 placegraph_add_test(fleet_place_mapping_test SOURCES fleet_place_mapping_test.cc
   LIBS placegraph_eval placegraph_testing

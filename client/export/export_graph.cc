@@ -42,7 +42,7 @@ ExportGraph BuildExportGraph(const snapshot::MapSnapshot& snapshot) {
   for (const core::CorridorEdgeInfo& e : snapshot.corridor_edges) {
     auto from = junction_index.find(e.from_id), to = junction_index.find(e.to_id);
     if (from == junction_index.end() || to == junction_index.end()) continue;
-    g.edges.push_back({ExportEdgeLayer::kCorridor, e.edge_id, from->second, to->second, "CORRIDOR", e.length_m,
+    g.edges.push_back({ExportEdgeLayer::kCorridor, e.edge_id - core::kCorridorEdgeIdBase, from->second, to->second, "CORRIDOR", e.length_m,
                        e.traversals, false});
   }
   for (const core::JunctionInfo& j : snapshot.junctions) {

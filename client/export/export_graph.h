@@ -25,7 +25,7 @@ enum class ExportEdgeLayer : uint8_t { kPlace = 0, kCorridor, kMembership };
 
 struct ExportEdge {
   ExportEdgeLayer layer = ExportEdgeLayer::kPlace;
-  uint64_t id = 0;         // place edge id, corridor edge id (the layer's), or the junction's id
+  uint64_t id = 0;         // place edge id, corridor edge id (the layer's, as `junctions` lists it), or the junction's id
   size_t from = 0, to = 0;  // indices into ExportGraph::nodes
   std::string kind;        // "WEAK", "STRONG", "TRAVERSED" (place edges), "CORRIDOR", "MEMBERSHIP"
   double length_m = 0;     // stored length; membership: junction to place centroid

@@ -28,6 +28,7 @@ TEST(BuildExportGraph, PlaceCorridorAndMembershipEdges) {
   EXPECT_EQ(g.edges[1].kind, "STRONG");
   EXPECT_TRUE(g.edges[1].blocked);
   EXPECT_EQ(g.edges[2].kind, "CORRIDOR");
+  EXPECT_EQ(g.edges[2].id, 1u);  // the junction layer's id, not the edge table's
   EXPECT_EQ(g.edges[2].length_m, 3.1);
   EXPECT_EQ(g.edges[4].kind, "MEMBERSHIP");
   EXPECT_EQ(g.nodes[g.edges[4].from].id, 1u);  // junction 1 ...

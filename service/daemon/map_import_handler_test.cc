@@ -42,7 +42,8 @@ class MapImportHandlerTest : public ::testing::Test {
   }
   std::vector<std::string> Maps() {
     std::vector<std::string> ids;
-    for (const core::MapInfo& m : store_->ListMaps().value()) ids.push_back(m.map_id);
+    const Result<std::vector<core::MapInfo>> maps = store_->ListMaps();
+    for (const core::MapInfo& m : maps.value()) ids.push_back(m.map_id);
     return ids;
   }
 
@@ -67,7 +68,9 @@ TEST_F(MapImportHandlerTest, AnImportedMapReadsBackAsTheSameSnapshot) {
   EXPECT_TRUE(snapshot::EncodeSnapshot(*read) == bytes);
   EXPECT_EQ(ImportedFrom(*store_, "office-copy").value(), std::optional<std::string>("office"));
   // The places listing the store answers: robots from the keyframe rows, histogram as imported.
-  const std::vector<core::PlaceInfo> places = store_->ListPlaces("office-copy").value();
+  const Result<std::vector<core::PlaceInfo>> listed = store_->ListPlaces("office-copy");
+  ASSERT_TRUE(listed.ok());
+  const std::vector<core::PlaceInfo>& places = *listed;
   ASSERT_EQ(places.size(), 4u);
   EXPECT_EQ(places[1].robots, (std::vector<std::string>{"r1", "r2"}));
   EXPECT_EQ(places[0].objects[0], (core::ObjectCount{72, 2, 2}));

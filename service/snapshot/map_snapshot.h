@@ -58,7 +58,7 @@ struct MapSnapshot {
   // membership as the map stores it. landmarks and detections are left 0 (raw input stays out).
   std::vector<core::KeyframeInfo> keyframes;
   std::vector<core::JunctionInfo> junctions;        // by id, each with the place it lies in
-  std::vector<core::CorridorEdgeInfo> corridor_edges;  // by id (the layer's ids)
+  std::vector<core::CorridorEdgeInfo> corridor_edges;  // by id, as stored (kCorridorEdgeIdBase + the layer's id)
   std::vector<EdgeObject> edge_objects;             // by (edge id, object id)
   std::vector<EdgeBlock> blocked;                   // by edge id
   std::vector<EdgeRestriction> restrictions;        // by (robot, edge id)

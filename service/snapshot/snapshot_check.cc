@@ -1,5 +1,7 @@
 #include "service/snapshot/snapshot_check.h"
 
+#include "service/core/junction_graph.h"
+
 #include <set>
 #include <string>
 #include <utility>
@@ -26,7 +28,9 @@ Status CheckSnapshot(const MapSnapshot& s) {
   }
   std::set<uint64_t> ids;
   for (const core::PlaceEdge& e : s.place_edges) {
-    if (e.id == 0 || !ids.insert(e.id).second) return InvalidArgument("place edge id " + Id(e.id) + " is 0 or listed twice");
+    if (e.id == 0 || e.id >= core::kCorridorEdgeIdBase || !ids.insert(e.id).second) {
+      return InvalidArgument("place edge id " + Id(e.id) + " is 0, 2^48 or more, or listed twice");
+    }
     if (!places.contains(e.from) || !places.contains(e.to)) {
       return InvalidArgument("place edge " + Id(e.id) + " joins " + Id(e.from) + " and " + Id(e.to) +
                              ", not two places of the snapshot");
@@ -45,8 +49,8 @@ Status CheckSnapshot(const MapSnapshot& s) {
   }
   std::set<uint64_t> junctions;
   for (const core::JunctionInfo& j : s.junctions) {
-    if (j.junction_id == 0 || !junctions.insert(j.junction_id).second) {
-      return InvalidArgument("junction id " + Id(j.junction_id) + " is 0 or listed twice");
+    if (j.junction_id == 0 || j.junction_id >= core::kCorridorEdgeIdBase || !junctions.insert(j.junction_id).second) {
+      return InvalidArgument("junction id " + Id(j.junction_id) + " is 0, 2^48 or more, or listed twice");
     }
     if (j.place_id != 0 && !places.contains(j.place_id)) {
       return InvalidArgument("junction " + Id(j.junction_id) + " lies in place " + Id(j.place_id) +
@@ -55,8 +59,8 @@ Status CheckSnapshot(const MapSnapshot& s) {
   }
   ids.clear();
   for (const core::CorridorEdgeInfo& e : s.corridor_edges) {
-    if (e.edge_id == 0 || !ids.insert(e.edge_id).second) {
-      return InvalidArgument("corridor edge id " + Id(e.edge_id) + " is 0 or listed twice");
+    if (e.edge_id <= core::kCorridorEdgeIdBase || e.edge_id >= core::kMembershipEdgeIdBase || !ids.insert(e.edge_id).second) {
+      return InvalidArgument("corridor edge id " + Id(e.edge_id) + " is not 2^48 + a layer id below 2^48, or listed twice");
     }
     if (!junctions.contains(e.from_id) || !junctions.contains(e.to_id)) {
       return InvalidArgument("corridor edge " + Id(e.edge_id) + " joins " + Id(e.from_id) + " and " + Id(e.to_id) +

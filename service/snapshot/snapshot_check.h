@@ -9,7 +9,9 @@
 namespace placegraph::snapshot {
 
 // kInvalidArgument naming the first broken rule: ids are non-zero and unique (places, place
-// edges, keyframes per robot, junctions, corridor edges); a place edge joins two places it has,
+// edges, keyframes per robot, junctions, corridor edges), and in their layer's range of the map's
+// edge table (core/junction_graph.h: place edges and junctions below 2^48, corridor edges
+// 2^48 + a layer id), so no import overwrites one edge with another; a place edge joins two places it has,
 // a corridor edge two junctions, a place is merged into one it has; a keyframe's and a junction's
 // place (when not 0) is one it has.
 Status CheckSnapshot(const MapSnapshot& snapshot);

@@ -55,7 +55,7 @@ TEST(SnapshotCodec, KeepsBlockedStateRestrictionsAndStatistics) {
   in.blocked = {{2, "door locked", 42}};
   in.restrictions = {{"r2", 1, "stairs"}};
   in.traversal_statistics = {{1, 3, 4.5, 0.5, 4.0, 5.0}};
-  in.edge_objects = {{(uint64_t{1} << 48) + 1, 1, 56, 1, 1.5, 0.5, -1, 3}};
+  in.edge_objects = {{core::kCorridorEdgeIdBase + 1, 1, 56, 1, 1.5, 0.5, -1, 3}};
   Result<MapSnapshot> out = DecodeSnapshot(EncodeSnapshot(in));
   ASSERT_TRUE(out.ok()) << out.status().ToString();
   EXPECT_EQ(out->blocked, in.blocked);
@@ -103,7 +103,19 @@ TEST(SnapshotCodec, RefusesAJunctionTypeOutOfRange) {
 TEST(SnapshotCodec, RefusesACorridorEdgeToAJunctionItLacks) {
   MapSnapshot in = TestSnapshot();
   in.corridor_edges[1].to_id = 7;
-  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("corridor edge 2 joins 2 and 7"));
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(),
+              HasSubstr("corridor edge 281474976710658 joins 2 and 7"));
+}
+
+// The map's edge table holds both layers' edges: ids outside a layer's range would overwrite the
+// other layer's edges.
+TEST(SnapshotCodec, RefusesEdgeIdsOutsideTheirLayersRange) {
+  MapSnapshot in = TestSnapshot();
+  in.corridor_edges[0].edge_id = 1;
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("corridor edge id 1 is not"));
+  in = TestSnapshot();
+  in.place_edges[0].id = core::kCorridorEdgeIdBase + 9;
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("place edge id 281474976710665 is"));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #ifndef PLACEGRAPH_SERVICE_SNAPSHOT_SNAPSHOT_TEST_DATA_H_
 #define PLACEGRAPH_SERVICE_SNAPSHOT_SNAPSHOT_TEST_DATA_H_
 
+#include "service/core/junction_graph.h"
 #include "service/snapshot/map_snapshot.h"
 
 namespace placegraph::snapshot {
@@ -51,8 +52,8 @@ inline MapSnapshot TestSnapshot() {
   s.junctions.push_back({1, core::JunctionType::kEnd, 5.0, 3.0, 4, 2});
   s.junctions.push_back({2, core::JunctionType::kT, 8.0, 3.0, 7, 2});
   s.junctions.push_back({3, core::JunctionType::kL, 11.0, 3.0, 2, 0});
-  s.corridor_edges.push_back({1, 1, 2, 3.1, 0.0, 2});
-  s.corridor_edges.push_back({2, 2, 3, 2.9, 1.5707963267948966, 1});
+  s.corridor_edges.push_back({core::kCorridorEdgeIdBase + 1, 1, 2, 3.1, 0.0, 2});
+  s.corridor_edges.push_back({core::kCorridorEdgeIdBase + 2, 2, 3, 2.9, 1.5707963267948966, 1});
   return s;
 }
 

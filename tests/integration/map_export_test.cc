@@ -2,6 +2,7 @@
 // robots (placegraph-sim) through a generated building: the snapshot round trip (export -> import
 // -> export gives the same bytes, and both maps answer the same), the imported map surviving a
 // restart unremapped, the Nav2 GeoJSON, DOT and PNG exports, and the refused imports.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -65,7 +66,9 @@ class MapExport : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     const bool failed = ::testing::UnitTest::GetInstance()->failed_test_count() > 0;
-    if (daemon_) EXPECT_EQ(daemon_->Stop(), 0) << daemon_->Log();
+    if (daemon_) {
+      EXPECT_EQ(daemon_->Stop(), 0) << daemon_->Log();
+    }
     delete daemon_;
     daemon_ = nullptr;
     if (!failed) process::RemoveTree(dir_->string());
@@ -93,6 +96,9 @@ TEST_F(MapExport, SnapshotRoundTripGivesTheSameBytesAndTheSameAnswers) {
   auto imported = daemon_->CliJson({"import", "--snapshot", Path("a.snapshot"), "--map", kCopy});
   ASSERT_TRUE(imported);
   EXPECT_GT((*imported)["places"].number(), 0) << "the run made no places";
+  EXPECT_GT((*imported)["junctions"].number(), 0) << "the run made no junctions";
+  std::printf("snapshot: %.0f bytes, %.0f places, %.0f junctions, %.0f keyframes\n", (*imported)["bytes"].number(),
+              (*imported)["places"].number(), (*imported)["junctions"].number(), (*imported)["keyframes"].number());
   const process::RunResult again = Export(kCopy, "snapshot", Path("b.snapshot"));
   ASSERT_EQ(again.exit_code, 0) << again.out << again.err;
   const std::string a = ReadFile(Path("a.snapshot")), b = ReadFile(Path("b.snapshot"));

@@ -139,6 +139,40 @@ TEST_F(MapImportHandlerTest, ASnapshotLargerThanTheBoundIsRefusedAtItsFirstChunk
               HasSubstr("larger than the 1000"));
 }
 
+// A snapshot of three chunks: sent as `placegraph import` sends it, fetched back as `placegraph
+// export` fetches it, the same bytes.
+TEST_F(MapImportHandlerTest, ASnapshotOfSeveralChunksGoesInAndComesBackWhole) {
+  snapshot::MapSnapshot big = snapshot::TestSnapshot();
+  for (uint64_t k = 4; big.keyframes.size() < 30000; ++k) {
+    big.keyframes.push_back(snapshot::TestKeyframe("r3", k, 0, 0.001 * static_cast<double>(k), 1.0 / static_cast<double>(k)));
+  }
+  const std::string bytes = snapshot::EncodeSnapshot(big);
+  constexpr size_t kChunk = transport::idl::kMaxSnapshotChunkBytes;
+  const uint32_t chunks = static_cast<uint32_t>((bytes.size() + kChunk - 1) / kChunk);
+  ASSERT_GE(chunks, 2u) << bytes.size() << " bytes";
+  MapImportHandler handler(store_.get(), nullptr);
+  core::ImportReply reply;
+  for (uint32_t i = 0; i < chunks; ++i) {
+    const std::string part = bytes.substr(i * kChunk, kChunk);
+    reply = handler.Handle({"big", 11, i, chunks, bytes.size(), std::vector<uint8_t>(part.begin(), part.end())});
+    ASSERT_TRUE(reply.status.ok()) << reply.status.ToString();
+    EXPECT_EQ(reply.imported, i + 1 == chunks);
+  }
+  EXPECT_EQ(reply.keyframes, 30000u);
+  SnapshotHandler snapshots(store_.get());
+  core::SnapshotReply first = snapshots.Handle({"big", 0, 0});
+  ASSERT_TRUE(first.status.ok()) << first.status.ToString();
+  EXPECT_EQ(first.chunk_count, chunks);
+  std::string fetched(first.chunk.begin(), first.chunk.end());
+  for (uint32_t i = 1; i < first.chunk_count; ++i) {
+    const core::SnapshotReply next = snapshots.Handle({"big", first.snapshot_id, i});
+    ASSERT_TRUE(next.status.ok()) << next.status.ToString();
+    fetched.append(next.chunk.begin(), next.chunk.end());
+  }
+  EXPECT_EQ(fetched.size(), bytes.size());
+  EXPECT_TRUE(fetched == bytes);
+}
+
 TEST_F(MapImportHandlerTest, SnapshotHandlerServesChunksOfOneKeptSnapshot) {
   MapImportHandler handler(store_.get(), nullptr);
   ASSERT_TRUE(handler.Handle(OneChunk("office", snapshot::EncodeSnapshot(snapshot::TestSnapshot()))).imported);

@@ -160,29 +160,64 @@ struct LocalizeReply {
 enum class NodeKind : uint8_t { kPlace = 0, kJunction };
 inline constexpr uint16_t kNoObjectClass = 0xFFFF;
 
+// How a route request names an end (README "Routes"): a node by id, a pose snapped to the place
+// or junction holding it, and (the goal only) the nearest place of a category or with an object class.
+enum class RouteEndKind : uint8_t { kNode = 0, kPose, kCategory, kObjectClass };
+inline constexpr int kRouteEndKindCount = 4;
+
+// What a route costs: length (m), expected traversal time (s), or localizability (needs the
+// localization layer, issue 20: refused with kCostUnavailable until it exists).
+enum class RouteCost : uint8_t { kLength = 0, kTime, kLocalizable };
+inline constexpr int kRouteCostCount = 3;
+
+// Why a route request failed, beside the reply's Status (same order as the IDL's RouteError).
+enum class RouteError : uint8_t {
+  kNone = 0, kNoRoute, kUnknownNode, kUnknownMap, kBadPose, kUnknownCategory, kUnknownClass,
+  kCostUnavailable, kBadRequest,
+};
+inline constexpr int kRouteErrorCount = 9;
+
+struct RouteNodeRef {
+  NodeKind kind = NodeKind::kPlace;
+  uint64_t id = 0;
+  bool operator==(const RouteNodeRef&) const = default;
+};
+
 struct RouteRequest {
   std::string map_id;
-  std::string robot_id;
+  std::string robot_id;  // its restrictions apply; empty: none
   NodeKind from_kind = NodeKind::kPlace;
   uint64_t from_id = 0;
   NodeKind to_kind = NodeKind::kPlace;
   uint64_t to_id = 0;
-  uint16_t to_class = kNoObjectClass;
+  uint16_t to_class = kNoObjectClass;  // to_by kObjectClass: the COCO class id
   bool avoid_blocked = true;
+  // v2 (README "Routes"):
+  RouteEndKind from_by = RouteEndKind::kNode;  // kNode or kPose
+  double from_x = 0, from_y = 0;               // from_by kPose, map frame
+  RouteEndKind to_by = RouteEndKind::kNode;
+  double to_x = 0, to_y = 0;                   // to_by kPose
+  std::string to_category;                     // to_by kCategory ("kitchen")
+  std::vector<RouteNodeRef> avoid_nodes;       // never entered (the ends excepted)
+  std::vector<uint64_t> avoid_edges;           // stored edge ids never used
+  RouteCost cost = RouteCost::kLength;
 };
 
 struct RouteStep {
   NodeKind kind = NodeKind::kPlace;
   uint64_t node_id = 0;
   double x = 0, y = 0;
-  double length_m = 0;
-  std::string instruction;
+  double length_m = 0;      // of the edge leading to this node (0 for the first)
+  std::string instruction;  // "at T junction 12 turn left", "8.4 m to the kitchen (place 3)"
+  uint64_t edge_id = 0;     // the edge leading to this node (0 for the first)
 };
 
 struct RouteReply {
   Status status;
   double length_m = 0;
   std::vector<RouteStep> steps;
+  RouteError error = RouteError::kNone;
+  double cost = 0;  // in the request's cost unit: m for length, s for time
 };
 
 // ---------------------------------------------------------------- config

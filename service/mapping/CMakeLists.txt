@@ -90,3 +90,6 @@ foreach(component corridor_edges junction_clusters junction_layer junction_layer
     LIBS placegraph_junction_layer
     LABELS mapping)
 endforeach()
+
+# Route search over places and junctions (routing/).
+add_subdirectory(routing)

@@ -1,0 +1,61 @@
+// Shortest routes on a RouteGraph: Dijkstra to the nearest of a set of goals, A* (Euclidean
+// heuristic) to one. The route handler keeps one per map beside its graph; not thread-safe.
+#ifndef PLACEGRAPH_SERVICE_MAPPING_ROUTING_ROUTE_SEARCH_H_
+#define PLACEGRAPH_SERVICE_MAPPING_ROUTING_ROUTE_SEARCH_H_
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "service/mapping/routing/route_graph.h"
+
+namespace placegraph::mapping::routing {
+
+enum class SearchAlgorithm : uint8_t { kDijkstra = 0, kAStar };
+
+// One query, in node and edge indices of the graph it runs on.
+struct SearchQuery {
+  uint32_t source = kNoIndex;
+  std::vector<uint32_t> goals;  // the route ends at the cheapest of them
+  SearchAlgorithm algorithm = SearchAlgorithm::kAStar;  // A* with one goal; Dijkstra with several
+  double cost_per_metre = 1.0;   // length: 1; time: 1 / nominal speed (s per m)
+  bool avoid_blocked = true;     // blocked edges are not used
+  std::vector<uint32_t> avoid_nodes;  // never entered (the source and goals excepted)
+  std::vector<uint32_t> avoid_edges;  // edge indices never used
+  const std::set<uint64_t>* restricted = nullptr;  // edge ids the robot may not use; null: none
+};
+
+struct SearchPath {
+  std::vector<uint32_t> nodes;  // source first, goal last
+  std::vector<uint32_t> edges;  // edges[i] joins nodes[i] and nodes[i + 1]
+  double cost = 0;
+  double length_m = 0;
+  size_t settled = 0;  // nodes taken off the queue (work done)
+};
+
+class RouteSearch {
+ public:
+  // The cheapest path, or nullopt when no goal is reachable under the query's bans. Indices
+  // must be of `graph` (asserted). Scratch space is kept between calls and grows with the graph:
+  // a query costs what it explores, not the graph's size.
+  std::optional<SearchPath> Find(const RouteGraph& graph, const SearchQuery& query);
+
+ private:
+  void Prepare(size_t nodes, size_t edges);
+  bool Banned(uint32_t edge) const { return edge_ban_[edge] == generation_; }
+
+  uint32_t generation_ = 0;
+  std::vector<uint32_t> seen_;      // == generation_: dist_ and parent_ are this query's
+  std::vector<double> dist_;
+  std::vector<uint32_t> parent_edge_;
+  std::vector<uint32_t> node_ban_;  // == generation_: avoided
+  std::vector<uint32_t> goal_;      // == generation_: a goal
+  std::vector<uint32_t> edge_ban_;  // == generation_: not to be used
+  std::vector<std::pair<double, uint32_t>> heap_;  // (key, node), lazy deletion
+};
+
+}  // namespace placegraph::mapping::routing
+
+#endif  // PLACEGRAPH_SERVICE_MAPPING_ROUTING_ROUTE_SEARCH_H_

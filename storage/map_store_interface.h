@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,20 @@ struct PlaceGraphUpdate {
   JunctionLayerUpdate junctions;
 };
 
+// One row of a map's edge table, of any layer: place edges, corridor edges (ids from
+// core::kCorridorEdgeIdBase) and junction memberships (core::kMembershipEdgeIdBase + junction id).
+// The route handler reads the edges a map event names with it.
+struct StoredEdge {
+  uint64_t id = 0;
+  core::NodeKind from_kind = core::NodeKind::kPlace;
+  uint64_t from_id = 0;
+  core::NodeKind to_kind = core::NodeKind::kPlace;
+  uint64_t to_id = 0;
+  double length_m = 0;
+  uint32_t traversals = 0;
+  bool blocked = false;
+};
+
 struct MapStoreOptions {
   // The longest max_batch_delay: acknowledgements wait for the commit, and robots for them.
   static constexpr std::chrono::milliseconds kMaxBatchDelay{60'000};
@@ -235,6 +250,11 @@ class MapStoreInterface {
   // The map's junctions (each with the place its membership edge names) and the corridor edges
   // between them, by id. kNotFound: no such map.
   virtual Result<StoredJunctionLayer> ListJunctionLayer(const std::string& map_id) = 0;
+
+  // Point reads for the route graph, by primary key: one edge of any layer, one junction (with the
+  // place its membership edge names). nullopt when the map holds no such row. Thread-safe.
+  virtual Result<std::optional<StoredEdge>> LoadEdge(const std::string& map_id, uint64_t edge_id) = 0;
+  virtual Result<std::optional<core::JunctionInfo>> LoadJunction(const std::string& map_id, uint64_t junction_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

@@ -5,6 +5,7 @@
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/daemon/route_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -19,12 +20,6 @@ int64_t SteadyNowNs() {
 core::LocalizeReply LocalizationUnavailable() {
   core::LocalizeReply reply;
   reply.status = Unavailable("localization needs the junction layer, which this build does not make yet");
-  return reply;
-}
-
-core::RouteReply RoutingUnavailable() {
-  core::RouteReply reply;
-  reply.status = Unavailable("routing needs the place and junction graph, which this build does not make yet");
   return reply;
 }
 
@@ -82,6 +77,7 @@ Status Daemon::Init() {
   auto store = storage::CreateSqliteMapStore(options_.store);
   if (!store.ok()) return store.status();
   store_ = std::move(store).value();
+  routes_ = std::make_unique<RouteHandler>(store_.get());
 
   auto transport = transport::CreateTransport(options_.vendor, options_.transport);
   if (!transport.ok()) return transport.status();
@@ -123,8 +119,8 @@ Status Daemon::Init() {
     return transport::Reply(LocalizationUnavailable());
   });
   if (!s.ok()) return s;
-  s = transport_->Serve(transport::Service::kRoute, [](const transport::Request&) {
-    return transport::Reply(RoutingUnavailable());
+  s = transport_->Serve(transport::Service::kRoute, [this](const transport::Request& r) {
+    return transport::Reply(routes_->Handle(std::get<core::RouteRequest>(r)));
   });
   if (!s.ok()) return s;
   s = transport_->Serve(transport::Service::kConfig,
@@ -176,6 +172,7 @@ void Daemon::TickLoop() {
 }
 
 void Daemon::PublishEvent(core::MapEvent event) {
+  if (routes_) routes_->OnMapEvent(event);
   {
     std::lock_guard<std::mutex> lock(events_mutex_);
     event.sequence_number = ++event_sequence_[event.map_id];
@@ -206,6 +203,7 @@ Status Daemon::Shutdown() {
   transport_.reset();
   workers_.clear();
   map_queries_.reset();
+  routes_.reset();
   pipeline_.reset();
   store_.reset();
   PG_LOG(kInfo) << "placegraphd stopped: " << result.ToString();

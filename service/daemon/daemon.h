@@ -12,6 +12,7 @@
 
 #include "service/daemon/daemon_options.h"
 #include "service/daemon/map_query_handler.h"
+#include "service/daemon/route_handler.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/ingest/mapping_worker.h"
 #include "service/mapping/junctions/junction_classifier_interface.h"
@@ -55,6 +56,7 @@ class Daemon {
   std::unique_ptr<transport::TransportInterface> transport_;
   std::unique_ptr<ingest::IngestPipeline> pipeline_;
   std::unique_ptr<MapQueryHandler> map_queries_;
+  std::unique_ptr<RouteHandler> routes_;
   SegmenterFactory make_segmenter_;
   Classifier classifier_;
   std::mutex workers_mutex_;

@@ -44,6 +44,7 @@ inline constexpr size_t kMaxSteps = 64;
 inline constexpr size_t kMaxPathJunctions = 64;
 inline constexpr size_t kMaxHypotheses = 32;
 inline constexpr size_t kMaxRouteSteps = 1024;
+inline constexpr size_t kMaxRouteAvoid = 256;        // RouteRequest.avoid_nodes, avoid_edges
 inline constexpr size_t kConfigKeyLength = 128;     // ConfigEntry.key
 inline constexpr size_t kConfigValueLength = 1024;  // ConfigEntry.value
 inline constexpr size_t kMaxConfigEntries = 1024;
@@ -249,6 +250,14 @@ void VisitWireFields(const core::RouteRequest& m, V& v) {
   v.String("RouteRequest.robot_id", m.robot_id, idl::kIdLength);
   v.Enum("RouteRequest.from_kind", m.from_kind, idl::kNodeKindCount);
   v.Enum("RouteRequest.to_kind", m.to_kind, idl::kNodeKindCount);
+  v.Enum("RouteRequest.from_by", m.from_by, core::kRouteEndKindCount);
+  v.Enum("RouteRequest.to_by", m.to_by, core::kRouteEndKindCount);
+  v.String("RouteRequest.to_category", m.to_category, idl::kIdLength);
+  v.Sequence("RouteRequest.avoid_nodes", m.avoid_nodes.size(), idl::kMaxRouteAvoid);
+  v.Each("RouteRequest.avoid_nodes", m.avoid_nodes,
+         [&v](const auto& n) { v.Enum("RouteNodeRef.kind", n.kind, idl::kNodeKindCount); });
+  v.Sequence("RouteRequest.avoid_edges", m.avoid_edges.size(), idl::kMaxRouteAvoid);
+  v.Enum("RouteRequest.cost", m.cost, core::kRouteCostCount);
 }
 
 template <typename V>
@@ -261,6 +270,7 @@ template <typename V>
 void VisitWireFields(const core::RouteReply& m, V& v) {
   v.Sequence("RouteReply.steps", m.steps.size(), idl::kMaxRouteSteps);
   v.Each("RouteReply.steps", m.steps, [&v](const auto& step) { VisitWireFields(step, v); });
+  v.Enum("RouteReply.error", m.error, core::kRouteErrorCount);
 }
 
 template <typename V>

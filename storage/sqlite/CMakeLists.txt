@@ -9,6 +9,7 @@ placegraph_library(placegraph_storage_sqlite
     map_reader.cc
     place_graph_writer.cc
     rebuild_reader.cc
+    route_element_reader.cc
     sample_queue.cc
     schema_migrations.cc
     sqlite_database.cc

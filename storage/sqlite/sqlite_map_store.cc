@@ -68,6 +68,11 @@ Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptio
   Result<std::unique_ptr<JunctionLayerReader>> junction_reader = JunctionLayerReader::Create(std::move(*junction_db));
   if (!junction_reader.ok()) return junction_reader.status();
   store->junction_reader_ = std::move(*junction_reader);
+  Result<std::unique_ptr<Database>> route_db = Database::Open(options.path, OpenMode::kReadOnly, tuning.busy_timeout);
+  if (!route_db.ok()) return route_db.status();
+  Result<std::unique_ptr<RouteElementReader>> route_reader = RouteElementReader::Create(std::move(*route_db));
+  if (!route_reader.ok()) return route_reader.status();
+  store->route_reader_ = std::move(*route_reader);
   if (!options.read_only) {
     store->writer_thread_ = std::thread([s = store.get()] { s->RunWriter(); });
     store->writer_id_ = store->writer_thread_.get_id();
@@ -247,6 +252,14 @@ Result<StoredJunctionLayer> SqliteMapStore::ListJunctionLayer(const std::string&
   return junction_reader_->ListJunctionLayer(map_id);
 }
 
+Result<std::optional<StoredEdge>> SqliteMapStore::LoadEdge(const std::string& map_id, uint64_t edge_id) {
+  return route_reader_->LoadEdge(map_id, edge_id);
+}
+
+Result<std::optional<core::JunctionInfo>> SqliteMapStore::LoadJunction(const std::string& map_id, uint64_t junction_id) {
+  return route_reader_->LoadJunction(map_id, junction_id);
+}
+
 Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
   return rebuild_reader_->ListPlaceEdges(map_id);
 }
@@ -270,6 +283,7 @@ Status SqliteMapStore::Close() {
   if (reader_) reader_->Close();
   if (rebuild_reader_) rebuild_reader_->Close();
   if (junction_reader_) junction_reader_->Close();
+  if (route_reader_) route_reader_->Close();
   {
     std::lock_guard<std::mutex> create_lock(create_mutex_);
     insert_map_ = Statement();

@@ -82,6 +82,7 @@ void CopyRouteStepNumbers(const In& in, Out& out) {
   out.x = in.x;
   out.y = in.y;
   out.length_m = in.length_m;
+  out.edge_id = in.edge_id;
 }
 
 template <typename In, typename Out>
@@ -90,6 +91,10 @@ void CopyRouteRequestNumbers(const In& in, Out& out) {
   out.to_id = in.to_id;
   out.to_class = in.to_class;
   out.avoid_blocked = in.avoid_blocked;
+  out.from_x = in.from_x;
+  out.from_y = in.from_y;
+  out.to_x = in.to_x;
+  out.to_y = in.to_y;
 }
 
 template <typename In, typename Out>
@@ -256,11 +261,21 @@ void FromWire(const placegraph_msg_LocalizeReply& in, core::LocalizeReply& out) 
                });
 }
 
-void ToWire(const core::RouteRequest& in, placegraph_msg_RouteRequest& out, WireBuffers&) {
+void ToWire(const core::RouteRequest& in, placegraph_msg_RouteRequest& out, WireBuffers& buffers) {
   CopyString(in.map_id, out.map_id);
   CopyString(in.robot_id, out.robot_id);
   out.from_kind = ToEnum<placegraph_msg_NodeKind>(in.from_kind);
   out.to_kind = ToEnum<placegraph_msg_NodeKind>(in.to_kind);
+  out.from_by = ToEnum<placegraph_msg_RouteEndKind>(in.from_by);
+  out.to_by = ToEnum<placegraph_msg_RouteEndKind>(in.to_by);
+  out.cost = ToEnum<placegraph_msg_RouteCost>(in.cost);
+  CopyString(in.to_category, out.to_category);
+  ToWireEach(in.avoid_nodes, out.avoid_nodes, buffers,
+             [](const core::RouteNodeRef& n, placegraph_msg_RouteNodeRef& w) {
+               w.kind = ToEnum<placegraph_msg_NodeKind>(n.kind);
+               w.id = n.id;
+             });
+  Lend(in.avoid_edges, out.avoid_edges);
   CopyRouteRequestNumbers(in, out);
 }
 
@@ -269,11 +284,22 @@ void FromWire(const placegraph_msg_RouteRequest& in, core::RouteRequest& out) {
   out.robot_id = Text(in.robot_id);
   out.from_kind = Enum<core::NodeKind>(in.from_kind);
   out.to_kind = Enum<core::NodeKind>(in.to_kind);
+  out.from_by = Enum<core::RouteEndKind>(in.from_by);
+  out.to_by = Enum<core::RouteEndKind>(in.to_by);
+  out.cost = Enum<core::RouteCost>(in.cost);
+  out.to_category = Text(in.to_category);
+  FromWireEach(in.avoid_nodes, out.avoid_nodes, [](const placegraph_msg_RouteNodeRef& w, core::RouteNodeRef& n) {
+    n.kind = Enum<core::NodeKind>(w.kind);
+    n.id = w.id;
+  });
+  Copy(in.avoid_edges, out.avoid_edges);
   CopyRouteRequestNumbers(in, out);
 }
 
 void ToWire(const core::RouteReply& in, placegraph_msg_RouteReply& out, WireBuffers& buffers) {
   out.length_m = in.length_m;
+  out.error = ToEnum<placegraph_msg_RouteError>(in.error);
+  out.cost = in.cost;
   ToWireEach(in.steps, out.steps, buffers, [](const core::RouteStep& s, placegraph_msg_RouteStep& w) {
     w.kind = ToEnum<placegraph_msg_NodeKind>(s.kind);
     CopyString(s.instruction, w.instruction);
@@ -283,6 +309,8 @@ void ToWire(const core::RouteReply& in, placegraph_msg_RouteReply& out, WireBuff
 
 void FromWire(const placegraph_msg_RouteReply& in, core::RouteReply& out) {
   out.length_m = in.length_m;
+  out.error = Enum<core::RouteError>(in.error);
+  out.cost = in.cost;
   FromWireEach(in.steps, out.steps, [](const placegraph_msg_RouteStep& w, core::RouteStep& s) {
     s.kind = Enum<core::NodeKind>(w.kind);
     s.instruction = Text(w.instruction);

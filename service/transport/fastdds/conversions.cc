@@ -373,16 +373,43 @@ void ToWire(const core::RouteRequest& in, msg::RouteRequest& out) {
   out.to_id(in.to_id);
   out.to_class(in.to_class);
   out.avoid_blocked(in.avoid_blocked);
+  out.from_by(static_cast<msg::RouteEndKind>(in.from_by));
+  out.from_x(in.from_x);
+  out.from_y(in.from_y);
+  out.to_by(static_cast<msg::RouteEndKind>(in.to_by));
+  out.to_x(in.to_x);
+  out.to_y(in.to_y);
+  out.to_category() = in.to_category;
+  CopyEach(in.avoid_nodes, out.avoid_nodes(), [](const core::RouteNodeRef& n, msg::RouteNodeRef& w) {
+    w.kind(static_cast<msg::NodeKind>(n.kind));
+    w.id(n.id);
+  });
+  out.avoid_edges(in.avoid_edges);
+  out.cost(static_cast<msg::RouteCost>(in.cost));
 }
 
 void FromWire(const msg::RouteRequest& in, core::RouteRequest& out) {
   out = {Text(in.map_id()), Text(in.robot_id()), Enum<core::NodeKind>(in.from_kind()),
          in.from_id(),      Enum<core::NodeKind>(in.to_kind()), in.to_id(),
          in.to_class(),     in.avoid_blocked()};
+  out.from_by = Enum<core::RouteEndKind>(in.from_by());
+  out.from_x = in.from_x();
+  out.from_y = in.from_y();
+  out.to_by = Enum<core::RouteEndKind>(in.to_by());
+  out.to_x = in.to_x();
+  out.to_y = in.to_y();
+  out.to_category = Text(in.to_category());
+  CopyEach(in.avoid_nodes(), out.avoid_nodes, [](const msg::RouteNodeRef& w, core::RouteNodeRef& n) {
+    n = {Enum<core::NodeKind>(w.kind()), w.id()};
+  });
+  out.avoid_edges = in.avoid_edges();
+  out.cost = Enum<core::RouteCost>(in.cost());
 }
 
 void ToWire(const core::RouteReply& in, msg::RouteReply& out) {
   out.length_m(in.length_m);
+  out.error(static_cast<msg::RouteError>(in.error));
+  out.cost(in.cost);
   CopyEach(in.steps, out.steps(), [](const core::RouteStep& s, msg::RouteStep& w) {
     w.kind(static_cast<msg::NodeKind>(s.kind));
     w.node_id(s.node_id);
@@ -390,14 +417,17 @@ void ToWire(const core::RouteReply& in, msg::RouteReply& out) {
     w.y(s.y);
     w.length_m(s.length_m);
     w.instruction() = s.instruction;
+    w.edge_id(s.edge_id);
   });
 }
 
 void FromWire(const msg::RouteReply& in, core::RouteReply& out) {
   out.length_m = in.length_m();
+  out.error = Enum<core::RouteError>(in.error());
+  out.cost = in.cost();
   CopyEach(in.steps(), out.steps, [](const msg::RouteStep& w, core::RouteStep& s) {
     s = {Enum<core::NodeKind>(w.kind()), w.node_id(), w.x(), w.y(), w.length_m(),
-         Text(w.instruction())};
+         Text(w.instruction()), w.edge_id()};
   });
 }
 

@@ -20,6 +20,7 @@ placegraph_library(placegraph_cli_commands
     place_format.cc
     places_command.cc
     render_command.cc
+    route_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
   PRIVATE_LIBS placegraph_render)
@@ -47,6 +48,7 @@ placegraph_add_test(placegraph_cli_commands_test
     maps_command_test.cc
     place_format_test.cc
     render_command_test.cc
+    route_command_test.cc
     status_command_test.cc
   LIBS placegraph_cli_commands opencv_core opencv_imgcodecs
   LABELS cli)

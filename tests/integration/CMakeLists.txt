@@ -51,3 +51,9 @@ placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
 placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
   LIBS placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)
+
+# Routes: placegraphd on each vendor maps 2 simulated robots in a generated building; `placegraph
+# route` between its places, to a category, from a pose, and its errors.
+placegraph_add_test(route_daemon_test SOURCES route_daemon_test.cc
+  LIBS placegraph_client placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 176 TIMEOUT 300)

@@ -19,6 +19,7 @@
 #include "service/mapping/place_segmenter_factory.h"
 #include "service/mapping/junctions/junction_classifier_factory.h"
 #include "tests/integration/junction_map_score.h"
+#include "tests/integration/publish_fleet.h"
 #include "tests/testing/daemon_process.h"
 #include "tests/testing/json_value.h"
 
@@ -133,43 +134,6 @@ TEST(FleetJunctionMapping, OfflineLayerOnTheDefaultGeneratedBuilding) {
   EXPECT_LE(score.found, 4 * score.truth);
 }
 
-// Publishes every robot's events from its own client and thread, as placegraph-sim does, and waits
-// for every keyframe's acknowledgement.
-Status PublishFleet(const sim::SimulationRun& run, int domain) {
-  std::vector<std::unique_ptr<Client>> clients;
-  for (const sim::RobotRun& robot : run.robots) {
-    ClientOptions options;
-    options.domain_id = domain;
-    options.require_loopback = true;
-    options.participant_name = "junction-test-" + robot.robot_id;
-    auto client = Client::Create(options);
-    if (!client.ok()) return client.status();
-    clients.push_back(std::move(client).value());
-  }
-  std::vector<Status> results(clients.size());
-  std::vector<std::thread> threads;
-  for (size_t r = 0; r < clients.size(); ++r) {
-    threads.emplace_back([&, r] {
-      for (const sim::SimulationEvent& e : run.robots[r].events) {
-        Status s = e.keyframe() ? clients[r]->PublishKeyframe(*e.keyframe())
-                   : e.detections() ? clients[r]->PublishDetections(*e.detections())
-                   : e.scan() ? clients[r]->PublishScan(*e.scan())
-                              : clients[r]->PublishLoopClosure(*e.loop_closure());
-        if (!s.ok()) {
-          results[r] = s;
-          return;
-        }
-      }
-      results[r] = clients[r]->WaitForAcks(std::chrono::seconds(120));
-    });
-  }
-  for (std::thread& t : threads) t.join();
-  for (const Status& s : results) {
-    if (!s.ok()) return s;
-  }
-  return Status::Ok();
-}
-
 // The daemon's junctions once the list has not changed for two seconds (the worker maps after
 // each commit, so the acknowledgement alone does not mean the layer is final).
 std::optional<JsonValue> SettledJunctions(DaemonProcess& daemon, const std::string& map) {
@@ -211,7 +175,7 @@ TEST(FleetJunctionMapping, ThreeRobotsThroughTheDaemonFindTheBuildingsJunctions)
   DaemonProcess daemon(dir, process::TestDomain());
   ASSERT_TRUE(daemon.Start()) << daemon.Log();
   ASSERT_EQ(daemon.Cli({"map", "create", "junctions"}).exit_code, 0);
-  ASSERT_TRUE(PublishFleet(*run, daemon.domain()).ok());
+  ASSERT_TRUE(PublishFleet(*run, daemon.domain(), transport::Vendor::kFastDds, "junction-test").ok());
 
   std::optional<JsonValue> listed = SettledJunctions(daemon, "junctions");
   ASSERT_TRUE(listed) << daemon.Log();

@@ -20,7 +20,8 @@ uint32_t RouteGraph::NodeIndex(NodeRef node) {
 
 std::optional<uint32_t> RouteGraph::IndexOf(NodeRef node) const {
   auto it = node_index_.find(Key(node));
-  if (it == node_index_.end() || !nodes_[it->second].live) return std::nullopt;
+  // Key() drops an id's top bit: a request's id of 2^63 or more must not alias a stored node.
+  if (it == node_index_.end() || !nodes_[it->second].live || !(nodes_[it->second].ref == node)) return std::nullopt;
   return it->second;
 }
 
@@ -46,6 +47,7 @@ void RouteGraph::UpsertPlace(uint64_t id, const Eigen::Vector2d& centroid, const
                              const std::array<uint32_t, core::kObjectClassCount>& counts) {
   const uint32_t index = NodeIndex({core::NodeKind::kPlace, id});
   RouteNode& n = nodes_[index];
+  const bool was_live = n.live;
   if (!n.live) ++live_nodes_;
   n.live = true;
   n.position = centroid;
@@ -61,17 +63,20 @@ void RouteGraph::UpsertPlace(uint64_t id, const Eigen::Vector2d& centroid, const
   for (int c = 0; c < core::kObjectClassCount; ++c) {
     if (counts[c] > 0) n.classes[c / 64] |= uint64_t{1} << (c % 64);
   }
+  if (!was_live) BecameLive(index);
 }
 
 void RouteGraph::UpsertJunction(uint64_t id, core::JunctionType type, const Eigen::Vector2d& position,
                                 uint64_t place_id) {
   const uint32_t index = NodeIndex({core::NodeKind::kJunction, id});
   RouteNode& n = nodes_[index];
+  const bool was_live = n.live;
   if (!n.live) ++live_nodes_;
   n.live = true;
   n.position = position;
   n.junction_type = type;
   NoteMoved(index);
+  if (!was_live) BecameLive(index);
   const uint64_t link = core::kMembershipEdgeIdBase + id;
   if (place_id == 0) {
     RemoveEdge(link);
@@ -89,6 +94,36 @@ void RouteGraph::NoteMoved(uint32_t index) {
   }
 }
 
+void RouteGraph::BecameLive(uint32_t index) {
+  if (waiting_at_.empty()) return;
+  std::vector<uint64_t> ids;
+  auto [first, last] = waiting_at_.equal_range(index);
+  for (auto it = first; it != last; ++it) ids.push_back(it->second);
+  for (uint64_t id : ids) {
+    auto it = waiting_.find(id);
+    if (it == waiting_.end()) continue;
+    const EdgeUpdate update = it->second;
+    UpsertEdge(update);  // links when the other end is live too, else waits on it
+  }
+}
+
+void RouteGraph::ForgetWaiting(uint64_t edge_id) {
+  auto it = waiting_.find(edge_id);
+  if (it == waiting_.end()) return;
+  for (NodeRef end : {it->second.from, it->second.to}) {
+    auto node = node_index_.find(Key(end));
+    if (node == node_index_.end()) continue;
+    auto [first, last] = waiting_at_.equal_range(node->second);
+    for (auto w = first; w != last; ++w) {
+      if (w->second == edge_id) {
+        waiting_at_.erase(w);
+        break;
+      }
+    }
+  }
+  waiting_.erase(it);
+}
+
 void RouteGraph::RemoveNode(NodeRef node) {
   auto it = node_index_.find(Key(node));
   if (it == node_index_.end()) return;
@@ -103,18 +138,24 @@ void RouteGraph::RemoveNode(NodeRef node) {
 void RouteGraph::UpsertEdge(const EdgeUpdate& update) {
   const uint32_t a = NodeIndex(update.from);
   const uint32_t b = NodeIndex(update.to);
+  ForgetWaiting(update.id);
+  if (!nodes_[a].live || !nodes_[b].live) {
+    RemoveEdge(update.id);
+    waiting_[update.id] = update;
+    if (!nodes_[a].live) waiting_at_.emplace(a, update.id);
+    if (!nodes_[b].live && b != a) waiting_at_.emplace(b, update.id);
+    return;
+  }
   auto known = edge_index_.find(update.id);
   if (known != edge_index_.end() && (edges_[known->second].a != a || edges_[known->second].b != b)) {
     RemoveEdge(update.id);  // its ends moved (a merge): link it anew
     known = edge_index_.end();
   }
-  // An edge whose ends are not both known yet gets its straight length once they are: until then
-  // it is stored with what it was given.
   double length = update.length_m;
   const double straight = (nodes_[a].position - nodes_[b].position).norm();
-  if (!(length > 0) && nodes_[a].live && nodes_[b].live) length = straight;
+  if (!(length > 0)) length = straight;
   if (!(length > 0)) length = 1e-3;
-  if (nodes_[a].live && nodes_[b].live && straight > 1e-9) {
+  if (straight > 1e-9) {
     min_length_ratio_ = std::min(min_length_ratio_, length / straight);
   }
   if (known != edge_index_.end()) {
@@ -143,6 +184,7 @@ void RouteGraph::UpsertEdge(const EdgeUpdate& update) {
 }
 
 void RouteGraph::RemoveEdge(uint64_t edge_id) {
+  ForgetWaiting(edge_id);
   auto it = edge_index_.find(edge_id);
   if (it == edge_index_.end()) return;
   Unlink(it->second);

@@ -75,8 +75,9 @@ class RouteGraph {
   void UpsertJunction(uint64_t id, core::JunctionType type, const Eigen::Vector2d& position, uint64_t place_id);
   // Removes a node and every edge at it.
   void RemoveNode(NodeRef node);
-  // Upserts an edge between two nodes (made, dead, when not yet known). A zero-length or
-  // negative length is taken as the straight distance between the ends.
+  // Upserts an edge between two nodes. Until both ends are live (an edge announced before its
+  // place) it waits, unused, and links when the second one arrives. A zero or negative length is
+  // taken as the straight distance between the ends.
   void UpsertEdge(const EdgeUpdate& edge);
   void RemoveEdge(uint64_t edge_id);
   // Marks an edge blocked or open; false when there is no such edge.
@@ -119,6 +120,8 @@ class RouteGraph {
   void Unlink(uint32_t edge_index);
   void CompactIfSparse();
   void NoteMoved(uint32_t index);
+  void BecameLive(uint32_t index);
+  void ForgetWaiting(uint64_t edge_id);
   static uint64_t Key(NodeRef n) { return n.id << 1 | static_cast<uint64_t>(n.kind); }
 
   std::vector<RouteNode> nodes_;
@@ -127,6 +130,9 @@ class RouteGraph {
   size_t live_arcs_ = 0;
   std::vector<RouteEdge> edges_;
   std::vector<uint32_t> free_edges_;  // dead edge slots to reuse
+  // Edges with an end not live yet, by id, and by that end's index.
+  std::unordered_map<uint64_t, EdgeUpdate> waiting_;
+  std::unordered_multimap<uint32_t, uint64_t> waiting_at_;
   std::unordered_map<uint64_t, uint32_t> node_index_;  // Key(ref) -> index, ids to indices at the boundary
   std::unordered_map<uint64_t, uint32_t> edge_index_;
   std::vector<std::string> categories_{""};

@@ -71,8 +71,19 @@ TEST(RouteGraph, EdgeBeforeItsNodesArrivesWhenTheyDo) {
   g.UpsertEdge({5, {NodeKind::kPlace, 1}, {NodeKind::kPlace, 2}, 2.0, false});
   EXPECT_FALSE(g.IndexOf({NodeKind::kPlace, 1}));  // not live yet
   AddPlace(g, 1, 0, 0);
+  EXPECT_TRUE(Neighbours(g, *g.IndexOf({NodeKind::kPlace, 1})).empty()) << "no arc to a place not known yet";
+  EXPECT_EQ(g.live_edges(), 0u);
   AddPlace(g, 2, 2, 0);
   EXPECT_EQ(Neighbours(g, *g.IndexOf({NodeKind::kPlace, 1})).size(), 1u);
+  EXPECT_DOUBLE_EQ(g.edges()[*g.EdgeIndexOf(5)].length_m, 2.0);
+}
+
+TEST(RouteGraph, JunctionBeforeItsPlaceLinksWhenThePlaceArrives) {
+  RouteGraph g;
+  g.UpsertJunction(9, core::JunctionType::kL, {1, 0}, 4);
+  EXPECT_FALSE(g.EdgeIndexOf(core::kMembershipEdgeIdBase + 9));
+  AddPlace(g, 4, 0, 0);
+  EXPECT_TRUE(g.EdgeIndexOf(core::kMembershipEdgeIdBase + 9));
 }
 
 TEST(RouteGraph, BlockedCountFollowsEdges) {
@@ -98,6 +109,12 @@ TEST(RouteGraph, ManyChangesKeepAdjacencyRightAndCompact) {
   EXPECT_LE(g.arc_slots(), 2 * (2 * g.live_edges() + kNodes));
   // Node 2 kept only edge 2 (to node 3).
   EXPECT_EQ(Neighbours(g, *g.IndexOf({NodeKind::kPlace, 2})), std::vector<uint32_t>{*g.IndexOf({NodeKind::kPlace, 3})});
+}
+
+TEST(RouteGraph, HugeIdDoesNotAliasAStoredNode) {
+  RouteGraph g;
+  AddPlace(g, 5, 0, 0);
+  EXPECT_FALSE(g.IndexOf({NodeKind::kPlace, (uint64_t{1} << 63) + 5}));
 }
 
 TEST(RouteGraph, CategoriesAndClasses) {

@@ -185,5 +185,19 @@ TEST_F(RouteHandlerTest, MapChangesAfterTheFirstRouteArriveByTheirEvents) {
   EXPECT_EQ(handler_->Handle(Request(2, 4)).error, RouteError::kNoRoute);
 }
 
+TEST_F(RouteHandlerTest, AJunctionThatMovedToAnotherPlaceIsReadAgain) {
+  core::RouteRequest r = Request(5, 3);
+  r.from_kind = NodeKind::kJunction;
+  EXPECT_EQ(Nodes(handler_->Handle(r)), (std::vector<uint64_t>{5, 1, 3}));
+  storage::PlaceGraphUpdate update;
+  update.map_id = "floor";
+  update.junctions.junctions.push_back({5, core::JunctionType::kL, 9.5, 0.0, 4, 3});  // now in the office
+  Commit(std::move(update));
+  handler_->OnMapEvent(Event(core::EntityKind::kJunction, 5));
+  core::RouteReply reply = handler_->Handle(r);
+  EXPECT_EQ(Nodes(reply), (std::vector<uint64_t>{5, 3}));
+  EXPECT_EQ(reply.steps[0].instruction, "start at L junction 5");
+}
+
 }  // namespace
 }  // namespace placegraph::daemon

@@ -124,6 +124,56 @@ TEST_P(RequestReply, EveryRequestFieldReachesTheServer) {
   EXPECT_FALSE(route.avoid_blocked);
 }
 
+// Route v2: every field added for pose/category ends, avoid lists, cost and RouteError crosses.
+TEST_P(RequestReply, RouteV2FieldsArrive) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  core::RouteRequest seen;
+  ASSERT_TRUE(server
+                  ->Serve(Service::kRoute,
+                          [&](const Request& request) -> Reply {
+                            seen = std::get<core::RouteRequest>(request);
+                            core::RouteReply reply;
+                            reply.status = FailedPrecondition("localizable cost needs the localization layer");
+                            reply.error = core::RouteError::kCostUnavailable;
+                            reply.cost = 41.5;
+                            reply.steps.push_back({core::NodeKind::kPlace, 3, 1, 2, 4.5, "8.4 m to the kitchen", 77});
+                            return reply;
+                          })
+                  .ok());
+  core::RouteRequest request;
+  request.map_id = "floor-3";
+  request.from_by = core::RouteEndKind::kPose;
+  request.from_x = 1.25;
+  request.from_y = -2.5;
+  request.to_by = core::RouteEndKind::kCategory;
+  request.to_x = 3.5;
+  request.to_y = 4.5;
+  request.to_category = "kitchen";
+  request.avoid_nodes = {{core::NodeKind::kJunction, 5}, {core::NodeKind::kPlace, 6}};
+  request.avoid_edges = {281474976710657u};
+  request.cost = core::RouteCost::kLocalizable;
+  Result<Reply> reply = client->Call(request, 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  EXPECT_EQ(seen.from_by, core::RouteEndKind::kPose);
+  EXPECT_EQ(seen.from_x, 1.25);
+  EXPECT_EQ(seen.from_y, -2.5);
+  EXPECT_EQ(seen.to_by, core::RouteEndKind::kCategory);
+  EXPECT_EQ(seen.to_x, 3.5);
+  EXPECT_EQ(seen.to_y, 4.5);
+  EXPECT_EQ(seen.to_category, "kitchen");
+  EXPECT_EQ(seen.avoid_nodes, request.avoid_nodes);
+  EXPECT_EQ(seen.avoid_edges, request.avoid_edges);
+  EXPECT_EQ(seen.cost, core::RouteCost::kLocalizable);
+  const auto& route = std::get<core::RouteReply>(*reply);
+  EXPECT_EQ(route.status.code(), ErrorCode::kFailedPrecondition);
+  EXPECT_EQ(route.error, core::RouteError::kCostUnavailable);
+  EXPECT_EQ(route.cost, 41.5);
+  ASSERT_EQ(route.steps.size(), 1u);
+  EXPECT_EQ(route.steps[0].edge_id, 77u);
+}
+
 TEST_P(RequestReply, MegabyteMapQueryReplyArrivesIntact) {
   core::MapQueryReply big = MakeMapQueryReply(400);  // ~1 MB on the wire
   big.status = NotFound("map 'floor-9' does not exist");

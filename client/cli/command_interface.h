@@ -103,6 +103,7 @@ std::unique_ptr<CommandInterface> CreateConfigCommand();
 std::unique_ptr<CommandInterface> CreateJunctionsCommand();
 std::unique_ptr<CommandInterface> CreateExportCommand();
 std::unique_ptr<CommandInterface> CreateImportCommand();
+std::unique_ptr<CommandInterface> CreateRouteCommand();
 
 }  // namespace placegraph::cli
 

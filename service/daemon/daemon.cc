@@ -8,6 +8,7 @@
 #include "service/daemon/junctions_handler.h"
 #include "service/daemon/map_import_handler.h"
 #include "service/daemon/snapshot_handler.h"
+#include "service/daemon/route_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -22,12 +23,6 @@ int64_t SteadyNowNs() {
 core::LocalizeReply LocalizationUnavailable() {
   core::LocalizeReply reply;
   reply.status = Unavailable("localization needs the junction layer, which this build does not make yet");
-  return reply;
-}
-
-core::RouteReply RoutingUnavailable() {
-  core::RouteReply reply;
-  reply.status = Unavailable("routing needs the place and junction graph, which this build does not make yet");
   return reply;
 }
 
@@ -93,6 +88,7 @@ Status Daemon::Init() {
   auto store = storage::CreateSqliteMapStore(options_.store);
   if (!store.ok()) return store.status();
   store_ = std::move(store).value();
+  routes_ = std::make_unique<RouteHandler>(store_.get());
 
   auto transport = transport::CreateTransport(options_.vendor, options_.transport);
   if (!transport.ok()) return transport.status();
@@ -135,8 +131,8 @@ Status Daemon::Init() {
     return transport::Reply(LocalizationUnavailable());
   });
   if (!s.ok()) return s;
-  s = transport_->Serve(transport::Service::kRoute, [](const transport::Request&) {
-    return transport::Reply(RoutingUnavailable());
+  s = transport_->Serve(transport::Service::kRoute, [this](const transport::Request& r) {
+    return transport::Reply(routes_->Handle(std::get<core::RouteRequest>(r)));
   });
   if (!s.ok()) return s;
   s = transport_->Serve(transport::Service::kConfig,
@@ -201,6 +197,7 @@ void Daemon::TickLoop() {
 }
 
 void Daemon::PublishEvent(core::MapEvent event) {
+  if (routes_) routes_->OnMapEvent(event);
   {
     std::lock_guard<std::mutex> lock(events_mutex_);
     event.sequence_number = ++event_sequence_[event.map_id];
@@ -231,6 +228,7 @@ Status Daemon::Shutdown() {
   transport_.reset();
   workers_.clear();
   map_queries_.reset();
+  routes_.reset();
   pipeline_.reset();
   store_.reset();
   PG_LOG(kInfo) << "placegraphd stopped: " << result.ToString();

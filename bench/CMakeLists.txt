@@ -1,6 +1,7 @@
 # Benchmarks: each prints its figures as ratios against floors measured in the same run and ends
 # with one JSON line.
 add_subdirectory(common)
+add_subdirectory(fastdds_raw)
 add_subdirectory(ingest)
 add_subdirectory(junctions)
 add_subdirectory(mapping)

@@ -51,6 +51,8 @@ LAYERS = [
     ("train", ["client/train/"], ["sim", "mapping"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process", "train"]),
     ("bench", ["bench/"], ["cli", "ingest", "storage-sqlite", "process"]),
+    # placegraph-bench-fastdds-raw: Fast DDS's own floor, through its API with a hand-written type.
+    ("bench-fastdds-raw", ["bench/fastdds_raw/"], ["options", "process"]),
     ("tests/testing", ["tests/testing/"], ["core", "process"]),
     ("tests/integration", ["tests/integration/"], ["tests/testing", "eval"]),
 ]
@@ -65,8 +67,8 @@ TEST_USES = {
 # Vendor types never leave their adapter; SQLite stays in storage/sqlite (the benchmarks and
 # integration tests read a map file directly); protobuf stays behind client/sim/run_file.
 VENDOR_HEADERS = [
-    ("<fastdds/", ["fastdds"]),
-    ("<fastrtps/", ["fastdds"]),
+    ("<fastdds/", ["fastdds", "bench-fastdds-raw"]),
+    ("<fastrtps/", ["fastdds", "bench-fastdds-raw"]),
     ("<fastcdr/", ["fastdds"]),
     ('"placegraphPubSubTypes.h"', ["fastdds"]),
     # transport-testing: the over-bound and raw test peers write, through Cyclone's raw C API and

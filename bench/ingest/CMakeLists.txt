@@ -4,6 +4,7 @@ add_executable(placegraph-bench-ingest
   dds_floor.cc
   end_to_end.cc
   main.cc
+  raw_floor.cc
   round_trip_floor.cc
   sample_set.cc
   sqlite_floor.cc
@@ -11,5 +12,5 @@ add_executable(placegraph-bench-ingest
 target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)
 target_link_libraries(placegraph-bench-ingest PRIVATE
   placegraph_client placegraph_storage_sqlite placegraph_child_process placegraph_options
-  placegraph_transport SQLite::SQLite3)
-add_dependencies(placegraph-bench-ingest placegraphd)
+  placegraph_transport placegraph_bench_common SQLite::SQLite3)
+add_dependencies(placegraph-bench-ingest placegraphd placegraph-bench-fastdds-raw)

@@ -13,6 +13,7 @@
 
 #include "bench/ingest/dds_floor.h"
 #include "bench/ingest/end_to_end.h"
+#include "bench/ingest/raw_floor.h"
 #include "bench/ingest/round_trip_floor.h"
 #include "bench/ingest/sample_set.h"
 #include "bench/ingest/sqlite_floor.h"
@@ -39,7 +40,7 @@ int Fail(const Status& s) {
 void DefineFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots publishing at once");
   flags.DefineInt("keyframes", 2000, 1, 1000000, "M", "keyframes per robot");
-  flags.DefineInt("domain", 60, 0, 230, "N", "DDS domain (the next two are used as well)");
+  flags.DefineInt("domain", 60, 0, 230, "N", "DDS domain (the next three are used as well)");
   flags.DefineString("dds", "", "fastdds|cyclonedds", "measure only this DDS vendor (default: both)");
   flags.DefineBool("both", "measure both DDS vendors (the default unless --dds is given)");
   flags.DefineInt("round-trip-ms", 2000, 100, 60000, "MS", "how long each round-trip floor runs");
@@ -64,6 +65,22 @@ Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
   if (!floor.ok()) return floor.status();
   report.dds_floor_keyframes_per_s = *floor;
 
+  bench::RawFloorOptions raw_options;
+  raw_options.robots = static_cast<int>(samples.size());
+  raw_options.keyframes = static_cast<int>(samples.front().keyframes.size());
+  raw_options.keyframe_bytes = bench::WireBytes(samples.front().keyframes.front());
+  raw_options.detection_bytes = bench::WireBytes(samples.front().detections.front());
+  raw_options.domain_id = domain + 3;
+  raw_options.fastdds_raw_path =
+      (std::filesystem::path(self).parent_path() / "../fastdds_raw/placegraph-bench-fastdds-raw")
+          .lexically_normal()
+          .string();
+  raw_options.work_dir = work;
+  auto raw = bench::MeasureRawFloor(vendor, raw_options);
+  if (!raw.ok()) return raw.status();
+  report.raw_floor_keyframes_per_s = raw->keyframes_per_s;
+  report.raw_floor_how = raw->how;
+
   bench::EndToEndOptions e2e_options;
   e2e_options.daemon_path =
       flags.GetString("daemon").empty()
@@ -81,7 +98,8 @@ Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
   report.keyframes_stored = e2e->keyframes_stored;
   for (const auto& r : samples) report.keyframes_expected += r.keyframes.size();
   report.end_to_end_over_lower_floor =
-      e2e->keyframes_per_second / std::min(sqlite_floor, report.dds_floor_keyframes_per_s);
+      e2e->keyframes_per_second / std::min(sqlite_floor, report.raw_floor_keyframes_per_s);
+  report.end_to_end_over_dds_floor = e2e->keyframes_per_second / report.dds_floor_keyframes_per_s;
 
   child.domain_id = domain + 2;
   const std::chrono::milliseconds round_trip_time(flags.GetInt("round-trip-ms"));

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "bench/ingest/find_program.h"
 #include "bench/ingest/vendor_name.h"
 #include "client/process/child_process.h"
 #include "service/transport/transport_interface.h"
@@ -18,18 +19,6 @@ namespace placegraph::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// `name` found on PATH, or empty.
-std::string FindProgram(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path == nullptr ? "/usr/bin" : path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const std::string candidate = dir + "/" + name;
-    if (access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return "";
-}
 
 }  // namespace
 

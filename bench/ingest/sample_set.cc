@@ -1,6 +1,30 @@
 #include "bench/ingest/sample_set.h"
 
 namespace placegraph::bench {
+namespace {
+
+// A CDR string: its length, its characters and the terminating zero, padded to 4.
+int StringBytes(const std::string& text) { return 4 + ((static_cast<int>(text.size()) + 1 + 3) / 4) * 4; }
+
+// Encapsulation, map and robot ids, padding to 8, id and stamp.
+int HeaderBytes(const std::string& map_id, const std::string& robot_id) {
+  return ((4 + StringBytes(map_id) + StringBytes(robot_id) + 7) / 8) * 8 + 16;
+}
+
+}  // namespace
+
+int WireBytes(const core::Keyframe& keyframe) {
+  // Pose (7 doubles), tracking, landmark count (+ padding to 8), ids, descriptor count and bytes.
+  return HeaderBytes(keyframe.map_id, keyframe.robot_id) + 56 + 8 +
+         8 * static_cast<int>(keyframe.landmark_ids.size()) + 4 +
+         static_cast<int>(keyframe.descriptors.size());
+}
+
+int WireBytes(const core::DetectionSet& detections) {
+  // Count, then per detection a short, padding and six floats.
+  return HeaderBytes(detections.map_id, detections.robot_id) + 4 +
+         28 * static_cast<int>(detections.detections.size());
+}
 
 std::vector<RobotSamples> MakeSampleSet(const SampleSetOptions& options) {
   std::vector<RobotSamples> set;

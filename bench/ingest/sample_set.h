@@ -26,6 +26,10 @@ struct RobotSamples {
 
 std::vector<RobotSamples> MakeSampleSet(const SampleSetOptions& options);
 
+// Serialized (XCDR1) sizes, near enough to give the raw floors samples of the same size.
+int WireBytes(const core::Keyframe& keyframe);
+int WireBytes(const core::DetectionSet& detections);
+
 }  // namespace placegraph::bench
 
 #endif  // PLACEGRAPH_BENCH_INGEST_SAMPLE_SET_H_

@@ -27,6 +27,8 @@ std::string FormatReport(const VendorReport& r) {
   text += Printf("  DDS floor      %10.0f keyframes/s   (publisher process to subscriber process, "
                  "no storage)\n",
                  r.dds_floor_keyframes_per_s);
+  text += Printf("  raw DDS floor  %10.0f keyframes/s   (%s)\n", r.raw_floor_keyframes_per_s,
+                 r.raw_floor_how.c_str());
   text += Printf("  round trip     %10.1f us median   (map_query over the transport to another "
                  "process, one at a time; mean %.1f us, %zu calls)\n",
                  r.transport_round_trip.median_us, r.transport_round_trip.mean_us,
@@ -40,8 +42,9 @@ std::string FormatReport(const VendorReport& r) {
   text += Printf("  end to end     %10.0f keyframes/s   (robots -> placegraphd -> SQLite commit -> "
                  "ack)\n",
                  r.end_to_end_keyframes_per_s);
-  text += Printf("  end to end / lower floor = %.2f (target >= %.2f); stored %llu of %llu\n",
-                 r.end_to_end_over_lower_floor, kTargetRatio,
+  text += Printf("  end to end / min(raw DDS, SQLite) = %.2f (target >= %.2f); end to end / DDS "
+                 "floor = %.2f; stored %llu of %llu\n",
+                 r.end_to_end_over_lower_floor, kTargetRatio, r.end_to_end_over_dds_floor,
                  static_cast<unsigned long long>(r.keyframes_stored),
                  static_cast<unsigned long long>(r.keyframes_expected));
   return text;
@@ -49,11 +52,13 @@ std::string FormatReport(const VendorReport& r) {
 
 std::string ReportJson(const VendorReport& r) {
   std::string json = Printf(
-      "{\"dds\":\"%s\",\"dds_floor_keyframes_per_s\":%.0f,\"end_to_end_keyframes_per_s\":%.0f,"
-      "\"end_to_end_over_lower_floor\":%.3f,\"meets_target\":%s,\"all_stored\":%s,"
+      "{\"dds\":\"%s\",\"dds_floor_keyframes_per_s\":%.0f,\"raw_dds_floor_keyframes_per_s\":%.0f,"
+      "\"end_to_end_keyframes_per_s\":%.0f,\"end_to_end_over_lower_floor\":%.3f,"
+      "\"end_to_end_over_dds_floor\":%.3f,\"meets_target\":%s,\"all_stored\":%s,"
       "\"round_trip_floor\":",
-      VendorName(r.vendor), r.dds_floor_keyframes_per_s, r.end_to_end_keyframes_per_s,
-      r.end_to_end_over_lower_floor, r.meets_target() ? "true" : "false",
+      VendorName(r.vendor), r.dds_floor_keyframes_per_s, r.raw_floor_keyframes_per_s,
+      r.end_to_end_keyframes_per_s, r.end_to_end_over_lower_floor, r.end_to_end_over_dds_floor,
+      r.meets_target() ? "true" : "false",
       r.all_stored() ? "true" : "false");
   json += RoundTripJson(r.transport_round_trip);
   if (r.ddsperf_round_trip) json += ",\"ddsperf_round_trip\":" + RoundTripJson(*r.ddsperf_round_trip);

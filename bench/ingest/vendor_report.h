@@ -14,11 +14,14 @@ namespace placegraph::bench {
 
 struct VendorReport {
   transport::Vendor vendor = transport::Vendor::kFastDds;
-  double dds_floor_keyframes_per_s = 0;
+  double dds_floor_keyframes_per_s = 0;  // the product's transport, types and QoS, no storage
+  double raw_floor_keyframes_per_s = 0;  // the vendor's own best (raw_floor.h)
+  std::string raw_floor_how;             // what measured it
   RoundTripFigures transport_round_trip;            // map_query over the transport
   std::optional<RoundTripFigures> ddsperf_round_trip;  // Cyclone only
   double end_to_end_keyframes_per_s = 0;
-  double end_to_end_over_lower_floor = 0;  // against min(SQLite floor, DDS floor)
+  double end_to_end_over_lower_floor = 0;  // against min(SQLite floor, raw DDS floor)
+  double end_to_end_over_dds_floor = 0;    // against the product-profile DDS floor
   uint64_t keyframes_stored = 0;
   uint64_t keyframes_expected = 0;
   bool meets_target() const;

@@ -46,6 +46,9 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("socket-buffer", d.socket_buffer_bytes, 0, 1 << 30, "B",
                   "UDP send/receive buffer (0: system default)");
   flags.DefineBool("shm", "add the shared-memory transport (same host)");
+  flags.DefineInt("flow-bytes", d.flow_bytes_per_10ms, 0, INT32_MAX, "B",
+                  "with --async: a flow controller sending at most B bytes per 10 ms per "
+                  "publisher (0: none)");
   flags.DefineChoice("role", "bench", {"bench", "subscriber"}, "internal: the subscriber child");
   flags.DefineInt("expect", 0, 0, INT64_MAX, "N", "internal: keyframe samples to wait for");
   flags.DefineBool("help", "print this help");
@@ -64,6 +67,7 @@ RawSettings SettingsOf(const options::Flags& flags) {
   s.asynchronous = flags.GetBool("async");
   s.socket_buffer_bytes = static_cast<int>(flags.GetInt("socket-buffer"));
   s.shared_memory = flags.GetBool("shm");
+  s.flow_bytes_per_10ms = static_cast<int>(flags.GetInt("flow-bytes"));
   return s;
 }
 
@@ -180,11 +184,12 @@ int RunBench(const RawSettings& settings, const options::Flags& flags, const std
   std::printf(
       "{\"benchmark\":\"fastdds_raw\",\"robots\":%d,\"keyframes_per_robot\":%d,\"keyframe_bytes\":%d,"
       "\"detection_bytes\":%d,\"keep_all\":%s,\"heartbeat_ms\":%d,\"asynchronous\":%s,"
-      "\"socket_buffer_bytes\":%d,\"shared_memory\":%s,\"keyframes_per_s\":%.0f}\n",
+      "\"socket_buffer_bytes\":%d,\"shared_memory\":%s,\"flow_bytes_per_10ms\":%d,"
+      "\"keyframes_per_s\":%.0f}\n",
       settings.robots, settings.keyframes, settings.keyframe_bytes, settings.detection_bytes,
       settings.keep_all ? "true" : "false", settings.heartbeat_ms,
       settings.asynchronous ? "true" : "false", settings.socket_buffer_bytes,
-      settings.shared_memory ? "true" : "false", keyframes_per_s);
+      settings.shared_memory ? "true" : "false", settings.flow_bytes_per_10ms, keyframes_per_s);
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
@@ -32,6 +33,7 @@ void ApplyCommon(const RawSettings& settings, int32_t history, Qos& qos) {
 }
 
 constexpr int32_t kReaderHistory = 200000;
+constexpr const char* kFlowController = "placegraph_bench_flow";
 
 }  // namespace
 
@@ -74,6 +76,13 @@ Result<std::unique_ptr<RawParticipant>> RawParticipant::Create(const RawSettings
     tuned->receiveBufferSize = static_cast<uint32_t>(settings.socket_buffer_bytes);
     transport = tuned;
   }
+  if (settings.flow_bytes_per_10ms > 0) {
+    auto flow = std::make_shared<eprosima::fastdds::rtps::FlowControllerDescriptor>();
+    flow->name = kFlowController;
+    flow->max_bytes_per_period = settings.flow_bytes_per_10ms;
+    flow->period_ms = 10;
+    qos.flow_controllers().push_back(flow);
+  }
   if (settings.shared_memory) {
     qos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
@@ -112,6 +121,7 @@ Status RawParticipant::CreateWriters() {
   // A full KEEP_ALL history waits for acknowledgements rather than refusing.
   qos.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(30, 0);
   if (settings_.asynchronous) qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  if (settings_.flow_bytes_per_10ms > 0) qos.publish_mode().flow_controller_name = kFlowController;
   for (int t = 0; t < 2; ++t) {
     writers_[t] = publisher->create_datawriter(topics_[t], qos);
     if (writers_[t] == nullptr) return Unavailable("Fast DDS refused to create a writer");

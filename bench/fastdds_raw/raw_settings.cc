@@ -8,6 +8,10 @@ Status RawSettings::Validate() const {
   if (keyframe_bytes < 0 || detection_bytes < 0) return InvalidArgument("sample sizes must be >= 0");
   if (history < 1) return InvalidArgument("history must be at least 1");
   if (heartbeat_ms < 1) return InvalidArgument("heartbeat_ms must be at least 1");
+  if (flow_bytes_per_10ms < 0) return InvalidArgument("flow_bytes_per_10ms must be >= 0");
+  if (flow_bytes_per_10ms > 0 && !asynchronous) {
+    return InvalidArgument("a flow controller needs the asynchronous publish mode");
+  }
   if (socket_buffer_bytes < 0) return InvalidArgument("socket_buffer_bytes must be >= 0");
   return Status::Ok();
 }

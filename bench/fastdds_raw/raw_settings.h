@@ -1,6 +1,7 @@
 // What placegraph-bench-fastdds-raw sends and the Fast DDS settings it sends it with. The defaults
-// are the throughput-oriented ones (its floor); each is a flag so a setting's effect can be
-// measured on its own (README, "DDS topics and QoS").
+// are plain throughput settings (synchronous writes, no flow controller, the system's socket
+// buffers: nothing else measured better consistently, README "Ingest throughput"); each is a flag
+// so a setting's effect can be measured on its own.
 #ifndef PLACEGRAPH_BENCH_FASTDDS_RAW_RAW_SETTINGS_H_
 #define PLACEGRAPH_BENCH_FASTDDS_RAW_RAW_SETTINGS_H_
 
@@ -23,8 +24,11 @@ struct RawSettings {
   int history = 200000;
   int heartbeat_ms = 100;           // writers' heartbeat period
   bool asynchronous = false;        // ASYNCHRONOUS_PUBLISH_MODE (else the writing thread sends)
-  int socket_buffer_bytes = 4 << 20;  // UDP send and receive buffers; 0: the system's default
+  int socket_buffer_bytes = 0;      // UDP send and receive buffers; 0: the system's default
   bool shared_memory = false;       // add Fast DDS's shared-memory transport beside loopback UDP
+  // With `asynchronous`: each publisher participant's flow controller sends at most this many
+  // bytes per 10 ms (0: no flow controller, Fast DDS's default asynchronous thread).
+  int flow_bytes_per_10ms = 0;
 
   Status Validate() const;
 };

@@ -1,7 +1,8 @@
 // placegraph-bench-ingest: N robots x M keyframes (200 landmark ids, 10 detections each) as fast
 // as the transport takes them. Prints, per DDS vendor (both unless --dds names one), end-to-end
 // committed keyframes/s next to the floors measured in the same run (a raw SQLite batched insert,
-// raw DDS delivery, and the vendor's request/reply round trip); the last line is one JSON object.
+// DDS delivery through the product's transport, the vendor's own raw throughput (raw_floor.h), and
+// the vendor's request/reply round trip); the last line is one JSON object.
 // It also runs itself as a child (--role floor-subscriber | rtt-server) for the DDS floors.
 #include <unistd.h>
 

@@ -71,7 +71,7 @@ Result<RawFloor> FastDdsRaw(const RawFloorOptions& options) {
   RawFloor floor;
   floor.keyframes_per_s = std::stod(m[1]);
   floor.how = "placegraph-bench-fastdds-raw, " + std::to_string(options.robots) +
-              " publishers (reliable keep-all, 4 MB socket buffers), keyframe + detection sizes";
+              " publishers (reliable keep-all, synchronous), keyframe + detection sizes";
   return floor;
 }
 

@@ -3,6 +3,7 @@
 // --json prints one object (numbers as JSON numbers, ids as strings):
 //   {"uptime_s": 312.5, "keyframes_total": 1200, "rejects_total": 3,
 //    "robot_count": 2, "reject_pair_count": 1, "service_time_ns": 1714564800123456789,
+//    "resident_bytes": 91357184, "pending_samples": 0, "pending_bytes": 0, "mapping_queue": 0,
 //    "map_id": "lab",                                   <- only with --map
 //    "robots": [{"map_id": "lab", "robot_id": "r1", "keyframes_stored": 600,
 //                "last_keyframe_id": 600, "ingest_rate_hz": 2.5, "rejects": 1,
@@ -60,7 +61,11 @@ void WriteJson(const core::MapQueryReply& reply, const std::string& map_id, std:
       .Field("rejects_total", reply.rejects_total)
       .Field("robot_count", static_cast<uint64_t>(reply.robot_count))
       .Field("reject_pair_count", static_cast<uint64_t>(reply.reject_pair_count))
-      .Field("service_time_ns", reply.service_time_ns);
+      .Field("service_time_ns", reply.service_time_ns)
+      .Field("resident_bytes", reply.resident_bytes)
+      .Field("pending_samples", reply.pending_samples)
+      .Field("pending_bytes", reply.pending_bytes)
+      .Field("mapping_queue", reply.mapping_queue);
   if (!map_id.empty()) json.Field("map_id", map_id);
   json.Key("robots").BeginArray();
   for (const core::RobotStatus& robot : reply.robots) {
@@ -98,7 +103,11 @@ void WriteJson(const core::MapQueryReply& reply, const std::string& map_id, std:
 
 void PrintTables(const core::MapQueryReply& reply, std::ostream& out) {
   out << "uptime " << FormatDuration(reply.uptime_s) << ", keyframes accepted "
-      << reply.keyframes_total << ", rejects " << reply.rejects_total << "\n\n";
+      << reply.keyframes_total << ", rejects " << reply.rejects_total << "\n";
+  out << "memory " << FormatFixed(static_cast<double>(reply.resident_bytes) / (1 << 20), 1)
+      << " MiB resident, " << reply.pending_samples << " samples waiting for keyframes ("
+      << FormatFixed(static_cast<double>(reply.pending_bytes) / (1 << 20), 1) << " MiB), "
+      << reply.mapping_queue << " queued for mapping\n\n";
   if (reply.robots.empty()) {
     out << "robots: none yet\n";
   } else {

@@ -118,6 +118,11 @@ struct MapQueryReply {
   // Status: undecodable samples in all, and per writer (the most recent writers first).
   uint64_t undecodable_total = 0;
   std::vector<UndecodableCount> undecodable;
+  // Status: the daemon's resident memory, what waits for keyframes, and the mapping backlog.
+  uint64_t resident_bytes = 0;
+  uint64_t pending_samples = 0;
+  uint64_t pending_bytes = 0;
+  uint64_t mapping_queue = 0;
 };
 
 // ---------------------------------------------------------------- localize

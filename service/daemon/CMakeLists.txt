@@ -7,6 +7,7 @@ placegraph_library(placegraph_daemon
     junction_model.cc
     junctions_handler.cc
     map_query_handler.cc
+    resident_memory.cc
   PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_options placegraph_storage_api placegraph_transport
   PRIVATE_LIBS placegraph_storage_sqlite placegraph_junction_classifier Threads::Threads)
 # "shipped" finds data/junction_model.yml.gz in the source tree when placegraphd runs from its build tree.

@@ -66,6 +66,13 @@ Status Daemon::StartMappingWorkers() {
   return Status::Ok();
 }
 
+uint64_t Daemon::MappingQueueDepth() {
+  std::lock_guard<std::mutex> lock(workers_mutex_);
+  uint64_t depth = 0;
+  for (auto& [map_id, worker] : workers_) depth += worker->QueueDepth();
+  return depth;
+}
+
 ingest::MappingWorker* Daemon::WorkerFor(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(workers_mutex_);
   auto& worker = workers_[map_id];
@@ -116,7 +123,10 @@ Status Daemon::Init() {
     if (Status s = transport_->Advertise(t); !s.ok()) return s;
   }
   Status s = transport_->Serve(transport::Service::kMapQuery, [this](const transport::Request& r) {
-    return transport::Reply(map_queries_->Handle(std::get<core::MapQueryRequest>(r)));
+    const auto& request = std::get<core::MapQueryRequest>(r);
+    core::MapQueryReply reply = map_queries_->Handle(request);
+    if (request.kind == core::MapQueryKind::kStatus) reply.mapping_queue = MappingQueueDepth();
+    return transport::Reply(std::move(reply));
   });
   if (!s.ok()) return s;
   s = transport_->Serve(transport::Service::kLocalize, [](const transport::Request&) {

@@ -46,6 +46,8 @@ class Daemon {
   Status StartMappingWorkers();
   // The worker of a map, made on first use (maps created while running start empty).
   ingest::MappingWorker* WorkerFor(const std::string& map_id);
+  // What every map's mapping worker has yet to take (status).
+  uint64_t MappingQueueDepth();
   Status Init();
   void PublishEvent(core::MapEvent event);
   void TickLoop();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "service/daemon/resident_memory.h"
 #include "service/transport/wire_bounds.h"
 
 namespace placegraph::daemon {
@@ -76,6 +77,7 @@ core::MapQueryReply MapQueryHandler::Handle(const core::MapQueryRequest& request
 
 core::MapQueryReply MapQueryHandler::StatusReport() {
   core::MapQueryReply reply = pipeline_->StatusReply();
+  reply.resident_bytes = ResidentBytes();
   // As a place's neighbours: more robots or reject pairs than one reply lists are listed in part
   // (the most recently seen robots, the largest counts) and counted, not a failed status.
   reply.robot_count = static_cast<uint32_t>(reply.robots.size());

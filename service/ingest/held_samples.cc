@@ -23,22 +23,64 @@ const std::string& SenderOf(const HeldSample& sample) {
                     sample.payload);
 }
 
-bool HeldSamples::Hold(HeldSample sample) {
+HoldOutcome HeldSamples::Hold(HeldSample sample) {
+  HoldOutcome outcome;
   const size_t bytes = BytesOf(sample);
-  const std::pair<std::string, std::string> sender{sample.map_id, SenderOf(sample)};
-  Usage& robot = per_robot_[sender];
-  if (total_.samples + 1 > bounds_.samples || total_.bytes + bytes > bounds_.bytes ||
-      robot.samples + 1 > bounds_.samples_per_robot || robot.bytes + bytes > bounds_.bytes_per_robot) {
-    if (robot.samples == 0) per_robot_.erase(sender);
-    return false;
+  if (bytes > bounds_.bytes_per_robot || bytes > bounds_.bytes || bounds_.samples_per_robot == 0 ||
+      bounds_.samples == 0) {
+    return outcome;
   }
+  const Sender sender{sample.map_id, SenderOf(sample)};
+  const auto sender_full = [&] {
+    auto it = per_robot_.find(sender);
+    return it != per_robot_.end() && (it->second.samples + 1 > bounds_.samples_per_robot ||
+                                      it->second.bytes + bytes > bounds_.bytes_per_robot);
+  };
+  while (sender_full()) {
+    outcome.released.push_back(Remove(per_robot_.at(sender).by_age.begin()->second));
+  }
+  while (total_.samples + 1 > bounds_.samples || total_.bytes + bytes > bounds_.bytes) {
+    const bool by_bytes = total_.bytes + bytes > bounds_.bytes;
+    outcome.released.push_back(Remove(per_robot_.at(Heaviest(by_bytes)).by_age.begin()->second));
+  }
+  Usage& robot = per_robot_[sender];
   robot.samples += 1;
   robot.bytes += bytes;
   total_.samples += 1;
   total_.bytes += bytes;
+  const uint64_t order = next_order_++;
   Key key{sample.map_id, sample.robot_id, sample.keyframe_id};
-  samples_.emplace(std::move(key), std::move(sample));
-  return true;
+  auto it = samples_.emplace(std::move(key), Entry{std::move(sample), order, bytes});
+  robot.by_age.emplace(order, it);
+  outcome.held = true;
+  return outcome;
+}
+
+const HeldSamples::Sender& HeldSamples::Heaviest(bool by_bytes) const {
+  auto heaviest = per_robot_.begin();
+  for (auto it = per_robot_.begin(); it != per_robot_.end(); ++it) {
+    if ((by_bytes ? it->second.bytes : it->second.samples) >
+        (by_bytes ? heaviest->second.bytes : heaviest->second.samples)) {
+      heaviest = it;
+    }
+  }
+  return heaviest->first;
+}
+
+HeldSample HeldSamples::Remove(Samples::iterator it) {
+  Entry& entry = it->second;
+  total_.samples -= 1;
+  total_.bytes -= entry.bytes;
+  auto robot = per_robot_.find({entry.sample.map_id, SenderOf(entry.sample)});
+  if (robot != per_robot_.end()) {
+    robot->second.samples -= 1;
+    robot->second.bytes -= entry.bytes;
+    robot->second.by_age.erase(entry.order);
+    if (robot->second.samples == 0) per_robot_.erase(robot);
+  }
+  HeldSample sample = std::move(entry.sample);
+  samples_.erase(it);
+  return sample;
 }
 
 const core::DetectionSet* HeldSamples::FindDetections(const std::string& map_id,
@@ -46,20 +88,9 @@ const core::DetectionSet* HeldSamples::FindDetections(const std::string& map_id,
                                                       uint64_t keyframe_id) const {
   auto [first, last] = samples_.equal_range({map_id, robot_id, keyframe_id});
   for (auto it = first; it != last; ++it) {
-    if (const auto* d = std::get_if<core::DetectionSet>(&it->second.payload)) return d;
+    if (const auto* d = std::get_if<core::DetectionSet>(&it->second.sample.payload)) return d;
   }
   return nullptr;
-}
-
-void HeldSamples::Forget(const HeldSample& sample) {
-  const size_t bytes = BytesOf(sample);
-  total_.samples -= 1;
-  total_.bytes -= bytes;
-  auto it = per_robot_.find({sample.map_id, SenderOf(sample)});
-  if (it == per_robot_.end()) return;
-  it->second.samples -= 1;
-  it->second.bytes -= bytes;
-  if (it->second.samples == 0) per_robot_.erase(it);
 }
 
 std::vector<HeldSample> HeldSamples::TakeUpTo(const std::string& map_id,
@@ -68,9 +99,7 @@ std::vector<HeldSample> HeldSamples::TakeUpTo(const std::string& map_id,
   auto it = samples_.lower_bound({map_id, robot_id, 0});
   while (it != samples_.end() && std::get<0>(it->first) == map_id &&
          std::get<1>(it->first) == robot_id && std::get<2>(it->first) <= keyframe_id) {
-    Forget(it->second);
-    taken.push_back(std::move(it->second));
-    it = samples_.erase(it);
+    taken.push_back(Remove(it++));
   }
   return taken;
 }
@@ -79,10 +108,9 @@ std::vector<HeldSample> HeldSamples::TakeHeldBefore(
     int64_t held_before_ns, const std::function<bool(const std::string&, const std::string&)>& stale) {
   std::vector<HeldSample> taken;
   for (auto it = samples_.begin(); it != samples_.end();) {
-    if (it->second.held_since_ns < held_before_ns && stale(it->second.map_id, it->second.robot_id)) {
-      Forget(it->second);
-      taken.push_back(std::move(it->second));
-      it = samples_.erase(it);
+    const HeldSample& held = it->second.sample;
+    if (held.held_since_ns < held_before_ns && stale(held.map_id, held.robot_id)) {
+      taken.push_back(Remove(it++));
     } else {
       ++it;
     }

@@ -313,6 +313,9 @@ void IngestPipeline::Tick() {
                          "keyframe " + std::to_string(keyframe_id) + " did not arrive within " +
                              std::to_string(options_.max_keyframe_wait.count()) + " ms"});
     }
+    expired.insert(expired.end(), std::make_move_iterator(released_.begin()),
+                   std::make_move_iterator(released_.end()));
+    released_.clear();
     for (auto it = recent_detections_.begin(); heartbeat && it != recent_detections_.end();) {
       it = now - it->second.accepted_ns > options_.recent_detections_ns ? recent_detections_.erase(it)
                                                                           : std::next(it);
@@ -348,6 +351,8 @@ core::MapQueryReply IngestPipeline::StatusReply() const {
   reply.undecodable_total = snapshot.undecodable_total;
   reply.undecodable = std::move(snapshot.undecodable);
   std::lock_guard<std::mutex> lock(mutex_);
+  reply.pending_samples = held_.size();
+  reply.pending_bytes = held_.bytes();
   std::map<RobotKey, core::RobotStatus> merged;
   for (auto& r : snapshot.robots) merged[{r.map_id, r.robot_id}] = std::move(r);
   for (const auto& [key, state] : robots_) {

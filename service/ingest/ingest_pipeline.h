@@ -156,6 +156,7 @@ class IngestPipeline {
   std::set<std::string> maps_;
   std::map<RobotKey, RobotState> robots_;
   HeldSamples held_;
+  std::vector<core::Reject> released_;  // held samples let go for newer ones; Tick refuses them
   struct RecentDetections {
     uint64_t digest = 0;
     int64_t accepted_ns = 0;

@@ -128,13 +128,22 @@ std::optional<Rejection> IngestPipeline::HoldLocked(const std::string& map_id,
     return Rejection{core::RejectReason::kUnknownKeyframe,
                      "keyframe " + std::to_string(keyframe_id) + " was never received"};
   }
-  if (!held_.Hold({map_id, robot_id, keyframe_id, clock_(), std::move(payload)})) {
+  const std::string bounds = "at most " + std::to_string(options_.max_pending.samples_per_robot) +
+                             " or " + std::to_string(options_.max_pending.bytes_per_robot >> 20) +
+                             " MiB per robot, " + std::to_string(options_.max_pending.samples) +
+                             " or " + std::to_string(options_.max_pending.bytes >> 20) + " MiB in all";
+  HoldOutcome outcome = held_.Hold({map_id, robot_id, keyframe_id, clock_(), std::move(payload)});
+  // The oldest samples let go for this one are refused at the next Tick, outside the lock.
+  for (const HeldSample& released : outcome.released) {
+    released_.push_back({released.map_id, SenderOf(released), KindOf(released.payload),
+                         SampleIdOf(released), core::RejectReason::kOverloaded,
+                         "released while waiting for keyframe " +
+                             std::to_string(released.keyframe_id) +
+                             ": newer samples of its robot needed the room (" + bounds + ")"});
+  }
+  if (!outcome.held) {
     return Rejection{core::RejectReason::kOverloaded,
-                     "too many samples wait for keyframes (at most " +
-                         std::to_string(options_.max_pending.samples_per_robot) + " or " +
-                         std::to_string(options_.max_pending.bytes_per_robot >> 20) + " MiB per robot, " +
-                         std::to_string(options_.max_pending.samples) + " or " +
-                         std::to_string(options_.max_pending.bytes >> 20) + " MiB in all)"};
+                     "larger than what may wait for a keyframe (" + bounds + ")"};
   }
   return std::nullopt;
 }

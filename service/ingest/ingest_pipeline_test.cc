@@ -299,13 +299,21 @@ TEST_F(IngestPipelineTest, DetectionsOfARobotThatNeverSendsKeyframesAreRefusedAf
   EXPECT_FALSE(store_->LoadDetections("floor", core::KeyframeRef{"silent", 5}).ok());
 }
 
-TEST_F(IngestPipelineTest, OneRobotCannotHoldMoreThanItsShareOfWaitingSamples) {
+TEST_F(IngestPipelineTest, AFloodOfDetectionsForMissingKeyframesReleasesItsOwnOldestNotAnothersSamples) {
   const size_t share = IngestOptions{}.max_pending.samples_per_robot;
-  for (size_t i = 1; i <= share + 1; ++i) pipeline_->OnDetections(Dets("flood", 100 + i, 0.9f));
-  ASSERT_EQ(Rejects().size(), 1u);
-  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kOverloaded);
+  for (size_t i = 1; i <= share + 2; ++i) pipeline_->OnDetections(Dets("flood", 100 + i, 0.9f));
   pipeline_->OnDetections(Dets("other", 1, 0.9f));  // another robot still gets its share
-  EXPECT_EQ(Rejects().size(), 1u);
+  pipeline_->Tick();  // sends the rejects of what was released
+  ASSERT_EQ(Rejects().size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(Rejects()[i].reason, core::RejectReason::kOverloaded);
+    EXPECT_EQ(Rejects()[i].robot_id, "flood");
+    EXPECT_EQ(Rejects()[i].sample_id, 101 + i);  // the oldest first
+  }
+  pipeline_->OnKeyframe(Kf("floor", "other", 1));
+  Commit();
+  EXPECT_TRUE(store_->LoadDetections("floor", core::KeyframeRef{"other", 1}).ok());
+  EXPECT_EQ(pipeline_->StatusReply().pending_samples, share);
 }
 
 TEST_F(IngestPipelineTest, AScanWaitsForItsKeyframeAndIsRefusedWhenTheRobotMovesPastIt) {

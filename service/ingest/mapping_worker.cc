@@ -289,6 +289,11 @@ void MappingWorker::Stop() {
   thread_.join();
 }
 
+uint64_t MappingWorker::QueueDepth() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return submitted_ - processed_;
+}
+
 void MappingWorker::WaitIdle() {
   std::unique_lock<std::mutex> lock(mutex_);
   const uint64_t target = submitted_;

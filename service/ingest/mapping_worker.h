@@ -83,6 +83,8 @@ class MappingWorker {
   // Blocks until everything submitted before the call is processed, the quiet point that follows
   // it has passed, and all of it is committed (tests, the restart benchmark).
   void WaitIdle();
+  // Samples submitted and not yet taken by the segmenter (status). Thread-safe.
+  uint64_t QueueDepth();
 
  private:
   void Run();

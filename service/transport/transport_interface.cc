@@ -12,7 +12,7 @@ constexpr std::array<const char*, kTopicCount> kTopicNames = {
     "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
     "v1/map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "v2/map_query", "v1/localize", "v1/route", "v1/config", "v1/junctions"};
+    "v3/map_query", "v1/localize", "v1/route", "v1/config", "v1/junctions"};
 constexpr const char* kPrefix = "placegraph/";
 
 }  // namespace

@@ -66,6 +66,10 @@ void CopyReplyTotals(const In& in, Out& out) {
   out.robot_count = in.robot_count;
   out.reject_pair_count = in.reject_pair_count;
   out.undecodable_total = in.undecodable_total;
+  out.resident_bytes = in.resident_bytes;
+  out.pending_samples = in.pending_samples;
+  out.pending_bytes = in.pending_bytes;
+  out.mapping_queue = in.mapping_queue;
 }
 
 template <typename In, typename Out>

@@ -203,6 +203,10 @@ void ToWire(const core::MapQueryReply& in, msg::MapQueryReply& out) {
   out.robot_count(in.robot_count);
   out.reject_pair_count(in.reject_pair_count);
   out.undecodable_total(in.undecodable_total);
+  out.resident_bytes(in.resident_bytes);
+  out.pending_samples(in.pending_samples);
+  out.pending_bytes(in.pending_bytes);
+  out.mapping_queue(in.mapping_queue);
   CopyEach(in.undecodable, out.undecodable(),
            [](const core::UndecodableCount& c, msg::UndecodableCount& w) {
              w.writer() = c.writer;
@@ -276,6 +280,10 @@ void FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
   out.robot_count = in.robot_count();
   out.reject_pair_count = in.reject_pair_count();
   out.undecodable_total = in.undecodable_total();
+  out.resident_bytes = in.resident_bytes();
+  out.pending_samples = in.pending_samples();
+  out.pending_bytes = in.pending_bytes();
+  out.mapping_queue = in.mapping_queue();
   CopyEach(in.undecodable(), out.undecodable,
            [](const msg::UndecodableCount& w, core::UndecodableCount& c) {
              c = {Text(w.writer()), Enum<core::SampleKind>(w.kind()), Text(w.map_id()),

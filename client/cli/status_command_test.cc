@@ -12,6 +12,10 @@ core::MapQueryReply TwoMapsReply() {
   reply.keyframes_total = 130;
   reply.rejects_total = 4;
   reply.service_time_ns = 1'714'564'800'000'000'000;
+  reply.resident_bytes = 96 << 20;
+  reply.pending_samples = 12;
+  reply.pending_bytes = 3 << 19;
+  reply.mapping_queue = 7;
   reply.robots.push_back({.map_id = "lab",
                           .robot_id = "r1",
                           .keyframes_stored = 120,
@@ -35,7 +39,8 @@ core::MapQueryReply TwoMapsReply() {
 TEST(StatusCommand, JsonHoldsTotalsRobotsAndRejectReasonNames) {
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), TwoMapsReply(), {"--json"}),
             R"({"uptime_s":303.5,"keyframes_total":130,"rejects_total":4,"robot_count":2,"reject_pair_count":2,)"
-            R"("service_time_ns":1714564800000000000,"robots":[)"
+            R"("service_time_ns":1714564800000000000,"resident_bytes":100663296,"pending_samples":12,)"
+            R"("pending_bytes":1572864,"mapping_queue":7,"robots":[)"
             R"({"map_id":"lab","robot_id":"r1","keyframes_stored":120,"last_keyframe_id":121,)"
             R"("ingest_rate_hz":2.5,"rejects":3,"last_seen_ns":1714564800000000000},)"
             R"({"map_id":"hall","robot_id":"r\"2","keyframes_stored":10,"last_keyframe_id":10,)"
@@ -58,6 +63,8 @@ TEST(StatusCommand, MapFlagKeepsOnlyThatMapsRobotsAndTheirRejects) {
 TEST(StatusCommand, TablesShowRobotsTotalsAndRejectsByReason) {
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), TwoMapsReply(), {}),
             "uptime 5m 03s, keyframes accepted 130, rejects 4\n"
+            "memory 96.0 MiB resident, 12 samples waiting for keyframes (1.5 MiB), 7 queued for "
+            "mapping\n"
             "\n"
             "MAP   ROBOT  KEYFRAMES  LAST ID  RATE HZ  REJECTS\n"
             "----  -----  ---------  -------  -------  -------\n"
@@ -86,10 +93,13 @@ TEST(StatusCommand, WhatTheDaemonLeftOutOfItsReplyIsSaid) {
 TEST(StatusCommand, EmptyServiceSaysSoInsteadOfEmptyTables) {
   core::MapQueryReply reply;
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), reply, {}),
-            "uptime 0s, keyframes accepted 0, rejects 0\n\nrobots: none yet\n\n"
+            "uptime 0s, keyframes accepted 0, rejects 0\n"
+            "memory 0.0 MiB resident, 0 samples waiting for keyframes (0.0 MiB), 0 queued for "
+            "mapping\n\nrobots: none yet\n\n"
             "rejects by reason: none\n");
   EXPECT_EQ(PrintedReply(*CreateStatusCommand(), reply, {"--json"}),
             R"({"uptime_s":0,"keyframes_total":0,"rejects_total":0,"robot_count":0,"reject_pair_count":0,"service_time_ns":0,)"
+            R"("resident_bytes":0,"pending_samples":0,"pending_bytes":0,"mapping_queue":0,)"
             R"("robots":[],"reject_counts":[],"undecodable_total":0,"undecodable":[]})"
             "\n");
 }

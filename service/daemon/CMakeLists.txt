@@ -11,6 +11,7 @@ placegraph_library(placegraph_daemon
     map_query_handler.cc
     map_snapshot_reader.cc
     map_snapshot_writer.cc
+    resident_memory.cc
     route_handler.cc
     snapshot_handler.cc
   PUBLIC_LIBS placegraph_ingest placegraph_snapshot placegraph_mapping placegraph_routing placegraph_options placegraph_storage_api placegraph_transport

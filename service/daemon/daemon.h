@@ -50,6 +50,8 @@ class Daemon {
   // The worker of a map, made on first use (maps created while running start empty); null for an
   // imported map, which is never remapped (README "Exports").
   ingest::MappingWorker* WorkerFor(const std::string& map_id);
+  // What every map's mapping worker has yet to take (status).
+  uint64_t MappingQueueDepth();
   Status Init();
   void PublishEvent(core::MapEvent event);
   void TickLoop();

@@ -16,6 +16,8 @@ placegraph_library(placegraph_eval
     junction_evaluation.cc
     junction_map_evaluation.cc
     junction_map_scorer.cc
+    junction_plan_sets.cc
+    junction_scan_render.cc
     junctions_command.cc
     mapped_run.cc
     offline_mapping.cc

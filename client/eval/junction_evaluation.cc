@@ -2,9 +2,8 @@
 
 #include <memory>
 
-#include "client/sim/junction_pose_sampler.h"
-#include "client/sim/laser_scanner.h"
-#include "client/sim/room_semantics.h"
+#include "client/eval/junction_scan_render.h"
+#include "client/sim/junction_plan_scans.h"
 #include "client/train/scan_classification.h"
 #include "service/mapping/junctions/junction_classifier_factory.h"
 
@@ -35,37 +34,15 @@ Result<std::vector<sim::ScannerModel>> ScannerModelsNamed(const std::string& nam
 Result<std::vector<sim::LabelledScan>> SimulatePlanJunctionScans(const sim::World& world,
                                                                  const JunctionEvaluationOptions& options,
                                                                  const std::vector<sim::ScannerModel>& scanners) {
-  const sim::WorldSemantics semantics = sim::MakeWorldSemantics(world, sim::SemanticsOptions{}, options.seed);
-  std::vector<uint32_t> corridors;
-  for (size_t i = 0; i < semantics.categories.size(); ++i) {
-    if (semantics.categories[i] == sim::RoomCategory::kCorridor) corridors.push_back(static_cast<uint32_t>(i + 1));
-  }
-  std::vector<uint8_t> is_corridor(world.labels.max_label() + 1, 0);
-  for (const uint32_t l : corridors) is_corridor[l] = 1;
-  std::vector<Eigen::Vector2d> cells;
-  const sim::GridGeometry& g = world.grid.geometry();
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const uint32_t l = world.labels.LabelAt(sim::CellIndex{x, y});
-      if (l != 0 && is_corridor[l] && world.grid.IsFree({x, y})) cells.push_back(g.CellToWorld({x, y}));
-    }
-  }
-  if (cells.empty()) return InvalidArgument(world.name + ": no room of the plan reads as a corridor");
-  const sim::JunctionTruth truth(world.grid, world.labels, corridors, options.truth);
-  const sim::JunctionPoseSampler sampler(world.grid, world.labels, truth, options.poses);
-  std::vector<std::unique_ptr<sim::LaserScanner>> lasers;
-  for (const sim::ScannerModel& m : scanners) lasers.push_back(std::make_unique<sim::LaserScanner>(world.grid, m.scan));
-  sim::Rng rng(options.seed);
-  std::vector<sim::LabelledScan> out;
-  for (int attempt = 0; static_cast<int>(out.size()) < options.scans && attempt < 100 * options.scans; ++attempt) {
-    const Eigen::Vector2d near = cells[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(cells.size()) - 1))];
-    const std::optional<sim::JunctionScanPose> pose = sampler.Sample(near, rng);
-    if (!pose) continue;
-    const size_t m = out.size() % scanners.size();
-    out.push_back({sim::TakeJunctionScan(*lasers[m], scanners[m], world.grid, options.clutter, *pose, rng), pose->truth,
-                   scanners[m].name, 0});
-  }
-  return out;
+  sim::JunctionScanSetOptions scan_options;
+  scan_options.poses = options.poses;
+  scan_options.clutter = options.clutter;
+  scan_options.truth = options.truth;
+  scan_options.scanners = scanners;
+  sim::PlanScanDraw draw;
+  draw.seed = options.seed;
+  draw.scans = options.scans;
+  return sim::DrawPlanJunctionScans(world, sim::PlanCorridorLabels(world, options.seed), scan_options, draw);
 }
 
 Result<JunctionFigures> EvaluateJunctions(const JunctionEvaluationOptions& options) {
@@ -80,6 +57,19 @@ Result<JunctionFigures> EvaluateJunctions(const JunctionEvaluationOptions& optio
       SimulatePlanJunctionScans(*world, options, *ScannerModelsNamed(options.scanner));
   if (!scans.ok()) return scans.status();
   train::ScanClassification result = train::ClassifyLabelledScans(**classifier, *scans);
+  if (!options.failures_png.empty()) {
+    const std::vector<uint32_t> corridors = sim::PlanCorridorLabels(*world, options.seed);
+    int drawn = 0;
+    for (size_t i = 0; i < scans->size() && drawn < options.max_failure_pngs; ++i) {
+      Result<core::JunctionType> type = (*classifier)->Classify((*scans)[i].scan);
+      if (!type.ok() || *type == (*scans)[i].truth) continue;
+      const std::filesystem::path png = options.failures_png / (world->name + "_" + std::to_string(i) + "_" +
+                                                                 std::string(train::JunctionClassName((*scans)[i].truth)) +
+                                                                 "_as_" + std::string(train::JunctionClassName(*type)) + ".png");
+      if (Status s = RenderJunctionScan(*world, corridors, (*scans)[i], *type, png); !s.ok()) return s;
+      ++drawn;
+    }
+  }
   JunctionFigures figures;
   figures.plan = world->name;
   figures.scans = static_cast<int>(scans->size());
@@ -89,9 +79,7 @@ Result<JunctionFigures> EvaluateJunctions(const JunctionEvaluationOptions& optio
   return figures;
 }
 
-namespace {
-
-void WriteConfusion(const train::JunctionConfusion& confusion, cli::JsonWriter& json) {
+void WriteJunctionConfusion(const train::JunctionConfusion& confusion, cli::JsonWriter& json) {
   json.BeginObject();
   for (const core::JunctionType t : train::kAllJunctionClasses) {
     json.Key(train::JunctionClassName(t)).BeginObject();
@@ -103,8 +91,6 @@ void WriteConfusion(const train::JunctionConfusion& confusion, cli::JsonWriter& 
   json.EndObject();
 }
 
-}  // namespace
-
 void WriteJunctionFigures(const JunctionFigures& figures, cli::JsonWriter& json) {
   json.Field("plan", figures.plan);
   json.Field("scans", figures.scans);
@@ -112,7 +98,7 @@ void WriteJunctionFigures(const JunctionFigures& figures, cli::JsonWriter& json)
   json.Field("accuracy", figures.confusion.Accuracy());
   json.Field("accuracy_without_none", figures.confusion.AccuracyWithoutNone());
   json.Key("confusion");
-  WriteConfusion(figures.confusion, json);
+  WriteJunctionConfusion(figures.confusion, json);
   json.Key("by_scanner").BeginObject();
   for (const auto& [name, confusion] : figures.by_scanner) {
     json.Key(name).BeginObject();

@@ -31,6 +31,8 @@ struct JunctionEvaluationOptions {
   sim::JunctionPoseOptions poses;       // as in training: robots driving into a junction
   sim::ClutterOptions clutter;          // people and boxes, as in training
   sim::JunctionTruthOptions truth;      // how true types are read from the plan
+  std::filesystem::path failures_png;   // when set: a PNG of each misclassified scan here (JunctionScanRender)
+  int max_failure_pngs = 60;            // at most this many, in scan order
 
   // Names the broken rule: scans >= 1, a known scanner, and the nested options'.
   Status Validate() const;
@@ -58,6 +60,9 @@ struct JunctionFigures {
 
 // Loads the plan and the model, simulates the scans and classifies them.
 Result<JunctionFigures> EvaluateJunctions(const JunctionEvaluationOptions& options);
+
+// A confusion as a JSON object: truth → predicted → count.
+void WriteJunctionConfusion(const train::JunctionConfusion& confusion, cli::JsonWriter& json);
 
 // The figures as members of the current JSON object: plan, scans, skipped, accuracy,
 // accuracy_without_none, confusion (truth → predicted → count), by_scanner.

@@ -14,6 +14,7 @@
 // "accuracy_without_none": ..., "support_vectors": ...}, ...] (the paper's Fig. 7a and 7b).
 #include <iomanip>
 #include <optional>
+#include <variant>
 
 #include "client/cli/json_writer.h"
 #include "client/eval/eval_commands.h"
@@ -21,16 +22,23 @@
 #include "client/eval/junction_evaluation.h"
 #include "client/eval/daemon_junction_reader.h"
 #include "client/eval/junction_map_evaluation.h"
+#include "client/eval/junction_plan_sets.h"
 #include "client/eval/run_flags.h"
+#include "client/sim/sensor_profile.h"
 #include "client/train/junction_training.h"
 
 namespace placegraph::eval {
 namespace {
 
-constexpr char kUsage[] = "usage: placegraph-eval junctions --floorplan F.png [--seed S] [--scanner NAME] [flags]\n";
+constexpr char kUsage[] =
+    "usage: placegraph-eval junctions --floorplan F.png [--seed S] [--scanner NAME] [flags]\n"
+    "       placegraph-eval junctions --all-plans [--floorplans DIR] [--split FILE] [flags]\n";
 
 void DefineFlags(options::Flags& flags) {
   DefinePlanFlags(flags, /*with_files=*/true);
+  DefineFolderFlags(flags);
+  flags.DefineBool("all-plans", "every plan of --floorplans, with per-set (tuning, validation) means");
+  flags.DefineChoice("profile", "realistic", sim::SensorProfileNames(), "the mapping robots' SLAM and sensor errors");
   DefineOutputFlags(flags);
   flags.DefineInt("seed", 1, 0, INT64_MAX, "S", "poses, noise and clutter");
   flags.DefineInt("scans", 3000, 1, 10000000, "N", "simulated scans over the plan");
@@ -40,17 +48,19 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots mapping the plan through placegraphd (the junction map)");
   flags.DefineInt("domain", 77, 0, 232, "N", "DDS domain of the private placegraphd (the junction map)");
   flags.DefineBool("no-map", "score the classifier only: no junction map through placegraphd");
+  flags.DefineString("failures-png", "", "DIR", "draw each misclassified scan (plan, returns, signature) into DIR");
   flags.DefineBool("sweep-bins", "also train SVMs for N_b = 10..100, analog and binary (Fig. 7a)");
 }
 
 Status ReadOptions(const options::Flags& flags, JunctionEvaluationOptions& options) {
-  auto plan = ReadPlanFlags(flags, /*with_files=*/true);
+  auto plan = ReadPlanFlags(flags, /*with_files=*/!flags.GetBool("all-plans"));
   if (!plan.ok()) return plan.status();
   options.plan = *plan;
   options.seed = static_cast<uint64_t>(flags.GetInt("seed"));
   options.scans = static_cast<int>(flags.GetInt("scans"));
   options.scanner = flags.GetString("scanner");
   if (!flags.GetString("model").empty()) options.model = flags.GetString("model");
+  options.failures_png = flags.GetString("failures-png");
   return options.Validate();
 }
 
@@ -75,6 +85,7 @@ Result<JunctionMapEvaluation> MapJunctions(const options::Flags& flags, const Ju
   map.run.seed = options.seed;
   map.run.robots = static_cast<int>(flags.GetInt("robots"));
   map.daemon.domain = static_cast<int>(flags.GetInt("domain"));
+  sim::ApplySensorProfile(*sim::ParseSensorProfile(flags.GetString("profile")), map.run.simulation);
   return EvaluateJunctionMap(*world, map, ReadDaemonJunctions);
 }
 
@@ -95,6 +106,51 @@ const char* FeatureName(mapping::junctions::SignatureFeature f) {
   return f == mapping::junctions::SignatureFeature::kAnalog ? "analog" : "binary";
 }
 
+// --all-plans: every plan of the folder, per-set means.
+int RunAllPlans(const options::Flags& flags, JunctionEvaluationOptions options, std::ostream& out, std::ostream& err) {
+  auto opened = OpenPlanFolder(flags, options.plan.resolution, "junctions", out, err);
+  if (const int* exit_code = std::get_if<int>(&opened)) return *exit_code;
+  const PlanFolder& folder = std::get<PlanFolder>(opened);
+  const bool json_only = flags.GetBool("json");
+  std::vector<PlanJunctionOutcome> outcomes;
+  for (const PlanFiles& plan : folder.plans) {
+    options.plan = plan;
+    Result<JunctionFigures> figures = EvaluateJunctions(options);
+    if (!figures.ok()) {
+      err << "placegraph-eval junctions: " << plan.floorplan.string() << ": " << figures.status().ToString() << "\n";
+      return kExitFailed;
+    }
+    PlanJunctionOutcome outcome;
+    outcome.set = folder.split.SetOf(figures->plan);
+    outcome.figures = std::move(figures).value();
+    if (!flags.GetBool("no-map")) {
+      auto mapped = MapJunctions(flags, options);
+      if (!mapped.ok()) {
+        err << "placegraph-eval junctions: " << outcome.figures.plan << ": junction map: " << mapped.status().ToString()
+            << "\n";
+        return kExitFailed;
+      }
+      outcome.map = std::move(mapped).value();
+    }
+    if (!json_only) {
+      out << outcome.figures.plan << " (" << PlanSetName(outcome.set) << "): accuracy " << std::fixed
+          << std::setprecision(4) << outcome.figures.confusion.Accuracy() << std::defaultfloat << "\n";
+    }
+    outcomes.push_back(std::move(outcome));
+  }
+  if (!json_only) PrintPlanSets(outcomes, out);
+  cli::JsonWriter json;
+  json.BeginObject();
+  json.Field("seed", options.seed);
+  json.Field("scanner", options.scanner);
+  json.Field("scans", options.scans);
+  json.Field("profile", flags.GetBool("no-map") ? std::string("none") : flags.GetString("profile"));
+  WritePlanSets(outcomes, json);
+  json.EndObject();
+  out << json.str() << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -103,6 +159,7 @@ int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out,
   JunctionEvaluationOptions options;
   const auto read = [&] { return ReadOptions(flags, options); };
   if (auto exit_code = ParseCommandLine(flags, args, "junctions", kUsage, read, out, err)) return *exit_code;
+  if (flags.GetBool("all-plans")) return RunAllPlans(flags, options, out, err);
   Result<JunctionFigures> figures = EvaluateJunctions(options);
   if (!figures.ok()) {
     err << "placegraph-eval junctions: " << figures.status().ToString() << "\n";

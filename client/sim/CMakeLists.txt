@@ -11,6 +11,7 @@ placegraph_library(placegraph_sim
     grey_image.cc
     grid_geometry.cc
     grid_io.cc
+    junction_plan_scans.cc
     junction_pose_sampler.cc
     junction_scan_set.cc
     junction_truth.cc

@@ -10,7 +10,7 @@
 namespace placegraph::sim {
 namespace {
 
-constexpr int kClasses = 5;  // NONE, END, T, L, CROSS: the JunctionType values 0..4
+constexpr int kClasses = kJunctionScanClasses;
 
 // Closes the doors of rooms drawn with `probability`: a room's cells beside a corridor cell
 // (its door openings) become wall.
@@ -40,6 +40,19 @@ void CloseDoors(GeneratedBuilding& building, double probability, Rng& rng) {
 }
 
 }  // namespace
+
+int MostWantedClass(const std::array<int, kJunctionScanClasses>& quota,
+                    const std::array<std::vector<Eigen::Vector2d>, kJunctionScanClasses>& centres) {
+  int target = -1;
+  for (int c = 0; c < kJunctionScanClasses; ++c) {
+    const bool offered = c == 0 || !centres[static_cast<size_t>(c)].empty();
+    if (offered && quota[static_cast<size_t>(c)] > 0 &&
+        (target < 0 || quota[static_cast<size_t>(c)] > quota[static_cast<size_t>(target)])) {
+      target = c;
+    }
+  }
+  return target;
+}
 
 Status JunctionScanSetOptions::Validate() const {
   if (buildings < 1) return InvalidArgument("junction scans: buildings must be >= 1");
@@ -127,14 +140,7 @@ Result<std::vector<LabelledScan>> GenerateJunctionScanSet(const JunctionScanSetO
     }();
     for (int attempt = 0; attempt < 200 * std::max(1, wanted); ++attempt) {
       // Aim at the class with most scans still wanted that this building has junctions of.
-      int target = -1;
-      for (int c = 0; c < kClasses; ++c) {
-        const bool offered = c == 0 || !centres[static_cast<size_t>(c)].empty();
-        if (offered && quota[static_cast<size_t>(c)] > 0 &&
-            (target < 0 || quota[static_cast<size_t>(c)] > quota[static_cast<size_t>(target)])) {
-          target = c;
-        }
-      }
+      const int target = MostWantedClass(quota, centres);
       if (target < 0 || corridor_cells.empty()) break;
       Eigen::Vector2d near;
       if (target != 0 && rng.Bernoulli(options.junction_share)) {

@@ -3,6 +3,7 @@
 #ifndef PLACEGRAPH_CLIENT_SIM_JUNCTION_SCAN_SET_H_
 #define PLACEGRAPH_CLIENT_SIM_JUNCTION_SCAN_SET_H_
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,6 +47,13 @@ struct LabelledScan {
   std::string scanner;  // ScannerModel::name
   int building = 0;     // JunctionScanBuilding index it was taken in
 };
+
+inline constexpr int kJunctionScanClasses = 5;  // NONE, END, T, L, CROSS: the JunctionType values 0..4
+
+// The class with most scans still wanted (`quota`) among those offered: NONE always, another
+// when `centres` holds junctions of it. -1 when no class offered is wanted.
+int MostWantedClass(const std::array<int, kJunctionScanClasses>& quota,
+                    const std::array<std::vector<Eigen::Vector2d>, kJunctionScanClasses>& centres);
 
 // Building `index` of the set: generated with a seed and corridor width drawn from the set's
 // seed, some rooms' doors closed. The generator's errors.

@@ -33,6 +33,7 @@ Status JunctionTruthOptions::Validate() const {
     return InvalidArgument("straight_tolerance_deg must be in (0, 180)");
   }
   if (!(min_passage_width_m >= 0.0)) return InvalidArgument("min_passage_width_m must be >= 0");
+  if (!(corridor_door_m >= 0.0)) return InvalidArgument("corridor_door_m must be >= 0");
   return Status::Ok();
 }
 
@@ -61,6 +62,11 @@ bool JunctionTruth::InCorridor(CellIndex c) const {
   if (!grid_.IsFree(c)) return false;
   const uint32_t l = labels_.LabelAt(c);
   return l == 0 || (l < is_corridor_.size() && is_corridor_[l] != 0);
+}
+
+bool JunctionTruth::InCorridorLabel(CellIndex c) const {
+  const uint32_t l = labels_.LabelAt(c);
+  return l != 0 && l < is_corridor_.size() && is_corridor_[l] != 0;
 }
 
 bool JunctionTruth::Passable(CellIndex c) const {
@@ -92,11 +98,20 @@ bool JunctionTruth::InWidePassage(CellIndex c) const {
 double JunctionTruth::Reach(const Eigen::Vector2d& p, double angle, double limit) const {
   const double step = 0.5 * grid_.resolution();
   const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+  double door_start = -1.0;  // where the ray entered free cells that are not passable
   for (double t = step; t <= limit; t += step) {
     const CellIndex c = grid_.WorldToCell(p + t * d);
-    if (!Passable(c)) return t - step;
+    if (Passable(c)) {
+      // Past a door only into a corridor: a room's door leads into a room.
+      if (door_start >= 0.0 && !InCorridorLabel(c)) return door_start - step;
+      door_start = -1.0;
+      continue;
+    }
+    if (!grid_.IsFree(c)) return (door_start >= 0.0 ? door_start : t) - step;
+    if (door_start < 0.0) door_start = t;
+    if (t - door_start > options_.corridor_door_m) return door_start - step;
   }
-  return limit;
+  return door_start >= 0.0 ? door_start - step : limit;
 }
 
 Eigen::Vector2d JunctionTruth::ProbeOrigin(const Eigen::Vector2d& position) const {

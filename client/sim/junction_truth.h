@@ -22,9 +22,10 @@ struct JunctionTruthOptions {
   double min_outlet_deg = 15.0;    // narrower open sectors are not outlets
   double straight_tolerance_deg = 20.0;  // two outlets with rays this close to opposite make a straight corridor
   double min_passage_width_m = 1.2;  // outside corridor cells rays cross only free space this wide (a room's door is narrower)
+  double corridor_door_m = 0.5;    // ... or at most this much narrower free space between two corridor cells (a door across the corridor)
 
   // Names the broken rule: radius and width factor > 0, depth factor >= 1, search >= 0,
-  // rays >= 8, angles in (0, 180), passage width >= 0.
+  // rays >= 8, angles in (0, 180), passage width and corridor door >= 0.
   Status Validate() const;
 };
 
@@ -78,6 +79,8 @@ class JunctionTruth {
                                 double ray_deg) const;
   // Free and in a corridor, or free in a passage at least min_passage_width_m wide (see At).
   bool Passable(CellIndex c) const;
+  // Labelled a corridor (free or not).
+  bool InCorridorLabel(CellIndex c) const;
   // Every free chord through `c` (8 directions) at least min_passage_width_m long.
   bool InWidePassage(CellIndex c) const;
   // Free and in a corridor or on an unlabelled cell (where the probe may start).

@@ -11,6 +11,7 @@ placegraph_library(placegraph_train
 add_executable(placegraph-train-junctions train_main.cc)
 target_compile_features(placegraph-train-junctions PRIVATE cxx_std_20)
 target_link_libraries(placegraph-train-junctions PRIVATE placegraph_train)
+target_compile_definitions(placegraph-train-junctions PRIVATE PLACEGRAPH_TRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 placegraph_add_test(placegraph_train_junction_training_test
   SOURCES junction_training_test.cc

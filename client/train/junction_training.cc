@@ -1,12 +1,21 @@
 #include "client/train/junction_training.h"
 
+#include <iterator>
 #include <utility>
+
+#include "client/sim/junction_plan_scans.h"
+#include "client/sim/world.h"
 
 namespace placegraph::train {
 
 namespace junctions = mapping::junctions;
 
+std::vector<std::string> TuningPlanNames() {
+  return {"Freiburg52_scan", "NLB", "lab_b_scan", "lab_c_scan", "lab_ipa", "office_a", "office_d", "office_h"};
+}
+
 Status JunctionTrainingOptions::Validate() const {
+  if (!plans.empty() && plan_scans_per_class < 1) return InvalidArgument("junction training: plan_scans_per_class must be >= 1");
   for (const Status& s : {scans.Validate(), signature.Validate(), selection.Validate(), parameters.Validate()}) {
     if (!s.ok()) return s;
   }
@@ -29,9 +38,30 @@ Result<SignatureSet> SignaturesOf(const std::vector<sim::LabelledScan>& scans,
   return out;
 }
 
-Result<TrainedJunctionModel> TrainJunctionModel(const JunctionTrainingOptions& options) {
+Result<std::vector<sim::LabelledScan>> TrainingScans(const JunctionTrainingOptions& options) {
   if (Status s = options.Validate(); !s.ok()) return s;
   Result<std::vector<sim::LabelledScan>> scans = sim::GenerateJunctionScanSet(options.scans);
+  if (!scans.ok()) return scans.status();
+  for (size_t i = 0; i < options.plans.size(); ++i) {
+    const std::filesystem::path& plan = options.plans[i];
+    Result<sim::World> world =
+        sim::LoadFloorPlanWorld(plan, sim::LandmarkOptions{}, sim::GroundTruthPathFor(plan), /*resolution=*/0.05);
+    if (!world.ok()) return world.status();
+    sim::PlanScanDraw draw;
+    draw.seed = options.scans.seed + i;
+    draw.scans = 5 * options.plan_scans_per_class;
+    draw.balanced = true;
+    draw.building = options.scans.buildings + static_cast<int>(i);
+    Result<std::vector<sim::LabelledScan>> drawn =
+        sim::DrawPlanJunctionScans(*world, sim::PlanCorridorLabels(*world, /*seed=*/1), options.scans, draw);
+    if (!drawn.ok()) return drawn.status();
+    scans->insert(scans->end(), std::make_move_iterator(drawn->begin()), std::make_move_iterator(drawn->end()));
+  }
+  return scans;
+}
+
+Result<TrainedJunctionModel> TrainJunctionModel(const JunctionTrainingOptions& options) {
+  Result<std::vector<sim::LabelledScan>> scans = TrainingScans(options);
   if (!scans.ok()) return scans.status();
   Result<SignatureSet> set = SignaturesOf(*scans, options.signature);
   if (!set.ok()) return set.status();

@@ -4,8 +4,10 @@
 #define PLACEGRAPH_CLIENT_TRAIN_JUNCTION_TRAINING_H_
 
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "client/sim/junction_scan_set.h"
@@ -17,16 +19,26 @@
 
 namespace placegraph::train {
 
+// The plans DefaultPlanSplit() (client/eval/plan_split.h) calls tuning plans: training may draw
+// scans of these and no other (plan_split_test checks the two lists agree).
+std::vector<std::string> TuningPlanNames();
+
 struct JunctionTrainingOptions {
   sim::JunctionScanSetOptions scans;                      // the labelled scans: seed, buildings, scanners
+  std::vector<std::filesystem::path> plans;               // floor plans (PNG, ground truth beside) whose scans join
+  int plan_scans_per_class = 150;                         // balanced scans of each class drawn per plan
   mapping::junctions::ScanSignatureOptions signature;     // §3.1 (N_b = 50, analog)
   mapping::junctions::SvmModelSelectionOptions selection;  // the C × γ grid, 5 folds (§5)
   bool cross_validate = true;                             // false: train with `parameters` directly
   mapping::junctions::SvmParameters parameters;           // used when cross_validate is false (§5: C = 5, γ = 1)
 
-  // The nested options' rules.
+  // The nested options' rules; plan_scans_per_class >= 1 when plans are given.
   Status Validate() const;
 };
+
+// The training scans: the generated set, then each plan's balanced draw (seed scans.seed + plan
+// index, building index buildings + plan index). A plan that does not load: its error.
+Result<std::vector<sim::LabelledScan>> TrainingScans(const JunctionTrainingOptions& options);
 
 struct SignatureSet {
   std::vector<mapping::junctions::LabelledSignature> samples;

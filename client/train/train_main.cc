@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "client/sim/world.h"
 #include "client/train/junction_training.h"
 #include "client/train/scan_classification.h"
 
@@ -17,7 +18,8 @@ namespace {
 constexpr char kUsage[] =
     "usage: placegraph-train-junctions [--out FILE] [--seed S] [--buildings N] [--scans-per-class N]\n"
     "                                  [--door-closed-probability P] [--bins N_b] [--binary]\n"
-    "                                  [--no-cross-validation]\n"
+    "                                  [--no-cross-validation] [--plans DIR | --no-plans]\n"
+    "                                  [--plan-scans-per-class N] [--c C --gamma G]\n"
     "  --out FILE             model file (default data/junction_model.yml.gz; .gz compresses)\n"
     "  --seed S               buildings, poses and noise (default 1)\n"
     "  --buildings N          generated buildings (default 12)\n"
@@ -25,13 +27,43 @@ constexpr char kUsage[] =
     "  --door-closed-probability P  per room: its doors closed (default 0.3)\n"
     "  --bins N_b             signature bins (default 50)\n"
     "  --binary               binary features (free beyond 4 m) instead of analog\n"
-    "  --no-cross-validation  train with the paper's C = 5, gamma = 1\n";
+    "  --no-cross-validation  train with the paper's C = 5, gamma = 1\n"
+    "  --plans DIR            folder holding the tuning plans (default: $PLACEGRAPH_SHARED_DIR/data/floorplans,\n"
+    "                         else ../shared/data/floorplans); their simulated scans join the generated ones\n"
+    "  --no-plans             generated buildings only\n"
+    "  --c C, --gamma G       train with these (no cross-validation)\n"
+    "  --plan-scans-per-class N  scans of each class drawn per tuning plan (default 150)\n";
 
 constexpr uint64_t kHeldOutSeedOffset = 1000;
+
+std::filesystem::path DefaultPlansDir() {
+  if (const char* shared = std::getenv("PLACEGRAPH_SHARED_DIR"); shared != nullptr && *shared != '\0') {
+    return std::filesystem::path(shared) / "data" / "floorplans";
+  }
+  const std::filesystem::path beside = std::filesystem::path("..") / "shared" / "data" / "floorplans";
+  if (std::filesystem::is_directory(beside)) return beside;
+  return std::filesystem::path(PLACEGRAPH_TRAIN_SOURCE_DIR) / ".." / "shared" / "data" / "floorplans";
+}
+
+// The tuning plans found in `dir` (TuningPlanNames order); the names of those missing in `missing`.
+std::vector<std::filesystem::path> TuningPlansIn(const std::filesystem::path& dir, std::vector<std::string>& missing) {
+  std::vector<std::filesystem::path> found;
+  for (const std::string& name : TuningPlanNames()) {
+    const std::filesystem::path png = dir / (name + ".png");
+    if (std::filesystem::is_regular_file(png) && std::filesystem::is_regular_file(sim::GroundTruthPathFor(png))) {
+      found.push_back(png);
+    } else {
+      missing.push_back(name);
+    }
+  }
+  return found;
+}
 
 int Run(const std::vector<std::string>& args) {
   JunctionTrainingOptions options;
   std::filesystem::path out = "data/junction_model.yml.gz";
+  std::filesystem::path plans_dir = DefaultPlansDir();
+  bool use_plans = true;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const bool has_value = i + 1 < args.size();
@@ -40,6 +72,18 @@ int Run(const std::vector<std::string>& args) {
       return 0;
     } else if (a == "--binary") {
       options.signature.feature = mapping::junctions::SignatureFeature::kBinary;
+    } else if (a == "--no-plans") {
+      use_plans = false;
+    } else if (has_value && a == "--plans") {
+      plans_dir = args[++i];
+    } else if (has_value && a == "--c") {
+      options.parameters.c = std::stod(args[++i]);
+      options.cross_validate = false;
+    } else if (has_value && a == "--gamma") {
+      options.parameters.gamma = std::stod(args[++i]);
+      options.cross_validate = false;
+    } else if (has_value && a == "--plan-scans-per-class") {
+      options.plan_scans_per_class = std::stoi(args[++i]);
     } else if (a == "--no-cross-validation") {
       options.cross_validate = false;
     } else if (has_value && a == "--out") {
@@ -58,6 +102,16 @@ int Run(const std::vector<std::string>& args) {
       std::cerr << "placegraph-train-junctions: bad flag '" << a << "'\n" << kUsage;
       return 2;
     }
+  }
+  if (use_plans) {
+    std::vector<std::string> missing;
+    options.plans = TuningPlansIn(plans_dir, missing);
+    if (!missing.empty()) {
+      std::cerr << "placegraph-train-junctions: warning: " << missing.size() << " of " << TuningPlanNames().size()
+                << " tuning plans not in " << plans_dir.string() << " (first: " << missing.front()
+                << "): trained without them, the model differs from the shipped one\n";
+    }
+    std::cout << "tuning plans: " << options.plans.size() << " from " << plans_dir.string() << "\n";
   }
   if (Status s = options.Validate(); !s.ok()) {
     std::cerr << "placegraph-train-junctions: " << s.message() << "\n";

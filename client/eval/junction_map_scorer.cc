@@ -48,4 +48,10 @@ Result<JunctionMapScore> ScoreJunctionMap(const std::vector<JunctionPoint>& buil
   return score;
 }
 
+std::string JunctionMapSummary(const JunctionMapScore& score) {
+  return std::to_string(score.truth) + " true junctions, " + std::to_string(score.built) + " built, " +
+         std::to_string(score.matched) + " matched within the radius (" + std::to_string(score.typed) +
+         " of the right type), " + std::to_string(score.built - score.matched) + " spurious";
+}
+
 }  // namespace placegraph::eval

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct JunctionMapScore {
 Result<JunctionMapScore> ScoreJunctionMap(const std::vector<JunctionPoint>& built,
                                           const std::vector<JunctionPoint>& truth,
                                           const JunctionMapScorerOptions& options);
+
+// "9 true junctions, 21 built, 5 matched within the radius (5 of the right type), 16 spurious".
+std::string JunctionMapSummary(const JunctionMapScore& score);
 
 }  // namespace placegraph::eval
 

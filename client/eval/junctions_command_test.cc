@@ -1,6 +1,8 @@
 // placegraph-eval junctions and scans as a user runs them: flags, exit codes, the JSON line.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <numbers>
 #include <sstream>
 
@@ -8,6 +10,8 @@
 
 #include "client/eval/eval_commands.h"
 #include "client/eval/eval_test_data.h"
+#include "client/eval/plan_split.h"
+#include "client/train/junction_training.h"
 #include "tests/testing/json_value.h"
 
 namespace placegraph::eval {
@@ -68,6 +72,51 @@ TEST(JunctionsCommand, ScoresTheShippedModelOnARealPlan) {
   EXPECT_TRUE(json->has("accuracy_without_none"));
   EXPECT_EQ((*json)["by_scanner"].size(), 3u);
   EXPECT_GT((*json)["accuracy"].number(), 0.5);
+}
+
+TEST(JunctionsCommand, AllPlansReportsTheTuningAndValidationPlansApart) {
+  const auto plans = testing::FloorPlanDir();
+  if (!plans) GTEST_SKIP() << "../shared/data/floorplans is absent";
+  const Output o = RunEval(RunJunctionsCommand, {"--all-plans", "--floorplans", plans->string(), "--scans", "30",
+                                                 "--scanner", "urg-270", "--json", "--no-map"});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  const auto json = o.Json();
+  ASSERT_TRUE(json.has_value()) << o.out;
+  EXPECT_EQ((*json)["plans"].size(), 13u);
+  EXPECT_EQ((*json)["tuning"]["plans"].number(), 8);
+  EXPECT_EQ((*json)["validation"]["plans"].number(), 5);
+  double validation_sum = 0;
+  for (const auto& plan : (*json)["plans"].array()) {
+    if (plan["set"].string() == "validation") validation_sum += plan["accuracy"].number();
+  }
+  EXPECT_NEAR((*json)["validation"]["accuracy"].number(), validation_sum / 5, 1e-9) << "the mean over the set's plans";
+  EXPECT_NEAR((*json)["validation"]["urg_accuracy"].number(), validation_sum / 5, 1e-9) << "only the URG scanner ran";
+}
+
+TEST(JunctionsCommand, TrainingDrawsOnTheTuningPlansOnly) {
+  const std::vector<std::string> names = train::TuningPlanNames();
+  const std::set<std::string> tuning(names.begin(), names.end());
+  EXPECT_EQ(tuning, DefaultPlanSplit().tuning);
+}
+
+TEST(JunctionsCommand, FailuresPngDrawsTheMisclassifiedScans) {
+  const auto plans = testing::FloorPlanDir();
+  if (!plans) GTEST_SKIP() << "../shared/data/floorplans is absent";
+  testing::TempDir dir;
+  const Output o = RunEval(RunJunctionsCommand, {"--floorplan", (*plans / "lab_b_scan.png").string(), "--scans", "60",
+                                                 "--no-map", "--json", "--failures-png", dir.path().string()});
+  ASSERT_EQ(o.exit_code, kExitOk) << o.err;
+  const auto json = o.Json();
+  ASSERT_TRUE(json.has_value()) << o.out;
+  const double wrong = 60 - (*json)["skipped"].number() - (*json)["accuracy"].number() *
+                                                            (60 - (*json)["skipped"].number());
+  size_t pngs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().extension(), ".png");
+    EXPECT_NE(entry.path().filename().string().find("_as_"), std::string::npos) << "names truth and prediction";
+    ++pngs;
+  }
+  EXPECT_EQ(static_cast<double>(pngs), std::round(wrong));
 }
 
 // One CSV row: a 180°/1° scan of a robot in a 2 m corridor `ahead_m` from a wall across it.

@@ -74,7 +74,8 @@ Result<std::vector<LabelledScan>> DrawPlanJunctionScans(const World& world, cons
     }
   }
   std::array<int, kClasses> quota;
-  quota.fill(draw.scans / kClasses);
+  quota[0] = static_cast<int>(draw.none_share * draw.scans + 0.5);
+  for (int c = 1; c < kClasses; ++c) quota[static_cast<size_t>(c)] = (draw.scans - quota[0]) / (kClasses - 1);
   for (int attempt = 0; attempt < 100 * draw.scans; ++attempt) {
     const int target = MostWantedClass(quota, centres);
     if (target < 0) break;

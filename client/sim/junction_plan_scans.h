@@ -19,7 +19,8 @@ std::vector<uint32_t> PlanCorridorLabels(const World& world, uint64_t seed);
 struct PlanScanDraw {
   uint64_t seed = 1;         // poses, noise and clutter
   int scans = 3000;          // as robots meet them: this many, from poses near uniformly drawn corridor cells
-  bool balanced = false;     // true: up to scans / 5 of each class instead (junction classes aimed at)
+  bool balanced = false;     // true: up to none_share x scans NONE and an equal share of each other class
+  double none_share = 0.2;   // balanced: the NONE share (0.2: all five alike)
   int building = 0;          // LabelledScan::building of every scan
   double lattice_m = 0.5;    // balanced: corridor cells probed this far apart to find each class's junctions
   double junction_share = 0.7;  // balanced: share of poses drawn near a probed junction of the class wanted

@@ -72,6 +72,25 @@ TEST(JunctionTruth, ACorridorTheSegmentationCallsAnotherRoomIsStillAnOutlet) {
   EXPECT_EQ(Corridors({kHorizontal}, 14.0).At(15.0, 15.0), JunctionType::kNone);
 }
 
+TEST(JunctionTruth, ADoorAcrossTheCorridorDoesNotEndIt) {
+  // A wall across the corridor at x = 18 with a 0.8 m open door, the door's cells in no room
+  // (benchmark ground truth closes doors): the corridor carries on through it.
+  Corridors c({kHorizontal});
+  for (int y = 0; y < c.grid.height(); ++y) {
+    for (int x = 0; x < c.grid.width(); ++x) {
+      const Eigen::Vector2d p = c.grid.CellToWorld({x, y});
+      if (p.x() < 18.0 || p.x() > 18.2 || p.y() < 14.0 || p.y() > 16.0) continue;
+      const bool door = p.y() > 14.6 && p.y() < 15.4;
+      c.grid.set({x, y}, door ? CellState::kFree : CellState::kOccupied);
+      c.labels.set({x, y}, 0);
+    }
+  }
+  EXPECT_EQ(c.At(16.0, 15.0), JunctionType::kNone);
+  JunctionTruthOptions closed;
+  closed.corridor_door_m = 0.0;  // the old reading: the door ends the corridor
+  EXPECT_EQ(JunctionTruth(c.grid, c.labels, {1}, closed).At(1, {16.0, 15.0}), JunctionType::kEnd);
+}
+
 TEST(JunctionTruth, EveryGeneratedJunctionReadsAsItsType) {
   auto world = MakeGeneratedWorld(testing::SmallBuildingOptions(2), LandmarkOptions{});
   ASSERT_TRUE(world.ok());
@@ -93,6 +112,9 @@ TEST(JunctionTruthOptions, ValidateNamesTheBrokenRule) {
   o = JunctionTruthOptions{};
   o.min_passage_width_m = -1.0;
   EXPECT_NE(o.Validate().message().find("min_passage_width_m"), std::string::npos);
+  o = JunctionTruthOptions{};
+  o.corridor_door_m = -0.1;
+  EXPECT_NE(o.Validate().message().find("corridor_door_m"), std::string::npos);
 }
 
 }  // namespace

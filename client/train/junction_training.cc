@@ -15,7 +15,9 @@ std::vector<std::string> TuningPlanNames() {
 }
 
 Status JunctionTrainingOptions::Validate() const {
-  if (!plans.empty() && plan_scans_per_class < 1) return InvalidArgument("junction training: plan_scans_per_class must be >= 1");
+  if (!plans.empty() && (plan_scans_per_class < 1 || plan_none_scans < 1)) {
+    return InvalidArgument("junction training: plan_scans_per_class and plan_none_scans must be >= 1");
+  }
   for (const Status& s : {scans.Validate(), signature.Validate(), selection.Validate(), parameters.Validate()}) {
     if (!s.ok()) return s;
   }
@@ -49,7 +51,8 @@ Result<std::vector<sim::LabelledScan>> TrainingScans(const JunctionTrainingOptio
     if (!world.ok()) return world.status();
     sim::PlanScanDraw draw;
     draw.seed = options.scans.seed + i;
-    draw.scans = 5 * options.plan_scans_per_class;
+    draw.scans = 4 * options.plan_scans_per_class + options.plan_none_scans;
+    draw.none_share = static_cast<double>(options.plan_none_scans) / draw.scans;
     draw.balanced = true;
     draw.building = options.scans.buildings + static_cast<int>(i);
     Result<std::vector<sim::LabelledScan>> drawn =

@@ -26,13 +26,14 @@ std::vector<std::string> TuningPlanNames();
 struct JunctionTrainingOptions {
   sim::JunctionScanSetOptions scans;                      // the labelled scans: seed, buildings, scanners
   std::vector<std::filesystem::path> plans;               // floor plans (PNG, ground truth beside) whose scans join
-  int plan_scans_per_class = 150;                         // balanced scans of each class drawn per plan
+  int plan_scans_per_class = 150;                         // scans of each junction class drawn per plan
+  int plan_none_scans = 150;                              // and of NONE (more: the prior robots meet, mostly NONE)
   mapping::junctions::ScanSignatureOptions signature;     // §3.1 (N_b = 50, analog)
   mapping::junctions::SvmModelSelectionOptions selection;  // the C × γ grid, 5 folds (§5)
   bool cross_validate = true;                             // false: train with `parameters` directly
   mapping::junctions::SvmParameters parameters;           // used when cross_validate is false (§5: C = 5, γ = 1)
 
-  // The nested options' rules; plan_scans_per_class >= 1 when plans are given.
+  // The nested options' rules; plan scans >= 1 a class when plans are given.
   Status Validate() const;
 };
 

@@ -19,7 +19,7 @@ constexpr char kUsage[] =
     "usage: placegraph-train-junctions [--out FILE] [--seed S] [--buildings N] [--scans-per-class N]\n"
     "                                  [--door-closed-probability P] [--bins N_b] [--binary]\n"
     "                                  [--no-cross-validation] [--plans DIR | --no-plans]\n"
-    "                                  [--plan-scans-per-class N] [--c C --gamma G]\n"
+    "                                  [--plan-scans-per-class N] [--plan-none-scans N] [--c C --gamma G]\n"
     "  --out FILE             model file (default data/junction_model.yml.gz; .gz compresses)\n"
     "  --seed S               buildings, poses and noise (default 1)\n"
     "  --buildings N          generated buildings (default 12)\n"
@@ -32,7 +32,8 @@ constexpr char kUsage[] =
     "                         else ../shared/data/floorplans); their simulated scans join the generated ones\n"
     "  --no-plans             generated buildings only\n"
     "  --c C, --gamma G       train with these (no cross-validation)\n"
-    "  --plan-scans-per-class N  scans of each class drawn per tuning plan (default 150)\n";
+    "  --plan-scans-per-class N  scans of each junction class drawn per tuning plan (default 150)\n"
+    "  --plan-none-scans N    NONE scans drawn per tuning plan (default 150)\n";
 
 constexpr uint64_t kHeldOutSeedOffset = 1000;
 
@@ -82,6 +83,8 @@ int Run(const std::vector<std::string>& args) {
     } else if (has_value && a == "--gamma") {
       options.parameters.gamma = std::stod(args[++i]);
       options.cross_validate = false;
+    } else if (has_value && a == "--plan-none-scans") {
+      options.plan_none_scans = std::stoi(args[++i]);
     } else if (has_value && a == "--plan-scans-per-class") {
       options.plan_scans_per_class = std::stoi(args[++i]);
     } else if (a == "--no-cross-validation") {

@@ -49,5 +49,6 @@ placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
 # The junction layer: placegraphd mapping 3 simulated robots' scans with the shipped model, against the
 # generated building's true junctions.
 placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
-  LIBS placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier placegraph_testing
+  LIBS placegraph_eval placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier
+    placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "client/client.h"
+#include "client/eval/junction_map_scorer.h"
 #include "client/process/child_process.h"
 #include "client/sim/sim_test_data.h"
 #include "client/sim/simulation_run.h"
@@ -18,7 +19,6 @@
 #include "service/mapping/place_category_guesser.h"
 #include "service/mapping/place_segmenter_factory.h"
 #include "service/mapping/junctions/junction_classifier_factory.h"
-#include "tests/integration/junction_map_score.h"
 #include "tests/testing/daemon_process.h"
 #include "tests/testing/json_value.h"
 
@@ -26,7 +26,22 @@ namespace placegraph::testing {
 namespace {
 
 constexpr uint64_t kSeed = 1;
-constexpr double kMatchRadiusM = 1.5;  // the matching radius
+using eval::JunctionMapScore;
+using eval::JunctionPoint;
+
+// The generated building's true junctions as the scorer takes them.
+std::vector<JunctionPoint> TruePoints(const sim::World& world) {
+  std::vector<JunctionPoint> points;
+  for (const sim::GeneratedJunction& j : world.junctions) points.push_back({j.type, j.position});
+  return points;
+}
+
+// eval::ScoreJunctionMap with the 1.5 m radius (one scorer for the eval and these tests).
+JunctionMapScore Score(const sim::World& world, const std::vector<JunctionPoint>& built) {
+  Result<JunctionMapScore> score = eval::ScoreJunctionMap(built, TruePoints(world), eval::JunctionMapScorerOptions{});
+  EXPECT_TRUE(score.ok()) << score.status().ToString();
+  return score.ok() ? *score : JunctionMapScore{};
+}
 
 std::string ModelPath() {
   const char* source = std::getenv("PLACEGRAPH_SOURCE_DIR");
@@ -100,18 +115,18 @@ JunctionMapScore OfflineScore(const sim::BuildingOptions& building) {
       layer.AddScan(*scan);
     }
   }
-  std::vector<core::JunctionInfo> found;
+  std::vector<JunctionPoint> found;
   std::vector<core::JunctionType> types, truth_types;
   size_t in_corridor = 0;
   for (const auto& [id, j] : layer.junctions()) {
-    found.push_back({id, j.type, j.position.x(), j.position.y(), j.observations, 0});
+    found.push_back({j.type, j.position});
     types.push_back(j.type);
     in_corridor += world->labels.LabelAt(j.position) == sim::kCorridorLabel ? 1 : 0;
   }
   for (const sim::GeneratedJunction& t : world->junctions) truth_types.push_back(t.type);
-  score = ScoreJunctionMap(world->junctions, found, kMatchRadiusM);
+  score = Score(*world, found);
   std::printf("offline: %s; %zu in the corridors; %llu scans classified\n  truth: %s\n  found: %s\n",
-              score.Summary().c_str(), in_corridor, static_cast<unsigned long long>(layer.classified_scans()),
+              eval::JunctionMapSummary(score).c_str(), in_corridor, static_cast<unsigned long long>(layer.classified_scans()),
               TypeCounts(truth_types).c_str(), TypeCounts(types).c_str());
   return score;
 }
@@ -120,8 +135,8 @@ TEST(FleetJunctionMapping, OfflineLayerOnTheSimulatedFleet) {
   // One order, one map: the figures of the daemon test's comment.
   const JunctionMapScore score = OfflineScore(sim::testing::SmallBuildingOptions(kSeed));
   EXPECT_EQ(score.truth, 9u);
-  EXPECT_GE(score.right_type, 5u);
-  EXPECT_LE(score.found, 25u);
+  EXPECT_GE(score.typed, 5u);
+  EXPECT_LE(score.built, 25u);
 }
 
 // placegraph-sim's own building (--seed 1, 60 m x 40 m): printed for the record, loosely held.
@@ -130,7 +145,7 @@ TEST(FleetJunctionMapping, OfflineLayerOnTheDefaultGeneratedBuilding) {
   building.seed = kSeed;
   const JunctionMapScore score = OfflineScore(building);
   EXPECT_GE(score.matched, score.truth / 4);
-  EXPECT_LE(score.found, 4 * score.truth);
+  EXPECT_LE(score.built, 4 * score.truth);
 }
 
 // Publishes every robot's events from its own client and thread, as placegraph-sim does, and waits
@@ -215,24 +230,23 @@ TEST(FleetJunctionMapping, ThreeRobotsThroughTheDaemonFindTheBuildingsJunctions)
 
   std::optional<JsonValue> listed = SettledJunctions(daemon, "junctions");
   ASSERT_TRUE(listed) << daemon.Log();
-  std::vector<core::JunctionInfo> found;
+  std::vector<JunctionPoint> found;
   std::vector<core::JunctionType> types;
   for (const JsonValue& j : (*listed)["junctions"].array()) {
     const auto type = core::JunctionTypeFromName(j["type"].string());
     ASSERT_TRUE(type && *type != core::JunctionType::kNone) << j["type"].string();
     EXPECT_NE(j["place_id"].number(), 0) << "junction " << j["id"].number() << " lies in a place";
-    found.push_back({static_cast<uint64_t>(j["id"].number()), *type, j["x"].number(), j["y"].number(),
-                     static_cast<uint32_t>(j["observations"].number()), static_cast<uint64_t>(j["place_id"].number())});
+    found.push_back({*type, Eigen::Vector2d(j["x"].number(), j["y"].number())});
     types.push_back(*type);
   }
-  const JunctionMapScore score = ScoreJunctionMap(world->junctions, found, kMatchRadiusM);
-  std::printf("daemon: %s; %zu corridor edges\n  found: %s\n", score.Summary().c_str(),
+  const JunctionMapScore score = Score(*world, found);
+  std::printf("daemon: %s; %zu corridor edges\n  found: %s\n", eval::JunctionMapSummary(score).c_str(),
               (*listed)["edges"].size(), TypeCounts(types).c_str());
   EXPECT_EQ(score.truth, 9u);
   EXPECT_GE(score.matched, 2u);
-  EXPECT_GE(score.right_type, 2u);
-  EXPECT_GE(score.found, 5u);
-  EXPECT_LE(score.found, 32u);
+  EXPECT_GE(score.typed, 2u);
+  EXPECT_GE(score.built, 5u);
+  EXPECT_LE(score.built, 32u);
   EXPECT_GT((*listed)["edges"].size(), 0u) << "junctions are linked in the order robots pass them";
   auto maps = daemon.CliJson({"maps"});
   ASSERT_TRUE(maps);

@@ -23,7 +23,7 @@ namespace placegraph::sim {
 struct JunctionScanSetOptions {
   uint64_t seed = 1;                     // same seed and options: the same scans
   int buildings = 12;                    // generated buildings (more are made while a class is short)
-  int scans_per_class = 600;             // balanced: this many of each of NONE, END, T, L, CROSS
+  int scans_per_class = 300;             // balanced: this many of each of NONE, END, T, L, CROSS
   double door_closed_probability = 0.3;  // per room: its doors closed (else open into the room, beside junctions too)
   double min_door_width_m = 0.7;         // each building's door width is uniform in [min, max]: narrower than
   double max_door_width_m = 1.1;         // ... JunctionTruth's min_passage_width_m, so a door is no outlet

@@ -26,8 +26,8 @@ std::vector<std::string> TuningPlanNames();
 struct JunctionTrainingOptions {
   sim::JunctionScanSetOptions scans;                      // the labelled scans: seed, buildings, scanners
   std::vector<std::filesystem::path> plans;               // floor plans (PNG, ground truth beside) whose scans join
-  int plan_scans_per_class = 150;                         // scans of each junction class drawn per plan
-  int plan_none_scans = 150;                              // and of NONE (more: the prior robots meet, mostly NONE)
+  int plan_scans_per_class = 100;                         // scans of each junction class drawn per plan
+  int plan_none_scans = 600;                              // and of NONE (more: the prior robots meet, mostly NONE)
   mapping::junctions::ScanSignatureOptions signature;     // §3.1 (N_b = 50, analog)
   mapping::junctions::SvmModelSelectionOptions selection;  // the C × γ grid, 5 folds (§5)
   bool cross_validate = true;                             // false: train with `parameters` directly

@@ -23,7 +23,7 @@ constexpr char kUsage[] =
     "  --out FILE             model file (default data/junction_model.yml.gz; .gz compresses)\n"
     "  --seed S               buildings, poses and noise (default 1)\n"
     "  --buildings N          generated buildings (default 12)\n"
-    "  --scans-per-class N    scans of each of NONE, END, T, L, CROSS (default 600)\n"
+    "  --scans-per-class N    scans of each of NONE, END, T, L, CROSS (default 300)\n"
     "  --door-closed-probability P  per room: its doors closed (default 0.3)\n"
     "  --bins N_b             signature bins (default 50)\n"
     "  --binary               binary features (free beyond 4 m) instead of analog\n"
@@ -32,8 +32,8 @@ constexpr char kUsage[] =
     "                         else ../shared/data/floorplans); their simulated scans join the generated ones\n"
     "  --no-plans             generated buildings only\n"
     "  --c C, --gamma G       train with these (no cross-validation)\n"
-    "  --plan-scans-per-class N  scans of each junction class drawn per tuning plan (default 150)\n"
-    "  --plan-none-scans N    NONE scans drawn per tuning plan (default 150)\n";
+    "  --plan-scans-per-class N  scans of each junction class drawn per tuning plan (default 100)\n"
+    "  --plan-none-scans N    NONE scans drawn per tuning plan (default 600)\n";
 
 constexpr uint64_t kHeldOutSeedOffset = 1000;
 

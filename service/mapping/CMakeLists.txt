@@ -80,10 +80,11 @@ placegraph_library(placegraph_junction_layer
     junction_layer/junction_clusters.cc
     junction_layer/junction_layer.cc
     junction_layer/junction_layer_options.cc
+    junction_layer/observation_placement.cc
     junction_layer/patrol_passes.cc
     junction_layer/straight_motion_gate.cc
   PUBLIC_LIBS placegraph_core placegraph_options placegraph_junction_classifier_interface)
-foreach(component corridor_edges junction_clusters junction_layer junction_layer_options patrol_passes
+foreach(component corridor_edges junction_clusters junction_layer junction_layer_options observation_placement patrol_passes
                   straight_motion_gate)
   placegraph_add_test(placegraph_junction_layer_${component}_test
     SOURCES junction_layer/${component}_test.cc

@@ -22,9 +22,11 @@ JunctionLayer::JunctionLayer(const JunctionLayerOptions& options,
 }
 
 std::vector<core::JunctionChange> JunctionLayer::AddScan(const core::Scan& scan) {
-  const ScanPose pose{scan.robot_id, scan.scan_id,
+  ScanPose pose{scan.robot_id, scan.scan_id,
                       Eigen::Vector2d(scan.pose.translation.x(), scan.pose.translation.y()), scan.pose.yaw(),
-                      {scan.robot_id, scan.keyframe_id}};
+                      {scan.robot_id, scan.keyframe_id},
+                      std::nullopt};
+  pose.observed_at = PlaceObservation(scan, pose.position, pose.yaw, options_.placement);
   return Step(pose, [&]() -> std::optional<core::JunctionType> {
     if (classifier_ == nullptr) return std::nullopt;
     Result<core::JunctionType> type = classifier_->Classify(scan);
@@ -48,9 +50,10 @@ std::vector<core::JunctionChange> JunctionLayer::Step(
   if (straight) {
     if (std::optional<core::JunctionType> type = classify()) {
       ++classified_;
-      clusters_.Expose(pose.position);
+      const Eigen::Vector2d at = pose.observed_at.value_or(pose.position);
+      clusters_.Expose(at);
       if (*type != core::JunctionType::kNone) {
-        observed = clusters_.Add({pose.position, *type, pose.keyframe}, changes);
+        observed = clusters_.Add({at, *type, pose.keyframe}, changes);
         Follow(changes);
       }
     }

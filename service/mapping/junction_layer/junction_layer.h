@@ -39,6 +39,7 @@ struct ScanPose {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double yaw = 0;
   core::KeyframeRef keyframe;  // {robot, 0} when the scan has none
+  std::optional<Eigen::Vector2d> observed_at;  // where an observation goes (PlaceObservation); else position
 };
 
 class JunctionLayer {

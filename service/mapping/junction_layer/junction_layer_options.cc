@@ -13,6 +13,7 @@ Status CorridorEdgeOptions::Validate() const {
 Status JunctionLayerOptions::Validate() const {
   const std::pair<const char*, Status> parts[] = {
       {"gate", gate.Validate()},
+      {"placement", placement.Validate()},
       {"clustering", clustering.Validate()},
       {"patrol", patrol.Validate()},
       {"edges", edges.Validate()},
@@ -40,6 +41,7 @@ const options::OptionTable<JunctionLayerOptions>& JunctionLayerOptionTable() {
   static const options::OptionTable<O> table = [] {
     options::OptionTable<O> t;
     options::AddPart(t, "gate", &O::gate, StraightMotionGateOptionTable());
+    options::AddPart(t, "placement", &O::placement, ObservationPlacementOptionTable());
     options::AddPart(t, "clustering", &O::clustering, JunctionClusteringOptionTable());
     options::AddPart(t, "patrol", &O::patrol, PatrolOptionTable());
     options::AddPart(t, "edges", &O::edges, CorridorEdgeOptionTable());

@@ -5,6 +5,7 @@
 
 #include "service/core/status.h"
 #include "service/mapping/junction_layer/junction_clusters.h"
+#include "service/mapping/junction_layer/observation_placement.h"
 #include "service/mapping/junction_layer/patrol_passes.h"
 #include "service/mapping/junction_layer/straight_motion_gate.h"
 #include "service/options/option_table.h"
@@ -23,6 +24,7 @@ struct CorridorEdgeOptions {
 
 struct JunctionLayerOptions {
   StraightMotionGateOptions gate;         // when a scan is classified at all (§3.1)
+  ObservationPlacementOptions placement;  // where an observation of a junction is put
   JunctionClusteringOptions clustering;   // observations into junctions (§4)
   PatrolOptions patrol;                   // junctions no longer seen (§1)
   CorridorEdgeOptions edges;              // junction-to-junction corridor segments

@@ -24,10 +24,11 @@ TEST(JunctionLayerOptions, ValidatePrefixesThePart) {
 
 TEST(JunctionLayerOptionTable, EveryMemberHasAKeyAndAComment) {
   const auto& table = JunctionLayerOptionTable();
-  EXPECT_EQ(table.size(), 9u);
+  EXPECT_EQ(table.size(), 12u);
   for (const auto& option : table) EXPECT_FALSE(option.comment.empty()) << option.key;
   EXPECT_NE(options::FindOption(table, "clustering.d_max_m"), nullptr);
   EXPECT_NE(options::FindOption(table, "patrol.max_missed_passes"), nullptr);
+  EXPECT_NE(options::FindOption(table, "placement.lookahead_m"), nullptr);
 }
 
 }  // namespace

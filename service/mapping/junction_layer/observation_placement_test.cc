@@ -25,11 +25,11 @@ core::Scan ScanWithWallAhead(double ahead_m) {
 TEST(PlaceObservation, AnOpenCorridorAheadPutsItTheLookaheadAhead) {
   const Eigen::Vector2d p = PlaceObservation(ScanWithWallAhead(12.0), {1.0, 2.0}, std::numbers::pi / 2, {});
   EXPECT_NEAR(p.x(), 1.0, 1e-9);
-  EXPECT_NEAR(p.y(), 2.0 + 1.25, 1e-9);
+  EXPECT_NEAR(p.y(), 2.0 + 0.6, 1e-9);
 }
 
 TEST(PlaceObservation, AWallAheadStopsItShortOfTheWall) {
-  EXPECT_NEAR(PlaceObservation(ScanWithWallAhead(1.6), {0, 0}, 0.0, {}).x(), 0.6, 1e-6);
+  EXPECT_NEAR(PlaceObservation(ScanWithWallAhead(1.4), {0, 0}, 0.0, {}).x(), 0.4, 1e-6);
   EXPECT_NEAR(PlaceObservation(ScanWithWallAhead(0.5), {0, 0}, 0.0, {}).x(), 0.0, 1e-9) << "never backwards";
 }
 
@@ -39,7 +39,7 @@ TEST(PlaceObservation, ErrorCodesAndNoReturnsAreNoWall) {
     if (r < 2.f) r = 0.f;  // missing returns reported as 0
   }
   scan.ranges_m[90] = std::numeric_limits<float>::infinity();
-  EXPECT_NEAR(PlaceObservation(scan, {0, 0}, 0.0, {}).x(), 1.25, 1e-9);
+  EXPECT_NEAR(PlaceObservation(scan, {0, 0}, 0.0, {}).x(), 0.6, 1e-9);
 }
 
 TEST(ObservationPlacementOptions, ValidateNamesTheBrokenRule) {

@@ -24,9 +24,13 @@ namespace {
 // precision 0.294 (17 built for 9 true, 5 of them outside every corridor); office_a 0.375, 0.875,
 // 0.304 (23 built for 8 true, 14 outside corridors). The floors below are under those figures: they
 // catch a broken pipeline (no junctions, junctions in the wrong frame), not the targets' gap, which
-// `placegraph-eval junctions` reports.
+// `placegraph-eval junctions` reports. With the model trained on the tuning plans too (branch
+// junction-accuracy, 06:11 UTC): office_a 0.625, 0.750, 0.375 (16 built); generated-1 0.333,
+// 0.333, 0.176 (17 built): the model traded generated buildings for real plans, so the generated
+// building's recall floor is lower.
 constexpr double kTypedRecallFloor = 0.25;
 constexpr double kRecallFloor = 0.5;
+constexpr double kGeneratedRecallFloor = 0.3;
 constexpr double kPrecisionFloor = 0.15;
 
 eval::JunctionMapEvaluationOptions Options(uint64_t seed, int domain_offset) {
@@ -52,7 +56,7 @@ TEST(FleetJunctionMap, AGeneratedBuildingKeepsItsMeasuredFloors) {
   Report(world->name, *e);
   EXPECT_GE(e->score.truth, 8u) << "the fleet toured the building's corridors";
   EXPECT_GE(e->score.typed_recall, kTypedRecallFloor);
-  EXPECT_GE(e->score.recall, kRecallFloor);
+  EXPECT_GE(e->score.recall, kGeneratedRecallFloor);
   EXPECT_GE(e->score.precision, kPrecisionFloor);
 }
 

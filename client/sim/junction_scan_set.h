@@ -3,6 +3,7 @@
 #ifndef PLACEGRAPH_CLIENT_SIM_JUNCTION_SCAN_SET_H_
 #define PLACEGRAPH_CLIENT_SIM_JUNCTION_SCAN_SET_H_
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,7 +23,7 @@ namespace placegraph::sim {
 struct JunctionScanSetOptions {
   uint64_t seed = 1;                     // same seed and options: the same scans
   int buildings = 12;                    // generated buildings (more are made while a class is short)
-  int scans_per_class = 600;             // balanced: this many of each of NONE, END, T, L, CROSS
+  int scans_per_class = 300;             // balanced: this many of each of NONE, END, T, L, CROSS
   double door_closed_probability = 0.3;  // per room: its doors closed (else open into the room, beside junctions too)
   double min_door_width_m = 0.7;         // each building's door width is uniform in [min, max]: narrower than
   double max_door_width_m = 1.1;         // ... JunctionTruth's min_passage_width_m, so a door is no outlet
@@ -46,6 +47,13 @@ struct LabelledScan {
   std::string scanner;  // ScannerModel::name
   int building = 0;     // JunctionScanBuilding index it was taken in
 };
+
+inline constexpr int kJunctionScanClasses = 5;  // NONE, END, T, L, CROSS: the JunctionType values 0..4
+
+// The class with most scans still wanted (`quota`) among those offered: NONE always, another
+// when `centres` holds junctions of it. -1 when no class offered is wanted.
+int MostWantedClass(const std::array<int, kJunctionScanClasses>& quota,
+                    const std::array<std::vector<Eigen::Vector2d>, kJunctionScanClasses>& centres);
 
 // Building `index` of the set: generated with a seed and corridor width drawn from the set's
 // seed, some rooms' doors closed. The generator's errors.

@@ -46,7 +46,7 @@ LAYERS = [
     ("sim", ["client/sim/"], ["core", "options", "client"]),  # run_file/ included
     ("render", ["client/render/"], ["sim"]),
     ("replay", ["client/replay/"], ["sim"]),  # placegraph-replay-carmen, its log reader, --map-out
-    ("cli", ["client/cli/"], ["client", "render", "sim"]),
+    ("cli", ["client/cli/"], ["client", "render", "sim", "mapping"]),
     # placegraph-train-junctions: labelled scans from generated buildings, the SVM trained on them.
     ("train", ["client/train/"], ["sim", "mapping"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process", "train"]),

@@ -7,6 +7,11 @@ placegraph_library(placegraph_cli_lib
     table_printer.cc
   PUBLIC_LIBS placegraph_core)
 
+# A building's grid to its prior junction layer (the grid fork detector on a ROS map or floor plan).
+placegraph_library(placegraph_grid_prior
+  SOURCES grid_prior.cc
+  PUBLIC_LIBS placegraph_sim placegraph_grid_forks)
+
 # The commands and the runner that drives them through placegraph::Client.
 placegraph_library(placegraph_cli_commands
   SOURCES

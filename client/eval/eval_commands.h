@@ -33,6 +33,9 @@ int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out,
 // `scans --csv FILE --angle-min-deg A --angle-increment-deg D --range-max R ...`: real scans classified.
 int RunScansCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+// `import-grid (--floorplan F.png | --floorplans DIR)`: forks imported from a plan's grid vs its true junctions.
+int RunImportGridCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace placegraph::eval
 
 #endif  // PLACEGRAPH_CLIENT_EVAL_EVAL_COMMANDS_H_

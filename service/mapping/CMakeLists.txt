@@ -90,3 +90,22 @@ foreach(component corridor_edges junction_clusters junction_layer junction_layer
     LIBS placegraph_junction_layer
     LABELS mapping)
 endforeach()
+
+# Forks from an occupancy grid (semantic-fork-topology): the offline prior junction layer.
+placegraph_library(placegraph_grid_forks
+  SOURCES
+    grid_forks/corridor_links.cc
+    grid_forks/fork_detector.cc
+    grid_forks/fork_merge.cc
+    grid_forks/free_space_grid.cc
+    grid_forks/grid_fork_options.cc
+    grid_forks/road_scan.cc
+    grid_forks/wall_clearance.cc
+  PUBLIC_LIBS placegraph_core
+  PRIVATE_LIBS opencv_core opencv_imgproc)
+foreach(component fork_detector fork_merge road_scan)
+  placegraph_add_test(placegraph_grid_forks_${component}_test
+    SOURCES grid_forks/${component}_test.cc
+    LIBS placegraph_grid_forks
+    LABELS mapping)
+endforeach()

@@ -125,6 +125,12 @@ RoadScan ScanRoads(const FreeSpaceGrid& grid, const std::vector<float>& clearanc
         }
       }
     }
+    // The side points are a ray apart, so a door between two rays reads wider than it is; the
+    // clearance at the pair's midpoint (the middle of the door) does not.
+    const GridCell middle = grid.CellOf(0.5 * (road.side_a + road.side_b));
+    if (std::isfinite(road.width_m) && grid.IsFree(middle)) {
+      road.width_m = std::min(road.width_m, 2.0 * clearance[grid.Index(middle)] + grid.resolution);
+    }
     road.length_m = longest - (0.5 * (road.side_a + road.side_b) - point).norm();
     if (road.width_m < options.min_road_width_m || road.length_m < options.min_road_length_m) continue;
     scan.roads.push_back(road);

@@ -17,7 +17,8 @@ namespace placegraph::mapping::grid_forks {
 
 struct Road {
   double direction_rad = 0.0;  // mean direction of its deep rays, from the scan point
-  double width_m = 0.0;        // narrowest width: the closest matched pair of side points
+  double width_m = 0.0;        // narrowest width: the closest matched pair of side points, or less
+                               // when the free space at the pair's midpoint is narrower (a door)
   double length_m = 0.0;       // how far it carries on beyond that pair (capped by the scan depth)
   Eigen::Vector2d side_a = Eigen::Vector2d::Zero();  // the closest pair: o1 on one side, ...
   Eigen::Vector2d side_b = Eigen::Vector2d::Zero();  // ... o2 on the other

@@ -7,7 +7,9 @@
 //    "precision": 0.90, "recall": 0.95, "type_accuracy": 0.95, "spurious": 0.10, "corridors": 30}
 // for a folder: {"plans": [{...}, ...], "tuning": {"plans": 8, "precision": ..., "recall": ...,
 // "type_accuracy": ..., "spurious": ...}, "validation": {...}} (means over the plans of each set).
+#include <cstdlib>
 #include <filesystem>
+#include <utility>
 #include <iomanip>
 #include <variant>
 
@@ -23,7 +25,7 @@ namespace placegraph::eval {
 namespace {
 
 constexpr char kUsage[] =
-    "usage: placegraph-eval import-grid (--floorplan F.png | --floorplans DIR) [--resolution M] [--json]\n";
+    "usage: placegraph-eval import-grid (--floorplan F.png | --floorplans DIR) [--resolution M] [--w-min M] [--l-min M] [--json]\n";
 
 struct PlanImport {
   std::string plan;
@@ -36,18 +38,40 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineString("floorplan", "", "F.png", "one floor plan (its _gt_segmentation.png beside it)");
   DefineFolderFlags(flags);
   DefinePlanFlags(flags, /*with_files=*/false);
+  const mapping::grid_forks::GridForkOptions defaults;
+  flags.DefineString("w-min", std::to_string(defaults.min_road_width_m), "M", "w_min: narrower roads are dropped");
+  flags.DefineString("l-min", std::to_string(defaults.min_road_length_m), "M", "l_min: shorter roads are dropped");
+  flags.DefineString("corridor-aspect", std::to_string(defaults.corridor_min_aspect), "X",
+                     "forks only in free-space pieces at least X widths long (0: everywhere)");
+  flags.DefineInt("min-candidates", defaults.min_candidates, 1, 1000, "N", "a fork needs this many candidates");
   DefineOutputFlags(flags);
 }
 
 constexpr double kFoundRadiusM = 1.0;  // a fork within this of a true junction found it (the target)
 
-Result<PlanImport> ImportPlan(const PlanFiles& files, const PlanSplit& split) {
+// --w-min, --l-min and --min-candidates over the defaults; INVALID_ARGUMENT naming a bad one.
+Result<mapping::grid_forks::GridForkOptions> ReadForkOptions(const options::Flags& flags) {
+  mapping::grid_forks::GridForkOptions options;
+  for (const auto& [name, field] : {std::pair{"w-min", &options.min_road_width_m}, std::pair{"l-min", &options.min_road_length_m},
+                                    std::pair{"corridor-aspect", &options.corridor_min_aspect}}) {
+    const std::string& text = flags.GetString(name);
+    char* end = nullptr;
+    *field = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0') return InvalidArgument(std::string("--") + name + " must be a number, got '" + text + "'");
+  }
+  options.min_candidates = static_cast<int>(flags.GetInt("min-candidates"));
+  if (Status s = options.Validate(); !s.ok()) return s;
+  return options;
+}
+
+Result<PlanImport> ImportPlan(const PlanFiles& files, const PlanSplit& split,
+                              const mapping::grid_forks::GridForkOptions& fork_options) {
   Result<sim::World> world = LoadPlanWorld(files, /*seed=*/1);
   if (!world.ok()) return world.status();
   const RunOptions run;  // the semantics every eval command's runs use: corridors as SimulateRun sees them
   auto truth = TrueJunctions(*world, run.simulation.semantics, run.seed, TrueJunctionOptions{});
   if (!truth.ok()) return truth.status();
-  auto forks = cli::DetectGridForks(world->grid, mapping::grid_forks::GridForkOptions{});
+  auto forks = cli::DetectGridForks(world->grid, fork_options);
   if (!forks.ok()) return forks.status();
   std::vector<JunctionPoint> built;
   for (const auto& f : forks->forks) built.push_back({f.type, f.position});
@@ -118,10 +142,14 @@ int RunImportGridCommand(const std::vector<std::string>& args, std::ostream& out
   options::Flags flags;
   DefineFlags(flags);
   double resolution = 0.05;
+  mapping::grid_forks::GridForkOptions fork_options;
   const auto read = [&]() -> Status {
     auto plan = ReadPlanFlags(flags, /*with_files=*/false);
     if (!plan.ok()) return plan.status();
     resolution = plan->resolution;
+    auto forks = ReadForkOptions(flags);
+    if (!forks.ok()) return forks.status();
+    fork_options = *forks;
     return Status::Ok();
   };
   if (auto exit_code = ParseCommandLine(flags, args, "import-grid", kUsage, read, out, err)) return *exit_code;
@@ -132,7 +160,7 @@ int RunImportGridCommand(const std::vector<std::string>& args, std::ostream& out
     files.floorplan = flags.GetString("floorplan");
     files.ground_truth = sim::GroundTruthPathFor(files.floorplan);
     files.resolution = resolution;
-    auto plan = ImportPlan(files, DefaultPlanSplit());
+    auto plan = ImportPlan(files, DefaultPlanSplit(), fork_options);
     if (!plan.ok()) {
       err << "placegraph-eval import-grid: " << plan.status().ToString() << "\n";
       return kExitFailed;
@@ -149,7 +177,7 @@ int RunImportGridCommand(const std::vector<std::string>& args, std::ostream& out
   const PlanFolder& plans = std::get<PlanFolder>(folder);
   std::vector<PlanImport> imports;
   for (const PlanFiles& files : plans.plans) {
-    auto plan = ImportPlan(files, plans.split);
+    auto plan = ImportPlan(files, plans.split, fork_options);
     if (!plan.ok()) {
       err << "placegraph-eval import-grid: " << files.floorplan.string() << ": " << plan.status().ToString() << "\n";
       return kExitFailed;

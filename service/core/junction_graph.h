@@ -21,6 +21,20 @@ namespace placegraph::core {
 // the two layers never meet and a client tells them apart by the id.
 inline constexpr uint64_t kCorridorEdgeIdBase = uint64_t{1} << 48;
 inline constexpr uint64_t kMembershipEdgeIdBase = uint64_t{1} << 49;
+// A prior junction (placegraph import-grid) is listed as kPriorIdBase + 1 + its index, and a prior
+// corridor edge likewise, so neither meets the online layer's ids (which count from 1).
+inline constexpr uint64_t kPriorIdBase = uint64_t{1} << 40;
+
+// "observed", "prior", "confirmed", "contradicted": the CLI's and JSON's spelling.
+inline std::string_view JunctionOriginName(JunctionOrigin origin) {
+  switch (origin) {
+    case JunctionOrigin::kObserved: return "observed";
+    case JunctionOrigin::kPrior: return "prior";
+    case JunctionOrigin::kConfirmed: return "confirmed";
+    case JunctionOrigin::kContradicted: return "contradicted";
+  }
+  return "observed";
+}
 
 // "NONE", "END", "T", "L", "CROSS": the CLI's, JSON's and the junctions table's spelling.
 inline std::string_view JunctionTypeName(JunctionType type) {

@@ -209,12 +209,19 @@ struct JunctionsRequest {
   std::string map_id;
 };
 
+// Where a junction of the layer comes from: robots' scans, or a prior imported from the
+// building's grid (placegraph import-grid) that robots have not seen, have seen as it is, or have
+// seen as another type.
+enum class JunctionOrigin : uint8_t { kObserved = 0, kPrior, kConfirmed, kContradicted };
+
 struct JunctionInfo {
   uint64_t junction_id = 0;
   JunctionType type = JunctionType::kNone;  // END, T, L or CROSS
   double x = 0, y = 0;                      // cluster centroid
   uint32_t observations = 0;
   uint64_t place_id = 0;  // the place it lies in; 0: none
+  JunctionOrigin origin = JunctionOrigin::kObserved;
+  uint64_t matched_id = 0;  // a prior junction: the observed one that confirmed or contradicted it; 0: none
   bool operator==(const JunctionInfo&) const = default;
 };
 
@@ -225,6 +232,7 @@ struct CorridorEdgeInfo {
   double length_m = 0;
   double heading_change_rad = 0;  // heading at `to` minus heading at `from`
   uint32_t traversals = 0;
+  double width_m = 0;  // a prior corridor's narrowest width; 0: not known (observed edges)
   bool operator==(const CorridorEdgeInfo&) const = default;
 };
 
@@ -234,6 +242,37 @@ struct JunctionsReply {
   std::vector<CorridorEdgeInfo> edges;  // by id; the first transport::idl::kMaxCorridorEdges
   uint32_t junction_count = 0;          // all of them, listed or not (set by the daemon)
   uint32_t edge_count = 0;
+};
+
+// ---------------------------------------------------------------- prior junctions
+
+// A building's forks detected offline from its grid (placegraph import-grid), stored as the map's
+// prior junction layer; it replaces the map's earlier prior. The map is created when missing.
+struct PriorJunction {
+  JunctionType type = JunctionType::kNone;  // END, T, L or CROSS
+  double x = 0, y = 0;                      // map frame, metres
+  bool operator==(const PriorJunction&) const = default;
+};
+
+struct PriorCorridor {
+  uint32_t from_index = 0;  // indices into ImportPriorRequest::junctions, from < to
+  uint32_t to_index = 0;
+  double length_m = 0;      // the shortest way between them through the grid's free space
+  double width_m = 0;       // the narrowest width along it
+  bool operator==(const PriorCorridor&) const = default;
+};
+
+struct ImportPriorRequest {
+  std::string map_id;
+  std::string source;  // what it was made from ("building.yaml"), shown to users
+  std::vector<PriorJunction> junctions;
+  std::vector<PriorCorridor> corridors;
+};
+
+struct ImportPriorReply {
+  Status status;
+  uint32_t junctions = 0;  // stored
+  uint32_t corridors = 0;
 };
 
 }  // namespace placegraph::core

@@ -2,6 +2,7 @@
 # Algorithms only: no DDS, no SQLite, so they run alone in tests and in placegraph-eval.
 placegraph_library(placegraph_mapping
   SOURCES
+    place_category_filter.cc
     place_category_guesser.cc
     place_segmenter_factory.cc
     place_segmenter_options.cc
@@ -40,6 +41,10 @@ foreach(component block_grid change_probability class_counts covisibility covisi
 endforeach()
 placegraph_add_test(placegraph_mapping_place_category_guesser_test
   SOURCES place_category_guesser_test.cc
+  LIBS placegraph_mapping
+  LABELS mapping)
+placegraph_add_test(placegraph_mapping_place_category_filter_test
+  SOURCES place_category_filter_test.cc
   LIBS placegraph_mapping
   LABELS mapping)
 placegraph_add_test(placegraph_mapping_sample_sequencer_test
@@ -95,15 +100,17 @@ endforeach()
 placegraph_library(placegraph_grid_forks
   SOURCES
     grid_forks/corridor_links.cc
+    grid_forks/corridor_regions.cc
     grid_forks/fork_detector.cc
     grid_forks/fork_merge.cc
     grid_forks/free_space_grid.cc
     grid_forks/grid_fork_options.cc
+    grid_forks/prior_matching.cc
     grid_forks/road_scan.cc
     grid_forks/wall_clearance.cc
   PUBLIC_LIBS placegraph_core
   PRIVATE_LIBS opencv_core opencv_imgproc)
-foreach(component fork_detector fork_merge road_scan)
+foreach(component corridor_regions fork_detector fork_merge prior_matching road_scan)
   placegraph_add_test(placegraph_grid_forks_${component}_test
     SOURCES grid_forks/${component}_test.cc
     LIBS placegraph_grid_forks

@@ -1,5 +1,6 @@
 #include "service/mapping/grid_forks/fork_detector.h"
 
+#include "service/mapping/grid_forks/corridor_regions.h"
 #include "service/mapping/grid_forks/road_scan.h"
 #include "service/mapping/grid_forks/wall_clearance.h"
 
@@ -9,10 +10,13 @@ Result<ForkMap> DetectForks(const FreeSpaceGrid& grid, const GridForkOptions& op
   if (Status s = grid.Validate(); !s.ok()) return s;
   if (Status s = options.Validate(); !s.ok()) return s;
   const std::vector<float> clearance = WallClearance(grid);
+  const std::vector<GridCell> skeleton = SkeletonCandidates(
+      grid, clearance, 0.5 * options.min_road_width_m, options.candidate_spacing_m, options.skeleton_angle_deg);
+  const CorridorRegions corridors(grid, clearance, skeleton, 0.5 * options.min_road_width_m,
+                                  options.candidate_spacing_m, options.corridor_max_width_m, options.corridor_min_aspect);
   std::vector<ForkCandidate> candidates;
-  for (const GridCell cell :
-       SkeletonCandidates(grid, clearance, 0.5 * options.min_road_width_m, options.candidate_spacing_m,
-                          options.skeleton_angle_deg)) {
+  for (const GridCell cell : skeleton) {
+    if (!corridors.InCorridor(cell)) continue;
     const Eigen::Vector2d p = grid.CentreOf(cell);
     RoadScan scan = ScanRoads(grid, clearance, p, options);
     if (scan.type == core::JunctionType::kNone) continue;

@@ -22,6 +22,8 @@ Status GridForkOptions::Validate() const {
   if (!InOpenAngle(theta_th1_deg)) return InvalidArgument("theta_th1_deg must be in (0, 180)");
   if (!InOpenAngle(theta_th2_deg)) return InvalidArgument("theta_th2_deg must be in (0, 180)");
   if (side_points < 1) return InvalidArgument("side_points must be >= 1");
+  if (!(corridor_max_width_m > 0.0)) return InvalidArgument("corridor_max_width_m must be > 0");
+  if (!(corridor_min_aspect >= 0.0)) return InvalidArgument("corridor_min_aspect must be >= 0");
   if (!(merge_radius_m > 0.0)) return InvalidArgument("merge_radius_m must be > 0");
   if (min_candidates < 1) return InvalidArgument("min_candidates must be >= 1");
   if (!(max_shift_m > 0.0)) return InvalidArgument("max_shift_m must be > 0");

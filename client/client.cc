@@ -282,6 +282,10 @@ Result<core::JunctionsReply> Client::GetJunctions(const std::string& map_id) {
       transport_->Call(core::JunctionsRequest{map_id}, options_.request_timeout));
 }
 
+Result<core::ImportPriorReply> Client::ImportPrior(const core::ImportPriorRequest& request) {
+  return UnpackReply<core::ImportPriorReply>(transport_->Call(request, options_.request_timeout));
+}
+
 Result<core::ConfigReply> Client::GetConfig() {
   return UnpackReply<core::ConfigReply>(
       transport_->Call(core::ConfigRequest{}, options_.request_timeout));

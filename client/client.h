@@ -85,6 +85,10 @@ class Client {
   Result<core::ConfigReply> GetConfig();
   // The map's junctions and corridor edges (`placegraph junctions`); kNotFound for an unknown map.
   Result<core::JunctionsReply> GetJunctions(const std::string& map_id);
+  // Stores a building's prior junction layer (placegraph import-grid) as the map's prior,
+  // replacing its earlier one; the daemon creates the map when missing. Errors: the daemon's
+  // (INVALID_ARGUMENT naming the broken rule), kTimeout, kUnavailable.
+  Result<core::ImportPriorReply> ImportPrior(const core::ImportPriorRequest& request);
 
   transport::TransportInterface& transport() { return *transport_; }
 

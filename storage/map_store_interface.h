@@ -105,6 +105,14 @@ struct JunctionLayerUpdate {
   }
 };
 
+// A map's prior junction layer (placegraph import-grid) as imported: forks by index, corridors
+// between them by index. Empty when the map has none.
+struct PriorLayer {
+  std::string source;  // what it was made from
+  std::vector<core::PriorJunction> junctions;
+  std::vector<core::PriorCorridor> corridors;
+};
+
 // A map's junction layer as stored, by id.
 struct StoredJunctionLayer {
   std::vector<core::JunctionInfo> junctions;
@@ -235,6 +243,12 @@ class MapStoreInterface {
   // The map's junctions (each with the place its membership edge names) and the corridor edges
   // between them, by id. kNotFound: no such map.
   virtual Result<StoredJunctionLayer> ListJunctionLayer(const std::string& map_id) = 0;
+
+  // Replaces the map's prior junction layer in one transaction (an empty layer removes it).
+  // Any thread. kNotFound: no such map; kFailedPrecondition: a read-only store.
+  virtual Status ReplacePriorLayer(const std::string& map_id, const PriorLayer& layer) = 0;
+  // The map's prior junction layer, empty when none was imported. Any thread. kNotFound: no such map.
+  virtual Result<PriorLayer> LoadPriorLayer(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

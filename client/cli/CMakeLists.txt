@@ -17,6 +17,7 @@ placegraph_library(placegraph_cli_commands
   SOURCES
     command_runner.cc
     config_command.cc
+    import_grid_command.cc
     junctions_command.cc
     keyframes_command.cc
     map_create_command.cc
@@ -27,7 +28,7 @@ placegraph_library(placegraph_cli_commands
     render_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
-  PRIVATE_LIBS placegraph_render)
+  PRIVATE_LIBS placegraph_render placegraph_grid_prior)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)

@@ -101,6 +101,7 @@ std::unique_ptr<CommandInterface> CreatePlaceCommand();
 std::unique_ptr<CommandInterface> CreateRenderCommand();
 std::unique_ptr<CommandInterface> CreateConfigCommand();
 std::unique_ptr<CommandInterface> CreateJunctionsCommand();
+std::unique_ptr<CommandInterface> CreateImportGridCommand();
 
 }  // namespace placegraph::cli
 

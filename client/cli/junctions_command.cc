@@ -1,5 +1,7 @@
-// `placegraph junctions --map M`: a map's junctions (type, position, observations, place) and the
-// corridor edges between them (length, heading change, traversals).
+// `placegraph junctions --map M`: a map's junctions (type, position, observations, place, origin)
+// and the corridor edges between them (length, heading change, traversals, width). Junctions from
+// the map's prior (placegraph import-grid) show as P<n> with origin prior, confirmed (a robot saw
+// it as it is: listed under the observed junction's id) or contradicted (a robot saw another type).
 //
 // --json prints one object:
 //   {"map_id": "lab", "junctions": [{"id": 1, "type": "T", "x": 2.0, "y": 3.5, "observations": 9,
@@ -21,6 +23,15 @@ namespace {
 using Align = TablePrinter::Align;
 
 double Degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+// Prior junctions and corridors (placegraph import-grid) show as "P<n>", the online layer's as numbers.
+std::string JunctionLabel(uint64_t id) {
+  return id > core::kPriorIdBase ? "P" + std::to_string(id - core::kPriorIdBase) : std::to_string(id);
+}
+std::string EdgeLabel(uint64_t id) {
+  return id > core::kPriorIdBase && id < core::kCorridorEdgeIdBase ? "P" + std::to_string(id - core::kPriorIdBase)
+                                                                    : std::to_string(id - core::kCorridorEdgeIdBase);
+}
 
 class JunctionsCommand : public QueryCommand<core::JunctionsReply> {
  public:
@@ -51,6 +62,8 @@ class JunctionsCommand : public QueryCommand<core::JunctionsReply> {
             .Field("y", j.y)
             .Field("observations", j.observations)
             .Field("place_id", j.place_id)
+            .Field("origin", std::string(core::JunctionOriginName(j.origin)))
+            .Field("matched_id", j.matched_id)
             .EndObject();
       }
       w.EndArray().Key("edges").BeginArray();
@@ -62,6 +75,7 @@ class JunctionsCommand : public QueryCommand<core::JunctionsReply> {
             .Field("length_m", e.length_m)
             .Field("heading_change_deg", Degrees(e.heading_change_rad))
             .Field("traversals", e.traversals)
+            .Field("width_m", e.width_m)
             .EndObject();
       }
       w.EndArray().Field("junction_count", reply.junction_count).Field("edge_count", reply.edge_count).EndObject();
@@ -76,11 +90,14 @@ class JunctionsCommand : public QueryCommand<core::JunctionsReply> {
                             {"TYPE"},
                             {"POSITION"},
                             {"OBSERVATIONS", Align::kRight},
-                            {"PLACE", Align::kRight}});
+                            {"PLACE", Align::kRight},
+                            {"ORIGIN"}});
     for (const core::JunctionInfo& j : reply.junctions) {
-      junctions.AddRow({std::to_string(j.junction_id), std::string(core::JunctionTypeName(j.type)),
+      std::string origin(core::JunctionOriginName(j.origin));
+      if (j.matched_id != 0) origin += " (" + JunctionLabel(j.matched_id) + ")";
+      junctions.AddRow({JunctionLabel(j.junction_id), std::string(core::JunctionTypeName(j.type)),
                         "(" + FormatFixed(j.x, 1) + ", " + FormatFixed(j.y, 1) + ")", std::to_string(j.observations),
-                        j.place_id ? std::to_string(j.place_id) : "-"});
+                        j.place_id ? std::to_string(j.place_id) : "-", origin});
     }
     junctions.Print(out);
     if (reply.junction_count > reply.junctions.size()) {
@@ -93,11 +110,12 @@ class JunctionsCommand : public QueryCommand<core::JunctionsReply> {
                         {"TO", Align::kRight},
                         {"LENGTH (m)", Align::kRight},
                         {"TURN (deg)", Align::kRight},
-                        {"TRAVERSALS", Align::kRight}});
+                        {"TRAVERSALS", Align::kRight},
+                        {"WIDTH (m)", Align::kRight}});
     for (const core::CorridorEdgeInfo& e : reply.edges) {
-      edges.AddRow({std::to_string(e.edge_id - core::kCorridorEdgeIdBase), std::to_string(e.from_id),
-                    std::to_string(e.to_id), FormatFixed(e.length_m, 1), FormatFixed(Degrees(e.heading_change_rad), 0),
-                    std::to_string(e.traversals)});
+      edges.AddRow({EdgeLabel(e.edge_id), JunctionLabel(e.from_id), JunctionLabel(e.to_id), FormatFixed(e.length_m, 1),
+                    FormatFixed(Degrees(e.heading_change_rad), 0), std::to_string(e.traversals),
+                    e.width_m > 0 ? FormatFixed(e.width_m, 1) : "-"});
     }
     edges.Print(out);
     if (reply.edge_count > reply.edges.size()) {

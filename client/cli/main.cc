@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   commands.push_back(placegraph::cli::CreateRenderCommand());
   commands.push_back(placegraph::cli::CreateConfigCommand());
   commands.push_back(placegraph::cli::CreateJunctionsCommand());
+  commands.push_back(placegraph::cli::CreateImportGridCommand());
   const std::vector<std::string> args(argv + 1, argv + argc);
   return placegraph::cli::RunCommandLine(commands, args, std::cout, std::cerr);
 }

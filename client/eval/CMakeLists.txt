@@ -5,6 +5,7 @@
 placegraph_library(placegraph_eval
   SOURCES
     all_command.cc
+    categories_command.cc
     category_scorer.cc
     daemon_junction_reader.cc
     daemon_map_reader.cc

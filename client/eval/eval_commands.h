@@ -34,6 +34,8 @@ int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out,
 int RunScansCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // `import-grid (--floorplan F.png | --floorplans DIR)`: forks imported from a plan's grid vs its true junctions.
+// `categories [--floorplan F.png] [--accuracy A]`: filtered place categories vs per-frame maximum likelihood.
+int RunCategoriesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int RunImportGridCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace placegraph::eval

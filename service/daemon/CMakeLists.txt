@@ -7,7 +7,8 @@ placegraph_library(placegraph_daemon
     junction_model.cc
     junctions_handler.cc
     map_query_handler.cc
-  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_options placegraph_storage_api placegraph_transport
+    prior_junctions_handler.cc
+  PUBLIC_LIBS placegraph_ingest placegraph_mapping placegraph_grid_forks placegraph_options placegraph_storage_api placegraph_transport
   PRIVATE_LIBS placegraph_storage_sqlite placegraph_junction_classifier Threads::Threads)
 # "shipped" finds data/junction_model.yml.gz in the source tree when placegraphd runs from its build tree.
 target_compile_definitions(placegraph_daemon PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -24,3 +25,7 @@ placegraph_add_test(daemon_options_test SOURCES daemon_options_test.cc LIBS plac
 if(TARGET daemon_options_test)
   target_compile_definitions(daemon_options_test PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# CheckPriorRequest and the prior's way through a real SQLite store to the junctions handler; no DDS.
+placegraph_add_test(prior_junctions_handler_test SOURCES prior_junctions_handler_test.cc
+  LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)

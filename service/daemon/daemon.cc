@@ -1,10 +1,12 @@
 #include "service/daemon/daemon.h"
 
 #include <chrono>
+#include <memory>
 
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/daemon/prior_junctions_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -137,6 +139,11 @@ Status Daemon::Init() {
   s = transport_->Serve(transport::Service::kJunctions,
                         [junctions = JunctionsHandler(store_.get())](const transport::Request& r) {
                           return transport::Reply(junctions.Handle(std::get<core::JunctionsRequest>(r)));
+                        });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kImportPrior,
+                        [prior = std::make_shared<PriorJunctionsHandler>(store_.get())](const transport::Request& r) {
+                          return transport::Reply(prior->Handle(std::get<core::ImportPriorRequest>(r)));
                         });
   if (!s.ok()) return s;
 

@@ -2,13 +2,26 @@
 
 #include <algorithm>
 
+#include "service/mapping/grid_forks/prior_matching.h"
 #include "service/transport/wire_bounds.h"
 
 namespace placegraph::daemon {
 
+Result<storage::StoredJunctionLayer> ListJunctionLayerWithPrior(storage::MapStoreInterface& store,
+                                                                const std::string& map_id) {
+  Result<storage::StoredJunctionLayer> observed = store.ListJunctionLayer(map_id);
+  if (!observed.ok()) return observed;
+  Result<storage::PriorLayer> prior = store.LoadPriorLayer(map_id);
+  if (!prior.ok()) return prior.status();
+  if (prior->junctions.empty()) return observed;
+  mapping::grid_forks::MergedJunctionLayer merged = mapping::grid_forks::MergePriorLayer(
+      observed->junctions, observed->edges, prior->junctions, prior->corridors, mapping::grid_forks::PriorMatchOptions{});
+  return storage::StoredJunctionLayer{std::move(merged.junctions), std::move(merged.edges)};
+}
+
 core::JunctionsReply JunctionsHandler::Handle(const core::JunctionsRequest& request) const {
   core::JunctionsReply reply;
-  Result<storage::StoredJunctionLayer> layer = store_->ListJunctionLayer(request.map_id);
+  Result<storage::StoredJunctionLayer> layer = ListJunctionLayerWithPrior(*store_, request.map_id);
   if (!layer.ok()) {
     reply.status = layer.status();
     return reply;

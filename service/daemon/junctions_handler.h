@@ -1,12 +1,22 @@
 // Answers the `junctions` service (`placegraph junctions`): a map's junctions and the corridor
-// edges between them, as the store last committed them. Daemon serves it from transport threads.
+// edges between them, as the store last committed them, its prior folded in. Daemon serves it from transport threads.
 #ifndef PLACEGRAPH_SERVICE_DAEMON_JUNCTIONS_HANDLER_H_
 #define PLACEGRAPH_SERVICE_DAEMON_JUNCTIONS_HANDLER_H_
 
+#include <string>
+
 #include "service/core/queries.h"
+#include "service/core/status.h"
 #include "storage/map_store_interface.h"
 
 namespace placegraph::daemon {
+
+// The map's junction layer as clients see it: the online layer with its prior (placegraph
+// import-grid) folded in by mapping::grid_forks::MergePriorLayer (priors confirmed, contradicted
+// or not yet seen). Routes and localization read this, so a prior answers before any robot drove.
+// kNotFound: no such map; the store's errors.
+Result<storage::StoredJunctionLayer> ListJunctionLayerWithPrior(storage::MapStoreInterface& store,
+                                                                const std::string& map_id);
 
 class JunctionsHandler {
  public:

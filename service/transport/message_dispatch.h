@@ -46,8 +46,9 @@ struct IndexIn<T, std::variant<Ts...>> {
 using WireMessage =
     std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure, core::Ack,
                  core::Reject, core::MapEvent, core::MapQueryRequest, core::LocalizeRequest,
-                 core::RouteRequest, core::ConfigRequest, core::JunctionsRequest, core::MapQueryReply,
-                 core::LocalizeReply, core::RouteReply, core::ConfigReply, core::JunctionsReply>;
+                 core::RouteRequest, core::ConfigRequest, core::JunctionsRequest, core::ImportPriorRequest,
+                 core::MapQueryReply, core::LocalizeReply, core::RouteReply, core::ConfigReply,
+                 core::JunctionsReply, core::ImportPriorReply>;
 inline constexpr size_t kServiceCount = std::variant_size_v<Request>;
 
 // The WireMessage index of `Core`.

@@ -7,12 +7,13 @@ namespace placegraph::transport {
 namespace {
 
 // Each with its version: a changed type gets a new one (DESIGN.md). v2: RejectReason grew, which
-// changed Reject and MapQueryReply (its RejectCount).
+// changed Reject and MapQueryReply (its RejectCount). v2/junctions: JunctionInfo grew an origin
+// and CorridorEdgeInfo a width (the prior layer).
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
     "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
     "v1/map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "v2/map_query", "v1/localize", "v1/route", "v1/config", "v1/junctions"};
+    "v2/map_query", "v1/localize", "v1/route", "v1/config", "v2/junctions", "v1/import_prior"};
 constexpr const char* kPrefix = "placegraph/";
 
 }  // namespace

@@ -43,10 +43,10 @@ inline constexpr int kTopicCount = 7;
 
 // Request and reply of one of the query services; index i of Request pairs with index i of Reply.
 using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest,
-                             core::ConfigRequest, core::JunctionsRequest>;
+                             core::ConfigRequest, core::JunctionsRequest, core::ImportPriorRequest>;
 using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply,
-                           core::ConfigReply, core::JunctionsReply>;
-enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions };
+                           core::ConfigReply, core::JunctionsReply, core::ImportPriorReply>;
+enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions, kImportPrior };
 
 // The topic a message travels on ("placegraph/v1/keyframes").
 Topic TopicOf(const TopicMessage& message);

@@ -58,6 +58,7 @@ inline constexpr uint32_t kEventKindCount = 4;
 inline constexpr uint32_t kErrorCodeCount = 8;
 inline constexpr uint32_t kMapQueryKindCount = 6;
 inline constexpr uint32_t kJunctionTypeCount = 5;
+inline constexpr uint32_t kJunctionOriginCount = 4;
 inline constexpr uint32_t kNodeKindCount = 2;
 }  // namespace idl
 
@@ -287,6 +288,7 @@ void VisitWireFields(const core::JunctionsRequest& m, V& v) {
 template <typename V>
 void VisitWireFields(const core::JunctionInfo& m, V& v) {
   v.Enum("JunctionInfo.type", m.type, idl::kJunctionTypeCount);
+  v.Enum("JunctionInfo.origin", m.origin, idl::kJunctionOriginCount);
 }
 
 template <typename V>
@@ -295,6 +297,23 @@ void VisitWireFields(const core::JunctionsReply& m, V& v) {
   v.Sequence("JunctionsReply.edges", m.edges.size(), idl::kMaxCorridorEdges);
   v.Each("JunctionsReply.junctions", m.junctions, [&v](const auto& junction) { VisitWireFields(junction, v); });
 }
+
+template <typename V>
+void VisitWireFields(const core::PriorJunction& m, V& v) {
+  v.Enum("PriorJunction.type", m.type, idl::kJunctionTypeCount);
+}
+
+template <typename V>
+void VisitWireFields(const core::ImportPriorRequest& m, V& v) {
+  v.String("ImportPriorRequest.map_id", m.map_id, idl::kIdLength);
+  v.String("ImportPriorRequest.source", m.source, idl::kTextLength);
+  v.Sequence("ImportPriorRequest.junctions", m.junctions.size(), idl::kMaxJunctions);
+  v.Sequence("ImportPriorRequest.corridors", m.corridors.size(), idl::kMaxCorridorEdges);
+  v.Each("ImportPriorRequest.junctions", m.junctions, [&v](const auto& junction) { VisitWireFields(junction, v); });
+}
+
+template <typename V>
+void VisitWireFields(const core::ImportPriorReply&, V&) {}
 
 // ---------------------------------------------------------------- the checks derived from them
 

@@ -96,6 +96,21 @@ TEST(CheckWireBounds, AJunctionReplyOverItsBoundsIsRefusedNamingIt) {
   EXPECT_THAT(CheckWireBounds(reply).message(), HasSubstr("JunctionsReply.edges has 8193 elements"));
 }
 
+TEST(CheckWireBounds, APriorOverItsBoundsIsRefusedNamingIt) {
+  core::ImportPriorRequest request;
+  request.map_id = "lab";
+  request.junctions.resize(4096, {core::JunctionType::kT, 0.0, 0.0});
+  EXPECT_TRUE(CheckWireBounds(request).ok()) << CheckWireBounds(request).ToString();
+  request.junctions[7].type = static_cast<core::JunctionType>(9);
+  EXPECT_THAT(CheckWireBounds(request).message(), HasSubstr("ImportPriorRequest.junctions[7]: PriorJunction.type has value 9"));
+  request.junctions[7].type = core::JunctionType::kL;
+  request.source.assign(257, 'x');
+  EXPECT_THAT(CheckWireBounds(request).message(), HasSubstr("ImportPriorRequest.source has 257 characters"));
+  request.source.clear();
+  request.corridors.resize(8193);
+  EXPECT_THAT(CheckWireBounds(request).message(), HasSubstr("ImportPriorRequest.corridors has 8193 elements"));
+}
+
 TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
   core::MapQueryReply reply;
   reply.places.resize(2);

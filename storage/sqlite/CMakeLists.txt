@@ -5,6 +5,7 @@ placegraph_library(placegraph_storage_sqlite
     batch_writer.cc
     blob_codec.cc
     junction_layer_reader.cc
+    prior_layer_store.cc
     junction_layer_writer.cc
     map_reader.cc
     place_graph_writer.cc
@@ -22,7 +23,7 @@ placegraph_library(placegraph_storage_sqlite
 
 # The tests' robot samples come from tests/testing/keyframe_factory.h (placegraph_testing).
 foreach(component blob_codec schema_migrations sqlite_map_store store_writer crash_recovery rebuild_queries
-                  junction_layer_store)
+                  junction_layer_store prior_layer_store)
   placegraph_add_test(storage_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_storage_sqlite placegraph_testing

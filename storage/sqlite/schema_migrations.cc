@@ -209,6 +209,36 @@ constexpr const char* kV7EdgeHeadingChange = R"sql(
 ALTER TABLE edges ADD COLUMN heading_change REAL;
 )sql";
 
+// Version 8: reserved for the schema change another branch makes (the lead renumbers at merge).
+constexpr const char* kV8Reserved = "SELECT 1;";
+
+// Version 9: a map's prior junction layer (placegraph import-grid): the forks found in the
+// building's grid and the corridors between them, by index, apart from the online layer's tables
+// so a rebuild of the online layer never touches them.
+constexpr const char* kV9PriorLayer = R"sql(
+CREATE TABLE prior_layers (
+  map_id TEXT PRIMARY KEY NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  source TEXT NOT NULL,
+  imported_ns INTEGER NOT NULL
+) STRICT;
+CREATE TABLE prior_junctions (
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  junction_index INTEGER NOT NULL,
+  type TEXT NOT NULL,                      -- END, T, L, CROSS
+  x REAL NOT NULL, y REAL NOT NULL,
+  PRIMARY KEY (map_id, junction_index)
+) STRICT;
+CREATE TABLE prior_corridors (
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  corridor_index INTEGER NOT NULL,
+  from_index INTEGER NOT NULL,
+  to_index INTEGER NOT NULL,
+  length_m REAL NOT NULL,
+  width_m REAL NOT NULL,
+  PRIMARY KEY (map_id, corridor_index)
+) STRICT;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
@@ -217,6 +247,8 @@ constexpr Migration kMigrations[] = {
     {5, "mapping_log looked up by input", kV5MappingLogByInput},
     {6, "place_semantics counts sightings", kV6PlaceSemanticsSightings},
     {7, "edges hold a heading change", kV7EdgeHeadingChange},
+    {8, "reserved", kV8Reserved},
+    {9, "prior junction layer", kV9PriorLayer},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

@@ -68,6 +68,12 @@ Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptio
   Result<std::unique_ptr<JunctionLayerReader>> junction_reader = JunctionLayerReader::Create(std::move(*junction_db));
   if (!junction_reader.ok()) return junction_reader.status();
   store->junction_reader_ = std::move(*junction_reader);
+  Result<std::unique_ptr<Database>> prior_db = Database::Open(
+      options.path, options.read_only ? OpenMode::kReadOnly : OpenMode::kReadWrite, tuning.busy_timeout);
+  if (!prior_db.ok()) return prior_db.status();
+  Result<std::unique_ptr<PriorLayerStore>> prior_store = PriorLayerStore::Create(std::move(*prior_db), options.read_only);
+  if (!prior_store.ok()) return prior_store.status();
+  store->prior_store_ = std::move(*prior_store);
   if (!options.read_only) {
     store->writer_thread_ = std::thread([s = store.get()] { s->RunWriter(); });
     store->writer_id_ = store->writer_thread_.get_id();
@@ -247,6 +253,13 @@ Result<StoredJunctionLayer> SqliteMapStore::ListJunctionLayer(const std::string&
   return junction_reader_->ListJunctionLayer(map_id);
 }
 
+Status SqliteMapStore::ReplacePriorLayer(const std::string& map_id, const PriorLayer& layer) {
+  if (options_.read_only) return ReadOnly(options_.path);
+  return prior_store_->Replace(map_id, layer);
+}
+
+Result<PriorLayer> SqliteMapStore::LoadPriorLayer(const std::string& map_id) { return prior_store_->Load(map_id); }
+
 Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
   return rebuild_reader_->ListPlaceEdges(map_id);
 }
@@ -270,6 +283,7 @@ Status SqliteMapStore::Close() {
   if (reader_) reader_->Close();
   if (rebuild_reader_) rebuild_reader_->Close();
   if (junction_reader_) junction_reader_->Close();
+  if (prior_store_) prior_store_->Close();
   {
     std::lock_guard<std::mutex> create_lock(create_mutex_);
     insert_map_ = Statement();

@@ -14,6 +14,7 @@
 #include "storage/map_store_interface.h"
 #include "storage/sqlite/batch_writer.h"
 #include "storage/sqlite/junction_layer_reader.h"
+#include "storage/sqlite/prior_layer_store.h"
 #include "storage/sqlite/map_reader.h"
 #include "storage/sqlite/rebuild_reader.h"
 #include "storage/sqlite/sample_queue.h"
@@ -76,6 +77,8 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<std::vector<core::PlaceEdge>> ListPlaceEdges(const std::string& map_id) override;
   Result<std::vector<StoredPlace>> ListStoredPlaces(const std::string& map_id) override;
   Result<StoredJunctionLayer> ListJunctionLayer(const std::string& map_id) override;
+  Status ReplacePriorLayer(const std::string& map_id, const PriorLayer& layer) override;
+  Result<PriorLayer> LoadPriorLayer(const std::string& map_id) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;
 
@@ -99,6 +102,7 @@ class SqliteMapStore final : public MapStoreInterface {
   std::unique_ptr<MapReader> reader_;
   std::unique_ptr<RebuildReader> rebuild_reader_;
   std::unique_ptr<JunctionLayerReader> junction_reader_;
+  std::unique_ptr<PriorLayerStore> prior_store_;
   std::thread writer_thread_;
   std::thread::id writer_id_;  // set once in Open; read by any thread
 

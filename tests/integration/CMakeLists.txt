@@ -51,3 +51,7 @@ placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
 placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
   LIBS placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)
+# placegraph import-grid: the demo's building as a prior junction layer in a real placegraphd.
+placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
+  LIBS placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds cli DOMAIN 150 TIMEOUT 120)

@@ -81,6 +81,10 @@ void ToWire(const core::JunctionsRequest& in, placegraph_msg_JunctionsRequest& o
 void FromWire(const placegraph_msg_JunctionsRequest& in, core::JunctionsRequest& out);
 void ToWire(const core::JunctionsReply& in, placegraph_msg_JunctionsReply& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_JunctionsReply& in, core::JunctionsReply& out);
+void ToWire(const core::ImportPriorRequest& in, placegraph_msg_ImportPriorRequest& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ImportPriorRequest& in, core::ImportPriorRequest& out);
+void ToWire(const core::ImportPriorReply& in, placegraph_msg_ImportPriorReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ImportPriorReply& in, core::ImportPriorReply& out);
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -99,6 +99,7 @@ void CopyJunctionNumbers(const In& in, Out& out) {
   out.y = in.y;
   out.observations = in.observations;
   out.place_id = in.place_id;
+  out.matched_id = in.matched_id;
 }
 
 template <typename In, typename Out>
@@ -109,6 +110,7 @@ void CopyCorridorEdge(const In& in, Out& out) {
   out.length_m = in.length_m;
   out.heading_change_rad = in.heading_change_rad;
   out.traversals = in.traversals;
+  out.width_m = in.width_m;
 }
 
 }  // namespace
@@ -315,6 +317,7 @@ void FromWire(const placegraph_msg_JunctionsRequest& in, core::JunctionsRequest&
 void ToWire(const core::JunctionsReply& in, placegraph_msg_JunctionsReply& out, WireBuffers& buffers) {
   ToWireEach(in.junctions, out.junctions, buffers, [](const core::JunctionInfo& j, placegraph_msg_JunctionInfo& w) {
     w.type = ToEnum<placegraph_msg_JunctionType>(j.type);
+    w.origin = ToEnum<placegraph_msg_JunctionOrigin>(j.origin);
     CopyJunctionNumbers(j, w);
   });
   ToWireEach(in.edges, out.edges, buffers, CopyCorridorEdge<core::CorridorEdgeInfo, placegraph_msg_CorridorEdgeInfo>);
@@ -325,11 +328,49 @@ void ToWire(const core::JunctionsReply& in, placegraph_msg_JunctionsReply& out, 
 void FromWire(const placegraph_msg_JunctionsReply& in, core::JunctionsReply& out) {
   FromWireEach(in.junctions, out.junctions, [](const placegraph_msg_JunctionInfo& w, core::JunctionInfo& j) {
     j.type = Enum<core::JunctionType>(w.type);
+    j.origin = Enum<core::JunctionOrigin>(w.origin);
     CopyJunctionNumbers(w, j);
   });
   FromWireEach(in.edges, out.edges, CopyCorridorEdge<placegraph_msg_CorridorEdgeInfo, core::CorridorEdgeInfo>);
   out.junction_count = in.junction_count;
   out.edge_count = in.edge_count;
+}
+
+void ToWire(const core::ImportPriorRequest& in, placegraph_msg_ImportPriorRequest& out, WireBuffers& buffers) {
+  CopyString(in.map_id, out.map_id);
+  CopyString(in.source, out.source);
+  ToWireEach(in.junctions, out.junctions, buffers, [](const core::PriorJunction& j, placegraph_msg_PriorJunction& w) {
+    w.type = ToEnum<placegraph_msg_JunctionType>(j.type);
+    w.x = j.x;
+    w.y = j.y;
+  });
+  ToWireEach(in.corridors, out.corridors, buffers, [](const core::PriorCorridor& c, placegraph_msg_PriorCorridor& w) {
+    w.from_index = c.from_index;
+    w.to_index = c.to_index;
+    w.length_m = c.length_m;
+    w.width_m = c.width_m;
+  });
+}
+
+void FromWire(const placegraph_msg_ImportPriorRequest& in, core::ImportPriorRequest& out) {
+  out.map_id = Text(in.map_id);
+  out.source = Text(in.source);
+  FromWireEach(in.junctions, out.junctions, [](const placegraph_msg_PriorJunction& w, core::PriorJunction& j) {
+    j = {Enum<core::JunctionType>(w.type), w.x, w.y};
+  });
+  FromWireEach(in.corridors, out.corridors, [](const placegraph_msg_PriorCorridor& w, core::PriorCorridor& c) {
+    c = {w.from_index, w.to_index, w.length_m, w.width_m};
+  });
+}
+
+void ToWire(const core::ImportPriorReply& in, placegraph_msg_ImportPriorReply& out, WireBuffers&) {
+  out.junctions = in.junctions;
+  out.corridors = in.corridors;
+}
+
+void FromWire(const placegraph_msg_ImportPriorReply& in, core::ImportPriorReply& out) {
+  out.junctions = in.junctions;
+  out.corridors = in.corridors;
 }
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out) {

@@ -427,6 +427,8 @@ void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out) {
     w.y(j.y);
     w.observations(j.observations);
     w.place_id(j.place_id);
+    w.origin(static_cast<msg::JunctionOrigin>(j.origin));
+    w.matched_id(j.matched_id);
   });
   CopyEach(in.edges, out.edges(), [](const core::CorridorEdgeInfo& e, msg::CorridorEdgeInfo& w) {
     w.edge_id(e.edge_id);
@@ -435,6 +437,7 @@ void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out) {
     w.length_m(e.length_m);
     w.heading_change_rad(e.heading_change_rad);
     w.traversals(e.traversals);
+    w.width_m(e.width_m);
   });
   out.junction_count(in.junction_count);
   out.edge_count(in.edge_count);
@@ -442,13 +445,51 @@ void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out) {
 
 void FromWire(const msg::JunctionsReply& in, core::JunctionsReply& out) {
   CopyEach(in.junctions(), out.junctions, [](const msg::JunctionInfo& w, core::JunctionInfo& j) {
-    j = {w.junction_id(), Enum<core::JunctionType>(w.type()), w.x(), w.y(), w.observations(), w.place_id()};
+    j = {w.junction_id(), Enum<core::JunctionType>(w.type()), w.x(), w.y(), w.observations(), w.place_id(),
+         Enum<core::JunctionOrigin>(w.origin()), w.matched_id()};
   });
   CopyEach(in.edges(), out.edges, [](const msg::CorridorEdgeInfo& w, core::CorridorEdgeInfo& e) {
-    e = {w.edge_id(), w.from_id(), w.to_id(), w.length_m(), w.heading_change_rad(), w.traversals()};
+    e = {w.edge_id(), w.from_id(), w.to_id(), w.length_m(), w.heading_change_rad(), w.traversals(), w.width_m()};
   });
   out.junction_count = in.junction_count();
   out.edge_count = in.edge_count();
+}
+
+void ToWire(const core::ImportPriorRequest& in, msg::ImportPriorRequest& out) {
+  out.map_id() = in.map_id;
+  out.source() = in.source;
+  CopyEach(in.junctions, out.junctions(), [](const core::PriorJunction& j, msg::PriorJunction& w) {
+    w.type(static_cast<msg::JunctionType>(j.type));
+    w.x(j.x);
+    w.y(j.y);
+  });
+  CopyEach(in.corridors, out.corridors(), [](const core::PriorCorridor& c, msg::PriorCorridor& w) {
+    w.from_index(c.from_index);
+    w.to_index(c.to_index);
+    w.length_m(c.length_m);
+    w.width_m(c.width_m);
+  });
+}
+
+void FromWire(const msg::ImportPriorRequest& in, core::ImportPriorRequest& out) {
+  out.map_id = Text(in.map_id());
+  out.source = Text(in.source());
+  CopyEach(in.junctions(), out.junctions, [](const msg::PriorJunction& w, core::PriorJunction& j) {
+    j = {Enum<core::JunctionType>(w.type()), w.x(), w.y()};
+  });
+  CopyEach(in.corridors(), out.corridors, [](const msg::PriorCorridor& w, core::PriorCorridor& c) {
+    c = {w.from_index(), w.to_index(), w.length_m(), w.width_m()};
+  });
+}
+
+void ToWire(const core::ImportPriorReply& in, msg::ImportPriorReply& out) {
+  out.junctions(in.junctions);
+  out.corridors(in.corridors);
+}
+
+void FromWire(const msg::ImportPriorReply& in, core::ImportPriorReply& out) {
+  out.junctions = in.junctions();
+  out.corridors = in.corridors();
 }
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out) {

@@ -52,6 +52,10 @@ void ToWire(const core::JunctionsRequest& in, msg::JunctionsRequest& out);
 void FromWire(const msg::JunctionsRequest& in, core::JunctionsRequest& out);
 void ToWire(const core::JunctionsReply& in, msg::JunctionsReply& out);
 void FromWire(const msg::JunctionsReply& in, core::JunctionsReply& out);
+void ToWire(const core::ImportPriorRequest& in, msg::ImportPriorRequest& out);
+void FromWire(const msg::ImportPriorRequest& in, core::ImportPriorRequest& out);
+void ToWire(const core::ImportPriorReply& in, msg::ImportPriorReply& out);
+void FromWire(const msg::ImportPriorReply& in, core::ImportPriorReply& out);
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

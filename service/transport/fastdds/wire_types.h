@@ -39,6 +39,8 @@ PLACEGRAPH_WIRE_TYPE(ConfigRequest, ConfigRequest);
 PLACEGRAPH_WIRE_TYPE(ConfigReply, ConfigReply);
 PLACEGRAPH_WIRE_TYPE(JunctionsRequest, JunctionsRequest);
 PLACEGRAPH_WIRE_TYPE(JunctionsReply, JunctionsReply);
+PLACEGRAPH_WIRE_TYPE(ImportPriorRequest, ImportPriorRequest);
+PLACEGRAPH_WIRE_TYPE(ImportPriorReply, ImportPriorReply);
 
 #undef PLACEGRAPH_WIRE_TYPE
 

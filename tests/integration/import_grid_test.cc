@@ -54,6 +54,11 @@ TEST_F(ImportGrid, DemoBuildingBecomesThePriorJunctionLayer) {
   EXPECT_GE(junctions, generated_junctions_ / 2) << "the generator made " << generated_junctions_ << " junctions";
   EXPECT_GE((*imported)["corridors"].number(), junctions - 1) << "the forks are linked along the corridors";
   EXPECT_GE((*imported)["types"]["T"].number(), 1.0);
+  // The same import through Cyclone DDS replaces the prior with the same layer.
+  daemon_->SetCliVendor("cyclonedds");
+  auto again = daemon_->CliJson({"import-grid", "--map", "building", yaml_});
+  ASSERT_TRUE(again) << daemon_->Log();
+  EXPECT_EQ(static_cast<size_t>((*again)["junctions"].number()), junctions);
 
   for (const char* vendor : {"fastdds", "cyclonedds"}) {
     daemon_->SetCliVendor(vendor);

@@ -43,6 +43,8 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineString("l-min", std::to_string(defaults.min_road_length_m), "M", "l_min: shorter roads are dropped");
   flags.DefineString("corridor-aspect", std::to_string(defaults.corridor_min_aspect), "X",
                      "forks only in free-space pieces at least X widths long (0: everywhere)");
+  flags.DefineString("corridor-width", std::to_string(defaults.corridor_max_width_m), "M",
+                     "forks only in free-space pieces at most M wide");
   flags.DefineInt("min-candidates", defaults.min_candidates, 1, 1000, "N", "a fork needs this many candidates");
   DefineOutputFlags(flags);
 }
@@ -53,7 +55,8 @@ constexpr double kFoundRadiusM = 1.0;  // a fork within this of a true junction 
 Result<mapping::grid_forks::GridForkOptions> ReadForkOptions(const options::Flags& flags) {
   mapping::grid_forks::GridForkOptions options;
   for (const auto& [name, field] : {std::pair{"w-min", &options.min_road_width_m}, std::pair{"l-min", &options.min_road_length_m},
-                                    std::pair{"corridor-aspect", &options.corridor_min_aspect}}) {
+                                    std::pair{"corridor-aspect", &options.corridor_min_aspect},
+                                    std::pair{"corridor-width", &options.corridor_max_width_m}}) {
     const std::string& text = flags.GetString(name);
     char* end = nullptr;
     *field = std::strtod(text.c_str(), &end);

@@ -25,10 +25,10 @@ struct GridForkOptions {
   int side_points = 6;               // closed rays each side of a road whose hit points form O(i-1), O(i+1)
   // Forks are kept in corridors only (CorridorRegions): the free space left when passages narrower
   // than w_min are closed, in pieces whose skeleton is at most this wide ...
-  double corridor_max_width_m = 4.0;
-  // ... and at least this many widths long (not in the paper: its robot met no rooms; the rule
-  // the simulator's semantics uses for corridor rooms). 0 keeps every piece.
-  double corridor_min_aspect = 5.0;
+  double corridor_max_width_m = 5.0;
+  // ... and at least this many widths long (not in the paper: its robot met no rooms; both
+  // chosen on the tuning plans, over widths 4, 5, 6, 10 and aspects 0 to 14). 0 keeps every piece.
+  double corridor_min_aspect = 7.0;
   double merge_radius_m = 0.45;      // fork candidates this close (chained) are one fork
   int min_candidates = 3;            // a fork needs this many candidates (fewer: a speck)
   double max_shift_m = 1.5;          // the lines' mean intersection farther than this from the candidates is ignored

@@ -4,6 +4,7 @@
 // driven, through both DDS vendors, and it survives a restart; bad input stores nothing.
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -54,6 +55,10 @@ TEST_F(ImportGrid, DemoBuildingBecomesThePriorJunctionLayer) {
   EXPECT_GE(junctions, generated_junctions_ / 2) << "the generator made " << generated_junctions_ << " junctions";
   EXPECT_GE((*imported)["corridors"].number(), junctions - 1) << "the forks are linked along the corridors";
   EXPECT_GE((*imported)["types"]["T"].number(), 1.0);
+  std::cout << "demo building (seed 7, " << generated_junctions_ << " generated junctions): imported " << junctions
+            << " forks (END " << (*imported)["types"]["END"].number() << ", T " << (*imported)["types"]["T"].number()
+            << ", L " << (*imported)["types"]["L"].number() << ", CROSS " << (*imported)["types"]["CROSS"].number()
+            << "), " << (*imported)["corridors"].number() << " corridors\n";
   // The same import through Cyclone DDS replaces the prior with the same layer.
   daemon_->SetCliVendor("cyclonedds");
   auto again = daemon_->CliJson({"import-grid", "--map", "building", yaml_});

@@ -306,6 +306,10 @@ Result<core::ImportReply> Client::SendImportChunk(const core::ImportRequest& req
   return UnpackReply<core::ImportReply>(transport_->Call(request, options_.request_timeout));
 }
 
+Result<core::ImportPriorReply> Client::ImportPrior(const core::ImportPriorRequest& request) {
+  return UnpackReply<core::ImportPriorReply>(transport_->Call(request, options_.request_timeout));
+}
+
 Result<core::ConfigReply> Client::GetConfig() {
   return UnpackReply<core::ConfigReply>(
       transport_->Call(core::ConfigRequest{}, options_.request_timeout));

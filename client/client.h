@@ -90,6 +90,10 @@ class Client {
   Result<core::SnapshotReply> GetSnapshotChunk(const core::SnapshotRequest& request);
   // Sends one chunk of a snapshot to restore as a new map (SendMapSnapshot sends them all).
   Result<core::ImportReply> SendImportChunk(const core::ImportRequest& request);
+  // Stores a building's prior junction layer (placegraph import-grid) as the map's prior,
+  // replacing its earlier one; the daemon creates the map when missing. Errors: the daemon's
+  // (INVALID_ARGUMENT naming the broken rule), kTimeout, kUnavailable.
+  Result<core::ImportPriorReply> ImportPrior(const core::ImportPriorRequest& request);
 
   transport::TransportInterface& transport() { return *transport_; }
 

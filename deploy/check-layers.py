@@ -49,7 +49,7 @@ LAYERS = [
     ("render", ["client/render/"], ["sim"]),
     ("replay", ["client/replay/"], ["sim"]),  # placegraph-replay-carmen, its log reader, --map-out
     # client/export/: the map exporters (GeoJSON for Nav2, DOT), with the CLI's JSON writer.
-    ("cli", ["client/cli/", "client/export/"], ["client", "render", "sim", "snapshot"]),
+    ("cli", ["client/cli/", "client/export/"], ["client", "render", "sim", "snapshot", "mapping"]),
     # placegraph-train-junctions: labelled scans from generated buildings, the SVM trained on them.
     ("train", ["client/train/"], ["sim", "mapping"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process", "train"]),

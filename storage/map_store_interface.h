@@ -106,6 +106,14 @@ struct JunctionLayerUpdate {
   }
 };
 
+// A map's prior junction layer (placegraph import-grid) as imported: forks by index, corridors
+// between them by index. Empty when the map has none.
+struct PriorLayer {
+  std::string source;  // what it was made from
+  std::vector<core::PriorJunction> junctions;
+  std::vector<core::PriorCorridor> corridors;
+};
+
 // A map's junction layer as stored, by id.
 struct StoredJunctionLayer {
   std::vector<core::JunctionInfo> junctions;
@@ -255,6 +263,11 @@ class MapStoreInterface {
   // place its membership edge names). nullopt when the map holds no such row. Thread-safe.
   virtual Result<std::optional<StoredEdge>> LoadEdge(const std::string& map_id, uint64_t edge_id) = 0;
   virtual Result<std::optional<core::JunctionInfo>> LoadJunction(const std::string& map_id, uint64_t junction_id) = 0;
+  // Replaces the map's prior junction layer in one transaction (an empty layer removes it).
+  // Any thread. kNotFound: no such map; kFailedPrecondition: a read-only store.
+  virtual Status ReplacePriorLayer(const std::string& map_id, const PriorLayer& layer) = 0;
+  // The map's prior junction layer, empty when none was imported. Any thread. kNotFound: no such map.
+  virtual Result<PriorLayer> LoadPriorLayer(const std::string& map_id) = 0;
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

@@ -7,6 +7,11 @@ placegraph_library(placegraph_cli_lib
     table_printer.cc
   PUBLIC_LIBS placegraph_core)
 
+# A building's grid to its prior junction layer (the grid fork detector on a ROS map or floor plan).
+placegraph_library(placegraph_grid_prior
+  SOURCES grid_prior.cc
+  PUBLIC_LIBS placegraph_sim placegraph_grid_forks)
+
 # The commands and the runner that drives them through placegraph::Client.
 placegraph_library(placegraph_cli_commands
   SOURCES
@@ -14,6 +19,7 @@ placegraph_library(placegraph_cli_commands
     config_command.cc
     export_command.cc
     import_command.cc
+    import_grid_command.cc
     junctions_command.cc
     keyframes_command.cc
     map_create_command.cc
@@ -26,7 +32,7 @@ placegraph_library(placegraph_cli_commands
     route_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
-  PRIVATE_LIBS placegraph_render placegraph_export placegraph_snapshot)
+  PRIVATE_LIBS placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)

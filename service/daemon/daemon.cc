@@ -1,6 +1,7 @@
 #include "service/daemon/daemon.h"
 
 #include <chrono>
+#include <memory>
 
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
@@ -9,6 +10,7 @@
 #include "service/daemon/map_import_handler.h"
 #include "service/daemon/snapshot_handler.h"
 #include "service/daemon/route_handler.h"
+#include "service/daemon/prior_junctions_handler.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::daemon {
@@ -169,6 +171,11 @@ Status Daemon::Init() {
   s = transport_->Serve(transport::Service::kImport, [imports](const transport::Request& r) {
     return transport::Reply(imports->Handle(std::get<core::ImportRequest>(r)));
   });
+  if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kImportPrior,
+                        [prior = std::make_shared<PriorJunctionsHandler>(store_.get())](const transport::Request& r) {
+                          return transport::Reply(prior->Handle(std::get<core::ImportPriorRequest>(r)));
+                        });
   if (!s.ok()) return s;
 
   // Ingest last: samples replayed from robots' TRANSIENT_LOCAL history start flowing now.

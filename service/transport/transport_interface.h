@@ -44,11 +44,11 @@ inline constexpr int kTopicCount = 7;
 // Request and reply of one of the query services; index i of Request pairs with index i of Reply.
 using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest,
                              core::ConfigRequest, core::JunctionsRequest, core::SnapshotRequest,
-                             core::ImportRequest>;
+                             core::ImportRequest, core::ImportPriorRequest>;
 using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply,
                            core::ConfigReply, core::JunctionsReply, core::SnapshotReply,
-                           core::ImportReply>;
-enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions, kSnapshot, kImport };
+                           core::ImportReply, core::ImportPriorReply>;
+enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions, kSnapshot, kImport, kImportPrior };
 
 // The topic a message travels on ("placegraph/v1/keyframes").
 Topic TopicOf(const TopicMessage& message);

@@ -62,3 +62,8 @@ placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_t
 placegraph_add_test(route_daemon_test SOURCES route_daemon_test.cc
   LIBS placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 176 TIMEOUT 300)
+
+# placegraph import-grid: the demo's building as a prior junction layer in a real placegraphd.
+placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
+  LIBS placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds cli DOMAIN 150 TIMEOUT 120)

@@ -89,6 +89,10 @@ void ToWire(const core::ImportRequest& in, placegraph_msg_ImportRequest& out, Wi
 void FromWire(const placegraph_msg_ImportRequest& in, core::ImportRequest& out);
 void ToWire(const core::ImportReply& in, placegraph_msg_ImportReply& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_ImportReply& in, core::ImportReply& out);
+void ToWire(const core::ImportPriorRequest& in, placegraph_msg_ImportPriorRequest& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ImportPriorRequest& in, core::ImportPriorRequest& out);
+void ToWire(const core::ImportPriorReply& in, placegraph_msg_ImportPriorReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_ImportPriorReply& in, core::ImportPriorReply& out);
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -60,6 +60,10 @@ void ToWire(const core::ImportRequest& in, msg::ImportRequest& out);
 void FromWire(const msg::ImportRequest& in, core::ImportRequest& out);
 void ToWire(const core::ImportReply& in, msg::ImportReply& out);
 void FromWire(const msg::ImportReply& in, core::ImportReply& out);
+void ToWire(const core::ImportPriorRequest& in, msg::ImportPriorRequest& out);
+void FromWire(const msg::ImportPriorRequest& in, core::ImportPriorRequest& out);
+void ToWire(const core::ImportPriorReply& in, msg::ImportPriorReply& out);
+void FromWire(const msg::ImportPriorReply& in, core::ImportPriorReply& out);
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -43,6 +43,8 @@ PLACEGRAPH_WIRE_TYPE(SnapshotRequest, SnapshotRequest);
 PLACEGRAPH_WIRE_TYPE(SnapshotReply, SnapshotReply);
 PLACEGRAPH_WIRE_TYPE(ImportRequest, ImportRequest);
 PLACEGRAPH_WIRE_TYPE(ImportReply, ImportReply);
+PLACEGRAPH_WIRE_TYPE(ImportPriorRequest, ImportPriorRequest);
+PLACEGRAPH_WIRE_TYPE(ImportPriorReply, ImportPriorReply);
 
 #undef PLACEGRAPH_WIRE_TYPE
 

@@ -67,7 +67,7 @@ class CheckLayersTest(unittest.TestCase):
             "client/client.cc": '#include "service/transport/fastdds/participant.h"\n',
             "service/daemon/daemon.cc": "#include <fastdds/dds/topic/Topic.hpp>\n",
         }, "client/client.cc:1: client includes fastdds (service/transport/fastdds/participant.h)",
-           "service/daemon/daemon.cc:1: daemon includes <fastdds/dds/topic/Topic.hpp> (only fastdds)")
+           "service/daemon/daemon.cc:1: daemon includes <fastdds/dds/topic/Topic.hpp> (only fastdds, bench-fastdds-raw)")
 
     def test_library_code_may_not_include_a_tests_data_header(self):
         self.expect_failure({

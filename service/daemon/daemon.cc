@@ -173,8 +173,11 @@ Status Daemon::Init() {
   });
   if (!s.ok()) return s;
   s = transport_->Serve(transport::Service::kImportPrior,
-                        [prior = std::make_shared<PriorJunctionsHandler>(store_.get())](const transport::Request& r) {
-                          return transport::Reply(prior->Handle(std::get<core::ImportPriorRequest>(r)));
+                        [this, prior = std::make_shared<PriorJunctionsHandler>(store_.get())](const transport::Request& r) {
+                          const auto& request = std::get<core::ImportPriorRequest>(r);
+                          core::ImportPriorReply reply = prior->Handle(request);
+                          if (reply.status.ok()) routes_->OnPriorLayerReplaced(request.map_id);
+                          return transport::Reply(std::move(reply));
                         });
   if (!s.ok()) return s;
 

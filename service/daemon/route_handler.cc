@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "service/core/log.h"
+#include "service/daemon/junctions_handler.h"
 #include "service/mapping/routing/route_directions.h"
 #include "service/mapping/routing/route_goal.h"
 #include "service/transport/wire_bounds.h"
@@ -64,6 +65,8 @@ void RouteHandler::OnMapEvent(const core::MapEvent& event) {
   }
 }
 
+void RouteHandler::OnPriorLayerReplaced(const std::string& map_id) { RoutesOf(map_id).reload = true; }
+
 RouteHandler::MapRoutes& RouteHandler::RoutesOf(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(maps_mutex_);
   auto& routes = maps_[map_id];
@@ -77,7 +80,8 @@ Status RouteHandler::Load(const std::string& map_id, MapRoutes& routes) {
     std::lock_guard<std::mutex> lock(pending_mutex_);
     pending_.erase(map_id);
   }
-  Result<storage::StoredJunctionLayer> junctions = store_->ListJunctionLayer(map_id);
+  // The prior (import-grid) folded in, so a route answers before any robot has driven.
+  Result<storage::StoredJunctionLayer> junctions = ListJunctionLayerWithPrior(*store_, map_id);
   if (!junctions.ok()) return junctions.status();
   Result<std::vector<storage::StoredPlace>> places = store_->ListStoredPlaces(map_id);
   if (!places.ok()) return places.status();
@@ -153,6 +157,10 @@ core::RouteReply RouteHandler::Handle(const core::RouteRequest& request) {
   }
   MapRoutes& routes = RoutesOf(request.map_id);
   std::lock_guard<std::mutex> lock(routes.mutex);
+  if (routes.reload.exchange(false)) {
+    routes.graph = routing::RouteGraph{};
+    routes.loaded = false;
+  }
   if (!routes.loaded) {
     if (Status s = Load(request.map_id, routes); !s.ok()) {
       if (s.code() == ErrorCode::kNotFound) {

@@ -4,6 +4,7 @@
 #ifndef PLACEGRAPH_SERVICE_DAEMON_ROUTE_HANDLER_H_
 #define PLACEGRAPH_SERVICE_DAEMON_ROUTE_HANDLER_H_
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -27,6 +28,9 @@ class RouteHandler {
   // Notes the place, junction or edge an event names; the map's next route reads it from the
   // store first. Cheap, thread-safe (the mapping workers call it after each commit).
   void OnMapEvent(const core::MapEvent& event);
+  // The map's prior junction layer was replaced (placegraph import-grid): its next route reads
+  // the whole map again, the prior folded into the online junction layer. Thread-safe.
+  void OnPriorLayerReplaced(const std::string& map_id);
 
   // The cheapest route, its directions, or a RouteError with the status (README "Routes").
   // Thread-safe: routes of one map take turns, maps do not wait for each other.
@@ -36,6 +40,7 @@ class RouteHandler {
   struct MapRoutes {
     std::mutex mutex;
     bool loaded = false;
+    std::atomic<bool> reload{false};  // set by OnPriorLayerReplaced
     mapping::routing::RouteGraph graph;
     mapping::routing::RouteSearch search;
   };

@@ -81,6 +81,21 @@ TEST_F(ImportGrid, DemoBuildingBecomesThePriorJunctionLayer) {
     }
   }
 
+  // Routes run on the prior before any robot has driven: along a prior corridor, at most its length.
+  daemon_->SetCliVendor("fastdds");
+  auto layer = daemon_->CliJson({"junctions", "--map", "building"});
+  ASSERT_TRUE(layer);
+  const JsonValue& corridor = (*layer)["edges"].array().front();
+  const std::string from = "junction:" + std::to_string(static_cast<uint64_t>(corridor["from"].number()));
+  const std::string to = "junction:" + std::to_string(static_cast<uint64_t>(corridor["to"].number()));
+  auto route = daemon_->CliJson({"route", "--map", "building", "--from", from, "--to", to});
+  ASSERT_TRUE(route) << from << " -> " << to;
+  ASSERT_GE((*route)["nodes"].size(), 2u);
+  EXPECT_EQ((*route)["nodes"].array().front().string(), from);
+  EXPECT_EQ((*route)["nodes"].array().back().string(), to);
+  EXPECT_GT((*route)["length_m"].number(), 0.0);
+  EXPECT_LE((*route)["length_m"].number(), corridor["length_m"].number() + 1e-6);
+
   ASSERT_TRUE(daemon_->Stop().has_value());
   ASSERT_TRUE(daemon_->Start());
   auto after = daemon_->CliJson({"junctions", "--map", "building"});

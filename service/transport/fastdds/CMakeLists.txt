@@ -35,6 +35,7 @@ placegraph_library(placegraph_transport_fastdds
     endpoint_qos.cc
     loopback_guard.cc
     participant.cc
+    query_conversions.cc
     received_sample.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_fastdds fastrtps fastcdr Threads::Threads)

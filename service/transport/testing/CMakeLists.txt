@@ -13,6 +13,9 @@ foreach(suite transport_pub_sub_test transport_request_reply_test)
   string(REPLACE "transport_" "" source ${suite})
   string(REPLACE "_test" "_test.cc" source ${source})
   add_executable(${suite} ${source})
+  if(suite STREQUAL "transport_request_reply_test")
+    target_sources(${suite} PRIVATE request_reply_fields_test.cc)  # the payloads, same fixture
+  endif()
   target_link_libraries(${suite} PRIVATE placegraph_transport GTest::gmock GTest::gtest
     GTest::gtest_main Threads::Threads)
   target_compile_features(${suite} PRIVATE cxx_std_20)

@@ -101,8 +101,11 @@ struct JunctionLayerUpdate {
   std::vector<uint64_t> removed_junctions;    // with their membership edges
   std::vector<core::CorridorEdgeInfo> edges;
   std::vector<uint64_t> removed_edges;
+  std::vector<core::EdgeObject> edge_objects;      // upserted by object_id (a removed edge takes its own)
+  std::vector<uint64_t> removed_edge_objects;      // object ids faded or merged away
   bool empty() const {
-    return !replaces_layer && junctions.empty() && removed_junctions.empty() && edges.empty() && removed_edges.empty();
+    return !replaces_layer && junctions.empty() && removed_junctions.empty() && edges.empty() &&
+           removed_edges.empty() && edge_objects.empty() && removed_edge_objects.empty();
   }
 };
 
@@ -118,6 +121,7 @@ struct PriorLayer {
 struct StoredJunctionLayer {
   std::vector<core::JunctionInfo> junctions;
   std::vector<core::CorridorEdgeInfo> edges;
+  std::vector<core::EdgeObject> edge_objects;  // by object id
 };
 
 // What a mapping step changed in one map's place layer: the full state of every changed place

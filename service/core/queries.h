@@ -127,38 +127,57 @@ struct MapQueryReply {
 };
 
 // ---------------------------------------------------------------- localize
+// Localization on the junction layer (topological-localization-edge-weights, Eq. 1-5): which path
+// of the map the robot just travelled, ranked by the evaluation function W (README "Localize").
 
 enum class JunctionType : uint8_t { kNone = 0, kEnd, kT, kL, kCross };
 
+// An object the robot saw on one travelled segment, placed as the map's edge objects are.
 struct ObservedObject {
   uint16_t class_id = 0;
-  float d_e_m = 0.f;
-  float d_n_m = 0.f;
-  int8_t visibility = 0;  // 1 forward, -1 backward, 0 both
+  float d_e_m = 0.f;      // perpendicular to the direction of travel, left positive
+  float d_n_m = 0.f;      // along the segment, from the node it started at (or where travel began)
+  int8_t visibility = 0;  // unused in a request: an observation is always in the travelled direction
 };
 
+// One travelled segment: from the previous node (or where the robot started) to the next node.
 struct ObservedStep {
-  JunctionType junction = JunctionType::kNone;
-  float turn_rad = 0.f;
-  float travelled_m = 0.f;
-  std::vector<ObservedObject> objects;
+  JunctionType junction = JunctionType::kNone;  // Td: type detected at the segment's end; kNone on
+                                                // the last step: the robot is still inside the edge
+  float turn_rad = 0.f;      // heading change at that end node, into the next segment, left positive
+  float travelled_m = 0.f;   // length travelled along the segment
+  std::vector<ObservedObject> objects;  // seen along it, in the travelled direction
 };
+
+// Why a localize request failed, beside the reply's Status.
+enum class LocalizeError : uint8_t {
+  kNone = 0, kUnknownMap, kEmptyPath, kBadValue, kTooLong, kNoJunctionLayer, kBadRequest,
+};
+inline constexpr int kLocalizeErrorCount = 7;
 
 struct LocalizeRequest {
   std::string map_id;
   std::string robot_id;
-  std::vector<ObservedStep> steps;
-  uint32_t max_hypotheses = 0;
+  bool first_node_detected = false;                   // true: Eq. 3 (started at a node); false: Eq. 1
+  JunctionType first_junction = JunctionType::kNone;  // Td of that first node, when detected
+  std::vector<ObservedStep> steps;                    // oldest first
+  uint32_t max_hypotheses = 0;                        // top-k; 0 means the service's default
 };
 
 struct PathHypothesis {
+  // The path's junctions in travel order. When the first node was not detected the first id is
+  // α_0, the junction behind the robot's start on the edge it started inside.
   std::vector<uint64_t> junction_ids;
-  double weight = 0.0;
+  double weight = 0.0;     // W (Eq. 1 or Eq. 3), in [0, 1], higher is better
+  uint64_t edge_id = 0;    // corridor edge (CorridorEdgeInfo::edge_id) the robot is on now
+  double along_m = 0.0;    // how far along that edge from junction_ids[size - 2] it is now
+  double x = 0.0, y = 0.0; // that position in the map frame
 };
 
 struct LocalizeReply {
   Status status;
-  std::vector<PathHypothesis> hypotheses;
+  LocalizeError error = LocalizeError::kNone;
+  std::vector<PathHypothesis> hypotheses;  // best first
 };
 
 // ---------------------------------------------------------------- route
@@ -275,6 +294,21 @@ struct CorridorEdgeInfo {
   uint32_t traversals = 0;
   double width_m = 0;  // a prior corridor's narrowest width; 0: not known (observed edges)
   bool operator==(const CorridorEdgeInfo&) const = default;
+};
+
+// An object on a corridor edge, a sub-node of topological-localization-edge-weights §3: placed
+// from detections by triangulating two bearings (Fig. 4), refined by every pass, faded when unseen.
+struct EdgeObject {
+  uint64_t object_id = 0;           // stable within the map, never reused
+  uint64_t edge_id = 0;             // the corridor edge holding it (CorridorEdgeInfo::edge_id)
+  uint16_t class_id = 0;            // COCO class
+  uint64_t reference_junction = 0;  // the edge's from_id: d_n is measured from it
+  double d_n_m = 0;                 // signed, along the edge from the reference junction
+  double d_e_m = 0;                 // signed, perpendicular; left of reference -> other end positive
+  int8_t visibility = 0;            // 1: seen only travelling away from the reference, -1: only towards it, 0: both
+  uint32_t observations = 0;        // passes that saw it
+  uint32_t missed_passes = 0;       // passes along its edge since it was last seen (it fades)
+  bool operator==(const EdgeObject&) const = default;
 };
 
 struct JunctionsReply {

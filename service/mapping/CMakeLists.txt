@@ -99,6 +99,8 @@ endforeach()
 
 # Route search over places and junctions (routing/).
 add_subdirectory(routing)
+# Topological localization on the junction layer (localization/): the edge-weight function W.
+add_subdirectory(localization)
 # Forks from an occupancy grid (semantic-fork-topology): the offline prior junction layer.
 placegraph_library(placegraph_grid_forks
   SOURCES

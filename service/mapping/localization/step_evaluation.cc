@@ -1,0 +1,92 @@
+#include "service/mapping/localization/step_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "service/mapping/localization/edge_type_factor.h"
+#include "service/mapping/localization/edge_weight.h"
+#include "service/mapping/localization/node_type_factor.h"
+#include "service/mapping/localization/path_weight_detected_first_node.h"
+#include "service/mapping/localization/path_weight_missed_first_node.h"
+
+namespace placegraph::mapping::localization {
+namespace {
+
+double NodeDistanceDifference(const ObservedSegment& segment, double length_m) {
+  if (segment.kind == SegmentKind::kFull) return std::abs(length_m - segment.travelled_m);
+  if (segment.kind == SegmentKind::kLastPartial) return std::max(0.0, segment.travelled_m - length_m);
+  return 0.0;
+}
+
+double TypeFactor(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e) {
+  const DirectedEdge& d = map.edges()[e];
+  if (segment.kind == SegmentKind::kFirstPartial) return NodeTypeFactor(segment.end_type, map.type_at(d.to));
+  return EdgeTypeFactor(segment.start_type, map.type_at(d.from), segment.end_type, map.type_at(d.to));
+}
+
+}  // namespace
+
+bool LengthFits(const ObservedSegment& segment, double length_m, const PathLocalizerOptions& options) {
+  const double gate = options.length_gate_m + options.length_gate_fraction * length_m;
+  if (segment.kind == SegmentKind::kFull) return std::abs(length_m - segment.travelled_m) <= gate;
+  return segment.travelled_m - length_m <= gate;
+}
+
+bool TurnFits(const LocalizationMap& map, uint32_t in, uint32_t out, double measured_turn_rad,
+              const PathLocalizerOptions& options) {
+  const double map_turn = map.edges()[out].heading_rad - map.edges()[in].heading_rad;
+  return std::abs(std::remainder(measured_turn_rad - map_turn, 2 * std::numbers::pi)) <= options.turn_gate_rad;
+}
+
+StepWeight EvaluateStep(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
+                        const PathLocalizerOptions& options) {
+  const DirectedEdge& d = map.edges()[e];
+  StepWeight w;
+  w.type_factor = TypeFactor(map, segment, e);
+  w.d_alpha_m = NodeDistanceDifference(segment, d.length_m);
+  CorrespondenceParams params;
+  params.gamma1 = options.gamma1;
+  params.f_i = options.f_i;
+  params.gate_m = options.object_gate_m;
+  if (segment.kind == SegmentKind::kFirstPartial) {
+    params.annotated_shift_m = d.length_m - segment.travelled_m;  // the robot's estimated start
+    params.window_lo_m = params.annotated_shift_m;
+  } else if (segment.kind == SegmentKind::kLastPartial) {
+    params.window_hi_m = segment.travelled_m + options.view_ahead_m;
+  }
+  const ObjectCorrespondence c = FindCorrespondence(map.objects(e), segment.objects, params, /*with_pairs=*/false);
+  w.object_product = ObjectProduct(c, options.gamma1, options.f_i);
+  w.weight = segment.kind == SegmentKind::kFirstPartial
+                 ? w.type_factor + w.object_product
+                 : EdgeWeight(w.type_factor, w.d_alpha_m, w.object_product, options.gamma2);
+  return w;
+}
+
+double StepWeightBound(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
+                       const PathLocalizerOptions& options) {
+  const double type_factor = TypeFactor(map, segment, e);
+  if (segment.kind == SegmentKind::kFirstPartial) return type_factor + 1.0;
+  return EdgeWeight(type_factor, NodeDistanceDifference(segment, map.edges()[e].length_m), 1.0, options.gamma2);
+}
+
+double ScorePath(const LocalizationMap& map, const ObservedPath& path, std::span<const uint32_t> edges,
+                 const PathLocalizerOptions& options) {
+  thread_local std::vector<double> edge_weights;
+  edge_weights.clear();
+  double f_0 = 0, first_objects = 0;
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const StepWeight w = EvaluateStep(map, path.segments[k], edges[k], options);
+    if (k == 0 && !path.first_node_detected) {
+      f_0 = w.type_factor;
+      first_objects = w.object_product;
+    } else {
+      edge_weights.push_back(w.weight);
+    }
+  }
+  return path.first_node_detected ? PathWeightDetectedFirstNode(edge_weights)
+                                  : PathWeightMissedFirstNode(f_0, first_objects, edge_weights);
+}
+
+}  // namespace placegraph::mapping::localization

@@ -10,6 +10,7 @@ placegraph_library(placegraph_localization
     node_type_factor.cc
     object_class_factor.cc
     object_correspondence.cc
+    observation_noise.cc
     observed_path.cc
     path_enumerator.cc
     path_localizer.cc
@@ -24,7 +25,7 @@ placegraph_library(placegraph_localization
   PUBLIC_LIBS placegraph_core)
 
 foreach(component edge_type_factor edge_weight localization_map localize_request_validation node_type_factor
-                  object_class_factor object_correspondence path_localizer path_localizer_options path_observation path_search
+                  object_class_factor object_correspondence observation_noise path_localizer path_localizer_options path_observation path_search
                   path_weight_detected_first_node path_weight_missed_first_node ranked_paths robot_position
                   step_evaluation)
   placegraph_add_test(placegraph_localization_${component}_test

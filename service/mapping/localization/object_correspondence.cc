@@ -48,6 +48,25 @@ void MatchClass(std::span<const double> a, std::span<const double> b, const Corr
   if (with_pairs) std::reverse(out.d_o.begin() + first_pair, out.d_o.end());
 }
 
+// Calls visit(annotated run, detected run) for each class either side has, in class order.
+template <typename Visit>
+void ForEachClass(std::span<const PlacedObject> annotated, std::span<const PlacedObject> detected, Visit visit) {
+  size_t ia = 0, ib = 0;
+  while (ia < annotated.size() || ib < detected.size()) {
+    const uint16_t c = ia == annotated.size()  ? detected[ib].class_id
+                       : ib == detected.size() ? annotated[ia].class_id
+                                               : std::min(annotated[ia].class_id, detected[ib].class_id);
+    const size_t a0 = ia, b0 = ib;
+    while (ia < annotated.size() && annotated[ia].class_id == c) ++ia;
+    while (ib < detected.size() && detected[ib].class_id == c) ++ib;
+    visit(annotated.subspan(a0, ia - a0), detected.subspan(b0, ib - b0));
+  }
+}
+
+bool InWindow(const PlacedObject& o, const CorrespondenceParams& p) {
+  return o.d_n_m >= p.window_lo_m && o.d_n_m <= p.window_hi_m;
+}
+
 }  // namespace
 
 void SortForCorrespondence(std::vector<PlacedObject>& objects) {
@@ -60,21 +79,27 @@ ObjectCorrespondence FindCorrespondence(std::span<const PlacedObject> annotated,
                                         const CorrespondenceParams& params, bool with_pairs) {
   ObjectCorrespondence out;
   thread_local std::vector<double> a, b;
-  size_t ia = 0, ib = 0;
-  while (ia < annotated.size() || ib < detected.size()) {
-    const uint16_t c = ia == annotated.size()  ? detected[ib].class_id
-                       : ib == detected.size() ? annotated[ia].class_id
-                                               : std::min(annotated[ia].class_id, detected[ib].class_id);
+  ForEachClass(annotated, detected, [&](std::span<const PlacedObject> in_map, std::span<const PlacedObject> seen) {
     a.clear();
     b.clear();
-    for (; ia < annotated.size() && annotated[ia].class_id == c; ++ia) {
-      const double d = annotated[ia].d_n_m;
-      if (d >= params.window_lo_m && d <= params.window_hi_m) a.push_back(d - params.annotated_shift_m);
+    for (const PlacedObject& o : in_map) {
+      if (InWindow(o, params)) a.push_back(o.d_n_m - params.annotated_shift_m);
     }
-    for (; ib < detected.size() && detected[ib].class_id == c; ++ib) b.push_back(detected[ib].d_n_m);
+    for (const PlacedObject& o : seen) b.push_back(o.d_n_m);
     MatchClass(a, b, params, with_pairs, out);
-  }
+  });
   return out;
+}
+
+uint32_t MinimumUnmatched(std::span<const PlacedObject> annotated, std::span<const PlacedObject> detected,
+                          const CorrespondenceParams& params) {
+  uint32_t unmatched = 0;
+  ForEachClass(annotated, detected, [&](std::span<const PlacedObject> in_map, std::span<const PlacedObject> seen) {
+    int64_t balance = -static_cast<int64_t>(seen.size());
+    for (const PlacedObject& o : in_map) balance += InWindow(o, params);
+    unmatched += static_cast<uint32_t>(balance < 0 ? -balance : balance);
+  });
+  return unmatched;
 }
 
 }  // namespace placegraph::mapping::localization

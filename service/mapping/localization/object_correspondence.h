@@ -54,6 +54,11 @@ struct ObjectCorrespondence {
 ObjectCorrespondence FindCorrespondence(std::span<const PlacedObject> annotated, std::span<const PlacedObject> detected,
                                         const CorrespondenceParams& params, bool with_pairs = true);
 
+// A lower bound of FindCorrespondence(...).unmatched in O(m + n): per class, the objects one side
+// has more of than the other (each pair takes one of each). The path search's bounds use it.
+uint32_t MinimumUnmatched(std::span<const PlacedObject> annotated, std::span<const PlacedObject> detected,
+                          const CorrespondenceParams& params);
+
 }  // namespace placegraph::mapping::localization
 
 #endif  // PLACEGRAPH_SERVICE_MAPPING_LOCALIZATION_OBJECT_CORRESPONDENCE_H_

@@ -110,7 +110,14 @@ TEST(FindCorrespondence, EqualsTheBestOfAllMatchingsOnRandomSets) {
     const double cost = p.gamma1 * c.sum_d_o + std::log(1 / p.f_i) * c.unmatched;
     EXPECT_NEAR(cost, BestCostByBruteForce(a, b, p), 1e-9) << "trial " << trial;
     EXPECT_EQ(c.unmatched + 2 * c.d_o.size(), a.size() + b.size());
+    EXPECT_LE(MinimumUnmatched(a, b, p), c.unmatched) << "trial " << trial;
   }
+}
+
+TEST(MinimumUnmatched, CountsWhatOneSideHasMoreOfPerClass) {
+  // Two doors and a window annotated, one door and two plants seen: 1 door + 1 window + 2 plants.
+  EXPECT_EQ(MinimumUnmatched(Sorted({{1, 3}, {1, 3}, {2, 5}}), Sorted({{1, 15.7}, {3, 2}, {3, 4}}), {}), 4u);
+  EXPECT_EQ(MinimumUnmatched(AnnotatedTowards5(), DetectedTowards5(), {}), 3u);
 }
 
 }  // namespace

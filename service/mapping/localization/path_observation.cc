@@ -6,6 +6,22 @@
 
 namespace placegraph::mapping::localization {
 
+PathTravel RandomTravel(const LocalizationMap& map, int steps, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  auto pick = [&](size_t n) { return std::min(n - 1, static_cast<size_t>(unit(rng) * n)); };
+  PathTravel t;
+  t.edges.push_back(static_cast<uint32_t>(pick(map.edges().size())));
+  while (static_cast<int>(t.edges.size()) < steps) {
+    const auto out = map.outgoing(map.edges()[t.edges.back()].to);
+    t.edges.push_back(out[pick(out.size())]);
+  }
+  const double first = map.edges()[t.edges.front()].length_m, last = map.edges()[t.edges.back()].length_m;
+  t.start_m = unit(rng) < 0.5 ? 0 : unit(rng) * 0.8 * first;
+  t.end_m = unit(rng) < 0.5 ? last : (0.2 + unit(rng) * 0.8) * last;
+  if (t.edges.size() == 1 && t.start_m > 0) t.end_m = last;  // a path needs a node
+  return t;
+}
+
 core::LocalizeRequest ObservePath(const LocalizationMap& map, const PathTravel& travel) {
   core::LocalizeRequest request;
   request.first_node_detected = travel.start_m <= 0;

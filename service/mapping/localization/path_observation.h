@@ -5,6 +5,7 @@
 #define PLACEGRAPH_SERVICE_MAPPING_LOCALIZATION_PATH_OBSERVATION_H_
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "service/core/queries.h"
@@ -19,6 +20,11 @@ struct PathTravel {
   // How far along the last edge the robot is; < its length: still inside (the last step kNone).
   double end_m = 0;
 };
+
+// A random walk of `steps` consecutive edges (U-turns allowed), beginning at its first edge's
+// start or inside it and ending at its last edge's end or inside it; always with a node in it.
+// The map must have edges.
+PathTravel RandomTravel(const LocalizationMap& map, int steps, std::mt19937_64& rng);
 
 // The request for `travel`: objects of the part travelled, d_n from where each step began.
 core::LocalizeRequest ObservePath(const LocalizationMap& map, const PathTravel& travel);

@@ -36,5 +36,18 @@ TEST(ObservePath, StartingInsideAnEdgeMissesTheFirstNode) {
   EXPECT_FLOAT_EQ(r.steps[0].objects[0].d_n_m, 4);  // from where travel began
 }
 
+TEST(RandomTravel, WalksConnectedEdgesAndAlwaysHoldsANode) {
+  const fixture::Layer layer = fixture::RandomLayer(5, 3);
+  const LocalizationMap map = layer.Map();
+  std::mt19937_64 rng(4);
+  for (int trial = 0; trial < 200; ++trial) {
+    const PathTravel t = RandomTravel(map, 1 + trial % 4, rng);
+    ASSERT_EQ(t.edges.size(), 1u + trial % 4);
+    for (size_t k = 1; k < t.edges.size(); ++k) EXPECT_EQ(map.edges()[t.edges[k]].from, map.edges()[t.edges[k - 1]].to);
+    const core::LocalizeRequest r = ObservePath(map, t);
+    EXPECT_TRUE(r.first_node_detected || r.steps[0].junction != JunctionType::kNone) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace placegraph::mapping::localization

@@ -14,14 +14,13 @@ constexpr uint32_t kNoParent = std::numeric_limits<uint32_t>::max();
 // Bounds are products in another order than ScorePath's: a hair of slack keeps them upper bounds.
 constexpr double kBoundSlack = 1 + 1e-12;
 
-// A path of the search tree: its last edge and its parent. `prefix` is the product of the exact
-// step factors (weight / 2) of its steps, the last one included once `evaluated`.
+// A path of the search tree: its last edge and its parent. `bound` is the product of its steps'
+// StepWeightBound / 2, an upper bound of W for every path it continues into (factors <= 1).
 struct TreeNode {
   uint32_t parent = kNoParent;
   uint32_t edge = 0;
-  uint32_t depth = 0;  // segments covered, the last one included
-  double prefix = 1;
-  bool evaluated = false;
+  uint32_t depth = 0;  // segments covered
+  double bound = 1;
 };
 
 struct Open {
@@ -30,6 +29,10 @@ struct Open {
   bool operator<(const Open& o) const { return bound < o.bound; }
 };
 
+// Best-first: the open path of highest bound is taken next, from the heap of grown paths or from
+// the first-segment edges sorted by bound (kept out of the heap: most are never taken). A complete
+// path taken is scored exactly (the correspondence runs only there, its bound is all but exact:
+// γ1 is small). The search ends when no open bound reaches the k-th best W.
 class Search {
  public:
   Search(const LocalizationMap& map, const ObservedPath& path, size_t k, const PathLocalizerOptions& options,
@@ -38,14 +41,21 @@ class Search {
 
   std::vector<RankedPath> Run() {
     SeedFirstSegment();
-    while (!open_.empty()) {
-      const Open top = open_.top();
+    size_t next_seed = 0;
+    while (true) {
+      const bool from_heap = !open_.empty() && (next_seed == seeds_.size() || open_.top().bound >= seeds_[next_seed].bound);
+      if (!from_heap && next_seed == seeds_.size()) break;
+      const Open top = from_heap ? open_.top() : seeds_[next_seed];
       if (top.bound < best_.threshold()) break;  // nothing open can reach the k-th best
-      open_.pop();
-      if (nodes_[top.node].evaluated) {
-        Expand(top.node);
+      if (from_heap) {
+        open_.pop();
       } else {
-        Evaluate(top.node);
+        ++next_seed;
+      }
+      if (nodes_[top.node].depth == path_.segments.size()) {
+        Complete(top.node);
+      } else {
+        Expand(top.node);
       }
     }
     return best_.paths();
@@ -68,39 +78,27 @@ class Search {
         for (; it != bucket.end() && map_.edges()[*it].length_m <= hi; ++it) {
           if (!LengthFits(first, map_.edges()[*it].length_m, options_)) continue;
           ++stats_.candidates;
-          PushChild(kNoParent, *it, 1.0, 0);
+          const double bound = StepWeightBound(map_, first, *it, options_) / 2 * kBoundSlack;
+          nodes_.push_back({kNoParent, *it, 1, bound});
+          seeds_.push_back({bound, static_cast<uint32_t>(nodes_.size() - 1)});
         }
       }
     }
-  }
-
-  void PushChild(uint32_t parent, uint32_t e, double parent_prefix, uint32_t depth) {
-    const double bound = parent_prefix * StepWeightBound(map_, path_.segments[depth], e, options_) / 2 * kBoundSlack;
-    if (bound < best_.threshold()) return;
-    nodes_.push_back({parent, e, depth + 1, parent_prefix, false});
-    open_.push({bound, static_cast<uint32_t>(nodes_.size() - 1)});
-  }
-
-  void Evaluate(uint32_t n) {
-    ++stats_.evaluated;
-    TreeNode& node = nodes_[n];
-    node.prefix *= EvaluateStep(map_, path_.segments[node.depth - 1], node.edge, options_).weight / 2;
-    node.evaluated = true;
-    if (node.depth == path_.segments.size()) {
-      Complete(n);
-    } else if (node.prefix * kBoundSlack >= best_.threshold()) {
-      open_.push({node.prefix * kBoundSlack, n});
-    }
+    std::sort(seeds_.begin(), seeds_.end(), [](const Open& x, const Open& y) { return y < x; });
   }
 
   void Expand(uint32_t n) {
-    const TreeNode node = nodes_[n];  // a copy: PushChild grows nodes_
+    const TreeNode node = nodes_[n];  // a copy: nodes_ grows below
     const ObservedSegment& next = path_.segments[node.depth];
     const double turn = path_.segments[node.depth - 1].turn_at_end_rad;
     for (uint32_t e : map_.outgoing(map_.edges()[node.edge].to)) {
       if (!LengthFits(next, map_.edges()[e].length_m, options_)) continue;
       if (!TurnFits(map_, node.edge, e, turn, options_)) continue;
-      PushChild(n, e, node.prefix, node.depth);
+      ++stats_.evaluated;
+      const double bound = node.bound * (StepWeightBound(map_, next, e, options_) / 2);
+      if (bound < best_.threshold()) continue;
+      nodes_.push_back({n, e, node.depth + 1, bound});
+      open_.push({bound, static_cast<uint32_t>(nodes_.size() - 1)});
     }
   }
 
@@ -118,6 +116,7 @@ class Search {
   RankedPaths best_;
   PathSearchStats& stats_;
   std::vector<TreeNode> nodes_;
+  std::vector<Open> seeds_;  // best first
   std::priority_queue<Open> open_;
 };
 

@@ -17,8 +17,8 @@ namespace placegraph::mapping::localization {
 
 struct PathSearchStats {
   size_t candidates = 0;  // first-segment edges that fit its length
-  size_t evaluated = 0;   // steps whose objects were matched (EvaluateStep)
-  size_t completed = 0;   // complete paths scored
+  size_t evaluated = 0;   // later steps bounded (gates passed)
+  size_t completed = 0;   // complete paths scored exactly (the correspondence run)
 };
 
 // The same k paths as EnumerateBestPaths, best first. `path` has at least one segment.

@@ -8,6 +8,7 @@
 #include "service/mapping/localization/edge_type_factor.h"
 #include "service/mapping/localization/edge_weight.h"
 #include "service/mapping/localization/node_type_factor.h"
+#include "service/mapping/localization/object_class_factor.h"
 #include "service/mapping/localization/path_weight_detected_first_node.h"
 #include "service/mapping/localization/path_weight_missed_first_node.h"
 
@@ -24,6 +25,22 @@ double TypeFactor(const LocalizationMap& map, const ObservedSegment& segment, ui
   const DirectedEdge& d = map.edges()[e];
   if (segment.kind == SegmentKind::kFirstPartial) return NodeTypeFactor(segment.end_type, map.type_at(d.to));
   return EdgeTypeFactor(segment.start_type, map.type_at(d.from), segment.end_type, map.type_at(d.to));
+}
+
+// What the correspondence of `segment` on `d` compares: the window of annotated objects expected.
+CorrespondenceParams CorrespondenceOn(const DirectedEdge& d, const ObservedSegment& segment,
+                                      const PathLocalizerOptions& options) {
+  CorrespondenceParams params;
+  params.gamma1 = options.gamma1;
+  params.f_i = options.f_i;
+  params.gate_m = options.object_gate_m;
+  if (segment.kind == SegmentKind::kFirstPartial) {
+    params.annotated_shift_m = d.length_m - segment.travelled_m;  // the robot's estimated start
+    params.window_lo_m = params.annotated_shift_m;
+  } else if (segment.kind == SegmentKind::kLastPartial) {
+    params.window_hi_m = segment.travelled_m + options.view_ahead_m;
+  }
+  return params;
 }
 
 }  // namespace
@@ -46,17 +63,8 @@ StepWeight EvaluateStep(const LocalizationMap& map, const ObservedSegment& segme
   StepWeight w;
   w.type_factor = TypeFactor(map, segment, e);
   w.d_alpha_m = NodeDistanceDifference(segment, d.length_m);
-  CorrespondenceParams params;
-  params.gamma1 = options.gamma1;
-  params.f_i = options.f_i;
-  params.gate_m = options.object_gate_m;
-  if (segment.kind == SegmentKind::kFirstPartial) {
-    params.annotated_shift_m = d.length_m - segment.travelled_m;  // the robot's estimated start
-    params.window_lo_m = params.annotated_shift_m;
-  } else if (segment.kind == SegmentKind::kLastPartial) {
-    params.window_hi_m = segment.travelled_m + options.view_ahead_m;
-  }
-  const ObjectCorrespondence c = FindCorrespondence(map.objects(e), segment.objects, params, /*with_pairs=*/false);
+  const ObjectCorrespondence c =
+      FindCorrespondence(map.objects(e), segment.objects, CorrespondenceOn(d, segment, options), /*with_pairs=*/false);
   w.object_product = ObjectProduct(c, options.gamma1, options.f_i);
   w.weight = segment.kind == SegmentKind::kFirstPartial
                  ? w.type_factor + w.object_product
@@ -66,9 +74,13 @@ StepWeight EvaluateStep(const LocalizationMap& map, const ObservedSegment& segme
 
 double StepWeightBound(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
                        const PathLocalizerOptions& options) {
+  const DirectedEdge& d = map.edges()[e];
   const double type_factor = TypeFactor(map, segment, e);
-  if (segment.kind == SegmentKind::kFirstPartial) return type_factor + 1.0;
-  return EdgeWeight(type_factor, NodeDistanceDifference(segment, map.edges()[e].length_m), 1.0, options.gamma2);
+  // d_o >= 0 and at least MinimumUnmatched objects go without a pair.
+  const uint32_t unmatched = MinimumUnmatched(map.objects(e), segment.objects, CorrespondenceOn(d, segment, options));
+  const double objects = ObjectClassFactor(unmatched, options.f_i);
+  if (segment.kind == SegmentKind::kFirstPartial) return type_factor + objects;
+  return EdgeWeight(type_factor, NodeDistanceDifference(segment, d.length_m), objects, options.gamma2);
 }
 
 double ScorePath(const LocalizationMap& map, const ObservedPath& path, std::span<const uint32_t> edges,

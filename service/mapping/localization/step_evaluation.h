@@ -36,7 +36,8 @@ struct StepWeight {
 StepWeight EvaluateStep(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
                         const PathLocalizerOptions& options);
 
-// An upper bound of EvaluateStep(...).weight that does not look at objects (their product <= 1).
+// An upper bound of EvaluateStep(...).weight without the correspondence: the objects one side has
+// more of than the other (per class) go without a pair, every d_o is taken as 0.
 double StepWeightBound(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
                        const PathLocalizerOptions& options);
 

@@ -31,8 +31,11 @@ struct PathLocalizerOptions {
   uint32_t max_top_k = 100;     // a request asking for more gets this many
   uint32_t max_steps = 16;      // P - 1 at most: travelled segments a request may hold
 
+  // The paper as written: no length gate and no correspondence gate (DEPARTURES.md §2, §3).
+  static PathLocalizerOptions Paper();
+
   // Names the broken rule: γ1, γ2 >= 0; f_i in (0, 1]; turn gate in (0, pi]; length gates >= 0;
-  // object gate > 0; view ahead >= 0; 1 <= default_top_k <= max_top_k; max_steps >= 1 (all finite).
+  // object gate > 0 (gates may be infinite); view ahead >= 0; 1 <= default_top_k <= max_top_k; max_steps >= 1 (all finite).
   Status Validate() const;
 };
 

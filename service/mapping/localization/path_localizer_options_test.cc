@@ -19,6 +19,14 @@ TEST(PathLocalizerOptions, DefaultsAreThePapersAndValidate) {
   EXPECT_NEAR(o.turn_gate_rad * 180 / M_PI, 10.0, 1e-9);
 }
 
+TEST(PathLocalizerOptions, PaperHasNoGatesButTheTurnsAndValidates) {
+  const PathLocalizerOptions o = PathLocalizerOptions::Paper();
+  EXPECT_TRUE(o.Validate().ok()) << o.Validate().message();
+  EXPECT_TRUE(std::isinf(o.length_gate_m));
+  EXPECT_TRUE(std::isinf(o.object_gate_m));
+  EXPECT_EQ(o.turn_gate_rad, PathLocalizerOptions{}.turn_gate_rad);
+}
+
 TEST(PathLocalizerOptions, FiOutsideZeroOneIsRefusedByName) {
   PathLocalizerOptions o;
   o.f_i = 1.5;

@@ -3,67 +3,52 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <queue>
 
 #include "service/mapping/localization/step_evaluation.h"
 
 namespace placegraph::mapping::localization {
 namespace {
 
-constexpr uint32_t kNoParent = std::numeric_limits<uint32_t>::max();
-// Bounds are products in another order than ScorePath's: a hair of slack keeps them upper bounds.
+// Bounds are products in another order than the path weights': a hair of slack keeps them bounds.
 constexpr double kBoundSlack = 1 + 1e-12;
 
-// A path of the search tree: its last edge and its parent. `bound` is the product of its steps'
-// StepWeightBound / 2, an upper bound of W for every path it continues into (factors <= 1).
-struct TreeNode {
-  uint32_t parent = kNoParent;
+struct Candidate {
+  double bound = 0;  // of every path continuing through it
   uint32_t edge = 0;
-  uint32_t depth = 0;  // segments covered
-  double bound = 1;
 };
 
-struct Open {
-  double bound = 0;
-  uint32_t node = 0;
-  bool operator<(const Open& o) const { return bound < o.bound; }
-};
+bool HigherBound(const Candidate& a, const Candidate& b) { return a.bound > b.bound; }
 
-// Best-first: the open path of highest bound is taken next, from the heap of grown paths or from
-// the first-segment edges sorted by bound (kept out of the heap: most are never taken). A complete
-// path taken is scored exactly (the correspondence runs only there, its bound is all but exact:
-// γ1 is small). The search ends when no open bound reaches the k-th best W.
+// Branch and bound: the first segment's candidate edges are taken best bound first, and below
+// each the paths grow depth-first, children best bound first. A path's bound is the product of
+// its steps' StepWeightBound / 2 (factors <= 1 only shrink it); a path whose bound is below the
+// k-th best W found so far is cut with everything below it. Only complete paths run the object
+// correspondence (EvaluateStep), once per step of the current prefix.
 class Search {
  public:
   Search(const LocalizationMap& map, const ObservedPath& path, size_t k, const PathLocalizerOptions& options,
          PathSearchStats& stats)
-      : map_(map), path_(path), options_(options), best_(map, k), stats_(stats) {}
+      : map_(map), path_(path), options_(options), best_(map, k), stats_(stats) {
+    edges_.resize(path.segments.size());
+    exact_.resize(path.segments.size());
+    children_.resize(path.segments.size());
+  }
 
   std::vector<RankedPath> Run() {
-    SeedFirstSegment();
-    size_t next_seed = 0;
-    while (true) {
-      const bool from_heap = !open_.empty() && (next_seed == seeds_.size() || open_.top().bound >= seeds_[next_seed].bound);
-      if (!from_heap && next_seed == seeds_.size()) break;
-      const Open top = from_heap ? open_.top() : seeds_[next_seed];
-      if (top.bound < best_.threshold()) break;  // nothing open can reach the k-th best
-      if (from_heap) {
-        open_.pop();
-      } else {
-        ++next_seed;
-      }
-      if (nodes_[top.node].depth == path_.segments.size()) {
-        Complete(top.node);
-      } else {
-        Expand(top.node);
-      }
+    std::vector<Candidate> seeds = FirstSegmentCandidates();
+    std::sort(seeds.begin(), seeds.end(), HigherBound);
+    for (const Candidate& seed : seeds) {
+      if (seed.bound < best_.threshold()) break;  // the rest are lower still
+      Grow(0, seed);
     }
     return best_.paths();
   }
 
  private:
-  // Every directed edge whose length fits the first segment, found by length in its type bucket.
-  void SeedFirstSegment() {
+  // Every directed edge whose length fits the first segment (found by length in its type bucket)
+  // and, when more segments follow, that has a continuation fitting the next one.
+  std::vector<Candidate> FirstSegmentCandidates() {
+    std::vector<Candidate> seeds;
     const ObservedSegment& first = path_.segments.front();
     const double s = first.travelled_m, g = options_.length_gate_m, f = options_.length_gate_fraction;
     // The lengths LengthFits can accept, a little widened (it decides each edge exactly).
@@ -78,36 +63,57 @@ class Search {
         for (; it != bucket.end() && map_.edges()[*it].length_m <= hi; ++it) {
           if (!LengthFits(first, map_.edges()[*it].length_m, options_)) continue;
           ++stats_.candidates;
-          const double bound = StepWeightBound(map_, first, *it, options_) / 2 * kBoundSlack;
-          nodes_.push_back({kNoParent, *it, 1, bound});
-          seeds_.push_back({bound, static_cast<uint32_t>(nodes_.size() - 1)});
+          if (path_.segments.size() > 1 && !HasContinuation(*it, 1)) continue;  // cheaper than its bound
+          seeds.push_back({StepWeightBound(map_, first, *it, options_) / 2 * kBoundSlack, *it});
         }
       }
     }
-    std::sort(seeds_.begin(), seeds_.end(), [](const Open& x, const Open& y) { return y < x; });
+    return seeds;
   }
 
-  void Expand(uint32_t n) {
-    const TreeNode node = nodes_[n];  // a copy: nodes_ grows below
-    const ObservedSegment& next = path_.segments[node.depth];
-    const double turn = path_.segments[node.depth - 1].turn_at_end_rad;
-    for (uint32_t e : map_.outgoing(map_.edges()[node.edge].to)) {
-      if (!LengthFits(next, map_.edges()[e].length_m, options_)) continue;
-      if (!TurnFits(map_, node.edge, e, turn, options_)) continue;
+  bool HasContinuation(uint32_t e, size_t depth) const {
+    for (uint32_t next : map_.outgoing(map_.edges()[e].to)) {
+      if (Fits(e, next, depth)) return true;
+    }
+    return false;
+  }
+
+  // Whether `next`, after `e`, fits segment `depth`'s length and the turn measured before it.
+  bool Fits(uint32_t e, uint32_t next, size_t depth) const {
+    return LengthFits(path_.segments[depth], map_.edges()[next].length_m, options_) &&
+           TurnFits(map_, e, next, path_.segments[depth - 1].turn_at_end_rad, options_);
+  }
+
+  // `c` travelled as segment `depth`, after edges_[0 .. depth).
+  void Grow(size_t depth, const Candidate& c) {
+    edges_[depth] = c.edge;
+    exact_known_ = std::min(exact_known_, depth);
+    if (depth + 1 == path_.segments.size()) {
+      Complete();
+      return;
+    }
+    std::vector<Candidate>& children = children_[depth];  // reused: no allocation per node
+    children.clear();
+    for (uint32_t e : map_.outgoing(map_.edges()[c.edge].to)) {
+      if (!Fits(c.edge, e, depth + 1)) continue;
       ++stats_.evaluated;
-      const double bound = node.bound * (StepWeightBound(map_, next, e, options_) / 2);
-      if (bound < best_.threshold()) continue;
-      nodes_.push_back({n, e, node.depth + 1, bound});
-      open_.push({bound, static_cast<uint32_t>(nodes_.size() - 1)});
+      const double bound = c.bound * (StepWeightBound(map_, path_.segments[depth + 1], e, options_) / 2);
+      if (bound >= best_.threshold()) children.push_back({bound, e});
+    }
+    std::sort(children.begin(), children.end(), HigherBound);
+    for (size_t i = 0; i < children.size() && children[i].bound >= best_.threshold(); ++i) {
+      Grow(depth + 1, children[i]);
     }
   }
 
-  void Complete(uint32_t n) {
+  // Scores edges_ exactly; the step weights of the prefix shared with the previous path are kept.
+  void Complete() {
     ++stats_.completed;
-    std::vector<uint32_t> edges(nodes_[n].depth);
-    for (uint32_t at = n; at != kNoParent; at = nodes_[at].parent) edges[nodes_[at].depth - 1] = nodes_[at].edge;
-    const double w = ScorePath(map_, path_, edges, options_);
-    if (w >= best_.threshold()) best_.Offer({std::move(edges), w});
+    for (; exact_known_ < path_.segments.size(); ++exact_known_) {
+      exact_[exact_known_] = EvaluateStep(map_, path_.segments[exact_known_], edges_[exact_known_], options_);
+    }
+    const double w = PathWeight(path_, exact_);
+    if (w >= best_.threshold()) best_.Offer({edges_, w});
   }
 
   const LocalizationMap& map_;
@@ -115,9 +121,10 @@ class Search {
   const PathLocalizerOptions& options_;
   RankedPaths best_;
   PathSearchStats& stats_;
-  std::vector<TreeNode> nodes_;
-  std::vector<Open> seeds_;  // best first
-  std::priority_queue<Open> open_;
+  std::vector<uint32_t> edges_;   // the path being grown
+  std::vector<StepWeight> exact_;  // EvaluateStep of edges_[k], valid for k < exact_known_
+  size_t exact_known_ = 0;
+  std::vector<std::vector<Candidate>> children_;  // per depth
 };
 
 }  // namespace

@@ -52,6 +52,20 @@ TEST(SearchBestPaths, SameTopKWithEveryGateWide) {
   }
 }
 
+TEST(SearchBestPaths, SameTopKWithThePapersOptions) {
+  const PathLocalizerOptions paper = PathLocalizerOptions::Paper();  // no length gate
+  std::mt19937_64 rng(8);
+  for (int trial = 0; trial < 60; ++trial) {
+    const fixture::Layer layer = fixture::RandomLayer(3 + trial % 2, 7000 + trial);
+    const LocalizationMap map = layer.Map();
+    if (map.edges().empty()) continue;
+    core::LocalizeRequest request = ObservePath(map, RandomTravel(map, 1 + trial % 4, rng));
+    AddObservationNoise(request, {}, rng);
+    const ObservedPath path = MakeObservedPath(request);
+    ExpectSameTopK(SearchBestPaths(map, path, 3, paper), EnumerateBestPaths(map, path, 3, paper), trial);
+  }
+}
+
 TEST(SearchBestPaths, ExactObservationRanksTheTravelledPathFirst) {
   std::mt19937_64 rng(11);
   const fixture::Layer layer = fixture::RandomLayer(8, 42);

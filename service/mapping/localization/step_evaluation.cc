@@ -54,7 +54,12 @@ bool LengthFits(const ObservedSegment& segment, double length_m, const PathLocal
 bool TurnFits(const LocalizationMap& map, uint32_t in, uint32_t out, double measured_turn_rad,
               const PathLocalizerOptions& options) {
   const double map_turn = map.edges()[out].heading_rad - map.edges()[in].heading_rad;
-  return std::abs(std::remainder(measured_turn_rad - map_turn, 2 * std::numbers::pi)) <= options.turn_gate_rad;
+  double d = measured_turn_rad - map_turn;
+  // Both headings are in [-pi, pi]: one or two turns round bring a measured turn of a few pi back.
+  if (std::abs(d) > 8 * std::numbers::pi) d = std::remainder(d, 2 * std::numbers::pi);
+  while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+  while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+  return std::abs(d) <= options.turn_gate_rad;
 }
 
 StepWeight EvaluateStep(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
@@ -83,22 +88,21 @@ double StepWeightBound(const LocalizationMap& map, const ObservedSegment& segmen
   return EdgeWeight(type_factor, NodeDistanceDifference(segment, d.length_m), objects, options.gamma2);
 }
 
-double ScorePath(const LocalizationMap& map, const ObservedPath& path, std::span<const uint32_t> edges,
-                 const PathLocalizerOptions& options) {
+double PathWeight(const ObservedPath& path, std::span<const StepWeight> steps) {
   thread_local std::vector<double> edge_weights;
   edge_weights.clear();
-  double f_0 = 0, first_objects = 0;
-  for (size_t k = 0; k < edges.size(); ++k) {
-    const StepWeight w = EvaluateStep(map, path.segments[k], edges[k], options);
-    if (k == 0 && !path.first_node_detected) {
-      f_0 = w.type_factor;
-      first_objects = w.object_product;
-    } else {
-      edge_weights.push_back(w.weight);
-    }
-  }
-  return path.first_node_detected ? PathWeightDetectedFirstNode(edge_weights)
-                                  : PathWeightMissedFirstNode(f_0, first_objects, edge_weights);
+  const bool missed = !path.first_node_detected;
+  for (size_t k = missed ? 1 : 0; k < steps.size(); ++k) edge_weights.push_back(steps[k].weight);
+  return missed ? PathWeightMissedFirstNode(steps[0].type_factor, steps[0].object_product, edge_weights)
+                : PathWeightDetectedFirstNode(edge_weights);
+}
+
+double ScorePath(const LocalizationMap& map, const ObservedPath& path, std::span<const uint32_t> edges,
+                 const PathLocalizerOptions& options) {
+  thread_local std::vector<StepWeight> steps;
+  steps.clear();
+  for (size_t k = 0; k < edges.size(); ++k) steps.push_back(EvaluateStep(map, path.segments[k], edges[k], options));
+  return PathWeight(path, steps);
 }
 
 }  // namespace placegraph::mapping::localization

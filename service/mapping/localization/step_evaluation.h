@@ -41,6 +41,9 @@ StepWeight EvaluateStep(const LocalizationMap& map, const ObservedSegment& segme
 double StepWeightBound(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e,
                        const PathLocalizerOptions& options);
 
+// W (Eq. 1 or 3) from the step weights of a path's segments, in order.
+double PathWeight(const ObservedPath& path, std::span<const StepWeight> steps);
+
 // W (Eq. 1 or 3) of a path whose every step fits: edges[k] travelled as path.segments[k].
 double ScorePath(const LocalizationMap& map, const ObservedPath& path, std::span<const uint32_t> edges,
                  const PathLocalizerOptions& options);

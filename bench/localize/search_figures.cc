@@ -58,15 +58,17 @@ SearchFigures MeasureSearch(const GeneratedJunctionLayer& layer, size_t queries,
     truth.push_back(travel.edges);
     requests.push_back(std::move(r));
   }
-  size_t first = 0, in_three = 0;
+  size_t first = 0, in_three = 0, first_by_steps[4] = {}, queries_by_steps[4] = {};
   for (size_t q = 0; q < queries; ++q) {
     const auto start = Clock::now();
     const core::LocalizeReply reply = loc::LocalizePath(*map, requests[q], options);
     f.search_each_ms.push_back(Ms(start));
     const std::vector<uint64_t> ids = loc::JunctionIds(*map, truth[q]);
+    ++queries_by_steps[requests[q].steps.size() - 1];
     for (size_t i = 0; i < reply.hypotheses.size() && i < 3; ++i) {
       if (reply.hypotheses[i].junction_ids != ids) continue;
       first += i == 0;
+      first_by_steps[requests[q].steps.size() - 1] += i == 0;
       ++in_three;
       break;
     }
@@ -77,6 +79,9 @@ SearchFigures MeasureSearch(const GeneratedJunctionLayer& layer, size_t queries,
   f.search_p99_ms = Percentile(f.search_each_ms, 0.99);
   f.top1 = static_cast<double>(first) / queries;
   f.top3 = static_cast<double>(in_three) / queries;
+  for (int s = 0; s < 4; ++s) {
+    f.top1_by_steps[s] = queries_by_steps[s] ? static_cast<double>(first_by_steps[s]) / queries_by_steps[s] : 0;
+  }
   // The enumerator and the search on the same observed paths, each timed alone.
   f.enumerated = std::min(enumerator_queries, queries);
   if (f.enumerated > 0) {
@@ -101,9 +106,9 @@ std::string Describe(const SearchFigures& f) {
   char text[512];
   int n = std::snprintf(text, sizeof text,
                         "%7zu junctions %7zu edges %7zu objects: search mean %.3f p50 %.3f p99 %.3f ms (%zu queries), "
-                        "top-1 %.3f top-3 %.3f",
+                        "top-1 %.3f top-3 %.3f (top-1 by segments: %.2f %.2f %.2f %.2f)",
                         f.junctions, f.edges, f.objects, f.search_mean_ms, f.search_p50_ms, f.search_p99_ms, f.queries,
-                        f.top1, f.top3);
+                        f.top1, f.top3, f.top1_by_steps[0], f.top1_by_steps[1], f.top1_by_steps[2], f.top1_by_steps[3]);
   if (f.enumerated > 0) {
     std::snprintf(text + n, sizeof text - n, "; enumerator %.3f ms vs search %.3f ms on %zu queries (speed-up %.1fx, %s)",
                   f.enumerator_mean_ms, f.search_mean_on_enumerated_ms, f.enumerated,

@@ -22,6 +22,7 @@ struct SearchFigures {
   double search_mean_on_enumerated_ms = -1;
   bool same_top_k = true;          // search and enumerator agreed on every enumerated query
   double top1 = 0, top3 = 0;       // the travelled path first / in the first three
+  double top1_by_steps[4] = {};    // top1 of the queries of 1, 2, 3 and 4 segments
   std::vector<double> search_each_ms;
 };
 

@@ -1,7 +1,7 @@
-// Best-first branch and bound over the map's paths for one observed path: candidate paths grow a
-// segment at a time only along edges that fit the segment's length and the measured turn, ordered
-// by an upper bound of W (factors <= 1 only shrink it); the search stops when no open path can
-// reach the k-th best. LocalizePath runs it; path_enumerator is its reference.
+// Branch and bound over the map's paths for one observed path: candidate paths grow a segment at
+// a time only along edges that fit the segment's length and the measured turn, best upper bound
+// of W first (factors <= 1 only shrink it), and are cut when their bound cannot reach the k-th
+// best. LocalizePath runs it; path_enumerator is its reference.
 #ifndef PLACEGRAPH_SERVICE_MAPPING_LOCALIZATION_PATH_SEARCH_H_
 #define PLACEGRAPH_SERVICE_MAPPING_LOCALIZATION_PATH_SEARCH_H_
 

@@ -3,6 +3,7 @@ placegraph_library(placegraph_client
   SOURCES client.cc map_layer_query.cc snapshot_transfer.cc
   PUBLIC_LIBS placegraph_transport Threads::Threads)
 
+add_subdirectory(json)
 add_subdirectory(process)
 add_subdirectory(export)
 add_subdirectory(cli)

@@ -45,18 +45,19 @@ LAYERS = [
     ("daemon", ["service/daemon/"], ["ingest", "transport-factory", "storage-sqlite", "snapshot"]),
     ("client", ["client/"], ["transport"]),  # client.h, map_layer_query.h: placegraph_client
     ("process", ["client/process/"], []),
+    ("json", ["client/json/"], []),  # placegraph_json: observation files, the tests' --json
     ("sim", ["client/sim/"], ["core", "options", "client"]),  # run_file/ included
     ("render", ["client/render/"], ["sim"]),
     ("replay", ["client/replay/"], ["sim"]),  # placegraph-replay-carmen, its log reader, --map-out
     # client/export/: the map exporters (GeoJSON for Nav2, DOT), with the CLI's JSON writer.
-    ("cli", ["client/cli/", "client/export/"], ["client", "render", "sim", "snapshot", "mapping"]),
+    ("cli", ["client/cli/", "client/export/"], ["client", "render", "sim", "snapshot", "mapping", "json"]),
     # placegraph-train-junctions: labelled scans from generated buildings, the SVM trained on them.
     ("train", ["client/train/"], ["sim", "mapping"]),
     ("eval", ["client/eval/"], ["cli", "mapping", "process", "train"]),
     ("bench", ["bench/"], ["cli", "ingest", "storage-sqlite", "process"]),
     # placegraph-bench-fastdds-raw: Fast DDS's own floor, through its API with a hand-written type.
     ("bench-fastdds-raw", ["bench/fastdds_raw/"], ["options", "process"]),
-    ("tests/testing", ["tests/testing/"], ["core", "process"]),
+    ("tests/testing", ["tests/testing/"], ["core", "process", "json"]),
     ("tests/integration", ["tests/integration/"], ["tests/testing", "eval"]),
 ]
 

@@ -10,7 +10,7 @@ add_executable(placegraph-bench-route
 target_compile_features(placegraph-bench-route PRIVATE cxx_std_20)
 target_include_directories(placegraph-bench-route PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(placegraph-bench-route PRIVATE
-  placegraph_bench_common placegraph_routing placegraph_client placegraph_storage_sqlite placegraph_child_process)
+  placegraph_bench_common placegraph_bench_daemon placegraph_routing placegraph_client placegraph_storage_sqlite placegraph_child_process)
 if(Boost_FOUND AND EXISTS "${Boost_INCLUDE_DIRS}/boost/graph/compressed_sparse_row_graph.hpp")
   target_sources(placegraph-bench-route PRIVATE bgl_dijkstra.cc)
   target_compile_definitions(placegraph-bench-route PRIVATE PLACEGRAPH_HAVE_BGL)

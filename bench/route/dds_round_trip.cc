@@ -1,13 +1,9 @@
 #include "bench/route/dds_round_trip.h"
 
-#include <signal.h>
-
 #include <chrono>
 #include <cmath>
-#include <thread>
 
-#include "client/client.h"
-#include "client/process/child_process.h"
+#include "bench/common/served_daemon.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::bench {
@@ -59,31 +55,18 @@ Result<RoundTrips> MeasureRoundTrips(const GeneratedGraph& graph, const std::vec
                                      const std::string& dir, int domain) {
   const std::string db = dir + "/map.db";
   if (Status s = StoreGraph(graph, db); !s.ok()) return s;
-  process::ChildProcess child({daemon, "--db", db, "--domain", std::to_string(domain), "--no-mapping", "--loopback-only",
-                               "--log-level", "warning"},
-                              dir + "/placegraphd");
-  ClientOptions options;
-  options.domain_id = domain;
-  options.require_loopback = true;
-  options.request_timeout = std::chrono::seconds(30);
-  options.participant_name = "placegraph-bench-route";
-  auto client = Client::Create(options);
-  if (!client.ok()) return client.status();
-  // Ready once status answers.
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
-  while (!(*client)->GetStatus().ok()) {
-    if (!child.Running()) return Unavailable("placegraphd exited: " + child.Stderr());
-    if (Clock::now() > deadline) return Timeout("placegraphd did not answer in 30 s");
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  auto served = StartServedDaemon(daemon, db, domain, transport::Vendor::kFastDds, {"--no-mapping"}, dir + "/placegraphd",
+                                  "placegraph-bench-route");
+  if (!served.ok()) return served.status();
+  Client* client = (*served)->client.get();
   RoundTrips out;
   auto start = Clock::now();
-  Result<core::RouteReply> first = (*client)->Route(RouteOf(queries[0].first, queries[0].second));
+  Result<core::RouteReply> first = client->Route(RouteOf(queries[0].first, queries[0].second));
   out.first_route_ms = MsSince(start);
   if (!first.ok()) return first.status();
   for (size_t i = 0; i < queries.size(); ++i) {
     start = Clock::now();
-    Result<core::RouteReply> reply = (*client)->Route(RouteOf(queries[i].first, queries[i].second));
+    Result<core::RouteReply> reply = client->Route(RouteOf(queries[i].first, queries[i].second));
     out.route_ms.push_back(MsSince(start));
     if (!reply.ok()) return reply.status();
     if (!reply->status.ok()) return reply->status;
@@ -92,13 +75,10 @@ Result<RoundTrips> MeasureRoundTrips(const GeneratedGraph& graph, const std::vec
                       std::to_string(expected[i]));
     }
     start = Clock::now();
-    Result<core::MapQueryReply> status = (*client)->GetStatus();
+    Result<core::MapQueryReply> status = client->GetStatus();
     out.floor_ms.push_back(MsSince(start));
     if (!status.ok()) return status.status();
   }
-  client->reset();
-  child.Signal(SIGTERM);
-  child.Wait(std::chrono::seconds(20));
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bench/common/median.h"
+#include "bench/common/served_daemon.h"
 #include "bench/route/dds_round_trip.h"
 #include "bench/route/generated_graph.h"
 #include "client/process/child_process.h"
@@ -29,11 +30,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using mapping::routing::SearchAlgorithm;
-
-double Percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(p * v.size())) - 1)];
-}
 
 struct SizeFigures {
   size_t nodes = 0;
@@ -158,19 +154,13 @@ int Run(const std::vector<size_t>& sizes, size_t dds_queries, const std::string&
   return 0;
 }
 
-std::string DefaultDaemon() {
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  return (exe.parent_path() / ".." / ".." / "service" / "daemon" / "placegraphd").lexically_normal().string();
-}
-
 }  // namespace
 }  // namespace placegraph::bench
 
 int main(int argc, char** argv) {
   std::vector<size_t> sizes = {10000, 100000, 1000000};
   size_t dds_queries = 200;
-  std::string daemon = placegraph::bench::DefaultDaemon();
+  std::string daemon = placegraph::bench::BuiltDaemonPath();
   int domain = 77;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];

@@ -22,9 +22,11 @@ placegraph_library(placegraph_cli_commands
     import_grid_command.cc
     junctions_command.cc
     keyframes_command.cc
+    localize_command.cc
     map_create_command.cc
     map_png.cc
     maps_command.cc
+    observation_file.cc
     place_command.cc
     place_format.cc
     places_command.cc
@@ -32,7 +34,7 @@ placegraph_library(placegraph_cli_commands
     route_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
-  PRIVATE_LIBS placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior)
+  PRIVATE_LIBS placegraph_json placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)
@@ -53,8 +55,10 @@ placegraph_add_test(placegraph_cli_commands_test
     config_command_test.cc
     junctions_command_test.cc
     keyframes_command_test.cc
+    localize_command_test.cc
     map_create_command_test.cc
     maps_command_test.cc
+    observation_file_test.cc
     place_format_test.cc
     render_command_test.cc
     route_command_test.cc

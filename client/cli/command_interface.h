@@ -104,6 +104,7 @@ std::unique_ptr<CommandInterface> CreateJunctionsCommand();
 std::unique_ptr<CommandInterface> CreateExportCommand();
 std::unique_ptr<CommandInterface> CreateImportCommand();
 std::unique_ptr<CommandInterface> CreateRouteCommand();
+std::unique_ptr<CommandInterface> CreateLocalizeCommand();
 std::unique_ptr<CommandInterface> CreateImportGridCommand();
 
 }  // namespace placegraph::cli

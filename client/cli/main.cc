@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   commands.push_back(placegraph::cli::CreateExportCommand());
   commands.push_back(placegraph::cli::CreateImportCommand());
   commands.push_back(placegraph::cli::CreateRouteCommand());
+  commands.push_back(placegraph::cli::CreateLocalizeCommand());
   commands.push_back(placegraph::cli::CreateImportGridCommand());
   const std::vector<std::string> args(argv + 1, argv + argc);
   return placegraph::cli::RunCommandLine(commands, args, std::cout, std::cerr);

@@ -23,6 +23,7 @@ placegraph_library(placegraph_sim
     object_detector.cc
     occupancy_grid.cc
     path_planner.cc
+    prior_corridor_grid.cc
     rng.cc
     sensor_profile.cc
     robot_simulator.cc
@@ -43,7 +44,7 @@ placegraph_library(placegraph_sim
 
 # One test program per component, all labelled "sim".
 foreach(component building_generator category_vectors fleet_simulator grid_io junction_plan_scans junction_pose_sampler junction_scan_set junction_truth laser_scanner
-                  loop_closure_detector map_yaml object_detector path_planner room_labels room_semantics scanner_models
+                  loop_closure_detector map_yaml object_detector path_planner prior_corridor_grid room_labels room_semantics scanner_models
                   sensor_profile simulation_run slam_error_model visibility world)
   placegraph_add_test(placegraph_sim_${component}_test
     SOURCES ${component}_test.cc

@@ -13,7 +13,7 @@ constexpr std::array<const char*, kTopicCount> kTopicNames = {
     "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
     "v1/map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "v3/map_query", "v1/localize", "v2/route", "v1/config", "v2/junctions",
+    "v3/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
     "v1/snapshot", "v1/import", "v1/import_prior"};
 constexpr const char* kPrefix = "placegraph/";
 

@@ -230,6 +230,7 @@ template <typename V>
 void VisitWireFields(const core::LocalizeRequest& m, V& v) {
   v.String("LocalizeRequest.map_id", m.map_id, idl::kIdLength);
   v.String("LocalizeRequest.robot_id", m.robot_id, idl::kIdLength);
+  v.Enum("LocalizeRequest.first_junction", m.first_junction, idl::kJunctionTypeCount);
   v.Sequence("LocalizeRequest.steps", m.steps.size(), idl::kMaxSteps);
   v.Each("LocalizeRequest.steps", m.steps, [&v](const auto& step) { VisitWireFields(step, v); });
 }
@@ -244,6 +245,7 @@ void VisitWireFields(const core::LocalizeReply& m, V& v) {
   v.Sequence("LocalizeReply.hypotheses", m.hypotheses.size(), idl::kMaxHypotheses);
   v.Each("LocalizeReply.hypotheses", m.hypotheses,
          [&v](const auto& hypothesis) { VisitWireFields(hypothesis, v); });
+  v.Enum("LocalizeReply.error", m.error, core::kLocalizeErrorCount);
 }
 
 template <typename V>

@@ -175,6 +175,13 @@ TEST(CheckWireEnums, OnlyEnumsAreCheckedOnTheReadSide) {
   request.steps[2].junction = EnumFromWire<core::JunctionType>(5);
   EXPECT_THAT(CheckWireEnums(request).message(),
               HasSubstr("LocalizeRequest.steps[2]: ObservedStep.junction has value 5"));
+  request.steps[2].junction = core::JunctionType::kT;
+  request.first_junction = EnumFromWire<core::JunctionType>(9);
+  EXPECT_EQ(CheckWireEnums(request).message(),
+            "LocalizeRequest.first_junction has value 9, outside the IDL enum (0..4)");
+  core::LocalizeReply reply;
+  reply.error = EnumFromWire<core::LocalizeError>(core::kLocalizeErrorCount);
+  EXPECT_EQ(CheckWireEnums(reply).message(), "LocalizeReply.error has value 7, outside the IDL enum (0..6)");
 }
 
 TEST(EnumFromWire, AValueBeyondTheCoreRangeStaysOutOfRange) {

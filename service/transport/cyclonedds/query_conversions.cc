@@ -50,6 +50,16 @@ void CopyPlaceInfoNumbers(const In& in, Out& out) {
   out.robot_count = in.robot_count;
 }
 
+// A hypothesis' W and the robot's position on its last edge.
+template <typename In, typename Out>
+void CopyPathPosition(const In& in, Out& out) {
+  out.weight = in.weight;
+  out.edge_id = in.edge_id;
+  out.along_m = in.along_m;
+  out.x = in.x;
+  out.y = in.y;
+}
+
 template <typename In, typename Out>
 void CopyClassCount(const In& in, Out& out) {
   out.class_id = in.class_id;
@@ -226,6 +236,8 @@ void ToWire(const core::LocalizeRequest& in, placegraph_msg_LocalizeRequest& out
             WireBuffers& buffers) {
   CopyString(in.map_id, out.map_id);
   CopyString(in.robot_id, out.robot_id);
+  out.first_node_detected = in.first_node_detected;
+  out.first_junction = ToEnum<placegraph_msg_JunctionType>(in.first_junction);
   out.max_hypotheses = in.max_hypotheses;
   ToWireEach(in.steps, out.steps, buffers,
              [&buffers](const core::ObservedStep& s, placegraph_msg_ObservedStep& w) {
@@ -240,6 +252,8 @@ void ToWire(const core::LocalizeRequest& in, placegraph_msg_LocalizeRequest& out
 void FromWire(const placegraph_msg_LocalizeRequest& in, core::LocalizeRequest& out) {
   out.map_id = Text(in.map_id);
   out.robot_id = Text(in.robot_id);
+  out.first_node_detected = in.first_node_detected;
+  out.first_junction = Enum<core::JunctionType>(in.first_junction);
   out.max_hypotheses = in.max_hypotheses;
   FromWireEach(in.steps, out.steps, [](const placegraph_msg_ObservedStep& w, core::ObservedStep& s) {
     s.junction = Enum<core::JunctionType>(w.junction);
@@ -252,18 +266,20 @@ void FromWire(const placegraph_msg_LocalizeRequest& in, core::LocalizeRequest& o
 
 void ToWire(const core::LocalizeReply& in, placegraph_msg_LocalizeReply& out,
             WireBuffers& buffers) {
+  out.error = ToEnum<placegraph_msg_LocalizeError>(in.error);
   ToWireEach(in.hypotheses, out.hypotheses, buffers,
              [](const core::PathHypothesis& h, placegraph_msg_PathHypothesis& w) {
                Lend(h.junction_ids, w.junction_ids);
-               w.weight = h.weight;
+               CopyPathPosition(h, w);
              });
 }
 
 void FromWire(const placegraph_msg_LocalizeReply& in, core::LocalizeReply& out) {
+  out.error = Enum<core::LocalizeError>(in.error);
   FromWireEach(in.hypotheses, out.hypotheses,
                [](const placegraph_msg_PathHypothesis& w, core::PathHypothesis& h) {
                  Copy(w.junction_ids, h.junction_ids);
-                 h.weight = w.weight;
+                 CopyPathPosition(w, h);
                });
 }
 

@@ -156,6 +156,8 @@ void FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
 void ToWire(const core::LocalizeRequest& in, msg::LocalizeRequest& out) {
   out.map_id() = in.map_id;
   out.robot_id() = in.robot_id;
+  out.first_node_detected(in.first_node_detected);
+  out.first_junction(static_cast<msg::JunctionType>(in.first_junction));
   out.max_hypotheses(in.max_hypotheses);
   CopyEach(in.steps, out.steps(), [](const core::ObservedStep& s, msg::ObservedStep& w) {
     w.junction(static_cast<msg::JunctionType>(s.junction));
@@ -173,6 +175,8 @@ void ToWire(const core::LocalizeRequest& in, msg::LocalizeRequest& out) {
 void FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out) {
   out.map_id = Text(in.map_id());
   out.robot_id = Text(in.robot_id());
+  out.first_node_detected = in.first_node_detected();
+  out.first_junction = Enum<core::JunctionType>(in.first_junction());
   out.max_hypotheses = in.max_hypotheses();
   CopyEach(in.steps(), out.steps, [](const msg::ObservedStep& w, core::ObservedStep& s) {
     s.junction = Enum<core::JunctionType>(w.junction());
@@ -185,17 +189,23 @@ void FromWire(const msg::LocalizeRequest& in, core::LocalizeRequest& out) {
 }
 
 void ToWire(const core::LocalizeReply& in, msg::LocalizeReply& out) {
+  out.error(static_cast<msg::LocalizeError>(in.error));
   CopyEach(in.hypotheses, out.hypotheses(),
            [](const core::PathHypothesis& h, msg::PathHypothesis& w) {
              w.junction_ids(h.junction_ids);
              w.weight(h.weight);
+             w.edge_id(h.edge_id);
+             w.along_m(h.along_m);
+             w.x(h.x);
+             w.y(h.y);
            });
 }
 
 void FromWire(const msg::LocalizeReply& in, core::LocalizeReply& out) {
+  out.error = Enum<core::LocalizeError>(in.error());
   CopyEach(in.hypotheses(), out.hypotheses,
            [](const msg::PathHypothesis& w, core::PathHypothesis& h) {
-             h = {w.junction_ids(), w.weight()};
+             h = {w.junction_ids(), w.weight(), w.edge_id(), w.along_m(), w.x(), w.y()};
            });
 }
 

@@ -180,6 +180,49 @@ TEST_P(RequestReply, LocalizeRequestAndReplyCarryTheirSequences) {
   EXPECT_EQ(received.steps[2].objects.size(), 2u);
 }
 
+// Localize v2: the first node's detection, the robot's position in each hypothesis, LocalizeError.
+TEST_P(RequestReply, LocalizeV2FieldsArrive) {
+  auto server = Server("server");
+  auto client = Client("client");
+  ASSERT_TRUE(server && client);
+  core::LocalizeRequest seen;
+  ASSERT_TRUE(server
+                  ->Serve(Service::kLocalize,
+                          [&](const Request& request) -> Reply {
+                            seen = std::get<core::LocalizeRequest>(request);
+                            core::LocalizeReply reply;
+                            reply.status = NotFound("unknown map 'floor-9'");
+                            reply.error = core::LocalizeError::kNoJunctionLayer;
+                            reply.hypotheses.push_back({{7, 4, 5}, 0.72, 281474976710661u, 3.25, -1.5, 12.75});
+                            return reply;
+                          })
+                  .ok());
+  core::LocalizeRequest request;
+  request.map_id = "floor-3";
+  request.first_node_detected = true;
+  request.first_junction = core::JunctionType::kCross;
+  request.steps.push_back({core::JunctionType::kEnd, -1.25f, 8.5f, {}});
+  Result<Reply> reply = client->Call(request, 3s);
+  ASSERT_TRUE(reply.ok()) << reply.status().ToString();
+  EXPECT_TRUE(seen.first_node_detected);
+  EXPECT_EQ(seen.first_junction, core::JunctionType::kCross);
+  ASSERT_EQ(seen.steps.size(), 1u);
+  EXPECT_EQ(seen.steps[0].junction, core::JunctionType::kEnd);
+  EXPECT_EQ(seen.steps[0].turn_rad, -1.25f);
+  const auto& localized = std::get<core::LocalizeReply>(*reply);
+  EXPECT_EQ(localized.status.code(), ErrorCode::kNotFound);
+  EXPECT_EQ(localized.status.message(), "unknown map 'floor-9'");
+  EXPECT_EQ(localized.error, core::LocalizeError::kNoJunctionLayer);
+  ASSERT_EQ(localized.hypotheses.size(), 1u);
+  const core::PathHypothesis& h = localized.hypotheses[0];
+  EXPECT_EQ(h.junction_ids, (std::vector<uint64_t>{7, 4, 5}));
+  EXPECT_EQ(h.weight, 0.72);
+  EXPECT_EQ(h.edge_id, 281474976710661u);
+  EXPECT_EQ(h.along_m, 3.25);
+  EXPECT_EQ(h.x, -1.5);
+  EXPECT_EQ(h.y, 12.75);
+}
+
 TEST_P(RequestReply, ConfigEntriesReachTheCallerInOrderAtTheirBounds) {
   auto server = Server("server");
   auto client = Client("client");

@@ -1,9 +1,9 @@
-#include "tests/testing/json_value.h"
+#include "client/json/json_value.h"
 
 #include <cctype>
 #include <cstdlib>
 
-namespace placegraph::testing {
+namespace placegraph::json {
 
 class JsonParser {
  public:
@@ -144,4 +144,4 @@ const JsonValue& JsonValue::operator[](size_t index) const {
   return index < array_.size() ? array_[index] : kNull;
 }
 
-}  // namespace placegraph::testing
+}  // namespace placegraph::json

@@ -286,7 +286,11 @@ Result<core::MapQueryReply> Client::GetPlace(const std::string& map_id, uint64_t
 }
 
 Result<core::LocalizeReply> Client::Localize(const core::LocalizeRequest& request) {
-  return UnpackReply<core::LocalizeReply>(transport_->Call(request, options_.request_timeout));
+  Result<transport::Reply> reply = transport_->Call(request, options_.request_timeout);
+  if (!reply.ok()) return reply.status();
+  auto* typed = std::get_if<core::LocalizeReply>(&reply.value());
+  if (typed == nullptr) return Internal("service answered with a reply of another type");
+  return std::move(*typed);
 }
 
 Result<core::RouteReply> Client::Route(const core::RouteRequest& request) {

@@ -79,6 +79,10 @@ class Client {
   // carries (QueryAllPlaces in map_layer_query.h reads them all).
   Result<core::MapQueryReply> ListPlaces(const std::string& map_id, uint64_t after_id = 0);
   Result<core::MapQueryReply> GetPlace(const std::string& map_id, uint64_t place_id);
+  // The paths of the map's junction layer the robot most likely travelled (README "Localize"). A
+  // refusal the daemon answered is the reply itself, its status and LocalizeError set, so a robot
+  // can act on the error code; the result's own error is the transport's (kTimeout, kUnavailable,
+  // a request over the IDL's bounds).
   Result<core::LocalizeReply> Localize(const core::LocalizeRequest& request);
   Result<core::RouteReply> Route(const core::RouteRequest& request);
   // The options the daemon runs with (`placegraph config`), in --print-config's order.

@@ -59,11 +59,23 @@ core::ImportPriorRequest MakePriorCorridorGrid(const std::string& map_id, const 
       }
     }
   }
+  // A lattice point every corridor around it was walled off from is no junction: renumber the rest.
+  std::vector<bool> used(static_cast<size_t>(options.columns * options.rows), false);
+  for (const auto& [a, b] : corridors) used[a] = used[b] = true;
+  std::vector<size_t> renumbered(used.size());
   core::ImportPriorRequest grid;
   grid.map_id = map_id;
   grid.source = "prior corridor grid (seed " + std::to_string(options.seed) + ")";
   for (int j = 0; j < options.rows; ++j) {
-    for (int i = 0; i < options.columns; ++i) grid.junctions.push_back({core::JunctionType::kNone, xs[i], ys[j]});
+    for (int i = 0; i < options.columns; ++i) {
+      if (!used[index(i, j)]) continue;
+      renumbered[index(i, j)] = grid.junctions.size();
+      grid.junctions.push_back({core::JunctionType::kNone, xs[i], ys[j]});
+    }
+  }
+  for (auto& [a, b] : corridors) {
+    a = renumbered[a];
+    b = renumbered[b];
   }
   for (const auto& [a, b] : corridors) {
     // Walked lengths run up to 10 % over the straight line, so no two corridors measure the same.

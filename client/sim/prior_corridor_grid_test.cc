@@ -29,6 +29,15 @@ TEST(MakePriorCorridorGrid, TypesFollowEachJunctionsCorridors) {
   }
 }
 
+TEST(MakePriorCorridorGrid, ALatticePointWithoutCorridorsIsNoJunction) {
+  // Every inner corridor walled off: the inner 2 x 1 points of a 4 x 3 lattice are left out.
+  const core::ImportPriorRequest grid =
+      MakePriorCorridorGrid("m", {.columns = 4, .rows = 3, .missing_edge_probability = 1});
+  EXPECT_EQ(grid.junctions.size(), 10u);
+  for (const core::PriorJunction& j : grid.junctions) EXPECT_NE(j.type, core::JunctionType::kNone);
+  for (const core::PriorCorridor& c : grid.corridors) EXPECT_LT(c.to_index, grid.junctions.size());
+}
+
 TEST(ObserveWalk, StepsAreTheCorridorsAndTurnsOfTheWalk) {
   const core::ImportPriorRequest grid =
       MakePriorCorridorGrid("m", {.columns = 3, .rows = 3, .missing_edge_probability = 0, .length_excess = 0});

@@ -7,6 +7,8 @@ placegraph_library(placegraph_daemon
     imported_map.cc
     junction_model.cc
     junctions_handler.cc
+    localize_handler.cc
+    localize_options.cc
     map_import_handler.cc
     map_query_handler.cc
     map_snapshot_reader.cc
@@ -15,7 +17,7 @@ placegraph_library(placegraph_daemon
     resident_memory.cc
     route_handler.cc
     snapshot_handler.cc
-  PUBLIC_LIBS placegraph_ingest placegraph_snapshot placegraph_mapping placegraph_grid_forks placegraph_routing placegraph_options placegraph_storage_api placegraph_transport
+  PUBLIC_LIBS placegraph_ingest placegraph_snapshot placegraph_mapping placegraph_grid_forks placegraph_localization placegraph_routing placegraph_options placegraph_storage_api placegraph_transport
   PRIVATE_LIBS placegraph_storage_sqlite placegraph_junction_classifier Threads::Threads)
 # "shipped" finds data/junction_model.yml.gz in the source tree when placegraphd runs from its build tree.
 target_compile_definitions(placegraph_daemon PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -39,6 +41,10 @@ endif()
 
 # Routes over a real SQLite store; no DDS.
 placegraph_add_test(route_handler_test SOURCES route_handler_test.cc
+  LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)
+# Localization over a real SQLite store: the path found, each LocalizeError, the map kept until its
+# layer changes; no DDS.
+placegraph_add_test(localize_handler_test SOURCES localize_handler_test.cc
   LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)
 # CheckPriorRequest and the prior's way through a real SQLite store to the junctions handler; no DDS.
 placegraph_add_test(prior_junctions_handler_test SOURCES prior_junctions_handler_test.cc

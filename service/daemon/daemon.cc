@@ -7,6 +7,7 @@
 #include "service/daemon/config_handler.h"
 #include "service/daemon/imported_map.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/daemon/localize_handler.h"
 #include "service/daemon/map_import_handler.h"
 #include "service/daemon/snapshot_handler.h"
 #include "service/daemon/route_handler.h"
@@ -20,12 +21,6 @@ int64_t SteadyNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-core::LocalizeReply LocalizationUnavailable() {
-  core::LocalizeReply reply;
-  reply.status = Unavailable("localization needs the junction layer, which this build does not make yet");
-  return reply;
 }
 
 }  // namespace
@@ -98,6 +93,7 @@ Status Daemon::Init() {
   if (!store.ok()) return store.status();
   store_ = std::move(store).value();
   routes_ = std::make_unique<RouteHandler>(store_.get());
+  localize_ = std::make_unique<LocalizeHandler>(store_.get(), options_.localize);
 
   auto transport = transport::CreateTransport(options_.vendor, options_.transport);
   if (!transport.ok()) return transport.status();
@@ -139,8 +135,8 @@ Status Daemon::Init() {
     return transport::Reply(std::move(reply));
   });
   if (!s.ok()) return s;
-  s = transport_->Serve(transport::Service::kLocalize, [](const transport::Request&) {
-    return transport::Reply(LocalizationUnavailable());
+  s = transport_->Serve(transport::Service::kLocalize, [this](const transport::Request& r) {
+    return transport::Reply(localize_->Handle(std::get<core::LocalizeRequest>(r)));
   });
   if (!s.ok()) return s;
   s = transport_->Serve(transport::Service::kRoute, [this](const transport::Request& r) {
@@ -176,7 +172,10 @@ Status Daemon::Init() {
                         [this, prior = std::make_shared<PriorJunctionsHandler>(store_.get())](const transport::Request& r) {
                           const auto& request = std::get<core::ImportPriorRequest>(r);
                           core::ImportPriorReply reply = prior->Handle(request);
-                          if (reply.status.ok()) routes_->OnPriorLayerReplaced(request.map_id);
+                          if (reply.status.ok()) {
+                            routes_->OnPriorLayerReplaced(request.map_id);
+                            localize_->OnPriorLayerReplaced(request.map_id);
+                          }
                           return transport::Reply(std::move(reply));
                         });
   if (!s.ok()) return s;
@@ -218,6 +217,7 @@ void Daemon::TickLoop() {
 
 void Daemon::PublishEvent(core::MapEvent event) {
   if (routes_) routes_->OnMapEvent(event);
+  if (localize_) localize_->OnMapEvent(event);
   {
     std::lock_guard<std::mutex> lock(events_mutex_);
     event.sequence_number = ++event_sequence_[event.map_id];
@@ -249,6 +249,7 @@ Status Daemon::Shutdown() {
   workers_.clear();
   map_queries_.reset();
   routes_.reset();
+  localize_.reset();
   pipeline_.reset();
   store_.reset();
   PG_LOG(kInfo) << "placegraphd stopped: " << result.ToString();

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "service/daemon/localize_options.h"
 #include "service/options/config_file.h"
 #include "service/options/flags.h"
 
@@ -87,6 +88,7 @@ const options::OptionTable<DaemonOptions>& DaemonOptionTable() {
     Table t = FlagTable();
     options::AddPart(t, "segmenter", &DaemonOptions::segmenter, mapping::PlaceSegmenterOptionTable());
     options::AddPart(t, "junctions", &DaemonOptions::junctions, mapping::junction_layer::JunctionLayerOptionTable());
+    options::AddPart(t, "localize", &DaemonOptions::localize, LocalizeOptionTable());
     return t;
   }();
   return table;
@@ -99,6 +101,7 @@ Status DaemonOptions::Validate() const {
       {"ingest", ingest.Validate()},
       {"segmenter", segmenter.Validate()},
       {"junctions", junctions.Validate()},
+      {"localize", ValidateLocalizeOptions(localize)},
   };
   for (const auto& [part, status] : parts) {
     if (!status.ok()) {
@@ -126,7 +129,8 @@ std::string DaemonUsage() {
          "  --segmenter.KEY VALUE  any segmenter key --print-config lists, e.g. "
          "--segmenter.st360.change.change_threshold 0.4\n"
          "  --junctions.KEY VALUE  any junction layer key --print-config lists, e.g. "
-         "--junctions.clustering.d_max_m 3\n";
+         "--junctions.clustering.d_max_m 3\n"
+         "  --localize.KEY VALUE   any localization key --print-config lists, e.g. --localize.gamma1 0.01\n";
 }
 
 Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args) {

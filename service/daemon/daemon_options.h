@@ -10,6 +10,7 @@
 #include "service/core/status.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/mapping/junction_layer/junction_layer_options.h"
+#include "service/mapping/localization/path_localizer_options.h"
 #include "service/mapping/place_segmenter_options.h"
 #include "service/options/option_table.h"
 #include "service/transport/transport_interface.h"
@@ -31,6 +32,7 @@ struct DaemonOptions {
   // junction layer (ResolveJunctionModel says where "shipped" is looked for).
   std::string junction_model = "shipped";
   mapping::junction_layer::JunctionLayerOptions junctions;  // every junctions.* key
+  mapping::localization::PathLocalizerOptions localize;     // every localize.* key (γ1, γ2, top-k, ...)
   LogLevel log_level = LogLevel::kInfo;      // log-level
   uint32_t default_tail = 20;                // keyframes listed when a query gives no limit
   uint32_t max_tail = 4096;                  // the IDL bound of a keyframe list

@@ -243,8 +243,10 @@ TEST(DeployedConfig, ListsEveryOptionWithItsDefault) {
     } else {
       EXPECT_EQ(it->second.first, option.value) << "deploy/placegraphd.conf: another default for " << option.key;
     }
-    const bool part_key = option.key.rfind("segmenter.", 0) == 0 || option.key.rfind("junctions.", 0) == 0;
-    EXPECT_EQ(it->second.second, part_key) << option.key << ": daemon keys are set, segmenter and junctions keys commented out";
+    const bool part_key = option.key.rfind("segmenter.", 0) == 0 || option.key.rfind("junctions.", 0) == 0 ||
+                          option.key.rfind("localize.", 0) == 0;
+    EXPECT_EQ(it->second.second, part_key)
+        << option.key << ": daemon keys are set, segmenter, junctions and localize keys commented out";
   }
   for (const auto& [key, value] : listed) {
     EXPECT_TRUE(known.count(key)) << "deploy/placegraphd.conf names an option placegraphd lacks: " << key;
@@ -271,7 +273,10 @@ TEST(ReadmeConfiguration, ListsEveryDaemonFlagWithItsDefault) {
   std::set<std::string> known;
   for (const options::OptionLine& option : DescribeDaemonOptions(DaemonOptions{})) {
     // README points to --print-config for the segmenter's and the junction layer's keys.
-    if (option.key.rfind("segmenter.", 0) == 0 || option.key.rfind("junctions.", 0) == 0) continue;
+    if (option.key.rfind("segmenter.", 0) == 0 || option.key.rfind("junctions.", 0) == 0 ||
+        option.key.rfind("localize.", 0) == 0) {
+      continue;
+    }
     known.insert(option.key);
     const auto it = rows.find(option.key);
     if (it == rows.end()) {

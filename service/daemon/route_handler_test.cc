@@ -8,9 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "client/process/child_process.h"
 #include "service/core/junction_graph.h"
-#include "storage/sqlite/sqlite_map_store.h"
+#include "service/daemon/stored_map_fixture.h"
 
 namespace placegraph::daemon {
 namespace {
@@ -40,15 +39,10 @@ core::MapEvent Event(core::EntityKind entity, uint64_t id) {
 
 // The kitchen (place 2, a refrigerator seen) at x = -10, the corridor (place 1) at 0 with T
 // junction 5 in it, the office (place 3) at x = 10; place edges 1-2 and 1-3.
-class RouteHandlerTest : public ::testing::Test {
+class RouteHandlerTest : public StoredMapTest {
  protected:
   void SetUp() override {
-    storage::MapStoreOptions options;
-    options.path = dir_ + "/map.db";
-    auto opened = storage::sqlite::SqliteMapStore::Open(options);
-    ASSERT_TRUE(opened.ok()) << opened.status().ToString();
-    store_ = std::move(*opened);
-    ASSERT_TRUE(store_->CreateMap("floor").ok());
+    StoredMapTest::SetUp();
     storage::PlaceGraphUpdate update;
     update.map_id = "floor";
     update.places = {MakePlace(1, 0, "corridor"), MakePlace(2, -10, "kitchen", 72), MakePlace(3, 10, "office")};
@@ -57,11 +51,6 @@ class RouteHandlerTest : public ::testing::Test {
     update.junctions.junctions.push_back({5, core::JunctionType::kT, 0.5, 0.0, 3, 1});
     Commit(std::move(update));
     handler_ = std::make_unique<RouteHandler>(store_.get());
-  }
-
-  void Commit(storage::PlaceGraphUpdate update) {
-    ASSERT_TRUE(store_->EnqueuePlaceGraphUpdate(std::move(update)).ok());
-    ASSERT_TRUE(store_->Flush().ok());
   }
 
   core::RouteRequest Request(uint64_t from, uint64_t to) {
@@ -80,12 +69,9 @@ class RouteHandlerTest : public ::testing::Test {
 
   void TearDown() override {
     handler_.reset();
-    if (store_) store_->Close();
-    process::RemoveTree(dir_);
+    StoredMapTest::TearDown();
   }
 
-  const std::string dir_ = process::MakeTempDir("placegraph-route-handler");
-  std::unique_ptr<storage::sqlite::SqliteMapStore> store_;
   std::unique_ptr<RouteHandler> handler_;
 };
 

@@ -63,6 +63,12 @@ placegraph_add_test(route_daemon_test SOURCES route_daemon_test.cc
   LIBS placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 176 TIMEOUT 300)
 
+# Localization: a corridor grid imported as a prior junction layer into placegraphd on each vendor;
+# `placegraph localize` finds driven paths top-1, and bad observations and maps get their errors.
+placegraph_add_test(localize_daemon_test SOURCES localize_daemon_test.cc
+  LIBS placegraph_cli_commands placegraph_client placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds cli DOMAIN 180 TIMEOUT 180)
+
 # placegraph import-grid: the demo's building as a prior junction layer in a real placegraphd.
 placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
   LIBS placegraph_sim placegraph_testing

@@ -85,6 +85,24 @@ TEST_F(LocalizeHandlerTest, TheTravelledPathComesFirst) {
   EXPECT_NEAR(best.y, 8, 0.5);
 }
 
+TEST_F(LocalizeHandlerTest, AStartInsideACorridorAndAnEndInsideOneArePlaced) {
+  // Started 3 m short of T 2 on the corridor from END 1 (its first node unseen: Eq. 1), turned
+  // left there, and is now 3 m along the corridor to L 3.
+  core::LocalizeRequest r;
+  r.map_id = "floor";
+  r.steps.push_back({JunctionType::kT, static_cast<float>(std::numbers::pi / 2), 3.f, {}});
+  r.steps.push_back({JunctionType::kNone, 0.f, 3.f, {}});
+  core::LocalizeReply reply = handler_->Handle(r);
+  ASSERT_TRUE(reply.status.ok()) << reply.status.ToString();
+  ASSERT_FALSE(reply.hypotheses.empty());
+  const core::PathHypothesis& best = reply.hypotheses[0];
+  EXPECT_EQ(best.junction_ids, (std::vector<uint64_t>{1, 2, 3}));
+  EXPECT_EQ(best.edge_id, kEdge + 2);
+  EXPECT_NEAR(best.along_m, 3, 0.5);
+  EXPECT_NEAR(best.x, 10, 0.5);
+  EXPECT_NEAR(best.y, 3, 0.5);
+}
+
 TEST_F(LocalizeHandlerTest, UnknownMapAndNoLayerHaveTheirErrors) {
   core::LocalizeRequest r = EndTeeEll();
   r.map_id = "nowhere";

@@ -22,6 +22,19 @@ namespace loc = mapping::localization;
 
 double Ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
 
+// The machine is shared: a query's time is the fastest of a few runs, so that a preemption of the
+// process is not taken for the search's cost.
+template <typename Run>
+double FastestOf(Run run, int runs = 3) {
+  double best = 1e300;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = Clock::now();
+    run();
+    best = std::min(best, Ms(start));
+  }
+  return best;
+}
+
 bool SameTopK(const std::vector<loc::RankedPath>& a, const std::vector<loc::RankedPath>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {
@@ -55,9 +68,8 @@ SearchFigures MeasureSearch(const GeneratedJunctionLayer& layer, size_t queries,
   }
   size_t first = 0, in_three = 0, first_by_steps[4] = {}, queries_by_steps[4] = {};
   for (size_t q = 0; q < queries; ++q) {
-    const auto start = Clock::now();
-    const core::LocalizeReply reply = loc::LocalizePath(*map, requests[q], options);
-    f.search_each_ms.push_back(Ms(start));
+    core::LocalizeReply reply;
+    f.search_each_ms.push_back(FastestOf([&] { reply = loc::LocalizePath(*map, requests[q], options); }));
     const std::vector<uint64_t> ids = loc::JunctionIds(*map, truth[q]);
     ++queries_by_steps[requests[q].steps.size() - 1];
     for (size_t i = 0; i < reply.hypotheses.size() && i < 3; ++i) {
@@ -83,12 +95,9 @@ SearchFigures MeasureSearch(const GeneratedJunctionLayer& layer, size_t queries,
     double enumerator_ms = 0, search_ms = 0;
     for (size_t q = 0; q < f.enumerated; ++q) {
       const loc::ObservedPath path = loc::MakeObservedPath(requests[q]);
-      auto start = Clock::now();
-      const auto searched = loc::SearchBestPaths(*map, path, 5, options);
-      search_ms += Ms(start);
-      start = Clock::now();
-      const auto enumerated = loc::EnumerateBestPaths(*map, path, 5, options);
-      enumerator_ms += Ms(start);
+      std::vector<loc::RankedPath> searched, enumerated;
+      search_ms += FastestOf([&] { searched = loc::SearchBestPaths(*map, path, 5, options); });
+      enumerator_ms += FastestOf([&] { enumerated = loc::EnumerateBestPaths(*map, path, 5, options); });
       f.same_top_k = f.same_top_k && SameTopK(searched, enumerated);
     }
     f.enumerator_mean_ms = enumerator_ms / f.enumerated;

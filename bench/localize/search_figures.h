@@ -1,6 +1,7 @@
 // bench/localize's search figures: on one generated junction layer, the path search's time per
 // query, the exhaustive enumerator's on the same queries where it is feasible (the speed-up),
-// whether both gave the same top-k, and how often the travelled path ranked first.
+// whether both gave the same top-k, and how often the travelled path ranked first. Each query's
+// time is the fastest of 3 runs (the machine is shared with other work).
 #ifndef PLACEGRAPH_BENCH_LOCALIZE_SEARCH_FIGURES_H_
 #define PLACEGRAPH_BENCH_LOCALIZE_SEARCH_FIGURES_H_
 

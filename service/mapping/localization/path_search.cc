@@ -19,7 +19,8 @@ struct Candidate {
 
 bool HigherBound(const Candidate& a, const Candidate& b) { return a.bound > b.bound; }
 
-// Branch and bound: the first segment's candidate edges are taken best bound first, and below
+// Branch and bound: the first segment's candidate edges are taken best bound first (by groups of
+// the same type factor, a group read only when its bound can still reach the k-th best), and below
 // each the paths grow depth-first, children best bound first. A path's bound is the product of
 // its steps' StepWeightBound / 2 (factors <= 1 only shrink it); a path whose bound is below the
 // k-th best W found so far is cut with everything below it. Only complete paths run the object
@@ -35,19 +36,40 @@ class Search {
   }
 
   std::vector<RankedPath> Run() {
-    std::vector<Candidate> seeds = FirstSegmentCandidates();
-    std::sort(seeds.begin(), seeds.end(), HigherBound);
-    for (const Candidate& seed : seeds) {
-      if (seed.bound < best_.threshold()) break;  // the rest are lower still
-      Grow(0, seed);
+    // The type buckets, grouped by the type factor their first-segment edges get, best group
+    // first: a group whose bound cannot reach the k-th best is never read, nor any after it.
+    std::vector<std::pair<double, std::vector<int>>> groups;
+    for (int key = 0; key < kJunctionTypeCount * kJunctionTypeCount; ++key) {
+      const double bound = (BucketTypeFactor(key) + 1.0) / 2 * kBoundSlack;  // objects <= 1, e^{-γ2 d_α} <= 1
+      auto it = std::find_if(groups.begin(), groups.end(), [bound](const auto& g) { return g.first == bound; });
+      if (it == groups.end()) it = groups.insert(groups.end(), {bound, {}});
+      it->second.push_back(key);
+    }
+    std::sort(groups.begin(), groups.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& [group_bound, keys] : groups) {
+      if (group_bound < best_.threshold()) break;
+      std::vector<Candidate> seeds = FirstSegmentCandidates(keys);
+      std::sort(seeds.begin(), seeds.end(), HigherBound);
+      for (const Candidate& seed : seeds) {
+        if (seed.bound < best_.threshold()) break;  // the rest of the group are lower still
+        Grow(0, seed);
+      }
     }
     return best_.paths();
   }
 
  private:
-  // Every directed edge whose length fits the first segment (found by length in its type bucket)
-  // and, when more segments follow, that has a continuation fitting the next one.
-  std::vector<Candidate> FirstSegmentCandidates() {
+  // f_0 or f_j of the first segment on an edge of bucket `key` (from type * count + to type).
+  double BucketTypeFactor(int key) const {
+    const ObservedSegment& first = path_.segments.front();
+    const auto from = static_cast<core::JunctionType>(key / kJunctionTypeCount);
+    const auto to = static_cast<core::JunctionType>(key % kJunctionTypeCount);
+    return TypeFactor(first, from, to);
+  }
+
+  // Every directed edge of the buckets `keys` whose length fits the first segment (found by length
+  // in its bucket) and, when more segments follow, that has a continuation fitting the next one.
+  std::vector<Candidate> FirstSegmentCandidates(const std::vector<int>& keys) {
     std::vector<Candidate> seeds;
     const ObservedSegment& first = path_.segments.front();
     const double s = first.travelled_m, g = options_.length_gate_m, f = options_.length_gate_fraction;
@@ -55,19 +77,18 @@ class Search {
     const double lo = (s - g) / (1 + f) - 1e-9;
     const double hi = first.kind == SegmentKind::kFull && f < 1 ? (s + g) / (1 - f) + 1e-9
                                                                  : std::numeric_limits<double>::infinity();
-    for (int a = 0; a < kJunctionTypeCount; ++a) {
-      for (int b = 0; b < kJunctionTypeCount; ++b) {
-        const auto bucket = map_.by_types(static_cast<core::JunctionType>(a), static_cast<core::JunctionType>(b));
-        auto it = std::lower_bound(bucket.begin(), bucket.end(), lo,
-                                   [this](uint32_t e, double v) { return map_.edges()[e].length_m < v; });
-        for (; it != bucket.end() && map_.edges()[*it].length_m <= hi; ++it) {
-          if (!LengthFits(first, map_.edges()[*it].length_m, options_)) continue;
-          ++stats_.candidates;
-          if (path_.segments.size() > 1 && !HasContinuation(*it, 1)) continue;  // cheaper than its bound
-          seeds.push_back({StepWeightBound(map_, first, *it, options_) / 2 * kBoundSlack, *it});
-        }
+    for (int key : keys) {
+      const auto bucket = map_.by_types(static_cast<core::JunctionType>(key / kJunctionTypeCount),
+                                        static_cast<core::JunctionType>(key % kJunctionTypeCount));
+      auto it = std::lower_bound(bucket.begin(), bucket.end(), lo,
+                                 [this](uint32_t e, double v) { return map_.edges()[e].length_m < v; });
+      for (; it != bucket.end() && map_.edges()[*it].length_m <= hi; ++it) {
+        if (!LengthFits(first, map_.edges()[*it].length_m, options_)) continue;
+        ++stats_.candidates;
+        if (path_.segments.size() > 1 && !HasContinuation(*it, 1)) continue;  // cheaper than its bound
+        seeds.push_back({StepWeightBound(map_, first, *it, options_) / 2 * kBoundSlack, *it});
       }
-    }
+  }
     return seeds;
   }
 

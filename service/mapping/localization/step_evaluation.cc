@@ -23,8 +23,7 @@ double NodeDistanceDifference(const ObservedSegment& segment, double length_m) {
 
 double TypeFactor(const LocalizationMap& map, const ObservedSegment& segment, uint32_t e) {
   const DirectedEdge& d = map.edges()[e];
-  if (segment.kind == SegmentKind::kFirstPartial) return NodeTypeFactor(segment.end_type, map.type_at(d.to));
-  return EdgeTypeFactor(segment.start_type, map.type_at(d.from), segment.end_type, map.type_at(d.to));
+  return TypeFactor(segment, map.type_at(d.from), map.type_at(d.to));
 }
 
 // What the correspondence of `segment` on `d` compares: the window of annotated objects expected.
@@ -44,6 +43,11 @@ CorrespondenceParams CorrespondenceOn(const DirectedEdge& d, const ObservedSegme
 }
 
 }  // namespace
+
+double TypeFactor(const ObservedSegment& segment, core::JunctionType from, core::JunctionType to) {
+  if (segment.kind == SegmentKind::kFirstPartial) return NodeTypeFactor(segment.end_type, to);
+  return EdgeTypeFactor(segment.start_type, from, segment.end_type, to);
+}
 
 bool LengthFits(const ObservedSegment& segment, double length_m, const PathLocalizerOptions& options) {
   const double gate = options.length_gate_m + options.length_gate_fraction * length_m;

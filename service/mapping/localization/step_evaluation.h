@@ -21,6 +21,10 @@ bool LengthFits(const ObservedSegment& segment, double length_m, const PathLocal
 bool TurnFits(const LocalizationMap& map, uint32_t in, uint32_t out, double measured_turn_rad,
               const PathLocalizerOptions& options);
 
+// f_0 (a first partial segment: of its end node) or f_j of `segment` on an edge from a junction
+// of type `from` to one of type `to`.
+double TypeFactor(const ObservedSegment& segment, core::JunctionType from, core::JunctionType to);
+
 struct StepWeight {
   double type_factor = 0;     // f_0 (first partial segment) or f_j
   double d_alpha_m = 0;       // node-distance difference (0 for a first partial segment)

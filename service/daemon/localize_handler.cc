@@ -4,6 +4,7 @@
 
 #include "service/core/log.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/mapping/localization/edge_localizability.h"
 #include "service/transport/wire_bounds.h"
 
 namespace placegraph::daemon {
@@ -95,6 +96,18 @@ core::LocalizeReply LocalizeHandler::Handle(const core::LocalizeRequest& request
   if (reply.error != LocalizeError::kNone && reply.status.ok()) reply.status = InvalidArgument("localize refused the path");
   if (reply.hypotheses.size() > transport::idl::kMaxHypotheses) reply.hypotheses.resize(transport::idl::kMaxHypotheses);
   return reply;
+}
+
+Result<std::shared_ptr<const LocalizeHandler::Separations>> LocalizeHandler::EdgeSeparations(const std::string& map_id) {
+  Result<std::shared_ptr<const localization::LocalizationMap>> map = Current(map_id);
+  if (!map.ok()) return map.status();
+  MapLayer& layer = LayerOf(map_id);
+  std::lock_guard<std::mutex> lock(layer.separations_mutex);
+  if (layer.separations_of != *map) {
+    layer.separations = std::make_shared<const Separations>(localization::EdgeSeparations(**map, options_));
+    layer.separations_of = *map;
+  }
+  return layer.separations;
 }
 
 }  // namespace placegraph::daemon

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -35,11 +36,20 @@ class LocalizeHandler {
   // Thread-safe: queries of one map share its LocalizationMap and run side by side.
   core::LocalizeReply Handle(const core::LocalizeRequest& request);
 
+  // Per corridor edge id, how well a traversal of it localizes (edge_localizability.h) on the
+  // map's current layer: computed once per layer, for routes by `--cost localizable`. kNotFound:
+  // no such map. Thread-safe.
+  using Separations = std::unordered_map<uint64_t, double>;
+  Result<std::shared_ptr<const Separations>> EdgeSeparations(const std::string& map_id);
+
  private:
   struct MapLayer {
     std::mutex mutex;                    // held while the map is (re)built
     std::atomic<bool> stale{true};       // set by events; the next query rebuilds
     std::shared_ptr<const mapping::localization::LocalizationMap> map;
+    std::mutex separations_mutex;  // held while separations are computed
+    std::shared_ptr<const mapping::localization::LocalizationMap> separations_of;  // the map they are of
+    std::shared_ptr<const Separations> separations;
   };
   MapLayer& LayerOf(const std::string& map_id);
   // The map's current LocalizationMap, rebuilt first when stale. kNotFound: no such map.

@@ -160,5 +160,33 @@ TEST_F(LocalizeHandlerTest, TheMapIsKeptUntilItsLayerChanges) {
   EXPECT_TRUE(ends_at_five(handler_->Handle(further)));
 }
 
+
+TEST_F(LocalizeHandlerTest, EdgeSeparationsCoverEveryCorridorAndFollowTheLayer) {
+  Result<std::shared_ptr<const LocalizeHandler::Separations>> s = handler_->EdgeSeparations("floor");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  ASSERT_EQ((*s)->size(), 3u);
+  for (uint64_t id : {kEdge + 1, kEdge + 2, kEdge + 3}) {
+    ASSERT_TRUE((*s)->count(id)) << id;
+    EXPECT_GE((*s)->at(id), 0.0);
+    EXPECT_LE((*s)->at(id), 1.0);
+  }
+  // Asked again with no event between: the same computation, not a new one.
+  EXPECT_EQ(handler_->EdgeSeparations("floor")->get(), s->get());
+  storage::PlaceGraphUpdate update;
+  update.map_id = "floor";
+  update.junctions.junctions = {{5, JunctionType::kCross, 10, 20, 3, 0}};
+  update.junctions.edges = {Edge(4, 3, 5, 12)};
+  Commit(std::move(update));
+  core::MapEvent event;
+  event.map_id = "floor";
+  event.entity = core::EntityKind::kEdge;
+  event.entity_id = kEdge + 4;
+  handler_->OnMapEvent(event);
+  Result<std::shared_ptr<const LocalizeHandler::Separations>> after = handler_->EdgeSeparations("floor");
+  ASSERT_TRUE(after.ok());
+  EXPECT_EQ((*after)->size(), 4u);
+  EXPECT_EQ(handler_->EdgeSeparations("no-such-map").status().code(), ErrorCode::kNotFound);
+}
+
 }  // namespace
 }  // namespace placegraph::daemon

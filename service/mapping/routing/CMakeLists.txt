@@ -9,7 +9,7 @@ placegraph_library(placegraph_routing
     route_search.cc
   PUBLIC_LIBS placegraph_core)
 
-foreach(component route_directions route_goal route_graph route_options route_search)
+foreach(component frontier_heap route_directions route_goal route_graph route_options route_search)
   placegraph_add_test(placegraph_routing_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_routing

@@ -2,28 +2,26 @@
 
 #include <algorithm>
 #include <cassert>
-#include <functional>
 #include <limits>
 
 namespace placegraph::mapping::routing {
 
 void RouteSearch::Prepare(size_t nodes, size_t edges) {
-  if (seen_.size() < nodes) {
-    seen_.resize(nodes, 0);
-    dist_.resize(nodes);
-    parent_edge_.resize(nodes);
+  if (labels_.size() < nodes) {
+    labels_.resize(nodes);
     node_ban_.resize(nodes, 0);
     goal_.resize(nodes, 0);
   }
   if (edge_ban_.size() < edges) edge_ban_.resize(edges, 0);
   if (++generation_ == 0) {  // wrapped: stale stamps could read as this query's
-    std::fill(seen_.begin(), seen_.end(), 0);
+    for (Label& l : labels_) l.stamp = 0;
     std::fill(node_ban_.begin(), node_ban_.end(), 0);
     std::fill(goal_.begin(), goal_.end(), 0);
     std::fill(edge_ban_.begin(), edge_ban_.end(), 0);
     generation_ = 1;
   }
-  heap_.clear();
+  frontier_.Reserve(nodes);
+  frontier_.Clear();
 }
 
 std::optional<SearchPath> RouteSearch::Find(const RouteGraph& graph, const SearchQuery& query) {
@@ -53,49 +51,47 @@ std::optional<SearchPath> RouteSearch::Find(const RouteGraph& graph, const Searc
       if (edges[e].live && edges[e].blocked) edge_ban_[e] = gen;
     }
   }
+  const std::vector<double>* costs = query.edge_costs;
 
-  const bool astar = query.algorithm == SearchAlgorithm::kAStar && query.goals.size() == 1;
+  const bool astar = query.algorithm == SearchAlgorithm::kAStar && query.goals.size() == 1 && !costs;
   const Eigen::Vector2d target = query.goals.empty() ? Eigen::Vector2d::Zero() : nodes[query.goals[0]].position;
   const double h_scale = astar ? graph.min_length_ratio() * query.cost_per_metre : 0.0;
   auto heuristic = [&](uint32_t n) { return astar ? h_scale * (nodes[n].position - target).norm() : 0.0; };
 
-  seen_[query.source] = gen;
-  dist_[query.source] = 0;
-  parent_edge_[query.source] = kNoIndex;
-  heap_.push_back({heuristic(query.source), query.source});
-  const auto later = std::greater<std::pair<double, uint32_t>>();
+  Label* labels = labels_.data();
+  labels[query.source] = {0, gen, kNoIndex};
+  frontier_.PushOrDecrease(query.source, heuristic(query.source));
   size_t settled = 0;
   uint32_t reached = kNoIndex;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    const auto [key, u] = heap_.back();
-    heap_.pop_back();
-    const double du = dist_[u];
-    if (key > du + heuristic(u) + 1e-12 * (1 + key)) continue;  // stale entry
+  // Each node is queued once (decrease-key) and, the heuristic being consistent, settled once:
+  // what is popped is final, so nothing popped needs checking again.
+  while (!frontier_.empty()) {
+    const uint32_t u = frontier_.PopMin();
+    const double du = labels[u].dist;
     ++settled;
     if (goal_[u] == gen) {
       reached = u;
       break;
     }
-    for (const Arc* a = graph.ArcsBegin(u); a != graph.ArcsEnd(u); ++a) {
+    for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
       const uint32_t v = a->target;
       if (any_ban && (edge_ban_[a->edge] == gen || node_ban_[v] == gen)) continue;
-      const double dv = du + a->length_m * query.cost_per_metre;
-      if (seen_[v] == gen && dv >= dist_[v]) continue;
-      seen_[v] = gen;
-      dist_[v] = dv;
-      parent_edge_[v] = a->edge;
-      heap_.push_back({dv + heuristic(v), v});
-      std::push_heap(heap_.begin(), heap_.end(), later);
+      double w = a->length_m * query.cost_per_metre;
+      if (costs && a->edge < costs->size() && (*costs)[a->edge] >= 0) w = (*costs)[a->edge];
+      const double dv = du + w;
+      Label& lv = labels[v];
+      if (lv.stamp == gen && dv >= lv.dist) continue;
+      lv = {dv, gen, a->edge};
+      frontier_.PushOrDecrease(v, astar ? dv + heuristic(v) : dv);
     }
   }
   if (reached == kNoIndex) return std::nullopt;
 
   SearchPath path;
-  path.cost = dist_[reached];
+  path.cost = labels[reached].dist;
   path.settled = settled;
   for (uint32_t n = reached; n != query.source;) {
-    const uint32_t e = parent_edge_[n];
+    const uint32_t e = labels[n].parent_edge;
     path.nodes.push_back(n);
     path.edges.push_back(e);
     path.length_m += edges[e].length_m;

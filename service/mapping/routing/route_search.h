@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "service/mapping/routing/frontier_heap.h"
 #include "service/mapping/routing/route_graph.h"
 
 namespace placegraph::mapping::routing {
@@ -25,6 +26,10 @@ struct SearchQuery {
   std::vector<uint32_t> avoid_nodes;  // never entered (the source and goals excepted)
   std::vector<uint32_t> avoid_edges;  // edge indices never used
   const std::set<uint64_t>* restricted = nullptr;  // edge ids the robot may not use; null: none
+  // Per edge index, what using the edge costs (e.g. its learned traversal time); an entry < 0,
+  // or an index past the end, costs length_m * cost_per_metre. Null: every edge does. With
+  // costs given the search is Dijkstra (no Euclidean bound holds for learned costs).
+  const std::vector<double>* edge_costs = nullptr;
 };
 
 struct SearchPath {
@@ -46,14 +51,19 @@ class RouteSearch {
   void Prepare(size_t nodes, size_t edges);
   bool Banned(uint32_t edge) const { return edge_ban_[edge] == generation_; }
 
+  // What the search knows of a node, packed so a relaxation reads one 16-byte slot.
+  struct Label {
+    double dist = 0;
+    uint32_t stamp = 0;  // == generation_: dist and parent_edge are this query's
+    uint32_t parent_edge = kNoIndex;
+  };
+
   uint32_t generation_ = 0;
-  std::vector<uint32_t> seen_;      // == generation_: dist_ and parent_ are this query's
-  std::vector<double> dist_;
-  std::vector<uint32_t> parent_edge_;
+  std::vector<Label> labels_;
   std::vector<uint32_t> node_ban_;  // == generation_: avoided
   std::vector<uint32_t> goal_;      // == generation_: a goal
   std::vector<uint32_t> edge_ban_;  // == generation_: not to be used
-  std::vector<std::pair<double, uint32_t>> heap_;  // (key, node), lazy deletion
+  FrontierHeap frontier_;
 };
 
 }  // namespace placegraph::mapping::routing

@@ -310,6 +310,10 @@ Result<core::ImportPriorReply> Client::ImportPrior(const core::ImportPriorReques
   return UnpackReply<core::ImportPriorReply>(transport_->Call(request, options_.request_timeout));
 }
 
+Result<core::EdgeReply> Client::Edge(const core::EdgeRequest& request) {
+  return UnpackReply<core::EdgeReply>(transport_->Call(request, options_.request_timeout));
+}
+
 Result<core::ConfigReply> Client::GetConfig() {
   return UnpackReply<core::ConfigReply>(
       transport_->Call(core::ConfigRequest{}, options_.request_timeout));

@@ -94,6 +94,8 @@ class Client {
   // replacing its earlier one; the daemon creates the map when missing. Errors: the daemon's
   // (INVALID_ARGUMENT naming the broken rule), kTimeout, kUnavailable.
   Result<core::ImportPriorReply> ImportPrior(const core::ImportPriorRequest& request);
+  // placegraph edge: block, open, restrict, unrestrict or list a map's edges.
+  Result<core::EdgeReply> Edge(const core::EdgeRequest& request);
 
   transport::TransportInterface& transport() { return *transport_; }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/place_graph.h"
 #include "service/core/queries.h"
@@ -272,6 +273,21 @@ class MapStoreInterface {
   virtual Status ReplacePriorLayer(const std::string& map_id, const PriorLayer& layer) = 0;
   // The map's prior junction layer, empty when none was imported. Any thread. kNotFound: no such map.
   virtual Result<PriorLayer> LoadPriorLayer(const std::string& map_id) = 0;
+
+  // What robots and people said of a map's edges (core/edge_state.h), apart from the layers'
+  // rows so a rebuilt layer keeps them. Each write commits at once on its own connection (never
+  // behind the sample queue). kNotFound: no such map (RemoveEdgeRestriction also: none stored);
+  // kFailedPrecondition: read-only store. The edge id is not checked here (the daemon checks it
+  // against the map's layers). Thread-safe.
+  virtual Status SetEdgeState(const std::string& map_id, const core::EdgeState& state) = 0;
+  virtual Result<std::vector<core::EdgeState>> ListEdgeStates(const std::string& map_id) = 0;  // by edge id
+  virtual Status SetEdgeRestriction(const std::string& map_id, const core::EdgeRestriction& restriction) = 0;
+  virtual Status RemoveEdgeRestriction(const std::string& map_id, const std::string& robot_id, uint64_t edge_id) = 0;
+  virtual Result<std::vector<core::EdgeRestriction>> ListEdgeRestrictions(const std::string& map_id) = 0;  // by robot, edge
+  virtual Status AddEdgeTraversalTime(const std::string& map_id, uint64_t edge_id, double seconds) = 0;
+  // Replaces an edge's traversal times whole (an import restoring them).
+  virtual Status SetEdgeTraversalTimes(const std::string& map_id, const core::TraversalTimes& times) = 0;
+  virtual Result<std::vector<core::TraversalTimes>> ListEdgeTraversalTimes(const std::string& map_id) = 0;  // by edge id
 
   // Stops intake, commits what is queued, closes. Idempotent; the destructor calls it.
   virtual Status Close() = 0;

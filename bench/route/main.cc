@@ -13,6 +13,7 @@
 #include <iostream>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "bench/common/median.h"
@@ -43,23 +44,47 @@ struct SizeFigures {
   std::vector<double> costs;  // ours, per query (-1: no route)
 };
 
-// Times every query with `algorithm`; fills costs when asked.
-double TimeOurs(const mapping::routing::RouteGraph& g, const std::vector<std::pair<uint32_t, uint32_t>>& queries,
-                SearchAlgorithm algorithm, std::vector<double>* costs, std::vector<double>* each) {
+// What one query took each way, in milliseconds, and what each way found.
+struct QueryTimes {
+  double astar_ms = 0, dijkstra_ms = 0, bgl_ms = 0;
+  double astar_cost = -1, dijkstra_cost = -1, bgl_cost = -1;  // -1: no route
+};
+
+double MsSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+// Runs every query A*, then Dijkstra, then (with BGL) BGL's Dijkstra, one query after another, so
+// the three share whatever load the machine has while that query runs (a shared machine's load
+// drifts over seconds; timing each way's queries in its own block compared different loads).
+template <typename Baseline>
+std::vector<QueryTimes> TimeQueries(const mapping::routing::RouteGraph& g,
+                                    const std::vector<std::pair<uint32_t, uint32_t>>& queries, Baseline* baseline) {
   mapping::routing::RouteSearch search;
-  mapping::routing::SearchQuery q;
-  q.algorithm = algorithm;
-  const auto start = Clock::now();
+  std::vector<QueryTimes> out;
   for (const auto& [s, t] : queries) {
-    const auto one = Clock::now();
-    q.source = s;
-    q.goals = {t};
-    auto path = search.Find(g, q);
-    if (each) each->push_back(std::chrono::duration<double, std::milli>(Clock::now() - one).count());
-    if (costs) costs->push_back(path ? path->cost : -1);
+    QueryTimes q;
+    mapping::routing::SearchQuery query;
+    query.source = s;
+    query.goals = {t};
+    for (SearchAlgorithm algorithm : {SearchAlgorithm::kAStar, SearchAlgorithm::kDijkstra}) {
+      query.algorithm = algorithm;
+      const auto start = Clock::now();
+      auto path = search.Find(g, query);
+      const double ms = MsSince(start);
+      (algorithm == SearchAlgorithm::kAStar ? q.astar_ms : q.dijkstra_ms) = ms;
+      (algorithm == SearchAlgorithm::kAStar ? q.astar_cost : q.dijkstra_cost) = path ? path->cost : -1;
+    }
+    if constexpr (!std::is_void_v<Baseline>) {
+      const auto start = Clock::now();
+      const double d = baseline->Distance(s, t);
+      q.bgl_ms = MsSince(start);
+      q.bgl_cost = std::isinf(d) ? -1 : d;
+    }
+    out.push_back(q);
   }
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / queries.size();
+  return out;
 }
+
+bool Agree(double a, double b) { return std::abs(a - b) <= 1e-6 * (1 + std::abs(b)); }
 
 int Run(const std::vector<size_t>& sizes, size_t dds_queries, const std::string& daemon, int domain) {
   std::vector<SizeFigures> figures;
@@ -80,31 +105,32 @@ int Run(const std::vector<size_t>& sizes, size_t dds_queries, const std::string&
     const auto queries = MakeQueries(generated, f.queries, 11);
     const mapping::routing::RouteGraph g = ToRouteGraph(generated);
     // Node index i is place i + 1 in ToRouteGraph, so the indices are the generated ones.
-    f.astar_ms = TimeOurs(g, queries, SearchAlgorithm::kAStar, &f.costs, &f.astar_each_ms);
-    std::vector<double> dijkstra_costs;
-    f.dijkstra_ms = TimeOurs(g, queries, SearchAlgorithm::kDijkstra, &dijkstra_costs, nullptr);
-    for (size_t i = 0; i < queries.size(); ++i) {
-      if (std::abs(f.costs[i] - dijkstra_costs[i]) > 1e-6 * (1 + f.costs[i])) {
-        std::fprintf(stderr, "A* and Dijkstra disagree on query %zu: %f vs %f\n", i, f.costs[i], dijkstra_costs[i]);
+#ifdef PLACEGRAPH_HAVE_BGL
+    BglDijkstra baseline(generated);
+    const std::vector<QueryTimes> times = TimeQueries(g, queries, &baseline);
+#else
+    const std::vector<QueryTimes> times = TimeQueries<void>(g, queries, nullptr);
+#endif
+    double astar = 0, dijkstra = 0, bgl_total = 0;
+    for (size_t i = 0; i < times.size(); ++i) {
+      const QueryTimes& q = times[i];
+      astar += q.astar_ms;
+      dijkstra += q.dijkstra_ms;
+      bgl_total += q.bgl_ms;
+      f.astar_each_ms.push_back(q.astar_ms);
+      f.costs.push_back(q.astar_cost);
+      if (!Agree(q.astar_cost, q.dijkstra_cost)) {
+        std::fprintf(stderr, "A* and Dijkstra disagree on query %zu: %f vs %f\n", i, q.astar_cost, q.dijkstra_cost);
+        return 1;
+      }
+      if (bgl && !Agree(q.astar_cost, q.bgl_cost)) {
+        std::fprintf(stderr, "ours and BGL disagree on query %zu: %f vs %f\n", i, q.astar_cost, q.bgl_cost);
         return 1;
       }
     }
-#ifdef PLACEGRAPH_HAVE_BGL
-    {
-      BglDijkstra baseline(generated);
-      const auto start = Clock::now();
-      std::vector<double> bgl_costs;
-      for (const auto& [s, t] : queries) bgl_costs.push_back(baseline.Distance(s, t));
-      f.bgl_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count() / queries.size();
-      for (size_t i = 0; i < queries.size(); ++i) {
-        const double b = std::isinf(bgl_costs[i]) ? -1 : bgl_costs[i];
-        if (std::abs(f.costs[i] - b) > 1e-6 * (1 + b)) {
-          std::fprintf(stderr, "ours and BGL disagree on query %zu: %f vs %f\n", i, f.costs[i], b);
-          return 1;
-        }
-      }
-    }
-#endif
+    f.astar_ms = astar / queries.size();
+    f.dijkstra_ms = dijkstra / queries.size();
+    if (bgl) f.bgl_ms = bgl_total / queries.size();
     std::printf("%8zu nodes %7zu edges: A* %.3f ms, Dijkstra %.3f ms, BGL Dijkstra %s ms per query (%zu queries)\n",
                 f.nodes, generated.edges.size(), f.astar_ms, f.dijkstra_ms,
                 bgl ? std::to_string(f.bgl_ms).c_str() : "-", f.queries);

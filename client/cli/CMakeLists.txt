@@ -17,6 +17,7 @@ placegraph_library(placegraph_cli_commands
   SOURCES
     command_runner.cc
     config_command.cc
+    edge_command.cc
     export_command.cc
     import_command.cc
     import_grid_command.cc
@@ -51,6 +52,7 @@ placegraph_add_test(placegraph_cli_commands_test
   SOURCES
     command_runner_test.cc
     config_command_test.cc
+    edge_command_test.cc
     junctions_command_test.cc
     keyframes_command_test.cc
     map_create_command_test.cc

@@ -105,6 +105,8 @@ std::unique_ptr<CommandInterface> CreateExportCommand();
 std::unique_ptr<CommandInterface> CreateImportCommand();
 std::unique_ptr<CommandInterface> CreateRouteCommand();
 std::unique_ptr<CommandInterface> CreateImportGridCommand();
+// edge block, edge open, edge list, edge restrict, edge unrestrict.
+std::vector<std::unique_ptr<CommandInterface>> CreateEdgeCommands();
 
 }  // namespace placegraph::cli
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   commands.push_back(placegraph::cli::CreateImportCommand());
   commands.push_back(placegraph::cli::CreateRouteCommand());
   commands.push_back(placegraph::cli::CreateImportGridCommand());
+  for (auto& c : placegraph::cli::CreateEdgeCommands()) commands.push_back(std::move(c));
   const std::vector<std::string> args(argv + 1, argv + argc);
   return placegraph::cli::RunCommandLine(commands, args, std::cout, std::cerr);
 }

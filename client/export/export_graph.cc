@@ -18,6 +18,30 @@ std::string PlaceEdgeKind(core::EdgeKind kind) {
   return "TRAVERSED";
 }
 
+// Blocks, restrictions and traversal times, which the snapshot keeps by stored edge id.
+void AddEdgeNotes(const snapshot::MapSnapshot& snapshot, ExportGraph& g) {
+  std::map<uint64_t, const snapshot::EdgeBlock*> blocks;
+  for (const snapshot::EdgeBlock& b : snapshot.blocked) blocks[b.edge_id] = &b;
+  std::map<uint64_t, std::string> restricted;
+  for (const snapshot::EdgeRestriction& r : snapshot.restrictions) {
+    std::string& robots = restricted[r.edge_id];
+    robots += (robots.empty() ? "" : ",") + r.robot_id;
+  }
+  std::map<uint64_t, const snapshot::TraversalStatistics*> times;
+  for (const snapshot::TraversalStatistics& t : snapshot.traversal_statistics) times[t.edge_id] = &t;
+  for (ExportEdge& e : g.edges) {
+    const uint64_t stored = e.layer == ExportEdgeLayer::kPlace      ? e.id
+                            : e.layer == ExportEdgeLayer::kCorridor ? core::kCorridorEdgeIdBase + e.id
+                                                                    : core::kMembershipEdgeIdBase + e.id;
+    if (auto b = blocks.find(stored); b != blocks.end()) {
+      e.blocked = true;
+      e.blocked_reason = b->second->reason;
+    }
+    if (auto r = restricted.find(stored); r != restricted.end()) e.restricted_for = r->second;
+    if (auto t = times.find(stored); t != times.end()) e.times = t->second;
+  }
+}
+
 }  // namespace
 
 ExportGraph BuildExportGraph(const snapshot::MapSnapshot& snapshot) {
@@ -52,6 +76,7 @@ ExportGraph BuildExportGraph(const snapshot::MapSnapshot& snapshot) {
     g.edges.push_back({ExportEdgeLayer::kMembership, j.junction_id, junction_index.at(j.junction_id), place->second,
                        "MEMBERSHIP", std::hypot(j.x - p.x, j.y - p.y), 0, false});
   }
+  AddEdgeNotes(snapshot, g);
   return g;
 }
 

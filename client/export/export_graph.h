@@ -31,6 +31,9 @@ struct ExportEdge {
   double length_m = 0;     // stored length; membership: junction to place centroid
   uint32_t traversals = 0;
   bool blocked = false;
+  std::string blocked_reason;
+  std::string restricted_for;  // robots that may not use it, comma-separated ("" none)
+  const snapshot::TraversalStatistics* times = nullptr;  // learned traversal times, null when none
 };
 
 struct ExportGraph {

@@ -42,5 +42,21 @@ TEST(BuildExportGraph, EdgesOfAMergedPlaceAreLeftOut) {
   EXPECT_EQ(BuildExportGraph(s).edges.size(), 6u);
 }
 
+TEST(BuildExportGraph, BlocksRestrictionsAndTimesReachTheirEdges) {
+  snapshot::MapSnapshot s = snapshot::TestSnapshot();
+  s.blocked.push_back({core::kCorridorEdgeIdBase + 1, "pallet", 5});
+  s.restrictions.push_back({"small-bot", 1, "ramp"});
+  s.restrictions.push_back({"tall-bot", 1, "low door"});
+  s.traversal_statistics.push_back({1, 3, 12.0, 1.5, 10.0, 14.0, 36.0, 438.0, {}});
+  const ExportGraph g = BuildExportGraph(s);
+  EXPECT_TRUE(g.edges[2].blocked);  // corridor edge 1
+  EXPECT_EQ(g.edges[2].blocked_reason, "pallet");
+  EXPECT_FALSE(g.edges[3].blocked);
+  EXPECT_EQ(g.edges[0].restricted_for, "small-bot,tall-bot");  // place edge 1
+  ASSERT_NE(g.edges[0].times, nullptr);
+  EXPECT_EQ(g.edges[0].times->mean_s, 12.0);
+  EXPECT_EQ(g.edges[2].times, nullptr);
+}
+
 }  // namespace
 }  // namespace placegraph::exporting

@@ -85,6 +85,14 @@ std::string EdgeFeature(const ExportGraph& g, const ExportEdge& e, uint64_t id, 
       .Key("length_m").Real(e.length_m)
       .Field("traversals", e.traversals)
       .Field("blocked", e.blocked);
+  // Only where there is something to say, so maps without notes export as before.
+  if (!e.blocked_reason.empty()) w.Field("blocked_reason", e.blocked_reason);
+  if (!e.restricted_for.empty()) w.Field("restricted_for", e.restricted_for);
+  if (e.times) {
+    w.Field("timed_traversals", e.times->count);
+    w.Key("traversal_mean_s").Real(e.times->mean_s);
+    w.Key("traversal_stddev_s").Real(e.times->stddev_s);
+  }
   w.EndObject().EndObject().EndObject();
   return w.str();
 }

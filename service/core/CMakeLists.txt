@@ -2,6 +2,7 @@
 placegraph_library(placegraph_core
   SOURCES
     coco_classes.cc
+    edge_state.cc
     listed_place_layer.cc
     log.cc
     pose.cc
@@ -10,4 +11,4 @@ placegraph_library(placegraph_core
     utf8.cc
   PUBLIC_LIBS Eigen3::Eigen)
 
-placegraph_add_test(placegraph_core_test SOURCES listed_place_layer_test.cc utf8_test.cc LIBS placegraph_core LABELS unit)
+placegraph_add_test(placegraph_core_test SOURCES edge_state_test.cc listed_place_layer_test.cc utf8_test.cc LIBS placegraph_core LABELS unit)

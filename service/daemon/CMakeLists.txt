@@ -4,6 +4,7 @@ placegraph_library(placegraph_daemon
     config_handler.cc
     daemon.cc
     daemon_options.cc
+    edge_handler.cc
     imported_map.cc
     junction_model.cc
     junctions_handler.cc
@@ -37,6 +38,9 @@ if(TARGET daemon_options_test)
   target_compile_definitions(daemon_options_test PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# Edge block/open/restrict over a real SQLite store, and routes avoiding what it marks; no DDS.
+placegraph_add_test(edge_handler_test SOURCES edge_handler_test.cc
+  LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)
 # Routes over a real SQLite store; no DDS.
 placegraph_add_test(route_handler_test SOURCES route_handler_test.cc
   LIBS placegraph_daemon placegraph_storage_sqlite placegraph_testing LABELS unit)

@@ -5,6 +5,7 @@
 
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
+#include "service/daemon/edge_handler.h"
 #include "service/daemon/imported_map.h"
 #include "service/daemon/junctions_handler.h"
 #include "service/daemon/map_import_handler.h"
@@ -98,6 +99,9 @@ Status Daemon::Init() {
   if (!store.ok()) return store.status();
   store_ = std::move(store).value();
   routes_ = std::make_unique<RouteHandler>(store_.get());
+  edges_ = std::make_unique<EdgeHandler>(
+      store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
+      [this](const std::string& map_id) { routes_->OnEdgeNotesChanged(map_id); });
 
   auto transport = transport::CreateTransport(options_.vendor, options_.transport);
   if (!transport.ok()) return transport.status();
@@ -172,6 +176,10 @@ Status Daemon::Init() {
     return transport::Reply(imports->Handle(std::get<core::ImportRequest>(r)));
   });
   if (!s.ok()) return s;
+  s = transport_->Serve(transport::Service::kEdge, [this](const transport::Request& r) {
+    return transport::Reply(edges_->Handle(std::get<core::EdgeRequest>(r)));
+  });
+  if (!s.ok()) return s;
   s = transport_->Serve(transport::Service::kImportPrior,
                         [this, prior = std::make_shared<PriorJunctionsHandler>(store_.get())](const transport::Request& r) {
                           const auto& request = std::get<core::ImportPriorRequest>(r);
@@ -223,6 +231,8 @@ void Daemon::PublishEvent(core::MapEvent event) {
     event.sequence_number = ++event_sequence_[event.map_id];
   }
   if (Status s = transport_->Publish(event); !s.ok()) PG_LOG(kWarning) << "map event: " << s.ToString();
+  // After the event that told of a traversal, the one that reopens the edge it drove.
+  if (edges_) edges_->OnMapEvent(event);
 }
 
 Status Daemon::Shutdown() {
@@ -248,6 +258,7 @@ Status Daemon::Shutdown() {
   transport_.reset();
   workers_.clear();
   map_queries_.reset();
+  edges_.reset();
   routes_.reset();
   pipeline_.reset();
   store_.reset();

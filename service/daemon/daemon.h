@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "service/daemon/daemon_options.h"
+#include "service/daemon/edge_handler.h"
 #include "service/daemon/map_query_handler.h"
 #include "service/daemon/route_handler.h"
 #include "service/ingest/ingest_pipeline.h"
@@ -62,6 +63,7 @@ class Daemon {
   std::unique_ptr<ingest::IngestPipeline> pipeline_;
   std::unique_ptr<MapQueryHandler> map_queries_;
   std::unique_ptr<RouteHandler> routes_;
+  std::unique_ptr<EdgeHandler> edges_;
   SegmenterFactory make_segmenter_;
   Classifier classifier_;
   std::mutex workers_mutex_;

@@ -8,6 +8,25 @@ namespace {
 
 constexpr uint32_t kKeyframePage = 4096;
 
+// What robots and people said of the map's edges: blocks, restrictions, traversal times.
+Status ReadEdgeNotes(storage::MapStoreInterface& store, const std::string& map_id, snapshot::MapSnapshot& s) {
+  Result<std::vector<core::EdgeState>> states = store.ListEdgeStates(map_id);
+  if (!states.ok()) return states.status();
+  for (const core::EdgeState& e : *states) {
+    if (e.blocked) s.blocked.push_back({e.edge_id, e.reason, e.changed_ns, e.changed_by});
+  }
+  Result<std::vector<core::EdgeRestriction>> restrictions = store.ListEdgeRestrictions(map_id);
+  if (!restrictions.ok()) return restrictions.status();
+  for (const core::EdgeRestriction& r : *restrictions) s.restrictions.push_back({r.robot_id, r.edge_id, r.reason});
+  Result<std::vector<core::TraversalTimes>> times = store.ListEdgeTraversalTimes(map_id);
+  if (!times.ok()) return times.status();
+  for (const core::TraversalTimes& t : *times) {
+    s.traversal_statistics.push_back({t.edge_id, t.count, t.MeanS(), t.StddevS(), t.min_s, t.max_s, t.sum_s, t.sum_sq_s,
+                                      std::vector<uint32_t>(t.histogram.begin(), t.histogram.end())});
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store, const std::string& map_id) {
@@ -25,6 +44,7 @@ Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store,
   if (!junctions.ok()) return junctions.status();
   s.junctions = std::move(junctions->junctions);
   s.corridor_edges = std::move(junctions->edges);
+  if (Status st = ReadEdgeNotes(store, map_id, s); !st.ok()) return st;
   // Each robot's keyframes, paged back from the newest.
   Result<std::vector<storage::RobotProgress>> robots = store.ListRobotProgress();
   if (!robots.ok()) return robots.status();

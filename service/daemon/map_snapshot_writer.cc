@@ -1,5 +1,7 @@
 #include "service/daemon/map_snapshot_writer.h"
 
+#include <map>
+
 #include "service/daemon/imported_map.h"
 
 namespace placegraph::daemon {
@@ -20,6 +22,18 @@ storage::StoredPlace StoredPlaceOf(const core::PlaceInfo& p) {
   return out;
 }
 
+core::TraversalTimes TimesOf(const snapshot::TraversalStatistics& t) {
+  core::TraversalTimes out;
+  out.edge_id = t.edge_id;
+  out.count = t.count;
+  out.sum_s = t.sum_s;
+  out.sum_sq_s = t.sum_sq_s;
+  out.min_s = t.min_s;
+  out.max_s = t.max_s;
+  for (size_t b = 0; b < t.histogram.size() && b < out.histogram.size(); ++b) out.histogram[b] = t.histogram[b];
+  return out;
+}
+
 core::Keyframe KeyframeOf(const std::string& map_id, const core::KeyframeInfo& k) {
   core::Keyframe out;
   out.map_id = map_id;
@@ -29,6 +43,25 @@ core::Keyframe KeyframeOf(const std::string& map_id, const core::KeyframeInfo& k
   out.pose = k.pose;
   out.tracking = k.tracking;
   return out;
+}
+
+// Blocks, restrictions and traversal times as the snapshot holds them. A block keeps the edge's
+// traversal count, so only a robot driving the new map's edge reopens it.
+Status WriteEdgeNotes(storage::MapStoreInterface& store, const std::string& map_id, const snapshot::MapSnapshot& snapshot) {
+  std::map<uint64_t, uint32_t> traversals;
+  for (const core::PlaceEdge& e : snapshot.place_edges) traversals[e.id] = e.traversals;
+  for (const core::CorridorEdgeInfo& e : snapshot.corridor_edges) traversals[e.edge_id] = e.traversals;
+  for (const snapshot::EdgeBlock& b : snapshot.blocked) {
+    const core::EdgeState state{b.edge_id, true, b.reason, b.by, b.since_ns, traversals[b.edge_id]};
+    if (Status s = store.SetEdgeState(map_id, state); !s.ok()) return s;
+  }
+  for (const snapshot::EdgeRestriction& r : snapshot.restrictions) {
+    if (Status s = store.SetEdgeRestriction(map_id, {r.edge_id, r.robot_id, r.reason, 0}); !s.ok()) return s;
+  }
+  for (const snapshot::TraversalStatistics& t : snapshot.traversal_statistics) {
+    if (Status s = store.SetEdgeTraversalTimes(map_id, TimesOf(t)); !s.ok()) return s;
+  }
+  return Status::Ok();
 }
 
 }  // namespace
@@ -61,7 +94,8 @@ Status WriteImportedMap(storage::MapStoreInterface& store, const std::string& ma
   layer.junctions.junctions = snapshot.junctions;
   layer.junctions.edges = snapshot.corridor_edges;
   if (Status s = store.EnqueuePlaceGraphUpdate(std::move(layer)); !s.ok()) return s;
-  return store.Flush();
+  if (Status s = store.Flush(); !s.ok()) return s;
+  return WriteEdgeNotes(store, map_id, snapshot);
 }
 
 }  // namespace placegraph::daemon

@@ -67,6 +67,27 @@ void RouteHandler::OnMapEvent(const core::MapEvent& event) {
 
 void RouteHandler::OnPriorLayerReplaced(const std::string& map_id) { RoutesOf(map_id).reload = true; }
 
+void RouteHandler::OnEdgeNotesChanged(const std::string& map_id) { RoutesOf(map_id).notes_stale = true; }
+
+Status RouteHandler::LoadNotes(const std::string& map_id, MapRoutes& routes) {
+  Result<std::vector<core::EdgeRestriction>> restrictions = store_->ListEdgeRestrictions(map_id);
+  if (!restrictions.ok()) return restrictions.status();
+  Result<std::vector<core::TraversalTimes>> times = store_->ListEdgeTraversalTimes(map_id);
+  if (!times.ok()) return times.status();
+  std::map<std::string, std::set<uint64_t>> restricted;
+  for (const core::EdgeRestriction& r : *restrictions) restricted[r.robot_id].insert(r.edge_id);
+  for (const auto& [robot, edges] : routes.restricted) {
+    if (!restricted.count(robot)) routes.graph.SetRestrictions(robot, {});
+  }
+  for (const auto& [robot, edges] : restricted) routes.graph.SetRestrictions(robot, edges);
+  routes.restricted = std::move(restricted);
+  routes.mean_time_s.clear();
+  for (const core::TraversalTimes& t : *times) {
+    if (t.count > 0) routes.mean_time_s[t.edge_id] = t.MeanS();
+  }
+  return Status::Ok();
+}
+
 RouteHandler::MapRoutes& RouteHandler::RoutesOf(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(maps_mutex_);
   auto& routes = maps_[map_id];
@@ -98,8 +119,13 @@ Status RouteHandler::Load(const std::string& map_id, MapRoutes& routes) {
   for (const core::CorridorEdgeInfo& e : junctions->edges) {
     g.UpsertEdge({e.edge_id, {core::NodeKind::kJunction, e.from_id}, {core::NodeKind::kJunction, e.to_id}, e.length_m, false});
   }
+  // Blocked as robots and people marked it (edge_states), which the layers' rows do not hold.
+  Result<std::vector<core::EdgeState>> states = store_->ListEdgeStates(map_id);
+  if (!states.ok()) return states.status();
+  for (const core::EdgeState& s : *states) g.SetBlocked(s.edge_id, s.blocked);
   g.Compact();
   routes.loaded = true;
+  routes.notes_stale = true;
   PG_LOG(kInfo) << "route graph of map " << map_id << ": " << g.live_nodes() << " nodes, " << g.live_edges() << " edges";
   return Status::Ok();
 }
@@ -170,6 +196,12 @@ core::RouteReply RouteHandler::Handle(const core::RouteRequest& request) {
     }
   }
   if (Status s = ApplyPending(request.map_id, routes); !s.ok()) return Failure(RouteError::kNone, s);
+  if (routes.notes_stale.exchange(false)) {
+    if (Status s = LoadNotes(request.map_id, routes); !s.ok()) {
+      routes.notes_stale = true;
+      return Failure(RouteError::kNone, s);
+    }
+  }
   return Route(request, routes);
 }
 
@@ -195,6 +227,15 @@ core::RouteReply RouteHandler::Route(const core::RouteRequest& request, MapRoute
   query.avoid_blocked = request.avoid_blocked;
   query.cost_per_metre = request.cost == core::RouteCost::kTime ? 1.0 / options_.nominal_speed_mps : 1.0;
   query.restricted = request.robot_id.empty() ? nullptr : g.RestrictionsOf(request.robot_id);
+  // Time: the fleet's learned mean where an edge has one, length at nominal speed elsewhere.
+  std::vector<double> learned;
+  if (request.cost == core::RouteCost::kTime && !routes.mean_time_s.empty()) {
+    learned.assign(g.edges().size(), -1.0);
+    for (const auto& [id, mean_s] : routes.mean_time_s) {
+      if (auto e = g.EdgeIndexOf(id)) learned[*e] = mean_s;
+    }
+    query.edge_costs = &learned;
+  }
   for (const core::RouteNodeRef& n : request.avoid_nodes) {
     auto index = g.IndexOf({n.kind, n.id});
     if (!index) {

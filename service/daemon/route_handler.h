@@ -31,6 +31,9 @@ class RouteHandler {
   // The map's prior junction layer was replaced (placegraph import-grid): its next route reads
   // the whole map again, the prior folded into the online junction layer. Thread-safe.
   void OnPriorLayerReplaced(const std::string& map_id);
+  // The map's per-robot restrictions or learned traversal times changed (the edge handler): its
+  // next route reads them again. Blocked states come as edge events (OnMapEvent). Thread-safe.
+  void OnEdgeNotesChanged(const std::string& map_id);
 
   // The cheapest route, its directions, or a RouteError with the status (README "Routes").
   // Thread-safe: routes of one map take turns, maps do not wait for each other.
@@ -41,6 +44,9 @@ class RouteHandler {
     std::mutex mutex;
     bool loaded = false;
     std::atomic<bool> reload{false};  // set by OnPriorLayerReplaced
+    std::atomic<bool> notes_stale{true};  // set by OnEdgeNotesChanged
+    std::map<std::string, std::set<uint64_t>> restricted;  // robot -> edge ids it may not use
+    std::map<uint64_t, double> mean_time_s;  // edge id -> learned mean traversal time
     mapping::routing::RouteGraph graph;
     mapping::routing::RouteSearch search;
   };
@@ -50,6 +56,8 @@ class RouteHandler {
   MapRoutes& RoutesOf(const std::string& map_id);
   // Reads the whole map once. kNotFound: no such map.
   Status Load(const std::string& map_id, MapRoutes& routes);
+  // Reads the map's restrictions and traversal times again. Errors: the store's.
+  Status LoadNotes(const std::string& map_id, MapRoutes& routes);
   // Applies what events named since the last route. Errors: the store's.
   Status ApplyPending(const std::string& map_id, MapRoutes& routes);
   core::RouteReply Route(const core::RouteRequest& request, MapRoutes& routes);

@@ -12,11 +12,12 @@
 
 namespace placegraph::snapshot {
 
-// Whether an edge is blocked, and why (issue 21's blocked edges; filled at merge with routes).
+// A blocked edge, and why (the store's edge_states rows that say blocked).
 struct EdgeBlock {
   uint64_t edge_id = 0;  // place edge id, or kCorridorEdgeIdBase + corridor edge id
   std::string reason;
   int64_t since_ns = 0;  // when it was marked blocked
+  std::string by;        // a robot id, or "cli"
   bool operator==(const EdgeBlock&) const = default;
 };
 
@@ -33,6 +34,8 @@ struct TraversalStatistics {
   uint64_t edge_id = 0;  // as in EdgeBlock
   uint64_t count = 0;
   double mean_s = 0, stddev_s = 0, min_s = 0, max_s = 0;
+  double sum_s = 0, sum_sq_s = 0;    // as stored, so an import restores them exactly
+  std::vector<uint32_t> histogram;   // core::TraversalTimes bins
   bool operator==(const TraversalStatistics&) const = default;
 };
 

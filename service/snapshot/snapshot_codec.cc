@@ -143,9 +143,10 @@ void ToProto(const EdgeBlock& in, pb::EdgeBlock& out) {
   out.set_edge_id(in.edge_id);
   out.set_reason(in.reason);
   out.set_since_ns(in.since_ns);
+  out.set_by(in.by);
 }
 
-EdgeBlock FromProto(const pb::EdgeBlock& in) { return {in.edge_id(), in.reason(), in.since_ns()}; }
+EdgeBlock FromProto(const pb::EdgeBlock& in) { return {in.edge_id(), in.reason(), in.since_ns(), in.by()}; }
 
 void ToProto(const EdgeRestriction& in, pb::EdgeRestriction& out) {
   out.set_robot_id(in.robot_id);
@@ -162,10 +163,15 @@ void ToProto(const TraversalStatistics& in, pb::TraversalStatistics& out) {
   out.set_stddev_s(in.stddev_s);
   out.set_min_s(in.min_s);
   out.set_max_s(in.max_s);
+  out.set_sum_s(in.sum_s);
+  out.set_sum_sq_s(in.sum_sq_s);
+  for (uint32_t c : in.histogram) out.add_histogram(c);
 }
 
 TraversalStatistics FromProto(const pb::TraversalStatistics& in) {
-  return {in.edge_id(), in.count(), in.mean_s(), in.stddev_s(), in.min_s(), in.max_s()};
+  return {in.edge_id(), in.count(),    in.mean_s(),   in.stddev_s(),
+          in.min_s(),   in.max_s(),    in.sum_s(),    in.sum_sq_s(),
+          std::vector<uint32_t>(in.histogram().begin(), in.histogram().end())};
 }
 
 template <typename Core, typename Repeated>

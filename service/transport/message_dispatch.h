@@ -47,9 +47,9 @@ using WireMessage =
     std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure, core::Ack,
                  core::Reject, core::MapEvent, core::MapQueryRequest, core::LocalizeRequest,
                  core::RouteRequest, core::ConfigRequest, core::JunctionsRequest, core::SnapshotRequest,
-                 core::ImportRequest, core::ImportPriorRequest, core::MapQueryReply, core::LocalizeReply,
-                 core::RouteReply, core::ConfigReply, core::JunctionsReply, core::SnapshotReply,
-                 core::ImportReply, core::ImportPriorReply>;
+                 core::ImportRequest, core::ImportPriorRequest, core::EdgeRequest, core::MapQueryReply,
+                 core::LocalizeReply, core::RouteReply, core::ConfigReply, core::JunctionsReply,
+                 core::SnapshotReply, core::ImportReply, core::ImportPriorReply, core::EdgeReply>;
 inline constexpr size_t kServiceCount = std::variant_size_v<Request>;
 
 // The WireMessage index of `Core`.

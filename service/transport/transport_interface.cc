@@ -14,7 +14,7 @@ constexpr std::array<const char*, kTopicCount> kTopicNames = {
     "v1/map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
     "v3/map_query", "v1/localize", "v2/route", "v1/config", "v2/junctions",
-    "v1/snapshot", "v1/import", "v1/import_prior"};
+    "v1/snapshot", "v1/import", "v1/import_prior", "v1/edge"};
 constexpr const char* kPrefix = "placegraph/";
 
 }  // namespace

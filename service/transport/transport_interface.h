@@ -28,6 +28,7 @@
 #include <string>
 #include <variant>
 
+#include "service/core/edge_queries.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -44,11 +45,11 @@ inline constexpr int kTopicCount = 7;
 // Request and reply of one of the query services; index i of Request pairs with index i of Reply.
 using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest,
                              core::ConfigRequest, core::JunctionsRequest, core::SnapshotRequest,
-                             core::ImportRequest, core::ImportPriorRequest>;
+                             core::ImportRequest, core::ImportPriorRequest, core::EdgeRequest>;
 using Reply = std::variant<core::MapQueryReply, core::LocalizeReply, core::RouteReply,
                            core::ConfigReply, core::JunctionsReply, core::SnapshotReply,
-                           core::ImportReply, core::ImportPriorReply>;
-enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions, kSnapshot, kImport, kImportPrior };
+                           core::ImportReply, core::ImportPriorReply, core::EdgeReply>;
+enum class Service { kMapQuery = 0, kLocalize, kRoute, kConfig, kJunctions, kSnapshot, kImport, kImportPrior, kEdge };
 
 // The topic a message travels on ("placegraph/v1/keyframes").
 Topic TopicOf(const TopicMessage& message);

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "service/core/edge_queries.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -51,6 +52,7 @@ inline constexpr size_t kMaxConfigEntries = 1024;
 inline constexpr size_t kMaxJunctions = 4096;        // JunctionsReply.junctions
 inline constexpr size_t kMaxCorridorEdges = 8192;    // JunctionsReply.edges
 inline constexpr size_t kMaxSnapshotChunkBytes = size_t{1} << 20;  // SnapshotReply.chunk, ImportRequest.chunk
+inline constexpr size_t kMaxEdgeListings = 8192;     // EdgeReply.edges, EdgeReply.restrictions
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
@@ -62,6 +64,7 @@ inline constexpr uint32_t kMapQueryKindCount = 6;
 inline constexpr uint32_t kJunctionTypeCount = 5;
 inline constexpr uint32_t kJunctionOriginCount = 4;
 inline constexpr uint32_t kNodeKindCount = 2;
+inline constexpr uint32_t kEdgeCommandCount = 5;
 }  // namespace idl
 
 // kInvalidArgument "<field> has N characters, the IDL allows at most <bound>" (or a NUL byte, which
@@ -344,6 +347,36 @@ void VisitWireFields(const core::ImportPriorRequest& m, V& v) {
 
 template <typename V>
 void VisitWireFields(const core::ImportPriorReply&, V&) {}
+
+template <typename V>
+void VisitWireFields(const core::EdgeRequest& m, V& v) {
+  v.String("EdgeRequest.map_id", m.map_id, idl::kIdLength);
+  v.Enum("EdgeRequest.command", m.command, idl::kEdgeCommandCount);
+  v.String("EdgeRequest.robot_id", m.robot_id, idl::kIdLength);
+  v.String("EdgeRequest.reason", m.reason, idl::kTextLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::EdgeListing& m, V& v) {
+  v.Enum("EdgeListing.from_kind", m.from_kind, idl::kNodeKindCount);
+  v.Enum("EdgeListing.to_kind", m.to_kind, idl::kNodeKindCount);
+  v.String("EdgeListing.reason", m.reason, idl::kTextLength);
+  v.String("EdgeListing.changed_by", m.changed_by, idl::kIdLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::EdgeRestrictionInfo& m, V& v) {
+  v.String("EdgeRestrictionInfo.robot_id", m.robot_id, idl::kIdLength);
+  v.String("EdgeRestrictionInfo.reason", m.reason, idl::kTextLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::EdgeReply& m, V& v) {
+  v.Sequence("EdgeReply.edges", m.edges.size(), idl::kMaxEdgeListings);
+  v.Sequence("EdgeReply.restrictions", m.restrictions.size(), idl::kMaxEdgeListings);
+  v.Each("EdgeReply.edges", m.edges, [&v](const auto& edge) { VisitWireFields(edge, v); });
+  v.Each("EdgeReply.restrictions", m.restrictions, [&v](const auto& r) { VisitWireFields(r, v); });
+}
 
 // ---------------------------------------------------------------- the checks derived from them
 

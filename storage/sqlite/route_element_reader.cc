@@ -20,8 +20,10 @@ Result<std::unique_ptr<RouteElementReader>> RouteElementReader::Create(std::uniq
 Status RouteElementReader::Prepare() {
   return db_->PrepareEach({
       {&load_edge_,
-       "SELECT from_kind, from_id, to_kind, to_id, length_m, traversals, blocked FROM edges "
-       "WHERE map_id = ?1 AND edge_id = ?2"},
+       // Blocked as edge_states says (robots and people), the layer's own column otherwise.
+       "SELECT e.from_kind, e.from_id, e.to_kind, e.to_id, e.length_m, e.traversals, coalesce(s.blocked, e.blocked) "
+       "FROM edges e LEFT JOIN edge_states s ON s.map_id = e.map_id AND s.edge_id = e.edge_id "
+       "WHERE e.map_id = ?1 AND e.edge_id = ?2"},
       {&load_junction_,
        "SELECT j.type, j.x, j.y, j.observations, coalesce(e.to_id, 0) FROM junctions j "
        "LEFT JOIN edges e ON e.map_id = j.map_id AND e.edge_id = ?3 + j.junction_id AND e.kind = 'MEMBERSHIP' "

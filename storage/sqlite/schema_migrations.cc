@@ -236,6 +236,45 @@ CREATE TABLE prior_corridors (
 ) STRICT;
 )sql";
 
+// Version 9 is the edge-objects branch's (issue 21 helpers); this branch holds its place so its
+// own stays 10 (migrations are consecutive). The lead renumbers or drops it at merge.
+constexpr const char* kV9Reserved = R"sql(
+SELECT 1;
+)sql";
+
+// Version 10: what robots and people say of an edge apart from the layers (core/edge_state.h):
+// blocked or open with why, when and by whom; per-robot restrictions; traversal times. Kept in
+// their own tables because a rebuilt layer rewrites (and may clear) its rows of `edges`, whose
+// own `blocked` column the layers write as 0.
+constexpr const char* kV10EdgeStates = R"sql(
+CREATE TABLE edge_states (
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  edge_id INTEGER NOT NULL,
+  blocked INTEGER NOT NULL CHECK (blocked IN (0, 1)),
+  reason TEXT NOT NULL DEFAULT '',
+  changed_by TEXT NOT NULL DEFAULT '',     -- robot id, or 'cli'
+  changed_ns INTEGER NOT NULL,
+  traversals_at_change INTEGER NOT NULL DEFAULT 0,  -- a higher count later reopens the edge
+  PRIMARY KEY (map_id, edge_id)
+) STRICT;
+CREATE TABLE edge_restrictions (
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  robot_id TEXT NOT NULL,
+  edge_id INTEGER NOT NULL,
+  reason TEXT NOT NULL DEFAULT '',
+  changed_ns INTEGER NOT NULL,
+  PRIMARY KEY (map_id, robot_id, edge_id)
+) STRICT;
+CREATE TABLE edge_traversal_times (
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  edge_id INTEGER NOT NULL,
+  count INTEGER NOT NULL,
+  sum_s REAL NOT NULL, sum_sq_s REAL NOT NULL, min_s REAL NOT NULL, max_s REAL NOT NULL,
+  histogram TEXT NOT NULL,                 -- counts per bin (TraversalTimes::kBins), comma-separated
+  PRIMARY KEY (map_id, edge_id)
+) STRICT;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
@@ -245,6 +284,8 @@ constexpr Migration kMigrations[] = {
     {6, "place_semantics counts sightings", kV6PlaceSemanticsSightings},
     {7, "edges hold a heading change", kV7EdgeHeadingChange},
     {8, "prior junction layer", kV8PriorLayer},
+    {9, "reserved for edge objects", kV9Reserved},
+    {10, "edge states, restrictions and traversal times", kV10EdgeStates},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

@@ -79,6 +79,12 @@ Result<std::unique_ptr<SqliteMapStore>> SqliteMapStore::Open(const MapStoreOptio
   Result<std::unique_ptr<PriorLayerStore>> prior_store = PriorLayerStore::Create(std::move(*prior_db), options.read_only);
   if (!prior_store.ok()) return prior_store.status();
   store->prior_store_ = std::move(*prior_store);
+  Result<std::unique_ptr<Database>> edge_db = Database::Open(
+      options.path, options.read_only ? OpenMode::kReadOnly : OpenMode::kReadWrite, tuning.busy_timeout);
+  if (!edge_db.ok()) return edge_db.status();
+  Result<std::unique_ptr<EdgeStateStore>> edge_store = EdgeStateStore::Create(std::move(*edge_db), options.read_only);
+  if (!edge_store.ok()) return edge_store.status();
+  store->edge_state_store_ = std::move(*edge_store);
   if (!options.read_only) {
     store->writer_thread_ = std::thread([s = store.get()] { s->RunWriter(); });
     store->writer_id_ = store->writer_thread_.get_id();
@@ -272,6 +278,31 @@ Status SqliteMapStore::ReplacePriorLayer(const std::string& map_id, const PriorL
 
 Result<PriorLayer> SqliteMapStore::LoadPriorLayer(const std::string& map_id) { return prior_store_->Load(map_id); }
 
+Status SqliteMapStore::SetEdgeState(const std::string& map_id, const core::EdgeState& state) {
+  return edge_state_store_->SetState(map_id, state);
+}
+Result<std::vector<core::EdgeState>> SqliteMapStore::ListEdgeStates(const std::string& map_id) {
+  return edge_state_store_->ListStates(map_id);
+}
+Status SqliteMapStore::SetEdgeRestriction(const std::string& map_id, const core::EdgeRestriction& restriction) {
+  return edge_state_store_->SetRestriction(map_id, restriction);
+}
+Status SqliteMapStore::RemoveEdgeRestriction(const std::string& map_id, const std::string& robot_id, uint64_t edge_id) {
+  return edge_state_store_->RemoveRestriction(map_id, robot_id, edge_id);
+}
+Result<std::vector<core::EdgeRestriction>> SqliteMapStore::ListEdgeRestrictions(const std::string& map_id) {
+  return edge_state_store_->ListRestrictions(map_id);
+}
+Status SqliteMapStore::AddEdgeTraversalTime(const std::string& map_id, uint64_t edge_id, double seconds) {
+  return edge_state_store_->AddTraversalTime(map_id, edge_id, seconds);
+}
+Status SqliteMapStore::SetEdgeTraversalTimes(const std::string& map_id, const core::TraversalTimes& times) {
+  return edge_state_store_->SetTraversalTimes(map_id, times);
+}
+Result<std::vector<core::TraversalTimes>> SqliteMapStore::ListEdgeTraversalTimes(const std::string& map_id) {
+  return edge_state_store_->ListTraversalTimes(map_id);
+}
+
 Result<std::vector<core::PlaceEdge>> SqliteMapStore::ListPlaceEdges(const std::string& map_id) {
   return rebuild_reader_->ListPlaceEdges(map_id);
 }
@@ -297,6 +328,7 @@ Status SqliteMapStore::Close() {
   if (junction_reader_) junction_reader_->Close();
   if (route_reader_) route_reader_->Close();
   if (prior_store_) prior_store_->Close();
+  if (edge_state_store_) edge_state_store_->Close();
   {
     std::lock_guard<std::mutex> create_lock(create_mutex_);
     insert_map_ = Statement();

@@ -13,6 +13,7 @@
 
 #include "storage/map_store_interface.h"
 #include "storage/sqlite/batch_writer.h"
+#include "storage/sqlite/edge_state_store.h"
 #include "storage/sqlite/junction_layer_reader.h"
 #include "storage/sqlite/route_element_reader.h"
 #include "storage/sqlite/prior_layer_store.h"
@@ -82,6 +83,14 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<std::optional<core::JunctionInfo>> LoadJunction(const std::string& map_id, uint64_t junction_id) override;
   Status ReplacePriorLayer(const std::string& map_id, const PriorLayer& layer) override;
   Result<PriorLayer> LoadPriorLayer(const std::string& map_id) override;
+  Status SetEdgeState(const std::string& map_id, const core::EdgeState& state) override;
+  Result<std::vector<core::EdgeState>> ListEdgeStates(const std::string& map_id) override;
+  Status SetEdgeRestriction(const std::string& map_id, const core::EdgeRestriction& restriction) override;
+  Status RemoveEdgeRestriction(const std::string& map_id, const std::string& robot_id, uint64_t edge_id) override;
+  Result<std::vector<core::EdgeRestriction>> ListEdgeRestrictions(const std::string& map_id) override;
+  Status AddEdgeTraversalTime(const std::string& map_id, uint64_t edge_id, double seconds) override;
+  Status SetEdgeTraversalTimes(const std::string& map_id, const core::TraversalTimes& times) override;
+  Result<std::vector<core::TraversalTimes>> ListEdgeTraversalTimes(const std::string& map_id) override;
   // kFailedPrecondition from the commit callback: the writer cannot join itself.
   Status Close() override;
 
@@ -107,6 +116,7 @@ class SqliteMapStore final : public MapStoreInterface {
   std::unique_ptr<JunctionLayerReader> junction_reader_;
   std::unique_ptr<RouteElementReader> route_reader_;
   std::unique_ptr<PriorLayerStore> prior_store_;
+  std::unique_ptr<EdgeStateStore> edge_state_store_;
   std::thread writer_thread_;
   std::thread::id writer_id_;  // set once in Open; read by any thread
 

@@ -63,6 +63,12 @@ placegraph_add_test(route_daemon_test SOURCES route_daemon_test.cc
   LIBS placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 176 TIMEOUT 300)
 
+# placegraph edge: block via the CLI and routes avoid it, a restart keeps it, a second fleet driving
+# it reopens it (map event), a restriction holds for its robot only.
+placegraph_add_test(blocked_edges_daemon_test SOURCES blocked_edges_daemon_test.cc
+  LIBS placegraph_client placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 190 TIMEOUT 300)
+
 # placegraph import-grid: the demo's building as a prior junction layer in a real placegraphd.
 placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
   LIBS placegraph_sim placegraph_testing

@@ -92,6 +92,19 @@ DaemonProcess* MapExport::daemon_ = nullptr;
 bool MapExport::ready_ = false;
 
 TEST_F(MapExport, SnapshotRoundTripGivesTheSameBytesAndTheSameAnswers) {
+  // A blocked edge and a restriction travel with the map.
+  auto places = daemon_->CliJson({"places", "--map", kMap});
+  ASSERT_TRUE(places);
+  auto route = daemon_->CliJson({"route", "--map", kMap, "--from",
+                                 std::to_string(static_cast<uint64_t>((*places)["places"][0]["place_id"].number())), "--to",
+                                 std::to_string(static_cast<uint64_t>((*places)["places"].array().back()["place_id"].number())),
+                                 "--json"});
+  ASSERT_TRUE(route);
+  const auto& steps = (*route)["steps"].array();
+  ASSERT_GE(steps.size(), 2u);
+  const std::string edge = std::to_string(static_cast<uint64_t>(steps[1]["edge_id"].number()));
+  ASSERT_EQ(daemon_->Cli({"edge", "block", edge, "--map", kMap, "--reason", "wet floor"}).exit_code, 0);
+  ASSERT_EQ(daemon_->Cli({"edge", "restrict", edge, "--map", kMap, "--robot", "tall-bot", "--reason", "low door"}).exit_code, 0);
   ASSERT_EQ(Export(kMap, "snapshot", Path("a.snapshot")).exit_code, 0);
   auto imported = daemon_->CliJson({"import", "--snapshot", Path("a.snapshot"), "--map", kCopy});
   ASSERT_TRUE(imported);
@@ -107,8 +120,10 @@ TEST_F(MapExport, SnapshotRoundTripGivesTheSameBytesAndTheSameAnswers) {
   // The queries a user asks answer the same on both maps.
   EXPECT_EQ(Listing(*daemon_, {"places", "--all"}, kCopy), Listing(*daemon_, {"places", "--all"}, kMap));
   EXPECT_EQ(Listing(*daemon_, {"junctions"}, kCopy), Listing(*daemon_, {"junctions"}, kMap));
-  auto places = daemon_->CliJson({"places", "--map", kMap});
-  ASSERT_TRUE(places);
+  const std::string edges = Listing(*daemon_, {"edge", "list"}, kCopy);
+  EXPECT_EQ(edges, Listing(*daemon_, {"edge", "list"}, kMap));
+  EXPECT_NE(edges.find("\"blocked\":true"), std::string::npos) << edges;
+  EXPECT_NE(edges.find("tall-bot"), std::string::npos) << edges;
   const std::string first = std::to_string(static_cast<uint64_t>((*places)["places"][0]["place_id"].number()));
   EXPECT_EQ(Listing(*daemon_, {"place", first}, kCopy), Listing(*daemon_, {"place", first}, kMap));
 

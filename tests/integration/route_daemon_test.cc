@@ -15,6 +15,7 @@
 #include "client/sim/simulation_run.h"
 #include "client/sim/world.h"
 #include "tests/integration/publish_fleet.h"
+#include "tests/integration/settled_places.h"
 #include "tests/testing/daemon_process.h"
 #include "tests/testing/json_value.h"
 
@@ -23,25 +24,6 @@ namespace {
 
 constexpr uint64_t kSeed = 1;
 constexpr char kMap[] = "routes";
-
-// `placegraph places` once it has not changed for two seconds (the worker maps after each commit).
-std::optional<JsonValue> SettledPlaces(DaemonProcess& daemon) {
-  std::string last;
-  auto stable_since = std::chrono::steady_clock::now();
-  const auto deadline = stable_since + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    const process::RunResult r = daemon.Cli({"places", "--map", kMap, "--json"});
-    if (r.exit_code != 0) return std::nullopt;
-    if (r.out != last) {
-      last = r.out;
-      stable_since = std::chrono::steady_clock::now();
-    } else if (std::chrono::steady_clock::now() - stable_since > std::chrono::seconds(2)) {
-      return JsonValue::Parse(r.out);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  }
-  return std::nullopt;
-}
 
 class RouteDaemon : public ::testing::TestWithParam<std::string> {};
 
@@ -66,7 +48,7 @@ TEST_P(RouteDaemon, RoutesOnAMappedBuilding) {
                            vendor == "cyclonedds" ? transport::Vendor::kCycloneDds : transport::Vendor::kFastDds,
                            "route-test")
                   .ok());
-  std::optional<JsonValue> places = SettledPlaces(daemon);
+  std::optional<JsonValue> places = SettledPlaces(daemon, kMap);
   ASSERT_TRUE(places) << daemon.Log();
 
   // The live places, their neighbours and categories, as `placegraph places` lists them.

@@ -9,19 +9,98 @@ namespace placegraph::mapping::routing {
 void RouteSearch::Prepare(size_t nodes, size_t edges) {
   if (labels_.size() < nodes) {
     labels_.resize(nodes);
+    two_way_.resize(nodes);
     node_ban_.resize(nodes, 0);
-    goal_.resize(nodes, 0);
   }
   if (edge_ban_.size() < edges) edge_ban_.resize(edges, 0);
   if (++generation_ == 0) {  // wrapped: stale stamps could read as this query's
     for (Label& l : labels_) l.stamp = 0;
+    for (TwoWayLabel& l : two_way_) l.stamp[0] = l.stamp[1] = 0;
     std::fill(node_ban_.begin(), node_ban_.end(), 0);
-    std::fill(goal_.begin(), goal_.end(), 0);
     std::fill(edge_ban_.begin(), edge_ban_.end(), 0);
     generation_ = 1;
   }
   frontier_.Reserve(nodes);
   frontier_.Clear();
+  back_frontier_.Reserve(nodes);
+  back_frontier_.Clear();
+}
+
+template <bool kBans>
+uint32_t RouteSearch::AStar(const RouteGraph& graph, const SearchQuery& query, size_t& settled) {
+  const auto& nodes = graph.nodes();
+  const uint32_t gen = generation_;
+  const double cost_per_metre = query.cost_per_metre;
+  const Eigen::Vector2d target = query.goals.empty() ? Eigen::Vector2d::Zero() : nodes[query.goals[0]].position;
+  const double h_scale = graph.min_length_ratio() * cost_per_metre;
+  auto heuristic = [&](uint32_t n) { return h_scale * (nodes[n].position - target).norm(); };
+  const uint32_t goal = query.goals[0];
+  Label* labels = labels_.data();
+  const uint32_t* edge_ban = edge_ban_.data();
+  const uint32_t* node_ban = node_ban_.data();
+  frontier_.PushOrDecrease(query.source, heuristic(query.source));
+  // Each node is queued once (decrease-key) and, the heuristic being consistent, settled once:
+  // what is popped is final, so nothing popped needs checking again.
+  while (!frontier_.empty()) {
+    const uint32_t u = frontier_.PopMin();
+    const double du = labels[u].dist;
+    ++settled;
+    if (u == goal) return u;
+    for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
+      const uint32_t v = a->target;
+      if (kBans && (edge_ban[a->edge] == gen || node_ban[v] == gen)) continue;
+      const double dv = du + a->length_m * cost_per_metre;
+      Label& lv = labels[v];
+      if (lv.stamp == gen && dv >= lv.dist) continue;
+      lv = {dv, gen, a->edge};
+      frontier_.PushOrDecrease(v, dv + heuristic(v));
+    }
+  }
+  return kNoIndex;
+}
+
+template <bool kBans, bool kCosts>
+RouteSearch::Meeting RouteSearch::RunBothWays(const RouteGraph& graph, const SearchQuery& query, size_t& settled) {
+  const uint32_t gen = generation_;
+  const double cost_per_metre = query.cost_per_metre;
+  const double* costs = kCosts ? query.edge_costs->data() : nullptr;
+  const size_t cost_count = kCosts ? query.edge_costs->size() : 0;
+  const uint32_t* edge_ban = edge_ban_.data();
+  const uint32_t* node_ban = node_ban_.data();
+  TwoWayLabel* labels = two_way_.data();
+  FrontierHeap* frontiers[2] = {&frontier_, &back_frontier_};
+  Meeting best;
+  labels[query.source].Set(0, 0.0, gen, kNoIndex);
+  frontier_.PushOrDecrease(query.source, 0.0);
+  for (uint32_t g : query.goals) {
+    labels[g].Set(1, 0.0, gen, kNoIndex);
+    back_frontier_.PushOrDecrease(g, 0.0);
+    if (g == query.source) best = {g, 0.0};
+  }
+  // The side with the smaller frontier goes on; once the two nearest unsettled keys sum to the
+  // best meeting found, no path through anything unsettled can be cheaper.
+  while (!frontier_.empty() && !back_frontier_.empty()) {
+    if (frontier_.MinKey() + back_frontier_.MinKey() >= best.cost) break;
+    const int side = frontier_.size() <= back_frontier_.size() ? 0 : 1;
+    const int other = 1 - side;
+    FrontierHeap& frontier = *frontiers[side];
+    const uint32_t u = frontier.PopMin();
+    const double du = labels[u].dist[side];
+    ++settled;
+    for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
+      const uint32_t v = a->target;
+      if (kBans && (edge_ban[a->edge] == gen || node_ban[v] == gen)) continue;
+      double w = a->length_m * cost_per_metre;
+      if (kCosts && a->edge < cost_count && costs[a->edge] >= 0) w = costs[a->edge];
+      const double dv = du + w;
+      TwoWayLabel& lv = labels[v];
+      if (lv.stamp[side] == gen && dv >= lv.dist[side]) continue;
+      lv.Set(side, dv, gen, a->edge);
+      frontier.PushOrDecrease(v, dv);
+      if (lv.stamp[other] == gen && dv + lv.dist[other] < best.cost) best = {v, dv + lv.dist[other]};
+    }
+  }
+  return best;
 }
 
 std::optional<SearchPath> RouteSearch::Find(const RouteGraph& graph, const SearchQuery& query) {
@@ -35,7 +114,6 @@ std::optional<SearchPath> RouteSearch::Find(const RouteGraph& graph, const Searc
   for (uint32_t n : query.avoid_nodes) node_ban_[n] = gen, any_ban = true;
   for (uint32_t g : query.goals) {
     assert(g < nodes.size());
-    goal_[g] = gen;
     node_ban_[g] = 0;  // a goal is never avoided
   }
   node_ban_[query.source] = 0;
@@ -54,53 +132,71 @@ std::optional<SearchPath> RouteSearch::Find(const RouteGraph& graph, const Searc
   const std::vector<double>* costs = query.edge_costs;
 
   const bool astar = query.algorithm == SearchAlgorithm::kAStar && query.goals.size() == 1 && !costs;
-  const Eigen::Vector2d target = query.goals.empty() ? Eigen::Vector2d::Zero() : nodes[query.goals[0]].position;
-  const double h_scale = astar ? graph.min_length_ratio() * query.cost_per_metre : 0.0;
-  auto heuristic = [&](uint32_t n) { return astar ? h_scale * (nodes[n].position - target).norm() : 0.0; };
-
-  Label* labels = labels_.data();
-  labels[query.source] = {0, gen, kNoIndex};
-  frontier_.PushOrDecrease(query.source, heuristic(query.source));
+  labels_[query.source] = {0, gen, kNoIndex};
   size_t settled = 0;
-  uint32_t reached = kNoIndex;
-  // Each node is queued once (decrease-key) and, the heuristic being consistent, settled once:
-  // what is popped is final, so nothing popped needs checking again.
-  while (!frontier_.empty()) {
-    const uint32_t u = frontier_.PopMin();
-    const double du = labels[u].dist;
-    ++settled;
-    if (goal_[u] == gen) {
-      reached = u;
-      break;
-    }
-    for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
-      const uint32_t v = a->target;
-      if (any_ban && (edge_ban_[a->edge] == gen || node_ban_[v] == gen)) continue;
-      double w = a->length_m * query.cost_per_metre;
-      if (costs && a->edge < costs->size() && (*costs)[a->edge] >= 0) w = (*costs)[a->edge];
-      const double dv = du + w;
-      Label& lv = labels[v];
-      if (lv.stamp == gen && dv >= lv.dist) continue;
-      lv = {dv, gen, a->edge};
-      frontier_.PushOrDecrease(v, astar ? dv + heuristic(v) : dv);
-    }
-  }
+  if (!astar) return BothWays(graph, query, any_ban);
+  // One loop per case, so the common one (no bans) tests nothing per arc.
+  const uint32_t reached = any_ban ? AStar<true>(graph, query, settled) : AStar<false>(graph, query, settled);
   if (reached == kNoIndex) return std::nullopt;
 
   SearchPath path;
+  const Label* labels = labels_.data();
   path.cost = labels[reached].dist;
   path.settled = settled;
-  for (uint32_t n = reached; n != query.source;) {
+  AppendForward(graph, query.source, reached, path);
+  return path;
+}
+
+std::optional<SearchPath> RouteSearch::BothWays(const RouteGraph& graph, const SearchQuery& query, bool any_ban) {
+  size_t settled = 0;
+  Meeting m;
+  if (query.edge_costs) {
+    m = any_ban ? RunBothWays<true, true>(graph, query, settled) : RunBothWays<false, true>(graph, query, settled);
+  } else {
+    m = any_ban ? RunBothWays<true, false>(graph, query, settled) : RunBothWays<false, false>(graph, query, settled);
+  }
+  if (m.node == kNoIndex) return std::nullopt;
+  SearchPath path;
+  path.cost = m.cost;
+  path.settled = settled;
+  // Back from the meeting node to the source, then on from it to the goal the backward side
+  // started from.
+  const auto& edges = graph.edges();
+  auto step = [&](uint32_t n, uint32_t e) { return edges[e].a == n ? edges[e].b : edges[e].a; };
+  for (uint32_t n = m.node; two_way_[n].parent[0] != kNoIndex;) {
+    const uint32_t e = two_way_[n].parent[0];
+    path.nodes.push_back(n);
+    path.edges.push_back(e);
+    path.length_m += edges[e].length_m;
+    n = step(n, e);
+  }
+  path.nodes.push_back(query.source);
+  std::reverse(path.nodes.begin(), path.nodes.end());
+  std::reverse(path.edges.begin(), path.edges.end());
+  for (uint32_t n = m.node; two_way_[n].parent[1] != kNoIndex;) {
+    const uint32_t e = two_way_[n].parent[1];
+    n = step(n, e);
+    path.edges.push_back(e);
+    path.nodes.push_back(n);
+    path.length_m += edges[e].length_m;
+  }
+  return path;
+}
+
+void RouteSearch::AppendForward(const RouteGraph& graph, uint32_t source, uint32_t to, SearchPath& path) const {
+  const auto& edges = graph.edges();
+  const Label* labels = labels_.data();
+  const uint32_t reached = to;
+  for (uint32_t n = reached; n != source;) {
     const uint32_t e = labels[n].parent_edge;
     path.nodes.push_back(n);
     path.edges.push_back(e);
     path.length_m += edges[e].length_m;
     n = edges[e].a == n ? edges[e].b : edges[e].a;
   }
-  path.nodes.push_back(query.source);
+  path.nodes.push_back(source);
   std::reverse(path.nodes.begin(), path.nodes.end());
   std::reverse(path.edges.begin(), path.edges.end());
-  return path;
 }
 
 }  // namespace placegraph::mapping::routing

@@ -1,9 +1,11 @@
-// Shortest routes on a RouteGraph: Dijkstra to the nearest of a set of goals, A* (Euclidean
-// heuristic) to one. The route handler keeps one per map beside its graph; not thread-safe.
+// Shortest routes on a RouteGraph: Dijkstra (bidirectional: from the source and from the goals)
+// to the nearest of a set of goals, A* (Euclidean heuristic) to one. The route handler keeps one
+// per map beside its graph; not thread-safe.
 #ifndef PLACEGRAPH_SERVICE_MAPPING_ROUTING_ROUTE_SEARCH_H_
 #define PLACEGRAPH_SERVICE_MAPPING_ROUTING_ROUTE_SEARCH_H_
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <set>
 #include <utility>
@@ -49,7 +51,21 @@ class RouteSearch {
 
  private:
   void Prepare(size_t nodes, size_t edges);
-  bool Banned(uint32_t edge) const { return edge_ban_[edge] == generation_; }
+  // Where the two searches of a bidirectional Dijkstra met at the least cost found so far.
+  struct Meeting {
+    uint32_t node = kNoIndex;
+    double cost = std::numeric_limits<double>::infinity();
+  };
+  // A* to the one goal: the goal, or kNoIndex. kBans: the query bans nodes or edges.
+  template <bool kBans>
+  uint32_t AStar(const RouteGraph& graph, const SearchQuery& query, size_t& settled);
+  // Dijkstra from the source and, at once, from every goal, each side settling what is nearer
+  // its end (on a floor about half the nodes one search from the source settles).
+  std::optional<SearchPath> BothWays(const RouteGraph& graph, const SearchQuery& query, bool any_ban);
+  template <bool kBans, bool kCosts>
+  Meeting RunBothWays(const RouteGraph& graph, const SearchQuery& query, size_t& settled);
+  // The forward labels' path from `source` to `to`, appended to `path` (empty) in order.
+  void AppendForward(const RouteGraph& graph, uint32_t source, uint32_t to, SearchPath& path) const;
 
   // What the search knows of a node, packed so a relaxation reads one 16-byte slot.
   struct Label {
@@ -59,11 +75,24 @@ class RouteSearch {
   };
 
   uint32_t generation_ = 0;
-  std::vector<Label> labels_;
+  // Both searches' labels of a node in one 32-byte slot ([0] from the source, [1] from the
+  // goals), so the check for a meeting reads what the relaxation already loaded.
+  struct TwoWayLabel {
+    double dist[2];
+    uint32_t stamp[2] = {0, 0};
+    uint32_t parent[2];
+    void Set(int side, double d, uint32_t gen, uint32_t edge) {
+      dist[side] = d;
+      stamp[side] = gen;
+      parent[side] = edge;
+    }
+  };
+
+  std::vector<Label> labels_;  // A*
+  std::vector<TwoWayLabel> two_way_;  // Dijkstra
   std::vector<uint32_t> node_ban_;  // == generation_: avoided
-  std::vector<uint32_t> goal_;      // == generation_: a goal
   std::vector<uint32_t> edge_ban_;  // == generation_: not to be used
-  FrontierHeap frontier_;
+  FrontierHeap frontier_, back_frontier_;
 };
 
 }  // namespace placegraph::mapping::routing

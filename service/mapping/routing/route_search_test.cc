@@ -81,6 +81,24 @@ TEST(RouteSearch, RobotRestrictionsApplyToThatRobotOnly) {
   EXPECT_EQ(Ids(g, *search.Find(g, q)), (std::vector<uint64_t>{1, 2, 3}));
 }
 
+TEST(RouteSearch, EdgeCostsOverrideLengthWhereGiven) {
+  RouteGraph g = Diamond();
+  RouteSearch search;
+  SearchQuery q = Query(g, 1, 3);
+  q.cost_per_metre = 1.25;  // s per m
+  std::vector<double> costs(g.edges().size(), -1.0);
+  costs[*g.EdgeIndexOf(23)] = 100.0;  // learned: slow in practice
+  q.edge_costs = &costs;
+  auto path = search.Find(g, q);
+  ASSERT_TRUE(path);
+  EXPECT_EQ(Ids(g, *path), (std::vector<uint64_t>{1, 4, 3}));
+  EXPECT_DOUBLE_EQ(path->cost, 6.0 * 1.25);  // unlearned edges at length times cost_per_metre
+  costs[*g.EdgeIndexOf(23)] = 1.0;
+  path = search.Find(g, q);
+  EXPECT_EQ(Ids(g, *path), (std::vector<uint64_t>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(path->cost, 1.25 + 1.0);
+}
+
 TEST(RouteSearch, NoRouteWhenCutOff) {
   RouteGraph g = Diamond();
   RouteSearch search;

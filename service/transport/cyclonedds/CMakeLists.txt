@@ -26,6 +26,7 @@ placegraph_library(placegraph_transport_cyclonedds
     deserialization_log.cc
     endpoint_qos.cc
     participant.cc
+    edge_conversions.cc
     query_conversions.cc
     reader_thread.cc
     topic_conversions.cc

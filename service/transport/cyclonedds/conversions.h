@@ -93,6 +93,11 @@ void ToWire(const core::ImportPriorRequest& in, placegraph_msg_ImportPriorReques
 void FromWire(const placegraph_msg_ImportPriorRequest& in, core::ImportPriorRequest& out);
 void ToWire(const core::ImportPriorReply& in, placegraph_msg_ImportPriorReply& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_ImportPriorReply& in, core::ImportPriorReply& out);
+// edge_conversions.cc
+void ToWire(const core::EdgeRequest& in, placegraph_msg_EdgeRequest& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_EdgeRequest& in, core::EdgeRequest& out);
+void ToWire(const core::EdgeReply& in, placegraph_msg_EdgeReply& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_EdgeReply& in, core::EdgeReply& out);
 
 void ToWire(const Correlation& correlation, placegraph_msg_RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -6,6 +6,7 @@
 #include <dds/dds.h>
 
 #include "placegraph.h"
+#include "service/core/edge_queries.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -47,6 +48,8 @@ PLACEGRAPH_CYCLONE_WIRE_TYPE(ImportRequest);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(ImportReply);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(ImportPriorRequest);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(ImportPriorReply);
+PLACEGRAPH_CYCLONE_WIRE_TYPE(EdgeRequest);
+PLACEGRAPH_CYCLONE_WIRE_TYPE(EdgeReply);
 
 #undef PLACEGRAPH_CYCLONE_WIRE_TYPE
 

@@ -32,6 +32,7 @@ target_compile_options(placegraph_idl_fastdds PRIVATE -w)
 placegraph_library(placegraph_transport_fastdds
   SOURCES
     conversions.cc
+    edge_conversions.cc
     endpoint_qos.cc
     loopback_guard.cc
     participant.cc

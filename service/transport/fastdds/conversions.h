@@ -64,6 +64,11 @@ void ToWire(const core::ImportPriorRequest& in, msg::ImportPriorRequest& out);
 void FromWire(const msg::ImportPriorRequest& in, core::ImportPriorRequest& out);
 void ToWire(const core::ImportPriorReply& in, msg::ImportPriorReply& out);
 void FromWire(const msg::ImportPriorReply& in, core::ImportPriorReply& out);
+// edge_conversions.cc
+void ToWire(const core::EdgeRequest& in, msg::EdgeRequest& out);
+void FromWire(const msg::EdgeRequest& in, core::EdgeRequest& out);
+void ToWire(const core::EdgeReply& in, msg::EdgeReply& out);
+void FromWire(const msg::EdgeReply& in, core::EdgeReply& out);
 
 void ToWire(const Correlation& correlation, msg::RequestHeader& out);
 // The reply header of `status` echoing `correlation`; a message over 256 characters is cut.

@@ -6,6 +6,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "placegraphPubSubTypes.h"
+#include "service/core/edge_queries.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -45,6 +46,8 @@ PLACEGRAPH_WIRE_TYPE(ImportRequest, ImportRequest);
 PLACEGRAPH_WIRE_TYPE(ImportReply, ImportReply);
 PLACEGRAPH_WIRE_TYPE(ImportPriorRequest, ImportPriorRequest);
 PLACEGRAPH_WIRE_TYPE(ImportPriorReply, ImportPriorReply);
+PLACEGRAPH_WIRE_TYPE(EdgeRequest, EdgeRequest);
+PLACEGRAPH_WIRE_TYPE(EdgeReply, EdgeReply);
 
 #undef PLACEGRAPH_WIRE_TYPE
 

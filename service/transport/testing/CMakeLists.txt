@@ -14,7 +14,7 @@ foreach(suite transport_pub_sub_test transport_request_reply_test)
   string(REPLACE "_test" "_test.cc" source ${source})
   add_executable(${suite} ${source})
   if(suite STREQUAL "transport_request_reply_test")
-    target_sources(${suite} PRIVATE request_reply_fields_test.cc)  # the payloads, same fixture
+    target_sources(${suite} PRIVATE request_reply_fields_test.cc edge_request_reply_test.cc)  # payloads, same fixture
   endif()
   target_link_libraries(${suite} PRIVATE placegraph_transport GTest::gmock GTest::gtest
     GTest::gtest_main Threads::Threads)

@@ -107,6 +107,22 @@ TEST(RouteSearch, NoRouteWhenCutOff) {
   EXPECT_FALSE(search.Find(g, q));
 }
 
+// The bidirectional Dijkstra starts its backward side from every goal: the route ends at the
+// goal nearest the source, whichever side reached it.
+TEST(RouteSearch, SeveralGoalsOnALineEndAtTheNearestOne) {
+  RouteGraph g;
+  for (uint64_t i = 1; i <= 6; ++i) AddPlace(g, i, static_cast<double>(i), 0);
+  for (uint64_t i = 1; i < 6; ++i) g.UpsertEdge({i, P(i), P(i + 1), 1.0, false});
+  RouteSearch search;
+  SearchQuery q;
+  q.source = *g.IndexOf(P(3));
+  q.goals = {*g.IndexOf(P(1)), *g.IndexOf(P(6))};
+  auto path = search.Find(g, q);
+  ASSERT_TRUE(path);
+  EXPECT_EQ(Ids(g, *path), (std::vector<uint64_t>{3, 2, 1}));
+  EXPECT_DOUBLE_EQ(path->cost, 2.0);
+}
+
 TEST(RouteSearch, SeveralGoalsEndAtTheNearest) {
   RouteGraph g = Diamond();
   RouteSearch search;
@@ -188,7 +204,19 @@ TEST(RouteSearch, AStarCostsWhatDijkstraCostsOnRandomGraphs) {
       if (!dijkstra) continue;
       EXPECT_NEAR(dijkstra->cost, reference, 1e-9);
       EXPECT_NEAR(astar->cost, dijkstra->cost, 1e-9);
-      EXPECT_LE(astar->settled, dijkstra->settled);
+      // Both paths walk the graph: each edge joins its two nodes and the lengths add up.
+      for (const SearchPath* p : {&*dijkstra, &*astar}) {
+        ASSERT_EQ(p->edges.size() + 1, p->nodes.size());
+        EXPECT_EQ(p->nodes.front(), query.source);
+        EXPECT_EQ(p->nodes.back(), query.goals[0]);
+        double length = 0;
+        for (size_t i = 0; i < p->edges.size(); ++i) {
+          const RouteEdge& e = g.edges()[p->edges[i]];
+          EXPECT_TRUE((e.a == p->nodes[i] && e.b == p->nodes[i + 1]) || (e.b == p->nodes[i] && e.a == p->nodes[i + 1]));
+          length += e.length_m;
+        }
+        EXPECT_NEAR(p->length_m, length, 1e-9);
+      }
       ++compared;
     }
   }

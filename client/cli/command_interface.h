@@ -106,6 +106,8 @@ std::unique_ptr<CommandInterface> CreateImportCommand();
 std::unique_ptr<CommandInterface> CreateRouteCommand();
 std::unique_ptr<CommandInterface> CreateLocalizeCommand();
 std::unique_ptr<CommandInterface> CreateImportGridCommand();
+// edge block, edge open, edge list, edge restrict, edge unrestrict.
+std::vector<std::unique_ptr<CommandInterface>> CreateEdgeCommands();
 
 }  // namespace placegraph::cli
 

@@ -93,8 +93,9 @@ Status Daemon::Init() {
   auto store = storage::CreateSqliteMapStore(options_.store);
   if (!store.ok()) return store.status();
   store_ = std::move(store).value();
-  routes_ = std::make_unique<RouteHandler>(store_.get());
   localize_ = std::make_unique<LocalizeHandler>(store_.get(), options_.localize);
+  routes_ = std::make_unique<RouteHandler>(store_.get(), mapping::routing::RouteOptions{},
+                                           [this](const std::string& map_id) { return localize_->EdgeSeparations(map_id); });
   edges_ = std::make_unique<EdgeHandler>(
       store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
       [this](const std::string& map_id) { routes_->OnEdgeNotesChanged(map_id); });

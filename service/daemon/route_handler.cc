@@ -5,6 +5,7 @@
 
 #include "service/core/log.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/mapping/routing/localizable_cost.h"
 #include "service/mapping/routing/route_directions.h"
 #include "service/mapping/routing/route_goal.h"
 #include "service/transport/wire_bounds.h"
@@ -49,8 +50,9 @@ routing::EdgeUpdate UpdateOf(const storage::StoredEdge& e) {
 
 }  // namespace
 
-RouteHandler::RouteHandler(storage::MapStoreInterface* store, routing::RouteOptions options)
-    : store_(store), options_(options) {
+RouteHandler::RouteHandler(storage::MapStoreInterface* store, routing::RouteOptions options,
+                           SeparationSource separations)
+    : store_(store), options_(options), separations_(std::move(separations)) {
   assert(options_.Validate().ok());
 }
 
@@ -173,10 +175,10 @@ Status RouteHandler::ApplyPending(const std::string& map_id, MapRoutes& routes) 
 }
 
 core::RouteReply RouteHandler::Handle(const core::RouteRequest& request) {
-  if (request.cost == core::RouteCost::kLocalizable) {
+  if (request.cost == core::RouteCost::kLocalizable && !separations_) {
     return Failure(RouteError::kCostUnavailable,
-                   FailedPrecondition("localizable cost needs the localization layer (edge-weight function W), "
-                                      "which this build does not have yet; use cost length or time"));
+                   FailedPrecondition("localizable cost needs the localization layer, which this service "
+                                      "runs without; use cost length or time"));
   }
   if (request.from_by != core::RouteEndKind::kNode && request.from_by != core::RouteEndKind::kPose) {
     return Failure(RouteError::kBadRequest, InvalidArgument("a route starts at a node or a pose, not a category or class"));
@@ -235,6 +237,14 @@ core::RouteReply RouteHandler::Route(const core::RouteRequest& request, MapRoute
       if (auto e = g.EdgeIndexOf(id)) learned[*e] = mean_s;
     }
     query.edge_costs = &learned;
+  }
+  // Localizable: corridors by how well W tells their traversal apart (localizable_cost.h).
+  std::vector<double> localizable;
+  if (request.cost == core::RouteCost::kLocalizable) {
+    Result<std::shared_ptr<const std::unordered_map<uint64_t, double>>> separations = separations_(request.map_id);
+    if (!separations.ok()) return Failure(RouteError::kNone, separations.status());
+    localizable = routing::LocalizableEdgeCosts(g, **separations, options_.localizability_weight);
+    query.edge_costs = &localizable;
   }
   for (const core::RouteNodeRef& n : request.avoid_nodes) {
     auto index = g.IndexOf({n.kind, n.id});

@@ -5,11 +5,13 @@
 #define PLACEGRAPH_SERVICE_DAEMON_ROUTE_HANDLER_H_
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <set>
 #include <string>
+#include <unordered_map>
 
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -22,8 +24,15 @@ namespace placegraph::daemon {
 
 class RouteHandler {
  public:
-  // `store` outlives the handler; `options` must validate (asserted).
-  RouteHandler(storage::MapStoreInterface* store, mapping::routing::RouteOptions options = {});
+  // Per corridor edge id of a map, how well a traversal of it localizes (the localize handler's
+  // EdgeSeparations); kNotFound: no such map.
+  using SeparationSource =
+      std::function<Result<std::shared_ptr<const std::unordered_map<uint64_t, double>>>(const std::string& map_id)>;
+
+  // `store` outlives the handler; `options` must validate (asserted). Without `separations`,
+  // `--cost localizable` is refused with kCostUnavailable.
+  RouteHandler(storage::MapStoreInterface* store, mapping::routing::RouteOptions options = {},
+               SeparationSource separations = nullptr);
 
   // Notes the place, junction or edge an event names; the map's next route reads it from the
   // store first. Cheap, thread-safe (the mapping workers call it after each commit).
@@ -64,6 +73,7 @@ class RouteHandler {
 
   storage::MapStoreInterface* const store_;
   const mapping::routing::RouteOptions options_;
+  const SeparationSource separations_;
   std::mutex maps_mutex_;
   std::map<std::string, std::unique_ptr<MapRoutes>> maps_;
   std::mutex pending_mutex_;

@@ -142,6 +142,27 @@ TEST_F(RouteHandlerTest, LocalizableCostIsRefusedNotFallenBackFrom) {
   EXPECT_TRUE(reply.steps.empty());
 }
 
+// With the localization layer wired in: place edges, which W does not see, cost (1 + κ) × length.
+TEST_F(RouteHandlerTest, LocalizableCostChargesWhatWCannotTellApart) {
+  handler_.reset();
+  std::string asked;
+  handler_ = std::make_unique<RouteHandler>(
+      store_.get(), mapping::routing::RouteOptions{},
+      [&asked](const std::string& map_id) -> Result<std::shared_ptr<const std::unordered_map<uint64_t, double>>> {
+        asked = map_id;
+        if (map_id != "floor") return NotFound("unknown map '" + map_id + "'");
+        return std::make_shared<const std::unordered_map<uint64_t, double>>();
+      });
+  core::RouteRequest r = Request(2, 3);
+  r.cost = core::RouteCost::kLocalizable;
+  core::RouteReply reply = handler_->Handle(r);
+  ASSERT_TRUE(reply.status.ok()) << reply.status.message();
+  EXPECT_EQ(asked, "floor");
+  EXPECT_EQ(Nodes(reply), (std::vector<uint64_t>{2, 1, 3}));
+  EXPECT_DOUBLE_EQ(reply.length_m, 20.0);
+  EXPECT_DOUBLE_EQ(reply.cost, 2.0 * 20.0);
+}
+
 TEST_F(RouteHandlerTest, TimeCostIsLengthAtTheNominalSpeed) {
   core::RouteRequest r = Request(2, 3);
   r.cost = core::RouteCost::kTime;

@@ -127,9 +127,12 @@ TEST_P(RouteDaemon, RoutesOnAMappedBuilding) {
   r = daemon.Cli({"route", "--map", "cellar", "--from", "1", "--to", "2"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("unknown map 'cellar'"), std::string::npos) << r.err;
-  r = daemon.Cli({"route", "--map", kMap, "--from", std::to_string(first), "--to", std::to_string(last), "--cost", "localizable"});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("localizable cost needs the localization layer"), std::string::npos) << r.err;
+  // By localizability: a route as long as the shortest or longer, and never cheaper than it is long.
+  auto localizable = daemon.CliJson({"route", "--map", kMap, "--from", std::to_string(first), "--to",
+                                     std::to_string(last), "--cost", "localizable"});
+  ASSERT_TRUE(localizable) << daemon.Log();
+  EXPECT_GE((*localizable)["length_m"].number(), (*route)["length_m"].number() - 1e-6);
+  EXPECT_GE((*localizable)["cost"].number(), (*localizable)["length_m"].number() - 1e-6);
   r = daemon.Cli({"route", "--map", kMap, "--from", "5000,5000", "--to", std::to_string(last)});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no place or junction within"), std::string::npos) << r.err;

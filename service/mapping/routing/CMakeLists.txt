@@ -2,6 +2,7 @@
 # Dijkstra and A*, goals, directions. Algorithms only: no DDS, no SQLite.
 placegraph_library(placegraph_routing
   SOURCES
+    localizable_cost.cc
     route_directions.cc
     route_goal.cc
     route_graph.cc
@@ -9,7 +10,7 @@ placegraph_library(placegraph_routing
     route_search.cc
   PUBLIC_LIBS placegraph_core)
 
-foreach(component frontier_heap route_directions route_goal route_graph route_options route_search)
+foreach(component frontier_heap localizable_cost route_directions route_goal route_graph route_options route_search)
   placegraph_add_test(placegraph_routing_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_routing

@@ -15,6 +15,9 @@ Status RouteOptions::Validate() const {
       !(u_turn_threshold_rad <= std::numbers::pi)) {
     return bad("0 < turn_threshold_rad < u_turn_threshold_rad <= pi");
   }
+  if (!(localizability_weight >= 0) || !std::isfinite(localizability_weight)) {
+    return bad("localizability_weight (κ) must be >= 0");
+  }
   return Status::Ok();
 }
 

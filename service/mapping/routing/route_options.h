@@ -21,7 +21,11 @@ struct RouteOptions {
   // ... and over this a U-turn (rad, 150 degrees).
   double u_turn_threshold_rad = 2.618;
 
-  // Names the broken rule: radii, margin >= 0; max snap, speed > 0; 0 < turn < u-turn <= pi.
+  // κ (ours), `--cost localizable`: an edge W cannot tell from another costs (1 + κ) × its length,
+  // one it always tells apart its length (localizable_cost.h).
+  double localizability_weight = 1.0;
+
+  // Names the broken rule: radii, margin, κ >= 0; max snap, speed > 0; 0 < turn < u-turn <= pi.
   Status Validate() const;
 };
 

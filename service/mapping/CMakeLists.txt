@@ -97,6 +97,31 @@ foreach(component corridor_edges junction_clusters junction_layer junction_layer
     LABELS mapping)
 endforeach()
 
+# Edge objects (topological-localization-edge-weights §3.2, Fig. 4): detections tracked per class,
+# triangulated from two or more bearings, placed on corridor edges, refined and faded over passes.
+# OpenCV's ml module is private to the SVM association (cv::Exception becomes a Status there).
+placegraph_library(placegraph_edge_objects
+  SOURCES
+    edge_objects/bearing_triangulation.cc
+    edge_objects/edge_object_layer.cc
+    edge_objects/edge_object_options.cc
+    edge_objects/edge_object_placement.cc
+    edge_objects/edge_object_store.cc
+    edge_objects/gated_bearing_association.cc
+    edge_objects/greedy_pairs.cc
+    edge_objects/object_tracker.cc
+    edge_objects/svm_track_association.cc
+    edge_objects/tracking_vector.cc
+  PUBLIC_LIBS placegraph_core
+  PRIVATE_LIBS opencv_core opencv_ml)
+foreach(component bearing_triangulation edge_object_layer edge_object_options edge_object_placement edge_object_store
+                  gated_bearing_association object_tracker svm_track_association tracking_vector)
+  placegraph_add_test(placegraph_edge_objects_${component}_test
+    SOURCES edge_objects/${component}_test.cc
+    LIBS placegraph_edge_objects
+    LABELS mapping)
+endforeach()
+
 # Route search over places and junctions (routing/).
 add_subdirectory(routing)
 # Forks from an occupancy grid (semantic-fork-topology): the offline prior junction layer.

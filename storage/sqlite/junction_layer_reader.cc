@@ -21,6 +21,9 @@ Status JunctionLayerReader::Prepare() {
       {&list_corridor_edges_,
        "SELECT edge_id, from_id, to_id, length_m, coalesce(heading_change, 0), traversals FROM edges "
        "WHERE map_id = ?1 AND from_kind = 'JUNCTION' AND to_kind = 'JUNCTION' ORDER BY edge_id"},
+      {&list_edge_objects_,
+       "SELECT object_id, edge_id, class_id, reference_node, d_n, d_e, visibility, observations, missed_passes "
+       "FROM edge_objects WHERE map_id = ?1 ORDER BY object_id"},
   });
 }
 
@@ -45,11 +48,23 @@ Result<StoredJunctionLayer> JunctionLayerReader::ListJunctionLayer(const std::st
     });
     if (!status.ok()) return status;
   }
-  ResetOnExit reset(list_corridor_edges_);
-  list_corridor_edges_.BindText(1, map_id);
-  Status status = ForEachRow(list_corridor_edges_, [&](Statement& row) {
-    layer.edges.push_back({row.ColumnUint64(0), row.ColumnUint64(1), row.ColumnUint64(2), row.ColumnDouble(3),
-                           row.ColumnDouble(4), static_cast<uint32_t>(row.ColumnInt64(5))});
+  {
+    ResetOnExit reset(list_corridor_edges_);
+    list_corridor_edges_.BindText(1, map_id);
+    Status status = ForEachRow(list_corridor_edges_, [&](Statement& row) {
+      layer.edges.push_back({row.ColumnUint64(0), row.ColumnUint64(1), row.ColumnUint64(2), row.ColumnDouble(3),
+                             row.ColumnDouble(4), static_cast<uint32_t>(row.ColumnInt64(5))});
+      return Status::Ok();
+    });
+    if (!status.ok()) return status;
+  }
+  ResetOnExit reset(list_edge_objects_);
+  list_edge_objects_.BindText(1, map_id);
+  Status status = ForEachRow(list_edge_objects_, [&](Statement& row) {
+    layer.edge_objects.push_back({row.ColumnUint64(0), row.ColumnUint64(1), static_cast<uint16_t>(row.ColumnInt64(2)),
+                                  row.ColumnUint64(3), row.ColumnDouble(4), row.ColumnDouble(5),
+                                  static_cast<int8_t>(row.ColumnInt64(6)), static_cast<uint32_t>(row.ColumnInt64(7)),
+                                  static_cast<uint32_t>(row.ColumnInt64(8))});
     return Status::Ok();
   });
   if (!status.ok()) return status;
@@ -58,7 +73,7 @@ Result<StoredJunctionLayer> JunctionLayerReader::ListJunctionLayer(const std::st
 
 void JunctionLayerReader::Close() {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (Statement* s : {&map_exists_, &list_junctions_, &list_corridor_edges_}) *s = Statement();
+  for (Statement* s : {&map_exists_, &list_junctions_, &list_corridor_edges_, &list_edge_objects_}) *s = Statement();
   db_.reset();
 }
 

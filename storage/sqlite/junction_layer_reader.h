@@ -30,7 +30,7 @@ class JunctionLayerReader {
 
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
-  Statement map_exists_, list_junctions_, list_corridor_edges_;
+  Statement map_exists_, list_junctions_, list_corridor_edges_, list_edge_objects_;
 };
 
 }  // namespace placegraph::storage::sqlite

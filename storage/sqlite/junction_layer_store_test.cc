@@ -64,6 +64,64 @@ TEST_F(SqliteMapStoreTest, ARemovedJunctionTakesItsMembershipAndARebuildReplaces
   EXPECT_EQ((*store->ListMaps())[0].edges, 0u);
 }
 
+// Two junctions and their corridor edge, the layer edge objects stand on.
+JunctionLayerUpdate CorridorWithEnds() {
+  JunctionLayerUpdate layer;
+  layer.junctions = {{1, core::JunctionType::kT, 2.0, 3.0, 5, 0}, {2, core::JunctionType::kEnd, 12.0, 3.0, 2, 0}};
+  layer.edges = {{kEdge, 1, 2, 10.0, 0.0, 1}};
+  return layer;
+}
+
+TEST_F(SqliteMapStoreTest, EdgeObjectsComeBackWithTheLayerAndAreUpsertedByObjectId) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  JunctionLayerUpdate layer = CorridorWithEnds();
+  layer.edge_objects = {{7, kEdge, 58, 1, 4.5, -1.25, 1, 2, 0}, {3, kEdge, 13, 1, -0.5, 0.75, 0, 1, 1}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  JunctionLayerUpdate refined;
+  refined.edge_objects = {{7, kEdge, 58, 1, 4.25, -1.0, 0, 3, 0}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(refined)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+
+  auto stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok()) << stored.status().ToString();
+  const std::vector<core::EdgeObject> expected = {layer.edge_objects[1], refined.edge_objects[0]};
+  EXPECT_EQ(stored->edge_objects, expected) << "by object id, the refined one as last written";
+}
+
+TEST_F(SqliteMapStoreTest, AFadedObjectAndTheObjectsOfARemovedEdgeAreGone) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  JunctionLayerUpdate layer = CorridorWithEnds();
+  layer.edge_objects = {{1, kEdge, 58, 1, 4.5, -1.25, 1, 2, 0}, {2, kEdge, 13, 1, 6.0, 0.75, 0, 1, 0}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  JunctionLayerUpdate faded;
+  faded.removed_edge_objects = {2};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(faded)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  auto stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok());
+  ASSERT_EQ(stored->edge_objects.size(), 1u);
+  EXPECT_EQ(stored->edge_objects[0].object_id, 1u);
+
+  JunctionLayerUpdate removal;
+  removal.removed_edges = {kEdge};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(removal)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok());
+  EXPECT_TRUE(stored->edge_objects.empty()) << "a removed edge takes its objects";
+}
+
+TEST_F(SqliteMapStoreTest, AnEdgeObjectOnAnEdgeNeverStoredFailsTheStep) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  JunctionLayerUpdate layer;
+  layer.edge_objects = {{1, kEdge + 5, 58, 1, 4.5, -1.25, 1, 2, 0}};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  EXPECT_FALSE(store->Flush().ok()) << "the foreign key refuses an object without its edge";
+  auto stored = store->ListJunctionLayer("lab");
+  ASSERT_TRUE(stored.ok());
+  EXPECT_TRUE(stored->edge_objects.empty());
+}
+
 TEST_F(SqliteMapStoreTest, AnUnknownMapHasNoJunctionLayer) {
   std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
   EXPECT_EQ(store->ListJunctionLayer("nowhere").status().code(), ErrorCode::kNotFound);

@@ -29,6 +29,11 @@ Status JunctionLayerWriter::Prepare() {
        "length_m = excluded.length_m, traversals = excluded.traversals, heading_change = excluded.heading_change"},
       {&delete_edge_, "DELETE FROM edges WHERE map_id = ?1 AND edge_id = ?2"},
       {&clear_junctions_, "DELETE FROM junctions WHERE map_id = ?1"},
+      // An object id names one object whichever edge holds it: it may move to another edge.
+      {&delete_edge_object_, "DELETE FROM edge_objects WHERE map_id = ?1 AND object_id = ?2"},
+      {&insert_edge_object_,
+       "INSERT INTO edge_objects (map_id, edge_id, object_id, class_id, reference_node, d_n, d_e, visibility, "
+       "observations, missed_passes) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)"},
       // Every edge with a junction end: corridor and membership edges, none of the place layer's.
       {&clear_junction_edges_,
        "DELETE FROM edges WHERE map_id = ?1 AND (from_kind = 'JUNCTION' OR to_kind = 'JUNCTION')"},
@@ -63,7 +68,29 @@ Status JunctionLayerWriter::Write(const std::string& map_id, const JunctionLayer
                    .Run();
     if (!s.ok()) return s;
   }
+  // After the edges: an object's edge must be stored (the foreign key), and a removed edge took its own.
+  for (uint64_t id : update.removed_edge_objects) {
+    if (Status s = delete_edge_object_.BindText(1, map_id).BindUint64(2, id).Run(); !s.ok()) return s;
+  }
+  for (const core::EdgeObject& object : update.edge_objects) {
+    if (Status s = WriteEdgeObject(map_id, object); !s.ok()) return s;
+  }
   return Status::Ok();
+}
+
+Status JunctionLayerWriter::WriteEdgeObject(const std::string& map_id, const core::EdgeObject& object) {
+  if (Status s = delete_edge_object_.BindText(1, map_id).BindUint64(2, object.object_id).Run(); !s.ok()) return s;
+  return insert_edge_object_.BindText(1, map_id)
+      .BindUint64(2, object.edge_id)
+      .BindUint64(3, object.object_id)
+      .BindInt64(4, object.class_id)
+      .BindUint64(5, object.reference_junction)
+      .BindDouble(6, object.d_n_m)
+      .BindDouble(7, object.d_e_m)
+      .BindInt64(8, object.visibility)
+      .BindInt64(9, object.observations)
+      .BindInt64(10, object.missed_passes)
+      .Run();
 }
 
 Status JunctionLayerWriter::WriteJunction(const std::string& map_id, const core::JunctionInfo& junction) {

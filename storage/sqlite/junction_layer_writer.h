@@ -1,4 +1,4 @@
-// Writes a JunctionLayerUpdate (junctions, their membership edges, corridor edges) inside the
+// Writes a JunctionLayerUpdate (junctions, their membership edges, corridor edges, edge objects) inside the
 // writer's open transaction. Owned by BatchWriter beside PlaceGraphWriter; statements prepared once.
 #ifndef PLACEGRAPH_STORAGE_SQLITE_JUNCTION_LAYER_WRITER_H_
 #define PLACEGRAPH_STORAGE_SQLITE_JUNCTION_LAYER_WRITER_H_
@@ -23,10 +23,11 @@ class JunctionLayerWriter {
   explicit JunctionLayerWriter(Database* db) : db_(db) {}
   Status Prepare();
   Status WriteJunction(const std::string& map_id, const core::JunctionInfo& junction);
+  Status WriteEdgeObject(const std::string& map_id, const core::EdgeObject& object);
 
   Database* db_;
   Statement upsert_junction_, delete_junction_, upsert_membership_, delete_membership_, upsert_corridor_;
-  Statement delete_edge_, clear_junctions_, clear_junction_edges_;
+  Statement delete_edge_, clear_junctions_, clear_junction_edges_, delete_edge_object_, insert_edge_object_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -236,6 +236,13 @@ CREATE TABLE prior_corridors (
 ) STRICT;
 )sql";
 
+// Version 9: edge objects (topological-localization-edge-weights §3 sub-nodes) fade: the passes
+// along their edge since one was last seen; an object id names one object in its map, whichever edge.
+constexpr const char* kV9EdgeObjectsFade = R"sql(
+ALTER TABLE edge_objects ADD COLUMN missed_passes INTEGER NOT NULL DEFAULT 0;
+CREATE UNIQUE INDEX edge_objects_by_object ON edge_objects (map_id, object_id);
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
@@ -245,6 +252,7 @@ constexpr Migration kMigrations[] = {
     {6, "place_semantics counts sightings", kV6PlaceSemanticsSightings},
     {7, "edges hold a heading change", kV7EdgeHeadingChange},
     {8, "prior junction layer", kV8PriorLayer},
+    {9, "edge objects fade", kV9EdgeObjectsFade},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 
+#include "service/mapping/junctions/rbf_svm.h"
+
 namespace placegraph::mapping::junctions {
 namespace {
 
@@ -58,12 +60,7 @@ Result<std::unique_ptr<SvmJunctionClassifier>> SvmJunctionClassifier::Train(
   if (classes.size() < 2) return InvalidArgument("svm: training needs samples of at least two classes");
   try {
     auto model = std::make_unique<Model>();
-    model->svm = cv::ml::SVM::create();
-    model->svm->setType(cv::ml::SVM::C_SVC);
-    model->svm->setKernel(cv::ml::SVM::RBF);
-    model->svm->setC(parameters.c);
-    model->svm->setGamma(parameters.gamma);
-    model->svm->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 100000, 1e-6));
+    model->svm = CreateRbfSvm(parameters.c, parameters.gamma);
     if (!model->svm->train(features, cv::ml::ROW_SAMPLE, labels)) return Internal("svm: OpenCV training failed");
     return std::unique_ptr<SvmJunctionClassifier>(new SvmJunctionClassifier(std::move(model), signature, parameters));
   } catch (const cv::Exception& e) {

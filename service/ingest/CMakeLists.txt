@@ -9,7 +9,7 @@ placegraph_library(placegraph_ingest
     mapping_worker.cc
     place_id_translation.cc
     validation.cc
-  PUBLIC_LIBS placegraph_core placegraph_mapping placegraph_junction_layer placegraph_storage_api)
+  PUBLIC_LIBS placegraph_core placegraph_mapping placegraph_junction_layer placegraph_edge_objects placegraph_storage_api)
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)

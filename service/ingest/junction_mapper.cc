@@ -27,12 +27,65 @@ std::string Describe(const core::CorridorEdgeInfo& e) {
 
 }  // namespace
 
-JunctionMapper::JunctionMapper(std::string map_id, std::unique_ptr<mapping::junction_layer::JunctionLayer> layer)
-    : map_id_(std::move(map_id)), layer_(std::move(layer)) {}
+JunctionMapper::JunctionMapper(std::string map_id, std::unique_ptr<mapping::junction_layer::JunctionLayer> layer,
+                               const mapping::edge_objects::EdgeObjectOptions& edge_objects)
+    : map_id_(std::move(map_id)),
+      layer_(std::move(layer)),
+      objects_(edge_objects, [this](uint64_t id) { return GeometryOf(id); }) {}
 
 void JunctionMapper::AddScan(const core::Scan& scan) {
   std::vector<core::JunctionChange> changes = layer_->AddScan(scan);
+  for (const core::JunctionChange& c : changes) {
+    if (c.kind == Kind::kEdgeRemoved) objects_.RemoveEdge(core::kCorridorEdgeIdBase + c.id);
+  }
+  for (const mapping::junction_layer::Traversal& t : layer_->TakeTraversals()) {
+    objects_.AddTraversal(t.robot_id, core::kCorridorEdgeIdBase + t.edge_id, t.from_junction);
+  }
   pending_.insert(pending_.end(), changes.begin(), changes.end());
+}
+
+std::optional<mapping::edge_objects::EdgeGeometry> JunctionMapper::GeometryOf(uint64_t stored_edge_id) const {
+  if (stored_edge_id < core::kCorridorEdgeIdBase) return std::nullopt;
+  auto edge = layer_->edges().find(stored_edge_id - core::kCorridorEdgeIdBase);
+  if (edge == layer_->edges().end()) return std::nullopt;
+  const std::optional<Eigen::Vector2d> from = layer_->JunctionPosition(edge->second.from);
+  const std::optional<Eigen::Vector2d> to = layer_->JunctionPosition(edge->second.to);
+  if (!from || !to) return std::nullopt;
+  return mapping::edge_objects::EdgeGeometry{stored_edge_id, edge->second.from, edge->second.to, *from, *to};
+}
+
+void JunctionMapper::TakeObjectChanges(Step& step) {
+  mapping::edge_objects::EdgeObjectStore::Changes changes =
+      objects_.store().TakeChanges(objects_.geometry_of());
+  std::map<uint64_t, std::string> per_edge;  // stored edge id -> what happened to its objects
+  const auto note = [&](uint64_t edge, const std::string& what) {
+    std::string& text = per_edge[edge];
+    text += (text.empty() ? "" : ", ") + what;
+  };
+  for (const core::EdgeObject& o : changes.removed) {
+    step.update.removed_edge_objects.push_back(o.object_id);
+    note(o.edge_id, "object " + std::to_string(o.object_id) + " gone");
+  }
+  for (const core::EdgeObject& o : changes.upserted) {
+    char text[96];
+    std::snprintf(text, sizeof text, "object %llu (class %u) at d_n %.2f, d_e %.2f", static_cast<unsigned long long>(o.object_id),
+                  unsigned{o.class_id}, o.d_n_m, o.d_e_m);
+    note(o.edge_id, text);
+  }
+  step.update.edge_objects = std::move(changes.upserted);
+  // The objects are announced with their edge: an edge event's detail names them.
+  for (auto& [edge, text] : per_edge) {
+    bool announced = false;
+    for (core::MapEvent& e : step.events) {
+      if (e.entity != core::EntityKind::kEdge || e.entity_id != edge) continue;
+      announced = true;
+      if (e.kind != core::EventKind::kRemoved) e.detail += "; " + text;
+    }
+    if (!announced && GeometryOf(edge)) {
+      step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, edge, core::EventKind::kUpdated, 0,
+                                     "corridor edge " + std::to_string(edge - core::kCorridorEdgeIdBase) + ": " + text));
+    }
+  }
 }
 
 core::JunctionInfo JunctionMapper::Info(const core::Junction& j, uint64_t place) const {
@@ -98,6 +151,7 @@ JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
     step.update.edges.push_back(info);
     step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, stored_id, kind, 0, Describe(info)));
   }
+  TakeObjectChanges(step);
   return step;
 }
 
@@ -151,6 +205,26 @@ JunctionMapper::Step JunctionMapper::Rebuilt(const PlaceOf& place_of, const stor
                                   "corridor edge " + std::to_string(id - core::kCorridorEdgeIdBase) + " (rebuild)"));
     }
   }
+  // The layer's replacement takes every stored object with its edge: all are written again, and
+  // announced only where they differ from what was stored.
+  objects_.store().ForgetAnnounced();
+  mapping::edge_objects::EdgeObjectStore::Changes objects = objects_.store().TakeChanges(objects_.geometry_of());
+  std::map<uint64_t, core::EdgeObject> objects_before;
+  for (const core::EdgeObject& o : stored.edge_objects) objects_before[o.object_id] = o;
+  std::map<uint64_t, int> changed_per_edge;
+  for (const core::EdgeObject& o : objects.upserted) {
+    auto it = objects_before.find(o.object_id);
+    if (it == objects_before.end() || !(it->second == o)) ++changed_per_edge[o.edge_id];
+    if (it != objects_before.end()) objects_before.erase(it);
+  }
+  for (const auto& [id, o] : objects_before) ++changed_per_edge[o.edge_id];
+  for (const auto& [edge, count] : changed_per_edge) {
+    if (!edges_now.count(edge)) continue;  // announced removed with its objects
+    step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, edge, core::EventKind::kUpdated, 0,
+                                   "corridor edge " + std::to_string(edge - core::kCorridorEdgeIdBase) + ": " +
+                                       std::to_string(count) + " objects changed (rebuild)"));
+  }
+  step.update.edge_objects = std::move(objects.upserted);
   return step;
 }
 

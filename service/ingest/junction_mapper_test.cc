@@ -2,6 +2,7 @@
 // junctions and corridor edges stored with their places and announced, and rebuilt alike on a
 // restart. The laser classifier's stand-in answers from the scan pose (a T within 1.5 m of x = 5, a dead
 // end from x = 14.5): what scans show is the classifier's business, tested in mapping/junctions/.
+// A plant and a bench stand along the corridor; each keyframe's detections see them exactly.
 #include "service/ingest/junction_mapper.h"
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include "service/ingest/ingest_pipeline.h"
 #include "service/ingest/mapping_worker.h"
+#include "service/mapping/edge_objects/test_scene.h"
 #include "service/mapping/place_segmenter_factory.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
@@ -27,6 +29,9 @@ class ClassifierByPosition final : public mapping::junctions::JunctionClassifier
     return core::JunctionType::kNone;
   }
 };
+
+// A potted plant left of the corridor, a bench right of it, between the T and the dead end.
+const std::vector<mapping::edge_objects::testing::SceneObject> kObjects = {{58, {9.0, 1.2}}, {13, {11.0, -1.0}}};
 
 class JunctionMapperTest : public ::testing::Test {
  protected:
@@ -82,6 +87,13 @@ class JunctionMapperTest : public ::testing::Test {
       k.pose = core::Pose::Planar(x, 0.0, yaw);
       for (uint64_t l = 1; l <= 40; ++l) k.landmark_ids.push_back(l);
       pipeline_->OnKeyframe(k);
+      core::DetectionSet seen;
+      seen.map_id = "floor";
+      seen.robot_id = "r1";
+      seen.keyframe_id = id_;
+      seen.stamp_ns = k.stamp_ns;
+      seen.detections = mapping::edge_objects::testing::SeenFrom({x, 0.0}, yaw, kObjects);
+      pipeline_->OnDetections(seen);
       core::Scan scan;
       scan.map_id = "floor";
       scan.robot_id = "r1";
@@ -145,6 +157,30 @@ TEST_F(JunctionMapperTest, JunctionsAndTheirCorridorEdgeAreStoredWithTheirPlaceA
   EXPECT_NE(events[0].detail.find("junction 1: T at"), std::string::npos) << events[0].detail;
 }
 
+TEST_F(JunctionMapperTest, ObjectsAlongTheCorridorAreStoredOnItsEdgeFromTheTAndAnnouncedWithIt) {
+  Patrol();
+  auto layer = store_->ListJunctionLayer("floor");
+  ASSERT_TRUE(layer.ok()) << layer.status().ToString();
+  ASSERT_EQ(layer->edges.size(), 1u);
+  ASSERT_EQ(layer->edge_objects.size(), 2u);
+  const double t_x = layer->junctions[0].x;
+  for (const core::EdgeObject& o : layer->edge_objects) {
+    EXPECT_EQ(o.edge_id, layer->edges[0].edge_id);
+    EXPECT_EQ(o.reference_junction, layer->edges[0].from_id);
+    EXPECT_EQ(o.visibility, 0) << "seen walking out and back";
+    EXPECT_EQ(o.observations, 2u);
+    const auto& truth = o.class_id == 58 ? kObjects[0] : kObjects[1];
+    EXPECT_NEAR(o.d_n_m, truth.position.x() - t_x, 0.05) << "class " << o.class_id;
+    EXPECT_NEAR(o.d_e_m, truth.position.y(), 0.05) << "class " << o.class_id;
+  }
+  bool announced = false;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const core::MapEvent& e : events_) {
+    if (e.entity == core::EntityKind::kEdge && e.detail.find("object 1 (class") != std::string::npos) announced = true;
+  }
+  EXPECT_TRUE(announced) << "an edge event names its new objects";
+}
+
 TEST_F(JunctionMapperTest, ARestartRebuildsTheSameJunctionLayerAndAnnouncesNoChange) {
   Patrol();
   auto before = store_->ListJunctionLayer("floor");
@@ -158,6 +194,8 @@ TEST_F(JunctionMapperTest, ARestartRebuildsTheSameJunctionLayerAndAnnouncesNoCha
   ASSERT_TRUE(after.ok());
   EXPECT_EQ(after->junctions, before->junctions);
   EXPECT_EQ(after->edges, before->edges);
+  EXPECT_EQ(after->edge_objects, before->edge_objects) << "the same objects, ids and places";
+  EXPECT_FALSE(before->edge_objects.empty());
   EXPECT_TRUE(JunctionEvents().empty());
   // And it goes on from where it was: the next patrol adds traversals to the same edge.
   Patrol();

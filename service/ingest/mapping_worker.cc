@@ -104,6 +104,7 @@ Status MappingWorker::Rebuild() {
   // A flush is logged like any input, so one is made only when something awaits it.
   if (!appended.empty() || !ends_in_flush) {
     segmenter_->Flush();
+    if (junctions_) junctions_->Flush();
     appended.push_back({Entry::Kind::kFlush, {}, {}});
   }
 
@@ -237,10 +238,16 @@ Status MappingWorker::Take(const storage::MappingLogEntry& e, bool skip_missing)
   switch (e.kind) {
     case Kind::kKeyframe:
       return TakeLoaded(store_->LoadKeyframe(map_id_, e.keyframe, segmenter_->reads_descriptors()), skip_missing,
-                        [this](const core::Keyframe& k) { segmenter_->AddKeyframe(k); });
+                        [this](const core::Keyframe& k) {
+                          segmenter_->AddKeyframe(k);
+                          if (junctions_) junctions_->AddKeyframe(k);
+                        });
     case Kind::kDetections:
       return TakeLoaded(store_->LoadDetections(map_id_, e.keyframe), skip_missing,
-                        [this](const core::DetectionSet& d) { segmenter_->AddDetections(d); });
+                        [this](const core::DetectionSet& d) {
+                          segmenter_->AddDetections(d);
+                          if (junctions_) junctions_->AddDetections(d);
+                        });
     case Kind::kLoopClosure:
       return TakeLoaded(store_->LoadLoopClosure(map_id_, e.keyframe, e.matched), skip_missing,
                         [this](const core::LoopClosure& c) { segmenter_->AddLoopClosure(c); });
@@ -250,7 +257,10 @@ Status MappingWorker::Take(const storage::MappingLogEntry& e, bool skip_missing)
                           segmenter_->AddScan(s);
                           if (junctions_) junctions_->AddScan(s);
                         });
-    case Kind::kFlush: segmenter_->Flush(); return Status::Ok();
+    case Kind::kFlush:
+      segmenter_->Flush();
+      if (junctions_) junctions_->Flush();
+      return Status::Ok();
   }
   return Status::Ok();
 }
@@ -343,6 +353,7 @@ void MappingWorker::Run() {
     if (settle && unflushed_) {
       unflushed_ = false;
       auto flushed = segmenter_->Flush();
+      if (junctions_) junctions_->Flush();
       changes.insert(changes.end(), flushed.begin(), flushed.end());
       log.push_back({storage::MappingLogEntry::Kind::kFlush, {}, {}});
     }
@@ -363,13 +374,18 @@ std::vector<core::PlaceChange> MappingWorker::Apply(std::vector<MappingSample>& 
     std::vector<core::PlaceChange> c = std::visit(
         [this](auto& s) {
           using T = std::decay_t<decltype(s)>;
-          if constexpr (std::is_same_v<T, core::Keyframe>) return segmenter_->AddKeyframe(s);
-          else if constexpr (std::is_same_v<T, core::DetectionSet>) return segmenter_->AddDetections(s);
-          else if constexpr (std::is_same_v<T, core::Scan>) {
+          if constexpr (std::is_same_v<T, core::Keyframe>) {
+            if (junctions_) junctions_->AddKeyframe(s);
+            return segmenter_->AddKeyframe(s);
+          } else if constexpr (std::is_same_v<T, core::DetectionSet>) {
+            if (junctions_) junctions_->AddDetections(s);
+            return segmenter_->AddDetections(s);
+          } else if constexpr (std::is_same_v<T, core::Scan>) {
             if (junctions_) junctions_->AddScan(s);
             return segmenter_->AddScan(s);
+          } else {
+            return segmenter_->AddLoopClosure(s);
           }
-          else return segmenter_->AddLoopClosure(s);
         },
         sample);
     changes.insert(changes.end(), c.begin(), c.end());

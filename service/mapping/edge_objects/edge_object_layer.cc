@@ -106,6 +106,14 @@ void EdgeObjectLayer::AddTraversal(const std::string& robot_id, uint64_t edge_id
   for (auto object = robot.unplaced.begin(); object != robot.unplaced.end();) {
     object = TryPlace(pass, *object) ? robot.unplaced.erase(object) : std::next(object);
   }
+  // Tracks seen along the edge travelling the other way: the robot went along it that way before
+  // without the junction layer counting a traversal (a dead end that became a junction only as the
+  // robot turned round in it). They make a pass of their own, the older one.
+  Pass before{edge_id, from_junction == edge->from_id ? edge->to_id : edge->from_id, robot.newest_keyframe, {}};
+  for (auto object = robot.unplaced.begin(); object != robot.unplaced.end();) {
+    object = TryPlace(before, *object) ? robot.unplaced.erase(object) : std::next(object);
+  }
+  if (!before.objects.empty()) robot.open.push_back(std::move(before));
   robot.open.push_back(std::move(pass));
   Complete(robot, false);
 }

@@ -90,7 +90,7 @@ EdgeObjectStore::Changes EdgeObjectStore::TakeChanges(const EdgeGeometryOf& geom
     if (it == announced_.end() || !(it->second == e)) changes.upserted.push_back(e);
   }
   for (const auto& [id, e] : announced_) {
-    if (!now.count(id)) changes.removed.push_back(id);
+    if (!now.count(id)) changes.removed.push_back(e);
   }
   announced_ = std::move(now);
   return changes;

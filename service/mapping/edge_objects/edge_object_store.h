@@ -45,10 +45,10 @@ class EdgeObjectStore {
   std::vector<core::EdgeObject> Objects(const EdgeGeometryOf& geometry_of) const;
 
   // What changed since the last call: objects that differ from what it returned then, and the
-  // ids of objects gone (faded, or their edge removed).
+  // objects gone (faded, or their edge removed) as it returned them last.
   struct Changes {
     std::vector<core::EdgeObject> upserted;
-    std::vector<uint64_t> removed;
+    std::vector<core::EdgeObject> removed;
   };
   Changes TakeChanges(const EdgeGeometryOf& geometry_of);
   // Forgets what TakeChanges returned: the next call returns every object (a layer replaced whole).

@@ -80,7 +80,9 @@ TEST(EdgeObjectStore, ChangesNameWhatDiffersAndWhatIsGone) {
   EXPECT_TRUE(store.TakeChanges(Only(kEdge)).upserted.empty()) << "nothing new";
   store.RemoveEdge(7);
   changes = store.TakeChanges(Only(kEdge));
-  EXPECT_EQ(changes.removed, (std::vector<uint64_t>{1, 2}));
+  ASSERT_EQ(changes.removed.size(), 2u);
+  EXPECT_EQ(changes.removed[0].object_id, 1u);
+  EXPECT_EQ(changes.removed[1].object_id, 2u);
 }
 
 }  // namespace

@@ -20,9 +20,9 @@ void CorridorEdges::Accumulate(core::CorridorEdge& edge, uint32_t traversals, do
   edge.traversals += traversals;
 }
 
-void CorridorEdges::Traverse(uint64_t from, uint64_t to, double length_m, double heading_change_rad,
-                             std::vector<core::JunctionChange>& changes) {
-  if (from == to) return;
+uint64_t CorridorEdges::Traverse(uint64_t from, uint64_t to, double length_m, double heading_change_rad,
+                                 std::vector<core::JunctionChange>& changes) {
+  if (from == to) return 0;
   if (from > to) {
     std::swap(from, to);
     heading_change_rad = -heading_change_rad;
@@ -34,6 +34,7 @@ void CorridorEdges::Traverse(uint64_t from, uint64_t to, double length_m, double
   }
   Accumulate(edges_.at(it->second), 1, length_m, heading_change_rad);
   changes.push_back({inserted ? Kind::kEdgeCreated : Kind::kEdgeUpdated, it->second, 0});
+  return it->second;
 }
 
 void CorridorEdges::RemoveJunction(uint64_t id, std::vector<core::JunctionChange>& changes) {

@@ -17,8 +17,9 @@ class CorridorEdges {
   // A robot walked from junction `from` to junction `to` (distinct), travelling `length_m` and
   // turning `heading_change_rad` (heading at `to` minus heading at `from`). The edge is kept with
   // its lower id first, so a walk the other way counts with the heading change negated.
-  void Traverse(uint64_t from, uint64_t to, double length_m, double heading_change_rad,
-                std::vector<core::JunctionChange>& changes);
+  // Returns the edge's id (0 when from == to: no edge).
+  uint64_t Traverse(uint64_t from, uint64_t to, double length_m, double heading_change_rad,
+                    std::vector<core::JunctionChange>& changes);
   // Junction `id` is gone: its edges go too.
   void RemoveJunction(uint64_t id, std::vector<core::JunctionChange>& changes);
   // Junction `from` merged into `into`: its edges move to `into`; one between the two is dropped,

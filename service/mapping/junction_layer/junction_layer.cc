@@ -65,7 +65,7 @@ std::vector<core::JunctionChange> JunctionLayer::Step(
     distances[id] = ((c.junction_id ? c.position() : c.centroid()) - pose.position).norm();
   }
   for (const EndedPass& ended : passes_.Step(pose.robot_id, robot.odometer_m, pose.yaw, distances, straight, observed)) {
-    EndPass(robot, ended, changes);
+    EndPass(pose.robot_id, robot, ended, changes);
   }
   return changes;
 }
@@ -90,7 +90,8 @@ void JunctionLayer::Follow(std::vector<core::JunctionChange>& changes) {
   }
 }
 
-void JunctionLayer::EndPass(RobotState& robot, const EndedPass& ended, std::vector<core::JunctionChange>& changes) {
+void JunctionLayer::EndPass(const std::string& robot_id, RobotState& robot, const EndedPass& ended,
+                            std::vector<core::JunctionChange>& changes) {
   const Cluster* cluster = clusters_.Find(ended.cluster);
   if (cluster == nullptr) return;
   const uint64_t junction = cluster->junction_id;
@@ -116,13 +117,20 @@ void JunctionLayer::EndPass(RobotState& robot, const EndedPass& ended, std::vect
     if (length > 0 && length <= options_.edges.max_length_m) {
       // The corridor's own turn: arriving here against leaving there (a robot that turned round
       // at a dead end left it the way it came).
-      edges_.Traverse(robot.last_junction, junction, length,
-                      HeadingDifference(ended.pass.entry_yaw, robot.last_exit_yaw), changes);
+      const uint64_t edge = edges_.Traverse(robot.last_junction, junction, length,
+                                            HeadingDifference(ended.pass.entry_yaw, robot.last_exit_yaw), changes);
+      if (edge != 0) traversals_.push_back({robot_id, edge, robot.last_junction});
     }
   }
   robot.last_junction = junction;
   robot.last_odometer_m = ended.pass.odometer_m;
   robot.last_exit_yaw = ended.pass.exit_yaw;
+}
+
+std::optional<Eigen::Vector2d> JunctionLayer::JunctionPosition(uint64_t id) const {
+  const Cluster* cluster = clusters_.FindJunction(id);
+  if (cluster == nullptr) return std::nullopt;
+  return cluster->position();
 }
 
 std::map<uint64_t, core::Junction> JunctionLayer::junctions() const {

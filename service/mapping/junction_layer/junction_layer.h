@@ -17,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +43,13 @@ struct ScanPose {
   std::optional<Eigen::Vector2d> observed_at;  // where an observation goes (PlaceObservation); else position
 };
 
+// A robot went along a corridor edge: the edge objects it saw meanwhile belong to it.
+struct Traversal {
+  std::string robot_id;
+  uint64_t edge_id = 0;        // the layer's id
+  uint64_t from_junction = 0;  // where it started along the edge
+};
+
 class JunctionLayer {
  public:
   // Classifies nothing itself: the classify callback of Step, or `classifier` in AddScan (which
@@ -62,6 +70,10 @@ class JunctionLayer {
   // The live junctions by id, and the corridor edges by id.
   std::map<uint64_t, core::Junction> junctions() const;
   const std::map<uint64_t, core::CorridorEdge>& edges() const { return edges_.edges(); }
+  // Where junction `id` is now; none when it is not a live junction.
+  std::optional<Eigen::Vector2d> JunctionPosition(uint64_t id) const;
+  // The traversals since the last call, in the order they ended.
+  std::vector<Traversal> TakeTraversals() { return std::exchange(traversals_, {}); }
   // Scans classified so far (the gate let them through and the classifier answered).
   uint64_t classified_scans() const { return classified_; }
 
@@ -82,7 +94,8 @@ class JunctionLayer {
   // Applies what the clusters did (merges, removals) to the passes, misses, edges and robots.
   void Follow(std::vector<core::JunctionChange>& changes);
   // A pass of `robot` ended: misses, removal, and the corridor edge from its last junction.
-  void EndPass(RobotState& robot, const EndedPass& ended, std::vector<core::JunctionChange>& changes);
+  void EndPass(const std::string& robot_id, RobotState& robot, const EndedPass& ended,
+               std::vector<core::JunctionChange>& changes);
 
   const JunctionLayerOptions options_;
   const junctions::JunctionClassifierInterface* const classifier_;
@@ -92,6 +105,7 @@ class JunctionLayer {
   std::map<uint64_t, int> misses_;  // cluster id -> passes in a row that did not observe it
   std::map<std::string, RobotState> robots_;
   uint64_t classified_ = 0;
+  std::vector<Traversal> traversals_;
 };
 
 }  // namespace placegraph::mapping::junction_layer

@@ -112,6 +112,24 @@ TEST(JunctionLayer, CorridorEdgesJoinJunctionsInTheOrderARobotPassesThem) {
   EXPECT_NEAR(edge.heading_change_rad, 0.0, 1e-9) << "a straight corridor, whichever way walked";
 }
 
+TEST(JunctionLayer, EachTraversalNamesItsRobotEdgeAndStartingJunction) {
+  JunctionLayer layer({}, nullptr);
+  Robot robot("r1", layer);
+  robot.DriveTo(29.5, Corridor);
+  robot.DriveTo(0, Corridor);
+  const std::vector<Traversal> traversals = layer.TakeTraversals();
+  ASSERT_EQ(traversals.size(), 2u) << "there and back";
+  const uint64_t edge = layer.edges().begin()->first;
+  EXPECT_EQ(traversals[0].robot_id, "r1");
+  EXPECT_EQ(traversals[0].edge_id, edge);
+  EXPECT_EQ(traversals[0].from_junction, 1u) << "from the T";
+  EXPECT_EQ(traversals[1].from_junction, 2u) << "back from the dead end";
+  EXPECT_TRUE(layer.TakeTraversals().empty()) << "taken once";
+  ASSERT_TRUE(layer.JunctionPosition(2).has_value());
+  EXPECT_NEAR(layer.JunctionPosition(2)->x(), 29.0, 1e-9);
+  EXPECT_FALSE(layer.JunctionPosition(99).has_value());
+}
+
 TEST(JunctionLayer, TurningOnTheSpotIsNotClassified) {
   JunctionLayer layer({}, nullptr);
   Robot robot("r1", layer);

@@ -30,6 +30,7 @@ for p in "${programs[@]}"; do strip -o "$root/usr/local/bin/$(basename "$p")" "$
 install -m 0755 "$repo/deploy/container-entrypoint.sh" "$root/usr/local/bin/placegraph-entrypoint"
 # The shipped junction model, where placegraphd looks for it beside its bin/ (junction-model = shipped).
 install -D -m 0644 "$repo/data/junction_model.yml.gz" "$root/usr/local/share/placegraph/junction_model.yml.gz"
+install -D -m 0644 "$repo/data/track_association_model.yml.gz" "$root/usr/local/share/placegraph/track_association_model.yml.gz"
 cp /bin/sh "$root/bin/sh"  # dash on Debian: the entrypoint's shell
 
 # Every library the programs and the shell load, at the path the loader looks for it (ldd prints

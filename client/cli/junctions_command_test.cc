@@ -1,10 +1,17 @@
 #include <gtest/gtest.h>
 
+#include "client/cli/junction_layer_listing.h"
 #include "client/cli/printed_reply.h"
 #include "service/core/junction_graph.h"
 
 namespace placegraph::cli {
 namespace {
+
+JunctionLayerListing Listed(core::JunctionsReply reply) {
+  JunctionLayerListing listing;
+  listing.layer = std::move(reply);
+  return listing;
+}
 
 core::JunctionsReply TwoJunctions() {
   core::JunctionsReply reply;
@@ -16,7 +23,7 @@ core::JunctionsReply TwoJunctions() {
 }
 
 TEST(JunctionsCommand, PrintsJunctionsThenCorridorEdges) {
-  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), TwoJunctions(), {"--map", "lab"}),
+  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), Listed(TwoJunctions()), {"--map", "lab"}),
             "JUNCTION  TYPE  POSITION     OBSERVATIONS  PLACE  ORIGIN\n"
             "--------  ----  -----------  ------------  -----  --------\n"
             "       1  T     (2.0, 3.5)              9      4  observed\n"
@@ -46,14 +53,14 @@ TEST(JunctionsCommand, PriorJunctionsShowTheirOriginAndCorridorWidth) {
   corridor.length_m = 18.0;
   corridor.width_m = 1.8;
   reply.edges.push_back(corridor);
-  const std::string printed = PrintedReply(*CreateJunctionsCommand(), reply, {"--map", "lab"});
+  const std::string printed = PrintedReply(*CreateJunctionsCommand(), Listed(reply), {"--map", "lab"});
   EXPECT_NE(printed.find("confirmed (P1)"), std::string::npos) << printed;
   EXPECT_NE(printed.find("P2  L     (20.0, 3.5)             0      -  prior"), std::string::npos) << printed;
   EXPECT_NE(printed.find("P1     1  P2        18.0           0           0        1.8"), std::string::npos) << printed;
 }
 
 TEST(JunctionsCommand, JsonHoldsEveryField) {
-  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), TwoJunctions(), {"--map", "lab", "--json"}),
+  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), Listed(TwoJunctions()), {"--map", "lab", "--json"}),
             "{\"map_id\":\"lab\",\"junctions\":[{\"id\":1,\"type\":\"T\",\"x\":2,\"y\":3.5,\"observations\":9,"
             "\"place_id\":4,\"origin\":\"observed\",\"matched_id\":0},{\"id\":2,\"type\":\"END\",\"x\":12.25,\"y\":3.5,"
             "\"observations\":2,\"place_id\":0,\"origin\":\"observed\",\"matched_id\":0}],"
@@ -62,7 +69,7 @@ TEST(JunctionsCommand, JsonHoldsEveryField) {
 }
 
 TEST(JunctionsCommand, AnEmptyLayerSaysSo) {
-  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), core::JunctionsReply{}, {"--map", "lab"}),
+  EXPECT_EQ(PrintedReply(*CreateJunctionsCommand(), Listed(core::JunctionsReply{}), {"--map", "lab"}),
             "no junctions in map lab yet\n");
 }
 
@@ -70,8 +77,30 @@ TEST(JunctionsCommand, MoreThanTheReplyListsIsCounted) {
   core::JunctionsReply reply = TwoJunctions();
   reply.junction_count = 4100;
   reply.edges.clear();
-  const std::string printed = PrintedReply(*CreateJunctionsCommand(), reply, {"--map", "lab"});
+  const std::string printed = PrintedReply(*CreateJunctionsCommand(), Listed(reply), {"--map", "lab"});
   EXPECT_NE(printed.find("and 4098 more junctions\n"), std::string::npos) << printed;
+}
+
+TEST(JunctionsCommand, WithObjectsListsEachEdgesObjectsByClassName) {
+  JunctionLayerListing listing = Listed(TwoJunctions());
+  listing.with_objects = true;
+  listing.objects = {{core::kCorridorEdgeIdBase + 1, 3, 58, 1, 4.125, -1.25, 1, 2, 0}};
+  const std::string printed = PrintedReply(*CreateJunctionsCommand(), listing, {"--map", "lab", "--objects"});
+  EXPECT_NE(printed.find("EDGE  OBJECT  CLASS"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("   1       3  potted plant"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("-1.25"), std::string::npos) << printed;
+  const std::string json = PrintedReply(*CreateJunctionsCommand(), listing, {"--map", "lab", "--objects", "--json"});
+  EXPECT_NE(json.find(R"("edge_objects":[{"id":3,"edge":281474976710657,"class_id":58,"class":"potted plant","reference":1,)"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find(R"("visibility":1,"observations":2,"missed_passes":0})"), std::string::npos) << json;
+}
+
+TEST(JunctionsCommand, WithObjectsOnAMapWithoutAnySaysSo) {
+  JunctionLayerListing listing = Listed(TwoJunctions());
+  listing.with_objects = true;
+  EXPECT_NE(PrintedReply(*CreateJunctionsCommand(), listing, {"--map", "lab", "--objects"}).find("no edge objects yet"),
+            std::string::npos);
 }
 
 }  // namespace

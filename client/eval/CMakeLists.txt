@@ -11,6 +11,9 @@ placegraph_library(placegraph_eval
     daemon_map_reader.cc
     default_segmenter.cc
     daemon_mapping.cc
+    edge_object_evaluation.cc
+    edge_object_scorer.cc
+    edge_objects_command.cc
     eval_run.cc
     fleet_command.cc
     import_grid_command.cc
@@ -39,7 +42,7 @@ placegraph_library(placegraph_eval
     score_table.cc
     true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
-    placegraph_train placegraph_grid_prior
+    placegraph_train placegraph_grid_prior placegraph_ingest placegraph_edge_objects
   PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
@@ -50,7 +53,7 @@ target_compile_features(placegraph-eval PRIVATE cxx_std_20)
 target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
-foreach(component category_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render
+foreach(component category_scorer edge_object_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render
                   junction_map_scorer true_junctions)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc

@@ -37,6 +37,8 @@ int RunScansCommand(const std::vector<std::string>& args, std::ostream& out, std
 // `categories [--floorplan F.png] [--accuracy A]`: filtered place categories vs per-frame maximum likelihood.
 int RunCategoriesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int RunImportGridCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `edge-objects --floorplan F.png [--seed S] [--profile P]`: edge objects, our association vs the paper's SVM.
+int RunEdgeObjectsCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace placegraph::eval
 

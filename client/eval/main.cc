@@ -21,6 +21,7 @@ constexpr char kUsage[] =
     "  junctions  the junction classifier on simulated scans of a floor plan (confusion matrix)\n"
     "  categories  place categories: Bayesian filter vs per-frame maximum likelihood (simulated classifier)\n"
     "  import-grid  forks imported from a floor plan's grid vs its true junctions\n"
+    "  edge-objects  edge objects from detections: our association vs the paper's r1..r8 SVM\n"
     "  scans   scans from a CSV file (one a row) classified with the shipped junction model\n"
     "The last line printed is one JSON object with the figures.\n";
 
@@ -37,6 +38,7 @@ int Run(const std::vector<std::string>& args) {
   if (args[0] == "junctions") return RunJunctionsCommand(rest, std::cout, std::cerr);
   if (args[0] == "categories") return RunCategoriesCommand(rest, std::cout, std::cerr);
   if (args[0] == "import-grid") return RunImportGridCommand(rest, std::cout, std::cerr);
+  if (args[0] == "edge-objects") return RunEdgeObjectsCommand(rest, std::cout, std::cerr);
   if (args[0] == "scans") return RunScansCommand(rest, std::cout, std::cerr);
   std::cerr << "placegraph-eval: unknown command '" << args[0] << "'\n\n" << kUsage;
   return kExitUsage;

@@ -6,6 +6,7 @@ placegraph_library(placegraph_daemon
     daemon_options.cc
     imported_map.cc
     junction_model.cc
+    track_association_model.cc
     junctions_handler.cc
     map_import_handler.cc
     map_query_handler.cc

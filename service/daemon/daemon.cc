@@ -7,6 +7,7 @@
 #include "service/daemon/config_handler.h"
 #include "service/daemon/imported_map.h"
 #include "service/daemon/junctions_handler.h"
+#include "service/daemon/track_association_model.h"
 #include "service/daemon/map_import_handler.h"
 #include "service/daemon/snapshot_handler.h"
 #include "service/daemon/route_handler.h"
@@ -37,6 +38,7 @@ Result<std::unique_ptr<Daemon>> Daemon::Start(const DaemonOptions& options,
   PG_LOG(kInfo) << "placegraphd options:\n" << options::FormatConfig(DescribeDaemonOptions(options));
   if (make_segmenter && !classifier) PG_LOG(kInfo) << "junction layer disabled: no junction classifier";
   std::unique_ptr<Daemon> daemon(new Daemon(options, std::move(make_segmenter), std::move(classifier)));
+  if (daemon->classifier_) daemon->track_association_ = LoadTrackAssociationModel(options.junction_model);
   if (Status s = daemon->Init(); !s.ok()) return s;
   return daemon;
 }
@@ -49,7 +51,7 @@ std::unique_ptr<ingest::MappingWorker> Daemon::MakeWorker(const std::string& map
   if (classifier_) junctions = std::make_unique<mapping::junction_layer::JunctionLayer>(options_.junctions, classifier_.get());
   return std::make_unique<ingest::MappingWorker>(
       map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
-      ingest::RebuildOptions{}, std::move(junctions));
+      ingest::RebuildOptions{}, std::move(junctions), ingest::ArrivalOrderOptions{}, track_association_.get());
 }
 
 Status Daemon::StartMappingWorkers() {

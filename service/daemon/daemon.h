@@ -17,6 +17,7 @@
 #include "service/daemon/route_handler.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/ingest/mapping_worker.h"
+#include "service/mapping/edge_objects/track_association_interface.h"
 #include "service/mapping/junctions/junction_classifier_interface.h"
 #include "service/mapping/place_segmenter_interface.h"
 #include "service/transport/transport_interface.h"
@@ -64,6 +65,8 @@ class Daemon {
   std::unique_ptr<RouteHandler> routes_;
   SegmenterFactory make_segmenter_;
   Classifier classifier_;
+  // The edge objects' association model (null: the gated-bearing rule), shared by every map's worker.
+  std::unique_ptr<const mapping::edge_objects::TrackAssociationInterface> track_association_;
   std::mutex workers_mutex_;
   std::map<std::string, std::unique_ptr<ingest::MappingWorker>> workers_;
   std::set<std::string> imported_maps_;  // guarded by workers_mutex_

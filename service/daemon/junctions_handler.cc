@@ -16,7 +16,9 @@ Result<storage::StoredJunctionLayer> ListJunctionLayerWithPrior(storage::MapStor
   if (prior->junctions.empty()) return observed;
   mapping::grid_forks::MergedJunctionLayer merged = mapping::grid_forks::MergePriorLayer(
       observed->junctions, observed->edges, prior->junctions, prior->corridors, mapping::grid_forks::PriorMatchOptions{});
-  return storage::StoredJunctionLayer{std::move(merged.junctions), std::move(merged.edges)};
+  // The observed edges keep their ids in the merge, so their objects stand as they are.
+  return storage::StoredJunctionLayer{std::move(merged.junctions), std::move(merged.edges),
+                                      std::move(observed->edge_objects)};
 }
 
 core::JunctionsReply JunctionsHandler::Handle(const core::JunctionsRequest& request) const {

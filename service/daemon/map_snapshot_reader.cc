@@ -25,6 +25,7 @@ Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store,
   if (!junctions.ok()) return junctions.status();
   s.junctions = std::move(junctions->junctions);
   s.corridor_edges = std::move(junctions->edges);
+  for (const core::EdgeObject& o : junctions->edge_objects) s.edge_objects.push_back(snapshot::EdgeObject::Of(o));
   // Each robot's keyframes, paged back from the newest.
   Result<std::vector<storage::RobotProgress>> robots = store.ListRobotProgress();
   if (!robots.ok()) return robots.status();

@@ -60,6 +60,7 @@ Status WriteImportedMap(storage::MapStoreInterface& store, const std::string& ma
   layer.junctions.replaces_layer = true;
   layer.junctions.junctions = snapshot.junctions;
   layer.junctions.edges = snapshot.corridor_edges;
+  for (const snapshot::EdgeObject& o : snapshot.edge_objects) layer.junctions.edge_objects.push_back(o.AsCore());
   if (Status s = store.EnqueuePlaceGraphUpdate(std::move(layer)); !s.ok()) return s;
   return store.Flush();
 }

@@ -28,10 +28,11 @@ std::string Describe(const core::CorridorEdgeInfo& e) {
 }  // namespace
 
 JunctionMapper::JunctionMapper(std::string map_id, std::unique_ptr<mapping::junction_layer::JunctionLayer> layer,
-                               const mapping::edge_objects::EdgeObjectOptions& edge_objects)
+                               const mapping::edge_objects::EdgeObjectOptions& edge_objects,
+                               const mapping::edge_objects::TrackAssociationInterface* association)
     : map_id_(std::move(map_id)),
       layer_(std::move(layer)),
-      objects_(edge_objects, [this](uint64_t id) { return GeometryOf(id); }) {}
+      objects_(edge_objects, [this](uint64_t id) { return GeometryOf(id); }, association) {}
 
 void JunctionMapper::AddScan(const core::Scan& scan) {
   std::vector<core::JunctionChange> changes = layer_->AddScan(scan);

@@ -32,8 +32,10 @@ class JunctionMapper {
     std::vector<core::MapEvent> events;
   };
 
+  // `association` (null: the rule `edge_objects` names) outlives the mapper.
   JunctionMapper(std::string map_id, std::unique_ptr<mapping::junction_layer::JunctionLayer> layer,
-                 const mapping::edge_objects::EdgeObjectOptions& edge_objects = {});
+                 const mapping::edge_objects::EdgeObjectOptions& edge_objects = {},
+                 const mapping::edge_objects::TrackAssociationInterface* association = nullptr);
 
   // Where a candidate may become a junction (the worker: a keyframe of a corridor place).
   void SetAdmission(mapping::junction_layer::JunctionClusters::Admission admit) {
@@ -47,6 +49,10 @@ class JunctionMapper {
   void AddDetections(const core::DetectionSet& detections) { objects_.AddDetections(detections); }
   // The mapping log's flush point: every track ends and every pass along an edge is complete.
   void Flush() { objects_.Flush(); }
+  // Every edge-object track that ends goes to `sink` too (evaluation; null: none).
+  void KeepEndedTracks(std::vector<std::pair<std::string, mapping::edge_objects::TrackedObject>>* sink) {
+    objects_.KeepEndedTracks(sink);
+  }
 
   // What changed since the last step: the junctions and corridor edges the scans touched, and every
   // junction whose place (the place of the keyframe nearest it, `place_of`) is not the one stored.

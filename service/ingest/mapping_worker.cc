@@ -42,10 +42,13 @@ MappingWorker::MappingWorker(std::string map_id,
                              std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
                              storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild,
                              std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions,
-                             ArrivalOrderOptions order)
+                             ArrivalOrderOptions order,
+                             const mapping::edge_objects::TrackAssociationInterface* association)
     : map_id_(std::move(map_id)),
       segmenter_(std::move(segmenter)),
-      junctions_(junctions ? std::make_unique<JunctionMapper>(map_id_, std::move(junctions)) : nullptr),
+      junctions_(junctions ? std::make_unique<JunctionMapper>(map_id_, std::move(junctions),
+                                                              mapping::edge_objects::EdgeObjectOptions{}, association)
+                           : nullptr),
       store_(store),
       on_event_(std::move(on_event)),
       rebuild_(rebuild),

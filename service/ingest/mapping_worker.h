@@ -61,10 +61,12 @@ class MappingWorker {
   // `store` outlives the worker; `on_event` runs on the worker thread after each commit (the
   // daemon numbers the events). `rebuild` and `order` must validate (asserted). `junctions` (may be
   // null: no junction layer) takes every scan the segmenter takes, in the same order, replay included.
+  // `association` (null: the gated-bearing rule) pairs the edge objects' detections; it outlives the worker.
   MappingWorker(std::string map_id, std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
                 storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {},
                 std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions = nullptr,
-                ArrivalOrderOptions order = {});
+                ArrivalOrderOptions order = {},
+                const mapping::edge_objects::TrackAssociationInterface* association = nullptr);
   ~MappingWorker();  // Stop()s
 
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)

@@ -36,7 +36,7 @@ struct TraversalStatistics {
   bool operator==(const TraversalStatistics&) const = default;
 };
 
-// An object seen from a corridor edge (the edge_objects table; no mapping step stores one yet).
+// An object seen from a corridor edge (the edge_objects table, core::EdgeObject).
 struct EdgeObject {
   uint64_t edge_id = 0;
   uint64_t object_id = 0;   // several objects of one class may share an edge
@@ -45,7 +45,16 @@ struct EdgeObject {
   double d_n = 0, d_e = 0;
   int8_t visibility = 0;    // 1 forward, -1 backward, 0 both
   uint32_t observations = 0;
+  uint32_t missed_passes = 0;
   bool operator==(const EdgeObject&) const = default;
+
+  static EdgeObject Of(const core::EdgeObject& o) {
+    return {o.edge_id, o.object_id, o.class_id, o.reference_junction, o.d_n_m, o.d_e_m, o.visibility, o.observations,
+            o.missed_passes};
+  }
+  core::EdgeObject AsCore() const {
+    return {object_id, edge_id, class_id, reference_node, d_n, d_e, visibility, observations, missed_passes};
+  }
 };
 
 struct MapSnapshot {

@@ -131,12 +131,13 @@ void ToProto(const EdgeObject& in, pb::EdgeObject& out) {
   out.set_d_e(in.d_e);
   out.set_visibility(in.visibility);
   out.set_observations(in.observations);
+  out.set_missed_passes(in.missed_passes);
 }
 
 EdgeObject FromProto(const pb::EdgeObject& in) {
   return {in.edge_id(), in.object_id(), static_cast<uint16_t>(in.class_id()),
           in.reference_node(), in.d_n(), in.d_e(), static_cast<int8_t>(in.visibility()),
-          in.observations()};
+          in.observations(), in.missed_passes()};
 }
 
 void ToProto(const EdgeBlock& in, pb::EdgeBlock& out) {

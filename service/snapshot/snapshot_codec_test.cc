@@ -55,7 +55,7 @@ TEST(SnapshotCodec, KeepsBlockedStateRestrictionsAndStatistics) {
   in.blocked = {{2, "door locked", 42}};
   in.restrictions = {{"r2", 1, "stairs"}};
   in.traversal_statistics = {{1, 3, 4.5, 0.5, 4.0, 5.0}};
-  in.edge_objects = {{core::kCorridorEdgeIdBase + 1, 1, 56, 1, 1.5, 0.5, -1, 3}};
+  in.edge_objects = {{core::kCorridorEdgeIdBase + 1, 1, 56, 1, 1.5, 0.5, -1, 3, 2}};
   Result<MapSnapshot> out = DecodeSnapshot(EncodeSnapshot(in));
   ASSERT_TRUE(out.ok()) << out.status().ToString();
   EXPECT_EQ(out->blocked, in.blocked);

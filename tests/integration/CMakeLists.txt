@@ -57,6 +57,12 @@ placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_t
     placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)
 
+# Edge objects: placegraphd maps 3 simulated robots' detections onto corridor edges; `placegraph
+# junctions --objects` lists them near the true objects; a restart rebuilds them.
+placegraph_add_test(edge_objects_daemon_test SOURCES edge_objects_daemon_test.cc
+  LIBS placegraph_client placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 184 TIMEOUT 240)
+
 # Routes: placegraphd on each vendor maps 2 simulated robots in a generated building; `placegraph
 # route` between its places, to a category, from a pose, and its errors.
 placegraph_add_test(route_daemon_test SOURCES route_daemon_test.cc

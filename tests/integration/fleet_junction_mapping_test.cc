@@ -20,6 +20,7 @@
 #include "service/mapping/place_segmenter_factory.h"
 #include "service/mapping/junctions/junction_classifier_factory.h"
 #include "tests/integration/publish_fleet.h"
+#include "tests/integration/settled_listing.h"
 #include "tests/testing/daemon_process.h"
 #include "tests/testing/json_value.h"
 
@@ -152,23 +153,7 @@ TEST(FleetJunctionMapping, OfflineLayerOnTheDefaultGeneratedBuilding) {
 // The daemon's junctions once the list has not changed for two seconds (the worker maps after
 // each commit, so the acknowledgement alone does not mean the layer is final).
 std::optional<JsonValue> SettledJunctions(DaemonProcess& daemon, const std::string& map) {
-  std::optional<JsonValue> last;
-  std::string last_text;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  auto stable_since = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() < deadline) {
-    const process::RunResult r = daemon.Cli({"junctions", "--map", map, "--json"});
-    if (r.exit_code != 0) return std::nullopt;
-    if (r.out != last_text) {
-      last_text = r.out;
-      last = JsonValue::Parse(r.out);
-      stable_since = std::chrono::steady_clock::now();
-    } else if (std::chrono::steady_clock::now() - stable_since > std::chrono::seconds(2)) {
-      return last;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  }
-  return std::nullopt;
+  return SettledListing(daemon, {"junctions", "--map", map, "--json"});
 }
 
 // Measured at 02:52 UTC 2026-12-22 with the shipped model of 623f8f4 on the small generated

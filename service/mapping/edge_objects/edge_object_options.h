@@ -7,23 +7,24 @@
 
 namespace placegraph::mapping::edge_objects {
 
-// Which rule pairs a keyframe's detections with the tracks of the keyframe before.
+// Which rule pairs a keyframe's detections with the tracks of the keyframe before
+// (placegraph-eval edge-objects measures both; README "Edge objects" gives the figures).
 enum class AssociationMethod {
-  kGatedBearing,  // ours: the bearing a track's triangulated position predicts, gated (the default)
-  kSvm,           // §3.2: the tracking vector r1..r8 classified by a trained SVM
+  kGatedBearing,  // ours: the bearing a track's triangulated position predicts, gated
+  kSvm,           // §3.2: the tracking vector r1..r8 classified by a trained SVM (the default: it links more)
 };
 
 struct EdgeObjectOptions {
   double alpha_deg = 90;             // α, camera aperture, Fig. 4
   bool bearing_from_image = false;   // β from bbox_cx with α (pin-hole) instead of the detection's bearing_rad
-  AssociationMethod association = AssociationMethod::kGatedBearing;
+  AssociationMethod association = AssociationMethod::kSvm;  // kSvm needs its model file; without one, gated
   double min_confidence = 0.3;       // weaker detections are not tracked
 
   // Tracking (§3.2).
   int max_gap_keyframes = 2;         // a track not re-detected over this many keyframes ends
   double max_turn_deg = 10;          // r2: §3.2 tracks only across motions turning less than this
-  double gate_bearing_deg = 4;       // gated: |measured - predicted bearing| accepted
-  double first_gate_bearing_deg = 12;  // gated, a track of one detection: |bearing change| accepted
+  double gate_bearing_deg = 6;       // gated: |measured - predicted bearing| accepted
+  double first_gate_bearing_deg = 25;  // gated, a track of one detection: |bearing change| accepted
   int min_detections = 3;            // a track of fewer detections is no object (a false positive)
 
   // Triangulation (Fig. 4).

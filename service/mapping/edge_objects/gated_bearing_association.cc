@@ -13,7 +13,8 @@ double AngleBetween(double a, double b) { return std::abs(std::remainder(a - b, 
 
 std::optional<double> GatedBearingAssociation::Cost(const TrackHead& track, const KeyframeMotion& motion,
                                                     const SeenDetection& detection) const {
-  if (track.position) {
+  // Two rays 0.5 m apart place an object poorly: its prediction is trusted from the third on.
+  if (track.position && track.detections >= 3) {
     const Eigen::Vector2d to = *track.position - motion.position;
     if (to.norm() > options_.max_range_m) return std::nullopt;
     const double off = AngleBetween(detection.ray.direction_rad, std::atan2(to.y(), to.x()));

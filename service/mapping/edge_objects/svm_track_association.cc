@@ -1,8 +1,10 @@
 #include "service/mapping/edge_objects/svm_track_association.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
+#include <system_error>
 
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
@@ -10,6 +12,13 @@
 #include "service/mapping/junctions/rbf_svm.h"
 
 namespace placegraph::mapping::edge_objects {
+
+namespace {
+
+constexpr char kVectorNode[] = "placegraph_tracking_vector";
+constexpr char kSvmNode[] = "opencv_ml_svm";
+
+}  // namespace
 
 struct SvmTrackAssociation::Model {
   cv::Ptr<cv::ml::SVM> svm;
@@ -76,6 +85,59 @@ Result<std::unique_ptr<SvmTrackAssociation>> SvmTrackAssociation::Train(const st
     return Internal(std::string("track svm: OpenCV training failed: ") + e.what());
   }
   return std::unique_ptr<SvmTrackAssociation>(new SvmTrackAssociation(std::move(model), options));
+}
+
+Status SvmTrackAssociation::Save(const std::filesystem::path& path) const {
+  try {
+    cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+    if (!fs.isOpened()) return Unavailable("track svm: cannot write " + path.string());
+    fs << kVectorNode << "{";
+    fs << "mean" << std::vector<float>(model_->mean.begin(), model_->mean.end());
+    fs << "spread" << std::vector<float>(model_->spread.begin(), model_->spread.end());
+    fs << "sign" << model_->sign;
+    fs << "}";
+    fs << kSvmNode << "{";
+    model_->svm->write(fs);
+    fs << "}";
+    fs.release();
+    return Status::Ok();
+  } catch (const cv::Exception& e) {
+    return Unavailable("track svm: cannot write " + path.string() + ": " + e.what());
+  }
+}
+
+Result<std::unique_ptr<SvmTrackAssociation>> SvmTrackAssociation::Load(const std::filesystem::path& path,
+                                                                       const EdgeObjectOptions& options) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return NotFound("track svm: no model file " + path.string());
+  const std::string where = "track svm: " + path.string() + ": ";
+  try {
+    cv::FileStorage fs(path.string(), cv::FileStorage::READ);
+    if (!fs.isOpened()) return InvalidArgument(where + "not an OpenCV FileStorage file");
+    const cv::FileNode vector = fs[kVectorNode];
+    const cv::FileNode svm = fs[kSvmNode];
+    if (vector.empty() || svm.empty()) return InvalidArgument(where + "no tracking vector model");
+    std::vector<float> mean, spread;
+    vector["mean"] >> mean;
+    vector["spread"] >> spread;
+    auto model = std::make_unique<Model>();
+    vector["sign"] >> model->sign;
+    if (mean.size() != 8 || spread.size() != 8) return InvalidArgument(where + "the normalisation is not of r1..r8");
+    std::copy(mean.begin(), mean.end(), model->mean.begin());
+    std::copy(spread.begin(), spread.end(), model->spread.begin());
+    for (float x : model->spread) {
+      if (!(x > 0)) return InvalidArgument(where + "a spread that is not > 0");
+    }
+    model->svm = cv::ml::SVM::create();
+    model->svm->read(svm);
+    if (!model->svm->isTrained() || model->svm->getVarCount() != 8) {
+      return InvalidArgument(where + "the SVM is not trained on the 8 components of r");
+    }
+    return std::unique_ptr<SvmTrackAssociation>(new SvmTrackAssociation(std::move(model), options));
+  } catch (const cv::Exception& e) {
+    return InvalidArgument(where + e.what());
+  }
 }
 
 bool SvmTrackAssociation::Accepts(const TrackingVector& r, double* confidence) const {

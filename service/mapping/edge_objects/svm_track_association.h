@@ -4,6 +4,7 @@
 #ifndef PLACEGRAPH_SERVICE_MAPPING_EDGE_OBJECTS_SVM_TRACK_ASSOCIATION_H_
 #define PLACEGRAPH_SERVICE_MAPPING_EDGE_OBJECTS_SVM_TRACK_ASSOCIATION_H_
 
+#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,13 @@ class SvmTrackAssociation final : public TrackAssociationInterface {
   static Result<std::unique_ptr<SvmTrackAssociation>> Train(const std::vector<LabelledPairing>& pairings,
                                                             const TrackSvmParameters& parameters,
                                                             const EdgeObjectOptions& options);
+
+  // Writes the SVM and the normalisation (OpenCV FileStorage; ".gz" compresses). Unavailable when
+  // the file cannot be written.
+  Status Save(const std::filesystem::path& path) const;
+  // Reads what Save wrote: NotFound when there is no file, InvalidArgument when it holds no model.
+  static Result<std::unique_ptr<SvmTrackAssociation>> Load(const std::filesystem::path& path,
+                                                           const EdgeObjectOptions& options);
 
   // Whether the SVM takes `r` for one object, and how sure it is (larger: surer). Any thread.
   bool Accepts(const TrackingVector& r, double* confidence = nullptr) const;

@@ -1,5 +1,7 @@
 #include "service/mapping/edge_objects/svm_track_association.h"
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "service/mapping/edge_objects/test_scene.h"
@@ -37,6 +39,23 @@ TEST(SvmTrackAssociation, LearnsToTellOneObjectFromTwo) {
   size_t right = 0;
   for (const LabelledPairing& p : training) right += (*svm)->Accepts(p.r) == p.same_object;
   EXPECT_GT(static_cast<double>(right) / training.size(), 0.9);
+}
+
+TEST(SvmTrackAssociation, ASavedModelLoadsAndDecidesAlike) {
+  const std::vector<LabelledPairing> training = DrivePairings(kObjects);
+  auto svm = SvmTrackAssociation::Train(training, TrackSvmParameters(), EdgeObjectOptions());
+  ASSERT_TRUE(svm.ok());
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "track-svm-test.yml.gz";
+  ASSERT_TRUE((*svm)->Save(path).ok());
+  auto loaded = SvmTrackAssociation::Load(path, EdgeObjectOptions());
+  std::filesystem::remove(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.status().ToString();
+  for (const LabelledPairing& p : training) EXPECT_EQ((*loaded)->Accepts(p.r), (*svm)->Accepts(p.r));
+}
+
+TEST(SvmTrackAssociation, AMissingModelFileIsNotFound) {
+  EXPECT_EQ(SvmTrackAssociation::Load("/nonexistent/track.yml.gz", EdgeObjectOptions()).status().code(),
+            ErrorCode::kNotFound);
 }
 
 TEST(SvmTrackAssociation, OneLabelCannotTrain) {

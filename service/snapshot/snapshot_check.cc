@@ -1,10 +1,11 @@
 #include "service/snapshot/snapshot_check.h"
 
-#include "service/core/junction_graph.h"
-
+#include <cmath>
 #include <set>
 #include <string>
 #include <utility>
+
+#include "service/core/junction_graph.h"
 
 namespace placegraph::snapshot {
 namespace {
@@ -65,6 +66,19 @@ Status CheckSnapshot(const MapSnapshot& s) {
     if (!junctions.contains(e.from_id) || !junctions.contains(e.to_id)) {
       return InvalidArgument("corridor edge " + Id(e.edge_id) + " joins " + Id(e.from_id) + " and " + Id(e.to_id) +
                              ", not two junctions of the snapshot");
+    }
+  }
+  std::set<uint64_t> objects;
+  for (const EdgeObject& o : s.edge_objects) {
+    if (o.object_id == 0 || !objects.insert(o.object_id).second) {
+      return InvalidArgument("edge object id " + Id(o.object_id) + " is 0 or listed twice");
+    }
+    if (!ids.contains(o.edge_id)) {
+      return InvalidArgument("edge object " + Id(o.object_id) + " stands on edge " + Id(o.edge_id) +
+                             ", not a corridor edge of the snapshot");
+    }
+    if (!std::isfinite(o.d_n) || !std::isfinite(o.d_e)) {
+      return InvalidArgument("edge object " + Id(o.object_id) + " has a d_n or d_e that is not finite");
     }
   }
   return Status::Ok();

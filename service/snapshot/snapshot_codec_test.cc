@@ -1,6 +1,7 @@
 #include "service/snapshot/snapshot_codec.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -98,6 +99,19 @@ TEST(SnapshotCodec, RefusesAJunctionTypeOutOfRange) {
   MapSnapshot in = TestSnapshot();
   in.junctions[0].type = static_cast<core::JunctionType>(9);
   EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("junction 1: type 9"));
+}
+
+TEST(SnapshotCodec, RefusesAnEdgeObjectOnAnEdgeItLacks) {
+  MapSnapshot in = TestSnapshot();
+  in.edge_objects = {{core::kCorridorEdgeIdBase + 9, 4, 56, 1, 1.5, 0.5, 1, 1, 0}};
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(),
+              HasSubstr("edge object 4 stands on edge 281474976710665, not a corridor edge of the snapshot"));
+}
+
+TEST(SnapshotCodec, RefusesAnEdgeObjectThatIsNowhere) {
+  MapSnapshot in = TestSnapshot();
+  in.edge_objects = {{core::kCorridorEdgeIdBase + 1, 4, 56, 1, std::nan(""), 0.5, 1, 1, 0}};
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("edge object 4 has a d_n or d_e that is not finite"));
 }
 
 TEST(SnapshotCodec, RefusesACorridorEdgeToAJunctionItLacks) {

@@ -42,7 +42,7 @@ placegraph_library(placegraph_eval
     score_table.cc
     true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
-    placegraph_train placegraph_grid_prior placegraph_ingest placegraph_edge_objects
+    placegraph_train placegraph_grid_prior placegraph_edge_objects
   PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"

@@ -7,7 +7,9 @@
 
 #include "client/eval/junction_evaluation.h"
 #include "client/sim/simulation_run.h"
-#include "service/ingest/junction_mapper.h"
+#include "service/mapping/edge_objects/edge_object_layer.h"
+#include "service/mapping/edge_objects/junction_layer_feed.h"
+#include "service/mapping/junction_layer/junction_layer.h"
 #include "service/mapping/edge_objects/gated_bearing_association.h"
 #include "service/mapping/edge_objects/tracking_vector.h"
 #include "service/mapping/junctions/junction_classifier_factory.h"
@@ -89,39 +91,39 @@ struct Mapped {
   size_t edges = 0;
 };
 
-// The run through the daemon's sample order and junction mapper, as the mapping worker feeds it.
+// The run through the daemon's sample order, junction layer and edge-object layer, fed as the
+// junction mapper feeds them (FeedLayerChanges).
 Result<Mapped> MapRun(const EvalRun& run, const eo::EdgeObjectOptions& options,
                       const eo::TrackAssociationInterface* association, const std::filesystem::path& model) {
   mapping::junctions::JunctionClassifierOptions classifier_options;
   classifier_options.model_path = model.string();
   auto classifier = mapping::junctions::CreateJunctionClassifier(classifier_options);
   if (!classifier.ok()) return classifier.status();
-  auto layer = std::make_unique<mapping::junction_layer::JunctionLayer>(mapping::junction_layer::JunctionLayerOptions{},
-                                                                         classifier->get());
-  ingest::JunctionMapper mapper(run.map_id, std::move(layer), options, association);
+  mapping::junction_layer::JunctionLayer layer(mapping::junction_layer::JunctionLayerOptions{}, classifier->get());
+  eo::EdgeObjectLayer objects(
+      options, [&layer](uint64_t id) { return eo::CorridorEdgeGeometry(layer, id); }, association);
   Mapped mapped;
-  mapper.KeepEndedTracks(&mapped.tracks);
+  objects.KeepEndedTracks(&mapped.tracks);
   mapping::SampleSequencer sequencer{mapping::SampleSequencerOptions{}};
   const auto take = [&](std::vector<mapping::SampleSequencer::Sample> released) {
     for (auto& sample : released) {
-      if (const auto* k = std::get_if<core::Keyframe>(&sample)) mapper.AddKeyframe(*k);
-      if (const auto* d = std::get_if<core::DetectionSet>(&sample)) mapper.AddDetections(*d);
-      if (const auto* s = std::get_if<core::Scan>(&sample)) mapper.AddScan(*s);
+      if (const auto* k = std::get_if<core::Keyframe>(&sample)) objects.AddKeyframe(*k);
+      if (const auto* d = std::get_if<core::DetectionSet>(&sample)) objects.AddDetections(*d);
+      if (const auto* s = std::get_if<core::Scan>(&sample)) eo::FeedLayerChanges(layer, layer.AddScan(*s), objects);
     }
   };
   for (const RunSample& sample : run.samples) {
     take(sequencer.Add(std::visit([](const auto& x) -> mapping::SampleSequencer::Sample { return x; }, sample)));
   }
   take(sequencer.Drain());
-  mapper.Flush();
-  const eo::EdgeObjectLayer& objects = mapper.edge_objects();
+  objects.Flush();
   for (const core::EdgeObject& o : objects.store().Objects(objects.geometry_of())) {
     const std::optional<eo::EdgeGeometry> edge = objects.geometry_of()(o.edge_id);
     const Eigen::Vector2d u = (edge->to - edge->from).normalized();
     const Eigen::Vector2d left(-u.y(), u.x());
     mapped.objects.push_back({o.class_id, edge->from + o.d_n_m * u + o.d_e_m * left});
   }
-  mapped.edges = mapper.layer().edges().size();
+  mapped.edges = layer.edges().size();
   return mapped;
 }
 

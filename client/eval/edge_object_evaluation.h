@@ -1,5 +1,5 @@
-// placegraph-eval edge-objects: a simulated fleet's edge objects mapped in-process through the
-// daemon's own junction mapper (sample order, junction layer, edge-object layer) once per
+// placegraph-eval edge-objects: a simulated fleet's edge objects mapped in-process as the daemon
+// maps them (sample order, junction layer, edge-object layer, fed alike) once per
 // association rule (ours and the paper's r1..r8 SVM, trained on another seed's run), scored
 // against the simulator's true object of every detection and true object positions.
 #ifndef PLACEGRAPH_CLIENT_EVAL_EDGE_OBJECT_EVALUATION_H_

@@ -1,6 +1,6 @@
 // `placegraph-eval edge-objects --floorplan F.png [--seed S] [--profile realistic] [--json]`: the
 // edge objects a simulated fleet's detections make (topological-localization-edge-weights §3.2),
-// mapped with our gated-bearing association and with the paper's r1..r8 SVM (trained on the run
+// mapped as the daemon maps them, with our gated-bearing association and with the paper's r1..r8 SVM (trained on the run
 // of seed + 1000), each scored by track link precision/recall and stored-object position error.
 //
 // The last line is one JSON object:

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "service/ingest/map_event.h"
+#include "service/mapping/edge_objects/junction_layer_feed.h"
 
 namespace placegraph::ingest {
 namespace {
@@ -36,23 +37,12 @@ JunctionMapper::JunctionMapper(std::string map_id, std::unique_ptr<mapping::junc
 
 void JunctionMapper::AddScan(const core::Scan& scan) {
   std::vector<core::JunctionChange> changes = layer_->AddScan(scan);
-  for (const core::JunctionChange& c : changes) {
-    if (c.kind == Kind::kEdgeRemoved) objects_.RemoveEdge(core::kCorridorEdgeIdBase + c.id);
-  }
-  for (const mapping::junction_layer::Traversal& t : layer_->TakeTraversals()) {
-    objects_.AddTraversal(t.robot_id, core::kCorridorEdgeIdBase + t.edge_id, t.from_junction);
-  }
+  mapping::edge_objects::FeedLayerChanges(*layer_, changes, objects_);
   pending_.insert(pending_.end(), changes.begin(), changes.end());
 }
 
 std::optional<mapping::edge_objects::EdgeGeometry> JunctionMapper::GeometryOf(uint64_t stored_edge_id) const {
-  if (stored_edge_id < core::kCorridorEdgeIdBase) return std::nullopt;
-  auto edge = layer_->edges().find(stored_edge_id - core::kCorridorEdgeIdBase);
-  if (edge == layer_->edges().end()) return std::nullopt;
-  const std::optional<Eigen::Vector2d> from = layer_->JunctionPosition(edge->second.from);
-  const std::optional<Eigen::Vector2d> to = layer_->JunctionPosition(edge->second.to);
-  if (!from || !to) return std::nullopt;
-  return mapping::edge_objects::EdgeGeometry{stored_edge_id, edge->second.from, edge->second.to, *from, *to};
+  return mapping::edge_objects::CorridorEdgeGeometry(*layer_, stored_edge_id);
 }
 
 void JunctionMapper::TakeObjectChanges(Step& step) {

@@ -49,10 +49,6 @@ class JunctionMapper {
   void AddDetections(const core::DetectionSet& detections) { objects_.AddDetections(detections); }
   // The mapping log's flush point: every track ends and every pass along an edge is complete.
   void Flush() { objects_.Flush(); }
-  // Every edge-object track that ends goes to `sink` too (evaluation; null: none).
-  void KeepEndedTracks(std::vector<std::pair<std::string, mapping::edge_objects::TrackedObject>>* sink) {
-    objects_.KeepEndedTracks(sink);
-  }
 
   // What changed since the last step: the junctions and corridor edges the scans touched, and every
   // junction whose place (the place of the keyframe nearest it, `place_of`) is not the one stored.

@@ -109,10 +109,11 @@ placegraph_library(placegraph_edge_objects
     edge_objects/edge_object_store.cc
     edge_objects/gated_bearing_association.cc
     edge_objects/greedy_pairs.cc
+    edge_objects/junction_layer_feed.cc
     edge_objects/object_tracker.cc
     edge_objects/svm_track_association.cc
     edge_objects/tracking_vector.cc
-  PUBLIC_LIBS placegraph_core
+  PUBLIC_LIBS placegraph_core placegraph_junction_layer
   PRIVATE_LIBS opencv_core opencv_ml)
 foreach(component bearing_triangulation edge_object_layer edge_object_options edge_object_placement edge_object_store
                   gated_bearing_association object_tracker svm_track_association tracking_vector)

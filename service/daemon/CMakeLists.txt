@@ -7,6 +7,7 @@ placegraph_library(placegraph_daemon
     edge_handler.cc
     imported_map.cc
     junction_model.cc
+    track_association_model.cc
     junctions_handler.cc
     localize_handler.cc
     localize_options.cc

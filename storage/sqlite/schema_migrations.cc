@@ -236,10 +236,11 @@ CREATE TABLE prior_corridors (
 ) STRICT;
 )sql";
 
-// Version 9 is the edge-objects branch's (issue 21 helpers); this branch holds its place so its
-// own stays 10 (migrations are consecutive). The lead renumbers or drops it at merge.
-constexpr const char* kV9Reserved = R"sql(
-SELECT 1;
+// Version 9: edge objects (topological-localization-edge-weights §3 sub-nodes) fade: the passes
+// along their edge since one was last seen; an object id names one object in its map, whichever edge.
+constexpr const char* kV9EdgeObjectsFade = R"sql(
+ALTER TABLE edge_objects ADD COLUMN missed_passes INTEGER NOT NULL DEFAULT 0;
+CREATE UNIQUE INDEX edge_objects_by_object ON edge_objects (map_id, object_id);
 )sql";
 
 // Version 10: what robots and people say of an edge apart from the layers (core/edge_state.h):
@@ -284,7 +285,7 @@ constexpr Migration kMigrations[] = {
     {6, "place_semantics counts sightings", kV6PlaceSemanticsSightings},
     {7, "edges hold a heading change", kV7EdgeHeadingChange},
     {8, "prior junction layer", kV8PriorLayer},
-    {9, "reserved for edge objects", kV9Reserved},
+    {9, "edge objects fade", kV9EdgeObjectsFade},
     {10, "edge states, restrictions and traversal times", kV10EdgeStates},
 };
 

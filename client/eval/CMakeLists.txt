@@ -7,6 +7,7 @@ placegraph_library(placegraph_eval
     all_command.cc
     categories_command.cc
     category_scorer.cc
+    corridor_walk.cc
     daemon_junction_reader.cc
     daemon_map_reader.cc
     default_segmenter.cc
@@ -21,6 +22,11 @@ placegraph_library(placegraph_eval
     junction_plan_sets.cc
     junction_scan_render.cc
     junctions_command.cc
+    localization_evaluation.cc
+    localization_layer.cc
+    localization_report.cc
+    localization_sequence.cc
+    map_path_truth.cc
     mapped_run.cc
     offline_mapping.cc
     paired_difference.cc
@@ -34,13 +40,15 @@ placegraph_library(placegraph_eval
     run_file_replay.cc
     run_flags.cc
     scans_command.cc
+    segment_objects.cc
     score_command.cc
     score_summary.cc
     score_table.cc
+    true_corridor_graph.cc
     true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
     placegraph_train placegraph_grid_prior
-  PRIVATE_LIBS placegraph_child_process placegraph_run_file opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_LIBS placegraph_child_process placegraph_run_file placegraph_snapshot opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
   PLACEGRAPH_EVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -51,7 +59,7 @@ target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
 foreach(component category_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render
-                  junction_map_scorer true_junctions)
+                  junction_map_scorer true_junctions true_corridor_graph corridor_walk localization_sequence)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs

@@ -22,11 +22,13 @@ placegraph_library(placegraph_eval
     junction_plan_sets.cc
     junction_scan_render.cc
     junctions_command.cc
+    localize_command.cc
     localization_evaluation.cc
     localization_layer.cc
     localization_report.cc
     localization_sequence.cc
     map_path_truth.cc
+    path_localizer_factory.cc
     mapped_run.cc
     offline_mapping.cc
     paired_difference.cc
@@ -47,7 +49,7 @@ placegraph_library(placegraph_eval
     true_corridor_graph.cc
     true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
-    placegraph_train placegraph_grid_prior
+    placegraph_train placegraph_grid_prior placegraph_edge_objects placegraph_localization
   PRIVATE_LIBS placegraph_child_process placegraph_run_file placegraph_snapshot opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
@@ -75,6 +77,13 @@ placegraph_add_test(placegraph_eval_places_command_test
   SOURCES places_command_test.cc
   LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
   LABELS eval)
+
+# Starts a real placegraphd on domain 187.
+placegraph_add_test(placegraph_eval_localize_command_test
+  SOURCES localize_command_test.cc
+  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  DEPENDS placegraphd
+  LABELS eval dds DOMAIN 187 TIMEOUT 120)
 
 # Starts real placegraphd processes on domains 60..63.
 placegraph_add_test(placegraph_eval_daemon_mapping_test

@@ -30,6 +30,8 @@ int RunFleetCommand(const std::vector<std::string>& args, const SegmenterFactory
 int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 // `junctions --floorplan F.png [--seed S] ...`: the junction classifier on simulated scans of a plan.
 int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `localize --floorplan F.png [--sequences N] ...`: sequences localized on the junction layer a fleet built (issue 20).
+int RunLocalizeCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 // `scans --csv FILE --angle-min-deg A --angle-increment-deg D --range-max R ...`: real scans classified.
 int RunScansCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

@@ -1,6 +1,8 @@
 #include "client/eval/localization_evaluation.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <memory>
 #include <optional>
 
@@ -18,12 +20,36 @@ void Pool(SequenceDiagnostics& total, const SequenceDiagnostics& d) {
   total.nodes += d.nodes;
   total.nodes_mistyped += d.nodes_mistyped;
   total.nodes_untyped += d.nodes_untyped;
+  total.nodes_passed_undetected += d.nodes_passed_undetected;
   total.objects_placed += d.objects_placed;
   total.objects_reported += d.objects_reported;
   total.objects_spurious += d.objects_spurious;
   total.d_n_errors_m.insert(total.d_n_errors_m.end(), d.d_n_errors_m.begin(), d.d_n_errors_m.end());
   total.length_errors_m.insert(total.length_errors_m.end(), d.length_errors_m.begin(), d.length_errors_m.end());
   total.turn_errors_rad.insert(total.turn_errors_rad.end(), d.turn_errors_rad.begin(), d.turn_errors_rad.end());
+}
+
+const char* TypeName(core::JunctionType t) {
+  static constexpr const char* kNames[] = {"NONE", "END", "T", "L", "CROSS"};
+  return kNames[static_cast<size_t>(t) < 5 ? static_cast<size_t>(t) : 0];
+}
+
+void Trace(std::ostream& out, int index, const core::LocalizeRequest& request, const MapPath& truth,
+           const TrueCorridorGraph& graph, const core::LocalizeReply& reply) {
+  out << "sequence " << index << ": " << (request.first_node_detected ? TypeName(request.first_junction) : "(inside)");
+  for (const core::ObservedStep& s : request.steps) {
+    out << " -" << static_cast<int>(std::lround(s.travelled_m)) << "m/" << s.objects.size() << "o-> "
+        << TypeName(s.junction) << "@" << static_cast<int>(std::lround(s.turn_rad * 180 / std::numbers::pi));
+  }
+  out << " | truth";
+  for (const uint64_t id : truth.junction_ids) out << " " << id << ":" << (id > 0 ? TypeName(graph.nodes[id - 1].type) : "?");
+  out << " | " << (reply.status.ok() ? "" : reply.status.message());
+  for (size_t i = 0; i < reply.hypotheses.size() && i < 3; ++i) {
+    out << " [";
+    for (const uint64_t id : reply.hypotheses[i].junction_ids) out << " " << id;
+    out << " ] " << reply.hypotheses[i].weight;
+  }
+  out << "\n";
 }
 
 }  // namespace
@@ -156,7 +182,6 @@ Result<LocalizationEvaluation> EvaluateLocalization(const sim::World& world, con
   sensors.classifier = classifier->get();
   sensors.simulation = simulation;
   const sim::Rng root(seed);
-  std::vector<SequenceOutcome> oracle_outcomes;
   for (int i = 0; i < options.sequences; ++i) {
     // Stream 1000 + i: apart from whatever the fleet's run drew from the same seed.
     sim::Rng rng = root.Fork(1000 + static_cast<uint64_t>(i));
@@ -173,10 +198,18 @@ Result<LocalizationEvaluation> EvaluateLocalization(const sim::World& world, con
     outcome.edges = walk->segments();
     outcome.starts_inside = walk->starts_inside;
     evaluation.outcomes.push_back(outcome);
-    if (on_truth) oracle_outcomes.push_back(ScoreReply((*on_truth)(request), MapPathOf(*walk, truth_ids, true_layer)));
+    if (on_truth) {
+      const MapPath truth = MapPathOf(*walk, truth_ids, true_layer);
+      const core::LocalizeReply reply = (*on_truth)(request);
+      if (options.trace != nullptr) Trace(*options.trace, i, request, truth, *graph, reply);
+      SequenceOutcome on_true = ScoreReply(reply, truth);
+      on_true.edges = outcome.edges;
+      on_true.starts_inside = outcome.starts_inside;
+      evaluation.oracle_outcomes.push_back(on_true);
+    }
   }
   evaluation.on_map = Summarize(evaluation.outcomes);
-  evaluation.on_truth = Summarize(oracle_outcomes);
+  evaluation.on_truth = Summarize(evaluation.oracle_outcomes);
   return evaluation;
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@ struct LocalizationEvaluationOptions {
   std::filesystem::path model;             // junction classifier (default: the shipped model)
   bool oracle = true;                      // also localize every sequence on the true graph
   std::string map_id = "localize";
+  std::ostream* trace = nullptr;           // when set: one line per sequence (report, truth, top 3) on the true graph
 
   LocalizationEvaluationOptions();
   // Names the broken rule: each part valid, sequences >= 1, hypotheses >= 3.
@@ -78,7 +80,8 @@ struct LocalizationEvaluation {
   LocalizationFigures on_map;     // localized on the daemon's layer
   LocalizationFigures on_truth;   // localized on the true graph (when oracle)
   SequenceDiagnostics sensed;     // pooled over the sequences: how far the reports were off
-  std::vector<SequenceOutcome> outcomes;  // on the map, per sequence
+  std::vector<SequenceOutcome> outcomes;         // on the map, per sequence
+  std::vector<SequenceOutcome> oracle_outcomes;  // on the true graph, per sequence
 };
 
 // Maps `world` through placegraphd (EvaluateJunctionMap's fleet and scoring), reads its layer

@@ -16,6 +16,26 @@ double Median(std::vector<double> v) {
 
 double Ratio(size_t a, size_t b) { return b == 0 ? 0.0 : static_cast<double>(a) / static_cast<double>(b); }
 
+// "by_shape": the figures per walk shape (edges driven, started inside or at a node): where the
+// ambiguity lies (one partial edge into a node says little without objects).
+void WriteByShape(const std::vector<SequenceOutcome>& outcomes, cli::JsonWriter& json) {
+  json.Key("by_shape").BeginArray();
+  for (const bool inside : {false, true}) {
+    for (size_t edges = 1; edges <= 4; ++edges) {
+      std::vector<SequenceOutcome> part;
+      for (const SequenceOutcome& o : outcomes) {
+        if (o.starts_inside == inside && o.edges == edges) part.push_back(o);
+      }
+      if (part.empty()) continue;
+      json.BeginObject();
+      json.Field("edges", static_cast<uint64_t>(edges)).Field("starts_inside", inside);
+      WriteLocalizationFigures(Summarize(part), json);
+      json.EndObject();
+    }
+  }
+  json.EndArray();
+}
+
 }  // namespace
 
 void WriteLocalizationFigures(const LocalizationFigures& f, cli::JsonWriter& json) {
@@ -35,6 +55,7 @@ void WriteLocalizationEvaluation(const LocalizationEvaluation& e, cli::JsonWrite
   if (e.on_truth.sequences > 0) {
     json.Key("oracle").BeginObject();
     WriteLocalizationFigures(e.on_truth, json);
+    WriteByShape(e.oracle_outcomes, json);
     json.EndObject();
   }
   WriteJunctionMapFields(e.map, json);
@@ -43,11 +64,13 @@ void WriteLocalizationEvaluation(const LocalizationEvaluation& e, cli::JsonWrite
       .Field("graph_nodes", static_cast<uint64_t>(e.graph_nodes))
       .Field("graph_edges", static_cast<uint64_t>(e.graph_edges))
       .Field("true_objects_on_edges", static_cast<uint64_t>(e.true_objects_on_edges));
+  WriteByShape(e.outcomes, json);
   const SequenceDiagnostics& d = e.sensed;
   json.Key("sensed").BeginObject();
   json.Field("nodes", static_cast<uint64_t>(d.nodes))
       .Field("node_type_error", Ratio(d.nodes_mistyped, d.nodes))
       .Field("nodes_untyped", static_cast<uint64_t>(d.nodes_untyped))
+      .Field("nodes_passed_undetected", static_cast<uint64_t>(d.nodes_passed_undetected))
       .Field("objects_reported", static_cast<uint64_t>(d.objects_reported))
       .Field("objects_spurious", static_cast<uint64_t>(d.objects_spurious))
       .Field("median_d_n_error_m", Median(d.d_n_errors_m))
@@ -76,9 +99,9 @@ void PrintLocalizationEvaluation(const LocalizationEvaluation& e, std::ostream& 
   const SequenceDiagnostics& d = e.sensed;
   char line[320];
   std::snprintf(line, sizeof(line),
-                "  sensed: %zu node types, %.3f wrong (%zu all-NONE); %zu objects reported, %zu spurious; median "
+                "  sensed: %zu node types, %.3f wrong (%zu all-NONE, %zu of them passed); %zu objects reported, %zu spurious; median "
                 "|d_n| error %.2f m, length error %.2f m, turn error %.1f deg\n",
-                d.nodes, Ratio(d.nodes_mistyped, d.nodes), d.nodes_untyped, d.objects_reported, d.objects_spurious,
+                d.nodes, Ratio(d.nodes_mistyped, d.nodes), d.nodes_untyped, d.nodes_passed_undetected, d.objects_reported, d.objects_spurious,
                 Median(d.d_n_errors_m), Median(d.length_errors_m), Median(d.turn_errors_rad) * 180.0 / std::numbers::pi);
   out << line;
 }

@@ -33,6 +33,33 @@ SegmentFrameAxes AxesOf(const Eigen::Vector2d& from, const Eigen::Vector2d& to) 
   return {from, d.norm() > 1e-9 ? Eigen::Vector2d(d / d.norm()) : Eigen::Vector2d(1, 0)};
 }
 
+// A node where every scan said NONE is no node to the robot: a start there is a start inside the
+// edge it leaves (the truth keeps that node as α_0), a passed one joins its two segments (d_n of
+// the second's objects shifted by the first's length, ignoring the turn), and at the last one the
+// robot is still inside its edge.
+void MergeUndetectedNodes(ObservedSequence& out) {
+  core::LocalizeRequest& r = out.request;
+  if (r.first_node_detected && r.first_junction == core::JunctionType::kNone) r.first_node_detected = false;
+  std::vector<core::ObservedStep> steps;
+  for (size_t k = 0; k < r.steps.size(); ++k) {
+    core::ObservedStep step = std::move(r.steps[k]);
+    if (!steps.empty() && steps.back().junction == core::JunctionType::kNone) {
+      core::ObservedStep& joined = steps.back();
+      for (core::ObservedObject o : step.objects) {
+        o.d_n_m += joined.travelled_m;
+        joined.objects.push_back(o);
+      }
+      joined.travelled_m += step.travelled_m;
+      joined.junction = step.junction;
+      joined.turn_rad = step.turn_rad;
+      ++out.diagnostics.nodes_passed_undetected;
+      continue;
+    }
+    steps.push_back(std::move(step));
+  }
+  r.steps = std::move(steps);
+}
+
 }  // namespace
 
 Status SequenceObservationOptions::Validate() const {
@@ -40,7 +67,9 @@ Status SequenceObservationOptions::Validate() const {
     return InvalidArgument("object_miss_probability must be in [0, 1]");
   }
   if (!(false_positive_rate >= 0.0)) return InvalidArgument("false_positive_rate must be >= 0");
-  if (!(spurious_d_e_m > 0.0) || !(turn_baseline_m > 0.0)) return InvalidArgument("spurious_d_e_m and turn_baseline_m must be > 0");
+  if (!(spurious_d_e_m > 0.0) || !(turn_baseline_m > 0.0) || !(turn_clear_m >= 0.0)) {
+    return InvalidArgument("spurious_d_e_m and turn_baseline_m must be > 0, turn_clear_m >= 0");
+  }
   if (!(node_scan_window_m >= 0.0)) return InvalidArgument("node_scan_window_m must be >= 0");
   return Status::Ok();
 }
@@ -115,7 +144,8 @@ Result<ObservedSequence> ObserveWalk(const CorridorWalk& walk, const TrueCorrido
     const size_t node = walk.nodes[s + 1];
     core::ObservedStep step;
     const size_t next_end = s < last_segment ? walk.node_poses[s + 1] : end;
-    step.junction = node_type(node, clamp_before(end, window_poses), std::min(end + window_poses, next_end));
+    // Scans while arriving: past the node the robot faces a new corridor and sees the junction side-on.
+    step.junction = node_type(node, clamp_before(end, window_poses), end);
 
     double travelled = 0, true_length = 0;
     for (size_t i = begin + 1; i <= end; ++i) {
@@ -126,12 +156,17 @@ Result<ObservedSequence> ObserveWalk(const CorridorWalk& walk, const TrueCorrido
     diag.length_errors_m.push_back(std::abs(travelled - true_length));
 
     if (s < last_segment) {
-      const size_t back = std::max(begin, clamp_before(end, static_cast<size_t>(options.turn_baseline_m / walk.spacing_m)));
-      const size_t ahead = std::min(next_end, end + static_cast<size_t>(options.turn_baseline_m / walk.spacing_m));
-      const double turn = Wrap(Heading(estimated[end], estimated[std::max(ahead, end)]) -
-                               Heading(estimated[std::min(back, end)], estimated[end]));
-      const double true_turn = Wrap(Heading(walk.poses[end].position, walk.poses[ahead].position) -
-                                    Heading(walk.poses[back].position, walk.poses[end].position));
+      // The corridor's heading on either side, away from the junction where the robot cuts the corner.
+      const size_t near = static_cast<size_t>(options.turn_clear_m / walk.spacing_m);
+      const size_t far = near + static_cast<size_t>(options.turn_baseline_m / walk.spacing_m);
+      const size_t in_from = std::max(begin, clamp_before(end, far)), in_to = std::max(in_from, clamp_before(end, near));
+      const size_t out_to = std::min(next_end, end + far), out_from = std::min(out_to, end + near);
+      auto turn_of = [&](auto&& at) {
+        const auto from_to = [&](size_t a, size_t b) { return a == b ? 0.0 : Heading(at(a), at(b)); };
+        return Wrap(from_to(out_from, out_to) - from_to(in_from, in_to));
+      };
+      const double turn = turn_of([&](size_t i) { return estimated[i]; });
+      const double true_turn = turn_of([&](size_t i) { return walk.poses[i].position; });
       step.turn_rad = static_cast<float>(turn);
       diag.turn_errors_rad.push_back(std::abs(Wrap(turn - true_turn)));
     }
@@ -167,6 +202,7 @@ Result<ObservedSequence> ObserveWalk(const CorridorWalk& walk, const TrueCorrido
               [](const core::ObservedObject& a, const core::ObservedObject& b) { return a.d_n_m < b.d_n_m; });
     out.request.steps.push_back(std::move(step));
   }
+  MergeUndetectedNodes(out);
   return out;
 }
 

@@ -19,6 +19,7 @@ constexpr char kUsage[] =
     "  fleet   every floor plan mapped by N robots and by M on the same seeds: RR compared\n"
     "  score   a map a running placegraphd keeps, against a floor plan's rooms\n"
     "  junctions  the junction classifier on simulated scans of a floor plan (confusion matrix)\n"
+    "  localize  sequences localized on the junction layer a fleet built through placegraphd (top-1, top-3)\n"
     "  categories  place categories: Bayesian filter vs per-frame maximum likelihood (simulated classifier)\n"
     "  import-grid  forks imported from a floor plan's grid vs its true junctions\n"
     "  scans   scans from a CSV file (one a row) classified with the shipped junction model\n"
@@ -35,6 +36,7 @@ int Run(const std::vector<std::string>& args) {
   if (args[0] == "fleet") return RunFleetCommand(rest, CreateDefaultSegmenter, std::cout, std::cerr);
   if (args[0] == "score") return RunScoreCommand(rest, std::cout, std::cerr);
   if (args[0] == "junctions") return RunJunctionsCommand(rest, std::cout, std::cerr);
+  if (args[0] == "localize") return RunLocalizeCommand(rest, std::cout, std::cerr);
   if (args[0] == "categories") return RunCategoriesCommand(rest, std::cout, std::cerr);
   if (args[0] == "import-grid") return RunImportGridCommand(rest, std::cout, std::cerr);
   if (args[0] == "scans") return RunScansCommand(rest, std::cout, std::cerr);

@@ -1,5 +1,5 @@
 // The objects a robot places along one travelled segment, from its keyframes' SLAM poses and
-// detections. The localization sequences call an estimator; the interim one is below.
+// detections: the daemon's own tracker and triangulation (service/mapping/edge_objects).
 #ifndef PLACEGRAPH_CLIENT_EVAL_SEGMENT_OBJECTS_H_
 #define PLACEGRAPH_CLIENT_EVAL_SEGMENT_OBJECTS_H_
 
@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "service/core/ingest_messages.h"
+#include "service/mapping/edge_objects/edge_object_options.h"
 
 namespace placegraph::eval {
 
@@ -18,8 +19,8 @@ struct SegmentFrame {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // SLAM estimate
   double yaw = 0;                                      // SLAM estimate; the camera looks along it
   std::vector<core::Detection> detections;
-  // Per detection, the simulator's true object id (0: a false positive). Only the interim
-  // estimator and the evaluation's diagnostics read it; a robot has no such thing.
+  // Per detection, the simulator's true object id (0: a false positive). Only the evaluation's
+  // diagnostics read it; a robot has no such thing.
   std::vector<uint32_t> true_object_ids;
 };
 
@@ -27,19 +28,16 @@ struct SegmentFrame {
 struct PlacedSighting {
   uint16_t class_id = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  uint32_t true_object_id = 0;  // for diagnostics; 0 when unknown or spurious
+  uint32_t true_object_id = 0;  // the one most of its detections saw (diagnostics); 0: mostly false positives
 };
 
 using SegmentObjectEstimator = std::function<std::vector<PlacedSighting>(const std::vector<SegmentFrame>& frames)>;
 
-// INTERIM, until the edge-objects estimator (service/mapping/edge_objects) is merged: detections
-// are associated by the simulator's true object id (perfect tracking), and each object is placed
-// where its bearing rays from the SLAM poses meet (least squares, the pin-hole bearings of Fig. 4
-// from two or more keyframes whose rays differ by at least min_ray_spread_deg). Its class is the
-// one most of its detections report. Detector false positives (id 0) are never associated, so
-// they place nothing; the caller adds spurious objects itself.
-std::vector<PlacedSighting> InterimTriangulatedObjects(const std::vector<SegmentFrame>& frames,
-                                                       double min_ray_spread_deg = 3.0, double max_range_m = 8.0);
+// The frames in order through the edge-object layer's ObjectTracker (per-class tracking with
+// `options.association`, least-squares triangulation of each track): every track that ended with
+// a position, the open ones ended after the last frame. Options must be valid.
+std::vector<PlacedSighting> TrackedSegmentObjects(const std::vector<SegmentFrame>& frames,
+                                                  const mapping::edge_objects::EdgeObjectOptions& options = {});
 
 }  // namespace placegraph::eval
 

@@ -121,8 +121,9 @@ Result<ObservedSequence> ObserveWalk(const CorridorWalk& walk, const TrueCorrido
       if (type.ok() && *type != core::JunctionType::kNone) ++votes[static_cast<size_t>(*type)];
     }
     const auto best = std::max_element(votes.begin() + 1, votes.end());
-    const core::JunctionType type =
-        *best == 0 ? core::JunctionType::kNone : static_cast<core::JunctionType>(best - votes.begin());
+    const core::JunctionType type = options.true_node_types ? graph.nodes[node].type
+                                    : *best == 0            ? core::JunctionType::kNone
+                                                            : static_cast<core::JunctionType>(best - votes.begin());
     ++diag.nodes;
     diag.nodes_untyped += type == core::JunctionType::kNone ? 1 : 0;
     diag.nodes_mistyped += type != graph.nodes[node].type ? 1 : 0;

@@ -25,6 +25,7 @@ struct SequenceObservationOptions {
   double false_positive_rate = 0.1;      // spurious objects per placed object (issue 20)
   double spurious_d_e_m = 2.0;           // a spurious object's d_e is uniform in ±this; its d_n along the segment
   double node_scan_window_m = 1.0;       // scans arriving this close to a node vote for its type (NONE votes do not count)
+  bool true_node_types = false;          // ablation: report each node's true type instead of the classifier's
   double turn_clear_m = 1.0;             // the turn at a node: headings of the SLAM poses from this far from it ...
   double turn_baseline_m = 2.0;          // ... over this much of the corridor on either side
 

@@ -46,6 +46,7 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("object-miss-percent", 30, 0, 100, "P", "objects along a segment not reported (issue 20: 30)");
   flags.DefineInt("false-positive-percent", 10, 0, 1000, "P", "spurious objects per 100 placed (issue 20: 10)");
   flags.DefineInt("start-inside-percent", 50, 0, 100, "P", "sequences started inside an edge (Eq. 1)");
+  flags.DefineBool("true-node-types", "ablation: robots report each node's true type, not the classifier's");
   flags.DefineBool("trace", "one line per sequence on the true graph: its report, its truth, the top 3");
   flags.DefineBool("no-oracle", "do not also localize on the plan's true corridor graph");
 }
@@ -64,6 +65,7 @@ Status ReadOptions(const options::Flags& flags, LocalizationEvaluationOptions& o
   options.observation.false_positive_rate = static_cast<double>(flags.GetInt("false-positive-percent")) / 100.0;
   options.walks.start_inside_probability = static_cast<double>(flags.GetInt("start-inside-percent")) / 100.0;
   options.oracle = !flags.GetBool("no-oracle");
+  options.observation.true_node_types = flags.GetBool("true-node-types");
   if (flags.GetBool("trace")) options.trace = &std::cerr;
   return options.Validate();
 }

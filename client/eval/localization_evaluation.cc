@@ -137,6 +137,9 @@ Result<LocalizationEvaluation> EvaluateLocalization(const sim::World& world, con
   if (!truth.ok()) return truth.status();
   auto graph = BuildTrueCorridorGraph(world, *truth, CorridorLabels(world, simulation.semantics, seed), options.graph);
   if (!graph.ok()) return graph.status();
+  if (graph->edges.empty()) {
+    return FailedPrecondition("plan '" + world.name + "' has no corridor edge between true junctions to drive");
+  }
 
   // The fleet's map; the layer is read with the junctions until they settle (the last read wins).
   LocalizationEvaluation evaluation;

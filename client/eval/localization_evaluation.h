@@ -88,7 +88,8 @@ struct LocalizationEvaluation {
 // (ReadDaemonLocalizationLayer), draws options.sequences walks on the true corridor graph from
 // options.map.run.seed, observes each (ObserveWalk, the fleet's sensors and objects) and localizes
 // it with the localizer `make` builds on the layer, and on the true layer when options.oracle.
-// Errors: invalid options, the junction-map evaluation's, the classifier's, `make`'s.
+// Errors: invalid options, FAILED_PRECONDITION when the true graph has no edge (before any
+// mapping), the junction-map evaluation's, the classifier's, `make`'s.
 Result<LocalizationEvaluation> EvaluateLocalization(const sim::World& world, const LocalizationEvaluationOptions& options,
                                                     const LocalizerFactory& make);
 

@@ -67,9 +67,7 @@ Status SequenceObservationOptions::Validate() const {
     return InvalidArgument("object_miss_probability must be in [0, 1]");
   }
   if (!(false_positive_rate >= 0.0)) return InvalidArgument("false_positive_rate must be >= 0");
-  if (!(spurious_d_e_m > 0.0) || !(turn_baseline_m > 0.0) || !(turn_clear_m >= 0.0)) {
-    return InvalidArgument("spurious_d_e_m and turn_baseline_m must be > 0, turn_clear_m >= 0");
-  }
+  if (!(spurious_d_e_m > 0.0)) return InvalidArgument("spurious_d_e_m must be > 0");
   if (!(node_scan_window_m >= 0.0)) return InvalidArgument("node_scan_window_m must be >= 0");
   return Status::Ok();
 }
@@ -157,14 +155,10 @@ Result<ObservedSequence> ObserveWalk(const CorridorWalk& walk, const TrueCorrido
     diag.length_errors_m.push_back(std::abs(travelled - true_length));
 
     if (s < last_segment) {
-      // The corridor's heading on either side, away from the junction where the robot cuts the corner.
-      const size_t near = static_cast<size_t>(options.turn_clear_m / walk.spacing_m);
-      const size_t far = near + static_cast<size_t>(options.turn_baseline_m / walk.spacing_m);
-      const size_t in_from = std::max(begin, clamp_before(end, far)), in_to = std::max(in_from, clamp_before(end, near));
-      const size_t out_to = std::min(next_end, end + far), out_from = std::min(out_to, end + near);
+      // As the localizer reads a map's turns: between the straight lines joining the segment's
+      // ends (SLAM positions), not the corridor's local heading, which bends along real edges.
       auto turn_of = [&](auto&& at) {
-        const auto from_to = [&](size_t a, size_t b) { return a == b ? 0.0 : Heading(at(a), at(b)); };
-        return Wrap(from_to(out_from, out_to) - from_to(in_from, in_to));
+        return Wrap(Heading(at(end), at(next_end)) - Heading(at(begin), at(end)));
       };
       const double turn = turn_of([&](size_t i) { return estimated[i]; });
       const double true_turn = turn_of([&](size_t i) { return walk.poses[i].position; });

@@ -26,10 +26,8 @@ struct SequenceObservationOptions {
   double spurious_d_e_m = 2.0;           // a spurious object's d_e is uniform in ±this; its d_n along the segment
   double node_scan_window_m = 1.0;       // scans arriving this close to a node vote for its type (NONE votes do not count)
   bool true_node_types = false;          // ablation: report each node's true type instead of the classifier's
-  double turn_clear_m = 1.0;             // the turn at a node: headings of the SLAM poses from this far from it ...
-  double turn_baseline_m = 2.0;          // ... over this much of the corridor on either side
 
-  // Names the broken rule: probabilities in [0, 1], rate >= 0, window >= 0, d_e and baseline > 0.
+  // Names the broken rule: probabilities in [0, 1], rate >= 0, window >= 0, d_e > 0.
   Status Validate() const;
 };
 
@@ -65,7 +63,8 @@ struct ObservedSequence {
 // Drives `walk` with the sensors. d_n and d_e of a segment are in its own frame: from the SLAM
 // pose where it began, along the line to the SLAM pose at its end node, left positive. Each
 // segment's step names the type detected at its end node and the turn there into the next
-// segment (0 at the last node); first_node_detected is !walk.starts_inside, and the start node's
+// segment: the change between the lines joining each segment's SLAM end positions, as the
+// localizer reads a map's turns from its junction positions (0 at the last node); first_node_detected is !walk.starts_inside, and the start node's
 // type is read as the robot came to it: along the first edge, facing the node (a front scanner
 // facing out of a dead end sees no END). A node where every scan says NONE is no node to the
 // robot: a start there becomes a start inside the edge, a node passed joins its two segments (the

@@ -35,11 +35,11 @@ TEST(LocalizeCommand, APlanWithoutCorridorsFails) {
   const PlanFiles plan = testing::WriteTwoRoomPlan(dir.path());
   const Output o = RunLocalize({"--floorplan", plan.floorplan.string(), "--sequences", "5", "--domain", "187"});
   EXPECT_EQ(o.exit_code, kExitFailed);
-  EXPECT_FALSE(o.err.empty());
+  EXPECT_NE(o.err.find("no corridor edge"), std::string::npos) << o.err;
 }
 
 TEST(LocalizeCommand, LocalizesSequencesOnAGeneratedBuildingsMap) {
-  const Output o = RunLocalize({"--generated", "--seed", "2", "--sequences", "40", "--domain", "187", "--json"});
+  const Output o = RunLocalize({"--generated", "--seed", "2", "--sequences", "40", "--robots", "2", "--domain", "187", "--json"});
   ASSERT_EQ(o.exit_code, kExitOk) << o.err;
   const auto json = testing::LastJsonLine(o.out);
   ASSERT_TRUE(json.has_value()) << o.out;

@@ -14,6 +14,7 @@
 
 #include "service/daemon/daemon_options.h"
 #include "service/daemon/map_query_handler.h"
+#include "service/daemon/localize_handler.h"
 #include "service/daemon/route_handler.h"
 #include "service/ingest/ingest_pipeline.h"
 #include "service/ingest/mapping_worker.h"
@@ -63,6 +64,7 @@ class Daemon {
   std::unique_ptr<ingest::IngestPipeline> pipeline_;
   std::unique_ptr<MapQueryHandler> map_queries_;
   std::unique_ptr<RouteHandler> routes_;
+  std::unique_ptr<LocalizeHandler> localize_;
   SegmenterFactory make_segmenter_;
   Classifier classifier_;
   // The edge objects' association model (null: the gated-bearing rule), shared by every map's worker.

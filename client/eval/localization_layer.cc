@@ -47,7 +47,8 @@ Result<LocalizationLayer> ReadDaemonLocalizationLayer(Client& client, const std:
   for (const snapshot::EdgeObject& o : snapshot->edge_objects) {
     // The snapshot names corridor edges as stored; the layer by their own id.
     const uint64_t edge = o.edge_id >= core::kCorridorEdgeIdBase ? o.edge_id - core::kCorridorEdgeIdBase : o.edge_id;
-    layer.objects.push_back({o.object_id, edge, o.class_id, o.reference_node, o.d_n, o.d_e, o.visibility, o.observations, 0});
+    layer.objects.push_back(
+        {o.object_id, edge, o.class_id, o.reference_node, o.d_n, o.d_e, o.visibility, o.observations, o.missed_passes});
   }
   return layer;
 }

@@ -49,11 +49,11 @@ MappingWorker::MappingWorker(std::string map_id,
       junctions_(junctions ? std::make_unique<JunctionMapper>(map_id_, std::move(junctions),
                                                               mapping::edge_objects::EdgeObjectOptions{}, association)
                            : nullptr),
+      order_(order),
+      sequencer_(order.sequencer),
       store_(store),
       on_event_(std::move(on_event)),
-      rebuild_(rebuild),
-      order_(order),
-      sequencer_(order.sequencer) {
+      rebuild_(rebuild) {
   assert(order.Validate().ok());
   assert(rebuild_.Validate().ok());
   // A junction lies in a corridor (DESIGN.md): the classifier reads a room's walls as END and L

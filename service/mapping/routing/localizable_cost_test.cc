@@ -40,10 +40,9 @@ TEST(LocalizableCost, CorridorsCostByTheirSeparationOtherEdgesByWhatTheyAre) {
   ASSERT_EQ(costs.size(), g.edges().size());
   for (size_t i = 0; i < costs.size(); ++i) {
     const RouteEdge& e = g.edges()[i];
-    if (e.id == kC + 1) EXPECT_DOUBLE_EQ(costs[i], 10.0 * 2.5);
-    if (e.id == kC + 3) EXPECT_DOUBLE_EQ(costs[i], 12.0);
-    if (e.id >= core::kMembershipEdgeIdBase) EXPECT_DOUBLE_EQ(costs[i], e.length_m);
-    if (e.id == 78) EXPECT_DOUBLE_EQ(costs[i], 5.0 * 2.5);
+    double expected = e.length_m * 2.5;  // a place edge, or a corridor W cannot tell apart (s = 0)
+    if (e.id == kC + 3 || e.id == kC + 4 || e.id >= core::kMembershipEdgeIdBase) expected = e.length_m;
+    EXPECT_DOUBLE_EQ(costs[i], expected) << e.id;
   }
 }
 

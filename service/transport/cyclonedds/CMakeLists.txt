@@ -27,6 +27,7 @@ placegraph_library(placegraph_transport_cyclonedds
     endpoint_qos.cc
     participant.cc
     edge_conversions.cc
+    map_transfer_conversions.cc
     query_conversions.cc
     reader_thread.cc
     topic_conversions.cc

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "bench/common/elapsed.h"
 #include "bench/common/median.h"
 #include "service/mapping/localization/localization_map.h"
 #include "service/mapping/localization/observation_noise.h"
@@ -17,10 +18,8 @@
 namespace placegraph::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 namespace loc = mapping::localization;
 
-double Ms(Clock::time_point since) { return std::chrono::duration<double, std::milli>(Clock::now() - since).count(); }
 
 // The machine is shared: a query's time is the fastest of a few runs, so that a preemption of the
 // process is not taken for the search's cost.
@@ -30,7 +29,7 @@ double FastestOf(Run run, int runs = 3) {
   for (int i = 0; i < runs; ++i) {
     const auto start = Clock::now();
     run();
-    best = std::min(best, Ms(start));
+    best = std::min(best, MsSince(start));
   }
   return best;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/elapsed.h"
 #include "bench/common/median.h"
 #include "bench/common/served_daemon.h"
 #include "client/process/child_process.h"
@@ -19,9 +20,7 @@
 namespace placegraph::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double MsSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 struct VendorFigures {
   std::vector<double> localize_ms, floor_ms;

@@ -3,17 +3,14 @@
 #include <chrono>
 #include <cmath>
 
+#include "bench/common/elapsed.h"
 #include "bench/common/served_daemon.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 
 namespace placegraph::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 Status StoreGraph(const GeneratedGraph& graph, const std::string& path) {
   storage::MapStoreOptions options;

@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bench/common/elapsed.h"
 #include "bench/common/median.h"
 #include "bench/common/served_daemon.h"
 #include "bench/route/dds_round_trip.h"
@@ -29,7 +30,6 @@
 namespace placegraph::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using mapping::routing::SearchAlgorithm;
 
 struct SizeFigures {
@@ -46,7 +46,6 @@ struct QueryTimes {
   double astar_cost = -1, dijkstra_cost = -1, bgl_cost = -1;  // -1: no route
 };
 
-double MsSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
 // Runs every query A*, then Dijkstra, then (with BGL) BGL's Dijkstra, one query after another, so
 // the three share whatever load the machine has while that query runs (a shared machine's load

@@ -88,6 +88,12 @@ Status Client::PublishLoopClosure(const core::LoopClosure& loop_closure) {
   return transport_->Publish(loop_closure);
 }
 
+Status Client::PublishEdgeState(const core::EdgeStateReport& report) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  written_.insert(transport::Topic::kEdgeStates);
+  return transport_->Publish(report);
+}
+
 Status Client::WaitForDelivery(std::chrono::milliseconds timeout) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -203,7 +209,8 @@ void Client::ReleaseSettledHistory() {
   // The service acknowledges keyframes only. Kept, what came with them would fill a robot's
   // memory over months and be sent again, all of it, to every restarted service.
   for (transport::Topic topic :
-       {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures}) {
+       {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures,
+        transport::Topic::kEdgeStates}) {
     if (written_.count(topic)) ReleaseDelivered(topic, kDeliveryWait);
   }
 }

@@ -47,6 +47,10 @@ class Client {
   Status PublishDetections(const core::DetectionSet& detections);
   Status PublishScan(const core::Scan& scan);
   Status PublishLoopClosure(const core::LoopClosure& loop_closure);
+  // An edge the robot found blocked (or open again): routes avoid a blocked edge once the service
+  // applies it (a map event tells; a refused report comes back as a reject of kind edge_state).
+  // Not acknowledged: its history is released once delivered, as detections' is.
+  Status PublishEdgeState(const core::EdgeStateReport& report);
 
   // Highest keyframe id the service acknowledged for (map, robot); 0 when none.
   uint64_t LastAcked(const std::string& map_id, const std::string& robot_id) const;

@@ -104,9 +104,13 @@ struct JunctionLayerUpdate {
   std::vector<uint64_t> removed_edges;
   std::vector<core::EdgeObject> edge_objects;      // upserted by object_id (a removed edge takes its own)
   std::vector<uint64_t> removed_edge_objects;      // object ids faded or merged away
+  // The timed traversals of changed corridor edges, whole (they replace the stored ones, so a
+  // replayed step writes the same row again); a removed edge's go with it, and replaces_layer
+  // clears every corridor edge's first.
+  std::vector<core::TraversalTimes> traversal_times;
   bool empty() const {
     return !replaces_layer && junctions.empty() && removed_junctions.empty() && edges.empty() &&
-           removed_edges.empty() && edge_objects.empty() && removed_edge_objects.empty();
+           removed_edges.empty() && edge_objects.empty() && removed_edge_objects.empty() && traversal_times.empty();
   }
 };
 

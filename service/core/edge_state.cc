@@ -21,6 +21,16 @@ void TraversalTimes::Add(double seconds) {
   ++histogram[BinOf(seconds)];
 }
 
+void TraversalTimes::AddAll(const TraversalTimes& other) {
+  if (other.count == 0) return;
+  min_s = count == 0 ? other.min_s : std::min(min_s, other.min_s);
+  max_s = count == 0 ? other.max_s : std::max(max_s, other.max_s);
+  count += other.count;
+  sum_s += other.sum_s;
+  sum_sq_s += other.sum_sq_s;
+  for (int b = 0; b < kBins; ++b) histogram[b] += other.histogram[b];
+}
+
 double TraversalTimes::StddevS() const {
   if (count < 2) return 0.0;
   const double mean = MeanS();

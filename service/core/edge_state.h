@@ -23,6 +23,18 @@ struct EdgeState {
   bool operator==(const EdgeState&) const = default;
 };
 
+// A robot's report that an edge is blocked or open again (topic placegraph/v1/edge_states): the
+// service applies it as `placegraph edge block|open` would, with the robot as changed_by.
+struct EdgeStateReport {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t edge_id = 0;
+  bool blocked = false;
+  std::string reason;    // at most 256 bytes on the wire
+  int64_t stamp_ns = 0;  // robot clock
+  bool operator==(const EdgeStateReport&) const = default;
+};
+
 // An edge one robot may not use (too narrow, stairs, a door it cannot open).
 struct EdgeRestriction {
   uint64_t edge_id = 0;
@@ -47,6 +59,8 @@ struct TraversalTimes {
 
   // Adds one traversal of `seconds` (>= 0).
   void Add(double seconds);
+  // Adds every traversal `other` holds (two edges folded into one); keeps this edge_id.
+  void AddAll(const TraversalTimes& other);
   double MeanS() const { return count ? sum_s / static_cast<double>(count) : 0.0; }
   double StddevS() const;
   // The q-quantile (0 <= q <= 1), interpolated inside its bin and kept within [min_s, max_s];

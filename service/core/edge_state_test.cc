@@ -43,5 +43,22 @@ TEST(TraversalTimes, QuantilesStayWithinTheSeenRangeAndOrder) {
   EXPECT_LE(p99, 100.0);
 }
 
+TEST(TraversalTimes, AddAllIsTheSameAsAddingEachTime) {
+  TraversalTimes one, other, each;
+  for (double s : {2.0, 9.0}) {
+    one.Add(s);
+    each.Add(s);
+  }
+  for (double s : {0.125, 30.0, 4.0}) {  // exact in binary: sums in any order agree
+    other.Add(s);
+    each.Add(s);
+  }
+  one.AddAll(other);
+  EXPECT_EQ(one, each);
+  TraversalTimes empty;
+  empty.AddAll(other);
+  EXPECT_EQ(empty, other) << "into an empty edge: min and max are the other's";
+}
+
 }  // namespace
 }  // namespace placegraph::core

@@ -41,14 +41,16 @@ enum class RejectReason : uint8_t {
   kBadLoopClosure,       // a loop closure to its own keyframe
   kDuplicateDetections,  // a second, different detection set for one keyframe
   kUndecodable,          // the sample could not be decoded (sender known from its writer)
+  kUnknownEdge,          // an edge state report naming an edge the map does not hold
+  kBadValue,             // a field outside its rules (an edge state report's reason)
 };
-inline constexpr int kRejectReasonCount = 22;
+inline constexpr int kRejectReasonCount = 24;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);
 std::optional<RejectReason> RejectReasonFromName(std::string_view name);
 
-enum class SampleKind : uint8_t { kKeyframe = 0, kDetections, kScan, kLoopClosure };
+enum class SampleKind : uint8_t { kKeyframe = 0, kDetections, kScan, kLoopClosure, kEdgeState };
 std::string_view SampleKindName(SampleKind kind);
 
 struct Reject {

@@ -5,6 +5,7 @@ placegraph_library(placegraph_daemon
     daemon.cc
     daemon_options.cc
     edge_handler.cc
+    edge_state_intake.cc
     imported_map.cc
     junction_model.cc
     track_association_model.cc

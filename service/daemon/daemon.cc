@@ -6,6 +6,7 @@
 #include "service/core/log.h"
 #include "service/daemon/config_handler.h"
 #include "service/daemon/edge_handler.h"
+#include "service/daemon/edge_state_intake.h"
 #include "service/daemon/imported_map.h"
 #include "service/daemon/junctions_handler.h"
 #include "service/daemon/localize_handler.h"
@@ -209,6 +210,14 @@ Status Daemon::Init() {
   if (!s.ok()) return s;
   s = transport_->Subscribe(Topic::kLoopClosures, [this](transport::TopicMessage m) {
     pipeline_->OnLoopClosure(std::get<core::LoopClosure>(std::move(m)));
+  });
+  if (!s.ok()) return s;
+  s = transport_->Subscribe(Topic::kEdgeStates, [this](transport::TopicMessage m) {
+    TakeEdgeStateReport(std::get<core::EdgeStateReport>(m), options_.ingest.validation, *edges_,
+                        [this](const core::EdgeStateReport& r, ingest::Rejection why) {
+                          pipeline_->RefuseSample(r.map_id, r.robot_id, core::SampleKind::kEdgeState, r.edge_id,
+                                                  std::move(why));
+                        });
   });
   if (!s.ok()) return s;
 

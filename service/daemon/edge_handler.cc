@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "service/core/log.h"
+#include "service/daemon/junctions_handler.h"
 
 namespace placegraph::daemon {
 namespace {
@@ -57,7 +58,7 @@ core::EdgeReply EdgeHandler::Handle(const core::EdgeRequest& request) {
 }
 
 Result<core::EdgeListing> EdgeHandler::Listing(const std::string& map_id, uint64_t edge_id) {
-  Result<std::optional<storage::StoredEdge>> edge = store_->LoadEdge(map_id, edge_id);
+  Result<std::optional<storage::StoredEdge>> edge = LoadEdgeWithPrior(*store_, map_id, edge_id);
   if (!edge.ok()) return edge.status();
   if (!*edge) return NotFound("map '" + map_id + "' has no edge " + std::to_string(edge_id));
   const storage::StoredEdge& e = **edge;
@@ -112,6 +113,41 @@ core::EdgeReply EdgeHandler::SetBlocked(const core::EdgeRequest& request, bool b
   }
   Announce(request.map_id, request.edge_id, std::move(detail));
   return reply;
+}
+
+bool EdgeHandler::Holds(const std::string& map_id, uint64_t edge_id, bool blocked, const std::string& reason,
+                        const std::string& by) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!KnowMap(map_id).ok()) return false;
+  const auto& map_blocked = blocked_[map_id];
+  auto it = map_blocked.find(edge_id);
+  if (!blocked) return it == map_blocked.end();
+  return it != map_blocked.end() && it->second.changed_by == by && it->second.reason == reason;
+}
+
+EdgeHandler::ReportOutcome EdgeHandler::Report(const core::EdgeStateReport& report) {
+  core::EdgeRequest request;
+  request.command = report.blocked ? core::EdgeCommand::kBlock : core::EdgeCommand::kOpen;
+  request.map_id = report.map_id;
+  request.edge_id = report.edge_id;
+  request.robot_id = report.robot_id;
+  request.reason = report.reason;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (Status s = MapExists(report.map_id); !s.ok()) {
+      return {s.code() == ErrorCode::kNotFound ? core::RejectReason::kUnknownMap : core::RejectReason::kOverloaded,
+              s.message()};
+    }
+  }
+  // A repeat of what is stored (but the store is read again below, so an edit in between counts).
+  if (Holds(report.map_id, report.edge_id, report.blocked, report.reason, report.robot_id)) {
+    Result<core::EdgeListing> listing = Listing(report.map_id, report.edge_id);
+    if (listing.ok()) return {};
+  }
+  const core::EdgeReply reply = SetBlocked(request, report.blocked);
+  if (reply.status.ok()) return {};
+  return {reply.status.code() == ErrorCode::kNotFound ? core::RejectReason::kUnknownEdge : core::RejectReason::kOverloaded,
+          reply.status.message()};
 }
 
 core::EdgeReply EdgeHandler::Restrict(const core::EdgeRequest& request, bool restricted) {
@@ -188,7 +224,7 @@ void EdgeHandler::OnMapEvent(const core::MapEvent& event) {
     auto& map_blocked = blocked_[event.map_id];
     auto it = map_blocked.find(event.entity_id);
     if (it == map_blocked.end()) return;
-    Result<std::optional<storage::StoredEdge>> edge = store_->LoadEdge(event.map_id, event.entity_id);
+    Result<std::optional<storage::StoredEdge>> edge = LoadEdgeWithPrior(*store_, event.map_id, event.entity_id);
     if (!edge.ok() || !*edge || (*edge)->traversals <= it->second.traversals_at_change) return;
     const core::EdgeState opened{event.entity_id, false, "traversed by a robot", "traversal", NowNs(), (*edge)->traversals};
     if (Status s = store_->SetEdgeState(event.map_id, opened); !s.ok()) {

@@ -30,6 +30,16 @@ class EdgeHandler {
   // for a bad request (no robot to restrict, ...); nothing is stored then. Thread-safe.
   core::EdgeReply Handle(const core::EdgeRequest& request);
 
+  // A robot's edge state report (placegraph/v1/edge_states), applied as `edge block|open` with
+  // the robot as changed_by; one that says what is stored already (a replay of the robot's
+  // history after a restart) changes and announces nothing. kRejectNone when applied or a
+  // repeat, else why it was refused (unknown_map, unknown_edge) and a sentence. Thread-safe.
+  struct ReportOutcome {
+    core::RejectReason refused = core::RejectReason::kNone;
+    std::string message;
+  };
+  ReportOutcome Report(const core::EdgeStateReport& report);
+
   // A map event: when it names a blocked edge whose traversal count rose since it was blocked,
   // a robot drove it, so it is reopened (stored, announced). Thread-safe; never called with a
   // lock of this handler held, so publishing from here may come back.
@@ -40,6 +50,8 @@ class EdgeHandler {
   Status KnowMap(const std::string& map_id);
   Status MapExists(const std::string& map_id);
   core::EdgeReply SetBlocked(const core::EdgeRequest& request, bool blocked);
+  // Whether the stored state of the edge is `blocked` already, by `by` for `reason` when blocked.
+  bool Holds(const std::string& map_id, uint64_t edge_id, bool blocked, const std::string& reason, const std::string& by);
   core::EdgeReply Restrict(const core::EdgeRequest& request, bool restricted);
   core::EdgeReply List(const std::string& map_id);
   Result<core::EdgeListing> Listing(const std::string& map_id, uint64_t edge_id);

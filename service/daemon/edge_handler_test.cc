@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "client/process/child_process.h"
+#include "service/daemon/edge_state_intake.h"
 #include "service/daemon/route_handler.h"
 #include "storage/sqlite/sqlite_map_store.h"
 
@@ -221,6 +222,86 @@ TEST_F(EdgeHandlerTest, LearnedTraversalTimesSteerTimeRoutesAndAreListed) {
   ASSERT_EQ(list.edges.size(), 1u);
   EXPECT_EQ(list.edges[0].timed_traversals, 3u);
   EXPECT_DOUBLE_EQ(list.edges[0].mean_s, 600.0);
+}
+
+TEST_F(EdgeHandlerTest, ARobotsReportBlocksAndOpensAsTheCliDoesAndARepeatChangesNothing) {
+  std::vector<ingest::Rejection> refused;
+  const auto take = [&](core::EdgeStateReport r) {
+    TakeEdgeStateReport(r, {}, *edges_, [&](const core::EdgeStateReport&, ingest::Rejection why) { refused.push_back(why); });
+  };
+  take({"floor", "robot-a", 1, true, "door closed", 5});
+  EXPECT_TRUE(refused.empty());
+  EXPECT_EQ(Route(1, 3), kAround);
+  ASSERT_EQ(events_.size(), 1u);
+  EXPECT_THAT(events_[0].detail, HasSubstr("edge 1 blocked by robot-a: door closed"));
+  core::EdgeReply list = Run(core::EdgeCommand::kList, 0);
+  ASSERT_EQ(list.edges.size(), 1u);
+  EXPECT_EQ(list.edges[0].changed_by, "robot-a");
+
+  take({"floor", "robot-a", 1, true, "door closed", 5});  // replayed after a restart
+  EXPECT_EQ(events_.size(), 1u) << "a repeat is not announced again";
+  take({"floor", "robot-a", 1, false, "", 9});
+  EXPECT_EQ(Route(1, 3), kStraight);
+  ASSERT_EQ(events_.size(), 2u);
+  EXPECT_THAT(events_[1].detail, HasSubstr("edge 1 open by robot-a"));
+  EXPECT_TRUE(refused.empty());
+}
+
+TEST_F(EdgeHandlerTest, ARobotsBadReportIsRefusedByReasonAndChangesNothing) {
+  std::vector<core::RejectReason> refused;
+  const auto take = [&](core::EdgeStateReport r) {
+    TakeEdgeStateReport(r, {}, *edges_, [&](const core::EdgeStateReport&, ingest::Rejection why) { refused.push_back(why.reason); });
+  };
+  take({"floor", "robot-a", 99, true, "", 1});
+  take({"cellar", "robot-a", 1, true, "", 1});
+  take({"floor", "robot-a", 1, true, "line\nbreak", 1});
+  take({"floor", "robot-a", 1, true, std::string("nul\0inside", 10), 1});
+  take({"floor", "", 1, true, "", 1});
+  EXPECT_EQ(refused, (std::vector<core::RejectReason>{core::RejectReason::kUnknownEdge, core::RejectReason::kUnknownMap,
+                                                      core::RejectReason::kBadValue, core::RejectReason::kBadValue,
+                                                      core::RejectReason::kBadRobotId}));
+  EXPECT_TRUE(events_.empty());
+  EXPECT_EQ(Route(1, 3), kStraight);
+}
+
+TEST_F(EdgeHandlerTest, APriorCorridorIsBlockedOpenedAndAvoidedLikeAStoredEdge) {
+  // A prior layer only (placegraph import-grid): T 0 - L 1 - T 2 straight (10 m each), 0 - L 3 - 2 around.
+  ASSERT_TRUE(store_->CreateMap("prior").ok());
+  storage::PriorLayer prior;
+  prior.source = "test grid";
+  prior.junctions = {{core::JunctionType::kT, 0, 0}, {core::JunctionType::kL, 10, 0}, {core::JunctionType::kT, 20, 0},
+                     {core::JunctionType::kL, 10, 10}};
+  prior.corridors = {{0, 1, 10, 2}, {1, 2, 10, 2}, {0, 3, 15, 2}, {2, 3, 15, 2}};
+  ASSERT_TRUE(store_->ReplacePriorLayer("prior", prior).ok());
+  const auto id = [](uint64_t index) { return core::kPriorIdBase + 1 + index; };
+  const auto route = [&] {
+    core::RouteRequest r;
+    r.map_id = "prior";
+    r.from_kind = r.to_kind = core::NodeKind::kJunction;
+    r.from_id = id(0);
+    r.to_id = id(2);
+    const core::RouteReply reply = routes_->Handle(r);
+    EXPECT_TRUE(reply.status.ok()) << reply.status.ToString();
+    std::vector<uint64_t> nodes;
+    for (const core::RouteStep& step : reply.steps) nodes.push_back(step.node_id);
+    return nodes;
+  };
+  const std::vector<uint64_t> straight = {id(0), id(1), id(2)}, around = {id(0), id(3), id(2)};
+  EXPECT_EQ(route(), straight);
+  core::EdgeReply blocked = edges_->Handle({"prior", core::EdgeCommand::kBlock, id(1), "", "flooded"});
+  ASSERT_TRUE(blocked.status.ok()) << blocked.status.ToString();
+  ASSERT_EQ(blocked.edges.size(), 1u);
+  EXPECT_EQ(blocked.edges[0].from_kind, core::NodeKind::kJunction);
+  EXPECT_EQ(blocked.edges[0].to_id, id(2));
+  EXPECT_DOUBLE_EQ(blocked.edges[0].length_m, 10.0);
+  EXPECT_EQ(route(), around);
+  core::EdgeReply list = edges_->Handle({"prior", core::EdgeCommand::kList, 0, "", ""});
+  ASSERT_EQ(list.edges.size(), 1u);
+  EXPECT_TRUE(list.edges[0].blocked);
+  ASSERT_TRUE(edges_->Handle({"prior", core::EdgeCommand::kOpen, id(1), "", ""}).status.ok());
+  EXPECT_EQ(route(), straight) << "opened again, and still in the route graph";
+  EXPECT_EQ(edges_->Handle({"prior", core::EdgeCommand::kBlock, id(9), "", ""}).status.code(), ErrorCode::kNotFound)
+      << "a prior id with no corridor";
 }
 
 }  // namespace

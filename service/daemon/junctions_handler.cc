@@ -21,6 +21,28 @@ Result<storage::StoredJunctionLayer> ListJunctionLayerWithPrior(storage::MapStor
                                       std::move(observed->edge_objects)};
 }
 
+Result<std::optional<storage::StoredEdge>> LoadEdgeWithPrior(storage::MapStoreInterface& store,
+                                                             const std::string& map_id, uint64_t edge_id) {
+  Result<std::optional<storage::StoredEdge>> stored = store.LoadEdge(map_id, edge_id);
+  if (!stored.ok() || stored->has_value()) return stored;
+  // Prior corridors live in the prior tables, not the edge table: only such an id is looked for.
+  if (edge_id <= core::kPriorIdBase || edge_id >= core::kCorridorEdgeIdBase) return stored;
+  Result<storage::StoredJunctionLayer> layer = ListJunctionLayerWithPrior(store, map_id);
+  if (!layer.ok()) return layer.status();
+  for (const core::CorridorEdgeInfo& e : layer->edges) {
+    if (e.edge_id != edge_id) continue;
+    storage::StoredEdge edge{edge_id, core::NodeKind::kJunction, e.from_id, core::NodeKind::kJunction, e.to_id,
+                             e.length_m, e.traversals, false};
+    Result<std::vector<core::EdgeState>> states = store.ListEdgeStates(map_id);
+    if (!states.ok()) return states.status();
+    for (const core::EdgeState& s : *states) {
+      if (s.edge_id == edge_id) edge.blocked = s.blocked;
+    }
+    return std::optional(edge);
+  }
+  return std::optional<storage::StoredEdge>();
+}
+
 core::JunctionsReply JunctionsHandler::Handle(const core::JunctionsRequest& request) const {
   core::JunctionsReply reply;
   Result<storage::StoredJunctionLayer> layer = ListJunctionLayerWithPrior(*store_, request.map_id);

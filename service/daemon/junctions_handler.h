@@ -3,6 +3,7 @@
 #ifndef PLACEGRAPH_SERVICE_DAEMON_JUNCTIONS_HANDLER_H_
 #define PLACEGRAPH_SERVICE_DAEMON_JUNCTIONS_HANDLER_H_
 
+#include <optional>
 #include <string>
 
 #include "service/core/queries.h"
@@ -17,6 +18,12 @@ namespace placegraph::daemon {
 // kNotFound: no such map; the store's errors.
 Result<storage::StoredJunctionLayer> ListJunctionLayerWithPrior(storage::MapStoreInterface& store,
                                                                 const std::string& map_id);
+
+// One edge of the map as routes and `placegraph edge` see it: a stored row (MapStoreInterface::
+// LoadEdge), or else a prior corridor (ids from core::kPriorIdBase) with its ends as the merge
+// above re-points them, blocked as edge_states says. nullopt: neither. The store's errors.
+Result<std::optional<storage::StoredEdge>> LoadEdgeWithPrior(storage::MapStoreInterface& store,
+                                                             const std::string& map_id, uint64_t edge_id);
 
 class JunctionsHandler {
  public:

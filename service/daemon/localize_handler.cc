@@ -5,6 +5,7 @@
 #include "service/core/log.h"
 #include "service/daemon/junctions_handler.h"
 #include "service/mapping/localization/edge_localizability.h"
+#include "service/mapping/localization/separation_update.h"
 #include "service/transport/wire_bounds.h"
 
 namespace placegraph::daemon {
@@ -104,7 +105,10 @@ Result<std::shared_ptr<const LocalizeHandler::Separations>> LocalizeHandler::Edg
   MapLayer& layer = LayerOf(map_id);
   std::lock_guard<std::mutex> lock(layer.separations_mutex);
   if (layer.separations_of != *map) {
-    layer.separations = std::make_shared<const Separations>(localization::EdgeSeparations(**map, options_));
+    // After a change only the edges it can reach are localized again (separation_update.h).
+    layer.separations = std::make_shared<const Separations>(
+        layer.separations ? localization::UpdateEdgeSeparations(*layer.separations_of, **map, *layer.separations, options_)
+                          : localization::EdgeSeparations(**map, options_));
     layer.separations_of = *map;
   }
   return layer.separations;

@@ -37,7 +37,8 @@ class LocalizeHandler {
   core::LocalizeReply Handle(const core::LocalizeRequest& request);
 
   // Per corridor edge id, how well a traversal of it localizes (edge_localizability.h) on the
-  // map's current layer: computed once per layer, for routes by `--cost localizable`. kNotFound:
+  // map's current layer: computed once per layer (after a change, only the edges it can reach), for
+  // routes by `--cost localizable`. kNotFound:
   // no such map. Thread-safe.
   using Separations = std::unordered_map<uint64_t, double>;
   Result<std::shared_ptr<const Separations>> EdgeSeparations(const std::string& map_id);

@@ -162,8 +162,11 @@ Status RouteHandler::ApplyPending(const std::string& map_id, MapRoutes& routes) 
       g.UpsertJunction(id, (*j)->type, {(*j)->x, (*j)->y}, (*j)->place_id);
     }
   }
+  // A corridor edge's event may carry a new timed traversal (the junction layer stores it with
+  // the edge): the learned times are read again with the restrictions.
+  if (!p.edges.empty()) routes.notes_stale = true;
   for (uint64_t id : p.edges) {
-    Result<std::optional<storage::StoredEdge>> e = store_->LoadEdge(map_id, id);
+    Result<std::optional<storage::StoredEdge>> e = LoadEdgeWithPrior(*store_, map_id, id);
     if (!e.ok()) return e.status();
     if (!*e) {
       g.RemoveEdge(id);

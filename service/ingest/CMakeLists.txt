@@ -1,6 +1,7 @@
 # Intake: validation, statistics, the pipeline from robot samples to the store. No DDS, no SQLite.
 placegraph_library(placegraph_ingest
   SOURCES
+    edge_state_validation.cc
     held_samples.cc
     ingest_pipeline.cc
     ingest_pipeline_keyframe_wait.cc
@@ -13,6 +14,7 @@ placegraph_library(placegraph_ingest
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
+placegraph_add_test(edge_state_validation_test SOURCES edge_state_validation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(held_samples_test SOURCES held_samples_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc

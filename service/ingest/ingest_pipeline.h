@@ -85,6 +85,13 @@ class IngestPipeline {
   // robot is known, counted per writer either way. Thread-safe.
   void OnUndecodable(const core::UndecodableSample& sample);
 
+  // A robot sample refused outside the pipeline (an edge state report, the daemon's edge state
+  // intake): counted by reason and rejected like the pipeline's own. Thread-safe.
+  void RefuseSample(const std::string& map_id, const std::string& robot_id, core::SampleKind kind, uint64_t sample_id,
+                    Rejection rejection) {
+    Refuse(map_id, robot_id, kind, sample_id, std::move(rejection));
+  }
+
   // Sends acks that were held back by the rate limit, and heartbeat acks; refuses held samples
   // whose keyframe did not come in time. Call every ~20 ms.
   void Tick();

@@ -87,6 +87,13 @@ core::CorridorEdgeInfo JunctionMapper::Info(const core::CorridorEdge& e) {
   return {core::kCorridorEdgeIdBase + e.id, e.from, e.to, e.length_m, e.heading_change_rad, e.traversals};
 }
 
+void JunctionMapper::TakeTimes(uint64_t layer_edge_id, Step& step) const {
+  const core::TraversalTimes* times = layer_->TimesOf(layer_edge_id);
+  if (times == nullptr) return;
+  step.update.traversal_times.push_back(*times);
+  step.update.traversal_times.back().edge_id = core::kCorridorEdgeIdBase + layer_edge_id;
+}
+
 JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
   // One event per entity and step: the last word on each (created wins over a later update).
   std::map<uint64_t, std::pair<core::EventKind, uint64_t>> junctions;  // id -> (kind, merged into)
@@ -140,6 +147,7 @@ JunctionMapper::Step JunctionMapper::TakeStep(const PlaceOf& place_of) {
     }
     const core::CorridorEdgeInfo info = Info(it->second);
     step.update.edges.push_back(info);
+    TakeTimes(id, step);
     step.events.push_back(EventFor(map_id_, core::EntityKind::kEdge, stored_id, kind, 0, Describe(info)));
   }
   TakeObjectChanges(step);
@@ -180,6 +188,7 @@ JunctionMapper::Step JunctionMapper::Rebuilt(const PlaceOf& place_of, const stor
   for (const auto& [id, e] : layer_->edges()) {
     const core::CorridorEdgeInfo info = Info(e);
     step.update.edges.push_back(info);
+    TakeTimes(id, step);
     edges_now.insert(info.edge_id);
     auto it = edges_before.find(info.edge_id);
     if (it != edges_before.end() && it->second.from_id == info.from_id && it->second.to_id == info.to_id &&

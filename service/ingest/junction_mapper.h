@@ -50,8 +50,9 @@ class JunctionMapper {
   // The mapping log's flush point: every track ends and every pass along an edge is complete.
   void Flush() { objects_.Flush(); }
 
-  // What changed since the last step: the junctions and corridor edges the scans touched, and every
-  // junction whose place (the place of the keyframe nearest it, `place_of`) is not the one stored.
+  // What changed since the last step: the junctions and corridor edges the scans touched (with
+  // their traversal times), and every junction whose place (the place of the keyframe nearest it,
+  // `place_of`) is not the one stored.
   Step TakeStep(const PlaceOf& place_of);
 
   // The whole layer as it stands, replacing the stored one (a restart's rebuild), and the events of
@@ -64,6 +65,8 @@ class JunctionMapper {
  private:
   core::JunctionInfo Info(const core::Junction& junction, uint64_t place) const;
   static core::CorridorEdgeInfo Info(const core::CorridorEdge& edge);
+  // Edge `layer_edge_id`'s timed traversals, whole, into the step's update (by stored id).
+  void TakeTimes(uint64_t layer_edge_id, Step& step) const;
   // A stored corridor edge id's segment between its junctions as they are now.
   std::optional<mapping::edge_objects::EdgeGeometry> GeometryOf(uint64_t stored_edge_id) const;
   // The edge objects that changed into `step`, and their edges' events (`announced`: edges the step

@@ -7,13 +7,14 @@ namespace placegraph::transport {
 namespace {
 
 // Each with its version: a changed type gets a new one (DESIGN.md). v2: RejectReason grew, which
-// changed Reject and MapQueryReply (its RejectCount). v2/junctions: JunctionInfo grew an origin
+// changed Reject and MapQueryReply (its RejectCount); v3 rejects, v4 map_query: it grew again
+// (unknown_edge, bad_value) with SampleKind (edge_state). v2/junctions: JunctionInfo grew an origin
 // and CorridorEdgeInfo a width (the prior layer).
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
-    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
-    "v1/map_events"};
+    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v3/rejects",
+    "v1/map_events", "v1/edge_states"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "v3/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
+    "v4/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
     "v1/snapshot", "v1/import", "v1/import_prior", "v1/edge"};
 constexpr const char* kPrefix = "placegraph/";
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "service/core/edge_queries.h"
+#include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -56,7 +57,7 @@ inline constexpr size_t kMaxEdgeListings = 8192;     // EdgeReply.edges, EdgeRep
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
-inline constexpr uint32_t kSampleKindCount = 4;
+inline constexpr uint32_t kSampleKindCount = 5;
 inline constexpr uint32_t kEntityKindCount = 4;
 inline constexpr uint32_t kEventKindCount = 4;
 inline constexpr uint32_t kErrorCodeCount = 8;
@@ -151,6 +152,13 @@ void VisitWireFields(const core::MapEvent& m, V& v) {
   v.Enum("MapEvent.entity", m.entity, idl::kEntityKindCount);
   v.Enum("MapEvent.kind", m.kind, idl::kEventKindCount);
   v.String("MapEvent.detail", m.detail, idl::kTextLength);
+}
+
+template <typename V>
+void VisitWireFields(const core::EdgeStateReport& m, V& v) {
+  v.String("EdgeStateReport.map_id", m.map_id, idl::kIdLength);
+  v.String("EdgeStateReport.robot_id", m.robot_id, idl::kIdLength);
+  v.String("EdgeStateReport.reason", m.reason, idl::kTextLength);
 }
 
 template <typename V>

@@ -8,6 +8,7 @@ placegraph_library(placegraph_storage_sqlite
     junction_layer_reader.cc
     prior_layer_store.cc
     junction_layer_writer.cc
+    traversal_times_row.cc
     map_reader.cc
     place_graph_writer.cc
     rebuild_reader.cc

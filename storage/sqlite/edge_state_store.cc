@@ -1,45 +1,9 @@
 #include "storage/sqlite/edge_state_store.h"
 
-#include <charconv>
-#include <string_view>
-
 #include "storage/sqlite/sqlite_statement.h"
+#include "storage/sqlite/traversal_times_row.h"
 
 namespace placegraph::storage::sqlite {
-namespace {
-
-std::string HistogramText(const core::TraversalTimes& t) {
-  std::string out;
-  for (int b = 0; b < core::TraversalTimes::kBins; ++b) {
-    if (b) out += ',';
-    out += std::to_string(t.histogram[b]);
-  }
-  return out;
-}
-
-void ReadHistogram(std::string_view text, core::TraversalTimes& t) {
-  int b = 0;
-  const char* p = text.data();
-  const char* end = text.data() + text.size();
-  while (p < end && b < core::TraversalTimes::kBins) {
-    auto [next, ec] = std::from_chars(p, end, t.histogram[b]);
-    if (ec != std::errc()) break;
-    ++b;
-    p = next < end && *next == ',' ? next + 1 : next;
-  }
-}
-
-// Columns count, sum_s, sum_sq_s, min_s, max_s, histogram from `first` on.
-void ReadTimes(const Statement& r, int first, core::TraversalTimes& t) {
-  t.count = r.ColumnUint64(first);
-  t.sum_s = r.ColumnDouble(first + 1);
-  t.sum_sq_s = r.ColumnDouble(first + 2);
-  t.min_s = r.ColumnDouble(first + 3);
-  t.max_s = r.ColumnDouble(first + 4);
-  ReadHistogram(r.ColumnText(first + 5), t);
-}
-
-}  // namespace
 
 Result<std::unique_ptr<EdgeStateStore>> EdgeStateStore::Create(std::unique_ptr<Database> db, bool read_only) {
   return std::unique_ptr<EdgeStateStore>(new EdgeStateStore(std::move(db), read_only));
@@ -155,24 +119,14 @@ Result<core::TraversalTimes> EdgeStateStore::LoadTimes(const std::string& map_id
   t.edge_id = edge_id;
   Result<bool> found = row->BindText(1, map_id).BindUint64(2, edge_id).Step();
   if (!found.ok()) return found.status();
-  if (*found) ReadTimes(*row, 0, t);
+  if (*found) ReadTraversalTimes(*row, 0, t);
   return t;
 }
 
 Status EdgeStateStore::StoreTimes(const std::string& map_id, const core::TraversalTimes& t) {
-  Result<Statement> upsert = db_->Prepare(
-      "INSERT OR REPLACE INTO edge_traversal_times (map_id, edge_id, count, sum_s, sum_sq_s, min_s, max_s, histogram) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  Result<Statement> upsert = db_->Prepare(kUpsertTraversalTimesSql);
   if (!upsert.ok()) return upsert.status();
-  return upsert->BindText(1, map_id)
-      .BindUint64(2, t.edge_id)
-      .BindInt64(3, static_cast<int64_t>(t.count))
-      .BindDouble(4, t.sum_s)
-      .BindDouble(5, t.sum_sq_s)
-      .BindDouble(6, t.min_s)
-      .BindDouble(7, t.max_s)
-      .BindText(8, HistogramText(t))
-      .Run();
+  return RunUpsertTraversalTimes(*upsert, map_id, t);
 }
 
 Status EdgeStateStore::AddTraversalTime(const std::string& map_id, uint64_t edge_id, double seconds) {
@@ -214,7 +168,7 @@ Result<std::vector<core::TraversalTimes>> EdgeStateStore::ListTraversalTimes(con
   Status s = ForEachRow(*rows, [&](Statement& r) {
     core::TraversalTimes t;
     t.edge_id = r.ColumnUint64(0);
-    ReadTimes(r, 1, t);
+    ReadTraversalTimes(r, 1, t);
     out.push_back(t);
     return Status::Ok();
   });

@@ -122,6 +122,49 @@ TEST_F(SqliteMapStoreTest, AnEdgeObjectOnAnEdgeNeverStoredFailsTheStep) {
   EXPECT_TRUE(stored->edge_objects.empty());
 }
 
+core::TraversalTimes TimesOf(uint64_t edge_id, std::initializer_list<double> seconds) {
+  core::TraversalTimes times;
+  times.edge_id = edge_id;
+  for (double s : seconds) times.Add(s);
+  return times;
+}
+
+TEST_F(SqliteMapStoreTest, TraversalTimesAreReplacedWholeAndGoWithTheirEdgeOrARebuild) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  JunctionLayerUpdate layer = CorridorWithEnds();
+  layer.traversal_times = {TimesOf(kEdge, {12.0})};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  layer.traversal_times = {TimesOf(kEdge, {12.0, 20.0})};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());  // a replayed step
+  ASSERT_TRUE(store->SetEdgeTraversalTimes("lab", TimesOf(7, {3.0})).ok());  // a place edge's
+  ASSERT_TRUE(store->Flush().ok());
+  auto times = store->ListEdgeTraversalTimes("lab");
+  ASSERT_TRUE(times.ok()) << times.status().ToString();
+  ASSERT_EQ(times->size(), 2u);
+  EXPECT_EQ((*times)[1], TimesOf(kEdge, {12.0, 20.0})) << "the last step's, not the sum of all three";
+
+  JunctionLayerUpdate removal;
+  removal.removed_edges = {kEdge};
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(removal)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  times = store->ListEdgeTraversalTimes("lab");
+  ASSERT_TRUE(times.ok());
+  ASSERT_EQ(times->size(), 1u);
+  EXPECT_EQ((*times)[0].edge_id, 7u);
+
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(layer)).ok());
+  JunctionLayerUpdate rebuilt = CorridorWithEnds();
+  rebuilt.replaces_layer = true;
+  rebuilt.edges[0].edge_id = kEdge + 1;
+  ASSERT_TRUE(store->EnqueuePlaceGraphUpdate(JunctionUpdate(rebuilt)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  times = store->ListEdgeTraversalTimes("lab");
+  ASSERT_TRUE(times.ok());
+  ASSERT_EQ(times->size(), 1u) << "the rebuild cleared the corridor edges' times, not the place edge's";
+  EXPECT_EQ((*times)[0].edge_id, 7u);
+}
+
 TEST_F(SqliteMapStoreTest, AnUnknownMapHasNoJunctionLayer) {
   std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
   EXPECT_EQ(store->ListJunctionLayer("nowhere").status().code(), ErrorCode::kNotFound);

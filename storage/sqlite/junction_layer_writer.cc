@@ -1,6 +1,7 @@
 #include "storage/sqlite/junction_layer_writer.h"
 
 #include "service/core/junction_graph.h"
+#include "storage/sqlite/traversal_times_row.h"
 
 namespace placegraph::storage::sqlite {
 
@@ -37,6 +38,11 @@ Status JunctionLayerWriter::Prepare() {
       // Every edge with a junction end: corridor and membership edges, none of the place layer's.
       {&clear_junction_edges_,
        "DELETE FROM edges WHERE map_id = ?1 AND (from_kind = 'JUNCTION' OR to_kind = 'JUNCTION')"},
+      // The junction layer times its corridor edges: their rows are its to replace.
+      {&upsert_times_, kUpsertTraversalTimesSql},
+      {&delete_times_, "DELETE FROM edge_traversal_times WHERE map_id = ?1 AND edge_id = ?2"},
+      {&clear_corridor_times_,
+       "DELETE FROM edge_traversal_times WHERE map_id = ?1 AND edge_id >= ?2 AND edge_id < ?3"},
   });
 }
 
@@ -45,9 +51,15 @@ Status JunctionLayerWriter::Write(const std::string& map_id, const JunctionLayer
     for (Statement* clear : {&clear_junction_edges_, &clear_junctions_}) {
       if (Status s = clear->BindText(1, map_id).Run(); !s.ok()) return s;
     }
+    Status s = clear_corridor_times_.BindText(1, map_id)
+                   .BindUint64(2, core::kCorridorEdgeIdBase)
+                   .BindUint64(3, core::kMembershipEdgeIdBase)
+                   .Run();
+    if (!s.ok()) return s;
   }
   for (uint64_t id : update.removed_edges) {
     if (Status s = delete_edge_.BindText(1, map_id).BindUint64(2, id).Run(); !s.ok()) return s;
+    if (Status s = delete_times_.BindText(1, map_id).BindUint64(2, id).Run(); !s.ok()) return s;
   }
   for (uint64_t id : update.removed_junctions) {
     if (Status s = delete_junction_.BindText(1, map_id).BindUint64(2, id).Run(); !s.ok()) return s;
@@ -67,6 +79,9 @@ Status JunctionLayerWriter::Write(const std::string& map_id, const JunctionLayer
                    .BindDouble(7, edge.heading_change_rad)
                    .Run();
     if (!s.ok()) return s;
+  }
+  for (const core::TraversalTimes& times : update.traversal_times) {
+    if (Status s = RunUpsertTraversalTimes(upsert_times_, map_id, times); !s.ok()) return s;
   }
   // After the edges: an object's edge must be stored (the foreign key), and a removed edge took its own.
   for (uint64_t id : update.removed_edge_objects) {

@@ -1,5 +1,6 @@
-// Writes a JunctionLayerUpdate (junctions, their membership edges, corridor edges, edge objects) inside the
-// writer's open transaction. Owned by BatchWriter beside PlaceGraphWriter; statements prepared once.
+// Writes a JunctionLayerUpdate (junctions, their membership edges, corridor edges and their traversal
+// times, edge objects) inside the writer's open transaction. Owned by BatchWriter beside
+// PlaceGraphWriter; statements prepared once.
 #ifndef PLACEGRAPH_STORAGE_SQLITE_JUNCTION_LAYER_WRITER_H_
 #define PLACEGRAPH_STORAGE_SQLITE_JUNCTION_LAYER_WRITER_H_
 
@@ -28,6 +29,7 @@ class JunctionLayerWriter {
   Database* db_;
   Statement upsert_junction_, delete_junction_, upsert_membership_, delete_membership_, upsert_corridor_;
   Statement delete_edge_, clear_junctions_, clear_junction_edges_, delete_edge_object_, insert_edge_object_;
+  Statement upsert_times_, delete_times_, clear_corridor_times_;
 };
 
 }  // namespace placegraph::storage::sqlite

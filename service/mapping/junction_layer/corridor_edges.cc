@@ -21,7 +21,7 @@ void CorridorEdges::Accumulate(core::CorridorEdge& edge, uint32_t traversals, do
 }
 
 uint64_t CorridorEdges::Traverse(uint64_t from, uint64_t to, double length_m, double heading_change_rad,
-                                 std::vector<core::JunctionChange>& changes) {
+                                 std::optional<double> seconds, std::vector<core::JunctionChange>& changes) {
   if (from == to) return 0;
   if (from > to) {
     std::swap(from, to);
@@ -33,8 +33,18 @@ uint64_t CorridorEdges::Traverse(uint64_t from, uint64_t to, double length_m, do
     ++next_id_;
   }
   Accumulate(edges_.at(it->second), 1, length_m, heading_change_rad);
+  if (seconds) {
+    core::TraversalTimes& times = times_[it->second];
+    times.edge_id = it->second;
+    times.Add(*seconds);
+  }
   changes.push_back({inserted ? Kind::kEdgeCreated : Kind::kEdgeUpdated, it->second, 0});
   return it->second;
+}
+
+const core::TraversalTimes* CorridorEdges::TimesOf(uint64_t id) const {
+  auto it = times_.find(id);
+  return it == times_.end() ? nullptr : &it->second;
 }
 
 void CorridorEdges::RemoveJunction(uint64_t id, std::vector<core::JunctionChange>& changes) {
@@ -45,6 +55,7 @@ void CorridorEdges::RemoveJunction(uint64_t id, std::vector<core::JunctionChange
     }
     by_ends_.erase({it->second.from, it->second.to});
     changes.push_back({Kind::kEdgeRemoved, it->first, 0});
+    times_.erase(it->first);
     it = edges_.erase(it);
   }
 }
@@ -65,6 +76,7 @@ void CorridorEdges::MergeJunction(uint64_t from, uint64_t into, std::vector<core
     uint64_t b = edge.to == from ? into : edge.to;
     if (a == b) {  // it joined the two merged junctions
       changes.push_back({Kind::kEdgeRemoved, edge.id, 0});
+      times_.erase(edge.id);
       continue;
     }
     double heading = edge.heading_change_rad;
@@ -75,6 +87,12 @@ void CorridorEdges::MergeJunction(uint64_t from, uint64_t into, std::vector<core
     auto twin = by_ends_.find({a, b});
     if (twin != by_ends_.end()) {
       Accumulate(edges_.at(twin->second), edge.traversals, edge.length_m, heading);
+      if (auto timed = times_.find(edge.id); timed != times_.end()) {
+        core::TraversalTimes& into_times = times_[twin->second];
+        into_times.edge_id = twin->second;
+        into_times.AddAll(timed->second);
+        times_.erase(edge.id);
+      }
       changes.push_back({Kind::kEdgeRemoved, edge.id, 0});
       changes.push_back({Kind::kEdgeUpdated, twin->second, 0});
       continue;

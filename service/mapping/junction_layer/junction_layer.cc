@@ -22,7 +22,7 @@ JunctionLayer::JunctionLayer(const JunctionLayerOptions& options,
 }
 
 std::vector<core::JunctionChange> JunctionLayer::AddScan(const core::Scan& scan) {
-  ScanPose pose{scan.robot_id, scan.scan_id,
+  ScanPose pose{scan.robot_id, scan.scan_id, scan.stamp_ns,
                       Eigen::Vector2d(scan.pose.translation.x(), scan.pose.translation.y()), scan.pose.yaw(),
                       {scan.robot_id, scan.keyframe_id},
                       std::nullopt};
@@ -64,7 +64,7 @@ std::vector<core::JunctionChange> JunctionLayer::Step(
     const Cluster& c = *clusters_.Find(id);
     distances[id] = ((c.junction_id ? c.position() : c.centroid()) - pose.position).norm();
   }
-  for (const EndedPass& ended : passes_.Step(pose.robot_id, robot.odometer_m, pose.yaw, distances, straight, observed)) {
+  for (const EndedPass& ended : passes_.Step(pose.robot_id, robot.odometer_m, pose.stamp_ns, pose.yaw, distances, straight, observed)) {
     EndPass(pose.robot_id, robot, ended, changes);
   }
   return changes;
@@ -117,13 +117,16 @@ void JunctionLayer::EndPass(const std::string& robot_id, RobotState& robot, cons
     if (length > 0 && length <= options_.edges.max_length_m) {
       // The corridor's own turn: arriving here against leaving there (a robot that turned round
       // at a dead end left it the way it came).
+      std::optional<double> seconds;
+      if (ended.pass.stamp_ns >= robot.last_stamp_ns) seconds = (ended.pass.stamp_ns - robot.last_stamp_ns) * 1e-9;
       const uint64_t edge = edges_.Traverse(robot.last_junction, junction, length,
-                                            HeadingDifference(ended.pass.entry_yaw, robot.last_exit_yaw), changes);
-      if (edge != 0) traversals_.push_back({robot_id, edge, robot.last_junction});
+                                            HeadingDifference(ended.pass.entry_yaw, robot.last_exit_yaw), seconds, changes);
+      if (edge != 0) traversals_.push_back({robot_id, edge, robot.last_junction, seconds});
     }
   }
   robot.last_junction = junction;
   robot.last_odometer_m = ended.pass.odometer_m;
+  robot.last_stamp_ns = ended.pass.stamp_ns;
   robot.last_exit_yaw = ended.pass.exit_yaw;
 }
 

@@ -37,6 +37,7 @@ namespace placegraph::mapping::junction_layer {
 struct ScanPose {
   std::string robot_id;
   uint64_t scan_id = 0;
+  int64_t stamp_ns = 0;  // the robot's clock: traversal times are differences of it
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double yaw = 0;
   core::KeyframeRef keyframe;  // {robot, 0} when the scan has none
@@ -48,6 +49,9 @@ struct Traversal {
   std::string robot_id;
   uint64_t edge_id = 0;        // the layer's id
   uint64_t from_junction = 0;  // where it started along the edge
+  // The robot's clock from its closest approach to one junction to its closest approach to the
+  // other (the scans its length is measured between); none when the clock ran backwards.
+  std::optional<double> seconds;
 };
 
 class JunctionLayer {
@@ -70,6 +74,8 @@ class JunctionLayer {
   // The live junctions by id, and the corridor edges by id.
   std::map<uint64_t, core::Junction> junctions() const;
   const std::map<uint64_t, core::CorridorEdge>& edges() const { return edges_.edges(); }
+  // The timed traversals of corridor edge `id` (the layer's id); null when none.
+  const core::TraversalTimes* TimesOf(uint64_t id) const { return edges_.TimesOf(id); }
   // Where junction `id` is now; none when it is not a live junction.
   std::optional<Eigen::Vector2d> JunctionPosition(uint64_t id) const;
   // The traversals since the last call, in the order they ended.
@@ -88,6 +94,7 @@ class JunctionLayer {
     // The junction the robot last passed, where it came closest to it.
     uint64_t last_junction = 0;
     double last_odometer_m = 0;  // at its closest approach
+    int64_t last_stamp_ns = 0;   // ... and the stamp of that scan
     double last_exit_yaw = 0;    // heading leaving it
   };
 

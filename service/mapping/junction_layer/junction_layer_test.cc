@@ -22,10 +22,12 @@ JunctionType Corridor(double x) {
   return JunctionType::kNone;
 }
 
-// One simulated robot: scans every 0.5 m along y = 0, ids in order.
+// One simulated robot: scans every 0.5 m along y = 0 (and every 30° turning), one scan every
+// `seconds_per_scan`, ids in order.
 class Robot {
  public:
-  Robot(std::string id, JunctionLayer& layer) : id_(std::move(id)), layer_(layer) {}
+  Robot(std::string id, JunctionLayer& layer, double seconds_per_scan = 0.5)
+      : id_(std::move(id)), layer_(layer), scan_period_ns_(static_cast<int64_t>(seconds_per_scan * 1e9)) {}
 
   // Drives from its position to `to` (turning round on the spot first when it faces away).
   std::vector<core::JunctionChange> DriveTo(double to, const World& world) {
@@ -50,7 +52,8 @@ class Robot {
  private:
   void Scan(double yaw, const World& world, std::vector<core::JunctionChange>& changes) {
     ++scan_id_;
-    const ScanPose pose{id_, scan_id_, Eigen::Vector2d(x_, 0), yaw, {id_, scan_id_}};
+    const ScanPose pose{id_, scan_id_, static_cast<int64_t>(scan_id_) * scan_period_ns_, Eigen::Vector2d(x_, 0), yaw,
+                        {id_, scan_id_}};
     const double x = x_;
     for (const core::JunctionChange& c : layer_.Step(pose, [&]() -> std::optional<JunctionType> {
            ++classified_;
@@ -66,6 +69,7 @@ class Robot {
   double x_ = 0;
   double yaw_ = 0;
   bool started_ = false;
+  const int64_t scan_period_ns_;
   uint64_t scan_id_ = 0;
   int classified_ = 0;
 };
@@ -128,6 +132,29 @@ TEST(JunctionLayer, EachTraversalNamesItsRobotEdgeAndStartingJunction) {
   ASSERT_TRUE(layer.JunctionPosition(2).has_value());
   EXPECT_NEAR(layer.JunctionPosition(2)->x(), 29.0, 1e-9);
   EXPECT_FALSE(layer.JunctionPosition(99).has_value());
+}
+
+TEST(JunctionLayer, EachTraversalIsTimedBetweenTheScansOfItsClosestApproaches) {
+  JunctionLayer layer({}, nullptr);
+  Robot robot("r1", layer, /*seconds_per_scan=*/1.0);  // 0.5 m/s, and 1 s per 30° turning
+  robot.DriveTo(29.5, Corridor);
+  robot.DriveTo(26, Corridor);  // leaving the dead end ends its pass: the walk there is traversed
+  std::vector<Traversal> traversals = layer.TakeTraversals();
+  ASSERT_EQ(traversals.size(), 1u);
+  ASSERT_TRUE(traversals[0].seconds);
+  const uint64_t edge = layer.edges().begin()->first;
+  // Straight at 0.5 m/s between the two closest approaches the length is measured between.
+  EXPECT_DOUBLE_EQ(*traversals[0].seconds, 2 * layer.edges().at(edge).length_m);
+  const double there = *traversals[0].seconds;
+  robot.DriveTo(0, Corridor);
+  traversals = layer.TakeTraversals();
+  ASSERT_EQ(traversals.size(), 1u);
+  ASSERT_TRUE(traversals[0].seconds);
+  // Back: the 6 turning scans at the dead end lie between its closest approach and the T's.
+  EXPECT_GT(*traversals[0].seconds, there);
+  ASSERT_NE(layer.TimesOf(edge), nullptr);
+  EXPECT_EQ(layer.TimesOf(edge)->count, 2u);
+  EXPECT_DOUBLE_EQ(layer.TimesOf(edge)->MeanS(), (there + *traversals[0].seconds) / 2);
 }
 
 TEST(JunctionLayer, TurningOnTheSpotIsNotClassified) {
@@ -198,9 +225,9 @@ TEST(JunctionLayer, ARepeatedOrOlderScanIdChangesNothing) {
   Robot robot("r1", layer);
   robot.DriveTo(12, Corridor);
   int calls = 0;
-  const ScanPose repeat{"r1", robot.last_scan(), Eigen::Vector2d(10, 0), 0, {"r1", 1}};
+  const ScanPose repeat{"r1", robot.last_scan(), 0, Eigen::Vector2d(10, 0), 0, {"r1", 1}};
   EXPECT_TRUE(layer.Step(repeat, [&] { ++calls; return std::optional(JunctionType::kCross); }).empty());
-  const ScanPose older{"r1", 1, Eigen::Vector2d(10, 0), 0, {"r1", 1}};
+  const ScanPose older{"r1", 1, 0, Eigen::Vector2d(10, 0), 0, {"r1", 1}};
   EXPECT_TRUE(layer.Step(older, [&] { ++calls; return std::optional(JunctionType::kCross); }).empty());
   EXPECT_EQ(calls, 0);
   EXPECT_EQ(layer.junctions().begin()->second.type, JunctionType::kT);

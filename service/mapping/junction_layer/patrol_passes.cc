@@ -23,7 +23,7 @@ const options::OptionTable<PatrolOptions>& PatrolOptionTable() {
 
 PatrolPasses::PatrolPasses(const PatrolOptions& options) : options_(options) {}
 
-std::vector<EndedPass> PatrolPasses::Step(const std::string& robot, double odometer_m, double yaw,
+std::vector<EndedPass> PatrolPasses::Step(const std::string& robot, double odometer_m, int64_t stamp_ns, double yaw,
                                           const std::map<uint64_t, double>& distances, bool straight,
                                           std::optional<uint64_t> observed) {
   std::map<uint64_t, Pass>& ongoing = passes_[robot];
@@ -49,6 +49,7 @@ std::vector<EndedPass> PatrolPasses::Step(const std::string& robot, double odome
     if (distance < pass.closest_m) {
       pass.closest_m = distance;
       pass.odometer_m = odometer_m;
+      pass.stamp_ns = stamp_ns;
     }
   }
   // An observation joins a cluster within d_max / 2 of it, which may lie beyond the pass radius:
@@ -60,6 +61,7 @@ std::vector<EndedPass> PatrolPasses::Step(const std::string& robot, double odome
     if (pass.closest_m > 1e299) {
       pass.closest_m = options_.pass_radius_m;
       pass.odometer_m = odometer_m;
+      pass.stamp_ns = stamp_ns;
       pass.entry_yaw = yaw;
     }
     pass.exit_yaw = yaw;
@@ -80,6 +82,7 @@ void PatrolPasses::Merge(uint64_t from, uint64_t into) {
       if (moved.closest_m < at->second.closest_m) {
         at->second.closest_m = moved.closest_m;
         at->second.odometer_m = moved.odometer_m;
+        at->second.stamp_ns = moved.stamp_ns;
       }
     }
   }

@@ -36,6 +36,7 @@ struct Pass {
   bool straight = false;            // the pass had a straight scan (a chance to observe it)
   double closest_m = 1e300;         // the robot's closest approach ...
   double odometer_m = 0;            // ... and how far the robot had travelled there
+  int64_t stamp_ns = 0;             // ... and the robot's clock there (its scan's stamp)
   double entry_yaw = 0;             // its heading at the pass's first scan (arriving)
   double exit_yaw = 0;              // ... and at its last (leaving)
 };
@@ -49,11 +50,11 @@ class PatrolPasses {
  public:
   explicit PatrolPasses(const PatrolOptions& options);  // options must be valid
 
-  // One scan of `robot` at `position` (`distances`: the clusters within pass_radius_m and how far
+  // One scan of `robot`, stamped `stamp_ns` (`distances`: the clusters within pass_radius_m and how far
   // each is): passes of clusters no longer within reach end and are returned, by cluster id;
   // passes of the clusters within reach start (marked straight when the scan is); `observed`
   // marks the cluster this scan was classified into.
-  std::vector<EndedPass> Step(const std::string& robot, double odometer_m, double yaw,
+  std::vector<EndedPass> Step(const std::string& robot, double odometer_m, int64_t stamp_ns, double yaw,
                               const std::map<uint64_t, double>& distances, bool straight,
                               std::optional<uint64_t> observed);
 

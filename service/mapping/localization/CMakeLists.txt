@@ -4,6 +4,7 @@
 placegraph_library(placegraph_localization
   SOURCES
     edge_localizability.cc
+    separation_update.cc
     edge_type_factor.cc
     edge_weight.cc
     localization_map.cc
@@ -25,7 +26,7 @@ placegraph_library(placegraph_localization
     step_evaluation.cc
   PUBLIC_LIBS placegraph_core)
 
-foreach(component edge_localizability edge_type_factor edge_weight localization_map localize_request_validation node_type_factor
+foreach(component edge_localizability separation_update edge_type_factor edge_weight localization_map localize_request_validation node_type_factor
                   object_class_factor object_correspondence observation_noise path_localizer path_localizer_options path_observation path_search
                   path_weight_detected_first_node path_weight_missed_first_node ranked_paths robot_position
                   step_evaluation)

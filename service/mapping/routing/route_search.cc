@@ -96,8 +96,13 @@ RouteSearch::Meeting RouteSearch::RunBothWays(const RouteGraph& graph, const Sea
       TwoWayLabel& lv = labels[v];
       if (lv.stamp[side] == gen && dv >= lv.dist[side]) continue;
       lv.Set(side, dv, gen, a->edge);
+      if (lv.stamp[other] == gen) {
+        if (dv + lv.dist[other] < best.cost) best = {v, dv + lv.dist[other]};
+        // Settled by the other side: its way on to the other end is known exactly, so a path
+        // through v is the meeting just noted; searching on from v finds nothing cheaper.
+        if (!frontiers[other]->Contains(v)) continue;
+      }
       frontier.PushOrDecrease(v, dv);
-      if (lv.stamp[other] == gen && dv + lv.dist[other] < best.cost) best = {v, dv + lv.dist[other]};
     }
   }
   return best;

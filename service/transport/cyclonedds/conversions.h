@@ -56,6 +56,8 @@ void ToWire(const core::Reject& in, placegraph_msg_Reject& out, WireBuffers& buf
 void FromWire(const placegraph_msg_Reject& in, core::Reject& out);
 void ToWire(const core::MapEvent& in, placegraph_msg_MapEvent& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_MapEvent& in, core::MapEvent& out);
+void ToWire(const core::EdgeStateReport& in, placegraph_msg_EdgeStateReport& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_EdgeStateReport& in, core::EdgeStateReport& out);
 // Requests and replies: the payload only (the header is CopyToWire's).
 void ToWire(const core::MapQueryRequest& in, placegraph_msg_MapQueryRequest& out,
             WireBuffers& buffers);

@@ -145,4 +145,17 @@ void FromWire(const placegraph_msg_MapEvent& in, core::MapEvent& out) {
          Enum<core::EventKind>(in.kind), in.merged_into_id, SampleText(in.detail)};
 }
 
+void ToWire(const core::EdgeStateReport& in, placegraph_msg_EdgeStateReport& out, WireBuffers&) {
+  CopyString(in.map_id, out.map_id);
+  CopyString(in.robot_id, out.robot_id);
+  out.edge_id = in.edge_id;
+  out.blocked = in.blocked;
+  CopyString(in.reason, out.reason);
+  out.stamp_ns = in.stamp_ns;
+}
+
+void FromWire(const placegraph_msg_EdgeStateReport& in, core::EdgeStateReport& out) {
+  out = {SampleText(in.map_id), SampleText(in.robot_id), in.edge_id, in.blocked, SampleText(in.reason), in.stamp_ns};
+}
+
 }  // namespace placegraph::transport::cyclonedds

@@ -7,6 +7,7 @@
 
 #include "placegraph.h"
 #include "service/core/edge_queries.h"
+#include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -32,6 +33,7 @@ PLACEGRAPH_CYCLONE_WIRE_TYPE(LoopClosure);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(Ack);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(Reject);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(MapEvent);
+PLACEGRAPH_CYCLONE_WIRE_TYPE(EdgeStateReport);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(MapQueryRequest);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(MapQueryReply);
 PLACEGRAPH_CYCLONE_WIRE_TYPE(LocalizeRequest);

@@ -129,6 +129,19 @@ void FromWire(const msg::Reject& in, core::Reject& out) {
          in.sample_id(),    Enum<core::RejectReason>(in.reason()), Text(in.message())};
 }
 
+void ToWire(const core::EdgeStateReport& in, msg::EdgeStateReport& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.edge_id(in.edge_id);
+  out.blocked(in.blocked);
+  out.reason() = in.reason;
+  out.stamp_ns(in.stamp_ns);
+}
+
+void FromWire(const msg::EdgeStateReport& in, core::EdgeStateReport& out) {
+  out = {Text(in.map_id()), Text(in.robot_id()), in.edge_id(), in.blocked(), Text(in.reason()), in.stamp_ns()};
+}
+
 void ToWire(const core::MapEvent& in, msg::MapEvent& out) {
   out.map_id() = in.map_id;
   out.sequence_number(in.sequence_number);

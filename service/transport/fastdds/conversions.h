@@ -7,6 +7,7 @@
 #define PLACEGRAPH_SERVICE_TRANSPORT_FASTDDS_CONVERSIONS_H_
 
 #include "placegraph.h"
+#include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -31,6 +32,8 @@ void ToWire(const core::Reject& in, msg::Reject& out);
 void FromWire(const msg::Reject& in, core::Reject& out);
 void ToWire(const core::MapEvent& in, msg::MapEvent& out);
 void FromWire(const msg::MapEvent& in, core::MapEvent& out);
+void ToWire(const core::EdgeStateReport& in, msg::EdgeStateReport& out);
+void FromWire(const msg::EdgeStateReport& in, core::EdgeStateReport& out);
 // Requests and replies: the payload only (the header is CopyToWire's).
 void ToWire(const core::MapQueryRequest& in, msg::MapQueryRequest& out);
 void FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out);

@@ -7,6 +7,7 @@
 
 #include "placegraphPubSubTypes.h"
 #include "service/core/edge_queries.h"
+#include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
@@ -30,6 +31,7 @@ PLACEGRAPH_WIRE_TYPE(LoopClosure, LoopClosure);
 PLACEGRAPH_WIRE_TYPE(Ack, Ack);
 PLACEGRAPH_WIRE_TYPE(Reject, Reject);
 PLACEGRAPH_WIRE_TYPE(MapEvent, MapEvent);
+PLACEGRAPH_WIRE_TYPE(EdgeStateReport, EdgeStateReport);
 PLACEGRAPH_WIRE_TYPE(MapQueryRequest, MapQueryRequest);
 PLACEGRAPH_WIRE_TYPE(MapQueryReply, MapQueryReply);
 PLACEGRAPH_WIRE_TYPE(LocalizeRequest, LocalizeRequest);

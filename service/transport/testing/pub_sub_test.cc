@@ -134,6 +134,27 @@ TEST_P(PubSub, DetectionsScansAndLoopClosuresArriveExactly) {
   EXPECT_EQ(got_closure.score, 0.875f);
 }
 
+TEST_P(PubSub, EdgeStateReportsArriveExactlyWithTheirReason) {
+  Inbox<core::EdgeStateReport> reports;
+  auto robot = Sender("robot");
+  auto service = Receiver("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(service->Subscribe(Topic::kEdgeStates, reports.Handler()).ok());
+  const core::EdgeStateReport blocked{"floor-3", "robot-a", (uint64_t{1} << 48) + 5, true,
+                                      std::string(256, 'p'), -17};
+  const core::EdgeStateReport open{"floor-3", "robot-a", 12, false, "", 99};
+  ASSERT_TRUE(robot->Publish(blocked).ok());
+  ASSERT_TRUE(robot->Publish(open).ok());
+  ASSERT_TRUE(reports.WaitFor(2, 8s));
+  EXPECT_EQ(reports.messages()[0], blocked) << "a reason of the full 256 bytes";
+  EXPECT_EQ(reports.messages()[1], open);
+  core::EdgeStateReport too_long = blocked;
+  too_long.reason += "p";
+  const Status refused = robot->Publish(too_long);
+  EXPECT_EQ(refused.code(), ErrorCode::kInvalidArgument);
+  EXPECT_THAT(refused.message(), HasSubstr("EdgeStateReport.reason"));
+}
+
 // Cyclone serves late joiners from the durability_service history (KEEP_LAST 1 unless set):
 // every sample must arrive, not only the last.
 TEST_P(PubSub, LateSubscriberReceivesEveryIngestSampleAndMapEventPublishedBefore) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "client/process/child_process.h"
+#include "service/core/junction_graph.h"
 #include "service/daemon/edge_state_intake.h"
 #include "service/daemon/route_handler.h"
 #include "storage/sqlite/sqlite_map_store.h"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "service/core/junction_graph.h"
 #include "service/mapping/grid_forks/prior_matching.h"
 #include "service/transport/wire_bounds.h"
 

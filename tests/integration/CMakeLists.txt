@@ -85,13 +85,13 @@ placegraph_add_test(blocked_edges_daemon_test SOURCES blocked_edges_daemon_test.
 # not count them again, `placegraph route --cost time` uses them.
 placegraph_add_test(traversal_times_daemon_test SOURCES traversal_times_daemon_test.cc
   LIBS placegraph_client placegraph_sim placegraph_testing
-  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 240 TIMEOUT 300)
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 224 TIMEOUT 300)
 
 # Robots' edge state reports on each vendor: a prior corridor blocked and opened by a robot (edge
 # list, map event, routes), bad reports rejected by reason and counted.
 placegraph_add_test(edge_states_daemon_test SOURCES edge_states_daemon_test.cc
   LIBS placegraph_client placegraph_sim placegraph_testing
-  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 241 TIMEOUT 200)
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 226 TIMEOUT 200)
 
 # placegraph import-grid: the demo's building as a prior junction layer in a real placegraphd.
 placegraph_add_test(import_grid_test SOURCES import_grid_test.cc

@@ -66,11 +66,9 @@ TEST_P(EdgeStatesDaemon, ARobotBlocksAndOpensAPriorCorridorAndBadReportsAreRejec
   auto layer = daemon.CliJson({"junctions", "--map", kMap});
   ASSERT_TRUE(layer) << daemon.Log();
   ASSERT_GE((*layer)["edges"].size(), 3u);
-  const JsonValue& corridor = (*layer)["edges"].array().front();
-  const auto edge = static_cast<uint64_t>(corridor["id"].number());
-  const std::vector<std::string> route_args = {
-      "route", "--map", kMap, "--from", "junction:" + std::to_string(static_cast<uint64_t>(corridor["from"].number())),
-      "--to", "junction:" + std::to_string(static_cast<uint64_t>(corridor["to"].number())), "--json"};
+  // A corridor the route between its ends takes (a tie with a way around it is possible).
+  uint64_t edge = 0;
+  std::vector<std::string> route_args;
   const auto uses_edge = [&]() -> std::optional<bool> {
     const process::RunResult routed = daemon.Cli(route_args);
     if (routed.exit_code != 0) {
@@ -84,7 +82,14 @@ TEST_P(EdgeStatesDaemon, ARobotBlocksAndOpensAPriorCorridorAndBadReportsAreRejec
     }
     return false;
   };
-  ASSERT_EQ(uses_edge(), std::optional(true)) << "the route between a corridor's ends takes it";
+  for (const JsonValue& corridor : (*layer)["edges"].array()) {
+    edge = static_cast<uint64_t>(corridor["id"].number());
+    route_args = {"route", "--map", kMap, "--from",
+                  "junction:" + std::to_string(static_cast<uint64_t>(corridor["from"].number())), "--to",
+                  "junction:" + std::to_string(static_cast<uint64_t>(corridor["to"].number())), "--json"};
+    if (uses_edge() == std::optional(true)) break;
+  }
+  ASSERT_EQ(uses_edge(), std::optional(true)) << "no route between a corridor's ends takes it";
 
   ClientOptions options;
   options.vendor = client_vendor;

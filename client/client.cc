@@ -88,6 +88,12 @@ Status Client::PublishLoopClosure(const core::LoopClosure& loop_closure) {
   return transport_->Publish(loop_closure);
 }
 
+Status Client::PublishCategoryVector(const core::CategoryVector& vector) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  written_.insert(transport::Topic::kCategoryVectors);
+  return transport_->Publish(vector);
+}
+
 Status Client::WaitForDelivery(std::chrono::milliseconds timeout) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -203,7 +209,8 @@ void Client::ReleaseSettledHistory() {
   // The service acknowledges keyframes only. Kept, what came with them would fill a robot's
   // memory over months and be sent again, all of it, to every restarted service.
   for (transport::Topic topic :
-       {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures}) {
+       {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures,
+        transport::Topic::kCategoryVectors}) {
     if (written_.count(topic)) ReleaseDelivered(topic, kDeliveryWait);
   }
 }
@@ -251,10 +258,12 @@ Result<core::MapQueryReply> Client::ListMaps() {
   return MapQuery(request);
 }
 
-Result<core::MapQueryReply> Client::CreateMap(const std::string& map_id) {
+Result<core::MapQueryReply> Client::CreateMap(const std::string& map_id, const core::MapCategories& categories) {
   core::MapQueryRequest request;
   request.kind = core::MapQueryKind::kCreateMap;
   request.map_id = map_id;
+  request.categories = categories.names;
+  request.category_prior = categories.prior;
   return MapQuery(request);
 }
 

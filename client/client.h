@@ -47,6 +47,8 @@ class Client {
   Status PublishDetections(const core::DetectionSet& detections);
   Status PublishScan(const core::Scan& scan);
   Status PublishLoopClosure(const core::LoopClosure& loop_closure);
+  // A keyframe's scene classifier vector (one probability per category of the map's list).
+  Status PublishCategoryVector(const core::CategoryVector& vector);
 
   // Highest keyframe id the service acknowledged for (map, robot); 0 when none.
   uint64_t LastAcked(const std::string& map_id, const std::string& robot_id) const;
@@ -71,7 +73,8 @@ class Client {
   Result<core::MapQueryReply> MapQuery(const core::MapQueryRequest& request);
   Result<core::MapQueryReply> GetStatus();
   Result<core::MapQueryReply> ListMaps();
-  Result<core::MapQueryReply> CreateMap(const std::string& map_id);
+  // With the map's place categories and their prior (empty: the default list, uniform).
+  Result<core::MapQueryReply> CreateMap(const std::string& map_id, const core::MapCategories& categories = {});
   // The last `limit` keyframes of the robot with ids below `before_id` (0: the newest), oldest first.
   Result<core::MapQueryReply> TailKeyframes(const std::string& map_id, const std::string& robot_id,
                                             uint32_t limit, uint64_t before_id = 0);

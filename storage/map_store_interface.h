@@ -14,6 +14,7 @@
 
 #include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
+#include "service/core/map_categories.h"
 #include "service/core/place_graph.h"
 #include "service/core/queries.h"
 #include "service/core/status.h"
@@ -46,6 +47,10 @@ struct StoredPlace {
   uint64_t keyframe_count = 0;
   std::array<uint32_t, core::kObjectClassCount> object_counts{};
   std::array<uint32_t, core::kObjectClassCount> object_sightings{};  // keyframes that saw each class
+  // The robots' classifier vectors `category` was filtered from (0: guessed from objects and
+  // shape) and its posterior probability (schema 11).
+  uint32_t category_vectors = 0;
+  float category_probability = 0.f;
 
   static StoredPlace Of(const core::Place& place) {
     return {place.id,     place.merged_into,      place.category,      place.centroid,
@@ -56,9 +61,9 @@ struct StoredPlace {
 // One input the place segmenter took, in the mapping log: replaying the log in order (with its
 // flushes) rebuilds exactly the place layer clients were told of, so place ids survive a restart.
 struct MappingLogEntry {
-  enum class Kind : uint8_t { kKeyframe = 0, kDetections, kLoopClosure, kFlush, kScan };
+  enum class Kind : uint8_t { kKeyframe = 0, kDetections, kLoopClosure, kFlush, kScan, kCategoryVector };
   Kind kind = Kind::kKeyframe;
-  // The keyframe, the detections' or scan's keyframe, or the closure's current one.
+  // The keyframe, the detections', scan's or category vector's keyframe, or the closure's current one.
   core::KeyframeRef keyframe;
   core::KeyframeRef matched;   // kLoopClosure: the matched keyframe
   uint64_t scan_id = 0;        // kScan: the scan (a keyframe may have several)
@@ -186,6 +191,8 @@ class MapStoreInterface {
   virtual Status EnqueueDetections(core::DetectionSet detections) = 0;
   virtual Status EnqueueScan(core::Scan scan) = 0;
   virtual Status EnqueueLoopClosure(core::LoopClosure loop_closure) = 0;
+  // Stored with its keyframe's row; the first vector of a keyframe stands (a repeat changes nothing).
+  virtual Status EnqueueCategoryVector(core::CategoryVector vector) = 0;
 
   // Queues a place-layer change of a map that exists; committed in a later batch like samples.
   virtual Status EnqueuePlaceGraphUpdate(PlaceGraphUpdate update) = 0;
@@ -196,8 +203,11 @@ class MapStoreInterface {
   // Blocks until everything queued before the call is committed (or failed). Thread-safe.
   virtual Status Flush() = 0;
 
-  // Creates a map (synchronously, committed on return); kAlreadyExists when it exists.
-  virtual Status CreateMap(const std::string& map_id) = 0;
+  // Creates a map (synchronously, committed on return) with its place categories (empty: the
+  // default list); kAlreadyExists when it exists (its categories unchanged).
+  virtual Status CreateMap(const std::string& map_id, const core::MapCategories& categories = {}) = 0;
+  // The map's place categories as created (empty names: the default list). kNotFound: no such map.
+  virtual Result<core::MapCategories> LoadMapCategories(const std::string& map_id) = 0;
 
   // Reads on a separate read-only connection (WAL): never waits for the writer. Thread-safe.
   virtual Result<std::vector<core::MapInfo>> ListMaps() = 0;
@@ -229,6 +239,9 @@ class MapStoreInterface {
                                               bool with_descriptors) = 0;
   // The detections stored with a keyframe (kNotFound too while none arrived).
   virtual Result<core::DetectionSet> LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe) = 0;
+  // The classifier vector stored with a keyframe (kNotFound too while none arrived).
+  virtual Result<core::CategoryVector> LoadCategoryVector(const std::string& map_id,
+                                                          const core::KeyframeRef& keyframe) = 0;
   // One stored loop closure, by its current and matched keyframes.
   virtual Result<core::LoopClosure> LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
                                                     const core::KeyframeRef& matched) = 0;
@@ -244,7 +257,7 @@ class MapStoreInterface {
   // The stored inputs the map's mapping log lacks (stored before the log existed, or not yet
   // mapped when the daemon stopped), in the order a robot sends them: the keyframes in arrival
   // order, each as itself (if unlogged), its unlogged scans in arrival order, its detections (if
-  // unlogged); then unlogged scans of keyframes never stored, in arrival order; then unlogged loop
+  // unlogged), its category vector (if unlogged); then unlogged scans of keyframes never stored, in arrival order; then unlogged loop
   // closures in arrival order. Scans of no keyframe feed no place and are left out. A page holds
   // the entries of at most `limit` (> 0) keyframes, scans or closures after `after` ({} first).
   virtual Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,

@@ -15,6 +15,7 @@ placegraph_library(placegraph_grid_prior
 # The commands and the runner that drives them through placegraph::Client.
 placegraph_library(placegraph_cli_commands
   SOURCES
+    category_list_flags.cc
     command_runner.cc
     config_command.cc
     edge_command.cc
@@ -35,7 +36,8 @@ placegraph_library(placegraph_cli_commands
     route_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
-  PRIVATE_LIBS placegraph_json placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior)
+  PRIVATE_LIBS placegraph_json placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior
+               placegraph_mapping)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)
@@ -52,6 +54,7 @@ placegraph_add_test(placegraph_cli_lib_test
 
 placegraph_add_test(placegraph_cli_commands_test
   SOURCES
+    category_list_flags_test.cc
     command_runner_test.cc
     config_command_test.cc
     edge_command_test.cc

@@ -51,7 +51,7 @@ class PlaceCommand : public MapQueryCommand {
     }
     out << "place " << p.place_id << " in map " << flags.GetString("map");
     if (p.merged_into_id) out << " (merged into place " << p.merged_into_id << ")";
-    out << "\n  category   " << (p.category.empty() ? "-" : p.category) << "\n  keyframes  "
+    out << "\n  category   " << CategoryText(p) << "\n  keyframes  "
         << p.keyframes << "\n  centroid   (" << FormatFixed(p.centroid_x, 2) << ", "
         << FormatFixed(p.centroid_y, 2) << ")\n  extent     (" << FormatFixed(p.min_x, 2) << ", "
         << FormatFixed(p.min_y, 2) << ") .. (" << FormatFixed(p.max_x, 2) << ", "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "client/cli/cell_format.h"
 #include "client/sim/coco_classes.h"
 
 namespace placegraph::cli {
@@ -53,7 +54,16 @@ void WritePlaceJson(const core::PlaceInfo& place, JsonWriter& json) {
   json.EndArray()
       .Field("neighbour_count", static_cast<uint64_t>(NeighbourCount(place)))
       .Field("robot_count", static_cast<uint64_t>(RobotCount(place)))
+      .Field("category_vectors", static_cast<uint64_t>(place.category_vectors))
+      .Field("category_probability", static_cast<double>(place.category_probability))
       .EndObject();
+}
+
+std::string CategoryText(const core::PlaceInfo& place) {
+  if (place.category.empty()) return "-";
+  if (place.category_vectors == 0) return place.category;
+  return place.category + " (filtered from " + std::to_string(place.category_vectors) + " classifier vectors, P " +
+         FormatFixed(place.category_probability, 2) + ")";
 }
 
 std::string ListWithRest(const std::vector<std::string>& listed, uint32_t total) {

@@ -27,6 +27,9 @@ size_t RobotCount(const core::PlaceInfo& place);
 // One place as a JSON object (id, category, keyframes, centroid, extent, merged_into, objects,
 // neighbours, robots: the listed ones, neighbour_count, robot_count: all).
 void WritePlaceJson(const core::PlaceInfo& place, JsonWriter& json);
+// "office (filtered from 37 classifier vectors, P 0.93)" for a category robots' vectors gave,
+// "kitchen" for one guessed from objects and shape, "-" for none.
+std::string CategoryText(const core::PlaceInfo& place);
 
 }  // namespace placegraph::cli
 

@@ -48,6 +48,7 @@ Status Publish(Client& client, const RunSample& sample) {
         if constexpr (std::is_same_v<T, core::DetectionSet>) return client.PublishDetections(s);
         if constexpr (std::is_same_v<T, core::Scan>) return client.PublishScan(s);
         if constexpr (std::is_same_v<T, core::LoopClosure>) return client.PublishLoopClosure(s);
+        if constexpr (std::is_same_v<T, core::CategoryVector>) return client.PublishCategoryVector(s);
       },
       sample);
 }
@@ -58,7 +59,8 @@ Status Publish(Client& client, const RunSample& sample) {
 Status MatchIngestTopics(Client& client, std::chrono::seconds timeout) {
   const auto deadline = Clock::now() + timeout;
   for (transport::Topic topic : {transport::Topic::kKeyframes, transport::Topic::kDetections,
-                                 transport::Topic::kScans, transport::Topic::kLoopClosures}) {
+                                 transport::Topic::kScans, transport::Topic::kLoopClosures,
+                                 transport::Topic::kCategoryVectors}) {
     if (Status s = client.transport().Advertise(topic); !s.ok()) return s;
     while (client.transport().MatchedReaders(topic) == 0) {
       if (Clock::now() > deadline) return Timeout("placegraphd's reader of " + transport::TopicName(topic) + " did not match");
@@ -87,6 +89,7 @@ std::map<std::string, std::vector<RunSample>> SamplesByRobot(const EvalRun& run,
     for (const RunSample& sample : samples) {
       if (const auto* d = std::get_if<core::DetectionSet>(&sample)) early[d->keyframe_id].push_back(sample);
       if (const auto* c = std::get_if<core::Scan>(&sample); c && c->keyframe_id != 0) early[c->keyframe_id].push_back(sample);
+      if (const auto* v = std::get_if<core::CategoryVector>(&sample)) early[v->keyframe_id].push_back(sample);
     }
     std::vector<RunSample> reordered;
     for (const RunSample& sample : samples) {

@@ -1,5 +1,7 @@
 #include "client/eval/eval_run.h"
 
+#include "client/sim/run_category_vectors.h"
+
 
 namespace placegraph::eval {
 
@@ -26,7 +28,23 @@ Result<EvalRun> SimulateEvalRun(const sim::World& world, const RunOptions& optio
   simulation.fleet.robot.map_id = options.map_id;
   auto simulated = sim::SimulateRun(world, simulation);
   if (!simulated.ok()) return simulated.status();
-  return ToEvalRun(std::move(simulated).value());
+  if (!options.category_vectors) return ToEvalRun(std::move(simulated).value());
+  auto vectors = sim::DrawRunCategoryVectors(*simulated, core::DefaultPlaceCategories(), *options.category_vectors,
+                                             options.seed);
+  if (!vectors.ok()) return vectors.status();
+  EvalRun run = ToEvalRun(std::move(simulated).value());
+  // Each vector right after its keyframe, as a robot whose classifier looks at the keyframe's image.
+  std::vector<RunSample> samples;
+  samples.reserve(run.samples.size() + vectors->vectors.size());
+  for (RunSample& sample : run.samples) {
+    const core::Keyframe* k = KeyframeOf(sample);
+    auto vector = k ? vectors->vectors.find({k->robot_id, k->keyframe_id}) : vectors->vectors.end();
+    samples.push_back(std::move(sample));
+    if (vector != vectors->vectors.end()) samples.push_back(vector->second);
+  }
+  run.samples = std::move(samples);
+  run.true_categories = std::move(vectors->truth);
+  return run;
 }
 
 EvalRun ToEvalRun(sim::SimulationRun simulated) {

@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "client/sim/category_vectors.h"
 #include "client/sim/simulation_options.h"
 #include "client/sim/simulation_run.h"
 #include "client/sim/world.h"
@@ -20,7 +22,7 @@
 namespace placegraph::eval {
 
 // One input sample, as a robot publishes it (the simulator's SimulationEvent::Message).
-using RunSample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure>;
+using RunSample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure, core::CategoryVector>;
 
 struct EvalRun {
   std::string world_name;
@@ -31,6 +33,8 @@ struct EvalRun {
   std::vector<core::KeyframeRef> keyframe_order;     // every keyframe, in sample order
   std::vector<Eigen::Vector2d> true_positions;       // where each keyframe really was, robot by robot
   size_t robots = 0;
+  // With RunOptions::category_vectors: each vector's true category, as an index in the default list.
+  std::map<core::KeyframeRef, size_t> true_categories;
 };
 
 struct RunOptions {
@@ -39,6 +43,9 @@ struct RunOptions {
   std::string map_id = "eval";   // copied into every sample
   // The simulator's sensor and SLAM models at their defaults; robots, seed and map id above win.
   sim::SimulationOptions simulation;
+  // Set: each robot also sends a simulated scene classifier's vector (over the default category
+  // list) right after each keyframe in a room (sim::DrawRunCategoryVectors).
+  std::optional<sim::CategoryVectorOptions> category_vectors;
   Status Validate() const;       // robots >= 1, map id not empty
 };
 

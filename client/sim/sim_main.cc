@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -12,6 +13,7 @@
 #include "service/options/flags.h"
 #include "client/client.h"
 #include "client/sim/grid_io.h"
+#include "client/sim/run_category_vectors.h"
 #include "client/sim/run_file/run_file.h"
 #include "client/sim/sim_flags.h"
 #include "client/sim/simulation_run.h"
@@ -29,7 +31,21 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("rate", 0, 0, 100000, "HZ", "keyframes per second per robot (0: as fast as DDS takes them)");
   flags.DefineInt("ack-timeout-s", 120, 1, 86400, "S", "how long to wait for the last acknowledgements");
   flags.DefineString("world-out", "", "PREFIX", "also write the building as PREFIX.yaml + PREFIX.pgm");
+  flags.DefineBool("category-vectors", "also publish a scene classifier's vector per keyframe in a room "
+                                      "(around its true category, over the default category list)");
+  flags.DefineString("category-accuracy", "0.6", "A", "share of frames the simulated classifier gets right");
   flags.DefineBool("help", "print this help");
+}
+
+// The classifier vectors to publish: none without --category-vectors.
+Result<RunCategoryVectors> VectorsFromFlags(const options::Flags& flags, const SimulationRun& run) {
+  if (!flags.GetBool("category-vectors")) return RunCategoryVectors{};
+  CategoryVectorOptions classifier;
+  const std::string& text = flags.GetString("category-accuracy");
+  char* end = nullptr;
+  classifier.accuracy = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') return InvalidArgument("--category-accuracy must be a number, got '" + text + "'");
+  return DrawRunCategoryVectors(run, core::DefaultPlaceCategories(), classifier, run.seed);
 }
 
 Status Publish(Client& client, const SimulationEvent& event) {
@@ -57,6 +73,11 @@ void PrintSummary(const World& world, const SimulationRun& run) {
 
 // Publishes every robot's events from its own thread and waits for the acknowledgements.
 int PublishRun(const options::Flags& flags, const SimulationRun& run) {
+  Result<RunCategoryVectors> vectors = VectorsFromFlags(flags, run);
+  if (!vectors.ok()) {
+    std::fprintf(stderr, "placegraph-sim: %s\n", vectors.status().ToString().c_str());
+    return 2;
+  }
   ClientOptions client_options;
   client_options.vendor = *transport::ParseVendor(flags.GetString("dds"));
   client_options.domain_id = static_cast<int>(flags.GetInt("domain"));
@@ -83,6 +104,15 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
         if (Status s = Publish(*robots[r], e); !s.ok()) {
           failures[r] = s;
           return;
+        }
+        // The classifier looks at the keyframe's image: its vector follows the keyframe.
+        const core::Keyframe* k = e.keyframe();
+        auto vector = k ? vectors->vectors.find({k->robot_id, k->keyframe_id}) : vectors->vectors.end();
+        if (vector != vectors->vectors.end()) {
+          if (Status s = robots[r]->PublishCategoryVector(vector->second); !s.ok()) {
+            failures[r] = s;
+            return;
+          }
         }
         if (rate > 0 && e.keyframe()) std::this_thread::sleep_until(next += period);
       }

@@ -1,4 +1,4 @@
-// What robots send: keyframes, detections, laser scans and loop closures (wire topics,
+// What robots send: keyframes, detections, laser scans, loop closures and scene classifier vectors (wire topics,
 // vendor-neutral). The transport adapters convert to and from the generated DDS types.
 #ifndef PLACEGRAPH_SERVICE_CORE_INGEST_MESSAGES_H_
 #define PLACEGRAPH_SERVICE_CORE_INGEST_MESSAGES_H_
@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "service/core/map_categories.h"
 #include "service/core/pose.h"
 
 namespace placegraph::core {
@@ -64,6 +65,16 @@ struct LoopClosure {
   uint64_t matched_keyframe_id = 0;
   Pose relative_pose;
   float score = 0.f;
+};
+
+// A scene classifier's probability vector for one keyframe: one entry per category of the map's
+// list, in its order (placegraph map create --categories); joined to the keyframe like detections.
+struct CategoryVector {
+  std::string map_id;
+  std::string robot_id;
+  uint64_t keyframe_id = 0;
+  int64_t stamp_ns = 0;
+  std::vector<float> probabilities;
 };
 
 }  // namespace placegraph::core

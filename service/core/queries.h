@@ -29,6 +29,9 @@ struct MapQueryRequest {
   std::string robot_id;
   uint64_t entity_id = 0;
   uint32_t limit = 0;  // 0: the service's default
+  // kCreateMap: the map's place categories (empty: the default list) and their prior (empty: uniform).
+  std::vector<std::string> categories;
+  std::vector<double> category_prior;
 };
 
 struct RobotStatus {
@@ -99,6 +102,10 @@ struct PlaceInfo {
   // the daemon's reply; 0 in what the store returns.
   uint32_t neighbour_count = 0;
   uint32_t robot_count = 0;
+  // The classifier vectors the category was filtered from (0: guessed from objects and shape) and
+  // its posterior probability.
+  uint32_t category_vectors = 0;
+  float category_probability = 0.f;
 };
 
 struct MapQueryReply {

@@ -41,14 +41,15 @@ enum class RejectReason : uint8_t {
   kBadLoopClosure,       // a loop closure to its own keyframe
   kDuplicateDetections,  // a second, different detection set for one keyframe
   kUndecodable,          // the sample could not be decoded (sender known from its writer)
+  kBadCategoryVector,    // not one finite, non-negative entry per map category summing to 1
 };
-inline constexpr int kRejectReasonCount = 22;
+inline constexpr int kRejectReasonCount = 23;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);
 std::optional<RejectReason> RejectReasonFromName(std::string_view name);
 
-enum class SampleKind : uint8_t { kKeyframe = 0, kDetections, kScan, kLoopClosure };
+enum class SampleKind : uint8_t { kKeyframe = 0, kDetections, kScan, kLoopClosure, kCategoryVector };
 std::string_view SampleKindName(SampleKind kind);
 
 struct Reject {

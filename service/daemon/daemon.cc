@@ -45,9 +45,13 @@ Daemon::Daemon(DaemonOptions options, SegmenterFactory make_segmenter, Classifie
 std::unique_ptr<ingest::MappingWorker> Daemon::MakeWorker(const std::string& map_id) {
   std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions;
   if (classifier_) junctions = std::make_unique<mapping::junction_layer::JunctionLayer>(options_.junctions, classifier_.get());
+  // A list the store cannot give (it was checked when the map was made) leaves the default one.
+  Result<core::MapCategories> categories = store_->LoadMapCategories(map_id);
+  if (!categories.ok() || !mapping::CheckMapCategories(*categories).ok()) categories = core::MapCategories{};
   return std::make_unique<ingest::MappingWorker>(
       map_id, make_segmenter_(), store_.get(), [this](core::MapEvent e) { PublishEvent(std::move(e)); },
-      ingest::RebuildOptions{}, std::move(junctions), ingest::ArrivalOrderOptions{}, track_association_.get());
+      ingest::RebuildOptions{}, std::move(junctions), ingest::ArrivalOrderOptions{}, track_association_.get(),
+      *categories);
 }
 
 Status Daemon::StartMappingWorkers() {
@@ -209,6 +213,10 @@ Status Daemon::Init() {
   if (!s.ok()) return s;
   s = transport_->Subscribe(Topic::kLoopClosures, [this](transport::TopicMessage m) {
     pipeline_->OnLoopClosure(std::get<core::LoopClosure>(std::move(m)));
+  });
+  if (!s.ok()) return s;
+  s = transport_->Subscribe(Topic::kCategoryVectors, [this](transport::TopicMessage m) {
+    pipeline_->OnCategoryVector(std::get<core::CategoryVector>(std::move(m)));
   });
   if (!s.ok()) return s;
 

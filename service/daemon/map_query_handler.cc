@@ -98,7 +98,7 @@ core::MapQueryReply MapQueryHandler::ListMaps() {
 }
 
 core::MapQueryReply MapQueryHandler::CreateMap(const core::MapQueryRequest& request) {
-  Status s = pipeline_->CreateMap(request.map_id);
+  Status s = pipeline_->CreateMap(request.map_id, {request.categories, request.category_prior});
   if (!s.ok()) return Failed(std::move(s));
   core::MapEvent event;
   event.map_id = request.map_id;

@@ -12,6 +12,8 @@ size_t BytesOf(const HeldSample& sample) {
     bytes += d->detections.size() * sizeof(core::Detection);
   } else if (const auto* s = std::get_if<core::Scan>(&sample.payload)) {
     bytes += (s->ranges_m.size() + s->qualities.size()) * sizeof(float);
+  } else if (const auto* v = std::get_if<core::CategoryVector>(&sample.payload)) {
+    bytes += v->probabilities.size() * sizeof(float);
   }
   return bytes;
 }
@@ -137,7 +139,8 @@ core::SampleKind KindOf(const HeldPayload& payload) {
   switch (payload.index()) {
     case 0: return core::SampleKind::kDetections;
     case 1: return core::SampleKind::kScan;
-    default: return core::SampleKind::kLoopClosure;
+    case 2: return core::SampleKind::kLoopClosure;
+    default: return core::SampleKind::kCategoryVector;
   }
 }
 

@@ -18,7 +18,7 @@
 
 namespace placegraph::ingest {
 
-using HeldPayload = std::variant<core::DetectionSet, core::Scan, core::LoopClosure>;
+using HeldPayload = std::variant<core::DetectionSet, core::Scan, core::LoopClosure, core::CategoryVector>;
 
 struct HeldSample {
   std::string map_id;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "service/core/utf8.h"
+#include "service/mapping/place_category_filter.h"
 
 namespace placegraph::ingest {
 namespace {
@@ -258,6 +259,33 @@ void IngestPipeline::OnLoopClosure(core::LoopClosure loop_closure) {
   if (refusal) Refuse(map_id, robot_id, core::SampleKind::kLoopClosure, id, *refusal);
 }
 
+void IngestPipeline::OnCategoryVector(core::CategoryVector vector) {
+  const uint64_t id = vector.keyframe_id;
+  const std::string map_id = vector.map_id, robot_id = vector.robot_id;
+  // Ids first, as for every sample (an auto-created map must have a good id); the vector's length
+  // is checked against its map's list once the map is known.
+  std::optional<Rejection> refusal = ValidateIds(map_id, robot_id, options_.validation);
+  if (refusal) return Refuse(map_id, robot_id, core::SampleKind::kCategoryVector, id, *refusal);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if ((refusal = IntakeRefusalLocked(map_id))) {
+    } else if ((refusal = ValidateCategoryVector(vector, CategoryCountLocked(map_id), options_.validation))) {
+    } else if (KeyframeKnownLocked({map_id, robot_id}, id)) {
+      refusal = AcceptCategoryVectorLocked(std::move(vector));
+    } else {
+      refusal = HoldLocked(map_id, robot_id, id, std::move(vector));
+    }
+  }
+  if (refusal) Refuse(map_id, robot_id, core::SampleKind::kCategoryVector, id, *refusal);
+}
+
+size_t IngestPipeline::CategoryCountLocked(const std::string& map_id) {
+  if (auto it = category_counts_.find(map_id); it != category_counts_.end()) return it->second;
+  Result<core::MapCategories> categories = store_->LoadMapCategories(map_id);
+  if (!categories.ok()) return 0;  // every vector is refused, and the store is asked again
+  return category_counts_[map_id] = mapping::CategoryNamesOf(*categories).size();
+}
+
 void IngestPipeline::OnUndecodable(const core::UndecodableSample& sample) {
   statistics_.RecordUndecodable(sample, clock_());
   if (sample.robot_id.empty()) return;  // nobody to tell
@@ -332,11 +360,13 @@ void IngestPipeline::Tick() {
   SendAcks(acks);
 }
 
-Status IngestPipeline::CreateMap(const std::string& map_id) {
+Status IngestPipeline::CreateMap(const std::string& map_id, const core::MapCategories& categories) {
   if (auto r = ValidateIds(map_id, "robot", options_.validation)) return InvalidArgument(r->message);
+  if (Status s = mapping::CheckMapCategories(categories); !s.ok()) return s;
   std::lock_guard<std::mutex> lock(mutex_);
   if (maps_.count(map_id)) return Status(ErrorCode::kAlreadyExists, "map '" + map_id + "' exists");
-  Status s = store_->CreateMap(map_id);
+  Status s = store_->CreateMap(map_id, categories);
+  if (s.ok()) category_counts_[map_id] = mapping::CategoryNamesOf(categories).size();
   if (s.ok() || s.code() == ErrorCode::kAlreadyExists) maps_.insert(map_id);
   return s;
 }

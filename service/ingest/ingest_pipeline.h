@@ -76,6 +76,10 @@ class IngestPipeline {
   void OnDetections(core::DetectionSet detections);
   void OnScan(core::Scan scan);
   void OnLoopClosure(core::LoopClosure loop_closure);
+  // A keyframe's classifier vector, held for its keyframe like detections; refused as
+  // bad_category_vector unless it has one finite, non-negative entry per category of its map's
+  // list summing to 1. The first vector of a keyframe stands (a repeat is stored as nothing).
+  void OnCategoryVector(core::CategoryVector vector);
 
   // Store writer thread, after each commit: updates progress and acknowledges robots.
   void OnCommitted(const storage::CommittedBatch& batch);
@@ -89,8 +93,9 @@ class IngestPipeline {
   // whose keyframe did not come in time. Call every ~20 ms.
   void Tick();
 
-  // Creates a map now (committed on return). kAlreadyExists when it exists.
-  Status CreateMap(const std::string& map_id);
+  // Creates a map now (committed on return) with its place categories (mapping::CheckMapCategories;
+  // empty: the default list). kAlreadyExists when it exists, kInvalidArgument naming a broken rule.
+  Status CreateMap(const std::string& map_id, const core::MapCategories& categories = {});
 
   // Figures for the status query: robots with stored counts, reject counts, totals.
   core::MapQueryReply StatusReply() const;
@@ -123,6 +128,9 @@ class IngestPipeline {
   std::optional<uint64_t> AcceptedDetectionsLocked(const KeyframeKey& key);
   std::optional<Rejection> AcceptScanLocked(core::Scan scan);
   std::optional<Rejection> AcceptLoopClosureLocked(core::LoopClosure loop_closure);
+  std::optional<Rejection> AcceptCategoryVectorLocked(core::CategoryVector vector);
+  // The length of the map's category list (read from the store once per map); 0 when unknown.
+  size_t CategoryCountLocked(const std::string& map_id);
   // Holds a sample for its keyframe, or the reason it cannot be held.
   std::optional<Rejection> HoldLocked(const std::string& map_id, const std::string& robot_id,
                                       uint64_t keyframe_id, HeldPayload payload);
@@ -154,6 +162,7 @@ class IngestPipeline {
   mutable std::mutex mutex_;
   bool accepting_ = false;
   std::set<std::string> maps_;
+  std::map<std::string, size_t> category_counts_;  // by map, as CategoryCountLocked read them
   std::map<RobotKey, RobotState> robots_;
   HeldSamples held_;
   std::vector<core::Reject> released_;  // held samples let go for newer ones; Tick refuses them

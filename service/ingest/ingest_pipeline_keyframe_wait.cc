@@ -29,6 +29,8 @@ void IngestPipeline::SettleLocked(HeldSample held, bool keyframe_arrived,
     refusal = AcceptDetectionsLocked(std::move(*d));
   } else if (auto* scan = std::get_if<core::Scan>(&held.payload)) {
     refusal = AcceptScanLocked(std::move(*scan));
+  } else if (auto* vector = std::get_if<core::CategoryVector>(&held.payload)) {
+    refusal = AcceptCategoryVectorLocked(std::move(*vector));
   } else {
     refusal = AcceptLoopClosureLocked(std::get<core::LoopClosure>(std::move(held.payload)));
   }
@@ -108,6 +110,17 @@ std::optional<Rejection> IngestPipeline::AcceptLoopClosureLocked(core::LoopClosu
   if (on_accepted_) copy = loop_closure;
   const std::string map_id = loop_closure.map_id;
   if (Status s = store_->EnqueueLoopClosure(std::move(loop_closure)); !s.ok()) {
+    return Rejection{core::RejectReason::kOverloaded, s.message()};
+  }
+  if (copy) on_accepted_(map_id, std::move(*copy));
+  return std::nullopt;
+}
+
+std::optional<Rejection> IngestPipeline::AcceptCategoryVectorLocked(core::CategoryVector vector) {
+  std::optional<core::CategoryVector> copy;
+  if (on_accepted_) copy = vector;
+  const std::string map_id = vector.map_id;
+  if (Status s = store_->EnqueueCategoryVector(std::move(vector)); !s.ok()) {
     return Rejection{core::RejectReason::kOverloaded, s.message()};
   }
   if (copy) on_accepted_(map_id, std::move(*copy));

@@ -43,9 +43,11 @@ MappingWorker::MappingWorker(std::string map_id,
                              storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild,
                              std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions,
                              ArrivalOrderOptions order,
-                             const mapping::edge_objects::TrackAssociationInterface* association)
+                             const mapping::edge_objects::TrackAssociationInterface* association,
+                             const core::MapCategories& categories)
     : map_id_(std::move(map_id)),
       segmenter_(std::move(segmenter)),
+      category_layer_(mapping::CategoryNamesOf(categories), mapping::CategoryFilterOptions{.category_prior = categories.prior}),
       junctions_(junctions ? std::make_unique<JunctionMapper>(map_id_, std::move(junctions),
                                                               mapping::edge_objects::EdgeObjectOptions{}, association)
                            : nullptr),
@@ -65,7 +67,9 @@ MappingWorker::MappingWorker(std::string map_id,
       const std::optional<uint64_t> place = segmenter_->PlaceOf(keyframe);
       if (!place) return false;
       auto it = segmenter_->places().find(*place);
-      return it != segmenter_->places().end() && Categorized(it->second).category == "corridor";
+      // The guess from objects and shape, as before robots sent classifier vectors: a map's own
+      // category list need not name corridors.
+      return it != segmenter_->places().end() && categories_.Guess(it->second) == "corridor";
     });
   }
 }
@@ -260,6 +264,9 @@ Status MappingWorker::Take(const storage::MappingLogEntry& e, bool skip_missing)
                           segmenter_->AddScan(s);
                           if (junctions_) junctions_->AddScan(s);
                         });
+    case Kind::kCategoryVector:
+      return TakeLoaded(store_->LoadCategoryVector(map_id_, e.keyframe), skip_missing,
+                        [this](const core::CategoryVector& v) { TakeCategoryVector(v); });
     case Kind::kFlush:
       segmenter_->Flush();
       if (junctions_) junctions_->Flush();
@@ -273,10 +280,36 @@ uint64_t MappingWorker::PublicPlaceOf(const core::KeyframeRef& keyframe) {
   return place ? ids_.Place(*place) : 0;
 }
 
-storage::StoredPlace MappingWorker::Categorized(const core::Place& place) const {
+storage::StoredPlace MappingWorker::Categorized(const core::Place& place) {
   storage::StoredPlace stored = storage::StoredPlace::Of(place);
-  if (stored.category.empty()) stored.category = categories_.Guess(place);
+  if (auto label = category_layer_.LabelOf(place.id, place.keyframes)) {
+    stored.category = label->category;
+    stored.category_vectors = label->vectors;
+    stored.category_probability = static_cast<float>(label->probability);
+  } else if (stored.category.empty()) {
+    stored.category = categories_.Guess(place);
+  }
   return stored;
+}
+
+std::vector<core::PlaceChange> MappingWorker::TakeCategoryVector(const core::CategoryVector& vector) {
+  // Ingest checked the length against the map's list; a log replayed under another list is not.
+  if (vector.probabilities.size() != category_layer_.names().size()) return {};
+  const core::KeyframeRef keyframe{vector.robot_id, vector.keyframe_id};
+  if (!category_layer_.Add(keyframe, vector.stamp_ns, vector.probabilities)) return {};
+  const std::optional<uint64_t> place = segmenter_->PlaceOf(keyframe);
+  if (!place) return {};
+  return {core::PlaceChange{core::PlaceChange::Kind::kPlaceUpdated, *place, 0, {}}};
+}
+
+void MappingWorker::DropRepeatedVectors(std::vector<MappingSample>& samples) const {
+  std::set<core::KeyframeRef> seen;
+  std::erase_if(samples, [&](const MappingSample& s) {
+    const auto* v = std::get_if<core::CategoryVector>(&s);
+    if (v == nullptr) return false;
+    const core::KeyframeRef keyframe{v->robot_id, v->keyframe_id};
+    return category_layer_.Has(keyframe) || !seen.insert(keyframe).second;
+  });
 }
 
 void MappingWorker::Start() {
@@ -349,6 +382,7 @@ void MappingWorker::Run() {
     for (const auto& s : ordered) {
       if (auto* k = std::get_if<core::Keyframe>(&s)) added.push_back({k->robot_id, k->keyframe_id});
     }
+    DropRepeatedVectors(ordered);
     std::vector<storage::MappingLogEntry> log = LogOf(ordered);
     std::vector<core::PlaceChange> changes = Apply(ordered);
     unflushed_ = unflushed_ || !ordered.empty();
@@ -386,6 +420,8 @@ std::vector<core::PlaceChange> MappingWorker::Apply(std::vector<MappingSample>& 
           } else if constexpr (std::is_same_v<T, core::Scan>) {
             if (junctions_) junctions_->AddScan(s);
             return segmenter_->AddScan(s);
+          } else if constexpr (std::is_same_v<T, core::CategoryVector>) {
+            return TakeCategoryVector(s);
           } else {
             return segmenter_->AddLoopClosure(s);
           }
@@ -408,6 +444,8 @@ std::vector<storage::MappingLogEntry> MappingWorker::LogOf(const std::vector<Map
       log.push_back({Entry::Kind::kLoopClosure, {c->robot_id, c->keyframe_id}, {c->matched_robot_id, c->matched_keyframe_id}});
     } else if (auto* s = std::get_if<core::Scan>(&sample)) {
       log.push_back({Entry::Kind::kScan, {s->robot_id, s->keyframe_id}, {}, s->scan_id});
+    } else if (auto* v = std::get_if<core::CategoryVector>(&sample)) {
+      log.push_back({Entry::Kind::kCategoryVector, {v->robot_id, v->keyframe_id}, {}});
     }
   }
   return log;

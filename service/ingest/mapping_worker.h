@@ -23,13 +23,14 @@
 #include "service/ingest/junction_mapper.h"
 #include "service/ingest/place_id_translation.h"
 #include "service/mapping/place_category_guesser.h"
+#include "service/mapping/place_category_layer.h"
 #include "service/mapping/place_segmenter_interface.h"
 #include "service/mapping/sample_sequencer.h"
 #include "storage/map_store_interface.h"
 
 namespace placegraph::ingest {
 
-using MappingSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure, core::Scan>;
+using MappingSample = std::variant<core::Keyframe, core::DetectionSet, core::LoopClosure, core::Scan, core::CategoryVector>;
 
 // How a restart reads the file back (Rebuild): bounded pages, bounded memory.
 struct RebuildOptions {
@@ -62,11 +63,13 @@ class MappingWorker {
   // daemon numbers the events). `rebuild` and `order` must validate (asserted). `junctions` (may be
   // null: no junction layer) takes every scan the segmenter takes, in the same order, replay included.
   // `association` (null: the gated-bearing rule) pairs the edge objects' detections; it outlives the worker.
+  // `categories` (mapping::CheckMapCategories holds) names the places from robots' classifier vectors.
   MappingWorker(std::string map_id, std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter,
                 storage::MapStoreInterface* store, EventSink on_event, RebuildOptions rebuild = {},
                 std::unique_ptr<mapping::junction_layer::JunctionLayer> junctions = nullptr,
                 ArrivalOrderOptions order = {},
-                const mapping::edge_objects::TrackAssociationInterface* association = nullptr);
+                const mapping::edge_objects::TrackAssociationInterface* association = nullptr,
+                const core::MapCategories& categories = {});
   ~MappingWorker();  // Stop()s
 
   // Replays the map's mapping log (the inputs the segmenter took, in its order, with its flushes)
@@ -104,8 +107,13 @@ class MappingWorker {
   Status ForEachStoredKeyframePlace(const std::function<void(const storage::KeyframePlace&)>& visit);
   // The public id of the place `keyframe` lies in, 0 while it has none (a junction's place).
   uint64_t PublicPlaceOf(const core::KeyframeRef& keyframe);
-  // `place` as it is stored: with its category guess.
-  storage::StoredPlace Categorized(const core::Place& place) const;
+  // `place` as it is stored: with the MAP category of its keyframes' classifier vectors, or, when
+  // none has one, its category guess from objects and shape.
+  storage::StoredPlace Categorized(const core::Place& place);
+  // Takes a classifier vector into the category layer; the change names its keyframe's place.
+  std::vector<core::PlaceChange> TakeCategoryVector(const core::CategoryVector& vector);
+  // Drops the vectors of keyframes that have one (a replay: the first stands), so they are not logged.
+  void DropRepeatedVectors(std::vector<MappingSample>& samples) const;
   // Applies samples to the segmenter; returns the changes they caused.
   std::vector<core::PlaceChange> Apply(std::vector<MappingSample>& samples);
   // The mapping log entries of `samples`, in their order.
@@ -118,6 +126,7 @@ class MappingWorker {
   const std::string map_id_;
   std::unique_ptr<mapping::PlaceSegmenterInterface> segmenter_;
   mapping::PlaceCategoryGuesser categories_;  // names each place as it is stored
+  mapping::PlaceCategoryLayer category_layer_;  // ... unless robots' classifier vectors name it
   // Segmenter place and edge ids to the ones clients know (worker thread, after Rebuild).
   PlaceIdTranslation ids_;
   std::unique_ptr<JunctionMapper> junctions_;  // null: no junction layer

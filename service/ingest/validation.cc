@@ -6,6 +6,7 @@
 #include <string>
 
 #include "service/core/utf8.h"
+#include "service/mapping/place_category_filter.h"
 
 namespace placegraph::ingest {
 namespace {
@@ -233,6 +234,17 @@ std::optional<Rejection> ValidateLoopClosure(const core::LoopClosure& loop_closu
   if (auto r = ValidatePose(loop_closure.relative_pose, options)) return r;
   if (!(loop_closure.score >= 0.f && loop_closure.score <= 1.f)) {
     return Reject(core::RejectReason::kBadConfidence, "loop closure score outside [0, 1]");
+  }
+  return std::nullopt;
+}
+
+std::optional<Rejection> ValidateCategoryVector(const core::CategoryVector& vector, size_t categories,
+                                                const ValidationOptions& options) {
+  if (auto r = ValidateIds(vector.map_id, vector.robot_id, options)) return r;
+  if (auto r = ValidateKeyframeRef(vector.keyframe_id, "keyframe id")) return r;
+  const std::vector<double> probabilities(vector.probabilities.begin(), vector.probabilities.end());
+  if (Status s = mapping::CheckCategoryVector(probabilities, categories); !s.ok()) {
+    return Reject(core::RejectReason::kBadCategoryVector, s.message());
   }
   return std::nullopt;
 }

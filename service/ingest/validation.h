@@ -40,6 +40,9 @@ std::optional<Rejection> ValidateDetections(const core::DetectionSet& detections
 std::optional<Rejection> ValidateScan(const core::Scan& scan, const ValidationOptions& options);
 std::optional<Rejection> ValidateLoopClosure(const core::LoopClosure& loop_closure,
                                              const ValidationOptions& options);
+// `categories`: the length of the vector's map's category list (bad_category_vector names the rule).
+std::optional<Rejection> ValidateCategoryVector(const core::CategoryVector& vector, size_t categories,
+                                                const ValidationOptions& options);
 
 // Shared by all four: 1..max_id_length bytes of well-formed UTF-8 with no control or formatting
 // character (core::IsControlCodePoint) and no space at either end.

@@ -229,6 +229,27 @@ TEST(ValidateScan, IdsBeyondTheStoresIntegerAreRefused) {
   EXPECT_EQ(ReasonOf(ValidateScan(s, kOptions)), RejectReason::kBadKeyframeId);
 }
 
+TEST(ValidateCategoryVector, AVectorOfTheMapsLengthSummingToOnePasses) {
+  const core::CategoryVector v{"floor-3", "robot-a", 7, 0, {0.5f, 0.25f, 0.25f}};
+  EXPECT_FALSE(ValidateCategoryVector(v, 3, {}).has_value());
+}
+
+TEST(ValidateCategoryVector, WrongLengthNegativeNanOrBadSumIsRefusedByReason) {
+  const auto reason = [](std::vector<float> p, size_t categories) {
+    auto r = ValidateCategoryVector({"floor-3", "robot-a", 7, 0, std::move(p)}, categories, {});
+    return r ? r->reason : core::RejectReason::kNone;
+  };
+  EXPECT_EQ(reason({0.5f, 0.5f}, 3), core::RejectReason::kBadCategoryVector);
+  EXPECT_EQ(reason({1.5f, -0.5f}, 2), core::RejectReason::kBadCategoryVector);
+  EXPECT_EQ(reason({std::nanf(""), 1.f}, 2), core::RejectReason::kBadCategoryVector);
+  EXPECT_EQ(reason({0.3f, 0.3f}, 2), core::RejectReason::kBadCategoryVector);
+  auto r = ValidateCategoryVector({"floor-3", "robot-a", 7, 0, {0.5f, 0.5f}}, 3, {});
+  ASSERT_TRUE(r);
+  EXPECT_NE(r->message.find("the map has 3 categories"), std::string::npos) << r->message;
+  EXPECT_EQ(ValidateCategoryVector({"floor-3", "robot-a", 0, 0, {1.f}}, 1, {})->reason,
+            core::RejectReason::kBadKeyframeId);
+}
+
 TEST(ValidateLoopClosure, ScoreOutsideUnitIntervalIsRefused) {
   core::LoopClosure l = GoodLoopClosure();
   EXPECT_FALSE(ValidateLoopClosure(l, kOptions).has_value());

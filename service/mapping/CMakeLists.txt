@@ -4,6 +4,7 @@ placegraph_library(placegraph_mapping
   SOURCES
     place_category_filter.cc
     place_category_guesser.cc
+    place_category_layer.cc
     place_segmenter_factory.cc
     place_segmenter_options.cc
     sample_sequencer.cc
@@ -45,6 +46,10 @@ placegraph_add_test(placegraph_mapping_place_category_guesser_test
   LABELS mapping)
 placegraph_add_test(placegraph_mapping_place_category_filter_test
   SOURCES place_category_filter_test.cc
+  LIBS placegraph_mapping
+  LABELS mapping)
+placegraph_add_test(placegraph_mapping_place_category_layer_test
+  SOURCES place_category_layer_test.cc
   LIBS placegraph_mapping
   LABELS mapping)
 placegraph_add_test(placegraph_mapping_sample_sequencer_test

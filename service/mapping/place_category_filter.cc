@@ -17,8 +17,30 @@ void Normalise(std::vector<double>& v) {
 
 }  // namespace
 
-std::vector<std::string> DefaultPlaceCategories() {
-  return {"office", "corridor", "kitchen", "meeting_room", "lab", "hall", "washroom", "storage"};
+std::vector<std::string> DefaultPlaceCategories() { return core::DefaultPlaceCategories(); }
+
+Status CheckMapCategories(const core::MapCategories& categories) {
+  const std::vector<std::string>& names = categories.names;
+  if (names.size() > core::kMaxCategories) {
+    return InvalidArgument(std::to_string(names.size()) + " categories, more than " + std::to_string(core::kMaxCategories));
+  }
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    if (name.empty() || name.size() > 64) return InvalidArgument("category name '" + name + "' is not 1..64 characters");
+    for (const unsigned char c : name) {
+      if (c == ',' || c < 0x20 || c == 0x7f) return InvalidArgument("category name '" + name + "' holds a comma or control character");
+    }
+    for (size_t j = 0; j < i; ++j) {
+      if (names[j] == name) return InvalidArgument("category '" + name + "' is listed twice");
+    }
+  }
+  CategoryFilterOptions options;
+  options.category_prior = categories.prior;
+  return options.Validate(CategoryNamesOf(categories).size());
+}
+
+std::vector<std::string> CategoryNamesOf(const core::MapCategories& categories) {
+  return categories.names.empty() ? DefaultPlaceCategories() : categories.names;
 }
 
 Status CategoryFilterOptions::Validate(size_t categories) const {

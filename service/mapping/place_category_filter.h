@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "service/core/map_categories.h"
 #include "service/core/status.h"
 
 namespace placegraph::mapping {
@@ -32,6 +33,14 @@ struct CategoryFilterOptions {
 // A classifier vector as a robot may send it: `categories` entries, finite, non-negative,
 // summing to 1 within 1e-3. INVALID_ARGUMENT names the broken rule.
 Status CheckCategoryVector(const std::vector<double>& probabilities, size_t categories);
+
+// A map's category list as placegraph map create gives it: 1..64 names of 1..64 characters, each
+// distinct, no comma or control character (a name is one field of a list); a prior empty or one
+// finite value > 0 per name. INVALID_ARGUMENT names the broken rule.
+Status CheckMapCategories(const core::MapCategories& categories);
+
+// The names a map's vectors follow: its own list, or the default one when it names none.
+std::vector<std::string> CategoryNamesOf(const core::MapCategories& categories);
 
 class PlaceCategoryFilter {
  public:

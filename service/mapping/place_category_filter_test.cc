@@ -58,5 +58,20 @@ TEST(CategoryFilterOptions, NamesTheBrokenRule) {
   EXPECT_NE(options.Validate(8).message().find("category_prior"), std::string::npos);
 }
 
+TEST(CheckMapCategories, AcceptsTheDefaultAndAListWithItsPrior) {
+  EXPECT_TRUE(CheckMapCategories({}).ok());
+  EXPECT_TRUE(CheckMapCategories({{"office", "corridor"}, {0.3, 0.7}}).ok());
+  EXPECT_EQ(CategoryNamesOf({}), DefaultPlaceCategories());
+  EXPECT_EQ(CategoryNamesOf({{"office", "corridor"}, {}}), (std::vector<std::string>{"office", "corridor"}));
+}
+
+TEST(CheckMapCategories, RefusesTwiceListedCommaAndPriorOfAnotherLength) {
+  EXPECT_NE(CheckMapCategories({{"office", "office"}, {}}).message().find("listed twice"), std::string::npos);
+  EXPECT_NE(CheckMapCategories({{"a,b"}, {}}).message().find("comma"), std::string::npos);
+  EXPECT_NE(CheckMapCategories({{"office", "lab"}, {1.0}}).message().find("not one per category"), std::string::npos);
+  EXPECT_FALSE(CheckMapCategories({{}, {1.0}}).ok()) << "the default list has 8 categories";
+  EXPECT_FALSE(CheckMapCategories({{"office", ""}, {}}).ok());
+}
+
 }  // namespace
 }  // namespace placegraph::mapping

@@ -65,6 +65,11 @@ std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
       out.push_back(std::move(sample));
       return out;
     }
+  } else if (auto* vector = std::get_if<core::CategoryVector>(&sample)) {
+    if (!Hold(vector->robot_id, vector->keyframe_id, &KeyframeSlot::vectors, *vector)) {
+      out.push_back(std::move(sample));
+      return out;
+    }
   } else {
     auto& closure = std::get<core::LoopClosure>(sample);
     // It goes just before its robot's next keyframe: a robot sends it with the keyframe it closes
@@ -157,6 +162,7 @@ void SampleSequencer::Release(bool draining, std::vector<Sample>& out) {
       }
       for (auto& d : it->second.detections) out.emplace_back(std::move(d));
       for (auto& s : it->second.scans) out.emplace_back(std::move(s));
+      for (auto& v : it->second.vectors) out.emplace_back(std::move(v));
       it = robot.slots.erase(it);
     }
   }
@@ -179,6 +185,7 @@ void SampleSequencer::ReleaseKeyframe(RobotQueue& robot, uint64_t id, std::vecto
   out.emplace_back(std::move(*it->second.keyframe));
   for (auto& d : it->second.detections) out.emplace_back(std::move(d));
   for (auto& s : it->second.scans) out.emplace_back(std::move(s));
+  for (auto& v : it->second.vectors) out.emplace_back(std::move(v));
   robot.slots.erase(it);
   robot.released = id;
   --held_keyframes_;

@@ -1,6 +1,6 @@
 // Puts one map's samples in the order that defines its map, whatever order DDS delivered them in:
-// each robot's keyframes in id order, each followed by its detections and scans, robots merged by
-// stamp behind a watermark. The mapping worker feeds the segmenter through it.
+// each robot's keyframes in id order, each followed by its detections, scans and category vector,
+// robots merged by stamp behind a watermark. The mapping worker feeds the segmenter through it.
 #ifndef PLACEGRAPH_SERVICE_MAPPING_SAMPLE_SEQUENCER_H_
 #define PLACEGRAPH_SERVICE_MAPPING_SAMPLE_SEQUENCER_H_
 
@@ -18,7 +18,7 @@
 namespace placegraph::mapping {
 
 // The rule (README "The map of a run"): a robot's keyframe is released once its detections and a
-// scan of it have come, or once max_wait_keyframes later keyframes of that robot have (a loop
+// scan of it have come (a category vector goes with it when it came, and is not waited for), or once max_wait_keyframes later keyframes of that robot have (a loop
 // closure at a keyframe goes just before the robot's next keyframe, its matched one released); of the
 // robots' released-next keyframes the one with the lowest (stamp, robot id) goes first, once no
 // other robot heard from can still send an older one: each other robot's newest keyframe is at
@@ -40,7 +40,7 @@ struct SampleSequencerOptions {
 
 class SampleSequencer {
  public:
-  using Sample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure>;
+  using Sample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure, core::CategoryVector>;
 
   // `options` must validate (asserted).
   explicit SampleSequencer(const SampleSequencerOptions& options);
@@ -63,6 +63,7 @@ class SampleSequencer {
     std::optional<core::Keyframe> keyframe;
     std::vector<core::DetectionSet> detections;
     std::vector<core::Scan> scans;
+    std::vector<core::CategoryVector> vectors;
   };
   struct RobotQueue {
     std::map<uint64_t, KeyframeSlot> slots;       // by keyframe id, held

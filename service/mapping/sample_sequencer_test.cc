@@ -41,6 +41,7 @@ std::string Name(const Sample& s) {
   if (auto* k = std::get_if<core::Keyframe>(&s)) return "K " + k->robot_id + " " + std::to_string(k->keyframe_id);
   if (auto* d = std::get_if<core::DetectionSet>(&s)) return "D " + d->robot_id + " " + std::to_string(d->keyframe_id);
   if (auto* c = std::get_if<core::Scan>(&s)) return "S " + c->robot_id + " " + std::to_string(c->keyframe_id);
+  if (auto* v = std::get_if<core::CategoryVector>(&s)) return "V " + v->robot_id + " " + std::to_string(v->keyframe_id);
   const auto& l = std::get<core::LoopClosure>(s);
   return "L " + l.robot_id + " " + std::to_string(l.keyframe_id);
 }
@@ -74,6 +75,28 @@ TEST(SampleSequencer, AKeyframeGoesOnceItsDetectionsAndScanHaveComeFollowedByThe
   out.clear();
   for (const Sample& s : sequencer.Add(Det("a", 1))) out.push_back(Name(s));
   EXPECT_EQ(out, (std::vector<std::string>{"D a 1"}));
+}
+
+core::CategoryVector Vec(const std::string& robot, uint64_t id) {
+  core::CategoryVector v;
+  v.map_id = "m";
+  v.robot_id = robot;
+  v.keyframe_id = id;
+  v.probabilities = {1.f};
+  return v;
+}
+
+TEST(SampleSequencer, ACategoryVectorGoesAfterItsKeyframeWhichDoesNotWaitForIt) {
+  SampleSequencer sequencer(Started());
+  EXPECT_TRUE(sequencer.Add(Vec("a", 1)).empty()) << "held for its keyframe";
+  EXPECT_TRUE(sequencer.Add(Kf("a", 1, 0)).empty());
+  EXPECT_TRUE(sequencer.Add(Scan("a", 1)).empty());
+  EXPECT_EQ(Feed(sequencer, {Det("a", 1)}, /*drain=*/false),
+            (std::vector<std::string>{"K a 1", "D a 1", "S a 1", "V a 1"}));
+  // A keyframe with its detections and scan goes without a vector; one that comes later goes at once.
+  EXPECT_EQ(Feed(sequencer, {Kf("a", 2, 100), Det("a", 2), Scan("a", 2)}, /*drain=*/false),
+            (std::vector<std::string>{"K a 2", "D a 2", "S a 2"}));
+  EXPECT_EQ(Feed(sequencer, {Vec("a", 2)}, /*drain=*/false), (std::vector<std::string>{"V a 2"}));
 }
 
 TEST(SampleSequencer, AKeyframeWithoutDetectionsGoesAfterMaxWaitLaterKeyframes) {

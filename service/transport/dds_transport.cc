@@ -46,7 +46,8 @@ ReplyOf<CoreRequest> Answer(CoreRequest request,
 template <typename Core>
 inline constexpr bool kFromRobot =
     std::is_same_v<Core, core::Keyframe> || std::is_same_v<Core, core::DetectionSet> ||
-    std::is_same_v<Core, core::Scan> || std::is_same_v<Core, core::LoopClosure>;
+    std::is_same_v<Core, core::Scan> || std::is_same_v<Core, core::LoopClosure> ||
+    std::is_same_v<Core, core::CategoryVector>;
 
 }  // namespace
 
@@ -71,7 +72,8 @@ void DdsTransport::OnUndecodable(const std::string& topic_name, const std::strin
       {Topic::kKeyframes, core::SampleKind::kKeyframe},
       {Topic::kDetections, core::SampleKind::kDetections},
       {Topic::kScans, core::SampleKind::kScan},
-      {Topic::kLoopClosures, core::SampleKind::kLoopClosure}};
+      {Topic::kLoopClosures, core::SampleKind::kLoopClosure},
+      {Topic::kCategoryVectors, core::SampleKind::kCategoryVector}};
   for (const auto& [topic, kind] : kRobotTopics) {
     if (TopicName(topic) != topic_name) continue;
     dropped_[static_cast<size_t>(topic)].fetch_add(1);

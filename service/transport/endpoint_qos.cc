@@ -15,6 +15,7 @@ QosClass QosClassOf(Topic topic) {
     case Topic::kDetections:
     case Topic::kScans:
     case Topic::kLoopClosures:
+    case Topic::kCategoryVectors:
       return QosClass::kIngest;
     case Topic::kAcks:
     case Topic::kRejects:

@@ -45,7 +45,7 @@ struct IndexIn<T, std::variant<Ts...>> {
 // (kTopicCount + Service), then each service's reply (kTopicCount + kServiceCount + Service).
 using WireMessage =
     std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure, core::Ack,
-                 core::Reject, core::MapEvent, core::MapQueryRequest, core::LocalizeRequest,
+                 core::Reject, core::MapEvent, core::CategoryVector, core::MapQueryRequest, core::LocalizeRequest,
                  core::RouteRequest, core::ConfigRequest, core::JunctionsRequest, core::SnapshotRequest,
                  core::ImportRequest, core::ImportPriorRequest, core::EdgeRequest, core::MapQueryReply,
                  core::LocalizeReply, core::RouteReply, core::ConfigReply, core::JunctionsReply,

@@ -8,12 +8,13 @@ namespace {
 
 // Each with its version: a changed type gets a new one (DESIGN.md). v2: RejectReason grew, which
 // changed Reject and MapQueryReply (its RejectCount). v2/junctions: JunctionInfo grew an origin
-// and CorridorEdgeInfo a width (the prior layer).
+// and CorridorEdgeInfo a width (the prior layer). v3/rejects, v4/map_query: RejectReason and
+// SampleKind grew (category vectors), MapQueryRequest a category list, PlaceInfo its vectors.
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
-    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
-    "v1/map_events"};
+    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v3/rejects",
+    "v1/map_events", "v1/category_vectors"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "v3/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
+    "v4/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
     "v1/snapshot", "v1/import", "v1/import_prior", "v1/edge"};
 constexpr const char* kPrefix = "placegraph/";
 

@@ -38,9 +38,9 @@ namespace placegraph::transport {
 
 // A sample of one of the placegraph topics; the alternative names the topic.
 using TopicMessage = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure,
-                                  core::Ack, core::Reject, core::MapEvent>;
-enum class Topic { kKeyframes = 0, kDetections, kScans, kLoopClosures, kAcks, kRejects, kMapEvents };
-inline constexpr int kTopicCount = 7;
+                                  core::Ack, core::Reject, core::MapEvent, core::CategoryVector>;
+enum class Topic { kKeyframes = 0, kDetections, kScans, kLoopClosures, kAcks, kRejects, kMapEvents, kCategoryVectors };
+inline constexpr int kTopicCount = 8;
 
 // Request and reply of one of the query services; index i of Request pairs with index i of Reply.
 using Request = std::variant<core::MapQueryRequest, core::LocalizeRequest, core::RouteRequest,

@@ -53,10 +53,11 @@ inline constexpr size_t kMaxJunctions = 4096;        // JunctionsReply.junctions
 inline constexpr size_t kMaxCorridorEdges = 8192;    // JunctionsReply.edges
 inline constexpr size_t kMaxSnapshotChunkBytes = size_t{1} << 20;  // SnapshotReply.chunk, ImportRequest.chunk
 inline constexpr size_t kMaxEdgeListings = 8192;     // EdgeReply.edges, EdgeReply.restrictions
+inline constexpr size_t kMaxCategories = core::kMaxCategories;  // CategoryVector.probabilities, MapQueryRequest.categories
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
-inline constexpr uint32_t kSampleKindCount = 4;
+inline constexpr uint32_t kSampleKindCount = 5;
 inline constexpr uint32_t kEntityKindCount = 4;
 inline constexpr uint32_t kEventKindCount = 4;
 inline constexpr uint32_t kErrorCodeCount = 8;
@@ -131,6 +132,13 @@ void VisitWireFields(const core::LoopClosure& m, V& v) {
 }
 
 template <typename V>
+void VisitWireFields(const core::CategoryVector& m, V& v) {
+  v.String("CategoryVector.map_id", m.map_id, idl::kIdLength);
+  v.String("CategoryVector.robot_id", m.robot_id, idl::kIdLength);
+  v.Sequence("CategoryVector.probabilities", m.probabilities.size(), idl::kMaxCategories);
+}
+
+template <typename V>
 void VisitWireFields(const core::Ack& m, V& v) {
   v.String("Ack.map_id", m.map_id, idl::kIdLength);
   v.String("Ack.robot_id", m.robot_id, idl::kIdLength);
@@ -163,6 +171,10 @@ void VisitWireFields(const core::MapQueryRequest& m, V& v) {
   v.Enum("MapQueryRequest.kind", m.kind, idl::kMapQueryKindCount);
   v.String("MapQueryRequest.map_id", m.map_id, idl::kIdLength);
   v.String("MapQueryRequest.robot_id", m.robot_id, idl::kIdLength);
+  v.Sequence("MapQueryRequest.categories", m.categories.size(), idl::kMaxCategories);
+  v.Each("MapQueryRequest.categories", m.categories,
+         [&v](const std::string& name) { v.String("category", name, idl::kIdLength); });
+  v.Sequence("MapQueryRequest.category_prior", m.category_prior.size(), idl::kMaxCategories);
 }
 
 template <typename V>

@@ -55,6 +55,10 @@ Status BatchWriter::Prepare() {
        "matched_keyframe_id, x, y, z, qw, qx, qy, qz, score) "
        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13) "
        "ON CONFLICT DO NOTHING"},
+      // The first vector of a keyframe stands: a replay (or a second one) changes nothing.
+      {&update_category_vector_,
+       "UPDATE keyframes SET category_vector = ?1, category_stamp_ns = ?2 "
+       "WHERE map_id = ?3 AND robot_id = ?4 AND keyframe_id = ?5 AND category_vector IS NULL"},
       {&upsert_ingest_log_,
        "INSERT INTO ingest_log (map_id, robot_id, last_keyframe_id, keyframes_stored, updated_ns) "
        "VALUES (?1, ?2, ?3, ?4, ?5) ON CONFLICT (map_id, robot_id) DO UPDATE SET "
@@ -250,6 +254,15 @@ Status BatchWriter::Write(core::LoopClosure& loop_closure) {
       .BindUint64(5, loop_closure.matched_keyframe_id);
   BindPose(insert_loop_closure_, 6, loop_closure.relative_pose);
   return insert_loop_closure_.BindDouble(13, loop_closure.score).Run();
+}
+
+Status BatchWriter::Write(core::CategoryVector& vector) {
+  return update_category_vector_.BindBlob(1, FloatsBlob(vector.probabilities, &scratch_))
+      .BindInt64(2, vector.stamp_ns)
+      .BindText(3, vector.map_id)
+      .BindText(4, vector.robot_id)
+      .BindUint64(5, vector.keyframe_id)
+      .Run();
 }
 
 Status BatchWriter::Write(PlaceGraphUpdate& update) {

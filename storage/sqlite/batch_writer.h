@@ -81,6 +81,7 @@ class BatchWriter {
   Status Write(core::Scan& scan);
   Status Write(core::LoopClosure& loop_closure);
   Status Write(PlaceGraphUpdate& update);
+  Status Write(core::CategoryVector& vector);
   // Inserts the robots row on the robot's first keyframe.
   Result<TouchedRobot> RobotFor(const std::string& map_id, const std::string& robot_id);
   Status WriteIngestLog();
@@ -91,7 +92,7 @@ class BatchWriter {
   std::unique_ptr<PlaceGraphWriter> place_graph_writer_;
   std::unique_ptr<JunctionLayerWriter> junction_layer_writer_;
   Statement map_exists_, insert_robot_, insert_keyframe_, update_detections_, insert_scan_,
-      insert_loop_closure_, upsert_ingest_log_;
+      insert_loop_closure_, upsert_ingest_log_, update_category_vector_;
 
   std::map<std::string, RobotsOfMap, std::less<>> maps_;  // map id -> robot id -> state
   std::vector<TouchedRobot> touched_;

@@ -6,6 +6,7 @@
 #include <map>
 #include <utility>
 
+#include "storage/sqlite/category_list_text.h"
 #include "storage/sqlite/stored_rows.h"
 
 namespace placegraph::storage::sqlite {
@@ -43,8 +44,9 @@ Status MapReader::Prepare() {
       {&map_exists_, "SELECT 1 FROM maps WHERE map_id = ?1"},
       {&list_places_,
        "SELECT place_id, category, keyframe_count, centroid_x, centroid_y, min_x, min_y, max_x, "
-       "max_y, coalesce(merged_into, 0) FROM places WHERE map_id = ?1 AND place_id > ?2 ORDER BY place_id "
-       "LIMIT ?3"},
+       "max_y, coalesce(merged_into, 0), category_vectors, category_probability FROM places "
+       "WHERE map_id = ?1 AND place_id > ?2 ORDER BY place_id LIMIT ?3"},
+      {&load_map_categories_, "SELECT names, prior FROM map_categories WHERE map_id = ?1"},
       {&list_place_semantics_,
        "SELECT place_id, class_id, count, sightings FROM place_semantics WHERE map_id = ?1 "
        "AND place_id BETWEEN ?2 AND ?3 ORDER BY place_id, count DESC, class_id"},
@@ -61,7 +63,8 @@ void MapReader::Close() {
   std::lock_guard<std::mutex> lock(mutex_);
   // Statements first: a connection closes only once its statements are finalized.
   for (Statement* s : {&list_maps_, &list_robots_, &tail_keyframes_, &has_keyframe_, &load_keyframes_, &map_exists_,
-                       &list_places_, &list_place_semantics_, &list_place_edges_, &list_place_robots_}) {
+                       &list_places_, &list_place_semantics_, &list_place_edges_, &list_place_robots_,
+                       &load_map_categories_}) {
     *s = Statement();
   }
   db_.reset();
@@ -75,6 +78,22 @@ Status MapReader::CheckMapExists(const std::string& map_id) {
   if (!row.ok()) return row.status();
   if (!*row) return NotFound("map '" + map_id + "' does not exist");
   return Status::Ok();
+}
+
+Result<core::MapCategories> MapReader::LoadMapCategories(const std::string& map_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (Status s = CheckOpen(); !s.ok()) return s;
+  if (Status s = CheckMapExists(map_id); !s.ok()) return s;
+  ResetOnExit reset(load_map_categories_);
+  Result<bool> row = load_map_categories_.BindText(1, map_id).Step();
+  if (!row.ok()) return row.status();
+  core::MapCategories categories;
+  if (!*row) return categories;  // created with the default list
+  categories.names = SplitCategoryNames(load_map_categories_.ColumnText(0));
+  Result<std::vector<double>> prior = SplitCategoryPrior(load_map_categories_.ColumnText(1));
+  if (!prior.ok()) return prior.status();
+  categories.prior = std::move(*prior);
+  return categories;
 }
 
 Result<std::vector<core::MapInfo>> MapReader::ListMaps() {
@@ -188,6 +207,8 @@ Result<std::vector<core::PlaceInfo>> MapReader::ListPlaces(const std::string& ma
       p.max_x = row.ColumnDouble(7);
       p.max_y = row.ColumnDouble(8);
       p.merged_into_id = row.ColumnUint64(9);
+      p.category_vectors = static_cast<uint32_t>(row.ColumnInt64(10));
+      p.category_probability = static_cast<float>(row.ColumnDouble(11));
       index[p.place_id] = places.size() - 1;
       return Status::Ok();
     });

@@ -30,6 +30,8 @@ class MapReader {
                            uint64_t keyframe_id);
   Result<std::vector<core::Keyframe>> LoadKeyframes(const std::string& map_id);
   Result<std::vector<core::PlaceInfo>> ListPlaces(const std::string& map_id, uint64_t after_id, uint32_t limit);
+  // The map's category list as created (empty: the default). kNotFound: no such map.
+  Result<core::MapCategories> LoadMapCategories(const std::string& map_id);
 
   // Closes the connection; later queries return kUnavailable. Thread-safe, idempotent.
   void Close();
@@ -44,7 +46,7 @@ class MapReader {
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
   Statement list_maps_, list_robots_, tail_keyframes_, has_keyframe_, load_keyframes_, map_exists_;
-  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_;
+  Statement list_places_, list_place_semantics_, list_place_edges_, list_place_robots_, load_map_categories_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -14,9 +14,10 @@ Status PlaceGraphWriter::Prepare() {
   return db_->PrepareEach({
       {&upsert_place_,
        "INSERT INTO places (map_id, place_id, category, centroid_x, centroid_y, min_x, min_y, "
-       "max_x, max_y, keyframe_count, merged_into, created_ns, updated_ns) "
-       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?12) "
+       "max_x, max_y, keyframe_count, merged_into, created_ns, updated_ns, category_vectors, "
+       "category_probability) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?12, ?13, ?14) "
        "ON CONFLICT (map_id, place_id) DO UPDATE SET category = excluded.category, "
+       "category_vectors = excluded.category_vectors, category_probability = excluded.category_probability, "
        "centroid_x = excluded.centroid_x, centroid_y = excluded.centroid_y, "
        "min_x = excluded.min_x, min_y = excluded.min_y, max_x = excluded.max_x, "
        "max_y = excluded.max_y, keyframe_count = excluded.keyframe_count, "
@@ -109,6 +110,7 @@ Status PlaceGraphWriter::WritePlace(const std::string& map_id, const StoredPlace
   } else {
     upsert_place_.BindUint64(11, place.merged_into);
   }
+  upsert_place_.BindInt64(13, place.category_vectors).BindDouble(14, place.category_probability);
   if (Status s = upsert_place_.BindInt64(12, now_ns).Run(); !s.ok()) return s;
   if (Status s = clear_semantics_.BindText(1, map_id).BindUint64(2, place.id).Run(); !s.ok()) return s;
   for (int c = 0; c < core::kObjectClassCount; ++c) {

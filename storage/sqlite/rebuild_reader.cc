@@ -33,6 +33,8 @@ Status RebuildReader::Prepare() {
   using Kind = MappingLogEntry::Kind;
   const std::string keyframe_logged = Logged(Kind::kKeyframe, "k");
   const std::string detections_unlogged = "(k.detections IS NOT NULL AND NOT " + Logged(Kind::kDetections, "k") + ")";
+  const std::string vector_unlogged =
+      "(k.category_vector IS NOT NULL AND NOT " + Logged(Kind::kCategoryVector, "k") + ")";
   const std::string scan_logged = Logged(Kind::kScan, "s", " AND l.scan_id = s.scan_id");
   // Arrival order is rowid order; "+map_id" keeps SQLite on the rowid, so a page costs a page
   // rather than a sort of the whole map.
@@ -53,6 +55,9 @@ Status RebuildReader::Prepare() {
       {&load_keyframe_detections_,
        "SELECT robot_id, keyframe_id, stamp_ns, detections FROM keyframes "
        "WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3 AND detections IS NOT NULL"},
+      {&load_category_vector_,
+       "SELECT robot_id, keyframe_id, category_stamp_ns, category_vector FROM keyframes "
+       "WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3 AND category_vector IS NOT NULL"},
       {&load_loop_closure_,
        "SELECT robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, x, y, z, qw, qx, qy, qz, score "
        "FROM loop_closures WHERE map_id = ?1 AND robot_id = ?2 AND keyframe_id = ?3 AND matched_robot_id = ?4 "
@@ -61,11 +66,14 @@ Status RebuildReader::Prepare() {
       // unlogged scans (a row each, in arrival order; one row with a NULL scan when none).
       {&unlogged_at_keyframes_,
        "WITH page AS (SELECT k.rowid AS row, k.map_id, k.robot_id, k.keyframe_id, NOT " + keyframe_logged +
-           " AS keyframe_unlogged, " + detections_unlogged + " AS detections_unlogged FROM keyframes k "
+           " AS keyframe_unlogged, " + detections_unlogged + " AS detections_unlogged, " + vector_unlogged +
+           " AS vector_unlogged FROM keyframes k "
            "WHERE +k.map_id = ?1 AND k.rowid > ?2 AND (NOT " + keyframe_logged + " OR " + detections_unlogged +
+           " OR " + vector_unlogged +
            " OR EXISTS (SELECT 1 FROM scans s WHERE s.map_id = k.map_id AND s.robot_id = k.robot_id AND "
            "s.keyframe_id = k.keyframe_id AND NOT " + scan_logged + ")) ORDER BY k.rowid LIMIT ?3) "
-           "SELECT p.row, p.robot_id, p.keyframe_id, p.keyframe_unlogged, p.detections_unlogged, s.scan_id "
+           "SELECT p.row, p.robot_id, p.keyframe_id, p.keyframe_unlogged, p.detections_unlogged, s.scan_id, "
+           "p.vector_unlogged "
            "FROM page p LEFT JOIN scans s ON s.map_id = p.map_id AND s.robot_id = p.robot_id AND "
            "s.keyframe_id = p.keyframe_id AND NOT " + scan_logged + " ORDER BY p.row, s.rowid"},
       {&unlogged_orphan_scans_,
@@ -84,7 +92,7 @@ Status RebuildReader::Prepare() {
        "ORDER BY rowid LIMIT ?3"},
       {&list_stored_places_,
        "SELECT place_id, coalesce(merged_into, 0), category, centroid_x, centroid_y, min_x, min_y, max_x, max_y, "
-       "keyframe_count FROM places WHERE map_id = ?1 ORDER BY place_id"},
+       "keyframe_count, category_vectors, category_probability FROM places WHERE map_id = ?1 ORDER BY place_id"},
       {&list_stored_semantics_, "SELECT place_id, class_id, count, sightings FROM place_semantics WHERE map_id = ?1"},
       {&list_stored_place_edges_,
        "SELECT edge_id, from_id, to_id, kind, length_m, traversals, blocked FROM edges WHERE map_id = ?1 "
@@ -96,7 +104,7 @@ Status RebuildReader::Prepare() {
 void RebuildReader::Close() {
   std::lock_guard<std::mutex> lock(mutex_);
   // Statements first: a connection closes only once its statements are finalized.
-  for (Statement* s : {&load_scan_, &load_keyframe_, &load_keyframe_detections_, &load_loop_closure_,
+  for (Statement* s : {&load_scan_, &load_keyframe_, &load_keyframe_detections_, &load_loop_closure_, &load_category_vector_,
                        &load_mapping_log_, &unlogged_at_keyframes_, &unlogged_orphan_scans_, &unlogged_loop_closures_,
                        &list_keyframe_places_, &list_stored_place_edges_, &list_stored_places_,
                        &list_stored_semantics_}) {
@@ -159,6 +167,18 @@ Result<core::DetectionSet> RebuildReader::LoadDetections(const std::string& map_
       });
 }
 
+Result<core::CategoryVector> RebuildReader::LoadCategoryVector(const std::string& map_id,
+                                                              const core::KeyframeRef& keyframe) {
+  return LoadOne<core::CategoryVector>(
+      load_category_vector_,
+      [&](Statement& s) { s.BindText(1, map_id).BindText(2, keyframe.robot_id).BindUint64(3, keyframe.keyframe_id); },
+      [&](const Statement& row, core::CategoryVector& v) { return DecodeCategoryVector(row, map_id, v); },
+      [&] {
+        return "map '" + map_id + "' holds no category vector of keyframe " + std::to_string(keyframe.keyframe_id) +
+               " of robot '" + keyframe.robot_id + "'";
+      });
+}
+
 Result<core::LoopClosure> RebuildReader::LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
                                                      const core::KeyframeRef& matched) {
   return LoadOne<core::LoopClosure>(
@@ -185,7 +205,7 @@ Result<MappingLogPage> RebuildReader::LoadMappingLog(const std::string& map_id, 
   load_mapping_log_.BindText(1, map_id).BindUint64(2, after_entry).BindInt64(3, limit);
   Status status = ForEachRow(load_mapping_log_, [&](Statement& row) {
     const int64_t kind = row.ColumnInt64(0);
-    if (kind < 0 || kind > 4) return Internal("mapping_log holds kind " + std::to_string(kind) + ", not 0..4");
+    if (kind < 0 || kind > 5) return Internal("mapping_log holds kind " + std::to_string(kind) + ", not 0..5");
     page.entries.push_back({static_cast<MappingLogEntry::Kind>(kind),
                             core::KeyframeRef{std::string(row.ColumnText(1)), row.ColumnUint64(2)},
                             core::KeyframeRef{std::string(row.ColumnText(3)), row.ColumnUint64(4)},
@@ -222,10 +242,11 @@ Status RebuildReader::ListUnloggedStage(const std::string& map_id, UnloggedCurso
   if (at.stage == 0) {
     // Rows come grouped by keyframe: the keyframe (if unlogged) at its first row, a scan per row,
     // its detections (if unlogged) once the next keyframe's rows begin: a robot's order.
-    bool detections_due = false;
+    bool detections_due = false, vector_due = false;
     core::KeyframeRef keyframe;
     const auto close_keyframe = [&] {
       if (detections_due) entries.push_back({Kind::kDetections, keyframe, {}});
+      if (vector_due) entries.push_back({Kind::kCategoryVector, keyframe, {}});
     };
     ResetOnExit reset(unlogged_at_keyframes_);
     bind_page(unlogged_at_keyframes_);
@@ -236,6 +257,7 @@ Status RebuildReader::ListUnloggedStage(const std::string& map_id, UnloggedCurso
         keyframe = {std::string(row.ColumnText(1)), row.ColumnUint64(2)};
         if (row.ColumnInt64(3) != 0) entries.push_back({Kind::kKeyframe, keyframe, {}});
         detections_due = row.ColumnInt64(4) != 0;
+        vector_due = row.ColumnInt64(6) != 0;
         ++rows;
       }
       if (!row.ColumnIsNull(5)) entries.push_back({Kind::kScan, keyframe, {}, row.ColumnUint64(5)});
@@ -318,6 +340,8 @@ Result<std::vector<StoredPlace>> RebuildReader::ListStoredPlaces(const std::stri
       p.extent = Eigen::AlignedBox2d(Eigen::Vector2d(row.ColumnDouble(5), row.ColumnDouble(6)),
                                      Eigen::Vector2d(row.ColumnDouble(7), row.ColumnDouble(8)));
       p.keyframe_count = row.ColumnUint64(9);
+      p.category_vectors = static_cast<uint32_t>(row.ColumnInt64(10));
+      p.category_probability = static_cast<float>(row.ColumnDouble(11));
       index[p.id] = places.size() - 1;
       return Status::Ok();
     });

@@ -27,6 +27,7 @@ class RebuildReader {
   Result<core::Keyframe> LoadKeyframe(const std::string& map_id, const core::KeyframeRef& keyframe,
                                       bool with_descriptors);
   Result<core::DetectionSet> LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe);
+  Result<core::CategoryVector> LoadCategoryVector(const std::string& map_id, const core::KeyframeRef& keyframe);
   Result<core::LoopClosure> LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
                                             const core::KeyframeRef& matched);
   Result<MappingLogPage> LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit);
@@ -55,7 +56,8 @@ class RebuildReader {
 
   std::mutex mutex_;
   std::unique_ptr<Database> db_;  // null once closed
-  Statement load_scan_, load_keyframe_, load_keyframe_detections_, load_loop_closure_, load_mapping_log_;
+  Statement load_scan_, load_keyframe_, load_keyframe_detections_, load_loop_closure_, load_mapping_log_,
+      load_category_vector_;
   Statement unlogged_at_keyframes_, unlogged_orphan_scans_, unlogged_loop_closures_, list_keyframe_places_,
       list_stored_place_edges_, list_stored_places_, list_stored_semantics_;
 };

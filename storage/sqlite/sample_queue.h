@@ -18,7 +18,7 @@
 namespace placegraph::storage::sqlite {
 
 using Sample = std::variant<core::Keyframe, core::DetectionSet, core::Scan, core::LoopClosure,
-                            PlaceGraphUpdate>;
+                            PlaceGraphUpdate, core::CategoryVector>;
 
 struct QueuedSample {
   Sample sample;

@@ -276,6 +276,21 @@ CREATE TABLE edge_traversal_times (
 ) STRICT;
 )sql";
 
+// Version 11: place categories by Bayesian filtering. A keyframe's classifier vector (packed
+// little-endian floats; the first one sent stands), each map's category list and prior, and what
+// a place's category was filtered from (0 vectors: guessed from objects and shape).
+constexpr const char* kV11CategoryVectors = R"sql(
+ALTER TABLE keyframes ADD COLUMN category_vector BLOB;
+ALTER TABLE keyframes ADD COLUMN category_stamp_ns INTEGER;
+CREATE TABLE map_categories (
+  map_id TEXT PRIMARY KEY NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  names TEXT NOT NULL,                     -- comma-separated, in the vectors' order
+  prior TEXT NOT NULL DEFAULT ''           -- comma-separated π(c), or '' for uniform
+) STRICT;
+ALTER TABLE places ADD COLUMN category_vectors INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE places ADD COLUMN category_probability REAL NOT NULL DEFAULT 0;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
@@ -287,6 +302,7 @@ constexpr Migration kMigrations[] = {
     {8, "prior junction layer", kV8PriorLayer},
     {9, "edge objects fade", kV9EdgeObjectsFade},
     {10, "edge states, restrictions and traversal times", kV10EdgeStates},
+    {11, "category vectors, map categories", kV11CategoryVectors},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

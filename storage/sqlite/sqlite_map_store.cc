@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "service/core/log.h"
+#include "storage/sqlite/category_list_text.h"
 #include "storage/sqlite/create_sqlite_map_store.h"
 #include "storage/sqlite/schema_migrations.h"
 
@@ -113,6 +114,10 @@ Status SqliteMapStore::OpenWriter() {
       "INSERT INTO maps (map_id, created_ns) VALUES (?1, ?2) ON CONFLICT (map_id) DO NOTHING");
   if (!insert.ok()) return insert.status();
   insert_map_ = std::move(*insert);
+  Result<Statement> insert_categories =
+      create_db_->Prepare("INSERT INTO map_categories (map_id, names, prior) VALUES (?1, ?2, ?3)");
+  if (!insert_categories.ok()) return insert_categories.status();
+  insert_map_categories_ = std::move(*insert_categories);
   return Status::Ok();
 }
 
@@ -169,6 +174,8 @@ Status SqliteMapStore::EnqueueLoopClosure(core::LoopClosure loop_closure) {
   return Push(std::move(loop_closure));
 }
 
+Status SqliteMapStore::EnqueueCategoryVector(core::CategoryVector vector) { return Push(std::move(vector)); }
+
 Status SqliteMapStore::EnqueuePlaceGraphUpdate(PlaceGraphUpdate update) {
   return Push(std::move(update));
 }
@@ -187,17 +194,32 @@ Status SqliteMapStore::Flush() {
   return queue_.WaitForPushed();
 }
 
-Status SqliteMapStore::CreateMap(const std::string& map_id) {
+Status SqliteMapStore::CreateMap(const std::string& map_id, const core::MapCategories& categories) {
   if (options_.read_only) return ReadOnly(options_.path);
   if (map_id.empty()) return InvalidArgument("map id is empty");
   std::lock_guard<std::mutex> lock(create_mutex_);
   if (!create_db_) return Unavailable("store is closed");
-  // One statement in autocommit mode: committed (or failed) on return.
-  if (Status s = insert_map_.BindText(1, map_id).BindInt64(2, NowNs()).Run(); !s.ok()) return s;
-  if (create_db_->Changes() == 0) {
+  // The map and its categories in one short transaction: committed (or failed) on return.
+  if (Status s = create_db_->BeginImmediate(); !s.ok()) return s;
+  Status s = insert_map_.BindText(1, map_id).BindInt64(2, NowNs()).Run();
+  const bool created = s.ok() && create_db_->Changes() > 0;
+  if (created && !categories.names.empty()) {
+    s = insert_map_categories_.BindText(1, map_id)
+            .BindText(2, JoinCategoryNames(categories.names))
+            .BindText(3, JoinCategoryPrior(categories.prior))
+            .Run();
+  }
+  if (s.ok() && created) s = create_db_->Commit();
+  if (!s.ok() || !created) {
+    create_db_->Rollback();
+    if (!s.ok()) return s;
     return Status(ErrorCode::kAlreadyExists, "map '" + map_id + "' already exists");
   }
   return Status::Ok();
+}
+
+Result<core::MapCategories> SqliteMapStore::LoadMapCategories(const std::string& map_id) {
+  return reader_->LoadMapCategories(map_id);
 }
 
 Result<std::vector<core::MapInfo>> SqliteMapStore::ListMaps() { return reader_->ListMaps(); }
@@ -244,6 +266,11 @@ Result<core::DetectionSet> SqliteMapStore::LoadDetections(const std::string& map
 Result<core::LoopClosure> SqliteMapStore::LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
                                                           const core::KeyframeRef& matched) {
   return rebuild_reader_->LoadLoopClosure(map_id, current, matched);
+}
+
+Result<core::CategoryVector> SqliteMapStore::LoadCategoryVector(const std::string& map_id,
+                                                                const core::KeyframeRef& keyframe) {
+  return rebuild_reader_->LoadCategoryVector(map_id, keyframe);
 }
 
 Result<MappingLogPage> SqliteMapStore::LoadMappingLog(const std::string& map_id, uint64_t after_entry,
@@ -332,6 +359,7 @@ Status SqliteMapStore::Close() {
   {
     std::lock_guard<std::mutex> create_lock(create_mutex_);
     insert_map_ = Statement();
+    insert_map_categories_ = Statement();
     create_db_.reset();
   }
   writer_.reset();

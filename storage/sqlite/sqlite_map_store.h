@@ -48,13 +48,15 @@ class SqliteMapStore final : public MapStoreInterface {
   Status EnqueueDetections(core::DetectionSet detections) override;
   Status EnqueueScan(core::Scan scan) override;
   Status EnqueueLoopClosure(core::LoopClosure loop_closure) override;
+  Status EnqueueCategoryVector(core::CategoryVector vector) override;
   Status EnqueuePlaceGraphUpdate(PlaceGraphUpdate update) override;
   void SetCommitCallback(std::function<void(const CommittedBatch&)> callback) override;
   // kFailedPrecondition on the writer thread (from the commit callback): it would wait for itself.
   Status Flush() override;
   // Its own short transaction on its own connection: it never waits for the writer thread
   // (which may be blocked in a commit callback), only, briefly, for the file's write lock.
-  Status CreateMap(const std::string& map_id) override;
+  Status CreateMap(const std::string& map_id, const core::MapCategories& categories = {}) override;
+  Result<core::MapCategories> LoadMapCategories(const std::string& map_id) override;
   Result<std::vector<core::MapInfo>> ListMaps() override;
   Result<std::vector<RobotProgress>> ListRobotProgress() override;
   Result<std::vector<core::KeyframeInfo>> TailKeyframes(const std::string& map_id, const std::string& robot_id,
@@ -70,6 +72,8 @@ class SqliteMapStore final : public MapStoreInterface {
   Result<core::DetectionSet> LoadDetections(const std::string& map_id, const core::KeyframeRef& keyframe) override;
   Result<core::LoopClosure> LoadLoopClosure(const std::string& map_id, const core::KeyframeRef& current,
                                             const core::KeyframeRef& matched) override;
+  Result<core::CategoryVector> LoadCategoryVector(const std::string& map_id,
+                                                  const core::KeyframeRef& keyframe) override;
   using MapStoreInterface::LoadMappingLog;
   Result<MappingLogPage> LoadMappingLog(const std::string& map_id, uint64_t after_entry, uint32_t limit) override;
   Result<UnloggedInputsPage> ListUnloggedInputs(const std::string& map_id, UnloggedCursor after,
@@ -122,7 +126,7 @@ class SqliteMapStore final : public MapStoreInterface {
 
   std::mutex create_mutex_;              // guards the two below
   std::unique_ptr<Database> create_db_;  // null when read-only or closed
-  Statement insert_map_;
+  Statement insert_map_, insert_map_categories_;
 
   // Called without the mutex held, so a callback may take its caller's locks while another
   // thread holding those calls SetCommitCallback.

@@ -51,6 +51,15 @@ Status DecodeDetectionSet(const Statement& row, const std::string& map_id, core:
   return DecodeDetections(row.ColumnBlob(3), &d.detections);
 }
 
+// One row of load_category_vector_.
+Status DecodeCategoryVector(const Statement& row, const std::string& map_id, core::CategoryVector& v) {
+  v.map_id = map_id;
+  v.robot_id = row.ColumnText(0);
+  v.keyframe_id = row.ColumnUint64(1);
+  v.stamp_ns = row.ColumnInt64(2);
+  return DecodeFloats(row.ColumnBlob(3), &v.probabilities);
+}
+
 // One row of load_loop_closure_.
 Status DecodeLoopClosure(const Statement& row, const std::string& map_id, core::LoopClosure& c) {
   c.map_id = map_id;

@@ -21,6 +21,8 @@ Status DecodeScan(const Statement& row, const std::string& map_id, core::Scan& s
 Status DecodeKeyframe(const Statement& row, const std::string& map_id, core::Keyframe& keyframe);
 // robot_id, keyframe_id, stamp_ns, detections.
 Status DecodeDetectionSet(const Statement& row, const std::string& map_id, core::DetectionSet& d);
+// robot_id, keyframe_id, category_stamp_ns, category_vector.
+Status DecodeCategoryVector(const Statement& row, const std::string& map_id, core::CategoryVector& v);
 // robot_id, keyframe_id, matched_robot_id, matched_keyframe_id, relative pose (7), score.
 Status DecodeLoopClosure(const Statement& row, const std::string& map_id, core::LoopClosure& c);
 

@@ -50,6 +50,8 @@ void ToWire(const core::Scan& in, placegraph_msg_Scan& out, WireBuffers& buffers
 void FromWire(const placegraph_msg_Scan& in, core::Scan& out);
 void ToWire(const core::LoopClosure& in, placegraph_msg_LoopClosure& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_LoopClosure& in, core::LoopClosure& out);
+void ToWire(const core::CategoryVector& in, placegraph_msg_CategoryVector& out, WireBuffers& buffers);
+void FromWire(const placegraph_msg_CategoryVector& in, core::CategoryVector& out);
 void ToWire(const core::Ack& in, placegraph_msg_Ack& out, WireBuffers& buffers);
 void FromWire(const placegraph_msg_Ack& in, core::Ack& out);
 void ToWire(const core::Reject& in, placegraph_msg_Reject& out, WireBuffers& buffers);

@@ -48,6 +48,8 @@ void CopyPlaceInfoNumbers(const In& in, Out& out) {
   out.merged_into_id = in.merged_into_id;
   out.neighbour_count = in.neighbour_count;
   out.robot_count = in.robot_count;
+  out.category_vectors = in.category_vectors;
+  out.category_probability = in.category_probability;
 }
 
 // A hypothesis' W and the robot's position on its last edge.
@@ -134,17 +136,23 @@ void CopyCorridorEdge(const In& in, Out& out) {
 
 }  // namespace
 
-void ToWire(const core::MapQueryRequest& in, placegraph_msg_MapQueryRequest& out, WireBuffers&) {
+void ToWire(const core::MapQueryRequest& in, placegraph_msg_MapQueryRequest& out, WireBuffers& buffers) {
   out.kind = ToEnum<placegraph_msg_MapQueryKind>(in.kind);
   CopyString(in.map_id, out.map_id);
   CopyString(in.robot_id, out.robot_id);
   out.entity_id = in.entity_id;
   out.limit = in.limit;
+  ToWireEach(in.categories, out.categories, buffers,
+             [](const std::string& name, placegraph_msg_CategoryName& w) { CopyString(name, w); });
+  Lend(in.category_prior, out.category_prior);
 }
 
 void FromWire(const placegraph_msg_MapQueryRequest& in, core::MapQueryRequest& out) {
   out = {Enum<core::MapQueryKind>(in.kind), Text(in.map_id), Text(in.robot_id), in.entity_id,
          in.limit};
+  FromWireEach(in.categories, out.categories,
+               [](const placegraph_msg_CategoryName& w, std::string& name) { name = Text(w); });
+  Copy(in.category_prior, out.category_prior);
 }
 
 void ToWire(const core::MapQueryReply& in, placegraph_msg_MapQueryReply& out,

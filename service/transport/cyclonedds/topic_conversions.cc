@@ -105,6 +105,22 @@ void FromWire(const placegraph_msg_LoopClosure& in, core::LoopClosure& out) {
          in.score};
 }
 
+void ToWire(const core::CategoryVector& in, placegraph_msg_CategoryVector& out, WireBuffers&) {
+  CopyString(in.map_id, out.map_id);
+  CopyString(in.robot_id, out.robot_id);
+  out.keyframe_id = in.keyframe_id;
+  out.stamp_ns = in.stamp_ns;
+  Lend(in.probabilities, out.probabilities);
+}
+
+void FromWire(const placegraph_msg_CategoryVector& in, core::CategoryVector& out) {
+  out.map_id = SampleText(in.map_id);
+  out.robot_id = SampleText(in.robot_id);
+  out.keyframe_id = in.keyframe_id;
+  out.stamp_ns = in.stamp_ns;
+  Copy(in.probabilities, out.probabilities);
+}
+
 void ToWire(const core::Ack& in, placegraph_msg_Ack& out, WireBuffers&) {
   CopyString(in.map_id, out.map_id);
   CopyString(in.robot_id, out.robot_id);

@@ -104,6 +104,22 @@ void FromWire(const msg::LoopClosure& in, core::LoopClosure& out) {
   out.score = in.score();
 }
 
+void ToWire(const core::CategoryVector& in, msg::CategoryVector& out) {
+  out.map_id() = in.map_id;
+  out.robot_id() = in.robot_id;
+  out.keyframe_id(in.keyframe_id);
+  out.stamp_ns(in.stamp_ns);
+  out.probabilities(in.probabilities);
+}
+
+void FromWire(const msg::CategoryVector& in, core::CategoryVector& out) {
+  out.map_id = Text(in.map_id());
+  out.robot_id = Text(in.robot_id());
+  out.keyframe_id = in.keyframe_id();
+  out.stamp_ns = in.stamp_ns();
+  out.probabilities = in.probabilities();
+}
+
 void ToWire(const core::Ack& in, msg::Ack& out) {
   out.map_id() = in.map_id;
   out.robot_id() = in.robot_id;

@@ -25,6 +25,8 @@ void ToWire(const core::Scan& in, msg::Scan& out);
 void FromWire(const msg::Scan& in, core::Scan& out);
 void ToWire(const core::LoopClosure& in, msg::LoopClosure& out);
 void FromWire(const msg::LoopClosure& in, core::LoopClosure& out);
+void ToWire(const core::CategoryVector& in, msg::CategoryVector& out);
+void FromWire(const msg::CategoryVector& in, core::CategoryVector& out);
 void ToWire(const core::Ack& in, msg::Ack& out);
 void FromWire(const msg::Ack& in, core::Ack& out);
 void ToWire(const core::Reject& in, msg::Reject& out);

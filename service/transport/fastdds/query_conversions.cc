@@ -15,11 +15,15 @@ void ToWire(const core::MapQueryRequest& in, msg::MapQueryRequest& out) {
   out.robot_id() = in.robot_id;
   out.entity_id(in.entity_id);
   out.limit(in.limit);
+  CopyEach(in.categories, out.categories(), [](const std::string& name, msg::CategoryName& w) { w = name; });
+  out.category_prior(in.category_prior);
 }
 
 void FromWire(const msg::MapQueryRequest& in, core::MapQueryRequest& out) {
   out = {Enum<core::MapQueryKind>(in.kind()), Text(in.map_id()), Text(in.robot_id()),
          in.entity_id(), in.limit()};
+  CopyEach(in.categories(), out.categories, [](const msg::CategoryName& w, std::string& name) { name = Text(w); });
+  out.category_prior = in.category_prior();
 }
 
 void ToWire(const core::MapQueryReply& in, msg::MapQueryReply& out) {
@@ -96,6 +100,8 @@ void ToWire(const core::MapQueryReply& in, msg::MapQueryReply& out) {
     CopyEach(p.robots, w.robots(), [](const std::string& r, msg::RobotId& id) { id = r; });
     w.neighbour_count(p.neighbour_count);
     w.robot_count(p.robot_count);
+    w.category_vectors(p.category_vectors);
+    w.category_probability(p.category_probability);
   });
 }
 
@@ -150,6 +156,8 @@ void FromWire(const msg::MapQueryReply& in, core::MapQueryReply& out) {
     CopyEach(w.robots(), p.robots, [](const msg::RobotId& id, std::string& r) { r = Text(id); });
     p.neighbour_count = w.neighbour_count();
     p.robot_count = w.robot_count();
+    p.category_vectors = w.category_vectors();
+    p.category_probability = w.category_probability();
   });
 }
 

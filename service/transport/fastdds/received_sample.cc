@@ -85,6 +85,7 @@ void RestoreMapAndRobot(const std::vector<std::string>& ids, Core& out) {
 void RestoreIds(const std::vector<std::string>& ids, core::Keyframe& out) { RestoreMapAndRobot(ids, out); }
 void RestoreIds(const std::vector<std::string>& ids, core::DetectionSet& out) { RestoreMapAndRobot(ids, out); }
 void RestoreIds(const std::vector<std::string>& ids, core::Scan& out) { RestoreMapAndRobot(ids, out); }
+void RestoreIds(const std::vector<std::string>& ids, core::CategoryVector& out) { RestoreMapAndRobot(ids, out); }
 void RestoreIds(const std::vector<std::string>& ids, core::LoopClosure& out) {
   RestoreMapAndRobot(ids, out);
   if (ids.size() == 3) out.matched_robot_id = ids[2];

@@ -37,6 +37,8 @@ template <>
 inline constexpr IdLayout kIdLayout<core::Scan> = IdLayout::kMapAndRobot;
 template <>
 inline constexpr IdLayout kIdLayout<core::LoopClosure> = IdLayout::kLoopClosure;
+template <>
+inline constexpr IdLayout kIdLayout<core::CategoryVector> = IdLayout::kMapAndRobot;
 
 // Reads the id strings of `layout` from a serialized @final sample (4-byte encapsulation header,
 // then plain CDR, either byte order). False with `fault` set when a string is empty (CDR strings
@@ -99,6 +101,7 @@ void RestoreIds(const std::vector<std::string>& ids, core::Keyframe& out);
 void RestoreIds(const std::vector<std::string>& ids, core::DetectionSet& out);
 void RestoreIds(const std::vector<std::string>& ids, core::Scan& out);
 void RestoreIds(const std::vector<std::string>& ids, core::LoopClosure& out);
+void RestoreIds(const std::vector<std::string>& ids, core::CategoryVector& out);
 template <typename Core>
 void RestoreIds(const std::vector<std::string>&, Core&) {}
 

@@ -30,6 +30,7 @@ PLACEGRAPH_WIRE_TYPE(LoopClosure, LoopClosure);
 PLACEGRAPH_WIRE_TYPE(Ack, Ack);
 PLACEGRAPH_WIRE_TYPE(Reject, Reject);
 PLACEGRAPH_WIRE_TYPE(MapEvent, MapEvent);
+PLACEGRAPH_WIRE_TYPE(CategoryVector, CategoryVector);
 PLACEGRAPH_WIRE_TYPE(MapQueryRequest, MapQueryRequest);
 PLACEGRAPH_WIRE_TYPE(MapQueryReply, MapQueryReply);
 PLACEGRAPH_WIRE_TYPE(LocalizeRequest, LocalizeRequest);

@@ -134,6 +134,32 @@ TEST_P(PubSub, DetectionsScansAndLoopClosuresArriveExactly) {
   EXPECT_EQ(got_closure.score, 0.875f);
 }
 
+TEST_P(PubSub, CategoryVectorArrivesExactly) {
+  Inbox<core::CategoryVector> vectors;
+  auto robot = Sender("robot");
+  auto service = Receiver("service");
+  ASSERT_TRUE(robot && service);
+  ASSERT_TRUE(service->Subscribe(Topic::kCategoryVectors, vectors.Handler()).ok());
+  const core::CategoryVector sent{"floor-3", "robot-a", 7, 11, {0.625f, 0.25f, 0.f, 0.125f}};
+  ASSERT_TRUE(robot->Publish(sent).ok());
+  ASSERT_TRUE(vectors.WaitFor(1, 8s));
+  const core::CategoryVector got = vectors.messages()[0];
+  EXPECT_EQ(got.map_id, "floor-3");
+  EXPECT_EQ(got.robot_id, "robot-a");
+  EXPECT_EQ(got.keyframe_id, 7u);
+  EXPECT_EQ(got.stamp_ns, 11);
+  EXPECT_EQ(got.probabilities, sent.probabilities);
+}
+
+TEST_P(PubSub, CategoryVectorBeyondTheIdlBoundIsNotSent) {
+  auto robot = Sender("robot");
+  ASSERT_TRUE(robot);
+  core::CategoryVector vector{"floor-3", "robot-a", 7, 11, std::vector<float>(65, 1.f / 65)};
+  const Status s = robot->Publish(vector);
+  EXPECT_EQ(s.code(), ErrorCode::kInvalidArgument);
+  EXPECT_THAT(s.message(), HasSubstr("CategoryVector.probabilities"));
+}
+
 // Cyclone serves late joiners from the durability_service history (KEEP_LAST 1 unless set):
 // every sample must arrive, not only the last.
 TEST_P(PubSub, LateSubscriberReceivesEveryIngestSampleAndMapEventPublishedBefore) {

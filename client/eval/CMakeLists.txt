@@ -6,6 +6,7 @@ placegraph_library(placegraph_eval
   SOURCES
     all_command.cc
     categories_command.cc
+    categories_via_daemon.cc
     category_scorer.cc
     corridor_walk.cc
     daemon_junction_reader.cc

@@ -1,14 +1,22 @@
-// `placegraph-eval categories [--floorplan F.png] [--accuracy A] [--stay P]`: place categories by
-// recursive Bayesian filtering against per-frame maximum likelihood (semantic-fork-topology Fig. 8).
+// `placegraph-eval categories [--floorplan F.png | --floorplans DIR] [--accuracy A] [--stay P]
+// [--via-daemon]`: place categories by recursive Bayesian filtering against per-frame maximum
+// likelihood (semantic-fork-topology Fig. 8).
 // A simulated fleet tours the plan (default: the generated building of --seed); each keyframe in a
 // room gets a simulated classifier's probability vector around the room's true category, right
 // (its largest entry true) --accuracy of the frames (sim::DrawCategoryVector). Maximum likelihood
 // labels each frame by its own largest entry; the filter (mapping::PlaceCategoryFilter, one per
-// room, frames in the fleet's order) labels it by its place's posterior after that frame.
+// room, frames in the fleet's order) labels it by its place's posterior after that frame. With
+// --via-daemon the robots publish their vectors with their keyframes into a real placegraphd, all
+// at once, and a frame is labelled right when the daemon's final label of the place holding it is
+// its room's category (the daemon's segmentation errors count against it). --floorplans runs every
+// plan of the folder and gives the means of the tuning and of the validation plans (plan_split.h).
 //
 // The last line is one JSON object:
-//   {"plan": "generated-1", "frames": 1800, "rooms": 40, "accuracy": 0.6, "stay": 0.9,
-//    "ml_accuracy": 0.60, "filtered_accuracy": 0.93, "gain_points": 33.0, "final_place_accuracy": 0.97}
+//   {"seed": 1, "accuracy": 0.6, "stay": 0.9, "via_daemon": false, "plan": "generated-1", "frames": 1800,
+//    "places": 40, "ml_accuracy": 0.60, "filtered_accuracy": 0.93, "gain_points": 33.0,
+//    "final_place_accuracy": 0.97}
+// (places: rooms offline, the daemon's places labelled from vectors with --via-daemon); with
+// --floorplans {"seed", "accuracy", "via_daemon", "plans": [...], "tuning": {means}, "validation": {means}}.
 #include <algorithm>
 #include <cstdlib>
 #include <iomanip>
@@ -16,6 +24,7 @@
 #include <string>
 
 #include "client/cli/json_writer.h"
+#include "client/eval/categories_via_daemon.h"
 #include "client/eval/eval_commands.h"
 #include "client/eval/eval_run.h"
 #include "client/eval/run_flags.h"
@@ -27,7 +36,8 @@ namespace placegraph::eval {
 namespace {
 
 constexpr char kUsage[] =
-    "usage: placegraph-eval categories [--floorplan F.png] [--seed S] [--accuracy A] [--stay P] [--json]\n";
+    "usage: placegraph-eval categories [--floorplan F.png | --floorplans DIR] [--seed S] [--accuracy A] [--stay P]\n"
+    "                                  [--via-daemon [--robots N] [--domain D]] [--json]\n";
 
 struct CategoryFigures {
   std::string plan;
@@ -100,14 +110,92 @@ Result<CategoryFigures> Evaluate(const sim::World& world, uint64_t seed, const s
 
 double Share(size_t part, size_t whole) { return whole == 0 ? 0.0 : static_cast<double>(part) / whole; }
 
+struct PlanFigures {
+  std::string plan;
+  PlanSet set = PlanSet::kValidation;
+  size_t frames = 0, ml_right = 0, filtered_right = 0;
+  size_t places = 0, places_right = 0;  // rooms (offline) or the daemon's labelled places
+};
+
+Result<PlanFigures> EvaluatePlan(const options::Flags& flags, const sim::World& world, uint64_t seed,
+                                 const sim::CategoryVectorOptions& classifier,
+                                 const mapping::CategoryFilterOptions& filter) {
+  PlanFigures out;
+  if (flags.GetBool("via-daemon")) {
+    DaemonRunOptions daemon;
+    daemon.placegraphd = DefaultPlacegraphdPath();
+    daemon.domain = static_cast<int>(flags.GetInt("domain"));
+    auto figures = EvaluateCategoriesViaDaemon(world, seed, static_cast<int>(flags.GetInt("robots")), classifier, daemon);
+    if (!figures.ok()) return figures.status();
+    out = {figures->plan, PlanSet::kValidation, figures->frames, figures->ml_right, figures->labelled_right,
+           figures->places, figures->places_right};
+  } else {
+    auto figures = Evaluate(world, seed, classifier, filter);
+    if (!figures.ok()) return figures.status();
+    out = {figures->plan, PlanSet::kValidation, figures->frames, figures->ml_right, figures->filtered_right,
+           figures->rooms, figures->places_right};
+  }
+  return out;
+}
+
+void WriteFigures(const PlanFigures& f, cli::JsonWriter& json) {
+  const double ml = Share(f.ml_right, f.frames), filtered = Share(f.filtered_right, f.frames);
+  json.Field("plan", f.plan)
+      .Field("frames", static_cast<uint64_t>(f.frames))
+      .Field("places", static_cast<uint64_t>(f.places))
+      .Field("ml_accuracy", ml)
+      .Field("filtered_accuracy", filtered)
+      .Field("gain_points", 100.0 * (filtered - ml))
+      .Field("final_place_accuracy", Share(f.places_right, f.places));
+}
+
+void PrintFigures(const PlanFigures& f, bool via_daemon, std::ostream& out) {
+  const double ml = Share(f.ml_right, f.frames), filtered = Share(f.filtered_right, f.frames);
+  out << f.plan << ": " << f.frames << " keyframes in " << f.places << (via_daemon ? " labelled places" : " rooms")
+      << std::fixed << std::setprecision(3) << "; maximum likelihood per frame " << ml << ", "
+      << (via_daemon ? "placegraphd's place labels " : "Bayesian filter ") << filtered << " ("
+      << std::setprecision(1) << 100.0 * (filtered - ml) << " points better), places right "
+      << std::setprecision(3) << Share(f.places_right, f.places) << std::defaultfloat << "\n";
+}
+
+// The means per plan of one set, as one JSON object under the set's name.
+void WriteSet(const std::vector<PlanFigures>& plans, PlanSet set, cli::JsonWriter& json, std::ostream* out) {
+  double ml = 0, filtered = 0, places = 0;
+  size_t n = 0;
+  for (const PlanFigures& f : plans) {
+    if (f.set != set) continue;
+    ++n;
+    ml += Share(f.ml_right, f.frames);
+    filtered += Share(f.filtered_right, f.frames);
+    places += Share(f.places_right, f.places);
+  }
+  const double k = n == 0 ? 1.0 : static_cast<double>(n);
+  json.Key(std::string(PlanSetName(set))).BeginObject();
+  json.Field("plans", static_cast<uint64_t>(n))
+      .Field("ml_accuracy", ml / k)
+      .Field("filtered_accuracy", filtered / k)
+      .Field("gain_points", 100.0 * (filtered - ml) / k)
+      .Field("final_place_accuracy", places / k);
+  json.EndObject();
+  if (out) {
+    *out << PlanSetName(set) << " (" << n << " plans): " << std::fixed << std::setprecision(3) << "maximum likelihood "
+         << ml / k << ", filtered " << filtered / k << " (" << std::setprecision(1) << 100.0 * (filtered - ml) / k
+         << " points better)" << std::defaultfloat << "\n";
+  }
+}
+
 }  // namespace
 
 int RunCategoriesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   options::Flags flags;
   flags.DefineString("floorplan", "", "F.png", "a floor plan (default: the generated building of --seed)");
+  DefineFolderFlags(flags);
   flags.DefineInt("seed", 1, 0, INT64_MAX, "S", "building, tours and classifier noise");
   flags.DefineString("accuracy", "0.6", "A", "share of frames the simulated classifier gets right");
-  flags.DefineString("stay", "0.9", "P", "the filter's Markov stay probability");
+  flags.DefineString("stay", "0.9", "P", "the filter's Markov stay probability (offline; placegraphd uses 0.9)");
+  flags.DefineBool("via-daemon", "publish the robots' vectors into a real placegraphd and score its place labels");
+  flags.DefineInt("robots", 3, 1, 64, "N", "robots publishing at once (--via-daemon)");
+  flags.DefineInt("domain", 77, 0, 232, "D", "the private placegraphd's DDS domain (--via-daemon)");
   DefineOutputFlags(flags);
   sim::CategoryVectorOptions classifier;
   mapping::CategoryFilterOptions filter;
@@ -122,40 +210,55 @@ int RunCategoriesCommand(const std::vector<std::string>& args, std::ostream& out
   };
   if (auto exit_code = ParseCommandLine(flags, args, "categories", kUsage, read, out, err)) return *exit_code;
   const uint64_t seed = static_cast<uint64_t>(flags.GetInt("seed"));
-  auto world = LoadWorld(flags, seed);
-  if (!world.ok()) {
-    err << "placegraph-eval categories: " << world.status().ToString() << "\n";
-    return kExitFailed;
-  }
-  auto figures = Evaluate(*world, seed, classifier, filter);
-  if (!figures.ok()) {
-    err << "placegraph-eval categories: " << figures.status().ToString() << "\n";
-    return kExitFailed;
-  }
-  const double ml = Share(figures->ml_right, figures->frames);
-  const double filtered = Share(figures->filtered_right, figures->frames);
-  if (!flags.GetBool("json")) {
-    out << figures->plan << ": " << figures->frames << " keyframes in " << figures->rooms << " rooms, classifier right "
-        << classifier.accuracy << " of the frames\n"
-        << std::fixed << std::setprecision(3) << "  maximum likelihood per frame: " << ml << "\n"
-        << "  Bayesian filter (stay " << filter.stay_probability << "): " << filtered << " (" << std::setprecision(1)
-        << 100.0 * (filtered - ml) << " points better)\n"
-        << std::setprecision(3) << "  places labelled right at the end: " << Share(figures->places_right, figures->rooms)
-        << std::defaultfloat << "\n";
-  }
+  const bool json_only = flags.GetBool("json");
+  const bool via_daemon = flags.GetBool("via-daemon");
   cli::JsonWriter json;
-  json.BeginObject()
-      .Field("plan", figures->plan)
-      .Field("seed", seed)
-      .Field("frames", static_cast<uint64_t>(figures->frames))
-      .Field("rooms", static_cast<uint64_t>(figures->rooms))
-      .Field("accuracy", classifier.accuracy)
-      .Field("stay", filter.stay_probability)
-      .Field("ml_accuracy", ml)
-      .Field("filtered_accuracy", filtered)
-      .Field("gain_points", 100.0 * (filtered - ml))
-      .Field("final_place_accuracy", Share(figures->places_right, figures->rooms))
-      .EndObject();
+  if (flags.GetString("floorplans").empty()) {
+    auto world = LoadWorld(flags, seed);
+    if (!world.ok()) {
+      err << "placegraph-eval categories: " << world.status().ToString() << "\n";
+      return kExitFailed;
+    }
+    auto figures = EvaluatePlan(flags, *world, seed, classifier, filter);
+    if (!figures.ok()) {
+      err << "placegraph-eval categories: " << figures.status().ToString() << "\n";
+      return kExitFailed;
+    }
+    if (!json_only) PrintFigures(*figures, via_daemon, out);
+    json.BeginObject().Field("seed", seed).Field("accuracy", classifier.accuracy).Field("stay", filter.stay_probability);
+    json.Field("via_daemon", via_daemon);
+    WriteFigures(*figures, json);
+    json.EndObject();
+    out << json.str() << "\n";
+    return kExitOk;
+  }
+  auto folder = OpenPlanFolder(flags, 0.05, "categories", out, err);
+  if (const int* exit_code = std::get_if<int>(&folder)) return *exit_code;
+  const PlanFolder& plans = std::get<PlanFolder>(folder);
+  std::vector<PlanFigures> all;
+  for (const PlanFiles& files : plans.plans) {
+    auto world = LoadPlanWorld(files, seed);
+    auto figures = world.ok() ? EvaluatePlan(flags, *world, seed, classifier, filter) : Result<PlanFigures>(world.status());
+    if (!figures.ok()) {
+      err << "placegraph-eval categories: " << files.floorplan.string() << ": " << figures.status().ToString() << "\n";
+      return kExitFailed;
+    }
+    figures->plan = files.floorplan.stem().string();
+    figures->set = plans.split.SetOf(figures->plan);
+    if (!json_only) PrintFigures(*figures, via_daemon, out);
+    all.push_back(std::move(figures).value());
+  }
+  json.BeginObject().Field("seed", seed).Field("accuracy", classifier.accuracy).Field("via_daemon", via_daemon);
+  json.Key("plans").BeginArray();
+  for (const PlanFigures& f : all) {
+    json.BeginObject();
+    WriteFigures(f, json);
+    json.EndObject();
+  }
+  json.EndArray();
+  WriteSet(all, PlanSet::kTuning, json, json_only ? nullptr : &out);
+  WriteSet(all, PlanSet::kValidation, json, json_only ? nullptr : &out);
+  json.EndObject();
   out << json.str() << "\n";
   return kExitOk;
 }

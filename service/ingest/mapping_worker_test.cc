@@ -187,6 +187,44 @@ TEST_F(MappingWorkerTest, AStoredPlaceCarriesItsObjectsAndItsCategoryGuess) {
   EXPECT_EQ(events_.front().entity_id, p.place_id);
 }
 
+// A classifier saying "lab" (default list index 4) most of the time names the place, over the
+// kitchen its objects suggest; the restarted worker, replaying the log, gives the same label.
+TEST_F(MappingWorkerTest, ClassifierVectorsNameThePlaceAndARebuildKeepsTheLabel) {
+  for (uint64_t id = 1; id <= 9; ++id) {
+    std::vector<float> v(8, 0.05f);
+    v[id % 3 == 0 ? 1 : 4] = 0.65f;  // every third frame says corridor
+    pipeline_->OnCategoryVector({"floor", "r1", id, static_cast<int64_t>(id) * 500'000'000, v});  // held for its keyframe
+  }
+  WalkThroughRoom({"refrigerator", "microwave", "cup"});
+  auto places = store_->ListPlaces("floor");
+  ASSERT_TRUE(places.ok() && places->size() == 1u);
+  EXPECT_EQ(places->front().category, "lab");
+  EXPECT_EQ(places->front().category_vectors, 9u);
+  EXPECT_GT(places->front().category_probability, 0.5f);
+  const auto vectors_logged = [&] {
+    auto log = store_->LoadMappingLog("floor");
+    return log.ok() ? std::count_if(log->begin(), log->end(), [](const storage::MappingLogEntry& e) {
+      return e.kind == storage::MappingLogEntry::Kind::kCategoryVector;
+    }) : -1;
+  };
+  EXPECT_EQ(vectors_logged(), 9);
+  // A replayed vector (a robot restarted) is not taken or logged again.
+  pipeline_->OnCategoryVector({"floor", "r1", 2, 1'000'000'000, std::vector<float>(8, 0.125f)});
+  ASSERT_TRUE(store_->Flush().ok());
+  worker_->WaitIdle();
+  EXPECT_EQ(vectors_logged(), 9);
+
+  worker_->Stop();
+  std::vector<std::string> inputs;
+  MappingWorker restarted("floor", std::make_unique<RecordingSegmenter>(&inputs), store_.get(), [](core::MapEvent) {});
+  ASSERT_TRUE(restarted.Rebuild().ok());
+  auto rebuilt = store_->ListPlaces("floor");
+  ASSERT_TRUE(rebuilt.ok() && rebuilt->size() == 1u);
+  EXPECT_EQ(rebuilt->front().category, "lab");
+  EXPECT_EQ(rebuilt->front().category_vectors, 9u);
+  EXPECT_FLOAT_EQ(rebuilt->front().category_probability, places->front().category_probability);
+}
+
 TEST_F(MappingWorkerTest, ARoomLookedIntoByOneDoorIsStoredAsAPlaceOfItsOwn) {
   // r1 walks through a 0.9 m door at x = 2.75 and back out by it, seeing the same landmarks on
   // both sides: only the scans tell the room beyond apart.

@@ -25,7 +25,7 @@ placegraph_library(placegraph_storage_sqlite
   PRIVATE_LIBS SQLite::SQLite3 Threads::Threads)
 
 # The tests' robot samples come from tests/testing/keyframe_factory.h (placegraph_testing).
-foreach(component blob_codec category_list_text schema_migrations sqlite_map_store store_writer crash_recovery rebuild_queries
+foreach(component blob_codec category_list_text category_vectors_store schema_migrations sqlite_map_store store_writer crash_recovery rebuild_queries
                   junction_layer_store prior_layer_store edge_state_store)
   placegraph_add_test(storage_${component}_test
     SOURCES ${component}_test.cc

@@ -277,9 +277,26 @@ CREATE TABLE edge_traversal_times (
 )sql";
 
 // Version 11: place categories by Bayesian filtering. A keyframe's classifier vector (packed
-// little-endian floats; the first one sent stands), each map's category list and prior, and what
-// a place's category was filtered from (0 vectors: guessed from objects and shape).
+// little-endian floats; the first one sent stands), each map's category list and prior, what a
+// place's category was filtered from (0 vectors: guessed from objects and shape), and the mapping
+// log's kind 5 (a category vector; the table rebuilt with its rows and indexes, as for version 4).
 constexpr const char* kV11CategoryVectors = R"sql(
+CREATE TABLE mapping_log_v11 (
+  entry INTEGER PRIMARY KEY,
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  kind INTEGER NOT NULL CHECK (kind BETWEEN 0 AND 5),
+  robot_id TEXT NOT NULL DEFAULT '',
+  keyframe_id INTEGER NOT NULL DEFAULT 0,
+  matched_robot_id TEXT NOT NULL DEFAULT '',
+  matched_keyframe_id INTEGER NOT NULL DEFAULT 0,
+  scan_id INTEGER NOT NULL DEFAULT 0
+) STRICT;
+INSERT INTO mapping_log_v11 SELECT entry, map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id,
+  scan_id FROM mapping_log;
+DROP TABLE mapping_log;
+ALTER TABLE mapping_log_v11 RENAME TO mapping_log;
+CREATE INDEX mapping_log_by_map ON mapping_log (map_id, entry);
+CREATE INDEX mapping_log_by_input ON mapping_log (map_id, kind, robot_id, keyframe_id, scan_id);
 ALTER TABLE keyframes ADD COLUMN category_vector BLOB;
 ALTER TABLE keyframes ADD COLUMN category_stamp_ns INTEGER;
 CREATE TABLE map_categories (

@@ -123,6 +123,36 @@ TEST(SchemaMigrations, StoreUpgradesAVersionOneFileAndKeepsItsRows) {
   EXPECT_EQ(VersionOf(path), LatestSchemaVersion());
 }
 
+TEST(SchemaMigrations, VersionElevenKeepsAVersionTenLogAndTakesCategoryVectorEntries) {
+  TempDir dir;
+  const std::string path = dir.File("v10.db");
+  {
+    std::unique_ptr<Database> db = OpenFile(path);
+    ASSERT_TRUE(MigrateTo(*db, 10).ok());
+    WriteV1Rows(*db);
+    ASSERT_TRUE(db->Execute("INSERT INTO mapping_log (entry, map_id, kind, robot_id, keyframe_id, scan_id) VALUES "
+                            "(3, 'lab', 0, 'r1', 1, 0), (4, 'lab', 4, 'r1', 1, 12)")
+                    .ok());
+    EXPECT_FALSE(db->Execute("INSERT INTO mapping_log (map_id, kind) VALUES ('lab', 5)").ok());
+  }
+  using Kind = MappingLogEntry::Kind;
+  Result<std::unique_ptr<SqliteMapStore>> store = SqliteMapStore::Open(OptionsFor(path));
+  ASSERT_TRUE(store.ok()) << store.status().ToString();
+  PlaceGraphUpdate update;
+  update.map_id = "lab";
+  update.log = {{Kind::kCategoryVector, {"r1", 1}, {}}};
+  ASSERT_TRUE((*store)->EnqueuePlaceGraphUpdate(update).ok());
+  ASSERT_TRUE((*store)->Flush().ok());
+  auto log = (*store)->LoadMappingLog("lab");
+  ASSERT_TRUE(log.ok()) << log.status().ToString();
+  const std::vector<MappingLogEntry> expected = {
+      {Kind::kKeyframe, {"r1", 1}, {}}, {Kind::kScan, {"r1", 1}, {}, 12}, {Kind::kCategoryVector, {"r1", 1}, {}}};
+  EXPECT_EQ(*log, expected);
+  Result<core::MapCategories> categories = (*store)->LoadMapCategories("lab");
+  ASSERT_TRUE(categories.ok()) << categories.status().ToString();
+  EXPECT_TRUE(categories->names.empty()) << "a map older than its list has the default one";
+}
+
 TEST(SchemaMigrations, StoreUpgradesAVersionThreeMappingLogKeepingItsOrderAndIndex) {
   TempDir dir;
   const std::string path = dir.File("v3.db");

@@ -85,3 +85,8 @@ placegraph_add_test(blocked_edges_daemon_test SOURCES blocked_edges_daemon_test.
 placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
   LIBS placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds cli DOMAIN 150 TIMEOUT 120)
+
+# Place categories from robots' classifier vectors through a real placegraphd on both vendors.
+placegraph_add_test(category_vectors_daemon_test SOURCES category_vectors_daemon_test.cc
+  LIBS placegraph_eval placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 220 TIMEOUT 300)

@@ -49,7 +49,8 @@ TEST_P(RequestReply, EveryRequestFieldReachesTheServer) {
                           })
                   .ok());
   ASSERT_TRUE(
-      client->Call(core::MapQueryRequest{core::MapQueryKind::kGetPlace, "floor-3", "robot-a", 17, 9},
+      client->Call(core::MapQueryRequest{core::MapQueryKind::kGetPlace, "floor-3", "robot-a", 17, 9,
+                                         {"office", "meeting_room"}, {0.25, 0.75}},
                    3s)
           .ok());
   ASSERT_TRUE(client
@@ -63,6 +64,8 @@ TEST_P(RequestReply, EveryRequestFieldReachesTheServer) {
   EXPECT_EQ(query.robot_id, "robot-a");
   EXPECT_EQ(query.entity_id, 17u);
   EXPECT_EQ(query.limit, 9u);
+  EXPECT_EQ(query.categories, (std::vector<std::string>{"office", "meeting_room"}));
+  EXPECT_EQ(query.category_prior, (std::vector<double>{0.25, 0.75}));
   EXPECT_EQ(route.map_id, "floor-3");
   EXPECT_EQ(route.robot_id, "robot-a");
   EXPECT_EQ(route.from_kind, core::NodeKind::kJunction);

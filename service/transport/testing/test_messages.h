@@ -94,6 +94,8 @@ inline core::MapQueryReply MakeMapQueryReply(size_t places) {
     }
     place.neighbour_count = 70 + static_cast<uint32_t>(p);  // more than listed, as a hub's
     place.robot_count = 40;
+    place.category_vectors = 37 + static_cast<uint32_t>(p);
+    place.category_probability = 0.875f;
     reply.places.push_back(place);
   }
   return reply;
@@ -162,6 +164,8 @@ inline void ExpectSameMapQueryReply(const core::MapQueryReply& a, const core::Ma
     EXPECT_EQ(a.places[i].robots, b.places[i].robots);
     EXPECT_EQ(a.places[i].neighbour_count, b.places[i].neighbour_count);
     EXPECT_EQ(a.places[i].robot_count, b.places[i].robot_count);
+    EXPECT_EQ(a.places[i].category_vectors, b.places[i].category_vectors);
+    EXPECT_EQ(a.places[i].category_probability, b.places[i].category_probability);
   }
 }
 

@@ -31,5 +31,14 @@ TEST(MapCreateCommand, OnlyAlreadyExistsCountsAsSuccess) {
   EXPECT_FALSE(Typed(*command).TreatsAsSuccess(ErrorCode::kTimeout));
 }
 
+TEST(MapCreateCommand, ABadCategoryListIsAUsageErrorBeforeAnyQuery) {
+  const auto command = CreateMapCreateCommand();
+  EXPECT_TRUE(command->CheckArguments(ParsedFlags(*command, {"lab", "--categories", "office,lab"})).ok());
+  const Status bad = command->CheckArguments(
+      ParsedFlags(*command, {"lab", "--categories", "office,lab", "--category-prior", "kitchen=0.5"}));
+  EXPECT_EQ(bad.code(), ErrorCode::kInvalidArgument);
+  EXPECT_NE(bad.message().find("'kitchen'"), std::string::npos) << bad.message();
+}
+
 }  // namespace
 }  // namespace placegraph::cli

@@ -34,5 +34,16 @@ TEST(WritePlaceJson, CarriesEachClassesSightings) {
   EXPECT_NE(json.str().find(R"("name":"chair","count":3,"sightings":7)"), std::string::npos) << json.str();
 }
 
+TEST(CategoryText, SaysWhetherClassifierVectorsOrObjectsGaveTheCategory) {
+  core::PlaceInfo p;
+  EXPECT_EQ(CategoryText(p), "-");
+  p.category = "kitchen";
+  EXPECT_EQ(CategoryText(p), "kitchen");
+  p.category = "office";
+  p.category_vectors = 37;
+  p.category_probability = 0.934f;
+  EXPECT_EQ(CategoryText(p), "office (filtered from 37 classifier vectors, P 0.93)");
+}
+
 }  // namespace
 }  // namespace placegraph::cli

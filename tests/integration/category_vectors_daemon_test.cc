@@ -5,7 +5,9 @@
 // stored, and the same labels after a restart.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -139,6 +141,10 @@ TEST_P(CategoryVectorsDaemon, PlacesTakeTheFilteredCategoryBadVectorsAreRefusedA
   // Bad vectors: refused by reason, counted, nothing stored.
   auto robot = MakeClient(domain, vendor, "categories-bad-robot");
   ASSERT_TRUE(robot);
+  // Rejects are VOLATILE: the robot hears them once its reader matched the daemon's writer, which
+  // discovery does about when a first request is answered.
+  ASSERT_TRUE(robot->GetStatus().ok());
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   const std::string& robot_id = run->robots[0].robot_id;
   const uint64_t keyframe = run->robots[0].keyframes.back().keyframe_id;
   ASSERT_TRUE(robot->PublishCategoryVector({kMap, robot_id, keyframe, 0, {0.5f, 0.5f}}).ok());

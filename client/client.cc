@@ -94,6 +94,12 @@ Status Client::PublishEdgeState(const core::EdgeStateReport& report) {
   return transport_->Publish(report);
 }
 
+Status Client::PublishCategoryVector(const core::CategoryVector& vector) {
+  std::lock_guard<std::mutex> publish_lock(publish_mutex_);
+  written_.insert(transport::Topic::kCategoryVectors);
+  return transport_->Publish(vector);
+}
+
 Status Client::WaitForDelivery(std::chrono::milliseconds timeout) {
   std::lock_guard<std::mutex> publish_lock(publish_mutex_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -210,7 +216,7 @@ void Client::ReleaseSettledHistory() {
   // memory over months and be sent again, all of it, to every restarted service.
   for (transport::Topic topic :
        {transport::Topic::kDetections, transport::Topic::kScans, transport::Topic::kLoopClosures,
-        transport::Topic::kEdgeStates}) {
+        transport::Topic::kEdgeStates, transport::Topic::kCategoryVectors}) {
     if (written_.count(topic)) ReleaseDelivered(topic, kDeliveryWait);
   }
 }
@@ -258,10 +264,12 @@ Result<core::MapQueryReply> Client::ListMaps() {
   return MapQuery(request);
 }
 
-Result<core::MapQueryReply> Client::CreateMap(const std::string& map_id) {
+Result<core::MapQueryReply> Client::CreateMap(const std::string& map_id, const core::MapCategories& categories) {
   core::MapQueryRequest request;
   request.kind = core::MapQueryKind::kCreateMap;
   request.map_id = map_id;
+  request.categories = categories.names;
+  request.category_prior = categories.prior;
   return MapQuery(request);
 }
 

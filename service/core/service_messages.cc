@@ -11,7 +11,7 @@ constexpr std::array<std::string_view, kRejectReasonCount> kRejectNames = {
     "bad_class_id",   "bad_confidence",       "keyframe_id_regression", "bad_descriptors",
     "bad_scan",       "unknown_keyframe",     "overloaded",        "pose_out_of_range",
     "bad_keyframe_id", "bad_tracking",        "bad_detection",     "bad_loop_closure",
-    "duplicate_detections", "undecodable", "unknown_edge", "bad_value",
+    "duplicate_detections", "undecodable", "unknown_edge", "bad_value", "bad_category_vector",
 };
 
 }  // namespace
@@ -35,6 +35,7 @@ std::string_view SampleKindName(SampleKind kind) {
     case SampleKind::kScan: return "scan";
     case SampleKind::kLoopClosure: return "loop_closure";
     case SampleKind::kEdgeState: return "edge_state";
+    case SampleKind::kCategoryVector: return "category_vector";
   }
   return "unknown";
 }

@@ -43,14 +43,15 @@ enum class RejectReason : uint8_t {
   kUndecodable,          // the sample could not be decoded (sender known from its writer)
   kUnknownEdge,          // an edge state report naming an edge the map does not hold
   kBadValue,             // a field outside its rules (an edge state report's reason)
+  kBadCategoryVector,    // not one finite, non-negative entry per map category summing to 1
 };
-inline constexpr int kRejectReasonCount = 24;
+inline constexpr int kRejectReasonCount = 25;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);
 std::optional<RejectReason> RejectReasonFromName(std::string_view name);
 
-enum class SampleKind : uint8_t { kKeyframe = 0, kDetections, kScan, kLoopClosure, kEdgeState };
+enum class SampleKind : uint8_t { kKeyframe = 0, kDetections, kScan, kLoopClosure, kEdgeState, kCategoryVector };
 std::string_view SampleKindName(SampleKind kind);
 
 struct Reject {

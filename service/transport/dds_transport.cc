@@ -47,7 +47,7 @@ template <typename Core>
 inline constexpr bool kFromRobot =
     std::is_same_v<Core, core::Keyframe> || std::is_same_v<Core, core::DetectionSet> ||
     std::is_same_v<Core, core::Scan> || std::is_same_v<Core, core::LoopClosure> ||
-    std::is_same_v<Core, core::EdgeStateReport>;
+    std::is_same_v<Core, core::EdgeStateReport> || std::is_same_v<Core, core::CategoryVector>;
 
 }  // namespace
 
@@ -73,7 +73,8 @@ void DdsTransport::OnUndecodable(const std::string& topic_name, const std::strin
       {Topic::kDetections, core::SampleKind::kDetections},
       {Topic::kScans, core::SampleKind::kScan},
       {Topic::kLoopClosures, core::SampleKind::kLoopClosure},
-      {Topic::kEdgeStates, core::SampleKind::kEdgeState}};
+      {Topic::kEdgeStates, core::SampleKind::kEdgeState},
+      {Topic::kCategoryVectors, core::SampleKind::kCategoryVector}};
   for (const auto& [topic, kind] : kRobotTopics) {
     if (TopicName(topic) != topic_name) continue;
     dropped_[static_cast<size_t>(topic)].fetch_add(1);

@@ -16,6 +16,7 @@ QosClass QosClassOf(Topic topic) {
     case Topic::kScans:
     case Topic::kLoopClosures:
     case Topic::kEdgeStates:
+    case Topic::kCategoryVectors:
       return QosClass::kIngest;
     case Topic::kAcks:
     case Topic::kRejects:

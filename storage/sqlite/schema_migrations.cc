@@ -276,6 +276,38 @@ CREATE TABLE edge_traversal_times (
 ) STRICT;
 )sql";
 
+// Version 11: place categories by Bayesian filtering. A keyframe's classifier vector (packed
+// little-endian floats; the first one sent stands), each map's category list and prior, what a
+// place's category was filtered from (0 vectors: guessed from objects and shape), and the mapping
+// log's kind 5 (a category vector; the table rebuilt with its rows and indexes, as for version 4).
+constexpr const char* kV11CategoryVectors = R"sql(
+CREATE TABLE mapping_log_v11 (
+  entry INTEGER PRIMARY KEY,
+  map_id TEXT NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  kind INTEGER NOT NULL CHECK (kind BETWEEN 0 AND 5),
+  robot_id TEXT NOT NULL DEFAULT '',
+  keyframe_id INTEGER NOT NULL DEFAULT 0,
+  matched_robot_id TEXT NOT NULL DEFAULT '',
+  matched_keyframe_id INTEGER NOT NULL DEFAULT 0,
+  scan_id INTEGER NOT NULL DEFAULT 0
+) STRICT;
+INSERT INTO mapping_log_v11 SELECT entry, map_id, kind, robot_id, keyframe_id, matched_robot_id, matched_keyframe_id,
+  scan_id FROM mapping_log;
+DROP TABLE mapping_log;
+ALTER TABLE mapping_log_v11 RENAME TO mapping_log;
+CREATE INDEX mapping_log_by_map ON mapping_log (map_id, entry);
+CREATE INDEX mapping_log_by_input ON mapping_log (map_id, kind, robot_id, keyframe_id, scan_id);
+ALTER TABLE keyframes ADD COLUMN category_vector BLOB;
+ALTER TABLE keyframes ADD COLUMN category_stamp_ns INTEGER;
+CREATE TABLE map_categories (
+  map_id TEXT PRIMARY KEY NOT NULL REFERENCES maps(map_id) ON DELETE CASCADE,
+  names TEXT NOT NULL,                     -- comma-separated, in the vectors' order
+  prior TEXT NOT NULL DEFAULT ''           -- comma-separated π(c), or '' for uniform
+) STRICT;
+ALTER TABLE places ADD COLUMN category_vectors INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE places ADD COLUMN category_probability REAL NOT NULL DEFAULT 0;
+)sql";
+
 constexpr Migration kMigrations[] = {
     {1, "tables", kV1Tables},
     {2, "ingest_log and lookup indexes", kV2IngestLogAndIndexes},
@@ -287,6 +319,7 @@ constexpr Migration kMigrations[] = {
     {8, "prior junction layer", kV8PriorLayer},
     {9, "edge objects fade", kV9EdgeObjectsFade},
     {10, "edge states, restrictions and traversal times", kV10EdgeStates},
+    {11, "category vectors, map categories", kV11CategoryVectors},
 };
 
 constexpr const char* kCreateVersionTable = R"sql(

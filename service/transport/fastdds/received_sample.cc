@@ -86,6 +86,7 @@ void RestoreIds(const std::vector<std::string>& ids, core::Keyframe& out) { Rest
 void RestoreIds(const std::vector<std::string>& ids, core::DetectionSet& out) { RestoreMapAndRobot(ids, out); }
 void RestoreIds(const std::vector<std::string>& ids, core::Scan& out) { RestoreMapAndRobot(ids, out); }
 void RestoreIds(const std::vector<std::string>& ids, core::EdgeStateReport& out) { RestoreMapAndRobot(ids, out); }
+void RestoreIds(const std::vector<std::string>& ids, core::CategoryVector& out) { RestoreMapAndRobot(ids, out); }
 void RestoreIds(const std::vector<std::string>& ids, core::LoopClosure& out) {
   RestoreMapAndRobot(ids, out);
   if (ids.size() == 3) out.matched_robot_id = ids[2];

@@ -2,6 +2,7 @@
 # with one JSON line.
 add_subdirectory(common)
 add_subdirectory(fastdds_raw)
+add_subdirectory(faults)
 add_subdirectory(ingest)
 add_subdirectory(junctions)
 add_subdirectory(localize)

@@ -51,11 +51,11 @@ std::string FormatScenario(const ScenarioResult& r, const ScenarioResult* baseli
                  r.Passed() ? "PASS" : "FAIL");
   const double base_rate = baseline ? baseline->fault_rate : -1;
   text += Format("    ingest %.1f keyframes/s acknowledged during the fault (%s of baseline), %.1f/s stored overall; "
-                 "%s; %llu writes refused and retried\n",
+                 "%s; %llu writes refused and retried, the longest write held a robot %.0f ms\n",
                  r.fault_rate, RatioText(Ratio(r.fault_rate, base_rate)).c_str(), r.overall_rate,
                  r.all_acked ? Format("last ack %.1f s after publishing stopped", r.drain_s).c_str()
                              : "NOT all acknowledged in time",
-                 static_cast<unsigned long long>(r.write_failures));
+                 static_cast<unsigned long long>(r.write_failures), r.longest_write_ms);
   const double cold = baseline ? baseline->start_first_ack_ms : -1;
   for (size_t i = 0; i < r.restarts.size(); ++i) {
     const Restart& k = r.restarts[i];
@@ -88,14 +88,14 @@ std::string ScenarioJson(const ScenarioResult& r, const ScenarioResult* baseline
   return Format("{\"scenario\":\"%s\",\"robots\":%d,\"rate_hz\":%.1f,\"fault_s\":%.0f,\"sent\":%llu,\"acked\":%llu,"
                 "\"stored\":%llu,\"duplicates\":%llu,\"acked_lost\":%llu,\"integrity\":\"%s\",\"all_acked\":%s,"
                 "\"fault_rate\":%.1f,\"fault_rate_vs_baseline\":%.2f,\"overall_rate\":%.1f,\"drain_s\":%.1f,"
-                "\"write_failures\":%llu,\"dropped_datagrams\":%llu,\"rss_peak_mib\":%.1f,"
+                "\"write_failures\":%llu,\"longest_write_ms\":%.0f,\"dropped_datagrams\":%llu,\"rss_peak_mib\":%.1f,"
                 "\"rss_peak_vs_baseline\":%.2f,\"passed\":%s,",
                 r.options.name.c_str(), r.options.robots, r.options.rate_hz, r.options.fault_s,
                 static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.acked),
                 static_cast<unsigned long long>(r.stored), static_cast<unsigned long long>(r.duplicates),
                 static_cast<unsigned long long>(r.acked_lost), r.integrity == "ok" ? "ok" : "not ok",
                 r.all_acked ? "true" : "false", r.fault_rate, Ratio(r.fault_rate, baseline ? baseline->fault_rate : -1),
-                r.overall_rate, r.drain_s, static_cast<unsigned long long>(r.write_failures),
+                r.overall_rate, r.drain_s, static_cast<unsigned long long>(r.write_failures), r.longest_write_ms,
                 static_cast<unsigned long long>(r.dropped_datagrams), PeakRss(r),
                 Ratio(PeakRss(r), baseline ? PeakRss(*baseline) : -1), r.Passed() ? "true" : "false") +
          "\"restarts\":[" + restarts + "],\"rss_mib_every_5s\":[" + rss + "]}";

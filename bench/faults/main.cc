@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/flag_exit.h"
 #include "bench/common/served_daemon.h"
 #include "bench/faults/fault_report.h"
 #include "bench/faults/private_network.h"
@@ -102,14 +103,7 @@ void UseLoopbackProfiles() {
 int main(int argc, char** argv) {
   options::Flags flags;
   DefineFlags(flags);
-  if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
-    std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
-    return 2;
-  }
-  if (flags.GetBool("help")) {
-    std::printf("usage: placegraph-bench-faults [flags]\n%s", flags.Describe().c_str());
-    return 0;
-  }
+  if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-faults")) return *code;
   std::vector<transport::Vendor> vendors = {transport::Vendor::kFastDds, transport::Vendor::kCycloneDds};
   if (!flags.GetString("dds").empty()) {
     auto vendor = transport::ParseVendor(flags.GetString("dds"));

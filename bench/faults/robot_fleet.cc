@@ -1,5 +1,7 @@
 #include "bench/faults/robot_fleet.h"
 
+#include <algorithm>
+
 namespace placegraph::bench {
 namespace {
 
@@ -59,6 +61,7 @@ void RobotFleet::Publish(size_t index) {
   for (size_t k = 0; k < robot.samples.keyframes.size() && !stop_; ++k) {
     std::this_thread::sleep_until(next);
     next += period;  // behind schedule (a blocked write) it catches up, as queued keyframes would
+    const int64_t began = NowNs();
     // A refused write is retried: a robot keeps a keyframe until its transport takes it.
     while (!stop_ && !robot.client->PublishKeyframe(robot.samples.keyframes[k]).ok()) {
       ++robot.write_failures;
@@ -70,6 +73,7 @@ void RobotFleet::Publish(size_t index) {
       ++robot.write_failures;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+    robot.longest_write_ns = std::max<int64_t>(robot.longest_write_ns, NowNs() - began);
   }
 }
 
@@ -87,6 +91,7 @@ std::vector<RobotProgress> RobotFleet::Progress() const {
     p.sent = robot->sent;
     p.acked = robot->client->LastAcked(options_.map_id, p.robot_id);
     p.write_failures = robot->write_failures;
+    p.longest_write_ms = static_cast<double>(robot->longest_write_ns) / 1e6;
     progress.push_back(p);
   }
   return progress;

@@ -33,6 +33,7 @@ struct RobotProgress {
   uint64_t sent = 0;            // keyframes the transport took
   uint64_t acked = 0;           // the highest id the daemon acknowledged
   uint64_t write_failures = 0;  // writes refused (a full or blocked history) and retried
+  double longest_write_ms = 0;  // the longest one keyframe's writes (with retries) held the robot
 };
 
 class RobotFleet {
@@ -66,6 +67,7 @@ class RobotFleet {
     std::unique_ptr<Client> client;
     std::atomic<uint64_t> sent{0};
     std::atomic<uint64_t> write_failures{0};
+    std::atomic<int64_t> longest_write_ns{0};
   };
   RobotFleetOptions options_;
   std::vector<std::unique_ptr<Robot>> robots_;

@@ -1,5 +1,6 @@
 #include "bench/faults/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <thread>
@@ -181,6 +182,7 @@ Result<ScenarioResult> RunScenario(const ScenarioOptions& o, const ScenarioSetup
     result.sent += p.sent;
     result.acked += p.acked;
     result.write_failures += p.write_failures;
+    result.longest_write_ms = std::max(result.longest_write_ms, p.longest_write_ms);
   }
   auto stored = ReadStoredKeyframes(daemon.db_path(), map_id);
   if (!stored.ok()) return stored.status();

@@ -53,6 +53,7 @@ struct ScenarioResult {
   ScenarioOptions options;
   uint64_t sent = 0, acked = 0, stored = 0, duplicates = 0, acked_lost = 0;
   uint64_t write_failures = 0;
+  double longest_write_ms = 0;   // the longest a robot's keyframe write blocked it (any robot)
   uint64_t dropped_datagrams = 0;
   double fault_rate = 0;         // keyframes acknowledged per second during the fault
   double overall_rate = 0;       // keyframes stored per second, first publish to last ack

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/flag_exit.h"
 #include "bench/ingest/dds_floor.h"
 #include "bench/ingest/end_to_end.h"
 #include "bench/ingest/raw_floor.h"
@@ -121,14 +122,7 @@ Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
 int main(int argc, char** argv) {
   options::Flags flags;
   DefineFlags(flags);
-  if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
-    std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
-    return 2;
-  }
-  if (flags.GetBool("help")) {
-    std::printf("usage: placegraph-bench-ingest [flags]\n%s", flags.Describe().c_str());
-    return 0;
-  }
+  if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-ingest")) return *code;
   const std::string dds = flags.GetString("dds").empty() ? "fastdds" : flags.GetString("dds");
   const Result<transport::Vendor> parsed = transport::ParseVendor(dds);
   if (!parsed.ok()) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/flag_exit.h"
 #include "bench/common/median.h"
 #include "bench/common/process_memory.h"
 #include "bench/mapping/synthetic_floor.h"
@@ -79,14 +80,7 @@ int main(int argc, char** argv) {
   flags.DefineInt("patrol-rows", 0, 0, 1000000, "N", "0: an endless floor; else N rows swept again and again");
   flags.DefineBool("keep-landmarks", "keep every keyframe's landmark ids (release_landmarks off)");
   flags.DefineBool("help", "print this help");
-  if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
-    std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
-    return 2;
-  }
-  if (flags.GetBool("help")) {
-    std::printf("usage: placegraph-bench-mapping [flags]\n%s", flags.Describe().c_str());
-    return 0;
-  }
+  if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-mapping")) return *code;
   const uint64_t small = static_cast<uint64_t>(flags.GetInt("small"));
   const uint64_t large = static_cast<uint64_t>(flags.GetInt("large"));
   const uint64_t window = static_cast<uint64_t>(flags.GetInt("window"));

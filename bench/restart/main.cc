@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "bench/common/flag_exit.h"
 #include "bench/common/median.h"
 #include "bench/restart/restart_probe.h"
 #include "bench/restart/stored_map.h"
@@ -115,14 +116,7 @@ int main(int argc, char** argv) {
   flags.DefineInt("rooms-per-row", 40, 1, 100000, "N", "6 m rooms in each row");
   flags.DefineInt("restarts", 1, 1, 100, "N", "restarts of each map; times are their median, the peak their highest");
   flags.DefineBool("help", "print this help");
-  if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
-    std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
-    return 2;
-  }
-  if (flags.GetBool("help")) {
-    std::printf("usage: placegraph-bench-restart [flags]\n%s", flags.Describe().c_str());
-    return 0;
-  }
+  if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-restart")) return *code;
   const uint64_t small = static_cast<uint64_t>(flags.GetInt("small"));
   const uint64_t large = static_cast<uint64_t>(flags.GetInt("large"));
   if (large < 10 * small) {

@@ -16,7 +16,7 @@ target_link_libraries(placegraph-bench-faults PRIVATE
   SQLite::SQLite3)
 add_dependencies(placegraph-bench-faults placegraphd)
 
-# The short form in the test suite: 5 robots, 30 % UDP loss for 12 s and two kill -9 restarts,
+# The short form in the test suite: 5 robots, 30 % UDP loss for 10 s and two kill -9 restarts,
 # per vendor; every acknowledged keyframe stored exactly once, integrity_check ok after each
 # restart. Needs root for its namespace (skips without). Measured: about 25 s per vendor.
 if(PLACEGRAPH_BUILD_TESTS)

@@ -59,11 +59,11 @@ std::string FormatScenario(const ScenarioResult& r, const ScenarioResult* baseli
   const double cold = baseline ? baseline->start_first_ack_ms : -1;
   for (size_t i = 0; i < r.restarts.size(); ++i) {
     const Restart& k = r.restarts[i];
-    text += Format("    restart %zu at %.1f s: integrity %s, %llu acknowledged at the kill, %llu of them lost, %llu twice; "
+    text += Format("    restart %zu at %.1f s: integrity %s, %llu acknowledged at the kill, %llu of them lost, %llu twice, %llu sent while down; "
                    "first ack %.0f ms after launch (%s of the baseline's cold start), caught up in %.0f ms\n",
                    i + 1, k.at_s, k.integrity.c_str(), static_cast<unsigned long long>(k.acked_at_kill),
                    static_cast<unsigned long long>(k.acked_lost), static_cast<unsigned long long>(k.duplicates),
-                   k.first_ack_ms, RatioText(Ratio(k.first_ack_ms, cold)).c_str(), k.caught_up_ms);
+                   static_cast<unsigned long long>(k.sent_while_down), k.first_ack_ms, RatioText(Ratio(k.first_ack_ms, cold)).c_str(), k.caught_up_ms);
   }
   std::string series;
   for (size_t i = 0; i < r.rss.size(); i += 10) series += Format(" %.0fs:%.0f", r.rss[i].t_s, r.rss[i].mib);
@@ -77,10 +77,11 @@ std::string ScenarioJson(const ScenarioResult& r, const ScenarioResult* baseline
   const double cold = baseline ? baseline->start_first_ack_ms : -1;
   for (const Restart& k : r.restarts) {
     restarts += Format("%s{\"at_s\":%.1f,\"integrity\":\"%s\",\"acked_at_kill\":%llu,\"acked_lost\":%llu,"
-                       "\"duplicates\":%llu,\"first_ack_ms\":%.0f,\"first_ack_vs_cold_start\":%.2f,\"caught_up_ms\":%.0f}",
+                       "\"duplicates\":%llu,\"sent_while_down\":%llu,\"first_ack_ms\":%.0f,\"first_ack_vs_cold_start\":%.2f,\"caught_up_ms\":%.0f}",
                        restarts.empty() ? "" : ",", k.at_s, k.integrity == "ok" ? "ok" : "not ok",
                        static_cast<unsigned long long>(k.acked_at_kill), static_cast<unsigned long long>(k.acked_lost),
-                       static_cast<unsigned long long>(k.duplicates), k.first_ack_ms, Ratio(k.first_ack_ms, cold),
+                       static_cast<unsigned long long>(k.duplicates), static_cast<unsigned long long>(k.sent_while_down),
+                       k.first_ack_ms, Ratio(k.first_ack_ms, cold),
                        k.caught_up_ms);
   }
   std::string rss;

@@ -44,7 +44,7 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("domain", 230, 0, 232, "N", "DDS domain (inside the private namespace)");
   flags.DefineString("work-dir", "", "DIR", "where databases and logs go (default: a temp dir)");
   flags.DefineString("daemon", "", "FILE", "placegraphd binary (default: the build's)");
-  flags.DefineBool("ci", "the short form: 5 robots, 30 % loss for 12 s, two kill -9 restarts 4 s apart");
+  flags.DefineBool("ci", "the short form: 5 robots, 30 % loss for 10 s, two kill -9 restarts 3 s apart");
   flags.DefineBool("help", "print this help");
 }
 
@@ -67,11 +67,11 @@ std::vector<bench::ScenarioOptions> Scenarios(const options::Flags& flags) {
   };
   add("baseline", bench::Fault::kNone, static_cast<double>(flags.GetInt("loss-s")));
   add("loss10", bench::Fault::kUdpLoss, static_cast<double>(flags.GetInt("loss-s")))->loss_percent = 10;
-  add("loss30", bench::Fault::kUdpLoss, ci ? 12 : static_cast<double>(flags.GetInt("loss-s")))->loss_percent = 30;
+  add("loss30", bench::Fault::kUdpLoss, ci ? 10 : static_cast<double>(flags.GetInt("loss-s")))->loss_percent = 30;
   bench::ScenarioOptions* cut = add("cut", bench::Fault::kLinkCut, static_cast<double>(flags.GetInt("cut-s")));
   cut->warmup_s = cut->after_s = 10;
-  bench::ScenarioOptions* kill = add("kill", bench::Fault::kKillRestart, ci ? 8 : static_cast<double>(flags.GetInt("kill-s")));
-  kill->kill_period_s = ci ? 4 : static_cast<double>(flags.GetInt("kill-period-s"));
+  bench::ScenarioOptions* kill = add("kill", bench::Fault::kKillRestart, ci ? 6 : static_cast<double>(flags.GetInt("kill-s")));
+  kill->kill_period_s = ci ? 3 : static_cast<double>(flags.GetInt("kill-period-s"));
   bench::ScenarioOptions* backlog = add("backlog", bench::Fault::kDaemonDown, static_cast<double>(flags.GetInt("down-s")));
   backlog->robots = 1;
   backlog->rate_hz = static_cast<double>(flags.GetInt("backlog")) / backlog->fault_s;
@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
     setup.work_dir = work + "/" + name;
     std::printf("%s:\n", name);
     std::vector<bench::ScenarioResult> results;
+    results.reserve(scenarios.size());  // `baseline` points into it
     const bench::ScenarioResult* baseline = nullptr;
     std::string scenarios_json;
     for (const bench::ScenarioOptions& o : scenarios) {

@@ -63,11 +63,12 @@ void RobotFleet::Publish(size_t index) {
     next += period;  // behind schedule (a blocked write) it catches up, as queued keyframes would
     const int64_t began = NowNs();
     // A refused write is retried: a robot keeps a keyframe until its transport takes it.
-    while (!stop_ && !robot.client->PublishKeyframe(robot.samples.keyframes[k]).ok()) {
+    bool taken = false;
+    while (!(taken = robot.client->PublishKeyframe(robot.samples.keyframes[k]).ok()) && !stop_) {
       ++robot.write_failures;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    if (stop_) break;
+    if (!taken) break;
     robot.sent = k + 1;
     while (!stop_ && !robot.client->PublishDetections(robot.samples.detections[k]).ok()) {
       ++robot.write_failures;

@@ -34,7 +34,10 @@ Restart CheckAfterKill(DaemonUnderTest& daemon, const RobotFleet& fleet, const s
   // An ack the daemon sent just before it died may still be on its way.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const std::vector<RobotProgress> progress = fleet.Progress();
-  for (const RobotProgress& p : progress) restart.acked_at_kill += p.acked;
+  for (const RobotProgress& p : progress) {
+    restart.acked_at_kill += p.acked;
+    restart.sent_while_down -= p.sent;  // Relaunch adds what was sent by then
+  }
   auto stored = ReadStoredKeyframes(daemon.db_path(), map_id);
   if (!stored.ok()) {
     restart.integrity = stored.status().ToString();
@@ -51,6 +54,7 @@ Restart CheckAfterKill(DaemonUnderTest& daemon, const RobotFleet& fleet, const s
 // before the kill to be acknowledged.
 Status Relaunch(DaemonUnderTest& daemon, RobotFleet& fleet, Restart& restart, Clock::time_point until) {
   const std::vector<RobotProgress> before = fleet.Progress();
+  for (const RobotProgress& p : before) restart.sent_while_down += p.sent;
   fleet.MarkRestart();
   const auto launched = Clock::now();
   if (Status s = daemon.Launch(); !s.ok()) return s;
@@ -125,6 +129,14 @@ Status ScenarioOptions::Validate() const {
 
 bool ScenarioResult::Passed() const {
   bool ok = all_acked && acked_lost == 0 && duplicates == 0 && integrity == "ok" && stop_code == 0;
+  // A fault that did not happen, or hit a daemon with nothing acknowledged, proves nothing.
+  if (options.fault == Fault::kUdpLoss) ok = ok && dropped_datagrams > 0;
+  if (options.fault == Fault::kKillRestart || options.fault == Fault::kDaemonDown) {
+    const size_t kills = options.fault == Fault::kDaemonDown
+                             ? 1
+                             : static_cast<size_t>(std::floor(options.fault_s / options.kill_period_s + 1e-9));
+    ok = ok && restarts.size() == kills && restarts.front().acked_at_kill > 0;
+  }
   for (const Restart& r : restarts) ok = ok && r.integrity == "ok" && r.acked_lost == 0 && r.duplicates == 0;
   return ok;
 }
@@ -145,7 +157,10 @@ Result<ScenarioResult> RunScenario(const ScenarioOptions& o, const ScenarioSetup
   f.robot_prefix = o.name;
   f.robots = o.robots;
   f.rate_hz = o.rate_hz;
-  f.keyframes_per_robot = static_cast<int>(std::ceil(o.rate_hz * (o.warmup_s + o.fault_s + o.after_s)));
+  // The daemon stays down a little past fault_s (the file is checked first): a second's more
+  // keyframes make the backlog built while it is down the whole of rate x fault_s.
+  const double down_margin_s = o.fault == Fault::kDaemonDown ? 1 : 0;
+  f.keyframes_per_robot = static_cast<int>(std::ceil(o.rate_hz * (o.warmup_s + o.fault_s + o.after_s + down_margin_s)));
   auto fleet = RobotFleet::Create(f);
   if (!fleet.ok()) return fleet.status();
   DaemonUnderTest daemon(setup.daemon_path, dir, setup.vendor, setup.domain);

@@ -43,6 +43,7 @@ struct Restart {
   double at_s = 0;               // since the robots started
   std::string integrity;         // of the file the killed daemon left
   uint64_t acked_at_kill = 0;    // the fleet's acknowledged keyframes then
+  uint64_t sent_while_down = 0;  // keyframes the fleet sent from the kill to the relaunch
   uint64_t acked_lost = 0;       // of those, missing from the file
   uint64_t duplicates = 0;
   double first_ack_ms = -1;      // launch to the first ack (any robot); -1: none before the next kill
@@ -64,7 +65,8 @@ struct ScenarioResult {
   std::string integrity;         // after the final SIGTERM
   std::optional<int> stop_code;
   std::vector<RssSample> rss;
-  // Targets: nothing acknowledged lost, nothing twice, integrity ok everywhere, all acknowledged.
+  // Targets: nothing acknowledged lost, nothing twice, integrity ok everywhere, all acknowledged;
+  // and the fault happened (datagrams dropped, every kill done with keyframes acknowledged).
   bool Passed() const;
 };
 

@@ -41,6 +41,8 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("kill-s", 180, 1, 36000, "S", "how long the kill series lasts");
   flags.DefineInt("backlog", 10000, 1, 1000000, "N", "keyframes the backlog robot sends while the daemon is down");
   flags.DefineInt("down-s", 120, 1, 3600, "S", "how long the daemon is down for the backlog");
+  flags.DefineInt("backlog-robots", 1, 1, 30, "N", "robots building a backlog each while the daemon is down");
+  flags.DefineInt("drain-s", 120, 1, 3600, "S", "the longest wait for the last acks (and a backlog's catch-up)");
   flags.DefineInt("domain", 230, 0, 232, "N", "DDS domain (inside the private namespace)");
   flags.DefineString("work-dir", "", "DIR", "where databases and logs go (default: a temp dir)");
   flags.DefineString("daemon", "", "FILE", "placegraphd binary (default: the build's)");
@@ -55,7 +57,7 @@ std::vector<bench::ScenarioOptions> Scenarios(const options::Flags& flags) {
   base.rate_hz = static_cast<double>(flags.GetInt("rate"));
   base.warmup_s = ci ? 2 : 5;
   base.after_s = ci ? 1 : 5;
-  base.drain_s = ci ? 30 : 120;
+  base.drain_s = ci ? 30 : static_cast<double>(flags.GetInt("drain-s"));
   std::vector<bench::ScenarioOptions> all;
   auto add = [&](std::string name, bench::Fault fault, double fault_s) {
     bench::ScenarioOptions o = base;
@@ -73,7 +75,7 @@ std::vector<bench::ScenarioOptions> Scenarios(const options::Flags& flags) {
   bench::ScenarioOptions* kill = add("kill", bench::Fault::kKillRestart, ci ? 6 : static_cast<double>(flags.GetInt("kill-s")));
   kill->kill_period_s = ci ? 3 : static_cast<double>(flags.GetInt("kill-period-s"));
   bench::ScenarioOptions* backlog = add("backlog", bench::Fault::kDaemonDown, static_cast<double>(flags.GetInt("down-s")));
-  backlog->robots = 1;
+  backlog->robots = static_cast<int>(flags.GetInt("backlog-robots"));
   backlog->rate_hz = static_cast<double>(flags.GetInt("backlog")) / backlog->fault_s;
   backlog->warmup_s = 3;
   backlog->after_s = 0;

@@ -40,17 +40,20 @@ Result<std::unique_ptr<RobotFleet>> RobotFleet::Create(const RobotFleetOptions& 
   return fleet;
 }
 
-RobotFleet::~RobotFleet() {
-  StopPublishing();
-  for (auto& t : threads_) t.join();
-}
+RobotFleet::~RobotFleet() { StopPublishing(); }
 
 void RobotFleet::Start() {
   if (!threads_.empty()) return;
   for (size_t r = 0; r < robots_.size(); ++r) threads_.emplace_back([this, r] { Publish(r); });
 }
 
-void RobotFleet::StopPublishing() { stop_ = true; }
+void RobotFleet::StopPublishing() {
+  stop_ = true;
+  // A write under way finishes first, so what the robots sent no longer changes afterwards.
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+}
 
 void RobotFleet::Publish(size_t index) {
   Robot& robot = *robots_[index];

@@ -44,7 +44,8 @@ class RobotFleet {
 
   // Starts each robot's publishing thread (once).
   void Start();
-  // Stops publishing after the keyframe each robot is writing (the history stays).
+  // Stops publishing after the keyframe each robot is writing and waits for that write (the
+  // history stays). Not from a publishing thread.
   void StopPublishing();
   // Every robot's counters now.
   std::vector<RobotProgress> Progress() const;

@@ -137,6 +137,8 @@ bool ScenarioResult::Passed() const {
                              : static_cast<size_t>(std::floor(options.fault_s / options.kill_period_s + 1e-9));
     ok = ok && restarts.size() == kills && restarts.front().acked_at_kill > 0;
   }
+  // A backlog must be taken in by the restarted daemon within drain_s, without the robot's help.
+  if (options.fault == Fault::kDaemonDown) ok = ok && restarts.front().caught_up_ms >= 0;
   for (const Restart& r : restarts) ok = ok && r.integrity == "ok" && r.acked_lost == 0 && r.duplicates == 0;
   return ok;
 }

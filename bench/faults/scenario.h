@@ -27,7 +27,7 @@ struct ScenarioOptions {
   double after_s = 5;          // publishing after the fault
   int loss_percent = 0;        // kUdpLoss; kept until the last ack came
   double kill_period_s = 20;   // kKillRestart: up this long between kills
-  double drain_s = 120;        // longest wait for the last acks
+  double drain_s = 120;        // longest wait for the last acks, and for a backlog's catch-up
   Status Validate() const;
 };
 

@@ -2,11 +2,14 @@
 // topics, typed writers, and one listener per reader that copies each sample to its core type.
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <thread>
 #include <vector>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -126,22 +129,53 @@ class Reader final : public ReaderInterface {
 };
 
 // A listener that takes every sample its reader holds and hands each valid one, copied to its
-// core type, to a callback, one at a time, until Close().
+// core type, to a callback, one at a time, until Close(). The samples are taken on a thread of
+// its own, in batches: Fast DDS 2.9 calls on_data_available on its receive thread for every
+// arrival, and each take walks the reader's whole history (samples waiting behind a lost
+// datagram included), so taking there starved the socket. With 20 robots replaying their
+// history to a restarted daemon, the receive thread spent most of its time in those walks, the
+// socket overflowed, and the robots never caught up (bench/faults, kill scenario).
 class Listener : public dds::DataReaderListener {
  public:
-  explicit Listener(const void* owner) : owner_(owner) {}
+  explicit Listener(const void* owner) : owner_(owner) { taker_ = std::thread([this] { RunTaker(); }); }
+  ~Listener() override { Close(); }
 
   // Waits for a callback in progress, then makes every later one a no-op, so no callback runs
-  // once the owner's destructor has passed this point. Must not be called from a callback.
+  // once the owner's destructor has passed this point, and stops the taking thread. Must not be
+  // called from a callback.
   void Close() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    closed_ = true;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    {
+      std::lock_guard<std::mutex> lock(signal_mutex_);
+      stopping_ = true;
+    }
+    signal_.notify_one();
+    if (taker_.joinable()) taker_.join();
+  }
+
+  // Only marks the reader for the taking thread: the receive thread goes back to its socket.
+  void on_data_available(dds::DataReader* reader) override {
+    {
+      std::lock_guard<std::mutex> lock(signal_mutex_);
+      reader_ = reader;
+      pending_ = true;
+    }
+    signal_.notify_one();
   }
 
   // The owner whose callback runs on the calling thread, nullptr outside callbacks.
   static const void* CurrentOwner() { return current_owner_; }
 
  protected:
+  // Takes and delivers everything `reader` holds. Called on the taking thread with mutex_ held.
+  virtual void TakeAll(dds::DataReader* reader) = 0;
+
+  const void* const owner_;
+
+ private:
   // Marks the calling thread as running `owner_`'s callback for the scope's lifetime.
   class Scope {
    public:
@@ -152,13 +186,34 @@ class Listener : public dds::DataReaderListener {
     const void* const previous_;
   };
 
-  const void* const owner_;
-  // Held for a whole on_data_available: Fast DDS may call it from several receive threads, and
-  // the transport promises one sample at a time per topic.
+  void RunTaker() {
+    std::unique_lock<std::mutex> signal(signal_mutex_);
+    for (;;) {
+      signal_.wait(signal, [this] { return pending_ || stopping_; });
+      if (stopping_) return;
+      pending_ = false;  // arrivals from here on are taken by the next round
+      dds::DataReader* reader = reader_;
+      signal.unlock();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!closed_) {
+          Scope scope(owner_);
+          TakeAll(reader);
+        }
+      }
+      signal.lock();
+    }
+  }
+
+  // Held for a whole TakeAll: the transport promises one sample at a time per topic.
   std::mutex mutex_;
   bool closed_ = false;
-
- private:
+  std::mutex signal_mutex_;  // guards reader_, pending_, stopping_
+  std::condition_variable signal_;
+  dds::DataReader* reader_ = nullptr;
+  bool pending_ = false;
+  bool stopping_ = false;
+  std::thread taker_;  // last: started once everything above exists
   static inline thread_local const void* current_owner_ = nullptr;
 };
 
@@ -171,29 +226,36 @@ class TypedListener final : public Listener {
         topic_name_(std::move(topic_name)),
         callback_(std::move(callback)),
         undecodable_(undecodable) {}
+  ~TypedListener() override { Close(); }
 
-  void on_data_available(dds::DataReader* reader) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    Scope scope(owner_);
-    Received<Core> sample;
-    dds::SampleInfo info;
-    while (!closed_ && reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-      // Samples without valid data only announce a writer's disposal or departure.
-      if (!info.valid_data) continue;
-      const std::string writer = WriterGuid(info.sample_identity.writer_guid());
-      if (!sample.fault.empty()) {
-        if (*undecodable_) (*undecodable_)(topic_name_, writer, sample.fault);
-        continue;
-      }
-      Core core;
-      Correlation correlation = CopyFromWire(sample.wire, core);
-      RestoreIds(sample.ids, core);
-      callback_(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation),
-                writer);
+ private:
+  // Samples per take: one walk of the reader's history hands over up to this many.
+  static constexpr int32_t kBatch = 256;
+
+  void TakeAll(dds::DataReader* reader) override {
+    dds::LoanableSequence<Received<Core>> samples(kBatch);
+    dds::SampleInfoSeq infos(kBatch);
+    while (reader->take(samples, infos, kBatch) == ReturnCode_t::RETCODE_OK && samples.length() > 0) {
+      for (dds::LoanableCollection::size_type i = 0; i < samples.length(); ++i) Deliver(samples[i], infos[i]);
+      samples.length(0);
+      infos.length(0);
     }
   }
 
- private:
+  void Deliver(Received<Core>& sample, const dds::SampleInfo& info) {
+    // Samples without valid data only announce a writer's disposal or departure.
+    if (!info.valid_data) return;
+    const std::string writer = WriterGuid(info.sample_identity.writer_guid());
+    if (!sample.fault.empty()) {
+      if (*undecodable_) (*undecodable_)(topic_name_, writer, sample.fault);
+      return;
+    }
+    Core core;
+    Correlation correlation = CopyFromWire(sample.wire, core);
+    RestoreIds(sample.ids, core);
+    callback_(WireMessage(std::in_place_type<Core>, std::move(core)), std::move(correlation), writer);
+  }
+
   const std::string topic_name_;
   const SampleCallback callback_;
   const UndecodableCallback* const undecodable_;  // the participant's; set before any reader

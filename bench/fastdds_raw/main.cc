@@ -18,7 +18,6 @@
 #include <thread>
 #include <vector>
 
-#include "bench/common/flag_exit.h"
 #include "bench/fastdds_raw/raw_participant.h"
 #include "client/process/child_process.h"
 #include "service/options/flags.h"
@@ -199,7 +198,14 @@ int RunBench(const RawSettings& settings, const options::Flags& flags, const std
 int main(int argc, char** argv) {
   options::Flags flags;
   DefineFlags(flags);
-  if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-fastdds-raw")) return *code;
+  if (Status s = flags.Parse(std::vector<std::string>(argv + 1, argv + argc)); !s.ok()) {
+    std::fprintf(stderr, "%s\n%s", s.message().c_str(), flags.Describe().c_str());
+    return 2;
+  }
+  if (flags.GetBool("help")) {
+    std::printf("usage: placegraph-bench-fastdds-raw [flags]\n%s", flags.Describe().c_str());
+    return 0;
+  }
   const RawSettings settings = SettingsOf(flags);
   if (Status s = settings.Validate(); !s.ok()) return Fail(s.message());
   if (flags.GetString("role") == "subscriber") {

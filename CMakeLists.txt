@@ -4,6 +4,8 @@ project(placegraph VERSION 0.1.0 DESCRIPTION "Shared topological-semantic maps f
 
 option(PLACEGRAPH_BUILD_TESTS "Build the unit and integration tests" ON)
 option(PLACEGRAPH_BUILD_BENCH "Build the benchmarks" ON)
+# The libFuzzer targets of tests/fuzz/ (clang only; the fuzz preset turns this on in its own build).
+option(PLACEGRAPH_BUILD_FUZZ "Build the libFuzzer targets (placegraph-fuzz-*)" OFF)
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -81,4 +83,8 @@ if(PLACEGRAPH_BUILD_TESTS)
 endif()
 if(PLACEGRAPH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PLACEGRAPH_BUILD_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

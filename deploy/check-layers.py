@@ -59,6 +59,8 @@ LAYERS = [
     ("bench-fastdds-raw", ["bench/fastdds_raw/"], ["options", "process"]),
     ("tests/testing", ["tests/testing/"], ["core", "process", "json"]),
     ("tests/integration", ["tests/integration/"], ["tests/testing", "eval"]),
+    # libFuzzer targets (the fuzz preset): the adapters' sample codecs, validation, the importers.
+    ("tests/fuzz", ["tests/fuzz/"], ["fastdds", "cyclonedds", "daemon", "cli", "sim", "snapshot", "json"]),
 ]
 
 # What a layer's tests (TEST_FILE below) may include besides what the layer may: every test may
@@ -84,7 +86,8 @@ VENDOR_HEADERS = [
     ('"raw_placegraph.h"', ["transport-testing"]),
     ('"placegraph.h"', ["fastdds", "cyclonedds"]),
     ("<sqlite3.h>", ["storage-sqlite", "bench", "tests/integration"]),
-    ("<google/protobuf/", ["sim", "snapshot"]),
+    # tests/fuzz: only to quiet protobuf's log of every malformed string the fuzzer makes.
+    ("<google/protobuf/", ["sim", "snapshot", "tests/fuzz"]),
 ]
 
 # Upward includes that other branches of issue 17 remove. Each entry is one header and the files

@@ -22,6 +22,8 @@ packages=(
   # layout) and catatonit (the pod's pause process), nftables for packet loss between network
   # namespaces (no tc netem here), systemd-analyze for the service unit, strip (binutils)
   podman runc catatonit nftables systemd binutils
+  # fuzzing (the fuzz preset, tests/fuzz/): clang 14 and its libFuzzer and sanitizer runtimes
+  clang libclang-rt-14-dev
   # benchmarks only: bench/route compares its search with the Boost Graph Library's Dijkstra
   libboost-graph-dev
 )

@@ -7,6 +7,13 @@ placegraph_library(placegraph_cli_lib
     table_printer.cc
   PUBLIC_LIBS placegraph_core)
 
+# Observation files (placegraph localize --observation): JSON to a localize request and back; the
+# CLI's commands and the observation-file fuzz target link it.
+placegraph_library(placegraph_observation_file
+  SOURCES observation_file.cc
+  PUBLIC_LIBS placegraph_core
+  PRIVATE_LIBS placegraph_cli_lib placegraph_json)
+
 # A building's grid to its prior junction layer (the grid fork detector on a ROS map or floor plan).
 placegraph_library(placegraph_grid_prior
   SOURCES grid_prior.cc
@@ -27,14 +34,13 @@ placegraph_library(placegraph_cli_commands
     map_create_command.cc
     map_png.cc
     maps_command.cc
-    observation_file.cc
     place_command.cc
     place_format.cc
     places_command.cc
     render_command.cc
     route_command.cc
     status_command.cc
-  PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options
+  PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options placegraph_observation_file
   PRIVATE_LIBS placegraph_json placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior)
 
 add_executable(placegraph main.cc)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -36,6 +37,8 @@ Result<double> Number(const JsonValue& object, const std::string& where, const s
     return 0.0;
   }
   if (object[key].type() != JsonValue::Type::kNumber) return Bad(field, "expected a number");
+  // The request carries floats: a larger number would arrive as infinity (placegraph-fuzz-observation-file).
+  if (std::abs(object[key].number()) > std::numeric_limits<float>::max()) return Bad(field, "beyond a float's range");
   return object[key].number();
 }
 

@@ -72,6 +72,22 @@ TEST(ParseObservation, ValuesAreLeftToTheDaemon) {
   EXPECT_TRUE(ParseObservation(R"({"steps": []})").ok());
 }
 
+// placegraph-fuzz-observation-file: 1e300 became an infinite float, which FormatObservation then
+// wrote as null (tests/fuzz/regressions/observation-file/).
+TEST(ParseObservation, ANumberBeyondAFloatIsRefusedNamingTheField) {
+  Result<core::LocalizeRequest> r =
+      ParseObservation(R"({"robot_id": "r", "steps": [{"travelled_m": 1e300}]})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().message(), "steps[0].travelled_m: beyond a float's range");
+  r = ParseObservation(R"({"robot_id": "r", "steps": [{"travelled_m": 1, "objects": [{"class": 1, "d_n_m": -4e38}]}]})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().message(), "steps[0].objects[0].d_n_m: beyond a float's range");
+}
+
+TEST(ParseObservation, NanIsNotJson) {
+  EXPECT_FALSE(ParseObservation(R"({"robot_id": "r", "steps": [{"travelled_m": nan}]})").ok());
+}
+
 TEST(FormatObservation, ParsesBackAsItWas) {
   core::LocalizeRequest r;
   r.robot_id = "r2";

@@ -1,9 +1,14 @@
 #include "client/json/json_value.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 
 namespace placegraph::json {
+
+// Arrays and objects nest at most this deep: each level is a stack frame, and a file of 200,000
+// '[' overflowed the stack (found by placegraph-fuzz-json). Observation files nest 4 deep.
+constexpr int kMaxDepth = 256;
 
 class JsonParser {
  public:
@@ -57,6 +62,9 @@ class JsonParser {
         case 't': out += '\t'; break;
         case 'u': {
           if (pos_ + 4 > text_.size()) return std::nullopt;
+          for (size_t k = pos_; k < pos_ + 4; ++k) {
+            if (!std::isxdigit(static_cast<unsigned char>(text_[k]))) return std::nullopt;
+          }
           const unsigned code = std::strtoul(std::string(text_.substr(pos_, 4)).c_str(), nullptr, 16);
           pos_ += 4;
           if (code < 0x80) {
@@ -77,11 +85,50 @@ class JsonParser {
     return std::nullopt;
   }
 
+  // One level deeper for the scope of a nested array or object.
+  class Nesting {
+   public:
+    explicit Nesting(int& depth) : depth_(depth) { ++depth_; }
+    ~Nesting() { --depth_; }
+    bool too_deep() const { return depth_ > kMaxDepth; }
+
+   private:
+    int& depth_;
+  };
+
+  // The length of the JSON number `text` opens with (RFC 8259 §6), 0 when it opens with none.
+  static size_t NumberLength(std::string_view text) {
+    size_t i = 0;
+    const auto digits = [&] {
+      const size_t from = i;
+      while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+      return i - from;
+    };
+    if (i < text.size() && text[i] == '-') ++i;
+    if (i < text.size() && text[i] == '0') {
+      ++i;
+    } else if (digits() == 0) {
+      return 0;
+    }
+    if (i < text.size() && text[i] == '.') {
+      ++i;
+      if (digits() == 0) return 0;
+    }
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+      ++i;
+      if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+      if (digits() == 0) return 0;
+    }
+    return i;
+  }
+
   std::optional<JsonValue> ParseValue() {
     SkipSpace();
     if (pos_ >= text_.size()) return std::nullopt;
     JsonValue v;
     const char c = text_[pos_];
+    const Nesting nesting(depth_);
+    if ((c == '{' || c == '[') && nesting.too_deep()) return std::nullopt;
     if (c == '{') {
       ++pos_;
       v.type_ = JsonValue::Type::kObject;
@@ -115,11 +162,13 @@ class JsonParser {
     } else if (ConsumeWord("null")) {
       v.type_ = JsonValue::Type::kNull;
     } else {
-      const std::string rest(text_.substr(pos_, 64));
-      char* end = nullptr;
-      v.number_ = std::strtod(rest.c_str(), &end);
-      if (end == rest.c_str()) return std::nullopt;
-      pos_ += static_cast<size_t>(end - rest.c_str());
+      // JSON's number grammar only: strtod alone also takes nan, inf, hex and a leading '+'.
+      const size_t length = NumberLength(text_.substr(pos_));
+      if (length == 0) return std::nullopt;
+      const std::string number(text_.substr(pos_, length));
+      v.number_ = std::strtod(number.c_str(), nullptr);
+      if (!std::isfinite(v.number_)) return std::nullopt;  // 1e999: no double holds it
+      pos_ += length;
       v.type_ = JsonValue::Type::kNumber;
     }
     return v;
@@ -127,6 +176,7 @@ class JsonParser {
 
   std::string_view text_;
   size_t pos_ = 0;
+  int depth_ = 0;  // arrays and objects open around the value being parsed
 };
 
 std::optional<JsonValue> JsonValue::Parse(std::string_view text) {

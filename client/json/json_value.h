@@ -1,6 +1,8 @@
 // A small JSON reader: the CLI reads observation files with it, and tests check the CLI's --json
 // output with it the way a script would.
-// Parse() returns nullopt on malformed input; lookups of missing members return a null value.
+// Parse() returns nullopt on malformed input (and on arrays or objects nested over 256 deep, and
+// numbers no double holds);
+// lookups of missing members return a null value.
 #ifndef PLACEGRAPH_CLIENT_JSON_JSON_VALUE_H_
 #define PLACEGRAPH_CLIENT_JSON_JSON_VALUE_H_
 

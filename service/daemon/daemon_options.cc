@@ -133,6 +133,17 @@ std::string DaemonUsage() {
          "  --localize.KEY VALUE   any localization key --print-config lists, e.g. --localize.gamma1 0.01\n";
 }
 
+Status ApplyConfigSettings(const std::vector<options::ConfigSetting>& settings, DaemonOptions& options) {
+  for (const options::ConfigSetting& setting : settings) {
+    if (setting.key == "config") return InvalidArgument(setting.where + ": a config file cannot name another");
+    if (Status s = options::SetOption(DaemonOptionTable(), options, setting.key, setting.value, setting.where);
+        !s.ok()) {
+      return s;
+    }
+  }
+  return Status::Ok();
+}
+
 Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args) {
   const Table& table = DaemonOptionTable();
   options::Flags flags;
@@ -151,10 +162,7 @@ Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args)
   if (const std::string& path = flags.GetString("config"); !path.empty()) {
     auto settings = options::ReadConfigFile(path);
     if (!settings.ok()) return settings.status();
-    for (const options::ConfigSetting& setting : *settings) {
-      if (setting.key == "config") return InvalidArgument(setting.where + ": a config file cannot name another");
-      if (Status s = options::SetOption(table, o, setting.key, setting.value, setting.where); !s.ok()) return s;
-    }
+    if (Status s = ApplyConfigSettings(*settings, o); !s.ok()) return s;
   }
   if (Status s = options::ApplyFlags(table, flags, o); !s.ok()) return s;
   o.print_config = flags.GetBool("print-config");

@@ -12,6 +12,7 @@
 #include "service/mapping/junction_layer/junction_layer_options.h"
 #include "service/mapping/localization/path_localizer_options.h"
 #include "service/mapping/place_segmenter_options.h"
+#include "service/options/config_file.h"
 #include "service/options/option_table.h"
 #include "service/transport/transport_interface.h"
 #include "storage/map_store_interface.h"
@@ -61,6 +62,11 @@ std::vector<options::OptionLine> DescribeDaemonOptions(const DaemonOptions& opti
 // Errors: kInvalidArgument naming the flag, or the file, line and key, or (from Validate()) the
 // key whose rule is broken.
 Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args);
+
+// Applies a config file's settings (options::ParseConfigText's) to `options` in order, as
+// ParseDaemonArguments does before the flags; Validate() is the caller's. Errors: kInvalidArgument
+// naming the file, line and key (a file naming another config file among them).
+Status ApplyConfigSettings(const std::vector<options::ConfigSetting>& settings, DaemonOptions& options);
 
 // The usage text printed for --help and on a usage error.
 std::string DaemonUsage();

@@ -1,3 +1,6 @@
+# The stateless sample checks alone (core only): the pipeline and the validation fuzz targets use them.
+placegraph_library(placegraph_validation SOURCES validation.cc PUBLIC_LIBS placegraph_core)
+
 # Intake: validation, statistics, the pipeline from robot samples to the store. No DDS, no SQLite.
 placegraph_library(placegraph_ingest
   SOURCES
@@ -8,11 +11,10 @@ placegraph_library(placegraph_ingest
     junction_mapper.cc
     mapping_worker.cc
     place_id_translation.cc
-    validation.cc
-  PUBLIC_LIBS placegraph_core placegraph_mapping placegraph_junction_layer placegraph_edge_objects placegraph_storage_api)
+  PUBLIC_LIBS placegraph_core placegraph_validation placegraph_mapping placegraph_junction_layer placegraph_edge_objects placegraph_storage_api)
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
-placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_ingest LABELS unit)
+placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_validation LABELS unit)
 placegraph_add_test(held_samples_test SOURCES held_samples_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc

@@ -32,6 +32,12 @@ foreach(suite transport_pub_sub_test transport_request_reply_test)
   endforeach()
 endforeach()
 
+# Both adapters' sample codecs, no DDS entity: what the fuzz targets decode through.
+placegraph_add_test(transport_sample_codec_test
+  SOURCES sample_codec_test.cc
+  LIBS placegraph_transport_fastdds placegraph_transport_cyclonedds
+  LABELS unit)
+
 # placegraph-overbound-peer: raw writers of both vendors that break the IDL's bounds, for
 # tests/integration/interop_bounds_test.cc. A test peer, not adapter code: the Fast DDS one writes
 # through the adapter's ParticipantInterface (which checks no bound), the Cyclone one through the

@@ -3,7 +3,7 @@
 # (--runs N, default 100000) or seconds (--seconds S) each, at nice 19, and prints per target the
 # executions, executions per second and crashes, then one JSON line. Inputs found are kept in
 # build/fuzz/tests/fuzz/corpus/<target>/ (so runs add up), crashes in .../crashes/<target>-*.
-# Usage: bench/fuzz/run.sh [--runs N | --seconds S] [--jobs J] [--only TARGET] [--no-build]
+# Usage: bench/fuzz/run.sh [--runs N | --seconds S] [--jobs J] [--only TARGET[,TARGET...]] [--no-build]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -29,7 +29,7 @@ targets=()
 for t in "$dir"/placegraph-fuzz-*; do
   name=${t##*/placegraph-fuzz-}
   [ "$name" = seeds ] && continue
-  [ -n "$only" ] && [ "$name" != "$only" ] && continue
+  [ -n "$only" ] && [[ ",$only," != *",$name,"* ]] && continue
   targets+=("$name")
 done
 [ ${#targets[@]} -gt 0 ] || { echo "bench/fuzz/run.sh: no fuzz targets in $dir (build the fuzz preset)" >&2; exit 1; }

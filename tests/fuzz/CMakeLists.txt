@@ -9,6 +9,8 @@ set(seed_root ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(corpus_root ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 set(crash_root ${CMAKE_CURRENT_BINARY_DIR}/crashes)
 file(MAKE_DIRECTORY ${crash_root})
+# A new regressions/<what>/ folder registers its test at the next build.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 
 # placegraph_add_fuzzer(<what> SOURCES <files...> LIBS <targets...>)
 # Seeds: corpus/<what>/ (committed, hand-made) and what placegraph-fuzz-seeds writes for <what>.

@@ -1,7 +1,10 @@
 // placegraph-fuzz-daemon-config: random text as placegraphd's --config file (ParseConfigText,
 // every key of the option table, then Validate). Options it accepts, printed as --print-config
-// prints them, must read back as the same options (daemon_options.h: a pure function).
+// prints them, must read back as the same options (daemon_options.h: a pure function), and
+// hold no infinite or NaN number.
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -36,6 +39,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!read.ok()) {
     Expect(!read.status().message().empty(), "a refused config file says why");
     return 0;
+  }
+  // No rule of the daemon's is served by an infinite or undefined number.
+  for (const auto& option : placegraph::daemon::DaemonOptionTable()) {
+    if (option.kind != placegraph::options::ValueKind::kReal) continue;
+    const double value = std::strtod(option.print(*read).c_str(), nullptr);
+    Expect(std::isfinite(value), "an accepted option holds a finite number");
   }
   const std::string printed = Printed(*read);
   auto again = ReadConfig(printed);

@@ -149,6 +149,14 @@ TEST(RunFile, GarbageTruncationAndOtherVersionsAreInvalid) {
   EXPECT_NE(other.status().message().find("version 2"), std::string::npos);
 }
 
+// placegraph-fuzz-run-file: format version 1 and a field 5 with no grid in it (so resolution 0)
+// stopped the reader on OccupancyGrid's assert (tests/fuzz/regressions/run-file/).
+TEST(RunFile, ARasterWithoutAResolutionIsInvalid) {
+  const auto run = ParseRunFile(std::string("\x08\x01\x28\x01", 4));
+  EXPECT_EQ(run.status().code(), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(run.status().message(), "grid raster needs a finite resolution > 0 and a finite origin");
+}
+
 TEST(RunFile, UnwritablePathIsUnavailable) {
   const TempDir dir;
   const Status s = WriteRunFile(SampleRun(), dir.path() / "no" / "such" / "dir" / "x.run");

@@ -1,3 +1,5 @@
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,9 @@ namespace {
 
 constexpr uint32_t kMaxJunctionType = static_cast<uint32_t>(core::JunctionType::kCross);
 constexpr uint32_t kMaxCellState = static_cast<uint32_t>(sim::CellState::kUnknown);
+// The largest raster a run file may claim (16384 x 16384 cells: 800 m square at 5 cm), so a
+// damaged width or height is refused instead of allocated.
+constexpr uint64_t kMaxRasterCells = uint64_t{1} << 28;
 
 void GeometryToProto(const sim::GridGeometry& g, proto::Raster* out) {
   out->set_width(g.width);
@@ -28,20 +33,26 @@ void RunLengths(const std::vector<T>& values, proto::Raster* out) {
   }
 }
 
-// The raster's geometry and its decoded values; INVALID_ARGUMENT when the runs do not fill it.
+// The raster's geometry and its decoded values; INVALID_ARGUMENT when the geometry is no grid's
+// (a resolution that is not finite and > 0, an origin that is not finite, more than
+// kMaxRasterCells cells) or the runs do not fill it. Checked before anything is allocated.
 Result<std::vector<uint32_t>> Decode(const proto::Raster& in, const std::string& what, sim::GridGeometry* geometry) {
   if (in.width() < 0 || in.height() < 0 || in.run_values_size() != in.run_lengths_size()) {
     return InvalidArgument(what + " raster is malformed");
+  }
+  // A grid divides by its resolution (placegraph-fuzz-run-file: a run file without a grid
+  // stopped the reader on OccupancyGrid's assert).
+  if (!(std::isfinite(in.resolution()) && in.resolution() > 0.0) || !std::isfinite(in.origin_x()) ||
+      !std::isfinite(in.origin_y())) {
+    return InvalidArgument(what + " raster needs a finite resolution > 0 and a finite origin");
   }
   geometry->width = in.width();
   geometry->height = in.height();
   geometry->resolution = in.resolution();
   geometry->origin = Eigen::Vector2d(in.origin_x(), in.origin_y());
-  std::vector<uint32_t> values;
-  values.reserve(geometry->num_cells());
-  for (int i = 0; i < in.run_values_size(); ++i) {
-    if (values.size() + in.run_lengths(i) > geometry->num_cells()) break;
-    values.insert(values.end(), in.run_lengths(i), in.run_values(i));
+  if (geometry->num_cells() > kMaxRasterCells) {
+    return InvalidArgument(what + " raster of " + std::to_string(geometry->num_cells()) + " cells, more than " +
+                           std::to_string(kMaxRasterCells));
   }
   uint64_t total = 0;
   for (const uint32_t n : in.run_lengths()) total += n;
@@ -49,6 +60,9 @@ Result<std::vector<uint32_t>> Decode(const proto::Raster& in, const std::string&
     return InvalidArgument(what + " raster runs cover " + std::to_string(total) + " cells, not " +
                            std::to_string(geometry->num_cells()));
   }
+  std::vector<uint32_t> values;
+  values.reserve(geometry->num_cells());
+  for (int i = 0; i < in.run_values_size(); ++i) values.insert(values.end(), in.run_lengths(i), in.run_values(i));
   return values;
 }
 

@@ -88,6 +88,15 @@ TEST(ParseObservation, NanIsNotJson) {
   EXPECT_FALSE(ParseObservation(R"({"robot_id": "r", "steps": [{"travelled_m": nan}]})").ok());
 }
 
+// placegraph-fuzz-observation-file (tests/fuzz/regressions/observation-file/robot_id_not_utf8.json).
+TEST(FormatObservation, ARobotIdThatIsNotUtf8ParsesBackAsItWas) {
+  core::LocalizeRequest request;
+  request.robot_id = "ro\xf2" "bot-1";
+  Result<core::LocalizeRequest> back = ParseObservation(FormatObservation(request));
+  ASSERT_TRUE(back.ok()) << back.status().ToString();
+  EXPECT_EQ(back->robot_id, request.robot_id);
+}
+
 TEST(FormatObservation, ParsesBackAsItWas) {
   core::LocalizeRequest r;
   r.robot_id = "r2";

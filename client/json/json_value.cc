@@ -39,6 +39,37 @@ class JsonParser {
     return true;
   }
 
+  // The four hex digits after "\\u", consumed.
+  std::optional<unsigned> Hex4() {
+    if (pos_ + 4 > text_.size()) return std::nullopt;
+    unsigned code = 0;
+    for (size_t k = 0; k < 4; ++k) {
+      const char c = text_[pos_ + k];
+      if (!std::isxdigit(static_cast<unsigned char>(c))) return std::nullopt;
+      code = code * 16 + static_cast<unsigned>(std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : (c | 0x20) - 'a' + 10);
+    }
+    pos_ += 4;
+    return code;
+  }
+
+  static void AppendUtf8(unsigned code, std::string& out) {
+    if (code < 0x80) {
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xC0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xE0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    }
+  }
+
   std::optional<std::string> ParseString() {
     if (!Consume('"')) return std::nullopt;
     std::string out;
@@ -61,22 +92,26 @@ class JsonParser {
         case 'r': out += '\r'; break;
         case 't': out += '\t'; break;
         case 'u': {
-          if (pos_ + 4 > text_.size()) return std::nullopt;
-          for (size_t k = pos_; k < pos_ + 4; ++k) {
-            if (!std::isxdigit(static_cast<unsigned char>(text_[k]))) return std::nullopt;
+          std::optional<unsigned> code = Hex4();
+          if (!code) return std::nullopt;
+          if (*code >= 0xD800 && *code <= 0xDBFF && text_.substr(pos_, 2) == "\\u") {
+            // A surrogate pair: one code point beyond U+FFFF.
+            const size_t at = pos_;
+            pos_ += 2;
+            std::optional<unsigned> low = Hex4();
+            if (low && *low >= 0xDC00 && *low <= 0xDFFF) {
+              AppendUtf8(0x10000 + ((*code - 0xD800) << 10) + (*low - 0xDC00), out);
+              break;
+            }
+            pos_ = at;
           }
-          const unsigned code = std::strtoul(std::string(text_.substr(pos_, 4)).c_str(), nullptr, 16);
-          pos_ += 4;
-          if (code < 0x80) {
-            out += static_cast<char>(code);
-          } else if (code < 0x800) {
-            out += static_cast<char>(0xC0 | (code >> 6));
-            out += static_cast<char>(0x80 | (code & 0x3F));
-          } else {
-            out += static_cast<char>(0xE0 | (code >> 12));
-            out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (code & 0x3F));
+          if (*code >= 0xDC80 && *code <= 0xDCFF) {
+            // The CLI's JSON writer's way (Python's surrogateescape) to carry a byte that is not
+            // UTF-8: back to that byte, so what it wrote reads back as it was.
+            out += static_cast<char>(*code - 0xDC00);
+            break;
           }
+          AppendUtf8(*code, out);
           break;
         }
         default: return std::nullopt;

@@ -41,6 +41,19 @@ TEST(JsonValue, RefusesAUnicodeEscapeWithoutFourHexDigits) {
   EXPECT_EQ(JsonValue::Parse(R"("\u00e9")")->string(), "\xc3\xa9");
 }
 
+// placegraph-fuzz-observation-file: an observation of robot "ro\xf2bot-1", written by the CLI's
+// JSON writer as "ro\udcf2bot-1", read back as another id (tests/fuzz/regressions/).
+TEST(JsonValue, ALoneSurrogateEscapeIsTheByteTheWriterEscaped) {
+  ASSERT_TRUE(JsonValue::Parse(R"("ro\udcf2bot")").has_value());
+  EXPECT_EQ(JsonValue::Parse(R"("ro\udcf2bot")")->string(), "ro\xf2" "bot");
+  EXPECT_EQ(JsonValue::Parse(R"("\udc80\udcff")")->string(), "\x80\xff");
+}
+
+TEST(JsonValue, ASurrogatePairIsOneCodePoint) {
+  ASSERT_TRUE(JsonValue::Parse(R"("\ud83d\ude00")").has_value());
+  EXPECT_EQ(JsonValue::Parse(R"("\ud83d\ude00")")->string(), "\xf0\x9f\x98\x80");  // U+1F600
+}
+
 TEST(JsonValue, ReadsMembersOfAnObject) {
   const auto value = JsonValue::Parse(R"({"a": [1, -2.5e3, true, null], "b": "x"})");
   ASSERT_TRUE(value.has_value());

@@ -13,6 +13,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SQLite3 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
+find_package(OpenSSL REQUIRED)  # the subject CN of a DDS Security certificate
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

@@ -31,6 +31,7 @@ Result<std::unique_ptr<Client>> Client::Create(const ClientOptions& options) {
   topts.domain_id = options.domain_id;
   topts.require_loopback = options.require_loopback;
   topts.participant_name = options.participant_name;
+  topts.security = options.security;
   auto created = transport::CreateTransport(options.vendor, topts);
   if (!created.ok()) return created.status();
   std::unique_ptr<Client> client(new Client(options, std::move(created).value()));

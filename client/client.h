@@ -29,6 +29,8 @@ struct ClientOptions {
   std::chrono::milliseconds request_timeout{3000};         // per query call
   bool require_loopback = false;  // refuse a DDS profile that is not loopback-only
   std::string participant_name = "placegraph-client";
+  // DDS Security identity (transport::LoadSecurityDirectory); empty: no DDS Security.
+  transport::SecurityOptions security;
   Status Validate() const;
 };
 

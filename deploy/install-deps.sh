@@ -22,6 +22,8 @@ packages=(
   # layout) and catatonit (the pod's pause process), nftables for packet loss between network
   # namespaces (no tc netem here), systemd-analyze for the service unit, strip (binutils)
   podman runc catatonit nftables systemd binutils
+  # DDS Security tests: openssl makes the test PKI, tcpdump sniffs the namespace's lo
+  openssl tcpdump
   # benchmarks only: bench/route compares its search with the Boost Graph Library's Dijkstra
   libboost-graph-dev
 )

@@ -85,6 +85,11 @@ Result<ClientOptions> ClientOptionsFromFlags(const options::Flags& flags) {
   options.domain_id = static_cast<int>(flags.GetInt("domain"));
   options.request_timeout = std::chrono::milliseconds(flags.GetInt("timeout"));
   options.participant_name = "placegraph-cli";
+  if (const std::string& dir = flags.GetString("security"); !dir.empty()) {
+    Result<transport::SecurityOptions> security = transport::LoadSecurityDirectory(dir);
+    if (!security.ok()) return security.status();
+    options.security = std::move(*security);
+  }
   if (Status s = options.Validate(); !s.ok()) return s;
   return options;
 }
@@ -117,6 +122,8 @@ void DefineCommonFlags(options::Flags* flags) {
   flags->DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS implementation");
   flags->DefineInt("timeout", 3000, 1, kMaxTimeoutMs, "MS",
                    "how long to wait for placegraphd's answer, in milliseconds");
+  flags->DefineString("security", "", "DIR",
+                      "DDS Security identity directory (the operator's); empty: no DDS Security");
   flags->DefineBool("json", "print one JSON object instead of tables");
   flags->DefineBool("help", "show this help");
 }

@@ -26,6 +26,9 @@ void DefineFlags(options::Flags& flags) {
                   "simulated clock at the start (-1: now when publishing, 0 for a run file)");
   flags.DefineInt("domain", 0, 0, 232, "N", "DDS domain id");
   flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "DDS vendor");
+  flags.DefineString("security", "", "DIR",
+                     "DDS Security: a directory of robot identity directories, DIR/<robot id>/ "
+                     "(make-test-pki.sh's OUT/robots); empty: no DDS Security");
   flags.DefineInt("rate", 0, 0, 100000, "HZ", "keyframes per second per robot (0: as fast as DDS takes them)");
   flags.DefineInt("ack-timeout-s", 120, 1, 86400, "S", "how long to wait for the last acknowledgements");
   flags.DefineString("world-out", "", "PREFIX", "also write the building as PREFIX.yaml + PREFIX.pgm");
@@ -63,6 +66,14 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
   std::vector<std::unique_ptr<Client>> robots;
   for (const RobotRun& robot : run.robots) {
     client_options.participant_name = "placegraph-sim-" + robot.robot_id;
+    if (const std::string& dir = flags.GetString("security"); !dir.empty()) {
+      auto security = transport::LoadSecurityDirectory(dir + "/" + robot.robot_id);
+      if (!security.ok()) {
+        std::fprintf(stderr, "placegraph-sim: %s\n", security.status().ToString().c_str());
+        return 2;
+      }
+      client_options.security = std::move(*security);
+    }
     auto client = Client::Create(client_options);
     if (!client.ok()) {
       std::fprintf(stderr, "placegraph-sim: %s\n", client.status().ToString().c_str());

@@ -11,7 +11,7 @@ constexpr std::array<std::string_view, kRejectReasonCount> kRejectNames = {
     "bad_class_id",   "bad_confidence",       "keyframe_id_regression", "bad_descriptors",
     "bad_scan",       "unknown_keyframe",     "overloaded",        "pose_out_of_range",
     "bad_keyframe_id", "bad_tracking",        "bad_detection",     "bad_loop_closure",
-    "duplicate_detections", "undecodable",
+    "duplicate_detections", "undecodable", "robot_identity_mismatch",
 };
 
 }  // namespace

@@ -41,8 +41,9 @@ enum class RejectReason : uint8_t {
   kBadLoopClosure,       // a loop closure to its own keyframe
   kDuplicateDetections,  // a second, different detection set for one keyframe
   kUndecodable,          // the sample could not be decoded (sender known from its writer)
+  kRobotIdentityMismatch,  // DDS Security: the writer is authenticated as another robot
 };
-inline constexpr int kRejectReasonCount = 22;
+inline constexpr int kRejectReasonCount = 23;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);
@@ -69,6 +70,17 @@ struct UndecodableSample {
   std::string map_id;
   std::string robot_id;
   std::string what;      // why, as far as the vendor tells
+};
+
+// With DDS Security: a sample whose robot_id is not the robot its writer authenticated as (the
+// writer's partition, which the robot's permissions tie to its certificate's CN).
+struct IdentityMismatch {
+  SampleKind kind = SampleKind::kKeyframe;
+  std::string writer;    // the DDS writer's GUID, 32 hex digits
+  std::string map_id;
+  std::string robot_id;  // as the sample claims
+  uint64_t sample_id = 0;
+  std::string identity;  // the writer's partitions, comma-separated ("" when it announced none)
 };
 
 enum class EntityKind : uint8_t { kMap = 0, kPlace, kJunction, kEdge };

@@ -195,6 +195,9 @@ Status Daemon::Init() {
   s = transport_->SubscribeUndecodable(
       [this](core::UndecodableSample u) { pipeline_->OnUndecodable(u); });
   if (!s.ok()) return s;
+  s = transport_->SubscribeIdentityMismatch(
+      [this](core::IdentityMismatch m) { pipeline_->OnIdentityMismatch(m); });
+  if (!s.ok()) return s;
   s = transport_->Subscribe(Topic::kKeyframes, [this](transport::TopicMessage m) {
     pipeline_->OnKeyframe(std::get<core::Keyframe>(std::move(m)));
   });

@@ -40,6 +40,10 @@ const Table& FlagTable() {
       Choice<DaemonOptions>("dds", "vendor", [](DaemonOptions& o) -> auto& { return o.vendor; },
                             {"fastdds", "cyclonedds"}, [](const std::string& name) { return transport::ParseVendor(name); },
                             "DDS vendor"),
+      Value<DaemonOptions>("security", "security_dir",
+                           [](DaemonOptions& o) -> auto& { return o.security_dir; },
+                           "DDS Security identity directory (certificate, key, governance, permissions); empty: off",
+                           "DIR"),
       Value<DaemonOptions>("auto-create-maps", "ingest.auto_create_maps",
                            [](DaemonOptions& o) -> auto& { return o.ingest.auto_create_maps; },
                            "create a map on its first sample instead of rejecting it"),
@@ -157,6 +161,11 @@ Result<DaemonOptions> ParseDaemonArguments(const std::vector<std::string>& args)
     }
   }
   if (Status s = options::ApplyFlags(table, flags, o); !s.ok()) return s;
+  if (!o.security_dir.empty()) {
+    auto security = transport::LoadSecurityDirectory(o.security_dir);
+    if (!security.ok()) return InvalidArgument("security: " + security.status().message());
+    o.transport.security = std::move(*security);
+  }
   o.print_config = flags.GetBool("print-config");
   if (Status s = o.Validate(); !s.ok()) return s;
   return o;

@@ -24,6 +24,9 @@ struct DaemonOptions {
   storage::MapStoreOptions store;            // db, max-batch-samples, max-batch-delay-ms
   transport::TransportOptions transport{.participant_name = "placegraphd"};  // domain, loopback-only
   transport::Vendor vendor = transport::Vendor::kFastDds;  // dds
+  // security: a DDS Security identity directory (README "DDS Security"), loaded into
+  // transport.security; empty: no DDS Security.
+  std::string security_dir;
   ingest::IngestOptions ingest;              // auto-create-maps, class-count
   bool mapping = true;                       // no-mapping: store keyframes, build no places
   mapping::PlaceSegmenterOptions segmenter;  // ablate, and every segmenter.* key

@@ -267,6 +267,13 @@ void IngestPipeline::OnUndecodable(const core::UndecodableSample& sample) {
                        (sample.what.empty() ? "" : " (" + sample.what + ")")});
 }
 
+void IngestPipeline::OnIdentityMismatch(const core::IdentityMismatch& sample) {
+  Refuse(sample.map_id, sample.robot_id, sample.kind, sample.sample_id,
+         Rejection{core::RejectReason::kRobotIdentityMismatch,
+                   "writer " + sample.writer + " is authenticated as '" + sample.identity +
+                       "', not as robot '" + sample.robot_id + "'"});
+}
+
 std::optional<Rejection> IngestPipeline::IntakeRefusalLocked(const std::string& map_id) {
   if (!accepting_) return Rejection{core::RejectReason::kOverloaded, "service is shutting down; retry"};
   return EnsureMapLocked(map_id);

@@ -85,6 +85,11 @@ class IngestPipeline {
   // robot is known, counted per writer either way. Thread-safe.
   void OnUndecodable(const core::UndecodableSample& sample);
 
+  // With DDS Security, a sample whose robot_id is not the robot its writer authenticated as:
+  // refused as robot_identity_mismatch (counted for the robot it claims), nothing stored.
+  // Thread-safe.
+  void OnIdentityMismatch(const core::IdentityMismatch& sample);
+
   // Sends acks that were held back by the rate limit, and heartbeat acks; refuses held samples
   // whose keyframe did not come in time. Call every ~20 ms.
   void Tick();

@@ -5,11 +5,15 @@ placegraph_library(placegraph_transport_api
   SOURCES
     dds_transport.cc
     endpoint_qos.cc
+    robot_identity.cc
+    security_options.cc
     service_client.cc
     transport_interface.cc
     wire_bounds.cc
     writer_directory.cc
-  PUBLIC_LIBS placegraph_core Threads::Threads)
+    writer_partitions.cc
+  PUBLIC_LIBS placegraph_core Threads::Threads
+  PRIVATE_LIBS OpenSSL::Crypto)
 
 add_subdirectory(fastdds)
 add_subdirectory(cyclonedds)
@@ -23,6 +27,18 @@ placegraph_library(placegraph_transport
 placegraph_add_test(wire_bounds_test
   SOURCES wire_bounds_test.cc
   LIBS placegraph_transport_api GTest::gmock)
+
+placegraph_add_test(robot_identity_test
+  SOURCES robot_identity_test.cc
+  LIBS placegraph_transport_api)
+
+placegraph_add_test(security_options_test
+  SOURCES security_options_test.cc
+  LIBS placegraph_transport_api)
+
+placegraph_add_test(writer_partitions_test
+  SOURCES writer_partitions_test.cc
+  LIBS placegraph_transport_api)
 
 placegraph_add_test(writer_directory_test
   SOURCES writer_directory_test.cc

@@ -8,6 +8,7 @@
 #include "service/transport/endpoint_qos.h"
 #include "service/transport/message_dispatch.h"
 #include "service/transport/reply_cache.h"
+#include "service/transport/robot_identity.h"
 #include "service/transport/wire_bounds.h"
 
 namespace placegraph::transport {
@@ -47,6 +48,14 @@ template <typename Core>
 inline constexpr bool kFromRobot =
     std::is_same_v<Core, core::Keyframe> || std::is_same_v<Core, core::DetectionSet> ||
     std::is_same_v<Core, core::Scan> || std::is_same_v<Core, core::LoopClosure>;
+
+uint64_t SampleIdOf(const core::Keyframe& m) { return m.keyframe_id; }
+uint64_t SampleIdOf(const core::DetectionSet& m) { return m.keyframe_id; }
+uint64_t SampleIdOf(const core::Scan& m) { return m.scan_id; }
+uint64_t SampleIdOf(const core::LoopClosure& m) { return m.keyframe_id; }
+
+// How long a sample waits for its writer's discovery data (Fast DDS may deliver first).
+constexpr std::chrono::milliseconds kDiscoveryWait{2000};
 
 }  // namespace
 
@@ -94,6 +103,37 @@ Status DdsTransport::SubscribeUndecodable(std::function<void(core::UndecodableSa
   return Status::Ok();
 }
 
+Status DdsTransport::SubscribeIdentityMismatch(
+    std::function<void(core::IdentityMismatch)> handler) {
+  std::lock_guard<std::mutex> lock(readers_mutex_);
+  if (mismatch_handler_) return FailedPrecondition("a handler already takes identity mismatches");
+  mismatch_handler_ = std::move(handler);
+  return Status::Ok();
+}
+
+template <typename Core>
+bool DdsTransport::AuthenticatedAs(const Core& core, Topic topic, const std::string& writer) {
+  if (!options_.security.enabled()) return true;
+  std::optional<std::string> wrong =
+      WrongIdentity(participant_->PartitionsOf(writer, kDiscoveryWait), core.robot_id);
+  if (!wrong) return true;
+  dropped_[static_cast<size_t>(topic)].fetch_add(1);
+  std::function<void(core::IdentityMismatch)> handler;
+  {
+    std::lock_guard<std::mutex> lock(readers_mutex_);
+    handler = mismatch_handler_;
+  }
+  static constexpr core::SampleKind kKinds[] = {core::SampleKind::kKeyframe,
+                                                core::SampleKind::kDetections,
+                                                core::SampleKind::kScan,
+                                                core::SampleKind::kLoopClosure};
+  if (handler) {
+    handler(core::IdentityMismatch{kKinds[static_cast<size_t>(topic)], writer, core.map_id,
+                                   core.robot_id, SampleIdOf(core), std::move(*wrong)});
+  }
+  return false;
+}
+
 DdsTransport::~DdsTransport() {
   assert(!participant_->InCallback() && "a handler destroyed its own transport");
   // Callbacks stop and every entity goes with the participant; the handlers, caches and clients
@@ -108,9 +148,13 @@ Status DdsTransport::RefuseInCallback(const std::string& what, const std::string
                             std::string(why) + ")" + advice);
 }
 
-EndpointSpec DdsTransport::TopicSpec(Topic topic) const {
-  return {TopicName(topic), WireIndexOf(topic),
-          QosOf(QosClassOf(topic), options_.ingest_history_limit)};
+EndpointSpec DdsTransport::TopicSpec(Topic topic, bool writer) const {
+  EndpointSpec spec{TopicName(topic), WireIndexOf(topic),
+                    QosOf(QosClassOf(topic), options_.ingest_history_limit)};
+  if (spec.qos.qos_class == QosClass::kIngest) {
+    spec.qos.partition = IngestPartition(options_.security, writer);
+  }
+  return spec;
 }
 
 EndpointSpec DdsTransport::ServiceSpec(std::string topic_name, size_t wire_type) const {
@@ -131,7 +175,7 @@ Status DdsTransport::EnsureWriter(Topic topic) {
       !refused.ok()) {
     return refused;
   }
-  Result<std::unique_ptr<WriterInterface>> writer = participant_->CreateWriter(TopicSpec(topic));
+  Result<std::unique_ptr<WriterInterface>> writer = participant_->CreateWriter(TopicSpec(topic, true));
   if (!writer.ok()) return writer.status();
   slot.writer = std::move(*writer);
   return Status::Ok();
@@ -176,11 +220,12 @@ Status DdsTransport::Subscribe(Topic topic, std::function<void(TopicMessage)> ha
     return ForTopicType(topic, [&](auto type) -> Status {
       using Core = typename decltype(type)::type;
       Result<std::unique_ptr<ReaderInterface>> reader = participant_->CreateReader(
-          TopicSpec(topic), [this, handler = std::move(handler), dropped = &dropped_[index]](
+          TopicSpec(topic, false), [this, topic, handler = std::move(handler), dropped = &dropped_[index]](
                                 WireMessage message, const Correlation&, const std::string& writer) {
             Core& core = std::get<Core>(message);
             if constexpr (kFromRobot<Core>) {
               writers_by_guid_.Record(writer, core.map_id, core.robot_id);
+              if (!AuthenticatedAs(core, topic, writer)) return;
             } else if (!CheckWireEnums(core).ok()) {
               dropped->fetch_add(1);
               return;

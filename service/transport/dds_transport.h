@@ -43,6 +43,7 @@ class DdsTransport final : public TransportInterface {
   Status Advertise(Topic topic) override;
   Status Subscribe(Topic topic, std::function<void(TopicMessage)> handler) override;
   Status SubscribeUndecodable(std::function<void(core::UndecodableSample)> handler) override;
+  Status SubscribeIdentityMismatch(std::function<void(core::IdentityMismatch)> handler) override;
   Status ReleaseHistory(Topic topic) override;
   Result<bool> ReleaseDeliveredHistory(Topic topic, std::chrono::milliseconds max_wait) override;
   // A request with an enum outside the IDL is answered with kInvalidArgument; a reply that does
@@ -73,7 +74,12 @@ class DdsTransport final : public TransportInterface {
 
   // OK, or kFailedPrecondition "cannot <what> from a handler ..." when the vendor forbids it here.
   Status RefuseInCallback(const std::string& what, const std::string& advice = "") const;
-  EndpointSpec TopicSpec(Topic topic) const;
+  // The endpoint of `topic`; `writer` picks the ingest partition (robot_identity.h).
+  EndpointSpec TopicSpec(Topic topic, bool writer) const;
+  // With security: true when `core`'s robot_id is the robot its writer authenticated as; else
+  // hands the sample to the identity-mismatch handler and returns false.
+  template <typename Core>
+  bool AuthenticatedAs(const Core& core, Topic topic, const std::string& writer);
   EndpointSpec ServiceSpec(std::string topic_name, size_t wire_type) const;
   Status EnsureWriter(Topic topic);
   Result<ClientEndpoints*> EnsureClient(Service service);
@@ -94,6 +100,7 @@ class DdsTransport final : public TransportInterface {
   std::array<bool, kTopicCount> subscribed_{};
   std::array<bool, kServiceCount> served_{};
   std::function<void(core::UndecodableSample)> undecodable_handler_;  // guarded by readers_mutex_
+  std::function<void(core::IdentityMismatch)> mismatch_handler_;      // guarded by readers_mutex_
   WriterDirectory writers_by_guid_;
   std::vector<std::unique_ptr<ReaderInterface>> readers_;
   std::mutex clients_mutex_;

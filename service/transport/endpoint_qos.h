@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 
 #include "service/transport/transport_interface.h"
 
@@ -34,6 +35,9 @@ struct EndpointQos {
   // period keeps a 1 MB reply from stalling for seconds; on loopback the extra heartbeats cost
   // nothing. (Fast DDS sets it per writer; Cyclone reads it from its configuration.)
   std::chrono::milliseconds heartbeat_period{100};
+  // DDS partition of the endpoint's publisher or subscriber: "" the default one. With DDS
+  // Security a robot's ingest writers use its certificate's CN and the daemon's readers "*".
+  std::string partition;
 };
 
 // `ingest_history_limit` (TransportOptions) bounds the KEEP_ALL history of kIngest endpoints and is

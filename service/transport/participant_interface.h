@@ -9,9 +9,11 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "service/core/status.h"
 #include "service/transport/endpoint_qos.h"
@@ -111,6 +113,12 @@ class ParticipantInterface {
 
   // "<vendor>-<participant GUID in hex>": unique per participant, at most 64 characters.
   virtual const std::string& client_id() const = 0;
+
+  // The DDS partitions the remote writer `writer` (a GUID as in SampleCallback) announced in
+  // discovery, waiting at most `max_wait` for discovery to tell; nullopt when unknown.
+  // Thread-safe.
+  virtual std::optional<std::vector<std::string>> PartitionsOf(
+      const std::string& writer, std::chrono::milliseconds max_wait) const = 0;
 
   // True when the calling thread runs one of this participant's reader callbacks.
   virtual bool InCallback() const = 0;

@@ -7,13 +7,14 @@ namespace placegraph::transport {
 namespace {
 
 // Each with its version: a changed type gets a new one (DESIGN.md). v2: RejectReason grew, which
-// changed Reject and MapQueryReply (its RejectCount). v2/junctions: JunctionInfo grew an origin
+// changed Reject and MapQueryReply (its RejectCount); so
+// did robot_identity_mismatch (v3 rejects, v4 map_query). v2/junctions: JunctionInfo grew an origin
 // and CorridorEdgeInfo a width (the prior layer).
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
-    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v2/rejects",
+    "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v3/rejects",
     "v1/map_events"};
 constexpr std::array<const char*, std::variant_size_v<Request>> kServiceNames = {
-    "v3/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
+    "v4/map_query", "v2/localize", "v2/route", "v1/config", "v2/junctions",
     "v1/snapshot", "v1/import", "v1/import_prior", "v1/edge"};
 constexpr const char* kPrefix = "placegraph/";
 
@@ -37,6 +38,7 @@ Status TransportOptions::Validate() const {
   if (domain_id < 0 || domain_id > 232) return InvalidArgument("domain_id must be in [0, 232]");
   if (ingest_history_limit <= 0) return InvalidArgument("ingest_history_limit must be positive");
   if (participant_name.empty()) return InvalidArgument("participant_name must not be empty");
+  if (Status secure = security.Validate(); !secure.ok()) return secure;
   return Status::Ok();
 }
 

@@ -33,6 +33,7 @@
 #include "service/core/queries.h"
 #include "service/core/service_messages.h"
 #include "service/core/status.h"
+#include "service/transport/security_options.h"
 
 namespace placegraph::transport {
 
@@ -67,6 +68,8 @@ struct TransportOptions {
   int ingest_history_limit = 200000;
   // Name shown in DDS discovery.
   std::string participant_name = "placegraph";
+  // DDS Security (authentication, access control, encryption); off when no file is given.
+  SecurityOptions security;
   Status Validate() const;
 };
 
@@ -94,6 +97,12 @@ class TransportInterface {
   // a second call returns kFailedPrecondition. Samples of those topics whose enums are outside
   // the IDL are delivered to the topic's handler (which refuses them by reason), not dropped.
   virtual Status SubscribeUndecodable(std::function<void(core::UndecodableSample)> handler) = 0;
+
+  // With DDS Security (options.security): calls `handler`, on a transport thread, with every
+  // sample on an ingest topic whose robot_id is not the robot its writer authenticated as (the
+  // writer's partition); such a sample never reaches the topic's handler. Without security no
+  // sample is checked. At most one handler; a second call returns kFailedPrecondition.
+  virtual Status SubscribeIdentityMismatch(std::function<void(core::IdentityMismatch)> handler) = 0;
 
   // Drops from the writer history of `topic` every sample already written: called by a robot once
   // the service acknowledged all it published, so KEEP_ALL history stays bounded.

@@ -85,3 +85,10 @@ placegraph_add_test(blocked_edges_daemon_test SOURCES blocked_edges_daemon_test.
 placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
   LIBS placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds cli DOMAIN 150 TIMEOUT 120)
+
+# DDS Security end to end (deploy/security/make-test-pki.sh): authenticated ingest on both vendors
+# and across them, no access without a certificate, no robot speaking for the daemon or another
+# robot, no plaintext map id on the wire (tcpdump on the namespace's lo).
+placegraph_add_test(security_test SOURCES security_test.cc
+  LIBS placegraph_client placegraph_testing
+  DEPENDS placegraphd placegraph LABELS integration dds security DOMAIN 210 TIMEOUT 300)

@@ -55,6 +55,10 @@ process::RunResult DaemonProcess::Cli(std::vector<std::string> args, std::chrono
     argv.push_back("--dds");
     argv.push_back(cli_vendor_);
   }
+  if (!cli_security_.empty()) {
+    argv.push_back("--security");
+    argv.push_back(cli_security_);
+  }
   return process::Run(argv, dir_ + "/cli-" + std::to_string(++cli_runs_), timeout);
 }
 

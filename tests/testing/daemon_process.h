@@ -31,6 +31,8 @@ class DaemonProcess {
   // "cyclonedds"); without it the CLI uses its default. Start the daemon on a vendor with
   // extra_args {"--dds", vendor}: the two are independent, so a test can mix vendors.
   void SetCliVendor(std::string vendor) { cli_vendor_ = std::move(vendor); }
+  // Every later Cli() adds `--security dir` (an identity directory; DDS Security tests).
+  void SetCliSecurity(std::string dir) { cli_security_ = std::move(dir); }
 
   // Runs `placegraph <args> --domain D` and returns what it printed and its exit code.
   process::RunResult Cli(std::vector<std::string> args, std::chrono::milliseconds timeout = std::chrono::seconds(20));
@@ -47,6 +49,7 @@ class DaemonProcess {
   int domain_;
   std::vector<std::string> extra_args_;
   std::string cli_vendor_;  // empty: the CLI's default
+  std::string cli_security_;  // empty: no --security
   std::unique_ptr<process::ChildProcess> process_;
   int starts_ = 0;
   int cli_runs_ = 0;

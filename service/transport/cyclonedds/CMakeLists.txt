@@ -30,6 +30,7 @@ placegraph_library(placegraph_transport_cyclonedds
     map_transfer_conversions.cc
     query_conversions.cc
     reader_thread.cc
+    security_properties.cc
     topic_conversions.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_cyclonedds placegraph_cyclonedds_loopback_guard CycloneDDS::ddsc

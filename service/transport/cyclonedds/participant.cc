@@ -14,6 +14,7 @@
 #include "service/transport/cyclonedds/endpoint_qos.h"
 #include "service/transport/cyclonedds/loopback_guard.h"
 #include "service/transport/cyclonedds/reader_thread.h"
+#include "service/transport/cyclonedds/security_properties.h"
 #include "service/transport/cyclonedds/wire_types.h"
 #include "service/transport/vendor_adapters.h"
 
@@ -33,9 +34,9 @@ std::string Hex(const uint8_t* bytes, size_t size) {
 template <typename Core>
 class Writer final : public WriterInterface {
  public:
-  Writer(dds_entity_t participant, dds_entity_t topic, const EndpointSpec& spec,
+  Writer(dds_entity_t parent, dds_entity_t topic, const EndpointSpec& spec,
          dds_entity_t writer)
-      : participant_(participant), topic_(topic), spec_(spec), writer_(writer) {}
+      : parent_(parent), topic_(topic), spec_(spec), writer_(writer) {}
 
   Status Write(WireMessageRef message, const Correlation& correlation) override {
     WireOf<Core> wire{};
@@ -57,7 +58,7 @@ class Writer final : public WriterInterface {
   // most 1 s, Cyclone's WriterLingerDuration).
   Status ClearHistory() override {
     const dds_entity_t fresh =
-        dds_create_writer(participant_, topic_, WriterQos(spec_.qos).get(), nullptr);
+        dds_create_writer(parent_, topic_, WriterQos(spec_.qos).get(), nullptr);
     if (fresh < 0) return CycloneError("Cyclone DDS refused a writer on " + spec_.topic_name, fresh);
     const dds_entity_t old = std::exchange(writer_, fresh);
     if (dds_return_t code = dds_delete(old); code != DDS_RETCODE_OK) {
@@ -84,7 +85,7 @@ class Writer final : public WriterInterface {
   }
 
  private:
-  const dds_entity_t participant_;
+  const dds_entity_t parent_;
   const dds_entity_t topic_;
   const EndpointSpec spec_;
   dds_entity_t writer_;
@@ -127,18 +128,29 @@ class Participant final : public ParticipantInterface {
   const std::string& client_id() const override { return client_id_; }
   bool InCallback() const override { return ReaderThread::CurrentOwner() == this; }
   std::string_view CallbackRestriction() const override { return {}; }
+  std::optional<std::vector<std::string>> PartitionsOf(
+      const std::string& writer, std::chrono::milliseconds max_wait) const override {
+    return partitions_.Find(writer, max_wait);
+  }
 
  private:
   Participant(dds_entity_t participant, std::string guid)
       : participant_(participant), client_id_("cyclonedds-" + std::move(guid)) {}
   Result<dds_entity_t> FindOrCreateTopic(const std::string& topic_name,
                                          const dds_topic_descriptor_t* type);
+  // The publisher or subscriber of `partition` ("": the participant itself, whose implicit
+  // ones use the default partition), made on first use.
+  Result<dds_entity_t> PublisherOf(const std::string& partition);
+  Result<dds_entity_t> SubscriberOf(const std::string& partition);
 
   const dds_entity_t participant_;
   const std::string client_id_;
   uint64_t watch_ = 0;  // of the deserialization log, 0 when none
   std::mutex mutex_;  // guards topics_ and reader_threads_
   std::map<std::string, dds_entity_t> topics_;
+  std::map<std::string, dds_entity_t> publishers_;
+  std::map<std::string, dds_entity_t> subscribers_;
+  WriterPartitions partitions_;  // what the reader threads learned of each writer
   std::vector<std::unique_ptr<ReaderThread>> reader_threads_;  // stopped first
 };
 
@@ -149,12 +161,18 @@ Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
   }
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, options.participant_name.c_str());
+  SetSecurityProperties(options.security, qos);
   const dds_entity_t participant =
       dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), qos, nullptr);
   dds_delete_qos(qos);
   if (participant < 0) {
+    const std::string why =
+        options.security.enabled()
+            ? " with DDS Security (its log says which certificate, governance or permissions "
+              "file it refused; identity " + options.security.identity_certificate + ")"
+            : " (check CYCLONEDDS_URI)";
     return CycloneError("Cyclone DDS refused to create a participant on domain " +
-                            std::to_string(options.domain_id) + " (check CYCLONEDDS_URI)",
+                            std::to_string(options.domain_id) + why,
                         participant);
   }
   dds_guid_t guid;
@@ -178,15 +196,45 @@ Result<dds_entity_t> Participant::FindOrCreateTopic(const std::string& topic_nam
   return topic;
 }
 
+Result<dds_entity_t> Participant::PublisherOf(const std::string& partition) {
+  if (partition.empty()) return participant_;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = publishers_.find(partition); it != publishers_.end()) return it->second;
+  QosPtr qos(dds_create_qos());
+  dds_qset_partition1(qos.get(), partition.c_str());
+  const dds_entity_t publisher = dds_create_publisher(participant_, qos.get(), nullptr);
+  if (publisher < 0) {
+    return CycloneError("Cyclone DDS refused a publisher in partition '" + partition + "'",
+                        publisher);
+  }
+  return publishers_[partition] = publisher;
+}
+
+Result<dds_entity_t> Participant::SubscriberOf(const std::string& partition) {
+  if (partition.empty()) return participant_;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = subscribers_.find(partition); it != subscribers_.end()) return it->second;
+  QosPtr qos(dds_create_qos());
+  dds_qset_partition1(qos.get(), partition.c_str());
+  const dds_entity_t subscriber = dds_create_subscriber(participant_, qos.get(), nullptr);
+  if (subscriber < 0) {
+    return CycloneError("Cyclone DDS refused a subscriber in partition '" + partition + "'",
+                        subscriber);
+  }
+  return subscribers_[partition] = subscriber;
+}
+
 Result<std::unique_ptr<WriterInterface>> Participant::CreateWriter(const EndpointSpec& spec) {
   return ForWireType(spec.wire_type, [&](auto type) -> Result<std::unique_ptr<WriterInterface>> {
     using Core = typename decltype(type)::type;
     Result<dds_entity_t> topic = FindOrCreateTopic(spec.topic_name, DescriptorOf<Core>());
     if (!topic.ok()) return topic.status();
+    Result<dds_entity_t> publisher = PublisherOf(spec.qos.partition);
+    if (!publisher.ok()) return publisher.status();
     const dds_entity_t writer =
-        dds_create_writer(participant_, *topic, WriterQos(spec.qos).get(), nullptr);
+        dds_create_writer(*publisher, *topic, WriterQos(spec.qos).get(), nullptr);
     if (writer < 0) return CycloneError("Cyclone DDS refused a writer on " + spec.topic_name, writer);
-    return std::unique_ptr<WriterInterface>(new Writer<Core>(participant_, *topic, spec, writer));
+    return std::unique_ptr<WriterInterface>(new Writer<Core>(*publisher, *topic, spec, writer));
   });
 }
 
@@ -196,11 +244,13 @@ Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const Endpoin
     using Core = typename decltype(type)::type;
     Result<dds_entity_t> topic = FindOrCreateTopic(spec.topic_name, DescriptorOf<Core>());
     if (!topic.ok()) return topic.status();
+    Result<dds_entity_t> subscriber = SubscriberOf(spec.qos.partition);
+    if (!subscriber.ok()) return subscriber.status();
     const dds_entity_t reader =
-        dds_create_reader(participant_, *topic, ReaderQos(spec.qos).get(), nullptr);
+        dds_create_reader(*subscriber, *topic, ReaderQos(spec.qos).get(), nullptr);
     if (reader < 0) return CycloneError("Cyclone DDS refused a reader on " + spec.topic_name, reader);
     Result<std::unique_ptr<ReaderThread>> thread = ReaderThread::Start(
-        this, participant_, reader, DescriptorOf<Core>(),
+        this, participant_, reader, DescriptorOf<Core>(), &partitions_,
         [callback = std::move(callback)](const void* sample, const std::string& writer) {
           Core core;
           Correlation correlation = CopyFromWire(*static_cast<const WireOf<Core>*>(sample), core);

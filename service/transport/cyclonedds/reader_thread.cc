@@ -22,6 +22,7 @@ Result<std::unique_ptr<ReaderThread>> ReaderThread::Start(const void* owner,
                                                           dds_entity_t participant,
                                                           dds_entity_t reader,
                                                           const dds_topic_descriptor_t* type,
+                                                          WriterPartitions* partitions,
                                                           Handler handler) {
   const dds_entity_t waitset = dds_create_waitset(participant);
   if (waitset < 0) return CycloneError("Cyclone DDS refused a waitset", waitset);
@@ -35,18 +36,20 @@ Result<std::unique_ptr<ReaderThread>> ReaderThread::Start(const void* owner,
     }
   }
   std::unique_ptr<ReaderThread> thread(
-      new ReaderThread(owner, reader, waitset, stop, type, std::move(handler)));
+      new ReaderThread(owner, reader, waitset, stop, type, partitions, std::move(handler)));
   thread->thread_ = std::thread([raw = thread.get()] { raw->Run(); });
   return thread;
 }
 
 ReaderThread::ReaderThread(const void* owner, dds_entity_t reader, dds_entity_t waitset,
-                           dds_entity_t stop, const dds_topic_descriptor_t* type, Handler handler)
+                           dds_entity_t stop, const dds_topic_descriptor_t* type,
+                           WriterPartitions* partitions, Handler handler)
     : owner_(owner),
       reader_(reader),
       waitset_(waitset),
       stop_condition_(stop),
       type_(type),
+      partitions_(partitions),
       handler_(std::move(handler)) {
   for (int32_t i = 0; i < kTakeBatch; ++i) samples_.push_back(dds_alloc(type_->m_size));
 }
@@ -66,6 +69,17 @@ const std::string& ReaderThread::WriterOf(dds_instance_handle_t publication) {
       std::snprintf(hex, sizeof(hex), "%02x", byte);
       guid += hex;
     }
+    uint32_t count = 0;
+    char** names = nullptr;
+    std::vector<std::string> partitions;
+    if (dds_qget_partition(endpoint->qos, &count, &names)) {
+      for (uint32_t i = 0; i < count; ++i) {
+        partitions.emplace_back(names[i]);
+        dds_free(names[i]);
+      }
+      dds_free(names);
+    }
+    partitions_->Record(guid, std::move(partitions));
     dds_builtintopic_free_endpoint(endpoint);
   }
   // Writers come and go over months: forget them all now and then rather than grow.

@@ -16,6 +16,7 @@
 #include <dds/dds.h>
 
 #include "service/core/status.h"
+#include "service/transport/writer_partitions.h"
 
 namespace placegraph::transport::cyclonedds {
 
@@ -32,11 +33,12 @@ class ReaderThread {
   // Creates the waitset (under `participant`) and starts the thread. Samples are read into
   // buffers of `type` that are zeroed after each use, so a string's bytes after its first NUL are
   // what the sample held, never an earlier sample's (the conversions read a bounded string to its
-  // last non-NUL byte). kUnavailable when Cyclone refuses the waitset or its conditions.
+  // last non-NUL byte). Each new writer's partitions go to `partitions` (the participant's, which
+  // outlives the thread). kUnavailable when Cyclone refuses the waitset or its conditions.
   static Result<std::unique_ptr<ReaderThread>> Start(const void* owner, dds_entity_t participant,
                                                      dds_entity_t reader,
                                                      const dds_topic_descriptor_t* type,
-                                                     Handler handler);
+                                                     WriterPartitions* partitions, Handler handler);
 
   // Stop()s. The waitset and conditions are deleted with the participant.
   ~ReaderThread();
@@ -52,10 +54,11 @@ class ReaderThread {
 
  private:
   ReaderThread(const void* owner, dds_entity_t reader, dds_entity_t waitset, dds_entity_t stop,
-               const dds_topic_descriptor_t* type, Handler handler);
+               const dds_topic_descriptor_t* type, WriterPartitions* partitions, Handler handler);
   void Run();
   void TakeAll();
-  // The GUID of the writer behind `publication`, looked up once per writer.
+  // The GUID of the writer behind `publication`, looked up once per writer (recording its
+  // partitions then).
   const std::string& WriterOf(dds_instance_handle_t publication);
 
   const void* const owner_;
@@ -63,6 +66,7 @@ class ReaderThread {
   const dds_entity_t waitset_;
   const dds_entity_t stop_condition_;
   const dds_topic_descriptor_t* const type_;
+  WriterPartitions* const partitions_;
   const Handler handler_;
   std::vector<void*> samples_;  // kTakeBatch zeroed samples of type_, this thread's only
   std::map<dds_instance_handle_t, std::string> writers_;

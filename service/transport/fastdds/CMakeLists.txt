@@ -38,6 +38,7 @@ placegraph_library(placegraph_transport_fastdds
     participant.cc
     query_conversions.cc
     received_sample.cc
+    security_properties.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_fastdds fastrtps fastcdr Threads::Threads)
 

@@ -9,6 +9,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -21,8 +22,10 @@
 #include "service/transport/fastdds/endpoint_qos.h"
 #include "service/transport/fastdds/loopback_guard.h"
 #include "service/transport/fastdds/received_sample.h"
+#include "service/transport/fastdds/security_properties.h"
 #include "service/transport/fastdds/wire_types.h"
 #include "service/transport/vendor_adapters.h"
+#include "service/transport/writer_partitions.h"
 
 namespace placegraph::transport::fastdds {
 namespace {
@@ -199,6 +202,23 @@ class TypedListener final : public Listener {
   const UndecodableCallback* const undecodable_;  // the participant's; set before any reader
 };
 
+// Records the partitions of every remote writer discovery reports (DDS Security binds a robot's
+// identity to its partition).
+class DiscoveryListener final : public dds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    const std::string writer = WriterGuid(info.info.guid());
+    if (info.status == Status::REMOVED_WRITER) {
+      partitions.Forget(writer);
+      return;
+    }
+    partitions.Record(writer, info.info.m_qos.m_partition.names());
+  }
+  WriterPartitions partitions;
+};
+
 class Participant final : public ParticipantInterface {
  public:
   static Result<std::unique_ptr<ParticipantInterface>> Create(const TransportOptions& options);
@@ -213,14 +233,22 @@ class Participant final : public ParticipantInterface {
   const std::string& client_id() const override { return client_id_; }
   bool InCallback() const override { return Listener::CurrentOwner() == this; }
   std::string_view CallbackRestriction() const override { return kCallbackRestriction; }
+  std::optional<std::vector<std::string>> PartitionsOf(
+      const std::string& writer, std::chrono::milliseconds max_wait) const override {
+    return discovery_->partitions.Find(writer, max_wait);
+  }
 
  private:
-  explicit Participant(dds::DomainParticipant* participant);
+  Participant(dds::DomainParticipant* participant, std::unique_ptr<DiscoveryListener> discovery);
   Result<dds::Topic*> FindOrCreateTopic(const std::string& topic_name, dds::TypeSupport type);
+  // The publisher (subscriber) of `partition`, made on first use; "" is the default partition.
+  Result<dds::Publisher*> PublisherOf(const std::string& partition);
+  Result<dds::Subscriber*> SubscriberOf(const std::string& partition);
 
+  const std::unique_ptr<DiscoveryListener> discovery_;  // outlives the participant
   dds::DomainParticipant* const participant_;
-  dds::Publisher* publisher_ = nullptr;
-  dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, dds::Publisher*> publishers_;
+  std::map<std::string, dds::Subscriber*> subscribers_;
   std::string client_id_;
   std::mutex mutex_;  // guards topics_, listeners_ and entity creation
   std::map<std::string, dds::Topic*> topics_;
@@ -234,21 +262,51 @@ Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
   dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.participant_name);
-  dds::DomainParticipant* participant = factory->create_participant(options.domain_id, qos);
+  AddSecurityProperties(options.security, qos);
+  auto discovery = std::make_unique<DiscoveryListener>();
+  // No status goes to this listener (readers have their own); discovery callbacks always do.
+  dds::DomainParticipant* participant = factory->create_participant(
+      options.domain_id, qos, discovery.get(), dds::StatusMask::none());
   if (participant == nullptr) {
-    return Unavailable("Fast DDS refused to create a participant on domain " +
-                       std::to_string(options.domain_id));
+    return Unavailable(
+        "Fast DDS refused to create a participant on domain " + std::to_string(options.domain_id) +
+        (options.security.enabled()
+             ? " with DDS Security (its log above says which certificate, governance or "
+               "permissions file it refused; identity " + options.security.identity_certificate + ")"
+             : ""));
   }
-  std::unique_ptr<Participant> result(new Participant(participant));
-  result->publisher_ = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  result->subscriber_ = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (result->publisher_ == nullptr || result->subscriber_ == nullptr) {
+  std::unique_ptr<Participant> result(new Participant(participant, std::move(discovery)));
+  if (!result->PublisherOf("").ok() || !result->SubscriberOf("").ok()) {
     return Unavailable("Fast DDS refused to create a publisher or subscriber");
   }
   return std::unique_ptr<ParticipantInterface>(std::move(result));
 }
 
-Participant::Participant(dds::DomainParticipant* participant) : participant_(participant) {
+Result<dds::Publisher*> Participant::PublisherOf(const std::string& partition) {
+  if (auto it = publishers_.find(partition); it != publishers_.end()) return it->second;
+  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+  if (!partition.empty()) qos.partition().push_back(partition.c_str());
+  dds::Publisher* publisher = participant_->create_publisher(qos);
+  if (publisher == nullptr) {
+    return Unavailable("Fast DDS refused a publisher in partition '" + partition + "'");
+  }
+  return publishers_[partition] = publisher;
+}
+
+Result<dds::Subscriber*> Participant::SubscriberOf(const std::string& partition) {
+  if (auto it = subscribers_.find(partition); it != subscribers_.end()) return it->second;
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  if (!partition.empty()) qos.partition().push_back(partition.c_str());
+  dds::Subscriber* subscriber = participant_->create_subscriber(qos);
+  if (subscriber == nullptr) {
+    return Unavailable("Fast DDS refused a subscriber in partition '" + partition + "'");
+  }
+  return subscribers_[partition] = subscriber;
+}
+
+Participant::Participant(dds::DomainParticipant* participant,
+                         std::unique_ptr<DiscoveryListener> discovery)
+    : discovery_(std::move(discovery)), participant_(participant) {
   const auto& prefix = participant->guid().guidPrefix;
   client_id_ = "fastdds-" + Hex(prefix.value, sizeof(prefix.value));
 }
@@ -263,8 +321,9 @@ Participant::~Participant() {
   // eProsima/Fast-DDS#4076, not in Debian 12's 2.9.1): seen as a placegraph-sim that printed its
   // summary and never exited. Emptying each history first, under that lock, leaves deletion
   // nothing to release. The history dies with the writer anyway.
-  std::vector<dds::DataWriter*> writers;
-  if (publisher_ != nullptr && publisher_->get_datawriters(writers)) {
+  for (auto& [partition, publisher] : publishers_) {
+    std::vector<dds::DataWriter*> writers;
+    if (!publisher->get_datawriters(writers)) continue;
     for (dds::DataWriter* writer : writers) {
       size_t removed = 0;
       writer->clear_history(&removed);
@@ -273,6 +332,7 @@ Participant::~Participant() {
   // Deleting a reader waits for a listener call in progress on the receive threads; the
   // listeners themselves go after the participant, with listeners_.
   participant_->delete_contained_entities();
+  participant_->set_listener(nullptr);
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
@@ -297,7 +357,9 @@ Result<std::unique_ptr<WriterInterface>> Participant::CreateWriter(const Endpoin
     std::lock_guard<std::mutex> lock(mutex_);
     Result<dds::Topic*> topic = FindOrCreateTopic(spec.topic_name, TypeSupportOf<Core>());
     if (!topic.ok()) return topic.status();
-    dds::DataWriter* writer = publisher_->create_datawriter(*topic, WriterQos(spec.qos));
+    Result<dds::Publisher*> publisher = PublisherOf(spec.qos.partition);
+    if (!publisher.ok()) return publisher.status();
+    dds::DataWriter* writer = (*publisher)->create_datawriter(*topic, WriterQos(spec.qos));
     if (writer == nullptr) {
       return Unavailable("Fast DDS refused to create a writer on " + spec.topic_name);
     }
@@ -314,8 +376,10 @@ Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const Endpoin
     if (!topic.ok()) return topic.status();
     auto listener = std::make_unique<TypedListener<Core>>(this, spec.topic_name, std::move(callback),
                                                           &undecodable_);
+    Result<dds::Subscriber*> subscriber = SubscriberOf(spec.qos.partition);
+    if (!subscriber.ok()) return subscriber.status();
     dds::DataReader* reader =
-        subscriber_->create_datareader(*topic, ReaderQos(spec.qos), listener.get());
+        (*subscriber)->create_datareader(*topic, ReaderQos(spec.qos), listener.get());
     if (reader == nullptr) {
       return Unavailable("Fast DDS refused to create a reader on " + spec.topic_name);
     }

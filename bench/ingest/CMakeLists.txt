@@ -7,6 +7,7 @@ add_executable(placegraph-bench-ingest
   raw_floor.cc
   round_trip_floor.cc
   sample_set.cc
+  security_comparison.cc
   sqlite_floor.cc
   vendor_report.cc)
 target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)

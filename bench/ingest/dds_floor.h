@@ -21,6 +21,7 @@ struct ChildRoleOptions {
   int domain_id = 0;
   std::string self_path;  // this benchmark's binary, started again in a child role
   std::string work_dir;   // the child's output files go here
+  std::string security_dir;  // a make-test-pki.sh PKI (round trip: daemon/operator); "" none
 };
 
 // Keyframes per second from the first publish to the subscriber's last receipt (both processes

@@ -12,8 +12,15 @@
 namespace placegraph::bench {
 namespace {
 
-Result<std::unique_ptr<Client>> Connect(const EndToEndOptions& options, const std::string& name) {
+// `identity`: the participant's directory in options.security_dir (unused without security).
+Result<std::unique_ptr<Client>> Connect(const EndToEndOptions& options, const std::string& name,
+                                        const std::string& identity) {
   ClientOptions c;
+  if (!options.security_dir.empty()) {
+    auto security = transport::LoadSecurityDirectory(options.security_dir + "/" + identity);
+    if (!security.ok()) return security.status();
+    c.security = std::move(*security);
+  }
   c.vendor = options.vendor;
   c.domain_id = options.domain_id;
   c.participant_name = name;
@@ -27,24 +34,30 @@ Result<EndToEndResult> MeasureEndToEnd(const std::vector<RobotSamples>& samples,
                                        const EndToEndOptions& options) {
   const std::string db = options.work_dir + "/bench.db";
   std::remove(db.c_str());
-  process::ChildProcess daemon(
-      {options.daemon_path, "--db", db, "--domain", std::to_string(options.domain_id),
-       "--dds", VendorName(options.vendor),
-       "--log-level", "warning"},
-      options.work_dir + "/placegraphd");
-
-  auto cli = Connect(options, "bench-cli");
-  if (!cli.ok()) return cli.status();
-  const auto up_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!(*cli)->GetStatus().ok()) {
-    if (!daemon.Running()) return Unavailable("placegraphd exited: " + daemon.Stderr());
-    if (std::chrono::steady_clock::now() > up_deadline) return Timeout("placegraphd did not answer");
+  std::vector<std::string> argv = {options.daemon_path, "--db", db, "--domain",
+                                   std::to_string(options.domain_id), "--dds",
+                                   VendorName(options.vendor), "--log-level", "warning"};
+  const bool secure = !options.security_dir.empty();
+  if (secure) {
+    argv.insert(argv.end(), {"--security", options.security_dir + "/daemon", "--auto-create-maps"});
   }
-  if (auto created = (*cli)->CreateMap(options.map_id); !created.ok()) return created.status();
+  process::ChildProcess daemon(argv, options.work_dir + "/placegraphd");
+
+  Result<std::unique_ptr<Client>> cli = Unavailable("no CLI with DDS Security");
+  if (!secure) {
+    cli = Connect(options, "bench-cli", "operator");
+    if (!cli.ok()) return cli.status();
+    const auto up_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!(*cli)->GetStatus().ok()) {
+      if (!daemon.Running()) return Unavailable("placegraphd exited: " + daemon.Stderr());
+      if (std::chrono::steady_clock::now() > up_deadline) return Timeout("placegraphd did not answer");
+    }
+    if (auto created = (*cli)->CreateMap(options.map_id); !created.ok()) return created.status();
+  }
 
   std::vector<std::unique_ptr<Client>> robots;
   for (const auto& r : samples) {
-    auto c = Connect(options, r.robot_id);
+    auto c = Connect(options, r.robot_id, "robots/" + r.robot_id);
     if (!c.ok()) return c.status();
     robots.push_back(std::move(c).value());
   }
@@ -85,9 +98,15 @@ Result<EndToEndResult> MeasureEndToEnd(const std::vector<RobotSamples>& samples,
   for (const auto& r : samples) total += r.keyframes.size();
   result.keyframes_per_second = static_cast<double>(total) / seconds;
 
-  auto status = (*cli)->GetStatus();
-  if (!status.ok()) return status.status();
-  for (const auto& r : status->robots) result.keyframes_stored += r.keyframes_stored;
+  if (secure) {
+    for (size_t i = 0; i < samples.size(); ++i) {
+      result.keyframes_stored += robots[i]->LastAcked(options.map_id, samples[i].robot_id);
+    }
+  } else {
+    auto status = (*cli)->GetStatus();
+    if (!status.ok()) return status.status();
+    for (const auto& r : status->robots) result.keyframes_stored += r.keyframes_stored;
+  }
   robots.clear();
   daemon.Signal(SIGTERM);
   if (daemon.Wait(std::chrono::seconds(30)) != 0) return Internal("placegraphd did not stop cleanly");

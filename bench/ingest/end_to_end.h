@@ -18,6 +18,11 @@ struct EndToEndOptions {
   std::string map_id;        // created before publishing
   transport::Vendor vendor = transport::Vendor::kFastDds;
   int domain_id = 0;
+  // A deploy/security/make-test-pki.sh PKI: the daemon runs with PKI/daemon (and
+  // --auto-create-maps), each robot with PKI/robots/<robot id>, and no CLI participant joins:
+  // Cyclone DDS 0.10 takes one identity per domain and process, so give one robot only there.
+  // keyframes_stored is then what the acks say. Empty: no DDS Security.
+  std::string security_dir;
 };
 
 struct EndToEndResult {

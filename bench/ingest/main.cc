@@ -17,6 +17,7 @@
 #include "bench/ingest/raw_floor.h"
 #include "bench/ingest/round_trip_floor.h"
 #include "bench/ingest/sample_set.h"
+#include "bench/ingest/security_comparison.h"
 #include "bench/ingest/sqlite_floor.h"
 #include "bench/ingest/vendor_name.h"
 #include "bench/ingest/vendor_report.h"
@@ -45,12 +46,23 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineString("dds", "", "fastdds|cyclonedds", "measure only this DDS vendor (default: both)");
   flags.DefineBool("both", "measure both DDS vendors (the default unless --dds is given)");
   flags.DefineInt("round-trip-ms", 2000, 100, 60000, "MS", "how long each round-trip floor runs");
+  flags.DefineString("security", "", "PKI",
+                     "also measure end to end (one robot) and the round trip with DDS Security: a "
+                     "deploy/security/make-test-pki.sh directory holding robots bench-robot-1..N");
   flags.DefineString("work-dir", "", "DIR", "where databases and logs go (default: a temp dir)");
   flags.DefineString("daemon", "", "FILE", "placegraphd binary (default: the build's)");
   flags.DefineChoice("role", "bench", {"bench", "floor-subscriber", "rtt-server"},
                      "internal: the child roles of the DDS floors");
   flags.DefineInt("expect", 0, 0, INT64_MAX, "N", "internal: keyframes the floor subscriber waits for");
   flags.DefineBool("help", "print this help");
+}
+
+// --daemon, or the build's placegraphd beside this benchmark.
+std::string DaemonPath(const options::Flags& flags, const std::string& self) {
+  if (!flags.GetString("daemon").empty()) return flags.GetString("daemon");
+  return (std::filesystem::path(self).parent_path() / "../../service/daemon/placegraphd")
+      .lexically_normal()
+      .string();
 }
 
 // Every figure of one vendor; the SQLite floor is shared.
@@ -83,12 +95,7 @@ Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
   report.raw_floor_how = raw->how;
 
   bench::EndToEndOptions e2e_options;
-  e2e_options.daemon_path =
-      flags.GetString("daemon").empty()
-          ? (std::filesystem::path(self).parent_path() / "../../service/daemon/placegraphd")
-                .lexically_normal()
-                .string()
-          : flags.GetString("daemon");
+  e2e_options.daemon_path = DaemonPath(flags, self);
   e2e_options.work_dir = work;
   e2e_options.map_id = bench::SampleSetOptions{}.map_id;
   e2e_options.vendor = vendor;
@@ -116,6 +123,45 @@ Result<bench::VendorReport> MeasureVendor(transport::Vendor vendor,
   return report;
 }
 
+// End to end with one robot (Cyclone DDS 0.10 takes one identity per domain and process) and the
+// round trip, each without and then with DDS Security, for `vendor`.
+Result<bench::SecurityComparison> MeasureSecurity(transport::Vendor vendor,
+                                                  const std::vector<bench::RobotSamples>& samples,
+                                                  const options::Flags& flags,
+                                                  const std::string& self, const std::string& work) {
+  const int domain = static_cast<int>(flags.GetInt("domain"));
+  const std::string pki = std::filesystem::absolute(flags.GetString("security")).string();
+  const std::vector<bench::RobotSamples> one_robot(samples.begin(), samples.begin() + 1);
+  bench::SecurityComparison comparison;
+  comparison.vendor = vendor;
+  bench::EndToEndOptions e2e_options;
+  e2e_options.daemon_path = DaemonPath(flags, self);
+  e2e_options.work_dir = work;
+  e2e_options.map_id = bench::SampleSetOptions{}.map_id;
+  e2e_options.vendor = vendor;
+  e2e_options.domain_id = domain + 1;
+  for (const bool secure : {false, true}) {
+    e2e_options.security_dir = secure ? pki : "";
+    auto e2e = bench::MeasureEndToEnd(one_robot, e2e_options);
+    if (!e2e.ok()) return e2e.status();
+    if (e2e->keyframes_stored != one_robot.front().keyframes.size()) {
+      return Internal("end to end" + std::string(secure ? " with security" : "") + " stored " +
+                      std::to_string(e2e->keyframes_stored) + " keyframes");
+    }
+    (secure ? comparison.secure_keyframes_per_s : comparison.plain_keyframes_per_s) =
+        e2e->keyframes_per_second;
+  }
+  // The plain round trip again, next to the secure one, so load on the machine hits both alike.
+  for (const bool secure : {false, true}) {
+    bench::ChildRoleOptions child{vendor, domain + 2, self, work, secure ? pki : ""};
+    auto round_trip = bench::MeasureTransportRoundTrip(
+        child, std::chrono::milliseconds(flags.GetInt("round-trip-ms")));
+    if (!round_trip.ok()) return round_trip.status();
+    (secure ? comparison.secure_round_trip : comparison.plain_round_trip) = *round_trip;
+  }
+  return comparison;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,7 +186,9 @@ int main(int argc, char** argv) {
   if (flags.GetString("role") == "floor-subscriber") {
     return bench::RunFloorSubscriber(chosen, domain, static_cast<size_t>(flags.GetInt("expect")));
   }
-  if (flags.GetString("role") == "rtt-server") return bench::RunRoundTripServer(chosen, domain);
+  if (flags.GetString("role") == "rtt-server") {
+    return bench::RunRoundTripServer(chosen, domain, flags.GetString("security"));
+  }
 
   std::string work = flags.GetString("work-dir");
   if (work.empty()) {
@@ -168,7 +216,7 @@ int main(int argc, char** argv) {
               *sqlite_floor);
   std::fflush(stdout);
 
-  std::string vendors_json;
+  std::string vendors_json, security_json, security_lines;
   bool meets_target = true, all_stored = true;
   for (transport::Vendor vendor : vendors) {
     auto report = MeasureVendor(vendor, samples, *sqlite_floor, flags, SelfPath(argv[0]), work);
@@ -178,12 +226,19 @@ int main(int argc, char** argv) {
     vendors_json += (vendors_json.empty() ? "" : ",") + bench::ReportJson(*report);
     meets_target = meets_target && report->meets_target();
     all_stored = all_stored && report->all_stored();
+    if (flags.GetString("security").empty()) continue;
+    auto secure = MeasureSecurity(vendor, samples, flags, SelfPath(argv[0]), work);
+    if (!secure.ok()) return Fail(secure.status());
+    security_lines += bench::FormatComparison(*secure);
+    security_json += (security_json.empty() ? "" : ",") + bench::ComparisonJson(*secure);
   }
+  if (!security_lines.empty()) std::printf("DDS Security, side by side:\n%s", security_lines.c_str());
   std::printf(
       "{\"benchmark\":\"ingest\",\"robots\":%d,\"keyframes_per_robot\":%d,"
       "\"sqlite_floor_rows_per_s\":%.0f,\"target_ratio\":%.1f,\"meets_target\":%s,"
-      "\"all_stored\":%s,\"vendors\":[%s]}\n",
+      "\"all_stored\":%s,\"vendors\":[%s],\"security\":[%s]}\n",
       set_options.robots, set_options.keyframes_per_robot, *sqlite_floor, bench::kTargetRatio,
-      meets_target ? "true" : "false", all_stored ? "true" : "false", vendors_json.c_str());
+      meets_target ? "true" : "false", all_stored ? "true" : "false", vendors_json.c_str(),
+      security_json.c_str());
   return all_stored ? 0 : 1;
 }

@@ -22,17 +22,34 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
-int RunRoundTripServer(transport::Vendor vendor, int domain_id) {
+// The options of a round-trip participant: `identity` of `security_dir` when one is given.
+Result<transport::TransportOptions> RoundTripOptions(int domain_id, const std::string& name,
+                                                     const std::string& security_dir,
+                                                     const std::string& identity) {
+  transport::TransportOptions options;
+  options.domain_id = domain_id;
+  options.participant_name = name;
+  if (!security_dir.empty()) {
+    auto security = transport::LoadSecurityDirectory(security_dir + "/" + identity);
+    if (!security.ok()) return security.status();
+    options.security = std::move(*security);
+  }
+  return options;
+}
+
+int RunRoundTripServer(transport::Vendor vendor, int domain_id, const std::string& security_dir) {
   // Blocked before the transport starts its threads, so they inherit the mask and only sigwait
   // below takes SIGTERM.
   sigset_t stop;
   sigemptyset(&stop);
   sigaddset(&stop, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop, nullptr);
-  transport::TransportOptions options;
-  options.domain_id = domain_id;
-  options.participant_name = "bench-rtt-server";
-  auto server = transport::CreateTransport(vendor, options);
+  auto options = RoundTripOptions(domain_id, "bench-rtt-server", security_dir, "daemon");
+  if (!options.ok()) {
+    std::fprintf(stderr, "rtt server: %s\n", options.status().ToString().c_str());
+    return 1;
+  }
+  auto server = transport::CreateTransport(vendor, *options);
   Status s = server.ok() ? (*server)->Serve(transport::Service::kMapQuery,
                                             [](const transport::Request&) {
                                               return transport::Reply(core::MapQueryReply{});
@@ -49,14 +66,16 @@ int RunRoundTripServer(transport::Vendor vendor, int domain_id) {
 
 Result<RoundTripFigures> MeasureTransportRoundTrip(const ChildRoleOptions& options,
                                                    std::chrono::milliseconds duration) {
+  auto transport_options =
+      RoundTripOptions(options.domain_id, "bench-rtt-client", options.security_dir, "operator");
+  if (!transport_options.ok()) return transport_options.status();
   process::ChildProcess server({options.self_path, "--role", "rtt-server", "--dds",
                                 VendorName(options.vendor), "--domain",
-                                std::to_string(options.domain_id)},
-                               options.work_dir + "/rtt-server-" + VendorName(options.vendor));
-  transport::TransportOptions transport_options;
-  transport_options.domain_id = options.domain_id;
-  transport_options.participant_name = "bench-rtt-client";
-  auto client = transport::CreateTransport(options.vendor, transport_options);
+                                std::to_string(options.domain_id), "--security",
+                                options.security_dir},
+                               options.work_dir + "/rtt-server-" + VendorName(options.vendor) +
+                                   (options.security_dir.empty() ? "" : "-secure"));
+  auto client = transport::CreateTransport(options.vendor, *transport_options);
   if (!client.ok()) return client.status();
   const transport::Request request = core::MapQueryRequest{};
   // The first call waits for discovery and may be re-sent; it is not a round trip of interest.

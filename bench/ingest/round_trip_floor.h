@@ -24,7 +24,8 @@ Result<RoundTripFigures> MeasureTransportRoundTrip(const ChildRoleOptions& optio
                                                    std::chrono::milliseconds duration);
 
 // The child's side: serves map_query with an empty reply until SIGTERM; returns 0.
-int RunRoundTripServer(transport::Vendor vendor, int domain_id);
+// With `security_dir` (a make-test-pki.sh PKI) it serves as PKI/daemon.
+int RunRoundTripServer(transport::Vendor vendor, int domain_id, const std::string& security_dir);
 
 // `ddsperf pong` and `ddsperf ping` (12-byte samples) on `domain_id` for `seconds`; the median is
 // the last per-second 50% figure ping reports, the mean its mean. The loopback guard checks

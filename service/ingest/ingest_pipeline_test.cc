@@ -363,6 +363,22 @@ TEST_F(IngestPipelineTest, AnUndecodableSampleIsRefusedToTheRobotItsWriterAnnoun
   ASSERT_EQ(status.undecodable.size(), 2u);
 }
 
+TEST_F(IngestPipelineTest, AnIdentityMismatchIsRefusedCountedAndNotStored) {
+  pipeline_->OnIdentityMismatch(
+      {core::SampleKind::kKeyframe, "00aa", "floor", "r2", 7, "r1"});
+  ASSERT_EQ(Rejects().size(), 1u);
+  EXPECT_EQ(Rejects()[0].reason, core::RejectReason::kRobotIdentityMismatch);
+  EXPECT_EQ(Rejects()[0].robot_id, "r2");
+  EXPECT_EQ(Rejects()[0].sample_id, 7u);
+  EXPECT_NE(Rejects()[0].message.find("'r1'"), std::string::npos) << Rejects()[0].message;
+  Commit();
+  core::MapQueryReply status = pipeline_->StatusReply();
+  EXPECT_EQ(status.rejects_total, 1u);
+  auto stored = store_->LoadKeyframes("floor");
+  ASSERT_TRUE(stored.ok());
+  EXPECT_TRUE(stored->empty());
+}
+
 TEST_F(IngestPipelineTest, ARefusedIdIsReportedEscapedAndCut) {
   core::Keyframe k = Kf("floor", std::string("r\x1b[2J") + std::string(70, 'x'), 1);
   pipeline_->OnKeyframe(k);

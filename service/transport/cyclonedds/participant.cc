@@ -138,10 +138,11 @@ class Participant final : public ParticipantInterface {
       : participant_(participant), client_id_("cyclonedds-" + std::move(guid)) {}
   Result<dds_entity_t> FindOrCreateTopic(const std::string& topic_name,
                                          const dds_topic_descriptor_t* type);
-  // The publisher or subscriber of `partition` ("": the participant itself, whose implicit
-  // ones use the default partition), made on first use.
-  Result<dds_entity_t> PublisherOf(const std::string& partition);
-  Result<dds_entity_t> SubscriberOf(const std::string& partition);
+  // The publisher (subscriber) of `partition`, made on first use by `create` into `groups`
+  // ("": the participant itself, whose implicit ones use the default partition).
+  using GroupFactory = dds_entity_t (*)(dds_entity_t, const dds_qos_t*, const dds_listener_t*);
+  Result<dds_entity_t> GroupOf(std::map<std::string, dds_entity_t>& groups,
+                               const std::string& partition, GroupFactory create, const char* what);
 
   const dds_entity_t participant_;
   const std::string client_id_;
@@ -196,32 +197,21 @@ Result<dds_entity_t> Participant::FindOrCreateTopic(const std::string& topic_nam
   return topic;
 }
 
-Result<dds_entity_t> Participant::PublisherOf(const std::string& partition) {
+Result<dds_entity_t> Participant::GroupOf(std::map<std::string, dds_entity_t>& groups,
+                                          const std::string& partition, GroupFactory create,
+                                          const char* what) {
   if (partition.empty()) return participant_;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (auto it = publishers_.find(partition); it != publishers_.end()) return it->second;
+  if (auto it = groups.find(partition); it != groups.end()) return it->second;
   QosPtr qos(dds_create_qos());
   dds_qset_partition1(qos.get(), partition.c_str());
-  const dds_entity_t publisher = dds_create_publisher(participant_, qos.get(), nullptr);
-  if (publisher < 0) {
-    return CycloneError("Cyclone DDS refused a publisher in partition '" + partition + "'",
-                        publisher);
+  const dds_entity_t group = create(participant_, qos.get(), nullptr);
+  if (group < 0) {
+    return CycloneError(std::string("Cyclone DDS refused a ") + what + " in partition '" +
+                            partition + "'",
+                        group);
   }
-  return publishers_[partition] = publisher;
-}
-
-Result<dds_entity_t> Participant::SubscriberOf(const std::string& partition) {
-  if (partition.empty()) return participant_;
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (auto it = subscribers_.find(partition); it != subscribers_.end()) return it->second;
-  QosPtr qos(dds_create_qos());
-  dds_qset_partition1(qos.get(), partition.c_str());
-  const dds_entity_t subscriber = dds_create_subscriber(participant_, qos.get(), nullptr);
-  if (subscriber < 0) {
-    return CycloneError("Cyclone DDS refused a subscriber in partition '" + partition + "'",
-                        subscriber);
-  }
-  return subscribers_[partition] = subscriber;
+  return groups[partition] = group;
 }
 
 Result<std::unique_ptr<WriterInterface>> Participant::CreateWriter(const EndpointSpec& spec) {
@@ -229,7 +219,8 @@ Result<std::unique_ptr<WriterInterface>> Participant::CreateWriter(const Endpoin
     using Core = typename decltype(type)::type;
     Result<dds_entity_t> topic = FindOrCreateTopic(spec.topic_name, DescriptorOf<Core>());
     if (!topic.ok()) return topic.status();
-    Result<dds_entity_t> publisher = PublisherOf(spec.qos.partition);
+    Result<dds_entity_t> publisher =
+        GroupOf(publishers_, spec.qos.partition, &dds_create_publisher, "publisher");
     if (!publisher.ok()) return publisher.status();
     const dds_entity_t writer =
         dds_create_writer(*publisher, *topic, WriterQos(spec.qos).get(), nullptr);
@@ -244,7 +235,8 @@ Result<std::unique_ptr<ReaderInterface>> Participant::CreateReader(const Endpoin
     using Core = typename decltype(type)::type;
     Result<dds_entity_t> topic = FindOrCreateTopic(spec.topic_name, DescriptorOf<Core>());
     if (!topic.ok()) return topic.status();
-    Result<dds_entity_t> subscriber = SubscriberOf(spec.qos.partition);
+    Result<dds_entity_t> subscriber =
+        GroupOf(subscribers_, spec.qos.partition, &dds_create_subscriber, "subscriber");
     if (!subscriber.ok()) return subscriber.status();
     const dds_entity_t reader =
         dds_create_reader(*subscriber, *topic, ReaderQos(spec.qos).get(), nullptr);

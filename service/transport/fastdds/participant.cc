@@ -202,6 +202,20 @@ class TypedListener final : public Listener {
   const UndecodableCallback* const undecodable_;  // the participant's; set before any reader
 };
 
+// The publisher or subscriber of `partition` in `groups`, made by `create` with `qos` in that
+// partition on first use ("": the default partition).
+template <typename Group, typename Qos, typename Create>
+Result<Group*> GroupOf(std::map<std::string, Group*>& groups, const std::string& partition, Qos qos,
+                       Create create, const char* what) {
+  if (auto it = groups.find(partition); it != groups.end()) return it->second;
+  if (!partition.empty()) qos.partition().push_back(partition.c_str());
+  Group* group = create(qos);
+  if (group == nullptr) {
+    return Unavailable(std::string("Fast DDS refused a ") + what + " in partition '" + partition + "'");
+  }
+  return groups[partition] = group;
+}
+
 // Records the partitions of every remote writer discovery reports (DDS Security binds a robot's
 // identity to its partition).
 class DiscoveryListener final : public dds::DomainParticipantListener {
@@ -283,25 +297,15 @@ Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
 }
 
 Result<dds::Publisher*> Participant::PublisherOf(const std::string& partition) {
-  if (auto it = publishers_.find(partition); it != publishers_.end()) return it->second;
-  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
-  if (!partition.empty()) qos.partition().push_back(partition.c_str());
-  dds::Publisher* publisher = participant_->create_publisher(qos);
-  if (publisher == nullptr) {
-    return Unavailable("Fast DDS refused a publisher in partition '" + partition + "'");
-  }
-  return publishers_[partition] = publisher;
+  return GroupOf(publishers_, partition, dds::PUBLISHER_QOS_DEFAULT,
+                 [this](const dds::PublisherQos& qos) { return participant_->create_publisher(qos); },
+                 "publisher");
 }
 
 Result<dds::Subscriber*> Participant::SubscriberOf(const std::string& partition) {
-  if (auto it = subscribers_.find(partition); it != subscribers_.end()) return it->second;
-  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
-  if (!partition.empty()) qos.partition().push_back(partition.c_str());
-  dds::Subscriber* subscriber = participant_->create_subscriber(qos);
-  if (subscriber == nullptr) {
-    return Unavailable("Fast DDS refused a subscriber in partition '" + partition + "'");
-  }
-  return subscribers_[partition] = subscriber;
+  return GroupOf(subscribers_, partition, dds::SUBSCRIBER_QOS_DEFAULT,
+                 [this](const dds::SubscriberQos& qos) { return participant_->create_subscriber(qos); },
+                 "subscriber");
 }
 
 Participant::Participant(dds::DomainParticipant* participant,

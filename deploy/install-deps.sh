@@ -24,6 +24,8 @@ packages=(
   podman runc catatonit nftables systemd binutils
   # fuzzing (the fuzz preset, tests/fuzz/): clang 14 and its libFuzzer and sanitizer runtimes
   clang libclang-rt-14-dev
+  # DDS Security tests: openssl makes the test PKI, tcpdump sniffs the namespace's lo
+  openssl tcpdump
   # benchmarks only: bench/route compares its search with the Boost Graph Library's Dijkstra
   libboost-graph-dev
 )

@@ -12,6 +12,7 @@ add_executable(placegraph-bench-ingest
   main.cc
   raw_floor.cc
   round_trip_floor.cc
+  security_comparison.cc
   sqlite_floor.cc
   vendor_report.cc)
 target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)

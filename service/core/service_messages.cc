@@ -12,6 +12,7 @@ constexpr std::array<std::string_view, kRejectReasonCount> kRejectNames = {
     "bad_scan",       "unknown_keyframe",     "overloaded",        "pose_out_of_range",
     "bad_keyframe_id", "bad_tracking",        "bad_detection",     "bad_loop_closure",
     "duplicate_detections", "undecodable", "unknown_edge", "bad_value", "bad_category_vector",
+    "robot_identity_mismatch",
 };
 
 }  // namespace

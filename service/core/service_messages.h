@@ -44,8 +44,9 @@ enum class RejectReason : uint8_t {
   kUnknownEdge,          // an edge state report naming an edge the map does not hold
   kBadValue,             // a field outside its rules (an edge state report's reason)
   kBadCategoryVector,    // not one finite, non-negative entry per map category summing to 1
+  kRobotIdentityMismatch,  // DDS Security: the writer is authenticated as another robot
 };
-inline constexpr int kRejectReasonCount = 25;
+inline constexpr int kRejectReasonCount = 26;
 
 // Stable snake_case name used by the CLI and JSON ("non_finite_pose").
 std::string_view RejectReasonName(RejectReason reason);
@@ -72,6 +73,17 @@ struct UndecodableSample {
   std::string map_id;
   std::string robot_id;
   std::string what;      // why, as far as the vendor tells
+};
+
+// With DDS Security: a sample whose robot_id is not the robot its writer authenticated as (the
+// writer's partition, which the robot's permissions tie to its certificate's CN).
+struct IdentityMismatch {
+  SampleKind kind = SampleKind::kKeyframe;
+  std::string writer;    // the DDS writer's GUID, 32 hex digits
+  std::string map_id;
+  std::string robot_id;  // as the sample claims
+  uint64_t sample_id = 0;
+  std::string identity;  // the writer's partitions, comma-separated ("" when it announced none)
 };
 
 enum class EntityKind : uint8_t { kMap = 0, kPlace, kJunction, kEdge };

@@ -8,9 +8,9 @@ namespace {
 
 // Each with its version: a changed type gets a new one (DESIGN.md). v2: RejectReason grew, which
 // changed Reject and MapQueryReply (its RejectCount); v3 rejects, v4 map_query: it grew again
-// (unknown_edge, bad_value, bad_category_vector) with SampleKind (edge_state, category_vector),
-// MapQueryRequest a category list, PlaceInfo its vectors. v2/junctions: JunctionInfo grew an
-// origin and CorridorEdgeInfo a width (the prior layer).
+// (unknown_edge, bad_value, bad_category_vector, robot_identity_mismatch) with SampleKind
+// (edge_state, category_vector), MapQueryRequest a category list, PlaceInfo its vectors.
+// v2/junctions: JunctionInfo grew an origin and CorridorEdgeInfo a width (the prior layer).
 constexpr std::array<const char*, kTopicCount> kTopicNames = {
     "v1/keyframes", "v1/detections", "v1/scans", "v1/loop_closures", "v1/acks", "v3/rejects",
     "v1/map_events", "v1/edge_states", "v1/category_vectors"};
@@ -39,6 +39,7 @@ Status TransportOptions::Validate() const {
   if (domain_id < 0 || domain_id > 232) return InvalidArgument("domain_id must be in [0, 232]");
   if (ingest_history_limit <= 0) return InvalidArgument("ingest_history_limit must be positive");
   if (participant_name.empty()) return InvalidArgument("participant_name must not be empty");
+  if (Status secure = security.Validate(); !secure.ok()) return secure;
   return Status::Ok();
 }
 

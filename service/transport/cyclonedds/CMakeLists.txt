@@ -31,6 +31,7 @@ placegraph_library(placegraph_transport_cyclonedds
     query_conversions.cc
     reader_thread.cc
     sample_codec.cc
+    security_properties.cc
     topic_conversions.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_cyclonedds placegraph_cyclonedds_loopback_guard CycloneDDS::ddsc

@@ -39,6 +39,7 @@ placegraph_library(placegraph_transport_fastdds
     query_conversions.cc
     received_sample.cc
     sample_codec.cc
+    security_properties.cc
   PUBLIC_LIBS placegraph_transport_api
   PRIVATE_LIBS placegraph_idl_fastdds fastrtps fastcdr Threads::Threads)
 

@@ -54,6 +54,25 @@ uint64_t SampleIdOf(const core::Keyframe& m) { return m.keyframe_id; }
 uint64_t SampleIdOf(const core::DetectionSet& m) { return m.keyframe_id; }
 uint64_t SampleIdOf(const core::Scan& m) { return m.scan_id; }
 uint64_t SampleIdOf(const core::LoopClosure& m) { return m.keyframe_id; }
+uint64_t SampleIdOf(const core::EdgeStateReport& m) { return m.edge_id; }
+uint64_t SampleIdOf(const core::CategoryVector& m) { return m.keyframe_id; }
+
+// The robots' topics and the sample kind a reject of one of their samples names.
+constexpr std::pair<Topic, core::SampleKind> kRobotTopics[] = {
+    {Topic::kKeyframes, core::SampleKind::kKeyframe},
+    {Topic::kDetections, core::SampleKind::kDetections},
+    {Topic::kScans, core::SampleKind::kScan},
+    {Topic::kLoopClosures, core::SampleKind::kLoopClosure},
+    {Topic::kEdgeStates, core::SampleKind::kEdgeState},
+    {Topic::kCategoryVectors, core::SampleKind::kCategoryVector}};
+
+core::SampleKind RobotSampleKind(Topic topic) {
+  for (const auto& [robot_topic, kind] : kRobotTopics) {
+    if (robot_topic == topic) return kind;
+  }
+  assert(false && "not a robot topic");
+  return core::SampleKind::kKeyframe;
+}
 
 // How long a sample waits for its writer's discovery data (Fast DDS may deliver first).
 constexpr std::chrono::milliseconds kDiscoveryWait{2000};
@@ -77,13 +96,6 @@ DdsTransport::DdsTransport(std::unique_ptr<ParticipantInterface> participant,
 
 void DdsTransport::OnUndecodable(const std::string& topic_name, const std::string& writer,
                                  const std::string& what) {
-  static constexpr std::pair<Topic, core::SampleKind> kRobotTopics[] = {
-      {Topic::kKeyframes, core::SampleKind::kKeyframe},
-      {Topic::kDetections, core::SampleKind::kDetections},
-      {Topic::kScans, core::SampleKind::kScan},
-      {Topic::kLoopClosures, core::SampleKind::kLoopClosure},
-      {Topic::kEdgeStates, core::SampleKind::kEdgeState},
-      {Topic::kCategoryVectors, core::SampleKind::kCategoryVector}};
   for (const auto& [topic, kind] : kRobotTopics) {
     if (TopicName(topic) != topic_name) continue;
     dropped_[static_cast<size_t>(topic)].fetch_add(1);
@@ -126,12 +138,8 @@ bool DdsTransport::AuthenticatedAs(const Core& core, Topic topic, const std::str
     std::lock_guard<std::mutex> lock(readers_mutex_);
     handler = mismatch_handler_;
   }
-  static constexpr core::SampleKind kKinds[] = {core::SampleKind::kKeyframe,
-                                                core::SampleKind::kDetections,
-                                                core::SampleKind::kScan,
-                                                core::SampleKind::kLoopClosure};
   if (handler) {
-    handler(core::IdentityMismatch{kKinds[static_cast<size_t>(topic)], writer, core.map_id,
+    handler(core::IdentityMismatch{RobotSampleKind(topic), writer, core.map_id,
                                    core.robot_id, SampleIdOf(core), std::move(*wrong)});
   }
   return false;

@@ -139,7 +139,8 @@ TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
   core::MapQueryReply counts;
   counts.reject_counts.push_back({"robot-a", static_cast<core::RejectReason>(core::kRejectReasonCount), 1});
   EXPECT_THAT(CheckWireBounds(counts).message(),
-              HasSubstr("MapQueryReply.reject_counts[0]: RejectCount.reason has value 22"));
+              HasSubstr("MapQueryReply.reject_counts[0]: RejectCount.reason has value " +
+                        std::to_string(core::kRejectReasonCount)));
 }
 
 TEST(CheckWireBounds, RequestsAndTheirHeaderAreChecked) {
@@ -169,7 +170,8 @@ TEST(CheckWireEnums, OnlyEnumsAreCheckedOnTheReadSide) {
   core::Reject reject;
   reject.reason = EnumFromWire<core::RejectReason>(99);
   EXPECT_THAT(CheckWireEnums(reject).message(),
-              HasSubstr("Reject.reason has value 99, outside the IDL enum (0..21)"));
+              HasSubstr("Reject.reason has value 99, outside the IDL enum (0.." +
+                        std::to_string(core::kRejectReasonCount - 1) + ")"));
   core::LocalizeRequest request;
   request.steps.resize(3);
   request.steps[2].junction = EnumFromWire<core::JunctionType>(5);

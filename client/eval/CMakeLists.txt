@@ -21,6 +21,7 @@ placegraph_library(placegraph_eval
     junction_bin_sweep.cc
     junction_evaluation.cc
     junction_map_evaluation.cc
+    junction_map_in_process.cc
     junction_map_scorer.cc
     junction_plan_sets.cc
     junction_scan_render.cc

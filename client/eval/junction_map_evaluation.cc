@@ -68,18 +68,32 @@ Status JunctionMapEvaluationOptions::Validate() const {
   return Status::Ok();
 }
 
+Status ScoreBuiltJunctions(const sim::World& world, const JunctionMapEvaluationOptions& options, const EvalRun& run,
+                           JunctionMapEvaluation& evaluation) {
+  auto truth = TrueJunctions(world, options.run.simulation.semantics, options.run.seed, options.truth);
+  if (!truth.ok()) return truth.status();
+  evaluation.truth_in_plan = truth->size();
+  evaluation.truth = VisitedJunctions(*truth, run.true_positions, options.visited_radius_m);
+  evaluation.keyframes = run.keyframe_order.size();
+  const std::vector<uint32_t> corridors = CorridorLabels(world, options.run.simulation.semantics, options.run.seed);
+  evaluation.built_off_corridors = 0;
+  for (const JunctionPoint& j : evaluation.built) {
+    const uint32_t label = world.labels.LabelAt(j.position);
+    if (std::find(corridors.begin(), corridors.end(), label) == corridors.end()) ++evaluation.built_off_corridors;
+  }
+  auto score = ScoreJunctionMap(evaluation.built, evaluation.truth, options.scorer);
+  if (!score.ok()) return score.status();
+  evaluation.score = std::move(score).value();
+  return Status::Ok();
+}
+
 Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const JunctionMapEvaluationOptions& options,
                                                   const JunctionReader& read) {
   if (Status s = options.Validate(); !s.ok()) return s;
-  auto truth = TrueJunctions(world, options.run.simulation.semantics, options.run.seed, options.truth);
-  if (!truth.ok()) return truth.status();
   auto run = SimulateEvalRun(world, options.run);
   if (!run.ok()) return run.status();
 
   JunctionMapEvaluation evaluation;
-  evaluation.truth_in_plan = truth->size();
-  evaluation.truth = VisitedJunctions(*truth, run->true_positions, options.visited_radius_m);
-  evaluation.keyframes = run->keyframe_order.size();
   auto mapped = MapThroughDaemon(*run, options.daemon, [&](Client& client) -> Status {
     // Each robot waited until DDS delivered its scans (Client::WaitForDelivery) before this.
     auto built = ReadSettled(client, run->map_id, read, options);
@@ -88,14 +102,7 @@ Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const
     return Status::Ok();
   });
   if (!mapped.ok()) return mapped.status();
-  const std::vector<uint32_t> corridors = CorridorLabels(world, options.run.simulation.semantics, options.run.seed);
-  for (const JunctionPoint& j : evaluation.built) {
-    const uint32_t label = world.labels.LabelAt(j.position);
-    if (std::find(corridors.begin(), corridors.end(), label) == corridors.end()) ++evaluation.built_off_corridors;
-  }
-  auto score = ScoreJunctionMap(evaluation.built, evaluation.truth, options.scorer);
-  if (!score.ok()) return score.status();
-  evaluation.score = std::move(score).value();
+  if (Status s = ScoreBuiltJunctions(world, options, *run, evaluation); !s.ok()) return s;
   return evaluation;
 }
 
@@ -110,7 +117,27 @@ size_t Confused(const JunctionMapScore& score, core::JunctionType truth, core::J
   return score.confusion[static_cast<size_t>(truth)][static_cast<size_t>(built)];
 }
 
+void PrintMissCauses(const JunctionMissCauses& m, std::ostream& out) {
+  out << "  missed true junctions: " << m.unmatched_near << " with a built junction within 2 x the radius, "
+      << m.not_admitted << " a candidate not admitted (no corridor place), " << m.low_support
+      << " a candidate under min_support, " << m.below_n_min << " a candidate under N_min, " << m.no_cluster
+      << " read but no candidate within the radius, " << m.read_as_none << " read NONE only, " << m.no_straight_scan
+      << " no straight scan within 2.5 m\n";
+}
+
 }  // namespace
+
+void WriteJunctionMissCauses(const JunctionMissCauses& m, cli::JsonWriter& json) {
+  json.Key("map_miss_causes").BeginObject();
+  json.Field("unmatched_near", static_cast<uint64_t>(m.unmatched_near))
+      .Field("not_admitted", static_cast<uint64_t>(m.not_admitted))
+      .Field("low_support", static_cast<uint64_t>(m.low_support))
+      .Field("below_n_min", static_cast<uint64_t>(m.below_n_min))
+      .Field("no_cluster", static_cast<uint64_t>(m.no_cluster))
+      .Field("read_as_none", static_cast<uint64_t>(m.read_as_none))
+      .Field("no_straight_scan", static_cast<uint64_t>(m.no_straight_scan));
+  json.EndObject();
+}
 
 void WriteJunctionMapFields(const JunctionMapEvaluation& evaluation, cli::JsonWriter& json) {
   const JunctionMapScore& s = evaluation.score;
@@ -130,6 +157,7 @@ void WriteJunctionMapFields(const JunctionMapEvaluation& evaluation, cli::JsonWr
     json.EndArray();
   }
   json.EndArray();
+  if (evaluation.misses) WriteJunctionMissCauses(*evaluation.misses, json);
 }
 
 void PrintJunctionMap(const JunctionMapEvaluation& evaluation, std::ostream& out) {
@@ -159,6 +187,7 @@ void PrintJunctionMap(const JunctionMapEvaluation& evaluation, std::ostream& out
     for (const core::JunctionType built : kMapTypes) out << "\t" << Confused(s, kMapTypes[t], built);
     out << "\n";
   }
+  if (evaluation.misses) PrintMissCauses(*evaluation.misses, out);
 }
 
 }  // namespace placegraph::eval

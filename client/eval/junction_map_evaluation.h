@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,17 @@ struct JunctionMapEvaluationOptions {
 // Reads the daemon's junctions of a map (the junctions query), as scorer points.
 using JunctionReader = std::function<Result<std::vector<JunctionPoint>>(Client& client, const std::string& map_id)>;
 
+// Why a true junction has no built junction matched to it, the first that holds in this order.
+struct JunctionMissCauses {
+  size_t unmatched_near = 0;   // a built junction lies within 2 x the match radius (placement, or taken by another)
+  size_t not_admitted = 0;     // a candidate within the radius qualifies but its place is no corridor
+  size_t low_support = 0;      // a candidate within the radius has N_min of its type but under min_support
+  size_t below_n_min = 0;      // a candidate within the radius has fewer than N_min of its type
+  size_t no_cluster = 0;       // junction readings within 2.5 m, but no candidate within the radius
+  size_t read_as_none = 0;     // straight scans within 2.5 m, all read NONE
+  size_t no_straight_scan = 0;  // no scan within 2.5 m passed the straight-motion gate
+};
+
 struct JunctionMapEvaluation {
   std::vector<JunctionPoint> built;  // the daemon's junctions, once settled
   std::vector<JunctionPoint> truth;  // the plan's true junctions a robot came near
@@ -51,6 +63,7 @@ struct JunctionMapEvaluation {
   size_t keyframes = 0;              // keyframes the fleet published
   size_t built_off_corridors = 0;    // built junctions that stand outside every corridor (in rooms, walls)
   JunctionMapScore score;            // built against truth
+  std::optional<JunctionMissCauses> misses;  // in-process maps only (MapJunctionsInProcess)
 };
 
 // Simulates the fleet in `world`, maps it through a fresh placegraphd (MapThroughDaemon), reads the
@@ -60,11 +73,19 @@ struct JunctionMapEvaluation {
 Result<JunctionMapEvaluation> EvaluateJunctionMap(const sim::World& world, const JunctionMapEvaluationOptions& options,
                                                   const JunctionReader& read);
 
+// Scores `evaluation.built` (already set, map frame) against the true junctions a robot's true path
+// in `run` came near: fills truth, truth_in_plan, keyframes, built_off_corridors and score.
+Status ScoreBuiltJunctions(const sim::World& world, const JunctionMapEvaluationOptions& options, const EvalRun& run,
+                           JunctionMapEvaluation& evaluation);
+
 // The figures as members of the caller's open JSON object: map_precision, map_recall,
 // map_type_accuracy, map_typed_recall (true junctions found with the right type), map_built,
 // map_true (visited), map_true_in_plan, map_matched, map_confusion (rows: true END, T, L, CROSS;
-// columns: built END, T, L, CROSS).
+// columns: built END, T, L, CROSS), map_miss_causes when known.
 void WriteJunctionMapFields(const JunctionMapEvaluation& evaluation, cli::JsonWriter& json);
+
+// "map_miss_causes": {unmatched_near, not_admitted, ...} as a member of the open JSON object.
+void WriteJunctionMissCauses(const JunctionMissCauses& misses, cli::JsonWriter& json);
 
 // The same for a person: one line of figures and the confusion table.
 void PrintJunctionMap(const JunctionMapEvaluation& evaluation, std::ostream& out);

@@ -1,6 +1,7 @@
 #include "client/eval/junction_plan_sets.h"
 
 #include <iomanip>
+#include <optional>
 #include <string>
 
 namespace placegraph::eval {
@@ -14,8 +15,20 @@ struct SetMeans {
   double accuracy = 0, without_none = 0, urg = 0;
   int urg_plans = 0;
   double precision = 0, recall = 0, type_accuracy = 0, typed_recall = 0;
+  size_t built = 0, truth = 0, off_corridors = 0;  // summed over plans
+  std::optional<JunctionMissCauses> misses;        // summed, when the maps were made in-process
   train::JunctionConfusion confusion;
 };
+
+void AddMisses(const JunctionMissCauses& a, JunctionMissCauses& sum) {
+  sum.unmatched_near += a.unmatched_near;
+  sum.not_admitted += a.not_admitted;
+  sum.low_support += a.low_support;
+  sum.below_n_min += a.below_n_min;
+  sum.no_cluster += a.no_cluster;
+  sum.read_as_none += a.read_as_none;
+  sum.no_straight_scan += a.no_straight_scan;
+}
 
 SetMeans MeansOf(const std::vector<PlanJunctionOutcome>& outcomes, PlanSet set) {
   SetMeans m;
@@ -35,6 +48,10 @@ SetMeans MeansOf(const std::vector<PlanJunctionOutcome>& outcomes, PlanSet set) 
       m.recall += o.map->score.recall;
       m.type_accuracy += o.map->score.type_accuracy;
       m.typed_recall += o.map->score.typed_recall;
+      m.built += o.map->score.built;
+      m.truth += o.map->score.truth;
+      m.off_corridors += o.map->built_off_corridors;
+      if (o.map->misses) AddMisses(*o.map->misses, m.misses ? *m.misses : m.misses.emplace());
     }
   }
   if (m.plans > 0) {
@@ -120,6 +137,12 @@ void WritePlanSets(const std::vector<PlanJunctionOutcome>& outcomes, cli::JsonWr
       json.Field("map_recall", m.recall);
       json.Field("map_type_accuracy", m.type_accuracy);
       json.Field("map_typed_recall", m.typed_recall);
+      json.Field("map_built", static_cast<uint64_t>(m.built));
+      json.Field("map_true", static_cast<uint64_t>(m.truth));
+      json.Field("map_built_off_corridors", static_cast<uint64_t>(m.off_corridors));
+      if (m.misses) {
+        WriteJunctionMissCauses(*m.misses, json);
+      }
     }
     json.Key("confusion");
     WriteJunctionConfusion(m.confusion, json);

@@ -22,10 +22,13 @@
 #include "client/eval/junction_evaluation.h"
 #include "client/eval/daemon_junction_reader.h"
 #include "client/eval/junction_map_evaluation.h"
+#include "client/eval/junction_map_in_process.h"
 #include "client/eval/junction_plan_sets.h"
 #include "client/eval/run_flags.h"
 #include "client/sim/sensor_profile.h"
 #include "client/train/junction_training.h"
+#include "service/mapping/junction_layer/junction_layer_options.h"
+#include "service/options/option_table.h"
 
 namespace placegraph::eval {
 namespace {
@@ -48,6 +51,10 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineInt("robots", 3, 1, 64, "N", "robots mapping the plan through placegraphd (the junction map)");
   flags.DefineInt("domain", 77, 0, 232, "N", "DDS domain of the private placegraphd (the junction map)");
   flags.DefineBool("no-map", "score the classifier only: no junction map through placegraphd");
+  flags.DefineBool("in-process", "map in-process as placegraphd's mapping worker does (no DDS), and say why "
+                   "each missed true junction is missing (map_miss_causes); the junction layer's keys as flags");
+  options::DefineFlags(mapping::junction_layer::JunctionLayerOptionTable(),
+                       mapping::junction_layer::JunctionLayerOptions{}, flags);
   flags.DefineString("failures-png", "", "DIR", "draw each misclassified scan (plan, returns, signature) into DIR");
   flags.DefineBool("sweep-bins", "also train SVMs for N_b = 10..100, analog and binary (Fig. 7a)");
 }
@@ -86,6 +93,14 @@ Result<JunctionMapEvaluation> MapJunctions(const options::Flags& flags, const Ju
   map.run.robots = static_cast<int>(flags.GetInt("robots"));
   map.daemon.domain = static_cast<int>(flags.GetInt("domain"));
   sim::ApplySensorProfile(*sim::ParseSensorProfile(flags.GetString("profile")), map.run.simulation);
+  if (flags.GetBool("in-process")) {
+    mapping::junction_layer::JunctionLayerOptions layer;
+    if (Status s = options::ApplyFlags(mapping::junction_layer::JunctionLayerOptionTable(), flags, layer); !s.ok()) {
+      return s;
+    }
+    if (Status s = layer.Validate(); !s.ok()) return s;
+    return MapJunctionsInProcess(*world, map, layer, options.model);
+  }
   return EvaluateJunctionMap(*world, map, ReadDaemonJunctions);
 }
 

@@ -45,17 +45,25 @@ std::optional<JunctionScanPose> JunctionPoseSampler::Sample(const Eigen::Vector2
   JunctionScanPose pose;
   pose.position = probe.origin + s * along + l * side;
   pose.yaw = travel + options_.heading_noise_deg * kDegree * rng.Normal();
-  const CellIndex cell = grid_.WorldToCell(pose.position);
+  const std::optional<core::JunctionType> truth = TruthAt(pose.position, travel);
+  if (!truth) return std::nullopt;
+  pose.truth = *truth;
+  return pose;
+}
+
+std::optional<core::JunctionType> JunctionPoseSampler::TruthAt(const Eigen::Vector2d& position,
+                                                               double travel_yaw) const {
+  const CellIndex cell = grid_.WorldToCell(position);
   if (!grid_.IsFree(cell) || wall_distance_[grid_.geometry().Index(cell)] < options_.min_wall_distance_m) {
     return std::nullopt;
   }
-  const JunctionProbe here = truth_.Probe(labels_.LabelAt(cell), pose.position);
-  pose.truth = here.type;
-  if (here.outlet_directions_rad.empty()) return pose;
-  if ((pose.position - here.origin).dot(along) > options_.after_centre_m + grid_.resolution()) return std::nullopt;
+  const JunctionProbe here = truth_.Probe(labels_.LabelAt(cell), position);
+  if (here.outlet_directions_rad.empty()) return here.type;
+  const Eigen::Vector2d along(std::cos(travel_yaw), std::sin(travel_yaw));
+  if ((position - here.origin).dot(along) > options_.after_centre_m + grid_.resolution()) return std::nullopt;
   for (const double outlet : here.outlet_directions_rad) {
-    if (std::abs(AngleDifference(outlet + std::numbers::pi, travel)) <= options_.arrival_tolerance_deg * kDegree) {
-      return pose;
+    if (std::abs(AngleDifference(outlet + std::numbers::pi, travel_yaw)) <= options_.arrival_tolerance_deg * kDegree) {
+      return here.type;
     }
   }
   return std::nullopt;

@@ -49,6 +49,11 @@ class JunctionPoseSampler {
   // drawn pose is not free, too near a wall, or not arriving.
   std::optional<JunctionScanPose> Sample(const Eigen::Vector2d& near, Rng& rng) const;
 
+  // The truth of a robot at `position` driving along `travel_yaw` (a pose of a robot's own path):
+  // the type there when it is free, clear of walls and arriving at its junction as Sample asks;
+  // NONE outside corridors; nullopt otherwise (a robot leaving a junction, crossing a corridor).
+  std::optional<core::JunctionType> TruthAt(const Eigen::Vector2d& position, double travel_yaw) const;
+
  private:
   const OccupancyGrid& grid_;
   const RoomLabelImage& labels_;

@@ -5,8 +5,9 @@ placegraph_library(placegraph_train
     junction_class_names.cc
     junction_confusion.cc
     junction_training.cc
+    path_junction_scans.cc
     scan_classification.cc
-  PUBLIC_LIBS placegraph_sim placegraph_junction_classifier)
+  PUBLIC_LIBS placegraph_sim placegraph_junction_classifier placegraph_junction_layer)
 
 add_executable(placegraph-train-junctions train_main.cc)
 target_compile_features(placegraph-train-junctions PRIVATE cxx_std_20)

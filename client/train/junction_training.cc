@@ -5,6 +5,7 @@
 
 #include "client/sim/junction_plan_scans.h"
 #include "client/sim/world.h"
+#include "client/train/path_junction_scans.h"
 
 namespace placegraph::train {
 
@@ -17,6 +18,9 @@ std::vector<std::string> TuningPlanNames() {
 Status JunctionTrainingOptions::Validate() const {
   if (!plans.empty() && (plan_scans_per_class < 1 || plan_none_scans < 1)) {
     return InvalidArgument("junction training: plan_scans_per_class and plan_none_scans must be >= 1");
+  }
+  if (path_junction_scans < 0 || path_none_scans < 0) {
+    return InvalidArgument("junction training: path_junction_scans and path_none_scans must be >= 0");
   }
   for (const Status& s : {scans.Validate(), signature.Validate(), selection.Validate(), parameters.Validate()}) {
     if (!s.ok()) return s;
@@ -55,10 +59,19 @@ Result<std::vector<sim::LabelledScan>> TrainingScans(const JunctionTrainingOptio
     draw.none_share = static_cast<double>(options.plan_none_scans) / draw.scans;
     draw.balanced = true;
     draw.building = options.scans.buildings + static_cast<int>(i);
-    Result<std::vector<sim::LabelledScan>> drawn =
-        sim::DrawPlanJunctionScans(*world, sim::PlanCorridorLabels(*world, /*seed=*/1), options.scans, draw);
+    const std::vector<uint32_t> corridors = sim::PlanCorridorLabels(*world, /*seed=*/1);
+    Result<std::vector<sim::LabelledScan>> drawn = sim::DrawPlanJunctionScans(*world, corridors, options.scans, draw);
     if (!drawn.ok()) return drawn.status();
     scans->insert(scans->end(), std::make_move_iterator(drawn->begin()), std::make_move_iterator(drawn->end()));
+    if (options.path_junction_scans + options.path_none_scans == 0) continue;
+    PathScanDraw path;
+    path.seed = 1000 + i;  // tours of their own: the eval's fleet drives seed 1
+    path.building = draw.building;
+    path.junction_scans = options.path_junction_scans;
+    path.none_scans = options.path_none_scans;
+    Result<std::vector<sim::LabelledScan>> walked = DrawPathJunctionScans(*world, corridors, options.scans, path);
+    if (!walked.ok()) return walked.status();
+    scans->insert(scans->end(), std::make_move_iterator(walked->begin()), std::make_move_iterator(walked->end()));
   }
   return scans;
 }

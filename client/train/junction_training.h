@@ -28,17 +28,21 @@ struct JunctionTrainingOptions {
   std::vector<std::filesystem::path> plans;               // floor plans (PNG, ground truth beside) whose scans join
   int plan_scans_per_class = 100;                         // scans of each junction class drawn per plan
   int plan_none_scans = 600;                              // and of NONE (more: the prior robots meet, mostly NONE)
+  // Along a simulated fleet's tours of each plan (path_junction_scans.h): scans as the layer classifies
+  // them, rooms and doors too; at most this many of the junction classes and of NONE a plan (0: none).
+  int path_junction_scans = 0;
+  int path_none_scans = 0;
   mapping::junctions::ScanSignatureOptions signature;     // §3.1 (N_b = 50, analog)
   mapping::junctions::SvmModelSelectionOptions selection;  // the C × γ grid, 5 folds (§5)
   bool cross_validate = true;                             // false: train with `parameters` directly
   mapping::junctions::SvmParameters parameters;           // used when cross_validate is false (§5: C = 5, γ = 1)
 
-  // The nested options' rules; plan scans >= 1 a class when plans are given.
+  // The nested options' rules; plan scans >= 1 a class when plans are given, path scans >= 0.
   Status Validate() const;
 };
 
 // The training scans: the generated set, then each plan's balanced draw (seed scans.seed + plan
-// index, building index buildings + plan index). A plan that does not load: its error.
+// index, building index buildings + plan index) and its path draw (tours of seed 1000 + plan index). A plan that does not load: its error.
 Result<std::vector<sim::LabelledScan>> TrainingScans(const JunctionTrainingOptions& options);
 
 struct SignatureSet {

@@ -20,6 +20,7 @@ constexpr char kUsage[] =
     "                                  [--door-closed-probability P] [--bins N_b] [--binary]\n"
     "                                  [--no-cross-validation] [--plans DIR | --no-plans]\n"
     "                                  [--plan-scans-per-class N] [--plan-none-scans N] [--c C --gamma G]\n"
+    "                                  [--path-junction-scans N] [--path-none-scans N]\n"
     "  --out FILE             model file (default data/junction_model.yml.gz; .gz compresses)\n"
     "  --seed S               buildings, poses and noise (default 1)\n"
     "  --buildings N          generated buildings (default 12)\n"
@@ -33,7 +34,9 @@ constexpr char kUsage[] =
     "  --no-plans             generated buildings only\n"
     "  --c C, --gamma G       train with these (no cross-validation)\n"
     "  --plan-scans-per-class N  scans of each junction class drawn per tuning plan (default 100)\n"
-    "  --plan-none-scans N    NONE scans drawn per tuning plan (default 600)\n";
+    "  --plan-none-scans N    NONE scans drawn per tuning plan (default 600)\n"
+    "  --path-junction-scans N  scans typed END/T/L/CROSS along a simulated fleet's tours per plan (default 0)\n"
+    "  --path-none-scans N    NONE scans along those tours (rooms, doors, corridor) per plan (default 0)\n";
 
 constexpr uint64_t kHeldOutSeedOffset = 1000;
 
@@ -85,6 +88,10 @@ int Run(const std::vector<std::string>& args) {
       options.cross_validate = false;
     } else if (has_value && a == "--plan-none-scans") {
       options.plan_none_scans = std::stoi(args[++i]);
+    } else if (has_value && a == "--path-junction-scans") {
+      options.path_junction_scans = std::stoi(args[++i]);
+    } else if (has_value && a == "--path-none-scans") {
+      options.path_none_scans = std::stoi(args[++i]);
     } else if (has_value && a == "--plan-scans-per-class") {
       options.plan_scans_per_class = std::stoi(args[++i]);
     } else if (a == "--no-cross-validation") {

@@ -8,6 +8,7 @@
 
 #include "service/core/log.h"
 #include "service/ingest/map_event.h"
+#include "service/mapping/corridor_place_admission.h"
 
 namespace placegraph::ingest {
 namespace {
@@ -56,17 +57,10 @@ MappingWorker::MappingWorker(std::string map_id,
       rebuild_(rebuild) {
   assert(order.Validate().ok());
   assert(rebuild_.Validate().ok());
-  // A junction lies in a corridor (DESIGN.md): the classifier reads a room's walls as END and L
-  // as readily as a corridor's, so a cluster becomes a junction only where its nearest keyframe's
-  // place is guessed a corridor (re-asked at each observation, so one whose corridor place was
-  // still short waits for it to grow).
+  // A junction lies in a corridor (DESIGN.md): the rule placegraph-eval's in-process mapping uses too.
   if (junctions_) {
-    junctions_->SetAdmission([this](const core::KeyframeRef& keyframe) {
-      const std::optional<uint64_t> place = segmenter_->PlaceOf(keyframe);
-      if (!place) return false;
-      auto it = segmenter_->places().find(*place);
-      return it != segmenter_->places().end() && Categorized(it->second).category == "corridor";
-    });
+    junctions_->SetAdmission(mapping::CorridorPlaceAdmission(
+        *segmenter_, [this](const core::Place& place) { return Categorized(place).category; }));
   }
 }
 

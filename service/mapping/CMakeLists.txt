@@ -2,6 +2,7 @@
 # Algorithms only: no DDS, no SQLite, so they run alone in tests and in placegraph-eval.
 placegraph_library(placegraph_mapping
   SOURCES
+    corridor_place_admission.cc
     place_category_filter.cc
     place_category_guesser.cc
     place_segmenter_factory.cc

@@ -74,6 +74,8 @@ class JunctionLayer {
   std::optional<Eigen::Vector2d> JunctionPosition(uint64_t id) const;
   // The traversals since the last call, in the order they ended.
   std::vector<Traversal> TakeTraversals() { return std::exchange(traversals_, {}); }
+  // Every cluster, candidates too (placegraph-eval says why a junction is missing from them).
+  const JunctionClusters& clusters() const { return clusters_; }
   // Scans classified so far (the gate let them through and the classifier answered).
   uint64_t classified_scans() const { return classified_; }
 

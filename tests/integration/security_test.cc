@@ -119,7 +119,9 @@ TEST_P(AuthenticatedRobot, IngestsAndTheOperatorSeesItsKeyframes) {
   std::atomic<int> events{0};
   ASSERT_TRUE(client->OnMapEvent([&](const core::MapEvent&) { ++events; }).ok());
   Ingest(*client, "robot-a", 20);
-  EXPECT_GT(events.load(), 0);  // at least the map's creation (TRANSIENT_LOCAL)
+  // At least the map's creation (TRANSIENT_LOCAL), which may come after the acks.
+  for (int i = 0; i < 100 && events.load() == 0; ++i) std::this_thread::sleep_for(milliseconds(100));
+  EXPECT_GT(events.load(), 0);
   auto status = daemon_->CliJson({"status"});
   ASSERT_TRUE(status);
   EXPECT_EQ(Stored(*status, "robot-a"), 20);
@@ -218,7 +220,7 @@ class Sniffer : public Security, public ::testing::WithParamInterface<Vendor> {
   // Bytes captured on lo while `robot` ingests 10 keyframes into kMap.
   std::string Capture(const std::string& identity) {
     const std::string pcap = dir_ + "/lo-" + (identity.empty() ? "plain" : identity) + ".pcap";
-    process::ChildProcess tcpdump({"/usr/bin/tcpdump", "-i", "lo", "-U", "-s", "0", "-w", pcap}, dir_ + "/tcpdump");
+    process::ChildProcess tcpdump({"/usr/bin/tcpdump", "-i", "lo", "--immediate-mode", "-U", "-s", "0", "-w", pcap}, dir_ + "/tcpdump");
     // tcpdump writes the file's header once it listens on lo.
     for (int i = 0; i < 100 && !(std::filesystem::exists(pcap) && std::filesystem::file_size(pcap) >= 24); ++i) {
       std::this_thread::sleep_for(milliseconds(50));

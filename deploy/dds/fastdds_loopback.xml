@@ -44,6 +44,16 @@
                (measured: CLI calls took ~3 s, the 2.9 default period, one time in two);
                a 250 ms period keeps every CLI call and test start well under a second. -->
           <discovery_config>
+            <!-- Peers drop a participant that stopped announcing after this long (2.9 default:
+                 20 s). A placegraphd killed -9 stays matched to every robot's writers until
+                 then, and they keep sending to its readers too: with kills every 20 s a
+                 restarted daemon fell behind 20 robots (28 keyframes/s acknowledged against
+                 100/s); with 5 s (20 announcements) every restart caught up in 8-15 s (92/s).
+                 Measured with bench/faults (kill scenario). -->
+            <leaseDuration>
+              <sec>5</sec>
+              <nanosec>0</nanosec>
+            </leaseDuration>
             <leaseAnnouncement>
               <sec>0</sec>
               <nanosec>250000000</nanosec>

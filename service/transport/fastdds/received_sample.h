@@ -39,6 +39,7 @@ template <>
 inline constexpr IdLayout kIdLayout<core::LoopClosure> = IdLayout::kLoopClosure;
 template <>
 inline constexpr IdLayout kIdLayout<core::EdgeStateReport> = IdLayout::kMapAndRobot;
+template <>
 inline constexpr IdLayout kIdLayout<core::CategoryVector> = IdLayout::kMapAndRobot;
 
 // Reads the id strings of `layout` from a serialized @final sample (4-byte encapsulation header,

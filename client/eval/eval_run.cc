@@ -64,7 +64,7 @@ EvalRun ToEvalRun(sim::SimulationRun simulated) {
   for (const sim::EventRef& ref : sim::FleetOrder(simulated)) {
     sim::SimulationEvent& event = simulated.robots[ref.robot].events[ref.event];
     if (const core::Keyframe* k = event.keyframe()) run.keyframe_order.push_back({k->robot_id, k->keyframe_id});
-    run.samples.push_back(std::move(event.message));
+    std::visit([&run](auto&& message) { run.samples.emplace_back(std::move(message)); }, std::move(event.message));
   }
   return run;
 }

@@ -28,16 +28,21 @@ SimulationRun OneRobotInTwoRooms() {
 }
 
 TEST(DrawRunCategoryVectors, OneVectorPerKeyframeInARoomTheListNames) {
-  const std::vector<std::string> names = {"office", "kitchen"};  // no lab
+  const std::vector<std::string> names = {"office", "kitchen", "hall"};  // no lab
   Result<RunCategoryVectors> drawn = DrawRunCategoryVectors(OneRobotInTwoRooms(), names, {}, 7);
-  ASSERT_TRUE(drawn.ok());
+  ASSERT_TRUE(drawn.ok()) << drawn.status().ToString();
   ASSERT_EQ(drawn->vectors.size(), 1u) << "keyframe 1 is in no room, keyframe 3 in a lab";
   const core::CategoryVector& v = drawn->vectors.at({"robot-1", 2});
   EXPECT_EQ(v.map_id, "m");
   EXPECT_EQ(v.stamp_ns, 200);
-  ASSERT_EQ(v.probabilities.size(), 2u);
-  EXPECT_NEAR(v.probabilities[0] + v.probabilities[1], 1.0, 1e-6);
+  ASSERT_EQ(v.probabilities.size(), 3u);
+  EXPECT_NEAR(v.probabilities[0] + v.probabilities[1] + v.probabilities[2], 1.0, 1e-6);
   EXPECT_EQ(drawn->truth.at({"robot-1", 2}), 1u);
+}
+
+TEST(DrawRunCategoryVectors, OptionsThatDoNotFitTheListAreRefused) {
+  EXPECT_FALSE(DrawRunCategoryVectors(OneRobotInTwoRooms(), {"office", "kitchen"}, {}, 7).ok())
+      << "a peak of 0.45 is no peak over two categories";
 }
 
 TEST(DrawRunCategoryVectors, SameSeedSameVectors) {

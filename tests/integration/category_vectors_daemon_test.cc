@@ -75,11 +75,13 @@ std::optional<core::Reject> AwaitReject(Client& client, const std::string& robot
   return std::nullopt;
 }
 
+// The robot's refusals for `reason`, in every map (status lists them per map and robot).
 uint64_t RejectCount(const JsonValue& status, const std::string& robot, const std::string& reason) {
+  uint64_t count = 0;
   for (const JsonValue& c : status["reject_counts"].array()) {
-    if (c["robot_id"].string() == robot && c["reason"].string() == reason) return static_cast<uint64_t>(c["count"].number());
+    if (c["robot_id"].string() == robot && c["reason"].string() == reason) count += static_cast<uint64_t>(c["count"].number());
   }
-  return 0;
+  return count;
 }
 
 class CategoryVectorsDaemon : public ::testing::TestWithParam<Vendor> {};

@@ -139,7 +139,22 @@ TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
   core::MapQueryReply counts;
   counts.reject_counts.push_back({"robot-a", static_cast<core::RejectReason>(core::kRejectReasonCount), 1});
   EXPECT_THAT(CheckWireBounds(counts).message(),
-              HasSubstr("MapQueryReply.reject_counts[0]: RejectCount.reason has value 22"));
+              HasSubstr("MapQueryReply.reject_counts[0]: RejectCount.reason has value " +
+                        std::to_string(core::kRejectReasonCount)));
+}
+
+TEST(CheckWireBounds, CategoryVectorsAndMapCategoriesAreBounded) {
+  core::CategoryVector vector{"floor-3", "robot-a", 7, 0, std::vector<float>(64, 1.f / 64)};
+  EXPECT_TRUE(CheckWireBounds(vector).ok());
+  vector.probabilities.push_back(0.f);
+  EXPECT_EQ(CheckWireBounds(vector).message(),
+            "CategoryVector.probabilities has 65 elements, the IDL allows at most 64");
+  core::MapQueryRequest create;
+  create.categories = {"office", std::string(65, 'c')};
+  EXPECT_THAT(CheckWireBounds(create).message(), HasSubstr("MapQueryRequest.categories[1]: category has 65"));
+  create.categories = {"office"};
+  create.category_prior.assign(65, 1.0);
+  EXPECT_THAT(CheckWireBounds(create).message(), HasSubstr("MapQueryRequest.category_prior has 65"));
 }
 
 TEST(CheckWireBounds, RequestsAndTheirHeaderAreChecked) {
@@ -169,7 +184,8 @@ TEST(CheckWireEnums, OnlyEnumsAreCheckedOnTheReadSide) {
   core::Reject reject;
   reject.reason = EnumFromWire<core::RejectReason>(99);
   EXPECT_THAT(CheckWireEnums(reject).message(),
-              HasSubstr("Reject.reason has value 99, outside the IDL enum (0..21)"));
+              HasSubstr("Reject.reason has value 99, outside the IDL enum (0.." +
+                        std::to_string(core::kRejectReasonCount - 1) + ")"));
   core::LocalizeRequest request;
   request.steps.resize(3);
   request.steps[2].junction = EnumFromWire<core::JunctionType>(5);

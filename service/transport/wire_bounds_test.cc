@@ -143,6 +143,20 @@ TEST(CheckWireBounds, NestedElementsArePrefixedWithTheirPosition) {
                         std::to_string(core::kRejectReasonCount)));
 }
 
+TEST(CheckWireBounds, CategoryVectorsAndMapCategoriesAreBounded) {
+  core::CategoryVector vector{"floor-3", "robot-a", 7, 0, std::vector<float>(64, 1.f / 64)};
+  EXPECT_TRUE(CheckWireBounds(vector).ok());
+  vector.probabilities.push_back(0.f);
+  EXPECT_EQ(CheckWireBounds(vector).message(),
+            "CategoryVector.probabilities has 65 elements, the IDL allows at most 64");
+  core::MapQueryRequest create;
+  create.categories = {"office", std::string(65, 'c')};
+  EXPECT_THAT(CheckWireBounds(create).message(), HasSubstr("MapQueryRequest.categories[1]: category has 65"));
+  create.categories = {"office"};
+  create.category_prior.assign(65, 1.0);
+  EXPECT_THAT(CheckWireBounds(create).message(), HasSubstr("MapQueryRequest.category_prior has 65"));
+}
+
 TEST(CheckWireBounds, RequestsAndTheirHeaderAreChecked) {
   core::LocalizeRequest request;
   request.steps.resize(65);

@@ -46,12 +46,13 @@ fuzz_one() {
   [ -d "$dir/seeds/$name" ] && seeds+=("$dir/seeds/$name")
   [ -d "tests/fuzz/corpus/$name" ] && seeds+=("tests/fuzz/corpus/$name")
   local before after
-  before=$(ls "$dir/crashes" | grep -c "^$name-" || true)
+  # Crashes, leaks, timeouts (-timeout=10) and out-of-memory; not slow units (a busy machine).
+  before=$(ls "$dir/crashes" | grep -Ec "^$name-(crash|leak|timeout|oom)-" || true)
   local start=$SECONDS
   nice -n 19 "$dir/placegraph-fuzz-$name" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$dir/crashes/$name-" \
     "$dir/corpus/$name" "${seeds[@]}" >"$logs/$name.log" 2>&1 || true
-  after=$(ls "$dir/crashes" | grep -c "^$name-" || true)
+  after=$(ls "$dir/crashes" | grep -Ec "^$name-(crash|leak|timeout|oom)-" || true)
   local executions
   executions=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$logs/$name.log" | tail -1 | awk '{print $2}')
   [ -n "$executions" ] || executions=$(grep -Eo '^#[0-9]+' "$logs/$name.log" | tail -1 | tr -d '#')

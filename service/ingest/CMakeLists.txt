@@ -1,5 +1,5 @@
-# The stateless sample checks alone (core only): the pipeline and the validation fuzz targets use them.
-placegraph_library(placegraph_validation SOURCES validation.cc PUBLIC_LIBS placegraph_core)
+# The stateless sample checks alone (core, and mapping for a category vector): the pipeline and the validation fuzz targets use them.
+placegraph_library(placegraph_validation SOURCES validation.cc PUBLIC_LIBS placegraph_core placegraph_mapping)
 
 # Intake: validation, statistics, the pipeline from robot samples to the store. No DDS, no SQLite.
 placegraph_library(placegraph_ingest

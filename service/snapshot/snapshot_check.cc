@@ -81,6 +81,26 @@ Status CheckSnapshot(const MapSnapshot& s) {
       return InvalidArgument("edge object " + Id(o.object_id) + " has a d_n or d_e that is not finite");
     }
   }
+  // One state per edge (and per robot and edge): a second one would make the map depend on
+  // which the importer read last (found by placegraph-fuzz-snapshot).
+  std::set<uint64_t> blocked;
+  for (const EdgeBlock& b : s.blocked) {
+    if (!blocked.insert(b.edge_id).second) {
+      return InvalidArgument("edge " + Id(b.edge_id) + " is blocked twice");
+    }
+  }
+  std::set<std::pair<std::string, uint64_t>> restricted;
+  for (const EdgeRestriction& r : s.restrictions) {
+    if (!restricted.emplace(r.robot_id, r.edge_id).second) {
+      return InvalidArgument("edge " + Id(r.edge_id) + " is restricted twice for robot '" + r.robot_id + "'");
+    }
+  }
+  std::set<uint64_t> timed;
+  for (const TraversalStatistics& t : s.traversal_statistics) {
+    if (!timed.insert(t.edge_id).second) {
+      return InvalidArgument("edge " + Id(t.edge_id) + " has its traversal statistics twice");
+    }
+  }
   return Status::Ok();
 }
 

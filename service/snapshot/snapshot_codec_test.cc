@@ -101,6 +101,20 @@ TEST(SnapshotCodec, RefusesAJunctionTypeOutOfRange) {
   EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("junction 1: type 9"));
 }
 
+TEST(SnapshotCodec, RefusesAnEdgeStateListedTwice) {
+  MapSnapshot in = TestSnapshot();
+  in.blocked = {{2, "door locked", 42}, {2, "pallet", 43}};
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(), HasSubstr("edge 2 is blocked twice"));
+  in.blocked = {};
+  in.restrictions = {{"r2", 1, "stairs"}, {"r2", 1, "narrow"}};
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(),
+              HasSubstr("edge 1 is restricted twice for robot 'r2'"));
+  in.restrictions = {};
+  in.traversal_statistics = {{1, 3, 4.5, 0.5, 4.0, 5.0}, {1, 1, 2.0, 0.0, 2.0, 2.0}};
+  EXPECT_THAT(DecodeSnapshot(EncodeSnapshot(in)).status().message(),
+              HasSubstr("edge 1 has its traversal statistics twice"));
+}
+
 TEST(SnapshotCodec, RefusesAnEdgeObjectOnAnEdgeItLacks) {
   MapSnapshot in = TestSnapshot();
   in.edge_objects = {{core::kCorridorEdgeIdBase + 9, 4, 56, 1, 1.5, 0.5, 1, 1, 0}};

@@ -96,7 +96,7 @@ Result<JunctionMapEvaluation> MapJunctionsInProcess(const sim::World& world, con
   std::vector<Reading> readings;
   const auto add_scan = [&](const core::Scan& scan) {
     (*segmenter)->AddScan(scan);
-    jl::ScanPose pose{scan.robot_id, scan.scan_id,
+    jl::ScanPose pose{scan.robot_id, scan.scan_id, scan.stamp_ns,
                       Eigen::Vector2d(scan.pose.translation.x(), scan.pose.translation.y()), scan.pose.yaw(),
                       {scan.robot_id, scan.keyframe_id}, std::nullopt};
     pose.observed_at = jl::PlaceObservation(scan, pose.position, pose.yaw, layer_options.placement);

@@ -15,6 +15,7 @@
 #include "client/sim/sim_test_data.h"
 #include "client/sim/simulation_run.h"
 #include "client/sim/world.h"
+#include "service/core/place_graph.h"
 
 namespace placegraph::testing {
 

@@ -115,10 +115,10 @@ Status Daemon::Init() {
       options_.ingest, store_.get(),
       [this](const core::Reject& r) {
         PG_LOG(kDebug) << "reject " << r.robot_id << ": " << r.message;
-        if (Status s = transport_->Publish(r); !s.ok()) PG_LOG(kWarning) << "reject: " << s.ToString();
+        PublishWhileServing(r, "reject");
       },
       [this](const core::Ack& a) {
-        if (Status s = transport_->Publish(a); !s.ok()) PG_LOG(kWarning) << "ack: " << s.ToString();
+        PublishWhileServing(a, "ack");
       },
       SteadyNowNs,
       make_segmenter_ ? ingest::IngestPipeline::AcceptedSink(
@@ -253,9 +253,16 @@ void Daemon::PublishEvent(core::MapEvent event) {
     std::lock_guard<std::mutex> lock(events_mutex_);
     event.sequence_number = ++event_sequence_[event.map_id];
   }
-  if (Status s = transport_->Publish(event); !s.ok()) PG_LOG(kWarning) << "map event: " << s.ToString();
+  PublishWhileServing(event, "map event");
   // After the event that told of a traversal, the one that reopens the edge it drove.
   if (edges_) edges_->OnMapEvent(event);
+}
+
+template <typename Message>
+void Daemon::PublishWhileServing(const Message& message, const char* what) {
+  std::shared_lock<std::shared_mutex> lock(serving_mutex_);
+  if (!serving_) return;
+  if (Status s = transport_->Publish(message); !s.ok()) PG_LOG(kWarning) << what << ": " << s.ToString();
 }
 
 Status Daemon::Shutdown() {
@@ -278,6 +285,12 @@ Status Daemon::Shutdown() {
   if (pipeline_) pipeline_->Tick();
   // Give the last acks a moment on the wire before the writers go away.
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  {
+    // reset() nulls transport_ before the reader threads stop: a sample they deliver meanwhile
+    // (refused, intake being stopped) must not publish through it.
+    std::unique_lock<std::shared_mutex> lock(serving_mutex_);
+    serving_ = false;
+  }
   transport_.reset();
   workers_.clear();
   map_queries_.reset();

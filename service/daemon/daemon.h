@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <shared_mutex>
 #include <map>
 #include <set>
 #include <string>
@@ -57,11 +58,17 @@ class Daemon {
   uint64_t MappingQueueDepth();
   Status Init();
   void PublishEvent(core::MapEvent event);
+  // Publishes `message` unless Shutdown has begun taking the transport down: the transport's
+  // reader threads may still deliver samples whose refusal or ack would publish (`what` logs).
+  template <typename Message>
+  void PublishWhileServing(const Message& message, const char* what);
   void TickLoop();
 
   DaemonOptions options_;
   std::unique_ptr<storage::MapStoreInterface> store_;
   std::unique_ptr<transport::TransportInterface> transport_;
+  std::shared_mutex serving_mutex_;  // held shared by a publish, exclusive to stop serving
+  bool serving_ = true;              // guarded by serving_mutex_
   std::unique_ptr<ingest::IngestPipeline> pipeline_;
   std::unique_ptr<MapQueryHandler> map_queries_;
   std::unique_ptr<RouteHandler> routes_;

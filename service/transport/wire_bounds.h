@@ -58,7 +58,7 @@ inline constexpr size_t kMaxCategories = core::kMaxCategories;  // CategoryVecto
 
 // Number of values of each IDL enum (RejectReason's is core::kRejectReasonCount).
 inline constexpr uint32_t kTrackingStateCount = 3;
-inline constexpr uint32_t kSampleKindCount = 5;
+inline constexpr uint32_t kSampleKindCount = 6;  // through SAMPLE_EDGE_STATE, SAMPLE_CATEGORY_VECTOR
 inline constexpr uint32_t kEntityKindCount = 4;
 inline constexpr uint32_t kEventKindCount = 4;
 inline constexpr uint32_t kErrorCodeCount = 8;

@@ -15,6 +15,8 @@ foreach(suite transport_pub_sub_test transport_request_reply_test)
   add_executable(${suite} ${source})
   if(suite STREQUAL "transport_request_reply_test")
     target_sources(${suite} PRIVATE request_reply_fields_test.cc edge_request_reply_test.cc)  # payloads, same fixture
+  else()
+    target_sources(${suite} PRIVATE one_vendor_test.cc)  # the one-vendor cases, same runs
   endif()
   target_link_libraries(${suite} PRIVATE placegraph_transport GTest::gmock GTest::gtest
     GTest::gtest_main Threads::Threads)

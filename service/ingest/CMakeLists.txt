@@ -11,6 +11,7 @@ placegraph_library(placegraph_ingest
     ingest_statistics.cc
     junction_mapper.cc
     mapping_worker.cc
+    mapping_worker_rebuild.cc
     place_id_translation.cc
   PUBLIC_LIBS placegraph_core placegraph_validation placegraph_mapping placegraph_junction_layer placegraph_edge_objects placegraph_storage_api)
 

@@ -21,4 +21,8 @@ if [ $# -eq 0 ]; then
 fi
 # ctest reports a skipped test but not why; the deployment tests print "SKIPPED: <reason>".
 grep -h "^SKIPPED: " build/default/Testing/Temporary/LastTest.log 2>/dev/null | sed 's|^|deploy/test.sh: |' || true
+# The fuzz build's output comes after ctest's summary: name the failed tests again at the very end.
+if [ -s build/default/Testing/Temporary/LastTestsFailed.log ] && [ $rc -ne 0 ]; then
+  sed 's|^|deploy/test.sh: failed: |' build/default/Testing/Temporary/LastTestsFailed.log
+fi
 exit $rc

@@ -207,6 +207,11 @@ class MapStoreInterface {
   // Blocks until everything queued before the call is committed (or failed). Thread-safe.
   virtual Status Flush() = 0;
 
+  // Runs `reads` (calls of this store's read methods, never its writes or Flush) with no sample or
+  // layer commit of this process landing in between, so keyframes, places and junctions agree
+  // (edge states and traversal times may be newer); returns what `reads` returns.
+  virtual Status ReadConsistently(const std::function<Status()>& reads) = 0;
+
   // Creates a map (synchronously, committed on return) with its place categories (empty: the
   // default list); kAlreadyExists when it exists (its categories unchanged).
   virtual Status CreateMap(const std::string& map_id, const core::MapCategories& categories = {}) = 0;

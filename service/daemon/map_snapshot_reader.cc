@@ -27,10 +27,8 @@ Status ReadEdgeNotes(storage::MapStoreInterface& store, const std::string& map_i
   return Status::Ok();
 }
 
-}  // namespace
-
-Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store, const std::string& map_id) {
-  snapshot::MapSnapshot s;
+// The map's places, junction layer, edge notes and keyframes into `s`.
+Status ReadLayers(storage::MapStoreInterface& store, const std::string& map_id, snapshot::MapSnapshot& s) {
   Result<std::vector<core::PlaceInfo>> places = store.ListPlaces(map_id);
   if (!places.ok()) return places.status();
   Result<std::optional<std::string>> source = ImportedFrom(store, map_id);
@@ -63,6 +61,16 @@ Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store,
       if (page->size() < kKeyframePage || before == 0) break;
     }
   }
+  return Status::Ok();
+}
+
+}  // namespace
+
+// Places, keyframes and the junction layer of one commit: the mapping worker commits while we read.
+Result<snapshot::MapSnapshot> ReadMapSnapshot(storage::MapStoreInterface& store, const std::string& map_id) {
+  snapshot::MapSnapshot s;
+  Status read = store.ReadConsistently([&] { return ReadLayers(store, map_id, s); });
+  if (!read.ok()) return read;
   snapshot::SortSnapshot(s);
   return s;
 }

@@ -30,6 +30,9 @@ Status JunctionLayerReader::Prepare() {
 Result<StoredJunctionLayer> JunctionLayerReader::ListJunctionLayer(const std::string& map_id) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!db_) return Unavailable("store is closed");
+  // Junctions, edges and objects of one commit: the mapping worker replaces the layer as a whole.
+  ReadTransaction transaction(*db_);
+  if (!transaction.status().ok()) return transaction.status();
   {
     ResetOnExit reset(map_exists_);
     Result<bool> row = map_exists_.BindText(1, map_id).Step();

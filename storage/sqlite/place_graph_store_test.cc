@@ -1,4 +1,8 @@
 // The place layer goes into the store and comes back as the place queries read it.
+#include <chrono>
+#include <future>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "storage/sqlite/sqlite_map_store.h"
@@ -49,6 +53,40 @@ TEST_F(SqliteMapStoreTest, PlacesEdgesAndKeyframePlacesComeBack) {
   ASSERT_TRUE(tail.ok());
   EXPECT_EQ((*tail)[1].place_id, 2u);
   EXPECT_EQ((*store->ListMaps())[0].places, 2u);
+}
+
+// A map snapshot reads places and keyframes on two connections while the mapping worker commits:
+// a place graph update queued meanwhile lands only after the reads, never between them.
+TEST_F(SqliteMapStoreTest, AConsistentReadSeesNoCommitLandBetweenItsReads) {
+  std::unique_ptr<SqliteMapStore> store = OpenWithMap(OptionsFor(path_));
+  ASSERT_TRUE(store->EnqueueKeyframe(MakeKeyframe("lab", "r1", 1)).ok());
+  ASSERT_TRUE(store->Flush().ok());
+  std::future<Status> committed;
+  size_t places_first = 0, places_again = 0;
+  uint64_t keyframe_place = 99;
+  Status read = store->ReadConsistently([&] {
+    places_first = store->ListPlaces("lab")->size();
+    committed = std::async(std::launch::async, [&] {
+      PlaceGraphUpdate update;
+      update.map_id = "lab";
+      update.places = {MakePlace(1, 0.0)};
+      update.keyframe_places = {{{"r1", 1}, 1}};
+      if (Status s = store->EnqueuePlaceGraphUpdate(update); !s.ok()) return s;
+      return store->Flush();
+    });
+    // Long enough for the writer's 20 ms batch delay and its commit, were it not held.
+    EXPECT_EQ(committed.wait_for(std::chrono::milliseconds(300)), std::future_status::timeout);
+    places_again = store->ListPlaces("lab")->size();
+    keyframe_place = (*store->TailKeyframes("lab", "r1", 10))[0].place_id;
+    return Status::Ok();
+  });
+  ASSERT_TRUE(read.ok()) << read.ToString();
+  EXPECT_EQ(places_first, 0u);
+  EXPECT_EQ(places_again, 0u);
+  EXPECT_EQ(keyframe_place, 0u) << "the keyframe names no place the read did not list";
+  ASSERT_TRUE(committed.get().ok());
+  EXPECT_EQ(store->ListPlaces("lab")->size(), 1u);
+  EXPECT_EQ((*store->TailKeyframes("lab", "r1", 10))[0].place_id, 1u);
 }
 
 TEST_F(SqliteMapStoreTest, MergedPlaceKeepsItsIdAndNamesItsSurvivor) {

@@ -98,7 +98,11 @@ Status Database::PrepareEach(std::initializer_list<std::pair<Statement*, std::st
 
 Status Database::BeginImmediate() { return Execute("BEGIN IMMEDIATE"); }
 
-Status Database::Commit() { return Execute("COMMIT"); }
+Status Database::Commit() {
+  std::unique_lock<std::shared_mutex> hold;
+  if (commit_gate_ != nullptr) hold = commit_gate_->HoldForCommit();
+  return Execute("COMMIT");
+}
 
 void Database::Rollback() {
   if (sqlite3_get_autocommit(db_) == 0) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "service/core/status.h"
+#include "storage/sqlite/commit_gate.h"
 #include "storage/sqlite/sqlite_statement.h"
 
 struct sqlite3;
@@ -47,9 +48,12 @@ class Database {
   // BEGIN IMMEDIATE takes the write lock up front, so a busy file fails here (after the busy
   // timeout) and not halfway through a batch.
   Status BeginImmediate();
+  // Waits for the commit gate, if one is set, while a consistent read of the store runs.
   Status Commit();
   // Safe to call when no transaction is open.
   void Rollback();
+  // The gate this connection's commits pass (the store's; it outlives the connection).
+  void SetCommitGate(CommitGate* gate) { commit_gate_ = gate; }
 
   // Rows changed by the latest INSERT, UPDATE or DELETE on this connection.
   int Changes() const;
@@ -71,6 +75,22 @@ class Database {
   sqlite3* db_;
   std::string path_;
   int wal_pages_ = 0;  // written by the hook, on the thread that commits
+  CommitGate* commit_gate_ = nullptr;
+};
+
+// A read transaction on one connection for as long as it lives: the statements it spans read one
+// state of the file (WAL snapshot isolation), however many commits land meanwhile.
+class ReadTransaction {
+ public:
+  explicit ReadTransaction(Database& db) : db_(db), status_(db.Execute("BEGIN")) {}
+  ~ReadTransaction() { db_.Rollback(); }
+  ReadTransaction(const ReadTransaction&) = delete;
+  ReadTransaction& operator=(const ReadTransaction&) = delete;
+  const Status& status() const { return status_; }
+
+ private:
+  Database& db_;
+  Status status_;
 };
 
 }  // namespace placegraph::storage::sqlite

@@ -98,6 +98,7 @@ Status SqliteMapStore::OpenWriter() {
       Database::Open(options_.path, OpenMode::kReadWrite, tuning_.busy_timeout);
   if (!db.ok()) return db.status();
   write_db_ = std::move(*db);
+  write_db_->SetCommitGate(&commit_gate_);
   if (Status s = MigrateTo(*write_db_, LatestSchemaVersion()); !s.ok()) return s;
   Result<std::unique_ptr<BatchWriter>> writer = BatchWriter::Create(write_db_.get(), &skipped_);
   if (!writer.ok()) return writer.status();
@@ -110,6 +111,7 @@ Status SqliteMapStore::OpenWriter() {
   db = Database::Open(options_.path, OpenMode::kReadWrite, tuning_.busy_timeout);
   if (!db.ok()) return db.status();
   create_db_ = std::move(*db);
+  create_db_->SetCommitGate(&commit_gate_);
   Result<Statement> insert = create_db_->Prepare(
       "INSERT INTO maps (map_id, created_ns) VALUES (?1, ?2) ON CONFLICT (map_id) DO NOTHING");
   if (!insert.ok()) return insert.status();
@@ -192,6 +194,11 @@ Status SqliteMapStore::Flush() {
     return FailedPrecondition("Flush() called from the commit callback would wait for itself");
   }
   return queue_.WaitForPushed();
+}
+
+Status SqliteMapStore::ReadConsistently(const std::function<Status()>& reads) {
+  std::shared_lock<std::shared_mutex> hold = commit_gate_.HoldForReads();
+  return reads();
 }
 
 Status SqliteMapStore::CreateMap(const std::string& map_id, const core::MapCategories& categories) {

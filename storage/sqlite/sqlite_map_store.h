@@ -13,6 +13,7 @@
 
 #include "storage/map_store_interface.h"
 #include "storage/sqlite/batch_writer.h"
+#include "storage/sqlite/commit_gate.h"
 #include "storage/sqlite/edge_state_store.h"
 #include "storage/sqlite/junction_layer_reader.h"
 #include "storage/sqlite/route_element_reader.h"
@@ -53,6 +54,10 @@ class SqliteMapStore final : public MapStoreInterface {
   void SetCommitCallback(std::function<void(const CommittedBatch&)> callback) override;
   // kFailedPrecondition on the writer thread (from the commit callback): it would wait for itself.
   Status Flush() override;
+  // Commits of the writer thread (samples, place and junction layers) and of CreateMap wait
+  // meanwhile. Edge notes and priors commit on their own connections and may land in between:
+  // gating them would deadlock a read waiting for their store's lock held by a commit at the gate.
+  Status ReadConsistently(const std::function<Status()>& reads) override;
   // Its own short transaction on its own connection: it never waits for the writer thread
   // (which may be blocked in a commit callback), only, briefly, for the file's write lock.
   Status CreateMap(const std::string& map_id, const core::MapCategories& categories = {}) override;
@@ -110,6 +115,7 @@ class SqliteMapStore final : public MapStoreInterface {
 
   const MapStoreOptions options_;
   const SqliteTuning tuning_;
+  CommitGate commit_gate_;  // before the connections: they hold a pointer to it
   SampleQueue queue_;
   SkipCounters skipped_;
   std::unique_ptr<Database> write_db_;  // null when read-only; the writer thread's alone

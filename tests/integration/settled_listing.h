@@ -5,6 +5,7 @@
 #define PLACEGRAPH_TESTS_INTEGRATION_SETTLED_LISTING_H_
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <thread>
@@ -23,7 +24,11 @@ inline std::optional<JsonValue> SettledListing(DaemonProcess& daemon, const std:
   auto stable_since = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() < deadline) {
     const process::RunResult r = daemon.Cli(args);
-    if (r.exit_code != 0) return std::nullopt;
+    if (r.exit_code != 0) {
+      std::fprintf(stderr, "SettledListing: `placegraph %s` exited %d:\n%s%s\n", args.front().c_str(), r.exit_code,
+                   r.out.c_str(), r.err.c_str());
+      return std::nullopt;
+    }
     if (r.out != last_text) {
       last_text = r.out;
       last = JsonValue::Parse(r.out);

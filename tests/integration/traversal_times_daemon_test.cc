@@ -83,27 +83,33 @@ TEST(TraversalTimesDaemon, CorridorEdgesAreTimedOnceAndTimeRoutesUseTheLearnedMe
   EXPECT_GT(median_speed, 0.2);
   EXPECT_LE(median_speed, 0.5 + 1e-6) << "no faster than the robots drive";
 
-  // A route by time between the ends of the most driven timed edge: its timed edges cost their
-  // learned mean, the others their length at the nominal speed.
-  const auto most = std::max_element(timed.begin(), timed.end(), [](const auto& a, const auto& b) {
-    return a.second.count < b.second.count;
-  });
-  auto route = daemon.CliJson({"route", "--map", kMap, "--from", most->second.from, "--to", most->second.to, "--cost",
-                               "time", "--json"});
-  ASSERT_TRUE(route) << daemon.Log();
-  EXPECT_EQ((*route)["cost_unit"].string(), "s");
-  double expected_s = 0;
+  // Routes by time between the ends of timed edges, most driven first: every step costs its edge's
+  // learned mean when timed, its length at the nominal speed when not. The first route that takes
+  // a timed edge is slower than nominal. (A route may go round a timed edge: through the place both
+  // ends belong to, or a longer untimed corridor, when that is quicker than the fleet drove it.)
+  std::vector<std::pair<uint64_t, Timed>> by_count(timed.begin(), timed.end());
+  std::stable_sort(by_count.begin(), by_count.end(),
+                   [](const auto& a, const auto& b) { return a.second.count > b.second.count; });
   bool uses_timed = false;
-  const auto& steps = (*route)["steps"].array();
-  for (size_t i = 1; i < steps.size(); ++i) {
-    auto it = timed.find(static_cast<uint64_t>(steps[i]["edge_id"].number()));
-    uses_timed = uses_timed || it != timed.end();
-    expected_s += it != timed.end() ? it->second.mean_s : steps[i]["length_m"].number() / kNominalSpeedMps;
+  for (size_t r = 0; r < by_count.size() && r < 8 && !uses_timed; ++r) {
+    const Timed& ends = by_count[r].second;
+    auto route = daemon.CliJson({"route", "--map", kMap, "--from", ends.from, "--to", ends.to, "--cost", "time"});
+    ASSERT_TRUE(route) << daemon.Log();
+    EXPECT_EQ((*route)["cost_unit"].string(), "s");
+    double expected_s = 0;
+    const auto& steps = (*route)["steps"].array();
+    for (size_t i = 1; i < steps.size(); ++i) {
+      auto it = timed.find(static_cast<uint64_t>(steps[i]["edge_id"].number()));
+      uses_timed = uses_timed || it != timed.end();
+      expected_s += it != timed.end() ? it->second.mean_s : steps[i]["length_m"].number() / kNominalSpeedMps;
+    }
+    EXPECT_NEAR((*route)["cost"].number(), expected_s, 1e-3 * expected_s + 1e-3) << ends.from << " -> " << ends.to;
+    if (uses_timed) {
+      EXPECT_GT((*route)["cost"].number(), (*route)["length_m"].number() / kNominalSpeedMps)
+          << "the fleet is slower than nominal on the edges it timed";
+    }
   }
-  EXPECT_TRUE(uses_timed);
-  EXPECT_NEAR((*route)["cost"].number(), expected_s, 1e-3 * expected_s + 1e-3);
-  EXPECT_GT((*route)["cost"].number(), (*route)["length_m"].number() / kNominalSpeedMps)
-      << "the fleet is slower than nominal on the edges it timed";
+  EXPECT_TRUE(uses_timed) << "no route by time between the ends of the 8 most driven timed edges takes a timed edge";
 
   // A restart rebuilds the layer from the mapping log: the same times, not twice as many.
   ASSERT_EQ(daemon.Stop(), 0) << daemon.Log();

@@ -53,7 +53,7 @@ placegraph_library(placegraph_eval
     score_table.cc
     true_corridor_graph.cc
     true_junctions.cc
-  PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
+  PUBLIC_LIBS placegraph_sim placegraph_fleet_publisher placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
     placegraph_train placegraph_grid_prior placegraph_edge_objects placegraph_localization
   PRIVATE_LIBS placegraph_child_process placegraph_run_file placegraph_snapshot opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE

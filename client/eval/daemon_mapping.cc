@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "client/process/child_process.h"
+#include "client/sim/fleet_publisher.h"
 
 namespace placegraph::eval {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr std::chrono::milliseconds kReaderMatchMargin{300};
 
 // Makes sure every participant this process and its child start loads the loopback profile.
 void UseLoopbackProfile() {
@@ -51,26 +51,6 @@ Status Publish(Client& client, const RunSample& sample) {
         if constexpr (std::is_same_v<T, core::CategoryVector>) return client.PublishCategoryVector(s);
       },
       sample);
-}
-
-// Creates the ingest writers and waits until the daemon's readers match them. A writer made on
-// the first Publish would hold its first samples until matching, while a writer matched earlier
-// went ahead: the daemon would see the topics out of the run's order.
-Status MatchIngestTopics(Client& client, std::chrono::seconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  for (transport::Topic topic : {transport::Topic::kKeyframes, transport::Topic::kDetections,
-                                 transport::Topic::kScans, transport::Topic::kLoopClosures,
-                                 transport::Topic::kCategoryVectors}) {
-    if (Status s = client.transport().Advertise(topic); !s.ok()) return s;
-    while (client.transport().MatchedReaders(topic) == 0) {
-      if (Clock::now() > deadline) return Timeout("placegraphd's reader of " + transport::TopicName(topic) + " did not match");
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  // The writer side matched; give the readers' side of discovery (sent at the same moment) time
-  // to arrive, then a round trip.
-  std::this_thread::sleep_for(kReaderMatchMargin);
-  return client.GetStatus().status();
 }
 
 // The robot a sample belongs to.
@@ -154,7 +134,7 @@ Status PublishAsRobot(const std::string& robot, const std::vector<RunSample>& sa
   client_options.request_timeout = std::chrono::milliseconds(1000);
   client_options.participant_name = "placegraph-eval-" + robot;
   auto client = Client::Create(client_options);
-  Status matched = client.ok() ? MatchIngestTopics(**client, options.start_timeout) : client.status();
+  Status matched = client.ok() ? sim::WaitForIngestReaders(**client, options.start_timeout) : client.status();
   if (!start_line.Arrive(matched.ok())) return matched.ok() ? Unavailable("another robot did not start") : matched;
   const Clock::time_point start = start_line.start() + delay;
   int in_burst = 0;

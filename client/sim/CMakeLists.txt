@@ -36,17 +36,18 @@ placegraph_library(placegraph_sim
     simulation_options.cc
     simulation_run.cc
     slam_error_model.cc
+    stamp_lockstep.cc
     tour_planner.cc
     visibility.cc
     wall_distance.cc
     world.cc
   PUBLIC_LIBS placegraph_core
-  PRIVATE_LIBS opencv_core opencv_imgcodecs)
+  PRIVATE_LIBS opencv_core opencv_imgcodecs Threads::Threads)
 
 # One test program per component, all labelled "sim".
 foreach(component building_generator category_vectors run_category_vectors fleet_simulator grid_io junction_plan_scans junction_pose_sampler junction_scan_set junction_truth laser_scanner
                   loop_closure_detector map_yaml object_detector path_planner prior_corridor_grid room_labels room_semantics scanner_models
-                  sensor_profile simulation_run slam_error_model visibility world)
+                  sensor_profile simulation_run slam_error_model stamp_lockstep visibility world)
   placegraph_add_test(placegraph_sim_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_sim
@@ -64,7 +65,12 @@ placegraph_add_test(placegraph_sim_flags_test
 
 add_subdirectory(run_file)
 
+# A simulated run into placegraphd over DDS, robots matched and in step (placegraph-sim, tests).
+placegraph_library(placegraph_fleet_publisher
+  SOURCES fleet_publisher.cc
+  PUBLIC_LIBS placegraph_sim placegraph_client)
+
 # placegraph-sim: the fleet over DDS (one Client per robot), or into a run file.
 add_executable(placegraph-sim sim_main.cc)
 target_compile_features(placegraph-sim PRIVATE cxx_std_20)
-target_link_libraries(placegraph-sim PRIVATE placegraph_sim_flags placegraph_run_file placegraph_client)
+target_link_libraries(placegraph-sim PRIVATE placegraph_sim_flags placegraph_run_file placegraph_fleet_publisher)

@@ -12,6 +12,7 @@
 
 #include "service/options/flags.h"
 #include "client/client.h"
+#include "client/sim/fleet_publisher.h"
 #include "client/sim/grid_io.h"
 #include "client/sim/run_category_vectors.h"
 #include "client/sim/run_file/run_file.h"
@@ -31,7 +32,7 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineString("security", "", "DIR",
                      "DDS Security: a directory of robot identity directories, DIR/<robot id>/ "
                      "(make-test-pki.sh's OUT/robots); empty: no DDS Security");
-  flags.DefineInt("rate", 0, 0, 100000, "HZ", "keyframes per second per robot (0: as fast as DDS takes them)");
+  flags.DefineInt("rate", 0, 0, 100000, "HZ", "keyframes per second per robot (0: as fast as DDS takes them, robots in step on their clocks)");
   flags.DefineInt("ack-timeout-s", 120, 1, 86400, "S", "how long to wait for the last acknowledgements");
   flags.DefineString("world-out", "", "PREFIX", "also write the building as PREFIX.yaml + PREFIX.pgm");
   flags.DefineBool("category-vectors", "also publish a scene classifier's vector per keyframe in a room "
@@ -51,13 +52,6 @@ Result<RunCategoryVectors> VectorsFromFlags(const options::Flags& flags, const S
   return DrawRunCategoryVectors(run, core::DefaultPlaceCategories(), classifier, run.seed);
 }
 
-Status Publish(Client& client, const SimulationEvent& event) {
-  if (const auto* k = event.keyframe()) return client.PublishKeyframe(*k);
-  if (const auto* d = event.detections()) return client.PublishDetections(*d);
-  if (const auto* s = event.scan()) return client.PublishScan(*s);
-  return client.PublishLoopClosure(*event.loop_closure());
-}
-
 void PrintSummary(const World& world, const SimulationRun& run) {
   size_t keyframes = 0, detections = 0, scans = 0, closures = 0;
   for (const RobotRun& robot : run.robots) {
@@ -74,7 +68,8 @@ void PrintSummary(const World& world, const SimulationRun& run) {
               run.robots.size(), keyframes, detections, scans, closures);
 }
 
-// Publishes every robot's events from its own thread and waits for the acknowledgements.
+// Publishes every robot's events from its own thread, in step with the others (PublishFleetRun), and
+// waits for the acknowledgements.
 int PublishRun(const options::Flags& flags, const SimulationRun& run) {
   Result<RunCategoryVectors> vectors = VectorsFromFlags(flags, run);
   if (!vectors.ok()) {
@@ -105,36 +100,13 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
 
   const int64_t rate = flags.GetInt("rate");
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::thread> threads;
-  std::vector<Status> failures(robots.size());
-  for (size_t r = 0; r < robots.size(); ++r) {
-    threads.emplace_back([&, r] {
-      const auto period = rate > 0 ? std::chrono::nanoseconds(1'000'000'000 / rate) : std::chrono::nanoseconds(0);
-      auto next = std::chrono::steady_clock::now();
-      for (const SimulationEvent& e : run.robots[r].events) {
-        if (Status s = Publish(*robots[r], e); !s.ok()) {
-          failures[r] = s;
-          return;
-        }
-        // The classifier looks at the keyframe's image: its vector follows the keyframe.
-        const core::Keyframe* k = e.keyframe();
-        auto vector = k ? vectors->vectors.find({k->robot_id, k->keyframe_id}) : vectors->vectors.end();
-        if (vector != vectors->vectors.end()) {
-          if (Status s = robots[r]->PublishCategoryVector(vector->second); !s.ok()) {
-            failures[r] = s;
-            return;
-          }
-        }
-        if (rate > 0 && e.keyframe()) std::this_thread::sleep_until(next += period);
-      }
-    });
-  }
-  for (auto& t : threads) t.join();
-  for (const Status& f : failures) {
-    if (!f.ok()) {
-      std::fprintf(stderr, "placegraph-sim: publish failed: %s\n", f.ToString().c_str());
-      return 1;
-    }
+  FleetPublishOptions publish;
+  publish.keyframe_period = rate > 0 ? std::chrono::nanoseconds(1'000'000'000 / rate) : std::chrono::nanoseconds(0);
+  std::vector<Client*> clients;
+  for (auto& robot : robots) clients.push_back(robot.get());
+  if (Status s = PublishFleetRun(run, clients, &vectors->vectors, publish); !s.ok()) {
+    std::fprintf(stderr, "placegraph-sim: publish failed: %s\n", s.ToString().c_str());
+    return 1;
   }
   int exit_code = 0;
   for (size_t r = 0; r < robots.size(); ++r) {

@@ -149,7 +149,7 @@ void MappingWorker::Start() {
 void MappingWorker::Submit(MappingSample sample) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push_back(std::move(sample));
+    queue_.push_back({std::move(sample), mapping::SampleSequencer::Clock::now()});
     ++submitted_;
   }
   wakeup_.notify_one();
@@ -178,7 +178,7 @@ void MappingWorker::WaitIdle() {
 
 void MappingWorker::Run() {
   while (true) {
-    std::vector<MappingSample> batch;
+    std::vector<Arrival> batch;
     bool stopping = false;
     bool quiet = false;
     {
@@ -203,9 +203,10 @@ void MappingWorker::Run() {
         ordered.push_back(std::visit([](auto&& x) -> MappingSample { return std::move(x); }, std::move(r)));
       }
     };
-    for (MappingSample& s : batch) {
+    for (Arrival& a : batch) {
       take(sequencer_.Add(std::visit([](auto&& x) -> mapping::SampleSequencer::Sample { return std::move(x); },
-                                     std::move(s))));
+                                     std::move(a.sample)),
+                          a.at));
     }
     if (settle) take(sequencer_.Drain());
     std::vector<core::KeyframeRef> added;

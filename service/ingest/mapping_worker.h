@@ -140,7 +140,11 @@ class MappingWorker {
   std::mutex mutex_;
   std::condition_variable wakeup_;
   std::condition_variable idle_;
-  std::deque<MappingSample> queue_;
+  struct Arrival {
+    MappingSample sample;
+    mapping::SampleSequencer::Clock::time_point at;  // Submit's time: the sequencer's silence rule
+  };
+  std::deque<Arrival> queue_;
   uint64_t submitted_ = 0;
   uint64_t processed_ = 0;
   uint64_t settled_ = 0;  // processed_ at the newest quiet point

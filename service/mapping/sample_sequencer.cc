@@ -10,12 +10,18 @@ namespace {
 
 constexpr size_t kMaxWaitingClosures = 256;
 
+void Advance(std::optional<uint64_t>& through, uint64_t keyframe_id) {
+  if (!through || keyframe_id > *through) through = keyframe_id;
+}
+
 }  // namespace
 
 Status SampleSequencerOptions::Validate() const {
   if (max_wait_keyframes < 0) return InvalidArgument("max_wait_keyframes must be >= 0");
+  if (stream_jitter_keyframes < 0) return InvalidArgument("stream_jitter_keyframes must be >= 0");
   if (watermark_ns < 0) return InvalidArgument("watermark_ns must be >= 0");
   if (startup_ns < 0) return InvalidArgument("startup_ns must be >= 0");
+  if (silence.count() < 0) return InvalidArgument("silence must be >= 0 ms");
   if (max_held_keyframes < 1) return InvalidArgument("max_held_keyframes must be >= 1");
   if (max_held_per_keyframe < 1) return InvalidArgument("max_held_per_keyframe must be >= 1");
   return Status::Ok();
@@ -40,8 +46,13 @@ bool SampleSequencer::Hold(const std::string& robot, uint64_t keyframe_id, std::
   return true;
 }
 
-std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
+std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample, std::optional<Clock::time_point> arrived) {
   std::vector<Sample> out;
+  if (arrived) {
+    now_ = now_ ? std::max(*now_, *arrived) : *arrived;
+    const std::string& robot_id = std::visit([](const auto& s) -> const std::string& { return s.robot_id; }, sample);
+    robots_[robot_id].heard = now_;
+  }
   if (auto* keyframe = std::get_if<core::Keyframe>(&sample)) {
     RobotQueue& robot = robots_[keyframe->robot_id];
     KeyframeSlot* slot = nullptr;
@@ -56,11 +67,13 @@ std::vector<SampleSequencer::Sample> SampleSequencer::Add(Sample sample) {
     slot->keyframe = std::move(*keyframe);
     ++held_keyframes_;
   } else if (auto* detections = std::get_if<core::DetectionSet>(&sample)) {
+    Advance(robots_[detections->robot_id].detections_through, detections->keyframe_id);
     if (!Hold(detections->robot_id, detections->keyframe_id, &KeyframeSlot::detections, *detections)) {
       out.push_back(std::move(sample));
       return out;
     }
   } else if (auto* scan = std::get_if<core::Scan>(&sample)) {
+    if (scan->keyframe_id != 0) Advance(robots_[scan->robot_id].scans_through, scan->keyframe_id);
     if (scan->keyframe_id == 0 || !Hold(scan->robot_id, scan->keyframe_id, &KeyframeSlot::scans, *scan)) {
       out.push_back(std::move(sample));
       return out;
@@ -106,7 +119,11 @@ std::optional<uint64_t> SampleSequencer::ReadyHead(const RobotQueue& robot, bool
   for (auto it = robot.slots.begin(); it != robot.slots.end(); ++it) {
     if (!it->second.keyframe) continue;
     const KeyframeSlot& head = it->second;
-    if (draining || (!head.detections.empty() && !head.scans.empty())) return it->first;
+    const uint64_t jitter = static_cast<uint64_t>(options_.stream_jitter_keyframes);
+    const auto passed = [&](const std::optional<uint64_t>& through) { return through && *through >= it->first + jitter; };
+    const bool detections = !head.detections.empty() || passed(robot.detections_through);
+    const bool scans = !head.scans.empty() || passed(robot.scans_through);
+    if (draining || (detections && scans)) return it->first;
     int later = 0;
     for (auto next = std::next(it); next != robot.slots.end(); ++next) later += next->second.keyframe ? 1 : 0;
     return later >= options_.max_wait_keyframes ? std::optional(it->first) : std::nullopt;
@@ -144,7 +161,8 @@ void SampleSequencer::Release(bool draining, std::vector<Sample>& out) {
                                        [](const auto& s) { return s.second.keyframe.has_value(); });
         if (holds) continue;  // its held keyframes are newer, or it would be `first`
         const int64_t newest = *robot.newest_stamp_ns;
-        if (newest < stamp && newest >= stamp - options_.watermark_ns) may_go = false;
+        const bool sending = options_.silence.count() > 0 && robot.heard && *now_ - *robot.heard < options_.silence;
+        if (newest < stamp && (newest >= stamp - options_.watermark_ns || sending)) may_go = false;
       }
     }
     if (!may_go) break;

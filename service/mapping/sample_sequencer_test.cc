@@ -113,6 +113,25 @@ TEST(SampleSequencer, AKeyframeWithoutDetectionsGoesAfterMaxWaitLaterKeyframes) 
   EXPECT_EQ(out, (std::vector<std::string>{"K a 2", "K a 3"}));
 }
 
+// The keyframes' topic far ahead of the detections' (another reader, another thread): keyframe 1,
+// which has no detection set, goes once the robot's detections reach keyframe 1 + jitter, not
+// after so many later keyframes came: how far a topic lags does not change the order.
+TEST(SampleSequencer, AKeyframeWithoutDetectionsGoesOnceItsRobotsDetectionsPassedIt) {
+  SampleSequencerOptions options = Started();
+  options.stream_jitter_keyframes = 2;
+  SampleSequencer sequencer(options);
+  std::vector<Sample> samples;
+  for (uint64_t id = 1; id <= 10; ++id) {
+    samples.push_back(Kf("a", id, static_cast<int>(id) * 100));
+    samples.push_back(Scan("a", id));
+  }
+  EXPECT_TRUE(Feed(sequencer, samples, /*drain=*/false).empty()) << "every keyframe waits for its detections";
+  std::vector<std::string> out = Feed(sequencer, {Det("a", 2)}, /*drain=*/false);
+  EXPECT_TRUE(out.empty()) << "a detection set of keyframe 1 may still come after keyframe 2's";
+  out = Feed(sequencer, {Det("a", 3)}, /*drain=*/false);
+  EXPECT_EQ(out, (std::vector<std::string>{"K a 1", "S a 1", "K a 2", "D a 2", "S a 2", "K a 3", "D a 3", "S a 3"}));
+}
+
 TEST(SampleSequencer, RobotsAreMergedByStampBehindTheWatermark) {
   SampleSequencer sequencer(Started());
   // b's keyframe at 50 ms is complete first, but a (heard from at 0 ms) may still send older ones.
@@ -132,6 +151,29 @@ TEST(SampleSequencer, ALateRobotIsNotWaitedFor) {
   // a's keyframe at 5 s: b's newest is 5 s older than it, past the watermark.
   const auto order = Feed(sequencer, {Kf("a", 1, 5000), Det("a", 1), Scan("a", 1)}, /*drain=*/false);
   EXPECT_EQ(order, (std::vector<std::string>{"K a 1", "D a 1", "S a 1"}));
+}
+
+// A feeder faster than real time: b lags a by far more than the watermark but is still sending,
+// so a waits for it, until b has been silent for `silence`.
+TEST(SampleSequencer, ALaggingRobotStillSendingIsWaitedForUntilItFallsSilent) {
+  SampleSequencerOptions options = Started();
+  options.watermark_ns = 1'000'000'000;     // 1 s
+  options.silence = std::chrono::milliseconds(500);
+  SampleSequencer sequencer(options);
+  const SampleSequencer::Clock::time_point t0{};
+  const auto at = [&](int ms) { return t0 + std::chrono::milliseconds(ms); };
+  std::vector<std::string> order;
+  const auto feed = [&](Sample s, int ms) {
+    for (const Sample& out : sequencer.Add(std::move(s), at(ms))) order.push_back(Name(out));
+  };
+  for (Sample s : std::vector<Sample>{Kf("b", 1, 0), Det("b", 1), Scan("b", 1)}) feed(std::move(s), 0);
+  // a's keyframe at 5 s stamp, 100 ms later: b's newest is 5 s older, but b was heard 100 ms ago.
+  for (Sample s : std::vector<Sample>{Kf("a", 1, 5000), Det("a", 1), Scan("a", 1)}) feed(std::move(s), 100);
+  EXPECT_EQ(order, (std::vector<std::string>{"K b 1", "D b 1", "S b 1"})) << "a waits for b";
+  for (Sample s : std::vector<Sample>{Kf("b", 2, 3000), Det("b", 2), Scan("b", 2)}) feed(std::move(s), 200);
+  EXPECT_EQ(order.back(), "S b 2") << "b's keyframe at 3 s goes before a's at 5 s, as a run in real time gives";
+  feed(Kf("a", 2, 6000), 800);  // b silent for 600 ms: a's keyframe 1 goes without waiting
+  EXPECT_EQ(order.back(), "S a 1");
 }
 
 TEST(SampleSequencer, OrphanDetectionsAndOldIdsPassOnAndNothingIsHeldForever) {

@@ -51,14 +51,20 @@ TEST_F(SqliteMapStoreTest, RepeatedKeyframeIsStoredAndCountedOnce) {
   Result<std::vector<core::Keyframe>> loaded = store->LoadKeyframes("lab");
   ASSERT_EQ(loaded->size(), 1u);
   EXPECT_EQ((*loaded)[0].landmark_ids, MakeKeyframe("lab", "r1", 1).landmark_ids);  // first wins
+  // The first two usually share a batch; a loaded writer may take the first alone.
   std::vector<CommittedBatch> batches = log_.batches();
-  ASSERT_EQ(batches.size(), 2u);
-  EXPECT_EQ(batches[0].keyframes, 1u);
-  EXPECT_EQ(batches[0].samples, 2u);
-  EXPECT_EQ(batches[1].keyframes, 0u);
-  ASSERT_EQ(batches[1].robots.size(), 1u);  // a repeat is acknowledged with the same totals
-  EXPECT_EQ(batches[1].robots[0].keyframes_stored, 1u);
-  EXPECT_EQ(batches[1].robots[0].last_keyframe_id, 1u);
+  ASSERT_GE(batches.size(), 2u);
+  size_t keyframes = 0, samples = 0;
+  for (const CommittedBatch& b : batches) {
+    keyframes += b.keyframes;
+    samples += b.samples;
+  }
+  EXPECT_EQ(keyframes, 1u);
+  EXPECT_EQ(samples, 3u);
+  EXPECT_EQ(batches.back().keyframes, 0u);
+  ASSERT_EQ(batches.back().robots.size(), 1u);  // a repeat is acknowledged with the same totals
+  EXPECT_EQ(batches.back().robots[0].keyframes_stored, 1u);
+  EXPECT_EQ(batches.back().robots[0].last_keyframe_id, 1u);
   EXPECT_EQ((*store->ListMaps())[0].keyframes, 1u);
 }
 

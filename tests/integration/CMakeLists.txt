@@ -53,20 +53,20 @@ placegraph_add_test(fleet_junction_map_test SOURCES fleet_junction_map_test.cc
 # The junction layer: placegraphd mapping 3 simulated robots' scans with the shipped model, against the
 # generated building's true junctions.
 placegraph_add_test(fleet_junction_mapping_test SOURCES fleet_junction_mapping_test.cc
-  LIBS placegraph_eval placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier
+  LIBS placegraph_fleet_publisher placegraph_eval placegraph_client placegraph_sim placegraph_mapping placegraph_junction_layer placegraph_junction_classifier
     placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 90 TIMEOUT 240)
 
 # Edge objects: placegraphd maps 3 simulated robots' detections onto corridor edges; `placegraph
 # junctions --objects` lists them near the true objects; a restart rebuilds them.
 placegraph_add_test(edge_objects_daemon_test SOURCES edge_objects_daemon_test.cc
-  LIBS placegraph_client placegraph_sim placegraph_testing
+  LIBS placegraph_fleet_publisher placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 184 TIMEOUT 240)
 
 # Routes: placegraphd on each vendor maps 2 simulated robots in a generated building; `placegraph
 # route` between its places, to a category, from a pose, and its errors.
 placegraph_add_test(route_daemon_test SOURCES route_daemon_test.cc
-  LIBS placegraph_client placegraph_sim placegraph_testing
+  LIBS placegraph_fleet_publisher placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 176 TIMEOUT 300)
 
 # Localization: a corridor grid imported as a prior junction layer into placegraphd on each vendor;
@@ -78,13 +78,13 @@ placegraph_add_test(localize_daemon_test SOURCES localize_daemon_test.cc
 # placegraph edge: block via the CLI and routes avoid it, a restart keeps it, a second fleet driving
 # it reopens it (map event), a restriction holds for its robot only.
 placegraph_add_test(blocked_edges_daemon_test SOURCES blocked_edges_daemon_test.cc
-  LIBS placegraph_client placegraph_sim placegraph_testing
+  LIBS placegraph_fleet_publisher placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 190 TIMEOUT 300)
 
 # Traversal times: 2 simulated robots time the corridor edges (placegraph edge list), a restart does
 # not count them again, `placegraph route --cost time` uses them.
 placegraph_add_test(traversal_times_daemon_test SOURCES traversal_times_daemon_test.cc
-  LIBS placegraph_client placegraph_sim placegraph_testing
+  LIBS placegraph_fleet_publisher placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 224 TIMEOUT 300)
 
 # Robots' edge state reports on each vendor: a prior corridor blocked and opened by a robot (edge
@@ -100,7 +100,7 @@ placegraph_add_test(import_grid_test SOURCES import_grid_test.cc
 
 # Place categories from robots' classifier vectors through a real placegraphd on both vendors.
 placegraph_add_test(category_vectors_daemon_test SOURCES category_vectors_daemon_test.cc
-  LIBS placegraph_eval placegraph_sim placegraph_testing
+  LIBS placegraph_fleet_publisher placegraph_eval placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 220 TIMEOUT 300)
 
 # DDS Security end to end (deploy/security/make-test-pki.sh): authenticated ingest on both vendors

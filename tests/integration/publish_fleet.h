@@ -1,5 +1,6 @@
-// Publishes a simulated run into placegraphd as placegraph-sim does: every robot from its own
-// client and thread, then waits for its keyframes' acknowledgements. Integration tests that map a
+// Publishes a simulated run into placegraphd as placegraph-sim does (sim::PublishFleetRun: every
+// robot from its own client and thread, matched first, in step on their clocks), then waits for
+// the keyframes' acknowledgements and the other samples' delivery. Integration tests that map a
 // generated building through the daemon share it.
 #ifndef PLACEGRAPH_TESTS_INTEGRATION_PUBLISH_FLEET_H_
 #define PLACEGRAPH_TESTS_INTEGRATION_PUBLISH_FLEET_H_
@@ -13,6 +14,7 @@
 
 #include "client/client.h"
 #include "client/sim/sim_test_data.h"
+#include "client/sim/fleet_publisher.h"
 #include "client/sim/simulation_run.h"
 #include "client/sim/world.h"
 #include "service/core/place_graph.h"
@@ -47,34 +49,13 @@ inline Status PublishFleet(const sim::SimulationRun& run, int domain, transport:
     if (!client.ok()) return client.status();
     clients.push_back(std::move(client).value());
   }
-  std::vector<Status> results(clients.size());
-  std::vector<std::thread> threads;
-  for (size_t r = 0; r < clients.size(); ++r) {
-    threads.emplace_back([&, r] {
-      for (const sim::SimulationEvent& e : run.robots[r].events) {
-        Status s = e.keyframe() ? clients[r]->PublishKeyframe(*e.keyframe())
-                   : e.detections() ? clients[r]->PublishDetections(*e.detections())
-                   : e.scan() ? clients[r]->PublishScan(*e.scan())
-                              : clients[r]->PublishLoopClosure(*e.loop_closure());
-        const core::Keyframe* k = e.keyframe();
-        if (s.ok() && k && vectors) {
-          if (auto v = vectors->find({k->robot_id, k->keyframe_id}); v != vectors->end()) {
-            s = clients[r]->PublishCategoryVector(v->second);
-          }
-        }
-        if (!s.ok()) {
-          results[r] = s;
-          return;
-        }
-      }
-      results[r] = clients[r]->WaitForAcks(std::chrono::seconds(120));
-      // Vectors get no ack: wait until DDS delivered them before the client goes.
-      if (results[r].ok() && vectors) results[r] = clients[r]->WaitForDelivery(std::chrono::seconds(60));
-    });
-  }
-  for (std::thread& t : threads) t.join();
-  for (const Status& s : results) {
-    if (!s.ok()) return s;
+  std::vector<Client*> robots;
+  for (auto& c : clients) robots.push_back(c.get());
+  if (Status s = sim::PublishFleetRun(run, robots, vectors); !s.ok()) return s;
+  for (auto& c : clients) {
+    if (Status s = c->WaitForAcks(std::chrono::seconds(120)); !s.ok()) return s;
+    // Detections, scans and vectors get no ack: wait until DDS delivered them before the client goes.
+    if (Status s = c->WaitForDelivery(std::chrono::seconds(60)); !s.ok()) return s;
   }
   return Status::Ok();
 }

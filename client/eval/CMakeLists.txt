@@ -17,6 +17,7 @@ placegraph_library(placegraph_eval
     edge_object_scorer.cc
     edge_objects_command.cc
     eval_run.cc
+    fleet_layer.cc
     fleet_command.cc
     import_grid_command.cc
     junction_bin_sweep.cc
@@ -27,6 +28,7 @@ placegraph_library(placegraph_eval
     junction_plan_sets.cc
     junction_scan_render.cc
     junctions_command.cc
+    layer_routes.cc
     localize_command.cc
     localization_evaluation.cc
     localization_layer.cc
@@ -44,6 +46,9 @@ placegraph_library(placegraph_eval
     plan_folder.cc
     plan_split.cc
     pose_truth.cc
+    route_localization.cc
+    route_localization_report.cc
+    routes_command.cc
     run_file_replay.cc
     run_flags.cc
     scans_command.cc
@@ -54,7 +59,7 @@ placegraph_library(placegraph_eval
     true_corridor_graph.cc
     true_junctions.cc
   PUBLIC_LIBS placegraph_sim placegraph_render placegraph_client placegraph_cli_lib placegraph_options placegraph_mapping
-    placegraph_train placegraph_grid_prior placegraph_edge_objects placegraph_localization
+    placegraph_train placegraph_grid_prior placegraph_edge_objects placegraph_localization placegraph_routing
   PRIVATE_LIBS placegraph_child_process placegraph_run_file placegraph_snapshot opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(placegraph_eval PRIVATE
   PLACEGRAPH_LOOPBACK_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds_loopback.xml"
@@ -66,7 +71,7 @@ target_link_libraries(placegraph-eval PRIVATE placegraph_eval)
 
 # Unit tests, one program per component, all labelled "eval".
 foreach(component category_scorer edge_object_scorer paired_difference place_scorer score_summary plan_folder plan_split pose_truth place_render
-                  junction_map_scorer true_junctions true_corridor_graph corridor_walk localization_sequence)
+                  junction_map_scorer true_junctions true_corridor_graph corridor_walk localization_sequence layer_routes)
   placegraph_add_test(placegraph_eval_${component}_test
     SOURCES ${component}_test.cc
     LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
@@ -96,3 +101,10 @@ placegraph_add_test(placegraph_eval_daemon_mapping_test
   LIBS placegraph_eval placegraph_run_file placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
   DEPENDS placegraphd placegraph
   LABELS eval dds DOMAIN 60 TIMEOUT 240)
+
+# Starts a real placegraphd on domain 100.
+placegraph_add_test(placegraph_eval_routes_command_test
+  SOURCES routes_command_test.cc
+  LIBS placegraph_eval placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
+  DEPENDS placegraphd
+  LABELS eval dds DOMAIN 100 TIMEOUT 240)

@@ -32,6 +32,8 @@ int RunScoreCommand(const std::vector<std::string>& args, std::ostream& out, std
 int RunJunctionsCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 // `localize --floorplan F.png [--sequences N] ...`: sequences localized on the junction layer a fleet built (issue 20).
 int RunLocalizeCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `routes --floorplan F.png [--pairs N] ...`: robots on --cost localizable vs --cost length routes, localized after each edge (issue 21).
+int RunRoutesCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 // `scans --csv FILE --angle-min-deg A --angle-increment-deg D --range-max R ...`: real scans classified.
 int RunScansCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <optional>
 
+#include "client/eval/fleet_layer.h"
 #include "client/eval/junction_evaluation.h"
-#include "client/eval/true_junctions.h"
 #include "client/sim/room_semantics.h"
 #include "service/mapping/junctions/junction_classifier_factory.h"
 
@@ -133,39 +133,24 @@ Result<LocalizationEvaluation> EvaluateLocalization(const sim::World& world, con
 
   const sim::SimulationOptions& simulation = options.map.run.simulation;
   const uint64_t seed = options.map.run.seed;
-  auto truth = TrueJunctions(world, simulation.semantics, seed, options.map.truth);
-  if (!truth.ok()) return truth.status();
-  auto graph = BuildTrueCorridorGraph(world, *truth, CorridorLabels(world, simulation.semantics, seed), options.graph);
+  auto graph = PlanCorridorGraph(world, options.map, options.graph);
   if (!graph.ok()) return graph.status();
-  if (graph->edges.empty()) {
-    return FailedPrecondition("plan '" + world.name + "' has no corridor edge between true junctions to drive");
-  }
 
-  // The fleet's map; the layer is read with the junctions until they settle (the last read wins).
   LocalizationEvaluation evaluation;
   evaluation.plan = world.name;
-  std::optional<LocalizationLayer> layer;
-  auto mapped = EvaluateJunctionMap(world, options.map, [&](Client& client, const std::string& map_id)
-                                                            -> Result<std::vector<JunctionPoint>> {
-    auto read = ReadDaemonLocalizationLayer(client, map_id);
-    if (!read.ok()) return read.status();
-    std::vector<JunctionPoint> points;
-    for (const core::JunctionInfo& j : read->junctions) points.push_back({j.type, Eigen::Vector2d(j.x, j.y)});
-    layer = std::move(read).value();
-    return points;
-  });
-  if (!mapped.ok()) return mapped.status();
-  if (!layer) return Internal("the junction layer of map '" + options.map.run.map_id + "' was never read");
-  evaluation.map = std::move(mapped).value();
-  evaluation.map_edges = layer->edges.size();
-  evaluation.map_objects = layer->objects.size();
+  auto fleet = MapFleetLayer(world, options.map);
+  if (!fleet.ok()) return fleet.status();
+  evaluation.map = std::move(fleet->map);
+  const LocalizationLayer& layer = fleet->layer;
+  evaluation.map_edges = layer.edges.size();
+  evaluation.map_objects = layer.objects.size();
   evaluation.graph_nodes = graph->nodes.size();
   evaluation.graph_edges = graph->edges.size();
 
   const std::vector<sim::PlacedObject> objects = sim::MakeWorldSemantics(world, simulation.semantics, seed).objects;
-  auto on_map = make(*layer);
+  auto on_map = make(layer);
   if (!on_map.ok()) return on_map.status();
-  auto map_of_node = MapJunctionsOfNodes(*graph, *layer, options.map.scorer);
+  auto map_of_node = MapJunctionsOfNodes(*graph, layer, options.map.scorer);
   if (!map_of_node.ok()) return map_of_node.status();
   std::optional<Localizer> on_truth;
   std::vector<uint64_t> truth_ids(graph->nodes.size());
@@ -197,7 +182,7 @@ Result<LocalizationEvaluation> EvaluateLocalization(const sim::World& world, con
     request.map_id = options.map_id;
     request.robot_id = "sequence-" + std::to_string(i + 1);
     request.max_hypotheses = options.hypotheses;
-    SequenceOutcome outcome = ScoreReply((*on_map)(request), MapPathOf(*walk, *map_of_node, *layer));
+    SequenceOutcome outcome = ScoreReply((*on_map)(request), MapPathOf(*walk, *map_of_node, layer));
     outcome.edges = walk->segments();
     outcome.starts_inside = walk->starts_inside;
     evaluation.outcomes.push_back(outcome);

@@ -18,6 +18,7 @@
 
 #include "client/cli/json_writer.h"
 #include "client/eval/eval_commands.h"
+#include "client/eval/fleet_layer.h"
 #include "client/eval/localization_evaluation.h"
 #include "client/eval/localization_report.h"
 #include "client/eval/path_localizer_factory.h"
@@ -79,16 +80,8 @@ Result<LocalizationEvaluation> EvaluatePlan(const PlanFiles& plan, const Localiz
   return Evaluate(LoadPlanWorld(plan, options.map.run.seed), options);
 }
 
-// The sizes of the simulator's small test building: quick to map, with END, L, T and CROSS.
 Result<LocalizationEvaluation> EvaluateGenerated(const LocalizationEvaluationOptions& options) {
-  sim::BuildingOptions building;
-  building.width_m = 48.0;
-  building.height_m = 36.0;
-  building.resolution_m = 0.1;
-  building.seed = options.map.run.seed;
-  sim::LandmarkOptions landmarks;
-  landmarks.seed = options.map.run.seed;
-  return Evaluate(sim::MakeGeneratedWorld(building, landmarks), options);
+  return Evaluate(SmallGeneratedBuilding(options.map.run.seed), options);
 }
 
 void WritePooled(const char* name, const LocalizationFigures& figures, size_t plans, cli::JsonWriter& json) {

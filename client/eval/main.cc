@@ -20,6 +20,7 @@ constexpr char kUsage[] =
     "  score   a map a running placegraphd keeps, against a floor plan's rooms\n"
     "  junctions  the junction classifier on simulated scans of a floor plan (confusion matrix)\n"
     "  localize  sequences localized on the junction layer a fleet built through placegraphd (top-1, top-3)\n"
+    "  routes  --cost localizable vs --cost length routes: how often a robot driving them is localized\n"
     "  categories  place categories: Bayesian filter vs per-frame maximum likelihood (simulated classifier)\n"
     "  import-grid  forks imported from a floor plan's grid vs its true junctions\n"
     "  edge-objects  edge objects from detections: our association vs the paper's r1..r8 SVM\n"
@@ -38,6 +39,7 @@ int Run(const std::vector<std::string>& args) {
   if (args[0] == "score") return RunScoreCommand(rest, std::cout, std::cerr);
   if (args[0] == "junctions") return RunJunctionsCommand(rest, std::cout, std::cerr);
   if (args[0] == "localize") return RunLocalizeCommand(rest, std::cout, std::cerr);
+  if (args[0] == "routes") return RunRoutesCommand(rest, std::cout, std::cerr);
   if (args[0] == "categories") return RunCategoriesCommand(rest, std::cout, std::cerr);
   if (args[0] == "import-grid") return RunImportGridCommand(rest, std::cout, std::cerr);
   if (args[0] == "edge-objects") return RunEdgeObjectsCommand(rest, std::cout, std::cerr);

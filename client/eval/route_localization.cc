@@ -81,6 +81,7 @@ Status DriveAndLocalize(const DriveContext& c, size_t start, const std::vector<s
   std::vector<size_t> nodes{start};
   for (const size_t e : edges) nodes.push_back(OtherEnd(c.graph->edges[e], nodes.back()));
   const size_t window = static_cast<size_t>(c.options->window_edges);
+  size_t localized = 0;
   for (size_t k = 1; k <= edges.size(); ++k) {
     const size_t first = k > window ? k - window : 0;
     const std::vector<size_t> driven(edges.begin() + static_cast<std::ptrdiff_t>(first),
@@ -98,9 +99,11 @@ Status DriveAndLocalize(const DriveContext& c, size_t start, const std::vector<s
     const SequenceOutcome outcome =
         ScoreReply(layer.localize(request), MapPathOf(*walk, layer.junction_of_node, *layer.layer));
     ++into.queries;
-    into.localized += outcome.counterpart == PathCounterpart::kFound && outcome.rank == 0 ? 1 : 0;
+    localized += outcome.counterpart == PathCounterpart::kFound && outcome.rank == 0 ? 1 : 0;
   }
+  into.localized += localized;
   ++into.routes;
+  into.route_fractions.push_back(Fraction(static_cast<double>(localized), static_cast<double>(edges.size())));
   for (const size_t e : edges) into.length_m += c.graph->edges[e].length_m;
   return Status::Ok();
 }
@@ -151,6 +154,10 @@ double RouteFigures::length_overhead() const {
   return length.length_m == 0 ? 0.0 : localizable.length_m / length.length_m - 1.0;
 }
 
+PairedDifference RouteFigures::per_route_gain() const {
+  return Pair(localizable.route_fractions, length.route_fractions);
+}
+
 void Add(RouteFigures& total, const RouteFigures& part) {
   total.pairs += part.pairs;
   total.no_route += part.no_route;
@@ -161,6 +168,7 @@ void Add(RouteFigures& total, const RouteFigures& part) {
     t->queries += p->queries;
     t->localized += p->localized;
     t->length_m += p->length_m;
+    t->route_fractions.insert(t->route_fractions.end(), p->route_fractions.begin(), p->route_fractions.end());
   }
 }
 

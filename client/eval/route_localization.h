@@ -7,8 +7,10 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "client/eval/localization_evaluation.h"
+#include "client/eval/paired_difference.h"
 #include "client/sim/world.h"
 #include "service/core/status.h"
 
@@ -34,6 +36,7 @@ struct CostFigures {
   size_t queries = 0;    // one per edge driven
   size_t localized = 0;  // queries whose top-1 path is the one driven
   double length_m = 0;   // of the routes
+  std::vector<double> route_fractions;  // per route (pair order): its share of queries localized
   double localized_fraction() const;
 };
 
@@ -44,6 +47,9 @@ struct RouteFigures {
   size_t differing = 0;       // pairs routed both ways whose two routes differ
   CostFigures length, localizable;
   double length_overhead() const;  // localizable metres / length metres - 1 (0 when nothing routed)
+  // Per routed pair, localizable's share localized minus length's: its mean and standard error
+  // (pairs whose two routes are one count 0: the same drive, the same noise).
+  PairedDifference per_route_gain() const;
 };
 void Add(RouteFigures& total, const RouteFigures& part);
 

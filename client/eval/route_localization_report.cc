@@ -16,13 +16,14 @@ void WriteCost(const char* name, const CostFigures& f, cli::JsonWriter& json) {
 }  // namespace
 
 std::string RouteFiguresLine(const RouteFigures& f) {
-  char line[320];
+  const PairedDifference gain = f.per_route_gain();
+  char line[400];
   std::snprintf(line, sizeof line,
-                "length %.3f of %zu queries (%.0f m), localizable %.3f of %zu (%.0f m, %+.1f %%), %zu of %zu routed "
-                "pairs differ (%zu pairs: %zu no route, %zu no counterpart)",
+                "length %.3f of %zu queries (%.0f m), localizable %.3f of %zu (%.0f m, %+.1f %%), per route %+.3f +- %.3f; "
+                "%zu of %zu routed pairs differ (%zu pairs: %zu no route, %zu no counterpart)",
                 f.length.localized_fraction(), f.length.queries, f.length.length_m, f.localizable.localized_fraction(),
-                f.localizable.queries, f.localizable.length_m, 100.0 * f.length_overhead(), f.differing,
-                f.length.routes, f.pairs, f.no_route, f.no_counterpart);
+                f.localizable.queries, f.localizable.length_m, 100.0 * f.length_overhead(), gain.mean,
+                gain.standard_error, f.differing, f.length.routes, f.pairs, f.no_route, f.no_counterpart);
   return line;
 }
 
@@ -34,6 +35,10 @@ void WriteRouteFigures(const char* name, const RouteFigures& f, cli::JsonWriter&
   WriteCost("length", f.length, json);
   WriteCost("localizable", f.localizable, json);
   json.Field("length_overhead", f.length_overhead());
+  const PairedDifference gain = f.per_route_gain();
+  json.Key("per_route_gain").BeginObject();
+  json.Field("mean", gain.mean).Field("standard_error", gain.standard_error).Field("routes", gain.n);
+  json.EndObject();
   json.EndObject();
 }
 

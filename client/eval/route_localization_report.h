@@ -11,11 +11,13 @@
 
 namespace placegraph::eval {
 
-// "length 0.61 of 210 queries (812 m), localizable 0.70 of 230 (870 m, +7.1 %), 12 of 40 routes differ".
+// "length 0.61 of 210 queries (812 m), localizable 0.70 of 230 (870 m, +7.1 %), per route +0.020 +- 0.010; 12 of 40
+// routed pairs differ (...)".
 std::string RouteFiguresLine(const RouteFigures& figures);
 
 // {pairs, no_route, no_counterpart, differing, length: {routes, queries, localized,
-// localized_fraction, length_m}, localizable: {...}, length_overhead} as `name` of the open object.
+// localized_fraction, length_m}, localizable: {...}, length_overhead, per_route_gain: {mean, standard_error,
+// routes}} as `name` of the open object.
 void WriteRouteFigures(const char* name, const RouteFigures& figures, cli::JsonWriter& json);
 
 // plan, graph_nodes, graph_edges, oracle and, with the fleet's map, map_junctions, map_edges,

@@ -7,7 +7,8 @@
 // The last line is one JSON object:
 //   {"seed", "profile", "kappa", "window_edges", "plan", "graph_nodes", "graph_edges",
 //    "oracle": {"pairs", "no_route", "no_counterpart", "differing", "length": {"routes", "queries",
-//    "localized", "localized_fraction", "length_m"}, "localizable": {...}, "length_overhead"},
+//    "localized", "localized_fraction", "length_m"}, "localizable": {...}, "length_overhead",
+//    "per_route_gain": {"mean", "standard_error", "routes"}},
 //    "map_junctions", "map_edges", "map_precision", "map_recall", "fleet_map": {...as oracle}}
 // With --all-plans: {"seed", ..., "plans": [{plan, set, ...}], "tuning": {"plans", "oracle",
 // "fleet_map"}, "validation": {...}, "overall": {...}}.

@@ -1,5 +1,6 @@
 // placegraph-eval routes as a user runs it: flags, exit codes, the JSON line, end to end on a
 // small generated building through a real placegraphd (domain 100).
+#include <cmath>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -51,6 +52,8 @@ void ExpectConsistent(const placegraph::testing::JsonValue& figures, int pairs) 
   EXPECT_EQ(routed + figures["no_route"].number() + figures["no_counterpart"].number(), pairs);
   EXPECT_EQ(figures["localizable"]["routes"].number(), routed);
   EXPECT_LE(figures["differing"].number(), routed);
+  EXPECT_EQ(figures["per_route_gain"]["routes"].number(), routed);
+  EXPECT_LE(std::abs(figures["per_route_gain"]["mean"].number()), 1.0);
   for (const char* cost : {"length", "localizable"}) {
     const placegraph::testing::JsonValue& c = figures[cost];
     EXPECT_GE(c["queries"].number(), c["routes"].number()) << cost;

@@ -21,6 +21,7 @@ class FrontierHeap {
   size_t size() const { return heap_.size(); }
   bool Contains(uint32_t node) const { return position_[node] != kAbsent; }
   double MinKey() const { return heap_.front().key; }
+  uint32_t MinNode() const { return heap_.front().node; }  // not empty: the node PopMin takes next
 
   // Queues `node` with `key`, or lowers its key when it is queued with a higher one.
   void PushOrDecrease(uint32_t node, double key) {
@@ -79,9 +80,17 @@ class FrontierHeap {
       const uint32_t first = i * kArity + 1;
       if (first >= n) break;
       uint32_t best = first;
-      const uint32_t end = first + kArity < n ? first + kArity : n;
-      for (uint32_t c = first + 1; c < end; ++c) {
-        if (heap_[c].key < heap_[best].key) best = c;
+      if (first + kArity <= n) {
+        // All four children: a branch-free tournament (the comparisons are coin flips a branch
+        // predictor misses half the time); ties go to the lower slot, as the scan below does.
+        const Entry* c = heap_.data() + first;
+        const uint32_t low = c[1].key < c[0].key ? 1 : 0;
+        const uint32_t high = c[3].key < c[2].key ? 3 : 2;
+        best = first + (c[high].key < c[low].key ? high : low);
+      } else {
+        for (uint32_t c = first + 1; c < n; ++c) {
+          if (heap_[c].key < heap_[best].key) best = c;
+        }
       }
       if (!(heap_[best].key < e.key)) break;
       Place(i, heap_[best]);

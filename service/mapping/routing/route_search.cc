@@ -46,6 +46,7 @@ uint32_t RouteSearch::AStar(const RouteGraph& graph, const SearchQuery& query, s
     const double du = labels[u].dist;
     ++settled;
     if (u == goal) return u;
+    if (!frontier_.empty()) __builtin_prefetch(graph.ArcsBegin(frontier_.MinNode()));  // as SettleNext does
     for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
       const uint32_t v = a->target;
       if (kBans && (edge_ban[a->edge] == gen || node_ban[v] == gen)) continue;
@@ -62,13 +63,7 @@ uint32_t RouteSearch::AStar(const RouteGraph& graph, const SearchQuery& query, s
 template <bool kBans, bool kCosts>
 RouteSearch::Meeting RouteSearch::RunBothWays(const RouteGraph& graph, const SearchQuery& query, size_t& settled) {
   const uint32_t gen = generation_;
-  const double cost_per_metre = query.cost_per_metre;
-  const double* costs = kCosts ? query.edge_costs->data() : nullptr;
-  const size_t cost_count = kCosts ? query.edge_costs->size() : 0;
-  const uint32_t* edge_ban = edge_ban_.data();
-  const uint32_t* node_ban = node_ban_.data();
   TwoWayLabel* labels = two_way_.data();
-  FrontierHeap* frontiers[2] = {&frontier_, &back_frontier_};
   Meeting best;
   labels[query.source].Set(0, 0.0, gen, kNoIndex);
   frontier_.PushOrDecrease(query.source, 0.0);
@@ -80,32 +75,52 @@ RouteSearch::Meeting RouteSearch::RunBothWays(const RouteGraph& graph, const Sea
   // The side with the smaller frontier goes on; once the two nearest unsettled keys sum to the
   // best meeting found, no path through anything unsettled can be cheaper.
   while (!frontier_.empty() && !back_frontier_.empty()) {
-    if (frontier_.MinKey() + back_frontier_.MinKey() >= best.cost) break;
-    const int side = frontier_.size() <= back_frontier_.size() ? 0 : 1;
-    const int other = 1 - side;
-    FrontierHeap& frontier = *frontiers[side];
-    const uint32_t u = frontier.PopMin();
-    const double du = labels[u].dist[side];
-    ++settled;
-    for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
-      const uint32_t v = a->target;
-      if (kBans && (edge_ban[a->edge] == gen || node_ban[v] == gen)) continue;
-      double w = a->length_m * cost_per_metre;
-      if (kCosts && a->edge < cost_count && costs[a->edge] >= 0) w = costs[a->edge];
-      const double dv = du + w;
-      TwoWayLabel& lv = labels[v];
-      if (lv.stamp[side] == gen && dv >= lv.dist[side]) continue;
-      lv.Set(side, dv, gen, a->edge);
-      if (lv.stamp[other] == gen) {
-        if (dv + lv.dist[other] < best.cost) best = {v, dv + lv.dist[other]};
-        // Settled by the other side: its way on to the other end is known exactly, so a path
-        // through v is the meeting just noted; searching on from v finds nothing cheaper.
-        if (!frontiers[other]->Contains(v)) continue;
-      }
-      frontier.PushOrDecrease(v, dv);
+    const double forward_top = frontier_.MinKey(), backward_top = back_frontier_.MinKey();
+    if (forward_top + backward_top >= best.cost) break;
+    if (frontier_.size() <= back_frontier_.size()) {
+      SettleNext<0, kBans, kCosts>(graph, query, backward_top, best);
+    } else {
+      SettleNext<1, kBans, kCosts>(graph, query, forward_top, best);
     }
+    ++settled;
   }
   return best;
+}
+
+template <int kSide, bool kBans, bool kCosts>
+void RouteSearch::SettleNext(const RouteGraph& graph, const SearchQuery& query, double other_top, Meeting& best) {
+  constexpr int kOther = 1 - kSide;
+  FrontierHeap& frontier = kSide == 0 ? frontier_ : back_frontier_;
+  const FrontierHeap& other = kSide == 0 ? back_frontier_ : frontier_;
+  const uint32_t gen = generation_;
+  const double cost_per_metre = query.cost_per_metre;
+  const double* costs = kCosts ? query.edge_costs->data() : nullptr;
+  const size_t cost_count = kCosts ? query.edge_costs->size() : 0;
+  const uint32_t* edge_ban = edge_ban_.data();
+  const uint32_t* node_ban = node_ban_.data();
+  TwoWayLabel* labels = two_way_.data();
+  const uint32_t u = frontier.PopMin();
+  // The search waits on memory: fetch the arcs of the node this side likely settles next while
+  // u's arcs are relaxed.
+  if (!frontier.empty()) __builtin_prefetch(graph.ArcsBegin(frontier.MinNode()));
+  const double du = labels[u].dist[kSide];
+  for (const Arc* a = graph.ArcsBegin(u), *end = graph.ArcsEnd(u); a != end; ++a) {
+    const uint32_t v = a->target;
+    if (kBans && (edge_ban[a->edge] == gen || node_ban[v] == gen)) continue;
+    double w = a->length_m * cost_per_metre;
+    if (kCosts && a->edge < cost_count && costs[a->edge] >= 0) w = costs[a->edge];
+    const double dv = du + w;
+    TwoWayLabel& lv = labels[v];
+    if (lv.stamp[kSide] == gen && dv >= lv.dist[kSide]) continue;
+    lv.Set(kSide, dv, gen, a->edge);
+    if (lv.stamp[kOther] == gen) {
+      if (dv + lv.dist[kOther] < best.cost) best = {v, dv + lv.dist[kOther]};
+      // Settled by the other side: its way on to the other end is known exactly, so a path
+      // through v is the meeting just noted; searching on from v finds nothing cheaper.
+      if (!other.Contains(v)) continue;
+    }
+    frontier.PushOrDecrease(v, dv);
+  }
 }
 
 std::optional<SearchPath> RouteSearch::Find(const RouteGraph& graph, const SearchQuery& query) {

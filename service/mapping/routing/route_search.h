@@ -64,6 +64,10 @@ class RouteSearch {
   std::optional<SearchPath> BothWays(const RouteGraph& graph, const SearchQuery& query, bool any_ban);
   template <bool kBans, bool kCosts>
   Meeting RunBothWays(const RouteGraph& graph, const SearchQuery& query, size_t& settled);
+  // Settles the nearest node of side kSide (0: from the source, 1: from the goals) and relaxes
+  // its arcs; `other_top` is the other side's nearest key (a bound on what it has not settled).
+  template <int kSide, bool kBans, bool kCosts>
+  void SettleNext(const RouteGraph& graph, const SearchQuery& query, double other_top, Meeting& best);
   // The forward labels' path from `source` to `to`, appended to `path` (empty) in order.
   void AppendForward(const RouteGraph& graph, uint32_t source, uint32_t to, SearchPath& path) const;
 

@@ -9,6 +9,7 @@ placegraph_library(placegraph_sim
     category_vectors.cc
     run_category_vectors.cc
     corridor_lattice.cc
+    edge_block_report.cc
     fleet_simulator.cc
     grey_image.cc
     grid_geometry.cc
@@ -44,7 +45,7 @@ placegraph_library(placegraph_sim
   PRIVATE_LIBS opencv_core opencv_imgcodecs)
 
 # One test program per component, all labelled "sim".
-foreach(component building_generator category_vectors run_category_vectors fleet_simulator grid_io junction_plan_scans junction_pose_sampler junction_scan_set junction_truth laser_scanner
+foreach(component building_generator category_vectors run_category_vectors edge_block_report fleet_simulator grid_io junction_plan_scans junction_pose_sampler junction_scan_set junction_truth laser_scanner
                   loop_closure_detector map_yaml object_detector path_planner prior_corridor_grid room_labels room_semantics scanner_models
                   sensor_profile simulation_run slam_error_model visibility world)
   placegraph_add_test(placegraph_sim_${component}_test

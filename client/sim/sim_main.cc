@@ -2,16 +2,19 @@
 // DDS (one Client, one participant, per robot; exits once every keyframe is acknowledged) or,
 // with --run-out, writes the whole run with its ground truth to a run file (no DDS).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "service/options/flags.h"
 #include "client/client.h"
+#include "client/sim/edge_block_report.h"
 #include "client/sim/grid_io.h"
 #include "client/sim/run_category_vectors.h"
 #include "client/sim/run_file/run_file.h"
@@ -37,6 +40,9 @@ void DefineFlags(options::Flags& flags) {
   flags.DefineBool("category-vectors", "also publish a scene classifier's vector per keyframe in a room "
                                       "(around its true category, over the default category list)");
   flags.DefineString("category-accuracy", "0.6", "A", "share of frames the simulated classifier gets right");
+  flags.DefineString("block-edge-after", "", "KF:EDGE",
+                     "robot-1 reports edge EDGE blocked on placegraph/v1/edge_states after publishing keyframe KF");
+  flags.DefineString("block-reason", "blocked, reported by placegraph-sim", "TEXT", "the reason --block-edge-after reports");
   flags.DefineBool("help", "print this help");
 }
 
@@ -74,13 +80,23 @@ void PrintSummary(const World& world, const SimulationRun& run) {
               run.robots.size(), keyframes, detections, scans, closures);
 }
 
+// --block-edge-after, when given.
+Result<std::optional<EdgeBlockAfter>> BlockFromFlags(const options::Flags& flags) {
+  const std::string& text = flags.GetString("block-edge-after");
+  if (text.empty()) return std::optional<EdgeBlockAfter>();
+  auto block = ParseEdgeBlockAfter(text, flags.GetString("block-reason"));
+  if (!block.ok()) return block.status();
+  return std::optional<EdgeBlockAfter>(std::move(block).value());
+}
+
 // Publishes every robot's events from its own thread and waits for the acknowledgements.
-int PublishRun(const options::Flags& flags, const SimulationRun& run) {
+int PublishRun(const options::Flags& flags, const SimulationRun& run, const std::optional<EdgeBlockAfter>& block) {
   Result<RunCategoryVectors> vectors = VectorsFromFlags(flags, run);
   if (!vectors.ok()) {
     std::fprintf(stderr, "placegraph-sim: %s\n", vectors.status().ToString().c_str());
     return 2;
   }
+  std::atomic<bool> block_reported = false;
   ClientOptions client_options;
   client_options.vendor = *transport::ParseVendor(flags.GetString("dds"));
   client_options.domain_id = static_cast<int>(flags.GetInt("domain"));
@@ -125,6 +141,13 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
             return;
           }
         }
+        if (r == 0 && k && block && k->keyframe_id == block->keyframe_id) {
+          if (Status s = robots[r]->PublishEdgeState(BlockReport(*block, *k)); !s.ok()) {
+            failures[r] = s;
+            return;
+          }
+          block_reported = true;
+        }
         if (rate > 0 && e.keyframe()) std::this_thread::sleep_until(next += period);
       }
     });
@@ -137,6 +160,15 @@ int PublishRun(const options::Flags& flags, const SimulationRun& run) {
     }
   }
   int exit_code = 0;
+  if (block && !block_reported) {
+    std::fprintf(stderr, "placegraph-sim: %s published no keyframe %llu: edge %llu not reported\n",
+                 run.robots[0].robot_id.c_str(), static_cast<unsigned long long>(block->keyframe_id),
+                 static_cast<unsigned long long>(block->edge_id));
+    exit_code = 1;
+  } else if (block) {
+    std::printf("  %s reported edge %llu blocked after keyframe %llu\n", run.robots[0].robot_id.c_str(),
+                static_cast<unsigned long long>(block->edge_id), static_cast<unsigned long long>(block->keyframe_id));
+  }
   for (size_t r = 0; r < robots.size(); ++r) {
     const std::string& id = run.robots[r].robot_id;
     Status s = robots[r]->WaitForAcks(std::chrono::seconds(flags.GetInt("ack-timeout-s")));
@@ -179,6 +211,13 @@ int Run(const std::vector<std::string>& args) {
     std::fprintf(stderr, "placegraph-sim: %s\n", options.status().ToString().c_str());
     return 2;
   }
+  const Result<std::optional<EdgeBlockAfter>> block = BlockFromFlags(flags);
+  if (!block.ok() || (*block && !flags.GetString("run-out").empty())) {
+    std::fprintf(stderr, "placegraph-sim: %s\n",
+                 block.ok() ? "--block-edge-after publishes over DDS: not with --run-out"
+                            : block.status().ToString().c_str());
+    return 2;
+  }
   auto world = WorldFromFlags(flags);
   if (!world.ok()) {
     std::fprintf(stderr, "placegraph-sim: %s\n", world.status().ToString().c_str());
@@ -214,7 +253,7 @@ int Run(const std::vector<std::string>& args) {
     std::printf("placegraph-sim: run written to %s\n", run_out.c_str());
     return 0;
   }
-  return PublishRun(flags, *run);
+  return PublishRun(flags, *run, *block);
 }
 
 }  // namespace

@@ -89,6 +89,10 @@ placegraph_add_test(traversal_times_daemon_test SOURCES traversal_times_daemon_t
 
 # Robots' edge state reports on each vendor: a prior corridor blocked and opened by a robot (edge
 # list, map event, routes), bad reports rejected by reason and counted.
+# placegraph-sim --block-edge-after: a simulated robot's edge state report through a real placegraphd.
+placegraph_add_test(sim_edge_block_test SOURCES sim_edge_block_test.cc
+  LIBS placegraph_sim placegraph_testing
+  DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds DOMAIN 103 TIMEOUT 240)
 placegraph_add_test(edge_states_daemon_test SOURCES edge_states_daemon_test.cc
   LIBS placegraph_client placegraph_sim placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 226 TIMEOUT 200)

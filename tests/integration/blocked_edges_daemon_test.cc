@@ -18,6 +18,7 @@
 #include "client/sim/sim_test_data.h"
 #include "client/sim/simulation_run.h"
 #include "client/sim/world.h"
+#include "tests/integration/listed_edge.h"
 #include "tests/integration/publish_fleet.h"
 #include "tests/integration/settled_places.h"
 #include "tests/testing/daemon_process.h"
@@ -52,14 +53,7 @@ std::vector<uint64_t> RouteEdges(const JsonValue& route) {
   return out;
 }
 
-std::optional<JsonValue> Listed(DaemonProcess& daemon, uint64_t edge) {
-  auto list = daemon.CliJson({"edge", "list", "--map", kMap, "--json"});
-  if (!list) return std::nullopt;
-  for (const JsonValue& e : (*list)["edges"].array()) {
-    if (static_cast<uint64_t>(e["edge_id"].number()) == edge) return e;
-  }
-  return std::nullopt;
-}
+std::optional<JsonValue> Listed(DaemonProcess& daemon, uint64_t edge) { return ListedEdge(daemon, kMap, edge); }
 
 TEST(BlockedEdgesDaemon, BlockRestartReopenAndRestrict) {
   constexpr uint64_t kSeed = 1;

@@ -4,7 +4,6 @@
 // robot, a map event announces it and routes avoid it; it reports it open again; reports naming
 // an unknown edge or holding a bad reason are rejected by reason and counted, and change nothing.
 #include <chrono>
-#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -15,9 +14,7 @@
 
 #include "client/client.h"
 #include "client/process/child_process.h"
-#include "client/sim/building_generator.h"
-#include "client/sim/grid_io.h"
-#include "client/sim/world.h"
+#include "tests/integration/listed_edge.h"
 #include "tests/testing/daemon_process.h"
 #include "tests/testing/json_value.h"
 
@@ -27,14 +24,7 @@ namespace {
 constexpr char kMap[] = "reported";
 using namespace std::chrono_literals;
 
-std::optional<JsonValue> Listed(DaemonProcess& daemon, uint64_t edge) {
-  auto list = daemon.CliJson({"edge", "list", "--map", kMap, "--json"});
-  if (!list) return std::nullopt;
-  for (const JsonValue& e : (*list)["edges"].array()) {
-    if (static_cast<uint64_t>(e["edge_id"].number()) == edge) return e;
-  }
-  return std::nullopt;
-}
+std::optional<JsonValue> Listed(DaemonProcess& daemon, uint64_t edge) { return ListedEdge(daemon, kMap, edge); }
 
 // Polls `done` every 100 ms for up to 10 s.
 template <typename F>
@@ -53,12 +43,9 @@ TEST_P(EdgeStatesDaemon, ARobotBlocksAndOpensAPriorCorridorAndBadReportsAreRejec
   const std::string vendor = GetParam();
   const transport::Vendor client_vendor = vendor == "cyclonedds" ? transport::Vendor::kCycloneDds : transport::Vendor::kFastDds;
   const std::string dir = process::MakeTempDir("placegraph-edge-states-" + vendor);
-  sim::BuildingOptions building;
-  building.seed = 7;
-  auto world = sim::MakeGeneratedWorld(building, sim::LandmarkOptions{.seed = 7});
-  ASSERT_TRUE(world.ok()) << world.status().ToString();
-  const std::string yaml = (std::filesystem::path(dir) / "building.yaml").string();
-  ASSERT_TRUE(sim::WriteMapYaml(world->grid, yaml).ok());
+  const Result<std::string> written = WriteGeneratedBuildingYaml(dir, 7);
+  ASSERT_TRUE(written.ok()) << written.status().ToString();
+  const std::string& yaml = *written;
   DaemonProcess daemon(dir, process::TestDomain(vendor == "cyclonedds" ? 1 : 0), {"--dds", vendor});
   daemon.SetCliVendor(vendor);
   ASSERT_TRUE(daemon.Start()) << daemon.Log();

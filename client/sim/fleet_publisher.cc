@@ -32,6 +32,9 @@ Status PublishRobot(const RobotRun& robot, Client& client, const std::map<core::
         if (Status s = client.PublishCategoryVector(v->second); !s.ok()) return s;
       }
     }
+    if (options.after_keyframe) {
+      if (Status s = options.after_keyframe(index, client, *k); !s.ok()) return s;
+    }
     if (options.keyframe_period.count() > 0) std::this_thread::sleep_until(next += options.keyframe_period);
   }
   return Status::Ok();

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct FleetPublishOptions {
   std::chrono::nanoseconds keyframe_period{0};
   // How long each robot waits for placegraphd's ingest readers to match before publishing.
   std::chrono::milliseconds match_timeout{20'000};
+  // Called on robot `robot`'s thread right after each of its keyframes (and vector) went out, e.g.
+  // placegraph-sim's --block-edge-after; an error stops that robot. Empty: nothing.
+  std::function<Status(size_t robot, Client& client, const core::Keyframe& keyframe)> after_keyframe;
 
   // Names the broken rule: lockstep_window_ns >= 0, keyframe_period >= 0, match_timeout > 0.
   Status Validate() const;

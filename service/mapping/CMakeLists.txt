@@ -20,6 +20,7 @@ placegraph_library(placegraph_mapping
     st360/keyframe_grid.cc
     st360/keyframe_store.cc
     st360/known_place_matcher.cc
+    st360/landmark_set.cc
     st360/local_consistency_filter.cc
     st360/loop_closure_correction.cc
     st360/place_affinity.cc
@@ -33,7 +34,7 @@ placegraph_library(placegraph_mapping
 
 # One test program per component, all labelled "mapping".
 foreach(component block_grid change_probability class_counts covisibility covisibility_calibration doorway_detector doorway_passage
-                  global_merger known_place_matcher local_consistency_filter loop_closure_correction place_affinity place_extent_index place_graph_builder
+                  global_merger known_place_matcher landmark_set local_consistency_filter loop_closure_correction place_affinity place_extent_index place_graph_builder
                   scene_reference_selector st360_culling st360_options st360_segmenter
                   weighted_hamming_distance)
   placegraph_add_test(placegraph_mapping_${component}_test

@@ -8,13 +8,14 @@
 #include <span>
 
 #include "service/mapping/st360/class_counts.h"
+#include "service/mapping/st360/landmark_set.h"
 #include "service/mapping/st360/st360_options.h"
 
 namespace placegraph::mapping::st360 {
 
 // What the change test reads of one keyframe.
 struct SceneView {
-  std::span<const uint64_t> landmarks;  // ascending, duplicate-free
+  const LandmarkSet& landmarks;
   const ClassCounts& objects;           // empty when it has no detections (none sent, or none seen)
 };
 

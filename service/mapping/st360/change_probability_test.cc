@@ -23,7 +23,7 @@ ChangeOptions Paper() {
 
 TEST(ChangeProbability, AveragesBothCues) {
   // R_Co = 1/4, so P_Co = 3/4; P_Ob = 1/4 (one of four objects has a class seen in one frame only).
-  const std::vector<uint64_t> cur = {1, 2, 3}, ref = {3, 4};
+  const LandmarkSet cur(std::vector<uint64_t>{1, 2, 3}), ref(std::vector<uint64_t>{3, 4});
   const ClassCounts oc = Counts({{56, 2}}), orf = Counts({{56, 1}, {62, 1}});
   const ChangeEvidence e = ChangeProbability(Paper(), {cur, oc}, {ref, orf});
   ASSERT_TRUE(e.p_co && e.p_ob);
@@ -34,7 +34,7 @@ TEST(ChangeProbability, AveragesBothCues) {
 }
 
 TEST(ChangeProbability, AboveThresholdIsAChange) {
-  const std::vector<uint64_t> cur = {1, 2, 3}, ref = {4, 5};
+  const LandmarkSet cur(std::vector<uint64_t>{1, 2, 3}), ref(std::vector<uint64_t>{4, 5});
   const ClassCounts oc = Counts({{56, 1}}), orf = Counts({{71, 1}});
   const ChangeEvidence e = ChangeProbability(Paper(), {cur, oc}, {ref, orf});
   EXPECT_DOUBLE_EQ(e.p_change, 1.0);
@@ -42,7 +42,7 @@ TEST(ChangeProbability, AboveThresholdIsAChange) {
 }
 
 TEST(ChangeProbability, NoDetectionsInEitherFrameLeavesCovisibilityAlone) {
-  const std::vector<uint64_t> cur = {1, 2, 3, 4}, ref = {3, 4, 5, 6};
+  const LandmarkSet cur(std::vector<uint64_t>{1, 2, 3, 4}), ref(std::vector<uint64_t>{3, 4, 5, 6});
   const ClassCounts none;
   const ChangeEvidence e = ChangeProbability(Paper(), {cur, none}, {ref, none});
   EXPECT_FALSE(e.p_ob);
@@ -51,7 +51,7 @@ TEST(ChangeProbability, NoDetectionsInEitherFrameLeavesCovisibilityAlone) {
 }
 
 TEST(ChangeProbability, DetectionsInOneFrameOnlyCountAsFullSemanticChange) {
-  const std::vector<uint64_t> ids = {1, 2, 3, 4};
+  const LandmarkSet ids(std::vector<uint64_t>{1, 2, 3, 4});
   const ClassCounts some = Counts({{56, 1}}), none;
   const ChangeEvidence e = ChangeProbability(Paper(), {ids, some}, {ids, none});
   ASSERT_TRUE(e.p_ob);
@@ -61,7 +61,7 @@ TEST(ChangeProbability, DetectionsInOneFrameOnlyCountAsFullSemanticChange) {
 
 TEST(ChangeProbability, NothingObservedIsNoChange) {
   const ClassCounts none;
-  const ChangeEvidence e = ChangeProbability(Paper(), {{}, none}, {{}, none});
+  const ChangeEvidence e = ChangeProbability(Paper(), {LandmarkSet(), none}, {LandmarkSet(), none});
   EXPECT_FALSE(e.p_co);
   EXPECT_FALSE(e.p_ob);
   EXPECT_DOUBLE_EQ(e.p_change, 0.0);
@@ -71,7 +71,7 @@ TEST(ChangeProbability, NothingObservedIsNoChange) {
 TEST(ChangeProbability, WithoutObjectsOnlyCovisibilityDecides) {
   ChangeOptions o = Paper();
   o.use_objects = false;
-  const std::vector<uint64_t> cur = {1, 2}, ref = {1, 2};
+  const LandmarkSet cur(std::vector<uint64_t>{1, 2}), ref(std::vector<uint64_t>{1, 2});
   const ClassCounts a = Counts({{56, 1}}), b = Counts({{71, 1}});
   const ChangeEvidence e = ChangeProbability(o, {cur, a}, {ref, b});
   EXPECT_FALSE(e.p_ob);
@@ -81,7 +81,7 @@ TEST(ChangeProbability, WithoutObjectsOnlyCovisibilityDecides) {
 TEST(ChangeProbability, WithoutCovisibilityOnlyObjectsDecide) {
   ChangeOptions o = Paper();
   o.use_covisibility = false;
-  const std::vector<uint64_t> cur = {1, 2}, ref = {3, 4};
+  const LandmarkSet cur(std::vector<uint64_t>{1, 2}), ref(std::vector<uint64_t>{3, 4});
   const ClassCounts a = Counts({{56, 1}});
   const ChangeEvidence e = ChangeProbability(o, {cur, a}, {ref, a});
   EXPECT_FALSE(e.p_co);
@@ -92,7 +92,7 @@ TEST(ChangeProbability, WithoutCovisibilityOnlyObjectsDecide) {
 TEST(ChangeProbability, CovisibilityWeightShiftsTheBalance) {
   ChangeOptions o = Paper();
   o.covisibility_weight = 0.8;
-  const std::vector<uint64_t> cur = {1, 2}, ref = {3, 4};  // P_Co = 1
+  const LandmarkSet cur(std::vector<uint64_t>{1, 2}), ref(std::vector<uint64_t>{3, 4});  // P_Co = 1
   const ClassCounts a = Counts({{56, 1}});                  // P_Ob = 0
   EXPECT_DOUBLE_EQ(ChangeProbability(o, {cur, a}, {ref, a}).p_change, 0.8);
 }

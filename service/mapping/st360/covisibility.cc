@@ -4,6 +4,17 @@
 #include <cassert>
 
 namespace placegraph::mapping::st360 {
+namespace {
+
+// Eq. 1 from the counts of the two lists and of the ids they share.
+double RatioOf(size_t common, size_t current, size_t reference) {
+  const size_t only_current = current - common;
+  const size_t only_reference = reference - common;
+  const size_t all = common + only_reference + only_current;
+  return all == 0 ? 0.0 : static_cast<double>(common) / static_cast<double>(all);
+}
+
+}  // namespace
 
 double CalibratedCovisibility(double r_co, double same_spot_ratio) {
   assert(same_spot_ratio > 0.0);
@@ -29,10 +40,11 @@ double CovisibilityRatio(std::span<const uint64_t> current, std::span<const uint
       ++b;
     }
   }
-  const size_t only_current = current.size() - common;
-  const size_t only_reference = reference.size() - common;
-  const size_t all = common + only_reference + only_current;
-  return all == 0 ? 0.0 : static_cast<double>(common) / static_cast<double>(all);
+  return RatioOf(common, current.size(), reference.size());
+}
+
+double CovisibilityRatio(const LandmarkSet& current, const LandmarkSet& reference) {
+  return RatioOf(LandmarkSet::CommonCount(current, reference), current.size(), reference.size());
 }
 
 std::vector<uint64_t> NormalizedLandmarkIds(std::vector<uint64_t> ids) {

@@ -7,12 +7,16 @@
 #include <span>
 #include <vector>
 
+#include "service/mapping/st360/landmark_set.h"
+
 namespace placegraph::mapping::st360 {
 
 // R_Co = N_common / (N_common + N_only_reference + N_only_current), 360ST Eq. 1: the
 // intersection over union of two ascending, duplicate-free id lists. 0 when both are empty
 // (nothing is shared, so nothing vouches for one place; ChangeProbability drops the cue then).
 double CovisibilityRatio(std::span<const uint64_t> current, std::span<const uint64_t> reference);
+// The same over the sets the keyframe store keeps.
+double CovisibilityRatio(const LandmarkSet& current, const LandmarkSet& reference);
 
 // R_Co as a tracker that misses nothing would see it: R_Co over the ratio two views of one spot
 // share for this fleet's tracker (CovisibilityCalibration::same_spot_ratio, 1 when it misses

@@ -1,5 +1,6 @@
 #include "service/mapping/st360/keyframe_store.h"
 
+#include <algorithm>
 #include <cassert>
 
 #include "service/mapping/st360/covisibility.h"
@@ -10,7 +11,7 @@ uint32_t KeyframeStore::RobotIndex(const std::string& robot_id) {
   auto [it, inserted] = robot_index_.try_emplace(robot_id, static_cast<uint32_t>(robot_names_.size()));
   if (inserted) {
     robot_names_.push_back(robot_id);
-    seq_of_.emplace_back();
+    seqs_of_.emplace_back();
   }
   return it->second;
 }
@@ -29,16 +30,33 @@ uint32_t KeyframeStore::Add(uint32_t robot, const core::Keyframe& keyframe) {
   r.keyframe_id = keyframe.keyframe_id;
   r.position = keyframe.pose.translation.head<2>();
   r.tracking = keyframe.tracking;
-  r.landmarks = NormalizedLandmarkIds(keyframe.landmark_ids);
-  seq_of_[robot][keyframe.keyframe_id] = seq;
+  r.landmarks = LandmarkSet(NormalizedLandmarkIds(keyframe.landmark_ids));
+  std::vector<uint32_t>& seqs = seqs_of_[robot];
+  // Robots send ids in order: appended. Another order goes to its place; a repeated id names the newest.
+  if (seqs.empty() || records_[seqs.back()].keyframe_id < keyframe.keyframe_id) {
+    seqs.push_back(seq);
+  } else if (const size_t at = LowerBound(seqs, keyframe.keyframe_id); records_[seqs[at]].keyframe_id == keyframe.keyframe_id) {
+    seqs[at] = seq;
+  } else {
+    seqs.insert(seqs.begin() + static_cast<std::ptrdiff_t>(at), seq);
+  }
   return seq;
 }
 
+size_t KeyframeStore::LowerBound(const std::vector<uint32_t>& seqs, uint64_t keyframe_id) const {
+  return static_cast<size_t>(std::lower_bound(seqs.begin(), seqs.end(), keyframe_id,
+                                              [this](uint32_t seq, uint64_t id) { return records_[seq].keyframe_id < id; }) -
+                             seqs.begin());
+}
+
 std::optional<uint32_t> KeyframeStore::Find(uint32_t robot, uint64_t keyframe_id) const {
-  if (robot >= seq_of_.size()) return std::nullopt;
-  auto it = seq_of_[robot].find(keyframe_id);
-  if (it == seq_of_[robot].end()) return std::nullopt;
-  return it->second;
+  if (robot >= seqs_of_.size()) return std::nullopt;
+  const std::vector<uint32_t>& seqs = seqs_of_[robot];
+  // Most look-ups name the robot's newest keyframe (its detections, its scan).
+  if (!seqs.empty() && records_[seqs.back()].keyframe_id == keyframe_id) return seqs.back();
+  const size_t at = LowerBound(seqs, keyframe_id);
+  if (at == seqs.size() || records_[seqs[at]].keyframe_id != keyframe_id) return std::nullopt;
+  return seqs[at];
 }
 
 std::optional<uint32_t> KeyframeStore::Find(const core::KeyframeRef& ref) const {

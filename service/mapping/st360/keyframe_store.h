@@ -4,6 +4,7 @@
 #define PLACEGRAPH_SERVICE_MAPPING_ST360_KEYFRAME_STORE_H_
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -15,19 +16,21 @@
 #include "service/core/place_graph.h"
 #include "service/mapping/st360/change_probability.h"
 #include "service/mapping/st360/class_counts.h"
+#include "service/mapping/st360/landmark_set.h"
 
 namespace placegraph::mapping::st360 {
 
+// Members ordered largest first: a map keeps one per keyframe, so padding counts.
 struct KeyframeRecord {
-  uint32_t robot = 0;  // index into KeyframeStore::robot_names()
-  uint64_t keyframe_id = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
-  core::TrackingState tracking = core::TrackingState::kOk;
-  std::vector<uint64_t> landmarks;  // ascending, duplicate-free
+  uint64_t keyframe_id = 0;
+  uint64_t place = 0;    // the place it was put in (follow merged_into); 0: none
+  LandmarkSet landmarks;  // ascending, duplicate-free
   ClassCounts objects;
+  uint32_t robot = 0;  // index into KeyframeStore::robot_names()
+  core::TrackingState tracking = core::TrackingState::kOk;
   bool objects_known = false;  // its DetectionSet has arrived (possibly empty)
   bool decided = false;        // its place decision has been taken
-  uint64_t place = 0;          // the place it was put in (follow merged_into); 0: none
   bool leads_place = false;    // it started its robot's stay in a place (Algorithm 1, line 9)
   // The grids and the index that still hold it (scene reference, local consistency, place
   // references); when none does, its landmark ids are released (St360Options::release_landmarks).
@@ -59,10 +62,15 @@ class KeyframeStore {
   core::KeyframeRef Ref(uint32_t seq) const { return {robot_names_[records_[seq].robot], records_[seq].keyframe_id}; }
 
  private:
-  std::vector<KeyframeRecord> records_;
+  // The position in `seqs` (a robot's) of the first keyframe whose id is not below `keyframe_id`.
+  size_t LowerBound(const std::vector<uint32_t>& seqs, uint64_t keyframe_id) const;
+
+  // A deque: a growing map never holds the old and the new array at once, as a vector's growth would.
+  std::deque<KeyframeRecord> records_;
   std::vector<std::string> robot_names_;
   std::unordered_map<std::string, uint32_t> robot_index_;
-  std::vector<std::unordered_map<uint64_t, uint32_t>> seq_of_;  // per robot: keyframe id -> seq
+  // Per robot, its seqs by ascending keyframe id (4 bytes a keyframe; found by binary search).
+  std::vector<std::vector<uint32_t>> seqs_of_;
 };
 
 }  // namespace placegraph::mapping::st360

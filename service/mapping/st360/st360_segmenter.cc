@@ -238,7 +238,7 @@ void St360Segmenter::LetGo(uint32_t seq) {
   KeyframeRecord& record = store_[seq];
   assert(record.holders > 0);
   if (--record.holders > 0 || !options_.release_landmarks) return;
-  std::vector<uint64_t>().swap(record.landmarks);
+  record.landmarks.Release();
   record.landmarks_released = true;
   ++landmarks_released_;
 }

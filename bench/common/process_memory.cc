@@ -1,12 +1,15 @@
 #include "bench/common/process_memory.h"
 
 #include <cstdio>
+#include <string>
 
 namespace placegraph::bench {
 
-ResidentMemory ReadResidentMemory() {
+namespace {
+
+ResidentMemory ReadStatusFile(const std::string& path) {
   ResidentMemory memory;
-  std::FILE* f = std::fopen("/proc/self/status", "r");
+  std::FILE* f = std::fopen(path.c_str(), "r");
   if (f == nullptr) return memory;
   char line[256];
   double kib = 0;
@@ -17,5 +20,11 @@ ResidentMemory ReadResidentMemory() {
   std::fclose(f);
   return memory;
 }
+
+}  // namespace
+
+ResidentMemory ReadResidentMemory() { return ReadStatusFile("/proc/self/status"); }
+
+ResidentMemory ReadResidentMemoryOf(int pid) { return ReadStatusFile("/proc/" + std::to_string(pid) + "/status"); }
 
 }  // namespace placegraph::bench

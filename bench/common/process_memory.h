@@ -1,5 +1,5 @@
 // This process's resident memory as /proc/self/status tells it: now (VmRSS) and at its peak
-// (VmHWM). The benchmarks print it beside their timings.
+// (VmHWM), or another process's. The benchmarks print it beside their timings.
 #ifndef PLACEGRAPH_BENCH_COMMON_PROCESS_MEMORY_H_
 #define PLACEGRAPH_BENCH_COMMON_PROCESS_MEMORY_H_
 
@@ -12,6 +12,8 @@ struct ResidentMemory {
 
 // Zeros when /proc cannot tell.
 ResidentMemory ReadResidentMemory();
+// Another process's (the soak reads placegraphd's); zeros when /proc cannot tell.
+ResidentMemory ReadResidentMemoryOf(int pid);
 
 }  // namespace placegraph::bench
 

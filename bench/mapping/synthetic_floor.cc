@@ -4,9 +4,8 @@
 
 namespace placegraph::bench {
 
-core::Keyframe SyntheticFloor::Next() {
+core::Keyframe SyntheticFloor::At(uint64_t n) const {
   const SyntheticFloorOptions& o = options_;
-  const uint64_t n = produced_++;
   const int robot = static_cast<int>(n % static_cast<uint64_t>(o.robots));
   const uint64_t k = n / static_cast<uint64_t>(o.robots);  // this robot's keyframe index
   const double row_length = o.room_size_m * o.rooms_per_row;

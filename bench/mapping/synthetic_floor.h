@@ -27,8 +27,11 @@ struct SyntheticFloorOptions {
 class SyntheticFloor {
  public:
   explicit SyntheticFloor(SyntheticFloorOptions options) : options_(std::move(options)) {}
-  core::Keyframe Next();
+  core::Keyframe Next() { return At(produced_++); }
+  // The n-th keyframe in publish order (robot n % robots), whatever was produced before.
+  core::Keyframe At(uint64_t n) const;
   uint64_t produced() const { return produced_; }
+  const SyntheticFloorOptions& options() const { return options_; }
 
  private:
   SyntheticFloorOptions options_;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -19,7 +20,8 @@ class KeyframeGrid {
  public:
   struct Entry {
     uint32_t seq = 0;  // the segmenter's keyframe number
-    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    // Unaligned: 24 bytes an entry instead of 32 (the grids hold most keyframes of a map).
+    Eigen::Matrix<double, 2, 1, Eigen::DontAlign> position = Eigen::Vector2d::Zero();
   };
 
   KeyframeGrid(double cell_size_m, int capacity_per_cell) : cell_size_(cell_size_m), capacity_(capacity_per_cell) {}
@@ -34,17 +36,22 @@ class KeyframeGrid {
     const GridCell hi = GridCell::Of(p + Eigen::Vector2d(radius, radius), cell_size_);
     const double r2 = radius * radius;
     cells_.ForEachIn(lo, hi, [&](const Cell& cell) {
-      for (const Entry& e : cell.entries) {
+      for (uint32_t i = 0; i < cell.size; ++i) {
+        const Entry& e = cell.entries[i];
         if ((e.position - p).squaredNorm() <= r2) f(e);
       }
     });
   }
 
  private:
+  // 16 bytes, not a vector's 32: most cells of a growing map hold a keyframe or two.
   struct Cell {
-    std::vector<Entry> entries;  // a ring once full: `next` is the oldest
-    size_t next = 0;
+    std::unique_ptr<Entry[]> entries;  // `size` of them, room for Allocated(size); a ring once full
+    uint32_t size = 0;
+    uint32_t next = 0;  // once full, the oldest entry
   };
+  // Entries a cell of `size` has room for: powers of two up to the capacity.
+  uint32_t Allocated(uint32_t size) const;
 
   double cell_size_;
   int capacity_;

@@ -112,7 +112,7 @@ class St360Segmenter final : public PlaceSegmenterInterface {
   KnownPlaceMatcher matcher_;       // over store_, index_ and graph_
   LoopClosureCorrection closures_;  // over store_ and graph_
   size_t landmarks_released_ = 0;      // keyframes whose landmark ids were freed
-  std::vector<RobotState> robots_;  // by KeyframeStore robot index
+  std::deque<RobotState> robots_;  // by KeyframeStore robot index; a deque: a new robot moves no grid
   ChangeLog log_;
   uint32_t call_first_seq_ = 0;  // keyframes from this seq on were added by the current call
 };

@@ -62,9 +62,11 @@ int main(int argc, char** argv) {
   flags.DefineInt("rows", 8, 1, 1000, "N", "rows of 6 m rooms in the building");
   flags.DefineInt("rooms-per-row", 25, 1, 1000, "N", "rooms in each row");
   flags.DefineChoice("dds", "fastdds", {"fastdds", "cyclonedds"}, "the DDS vendor of the daemon and the robots");
+  flags.DefineChoice("query", "status", {"status", "places"}, "the map_query timed: status, or the first page of places");
   flags.DefineInt("domain", 112, 0, 232, "N", "DDS domain id");
   flags.DefineInt("memory-period", 10, 1, 600, "S", "seconds between readings of the daemon's memory");
   flags.DefineString("work-dir", "", "DIR", "database and daemon log (default: a fresh directory under /tmp)");
+  flags.DefineString("daemon", "", "PATH", "placegraphd to run, e.g. a wrapper under a heap profiler (default: the build's)");
   flags.DefineBool("help", "print this help");
   if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-soak")) return *code;
   const int minutes = static_cast<int>(flags.GetInt("minutes"));
@@ -88,7 +90,8 @@ int main(int argc, char** argv) {
               flags.GetString("dds").c_str(), fleet_options.robots, fleet_options.rate_hz, offered, fleet_options.rows,
               fleet_options.rooms_per_row, minutes);
 
-  auto daemon = bench::StartServedDaemon(bench::BuiltDaemonPath(), work_dir + "/soak.db", domain, vendor, {},
+  const std::string daemon_path = flags.GetString("daemon").empty() ? bench::BuiltDaemonPath() : flags.GetString("daemon");
+  auto daemon = bench::StartServedDaemon(daemon_path, work_dir + "/soak.db", domain, vendor, {},
                                          work_dir + "/placegraphd", "soak-cli");
   if (!daemon.ok()) {
     std::fprintf(stderr, "placegraphd: %s\n", daemon.status().ToString().c_str());
@@ -119,7 +122,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fleet: %s\n", s.ToString().c_str());
     return 1;
   }
-  bench::QueryProbe probe(probe_client->get(), {});
+  bench::QueryProbeOptions query;
+  query.map_id = fleet_options.map_id;
+  query.kind = flags.GetString("query") == "status" ? core::MapQueryKind::kStatus : core::MapQueryKind::kListPlaces;
+  bench::QueryProbe probe(probe_client->get(), query);
   // The first query waits for discovery; it is not a round trip of interest.
   (void)(*probe_client)->ListPlaces(fleet_options.map_id);
 
@@ -149,12 +155,18 @@ int main(int argc, char** argv) {
     all_round_trips.insert(all_round_trips.end(), round_trips.begin(), round_trips.end());
     const Percentiles q = Of(round_trips);
     auto status = cli.GetStatus();
+    const std::string queues = status.ok() ? "mapping queue " + std::to_string(status->mapping_queue) +
+                                                 ", waiting samples " + std::to_string(status->pending_samples)
+                                           : "status: " + status.status().ToString();
     std::printf("  minute %2d: ingest %7.1f keyframes/s (%.2f of offered), map_query p50 %8.0f us p99 %8.0f us (%zu), "
-                "daemon RSS %7.1f MiB, mapping queue %llu, waiting samples %llu\n",
-                minute, last_rate, last_rate / offered, q.p50_us, q.p99_us, q.count, rss,
-                static_cast<unsigned long long>(status.ok() ? status->mapping_queue : 0),
-                static_cast<unsigned long long>(status.ok() ? status->pending_samples : 0));
+                "daemon RSS %7.1f MiB, %s, rejects %llu\n",
+                minute, last_rate, last_rate / offered, q.p50_us, q.p99_us, q.count, rss, queues.c_str(),
+                static_cast<unsigned long long>((*fleet)->Rejects()));
     std::fflush(stdout);
+    if (!(*daemon)->process->Running()) {
+      std::fprintf(stderr, "placegraphd exited: %s\n", (*daemon)->process->Stderr().c_str());
+      return 1;
+    }
   }
   probe.Stop();
   (*fleet)->Stop();
@@ -176,16 +188,18 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(sent), static_cast<unsigned long long>(acked),
               static_cast<unsigned long long>((*fleet)->Rejects()), static_cast<unsigned long long>((*fleet)->WriteRetries()),
               static_cast<unsigned long long>(probe.failures()));
+  std::printf("  rejects by reason: %s\n", (*fleet)->RejectSummary().c_str());
   std::printf("  daemon RSS idle %.1f MiB, %.1f MiB %.0f s before the end, %.1f MiB at the end: change %+.3f "
               "(target within +-%.2f)\n",
               rss_idle, rss_window_start, window_s, rss_end, change, kFlatTarget);
-  std::printf("{\"benchmark\":\"soak\",\"dds\":\"%s\",\"robots\":%d,\"rate_hz\":%.0f,\"minutes\":%d,"
+  std::printf("{\"benchmark\":\"soak\",\"dds\":\"%s\",\"query\":\"%s\",\"robots\":%d,\"rate_hz\":%.0f,\"minutes\":%d,"
               "\"offered_keyframes_per_s\":%.1f,\"last_minute_keyframes_per_s\":%.1f,\"keyframes_sent\":%llu,"
               "\"keyframes_acked\":%llu,\"rejects\":%llu,\"map_query_p50_us\":%.0f,\"map_query_p99_us\":%.0f,"
               "\"map_queries\":%zu,\"map_query_failures\":%llu,\"rss_idle_mib\":%.1f,\"rss_window_start_mib\":%.1f,"
               "\"rss_end_mib\":%.1f,\"rss_window_s\":%.0f,\"rss_change_ratio\":%.4f,\"target_rss_change\":%.2f,"
               "\"rss_flat\":%s}\n",
-              flags.GetString("dds").c_str(), fleet_options.robots, fleet_options.rate_hz, minutes, offered, last_rate,
+              flags.GetString("dds").c_str(), flags.GetString("query").c_str(), fleet_options.robots, fleet_options.rate_hz,
+              minutes, offered, last_rate,
               static_cast<unsigned long long>(sent), static_cast<unsigned long long>(acked),
               static_cast<unsigned long long>((*fleet)->Rejects()), q.p50_us, q.p99_us, q.count,
               static_cast<unsigned long long>(probe.failures()), rss_idle, rss_window_start, rss_end, window_s, change,

@@ -63,13 +63,32 @@ Result<std::unique_ptr<PatrolFleet>> PatrolFleet::Create(const PatrolFleetOption
     auto client = Client::Create(c);
     if (!client.ok()) return client.status();
     robot->client = std::move(client).value();
-    robot->client->OnReject([f = fleet.get()](const core::Reject&) { ++f->rejects_; });
+    // Every robot's participant hears every reject: each counts its own.
+    robot->client->OnReject([f = fleet.get(), id = robot->id](const core::Reject& reject) {
+      if (reject.robot_id == id) f->OnReject(reject);
+    });
     fleet->robots_.push_back(std::move(robot));
   }
   return fleet;
 }
 
 PatrolFleet::~PatrolFleet() { Stop(); }
+
+void PatrolFleet::OnReject(const core::Reject& reject) {
+  ++rejects_;
+  std::lock_guard lock(reject_mutex_);
+  auto& [count, message] = rejects_by_reason_[std::string(core::RejectReasonName(reject.reason))];
+  if (count++ == 0) message = reject.message;
+}
+
+std::string PatrolFleet::RejectSummary() const {
+  std::lock_guard lock(reject_mutex_);
+  std::string summary;
+  for (const auto& [reason, seen] : rejects_by_reason_) {
+    summary += (summary.empty() ? "" : ", ") + reason + " " + std::to_string(seen.first) + " (" + seen.second + ")";
+  }
+  return summary.empty() ? "none" : summary;
+}
 
 Status PatrolFleet::WaitForDaemon(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,12 +45,15 @@ class PatrolFleet {
   uint64_t KeyframesSent() const;
   uint64_t KeyframesAcked() const;
   uint64_t Rejects() const { return rejects_; }
+  // Per reason, how many rejects and one's message ("overloaded 12 (queue full)", ...).
+  std::string RejectSummary() const;
   // Writes the transport refused (a full or blocked history), each retried.
   uint64_t WriteRetries() const { return retries_; }
 
  private:
   explicit PatrolFleet(PatrolFleetOptions options);
   void Patrol(size_t robot);
+  void OnReject(const core::Reject& reject);
   // Robot `robot`'s keyframe `k` (from 0) and what it sends with it.
   core::Keyframe KeyframeOf(size_t robot, uint64_t k, int64_t stamp_ns) const;
   // Sends `send` until the transport takes it or Stop; false when stopped first.
@@ -66,6 +71,8 @@ class PatrolFleet {
   std::vector<std::thread> threads_;
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> rejects_{0};
+  mutable std::mutex reject_mutex_;
+  std::map<std::string, std::pair<uint64_t, std::string>> rejects_by_reason_;  // count, a message
   std::atomic<uint64_t> retries_{0};
 };
 

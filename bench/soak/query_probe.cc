@@ -22,9 +22,8 @@ std::vector<double> QueryProbe::TakeRoundTrips() {
 
 void QueryProbe::Run() {
   core::MapQueryRequest request;
-  request.kind = core::MapQueryKind::kListPlaces;
+  request.kind = options_.kind;
   request.map_id = options_.map_id;
-  request.limit = options_.page;
   while (!stop_) {
     const auto start = std::chrono::steady_clock::now();
     const bool ok = client_->MapQuery(request).ok();

@@ -1,5 +1,5 @@
-// The map queries of the soak: one client asking the daemon for a page of the map's places, one
-// query at a time, as an operator's tool does, timing each round trip under the fleet's load.
+// The map queries of the soak: one client asking the daemon for a page of the map's places (or
+// its status), one query at a time, as an operator's tool does, timing each round trip under load.
 #ifndef PLACEGRAPH_BENCH_SOAK_QUERY_PROBE_H_
 #define PLACEGRAPH_BENCH_SOAK_QUERY_PROBE_H_
 
@@ -20,7 +20,8 @@ namespace placegraph::bench {
 struct QueryProbeOptions {
   std::string map_id = "soak";
   std::chrono::milliseconds pause{50};  // between one reply and the next query
-  uint32_t page = 16;                   // places a query asks for
+  // kStatus (what `placegraph status` asks), or kListPlaces: the first page of the map's places.
+  core::MapQueryKind kind = core::MapQueryKind::kStatus;
 };
 
 class QueryProbe {

@@ -1,5 +1,6 @@
 # Benchmarks: each prints its figures as ratios against floors measured in the same run and ends
 # with one JSON line.
+add_subdirectory(cli)
 add_subdirectory(common)
 add_subdirectory(fastdds_raw)
 add_subdirectory(faults)

@@ -35,6 +35,7 @@ Result<std::unique_ptr<Client>> Client::Create(const ClientOptions& options) {
   auto created = transport::CreateTransport(options.vendor, topts);
   if (!created.ok()) return created.status();
   std::unique_ptr<Client> client(new Client(options, std::move(created).value()));
+  if (!options.robot_feedback) return client;
   // Acks and rejects are VOLATILE: subscribe before anything is published so none is missed.
   Status s = client->transport_->Subscribe(transport::Topic::kAcks, [c = client.get()](auto m) {
     c->HandleAck(std::get<core::Ack>(m));

@@ -29,6 +29,9 @@ struct ClientOptions {
   std::chrono::milliseconds request_timeout{3000};         // per query call
   bool require_loopback = false;  // refuse a DDS profile that is not loopback-only
   std::string participant_name = "placegraph-client";
+  // Subscribe to acks and rejects (the robot side needs them). The CLI publishes nothing and
+  // skips them: no endpoints to match, and no copy of every robot's acks while a fleet ingests.
+  bool robot_feedback = true;
   // DDS Security identity (transport::LoadSecurityDirectory); empty: no DDS Security.
   transport::SecurityOptions security;
   Status Validate() const;

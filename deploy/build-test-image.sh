@@ -16,7 +16,7 @@ fi
 repo=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "$1" && pwd)
 tag=$2
-programs=("$build/service/daemon/placegraphd" "$build/client/cli/placegraph" "$build/client/sim/placegraph-sim")
+programs=("$build/service/daemon/placegraphd" "$build/client/cli/placegraph" "$build/client/cli/placegraph-images" "$build/client/sim/placegraph-sim")
 for p in "${programs[@]}"; do
   [ -x "$p" ] || { echo "build-test-image: $p is missing (build it first)" >&2; exit 1; }
 done

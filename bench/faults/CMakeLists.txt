@@ -1,18 +1,23 @@
 # placegraph-bench-faults: placegraphd and robots in a private network namespace under UDP loss,
 # a cut link, kill -9 restarts and a backlog built while the daemon was down.
+# Robots publishing at a fixed rate, one participant each (also placegraph-bench-cli's fleet).
+add_library(placegraph_bench_fleet STATIC robot_fleet.cc)
+target_compile_features(placegraph_bench_fleet PUBLIC cxx_std_20)
+target_include_directories(placegraph_bench_fleet PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(placegraph_bench_fleet PUBLIC placegraph_client placegraph_bench_samples)
+
 add_executable(placegraph-bench-faults
   daemon_under_test.cc
   fault_report.cc
   main.cc
   private_network.cc
-  robot_fleet.cc
   scenario.cc
   stored_keyframes.cc)
 target_compile_features(placegraph-bench-faults PRIVATE cxx_std_20)
 target_include_directories(placegraph-bench-faults PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(placegraph-bench-faults PRIVATE PLACEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(placegraph-bench-faults PRIVATE
-  placegraph_bench_daemon placegraph_bench_samples placegraph_client placegraph_child_process placegraph_options
+  placegraph_bench_daemon placegraph_bench_fleet placegraph_bench_samples placegraph_client placegraph_child_process placegraph_options
   SQLite::SQLite3)
 add_dependencies(placegraph-bench-faults placegraphd)
 

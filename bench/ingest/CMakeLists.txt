@@ -18,5 +18,5 @@ add_executable(placegraph-bench-ingest
 target_compile_features(placegraph-bench-ingest PRIVATE cxx_std_20)
 target_link_libraries(placegraph-bench-ingest PRIVATE
   placegraph_client placegraph_storage_sqlite placegraph_child_process placegraph_options
-  placegraph_transport placegraph_bench_common placegraph_bench_samples SQLite::SQLite3)
+  placegraph_transport placegraph_bench_common placegraph_bench_latency placegraph_bench_samples SQLite::SQLite3)
 add_dependencies(placegraph-bench-ingest placegraphd placegraph-bench-fastdds-raw)

@@ -6,11 +6,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <numeric>
-#include <regex>
-#include <sstream>
 #include <vector>
 
-#include "bench/ingest/find_program.h"
+#include "bench/cli/ddsperf_latency.h"
 #include "bench/ingest/vendor_name.h"
 #include "client/process/child_process.h"
 #include "service/transport/transport_interface.h"
@@ -103,38 +101,12 @@ Result<RoundTripFigures> MeasureTransportRoundTrip(const ChildRoleOptions& optio
 
 Result<RoundTripFigures> MeasureDdsperfRoundTrip(int domain_id, const std::string& work_dir,
                                                  int seconds) {
-  const std::string ddsperf = FindProgram("ddsperf");
-  if (ddsperf.empty()) return Unavailable("ddsperf not found (install cyclonedds-tools)");
-  transport::TransportOptions options;
-  options.domain_id = domain_id;
-  if (Status guard = transport::CheckLoopbackConfinement(transport::Vendor::kCycloneDds, options);
-      !guard.ok()) {
-    return guard;
-  }
-  const std::string domain = std::to_string(domain_id);
-  // pong outlives ping by a second so ping's last period still gets answers.
-  process::ChildProcess pong({ddsperf, "-i", domain, "-D", std::to_string(seconds + 1), "pong"},
-                             work_dir + "/ddsperf-pong");
-  process::RunResult ping =
-      process::Run({ddsperf, "-i", domain, "-D", std::to_string(seconds), "ping"},
-                   work_dir + "/ddsperf-ping", std::chrono::seconds(seconds + 10));
-  pong.Wait(std::chrono::seconds(5));
-  if (ping.exit_code != 0) {
-    return Unavailable("ddsperf ping exited " + std::to_string(ping.exit_code) + ": " + ping.err);
-  }
-  // "[pid] 3.000  host:pid size 12 mean 6.920us min 4.107us 50% 4.327us 90% ... cnt 71480"
-  const std::regex line(R"(size \d+ mean ([0-9.]+)us min [0-9.]+us 50% ([0-9.]+)us.* cnt (\d+))");
+  auto windows = MeasureDdsperfWindows(domain_id, work_dir, seconds);
+  if (!windows.ok()) return windows.status();
   RoundTripFigures figures;
-  std::istringstream lines(ping.out);
-  std::string text;
-  std::smatch m;
-  while (std::getline(lines, text)) {
-    if (!std::regex_search(text, m, line)) continue;
-    figures.mean_us = std::stod(m[1]);
-    figures.median_us = std::stod(m[2]);
-    figures.round_trips += std::stoul(m[3]);
-  }
-  if (figures.round_trips == 0) return Unavailable("ddsperf ping reported no round trips: " + ping.out);
+  figures.mean_us = windows->back().mean_us;
+  figures.median_us = windows->back().p50_us;
+  for (const LatencyWindow& window : *windows) figures.round_trips += window.count;
   return figures;
 }
 

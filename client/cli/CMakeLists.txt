@@ -19,36 +19,50 @@ placegraph_library(placegraph_grid_prior
   SOURCES grid_prior.cc
   PUBLIC_LIBS placegraph_sim placegraph_grid_forks)
 
-# The commands and the runner that drives them through placegraph::Client.
+# The commands and the runner that drives them through placegraph::Client; no OpenCV.
 placegraph_library(placegraph_cli_commands
   SOURCES
     category_list_flags.cc
     command_runner.cc
     config_command.cc
     edge_command.cc
-    export_command.cc
+    image_command_stand_ins.cc
     import_command.cc
-    import_grid_command.cc
     junctions_command.cc
     keyframes_command.cc
     localize_command.cc
     map_create_command.cc
-    map_png.cc
     maps_command.cc
     place_command.cc
     place_format.cc
     places_command.cc
-    render_command.cc
+    program_beside.cc
     route_command.cc
     status_command.cc
   PUBLIC_LIBS placegraph_cli_lib placegraph_client placegraph_options placegraph_observation_file
-  PRIVATE_LIBS placegraph_json placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior
-               placegraph_mapping)
+  PRIVATE_LIBS placegraph_json placegraph_snapshot placegraph_mapping)
+
+# The commands that read or write images (OpenCV imgcodecs), run by placegraph-images
+# (image_commands.h: `placegraph` starts without OpenCV's libraries).
+placegraph_library(placegraph_cli_image_commands
+  SOURCES
+    export_command.cc
+    import_grid_command.cc
+    map_png.cc
+    render_command.cc
+  PUBLIC_LIBS placegraph_cli_commands
+  PRIVATE_LIBS placegraph_json placegraph_render placegraph_export placegraph_snapshot placegraph_grid_prior)
+
+add_executable(placegraph-images images_main.cc)
+target_compile_features(placegraph-images PRIVATE cxx_std_20)
+target_link_libraries(placegraph-images PRIVATE placegraph_cli_image_commands)
 
 add_executable(placegraph main.cc)
 set_target_properties(placegraph PROPERTIES OUTPUT_NAME placegraph)
 target_compile_features(placegraph PRIVATE cxx_std_20)
 target_link_libraries(placegraph PRIVATE placegraph_cli_commands)
+# `placegraph render|export|import-grid` exec placegraph-images from the same directory.
+add_dependencies(placegraph placegraph-images)
 
 placegraph_add_test(placegraph_cli_lib_test
   SOURCES
@@ -74,5 +88,5 @@ placegraph_add_test(placegraph_cli_commands_test
     render_command_test.cc
     route_command_test.cc
     status_command_test.cc
-  LIBS placegraph_cli_commands opencv_core opencv_imgcodecs
+  LIBS placegraph_cli_image_commands opencv_core opencv_imgcodecs
   LABELS cli)

@@ -26,6 +26,9 @@ class CommandInterface {
   virtual std::string synopsis() const = 0;
   // One line saying what the command shows or does.
   virtual std::string summary() const = 0;
+  // Non-empty: the program beside `placegraph` that runs this command (the runner execs it with
+  // the same arguments before parsing them; image_commands.h says why).
+  virtual std::string program() const { return ""; }
   // Names of the positional arguments the command requires, in order ({"NAME"}); the runner
   // rejects a command line with fewer or more.
   virtual std::vector<std::string> positional_names() const { return {}; }

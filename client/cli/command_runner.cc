@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "client/cli/program_beside.h"
 #include "service/transport/transport_interface.h"
 
 namespace placegraph::cli {
@@ -85,6 +86,7 @@ Result<ClientOptions> ClientOptionsFromFlags(const options::Flags& flags) {
   options.domain_id = static_cast<int>(flags.GetInt("domain"));
   options.request_timeout = std::chrono::milliseconds(flags.GetInt("timeout"));
   options.participant_name = "placegraph-cli";
+  options.robot_feedback = false;  // a query asks; it publishes nothing to be acknowledged
   if (const std::string& dir = flags.GetString("security"); !dir.empty()) {
     Result<transport::SecurityOptions> security = transport::LoadSecurityDirectory(dir);
     if (!security.ok()) return security.status();
@@ -149,6 +151,10 @@ int RunCommandLine(const std::vector<std::unique_ptr<CommandInterface>>& command
     return UsageError("unknown command '" + args[0] + "'", GlobalUsage(commands), err);
   }
 
+  if (const std::string program = command->program(); !program.empty()) {
+    ExecBeside(program, args, err);
+    return kExitNoAnswerOrUsage;
+  }
   options::Flags flags;
   command->DefineFlags(&flags);  // first, so a command's help lists its own flags on top
   DefineCommonFlags(&flags);

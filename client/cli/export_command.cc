@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "client/cli/command_interface.h"
+#include "client/cli/image_commands.h"
 #include "client/cli/json_writer.h"
 #include "client/cli/map_png.h"
 #include "client/export/dot_writer.h"
@@ -41,13 +42,9 @@ Status WriteFile(const std::string& path, const std::string& text) {
 
 class ExportCommand : public QueryCommand<ExportedMap> {
  public:
-  std::string name() const override { return "export"; }
-  std::string synopsis() const override {
-    return "export --map M --format geojson|dot|png|snapshot --out FILE [--floorplan PLAN.png]";
-  }
-  std::string summary() const override {
-    return "write the whole map to a file: a Nav2 route graph, a Graphviz graph, a PNG or a snapshot";
-  }
+  std::string name() const override { return ExportCommandText().name; }
+  std::string synopsis() const override { return ExportCommandText().synopsis; }
+  std::string summary() const override { return ExportCommandText().summary; }
   void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required)");
     flags->DefineString("format", "", "FORMAT", "geojson, dot, png or snapshot (required)");

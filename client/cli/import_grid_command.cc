@@ -13,6 +13,7 @@
 #include <string>
 
 #include "client/cli/command_interface.h"
+#include "client/cli/image_commands.h"
 #include "client/cli/grid_prior.h"
 #include "client/cli/json_writer.h"
 #include "service/core/junction_graph.h"
@@ -38,11 +39,9 @@ core::ImportPriorRequest PriorRequest(const std::string& map_id, const std::stri
 
 class ImportGridCommand : public QueryCommand<core::ImportPriorReply> {
  public:
-  std::string name() const override { return "import-grid"; }
-  std::string synopsis() const override { return "import-grid --map M FILE.yaml|FILE.png [--resolution R]"; }
-  std::string summary() const override {
-    return "a building's occupancy grid as the map's prior junction layer (forks and corridors)";
-  }
+  std::string name() const override { return ImportGridCommandText().name; }
+  std::string synopsis() const override { return ImportGridCommandText().synopsis; }
+  std::string summary() const override { return ImportGridCommandText().summary; }
   std::vector<std::string> positional_names() const override { return {"FILE"}; }
   void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required; created when missing)");

@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "client/cli/command_interface.h"
+#include "client/cli/image_commands.h"
 #include "client/cli/json_writer.h"
 #include "client/cli/map_png.h"
 #include "client/map_layer_query.h"
@@ -22,11 +23,9 @@ namespace {
 
 class RenderCommand : public QueryCommand<render::MapLayers> {
  public:
-  std::string name() const override { return "render"; }
-  std::string synopsis() const override {
-    return "render --map M --png OUT [--floorplan PLAN.png]";
-  }
-  std::string summary() const override { return "draw the live map into a PNG, over its floor plan if given"; }
+  std::string name() const override { return RenderCommandText().name; }
+  std::string synopsis() const override { return RenderCommandText().synopsis; }
+  std::string summary() const override { return RenderCommandText().summary; }
   void DefineFlags(options::Flags* flags) const override {
     flags->DefineString("map", "", "M", "map id (required)");
     flags->DefineString("png", "", "OUT", "PNG file to write (required)");

@@ -34,6 +34,7 @@ Result<Reply> ServiceClient::Call(uint64_t sequence, const std::function<Status(
 
   std::unique_lock<std::mutex> lock(mutex_);
   pending_.emplace(sequence, std::nullopt);
+  std::chrono::milliseconds resend_after = kFirstResend;
   while (true) {
     // Written without the lock: on some paths the reply arrives on this very thread.
     lock.unlock();
@@ -43,7 +44,8 @@ Result<Reply> ServiceClient::Call(uint64_t sequence, const std::function<Status(
       pending_.erase(sequence);
       return sent;
     }
-    const Clock::time_point resend_at = std::min(Clock::now() + kResendPeriod, deadline);
+    const Clock::time_point resend_at = std::min(Clock::now() + resend_after, deadline);
+    resend_after = std::min(2 * resend_after, kResendPeriod);
     replied_.wait_until(lock, resend_at, [&] { return pending_.at(sequence).has_value(); });
     auto it = pending_.find(sequence);
     if (it->second.has_value()) {

@@ -29,8 +29,8 @@ class ServiceClient {
   uint64_t NextSequence() { return next_sequence_++; }
 
   // Waits until matched (up to `timeout`), calls `send()` to write the request carrying
-  // `sequence`, and waits for OnReply(sequence, ...), calling `send()` again every kResendPeriod
-  // while none came. Thread-safe; several calls may wait at once. Errors: kTimeout "no placegraph
+  // `sequence`, and waits for OnReply(sequence, ...), calling `send()` again while none came:
+  // after kFirstResend, then twice as long each time up to kResendPeriod. Thread-safe; several calls may wait at once. Errors: kTimeout "no placegraph
   // service answered <service> within N ms"; the first non-OK status `send()` returns.
   Result<Reply> Call(uint64_t sequence, const std::function<Status()>& send,
                      std::chrono::milliseconds timeout);
@@ -39,6 +39,10 @@ class ServiceClient {
   // (a duplicate answer to a re-sent request, or one that came after its timeout) is dropped.
   void OnReply(uint64_t sequence, Result<Reply> reply);
 
+  // A first request written the instant both ends matched can still be lost (the service's reader
+  // may not have matched this writer yet: Cyclone, measured 100-200 ms lost per CLI call with a
+  // fixed 200 ms); the service answers a re-sent request from its reply cache.
+  static constexpr std::chrono::milliseconds kFirstResend{10};
   static constexpr std::chrono::milliseconds kResendPeriod{200};
 
  private:

@@ -39,6 +39,7 @@ Status TransportOptions::Validate() const {
   if (domain_id < 0 || domain_id > 232) return InvalidArgument("domain_id must be in [0, 232]");
   if (ingest_history_limit <= 0) return InvalidArgument("ingest_history_limit must be positive");
   if (participant_name.empty()) return InvalidArgument("participant_name must not be empty");
+  if (announcement_period.count() < 0) return InvalidArgument("announcement_period must not be negative");
   if (Status secure = security.Validate(); !secure.ok()) return secure;
   return Status::Ok();
 }

@@ -75,6 +75,10 @@ struct TransportOptions {
   std::string participant_name = "placegraph";
   // DDS Security (authentication, access control, encryption); off when no file is given.
   SecurityOptions security;
+  // How often the participant announces itself; 0: the vendor profile's (Fast DDS only, Cyclone's
+  // SPDP interval is configuration). A new Fast DDS participant matches a service only once that
+  // service announces again, so placegraphd announces often (README "placegraph status latency").
+  std::chrono::milliseconds announcement_period{0};
   Status Validate() const;
 };
 

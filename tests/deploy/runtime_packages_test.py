@@ -17,7 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import deploy_testing as dt  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-PROGRAMS = ["service/daemon/placegraphd", "client/cli/placegraph", "client/sim/placegraph-sim"]
+PROGRAMS = ["service/daemon/placegraphd", "client/cli/placegraph", "client/cli/placegraph-images", "client/sim/placegraph-sim"]
 
 
 def runtime_packages(containerfile):

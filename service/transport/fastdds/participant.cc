@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -338,6 +339,11 @@ Result<std::unique_ptr<ParticipantInterface>> Participant::Create(
   dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.participant_name);
+  if (const auto period = std::chrono::nanoseconds(options.announcement_period); period.count() > 0) {
+    qos.wire_protocol().builtin.discovery_config.leaseDuration_announcementperiod =
+        eprosima::fastrtps::Duration_t(static_cast<int32_t>(period.count() / 1000000000),
+                                       static_cast<uint32_t>(period.count() % 1000000000));
+  }
   AddSecurityProperties(options.security, qos);
   auto discovery = std::make_unique<DiscoveryListener>();
   // No status goes to this listener (readers have their own); discovery callbacks always do.

@@ -35,8 +35,9 @@ struct VendorFigures {
   double ddsperf_p50_us = 0;
 };
 
-// The build's placegraph, beside this benchmark's directory.
-std::string CliPath() {
+// --cli, or the build's placegraph beside this benchmark's directory.
+std::string CliPath(const options::Flags& flags) {
+  if (!flags.GetString("cli").empty()) return flags.GetString("cli");
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
   return (exe.parent_path() / ".." / ".." / "client" / "cli" / "placegraph").lexically_normal().string();
@@ -61,14 +62,15 @@ Result<VendorFigures> MeasureVendor(transport::Vendor vendor, const options::Fla
   const int64_t runs = flags.GetInt("runs");
   const std::string name = bench::VendorName(vendor);
   VendorFigures figures{vendor};
-  auto help = TimeRuns({CliPath(), "--help"}, runs, work + "/help");
+  auto help = TimeRuns({CliPath(flags), "--help"}, runs, work + "/help");
   if (!help.ok()) return help.status();
   figures.help = *help;
 
-  auto daemon = bench::StartServedDaemon(bench::BuiltDaemonPath(), work + "/" + name + ".sqlite", domain, vendor,
+  const std::string daemon_path = flags.GetString("daemon").empty() ? bench::BuiltDaemonPath() : flags.GetString("daemon");
+  auto daemon = bench::StartServedDaemon(daemon_path, work + "/" + name + ".sqlite", domain, vendor,
                                          {"--auto-create-maps"}, work + "/placegraphd-" + name, "bench-cli");
   if (!daemon.ok()) return daemon.status();
-  const std::vector<std::string> status = {CliPath(), "status", "--domain", std::to_string(domain), "--dds", name,
+  const std::vector<std::string> status = {CliPath(flags), "status", "--domain", std::to_string(domain), "--dds", name,
                                            "--timeout", "10000"};
   auto idle = TimeRuns(status, runs, work + "/status-idle");
   if (!idle.ok()) return idle.status();
@@ -107,6 +109,8 @@ int main(int argc, char** argv) {
   flags.DefineInt("runs", 20, 1, 10000, "N", "calls of each command");
   flags.DefineInt("robots", 20, 1, 64, "N", "robots ingesting during the second series");
   flags.DefineInt("rate", 10, 1, 1000, "HZ", "keyframes (each with a detection set) per robot per second");
+  flags.DefineString("cli", "", "FILE", "placegraph binary (default: the build's; another build's for a before/after)");
+  flags.DefineString("daemon", "", "FILE", "placegraphd binary (default: the build's)");
   flags.DefineBool("help", "print this help");
   if (auto code = bench::ParseFlagsOrExit(flags, argc, argv, "placegraph-bench-cli")) return *code;
   auto vendors = bench::VendorsOf(flags);

@@ -40,6 +40,10 @@ placegraph_add_test(writer_partitions_test
   SOURCES writer_partitions_test.cc
   LIBS placegraph_transport_api)
 
+placegraph_add_test(service_client_test
+  SOURCES service_client_test.cc
+  LIBS placegraph_transport_api)
+
 placegraph_add_test(writer_directory_test
   SOURCES writer_directory_test.cc
   LIBS placegraph_transport_api)

@@ -26,6 +26,9 @@ placegraph_add_test(interop_bounds_test SOURCES interop_bounds_test.cc
 placegraph_add_test(cli_places_test SOURCES cli_places_test.cc
   LIBS placegraph_testing opencv_core opencv_imgproc opencv_imgcodecs
   DEPENDS placegraphd placegraph placegraph-sim LABELS integration dds cli DOMAIN 40 TIMEOUT 120)
+# render, export and import-grid through placegraph-images: help, usage errors, no OpenCV in placegraph.
+placegraph_add_test(cli_image_commands_test SOURCES cli_image_commands_test.cc
+  LIBS placegraph_testing placegraph_child_process DEPENDS placegraph placegraph-images LABELS integration cli)
 # placegraph export / import: the snapshot round trip through a real daemon, Nav2 GeoJSON, DOT, PNG.
 placegraph_add_test(map_export_test SOURCES map_export_test.cc
   LIBS placegraph_testing opencv_core opencv_imgcodecs

@@ -42,7 +42,9 @@
         <builtin>
           <!-- A participant answers a newcomer's announcement only at its next periodic one
                (measured: CLI calls took ~3 s, the 2.9 default period, one time in two);
-               a 250 ms period keeps every CLI call and test start well under a second. -->
+               a 250 ms period keeps every CLI call and test start well under a second.
+               placegraphd itself announces every 50 ms (TransportOptions::announcement_period,
+               set in code): a new CLI waits for the daemon's announcement, robots keep 250 ms. -->
           <discovery_config>
             <!-- Peers drop a participant that stopped announcing after this long (2.9 default:
                  20 s). A placegraphd killed -9 stays matched to every robot's writers until

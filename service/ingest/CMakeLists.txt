@@ -1,10 +1,9 @@
-# The stateless sample checks alone (core, and mapping for a category vector): the pipeline and the validation fuzz targets use them.
-placegraph_library(placegraph_validation SOURCES validation.cc PUBLIC_LIBS placegraph_core placegraph_mapping)
+# The stateless sample checks alone (core, and mapping for a category vector; edge state reports too): the pipeline and the validation fuzz targets use them.
+placegraph_library(placegraph_validation SOURCES validation.cc edge_state_validation.cc PUBLIC_LIBS placegraph_core placegraph_mapping)
 
 # Intake: validation, statistics, the pipeline from robot samples to the store. No DDS, no SQLite.
 placegraph_library(placegraph_ingest
   SOURCES
-    edge_state_validation.cc
     held_samples.cc
     ingest_pipeline.cc
     ingest_pipeline_keyframe_wait.cc
@@ -17,7 +16,7 @@ placegraph_library(placegraph_ingest
 
 placegraph_add_test(place_id_translation_test SOURCES place_id_translation_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(validation_test SOURCES validation_test.cc LIBS placegraph_validation LABELS unit)
-placegraph_add_test(edge_state_validation_test SOURCES edge_state_validation_test.cc LIBS placegraph_ingest LABELS unit)
+placegraph_add_test(edge_state_validation_test SOURCES edge_state_validation_test.cc LIBS placegraph_validation LABELS unit)
 placegraph_add_test(held_samples_test SOURCES held_samples_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc

@@ -1,9 +1,12 @@
 #include "tests/fuzz/accepted_sample.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "service/core/map_categories.h"
+#include "service/ingest/edge_state_validation.h"
 #include "service/ingest/validation.h"
 #include "service/transport/wire_bounds.h"
 #include "tests/fuzz/fuzz_expect.h"
@@ -20,9 +23,9 @@ bool ControlOrFormatting(uint32_t c) {
          (c >= 0x2066 && c <= 0x2069) || c == 0xFEFF;
 }
 
-// RFC 3629 by its table of well-formed byte sequences, written apart from service/core/utf8.
-bool WellFormedId(const std::string& id) {
-  if (id.empty() || id.size() > 64 || id.front() == ' ' || id.back() == ' ') return false;
+// RFC 3629 by its table of well-formed byte sequences, written apart from service/core/utf8, and
+// no control or formatting character.
+bool PrintableText(const std::string& id) {
   size_t i = 0;
   while (i < id.size()) {
     const auto byte = [&](size_t k) { return static_cast<unsigned char>(id[k]); };
@@ -51,6 +54,10 @@ bool WellFormedId(const std::string& id) {
   return true;
 }
 
+bool WellFormedId(const std::string& id) {
+  return !id.empty() && id.size() <= 64 && id.front() != ' ' && id.back() != ' ' && PrintableText(id);
+}
+
 bool StoredId(uint64_t id) { return id >= 1 && id <= kMaxStoredId; }
 
 bool GoodPose(const core::Pose& pose) {
@@ -66,14 +73,15 @@ bool GoodPose(const core::Pose& pose) {
   return std::abs(norm - 1.0) <= 1e-3;
 }
 
-template <typename Core>
-void CheckVerdict(const Core& sample, const std::optional<ingest::Rejection>& rejection) {
+// `obeys`: the restated rules for `sample` (ObeysRules, or with its map's category count).
+template <typename Core, typename Obeys>
+void CheckVerdict(const Core& sample, const std::optional<ingest::Rejection>& rejection, Obeys obeys) {
   if (rejection) {
-    Expect(!ObeysRules(sample), "validation refuses only a sample that breaks a rule");
+    Expect(!obeys(sample), "validation refuses only a sample that breaks a rule");
     Expect(rejection->reason != core::RejectReason::kNone, "a refusal names its reason");
     Expect(!rejection->message.empty(), "a refusal says why");
   } else {
-    Expect(ObeysRules(sample), "validation accepts only a sample that obeys every rule");
+    Expect(obeys(sample), "validation accepts only a sample that obeys every rule");
   }
 }
 
@@ -127,20 +135,44 @@ bool ObeysRules(const core::LoopClosure& c) {
   return GoodPose(c.relative_pose) && c.score >= 0.f && c.score <= 1.f;
 }
 
+bool ObeysRules(const core::EdgeStateReport& r) {
+  return WellFormedId(r.map_id) && WellFormedId(r.robot_id) && r.reason.size() <= 256 && PrintableText(r.reason);
+}
+
+bool ObeysRules(const core::CategoryVector& v, size_t categories) {
+  if (!WellFormedId(v.map_id) || !WellFormedId(v.robot_id) || !StoredId(v.keyframe_id)) return false;
+  if (v.probabilities.size() != categories) return false;
+  double sum = 0.0;
+  for (float p : v.probabilities) {
+    if (!std::isfinite(p) || p < 0.f) return false;
+    sum += p;
+  }
+  return std::abs(sum - 1.0) <= 1e-3;
+}
+
 void CheckReceivedSample(const transport::WireMessage& message) {
   const ingest::ValidationOptions options;
+  const auto rules = [](const auto& sample) { return ObeysRules(sample); };
   std::visit(
       [&](const auto& sample) {
         using Core = std::decay_t<decltype(sample)>;
         if (!transport::CheckWireEnums(sample).ok()) return;  // refused as undecodable
         if constexpr (std::is_same_v<Core, core::Keyframe>) {
-          CheckVerdict(sample, ingest::ValidateKeyframe(sample, options));
+          CheckVerdict(sample, ingest::ValidateKeyframe(sample, options), rules);
         } else if constexpr (std::is_same_v<Core, core::DetectionSet>) {
-          CheckVerdict(sample, ingest::ValidateDetections(sample, options));
+          CheckVerdict(sample, ingest::ValidateDetections(sample, options), rules);
         } else if constexpr (std::is_same_v<Core, core::Scan>) {
-          CheckVerdict(sample, ingest::ValidateScan(sample, options));
+          CheckVerdict(sample, ingest::ValidateScan(sample, options), rules);
         } else if constexpr (std::is_same_v<Core, core::LoopClosure>) {
-          CheckVerdict(sample, ingest::ValidateLoopClosure(sample, options));
+          CheckVerdict(sample, ingest::ValidateLoopClosure(sample, options), rules);
+        } else if constexpr (std::is_same_v<Core, core::EdgeStateReport>) {
+          CheckVerdict(sample, ingest::ValidateEdgeStateReport(sample, options), rules);
+        } else if constexpr (std::is_same_v<Core, core::CategoryVector>) {
+          static const size_t kDefaultCategories = core::DefaultPlaceCategories().size();
+          for (size_t categories : {kDefaultCategories, std::max<size_t>(sample.probabilities.size(), 1)}) {
+            CheckVerdict(sample, ingest::ValidateCategoryVector(sample, categories, options),
+                         [&](const Core& v) { return ObeysRules(v, categories); });
+          }
         }
       },
       message);

@@ -3,6 +3,9 @@
 #ifndef PLACEGRAPH_TESTS_FUZZ_ACCEPTED_SAMPLE_H_
 #define PLACEGRAPH_TESTS_FUZZ_ACCEPTED_SAMPLE_H_
 
+#include <cstddef>
+
+#include "service/core/edge_state.h"
 #include "service/core/ingest_messages.h"
 #include "service/transport/message_dispatch.h"
 
@@ -14,9 +17,13 @@ bool ObeysRules(const core::Keyframe& keyframe);
 bool ObeysRules(const core::DetectionSet& detections);
 bool ObeysRules(const core::Scan& scan);
 bool ObeysRules(const core::LoopClosure& loop_closure);
+bool ObeysRules(const core::EdgeStateReport& report);
+// `categories`: the length of the vector's map's category list.
+bool ObeysRules(const core::CategoryVector& vector, size_t categories);
 
 // What the daemon does with a received ingest sample, checked: the wire enums (CheckWireEnums),
-// then the ingest validation, whose verdict must be ObeysRules'. Other types are ignored.
+// then the ingest validation, whose verdict must be ObeysRules'. A category vector is checked
+// against the default list's length and its own. Other types are ignored.
 void CheckReceivedSample(const transport::WireMessage& message);
 
 }  // namespace placegraph::fuzz

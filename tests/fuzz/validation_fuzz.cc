@@ -1,6 +1,6 @@
 // placegraph-fuzz-validation: structure-aware. The input is read as one keyframe, detection set,
-// scan or loop closure (FuzzedDataProvider), which the ingest validation must accept exactly when
-// it obeys README's rules (accepted_sample.h).
+// scan, loop closure, edge state report or category vector (FuzzedDataProvider), which the ingest
+// validation must accept exactly when it obeys README's rules (accepted_sample.h).
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>
@@ -79,7 +79,9 @@ core::Keyframe Keyframe(FuzzedDataProvider& in) {
   for (size_t i = 0; i < k.landmark_ids.size() && in.remaining_bytes() > 0; ++i) {
     k.landmark_ids[i] = in.ConsumeIntegral<uint64_t>();
   }
-  if (in.ConsumeBool()) {
+  // Descriptors only for a few landmarks: the rule is the same at any count, and 3.2 MB of them
+  // at the landmark bound cost more than the rest of the input.
+  if (k.landmark_ids.size() < 32 && in.ConsumeBool()) {
     size_t bytes = 32 * k.landmark_ids.size();
     const int off_by = in.ConsumeIntegralInRange(-1, 1);  // one byte short or over, or exact
     if (off_by < 0 && bytes > 0) --bytes;
@@ -144,17 +146,55 @@ core::LoopClosure LoopClosure(FuzzedDataProvider& in) {
   return c;
 }
 
+core::EdgeStateReport EdgeState(FuzzedDataProvider& in) {
+  core::EdgeStateReport r;
+  r.map_id = Id(in);
+  r.robot_id = Id(in);
+  r.edge_id = SampleId(in);
+  r.blocked = in.ConsumeBool();
+  // At the 256-byte bound, one past it, or any text (control characters, malformed UTF-8).
+  if (in.ConsumeBool()) {
+    r.reason.assign(in.ConsumeIntegralInRange<size_t>(255, 257), 'x');
+  } else {
+    r.reason = in.ConsumeRandomLengthString(300);
+  }
+  r.stamp_ns = in.ConsumeIntegral<int64_t>();
+  return r;
+}
+
+core::CategoryVector CategoryVector(FuzzedDataProvider& in) {
+  core::CategoryVector v;
+  v.map_id = Id(in);
+  v.robot_id = Id(in);
+  v.keyframe_id = SampleId(in);
+  v.stamp_ns = in.ConsumeIntegral<int64_t>();
+  // The default list's 8 entries or near it, or up to the IDL bound and one past it.
+  const size_t count = in.ConsumeBool() ? in.ConsumeIntegralInRange<size_t>(7, 9) : Count(in, 64);
+  double sum = 0.0;
+  for (size_t i = 0; i < count && in.remaining_bytes() > 0; ++i) {
+    v.probabilities.push_back(Real32(in));
+    sum += v.probabilities.back();
+  }
+  // Normalised, a vector sums to 1 within rounding (else the sum rule refuses nearly every one).
+  if (in.ConsumeBool() && std::isfinite(sum) && sum > 0.0) {
+    for (float& p : v.probabilities) p = static_cast<float>(p / sum);
+  }
+  return v;
+}
+
 }  // namespace
 }  // namespace placegraph::fuzz
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace placegraph::fuzz;
   FuzzedDataProvider in(data, size);
-  switch (in.ConsumeIntegralInRange(0, 3)) {
+  switch (in.ConsumeIntegralInRange(0, 5)) {
     case 0: CheckReceivedSample(Keyframe(in)); break;
     case 1: CheckReceivedSample(Detections(in)); break;
     case 2: CheckReceivedSample(Scan(in)); break;
-    default: CheckReceivedSample(LoopClosure(in)); break;
+    case 3: CheckReceivedSample(LoopClosure(in)); break;
+    case 4: CheckReceivedSample(EdgeState(in)); break;
+    default: CheckReceivedSample(CategoryVector(in)); break;
   }
   return 0;
 }

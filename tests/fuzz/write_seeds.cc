@@ -28,7 +28,7 @@ core::Pose Turned(double x, double y, double yaw) {
   return pose;
 }
 
-// One valid sample of each ingest topic, in Topic order.
+// One valid sample of each ingest topic, in the fuzz targets' order (ingest_cdr_fuzz.h).
 std::vector<transport::WireMessage> IngestSamples() {
   core::Keyframe keyframe;
   keyframe.map_id = "floor-3";
@@ -62,7 +62,20 @@ std::vector<transport::WireMessage> IngestSamples() {
   closure.matched_keyframe_id = 2;
   closure.relative_pose = Turned(0.1, 0.2, 0.05);
   closure.score = 0.75f;
-  return {keyframe, detections, scan, closure};
+  core::EdgeStateReport edge_state;
+  edge_state.map_id = keyframe.map_id;
+  edge_state.robot_id = keyframe.robot_id;
+  edge_state.edge_id = 12;
+  edge_state.blocked = true;
+  edge_state.reason = "door closed";
+  edge_state.stamp_ns = keyframe.stamp_ns;
+  core::CategoryVector vector;
+  vector.map_id = keyframe.map_id;
+  vector.robot_id = keyframe.robot_id;
+  vector.keyframe_id = 7;
+  vector.stamp_ns = keyframe.stamp_ns;
+  vector.probabilities = {0.5f, 0.2f, 0.1f, 0.05f, 0.05f, 0.05f, 0.03f, 0.02f};  // the default 8
+  return {keyframe, detections, scan, closure, edge_state, vector};
 }
 
 sim::SimulationRun SmallRun() {
@@ -117,12 +130,14 @@ int main(int argc, char** argv) {
   }
   const fs::path root = argv[1];
   bool ok = true;
-  const char* topics[] = {"keyframe", "detections", "scan", "loop_closure"};
+  const char* topics[] = {"keyframe", "detections", "scan", "loop_closure", "edge_state", "category_vector"};
   const std::vector<transport::WireMessage> samples = IngestSamples();
   for (size_t i = 0; i < samples.size(); ++i) {
     const std::string kind(1, static_cast<char>(i));  // the targets' first byte picks the topic
     ok &= Write(root / "fastdds-ingest", topics[i], kind + transport::fastdds::EncodeSample(samples[i]));
     ok &= Write(root / "cyclonedds-ingest", topics[i], kind + transport::cyclonedds::EncodeSample(samples[i]));
+    // placegraph-fuzz-validation reads its type choice from the input's last byte.
+    ok &= Write(root / "validation", topics[i], std::string(96, '\x3c') + kind);
   }
   ok &= Write(root / "snapshot", "test_snapshot", snapshot::EncodeSnapshot(snapshot::TestSnapshot()));
   ok &= Write(root / "run-file", "small_run", sim::run_file::SerializeRunFile(SmallRun()));

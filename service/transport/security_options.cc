@@ -26,6 +26,8 @@ constexpr SecurityFile kFiles[] = {
     {&SecurityOptions::permissions, "permissions.p7s", "the signed permissions document"},
 };
 
+constexpr const char* kRevocationListFile = "identity_crl.pem";  // optional
+
 bool Readable(const std::string& path) {
   std::ifstream in(path);
   return in.good() && std::filesystem::is_regular_file(path);
@@ -52,6 +54,9 @@ Status SecurityOptions::Validate() const {
       return InvalidArgument(std::string("security: ") + file.what + " " + path +
                              " cannot be read");
     }
+  }
+  if (!identity_crl.empty() && !Readable(identity_crl)) {
+    return InvalidArgument("security: the certificate revocation list " + identity_crl + " cannot be read");
   }
   return Status::Ok();
 }
@@ -84,6 +89,8 @@ Result<SecurityOptions> LoadSecurityDirectory(const std::string& directory) {
     }
     options.*file.field = path;
   }
+  const std::string crl = (root / kRevocationListFile).lexically_normal().string();
+  if (std::filesystem::exists(crl, error)) options.identity_crl = crl;
   Result<std::string> name = CertificateCommonName(options.identity_certificate);
   if (!name.ok()) return name.status();
   options.identity_name = std::move(*name);

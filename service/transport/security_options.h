@@ -18,6 +18,9 @@ struct SecurityOptions {
   std::string permissions_ca;        // PEM: the CA that signed governance and permissions
   std::string governance;            // S/MIME-signed governance XML (.p7s)
   std::string permissions;           // S/MIME-signed permissions XML of this identity (.p7s)
+  // Optional PEM: the identity CA's revocation list. Both vendors refuse to authenticate a
+  // participant whose certificate it lists (make-test-pki.sh --revoke writes it).
+  std::string identity_crl;
   // The certificate subject's CN. A robot's writers publish in the DDS partition of this name
   // (its permissions allow no other), which is how the daemon tells who wrote a sample.
   std::string identity_name;
@@ -31,7 +34,7 @@ struct SecurityOptions {
 
 // The files of one identity directory, as deploy/security/make-test-pki.sh writes them:
 // identity_ca.pem, identity.pem, identity_key.pem, permissions_ca.pem, governance.p7s,
-// permissions.p7s. Errors: kInvalidArgument naming the directory and the file missing or
+// permissions.p7s, and identity_crl.pem when present. Errors: kInvalidArgument naming the directory and the file missing or
 // unreadable, or a certificate without a subject CN.
 Result<SecurityOptions> LoadSecurityDirectory(const std::string& directory);
 

@@ -67,6 +67,30 @@ TEST_F(SecurityDirectory, HalfConfiguredOptionsAreRefusedNamingWhatIsMissing) {
   EXPECT_NE(valid.message().find("identity_key.pem"), std::string::npos) << valid.message();
 }
 
+TEST_F(SecurityDirectory, ARevocationListIsLoadedOnceTheScriptRevokes) {
+  Result<SecurityOptions> before = LoadSecurityDirectory((*root_ / "daemon").string());
+  ASSERT_TRUE(before.ok());
+  EXPECT_TRUE(before->identity_crl.empty());
+  const std::string command = std::string(std::getenv("PLACEGRAPH_SOURCE_DIR")) +
+                              "/deploy/security/make-test-pki.sh " + root_->string() + " --revoke robot-7 > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  for (const char* identity : {"daemon", "daemon-cyclonedds", "operator", "robots/robot-7"}) {
+    Result<SecurityOptions> after = LoadSecurityDirectory((*root_ / identity).string());
+    ASSERT_TRUE(after.ok()) << after.status().ToString();
+    EXPECT_EQ(after->identity_crl, (*root_ / identity / "identity_crl.pem").string()) << identity;
+    EXPECT_TRUE(after->Validate().ok());
+  }
+}
+
+TEST_F(SecurityDirectory, AnUnreadableRevocationListIsRefused) {
+  Result<SecurityOptions> options = LoadSecurityDirectory((*root_ / "operator").string());
+  ASSERT_TRUE(options.ok());
+  options->identity_crl = "/nonexistent/identity_crl.pem";
+  const Status valid = options->Validate();
+  ASSERT_FALSE(valid.ok());
+  EXPECT_NE(valid.message().find("revocation list"), std::string::npos) << valid.message();
+}
+
 TEST(SecurityOptions, AMissingDirectoryIsRefused) {
   EXPECT_FALSE(LoadSecurityDirectory("/nonexistent/placegraph-security").ok());
 }

@@ -104,8 +104,9 @@ placegraph_add_test(category_vectors_daemon_test SOURCES category_vectors_daemon
   DEPENDS placegraphd placegraph LABELS integration dds DOMAIN 220 TIMEOUT 300)
 
 # DDS Security end to end (deploy/security/make-test-pki.sh): authenticated ingest on both vendors
-# and across them, no access without a certificate, no robot speaking for the daemon or another
-# robot, no plaintext map id on the wire (tcpdump on the namespace's lo).
+# and across them both ways, no access without a certificate, no robot speaking for the daemon or
+# another robot, none for a revoked robot, no plaintext map id on the wire (tcpdump on the
+# namespace's lo).
 placegraph_add_test(security_test SOURCES security_test.cc
   LIBS placegraph_client placegraph_testing
   DEPENDS placegraphd placegraph LABELS integration dds security DOMAIN 210 TIMEOUT 300)

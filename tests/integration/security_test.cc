@@ -2,7 +2,8 @@
 // with theirs (deploy/security/make-test-pki.sh, run once per test binary), on both vendors and
 // across them. What a fleet operator's security review checks: only authenticated robots ingest,
 // a participant without a certificate neither reads nor writes, a robot cannot speak for the
-// daemon nor for another robot, and the wire carries no plaintext map data.
+// daemon nor for another robot, a revoked robot is refused, and the wire carries no plaintext map
+// data.
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -32,22 +33,30 @@ using transport::Vendor;
 
 std::string VendorFlag(Vendor vendor) { return vendor == Vendor::kFastDds ? "fastdds" : "cyclonedds"; }
 
+// Runs deploy/security/make-test-pki.sh with `args` (an output directory first).
+bool MakeTestPki(const std::string& args) {
+  const std::string command = std::string(std::getenv("PLACEGRAPH_SOURCE_DIR")) +
+                              "/deploy/security/make-test-pki.sh " + args + " > /dev/null";
+  return std::system(command.c_str()) == 0;
+}
+
 // The test PKI: made once for the binary, removed when it ends.
 const std::string& Pki() {
   static const std::string dir = [] {
     const std::string out = process::MakeTempDir("placegraph-pki");
-    const std::string command = std::string(std::getenv("PLACEGRAPH_SOURCE_DIR")) +
-                                "/deploy/security/make-test-pki.sh " + out +
-                                " robot-a robot-b > /dev/null";
-    EXPECT_EQ(std::system(command.c_str()), 0);
+    EXPECT_TRUE(MakeTestPki(out + " robot-a robot-b"));
     std::atexit([] { process::RemoveTree(Pki()); });
     return out;
   }();
   return dir;
 }
 
-transport::SecurityOptions Identity(const std::string& name) {
-  auto loaded = transport::LoadSecurityDirectory(Pki() + "/" + name);
+// The daemon identity of each vendor: its GUID sorts so that across vendors the Cyclone DDS
+// participant begins the handshake (make-test-pki.sh, "Handshakes").
+std::string DaemonIdentity(Vendor vendor) { return vendor == Vendor::kFastDds ? "daemon" : "daemon-cyclonedds"; }
+
+transport::SecurityOptions Identity(const std::string& name, const std::string& pki = Pki()) {
+  auto loaded = transport::LoadSecurityDirectory(pki + "/" + name);
   EXPECT_TRUE(loaded.ok()) << loaded.status().ToString();
   return loaded.ok() ? *loaded : transport::SecurityOptions{};
 }
@@ -63,15 +72,14 @@ double Stored(const JsonValue& status, const std::string& robot) {
 
 class Security : public ::testing::Test {
  protected:
-  // The CLI runs on the daemon's vendor: only robots cross vendors here (README "DDS Security"
-  // says which cross-vendor handshakes fail).
+  // The CLI runs on the daemon's vendor (SetCliVendor to cross). `pki_`: the PKI of the test.
   void StartDaemon(Vendor daemon, const std::string& map = "floor-1") {
     dir_ = process::MakeTempDir("placegraph-security");
     daemon_ = std::make_unique<DaemonProcess>(
         dir_, process::TestDomain(),
-        std::vector<std::string>{"--dds", VendorFlag(daemon), "--security", Pki() + "/daemon"});
+        std::vector<std::string>{"--dds", VendorFlag(daemon), "--security", pki_ + "/" + DaemonIdentity(daemon)});
     daemon_->SetCliVendor(VendorFlag(daemon));
-    daemon_->SetCliSecurity(Pki() + "/operator");
+    daemon_->SetCliSecurity(pki_ + "/operator");
     ASSERT_TRUE(daemon_->Start(seconds(30))) << daemon_->Log();
     process::RunResult created = daemon_->Cli({"map", "create", map});
     ASSERT_EQ(created.exit_code, 0) << created.err;
@@ -88,7 +96,7 @@ class Security : public ::testing::Test {
     options.domain_id = daemon_->domain();
     options.require_loopback = true;
     options.participant_name = identity.empty() ? "intruder" : identity;
-    if (!identity.empty()) options.security = Identity("robots/" + identity);
+    if (!identity.empty()) options.security = Identity("robots/" + identity, pki_);
     auto client = Client::Create(options);
     EXPECT_TRUE(client.ok()) << client.status().ToString();
     return client.ok() ? std::move(client).value() : nullptr;
@@ -104,6 +112,7 @@ class Security : public ::testing::Test {
     EXPECT_EQ(client.LastAcked(map, robot_id), count);
   }
 
+  std::string pki_ = Pki();
   std::string dir_;
   std::unique_ptr<DaemonProcess> daemon_;
 };
@@ -114,6 +123,7 @@ class AuthenticatedRobot : public Security,
 TEST_P(AuthenticatedRobot, IngestsAndTheOperatorSeesItsKeyframes) {
   const auto [daemon, robot] = GetParam();
   StartDaemon(daemon);
+  daemon_->SetCliVendor(VendorFlag(robot));  // the operator on the robot's vendor, so it crosses too
   std::unique_ptr<Client> client = MakeClient(robot, "robot-a");
   ASSERT_NE(client, nullptr);
   std::atomic<int> events{0};
@@ -130,10 +140,10 @@ TEST_P(AuthenticatedRobot, IngestsAndTheOperatorSeesItsKeyframes) {
 
 INSTANTIATE_TEST_SUITE_P(
     Vendors, AuthenticatedRobot,
-    // Not a Cyclone DDS daemon with Fast DDS robots: that handshake fails (README "DDS Security").
     ::testing::Values(std::make_tuple(Vendor::kFastDds, Vendor::kFastDds),
                       std::make_tuple(Vendor::kCycloneDds, Vendor::kCycloneDds),
-                      std::make_tuple(Vendor::kFastDds, Vendor::kCycloneDds)),
+                      std::make_tuple(Vendor::kFastDds, Vendor::kCycloneDds),
+                      std::make_tuple(Vendor::kCycloneDds, Vendor::kFastDds)),
     [](const auto& info) {
       return VendorFlag(std::get<0>(info.param)) + "_daemon_" + VendorFlag(std::get<1>(info.param)) +
              "_robot";
@@ -209,6 +219,45 @@ TEST_P(EachVendor, RobotACannotWriteAsRobotB) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, EachVendor, ::testing::Values(Vendor::kFastDds, Vendor::kCycloneDds),
+                         [](const auto& info) { return VendorFlag(info.param); });
+
+// make-test-pki.sh --revoke: the daemon, restarted with the revocation list, refuses the robot's
+// handshake, so nothing it sends after is stored; the operator (not revoked) still gets answers.
+class RevokedRobot : public Security, public ::testing::WithParamInterface<Vendor> {};
+
+TEST_P(RevokedRobot, IsRefusedByTheDaemonAndNothingItSendsIsStored) {
+  pki_ = process::MakeTempDir("placegraph-pki-revoke");  // its own: revoking changes every identity
+  ASSERT_TRUE(MakeTestPki(pki_ + " robot-c"));
+  StartDaemon(GetParam());
+  {
+    std::unique_ptr<Client> robot = MakeClient(GetParam(), "robot-c");
+    ASSERT_NE(robot, nullptr);
+    Ingest(*robot, "robot-c", 3);
+  }
+  ASSERT_TRUE(daemon_->Stop().has_value());
+  ASSERT_TRUE(MakeTestPki(pki_ + " --revoke robot-c"));
+  ASSERT_TRUE(std::filesystem::exists(pki_ + "/" + DaemonIdentity(GetParam()) + "/identity_crl.pem"));
+  // The robot keeps its identity as it was (a stolen one comes without the list).
+  std::filesystem::remove(pki_ + "/robots/robot-c/identity_crl.pem");
+  ASSERT_TRUE(daemon_->Start(seconds(30))) << daemon_->Log();
+  std::unique_ptr<Client> revoked = MakeClient(GetParam(), "robot-c");
+  ASSERT_NE(revoked, nullptr);
+  for (uint64_t id = 4; id <= 10; ++id) {
+    ASSERT_TRUE(revoked->PublishKeyframe(MakeKeyframe("floor-1", "robot-c", id)).ok());
+  }
+  EXPECT_FALSE(revoked->WaitForAcks(seconds(5)).ok());
+  EXPECT_EQ(revoked->LastAcked("floor-1", "robot-c"), 0u);
+  EXPECT_EQ(revoked->transport().MatchedReaders(transport::Topic::kKeyframes), 0);
+  auto status = daemon_->CliJson({"status"});
+  ASSERT_TRUE(status) << daemon_->Log();
+  EXPECT_EQ(Stored(*status, "robot-c"), 3);
+  EXPECT_EQ((*status)["rejects_total"].number(), 0);
+  revoked.reset();
+  daemon_.reset();
+  process::RemoveTree(pki_);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RevokedRobot, ::testing::Values(Vendor::kFastDds, Vendor::kCycloneDds),
                          [](const auto& info) { return VendorFlag(info.param); });
 
 // tcpdump on the namespace's loopback while a robot ingests into a map with a telling id: with

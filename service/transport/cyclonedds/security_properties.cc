@@ -24,6 +24,7 @@ void SetSecurityProperties(const SecurityOptions& security, dds_qos_t* qos) {
   set("dds.sec.auth.identity_ca", "file:" + security.identity_ca);
   set("dds.sec.auth.identity_certificate", "file:" + security.identity_certificate);
   set("dds.sec.auth.private_key", "file:" + security.private_key);
+  if (!security.identity_crl.empty()) set("org.eclipse.cyclonedds.sec.auth.crl", "file:" + security.identity_crl);
   plugin("access", "libdds_security_ac.so", "access_control");
   set("dds.sec.access.permissions_ca", "file:" + security.permissions_ca);
   set("dds.sec.access.governance", "file:" + security.governance);

@@ -17,6 +17,7 @@ void AddSecurityProperties(const SecurityOptions& security,
   add(pki + "identity_ca", "file://" + security.identity_ca);
   add(pki + "identity_certificate", "file://" + security.identity_certificate);
   add(pki + "private_key", "file://" + security.private_key);
+  if (!security.identity_crl.empty()) add(pki + "identity_crl", "file://" + security.identity_crl);
   add("dds.sec.access.plugin", "builtin.Access-Permissions");
   add(access + "permissions_ca", "file://" + security.permissions_ca);
   add(access + "governance", "file://" + security.governance);

@@ -39,9 +39,14 @@ budget=(-runs="$runs")
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
 
+# Per target, a -max_len below libFuzzer's default (its largest seed) where size only costs time:
+# the daemon config's seeds are 12 KB files (placegraph-fuzz-seeds also writes them in pieces).
+max_len_of() { case $1 in daemon-config) echo 2048 ;; esac; }
+
 # One target: its corpus first (libFuzzer adds to it), then its seeds.
 fuzz_one() {
-  local name=$1 seeds=()
+  local name=$1 seeds=() limit=()
+  [ -z "$(max_len_of "$name")" ] || limit=(-max_len="$(max_len_of "$name")")
   mkdir -p "$dir/corpus/$name" "$dir/crashes"
   [ -d "$dir/seeds/$name" ] && seeds+=("$dir/seeds/$name")
   [ -d "tests/fuzz/corpus/$name" ] && seeds+=("tests/fuzz/corpus/$name")
@@ -49,7 +54,7 @@ fuzz_one() {
   # Crashes, leaks, timeouts (-timeout=10) and out-of-memory; not slow units (a busy machine).
   before=$(ls "$dir/crashes" | grep -Ec "^$name-(crash|leak|timeout|oom)-" || true)
   local start=$SECONDS
-  nice -n 19 "$dir/placegraph-fuzz-$name" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
+  nice -n 19 "$dir/placegraph-fuzz-$name" "${budget[@]}" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$dir/crashes/$name-" \
     "$dir/corpus/$name" "${seeds[@]}" >"$logs/$name.log" 2>&1 || true
   after=$(ls "$dir/crashes" | grep -Ec "^$name-(crash|leak|timeout|oom)-" || true)

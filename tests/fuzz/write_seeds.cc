@@ -1,6 +1,7 @@
 // placegraph-fuzz-seeds DIR: writes each fuzz target's seed corpus into DIR/<target>/, made by the
 // product's own writers (so the seeds follow the formats as they change): one encoded sample of
 // each ingest type per vendor, a snapshot, a run file, the default config, an observation file.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +114,8 @@ bool Write(const fs::path& dir, const std::string& name, const std::string& byte
   return static_cast<bool>(out);
 }
 
+constexpr size_t kConfigPieceBytes = 1500;  // below the -max_len of 2048 bench/fuzz/run.sh gives
+
 std::string FileText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -141,8 +144,18 @@ int main(int argc, char** argv) {
   }
   ok &= Write(root / "snapshot", "test_snapshot", snapshot::EncodeSnapshot(snapshot::TestSnapshot()));
   ok &= Write(root / "run-file", "small_run", sim::run_file::SerializeRunFile(SmallRun()));
-  ok &= Write(root / "daemon-config", "defaults.conf",
-              options::FormatConfig(daemon::DescribeDaemonOptions(daemon::DaemonOptions{})));
+  const std::string defaults = options::FormatConfig(daemon::DescribeDaemonOptions(daemon::DaemonOptions{}));
+  ok &= Write(root / "daemon-config", "defaults.conf", defaults);
+  // The same in pieces under bench/fuzz/run.sh's -max_len for this target, so every key is in a
+  // seed libFuzzer keeps whole.
+  int piece = 0;
+  for (size_t begin = 0; begin < defaults.size(); ++piece) {
+    size_t end = std::min(defaults.size(), begin + kConfigPieceBytes);
+    if (end < defaults.size()) end = defaults.rfind('\n', end - 1) + 1;
+    if (end <= begin) end = std::min(defaults.size(), begin + kConfigPieceBytes);
+    ok &= Write(root / "daemon-config", "defaults-" + std::to_string(piece) + ".conf", defaults.substr(begin, end - begin));
+    begin = end;
+  }
   ok &= Write(root / "daemon-config", "placegraphd.conf", FileText(fs::path(PLACEGRAPH_SOURCE_DIR) / "deploy/placegraphd.conf"));
   const std::string example = FileText(fs::path(PLACEGRAPH_SOURCE_DIR) / "data/examples/observation.json");
   ok &= Write(root / "observation-file", "example.json", example);

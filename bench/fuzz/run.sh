@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target of the fuzz preset (tests/fuzz/) for a fixed number of executions
-# (--runs N, default 100000) or seconds (--seconds S) each, at nice 19, and prints per target the
+# (--runs N, default 100000) or seconds (--seconds S; with --runs, whichever comes first) each, at nice 19, and prints per target the
 # executions, executions per second and crashes, then one JSON line. Inputs found are kept in
 # build/fuzz/tests/fuzz/corpus/<target>/ (so runs add up), crashes in .../crashes/<target>-*.
 # Usage: bench/fuzz/run.sh [--runs N | --seconds S] [--jobs J] [--only TARGET[,TARGET...]] [--no-build]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-runs=100000 seconds="" jobs=1 only="" build=1
+runs=100000 runs_given="" seconds="" jobs=1 only="" build=1
 while [ $# -gt 0 ]; do
   case "$1" in
-    --runs) runs="$2"; seconds=""; shift 2 ;;
+    --runs) runs="$2"; runs_given=1; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
@@ -36,6 +36,7 @@ done
 
 budget=(-runs="$runs")
 [ -n "$seconds" ] && budget=(-max_total_time="$seconds")
+[ -n "$seconds" ] && [ -n "$runs_given" ] && budget=(-runs="$runs" -max_total_time="$seconds")
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
 
@@ -84,4 +85,5 @@ for name in "${targets[@]}"; do
 done
 budget_json="\"runs_per_target\":$runs"
 [ -n "$seconds" ] && budget_json="\"seconds_per_target\":$seconds"
+[ -n "$seconds" ] && [ -n "$runs_given" ] && budget_json="\"runs_per_target\":$runs,\"seconds_per_target\":$seconds"
 echo "{\"benchmark\":\"fuzz\",$budget_json,\"targets\":{$json},\"total_executions\":$total_exec,\"total_crashes\":$total_crash}"

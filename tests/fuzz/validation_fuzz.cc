@@ -59,12 +59,12 @@ core::Pose Pose(FuzzedDataProvider& in) {
   return pose;
 }
 
-size_t Count(FuzzedDataProvider& in, size_t bound) {
-  // Mostly small (fast; 0 when the input has run out), sometimes at the bound and one past it.
-  const size_t pick = in.ConsumeIntegralInRange<size_t>(0, 31);
-  if (pick == 30) return bound;
-  if (pick == 31) return bound + 1;
-  return pick;
+// Mostly small (fast; 0 when the input has run out), one in `odds / 2` at the bound or one past.
+size_t Count(FuzzedDataProvider& in, size_t bound, size_t odds = 32) {
+  const size_t pick = in.ConsumeIntegralInRange<size_t>(0, odds - 1);
+  if (pick == odds - 2) return bound;
+  if (pick == odds - 1) return bound + 1;
+  return pick % 30;
 }
 
 core::Keyframe Keyframe(FuzzedDataProvider& in) {
@@ -75,7 +75,8 @@ core::Keyframe Keyframe(FuzzedDataProvider& in) {
   k.stamp_ns = in.ConsumeIntegral<int64_t>();
   k.pose = Pose(in);
   k.tracking = static_cast<core::TrackingState>(in.ConsumeIntegralInRange<uint8_t>(0, 4));
-  k.landmark_ids.resize(Count(in, 100000));
+  // 800 KB of ids at the bound: rarer, else zeroing them took about 30 % of the target's time (perf).
+  k.landmark_ids.resize(Count(in, 100000, 512));
   for (size_t i = 0; i < k.landmark_ids.size() && in.remaining_bytes() > 0; ++i) {
     k.landmark_ids[i] = in.ConsumeIntegral<uint64_t>();
   }

@@ -3,7 +3,7 @@
 # (--runs N, default 100000) or seconds (--seconds S; with --runs, whichever comes first) each, at nice 19, and prints per target the
 # executions, executions per second and crashes, then one JSON line. Inputs found are kept in
 # build/fuzz/tests/fuzz/corpus/<target>/ (so runs add up), crashes in .../crashes/<target>-*.
-# Usage: bench/fuzz/run.sh [--runs N | --seconds S] [--jobs J] [--only TARGET[,TARGET...]] [--no-build]
+# Usage: bench/fuzz/run.sh [--runs N] [--seconds S] [--jobs J] [--only TARGET[,TARGET...]] [--no-build]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
     --jobs) jobs="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
     --no-build) build=0; shift ;;
-    *) echo "usage: bench/fuzz/run.sh [--runs N | --seconds S] [--jobs J] [--only TARGET] [--no-build]" >&2; exit 2 ;;
+    *) echo "usage: bench/fuzz/run.sh [--runs N] [--seconds S] [--jobs J] [--only TARGET] [--no-build]" >&2; exit 2 ;;
   esac
 done
 

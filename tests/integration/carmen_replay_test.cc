@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "client/process/child_process.h"
+#include "tests/integration/settled_listing.h"
 #include "tests/testing/daemon_process.h"
 #include "tests/testing/json_value.h"
 
@@ -73,14 +74,9 @@ TEST(CarmenReplay, APieceOfTheIntelLogIsStoredAndAcknowledged) {
 
   // The first 300 scans drive once round the lab's ring corridor: its corners come out as junctions
   // (measured: 8 junctions, 5 of them L, with the shipped model of 623f8f4). The junction layer
-  // works after the acknowledgement, so the test waits for them.
-  std::optional<JsonValue> junctions;
-  for (int attempt = 0; attempt < 50; ++attempt) {
-    junctions = daemon.CliJson({"junctions", "--map", "intel"});
-    ASSERT_TRUE(junctions);
-    if ((*junctions)["junctions"].size() >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
+  // works after the acknowledgement, so the test waits until the listing has settled.
+  std::optional<JsonValue> junctions = SettledListing(daemon, {"junctions", "--map", "intel", "--json"});
+  ASSERT_TRUE(junctions) << daemon.Log();
   ASSERT_GE((*junctions)["junctions"].size(), 3u) << "no junctions from a lap of the intel ring corridor";
   size_t corners = 0;
   for (const JsonValue& j : (*junctions)["junctions"].array()) corners += j["type"].string() == "L" ? 1 : 0;

@@ -21,7 +21,7 @@ placegraph_add_test(held_samples_test SOURCES held_samples_test.cc LIBS placegra
 placegraph_add_test(ingest_statistics_test SOURCES ingest_statistics_test.cc LIBS placegraph_ingest LABELS unit)
 placegraph_add_test(ingest_pipeline_test SOURCES ingest_pipeline_test.cc
   LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)
-placegraph_add_test(mapping_worker_test SOURCES mapping_worker_test.cc
+placegraph_add_test(mapping_worker_test SOURCES mapping_worker_test.cc mapping_worker_rebuild_test.cc
   LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)
 placegraph_add_test(junction_mapper_test SOURCES junction_mapper_test.cc
   LIBS placegraph_ingest placegraph_storage_sqlite LABELS unit)

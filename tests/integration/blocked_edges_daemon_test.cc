@@ -57,14 +57,7 @@ std::optional<JsonValue> Listed(DaemonProcess& daemon, uint64_t edge) { return L
 
 TEST(BlockedEdgesDaemon, BlockRestartReopenAndRestrict) {
   constexpr uint64_t kSeed = 1;
-  auto world = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(kSeed), sim::LandmarkOptions{.seed = kSeed});
-  ASSERT_TRUE(world.ok()) << world.status().ToString();
-  sim::SimulationOptions options;
-  options.seed = kSeed;
-  options.fleet.tour.num_robots = 2;
-  options.fleet.robot.map_id = kMap;
-  options.fleet.robot.start_stamp_ns = 1'000'000'000;
-  auto run = sim::SimulateRun(*world, options);
+  auto run = SmallBuildingFleetRun(kSeed, kMap, 2);
   ASSERT_TRUE(run.ok()) << run.status().ToString();
 
   const std::string dir = process::MakeTempDir("placegraph-blocked-edges");

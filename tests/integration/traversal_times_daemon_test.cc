@@ -50,14 +50,7 @@ std::map<uint64_t, Timed> TimedCorridorEdges(const JsonValue& list) {
 
 TEST(TraversalTimesDaemon, CorridorEdgesAreTimedOnceAndTimeRoutesUseTheLearnedMean) {
   constexpr uint64_t kSeed = 1;
-  auto world = sim::MakeGeneratedWorld(sim::testing::SmallBuildingOptions(kSeed), sim::LandmarkOptions{.seed = kSeed});
-  ASSERT_TRUE(world.ok()) << world.status().ToString();
-  sim::SimulationOptions options;
-  options.seed = kSeed;
-  options.fleet.tour.num_robots = 2;
-  options.fleet.robot.map_id = kMap;
-  options.fleet.robot.start_stamp_ns = 1'000'000'000;
-  auto run = sim::SimulateRun(*world, options);
+  auto run = SmallBuildingFleetRun(kSeed, kMap, 2);
   ASSERT_TRUE(run.ok()) << run.status().ToString();
 
   const std::string dir = process::MakeTempDir("placegraph-traversal-times");
